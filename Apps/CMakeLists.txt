@@ -1,0 +1,19 @@
+# The command layer as a library, so tests can call commands' helpers directly.
+add_library(MocapApps STATIC
+  Common/Command.cxx
+  Common/Json.cxx
+  Common/MotionInput.cxx
+  Common/OutputFile.cxx
+  Commands/BenchCommand.cxx
+  Commands/ExportCommand.cxx
+  Commands/InfoCommand.cxx
+  )
+set_target_properties(MocapApps PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(MocapApps PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(MocapApps PUBLIC Mocap::Core Boost::program_options)
+target_compile_definitions(MocapApps PRIVATE MOCAP_DEFAULT_DATA_DIR="${MOCAP_DATA_DIR}")
+
+add_executable(mocap mocap.cxx)
+target_link_libraries(mocap PRIVATE MocapApps)
+target_compile_definitions(mocap PRIVATE MOCAP_VERSION="${PROJECT_VERSION}")
+install(TARGETS mocap)

@@ -1,0 +1,241 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Commands/BenchCommand.h"
+
+#include "Commands/InfoCommand.h"
+#include "Core/Diagnostics.h"
+#include "Core/FileText.h"
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <limits>
+#include <ostream>
+
+#ifndef MOCAP_DEFAULT_DATA_DIR
+#define MOCAP_DEFAULT_DATA_DIR ""
+#endif
+
+namespace mocap
+{
+namespace apps
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+double BestSeconds(int repeat, const std::function<void()>& work)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < repeat; ++i)
+  {
+    const auto start = Clock::now();
+    work();
+    best = std::min(best, std::chrono::duration<double>(Clock::now() - start).count());
+  }
+  return best;
+}
+
+// The parse limit: read the bytes and convert every number-looking token with from_chars.
+double TokenizeNumbers(const std::string& path, Diagnostics& diagnostics)
+{
+  std::string text;
+  ReadFileText(path, text, diagnostics);
+  double sum = 0;
+  const char* p = text.data();
+  const char* end = p + text.size();
+  while (p < end)
+  {
+    while (p < end && (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n'))
+    {
+      ++p;
+    }
+    const char* start = p;
+    while (p < end && !(*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n'))
+    {
+      ++p;
+    }
+    double value = 0;
+    if (std::from_chars(start, p, value).ec == std::errc())
+    {
+      sum += value;
+    }
+  }
+  return sum;
+}
+
+std::string Format(const char* format, double value)
+{
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), format, value);
+  return buffer;
+}
+
+std::string ShellQuote(const std::string& text)
+{
+  std::string quoted = "'";
+  for (char c : text)
+  {
+    quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  }
+  return quoted + "'";
+}
+}
+
+std::string BenchCommand::Summary() const
+{
+  return "measure throughput against baselines run in the same process (stage: read)";
+}
+
+std::string BenchCommand::Usage() const
+{
+  return "mocap bench read [PATH...] [--repeat N] [--assimp PROGRAM]\n\n"
+         "Reads every motion under PATH (default: the shared data's cmu-bvh and hdm05 folders)\n"
+         "and reports read + forward kinematics in MB/s and frames/s, beside (a) a pass over the\n"
+         "same files that only reads the bytes and converts numbers with std::from_chars, and\n"
+         "(b) `assimp info` on the BVH files (process start-up measured with `assimp version` and\n"
+         "reported separately). Each figure is the best of N runs; ratios compare figures of the\n"
+         "same run, since absolute times on a shared machine are noisy.\n\n"
+         "Example: mocap bench read --repeat 5";
+}
+
+void BenchCommand::AddOptions(
+  po::options_description& options, po::positional_options_description& positional)
+{
+  options.add_options()("stage", po::value(&this->Stage), "what to measure: read")("path",
+    po::value(&this->Paths)->multitoken(),
+    "motion files or folders [Default: <data>/cmu-bvh and <data>/hdm05]")("repeat,n",
+    po::value(&this->Repeat)->default_value(3), "runs per figure; the best is reported")(
+    "assimp", po::value(&this->Assimp)->default_value("assimp"),
+    "the assimp command line tool (Debian: assimp-utils); 'none' skips that baseline");
+  this->Input.AddOptions(options);
+  positional.add("stage", 1).add("path", -1);
+}
+
+void BenchCommand::Validate(const po::variables_map&)
+{
+  if (this->Stage != "read")
+  {
+    throw UsageError("expected the stage 'read', found '" + this->Stage + "'");
+  }
+  if (this->Repeat < 1)
+  {
+    throw UsageError("--repeat: expected at least 1, found " + std::to_string(this->Repeat));
+  }
+}
+
+int BenchCommand::Execute(std::ostream& out, std::ostream& err)
+{
+  std::vector<std::string> paths = this->Paths;
+  if (paths.empty())
+  {
+    const std::string data = MOCAP_DEFAULT_DATA_DIR;
+    paths = { data + "/cmu-bvh", data + "/hdm05" };
+  }
+  Diagnostics diagnostics;
+  std::vector<LoadOptions> loads;
+  std::vector<std::string> bvhFiles;
+  double bytes = 0, bvhBytes = 0;
+  for (const MotionFileEntry& entry : CollectMotionFiles(paths, diagnostics))
+  {
+    LoadOptions options;
+    if (!this->Input.MakeLoadOptions(entry.Path, options, diagnostics))
+    {
+      continue;
+    }
+    const double size = static_cast<double>(std::filesystem::file_size(entry.Path));
+    bytes += size;
+    if (LowerExtension(entry.Path) == ".bvh")
+    {
+      bvhFiles.push_back(entry.Path);
+      bvhBytes += size;
+    }
+    loads.push_back(options);
+  }
+  ThrowIfErrors(diagnostics);
+  if (loads.empty())
+  {
+    throw CommandError("no motion files under the given paths");
+  }
+
+  long frames = 0, bvhFrames = 0;
+  const auto readAll = [&](bool bvhOnly) {
+    long count = 0;
+    for (const LoadOptions& options : loads)
+    {
+      if (bvhOnly && LowerExtension(options.Path) != ".bvh")
+      {
+        continue;
+      }
+      Motion motion;
+      Diagnostics local;
+      if (!LoadMotion(options, motion, local))
+      {
+        throw CommandError(local.FirstError());
+      }
+      count += motion.FrameCount;
+    }
+    return count;
+  };
+  err << "bench read: " << loads.size() << " files (" << bvhFiles.size() << " BVH), "
+      << Format("%.1f", bytes / 1e6) << " MB, best of " << this->Repeat << " runs\n";
+
+  double checksum = 0;
+  const double tokenizeSeconds = BestSeconds(this->Repeat, [&] {
+    for (const LoadOptions& options : loads)
+    {
+      checksum += TokenizeNumbers(options.Path, diagnostics);
+    }
+  });
+  const double readSeconds = BestSeconds(this->Repeat, [&] { frames = readAll(false); });
+  const double bvhReadSeconds = BestSeconds(this->Repeat, [&] { bvhFrames = readAll(true); });
+
+  out << "| measure | seconds | MB/s | frames/s | ratio |\n|---|---|---|---|---|\n";
+  const auto row = [&](const std::string& name, double seconds, double mb, long count,
+                     const std::string& ratio) {
+    out << "| " << name << " | " << Format("%.3f", seconds) << " | "
+        << Format("%.1f", mb / 1e6 / seconds) << " | " << Format("%.0f", count / seconds)
+        << " | " << ratio << " |\n";
+  };
+  row("(a) from_chars tokenize, all files", tokenizeSeconds, bytes, frames, "1.00 (baseline a)");
+  row("read + FK, all files", readSeconds, bytes, frames,
+    Format("%.2f", readSeconds / tokenizeSeconds) + "x (a)'s time");
+  row("read + FK, BVH files", bvhReadSeconds, bvhBytes, bvhFrames, "1.00 (baseline for b)");
+
+  if (this->Assimp != "none" && !bvhFiles.empty())
+  {
+    const std::string quiet = " > /dev/null 2>&1";
+    if (std::system((ShellQuote(this->Assimp) + " version" + quiet).c_str()) != 0)
+    {
+      err << "warning: '" << this->Assimp
+          << "' does not run; skipping baseline (b) (install assimp-utils)\n";
+    }
+    else
+    {
+      const double startupSeconds = BestSeconds(this->Repeat, [&] {
+        for (std::size_t i = 0; i < bvhFiles.size(); ++i)
+        {
+          std::system((ShellQuote(this->Assimp) + " version" + quiet).c_str());
+        }
+      });
+      const double assimpSeconds = BestSeconds(this->Repeat, [&] {
+        for (const std::string& file : bvhFiles)
+        {
+          std::system((ShellQuote(this->Assimp) + " info " + ShellQuote(file) + quiet).c_str());
+        }
+      });
+      row("(b) assimp info, BVH files", assimpSeconds, bvhBytes, bvhFrames,
+        Format("%.1f", assimpSeconds / bvhReadSeconds) + "x our time");
+      row("(b) minus process start-up", assimpSeconds - startupSeconds, bvhBytes, bvhFrames,
+        Format("%.1f", (assimpSeconds - startupSeconds) / bvhReadSeconds) + "x our time");
+    }
+  }
+  err << "checksum " << checksum << '\n';
+  return 0;
+}
+
+} // namespace apps
+} // namespace mocap

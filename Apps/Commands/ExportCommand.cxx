@@ -1,0 +1,165 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Commands/ExportCommand.h"
+
+#include "Common/OutputFile.h"
+#include "Core/Diagnostics.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cstdio>
+#include <memory>
+#include <ostream>
+#include <sstream>
+
+namespace mocap
+{
+namespace apps
+{
+namespace
+{
+int ParseIndex(const std::string& text, const std::string& list)
+{
+  int value = -1;
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size() ||
+    value < 0)
+  {
+    throw UsageError("--frames: expected frame indices such as 0,99,200-210, found '" + list +
+      "' ('" + text + "' is not a frame index)");
+  }
+  return value;
+}
+
+void WriteCsv(const Motion& motion, const std::string& label, const std::vector<int>& frames,
+  std::ostream& out)
+{
+  out << "file,frame,joint,x,y,z\n";
+  char line[512];
+  for (int frame : frames)
+  {
+    for (int joint = 0; joint < motion.JointCount(); ++joint)
+    {
+      const auto p = motion.Position(frame, joint);
+      std::snprintf(line, sizeof(line), ",%d,%s,%.15g,%.15g,%.15g\n", frame,
+        motion.Skel.Joints[joint].Name.c_str(), p.x(), p.y(), p.z());
+      out << label << line;
+    }
+  }
+}
+}
+
+std::string ExportCommand::Summary() const
+{
+  return "write joint world positions as CSV (file,frame,joint,x,y,z)";
+}
+
+std::string ExportCommand::Usage() const
+{
+  return "mocap export FILE [--frames LIST] [-o OUT.csv]\n\n"
+         "One row per frame and joint, in raw file units and axes. `frame` is the 0-based index\n"
+         "of the frame as read (AMC frame number 1 is frame 0). ASF/AMC rows are `root` and each\n"
+         "bone's far end, named as in the ASF; BVH rows are every joint, End Sites as\n"
+         "<Parent>_Nub. Writes to standard output unless -o is given.\n\n"
+         "Example: mocap export ../shared/data/cmu-bvh/07/07_01.bvh --frames 0,100 -o walk.csv";
+}
+
+void ExportCommand::AddOptions(
+  po::options_description& options, po::positional_options_description& positional)
+{
+  options.add_options()("file", po::value(&this->Path), "the motion file (.bvh or .amc)")(
+    "frames,f", po::value(&this->Frames),
+    "frames to write, 0-based: indices and ranges such as 0,99,200-210 [Default: all]")(
+    "output,o", po::value(&this->OutputPath),
+    "CSV file to write (written to a temporary name, then renamed) [Default: standard output]");
+  this->Input.AddOptions(options);
+  positional.add("file", 1);
+}
+
+void ExportCommand::Validate(const po::variables_map& variables)
+{
+  if (!variables.count("file"))
+  {
+    throw UsageError("expected a motion FILE");
+  }
+  if (!this->Frames.empty())
+  {
+    ParseFrameList(this->Frames);
+  }
+}
+
+std::vector<int> ExportCommand::ParseFrameList(const std::string& text)
+{
+  std::vector<int> frames;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ','))
+  {
+    const std::size_t dash = item.find('-');
+    if (dash == std::string::npos)
+    {
+      frames.push_back(ParseIndex(item, text));
+      continue;
+    }
+    const int first = ParseIndex(item.substr(0, dash), text);
+    const int last = ParseIndex(item.substr(dash + 1), text);
+    if (last < first)
+    {
+      throw UsageError("--frames: expected ranges first-last with first <= last, found '" +
+        item + "'");
+    }
+    for (int frame = first; frame <= last; ++frame)
+    {
+      frames.push_back(frame);
+    }
+  }
+  if (frames.empty())
+  {
+    throw UsageError("--frames: expected at least one frame index, found '" + text + "'");
+  }
+  std::sort(frames.begin(), frames.end());
+  frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+  return frames;
+}
+
+int ExportCommand::Execute(std::ostream& out, std::ostream& err)
+{
+  Diagnostics diagnostics;
+  LoadOptions options;
+  Motion motion;
+  if (this->Input.MakeLoadOptions(this->Path, options, diagnostics))
+  {
+    LoadMotion(options, motion, diagnostics);
+  }
+  PrintWarnings(diagnostics, err);
+  ThrowIfErrors(diagnostics);
+
+  std::vector<int> frames;
+  if (this->Frames.empty())
+  {
+    for (int frame = 0; frame < motion.FrameCount; ++frame)
+    {
+      frames.push_back(frame);
+    }
+  }
+  else
+  {
+    frames = ParseFrameList(this->Frames);
+    if (frames.back() >= motion.FrameCount)
+    {
+      throw UsageError("--frames: expected frames 0.." + std::to_string(motion.FrameCount - 1) +
+        " of " + this->Path + ", found " + std::to_string(frames.back()));
+    }
+  }
+  if (this->OutputPath.empty())
+  {
+    WriteCsv(motion, this->Path, frames, out);
+    return 0;
+  }
+  OutputFile file(this->OutputPath);
+  WriteCsv(motion, this->Path, frames, file.Stream());
+  file.Commit();
+  return 0;
+}
+
+} // namespace apps
+} // namespace mocap

@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file ExportCommand.h
+ * @brief `mocap export`: joint world positions as CSV (`file,frame,joint,x,y,z`).
+ */
+#ifndef mocap_apps_ExportCommand_h
+#define mocap_apps_ExportCommand_h
+
+#include "Common/Command.h"
+#include "Common/MotionInput.h"
+
+#include <vector>
+
+namespace mocap
+{
+namespace apps
+{
+
+class ExportCommand : public Command
+{
+public:
+  std::string Name() const override { return "export"; }
+  std::string Summary() const override;
+  std::string Usage() const override;
+  void AddOptions(po::options_description& options,
+    po::positional_options_description& positional) override;
+  void Validate(const po::variables_map& variables) override;
+  int Execute(std::ostream& out, std::ostream& err) override;
+
+  /// Parses "0,99,200-210" into sorted unique frame indices; throws UsageError.
+  static std::vector<int> ParseFrameList(const std::string& text);
+
+private:
+  std::string Path;
+  std::string Frames;
+  std::string OutputPath;
+  MotionInput Input;
+};
+
+} // namespace apps
+} // namespace mocap
+
+#endif

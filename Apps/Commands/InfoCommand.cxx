@@ -1,0 +1,248 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Commands/InfoCommand.h"
+
+#include "Common/Json.h"
+#include "Core/Diagnostics.h"
+#include "Core/FileText.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <ostream>
+
+#ifndef MOCAP_DEFAULT_DATA_DIR
+#define MOCAP_DEFAULT_DATA_DIR ""
+#endif
+
+namespace mocap
+{
+namespace apps
+{
+namespace
+{
+struct MotionSummary
+{
+  std::string Path;
+  std::string Format;
+  int Joints = 0;
+  int EndSites = 0;
+  int Channels = 0;
+  std::string Convention;
+  std::vector<std::string> MappedRoles;
+  std::vector<std::string> UnmappedRoles;
+  int Frames = 0;
+  double FrameRate = 0;
+  double Duration = 0;
+  std::array<double, 6> Bounds{};
+};
+
+MotionSummary Summarize(const Motion& motion)
+{
+  MotionSummary summary;
+  summary.Path = motion.SourcePath;
+  summary.Format = LowerExtension(motion.SourcePath) == ".bvh" ? "BVH" : "ASF/AMC";
+  summary.Joints = motion.JointCount();
+  for (const Joint& joint : motion.Skel.Joints)
+  {
+    summary.EndSites += joint.IsEndSite ? 1 : 0;
+  }
+  summary.Channels = motion.Skel.ChannelCount();
+  summary.Convention = motion.Skel.RoleConventionName;
+  for (Role role : AllRoles())
+  {
+    (motion.Skel.RoleJoint(role) >= 0 ? summary.MappedRoles : summary.UnmappedRoles)
+      .push_back(std::string(RoleName(role)));
+  }
+  summary.Frames = motion.FrameCount;
+  summary.FrameRate = motion.FrameRate;
+  summary.Duration = motion.Duration();
+  summary.Bounds = motion.Bounds();
+  return summary;
+}
+
+std::string Fixed(double value, int digits = 3)
+{
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
+  return buffer;
+}
+
+std::string Join(const std::vector<std::string>& items)
+{
+  std::string text;
+  for (const std::string& item : items)
+  {
+    text += (text.empty() ? "" : ", ") + item;
+  }
+  return text;
+}
+
+void PrintText(const MotionSummary& s, std::ostream& out)
+{
+  out << s.Path << '\n';
+  out << "  format    " << s.Format << ", " << s.Joints << " joints";
+  if (s.EndSites > 0)
+  {
+    out << " (" << s.EndSites << " end sites)";
+  }
+  out << ", " << s.Channels << " channels\n";
+  out << "  roles     " << s.MappedRoles.size() << "/" << RoleCount << " mapped ("
+      << s.Convention << ")";
+  if (!s.UnmappedRoles.empty())
+  {
+    out << "; unmapped: " << Join(s.UnmappedRoles);
+  }
+  out << '\n';
+  out << "  frames    " << s.Frames << " at " << Fixed(s.FrameRate, 2) << " Hz, "
+      << Fixed(s.Duration) << " s\n";
+  out << "  bounds    x [" << Fixed(s.Bounds[0]) << ", " << Fixed(s.Bounds[1]) << "]  y ["
+      << Fixed(s.Bounds[2]) << ", " << Fixed(s.Bounds[3]) << "]  z [" << Fixed(s.Bounds[4])
+      << ", " << Fixed(s.Bounds[5]) << "]\n";
+}
+
+std::string JsonStrings(const std::vector<std::string>& items)
+{
+  std::string text = "[";
+  for (std::size_t i = 0; i < items.size(); ++i)
+  {
+    text += (i ? ", " : "") + JsonString(items[i]);
+  }
+  return text + "]";
+}
+
+void PrintJson(const MotionSummary& s, std::ostream& out)
+{
+  out << "{\"file\": " << JsonString(s.Path) << ", \"format\": " << JsonString(s.Format)
+      << ", \"joints\": " << s.Joints << ", \"endSites\": " << s.EndSites
+      << ", \"channels\": " << s.Channels << ", \"roleConvention\": " << JsonString(s.Convention)
+      << ", \"mappedRoles\": " << JsonStrings(s.MappedRoles)
+      << ", \"unmappedRoles\": " << JsonStrings(s.UnmappedRoles) << ", \"frames\": " << s.Frames
+      << ", \"frameRate\": " << JsonNumber(s.FrameRate)
+      << ", \"duration\": " << JsonNumber(s.Duration) << ", \"bounds\": [";
+  for (int i = 0; i < 6; ++i)
+  {
+    out << (i ? ", " : "") << JsonNumber(s.Bounds[i]);
+  }
+  out << "]}";
+}
+}
+
+std::string InfoCommand::Summary() const
+{
+  return "describe motion files: skeleton, roles, frames, rate, duration, bounds";
+}
+
+std::string InfoCommand::Usage() const
+{
+  return "mocap info [PATH...] [--json] [--skeleton ASF]\n\n"
+         "Folders are walked recursively for .bvh and .amc files. With no PATH, reads the\n"
+         "default corpus (Debian's assimp-testmodels BVH folder and the shared data folder).\n"
+         "An AMC found in a folder without a matching ASF is skipped with a warning; named\n"
+         "directly, it is an error.\n\n"
+         "Example: mocap info ../shared/data/hdm05 --json";
+}
+
+void InfoCommand::AddOptions(
+  po::options_description& options, po::positional_options_description& positional)
+{
+  options.add_options()("path", po::value(&this->Paths)->multitoken(),
+    "motion files or folders [Default: the default corpus]")(
+    "json", po::bool_switch(&this->Json), "print a JSON object per file, in a JSON array");
+  this->Input.AddOptions(options);
+  positional.add("path", -1);
+}
+
+std::vector<std::string> InfoCommand::DefaultCorpus()
+{
+  std::vector<std::string> corpus;
+  for (const char* candidate : { "/usr/share/assimp/models/BVH", MOCAP_DEFAULT_DATA_DIR })
+  {
+    std::error_code code;
+    if (*candidate && std::filesystem::is_directory(candidate, code))
+    {
+      corpus.emplace_back(candidate);
+    }
+  }
+  return corpus;
+}
+
+int InfoCommand::Execute(std::ostream& out, std::ostream& err)
+{
+  const std::vector<std::string> paths = this->Paths.empty() ? DefaultCorpus() : this->Paths;
+  if (paths.empty())
+  {
+    throw CommandError("no path given and no default corpus found (install assimp-testmodels "
+                       "or pass a motion file or folder)");
+  }
+  Diagnostics collectDiagnostics;
+  const std::vector<MotionFileEntry> files = CollectMotionFiles(paths, collectDiagnostics);
+  PrintWarnings(collectDiagnostics, err);
+  ThrowIfErrors(collectDiagnostics);
+
+  int read = 0, failed = 0, skipped = 0;
+  long totalFrames = 0;
+  double totalSeconds = 0;
+  if (this->Json)
+  {
+    out << "[";
+  }
+  for (const MotionFileEntry& file : files)
+  {
+    Diagnostics diagnostics;
+    LoadOptions options;
+    Motion motion;
+    if (!this->Input.MakeLoadOptions(file.Path, options, diagnostics) && file.FoundInFolder)
+    {
+      err << "warning: skipped " << diagnostics.FirstError() << '\n';
+      ++skipped;
+      continue;
+    }
+    if (!diagnostics.HasErrors())
+    {
+      LoadMotion(options, motion, diagnostics);
+    }
+    PrintWarnings(diagnostics, err);
+    if (diagnostics.HasErrors())
+    {
+      err << "error: " << diagnostics.FirstError() << '\n';
+      ++failed;
+      continue;
+    }
+    const MotionSummary summary = Summarize(motion);
+    if (this->Json)
+    {
+      out << (read ? ",\n " : "\n ");
+      PrintJson(summary, out);
+    }
+    else
+    {
+      PrintText(summary, out);
+    }
+    ++read;
+    totalFrames += motion.FrameCount;
+    totalSeconds += motion.Duration();
+  }
+  if (this->Json)
+  {
+    out << "\n]\n";
+  }
+  err << read << " motions read (" << totalFrames << " frames, " << Fixed(totalSeconds / 60.0, 1)
+      << " min)";
+  if (skipped)
+  {
+    err << ", " << skipped << " skipped";
+  }
+  if (failed)
+  {
+    err << ", " << failed << " failed";
+  }
+  err << '\n';
+  if (failed)
+  {
+    throw CommandError(std::to_string(failed) + " of " + std::to_string(files.size()) +
+      " files could not be read (see above)");
+  }
+  return 0;
+}
+
+} // namespace apps
+} // namespace mocap

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file InfoCommand.h
+ * @brief `mocap info`: what each motion file holds (skeleton, roles, frames, rate, bounds).
+ */
+#ifndef mocap_apps_InfoCommand_h
+#define mocap_apps_InfoCommand_h
+
+#include "Common/Command.h"
+#include "Common/MotionInput.h"
+
+#include <vector>
+
+namespace mocap
+{
+namespace apps
+{
+
+class InfoCommand : public Command
+{
+public:
+  std::string Name() const override { return "info"; }
+  std::string Summary() const override;
+  std::string Usage() const override;
+  void AddOptions(po::options_description& options,
+    po::positional_options_description& positional) override;
+  int Execute(std::ostream& out, std::ostream& err) override;
+
+  /// The folders `mocap info` reads when given no path: Debian's assimp-testmodels BVH files and
+  /// the shared data folder, those that exist.
+  static std::vector<std::string> DefaultCorpus();
+
+private:
+  std::vector<std::string> Paths;
+  bool Json = false;
+  MotionInput Input;
+};
+
+} // namespace apps
+} // namespace mocap
+
+#endif

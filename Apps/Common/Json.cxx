@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Common/Json.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace mocap
+{
+namespace apps
+{
+
+std::string JsonString(std::string_view text)
+{
+  std::string out = "\"";
+  for (std::size_t i = 0; i < text.size(); ++i)
+  {
+    const auto byte = static_cast<unsigned char>(text[i]);
+    switch (byte)
+    {
+      case '"':
+        out += "\\\"";
+        continue;
+      case '\\':
+        out += "\\\\";
+        continue;
+      case '\n':
+        out += "\\n";
+        continue;
+      case '\t':
+        out += "\\t";
+        continue;
+      default:
+        break;
+    }
+    if (byte < 0x20)
+    {
+      char escaped[8];
+      std::snprintf(escaped, sizeof(escaped), "\\u%04x", byte);
+      out += escaped;
+    }
+    else if (byte < 0x80)
+    {
+      out += static_cast<char>(byte);
+    }
+    else
+    {
+      // Copy a well-formed UTF-8 sequence; replace anything else (e.g. Latin-1 bytes).
+      const std::size_t length = byte >= 0xF0 ? 4 : byte >= 0xE0 ? 3 : byte >= 0xC2 ? 2 : 0;
+      bool valid = length > 0 && byte < 0xF5 && i + length <= text.size();
+      for (std::size_t k = 1; valid && k < length; ++k)
+      {
+        valid = (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
+      }
+      if (valid)
+      {
+        out.append(text.substr(i, length));
+        i += length - 1;
+      }
+      else
+      {
+        out += "\xEF\xBF\xBD";
+      }
+    }
+  }
+  return out + "\"";
+}
+
+std::string JsonNumber(double value)
+{
+  if (!std::isfinite(value))
+  {
+    return "null";
+  }
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.10g", value);
+  return buffer;
+}
+
+}
+}

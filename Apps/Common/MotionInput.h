@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file MotionInput.h
+ * @brief The options every command that reads motions shares: --skeleton, --frame-rate,
+ * --role-map, declared once.
+ */
+#ifndef mocap_apps_MotionInput_h
+#define mocap_apps_MotionInput_h
+
+#include "Common/Command.h"
+#include "Readers/MotionLoader.h"
+
+#include <string>
+
+namespace mocap
+{
+namespace apps
+{
+
+struct MotionInput
+{
+  std::string SkeletonPath;
+  double FrameRate = 0.0;
+  std::string RoleMapPath;
+
+  void AddOptions(po::options_description& options);
+  /// Load options for one file. For an AMC without --skeleton the ASF is searched here, so the
+  /// caller can tell "no skeleton" apart from a malformed file: returns false (with the error in
+  /// `diagnostics`) when no skeleton was found.
+  bool MakeLoadOptions(const std::string& path, LoadOptions& options, Diagnostics& diagnostics) const;
+};
+
+} // namespace apps
+} // namespace mocap
+
+#endif

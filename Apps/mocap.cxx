@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The `mocap` command line: dispatches to one Command per subcommand and holds the one catch.
+#include "Commands/BenchCommand.h"
+#include "Commands/ExportCommand.h"
+#include "Commands/InfoCommand.h"
+
+#include <iostream>
+#include <memory>
+#include <vector>
+
+#ifndef MOCAP_VERSION
+#define MOCAP_VERSION "unknown"
+#endif
+
+namespace
+{
+using mocap::apps::Command;
+namespace po = boost::program_options;
+
+std::vector<std::unique_ptr<Command>> MakeCommands()
+{
+  std::vector<std::unique_ptr<Command>> commands;
+  commands.push_back(std::make_unique<mocap::apps::InfoCommand>());
+  commands.push_back(std::make_unique<mocap::apps::ExportCommand>());
+  commands.push_back(std::make_unique<mocap::apps::BenchCommand>());
+  return commands;
+}
+
+void PrintHelp(const std::vector<std::unique_ptr<Command>>& commands, std::ostream& out)
+{
+  out << "Usage: mocap <command> [options]\n\n"
+         "Content-based retrieval of motion capture data (BVH, ASF/AMC).\n\nCommands:\n";
+  for (const auto& command : commands)
+  {
+    out << "  " << command->Name() << std::string(10 - command->Name().size(), ' ')
+        << command->Summary() << '\n';
+  }
+  out << "\nGlobal options:\n"
+         "  -h [ --help ]         this help; `mocap <command> --help` lists a command's options\n"
+         "  --version             print the version\n"
+         "  --list-commands       print the command names, one per line\n"
+         "  --debug               let errors escape uncaught (for a debugger)\n";
+}
+
+int Run(Command& command, const std::vector<std::string>& arguments, bool& debug)
+{
+  po::options_description options("Options of 'mocap " + command.Name() + "'");
+  po::positional_options_description positional;
+  command.AddOptions(options, positional);
+  options.add_options()("help,h", "print this help")(
+    "debug", po::bool_switch(&debug), "let errors escape uncaught (for a debugger)");
+  po::variables_map variables;
+  try
+  {
+    po::store(
+      po::command_line_parser(arguments).options(options).positional(positional).run(), variables);
+    if (variables.count("help"))
+    {
+      std::cout << "Usage: " << command.Usage() << "\n\n" << options << '\n';
+      return 0;
+    }
+    po::notify(variables);
+  }
+  catch (const po::error& error)
+  {
+    throw mocap::apps::UsageError(error.what());
+  }
+  command.Validate(variables);
+  return command.Execute(std::cout, std::cerr);
+}
+}
+
+int main(int argc, char* argv[])
+{
+  const std::vector<std::unique_ptr<Command>> commands = MakeCommands();
+  const std::vector<std::string> arguments(argv + 1, argv + argc);
+  if (arguments.empty() || arguments[0] == "--help" || arguments[0] == "-h")
+  {
+    PrintHelp(commands, arguments.empty() ? std::cerr : std::cout);
+    return arguments.empty() ? 1 : 0;
+  }
+  if (arguments[0] == "--version")
+  {
+    std::cout << "mocap " << MOCAP_VERSION << '\n';
+    return 0;
+  }
+  if (arguments[0] == "--list-commands")
+  {
+    for (const auto& command : commands)
+    {
+      std::cout << command->Name() << '\n';
+    }
+    return 0;
+  }
+  Command* chosen = nullptr;
+  for (const auto& command : commands)
+  {
+    chosen = command->Name() == arguments[0] ? command.get() : chosen;
+  }
+  if (!chosen)
+  {
+    std::cerr << "mocap: unknown command '" << arguments[0] << "'; try 'mocap --help'\n";
+    return 1;
+  }
+  const std::vector<std::string> rest(arguments.begin() + 1, arguments.end());
+  bool debug = false;
+  for (const std::string& argument : rest)
+  {
+    debug = debug || argument == "--debug";
+  }
+  if (debug)
+  {
+    return Run(*chosen, rest, debug);
+  }
+  try
+  {
+    return Run(*chosen, rest, debug);
+  }
+  catch (const mocap::apps::UsageError& error)
+  {
+    std::cerr << "mocap " << chosen->Name() << ": " << error.what() << "\n(see 'mocap "
+              << chosen->Name() << " --help')\n";
+  }
+  catch (const std::exception& error)
+  {
+    std::cerr << "mocap " << chosen->Name() << ": " << error.what() << '\n';
+  }
+  return 1;
+}

@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.16)
+# C is enabled because Debian's VTK config looks for MPI's C part.
+project(mocap VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+set(BUILD_SHARED_LIBS ON)
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+include(CTest)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost REQUIRED COMPONENTS program_options)
+find_package(GTest REQUIRED)
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore
+  CommonDataModel
+  CommonExecutionModel
+  RenderingOpenGL2
+  TestingCore
+  WrappingPythonCore
+  Python)
+
+# Real recordings used by tests and benchmarks, read in place (never copied into the tree).
+set(MOCAP_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
+  "Folder of the shared real motion data (see its README)")
+get_filename_component(MOCAP_DATA_DIR "${MOCAP_DATA_DIR}" ABSOLUTE)
+# Python that carries Debian's VTK bindings (python3-vtk9).
+set(MOCAP_PYTHON_EXECUTABLE "/usr/bin/python3" CACHE FILEPATH "Python with VTK 9.1 bindings")
+set(MOCAP_PYTHON_DESTINATION "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
+
+add_subdirectory(Source)
+
+vtk_module_scan(
+  MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+  REQUEST_MODULES   Mocap::Filters
+  PROVIDES_MODULES  mocap_modules
+  ENABLE_TESTS      "${BUILD_TESTING}")
+vtk_module_build(
+  MODULES               ${mocap_modules}
+  INSTALL_HEADERS       OFF
+  TEST_DIRECTORY_NAME   "../Testing"
+  TEST_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")
+vtk_module_wrap_python(
+  MODULES             ${mocap_modules}
+  TARGET              Mocap::FiltersPython
+  WRAPPED_MODULES     mocap_wrapped_modules
+  PYTHON_PACKAGE      "mocap"
+  MODULE_DESTINATION  "${MOCAP_PYTHON_DESTINATION}"
+  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  BUILD_STATIC        OFF
+  INSTALL_HEADERS     OFF)
+configure_file("${CMAKE_CURRENT_SOURCE_DIR}/Filters/__init__.py.in"
+  "${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}/mocap/__init__.py" COPYONLY)
+
+add_subdirectory(Apps)

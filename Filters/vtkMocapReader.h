@@ -1,0 +1,86 @@
+/*=========================================================================
+
+  Program:   mocap
+  Module:    vtkMocapReader.h
+
+  Copyright (c) the mocap authors. BSD-3-Clause; see README.md.
+
+=========================================================================*/
+/**
+ * @class   vtkMocapReader
+ * @brief   reads a BVH or ASF/AMC recording into a skeleton sequence
+ *
+ * vtkMocapReader is a source producing the skeleton-sequence vtkPolyData described in
+ * vtkMocapPolyData (all frames at once; `FrameRate` in field data). Joint positions come from
+ * forward kinematics, in file units and file axes. Canonical body roles are mapped with the
+ * built-in conventions (CMU/HDM05 ASF, CMU cgspeed BVH, Bandai Namco BVH) or a role-map file.
+ * Malformed files raise one error naming the file, the line and what was expected, and set
+ * the error code to vtkErrorCode::FileFormatError.
+ */
+#ifndef vtkMocapReader_h
+#define vtkMocapReader_h
+
+#include "MocapFiltersModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class MOCAPFILTERS_EXPORT vtkMocapReader : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMocapReader* New();
+  vtkTypeMacro(vtkMocapReader, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The motion file: `.bvh` or `.amc` (any letter case). Default: none.
+   */
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /**
+   * The ASF skeleton of an AMC file. When empty (the default), the ASF is found beside the AMC
+   * by subject prefix (`HDM_bd_*.amc` -> `HDM_bd.asf`, `07_01-walk.amc` -> `07-*.asf`), looking
+   * in the AMC's folder, its parent, its grandparent and an `asf` folder in each. Ignored for BVH.
+   */
+  vtkSetStringMacro(SkeletonFileName);
+  vtkGetStringMacro(SkeletonFileName);
+  ///@}
+
+  ///@{
+  /**
+   * Frame rate override in Hz. 0 (the default) uses the BVH `Frame Time`, or 120 Hz for AMC,
+   * which carries no rate.
+   */
+  vtkSetClampMacro(FrameRate, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(FrameRate, double);
+  ///@}
+
+  ///@{
+  /**
+   * A role-map text file (`role joint_name` per line, `#` comments) replacing the built-in role
+   * conventions. Default: none.
+   */
+  vtkSetStringMacro(RoleMapFileName);
+  vtkGetStringMacro(RoleMapFileName);
+  ///@}
+
+protected:
+  vtkMocapReader();
+  ~vtkMocapReader() override;
+
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  char* FileName = nullptr;
+  char* SkeletonFileName = nullptr;
+  double FrameRate = 0.0;
+  char* RoleMapFileName = nullptr;
+
+private:
+  vtkMocapReader(const vtkMocapReader&) = delete;
+  void operator=(const vtkMocapReader&) = delete;
+};
+
+#endif

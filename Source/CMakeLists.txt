@@ -1,0 +1,18 @@
+# The VTK-independent core: readers, kinematics (and later features, segmentation, index, query).
+add_library(MocapCore
+  Core/Diagnostics.cxx
+  Core/FileText.cxx
+  Core/ForwardKinematics.cxx
+  Core/Motion.cxx
+  Core/Roles.cxx
+  Core/Skeleton.cxx
+  Core/TextCursor.cxx
+  Readers/AmcReader.cxx
+  Readers/AsfReader.cxx
+  Readers/BvhReader.cxx
+  Readers/MotionLoader.cxx
+  )
+add_library(Mocap::Core ALIAS MocapCore)
+target_include_directories(MocapCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(MocapCore PUBLIC Eigen3::Eigen)
+target_compile_features(MocapCore PUBLIC cxx_std_17)

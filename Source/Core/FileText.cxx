@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Core/FileText.h"
+
+#include "Core/Diagnostics.h"
+
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+
+namespace mocap
+{
+
+bool ReadFileText(const std::string& path, std::string& text, Diagnostics& diagnostics)
+{
+  std::error_code code;
+  if (std::filesystem::is_directory(path, code))
+  {
+    diagnostics.Error(path, 0, "expected a file, found a directory");
+    return false;
+  }
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
+  if (!file)
+  {
+    diagnostics.Error(path, 0, std::string("cannot open: ") + std::strerror(errno));
+    return false;
+  }
+  text.clear();
+  char buffer[1 << 16];
+  std::size_t count = 0;
+  while ((count = std::fread(buffer, 1, sizeof(buffer), file.get())) > 0)
+  {
+    text.append(buffer, count);
+  }
+  if (std::ferror(file.get()))
+  {
+    diagnostics.Error(path, 0, std::string("cannot read: ") + std::strerror(errno));
+    return false;
+  }
+  return true;
+}
+
+std::string LowerExtension(const std::string& path)
+{
+  std::string extension = std::filesystem::path(path).extension().string();
+  for (char& c : extension)
+  {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return extension;
+}
+
+} // namespace mocap

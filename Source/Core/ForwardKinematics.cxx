@@ -1,0 +1,169 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Core/ForwardKinematics.h"
+
+#include "Core/Motion.h"
+
+#include <cmath>
+
+namespace mocap
+{
+namespace
+{
+// M := M * R_axis(angle), touching the two columns the elementary rotation mixes.
+inline void RightMultiplyRotation(Eigen::Matrix3d& m, int axis, double angle)
+{
+  const double c = std::cos(angle);
+  const double s = std::sin(angle);
+  const int i = (axis + 1) % 3;
+  const int j = (axis + 2) % 3;
+  const Eigen::Vector3d columnI = m.col(i);
+  const Eigen::Vector3d columnJ = m.col(j);
+  m.col(i) = c * columnI + s * columnJ;
+  m.col(j) = c * columnJ - s * columnI;
+}
+
+bool IsRotation(Channel channel, int& axis)
+{
+  switch (channel)
+  {
+    case Channel::XRotation:
+      axis = 0;
+      return true;
+    case Channel::YRotation:
+      axis = 1;
+      return true;
+    case Channel::ZRotation:
+      axis = 2;
+      return true;
+    default:
+      axis = static_cast<int>(channel);
+      return false;
+  }
+}
+}
+
+Eigen::Matrix3d EulerRotation(const std::array<int, 3>& order, const std::array<double, 3>& angles)
+{
+  Eigen::Matrix3d m = Eigen::Matrix3d::Identity();
+  for (int k = 0; k < 3; ++k)
+  {
+    RightMultiplyRotation(m, order[k], angles[k]);
+  }
+  return m;
+}
+
+ForwardKinematics::ForwardKinematics(const Skeleton& skeleton)
+{
+  const std::vector<int> starts = skeleton.ChannelStarts();
+  this->ValuesPerFrame = skeleton.ChannelCount();
+  for (int j = 0; j < skeleton.JointCount(); ++j)
+  {
+    const Joint& joint = skeleton.Joints[j];
+    JointPlan plan;
+    plan.Parent = joint.Parent;
+    plan.Model = joint.Model;
+    plan.Offset = joint.Offset;
+    plan.RotationAxes = joint.RotationOrder;
+    plan.RotationChannel = { -1, -1, -1 };
+    plan.TranslationChannel = { -1, -1, -1 };
+    plan.HasRotation = false;
+    plan.HasTranslation = false;
+    for (int c = 0; c < static_cast<int>(joint.Channels.size()); ++c)
+    {
+      int axis = 0;
+      if (IsRotation(joint.Channels[c], axis))
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          if (plan.RotationAxes[k] == axis)
+          {
+            plan.RotationChannel[k] = starts[j] + c;
+          }
+        }
+        plan.HasRotation = true;
+      }
+      else
+      {
+        plan.TranslationChannel[axis] = starts[j] + c;
+        plan.HasTranslation = true;
+      }
+    }
+    plan.Axis = joint.Axis;
+    plan.AxisInverse = joint.Axis.transpose();
+    plan.HasAxis = !joint.Axis.isIdentity(1e-15);
+    this->Plans.push_back(plan);
+  }
+  this->World.resize(this->Plans.size());
+}
+
+void ForwardKinematics::Compute(
+  const double* channelValues, std::size_t frameCount, double* positions)
+{
+  const std::size_t jointCount = this->Plans.size();
+  for (std::size_t frame = 0; frame < frameCount; ++frame)
+  {
+    const double* values = channelValues + frame * this->ValuesPerFrame;
+    double* framePositions = positions + frame * jointCount * 3;
+    for (std::size_t j = 0; j < jointCount; ++j)
+    {
+      const JointPlan& plan = this->Plans[j];
+      Eigen::Matrix3d local = Eigen::Matrix3d::Identity();
+      if (plan.HasRotation)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          if (plan.RotationChannel[k] >= 0)
+          {
+            RightMultiplyRotation(local, plan.RotationAxes[k], values[plan.RotationChannel[k]]);
+          }
+        }
+        if (plan.HasAxis)
+        {
+          local = plan.Axis * local * plan.AxisInverse;
+        }
+      }
+      Eigen::Vector3d translation = plan.Offset;
+      if (plan.HasTranslation)
+      {
+        const bool replaces = plan.Model == JointModel::Bvh;
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          const int channel = plan.TranslationChannel[axis];
+          if (channel >= 0)
+          {
+            translation[axis] = replaces ? values[channel] : translation[axis] + values[channel];
+          }
+        }
+      }
+
+      Eigen::Map<Eigen::Vector3d> position(framePositions + 3 * j);
+      Eigen::Matrix3d& world = this->World[j];
+      if (plan.Parent < 0)
+      {
+        world = local;
+        position = plan.Model == JointModel::AsfBone ? Eigen::Vector3d(local * translation)
+                                                     : translation;
+        continue;
+      }
+      const Eigen::Matrix3d& parentWorld = this->World[plan.Parent];
+      const Eigen::Map<const Eigen::Vector3d> parentPosition(framePositions + 3 * plan.Parent);
+      world = plan.HasRotation ? Eigen::Matrix3d(parentWorld * local) : parentWorld;
+      position = parentPosition +
+        (plan.Model == JointModel::AsfBone ? world : parentWorld) * translation;
+    }
+  }
+}
+
+void ComputePositions(Motion& motion)
+{
+  motion.Positions.assign(
+    static_cast<std::size_t>(motion.FrameCount) * motion.JointCount() * 3, 0.0);
+  if (motion.FrameCount == 0 || motion.JointCount() == 0)
+  {
+    return;
+  }
+  ForwardKinematics kinematics(motion.Skel);
+  kinematics.Compute(motion.ChannelValues.data(), motion.FrameCount, motion.Positions.data());
+}
+
+} // namespace mocap

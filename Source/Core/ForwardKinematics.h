@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file ForwardKinematics.h
+ * @brief Joint world positions from channel values, for BVH and ASF/AMC joint models alike.
+ */
+#ifndef mocap_ForwardKinematics_h
+#define mocap_ForwardKinematics_h
+
+#include "Core/Skeleton.h"
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <vector>
+
+namespace mocap
+{
+struct Motion;
+
+/// Euler rotation R(order[0], angles[0]) * R(order[1], angles[1]) * R(order[2], angles[2]),
+/// angles in radians, axes 0 = X, 1 = Y, 2 = Z.
+Eigen::Matrix3d EulerRotation(const std::array<int, 3>& order, const std::array<double, 3>& angles);
+
+/// Evaluates a skeleton's joint positions frame by frame. Build it once per skeleton; it holds the
+/// per-joint channel lookup so the frame loop touches only contiguous arrays.
+class ForwardKinematics
+{
+public:
+  explicit ForwardKinematics(const Skeleton& skeleton);
+
+  /// Writes frameCount x JointCount x 3 positions for frameCount rows of channel values.
+  void Compute(const double* channelValues, std::size_t frameCount, double* positions);
+
+private:
+  struct JointPlan
+  {
+    int Parent;
+    JointModel Model;
+    Eigen::Vector3d Offset;
+    std::array<int, 3> RotationAxes;    // multiplication order
+    std::array<int, 3> RotationChannel; // value index per entry of RotationAxes, -1 when absent
+    std::array<int, 3> TranslationChannel; // value index per axis X, Y, Z, -1 when absent
+    bool HasRotation;
+    bool HasTranslation;
+    bool HasAxis;
+    Eigen::Matrix3d Axis;
+    Eigen::Matrix3d AxisInverse;
+  };
+  std::vector<JointPlan> Plans;
+  int ValuesPerFrame = 0;
+  std::vector<Eigen::Matrix3d> World;
+};
+
+/// Recomputes motion.Positions from motion.ChannelValues.
+void ComputePositions(Motion& motion);
+
+} // namespace mocap
+
+#endif

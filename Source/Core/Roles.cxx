@@ -1,0 +1,207 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Core/Roles.h"
+
+#include "Core/Diagnostics.h"
+#include "Core/FileText.h"
+#include "Core/Skeleton.h"
+#include "Core/TextCursor.h"
+
+namespace mocap
+{
+namespace
+{
+constexpr std::array<std::string_view, RoleCount> RoleNames = { "root", "lhip", "lknee",
+  "lankle", "ltoes", "rhip", "rknee", "rankle", "rtoes", "belly", "chest", "neck", "head",
+  "headtop", "lclavicle", "lshoulder", "lelbow", "lwrist", "lfingers", "rclavicle", "rshoulder",
+  "relbow", "rwrist", "rfingers" };
+
+// clang-format off
+// Columns follow the Role order. ASF points are bone far ends (features.md §1.1); BVH points are
+// joint origins, so each BVH name is the joint that sits at the end of the matching ASF bone.
+const std::vector<RoleConvention> Conventions = {
+  { "asf",
+    { "root", "lhipjoint", "lfemur", "ltibia", "ltoes", "rhipjoint", "rfemur", "rtibia", "rtoes",
+      "lowerback", "upperback", "thorax", "upperneck", "head", "thorax", "lclavicle", "lhumerus",
+      "lwrist", "lfingers", "thorax", "rclavicle", "rhumerus", "rwrist", "rfingers" } },
+  // cgspeed has no thorax and no wrist bones: neck is the Neck joint at the end of upperback,
+  // the wrist is the end of the radius (LeftHand), the fingers are the index finger's end site.
+  { "cmu-bvh",
+    { "Hips", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase_Nub", "RightUpLeg", "RightLeg",
+      "RightFoot", "RightToeBase_Nub", "Spine", "Spine1", "Neck", "Head", "Head_Nub",
+      "LeftShoulder", "LeftArm", "LeftForeArm", "LeftHand", "LeftHandIndex1_Nub|LFingers_Nub", "RightShoulder",
+      "RightArm", "RightForeArm", "RightHand", "RightHandIndex1_Nub|RFingers_Nub" } },
+  // Bandai's end sites have zero offsets, so headtop, toes and fingers coincide with their joints.
+  { "bandai-bvh",
+    { "Hips", "UpperLeg_L", "LowerLeg_L", "Foot_L", "Toes_L", "UpperLeg_R", "LowerLeg_R",
+      "Foot_R", "Toes_R", "Spine", "Chest", "Neck", "Head", "Head_Nub", "Shoulder_L",
+      "UpperArm_L", "LowerArm_L", "Hand_L", "Hand_L_Nub", "Shoulder_R", "UpperArm_R",
+      "LowerArm_R", "Hand_R", "Hand_R_Nub" } },
+  // The MotionBuilder-style naming of many BVH exports (e.g. assimp's Boxing_Toes.bvh).
+  { "motionbuilder-bvh",
+    { "Hips", "LeftHip", "LeftKnee", "LeftAnkle", "LeftToes_Nub|LeftToes", "RightHip",
+      "RightKnee", "RightAnkle", "RightToes_Nub|RightToes", "Ab", "Chest", "Neck", "Head",
+      "Head_Nub", "LeftCollar", "LeftShoulder", "LeftElbow", "LeftWrist", "LeftWrist_Nub",
+      "RightCollar", "RightShoulder", "RightElbow", "RightWrist", "RightWrist_Nub" } },
+};
+
+// The first of the '|'-separated alternatives present in the skeleton, or -1.
+int FindAlternative(const Skeleton& skeleton, std::string_view alternatives)
+{
+  while (!alternatives.empty())
+  {
+    const std::size_t bar = alternatives.find('|');
+    const int joint = skeleton.FindJoint(alternatives.substr(0, bar));
+    if (joint >= 0 || bar == std::string_view::npos)
+    {
+      return joint;
+    }
+    alternatives.remove_prefix(bar + 1);
+  }
+  return -1;
+}
+// clang-format on
+}
+
+std::string_view RoleName(Role role)
+{
+  return RoleNames[static_cast<int>(role)];
+}
+
+std::optional<Role> RoleFromName(std::string_view name)
+{
+  for (int i = 0; i < RoleCount; ++i)
+  {
+    if (RoleNames[i] == name)
+    {
+      return static_cast<Role>(i);
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<Role> AllRoles()
+{
+  std::vector<Role> roles;
+  for (int i = 0; i < RoleCount; ++i)
+  {
+    roles.push_back(static_cast<Role>(i));
+  }
+  return roles;
+}
+
+const std::vector<RoleConvention>& BuiltInRoleConventions()
+{
+  return Conventions;
+}
+
+std::string ApplyBuiltInRoles(Skeleton& skeleton)
+{
+  const RoleConvention* best = nullptr;
+  int bestMatches = 0;
+  for (const RoleConvention& convention : Conventions)
+  {
+    int matches = 0;
+    for (std::string_view jointName : convention.JointNames)
+    {
+      matches += FindAlternative(skeleton, jointName) >= 0 ? 1 : 0;
+    }
+    if (matches > bestMatches)
+    {
+      best = &convention;
+      bestMatches = matches;
+    }
+  }
+  skeleton.Roles.fill(-1);
+  if (!best || bestMatches * 2 < RoleCount)
+  {
+    skeleton.RoleConventionName = "none";
+    return skeleton.RoleConventionName;
+  }
+  for (int role = 0; role < RoleCount; ++role)
+  {
+    skeleton.Roles[role] = FindAlternative(skeleton, best->JointNames[role]);
+  }
+  skeleton.RoleConventionName = std::string(best->Name);
+  return skeleton.RoleConventionName;
+}
+
+bool ApplyRoleMapString(
+  std::string_view text, std::string_view path, Skeleton& skeleton, Diagnostics& diagnostics)
+{
+  TextCursor cursor(text, path, diagnostics);
+  RoleTable roles;
+  roles.fill(-1);
+  for (cursor.SkipBlankAndCommentLines('#'); !cursor.AtEnd();
+       cursor.SkipBlankAndCommentLines('#'))
+  {
+    const std::string_view roleWord = cursor.Word();
+    const std::optional<Role> role = RoleFromName(roleWord);
+    if (!role)
+    {
+      cursor.Fail("a role name (root, lhip, ..., rfingers)", Quote(roleWord));
+      return false;
+    }
+    const std::string_view jointName = cursor.Word();
+    const int joint = skeleton.FindJoint(jointName);
+    if (joint < 0)
+    {
+      cursor.Fail("a joint name of the skeleton (" + skeleton.JointNameList() + ")",
+        Quote(jointName));
+      return false;
+    }
+    if (!cursor.AtLineEnd() && cursor.PeekWord()[0] != '#')
+    {
+      cursor.FailAtWord("end of line after the joint name");
+      return false;
+    }
+    roles[static_cast<int>(*role)] = joint;
+    cursor.NextLine();
+  }
+  skeleton.Roles = roles;
+  skeleton.RoleConventionName = "role-map";
+  return true;
+}
+
+bool ApplyRoleMapFile(const std::string& path, Skeleton& skeleton, Diagnostics& diagnostics)
+{
+  std::string text;
+  if (!ReadFileText(path, text, diagnostics))
+  {
+    return false;
+  }
+  return ApplyRoleMapString(text, path, skeleton, diagnostics);
+}
+
+std::vector<Role> MissingRoles(const Skeleton& skeleton, const std::vector<Role>& needed)
+{
+  std::vector<Role> missing;
+  for (Role role : needed)
+  {
+    if (skeleton.Roles[static_cast<int>(role)] < 0)
+    {
+      missing.push_back(role);
+    }
+  }
+  return missing;
+}
+
+bool RequireRoles(const Skeleton& skeleton, const std::vector<Role>& needed, std::string_view path,
+  Diagnostics& diagnostics)
+{
+  const std::vector<Role> missing = MissingRoles(skeleton, needed);
+  if (missing.empty())
+  {
+    return true;
+  }
+  std::string names;
+  for (Role role : missing)
+  {
+    names += (names.empty() ? "" : ", ") + std::string(RoleName(role));
+  }
+  diagnostics.Error(path, 0,
+    "expected joints for the roles " + names + ", found them unmapped; joints available: " +
+      skeleton.JointNameList() + " (map them with a role-map file)");
+  return false;
+}
+
+} // namespace mocap

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file Roles.h
+ * @brief The 24 canonical body roles of features.md §1.1 and how skeleton joints map onto them.
+ *
+ * Features never name file joints; they name roles. A skeleton carries, per role, the index of the
+ * joint whose position plays it (or -1). Built-in conventions cover CMU/HDM05 ASF, CMU cgspeed BVH
+ * and Bandai Namco BVH; any other skeleton takes a role-map text file.
+ */
+#ifndef mocap_Roles_h
+#define mocap_Roles_h
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace mocap
+{
+
+class Diagnostics;
+struct Skeleton;
+
+enum class Role : int
+{
+  Root,
+  LHip,
+  LKnee,
+  LAnkle,
+  LToes,
+  RHip,
+  RKnee,
+  RAnkle,
+  RToes,
+  Belly,
+  Chest,
+  Neck,
+  Head,
+  HeadTop,
+  LClavicle,
+  LShoulder,
+  LElbow,
+  LWrist,
+  LFingers,
+  RClavicle,
+  RShoulder,
+  RElbow,
+  RWrist,
+  RFingers,
+};
+
+constexpr int RoleCount = 24;
+
+/// Per role, the joint index that plays it, or -1.
+using RoleTable = std::array<int, RoleCount>;
+
+/// The role's standard name as in features.md ("root", "lhip", ..., "rfingers").
+std::string_view RoleName(Role role);
+std::optional<Role> RoleFromName(std::string_view name);
+std::vector<Role> AllRoles();
+
+/// A named joint-naming convention: for each role, the joint name that plays it ('|' separates
+/// alternatives, the first one present wins).
+struct RoleConvention
+{
+  std::string_view Name;
+  std::array<std::string_view, RoleCount> JointNames;
+};
+
+/// The built-in conventions: "asf" (CMU/HDM05), "cmu-bvh" (cgspeed), "bandai-bvh",
+/// "motionbuilder-bvh" (Hips/Ab/Chest/LeftCollar/LeftHip... naming).
+const std::vector<RoleConvention>& BuiltInRoleConventions();
+
+/// Maps roles with the built-in convention that matches the most joint names (at least half of the
+/// roles); leaves every role unmapped when none does. Returns the convention name or "none".
+std::string ApplyBuiltInRoles(Skeleton& skeleton);
+
+/// Reads a role map ("role joint_name" per line, '#' comments) and applies it to the skeleton.
+/// Unknown roles and joints absent from the skeleton are errors.
+bool ApplyRoleMapString(std::string_view text, std::string_view path, Skeleton& skeleton,
+  Diagnostics& diagnostics);
+bool ApplyRoleMapFile(const std::string& path, Skeleton& skeleton, Diagnostics& diagnostics);
+
+/// Roles of `needed` that the skeleton leaves unmapped.
+std::vector<Role> MissingRoles(const Skeleton& skeleton, const std::vector<Role>& needed);
+
+/// True when every role in `needed` is mapped; otherwise reports one error listing the missing
+/// roles and the joint names the skeleton offers.
+bool RequireRoles(const Skeleton& skeleton, const std::vector<Role>& needed,
+  std::string_view path, Diagnostics& diagnostics);
+
+} // namespace mocap
+
+#endif

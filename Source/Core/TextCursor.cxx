@@ -1,0 +1,186 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Core/TextCursor.h"
+
+#include <charconv>
+
+namespace mocap
+{
+namespace
+{
+inline bool IsBlank(char c)
+{
+  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
+}
+
+TextCursor::TextCursor(std::string_view text, std::string_view path, Diagnostics& diagnostics)
+  : Text(text)
+  , FilePath(path)
+  , Sink(diagnostics)
+{
+  // A UTF-8 byte order mark is not content.
+  if (this->Text.substr(0, 3) == "\xEF\xBB\xBF")
+  {
+    this->Position = 3;
+  }
+}
+
+bool TextCursor::AtLineEnd()
+{
+  while (this->Position < this->Text.size() && IsBlank(this->Text[this->Position]))
+  {
+    ++this->Position;
+  }
+  return this->Position >= this->Text.size() || this->Text[this->Position] == '\n';
+}
+
+void TextCursor::NextLine()
+{
+  const std::size_t newline = this->Text.find('\n', this->Position);
+  if (newline == std::string_view::npos)
+  {
+    this->Position = this->Text.size();
+    return;
+  }
+  this->Position = newline + 1;
+  ++this->CurrentLine;
+}
+
+void TextCursor::SkipWhitespace()
+{
+  while (this->Position < this->Text.size())
+  {
+    const char c = this->Text[this->Position];
+    if (c == '\n')
+    {
+      ++this->CurrentLine;
+    }
+    else if (!IsBlank(c))
+    {
+      return;
+    }
+    ++this->Position;
+  }
+}
+
+void TextCursor::SkipBlankAndCommentLines(char commentChar)
+{
+  for (;;)
+  {
+    this->SkipWhitespace();
+    if (this->AtEnd() || this->Text[this->Position] != commentChar)
+    {
+      return;
+    }
+    this->NextLine();
+  }
+}
+
+std::string_view TextCursor::Word()
+{
+  if (this->AtLineEnd())
+  {
+    return {};
+  }
+  const std::size_t start = this->Position;
+  while (this->Position < this->Text.size())
+  {
+    const char c = this->Text[this->Position];
+    if (c == '\n' || IsBlank(c))
+    {
+      break;
+    }
+    ++this->Position;
+  }
+  return this->Text.substr(start, this->Position - start);
+}
+
+std::string_view TextCursor::PeekWord()
+{
+  const std::size_t position = this->Position;
+  const std::string_view word = this->Word();
+  this->Position = position;
+  return word;
+}
+
+std::string_view TextCursor::RestOfLine()
+{
+  this->AtLineEnd();
+  const std::size_t start = this->Position;
+  std::size_t end = this->Text.find('\n', start);
+  if (end == std::string_view::npos)
+  {
+    end = this->Text.size();
+  }
+  std::size_t last = end;
+  while (last > start && IsBlank(this->Text[last - 1]))
+  {
+    --last;
+  }
+  this->Position = end;
+  this->NextLine();
+  return this->Text.substr(start, last - start);
+}
+
+bool TextCursor::ParseNumber(std::string_view word, double& value)
+{
+  const char* first = word.data();
+  const char* last = word.data() + word.size();
+  if (first != last && *first == '+')
+  {
+    ++first;
+  }
+  if (first == last)
+  {
+    return false;
+  }
+  const auto result = std::from_chars(first, last, value);
+  return result.ec == std::errc() && result.ptr == last;
+}
+
+bool TextCursor::Number(double& value, std::string_view what)
+{
+  const std::string_view word = this->Word();
+  if (TextCursor::ParseNumber(word, value))
+  {
+    return true;
+  }
+  this->Fail(what, Quote(word, this->AtEnd()));
+  return false;
+}
+
+bool TextCursor::Integer(long& value, std::string_view what)
+{
+  const std::string_view word = this->Word();
+  const auto result = std::from_chars(word.data(), word.data() + word.size(), value);
+  if (!word.empty() && result.ec == std::errc() && result.ptr == word.data() + word.size())
+  {
+    return true;
+  }
+  this->Fail(what, Quote(word, this->AtEnd()));
+  return false;
+}
+
+bool TextCursor::Keyword(std::string_view keyword)
+{
+  const std::string_view word = this->Word();
+  if (word == keyword)
+  {
+    return true;
+  }
+  this->Fail("'" + std::string(keyword) + "'", Quote(word, this->AtEnd()));
+  return false;
+}
+
+void TextCursor::Fail(std::string_view what, std::string_view found)
+{
+  this->Sink.Expected(this->FilePath, this->CurrentLine, what, found);
+}
+
+void TextCursor::FailAtWord(std::string_view what)
+{
+  const std::string_view word = this->PeekWord();
+  this->Fail(what, Quote(word, this->AtEnd()));
+}
+
+} // namespace mocap

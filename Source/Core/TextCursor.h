@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file TextCursor.h
+ * @brief Line-aware tokenizer shared by the text readers (ASF, AMC, BVH, role maps).
+ *
+ * Works on a whole file held in memory. Words are separated by spaces, tabs, CR, VT and FF, so
+ * CRLF, LF and mixed line endings all read the same. Numbers are parsed with std::from_chars:
+ * locale-independent and without allocation, which keeps frame rows fast.
+ */
+#ifndef mocap_TextCursor_h
+#define mocap_TextCursor_h
+
+#include "Core/Diagnostics.h"
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace mocap
+{
+
+class TextCursor
+{
+public:
+  TextCursor(std::string_view text, std::string_view path, Diagnostics& diagnostics);
+
+  bool AtEnd() const { return this->Position >= this->Text.size(); }
+  /// 1-based line of the cursor.
+  std::size_t Line() const { return this->CurrentLine; }
+  std::string_view Path() const { return this->FilePath; }
+
+  /// Skips blanks on the current line; true when nothing but blanks remains on it.
+  bool AtLineEnd();
+  /// Moves to the start of the next line (or the end of the text).
+  void NextLine();
+  /// Skips blanks and line breaks.
+  void SkipWhitespace();
+  /// Skips whitespace and lines whose first word starts with `commentChar`.
+  void SkipBlankAndCommentLines(char commentChar);
+
+  /// The next word on the current line; empty at the end of the line.
+  std::string_view Word();
+  /// The next word on the current line without consuming it.
+  std::string_view PeekWord();
+  /// The remainder of the current line with surrounding blanks trimmed; consumes the line break.
+  std::string_view RestOfLine();
+
+  /// Reads one number from the current line; reports "expected <what>, found ..." on failure.
+  bool Number(double& value, std::string_view what);
+  bool Integer(long& value, std::string_view what);
+  /// Reads the next word and reports an error unless it equals `keyword` (case-sensitive).
+  bool Keyword(std::string_view keyword);
+
+  /// Reports "expected <what>, found <token>" at the current line.
+  void Fail(std::string_view what, std::string_view found);
+  /// Reports "expected <what>, found <next word on the line>" at the current line.
+  void FailAtWord(std::string_view what);
+  Diagnostics& Report() { return this->Sink; }
+
+  /// Parses a whole word as a number; false if it is not one.
+  static bool ParseNumber(std::string_view word, double& value);
+
+private:
+  std::string_view Text;
+  std::string_view FilePath;
+  Diagnostics& Sink;
+  std::size_t Position = 0;
+  std::size_t CurrentLine = 1;
+};
+
+} // namespace mocap
+
+#endif

@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Readers/AmcReader.h"
+
+#include "Core/FileText.h"
+#include "Core/ForwardKinematics.h"
+#include "Core/TextCursor.h"
+
+#include <charconv>
+#include <cmath>
+#include <unordered_map>
+
+namespace mocap
+{
+namespace
+{
+bool IsFrameNumber(std::string_view word, long& number)
+{
+  const auto result = std::from_chars(word.data(), word.data() + word.size(), number);
+  return !word.empty() && result.ec == std::errc() && result.ptr == word.data() + word.size();
+}
+
+bool IsRotation(Channel channel)
+{
+  return channel == Channel::XRotation || channel == Channel::YRotation ||
+    channel == Channel::ZRotation;
+}
+}
+
+bool ParseAmcString(std::string_view text, std::string_view path, Motion& motion,
+  Diagnostics& diagnostics, double frameRate)
+{
+  const Skeleton& skeleton = motion.Skel;
+  const std::vector<int> starts = skeleton.ChannelStarts();
+  const int valuesPerFrame = skeleton.ChannelCount();
+  std::unordered_map<std::string_view, int> jointByName;
+  for (int j = 0; j < skeleton.JointCount(); ++j)
+  {
+    jointByName.emplace(skeleton.Joints[j].Name, j);
+  }
+
+  motion.SourcePath = std::string(path);
+  motion.FrameRate = frameRate > 0 ? frameRate : DefaultAmcFrameRate;
+  motion.FrameCount = 0;
+  motion.ChannelValues.clear();
+
+  TextCursor cursor(text, path, diagnostics);
+  double angleScale = M_PI / 180.0;
+  long expectedFrame = -1;
+  std::vector<std::size_t> seenInFrame(skeleton.JointCount(), 0);
+  std::size_t frameLine = 0;
+  for (cursor.SkipBlankAndCommentLines('#'); !cursor.AtEnd(); cursor.SkipBlankAndCommentLines('#'))
+  {
+    const std::string_view word = cursor.Word();
+    if (word[0] == ':')
+    {
+      if (word == ":DEGREES")
+      {
+        angleScale = M_PI / 180.0;
+      }
+      else if (word == ":RADIANS")
+      {
+        angleScale = 1.0;
+      }
+      else if (word != ":FULLY-SPECIFIED")
+      {
+        diagnostics.Warning(path, cursor.Line(), "unknown keyword " + Quote(word) + " ignored");
+      }
+      cursor.NextLine();
+      continue;
+    }
+    long frameNumber = 0;
+    if (IsFrameNumber(word, frameNumber))
+    {
+      if (expectedFrame >= 0 && frameNumber != expectedFrame)
+      {
+        cursor.Fail("frame number " + std::to_string(expectedFrame), Quote(word));
+        return false;
+      }
+      if (!cursor.AtLineEnd())
+      {
+        cursor.FailAtWord("end of line after frame number " + std::string(word));
+        return false;
+      }
+      expectedFrame = frameNumber + 1;
+      ++motion.FrameCount;
+      motion.ChannelValues.resize(
+        static_cast<std::size_t>(motion.FrameCount) * valuesPerFrame, 0.0);
+      frameLine = cursor.Line();
+      cursor.NextLine();
+      continue;
+    }
+    const auto found = jointByName.find(word);
+    if (found == jointByName.end())
+    {
+      cursor.Fail(motion.FrameCount == 0 ? "a frame number or a bone of the skeleton"
+                                         : "a bone of the skeleton",
+        Quote(word));
+      return false;
+    }
+    if (motion.FrameCount == 0)
+    {
+      cursor.Fail("a frame number before the first bone line", Quote(word));
+      return false;
+    }
+    const int joint = found->second;
+    if (seenInFrame[joint] == frameLine)
+    {
+      cursor.Fail("each bone once per frame", Quote(word) + " again in the frame of line " +
+          std::to_string(frameLine));
+      return false;
+    }
+    seenInFrame[joint] = frameLine;
+    const std::vector<Channel>& channels = skeleton.Joints[joint].Channels;
+    double* values = motion.ChannelValues.data() +
+      static_cast<std::size_t>(motion.FrameCount - 1) * valuesPerFrame + starts[joint];
+    for (std::size_t c = 0; c < channels.size(); ++c)
+    {
+      const std::string_view token = cursor.Word();
+      double value = 0;
+      if (!TextCursor::ParseNumber(token, value))
+      {
+        cursor.Fail(std::to_string(channels.size()) + " numbers for bone " + Quote(word) +
+            (token.empty() ? " (" + std::to_string(c) + " given)" : ""),
+          Quote(token, cursor.AtEnd()));
+        return false;
+      }
+      values[c] = IsRotation(channels[c]) ? value * angleScale : value;
+    }
+    if (!cursor.AtLineEnd())
+    {
+      cursor.FailAtWord(std::to_string(channels.size()) + " numbers for bone " + Quote(word) +
+        " as its ASF dof list says");
+      return false;
+    }
+    cursor.NextLine();
+  }
+  if (motion.FrameCount == 0)
+  {
+    diagnostics.Expected(path, cursor.Line(), "at least one frame", "none");
+    return false;
+  }
+  ComputePositions(motion);
+  return true;
+}
+
+bool ReadAmcFile(
+  const std::string& path, Motion& motion, Diagnostics& diagnostics, double frameRate)
+{
+  std::string text;
+  return ReadFileText(path, text, diagnostics) &&
+    ParseAmcString(text, path, motion, diagnostics, frameRate);
+}
+
+} // namespace mocap

@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file AsfReader.h
+ * @brief Acclaim skeleton (ASF) parser: `:units`, `:root`, `:bonedata`, `:hierarchy`.
+ *
+ * Produces one joint for the root and one per bone, placed at the bone's far end
+ * (features.md §1.1). Lengths stay in file units: `:units length` is recorded, not applied.
+ */
+#ifndef mocap_AsfReader_h
+#define mocap_AsfReader_h
+
+#include "Core/Diagnostics.h"
+#include "Core/Skeleton.h"
+
+#include <string>
+#include <string_view>
+
+namespace mocap
+{
+
+/// Parses ASF text; `path` names the source in messages. Returns false after one error.
+bool ParseAsfString(
+  std::string_view text, std::string_view path, Skeleton& skeleton, Diagnostics& diagnostics);
+bool ReadAsfFile(const std::string& path, Skeleton& skeleton, Diagnostics& diagnostics);
+
+} // namespace mocap
+
+#endif

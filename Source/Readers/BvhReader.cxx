@@ -1,0 +1,331 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Readers/BvhReader.h"
+
+#include "Core/FileText.h"
+#include "Core/ForwardKinematics.h"
+#include "Core/TextCursor.h"
+
+#include <cctype>
+#include <cmath>
+#include <optional>
+
+namespace mocap
+{
+namespace
+{
+std::string Lower(std::string_view word)
+{
+  std::string lower(word);
+  for (char& c : lower)
+  {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return lower;
+}
+
+std::optional<Channel> ChannelFromName(std::string_view name)
+{
+  const std::string lower = Lower(name);
+  const char* names[] = { "xposition", "yposition", "zposition", "xrotation", "yrotation",
+    "zrotation" };
+  for (int i = 0; i < 6; ++i)
+  {
+    if (lower == names[i])
+    {
+      return static_cast<Channel>(i);
+    }
+  }
+  return std::nullopt;
+}
+
+class BvhParser
+{
+public:
+  BvhParser(std::string_view text, std::string_view path, Diagnostics& diagnostics)
+    : Cursor(text, path, diagnostics)
+    , Path(path)
+  {
+  }
+
+  bool Parse(Motion& motion, double frameRate);
+
+private:
+  // The next word, crossing line breaks.
+  std::string_view Token()
+  {
+    this->Cursor.SkipWhitespace();
+    return this->Cursor.Word();
+  }
+  bool Expect(std::string_view keyword)
+  {
+    this->Cursor.SkipWhitespace();
+    return this->Cursor.Keyword(keyword);
+  }
+  bool ParseJoint(Skeleton& skeleton, std::string name, int parent, bool endSite);
+  bool ParseMotion(Motion& motion, double frameRate);
+
+  TextCursor Cursor;
+  std::string_view Path;
+};
+
+bool BvhParser::Parse(Motion& motion, double frameRate)
+{
+  motion = Motion();
+  motion.SourcePath = std::string(this->Path);
+  if (!this->Expect("HIERARCHY") || !this->Expect("ROOT"))
+  {
+    return false;
+  }
+  const std::string_view rootName = this->Cursor.Word();
+  if (rootName.empty())
+  {
+    this->Cursor.Fail("a root joint name after ROOT", "end of line");
+    return false;
+  }
+  if (!this->ParseJoint(motion.Skel, std::string(rootName), -1, false))
+  {
+    return false;
+  }
+  this->Cursor.SkipWhitespace();
+  if (this->Cursor.PeekWord() == "ROOT")
+  {
+    this->Cursor.Fail("'MOTION' (files with several ROOT hierarchies are not supported)", "'ROOT'");
+    return false;
+  }
+  if (!this->Expect("MOTION"))
+  {
+    return false;
+  }
+  ApplyBuiltInRoles(motion.Skel);
+  return this->ParseMotion(motion, frameRate);
+}
+
+bool BvhParser::ParseJoint(Skeleton& skeleton, std::string name, int parent, bool endSite)
+{
+  if (!this->Expect("{"))
+  {
+    return false;
+  }
+  const int index = skeleton.JointCount();
+  Joint joint;
+  joint.Name = std::move(name);
+  joint.Parent = parent;
+  joint.IsEndSite = endSite;
+  joint.Model = JointModel::Bvh;
+  if (!this->Expect("OFFSET"))
+  {
+    return false;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    this->Cursor.SkipWhitespace();
+    if (!this->Cursor.Number(joint.Offset[k], "an OFFSET coordinate"))
+    {
+      return false;
+    }
+  }
+  this->Cursor.SkipWhitespace();
+  if (!endSite && this->Cursor.PeekWord() == "CHANNELS")
+  {
+    this->Cursor.Word();
+    long count = 0;
+    this->Cursor.SkipWhitespace();
+    if (!this->Cursor.Integer(count, "a channel count") )
+    {
+      return false;
+    }
+    if (count < 0 || count > 6)
+    {
+      this->Cursor.Fail("a channel count from 0 to 6", Quote(std::to_string(count)));
+      return false;
+    }
+    int rotations = 0;
+    bool usedAxis[3] = { false, false, false };
+    for (long c = 0; c < count; ++c)
+    {
+      const std::string_view word = this->Token();
+      const std::optional<Channel> channel = ChannelFromName(word);
+      if (!channel)
+      {
+        this->Cursor.Fail("a channel name such as Xposition or Zrotation", Quote(word));
+        return false;
+      }
+      joint.Channels.push_back(*channel);
+      const int value = static_cast<int>(*channel);
+      if (value >= 3 && rotations < 3 && !usedAxis[value - 3])
+      {
+        usedAxis[value - 3] = true;
+        joint.RotationOrder[rotations++] = value - 3;
+      }
+    }
+    for (int axis = 0; axis < 3 && rotations < 3; ++axis)
+    {
+      if (!usedAxis[axis])
+      {
+        joint.RotationOrder[rotations++] = axis;
+      }
+    }
+  }
+  skeleton.Joints.push_back(std::move(joint));
+
+  int endSites = 0;
+  for (;;)
+  {
+    const std::string_view word = this->Token();
+    if (word == "}")
+    {
+      return true;
+    }
+    if (word == "JOINT")
+    {
+      const std::string_view childName = this->Cursor.Word();
+      if (childName.empty())
+      {
+        this->Cursor.Fail("a joint name after JOINT", "end of line");
+        return false;
+      }
+      if (!this->ParseJoint(skeleton, std::string(childName), index, false))
+      {
+        return false;
+      }
+    }
+    else if (word == "End")
+    {
+      if (!this->Cursor.Keyword("Site"))
+      {
+        return false;
+      }
+      std::string nubName = skeleton.Joints[index].Name + "_Nub";
+      if (endSites++ > 0)
+      {
+        nubName += std::to_string(endSites);
+      }
+      if (!this->ParseJoint(skeleton, nubName, index, true))
+      {
+        return false;
+      }
+    }
+    else
+    {
+      this->Cursor.Fail("'JOINT', 'End Site' or '}' in joint " +
+          Quote(skeleton.Joints[index].Name),
+        Quote(word, this->Cursor.AtEnd()));
+      return false;
+    }
+  }
+}
+
+bool BvhParser::ParseMotion(Motion& motion, double frameRate)
+{
+  TextCursor& cursor = this->Cursor;
+  cursor.SkipWhitespace();
+  if (!cursor.Keyword("Frames:"))
+  {
+    return false;
+  }
+  const std::size_t framesLine = cursor.Line();
+  long declaredFrames = 0;
+  if (!cursor.Integer(declaredFrames, "the frame count after 'Frames:'") || declaredFrames < 0)
+  {
+    return false;
+  }
+  cursor.SkipWhitespace();
+  if (!cursor.Keyword("Frame") || !cursor.Keyword("Time:"))
+  {
+    return false;
+  }
+  double frameTime = 0;
+  if (!cursor.Number(frameTime, "the frame time in seconds after 'Frame Time:'"))
+  {
+    return false;
+  }
+  if (!(frameTime > 0))
+  {
+    cursor.Fail("a positive frame time", Quote(std::to_string(frameTime)));
+    return false;
+  }
+  motion.FrameRate = frameRate > 0 ? frameRate : FrameRateFromFrameTime(frameTime);
+  cursor.NextLine();
+
+  const int valuesPerFrame = motion.Skel.ChannelCount();
+  motion.ChannelValues.reserve(static_cast<std::size_t>(declaredFrames) * valuesPerFrame);
+  const std::size_t firstRowLine = cursor.Line();
+  constexpr double degrees = M_PI / 180.0;
+  std::vector<double> scale;
+  for (const Joint& joint : motion.Skel.Joints)
+  {
+    for (Channel channel : joint.Channels)
+    {
+      scale.push_back(static_cast<int>(channel) >= 3 ? degrees : 1.0);
+    }
+  }
+  int rows = 0;
+  for (;;)
+  {
+    if (cursor.AtLineEnd())
+    {
+      if (cursor.AtEnd())
+      {
+        break;
+      }
+      cursor.NextLine();
+      continue;
+    }
+    for (int c = 0; c < valuesPerFrame; ++c)
+    {
+      const std::string_view token = cursor.Word();
+      double value = 0;
+      if (!TextCursor::ParseNumber(token, value))
+      {
+        cursor.Fail(std::to_string(valuesPerFrame) + " values in frame " + std::to_string(rows) +
+            (token.empty() ? " (" + std::to_string(c) + " given)" : ""),
+          Quote(token, cursor.AtEnd()));
+        return false;
+      }
+      motion.ChannelValues.push_back(value * scale[c]);
+    }
+    if (!cursor.AtLineEnd())
+    {
+      cursor.FailAtWord(std::to_string(valuesPerFrame) + " values in frame " +
+        std::to_string(rows) + " as the hierarchy's CHANNELS say");
+      return false;
+    }
+    ++rows;
+    cursor.NextLine();
+  }
+  if (rows != declaredFrames)
+  {
+    cursor.Report().Warning(this->Path, framesLine,
+      "'Frames:' declares " + std::to_string(declaredFrames) + " frames, found " +
+        std::to_string(rows) + " rows from line " + std::to_string(firstRowLine) +
+        "; reading the " + std::to_string(rows) + " rows present");
+  }
+  motion.FrameCount = rows;
+  ComputePositions(motion);
+  return true;
+}
+}
+
+double FrameRateFromFrameTime(double frameTime)
+{
+  const double rate = 1.0 / frameTime;
+  const double nearest = std::round(rate);
+  return nearest > 0 && std::abs(rate - nearest) <= 5e-4 * nearest ? nearest : rate;
+}
+
+bool ParseBvhString(std::string_view text, std::string_view path, Motion& motion,
+  Diagnostics& diagnostics, double frameRate)
+{
+  BvhParser parser(text, path, diagnostics);
+  return parser.Parse(motion, frameRate);
+}
+
+bool ReadBvhFile(
+  const std::string& path, Motion& motion, Diagnostics& diagnostics, double frameRate)
+{
+  std::string text;
+  return ReadFileText(path, text, diagnostics) &&
+    ParseBvhString(text, path, motion, diagnostics, frameRate);
+}
+
+} // namespace mocap

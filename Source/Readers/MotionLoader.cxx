@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Readers/MotionLoader.h"
+
+#include "Core/FileText.h"
+#include "Readers/AmcReader.h"
+#include "Readers/AsfReader.h"
+#include "Readers/BvhReader.h"
+
+#include <algorithm>
+#include <filesystem>
+
+namespace fs = std::filesystem;
+
+namespace mocap
+{
+
+bool IsMotionFile(const std::string& path)
+{
+  const std::string extension = LowerExtension(path);
+  return extension == ".bvh" || extension == ".amc";
+}
+
+bool LoadMotion(const LoadOptions& options, Motion& motion, Diagnostics& diagnostics)
+{
+  const std::string extension = LowerExtension(options.Path);
+  bool ok = false;
+  if (extension == ".bvh")
+  {
+    ok = ReadBvhFile(options.Path, motion, diagnostics, options.FrameRate);
+  }
+  else if (extension == ".amc")
+  {
+    const std::string skeletonPath = options.SkeletonPath.empty()
+      ? FindSkeletonFile(options.Path, diagnostics)
+      : options.SkeletonPath;
+    motion = Motion();
+    ok = !skeletonPath.empty() && ReadAsfFile(skeletonPath, motion.Skel, diagnostics) &&
+      ReadAmcFile(options.Path, motion, diagnostics, options.FrameRate);
+  }
+  else
+  {
+    diagnostics.Expected(options.Path, 0, "a motion file ending in .bvh or .amc",
+      extension.empty() ? "no extension" : "'" + extension + "'");
+  }
+  if (ok && !options.RoleMapPath.empty())
+  {
+    ok = ApplyRoleMapFile(options.RoleMapPath, motion.Skel, diagnostics);
+  }
+  return ok;
+}
+
+std::string FindSkeletonFile(const std::string& amcPath, Diagnostics& diagnostics)
+{
+  const fs::path amc(amcPath);
+  const std::string stem = amc.stem().string();
+  std::vector<fs::path> folders;
+  std::error_code code;
+  fs::path folder = fs::absolute(amc, code).parent_path();
+  for (int level = 0; level < 3; ++level)
+  {
+    folders.push_back(folder);
+    folders.push_back(folder / "asf");
+    folder = folder.parent_path();
+  }
+  std::string searched;
+  for (const fs::path& candidateFolder : folders)
+  {
+    if (!fs::is_directory(candidateFolder, code))
+    {
+      continue;
+    }
+    searched += (searched.empty() ? "" : ", ") + candidateFolder.string();
+    std::vector<fs::path> best;
+    std::size_t bestLength = 0;
+    for (const fs::directory_entry& entry : fs::directory_iterator(candidateFolder, code))
+    {
+      if (LowerExtension(entry.path().string()) != ".asf")
+      {
+        continue;
+      }
+      const std::string asfStem = entry.path().stem().string();
+      const std::string subject = asfStem.substr(0, asfStem.find('-'));
+      const bool matches = stem.size() > subject.size() && stem.compare(0, subject.size(), subject) == 0 &&
+        (stem[subject.size()] == '_' || stem[subject.size()] == '-');
+      if (!matches || subject.size() < bestLength)
+      {
+        continue;
+      }
+      if (subject.size() > bestLength)
+      {
+        best.clear();
+        bestLength = subject.size();
+      }
+      best.push_back(entry.path());
+    }
+    if (best.size() == 1)
+    {
+      return best.front().string();
+    }
+    if (best.size() > 1)
+    {
+      std::sort(best.begin(), best.end());
+      diagnostics.Error(amcPath, 0,
+        "expected one skeleton (ASF) for subject of " + Quote(stem) + ", found " +
+          best[0].string() + " and " + best[1].string() + "; pass the skeleton explicitly");
+      return {};
+    }
+  }
+  diagnostics.Error(amcPath, 0,
+    "expected a skeleton (ASF) named after the subject prefix of " + Quote(stem) +
+      " (e.g. 07-walk.asf for 07_01.amc), found none in " +
+      (searched.empty() ? std::string("its folder") : searched) +
+      "; pass the skeleton explicitly (any ASF with the same bone names will do)");
+  return {};
+}
+
+std::vector<MotionFileEntry> CollectMotionFiles(
+  const std::vector<std::string>& paths, Diagnostics& diagnostics)
+{
+  std::vector<MotionFileEntry> files;
+  for (const std::string& path : paths)
+  {
+    std::error_code code;
+    if (fs::is_directory(path, code))
+    {
+      std::vector<std::string> found;
+      for (auto it = fs::recursive_directory_iterator(
+             path, fs::directory_options::skip_permission_denied, code);
+           it != fs::recursive_directory_iterator(); it.increment(code))
+      {
+        if (it->is_regular_file(code) && IsMotionFile(it->path().string()))
+        {
+          found.push_back(it->path().string());
+        }
+      }
+      std::sort(found.begin(), found.end());
+      for (std::string& file : found)
+      {
+        files.push_back({ std::move(file), true });
+      }
+    }
+    else if (fs::exists(path, code))
+    {
+      files.push_back({ path, false });
+    }
+    else
+    {
+      diagnostics.Error(path, 0, "expected a motion file or folder, found nothing at this path");
+    }
+  }
+  return files;
+}
+
+} // namespace mocap

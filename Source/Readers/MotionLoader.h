@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file MotionLoader.h
+ * @brief One entry point for every motion format: picks the reader by extension, finds the ASF
+ * beside an AMC, applies frame-rate overrides and role maps.
+ */
+#ifndef mocap_MotionLoader_h
+#define mocap_MotionLoader_h
+
+#include "Core/Diagnostics.h"
+#include "Core/Motion.h"
+
+#include <string>
+#include <vector>
+
+namespace mocap
+{
+
+struct LoadOptions
+{
+  /// A .bvh or .amc file (any letter case).
+  std::string Path;
+  /// ASF for an AMC; empty: FindSkeletonFile.
+  std::string SkeletonPath;
+  /// Overrides the file's rate (BVH) or the 120 Hz AMC default when > 0.
+  double FrameRate = 0.0;
+  /// Role map replacing the built-in role conventions; empty: built-in.
+  std::string RoleMapPath;
+};
+
+/// True for the extensions LoadMotion reads: .bvh, .amc.
+bool IsMotionFile(const std::string& path);
+
+/// Reads any supported motion. Returns false after reporting one error.
+bool LoadMotion(const LoadOptions& options, Motion& motion, Diagnostics& diagnostics);
+
+/// The ASF for an AMC, found by subject prefix: an ASF whose name up to its first '-' (the
+/// subject, e.g. `07` of `07-walk.asf`, `HDM_bd` of `HDM_bd.asf`) begins the AMC's name followed
+/// by '_' or '-' (`07_01-walk.amc`, `HDM_bd_kick_001_120.amc`). Looks in the AMC's folder, its
+/// parent and grandparent, and an `asf` folder in each, nearest first; the longest subject wins.
+/// Reports an error (no match, or two ASFs equally good) and returns "" on failure.
+std::string FindSkeletonFile(const std::string& amcPath, Diagnostics& diagnostics);
+
+struct MotionFileEntry
+{
+  std::string Path;
+  /// True when found by walking a folder rather than named directly.
+  bool FoundInFolder = false;
+};
+
+/// Motion files under each path (files as given, folders walked recursively, sorted per folder).
+/// A path that does not exist is an error.
+std::vector<MotionFileEntry> CollectMotionFiles(
+  const std::vector<std::string>& paths, Diagnostics& diagnostics);
+
+} // namespace mocap
+
+#endif

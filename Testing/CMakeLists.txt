@@ -1,0 +1,20 @@
+# The Mocap::Filters module's test folder (vtk_module_build's TEST_DIRECTORY_NAME "../Testing").
+# VTK-driver tests (TestX.cxx) must sit in this folder; GoogleTest suites live in subfolders.
+vtk_add_test_cxx(MocapFiltersCxxTests tests
+  NO_DATA NO_VALID
+  TestMocapReader.cxx
+  TestMocapPolyData.cxx
+  )
+vtk_test_cxx_executable(MocapFiltersCxxTests tests DISABLE_FLOATING_POINT_EXCEPTIONS)
+target_compile_definitions(MocapFiltersCxxTests PRIVATE MOCAP_DATA_DIR="${MOCAP_DATA_DIR}")
+
+# Python: the wrapped package imported from the build tree with Debian's python3-vtk9.
+add_test(NAME Mocap::FiltersPython-TestMocapPython
+  COMMAND "${MOCAP_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestMocapPython.py"
+          "${MOCAP_DATA_DIR}")
+set_tests_properties(Mocap::FiltersPython-TestMocapPython PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}"
+  FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ")
+
+add_subdirectory(Core)
+add_subdirectory(Apps)

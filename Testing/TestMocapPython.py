@@ -1,0 +1,47 @@
+"""The wrapped mocap package from the build tree, driven as a user scripts a pipeline."""
+import os
+import sys
+
+import mocap
+from vtkmodules.vtkCommonCore import vtkCommand
+
+data = sys.argv[1]
+failures = []
+
+
+def check(condition, what):
+    if not condition:
+        failures.append(what)
+        print("check failed: " + what, file=sys.stderr)
+
+
+reader = mocap.vtkMocapReader()
+reader.SetFileName(os.path.join(data, "cmu-amc", "amc", "07_01-walk.amc"))
+reader.Update()
+sequence = reader.GetOutput()
+names = sequence.GetFieldData().GetAbstractArray("JointNames")
+check(sequence.GetNumberOfPoints() == 31 * 316, "07_01 AMC: 31 joints x 316 frames")
+check(names.GetValue(0) == "root", "joint 0 is the ASF root")
+check(sequence.GetFieldData().GetArray("FrameRate").GetValue(0) == 120.0, "AMC default rate")
+# fkref/cmu_amc_07_01.csv, AMC frame 1 (frame 0 here): root at (8.87208, 15.7511, -31.7081).
+x, y, z = sequence.GetPoint(0)
+check(abs(x - 8.87208) < 1e-9 and abs(y - 15.7511) < 1e-9 and abs(z + 31.7081) < 1e-9,
+      "root position of frame 0 matches fkref")
+
+# A missing skeleton is one clear error, reported through VTK's error event.
+errors = []
+broken = mocap.vtkMocapReader()
+broken.SetFileName(os.path.join(data, "cmu-amc", "amc", "49_08_cartwheel.amc"))
+broken.GetExecutive().AddObserver(vtkCommand.ErrorEvent, lambda o, e: errors.append(e))
+broken.AddObserver(vtkCommand.ErrorEvent, lambda o, e: errors.append(e))
+broken.Update()
+check(len(errors) >= 1, "a missing ASF raises an error event")
+check(broken.GetErrorCode() != 0, "a missing ASF sets the error code")
+
+# ...and the same file loads once a CMU skeleton is given explicitly.
+broken.SetSkeletonFileName(os.path.join(data, "cmu-amc", "asf", "07-walk.asf"))
+broken.Update()
+check(broken.GetOutput().GetNumberOfPoints() > 0, "49_08 loads with an explicit CMU ASF")
+
+print(reader)
+sys.exit(1 if failures else 0)
