@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// `mocap info` and the command line's global behaviour.
+#include "RunMocap.h"
+
+#include <gtest/gtest.h>
+
+namespace mocap
+{
+using test::Data;
+using test::RunMocap;
+
+TEST(MocapInfoTest, HelpListsCommandsAndOptionsWithDefaults)
+{
+  const auto help = RunMocap("--help");
+  EXPECT_EQ(help.ExitCode, 0);
+  for (const char* command : { "info", "export", "bench" })
+  {
+    EXPECT_NE(help.Out.find(std::string("  ") + command), std::string::npos) << command;
+  }
+  const auto info = RunMocap("info --help");
+  EXPECT_EQ(info.ExitCode, 0);
+  EXPECT_NE(info.Out.find("--json"), std::string::npos);
+  EXPECT_NE(info.Out.find("--frame-rate ] arg (=0)"), std::string::npos) << info.Out;
+  EXPECT_EQ(RunMocap("--list-commands").Out, "info\nexport\nbench\n");
+}
+
+TEST(MocapInfoTest, DescribesBvhWithRolesFramesAndBounds)
+{
+  const auto run = RunMocap("info '" + Data("cmu-bvh/07/07_01.bvh") + "'");
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  EXPECT_NE(run.Out.find("BVH, 38 joints (7 end sites), 96 channels"), std::string::npos);
+  EXPECT_NE(run.Out.find("24/24 mapped (cmu-bvh)"), std::string::npos);
+  EXPECT_NE(run.Out.find("317 at 120.00 Hz, 2.642 s"), std::string::npos) << run.Out;
+}
+
+TEST(MocapInfoTest, JsonForAFolderWalkedRecursively)
+{
+  const auto run = RunMocap("info --json '" + Data("hdm05/squat1Reps") + "'");
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  EXPECT_EQ(run.Out.front(), '[');
+  std::size_t objects = 0;
+  for (std::size_t at = run.Out.find("{\"file\""); at != std::string::npos;
+       at = run.Out.find("{\"file\"", at + 1))
+  {
+    ++objects;
+  }
+  EXPECT_EQ(objects, 36u);
+  EXPECT_NE(run.Out.find("\"frames\": 201"), std::string::npos);
+  EXPECT_NE(run.Out.find("\"unmappedRoles\": []"), std::string::npos);
+  EXPECT_NE(run.Err.find("36 motions read"), std::string::npos) << run.Err;
+}
+
+TEST(MocapInfoTest, AmcWithoutSkeletonSkippedInFoldersButAnErrorWhenNamed)
+{
+  const auto walk = RunMocap("info '" + Data("cmu-amc") + "'");
+  EXPECT_EQ(walk.ExitCode, 0) << walk.Err;
+  EXPECT_NE(walk.Err.find("14 motions read"), std::string::npos) << walk.Err;
+  EXPECT_NE(walk.Err.find("7 skipped"), std::string::npos);
+
+  const auto named = RunMocap("info '" + Data("cmu-amc/amc/49_08_cartwheel.amc") + "'");
+  EXPECT_EQ(named.ExitCode, 1);
+  EXPECT_NE(named.Err.find("49_08_cartwheel.amc: expected a skeleton (ASF)"), std::string::npos)
+    << named.Err;
+
+  const auto given = RunMocap("info '" + Data("cmu-amc/amc/49_08_cartwheel.amc") +
+    "' --skeleton '" + Data("cmu-amc/asf/07-walk.asf") + "'");
+  EXPECT_EQ(given.ExitCode, 0) << given.Err;
+  EXPECT_NE(given.Out.find("ASF/AMC, 31 joints"), std::string::npos);
+}
+
+TEST(MocapInfoTest, ErrorsNameTheFileAndExitNonZero)
+{
+  const auto missing = RunMocap("info /no/such/file.bvh");
+  EXPECT_EQ(missing.ExitCode, 1);
+  EXPECT_NE(missing.Err.find("/no/such/file.bvh: expected a motion file or folder"),
+    std::string::npos)
+    << missing.Err;
+  const auto usage = RunMocap("info --frame-rate fast");
+  EXPECT_EQ(usage.ExitCode, 1);
+  EXPECT_NE(usage.Err.find("see 'mocap info --help'"), std::string::npos) << usage.Err;
+  EXPECT_EQ(RunMocap("nosuchcommand").ExitCode, 1);
+}
+}

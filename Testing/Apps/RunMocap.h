@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef mocap_RunMocap_h
+#define mocap_RunMocap_h
+
+#include <string>
+
+namespace mocap
+{
+namespace test
+{
+struct RunResult
+{
+  int ExitCode = -1;
+  std::string Out;
+  std::string Err;
+};
+
+/// Runs the built `mocap` with a shell-quoted argument string; captures stdout and stderr.
+RunResult RunMocap(const std::string& arguments);
+std::string Data(const std::string& relative);
+}
+}
+
+#endif

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "TestData.h"
+
+#include "Readers/MotionLoader.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace mocap
+{
+namespace test
+{
+
+std::string DataPath(const std::string& relative)
+{
+  return std::string(MOCAP_DATA_DIR) + "/" + relative;
+}
+
+Motion Load(const std::string& relative, const std::string& skeletonRelative)
+{
+  LoadOptions options;
+  options.Path = DataPath(relative);
+  options.SkeletonPath = skeletonRelative.empty() ? "" : DataPath(skeletonRelative);
+  Motion motion;
+  Diagnostics diagnostics;
+  EXPECT_TRUE(LoadMotion(options, motion, diagnostics)) << diagnostics.Report();
+  return motion;
+}
+
+std::map<std::pair<int, std::string>, Eigen::Vector3d> ReadFkref(const std::string& csvName)
+{
+  std::ifstream file(DataPath("fkref/" + csvName));
+  EXPECT_TRUE(file) << "cannot open fkref/" << csvName;
+  std::map<std::pair<int, std::string>, Eigen::Vector3d> rows;
+  std::string line;
+  std::getline(file, line); // header
+  while (std::getline(file, line))
+  {
+    std::stringstream stream(line);
+    std::string fileColumn, frame, joint, x, y, z;
+    std::getline(stream, fileColumn, ',');
+    std::getline(stream, frame, ',');
+    std::getline(stream, joint, ',');
+    std::getline(stream, x, ',');
+    std::getline(stream, y, ',');
+    std::getline(stream, z, ',');
+    rows[{ std::stoi(frame), joint }] = Eigen::Vector3d(std::stod(x), std::stod(y), std::stod(z));
+  }
+  return rows;
+}
+
+std::vector<std::map<std::string, std::string>> ReadLabels()
+{
+  std::ifstream file(DataPath("labels.tsv"));
+  EXPECT_TRUE(file) << "cannot open labels.tsv";
+  std::vector<std::string> columns;
+  std::vector<std::map<std::string, std::string>> rows;
+  std::string line;
+  const auto split = [](const std::string& text) {
+    std::vector<std::string> fields;
+    std::stringstream stream(text);
+    std::string field;
+    while (std::getline(stream, field, '\t'))
+    {
+      fields.push_back(field);
+    }
+    if (!text.empty() && text.back() == '\t')
+    {
+      fields.emplace_back();
+    }
+    return fields;
+  };
+  std::getline(file, line);
+  columns = split(line);
+  while (std::getline(file, line))
+  {
+    const std::vector<std::string> fields = split(line);
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < columns.size(); ++i)
+    {
+      row[columns[i]] = i < fields.size() ? fields[i] : "";
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string MakeTemporaryFolder(const std::string& name)
+{
+  const std::filesystem::path folder =
+    std::filesystem::temp_directory_path() / ("mocap-test-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  return folder.string();
+}
+
+}
+}

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Access to the shared real data (../shared/data) for the core tests.
+#ifndef mocap_TestData_h
+#define mocap_TestData_h
+
+#include "Core/Motion.h"
+
+#include <Eigen/Core>
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace mocap
+{
+namespace test
+{
+/// Absolute path of a file under the shared data folder.
+std::string DataPath(const std::string& relative);
+
+/// Loads a motion through LoadMotion (optionally with an explicit ASF); fails the test on error.
+Motion Load(const std::string& relative, const std::string& skeletonRelative = "");
+
+/// Reference positions of an fkref CSV keyed by (frame as written, joint name).
+std::map<std::pair<int, std::string>, Eigen::Vector3d> ReadFkref(const std::string& csvName);
+
+/// Rows of labels.tsv as column name -> value maps.
+std::vector<std::map<std::string, std::string>> ReadLabels();
+
+/// A fresh empty folder under the system temporary directory.
+std::string MakeTemporaryFolder(const std::string& name);
+}
+}
+
+#endif
