@@ -27,7 +27,12 @@ bool ReadFileText(const std::string& path, std::string& text, Diagnostics& diagn
     diagnostics.Error(path, 0, std::string("cannot open: ") + std::strerror(errno));
     return false;
   }
-  text.clear();
+  // One allocation of the file's size, then one read; loop for files that grow or lie about it.
+  std::error_code sizeError;
+  const auto size = std::filesystem::file_size(path, sizeError);
+  text.assign(sizeError ? 0 : static_cast<std::size_t>(size), '\0');
+  std::size_t filled = text.empty() ? 0 : std::fread(text.data(), 1, text.size(), file.get());
+  text.resize(filled);
   char buffer[1 << 16];
   std::size_t count = 0;
   while ((count = std::fread(buffer, 1, sizeof(buffer), file.get())) > 0)

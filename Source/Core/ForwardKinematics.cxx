@@ -107,21 +107,35 @@ void ForwardKinematics::Compute(
     for (std::size_t j = 0; j < jointCount; ++j)
     {
       const JointPlan& plan = this->Plans[j];
-      Eigen::Matrix3d local = Eigen::Matrix3d::Identity();
+      // World rotation: W(parent) [* C] * R(channels) [* C^-1], the Euler factors applied as
+      // column operations in place; zero angles (common in BVH) cost nothing.
+      Eigen::Matrix3d& world = this->World[j];
+      const bool hasParent = plan.Parent >= 0;
+      const bool rootless = plan.Model == JointModel::AsfRoot || !hasParent;
+      if (plan.HasAxis && plan.HasRotation)
+      {
+        world = rootless ? plan.Axis : Eigen::Matrix3d(this->World[plan.Parent] * plan.Axis);
+      }
+      else
+      {
+        world = rootless ? Eigen::Matrix3d::Identity() : this->World[plan.Parent];
+      }
       if (plan.HasRotation)
       {
         for (int k = 0; k < 3; ++k)
         {
-          if (plan.RotationChannel[k] >= 0)
+          const int channel = plan.RotationChannel[k];
+          if (channel >= 0 && values[channel] != 0.0)
           {
-            RightMultiplyRotation(local, plan.RotationAxes[k], values[plan.RotationChannel[k]]);
+            RightMultiplyRotation(world, plan.RotationAxes[k], values[channel]);
           }
         }
         if (plan.HasAxis)
         {
-          local = plan.Axis * local * plan.AxisInverse;
+          world = world * plan.AxisInverse;
         }
       }
+
       Eigen::Vector3d translation = plan.Offset;
       if (plan.HasTranslation)
       {
@@ -137,19 +151,23 @@ void ForwardKinematics::Compute(
       }
 
       Eigen::Map<Eigen::Vector3d> position(framePositions + 3 * j);
-      Eigen::Matrix3d& world = this->World[j];
-      if (plan.Parent < 0)
+      switch (plan.Model)
       {
-        world = local;
-        position = plan.Model == JointModel::AsfBone ? Eigen::Vector3d(local * translation)
-                                                     : translation;
-        continue;
+        case JointModel::AsfRoot:
+          position = translation;
+          break;
+        case JointModel::AsfBone:
+          position = world * translation;
+          break;
+        case JointModel::Bvh:
+          position = hasParent ? Eigen::Vector3d(this->World[plan.Parent] * translation)
+                               : translation;
+          break;
       }
-      const Eigen::Matrix3d& parentWorld = this->World[plan.Parent];
-      const Eigen::Map<const Eigen::Vector3d> parentPosition(framePositions + 3 * plan.Parent);
-      world = plan.HasRotation ? Eigen::Matrix3d(parentWorld * local) : parentWorld;
-      position = parentPosition +
-        (plan.Model == JointModel::AsfBone ? world : parentWorld) * translation;
+      if (hasParent)
+      {
+        position += Eigen::Map<const Eigen::Vector3d>(framePositions + 3 * plan.Parent);
+      }
     }
   }
 }

@@ -60,6 +60,32 @@ public:
   /// Parses a whole word as a number; false if it is not one.
   static bool ParseNumber(std::string_view word, double& value);
 
+  /// Fast path for frame rows: reads the next word of the line as a number. On failure (line end,
+  /// or a word that is not a number) the cursor stays at that word and false is returned, so the
+  /// caller can report it with Number() or FailAtWord().
+  bool NextNumber(double& value)
+  {
+    const char* const text = this->Text.data();
+    const std::size_t size = this->Text.size();
+    std::size_t at = this->Position;
+    while (at < size && (text[at] == ' ' || text[at] == '\t' || text[at] == '\r'))
+    {
+      ++at;
+    }
+    std::size_t end = at;
+    while (end < size && static_cast<unsigned char>(text[end]) > ' ')
+    {
+      ++end;
+    }
+    this->Position = at;
+    if (end == at || !TextCursor::ParseNumber(std::string_view(text + at, end - at), value))
+    {
+      return false;
+    }
+    this->Position = end;
+    return true;
+  }
+
 private:
   std::string_view Text;
   std::string_view FilePath;

@@ -115,14 +115,17 @@ bool ParseAmcString(std::string_view text, std::string_view path, Motion& motion
       static_cast<std::size_t>(motion.FrameCount - 1) * valuesPerFrame + starts[joint];
     for (std::size_t c = 0; c < channels.size(); ++c)
     {
-      const std::string_view token = cursor.Word();
       double value = 0;
-      if (!TextCursor::ParseNumber(token, value))
+      if (!cursor.NextNumber(value))
       {
-        cursor.Fail(std::to_string(channels.size()) + " numbers for bone " + Quote(word) +
-            (token.empty() ? " (" + std::to_string(c) + " given)" : ""),
-          Quote(token, cursor.AtEnd()));
-        return false;
+        const std::string_view token = cursor.Word();
+        if (!TextCursor::ParseNumber(token, value))
+        {
+          cursor.Fail(std::to_string(channels.size()) + " numbers for bone " + Quote(word) +
+              (token.empty() ? " (" + std::to_string(c) + " given)" : ""),
+            Quote(token, cursor.AtEnd()));
+          return false;
+        }
       }
       values[c] = IsRotation(channels[c]) ? value * angleScale : value;
     }

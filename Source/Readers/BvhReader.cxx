@@ -63,6 +63,19 @@ private:
   }
   bool ParseJoint(Skeleton& skeleton, std::string name, int parent, bool endSite);
   bool ParseMotion(Motion& motion, double frameRate);
+  // A row value the fast path could not take: unusual blanks, or an error to report.
+  bool SlowNumber(double& value, int valuesPerFrame, int row, int column)
+  {
+    const std::string_view token = this->Cursor.Word();
+    if (TextCursor::ParseNumber(token, value))
+    {
+      return true;
+    }
+    this->Cursor.Fail(std::to_string(valuesPerFrame) + " values in frame " + std::to_string(row) +
+        (token.empty() ? " (" + std::to_string(column) + " given)" : ""),
+      Quote(token, this->Cursor.AtEnd()));
+    return false;
+  }
 
   TextCursor Cursor;
   std::string_view Path;
@@ -271,18 +284,15 @@ bool BvhParser::ParseMotion(Motion& motion, double frameRate)
       cursor.NextLine();
       continue;
     }
+    motion.ChannelValues.resize(motion.ChannelValues.size() + valuesPerFrame);
+    double* row = motion.ChannelValues.data() + motion.ChannelValues.size() - valuesPerFrame;
     for (int c = 0; c < valuesPerFrame; ++c)
     {
-      const std::string_view token = cursor.Word();
-      double value = 0;
-      if (!TextCursor::ParseNumber(token, value))
+      if (!cursor.NextNumber(row[c]) && !this->SlowNumber(row[c], valuesPerFrame, rows, c))
       {
-        cursor.Fail(std::to_string(valuesPerFrame) + " values in frame " + std::to_string(rows) +
-            (token.empty() ? " (" + std::to_string(c) + " given)" : ""),
-          Quote(token, cursor.AtEnd()));
         return false;
       }
-      motion.ChannelValues.push_back(value * scale[c]);
+      row[c] *= scale[c];
     }
     if (!cursor.AtLineEnd())
     {

@@ -8,6 +8,7 @@ add_executable(MocapCoreTests
   MalformedInputTest.cxx
   RolesTest.cxx
   SkeletonFinderTest.cxx
+  TextCursorTest.cxx
   TestData.cxx
   )
 target_link_libraries(MocapCoreTests PRIVATE Mocap::Core GTest::gtest_main)

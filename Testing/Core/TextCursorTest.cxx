@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The tokenizer under every reader: its fast number path must give exactly what from_chars
+// gives, and line accounting must hold across CRLF, LF and blank lines.
+#include "Core/TextCursor.h"
+
+#include <gtest/gtest.h>
+
+#include <charconv>
+#include <cstring>
+#include <random>
+
+namespace mocap
+{
+
+TEST(TextCursorTest, FastNumbersAreBitIdenticalToFromChars)
+{
+  std::mt19937_64 random(20261212);
+  std::uniform_int_distribution<int> digitCount(1, 17);
+  std::uniform_int_distribution<int> digit(0, 9);
+  for (int trial = 0; trial < 200000; ++trial)
+  {
+    std::string text = random() % 2 ? "-" : "";
+    const int integerDigits = digitCount(random) % 6;
+    const int fractionDigits = digitCount(random) - 1;
+    for (int i = 0; i < integerDigits; ++i)
+    {
+      text += static_cast<char>('0' + digit(random));
+    }
+    if (fractionDigits > 0 || integerDigits == 0)
+    {
+      text += '.';
+      for (int i = 0; i < std::max(fractionDigits, 1); ++i)
+      {
+        text += static_cast<char>('0' + digit(random));
+      }
+    }
+    if (trial % 7 == 0)
+    {
+      text += "e-0" + std::to_string(digit(random));
+    }
+    double expected = 0;
+    const auto result = std::from_chars(text.data(), text.data() + text.size(), expected);
+    ASSERT_EQ(result.ec, std::errc()) << text;
+    double parsed = 0;
+    ASSERT_TRUE(TextCursor::ParseNumber(text, parsed)) << text;
+    ASSERT_EQ(std::memcmp(&parsed, &expected, sizeof(double)), 0) << text;
+  }
+}
+
+TEST(TextCursorTest, RejectsWhatIsNotANumber)
+{
+  double value = 0;
+  for (const char* word : { "", "-", "+", ".", "1.2.3", "12a", "x", "+-1", "1e", "--1" })
+  {
+    EXPECT_FALSE(TextCursor::ParseNumber(word, value)) << word;
+  }
+  EXPECT_TRUE(TextCursor::ParseNumber("+2.5", value));
+  EXPECT_EQ(value, 2.5);
+  EXPECT_TRUE(TextCursor::ParseNumber("7.62852e-016", value));
+  EXPECT_EQ(value, 7.62852e-16);
+}
+
+TEST(TextCursorTest, LinesCountAcrossLineEndings)
+{
+  Diagnostics diagnostics;
+  TextCursor cursor("a b\r\n\r\n  c\n\td\t\r\n", "t.txt", diagnostics);
+  EXPECT_EQ(cursor.Word(), "a");
+  EXPECT_EQ(cursor.Word(), "b");
+  EXPECT_TRUE(cursor.AtLineEnd());
+  cursor.SkipWhitespace();
+  EXPECT_EQ(cursor.Line(), 3u);
+  EXPECT_EQ(cursor.Word(), "c");
+  cursor.NextLine();
+  EXPECT_EQ(cursor.RestOfLine(), "d");
+  EXPECT_TRUE(cursor.AtEnd());
+  EXPECT_EQ(cursor.Line(), 5u);
+}
+}
