@@ -195,8 +195,9 @@ bool vtkMocapPolyData::ToMotion(
   for (int j = 0; j < motion.JointCount() && motion.FrameCount > 0; ++j)
   {
     mocap::Joint& joint = motion.Skel.Joints[j];
-    joint.Offset = joint.Parent < 0 ? Eigen::Vector3d(motion.Position(0, j))
-                                    : Eigen::Vector3d(motion.Position(0, j) - motion.Position(0, joint.Parent));
+    joint.Offset = joint.Parent < 0
+      ? Eigen::Vector3d(motion.Position(0, j))
+      : Eigen::Vector3d(motion.Position(0, j) - motion.Position(0, joint.Parent));
   }
   return true;
 }

@@ -39,11 +39,12 @@ void vtkMocapReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
-  os << indent << "SkeletonFileName: "
-     << (this->SkeletonFileName ? this->SkeletonFileName : "(none)") << "\n";
+  os << indent
+     << "SkeletonFileName: " << (this->SkeletonFileName ? this->SkeletonFileName : "(none)")
+     << "\n";
   os << indent << "FrameRate: " << this->FrameRate << "\n";
-  os << indent << "RoleMapFileName: "
-     << (this->RoleMapFileName ? this->RoleMapFileName : "(none)") << "\n";
+  os << indent << "RoleMapFileName: " << (this->RoleMapFileName ? this->RoleMapFileName : "(none)")
+     << "\n";
 }
 
 //------------------------------------------------------------------------------

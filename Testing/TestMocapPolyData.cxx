@@ -12,7 +12,8 @@
 int TestMocapPolyData(int, char*[])
 {
   int failures = 0;
-  const auto check = [&](bool ok, const char* what) {
+  const auto check = [&](bool ok, const char* what)
+  {
     if (!ok)
     {
       std::cerr << "check failed: " << what << "\n";

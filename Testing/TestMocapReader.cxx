@@ -65,7 +65,8 @@ void TestBvh()
   // fkref/cmu_bvh_07_01.csv, frame 100: Hips at (9.46, 16.8796, -12.061).
   double p[3];
   output->GetPoint(100 * joints + 0, p);
-  CHECK(std::abs(p[0] - 9.46) < 1e-9 && std::abs(p[1] - 16.8796) < 1e-9 && std::abs(p[2] + 12.061) < 1e-9);
+  CHECK(std::abs(p[0] - 9.46) < 1e-9 && std::abs(p[1] - 16.8796) < 1e-9 &&
+    std::abs(p[2] + 12.061) < 1e-9);
   // The polyline of joint 5 visits that joint in every frame, in order.
   vtkNew<vtkIdList> ids;
   output->GetLines()->GetCellAtId(5, ids);
@@ -75,8 +76,7 @@ void TestBvh()
 void TestAmcFindsSkeleton()
 {
   vtkNew<vtkMocapReader> reader;
-  reader->SetFileName(
-    (Data + "/hdm05/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc").c_str());
+  reader->SetFileName((Data + "/hdm05/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc").c_str());
   reader->Update();
   vtkPolyData* output = reader->GetOutput();
   CHECK(reader->GetErrorCode() == vtkErrorCode::NoError);
@@ -101,7 +101,8 @@ void TestMalformed(const std::string& temporary)
   reader->SetFileName(path.c_str());
   reader->Update();
   CHECK(observer->GetError());
-  CHECK(observer->CheckErrorMessage(path + ":11: expected 3 values in frame 1 (2 given), found end of line") == 0);
+  CHECK(observer->CheckErrorMessage(
+          path + ":11: expected 3 values in frame 1 (2 given), found end of line") == 0);
   CHECK(reader->GetErrorCode() == vtkErrorCode::FileFormatError);
   std::remove(path.c_str());
 }

@@ -108,8 +108,8 @@ void BenchCommand::AddOptions(
   options.add_options()("stage", po::value(&this->Stage), "what to measure: read")("path",
     po::value(&this->Paths)->multitoken(),
     "motion files or folders [Default: <data>/cmu-bvh and <data>/hdm05]")("repeat,n",
-    po::value(&this->Repeat)->default_value(3), "runs per figure; the best is reported")(
-    "assimp", po::value(&this->Assimp)->default_value("assimp"),
+    po::value(&this->Repeat)->default_value(3), "runs per figure; the best is reported")("assimp",
+    po::value(&this->Assimp)->default_value("assimp"),
     "the assimp command line tool (Debian: assimp-utils); 'none' skips that baseline");
   this->Input.AddOptions(options);
   positional.add("stage", 1).add("path", -1);
@@ -162,7 +162,8 @@ int BenchCommand::Execute(std::ostream& out, std::ostream& err)
   }
 
   long frames = 0, bvhFrames = 0;
-  const auto readAll = [&](bool bvhOnly) {
+  const auto readAll = [&](bool bvhOnly)
+  {
     long count = 0;
     for (const LoadOptions& options : loads)
     {
@@ -184,21 +185,24 @@ int BenchCommand::Execute(std::ostream& out, std::ostream& err)
       << Format("%.1f", bytes / 1e6) << " MB, best of " << this->Repeat << " runs\n";
 
   double checksum = 0;
-  const double tokenizeSeconds = BestSeconds(this->Repeat, [&] {
-    for (const LoadOptions& options : loads)
+  const double tokenizeSeconds = BestSeconds(this->Repeat,
+    [&]
     {
-      checksum += TokenizeNumbers(options.Path, diagnostics);
-    }
-  });
+      for (const LoadOptions& options : loads)
+      {
+        checksum += TokenizeNumbers(options.Path, diagnostics);
+      }
+    });
   const double readSeconds = BestSeconds(this->Repeat, [&] { frames = readAll(false); });
   const double bvhReadSeconds = BestSeconds(this->Repeat, [&] { bvhFrames = readAll(true); });
 
   out << "| measure | seconds | MB/s | frames/s | ratio |\n|---|---|---|---|---|\n";
-  const auto row = [&](const std::string& name, double seconds, double mb, long count,
-                     const std::string& ratio) {
+  const auto row =
+    [&](const std::string& name, double seconds, double mb, long count, const std::string& ratio)
+  {
     out << "| " << name << " | " << Format("%.3f", seconds) << " | "
-        << Format("%.1f", mb / 1e6 / seconds) << " | " << Format("%.0f", count / seconds)
-        << " | " << ratio << " |\n";
+        << Format("%.1f", mb / 1e6 / seconds) << " | " << Format("%.0f", count / seconds) << " | "
+        << ratio << " |\n";
   };
   row("(a) from_chars tokenize, all files", tokenizeSeconds, bytes, frames, "1.00 (baseline a)");
   row("read + FK, all files", readSeconds, bytes, frames,
@@ -215,18 +219,22 @@ int BenchCommand::Execute(std::ostream& out, std::ostream& err)
     }
     else
     {
-      const double startupSeconds = BestSeconds(this->Repeat, [&] {
-        for (std::size_t i = 0; i < bvhFiles.size(); ++i)
+      const double startupSeconds = BestSeconds(this->Repeat,
+        [&]
         {
-          std::system((ShellQuote(this->Assimp) + " version" + quiet).c_str());
-        }
-      });
-      const double assimpSeconds = BestSeconds(this->Repeat, [&] {
-        for (const std::string& file : bvhFiles)
+          for (std::size_t i = 0; i < bvhFiles.size(); ++i)
+          {
+            std::system((ShellQuote(this->Assimp) + " version" + quiet).c_str());
+          }
+        });
+      const double assimpSeconds = BestSeconds(this->Repeat,
+        [&]
         {
-          std::system((ShellQuote(this->Assimp) + " info " + ShellQuote(file) + quiet).c_str());
-        }
-      });
+          for (const std::string& file : bvhFiles)
+          {
+            std::system((ShellQuote(this->Assimp) + " info " + ShellQuote(file) + quiet).c_str());
+          }
+        });
       row("(b) assimp info, BVH files", assimpSeconds, bvhBytes, bvhFrames,
         Format("%.1f", assimpSeconds / bvhReadSeconds) + "x our time");
       row("(b) minus process start-up", assimpSeconds - startupSeconds, bvhBytes, bvhFrames,

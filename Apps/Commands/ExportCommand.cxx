@@ -30,8 +30,8 @@ int ParseIndex(const std::string& text, const std::string& list)
   return value;
 }
 
-void WriteCsv(const Motion& motion, const std::string& label, const std::vector<int>& frames,
-  std::ostream& out)
+void WriteCsv(
+  const Motion& motion, const std::string& label, const std::vector<int>& frames, std::ostream& out)
 {
   out << "file,frame,joint,x,y,z\n";
   char line[512];
@@ -68,8 +68,8 @@ void ExportCommand::AddOptions(
 {
   options.add_options()("file", po::value(&this->Path), "the motion file (.bvh or .amc)")(
     "frames,f", po::value(&this->Frames),
-    "frames to write, 0-based: indices and ranges such as 0,99,200-210 [Default: all]")(
-    "output,o", po::value(&this->OutputPath),
+    "frames to write, 0-based: indices and ranges such as 0,99,200-210 [Default: all]")("output,o",
+    po::value(&this->OutputPath),
     "CSV file to write (written to a temporary name, then renamed) [Default: standard output]");
   this->Input.AddOptions(options);
   positional.add("file", 1);
@@ -104,8 +104,8 @@ std::vector<int> ExportCommand::ParseFrameList(const std::string& text)
     const int last = ParseIndex(item.substr(dash + 1), text);
     if (last < first)
     {
-      throw UsageError("--frames: expected ranges first-last with first <= last, found '" +
-        item + "'");
+      throw UsageError(
+        "--frames: expected ranges first-last with first <= last, found '" + item + "'");
     }
     for (int frame = first; frame <= last; ++frame)
     {

@@ -22,8 +22,8 @@ public:
   std::string Name() const override { return "export"; }
   std::string Summary() const override;
   std::string Usage() const override;
-  void AddOptions(po::options_description& options,
-    po::positional_options_description& positional) override;
+  void AddOptions(
+    po::options_description& options, po::positional_options_description& positional) override;
   void Validate(const po::variables_map& variables) override;
   int Execute(std::ostream& out, std::ostream& err) override;
 

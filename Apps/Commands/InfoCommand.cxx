@@ -85,8 +85,8 @@ void PrintText(const MotionSummary& s, std::ostream& out)
     out << " (" << s.EndSites << " end sites)";
   }
   out << ", " << s.Channels << " channels\n";
-  out << "  roles     " << s.MappedRoles.size() << "/" << RoleCount << " mapped ("
-      << s.Convention << ")";
+  out << "  roles     " << s.MappedRoles.size() << "/" << RoleCount << " mapped (" << s.Convention
+      << ")";
   if (!s.UnmappedRoles.empty())
   {
     out << "; unmapped: " << Join(s.UnmappedRoles);
@@ -95,8 +95,8 @@ void PrintText(const MotionSummary& s, std::ostream& out)
   out << "  frames    " << s.Frames << " at " << Fixed(s.FrameRate, 2) << " Hz, "
       << Fixed(s.Duration) << " s\n";
   out << "  bounds    x [" << Fixed(s.Bounds[0]) << ", " << Fixed(s.Bounds[1]) << "]  y ["
-      << Fixed(s.Bounds[2]) << ", " << Fixed(s.Bounds[3]) << "]  z [" << Fixed(s.Bounds[4])
-      << ", " << Fixed(s.Bounds[5]) << "]\n";
+      << Fixed(s.Bounds[2]) << ", " << Fixed(s.Bounds[3]) << "]  z [" << Fixed(s.Bounds[4]) << ", "
+      << Fixed(s.Bounds[5]) << "]\n";
 }
 
 std::string JsonStrings(const std::vector<std::string>& items)

@@ -22,8 +22,8 @@ public:
   std::string Name() const override { return "info"; }
   std::string Summary() const override;
   std::string Usage() const override;
-  void AddOptions(po::options_description& options,
-    po::positional_options_description& positional) override;
+  void AddOptions(
+    po::options_description& options, po::positional_options_description& positional) override;
   int Execute(std::ostream& out, std::ostream& err) override;
 
   /// The folders `mocap info` reads when given no path: Debian's assimp-testmodels BVH files and

@@ -45,7 +45,8 @@ public:
   virtual std::string Summary() const = 0;
   /// A usage line and an example for `mocap <command> --help`.
   virtual std::string Usage() const = 0;
-  virtual void AddOptions(po::options_description& options, po::positional_options_description& positional) = 0;
+  virtual void AddOptions(
+    po::options_description& options, po::positional_options_description& positional) = 0;
   /// Checks option combinations; throws UsageError.
   virtual void Validate(const po::variables_map&) {}
   /// Runs the command; returns the exit code. Throws CommandError on failure.

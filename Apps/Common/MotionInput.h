@@ -27,7 +27,8 @@ struct MotionInput
   /// Load options for one file. For an AMC without --skeleton the ASF is searched here, so the
   /// caller can tell "no skeleton" apart from a malformed file: returns false (with the error in
   /// `diagnostics`) when no skeleton was found.
-  bool MakeLoadOptions(const std::string& path, LoadOptions& options, Diagnostics& diagnostics) const;
+  bool MakeLoadOptions(
+    const std::string& path, LoadOptions& options, Diagnostics& diagnostics) const;
 };
 
 } // namespace apps

@@ -42,8 +42,8 @@ public:
   void Error(std::string_view path, std::size_t line, std::string message);
   void Warning(std::string_view path, std::size_t line, std::string message);
   /// Error reading "expected <expected>, found <found>".
-  void Expected(std::string_view path, std::size_t line, std::string_view expected,
-    std::string_view found);
+  void Expected(
+    std::string_view path, std::size_t line, std::string_view expected, std::string_view found);
 
   bool HasErrors() const { return this->ErrorCount > 0; }
   const std::vector<Diagnostic>& Entries() const { return this->Items; }

@@ -12,7 +12,8 @@ namespace mocap
 {
 class Diagnostics;
 
-/// Reads the file's bytes into `text`; on failure reports "path: cannot open ..." and returns false.
+/// Reads the file's bytes into `text`; on failure reports "path: cannot open ..." and returns
+/// false.
 bool ReadFileText(const std::string& path, std::string& text, Diagnostics& diagnostics);
 
 /// Lower-cased file extension with its dot ("x/y.AMC" -> ".amc"); empty when there is none.

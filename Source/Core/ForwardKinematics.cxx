@@ -160,8 +160,8 @@ void ForwardKinematics::Compute(
           position = world * translation;
           break;
         case JointModel::Bvh:
-          position = hasParent ? Eigen::Vector3d(this->World[plan.Parent] * translation)
-                               : translation;
+          position =
+            hasParent ? Eigen::Vector3d(this->World[plan.Parent] * translation) : translation;
           break;
       }
       if (hasParent)

@@ -37,8 +37,8 @@ private:
     int Parent;
     JointModel Model;
     Eigen::Vector3d Offset;
-    std::array<int, 3> RotationAxes;    // multiplication order
-    std::array<int, 3> RotationChannel; // value index per entry of RotationAxes, -1 when absent
+    std::array<int, 3> RotationAxes;       // multiplication order
+    std::array<int, 3> RotationChannel;    // value index per entry of RotationAxes, -1 when absent
     std::array<int, 3> TranslationChannel; // value index per axis X, Y, Z, -1 when absent
     bool HasRotation;
     bool HasTranslation;

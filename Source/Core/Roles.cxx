@@ -10,10 +10,10 @@ namespace mocap
 {
 namespace
 {
-constexpr std::array<std::string_view, RoleCount> RoleNames = { "root", "lhip", "lknee",
-  "lankle", "ltoes", "rhip", "rknee", "rankle", "rtoes", "belly", "chest", "neck", "head",
-  "headtop", "lclavicle", "lshoulder", "lelbow", "lwrist", "lfingers", "rclavicle", "rshoulder",
-  "relbow", "rwrist", "rfingers" };
+constexpr std::array<std::string_view, RoleCount> RoleNames = { "root", "lhip", "lknee", "lankle",
+  "ltoes", "rhip", "rknee", "rankle", "rtoes", "belly", "chest", "neck", "head", "headtop",
+  "lclavicle", "lshoulder", "lelbow", "lwrist", "lfingers", "rclavicle", "rshoulder", "relbow",
+  "rwrist", "rfingers" };
 
 // clang-format off
 // Columns follow the Role order. ASF points are bone far ends (features.md §1.1); BVH points are
@@ -131,8 +131,7 @@ bool ApplyRoleMapString(
   TextCursor cursor(text, path, diagnostics);
   RoleTable roles;
   roles.fill(-1);
-  for (cursor.SkipBlankAndCommentLines('#'); !cursor.AtEnd();
-       cursor.SkipBlankAndCommentLines('#'))
+  for (cursor.SkipBlankAndCommentLines('#'); !cursor.AtEnd(); cursor.SkipBlankAndCommentLines('#'))
   {
     const std::string_view roleWord = cursor.Word();
     const std::optional<Role> role = RoleFromName(roleWord);
@@ -145,8 +144,8 @@ bool ApplyRoleMapString(
     const int joint = skeleton.FindJoint(jointName);
     if (joint < 0)
     {
-      cursor.Fail("a joint name of the skeleton (" + skeleton.JointNameList() + ")",
-        Quote(jointName));
+      cursor.Fail(
+        "a joint name of the skeleton (" + skeleton.JointNameList() + ")", Quote(jointName));
       return false;
     }
     if (!cursor.AtLineEnd() && cursor.PeekWord()[0] != '#')

@@ -78,8 +78,8 @@ std::string ApplyBuiltInRoles(Skeleton& skeleton);
 
 /// Reads a role map ("role joint_name" per line, '#' comments) and applies it to the skeleton.
 /// Unknown roles and joints absent from the skeleton are errors.
-bool ApplyRoleMapString(std::string_view text, std::string_view path, Skeleton& skeleton,
-  Diagnostics& diagnostics);
+bool ApplyRoleMapString(
+  std::string_view text, std::string_view path, Skeleton& skeleton, Diagnostics& diagnostics);
 bool ApplyRoleMapFile(const std::string& path, Skeleton& skeleton, Diagnostics& diagnostics);
 
 /// Roles of `needed` that the skeleton leaves unmapped.
@@ -87,8 +87,8 @@ std::vector<Role> MissingRoles(const Skeleton& skeleton, const std::vector<Role>
 
 /// True when every role in `needed` is mapped; otherwise reports one error listing the missing
 /// roles and the joint names the skeleton offers.
-bool RequireRoles(const Skeleton& skeleton, const std::vector<Role>& needed,
-  std::string_view path, Diagnostics& diagnostics);
+bool RequireRoles(const Skeleton& skeleton, const std::vector<Role>& needed, std::string_view path,
+  Diagnostics& diagnostics);
 
 } // namespace mocap
 

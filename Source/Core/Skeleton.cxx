@@ -67,7 +67,8 @@ std::vector<std::string> Skeleton::JointRoleNames() const
     const int joint = this->Roles[role];
     if (joint >= 0)
     {
-      names[joint] += (names[joint].empty() ? "" : ",") + std::string(RoleName(static_cast<Role>(role)));
+      names[joint] +=
+        (names[joint].empty() ? "" : ",") + std::string(RoleName(static_cast<Role>(role)));
     }
   }
   return names;

@@ -73,7 +73,7 @@ public:
       ++at;
     }
     std::size_t end = at;
-    while (end < size && static_cast<unsigned char>(text[end]) > ' ')
+    while (end<size&& static_cast<unsigned char>(text[end])> ' ')
     {
       ++end;
     }

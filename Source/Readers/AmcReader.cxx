@@ -105,8 +105,8 @@ bool ParseAmcString(std::string_view text, std::string_view path, Motion& motion
     const int joint = found->second;
     if (seenInFrame[joint] == frameLine)
     {
-      cursor.Fail("each bone once per frame", Quote(word) + " again in the frame of line " +
-          std::to_string(frameLine));
+      cursor.Fail("each bone once per frame",
+        Quote(word) + " again in the frame of line " + std::to_string(frameLine));
       return false;
     }
     seenInFrame[joint] = frameLine;

@@ -26,8 +26,8 @@ constexpr double DefaultAmcFrameRate = 120.0;
 /// ASF skeleton; `frameRate` <= 0 means DefaultAmcFrameRate.
 bool ParseAmcString(std::string_view text, std::string_view path, Motion& motion,
   Diagnostics& diagnostics, double frameRate = 0.0);
-bool ReadAmcFile(const std::string& path, Motion& motion, Diagnostics& diagnostics,
-  double frameRate = 0.0);
+bool ReadAmcFile(
+  const std::string& path, Motion& motion, Diagnostics& diagnostics, double frameRate = 0.0);
 
 } // namespace mocap
 

@@ -361,8 +361,8 @@ bool AsfParser::ParseBone()
     this->Cursor.SkipBlankAndCommentLines('#');
     if (this->Cursor.AtEnd())
     {
-      this->Cursor.Fail("'end' closing the bone begun on line " + std::to_string(bone.Line),
-        "end of file");
+      this->Cursor.Fail(
+        "'end' closing the bone begun on line " + std::to_string(bone.Line), "end of file");
       return false;
     }
     const std::string key = Lower(this->Cursor.Word());
@@ -432,8 +432,8 @@ bool AsfParser::ParseBone()
     }
     else
     {
-      this->Cursor.Fail("a bone property (id, name, direction, length, axis, dof, limits) or 'end'",
-        Quote(key));
+      this->Cursor.Fail(
+        "a bone property (id, name, direction, length, axis, dof, limits) or 'end'", Quote(key));
       return false;
     }
     if (!ok)
@@ -496,8 +496,8 @@ bool AsfParser::Build(Skeleton& skeleton)
   {
     if (!boneIndex.emplace(this->Bones[i].Name, i).second)
     {
-      this->Cursor.Report().Expected(this->Path, this->Bones[i].Line,
-        "a bone name not used before", Quote(this->Bones[i].Name));
+      this->Cursor.Report().Expected(
+        this->Path, this->Bones[i].Line, "a bone name not used before", Quote(this->Bones[i].Name));
       return false;
     }
   }
@@ -526,7 +526,8 @@ bool AsfParser::Build(Skeleton& skeleton)
 
   // Depth-first from the root, so that parents precede children.
   std::vector<std::pair<std::string, int>> stack;
-  const auto pushChildren = [&](const std::string& parent, int parentIndex) {
+  const auto pushChildren = [&](const std::string& parent, int parentIndex)
+  {
     const auto found = this->Children.find(parent);
     if (found == this->Children.end())
     {
@@ -593,8 +594,7 @@ bool ParseAsfString(
 bool ReadAsfFile(const std::string& path, Skeleton& skeleton, Diagnostics& diagnostics)
 {
   std::string text;
-  return ReadFileText(path, text, diagnostics) &&
-    ParseAsfString(text, path, skeleton, diagnostics);
+  return ReadFileText(path, text, diagnostics) && ParseAsfString(text, path, skeleton, diagnostics);
 }
 
 } // namespace mocap

@@ -143,7 +143,7 @@ bool BvhParser::ParseJoint(Skeleton& skeleton, std::string name, int parent, boo
     this->Cursor.Word();
     long count = 0;
     this->Cursor.SkipWhitespace();
-    if (!this->Cursor.Integer(count, "a channel count") )
+    if (!this->Cursor.Integer(count, "a channel count"))
     {
       return false;
     }
@@ -220,8 +220,7 @@ bool BvhParser::ParseJoint(Skeleton& skeleton, std::string name, int parent, boo
     }
     else
     {
-      this->Cursor.Fail("'JOINT', 'End Site' or '}' in joint " +
-          Quote(skeleton.Joints[index].Name),
+      this->Cursor.Fail("'JOINT', 'End Site' or '}' in joint " + Quote(skeleton.Joints[index].Name),
         Quote(word, this->Cursor.AtEnd()));
       return false;
     }

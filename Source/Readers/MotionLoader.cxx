@@ -80,7 +80,8 @@ std::string FindSkeletonFile(const std::string& amcPath, Diagnostics& diagnostic
       }
       const std::string asfStem = entry.path().stem().string();
       const std::string subject = asfStem.substr(0, asfStem.find('-'));
-      const bool matches = stem.size() > subject.size() && stem.compare(0, subject.size(), subject) == 0 &&
+      const bool matches = stem.size() > subject.size() &&
+        stem.compare(0, subject.size(), subject) == 0 &&
         (stem[subject.size()] == '_' || stem[subject.size()] == '-');
       if (!matches || subject.size() < bestLength)
       {

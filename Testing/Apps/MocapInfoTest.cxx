@@ -72,8 +72,8 @@ TEST(MocapInfoTest, ErrorsNameTheFileAndExitNonZero)
 {
   const auto missing = RunMocap("info /no/such/file.bvh");
   EXPECT_EQ(missing.ExitCode, 1);
-  EXPECT_NE(missing.Err.find("/no/such/file.bvh: expected a motion file or folder"),
-    std::string::npos)
+  EXPECT_NE(
+    missing.Err.find("/no/such/file.bvh: expected a motion file or folder"), std::string::npos)
     << missing.Err;
   const auto usage = RunMocap("info --frame-rate fast");
   EXPECT_EQ(usage.ExitCode, 1);

@@ -23,13 +23,12 @@ Motion Parse(const std::string& text, Diagnostics& diagnostics)
 std::string Arm(const std::string& elbowChannels, const std::string& rows,
   const std::string& newline = "\n", const std::string& frames = "1")
 {
-  return "HIERARCHY" + newline + "ROOT Shoulder" + newline + "{" + newline +
-    "\tOFFSET 1 2 3" + newline + "\tCHANNELS 3 Xposition Yposition Zposition" + newline +
-    "\tJOINT Elbow" + newline + "\t{" + newline + "\t\tOFFSET 10 0 0" + newline +
-    "\t\tCHANNELS " + elbowChannels + newline + "\t\tEnd Site" + newline + "\t\t{" + newline +
-    "\t\t\tOFFSET 10 0 0" + newline + "\t\t}" + newline + "\t}" + newline + "}" + newline +
-    "MOTION" + newline + "Frames:\t" + frames + newline + "Frame Time:\t0.0333333" + newline +
-    rows;
+  return "HIERARCHY" + newline + "ROOT Shoulder" + newline + "{" + newline + "\tOFFSET 1 2 3" +
+    newline + "\tCHANNELS 3 Xposition Yposition Zposition" + newline + "\tJOINT Elbow" + newline +
+    "\t{" + newline + "\t\tOFFSET 10 0 0" + newline + "\t\tCHANNELS " + elbowChannels + newline +
+    "\t\tEnd Site" + newline + "\t\t{" + newline + "\t\t\tOFFSET 10 0 0" + newline + "\t\t}" +
+    newline + "\t}" + newline + "}" + newline + "MOTION" + newline + "Frames:\t" + frames +
+    newline + "Frame Time:\t0.0333333" + newline + rows;
 }
 }
 

@@ -65,9 +65,8 @@ TEST(CorpusTest, CgspeedFrameZeroIsTheConvertersTPose)
   const Motion bvh = test::Load("cmu-bvh/07/07_01.bvh");
   const Motion amc = test::Load("cmu-amc/amc/07_01-walk.amc");
   EXPECT_EQ(bvh.FrameCount, amc.FrameCount + 1);
-  const auto span = [](const Motion& m, int frame) {
-    return (m.Position(frame, Role::LWrist) - m.Position(frame, Role::RWrist)).norm();
-  };
+  const auto span = [](const Motion& m, int frame)
+  { return (m.Position(frame, Role::LWrist) - m.Position(frame, Role::RWrist)).norm(); };
   const double tPoseSpan = span(bvh, 0);
   // Arms within 15 degrees of horizontal (the converter's T-pose droops them by about 8).
   for (Role shoulder : { Role::LShoulder, Role::RShoulder })
@@ -85,8 +84,7 @@ TEST(CorpusTest, CgspeedFrameZeroIsTheConvertersTPose)
 TEST(CorpusTest, UpperCaseAmcExtensionLoads)
 {
   int found = 0;
-  for (const auto& entry :
-    std::filesystem::recursive_directory_iterator(test::DataPath("hdm05")))
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(test::DataPath("hdm05")))
   {
     if (entry.path().extension() == ".AMC")
     {

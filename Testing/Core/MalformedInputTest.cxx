@@ -139,8 +139,9 @@ TEST(MalformedInputTest, BvhUnclosedJoint)
 {
   std::string text = GoodBvh;
   text = text.substr(0, text.find("  }\n}\nMOTION"));
-  EXPECT_EQ(BvhError(text), "bad.bvh:14: expected 'JOINT', 'End Site' or '}' in joint 'Knee', "
-                            "found end of file");
+  EXPECT_EQ(BvhError(text),
+    "bad.bvh:14: expected 'JOINT', 'End Site' or '}' in joint 'Knee', "
+    "found end of file");
 }
 
 TEST(MalformedInputTest, BvhNotABvh)
@@ -173,8 +174,9 @@ TEST(MalformedInputTest, AsfUnclosedBone)
 {
   std::string text = GoodAsf;
   text = text.substr(0, text.find("  end\n:hierarchy"));
-  EXPECT_EQ(AsfError(text), "bad.asf:22: expected 'end' closing the bone begun on line 13, found "
-                            "end of file");
+  EXPECT_EQ(AsfError(text),
+    "bad.asf:22: expected 'end' closing the bone begun on line 13, found "
+    "end of file");
 }
 
 TEST(MalformedInputTest, AmcUnknownBone)
@@ -211,6 +213,7 @@ TEST(MalformedInputTest, AmcBoneBeforeFirstFrame)
 
 TEST(MalformedInputTest, AmcWithoutFrames)
 {
-  EXPECT_EQ(AmcError(":FULLY-SPECIFIED\n:DEGREES\n"), "bad.amc:3: expected at least one frame, found none");
+  EXPECT_EQ(
+    AmcError(":FULLY-SPECIFIED\n:DEGREES\n"), "bad.amc:3: expected at least one frame, found none");
 }
 }

@@ -65,8 +65,8 @@ TEST(RolesTest, RoleMapErrorsNameLineAndWhatWasExpected)
 {
   Motion motion = test::Load("bandai-ds1/data/dataset-1_walk_normal_001.bvh");
   Diagnostics unknownRole;
-  EXPECT_FALSE(ApplyRoleMapString("root Hips\nlfoot Foot_L\n", "rig.roles", motion.Skel,
-    unknownRole));
+  EXPECT_FALSE(
+    ApplyRoleMapString("root Hips\nlfoot Foot_L\n", "rig.roles", motion.Skel, unknownRole));
   EXPECT_EQ(unknownRole.FirstError(),
     "rig.roles:2: expected a role name (root, lhip, ..., rfingers), found 'lfoot'");
   Diagnostics unknownJoint;

@@ -34,8 +34,8 @@ TEST(SkeletonFinderTest, SubjectPrefixAcrossLayouts)
   Diagnostics diagnostics;
   EXPECT_EQ(FindSkeletonFile(root + "/hdm/kick/HDM_bd_kick_001_120.amc", diagnostics),
     root + "/hdm/HDM_bd.asf");
-  EXPECT_EQ(FindSkeletonFile(root + "/cmu/amc/07_01-walk.amc", diagnostics),
-    root + "/cmu/asf/07-walk.asf");
+  EXPECT_EQ(
+    FindSkeletonFile(root + "/cmu/amc/07_01-walk.amc", diagnostics), root + "/cmu/asf/07-walk.asf");
   EXPECT_EQ(FindSkeletonFile(root + "/cmu/amc/131_04-dance.amc", diagnostics),
     root + "/cmu/asf/131-dance.asf");
   EXPECT_FALSE(diagnostics.HasErrors()) << diagnostics.Report();

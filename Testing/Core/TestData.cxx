@@ -59,7 +59,8 @@ std::vector<std::map<std::string, std::string>> ReadLabels()
   std::vector<std::string> columns;
   std::vector<std::map<std::string, std::string>> rows;
   std::string line;
-  const auto split = [](const std::string& text) {
+  const auto split = [](const std::string& text)
+  {
     std::vector<std::string> fields;
     std::stringstream stream(text);
     std::string field;
@@ -90,8 +91,8 @@ std::vector<std::map<std::string, std::string>> ReadLabels()
 
 std::string MakeTemporaryFolder(const std::string& name)
 {
-  const std::filesystem::path folder =
-    std::filesystem::temp_directory_path() / ("mocap-test-" + name + "-" + std::to_string(::getpid()));
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() /
+    ("mocap-test-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
   return folder.string();
