@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands/BenchCommand.h"
 
-#include "Commands/InfoCommand.h"
 #include "Core/Diagnostics.h"
 #include "Core/FileText.h"
 
@@ -14,10 +13,6 @@
 #include <functional>
 #include <limits>
 #include <ostream>
-
-#ifndef MOCAP_DEFAULT_DATA_DIR
-#define MOCAP_DEFAULT_DATA_DIR ""
-#endif
 
 namespace mocap
 {
@@ -132,7 +127,7 @@ int BenchCommand::Execute(std::ostream& out, std::ostream& err)
   std::vector<std::string> paths = this->Paths;
   if (paths.empty())
   {
-    const std::string data = MOCAP_DEFAULT_DATA_DIR;
+    const std::string data = DefaultDataDirectory();
     paths = { data + "/cmu-bvh", data + "/hdm05" };
   }
   Diagnostics diagnostics;

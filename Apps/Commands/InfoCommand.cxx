@@ -9,10 +9,6 @@
 #include <filesystem>
 #include <ostream>
 
-#ifndef MOCAP_DEFAULT_DATA_DIR
-#define MOCAP_DEFAULT_DATA_DIR ""
-#endif
-
 namespace mocap
 {
 namespace apps
@@ -154,10 +150,11 @@ void InfoCommand::AddOptions(
 std::vector<std::string> InfoCommand::DefaultCorpus()
 {
   std::vector<std::string> corpus;
-  for (const char* candidate : { "/usr/share/assimp/models/BVH", MOCAP_DEFAULT_DATA_DIR })
+  for (const std::string& candidate :
+    { std::string("/usr/share/assimp/models/BVH"), DefaultDataDirectory() })
   {
     std::error_code code;
-    if (*candidate && std::filesystem::is_directory(candidate, code))
+    if (!candidate.empty() && std::filesystem::is_directory(candidate, code))
     {
       corpus.emplace_back(candidate);
     }

@@ -3,10 +3,19 @@
 
 #include "Core/FileText.h"
 
+#ifndef MOCAP_DEFAULT_DATA_DIR
+#define MOCAP_DEFAULT_DATA_DIR ""
+#endif
+
 namespace mocap
 {
 namespace apps
 {
+
+std::string DefaultDataDirectory()
+{
+  return MOCAP_DEFAULT_DATA_DIR;
+}
 
 void MotionInput::AddOptions(po::options_description& options)
 {

@@ -17,6 +17,9 @@ namespace mocap
 namespace apps
 {
 
+/// The shared real-data folder configured at build time (MOCAP_DATA_DIR); may not exist.
+std::string DefaultDataDirectory();
+
 struct MotionInput
 {
   std::string SkeletonPath;

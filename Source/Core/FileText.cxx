@@ -2,8 +2,8 @@
 #include "Core/FileText.h"
 
 #include "Core/Diagnostics.h"
+#include "Core/TextCursor.h"
 
-#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -49,12 +49,7 @@ bool ReadFileText(const std::string& path, std::string& text, Diagnostics& diagn
 
 std::string LowerExtension(const std::string& path)
 {
-  std::string extension = std::filesystem::path(path).extension().string();
-  for (char& c : extension)
-  {
-    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
-  return extension;
+  return ToLower(std::filesystem::path(path).extension().string());
 }
 
 } // namespace mocap

@@ -22,7 +22,7 @@ inline void RightMultiplyRotation(Eigen::Matrix3d& m, int axis, double angle)
   m.col(j) = c * columnJ - s * columnI;
 }
 
-bool IsRotation(Channel channel, int& axis)
+bool RotationAxis(Channel channel, int& axis)
 {
   switch (channel)
   {
@@ -71,7 +71,7 @@ ForwardKinematics::ForwardKinematics(const Skeleton& skeleton)
     for (int c = 0; c < static_cast<int>(joint.Channels.size()); ++c)
     {
       int axis = 0;
-      if (IsRotation(joint.Channels[c], axis))
+      if (RotationAxis(joint.Channels[c], axis))
       {
         for (int k = 0; k < 3; ++k)
         {

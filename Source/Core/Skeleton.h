@@ -36,6 +36,12 @@ enum class Channel : std::uint8_t
 
 std::string_view ChannelName(Channel channel);
 
+inline bool IsRotation(Channel channel)
+{
+  return channel == Channel::XRotation || channel == Channel::YRotation ||
+    channel == Channel::ZRotation;
+}
+
 /// How a joint's own rotation and translation act, which is where ASF and BVH differ.
 enum class JointModel : std::uint8_t
 {

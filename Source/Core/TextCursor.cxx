@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Core/TextCursor.h"
 
+#include <cctype>
 #include <charconv>
 #include <cstdint>
 
@@ -12,6 +13,16 @@ inline bool IsBlank(char c)
 {
   return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
 }
+}
+
+std::string ToLower(std::string_view word)
+{
+  std::string lower(word);
+  for (char& c : lower)
+  {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return lower;
 }
 
 TextCursor::TextCursor(std::string_view text, std::string_view path, Diagnostics& diagnostics)

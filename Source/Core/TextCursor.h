@@ -19,6 +19,9 @@
 namespace mocap
 {
 
+/// ASCII lower case, for keywords that files write in any case.
+std::string ToLower(std::string_view word);
+
 class TextCursor
 {
 public:

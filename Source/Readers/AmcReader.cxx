@@ -19,11 +19,6 @@ bool IsFrameNumber(std::string_view word, long& number)
   return !word.empty() && result.ec == std::errc() && result.ptr == word.data() + word.size();
 }
 
-bool IsRotation(Channel channel)
-{
-  return channel == Channel::XRotation || channel == Channel::YRotation ||
-    channel == Channel::ZRotation;
-}
 }
 
 bool ParseAmcString(std::string_view text, std::string_view path, Motion& motion,

@@ -28,16 +28,6 @@ struct AsfBone
   std::vector<std::array<double, 2>> Limits;
 };
 
-std::string Lower(std::string_view word)
-{
-  std::string lower(word);
-  for (char& c : lower)
-  {
-    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
-  return lower;
-}
-
 bool IsSectionStart(TextCursor& cursor)
 {
   cursor.SkipBlankAndCommentLines('#');
@@ -48,7 +38,7 @@ bool IsSectionStart(TextCursor& cursor)
 // "XYZ" -> multiplication order {Z, Y, X}: the axis written first is applied first.
 bool ParseOrder(TextCursor& cursor, std::array<int, 3>& order)
 {
-  const std::string word = Lower(cursor.Word());
+  const std::string word = ToLower(cursor.Word());
   bool seen[3] = { false, false, false };
   if (word.size() == 3)
   {
@@ -90,12 +80,6 @@ std::optional<Channel> ChannelFromDof(const std::string& dof)
     { "ry", Channel::YRotation }, { "rz", Channel::ZRotation } };
   const auto found = dofs.find(dof);
   return found == dofs.end() ? std::nullopt : std::optional<Channel>(found->second);
-}
-
-bool IsRotation(Channel channel)
-{
-  return channel == Channel::XRotation || channel == Channel::YRotation ||
-    channel == Channel::ZRotation;
 }
 
 // Reads `count` "(min max)" pairs, which may share lines or spread over several.
@@ -192,7 +176,7 @@ bool AsfParser::Parse(Skeleton& skeleton)
   while (IsSectionStart(this->Cursor) && !this->Cursor.AtEnd())
   {
     const std::size_t line = this->Cursor.Line();
-    const std::string keyword = Lower(this->Cursor.Word());
+    const std::string keyword = ToLower(this->Cursor.Word());
     bool ok = true;
     if (keyword == ":units")
     {
@@ -248,10 +232,10 @@ bool AsfParser::ParseUnits(Skeleton& skeleton)
   this->Cursor.NextLine();
   while (!IsSectionStart(this->Cursor))
   {
-    const std::string key = Lower(this->Cursor.Word());
+    const std::string key = ToLower(this->Cursor.Word());
     if (key == "angle")
     {
-      const std::string unit = Lower(this->Cursor.Word());
+      const std::string unit = ToLower(this->Cursor.Word());
       if (unit == "deg" || unit == "degree" || unit == "degrees")
       {
         this->AngleScale = DegreesToRadians;
@@ -291,13 +275,13 @@ bool AsfParser::ParseRoot()
   this->Cursor.NextLine();
   while (!IsSectionStart(this->Cursor))
   {
-    const std::string key = Lower(this->Cursor.Word());
+    const std::string key = ToLower(this->Cursor.Word());
     if (key == "order")
     {
       this->Root.Channels.clear();
       while (!this->Cursor.AtLineEnd())
       {
-        const std::string dof = Lower(this->Cursor.Word());
+        const std::string dof = ToLower(this->Cursor.Word());
         const std::optional<Channel> channel = ChannelFromDof(dof);
         if (!channel)
         {
@@ -365,7 +349,7 @@ bool AsfParser::ParseBone()
         "'end' closing the bone begun on line " + std::to_string(bone.Line), "end of file");
       return false;
     }
-    const std::string key = Lower(this->Cursor.Word());
+    const std::string key = ToLower(this->Cursor.Word());
     bool ok = true;
     if (key == "end")
     {
@@ -405,7 +389,7 @@ bool AsfParser::ParseBone()
     {
       while (ok && !this->Cursor.AtLineEnd())
       {
-        const std::string dof = Lower(this->Cursor.Word());
+        const std::string dof = ToLower(this->Cursor.Word());
         const std::optional<Channel> channel = ChannelFromDof(dof);
         if (!channel || !IsRotation(*channel))
         {
@@ -473,7 +457,7 @@ bool AsfParser::ParseHierarchy()
     }
     const std::size_t line = this->Cursor.Line();
     const std::string parent(this->Cursor.Word());
-    if (Lower(parent) == "end")
+    if (ToLower(parent) == "end")
     {
       this->Cursor.NextLine();
       return true;

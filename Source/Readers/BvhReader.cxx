@@ -13,19 +13,9 @@ namespace mocap
 {
 namespace
 {
-std::string Lower(std::string_view word)
-{
-  std::string lower(word);
-  for (char& c : lower)
-  {
-    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
-  return lower;
-}
-
 std::optional<Channel> ChannelFromName(std::string_view name)
 {
-  const std::string lower = Lower(name);
+  const std::string lower = ToLower(name);
   const char* names[] = { "xposition", "yposition", "zposition", "xrotation", "yrotation",
     "zrotation" };
   for (int i = 0; i < 6; ++i)
@@ -268,7 +258,7 @@ bool BvhParser::ParseMotion(Motion& motion, double frameRate)
   {
     for (Channel channel : joint.Channels)
     {
-      scale.push_back(static_cast<int>(channel) >= 3 ? degrees : 1.0);
+      scale.push_back(IsRotation(channel) ? degrees : 1.0);
     }
   }
   int rows = 0;

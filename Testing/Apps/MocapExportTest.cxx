@@ -4,6 +4,7 @@
 #include "RunMocap.h"
 
 #include "Commands/ExportCommand.h"
+#include "TestData.h"
 
 #include <gtest/gtest.h>
 
@@ -19,33 +20,11 @@ namespace mocap
 {
 namespace
 {
-using Rows = std::map<std::pair<int, std::string>, std::array<double, 3>>;
-
-Rows ParseCsv(std::istream& in, std::string& header)
-{
-  Rows rows;
-  std::getline(in, header);
-  std::string line;
-  while (std::getline(in, line))
-  {
-    std::stringstream stream(line);
-    std::string file, frame, joint, x, y, z;
-    std::getline(stream, file, ',');
-    std::getline(stream, frame, ',');
-    std::getline(stream, joint, ',');
-    std::getline(stream, x, ',');
-    std::getline(stream, y, ',');
-    std::getline(stream, z, ',');
-    rows[{ std::stoi(frame), joint }] = { std::stod(x), std::stod(y), std::stod(z) };
-  }
-  return rows;
-}
-
 void ExpectExportMatchesFkref(const std::string& motion, const std::string& csv, int frameBase)
 {
-  std::ifstream referenceFile(test::Data("fkref/" + csv));
+  std::ifstream referenceFile(test::DataPath("fkref/" + csv));
   std::string header;
-  const Rows reference = ParseCsv(referenceFile, header);
+  const test::PositionRows reference = test::ParsePositionCsv(referenceFile, &header);
   std::set<int> frames;
   for (const auto& [key, value] : reference)
   {
@@ -56,11 +35,11 @@ void ExpectExportMatchesFkref(const std::string& motion, const std::string& csv,
   {
     list += (list.empty() ? "" : ",") + std::to_string(frame);
   }
-  const auto run = test::RunMocap("export '" + test::Data(motion) + "' --frames " + list);
+  const auto run = test::RunMocap("export '" + test::DataPath(motion) + "' --frames " + list);
   ASSERT_EQ(run.ExitCode, 0) << run.Err;
   std::stringstream out(run.Out);
   std::string ourHeader;
-  const Rows ours = ParseCsv(out, ourHeader);
+  const test::PositionRows ours = test::ParsePositionCsv(out, &ourHeader);
   EXPECT_EQ(ourHeader, header);
   for (const auto& [key, expected] : reference)
   {
@@ -88,16 +67,15 @@ TEST(MocapExportTest, WritesFileAtomicallyAndRejectsBadFrames)
 {
   const std::string out = "/tmp/mocap-export-test-" + std::to_string(::getpid()) + ".csv";
   const auto ok = test::RunMocap("export '" +
-    test::Data("bandai-ds1/data/dataset-1_kick_normal_001.bvh") + "' --frames 0-2 -o " + out);
+    test::DataPath("bandai-ds1/data/dataset-1_kick_normal_001.bvh") + "' --frames 0-2 -o " + out);
   ASSERT_EQ(ok.ExitCode, 0) << ok.Err;
   std::ifstream file(out);
-  std::string header;
-  const Rows rows = ParseCsv(file, header);
+  const test::PositionRows rows = test::ParsePositionCsv(file);
   EXPECT_EQ(rows.size(), 3u * 27u);
   std::remove(out.c_str());
 
   const auto late = test::RunMocap("export '" +
-    test::Data("bandai-ds1/data/dataset-1_kick_normal_001.bvh") + "' --frames 400 -o " + out);
+    test::DataPath("bandai-ds1/data/dataset-1_kick_normal_001.bvh") + "' --frames 400 -o " + out);
   EXPECT_EQ(late.ExitCode, 1);
   EXPECT_NE(late.Err.find("expected frames 0..357"), std::string::npos) << late.Err;
   EXPECT_FALSE(std::ifstream(out).good()) << "no output on failure";

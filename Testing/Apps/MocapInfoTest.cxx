@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `mocap info` and the command line's global behaviour.
 #include "RunMocap.h"
+#include "TestData.h"
 
 #include <gtest/gtest.h>
 
 namespace mocap
 {
-using test::Data;
+using test::DataPath;
 using test::RunMocap;
 
 TEST(MocapInfoTest, HelpListsCommandsAndOptionsWithDefaults)
@@ -26,7 +27,7 @@ TEST(MocapInfoTest, HelpListsCommandsAndOptionsWithDefaults)
 
 TEST(MocapInfoTest, DescribesBvhWithRolesFramesAndBounds)
 {
-  const auto run = RunMocap("info '" + Data("cmu-bvh/07/07_01.bvh") + "'");
+  const auto run = RunMocap("info '" + DataPath("cmu-bvh/07/07_01.bvh") + "'");
   ASSERT_EQ(run.ExitCode, 0) << run.Err;
   EXPECT_NE(run.Out.find("BVH, 38 joints (7 end sites), 96 channels"), std::string::npos);
   EXPECT_NE(run.Out.find("24/24 mapped (cmu-bvh)"), std::string::npos);
@@ -35,7 +36,7 @@ TEST(MocapInfoTest, DescribesBvhWithRolesFramesAndBounds)
 
 TEST(MocapInfoTest, JsonForAFolderWalkedRecursively)
 {
-  const auto run = RunMocap("info --json '" + Data("hdm05/squat1Reps") + "'");
+  const auto run = RunMocap("info --json '" + DataPath("hdm05/squat1Reps") + "'");
   ASSERT_EQ(run.ExitCode, 0) << run.Err;
   EXPECT_EQ(run.Out.front(), '[');
   std::size_t objects = 0;
@@ -52,18 +53,18 @@ TEST(MocapInfoTest, JsonForAFolderWalkedRecursively)
 
 TEST(MocapInfoTest, AmcWithoutSkeletonSkippedInFoldersButAnErrorWhenNamed)
 {
-  const auto walk = RunMocap("info '" + Data("cmu-amc") + "'");
+  const auto walk = RunMocap("info '" + DataPath("cmu-amc") + "'");
   EXPECT_EQ(walk.ExitCode, 0) << walk.Err;
   EXPECT_NE(walk.Err.find("14 motions read"), std::string::npos) << walk.Err;
   EXPECT_NE(walk.Err.find("7 skipped"), std::string::npos);
 
-  const auto named = RunMocap("info '" + Data("cmu-amc/amc/49_08_cartwheel.amc") + "'");
+  const auto named = RunMocap("info '" + DataPath("cmu-amc/amc/49_08_cartwheel.amc") + "'");
   EXPECT_EQ(named.ExitCode, 1);
   EXPECT_NE(named.Err.find("49_08_cartwheel.amc: expected a skeleton (ASF)"), std::string::npos)
     << named.Err;
 
-  const auto given = RunMocap("info '" + Data("cmu-amc/amc/49_08_cartwheel.amc") +
-    "' --skeleton '" + Data("cmu-amc/asf/07-walk.asf") + "'");
+  const auto given = RunMocap("info '" + DataPath("cmu-amc/amc/49_08_cartwheel.amc") +
+    "' --skeleton '" + DataPath("cmu-amc/asf/07-walk.asf") + "'");
   EXPECT_EQ(given.ExitCode, 0) << given.Err;
   EXPECT_NE(given.Out.find("ASF/AMC, 31 joints"), std::string::npos);
 }

@@ -13,11 +13,6 @@ namespace mocap
 namespace test
 {
 
-std::string Data(const std::string& relative)
-{
-  return std::string(MOCAP_DATA_DIR) + "/" + relative;
-}
-
 RunResult RunMocap(const std::string& arguments)
 {
   const std::string errPath = "/tmp/mocap-apps-test-" + std::to_string(::getpid()) + ".err";

@@ -17,7 +17,6 @@ struct RunResult
 
 /// Runs the built `mocap` with a shell-quoted argument string; captures stdout and stderr.
 RunResult RunMocap(const std::string& arguments);
-std::string Data(const std::string& relative);
 }
 }
 

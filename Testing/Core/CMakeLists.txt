@@ -1,4 +1,9 @@
 # GoogleTest suites for the VTK-independent core, reading ../shared/data in place.
+add_library(MocapTestSupport STATIC TestData.cxx)
+target_link_libraries(MocapTestSupport PUBLIC Mocap::Core GTest::gtest)
+target_include_directories(MocapTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(MocapTestSupport PRIVATE MOCAP_DATA_DIR="${MOCAP_DATA_DIR}")
+
 add_executable(MocapCoreTests
   AsfAmcReaderTest.cxx
   BvhReaderTest.cxx
@@ -9,9 +14,8 @@ add_executable(MocapCoreTests
   RolesTest.cxx
   SkeletonFinderTest.cxx
   TextCursorTest.cxx
-  TestData.cxx
   )
-target_link_libraries(MocapCoreTests PRIVATE Mocap::Core GTest::gtest_main)
+target_link_libraries(MocapCoreTests PRIVATE MocapTestSupport GTest::gtest_main)
 target_compile_definitions(MocapCoreTests PRIVATE MOCAP_DATA_DIR="${MOCAP_DATA_DIR}")
 include(GoogleTest)
 gtest_discover_tests(MocapCoreTests DISCOVERY_TIMEOUT 60)

@@ -30,14 +30,16 @@ Motion Load(const std::string& relative, const std::string& skeletonRelative)
   return motion;
 }
 
-std::map<std::pair<int, std::string>, Eigen::Vector3d> ReadFkref(const std::string& csvName)
+PositionRows ParsePositionCsv(std::istream& in, std::string* header)
 {
-  std::ifstream file(DataPath("fkref/" + csvName));
-  EXPECT_TRUE(file) << "cannot open fkref/" << csvName;
-  std::map<std::pair<int, std::string>, Eigen::Vector3d> rows;
+  PositionRows rows;
   std::string line;
-  std::getline(file, line); // header
-  while (std::getline(file, line))
+  std::getline(in, line);
+  if (header)
+  {
+    *header = line;
+  }
+  while (std::getline(in, line))
   {
     std::stringstream stream(line);
     std::string fileColumn, frame, joint, x, y, z;
@@ -50,6 +52,13 @@ std::map<std::pair<int, std::string>, Eigen::Vector3d> ReadFkref(const std::stri
     rows[{ std::stoi(frame), joint }] = Eigen::Vector3d(std::stod(x), std::stod(y), std::stod(z));
   }
   return rows;
+}
+
+PositionRows ReadFkref(const std::string& csvName)
+{
+  std::ifstream file(DataPath("fkref/" + csvName));
+  EXPECT_TRUE(file) << "cannot open fkref/" << csvName;
+  return ParsePositionCsv(file);
 }
 
 std::vector<std::map<std::string, std::string>> ReadLabels()

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include <iosfwd>
 #include <map>
 #include <string>
 #include <utility>
@@ -22,8 +23,12 @@ std::string DataPath(const std::string& relative);
 /// Loads a motion through LoadMotion (optionally with an explicit ASF); fails the test on error.
 Motion Load(const std::string& relative, const std::string& skeletonRelative = "");
 
-/// Reference positions of an fkref CSV keyed by (frame as written, joint name).
-std::map<std::pair<int, std::string>, Eigen::Vector3d> ReadFkref(const std::string& csvName);
+/// Positions of a `file,frame,joint,x,y,z` CSV keyed by (frame as written, joint name).
+using PositionRows = std::map<std::pair<int, std::string>, Eigen::Vector3d>;
+PositionRows ParsePositionCsv(std::istream& in, std::string* header = nullptr);
+
+/// Reference positions of an fkref CSV.
+PositionRows ReadFkref(const std::string& csvName);
 
 /// Rows of labels.tsv as column name -> value maps.
 std::vector<std::map<std::string, std::string>> ReadLabels();
