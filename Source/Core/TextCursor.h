@@ -31,6 +31,8 @@ public:
   /// 1-based line of the cursor.
   std::size_t Line() const { return this->CurrentLine; }
   std::string_view Path() const { return this->FilePath; }
+  /// Byte offset of the cursor in the text.
+  std::size_t Offset() const { return this->Position; }
 
   /// Skips blanks on the current line; true when nothing but blanks remains on it.
   bool AtLineEnd();

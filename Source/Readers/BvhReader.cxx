@@ -5,6 +5,7 @@
 #include "Core/ForwardKinematics.h"
 #include "Core/TextCursor.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <optional>
@@ -34,6 +35,7 @@ public:
   BvhParser(std::string_view text, std::string_view path, Diagnostics& diagnostics)
     : Cursor(text, path, diagnostics)
     , Path(path)
+    , TextSize(text.size())
   {
   }
 
@@ -51,7 +53,8 @@ private:
     this->Cursor.SkipWhitespace();
     return this->Cursor.Keyword(keyword);
   }
-  bool ParseJoint(Skeleton& skeleton, std::string name, int parent, bool endSite);
+  bool ParseJoint(Skeleton& skeleton, std::string name, int parent, bool endSite, int depth = 0);
+  std::size_t RemainingBytes() const { return this->TextSize - this->Cursor.Offset(); }
   bool ParseMotion(Motion& motion, double frameRate);
   // A row value the fast path could not take: unusual blanks, or an error to report.
   bool SlowNumber(double& value, int valuesPerFrame, int row, int column)
@@ -69,6 +72,7 @@ private:
 
   TextCursor Cursor;
   std::string_view Path;
+  std::size_t TextSize;
 };
 
 bool BvhParser::Parse(Motion& motion, double frameRate)
@@ -103,8 +107,17 @@ bool BvhParser::Parse(Motion& motion, double frameRate)
   return this->ParseMotion(motion, frameRate);
 }
 
-bool BvhParser::ParseJoint(Skeleton& skeleton, std::string name, int parent, bool endSite)
+bool BvhParser::ParseJoint(
+  Skeleton& skeleton, std::string name, int parent, bool endSite, int depth)
 {
+  // Real skeletons nest a few dozen levels; a limit keeps corrupt files off the call stack.
+  constexpr int maximumDepth = 1000;
+  if (depth > maximumDepth)
+  {
+    this->Cursor.Fail("joints nested at most " + std::to_string(maximumDepth) + " deep",
+      "deeper nesting at joint " + Quote(name));
+    return false;
+  }
   if (!this->Expect("{"))
   {
     return false;
@@ -187,7 +200,7 @@ bool BvhParser::ParseJoint(Skeleton& skeleton, std::string name, int parent, boo
         this->Cursor.Fail("a joint name after JOINT", "end of line");
         return false;
       }
-      if (!this->ParseJoint(skeleton, std::string(childName), index, false))
+      if (!this->ParseJoint(skeleton, std::string(childName), index, false, depth + 1))
       {
         return false;
       }
@@ -203,7 +216,7 @@ bool BvhParser::ParseJoint(Skeleton& skeleton, std::string name, int parent, boo
       {
         nubName += std::to_string(endSites);
       }
-      if (!this->ParseJoint(skeleton, nubName, index, true))
+      if (!this->ParseJoint(skeleton, nubName, index, true, depth + 1))
       {
         return false;
       }
@@ -227,8 +240,13 @@ bool BvhParser::ParseMotion(Motion& motion, double frameRate)
   }
   const std::size_t framesLine = cursor.Line();
   long declaredFrames = 0;
-  if (!cursor.Integer(declaredFrames, "the frame count after 'Frames:'") || declaredFrames < 0)
+  if (!cursor.Integer(declaredFrames, "the frame count after 'Frames:'"))
   {
+    return false;
+  }
+  if (declaredFrames < 0)
+  {
+    cursor.Fail("a frame count of 0 or more", Quote(std::to_string(declaredFrames)));
     return false;
   }
   cursor.SkipWhitespace();
@@ -250,7 +268,11 @@ bool BvhParser::ParseMotion(Motion& motion, double frameRate)
   cursor.NextLine();
 
   const int valuesPerFrame = motion.Skel.ChannelCount();
-  motion.ChannelValues.reserve(static_cast<std::size_t>(declaredFrames) * valuesPerFrame);
+  // Reserve for the declared rows, but never more than the text can hold (two bytes a value), so
+  // a corrupt count cannot ask for terabytes.
+  const std::size_t plausibleValues = this->RemainingBytes() / 2 + 1;
+  motion.ChannelValues.reserve(
+    std::min(static_cast<std::size_t>(declaredFrames) * valuesPerFrame, plausibleValues));
   const std::size_t firstRowLine = cursor.Line();
   constexpr double degrees = M_PI / 180.0;
   std::vector<double> scale;

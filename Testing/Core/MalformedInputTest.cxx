@@ -217,3 +217,29 @@ TEST(MalformedInputTest, AmcWithoutFrames)
     AmcError(":FULLY-SPECIFIED\n:DEGREES\n"), "bad.amc:3: expected at least one frame, found none");
 }
 }
+
+namespace mocap
+{
+TEST(MalformedInputTest, BvhCorruptFrameCountsNeitherCrashNorAllocate)
+{
+  Motion motion;
+  Diagnostics diagnostics;
+  std::string huge = GoodBvh;
+  huge.replace(huge.find("Frames: 2"), 9, "Frames: 900000000000000");
+  ASSERT_TRUE(ParseBvhString(huge, "huge.bvh", motion, diagnostics)) << diagnostics.Report();
+  EXPECT_EQ(motion.FrameCount, 2);
+  EXPECT_EQ(diagnostics.Entries().size(), 1u) << "one row-count warning";
+  EXPECT_EQ(BvhError(Replace(GoodBvh, "Frames: 2", "Frames: -2")),
+    "bad.bvh:17: expected a frame count of 0 or more, found '-2'");
+}
+
+TEST(MalformedInputTest, BvhAbsurdNestingIsAnErrorNotAStackOverflow)
+{
+  std::string text = "HIERARCHY\nROOT j\n";
+  for (int i = 0; i < 5000; ++i)
+  {
+    text += "{\nOFFSET 0 0 0\nJOINT j\n";
+  }
+  EXPECT_NE(BvhError(text).find("expected joints nested at most 1000 deep"), std::string::npos);
+}
+}
