@@ -48,7 +48,7 @@ int Run(Command& command, const std::vector<std::string>& arguments, bool& debug
   po::positional_options_description positional;
   command.AddOptions(options, positional);
   options.add_options()("help,h", "print this help")(
-    "debug", po::bool_switch(&debug), "let errors escape uncaught (for a debugger)");
+    "debug", po::bool_switch(&debug), "let errors escape uncaught (for a debugger) [Default: off]");
   po::variables_map variables;
   try
   {

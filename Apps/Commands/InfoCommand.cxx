@@ -141,8 +141,8 @@ void InfoCommand::AddOptions(
   po::options_description& options, po::positional_options_description& positional)
 {
   options.add_options()("path", po::value(&this->Paths)->multitoken(),
-    "motion files or folders [Default: the default corpus]")(
-    "json", po::bool_switch(&this->Json), "print a JSON object per file, in a JSON array");
+    "motion files or folders [Default: the default corpus]")("json", po::bool_switch(&this->Json),
+    "print a JSON object per file, in a JSON array [Default: off, text]");
   this->Input.AddOptions(options);
   positional.add("path", -1);
 }
