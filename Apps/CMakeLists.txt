@@ -1,12 +1,15 @@
 # The command layer as a library, so tests can call commands' helpers directly.
 add_library(MocapApps STATIC
   Common/Command.cxx
+  Common/FeatureOptions.cxx
   Common/Json.cxx
   Common/MotionInput.cxx
   Common/OutputFile.cxx
   Commands/BenchCommand.cxx
   Commands/ExportCommand.cxx
+  Commands/FeaturesCommand.cxx
   Commands/InfoCommand.cxx
+  Commands/SegmentCommand.cxx
   )
 set_target_properties(MocapApps PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(MocapApps PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -2,7 +2,9 @@
 // The `mocap` command line: dispatches to one Command per subcommand and holds the one catch.
 #include "Commands/BenchCommand.h"
 #include "Commands/ExportCommand.h"
+#include "Commands/FeaturesCommand.h"
 #include "Commands/InfoCommand.h"
+#include "Commands/SegmentCommand.h"
 
 #include <iostream>
 #include <memory>
@@ -22,6 +24,8 @@ std::vector<std::unique_ptr<Command>> MakeCommands()
   std::vector<std::unique_ptr<Command>> commands;
   commands.push_back(std::make_unique<mocap::apps::InfoCommand>());
   commands.push_back(std::make_unique<mocap::apps::ExportCommand>());
+  commands.push_back(std::make_unique<mocap::apps::FeaturesCommand>());
+  commands.push_back(std::make_unique<mocap::apps::SegmentCommand>());
   commands.push_back(std::make_unique<mocap::apps::BenchCommand>());
   return commands;
 }

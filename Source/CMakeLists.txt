@@ -7,10 +7,15 @@ add_library(MocapCore
   Core/Roles.cxx
   Core/Skeleton.cxx
   Core/TextCursor.cxx
+  Features/BodyMeasures.cxx
+  Features/FeatureTable.cxx
+  Features/Primitives.cxx
+  Features/RelationalFeatures.cxx
   Readers/AmcReader.cxx
   Readers/AsfReader.cxx
   Readers/BvhReader.cxx
   Readers/MotionLoader.cxx
+  Segmentation/AdaptiveSegmenter.cxx
   )
 add_library(Mocap::Core ALIAS MocapCore)
 target_include_directories(MocapCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

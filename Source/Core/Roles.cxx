@@ -23,11 +23,13 @@ const std::vector<RoleConvention> Conventions = {
     { "root", "lhipjoint", "lfemur", "ltibia", "ltoes", "rhipjoint", "rfemur", "rtibia", "rtoes",
       "lowerback", "upperback", "thorax", "upperneck", "head", "thorax", "lclavicle", "lhumerus",
       "lwrist", "lfingers", "thorax", "rclavicle", "rhumerus", "rwrist", "rfingers" } },
-  // cgspeed has no thorax and no wrist bones: neck is the Neck joint at the end of upperback,
-  // the wrist is the end of the radius (LeftHand), the fingers are the index finger's end site.
+  // cgspeed has no thorax and no wrist bones: its Neck joint sits at the end of upperback (where
+  // Spine1, the ASF chest, is too), the wrist is the end of the radius (LeftHand), the fingers are
+  // the index finger's end site. With chest = Spine1 the chest->neck axis would vanish, so chest
+  // is Spine (end of lowerback, = belly), and chest->neck spans upperback, about the ASF thorax.
   { "cmu-bvh",
     { "Hips", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase_Nub", "RightUpLeg", "RightLeg",
-      "RightFoot", "RightToeBase_Nub", "Spine", "Spine1", "Neck", "Head", "Head_Nub",
+      "RightFoot", "RightToeBase_Nub", "Spine", "Spine", "Neck", "Head", "Head_Nub",
       "LeftShoulder", "LeftArm", "LeftForeArm", "LeftHand", "LeftHandIndex1_Nub|LFingers_Nub", "RightShoulder",
       "RightArm", "RightForeArm", "RightHand", "RightHandIndex1_Nub|RFingers_Nub" } },
   // Bandai's end sites have zero offsets, so headtop, toes and fingers coincide with their joints.

@@ -84,6 +84,8 @@ struct Skeleton
   /// ASF `:units`: kept for reference; positions stay in raw file units (length is not applied).
   double LengthUnit = 1.0;
   double MassUnit = 1.0;
+  /// True for skeletons read from ASF (Acclaim lengths are inches times LengthUnit).
+  bool IsAcclaim = false;
 
   int JointCount() const { return static_cast<int>(this->Joints.size()); }
   /// Index of the joint named `name`, or -1.

@@ -571,6 +571,7 @@ bool ParseAsfString(
   std::string_view text, std::string_view path, Skeleton& skeleton, Diagnostics& diagnostics)
 {
   skeleton = Skeleton();
+  skeleton.IsAcclaim = true;
   AsfParser parser(text, path, diagnostics);
   return parser.Parse(skeleton);
 }

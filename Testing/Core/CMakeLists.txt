@@ -5,6 +5,10 @@ target_include_directories(MocapTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
 target_compile_definitions(MocapTestSupport PRIVATE MOCAP_DATA_DIR="${MOCAP_DATA_DIR}")
 
 add_executable(MocapCoreTests
+  AdaptiveSegmenterTest.cxx
+  FeaturePrimitivesTest.cxx
+  FeatureTableTest.cxx
+  RelationalFeaturesTest.cxx
   AsfAmcReaderTest.cxx
   BvhReaderTest.cxx
   CorpusTest.cxx

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file FeaturesCommand.h
+ * @brief `mocap features`: the boolean relational features of every frame, as CSV.
+ */
+#ifndef mocap_apps_FeaturesCommand_h
+#define mocap_apps_FeaturesCommand_h
+
+#include "Common/Command.h"
+#include "Common/FeatureOptions.h"
+#include "Common/MotionInput.h"
+
+namespace mocap
+{
+struct FeatureMatrix;
+struct Motion;
+
+namespace apps
+{
+
+class FeaturesCommand : public Command
+{
+public:
+  std::string Name() const override { return "features"; }
+  std::string Summary() const override;
+  std::string Usage() const override;
+  void AddOptions(
+    po::options_description& options, po::positional_options_description& positional) override;
+  void Validate(const po::variables_map& variables) override;
+  int Execute(std::ostream& out, std::ostream& err) override;
+
+private:
+  std::string Path;
+  std::string CsvPath;
+  bool List = false;
+  bool Values = false;
+  FeatureOptions Selection;
+  MotionInput Input;
+};
+
+/// Loads one motion and evaluates the selected features; throws CommandError on failure.
+void LoadAndComputeFeatures(const MotionInput& input, const std::string& path,
+  const FeatureSelection& selection, Motion& motion, FeatureMatrix& matrix, std::ostream& err);
+
+} // namespace apps
+} // namespace mocap
+
+#endif

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file SegmentCommand.h
+ * @brief `mocap segment`: the adaptive segmentation of a motion (maximal runs of equal codes).
+ */
+#ifndef mocap_apps_SegmentCommand_h
+#define mocap_apps_SegmentCommand_h
+
+#include "Common/Command.h"
+#include "Common/FeatureOptions.h"
+#include "Common/MotionInput.h"
+
+namespace mocap
+{
+namespace apps
+{
+
+class SegmentCommand : public Command
+{
+public:
+  std::string Name() const override { return "segment"; }
+  std::string Summary() const override;
+  std::string Usage() const override;
+  void AddOptions(
+    po::options_description& options, po::positional_options_description& positional) override;
+  void Validate(const po::variables_map& variables) override;
+  int Execute(std::ostream& out, std::ostream& err) override;
+
+private:
+  std::string Path;
+  std::string CsvPath;
+  FeatureOptions Selection;
+  MotionInput Input;
+};
+
+} // namespace apps
+} // namespace mocap
+
+#endif

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file FeatureOptions.h
+ * @brief The feature-selection options shared by commands: --set, --group, --features, --quirks.
+ */
+#ifndef mocap_apps_FeatureOptions_h
+#define mocap_apps_FeatureOptions_h
+
+#include "Common/Command.h"
+#include "Features/FeatureTable.h"
+
+#include <string>
+
+namespace mocap
+{
+namespace apps
+{
+
+struct FeatureOptions
+{
+  std::string Set = "A";
+  std::string Group;
+  std::string Features;
+  std::string Quirks = "body-relative";
+
+  void AddOptions(po::options_description& options);
+  /// Checks the combination; throws UsageError.
+  void Validate() const;
+  /// The selection the options name: --features, else --group, else the whole --set.
+  FeatureSelection Resolve() const;
+};
+
+/// Prints the feature catalog (identifier, group, type, meaning, thresholds) as a table.
+void PrintFeatureCatalog(std::ostream& out);
+
+} // namespace apps
+} // namespace mocap
+
+#endif

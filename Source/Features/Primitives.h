@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file Primitives.h
+ * @brief Temporal primitives of the relational features: the toolbox's velocity estimator
+ * (features.md §2.1) and the hysteresis state machine (§2.2).
+ */
+#ifndef mocap_Primitives_h
+#define mocap_Primitives_h
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace mocap
+{
+
+/// Window length in frames for a smoothing window of `windowMs` at `frameRate`:
+/// max(1, ceil(windowMs * frameRate / 1000)). A window of 0 ms is a plain forward difference.
+int VelocityWindowFrames(double windowMs, double frameRate);
+
+/// Smoothed velocity per second of a trajectory, exactly as the toolbox estimates it: forward
+/// differences (the last duplicated), averaged over w = VelocityWindowFrames samples aligned
+/// t+1-h .. t+w-h with h = ceil(w/2), borders reflected including the edge sample, times the
+/// frame rate. Trajectories of fewer than two frames have zero velocity.
+std::vector<Eigen::Vector3d> SmoothedVelocity(
+  const std::vector<Eigen::Vector3d>& trajectory, double frameRate, double windowMs);
+
+/// Hysteresis over a strict track (switch on) and a lenient track (stay on): state 0 initially;
+/// on where strict holds, off where lenient fails, otherwise unchanged.
+void ApplyHysteresis(const std::vector<std::uint8_t>& strict,
+  const std::vector<std::uint8_t>& lenient, std::vector<std::uint8_t>& out);
+
+} // namespace mocap
+
+#endif

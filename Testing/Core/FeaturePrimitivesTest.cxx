@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The temporal primitives on synthetic signals with known answers: the velocity estimator's
+// window and alignment (features.md §2.1) and the hysteresis machine (§2.2), at 30 and 120 fps.
+#include "Features/Primitives.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace mocap
+{
+namespace
+{
+std::vector<Eigen::Vector3d> Sampled(int frames, double rate, double (*x)(double))
+{
+  std::vector<Eigen::Vector3d> trajectory;
+  for (int t = 0; t < frames; ++t)
+  {
+    trajectory.emplace_back(x(t / rate), 0, 0);
+  }
+  return trajectory;
+}
+}
+
+TEST(FeaturePrimitivesTest, WindowLengthsAreMillisecondsAtTheFrameRate)
+{
+  EXPECT_EQ(VelocityWindowFrames(100, 120), 12);
+  EXPECT_EQ(VelocityWindowFrames(250, 120), 30);
+  EXPECT_EQ(VelocityWindowFrames(100, 30), 3);
+  EXPECT_EQ(VelocityWindowFrames(250, 30), 8);
+  EXPECT_EQ(VelocityWindowFrames(0, 120), 1);
+}
+
+TEST(FeaturePrimitivesTest, VelocityIsANearCentralDifferenceAwayFromBorders)
+{
+  // At 120 Hz and 100 ms: (x(t+7) - x(t-5)) / 12 * fs, per the spec's worked alignment.
+  const auto trajectory = Sampled(200, 120, [](double s) { return s * s * s; });
+  const auto velocity = SmoothedVelocity(trajectory, 120, 100);
+  for (int t = 5; t + 7 < 200; ++t)
+  {
+    const double expected = (trajectory[t + 7].x() - trajectory[t - 5].x()) / 12.0 * 120.0;
+    ASSERT_NEAR(velocity[t].x(), expected, 1e-9) << t;
+  }
+}
+
+TEST(FeaturePrimitivesTest, BordersReflectIncludingTheEdgeSample)
+{
+  // x = 0, 1, 3, 6, 10 (differences 1, 2, 3, 4, last duplicated: 4). Window 3 frames at 30 Hz
+  // (100 ms): h = 2, frame t averages differences t-1 .. t+1, index -1 reflecting to 0.
+  std::vector<Eigen::Vector3d> x;
+  for (double v : { 0.0, 1.0, 3.0, 6.0, 10.0 })
+  {
+    x.emplace_back(v, 0, 0);
+  }
+  const auto velocity = SmoothedVelocity(x, 30, 100);
+  const double expected[] = { (1 + 1 + 2) / 3.0, (1 + 2 + 3) / 3.0, (2 + 3 + 4) / 3.0,
+    (3 + 4 + 4) / 3.0, (4 + 4 + 4) / 3.0 };
+  for (int t = 0; t < 5; ++t)
+  {
+    EXPECT_NEAR(velocity[t].x(), expected[t] * 30, 1e-12) << t;
+  }
+}
+
+TEST(FeaturePrimitivesTest, SameSwitchTimesAt30And120Fps)
+{
+  // A sinusoid of speed: x(s) = sin(2 pi s) m, so |v| = 2 pi |cos(2 pi s)|. A "fast" feature on
+  // above 4 and off at or below 3 per second switches at the same times at both rates, within
+  // a frame of the coarser rate, because the window is in milliseconds.
+  std::vector<double> onTimes[2];
+  const double rates[] = { 30.0, 120.0 };
+  for (int r = 0; r < 2; ++r)
+  {
+    const double rate = rates[r];
+    const int frames = static_cast<int>(2 * rate);
+    const auto x = Sampled(frames, rate, [](double s) { return std::sin(2 * M_PI * s); });
+    const auto v = SmoothedVelocity(x, rate, 100);
+    std::vector<std::uint8_t> strict(frames), lenient(frames), out;
+    for (int t = 0; t < frames; ++t)
+    {
+      strict[t] = std::abs(v[t].x()) > 4.0;
+      lenient[t] = !(std::abs(v[t].x()) <= 3.0);
+    }
+    ApplyHysteresis(strict, lenient, out);
+    for (int t = 1; t < frames; ++t)
+    {
+      if (out[t] != out[t - 1])
+      {
+        onTimes[r].push_back(t / rate);
+      }
+    }
+  }
+  ASSERT_EQ(onTimes[0].size(), onTimes[1].size());
+  ASSERT_GE(onTimes[0].size(), 6u);
+  for (std::size_t i = 0; i < onTimes[0].size(); ++i)
+  {
+    EXPECT_NEAR(onTimes[0][i], onTimes[1][i], 1.0 / 30.0 + 1e-9) << i;
+  }
+}
+
+TEST(FeaturePrimitivesTest, HysteresisOnARampUpAndDown)
+{
+  // A ramp 0..10..0 over 21 frames; on when >= 7 (strict), stays on while >= 4 (lenient).
+  std::vector<std::uint8_t> strict, lenient, out;
+  for (int t = 0; t <= 20; ++t)
+  {
+    const int value = t <= 10 ? t : 20 - t;
+    strict.push_back(value >= 7);
+    lenient.push_back(value >= 4);
+  }
+  ApplyHysteresis(strict, lenient, out);
+  for (int t = 0; t <= 20; ++t)
+  {
+    // Switches on at frame 7 on the way up, off at frame 17 (value 3) on the way down.
+    EXPECT_EQ(out[t], t >= 7 && t <= 16) << t;
+  }
+  // A strict rise on the first frame counts; the initial state is off.
+  ApplyHysteresis({ 1, 0, 0 }, { 1, 1, 0 }, out);
+  EXPECT_EQ(out, (std::vector<std::uint8_t>{ 1, 1, 0 }));
+  ApplyHysteresis({ 0, 0 }, { 1, 1 }, out);
+  EXPECT_EQ(out, (std::vector<std::uint8_t>{ 0, 0 }));
+}
+}

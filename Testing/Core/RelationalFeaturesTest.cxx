@@ -1,0 +1,391 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Relational features on labelled real recordings of ../shared/data: invariance, the neutral
+// standing pose, and what squats, kicks, hops, walks and arm motions switch on.
+#include "TestData.h"
+
+#include "Features/Primitives.h"
+#include "Features/RelationalFeatures.h"
+#include "Readers/MotionLoader.h"
+#include "Segmentation/AdaptiveSegmenter.h"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+
+namespace mocap
+{
+namespace
+{
+FeatureMatrix Features(const Motion& motion, const std::string& selectionText,
+  QuirkVariant variant = QuirkVariant::BodyRelative)
+{
+  FeatureSelection selection;
+  Diagnostics diagnostics;
+  EXPECT_TRUE(ParseFeatureSelection(selectionText, 'A', selection, diagnostics))
+    << diagnostics.Report();
+  selection.Variant = variant;
+  FeatureMatrix matrix;
+  EXPECT_TRUE(ComputeFeatures(motion, selection, matrix, diagnostics)) << diagnostics.Report();
+  return matrix;
+}
+
+std::vector<std::string> ClassFiles(const std::string& motionClass)
+{
+  std::vector<std::string> files;
+  for (const auto& entry :
+    std::filesystem::directory_iterator(test::DataPath("hdm05/" + motionClass)))
+  {
+    files.push_back("hdm05/" + motionClass + "/" + entry.path().filename().string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+int CountOn(const std::vector<std::uint8_t>& column)
+{
+  int count = 0;
+  for (std::uint8_t value : column)
+  {
+    count += value;
+  }
+  return count;
+}
+
+// Runs of 1s as (first, last) frame pairs.
+std::vector<std::pair<int, int>> OnRuns(const std::vector<std::uint8_t>& column)
+{
+  std::vector<std::pair<int, int>> runs;
+  for (int t = 0; t < static_cast<int>(column.size()); ++t)
+  {
+    if (column[t] && (t == 0 || !column[t - 1]))
+    {
+      runs.emplace_back(t, t);
+    }
+    if (column[t])
+    {
+      runs.back().second = t;
+    }
+  }
+  return runs;
+}
+
+// Applies p -> scale * R p + shift to every joint position.
+Motion Transformed(Motion motion, double yawDegrees, double scale, const Eigen::Vector3d& shift)
+{
+  const Eigen::Matrix3d rotation =
+    Eigen::AngleAxisd(yawDegrees * M_PI / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  for (std::size_t i = 0; i < motion.Positions.size(); i += 3)
+  {
+    Eigen::Map<Eigen::Vector3d> p(motion.Positions.data() + i);
+    p = scale * (rotation * p) + shift;
+  }
+  return motion;
+}
+}
+
+TEST(RelationalFeaturesTest, InvariantUnderYawTranslationAndUniformScale)
+{
+  const char* motions[] = { "hdm05/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc",
+    "hdm05/throwBasketball/HDM_dg_throwBasketball_007_120.amc", "cmu-bvh/07/07_03.bvh",
+    "bandai-ds1/data/dataset-1_dash_normal_001.bvh" };
+  for (const char* path : motions)
+  {
+    SCOPED_TRACE(path);
+    const Motion motion = test::Load(path);
+    const Motion moved = Transformed(motion, 137.0, 2.5, Eigen::Vector3d(120.0, -7.0, 33.0));
+    for (const char* set : { "A", "B" })
+    {
+      const FeatureMatrix original = Features(motion, set);
+      const FeatureMatrix transformed = Features(moved, set);
+      int differences = 0;
+      for (std::size_t i = 0; i < original.Bits.size(); ++i)
+      {
+        differences += original.Bits[i] != transformed.Bits[i] ? 1 : 0;
+      }
+      EXPECT_EQ(differences, 0) << set;
+      // The matrix is not trivially constant: the motion switches features on and off.
+      EXPECT_GT(SegmentCodes(original.Codes).size(), 10u) << set;
+    }
+  }
+}
+
+// Frames of a neutral upright stance, chosen from the data by what neutral means: every canonical
+// joint still (below 0.3 humerus lengths per second, about 8 cm/s), the spine within 10 degrees
+// of vertical, knees above 150 and elbows above 135 degrees, hands below the hips and at most
+// `armOutward` shoulder widths outside the shoulders, ankles side by side under the hips (less
+// than a quarter humerus apart front to back).
+std::vector<int> NeutralFrames(const Motion& motion, double armOutward)
+{
+  const auto p = [&](int t, Role role) { return Eigen::Vector3d(motion.Position(t, role)); };
+  const double humerus = (p(0, Role::RShoulder) - p(0, Role::RElbow)).norm();
+  std::vector<std::vector<Eigen::Vector3d>> velocity(RoleCount);
+  for (int role = 0; role < RoleCount; ++role)
+  {
+    std::vector<Eigen::Vector3d> trajectory;
+    for (int t = 0; t < motion.FrameCount; ++t)
+    {
+      trajectory.push_back(p(t, static_cast<Role>(role)));
+    }
+    velocity[role] = SmoothedVelocity(trajectory, motion.FrameRate, 100);
+  }
+  const auto angle = [&](int t, Role a, Role vertex, Role b)
+  {
+    const Eigen::Vector3d u = (p(t, a) - p(t, vertex)).normalized();
+    const Eigen::Vector3d v = (p(t, b) - p(t, vertex)).normalized();
+    return std::acos(std::clamp(u.dot(v), -1.0, 1.0)) * 180 / M_PI;
+  };
+  std::vector<int> frames;
+  for (int t = 0; t < motion.FrameCount; ++t)
+  {
+    bool still = true;
+    for (int role = 0; role < RoleCount; ++role)
+    {
+      still = still && velocity[role][t].norm() < 0.3 * humerus;
+    }
+    const bool upright =
+      (p(t, Role::Neck) - p(t, Role::Root)).normalized().y() > std::cos(M_PI / 18);
+    const bool straight = angle(t, Role::RHip, Role::RKnee, Role::RAnkle) > 150 &&
+      angle(t, Role::LHip, Role::LKnee, Role::LAnkle) > 150 &&
+      angle(t, Role::RShoulder, Role::RElbow, Role::RWrist) > 135 &&
+      angle(t, Role::LShoulder, Role::LElbow, Role::LWrist) > 135;
+    const Eigen::Vector3d shoulders = p(t, Role::RShoulder) - p(t, Role::LShoulder);
+    const double width = shoulders.norm();
+    const bool armsDown = p(t, Role::RWrist).y() < p(t, Role::RHip).y() &&
+      p(t, Role::LWrist).y() < p(t, Role::LHip).y() &&
+      shoulders.dot(p(t, Role::RWrist) - p(t, Role::RShoulder)) / width < armOutward * width &&
+      -shoulders.dot(p(t, Role::LWrist) - p(t, Role::LShoulder)) / width < armOutward * width;
+    const Eigen::Vector3d hips = p(t, Role::RHip) - p(t, Role::LHip);
+    const Eigen::Vector3d forward = Eigen::Vector3d::UnitY().cross(hips).normalized();
+    const Eigen::Vector3d feet = p(t, Role::RAnkle) - p(t, Role::LAnkle);
+    const double apart = feet.dot(hips.normalized()) / hips.norm();
+    const bool feetUnderHips =
+      std::abs(feet.dot(forward)) < 0.25 * humerus && apart > 0.3 && apart < 2.0;
+    if (still && upright && straight && armsDown && feetUnderHips)
+    {
+      frames.push_back(t);
+    }
+  }
+  return frames;
+}
+
+// features.md §1.2: in a neutral upright standing pose every set B feature, and every set A
+// feature but A27, A30 and A31, must be 0. The HDM05 cut clips never stand still; CMU subject 02's
+// takes end in a neutral stance, and so do Bandai clips (bow, bye, guide, ...). Bandai's rig has
+// narrow shoulders (sw = 20.5 cm between UpperArm joints) and its actors' arms hang in an A-pose
+// 0.4-0.6 sw outside them, so there the arm criterion is 0.7 sw and the three shoulder-width
+// features (A16, A17, B9), which fire at 0.5 sw and 2.5 sw by definition, are not asserted.
+TEST(RelationalFeaturesTest, NeutralStandingFramesSwitchNothingOn)
+{
+  struct Corpus
+  {
+    std::string Folder;
+    double ArmOutward;
+    std::set<std::string> Exempt;
+    int MinimumFrames;
+  };
+  const std::set<std::string> always = { "A.rootMoving", "A.handRightHipsTouch",
+    "A.handLeftHipsTouch" };
+  const Corpus corpora[] = { { "cmu-bvh", 0.3, {}, 25 },
+    { "bandai-ds1", 0.7,
+      { "A.handRightSideways", "A.handLeftSideways", "B.handsApartRelShoulders" }, 30 } };
+  for (const Corpus& corpus : corpora)
+  {
+    int neutralFrames = 0;
+    std::set<std::string> clips;
+    Diagnostics diagnostics;
+    for (const MotionFileEntry& entry :
+      CollectMotionFiles({ test::DataPath(corpus.Folder) }, diagnostics))
+    {
+      LoadOptions options;
+      options.Path = entry.Path;
+      Motion motion;
+      ASSERT_TRUE(LoadMotion(options, motion, diagnostics));
+      const std::vector<int> frames = NeutralFrames(motion, corpus.ArmOutward);
+      if (frames.empty())
+      {
+        continue;
+      }
+      clips.insert(entry.Path);
+      neutralFrames += static_cast<int>(frames.size());
+      for (const char* set : { "A", "B" })
+      {
+        const FeatureMatrix matrix = Features(motion, set);
+        for (int t : frames)
+        {
+          for (int i = 0; i < matrix.FeatureCount(); ++i)
+          {
+            const bool exempt = always.count(matrix.Ids[i]) || corpus.Exempt.count(matrix.Ids[i]);
+            EXPECT_TRUE(exempt || matrix.Bit(t, i) == 0)
+              << entry.Path << " frame " << t << " " << matrix.Ids[i];
+          }
+        }
+      }
+    }
+    EXPECT_GE(neutralFrames, corpus.MinimumFrames) << corpus.Folder;
+    EXPECT_GE(clips.size(), 2u) << corpus.Folder;
+  }
+}
+}
+
+namespace mocap
+{
+// Squatting: both knees bend over one contiguous middle stretch and are straight at both ends.
+TEST(RelationalFeaturesSemanticsTest, SquatsBendBothKneesOnceInTheMiddle)
+{
+  for (const std::string& path : ClassFiles("squat1Reps"))
+  {
+    SCOPED_TRACE(path);
+    const FeatureMatrix m = Features(test::Load(path), "A.kneeRightAngle,A.kneeLeftAngle");
+    for (int knee = 0; knee < 2; ++knee)
+    {
+      const auto runs = OnRuns(m.Column(knee));
+      ASSERT_EQ(runs.size(), 1u) << m.Ids[knee];
+      EXPECT_GT(runs[0].first, 0);
+      EXPECT_LT(runs[0].second, m.FrameCount - 1);
+      EXPECT_GT(runs[0].second - runs[0].first, m.FrameCount / 4) << "a long stretch";
+    }
+    // Set B's knee features (same thresholds) agree frame by frame.
+    const FeatureMatrix b = Features(test::Load(path), "B.kneeRightBent,B.kneeLeftBent");
+    EXPECT_EQ(b.Bits, m.Bits);
+  }
+}
+
+// A left front kick raises the left foot and moves it fast, while the right foot stays on the
+// ground. The actors step into and out of the kick, so the right foot is sometimes fast, and a
+// few pivot on it during the kick; over all clips it is fast in under 5 % of the left-up frames.
+TEST(RelationalFeaturesSemanticsTest, LeftKicksRaiseAndSpeedTheLeftFootOnly)
+{
+  int leftUp = 0, rightFastWhileLeftUp = 0;
+  for (const std::string& path : ClassFiles("kickLFront1Reps"))
+  {
+    SCOPED_TRACE(path);
+    const FeatureMatrix m = Features(test::Load(path),
+      "A.footLeftLift,A.footRightLift,A.footLeftHighVel,A.footRightHighVel,"
+      "B.footLeftRaisedRelYBodyMin,B.footRightRaisedRelYBodyMin");
+    EXPECT_GT(CountOn(m.Column(0)), 30) << "left foot lifted";
+    EXPECT_EQ(CountOn(m.Column(1)), 0) << "right foot never lifted";
+    EXPECT_GT(CountOn(m.Column(2)), 60) << "left foot fast";
+    EXPECT_GT(CountOn(m.Column(4)), 30) << "left foot raised above the lowest point";
+    EXPECT_EQ(CountOn(m.Column(5)), 0) << "right foot stays lowest";
+    for (int t = 0; t < m.FrameCount; ++t)
+    {
+      leftUp += m.Bit(t, 0);
+      rightFastWhileLeftUp += m.Bit(t, 0) && m.Bit(t, 3) ? 1 : 0;
+    }
+  }
+  std::printf(
+    "kicks: left foot up %d frames, right foot fast in %d of them\n", leftUp, rightFastWhileLeftUp);
+  EXPECT_LT(rightFastWhileLeftUp, 0.05 * leftUp);
+}
+
+// Hopping on both legs moves both feet fast together: the two foot-speed features are on
+// together for most of the time either is on, in every clip.
+TEST(RelationalFeaturesSemanticsTest, HopsMoveBothFeetTogether)
+{
+  int allBoth = 0, allEither = 0;
+  for (const std::string& path : ClassFiles("hopBothLegs1hops"))
+  {
+    SCOPED_TRACE(path);
+    const FeatureMatrix m = Features(test::Load(path), "A.footRightHighVel,A.footLeftHighVel");
+    int both = 0, either = 0;
+    for (int t = 0; t < m.FrameCount; ++t)
+    {
+      both += m.Bit(t, 0) && m.Bit(t, 1) ? 1 : 0;
+      either += m.Bit(t, 0) || m.Bit(t, 1) ? 1 : 0;
+    }
+    EXPECT_GT(both, 0.6 * either);
+    allBoth += both;
+    allEither += either;
+  }
+  EXPECT_GT(allBoth, 0.85 * allEither);
+}
+
+// Walking with the seed's F2 = (F^r, F^l), right/left foot in front of the other leg's plane
+// (the negations of B15/B16): the feature sequence alternates (10), (11), (01), (11), ... with
+// no (00), and F^r and F^l are both on (double support) twice per gait cycle, i.e. between every
+// two single-support phases (seed Fig. 4/5).
+TEST(RelationalFeaturesSemanticsTest, WalkingAlternatesTheFeetWithDoubleSupportBetween)
+{
+  Diagnostics diagnostics;
+  int cycles = 0;
+  for (const MotionFileEntry& entry :
+    CollectMotionFiles({ test::DataPath("cmu-amc/amc") }, diagnostics))
+  {
+    if (std::filesystem::path(entry.Path).filename().string().rfind("07_", 0) != 0)
+    {
+      continue;
+    }
+    SCOPED_TRACE(entry.Path);
+    LoadOptions options;
+    options.Path = entry.Path;
+    Motion motion;
+    ASSERT_TRUE(LoadMotion(options, motion, diagnostics)) << diagnostics.Report();
+    const FeatureMatrix back =
+      Features(motion, "B.footRightBackRelLegLeft,B.footLeftBackRelLegRight");
+    std::vector<std::uint64_t> f2(back.FrameCount);
+    for (int t = 0; t < back.FrameCount; ++t)
+    {
+      const int right = back.Bit(t, 0) ? 0 : 1, left = back.Bit(t, 1) ? 0 : 1;
+      f2[t] = (right << 1) | left; // (F^r F^l) as a two-bit number: 2 = (10), 3 = (11)
+    }
+    const std::vector<std::uint64_t> sequence = FeatureSequence(SegmentCodes(f2));
+    ASSERT_GE(sequence.size(), 5u);
+    for (std::size_t k = 0; k < sequence.size(); ++k)
+    {
+      EXPECT_NE(sequence[k], 0u) << "no (00) at segment " << k;
+      if (k > 0 && sequence[k] != 3 && sequence[k - 1] != 3)
+      {
+        ADD_FAILURE() << "single support phases " << sequence[k - 1] << " and " << sequence[k]
+                      << " without double support between, segment " << k;
+      }
+      if (k >= 2 && sequence[k - 1] == 3 && sequence[k] != 3)
+      {
+        EXPECT_NE(sequence[k], sequence[k - 2]) << "the other foot steps next, segment " << k;
+      }
+    }
+    cycles += static_cast<int>(std::count(sequence.begin(), sequence.end(), 3u));
+  }
+  EXPECT_GE(cycles, 40) << "double-support phases over the 11 walks";
+}
+
+// Rotating both arms backwards lifts both hands above the neck and raises both upper arms, on
+// the left and right alike; the elbows stay straight.
+TEST(RelationalFeaturesSemanticsTest, ArmCirclesRaiseBothArmsSymmetrically)
+{
+  for (const std::string& path : ClassFiles("rotateArmsBothBackward1Reps"))
+  {
+    SCOPED_TRACE(path);
+    const FeatureMatrix m = Features(test::Load(path),
+      "A.handRightLift,A.handLeftLift,B.humerusRightAbductRelSpine,B.humerusLeftAbductRelSpine,"
+      "A.elbowRightAngle,A.elbowLeftAngle");
+    for (int i = 0; i < 4; ++i)
+    {
+      EXPECT_GT(CountOn(m.Column(i)), m.FrameCount / 3) << m.Ids[i];
+    }
+    EXPECT_NEAR(CountOn(m.Column(0)), CountOn(m.Column(1)), 0.25 * m.FrameCount);
+    EXPECT_EQ(CountOn(m.Column(4)) + CountOn(m.Column(5)), 0) << "elbows straight";
+  }
+}
+
+// A basketball throw brings the right hand above the head with the elbow bent, then extends it:
+// the elbow feature switches off while the hand is still up.
+TEST(RelationalFeaturesSemanticsTest, ThrowsLiftTheHandAndExtendTheElbow)
+{
+  int extensions = 0;
+  const auto files = ClassFiles("throwBasketball");
+  for (const std::string& path : files)
+  {
+    SCOPED_TRACE(path);
+    const FeatureMatrix m = Features(test::Load(path), "A.handRightLift,A.elbowRightAngle");
+    EXPECT_GT(CountOn(m.Column(0)), 40) << "right hand lifted";
+    for (int t = 1; t < m.FrameCount; ++t)
+    {
+      extensions += m.Bit(t - 1, 1) && !m.Bit(t, 1) && m.Bit(t, 0) ? 1 : 0;
+    }
+  }
+  EXPECT_GE(extensions, static_cast<int>(files.size()) - 2);
+}
+}
