@@ -1,5 +1,7 @@
 set(classes
+  vtkMocapFeatureFilter
   vtkMocapReader
+  vtkMocapSegmentationFilter
   )
 set(nowrap_classes
   vtkMocapPolyData

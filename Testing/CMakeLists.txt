@@ -2,6 +2,7 @@
 # VTK-driver tests (TestX.cxx) must sit in this folder; GoogleTest suites live in subfolders.
 vtk_add_test_cxx(MocapFiltersCxxTests tests
   NO_DATA NO_VALID
+  TestMocapFeatureFilter.cxx
   TestMocapReader.cxx
   TestMocapPolyData.cxx
   )

@@ -43,5 +43,22 @@ broken.SetSkeletonFileName(os.path.join(data, "cmu-amc", "asf", "07-walk.asf"))
 broken.Update()
 check(broken.GetOutput().GetNumberOfPoints() > 0, "49_08 loads with an explicit CMU ASF")
 
+# A pipeline as in ParaView: reader -> features -> segmentation.
+features = mocap.vtkMocapFeatureFilter()
+features.SetInputConnection(reader.GetOutputPort())
+features.SetFeatureNames("B.footRightBackRelLegLeft,B.footLeftBackRelLegRight")
+segmentation = mocap.vtkMocapSegmentationFilter()
+segmentation.SetInputConnection(features.GetOutputPort())
+segmentation.Update()
+segments = segmentation.GetSegmentTable()
+check(features.GetFrameTable().GetNumberOfRows() == 316, "one feature row per frame")
+check(segments.GetNumberOfRows() >= 5, "walking alternates the feet: several segments")
+codes = [segments.GetValueByName(row, "FeatureCode").ToInt()
+         for row in range(segments.GetNumberOfRows())]
+check(3 not in codes, "never both feet behind the other leg")
+check(segmentation.GetOutput().GetNumberOfLines() == 31 * segments.GetNumberOfRows(),
+      "one polyline per joint and segment")
+
 print(reader)
+print(features)
 sys.exit(1 if failures else 0)

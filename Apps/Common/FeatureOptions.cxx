@@ -26,10 +26,6 @@ void FeatureOptions::AddOptions(po::options_description& options)
 
 void FeatureOptions::Validate() const
 {
-  if (this->Set != "A" && this->Set != "B")
-  {
-    throw UsageError("--set: expected A or B, found '" + this->Set + "'");
-  }
   if (!this->Group.empty() && !this->Features.empty())
   {
     throw UsageError("--group and --features both name features; give one of them");

@@ -528,4 +528,22 @@ bool ParseFeatureSelection(
   return true;
 }
 
+bool ResolveFeatureSelection(std::string_view set, std::string_view group, std::string_view names,
+  QuirkVariant variant, FeatureSelection& selection, Diagnostics& diagnostics)
+{
+  if (set != "A" && set != "B")
+  {
+    diagnostics.Error(
+      "features", 0, "expected the feature set A or B, found '" + std::string(set) + "'");
+    return false;
+  }
+  const std::string_view text = !names.empty() ? names : !group.empty() ? group : set;
+  if (!ParseFeatureSelection(text, set[0], selection, diagnostics))
+  {
+    return false;
+  }
+  selection.Variant = variant;
+  return true;
+}
+
 } // namespace mocap

@@ -178,6 +178,11 @@ struct FeatureSelection
 bool ParseFeatureSelection(
   std::string_view text, char defaultSet, FeatureSelection& selection, Diagnostics& diagnostics);
 
+/// The selection named by a set ("A"/"B"), an optional group and optional feature names, as the
+/// command line and the VTK filters take them: names win over the group, the group over the set.
+bool ResolveFeatureSelection(std::string_view set, std::string_view group, std::string_view names,
+  QuirkVariant variant, FeatureSelection& selection, Diagnostics& diagnostics);
+
 } // namespace mocap
 
 #endif

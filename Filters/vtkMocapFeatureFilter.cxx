@@ -1,0 +1,166 @@
+/*=========================================================================
+
+  Program:   mocap
+  Module:    vtkMocapFeatureFilter.cxx
+
+  Copyright (c) the mocap authors. BSD-3-Clause; see README.md.
+
+=========================================================================*/
+#include "vtkMocapFeatureFilter.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMocapPolyData.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
+
+#include "Features/RelationalFeatures.h"
+
+vtkStandardNewMacro(vtkMocapFeatureFilter);
+
+//------------------------------------------------------------------------------
+vtkMocapFeatureFilter::vtkMocapFeatureFilter()
+{
+  this->SetNumberOfOutputPorts(2);
+  this->SetFeatureSet("A");
+}
+
+//------------------------------------------------------------------------------
+vtkMocapFeatureFilter::~vtkMocapFeatureFilter()
+{
+  this->SetFeatureSet(nullptr);
+  this->SetFeatureGroup(nullptr);
+  this->SetFeatureNames(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkMocapFeatureFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FeatureSet: " << (this->FeatureSet ? this->FeatureSet : "(none)") << "\n";
+  os << indent << "FeatureGroup: " << (this->FeatureGroup ? this->FeatureGroup : "(none)") << "\n";
+  os << indent << "FeatureNames: " << (this->FeatureNames ? this->FeatureNames : "(none)") << "\n";
+  os << indent
+     << "QuirkVariant: " << (this->QuirkVariant == FAITHFUL ? "FAITHFUL" : "BODY_RELATIVE") << "\n";
+}
+
+//------------------------------------------------------------------------------
+vtkTable* vtkMocapFeatureFilter::GetFrameTable()
+{
+  return vtkTable::SafeDownCast(this->GetOutputDataObject(1));
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapFeatureFilter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapFeatureFilter::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
+    return 1;
+  }
+  return this->Superclass::FillOutputPortInformation(port, info);
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapFeatureFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkTable* table = vtkTable::GetData(outputVector, 1);
+
+  mocap::Diagnostics diagnostics;
+  mocap::FeatureSelection selection;
+  mocap::Motion motion;
+  mocap::FeatureMatrix matrix;
+  const auto variant = this->QuirkVariant == FAITHFUL ? mocap::QuirkVariant::Faithful
+                                                      : mocap::QuirkVariant::BodyRelative;
+  this->UpdateProgress(0.0);
+  if (!mocap::ResolveFeatureSelection(this->FeatureSet ? this->FeatureSet : "",
+        this->FeatureGroup ? this->FeatureGroup : "", this->FeatureNames ? this->FeatureNames : "",
+        variant, selection, diagnostics) ||
+    !vtkMocapPolyData::ToMotion(input, motion, diagnostics) ||
+    !mocap::ComputeFeatures(motion, selection, matrix, diagnostics))
+  {
+    vtkErrorMacro(<< diagnostics.FirstError());
+    return 0;
+  }
+  this->UpdateProgress(0.7);
+  if (this->GetAbortExecute())
+  {
+    return 1;
+  }
+
+  output->ShallowCopy(input);
+  const vtkIdType jointCount = motion.JointCount();
+  const vtkIdType pointCount = input->GetNumberOfPoints();
+  vtkNew<vtkDoubleArray> code;
+  code->SetName("FeatureCode");
+  code->SetNumberOfValues(pointCount);
+  for (vtkIdType id = 0; id < pointCount; ++id)
+  {
+    code->SetValue(id, static_cast<double>(matrix.Codes[id / jointCount]));
+  }
+  output->GetPointData()->AddArray(code);
+
+  vtkNew<vtkIntArray> frameColumn;
+  frameColumn->SetName("Frame");
+  vtkNew<vtkDoubleArray> timeColumn;
+  timeColumn->SetName("Time");
+  for (int t = 0; t < matrix.FrameCount; ++t)
+  {
+    frameColumn->InsertNextValue(t);
+    timeColumn->InsertNextValue(t / motion.FrameRate);
+  }
+  table->AddColumn(frameColumn);
+  table->AddColumn(timeColumn);
+
+  vtkNew<vtkStringArray> ids;
+  ids->SetName("FeatureIds");
+  for (int i = 0; i < matrix.FeatureCount(); ++i)
+  {
+    ids->InsertNextValue(matrix.Ids[i]);
+    vtkNew<vtkUnsignedCharArray> perPoint;
+    perPoint->SetName(matrix.Ids[i].c_str());
+    perPoint->SetNumberOfValues(pointCount);
+    for (vtkIdType id = 0; id < pointCount; ++id)
+    {
+      perPoint->SetValue(id, matrix.Bit(static_cast<int>(id / jointCount), i));
+    }
+    output->GetPointData()->AddArray(perPoint);
+    vtkNew<vtkUnsignedCharArray> column;
+    column->SetName(matrix.Ids[i].c_str());
+    column->SetNumberOfValues(matrix.FrameCount);
+    for (int t = 0; t < matrix.FrameCount; ++t)
+    {
+      column->SetValue(t, matrix.Bit(t, i));
+    }
+    table->AddColumn(column);
+  }
+  vtkNew<vtkDoubleArray> codeColumn;
+  codeColumn->SetName("FeatureCode");
+  for (std::uint64_t frameCode : matrix.Codes)
+  {
+    codeColumn->InsertNextValue(static_cast<double>(frameCode));
+  }
+  table->AddColumn(codeColumn);
+  output->GetFieldData()->AddArray(ids);
+  table->GetFieldData()->AddArray(ids);
+  this->UpdateProgress(1.0);
+  return 1;
+}

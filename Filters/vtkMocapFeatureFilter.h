@@ -1,0 +1,107 @@
+/*=========================================================================
+
+  Program:   mocap
+  Module:    vtkMocapFeatureFilter.h
+
+  Copyright (c) the mocap authors. BSD-3-Clause; see README.md.
+
+=========================================================================*/
+/**
+ * @class   vtkMocapFeatureFilter
+ * @brief   evaluates boolean relational features on a skeleton sequence
+ *
+ * Input: a skeleton sequence (vtkMocapReader's output, see vtkMocapPolyData). The selected
+ * features of Müller and Röder (set A: 31 features of the 2005 papers; set B: 39 motion-template
+ * features) are evaluated per frame with body-relative thresholds and hysteresis.
+ *
+ * Output port 0: the input polydata with point arrays `FeatureCode` (the frame's code,
+ * sum of 2^i b_i, as double so any mapper colours by it) and one unsigned char array per feature
+ * named by its identifier (e.g. `A.kneeRightAngle`); every point carries its frame's values.
+ * Field data `FeatureIds` lists the features in code order.
+ * Output port 1: a vtkTable with one row per frame: `Frame`, `Time`, one column per feature,
+ * `FeatureCode`.
+ */
+#ifndef vtkMocapFeatureFilter_h
+#define vtkMocapFeatureFilter_h
+
+#include "MocapFiltersModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class vtkTable;
+
+class MOCAPFILTERS_EXPORT vtkMocapFeatureFilter : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMocapFeatureFilter* New();
+  vtkTypeMacro(vtkMocapFeatureFilter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The feature set: "A" or "B". Used alone it selects the whole set. Default: "A".
+   */
+  vtkSetStringMacro(FeatureSet);
+  vtkGetStringMacro(FeatureSet);
+  ///@}
+
+  ///@{
+  /**
+   * A feature group of the set: A.lower, A.upper, A.mix, B.upper, B.lower, B.mix. Ignored when
+   * FeatureNames is set. Default: none (the whole set).
+   */
+  vtkSetStringMacro(FeatureGroup);
+  vtkGetStringMacro(FeatureGroup);
+  ///@}
+
+  ///@{
+  /**
+   * Comma-separated feature identifiers (A.kneeRightAngle,...; names without a set prefix are
+   * taken from FeatureSet), in code order. Default: none (use the group or set).
+   */
+  vtkSetStringMacro(FeatureNames);
+  vtkGetStringMacro(FeatureNames);
+  ///@}
+
+  enum QuirkVariants
+  {
+    BODY_RELATIVE = 0,
+    FAITHFUL = 1
+  };
+
+  ///@{
+  /**
+   * How the quirk features A10, A11 and A27 are computed: BODY_RELATIVE (intended hysteresis,
+   * body-relative root threshold) or FAITHFUL (as the authors' toolbox code computes them).
+   * Default: BODY_RELATIVE.
+   */
+  vtkSetClampMacro(QuirkVariant, int, BODY_RELATIVE, FAITHFUL);
+  vtkGetMacro(QuirkVariant, int);
+  void SetQuirkVariantToBodyRelative() { this->SetQuirkVariant(BODY_RELATIVE); }
+  void SetQuirkVariantToFaithful() { this->SetQuirkVariant(FAITHFUL); }
+  ///@}
+
+  /**
+   * The per-frame table (output port 1).
+   */
+  vtkTable* GetFrameTable();
+
+protected:
+  vtkMocapFeatureFilter();
+  ~vtkMocapFeatureFilter() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  char* FeatureSet = nullptr;
+  char* FeatureGroup = nullptr;
+  char* FeatureNames = nullptr;
+  int QuirkVariant = BODY_RELATIVE;
+
+private:
+  vtkMocapFeatureFilter(const vtkMocapFeatureFilter&) = delete;
+  void operator=(const vtkMocapFeatureFilter&) = delete;
+};
+
+#endif
