@@ -21,11 +21,22 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(GTest REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS
+  ChartsCore
+  CommonColor
   CommonCore
   CommonDataModel
   CommonExecutionModel
+  CommonMisc
+  IOImage
+  RenderingAnnotation
+  RenderingContext2D
+  RenderingContextOpenGL2
+  RenderingCore
+  RenderingFreeType
   RenderingOpenGL2
   TestingCore
+  TestingRendering
+  ViewsContext2D
   WrappingPythonCore
   Python)
 
@@ -39,6 +50,10 @@ set(MOCAP_PYTHON_DESTINATION "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
 
 add_subdirectory(Source)
 
+# Baseline images are plain PNGs in Data/Baseline, found through ExternalData's DATA{} paths.
+set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects")
+set(ExternalData_BINARY_ROOT "${CMAKE_BINARY_DIR}/ExternalData")
+
 vtk_module_scan(
   MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
   REQUEST_MODULES   Mocap::Filters
@@ -49,6 +64,9 @@ vtk_module_build(
   INSTALL_HEADERS       OFF
   TEST_DIRECTORY_NAME   "../Testing"
   TEST_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")
+if (BUILD_TESTING)
+  ExternalData_add_target(mocap-data)
+endif ()
 vtk_module_wrap_python(
   MODULES             ${mocap_modules}
   TARGET              Mocap::FiltersPython

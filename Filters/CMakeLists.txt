@@ -1,7 +1,9 @@
 set(classes
   vtkMocapFeatureFilter
   vtkMocapReader
+  vtkMocapSegmentPlot
   vtkMocapSegmentationFilter
+  vtkMocapTrajectoryView
   )
 set(nowrap_classes
   vtkMocapPolyData
@@ -10,3 +12,7 @@ vtk_module_add_module(Mocap::Filters
   CLASSES ${classes}
   NOWRAP_CLASSES ${nowrap_classes})
 vtk_module_link(Mocap::Filters PUBLIC Mocap::Core)
+# The plots render offscreen: register the OpenGL, context and font implementations.
+vtk_module_autoinit(
+  TARGETS Filters
+  MODULES VTK::RenderingOpenGL2 VTK::RenderingContextOpenGL2 VTK::RenderingFreeType)

@@ -9,6 +9,17 @@ vtk_add_test_cxx(MocapFiltersCxxTests tests
 vtk_test_cxx_executable(MocapFiltersCxxTests tests DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_compile_definitions(MocapFiltersCxxTests PRIVATE MOCAP_DATA_DIR="${MOCAP_DATA_DIR}")
 
+# Image tests: rendered offscreen (under xvfb-run) and compared with Data/Baseline/<Test>.png.
+vtk_add_test_cxx(MocapFiltersRenderingCxxTests renderingTests
+  NO_DATA
+  TestMocapSegmentPlot.cxx
+  TestMocapTrajectoryView.cxx
+  )
+vtk_test_cxx_executable(MocapFiltersRenderingCxxTests renderingTests
+  RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
+target_compile_definitions(MocapFiltersRenderingCxxTests PRIVATE
+  MOCAP_DATA_DIR="${MOCAP_DATA_DIR}")
+
 # Python: the wrapped package imported from the build tree with Debian's python3-vtk9.
 add_test(NAME Mocap::FiltersPython-TestMocapPython
   COMMAND "${MOCAP_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestMocapPython.py"

@@ -1,0 +1,251 @@
+/*=========================================================================
+
+  Program:   mocap
+  Module:    vtkMocapSegmentPlot.cxx
+
+  Copyright (c) the mocap authors. BSD-3-Clause; see README.md.
+
+=========================================================================*/
+#include "vtkMocapSegmentPlot.h"
+
+#include "vtkAxis.h"
+#include "vtkChartXY.h"
+#include "vtkColorSeries.h"
+#include "vtkContextScene.h"
+#include "vtkContextView.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPen.h"
+#include "vtkPlotArea.h"
+#include "vtkPlotLine.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkTextProperty.h"
+#include "vtkWindowToImageFilter.h"
+
+#include "Core/Diagnostics.h"
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkMocapSegmentPlot);
+
+namespace
+{
+std::vector<std::string> SplitNames(const char* text)
+{
+  std::vector<std::string> names;
+  std::stringstream stream(text ? text : "");
+  std::string name;
+  while (std::getline(stream, name, ','))
+  {
+    if (!name.empty())
+    {
+      names.push_back(name);
+    }
+  }
+  return names;
+}
+
+std::vector<std::string> PlottedFeatures(vtkTable* table, const char* featureNames)
+{
+  std::vector<std::string> names = SplitNames(featureNames);
+  if (names.empty() && table)
+  {
+    auto* ids = vtkStringArray::SafeDownCast(table->GetFieldData()->GetAbstractArray("FeatureIds"));
+    for (vtkIdType i = 0; ids && i < ids->GetNumberOfValues(); ++i)
+    {
+      names.push_back(ids->GetValue(i));
+    }
+  }
+  return names;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkMocapSegmentPlot::vtkMocapSegmentPlot()
+{
+  this->SetTitle("Feature segmentation");
+}
+
+//------------------------------------------------------------------------------
+vtkMocapSegmentPlot::~vtkMocapSegmentPlot()
+{
+  this->SetFeatureNames(nullptr);
+  this->SetTitle(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkMocapSegmentPlot::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FeatureNames: " << (this->FeatureNames ? this->FeatureNames : "(none)") << "\n";
+  os << indent << "Title: " << (this->Title ? this->Title : "(none)") << "\n";
+  os << indent << "Width: " << this->Width << "\n";
+  os << indent << "Height: " << this->Height << "\n";
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapSegmentPlot::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkTable");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapSegmentPlot::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int extent[6] = { 0, this->Width - 1, 0, this->Height - 1, 0, 0 };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_UNSIGNED_CHAR, 3);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapSegmentPlot::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkTable* input = vtkTable::GetData(inputVector[0], 0);
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  const std::vector<std::string> names = PlottedFeatures(input, this->FeatureNames);
+  vtkDataArray* time = vtkArrayDownCast<vtkDataArray>(input->GetColumnByName("Time"));
+  if (!time || names.empty())
+  {
+    vtkErrorMacro(<< "expected a feature table (vtkMocapFeatureFilter's port 1: Time, feature "
+                     "columns, field data FeatureIds), found "
+                  << (time ? "no features to plot" : "no Time column"));
+    return 0;
+  }
+  std::vector<vtkDataArray*> columns;
+  for (const std::string& name : names)
+  {
+    vtkDataArray* column = vtkArrayDownCast<vtkDataArray>(input->GetColumnByName(name.c_str()));
+    if (!column)
+    {
+      vtkErrorMacro(<< "expected a table column for feature '" << name << "', found none");
+      return 0;
+    }
+    columns.push_back(column);
+  }
+  this->UpdateProgress(0.1);
+
+  const vtkIdType frames = input->GetNumberOfRows();
+  const int strips = static_cast<int>(names.size());
+  vtkNew<vtkTable> plotTable;
+  vtkNew<vtkDoubleArray> x;
+  x->SetName("Time");
+  x->SetNumberOfValues(frames);
+  for (vtkIdType t = 0; t < frames; ++t)
+  {
+    x->SetValue(t, time->GetTuple1(t));
+  }
+  plotTable->AddColumn(x);
+
+  vtkNew<vtkContextView> view;
+  view->GetRenderWindow()->SetOffScreenRendering(1);
+  view->GetRenderWindow()->SetSize(this->Width, this->Height);
+  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+  vtkNew<vtkChartXY> chart;
+  view->GetScene()->AddItem(chart);
+  chart->SetTitle(this->Title ? this->Title : "");
+  chart->GetTitleProperties()->SetFontSize(16);
+  chart->SetShowLegend(false);
+
+  vtkNew<vtkColorSeries> palette;
+  palette->SetColorScheme(vtkColorSeries::BREWER_QUALITATIVE_DARK2);
+  vtkNew<vtkDoubleArray> tickPositions;
+  vtkNew<vtkStringArray> tickLabels;
+  for (int i = 0; i < strips; ++i)
+  {
+    // Strip i spans [base, base + 0.8], the first feature on top.
+    const double base = strips - 1 - i;
+    vtkNew<vtkDoubleArray> low, high;
+    low->SetName(("low " + names[i]).c_str());
+    high->SetName(("high " + names[i]).c_str());
+    low->SetNumberOfValues(frames);
+    high->SetNumberOfValues(frames);
+    for (vtkIdType t = 0; t < frames; ++t)
+    {
+      low->SetValue(t, base);
+      high->SetValue(t, base + 0.8 * (columns[i]->GetTuple1(t) != 0 ? 1.0 : 0.0));
+    }
+    plotTable->AddColumn(low);
+    plotTable->AddColumn(high);
+    auto* area = vtkPlotArea::SafeDownCast(chart->AddPlot(vtkChart::AREA));
+    area->SetInputData(plotTable);
+    area->SetInputArray(0, "Time");
+    area->SetInputArray(1, low->GetName());
+    area->SetInputArray(2, high->GetName());
+    const vtkColor3ub color = palette->GetColorRepeating(i);
+    area->SetColor(color.GetRed(), color.GetGreen(), color.GetBlue(), 255);
+    tickPositions->InsertNextValue(base + 0.4);
+    tickLabels->InsertNextValue(names[i]);
+  }
+
+  // Segment boundaries: where the plotted features' combined value changes.
+  vtkNew<vtkTable> boundaryTable;
+  vtkNew<vtkDoubleArray> boundaryX, boundaryY;
+  boundaryX->SetName("x");
+  boundaryY->SetName("y");
+  for (vtkIdType t = 1; t < frames; ++t)
+  {
+    bool changed = false;
+    for (vtkDataArray* column : columns)
+    {
+      changed = changed || column->GetTuple1(t) != column->GetTuple1(t - 1);
+    }
+    if (changed)
+    {
+      const double at = 0.5 * (time->GetTuple1(t - 1) + time->GetTuple1(t));
+      boundaryX->InsertNextValue(at);
+      boundaryY->InsertNextValue(-0.1);
+      boundaryX->InsertNextValue(at);
+      boundaryY->InsertNextValue(strips - 0.1);
+    }
+  }
+  if (boundaryX->GetNumberOfValues() > 0)
+  {
+    boundaryTable->AddColumn(boundaryX);
+    boundaryTable->AddColumn(boundaryY);
+    auto* boundaries = vtkPlotLine::SafeDownCast(chart->AddPlot(vtkChart::LINE));
+    boundaries->SetInputData(boundaryTable, "x", "y");
+    boundaries->SetPolyLine(false);
+    boundaries->SetColor(90, 90, 90, 255);
+    boundaries->SetWidth(1.0);
+  }
+
+  vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
+  left->SetCustomTickPositions(tickPositions, tickLabels);
+  left->SetBehavior(vtkAxis::FIXED);
+  left->SetRange(-0.3, strips);
+  left->SetTitle("");
+  left->SetGridVisible(false);
+  vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
+  bottom->SetTitle("time (s)");
+  bottom->SetBehavior(vtkAxis::FIXED);
+  bottom->SetRange(0.0, frames > 0 ? time->GetTuple1(frames - 1) : 1.0);
+  bottom->SetGridVisible(false);
+  this->UpdateProgress(0.5);
+
+  view->GetRenderWindow()->Render();
+  vtkNew<vtkWindowToImageFilter> capture;
+  capture->SetInput(view->GetRenderWindow());
+  capture->SetInputBufferTypeToRGB();
+  capture->ReadFrontBufferOff();
+  capture->Update();
+  output->ShallowCopy(capture->GetOutput());
+  this->UpdateProgress(1.0);
+  return 1;
+}

@@ -1,0 +1,91 @@
+/*=========================================================================
+
+  Program:   mocap
+  Module:    vtkMocapSegmentPlot.h
+
+  Copyright (c) the mocap authors. BSD-3-Clause; see README.md.
+
+=========================================================================*/
+/**
+ * @class   vtkMocapSegmentPlot
+ * @brief   renders a feature segmentation as binary strips over time (seed Fig. 4/5)
+ *
+ * Input: a per-frame feature table (vtkMocapFeatureFilter's output port 1: `Time`, one 0/1
+ * column per feature, `FeatureCode`, field data `FeatureIds`). Output: an RGB vtkImageData of an
+ * offscreen vtkChartXY: one strip per feature (filled where the feature is 1, the first feature
+ * on top), thin vertical lines at the segment boundaries (frames where the code of the plotted
+ * features changes), time in seconds along the bottom, a title. Write it with vtkPNGWriter.
+ */
+#ifndef vtkMocapSegmentPlot_h
+#define vtkMocapSegmentPlot_h
+
+#include "MocapFiltersModule.h" // For export macro
+#include "vtkImageAlgorithm.h"
+
+class MOCAPFILTERS_EXPORT vtkMocapSegmentPlot : public vtkImageAlgorithm
+{
+public:
+  static vtkMocapSegmentPlot* New();
+  vtkTypeMacro(vtkMocapSegmentPlot, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Comma-separated feature identifiers to plot, top to bottom. Default: none (every feature of
+   * the table, in code order).
+   */
+  vtkSetStringMacro(FeatureNames);
+  vtkGetStringMacro(FeatureNames);
+  ///@}
+
+  ///@{
+  /**
+   * The plot title. Default: "Feature segmentation".
+   */
+  vtkSetStringMacro(Title);
+  vtkGetStringMacro(Title);
+  ///@}
+
+  ///@{
+  /**
+   * Image width in pixels. Default: 800.
+   */
+  vtkSetClampMacro(Width, int, 64, 8192);
+  vtkGetMacro(Width, int);
+  ///@}
+
+  ///@{
+  /**
+   * Image height in pixels. The pipeline needs the image size before the table exists, so it is
+   * not derived from the number of strips; RecommendedHeight gives a size that fits. Default: 300.
+   */
+  vtkSetClampMacro(Height, int, 64, 8192);
+  vtkGetMacro(Height, int);
+  ///@}
+
+  /**
+   * A height that fits `features` strips: 90 + 34 per feature.
+   */
+  static int RecommendedHeight(int features) { return 90 + 34 * features; }
+
+protected:
+  vtkMocapSegmentPlot();
+  ~vtkMocapSegmentPlot() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  char* FeatureNames = nullptr;
+  char* Title = nullptr;
+  int Width = 800;
+  int Height = 300;
+
+private:
+  vtkMocapSegmentPlot(const vtkMocapSegmentPlot&) = delete;
+  void operator=(const vtkMocapSegmentPlot&) = delete;
+};
+
+#endif
