@@ -27,6 +27,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonDataModel
   CommonExecutionModel
   CommonMisc
+  FiltersCore
+  InteractionStyle
   IOImage
   RenderingAnnotation
   RenderingContext2D

@@ -5,15 +5,18 @@ add_library(MocapApps STATIC
   Common/Json.cxx
   Common/MotionInput.cxx
   Common/OutputFile.cxx
+  Common/VtkPipeline.cxx
   Commands/BenchCommand.cxx
   Commands/ExportCommand.cxx
   Commands/FeaturesCommand.cxx
   Commands/InfoCommand.cxx
+  Commands/PlotCommand.cxx
   Commands/SegmentCommand.cxx
   )
 set_target_properties(MocapApps PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(MocapApps PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(MocapApps PUBLIC Mocap::Core Boost::program_options)
+target_link_libraries(MocapApps PUBLIC Mocap::Core Mocap::Filters Boost::program_options
+  PRIVATE VTK::FiltersCore VTK::IOImage)
 target_compile_definitions(MocapApps PRIVATE MOCAP_DEFAULT_DATA_DIR="${MOCAP_DATA_DIR}")
 
 add_executable(mocap mocap.cxx)

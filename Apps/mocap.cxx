@@ -4,6 +4,7 @@
 #include "Commands/ExportCommand.h"
 #include "Commands/FeaturesCommand.h"
 #include "Commands/InfoCommand.h"
+#include "Commands/PlotCommand.h"
 #include "Commands/SegmentCommand.h"
 
 #include <iostream>
@@ -26,6 +27,7 @@ std::vector<std::unique_ptr<Command>> MakeCommands()
   commands.push_back(std::make_unique<mocap::apps::ExportCommand>());
   commands.push_back(std::make_unique<mocap::apps::FeaturesCommand>());
   commands.push_back(std::make_unique<mocap::apps::SegmentCommand>());
+  commands.push_back(std::make_unique<mocap::apps::PlotCommand>());
   commands.push_back(std::make_unique<mocap::apps::BenchCommand>());
   return commands;
 }

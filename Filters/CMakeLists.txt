@@ -15,4 +15,5 @@ vtk_module_link(Mocap::Filters PUBLIC Mocap::Core)
 # The plots render offscreen: register the OpenGL, context and font implementations.
 vtk_module_autoinit(
   TARGETS Filters
-  MODULES VTK::RenderingOpenGL2 VTK::RenderingContextOpenGL2 VTK::RenderingFreeType)
+  MODULES VTK::InteractionStyle VTK::RenderingContextOpenGL2 VTK::RenderingFreeType
+          VTK::RenderingOpenGL2)

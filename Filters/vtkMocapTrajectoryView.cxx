@@ -207,6 +207,9 @@ int vtkMocapTrajectoryView::RequestData(
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 1.0, 1.0);
   renderer->AddActor(actor);
+  renderer->SetViewport(0.0, 0.0, 0.84, 0.92);
+  vtkNew<vtkRenderer> overlay; // title and legend, outside the 3D viewport
+  overlay->SetBackground(1.0, 1.0, 1.0);
   vtkNew<vtkScalarBarActor> legend;
   legend->SetLookupTable(lookup);
   legend->SetTitle("code");
@@ -216,34 +219,37 @@ int vtkMocapTrajectoryView::RequestData(
   legend->SetPosition(0.86, 0.1);
   legend->SetWidth(0.12);
   legend->SetHeight(0.8);
-  renderer->AddActor2D(legend);
+  overlay->AddActor2D(legend);
   vtkNew<vtkTextActor> title;
   title->SetInput(this->Title ? this->Title : "");
   title->GetTextProperty()->SetFontSize(16);
   title->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
   title->SetDisplayPosition(10, this->Size[1] - 26);
-  renderer->AddActor2D(title);
+  overlay->AddActor2D(title);
 
-  // Explicit camera: around the centre, +Y up, distance from the trajectories' extent.
-  double center[3], diagonal = 0;
+  // Explicit camera direction: from +Z turned by the azimuth and elevation, +Y up; the distance
+  // fits the chosen trajectories. The viewport leaves room for the title and the legend.
+  double center[3];
   for (int axis = 0; axis < 3; ++axis)
   {
     center[axis] = 0.5 * (bounds[2 * axis] + bounds[2 * axis + 1]);
-    diagonal += std::pow(bounds[2 * axis + 1] - bounds[2 * axis], 2);
   }
-  diagonal = std::max(std::sqrt(diagonal), 1e-6);
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetFocalPoint(center);
-  camera->SetPosition(center[0], center[1], center[2] + 1.4 * diagonal);
+  camera->SetPosition(center[0], center[1], center[2] + 1.0);
   camera->SetViewUp(0, 1, 0);
   camera->Azimuth(this->Azimuth);
   camera->Elevation(this->Elevation);
   camera->OrthogonalizeViewUp();
-  renderer->ResetCameraClippingRange();
+  renderer->ResetCamera(bounds);
 
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetSize(this->Size[0], this->Size[1]);
+  overlay->SetLayer(0);
+  renderer->SetLayer(1);
+  window->SetNumberOfLayers(2);
+  window->AddRenderer(overlay);
   window->AddRenderer(renderer);
   window->Render();
   vtkNew<vtkWindowToImageFilter> capture;

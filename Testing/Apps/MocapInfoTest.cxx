@@ -14,7 +14,7 @@ TEST(MocapInfoTest, HelpListsCommandsAndOptionsWithDefaults)
 {
   const auto help = RunMocap("--help");
   EXPECT_EQ(help.ExitCode, 0);
-  for (const char* command : { "info", "export", "features", "segment", "bench" })
+  for (const char* command : { "info", "export", "features", "segment", "plot", "bench" })
   {
     EXPECT_NE(help.Out.find(std::string("  ") + command), std::string::npos) << command;
   }
@@ -22,7 +22,7 @@ TEST(MocapInfoTest, HelpListsCommandsAndOptionsWithDefaults)
   EXPECT_EQ(info.ExitCode, 0);
   EXPECT_NE(info.Out.find("--json"), std::string::npos);
   EXPECT_NE(info.Out.find("--frame-rate ] arg (=0)"), std::string::npos) << info.Out;
-  EXPECT_EQ(RunMocap("--list-commands").Out, "info\nexport\nfeatures\nsegment\nbench\n");
+  EXPECT_EQ(RunMocap("--list-commands").Out, "info\nexport\nfeatures\nsegment\nplot\nbench\n");
 }
 
 TEST(MocapInfoTest, DescribesBvhWithRolesFramesAndBounds)

@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Commands/PlotCommand.h"
+
+#include "Common/VtkPipeline.h"
+
+#include "vtkImageAppend.h"
+#include "vtkMocapFeatureFilter.h"
+#include "vtkMocapReader.h"
+#include "vtkMocapSegmentPlot.h"
+#include "vtkMocapSegmentationFilter.h"
+#include "vtkMocapTrajectoryView.h"
+#include "vtkNew.h"
+
+#include <filesystem>
+#include <ostream>
+
+namespace mocap
+{
+namespace apps
+{
+
+std::string PlotCommand::Summary() const
+{
+  return "render a segmentation plot and trajectories by segment to PNG";
+}
+
+std::string PlotCommand::Usage() const
+{
+  return "mocap plot FILE [--features a,b,... | --group NAME] [--joints rankle,lankle] -o "
+         "OUT.png\n\n"
+         "Renders offscreen (Debian's VTK needs an X display: run under xvfb-run on a server).\n"
+         "The strips show each feature over time, the first on top, with the segment boundaries;\n"
+         "the 3D view shows the chosen joints' trajectories coloured by segment code.\n\n"
+         "Example: xvfb-run -a mocap plot squat.amc --features A.kneeRightAngle,A.kneeLeftAngle "
+         "-o squat.png";
+}
+
+void PlotCommand::AddOptions(
+  po::options_description& options, po::positional_options_description& positional)
+{
+  options.add_options()("file", po::value(&this->Path), "the motion file (.bvh or .amc)")(
+    "output,o", po::value(&this->OutputPath), "PNG file to write (temporary name, then renamed)")(
+    "joints,j", po::value(&this->Joints)->default_value("rankle,lankle"),
+    "joints of the 3D view, by canonical role or joint name")("view",
+    po::value(&this->View)->default_value("both"),
+    "what to draw: strips, trajectories, or both (strips above the 3D view)")(
+    "title", po::value(&this->Title), "plot title [Default: the file name]")(
+    "width", po::value(&this->Width)->default_value(800), "image width in pixels");
+  this->Selection.AddOptions(options);
+  this->Input.AddOptions(options);
+  positional.add("file", 1);
+}
+
+void PlotCommand::Validate(const po::variables_map& variables)
+{
+  if (!variables.count("file") || this->OutputPath.empty())
+  {
+    throw UsageError("expected a motion FILE and -o OUT.png");
+  }
+  if (this->View != "strips" && this->View != "trajectories" && this->View != "both")
+  {
+    throw UsageError("--view: expected strips, trajectories or both, found '" + this->View + "'");
+  }
+  if (this->Width < 64 || this->Width > 8192)
+  {
+    throw UsageError("--width: expected 64 to 8192 pixels, found " + std::to_string(this->Width));
+  }
+  this->Selection.Validate();
+}
+
+int PlotCommand::Execute(std::ostream&, std::ostream& err)
+{
+  const FeatureSelection selection = this->Selection.Resolve();
+  std::string names;
+  for (const std::string& id : selection.Ids())
+  {
+    names += (names.empty() ? "" : ",") + id;
+  }
+  const std::string title =
+    this->Title.empty() ? std::filesystem::path(this->Path).filename().string() : this->Title;
+
+  vtkNew<vtkMocapReader> reader;
+  reader->SetFileName(this->Path.c_str());
+  reader->SetSkeletonFileName(this->Input.SkeletonPath.c_str());
+  reader->SetFrameRate(this->Input.FrameRate);
+  reader->SetRoleMapFileName(this->Input.RoleMapPath.c_str());
+  vtkNew<vtkMocapFeatureFilter> features;
+  features->SetInputConnection(reader->GetOutputPort());
+  features->SetFeatureNames(names.c_str());
+  features->SetQuirkVariant(selection.Variant == QuirkVariant::Faithful
+      ? vtkMocapFeatureFilter::FAITHFUL
+      : vtkMocapFeatureFilter::BODY_RELATIVE);
+  vtkNew<vtkMocapSegmentPlot> strips;
+  strips->SetInputConnection(features->GetOutputPort(1));
+  strips->SetTitle(title.c_str());
+  strips->SetWidth(this->Width);
+  strips->SetHeight(
+    vtkMocapSegmentPlot::RecommendedHeight(static_cast<int>(selection.Features.size())));
+  vtkNew<vtkMocapSegmentationFilter> segmentation;
+  segmentation->SetInputConnection(features->GetOutputPort());
+  vtkNew<vtkMocapTrajectoryView> trajectories;
+  trajectories->SetInputConnection(segmentation->GetOutputPort());
+  trajectories->SetJoints(this->Joints.c_str());
+  trajectories->SetTitle((title + ": " + this->Joints + " by segment").c_str());
+  trajectories->SetSize(this->Width, this->Width * 3 / 5);
+
+  // The image axis 1 runs upwards: the 3D view goes first to end up below the strips.
+  vtkNew<vtkImageAppend> both;
+  both->SetAppendAxis(1);
+  both->AddInputConnection(trajectories->GetOutputPort());
+  both->AddInputConnection(strips->GetOutputPort());
+  vtkAlgorithm* last = this->View == "strips" ? static_cast<vtkAlgorithm*>(strips)
+    : this->View == "trajectories"            ? static_cast<vtkAlgorithm*>(trajectories)
+                                              : static_cast<vtkAlgorithm*>(both);
+  UpdatePipeline(last, { reader, features, strips, segmentation, trajectories }, err);
+  WritePng(last, this->OutputPath);
+  return 0;
+}
+
+} // namespace apps
+} // namespace mocap

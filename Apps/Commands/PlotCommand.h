@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file PlotCommand.h
+ * @brief `mocap plot`: a segmentation plot (binary strips over time) and a 3D view of chosen
+ * joints' trajectories coloured by segment, rendered offscreen to one PNG.
+ */
+#ifndef mocap_apps_PlotCommand_h
+#define mocap_apps_PlotCommand_h
+
+#include "Common/Command.h"
+#include "Common/FeatureOptions.h"
+#include "Common/MotionInput.h"
+
+namespace mocap
+{
+namespace apps
+{
+
+class PlotCommand : public Command
+{
+public:
+  std::string Name() const override { return "plot"; }
+  std::string Summary() const override;
+  std::string Usage() const override;
+  void AddOptions(
+    po::options_description& options, po::positional_options_description& positional) override;
+  void Validate(const po::variables_map& variables) override;
+  int Execute(std::ostream& out, std::ostream& err) override;
+
+private:
+  std::string Path;
+  std::string OutputPath;
+  std::string Joints;
+  std::string View;
+  std::string Title;
+  int Width = 800;
+  FeatureOptions Selection;
+  MotionInput Input;
+};
+
+} // namespace apps
+} // namespace mocap
+
+#endif

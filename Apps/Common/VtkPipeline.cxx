@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Common/VtkPipeline.h"
+
+#include "Common/Command.h"
+#include "Common/OutputFile.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkCallbackCommand.h"
+#include "vtkExecutive.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <ostream>
+#include <vector>
+
+namespace mocap
+{
+namespace apps
+{
+namespace
+{
+struct Messages
+{
+  std::vector<std::string> Errors;
+  std::vector<std::string> Warnings;
+};
+
+// VTK messages read "ERROR: In file, line N\nvtkClass (0x...): text"; keep the text.
+std::string MessageText(const char* message)
+{
+  std::string text = message ? message : "";
+  const std::size_t at = text.find("): ");
+  if (at != std::string::npos)
+  {
+    text = text.substr(at + 3);
+  }
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+  {
+    text.pop_back();
+  }
+  return text;
+}
+
+void Collect(vtkObject*, unsigned long event, void* clientData, void* callData)
+{
+  auto* messages = static_cast<Messages*>(clientData);
+  const std::string text = MessageText(static_cast<const char*>(callData));
+  (event == vtkCommand::ErrorEvent ? messages->Errors : messages->Warnings).push_back(text);
+}
+}
+
+void UpdatePipeline(
+  vtkAlgorithm* last, std::initializer_list<vtkAlgorithm*> watched, std::ostream& err)
+{
+  Messages messages;
+  vtkNew<vtkCallbackCommand> callback;
+  callback->SetCallback(Collect);
+  callback->SetClientData(&messages);
+  std::vector<std::pair<vtkObject*, unsigned long>> tags;
+  for (vtkAlgorithm* algorithm : watched)
+  {
+    for (vtkObject* object :
+      { static_cast<vtkObject*>(algorithm), static_cast<vtkObject*>(algorithm->GetExecutive()) })
+    {
+      tags.emplace_back(object, object->AddObserver(vtkCommand::ErrorEvent, callback));
+      tags.emplace_back(object, object->AddObserver(vtkCommand::WarningEvent, callback));
+    }
+  }
+  last->Update();
+  for (const auto& [object, tag] : tags)
+  {
+    object->RemoveObserver(tag);
+  }
+  for (const std::string& warning : messages.Warnings)
+  {
+    err << "warning: " << warning << '\n';
+  }
+  if (!messages.Errors.empty())
+  {
+    throw CommandError(messages.Errors.front());
+  }
+}
+
+void WritePng(vtkAlgorithm* image, const std::string& path)
+{
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputConnection(image->GetOutputPort());
+  writer->WriteToMemoryOn();
+  writer->Write();
+  vtkUnsignedCharArray* bytes = writer->GetResult();
+  if (!bytes || bytes->GetNumberOfValues() == 0)
+  {
+    throw CommandError(path + ": could not encode the image as PNG");
+  }
+  OutputFile file(path);
+  file.Stream().write(
+    reinterpret_cast<const char*>(bytes->GetPointer(0)), bytes->GetNumberOfValues());
+  file.Commit();
+}
+
+} // namespace apps
+} // namespace mocap

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file VtkPipeline.h
+ * @brief Runs a VTK pipeline for a command: errors of any watched algorithm become one
+ * CommandError with the algorithm's message; warnings go to standard error.
+ */
+#ifndef mocap_apps_VtkPipeline_h
+#define mocap_apps_VtkPipeline_h
+
+#include <initializer_list>
+#include <iosfwd>
+#include <string>
+
+class vtkAlgorithm;
+
+namespace mocap
+{
+namespace apps
+{
+
+/// Updates `last` while watching every algorithm of `watched` (and their executives); throws
+/// CommandError with the first error message.
+void UpdatePipeline(
+  vtkAlgorithm* last, std::initializer_list<vtkAlgorithm*> watched, std::ostream& err);
+
+/// Writes a vtkImageData-producing algorithm's output as PNG (temporary name, then renamed).
+void WritePng(vtkAlgorithm* image, const std::string& path);
+
+} // namespace apps
+} // namespace mocap
+
+#endif

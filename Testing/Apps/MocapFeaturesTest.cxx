@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// `mocap features`, `mocap segment` and `mocap plot` run as a user runs them.
+#include "RunMocap.h"
+#include "TestData.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace mocap
+{
+using test::DataPath;
+using test::RunMocap;
+
+namespace
+{
+std::vector<std::string> Lines(const std::string& text)
+{
+  std::vector<std::string> lines;
+  std::stringstream stream(text);
+  std::string line;
+  while (std::getline(stream, line))
+  {
+    lines.push_back(line);
+  }
+  return lines;
+}
+const std::string Squat = "hdm05/squat1Reps/HDM_bd_squat1Reps_001_120.amc";
+}
+
+TEST(MocapFeaturesTest, CsvHasFrameTimeOneColumnPerFeatureAndCode)
+{
+  const auto run = RunMocap("features '" + DataPath(Squat) + "' --group A.lower");
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  const auto lines = Lines(run.Out);
+  ASSERT_EQ(lines.size(), 1u + 140u);
+  EXPECT_EQ(lines[0].rfind("frame,time,A.footRightBack,A.footLeftBack,", 0), 0u) << lines[0];
+  EXPECT_NE(lines[0].find(",A.footLeftHighVel,code"), std::string::npos);
+  // Frame 60 is mid-squat: both knees bent (A7, A8 = bits 6, 7).
+  const std::string row = lines[61];
+  EXPECT_EQ(row.rfind("60,0.500000,", 0), 0u) << row;
+  const std::string code = row.substr(row.rfind(',') + 1);
+  EXPECT_EQ(std::stoull(code) & 0xC0u, 0xC0u) << row;
+}
+
+TEST(MocapFeaturesTest, SegmentsTileTheMotion)
+{
+  const auto run =
+    RunMocap("segment '" + DataPath(Squat) + "' --features kneeRightAngle,kneeLeftAngle");
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  const auto lines = Lines(run.Out);
+  ASSERT_GE(lines.size(), 4u);
+  EXPECT_EQ(lines[0], "# bits: A.kneeRightAngle,A.kneeLeftAngle");
+  EXPECT_EQ(lines[1], "start,end,frames,code,bits");
+  int next = 0;
+  for (std::size_t i = 2; i < lines.size(); ++i)
+  {
+    int start = 0, end = 0, frames = 0;
+    ASSERT_EQ(std::sscanf(lines[i].c_str(), "%d,%d,%d", &start, &end, &frames), 3);
+    EXPECT_EQ(start, next);
+    EXPECT_EQ(frames, end - start + 1);
+    next = end + 1;
+  }
+  EXPECT_EQ(next, 140);
+  EXPECT_NE(run.Out.find(",3,11\n"), std::string::npos) << "a segment with both knees bent";
+}
+
+TEST(MocapFeaturesTest, ListAndErrors)
+{
+  const auto list = RunMocap("features --list");
+  EXPECT_EQ(list.ExitCode, 0);
+  EXPECT_EQ(Lines(list.Out).size(), 71u);
+  EXPECT_NE(
+    list.Out.find("B.kneeRightBent\tB.lower\tF20\tangle\t<= 110\t> 120"), std::string::npos);
+  const auto unknown = RunMocap("features '" + DataPath(Squat) + "' --features A.kneeRightBent");
+  EXPECT_EQ(unknown.ExitCode, 1);
+  EXPECT_NE(unknown.Err.find("found 'A.kneeRightBent'"), std::string::npos) << unknown.Err;
+  const auto both = RunMocap("features '" + DataPath(Squat) + "' --group A.lower --features x");
+  EXPECT_EQ(both.ExitCode, 1);
+  EXPECT_NE(both.Err.find("give one of them"), std::string::npos);
+}
+
+TEST(MocapFeaturesTest, ValuesGiveTheThresholdedScalars)
+{
+  const auto run =
+    RunMocap("features '" + DataPath(Squat) + "' --features A.kneeRightAngle --values");
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  const auto lines = Lines(run.Out);
+  double first = 0, middle = 0;
+  std::sscanf(lines[1].c_str(), "%*d,%*f,%lf", &first);
+  std::sscanf(lines[61].c_str(), "%*d,%*f,%lf", &middle);
+  EXPECT_GT(first, 120.0) << "standing knee angle in degrees";
+  EXPECT_LT(middle, 110.0) << "squatting knee angle in degrees";
+}
+
+TEST(MocapFeaturesTest, PlotWritesOnePngWithStripsAboveTrajectories)
+{
+  const std::string out = "/tmp/mocap-plot-test-" + std::to_string(::getpid()) + ".png";
+  const auto run = RunMocap("plot '" + DataPath(Squat) +
+    "' --features A.kneeRightAngle,A.kneeLeftAngle --joints rankle,root --width 400 -o " + out);
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  std::ifstream png(out, std::ios::binary);
+  unsigned char header[24] = {};
+  png.read(reinterpret_cast<char*>(header), sizeof(header));
+  EXPECT_EQ(header[1], 'P');
+  const unsigned width = (header[16] << 24) | (header[17] << 16) | (header[18] << 8) | header[19];
+  const unsigned height = (header[20] << 24) | (header[21] << 16) | (header[22] << 8) | header[23];
+  EXPECT_EQ(width, 400u);
+  EXPECT_EQ(height, (90u + 34u * 2u) + 400u * 3u / 5u);
+  std::remove(out.c_str());
+
+  const auto badJoint = RunMocap("plot '" + DataPath(Squat) + "' --joints elbow -o " + out);
+  EXPECT_EQ(badJoint.ExitCode, 1);
+  EXPECT_NE(badJoint.Err.find("found 'elbow'"), std::string::npos) << badJoint.Err;
+  EXPECT_FALSE(std::ifstream(out).good()) << "nothing written on failure";
+}
+}
