@@ -55,13 +55,23 @@ FeatureSelection FeatureOptions::Resolve() const
 
 void PrintFeatureCatalog(std::ostream& out)
 {
-  out << "id\tgroup\tnumber\ttype\ton\toff\tmeaning\n";
+  out << "id\tgroup\tnumber\ttype\tscalar\ton\toff\tmeaning\troles\n";
   for (const FeatureDefinition& feature : FeatureCatalog())
   {
     out << feature.Id << '\t' << feature.Group << '\t' << feature.Number << '\t' << feature.Type
-        << '\t' << feature.Default.On.ToString() << '\t'
+        << '\t' << DescribeScalar(feature) << '\t' << feature.Default.On.ToString() << '\t'
         << (feature.Default.Hysteresis ? feature.Default.Off.ToString() : "-") << '\t'
-        << feature.Meaning << '\n';
+        << feature.Meaning << '\t';
+    const std::vector<Role> roles = feature.RolesUsed();
+    if (roles.size() == RoleCount)
+    {
+      out << "all 24";
+    }
+    for (std::size_t i = 0; roles.size() != RoleCount && i < roles.size(); ++i)
+    {
+      out << (i ? "," : "") << RoleName(roles[i]);
+    }
+    out << '\n';
   }
 }
 

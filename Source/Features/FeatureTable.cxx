@@ -390,6 +390,109 @@ std::string Threshold::ToString() const
   return text;
 }
 
+namespace
+{
+std::string Roles(const std::vector<Role>& roles, std::size_t first, std::size_t count)
+{
+  std::string text;
+  for (std::size_t i = first; i < first + count && i < roles.size(); ++i)
+  {
+    text += (i > first ? ", " : "") + std::string(RoleName(roles[i]));
+  }
+  return text;
+}
+
+std::string Window(double windowMs, double overrideMs)
+{
+  const double ms = overrideMs != 0 ? overrideMs : windowMs;
+  if (ms == MisScaledWindowMs)
+  {
+    return "ceil(fs/10) ms";
+  }
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%g ms", ms);
+  return ms == 0 ? "no smoothing" : buffer;
+}
+
+std::string DescribeTerm(const ScalarTerm& term, double windowOverrideMs)
+{
+  const std::vector<Role>& r = term.Points;
+  switch (term.Kind)
+  {
+    case ScalarKind::Plane:
+      return "plane3(" + Roles(r, 0, 3) + "; " + Roles(r, 3, 1) + ")";
+    case ScalarKind::NormalPlane:
+      return "nplane(" + Roles(r, 0, 1) + "->" + Roles(r, 1, 1) + "; " + Roles(r, 2, 1) + "; " +
+        Roles(r, 3, 1) + ")";
+    case ScalarKind::HeightDifference:
+      return "y(" + Roles(r, 0, 1) + ") - y(" + Roles(r, 1, 1) + ")";
+    case ScalarKind::HeightAboveLowest:
+      return "y(" + Roles(r, 0, 1) + ") - YBodyMin(" +
+        (term.Excluded.empty() ? std::string("all") : "without " + Roles(term.Excluded, 0, 24)) +
+        ")";
+    case ScalarKind::JointAngle:
+      return "angleJoint(" + Roles(r, 0, 2) + "; " + Roles(r, 2, 1) + ")";
+    case ScalarKind::SegmentAngle:
+      return "angleSeg(" + Roles(r, 0, 2) + "; " + Roles(r, 2, 2) + ")";
+    case ScalarKind::AngleToUp:
+      return "angleVec(" + Roles(r, 0, 1) + "->" + Roles(r, 1, 1) + "; +Y)";
+    case ScalarKind::Capsules:
+    {
+      std::string text = "touch(";
+      for (std::size_t i = 0; i < term.Capsules.size(); ++i)
+      {
+        const Capsule& c = term.Capsules[i];
+        char k[16];
+        std::snprintf(k, sizeof(k), "%g", c.K);
+        text += (i ? ", " : "") + std::string(RoleName(c.A)) + (c.CapA ? "" : "(open)") + "-" +
+          std::string(RoleName(c.B)) + (c.CapB ? "" : "(open)") + ":" + std::string(RoleName(c.Q)) +
+          (c.K != 1.0 ? std::string(" k=") + k : "");
+      }
+      return text + ")";
+    }
+    case ScalarKind::Speed:
+      return "speed(" + Roles(r, 0, 1) + ", " + Window(term.WindowMs, windowOverrideMs) + ")";
+    case ScalarKind::PlaneVelocity:
+      return "vplane3(" + Roles(r, 0, 3) + "; " + Roles(r, 3, 1) + "; " +
+        Window(term.WindowMs, windowOverrideMs) + ")";
+    case ScalarKind::NormalVelocity:
+      return "vnplane(" + Roles(r, 0, 1) + "->" + Roles(r, 1, 1) + "; " + Roles(r, 2, 1) + "; " +
+        Roles(r, 3, 1) + "; " + Window(term.WindowMs, windowOverrideMs) + ")";
+    case ScalarKind::VerticalExtent:
+      return "YBodyMax - YBodyMin";
+    case ScalarKind::HorizontalDiameter:
+      return "XZ diameter(" + Roles(r, 0, r.size()) + ")";
+  }
+  return "?";
+}
+}
+
+std::string DescribeScalar(const FeatureDefinition& feature, QuirkVariant variant)
+{
+  const Rule& rule = feature.RuleFor(variant);
+  std::string text;
+  for (std::size_t i = 0; i < feature.Terms.size(); ++i)
+  {
+    text += (i ? (feature.How == Combine::Difference ? " - " : ", ") : "") +
+      DescribeTerm(feature.Terms[i], rule.WindowMs);
+  }
+  if (feature.How == Combine::Min)
+  {
+    text = "min(" + text + ")";
+  }
+  else if (feature.How == Combine::Max)
+  {
+    text = "max(" + text + ")";
+  }
+  if (feature.Absolute)
+  {
+    char offset[32];
+    std::snprintf(offset, sizeof(offset), " - %g", feature.Offset);
+    text = "|" + text + (feature.Offset != 0 ? offset : "") + "|";
+  }
+  return text;
+}
+
 std::string_view QuirkVariantName(QuirkVariant variant)
 {
   return variant == QuirkVariant::Faithful ? "faithful" : "body-relative";

@@ -153,6 +153,11 @@ struct FeatureDefinition
   std::vector<Role> RolesUsed() const;
 };
 
+/// The scalar a feature thresholds, in the spec's notation: "angleJoint(rhip, rankle; rknee)",
+/// "min(speed(rtoes, 100 ms), speed(rankle, 100 ms))".
+std::string DescribeScalar(
+  const FeatureDefinition& feature, QuirkVariant variant = QuirkVariant::BodyRelative);
+
 /// All 70 features, set A in the order A1..A31, then set B in paper order F1..F39.
 const std::vector<FeatureDefinition>& FeatureCatalog();
 

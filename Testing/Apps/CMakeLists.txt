@@ -3,7 +3,8 @@ add_executable(MocapAppsTests MocapInfoTest.cxx MocapExportTest.cxx MocapFeature
 target_link_libraries(MocapAppsTests PRIVATE MocapApps MocapTestSupport GTest::gtest_main)
 target_compile_definitions(MocapAppsTests PRIVATE
   MOCAP_DATA_DIR="${MOCAP_DATA_DIR}"
-  MOCAP_EXECUTABLE="$<TARGET_FILE:mocap>")
+  MOCAP_EXECUTABLE="$<TARGET_FILE:mocap>"
+  MOCAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(MocapAppsTests mocap)
 include(GoogleTest)
 gtest_discover_tests(MocapAppsTests DISCOVERY_TIMEOUT 60)

@@ -74,7 +74,9 @@ TEST(MocapFeaturesTest, ListAndErrors)
   EXPECT_EQ(list.ExitCode, 0);
   EXPECT_EQ(Lines(list.Out).size(), 71u);
   EXPECT_NE(
-    list.Out.find("B.kneeRightBent\tB.lower\tF20\tangle\t<= 110\t> 120"), std::string::npos);
+    list.Out.find(
+      "B.kneeRightBent\tB.lower\tF20\tangle\tangleJoint(rhip, rankle; rknee)\t<= 110\t> 120"),
+    std::string::npos);
   const auto unknown = RunMocap("features '" + DataPath(Squat) + "' --features A.kneeRightBent");
   EXPECT_EQ(unknown.ExitCode, 1);
   EXPECT_NE(unknown.Err.find("found 'A.kneeRightBent'"), std::string::npos) << unknown.Err;
@@ -116,5 +118,40 @@ TEST(MocapFeaturesTest, PlotWritesOnePngWithStripsAboveTrajectories)
   EXPECT_EQ(badJoint.ExitCode, 1);
   EXPECT_NE(badJoint.Err.find("found 'elbow'"), std::string::npos) << badJoint.Err;
   EXPECT_FALSE(std::ifstream(out).good()) << "nothing written on failure";
+}
+}
+
+namespace mocap
+{
+// Documentation/Features.md carries the catalog as a table generated from `mocap features
+// --list`; it must list every feature with the code's scalar and thresholds.
+TEST(MocapFeaturesTest, CatalogTableInDocumentationIsCurrent)
+{
+  std::ifstream file(std::string(MOCAP_SOURCE_DIR) + "/Documentation/Features.md");
+  ASSERT_TRUE(file.good());
+  std::stringstream doc;
+  doc << file.rdbuf();
+  const auto list = Lines(RunMocap("features --list").Out);
+  ASSERT_EQ(list.size(), 71u);
+  for (std::size_t i = 1; i < list.size(); ++i)
+  {
+    std::vector<std::string> fields;
+    std::stringstream row(list[i]);
+    std::string field;
+    while (std::getline(row, field, '\t'))
+    {
+      std::string escaped;
+      for (char c : field)
+      {
+        escaped += c == '|' ? std::string("\\|") : std::string(1, c);
+      }
+      fields.push_back(escaped);
+    }
+    ASSERT_GE(fields.size(), 8u);
+    const std::string expected = "| `" + fields[0] + "` | " + fields[1] + " | " + fields[2] +
+      " | " + fields[3] + " | " + fields[4] + " | " + fields[5] + " | " + fields[6] + " | " +
+      fields[7] + " |";
+    EXPECT_NE(doc.str().find(expected), std::string::npos) << "stale or missing: " << expected;
+  }
 }
 }
