@@ -3,6 +3,8 @@
 
 #include "Core/Diagnostics.h"
 #include "Core/FileText.h"
+#include "Features/RelationalFeatures.h"
+#include "Segmentation/AdaptiveSegmenter.h"
 
 #include <algorithm>
 #include <charconv>
@@ -112,9 +114,9 @@ void BenchCommand::AddOptions(
 
 void BenchCommand::Validate(const po::variables_map&)
 {
-  if (this->Stage != "read")
+  if (this->Stage != "read" && this->Stage != "features")
   {
-    throw UsageError("expected the stage 'read', found '" + this->Stage + "'");
+    throw UsageError("expected the stage 'read' or 'features', found '" + this->Stage + "'");
   }
   if (this->Repeat < 1)
   {
@@ -122,74 +124,143 @@ void BenchCommand::Validate(const po::variables_map&)
   }
 }
 
-int BenchCommand::Execute(std::ostream& out, std::ostream& err)
+BenchCommand::Corpus BenchCommand::CollectCorpus(
+  const std::vector<std::string>& defaults, std::ostream& err) const
 {
-  std::vector<std::string> paths = this->Paths;
-  if (paths.empty())
-  {
-    const std::string data = DefaultDataDirectory();
-    paths = { data + "/cmu-bvh", data + "/hdm05" };
-  }
+  const std::vector<std::string> paths = this->Paths.empty() ? defaults : this->Paths;
   Diagnostics diagnostics;
-  std::vector<LoadOptions> loads;
-  std::vector<std::string> bvhFiles;
-  double bytes = 0, bvhBytes = 0;
+  Corpus corpus;
   for (const MotionFileEntry& entry : CollectMotionFiles(paths, diagnostics))
   {
     LoadOptions options;
-    if (!this->Input.MakeLoadOptions(entry.Path, options, diagnostics))
+    Diagnostics search;
+    if (!this->Input.MakeLoadOptions(entry.Path, options, search))
     {
+      ++corpus.Skipped; // an AMC without its ASF, as `mocap info` skips it
       continue;
     }
     const double size = static_cast<double>(std::filesystem::file_size(entry.Path));
-    bytes += size;
+    corpus.Bytes += size;
     if (LowerExtension(entry.Path) == ".bvh")
     {
-      bvhFiles.push_back(entry.Path);
-      bvhBytes += size;
+      corpus.BvhFiles.push_back(entry.Path);
+      corpus.BvhBytes += size;
     }
-    loads.push_back(options);
+    corpus.Loads.push_back(options);
   }
   ThrowIfErrors(diagnostics);
-  if (loads.empty())
+  if (corpus.Loads.empty())
   {
     throw CommandError("no motion files under the given paths");
   }
-
-  long frames = 0, bvhFrames = 0;
-  const auto readAll = [&](bool bvhOnly)
+  err << "bench " << this->Stage << ": " << corpus.Loads.size() << " files ("
+      << corpus.BvhFiles.size() << " BVH), " << Format("%.1f", corpus.Bytes / 1e6) << " MB";
+  if (corpus.Skipped)
   {
-    long count = 0;
-    for (const LoadOptions& options : loads)
-    {
-      if (bvhOnly && LowerExtension(options.Path) != ".bvh")
-      {
-        continue;
-      }
-      Motion motion;
-      Diagnostics local;
-      if (!LoadMotion(options, motion, local))
-      {
-        throw CommandError(local.FirstError());
-      }
-      count += motion.FrameCount;
-    }
-    return count;
-  };
-  err << "bench read: " << loads.size() << " files (" << bvhFiles.size() << " BVH), "
-      << Format("%.1f", bytes / 1e6) << " MB, best of " << this->Repeat << " runs\n";
+    err << ", " << corpus.Skipped << " AMC without skeleton skipped";
+  }
+  err << ", best of " << this->Repeat << " runs\n";
+  return corpus;
+}
 
+int BenchCommand::Execute(std::ostream& out, std::ostream& err)
+{
+  const std::string data = DefaultDataDirectory();
+  if (this->Stage == "features")
+  {
+    return this->RunFeatures(this->CollectCorpus({ data }, err), out, err);
+  }
+  return this->RunRead(this->CollectCorpus({ data + "/cmu-bvh", data + "/hdm05" }, err), out, err);
+}
+
+long BenchCommand::ReadAll(const Corpus& corpus, bool bvhOnly, std::vector<Motion>* motions)
+{
+  long count = 0;
+  for (const LoadOptions& options : corpus.Loads)
+  {
+    if (bvhOnly && LowerExtension(options.Path) != ".bvh")
+    {
+      continue;
+    }
+    Motion motion;
+    Diagnostics local;
+    if (!LoadMotion(options, motion, local))
+    {
+      throw CommandError(local.FirstError());
+    }
+    count += motion.FrameCount;
+    if (motions)
+    {
+      motions->push_back(std::move(motion));
+    }
+  }
+  return count;
+}
+
+void BenchCommand::PrintRow(std::ostream& out, const std::string& name, double seconds,
+  double bytes, long frames, const std::string& ratio)
+{
+  out << "| " << name << " | " << Format("%.3f", seconds) << " | "
+      << (bytes > 0 ? Format("%.1f", bytes / 1e6 / seconds) : std::string("-")) << " | "
+      << Format("%.0f", frames / seconds) << " | " << ratio << " |\n";
+}
+
+int BenchCommand::RunFeatures(const Corpus& corpus, std::ostream& out, std::ostream&)
+{
+  std::vector<Motion> motions;
+  const long frames = ReadAll(corpus, false, &motions);
+  const double readSeconds = BestSeconds(this->Repeat, [&] { ReadAll(corpus, false, nullptr); });
+  out << "| measure | seconds | MB/s | frames/s | ratio |\n|---|---|---|---|---|\n";
+  PrintRow(out, "read + FK, all files", readSeconds, corpus.Bytes, frames, "1.00 (baseline)");
+  for (const char* set : { "A", "B" })
+  {
+    FeatureSelection selection;
+    Diagnostics diagnostics;
+    ParseFeatureSelection(set, 'A', selection, diagnostics);
+    std::size_t segments = 0;
+    const double seconds = BestSeconds(this->Repeat,
+      [&]
+      {
+        segments = 0;
+        for (const Motion& motion : motions)
+        {
+          FeatureMatrix matrix;
+          Diagnostics local;
+          if (!ComputeFeatures(motion, selection, matrix, local))
+          {
+            throw CommandError(local.FirstError());
+          }
+          segments += SegmentCodes(matrix.Codes).size();
+        }
+      });
+    PrintRow(out,
+      std::string("features + segmentation, set ") + set + " (" +
+        std::to_string(selection.Features.size()) + " features, " + std::to_string(segments) +
+        " segments)",
+      seconds, 0, frames, Format("%.2f", seconds / readSeconds) + "x read + FK time");
+  }
+  return 0;
+}
+
+int BenchCommand::RunRead(const Corpus& corpus, std::ostream& out, std::ostream& err)
+{
+  const double bytes = corpus.Bytes, bvhBytes = corpus.BvhBytes;
+  const std::vector<std::string>& bvhFiles = corpus.BvhFiles;
+  long frames = 0, bvhFrames = 0;
   double checksum = 0;
   const double tokenizeSeconds = BestSeconds(this->Repeat,
     [&]
     {
-      for (const LoadOptions& options : loads)
+      for (const LoadOptions& options : corpus.Loads)
       {
+        Diagnostics diagnostics;
         checksum += TokenizeNumbers(options.Path, diagnostics);
       }
     });
-  const double readSeconds = BestSeconds(this->Repeat, [&] { frames = readAll(false); });
-  const double bvhReadSeconds = BestSeconds(this->Repeat, [&] { bvhFrames = readAll(true); });
+  const double readSeconds =
+    BestSeconds(this->Repeat, [&] { frames = ReadAll(corpus, false, nullptr); });
+  const double bvhReadSeconds =
+    BestSeconds(this->Repeat, [&] { bvhFrames = ReadAll(corpus, true, nullptr); });
 
   out << "| measure | seconds | MB/s | frames/s | ratio |\n|---|---|---|---|---|\n";
   const auto row =

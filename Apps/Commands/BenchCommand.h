@@ -14,6 +14,11 @@
 
 namespace mocap
 {
+struct Motion;
+}
+
+namespace mocap
+{
 namespace apps
 {
 
@@ -29,6 +34,21 @@ public:
   int Execute(std::ostream& out, std::ostream& err) override;
 
 private:
+  struct Corpus
+  {
+    std::vector<LoadOptions> Loads;
+    std::vector<std::string> BvhFiles;
+    double Bytes = 0;
+    double BvhBytes = 0;
+    int Skipped = 0;
+  };
+  Corpus CollectCorpus(const std::vector<std::string>& defaults, std::ostream& err) const;
+  int RunRead(const Corpus& corpus, std::ostream& out, std::ostream& err);
+  int RunFeatures(const Corpus& corpus, std::ostream& out, std::ostream& err);
+  static long ReadAll(const Corpus& corpus, bool bvhOnly, std::vector<Motion>* motions);
+  static void PrintRow(std::ostream& out, const std::string& name, double seconds, double bytes,
+    long frames, const std::string& ratio);
+
   std::string Stage;
   std::vector<std::string> Paths;
   int Repeat = 3;

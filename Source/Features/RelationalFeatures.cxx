@@ -30,8 +30,10 @@ Vector PlaneNormal(const Vector& a, const Vector& b, const Vector& c)
   return (a - c).cross(b - c).normalized();
 }
 
-// distance(q, capsule axis) / (k |b - a|); infinite past an open end.
-double CapsuleRatio(const Vector& a, const Vector& b, const Vector& q, const Capsule& capsule)
+// (distance(q, capsule axis) / (k |b - a|))^2, infinite past an open end. Squared, so the
+// minimum over many capsules costs one square root instead of two per capsule.
+double SquaredCapsuleRatio(
+  const Vector& a, const Vector& b, const Vector& q, const Capsule& capsule)
 {
   const Vector axis = b - a;
   const double lengthSquared = axis.squaredNorm();
@@ -39,21 +41,22 @@ double CapsuleRatio(const Vector& a, const Vector& b, const Vector& q, const Cap
   {
     return Infinity;
   }
-  const double t = (q - a).dot(axis) / lengthSquared;
-  double distance = 0;
+  const Vector fromA = q - a;
+  const double t = fromA.dot(axis) / lengthSquared;
+  double distanceSquared = 0;
   if (t < 0)
   {
-    distance = capsule.CapA ? (q - a).norm() : Infinity;
+    distanceSquared = capsule.CapA ? fromA.squaredNorm() : Infinity;
   }
   else if (t > 1)
   {
-    distance = capsule.CapB ? (q - b).norm() : Infinity;
+    distanceSquared = capsule.CapB ? (q - b).squaredNorm() : Infinity;
   }
   else
   {
-    distance = (q - a - t * axis).norm();
+    distanceSquared = (fromA - t * axis).squaredNorm();
   }
-  return distance / (capsule.K * std::sqrt(lengthSquared));
+  return distanceSquared / (capsule.K * capsule.K * lengthSquared);
 }
 
 class TermEvaluator
@@ -62,13 +65,23 @@ public:
   TermEvaluator(const Motion& motion, double windowOverrideMs)
     : M(motion)
     , WindowOverrideMs(windowOverrideMs)
+    , Stride(3 * static_cast<std::size_t>(motion.JointCount()))
   {
+    for (int role = 0; role < RoleCount; ++role)
+    {
+      const int joint = motion.Skel.Roles[role];
+      this->RoleBase[role] = joint < 0 ? nullptr : motion.Positions.data() + 3 * joint;
+    }
   }
 
   std::vector<double> Evaluate(const ScalarTerm& term) const;
 
 private:
-  Vector P(int frame, Role role) const { return this->M.Position(frame, role); }
+  // Position of a role in a frame: the role's joint column of the frame-major position array.
+  Vector P(int frame, Role role) const
+  {
+    return Eigen::Map<const Vector>(this->RoleBase[static_cast<int>(role)] + frame * this->Stride);
+  }
   double Window(const ScalarTerm& term) const
   {
     if (this->WindowOverrideMs == MisScaledWindowMs)
@@ -90,6 +103,8 @@ private:
 
   const Motion& M;
   double WindowOverrideMs;
+  std::size_t Stride;
+  std::array<const double*, RoleCount> RoleBase{};
 };
 
 std::vector<double> TermEvaluator::Evaluate(const ScalarTerm& term) const
@@ -171,10 +186,10 @@ std::vector<double> TermEvaluator::Evaluate(const ScalarTerm& term) const
         for (const Capsule& capsule : term.Capsules)
         {
           ratio = std::min(ratio,
-            CapsuleRatio(
+            SquaredCapsuleRatio(
               this->P(t, capsule.A), this->P(t, capsule.B), this->P(t, capsule.Q), capsule));
         }
-        s[t] = ratio;
+        s[t] = std::sqrt(ratio);
       }
       break;
     case ScalarKind::Speed:
@@ -213,10 +228,10 @@ std::vector<double> TermEvaluator::Evaluate(const ScalarTerm& term) const
           for (std::size_t j = i + 1; j < r.size(); ++j)
           {
             const Vector d = this->P(t, r[i]) - this->P(t, r[j]);
-            widest = std::max(widest, std::hypot(d.x(), d.z()));
+            widest = std::max(widest, d.x() * d.x() + d.z() * d.z());
           }
         }
-        s[t] = widest;
+        s[t] = std::sqrt(widest);
       }
       break;
   }
@@ -300,23 +315,29 @@ bool ComputeFeatures(const Motion& motion, const FeatureSelection& selection, Fe
     return true;
   }
   const BodyMeasures measures = BodyMeasures::FromFirstFrame(motion);
-  std::vector<std::uint8_t> strict(frames), lenient(frames), values(frames);
   for (int i = 0; i < count; ++i)
   {
     const FeatureDefinition& feature = *selection.Features[i];
     const Rule& rule = feature.RuleFor(selection.Variant);
     const std::vector<double> s = ScalarOf(motion, feature, rule);
-    for (int t = 0; t < frames; ++t)
-    {
-      strict[t] = rule.On.Holds(s[t], measures) ? 1 : 0;
-      lenient[t] = rule.Hysteresis ? (rule.Off.Holds(s[t], measures) ? 0 : 1) : strict[t];
-    }
-    ApplyHysteresis(strict, lenient, values);
+    // Thresholds resolved once; the hysteresis state machine of features.md §2.2 inline.
+    const Threshold on = { rule.On.Op, rule.On.Factor * measures[rule.On.Of], Measure::None };
+    const Threshold off = { rule.Off.Op, rule.Off.Factor * measures[rule.Off.Of], Measure::None };
+    const BodyMeasures unit = BodyMeasures::Unit();
     const std::uint64_t bit = std::uint64_t(1) << i;
+    std::uint8_t state = 0;
     for (int t = 0; t < frames; ++t)
     {
-      matrix.Bits[static_cast<std::size_t>(t) * count + i] = values[t];
-      matrix.Codes[t] |= values[t] ? bit : 0;
+      if (on.Holds(s[t], unit))
+      {
+        state = 1;
+      }
+      else if (!rule.Hysteresis || off.Holds(s[t], unit))
+      {
+        state = 0;
+      }
+      matrix.Bits[static_cast<std::size_t>(t) * count + i] = state;
+      matrix.Codes[t] |= state ? bit : 0;
     }
   }
   return true;
