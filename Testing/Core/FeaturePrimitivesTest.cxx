@@ -91,6 +91,15 @@ TEST(FeaturePrimitivesTest, SameSwitchTimesAt30And120Fps)
   }
   ASSERT_EQ(onTimes[0].size(), onTimes[1].size());
   ASSERT_GE(onTimes[0].size(), 6u);
+  // Known switch times: on from frame 0 (|v| = 2 pi > 4), off where 2 pi |cos| falls to 3, on
+  // again where it rises past 4 (the 100 ms window shrinks a 1 Hz amplitude by only 1.6 %).
+  const double off = std::acos(3.0 / (2 * M_PI)) / (2 * M_PI);
+  const double on = (M_PI - std::acos(4.0 / (2 * M_PI))) / (2 * M_PI);
+  for (int r = 0; r < 2; ++r)
+  {
+    EXPECT_NEAR(onTimes[r][0], off, 1.0 / rates[r] + 0.005) << rates[r];
+    EXPECT_NEAR(onTimes[r][1], on, 1.0 / rates[r] + 0.005) << rates[r];
+  }
   for (std::size_t i = 0; i < onTimes[0].size(); ++i)
   {
     EXPECT_NEAR(onTimes[0][i], onTimes[1][i], 1.0 / 30.0 + 1e-9) << i;
