@@ -6,6 +6,7 @@ set(classes
   vtkMocapTrajectoryView
   )
 set(nowrap_classes
+  vtkMocapOffscreenImage
   vtkMocapPolyData
   )
 vtk_module_add_module(Mocap::Filters

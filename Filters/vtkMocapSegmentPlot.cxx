@@ -19,6 +19,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMocapOffscreenImage.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPen.h"
@@ -26,11 +27,9 @@
 #include "vtkPlotLine.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkTextProperty.h"
-#include "vtkWindowToImageFilter.h"
 
 #include "Core/Diagnostics.h"
 
@@ -106,10 +105,8 @@ int vtkMocapSegmentPlot::FillInputPortInformation(int, vtkInformation* info)
 int vtkMocapSegmentPlot::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  const int extent[6] = { 0, this->Width - 1, 0, this->Height - 1, 0, 0 };
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
-  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_UNSIGNED_CHAR, 3);
+  vtkMocapOffscreenImage::SetOutputInformation(
+    outputVector->GetInformationObject(0), this->Width, this->Height);
   return 1;
 }
 
@@ -239,13 +236,7 @@ int vtkMocapSegmentPlot::RequestData(
   bottom->SetGridVisible(false);
   this->UpdateProgress(0.5);
 
-  view->GetRenderWindow()->Render();
-  vtkNew<vtkWindowToImageFilter> capture;
-  capture->SetInput(view->GetRenderWindow());
-  capture->SetInputBufferTypeToRGB();
-  capture->ReadFrontBufferOff();
-  capture->Update();
-  output->ShallowCopy(capture->GetOutput());
+  vtkMocapOffscreenImage::Capture(view->GetRenderWindow(), output);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -21,6 +21,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkLookupTable.h"
+#include "vtkMocapOffscreenImage.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
@@ -29,11 +30,9 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkScalarBarActor.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
-#include "vtkWindowToImageFilter.h"
 
 #include <cmath>
 #include <set>
@@ -114,10 +113,8 @@ int vtkMocapTrajectoryView::FillInputPortInformation(int, vtkInformation* info)
 int vtkMocapTrajectoryView::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  const int extent[6] = { 0, this->Size[0] - 1, 0, this->Size[1] - 1, 0, 0 };
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
-  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_UNSIGNED_CHAR, 3);
+  vtkMocapOffscreenImage::SetOutputInformation(
+    outputVector->GetInformationObject(0), this->Size[0], this->Size[1]);
   return 1;
 }
 
@@ -251,13 +248,7 @@ int vtkMocapTrajectoryView::RequestData(
   window->SetNumberOfLayers(2);
   window->AddRenderer(overlay);
   window->AddRenderer(renderer);
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> capture;
-  capture->SetInput(window);
-  capture->SetInputBufferTypeToRGB();
-  capture->ReadFrontBufferOff();
-  capture->Update();
-  output->ShallowCopy(capture->GetOutput());
+  vtkMocapOffscreenImage::Capture(window, output);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -1,0 +1,36 @@
+/*=========================================================================
+
+  Program:   mocap
+  Module:    vtkMocapOffscreenImage.h
+
+  Copyright (c) the mocap authors. BSD-3-Clause; see README.md.
+
+=========================================================================*/
+/**
+ * @class   vtkMocapOffscreenImage
+ * @brief   what the image sources that render offscreen share (not wrapped)
+ *
+ * vtkMocapSegmentPlot and vtkMocapTrajectoryView publish a fixed image size before any data
+ * exists and fill it by rendering a window offscreen and reading its pixels back.
+ */
+#ifndef vtkMocapOffscreenImage_h
+#define vtkMocapOffscreenImage_h
+
+#include "MocapFiltersModule.h" // For export macro
+
+class vtkImageData;
+class vtkInformation;
+class vtkRenderWindow;
+
+class MOCAPFILTERS_EXPORT vtkMocapOffscreenImage
+{
+public:
+  /// Publishes a width x height RGB image as the output's whole extent.
+  static void SetOutputInformation(vtkInformation* outInfo, int width, int height);
+
+  /// Renders `window` (set to render offscreen before its first render) and copies its RGB
+  /// pixels into `output`.
+  static void Capture(vtkRenderWindow* window, vtkImageData* output);
+};
+
+#endif
