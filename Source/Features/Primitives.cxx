@@ -65,14 +65,7 @@ void ApplyHysteresis(const std::vector<std::uint8_t>& strict,
   std::uint8_t state = 0;
   for (std::size_t t = 0; t < strict.size(); ++t)
   {
-    if (strict[t])
-    {
-      state = 1;
-    }
-    else if (!lenient[t])
-    {
-      state = 0;
-    }
+    state = HysteresisStep(state, strict[t] != 0, lenient[t] != 0);
     out[t] = state;
   }
 }

@@ -26,8 +26,14 @@ int VelocityWindowFrames(double windowMs, double frameRate);
 std::vector<Eigen::Vector3d> SmoothedVelocity(
   const std::vector<Eigen::Vector3d>& trajectory, double frameRate, double windowMs);
 
-/// Hysteresis over a strict track (switch on) and a lenient track (stay on): state 0 initially;
-/// on where strict holds, off where lenient fails, otherwise unchanged.
+/// One step of the hysteresis machine: on where the strict test holds, off where the lenient
+/// one fails, otherwise unchanged.
+inline std::uint8_t HysteresisStep(std::uint8_t state, bool strict, bool lenient)
+{
+  return strict ? 1 : (lenient ? state : 0);
+}
+
+/// Hysteresis over a strict track (switch on) and a lenient track (stay on), state 0 initially.
 void ApplyHysteresis(const std::vector<std::uint8_t>& strict,
   const std::vector<std::uint8_t>& lenient, std::vector<std::uint8_t>& out);
 

@@ -320,7 +320,7 @@ bool ComputeFeatures(const Motion& motion, const FeatureSelection& selection, Fe
     const FeatureDefinition& feature = *selection.Features[i];
     const Rule& rule = feature.RuleFor(selection.Variant);
     const std::vector<double> s = ScalarOf(motion, feature, rule);
-    // Thresholds resolved once; the hysteresis state machine of features.md §2.2 inline.
+    // Thresholds resolved once, then the hysteresis machine of features.md §2.2 in one pass.
     const Threshold on = { rule.On.Op, rule.On.Factor * measures[rule.On.Of], Measure::None };
     const Threshold off = { rule.Off.Op, rule.Off.Factor * measures[rule.Off.Of], Measure::None };
     const BodyMeasures unit = BodyMeasures::Unit();
@@ -328,14 +328,8 @@ bool ComputeFeatures(const Motion& motion, const FeatureSelection& selection, Fe
     std::uint8_t state = 0;
     for (int t = 0; t < frames; ++t)
     {
-      if (on.Holds(s[t], unit))
-      {
-        state = 1;
-      }
-      else if (!rule.Hysteresis || off.Holds(s[t], unit))
-      {
-        state = 0;
-      }
+      const bool strict = on.Holds(s[t], unit);
+      state = HysteresisStep(state, strict, rule.Hysteresis ? !off.Holds(s[t], unit) : strict);
       matrix.Bits[static_cast<std::size_t>(t) * count + i] = state;
       matrix.Codes[t] |= state ? bit : 0;
     }
