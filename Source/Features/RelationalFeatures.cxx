@@ -294,6 +294,10 @@ int FeatureMatrix::Find(const std::string& id) const
 std::vector<double> FeatureScalar(
   const Motion& motion, const FeatureDefinition& feature, QuirkVariant variant)
 {
+  if (!MissingRoles(motion.Skel, feature.RolesUsed()).empty())
+  {
+    return {};
+  }
   return ScalarOf(motion, feature, feature.RuleFor(variant));
 }
 

@@ -43,7 +43,8 @@ struct FeatureMatrix
 bool ComputeFeatures(const Motion& motion, const FeatureSelection& selection, FeatureMatrix& matrix,
   Diagnostics& diagnostics);
 
-/// The real-valued scalar a feature thresholds, per frame (for plots, tests and debugging).
+/// The real-valued scalar a feature thresholds, per frame (for plots, tests and debugging);
+/// empty when the skeleton lacks a role the feature reads.
 std::vector<double> FeatureScalar(const Motion& motion, const FeatureDefinition& feature,
   QuirkVariant variant = QuirkVariant::BodyRelative);
 
