@@ -11,6 +11,9 @@ add_library(MocapCore
   Features/FeatureTable.cxx
   Features/Primitives.cxx
   Features/RelationalFeatures.cxx
+  Index/InvertedIndex.cxx
+  Query/HitSearch.cxx
+  Query/SegmentQuery.cxx
   Readers/AmcReader.cxx
   Readers/AsfReader.cxx
   Readers/BvhReader.cxx

@@ -8,6 +8,7 @@ add_executable(MocapCoreTests
   AdaptiveSegmenterTest.cxx
   FeaturePrimitivesTest.cxx
   FeatureTableTest.cxx
+  HitSearchTest.cxx
   RelationalFeaturesTest.cxx
   AsfAmcReaderTest.cxx
   BvhReaderTest.cxx

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file InvertedIndex.h
+ * @brief The inverted-list index of one feature group (seed §3.1): for every feature vector v
+ * the sorted list L(v) of the segments that exhibit it.
+ *
+ * Segments are numbered globally, document after document, so the segments of one document are
+ * consecutive and a document is a range [FirstSegment, FirstSegment + SegmentCount). Per segment
+ * the index keeps its start frame and code; L(v) holds segment numbers in increasing order.
+ * Appending a document appends to the lists, which stay sorted: an index grows without rebuild.
+ * Memory: 12 bytes per segment (start, code, one list entry) plus one list head per code.
+ */
+#ifndef mocap_InvertedIndex_h
+#define mocap_InvertedIndex_h
+
+#include "Segmentation/AdaptiveSegmenter.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace mocap
+{
+
+/// The widest feature group an index takes: 2^16 lists.
+constexpr int MaximumIndexFeatures = 16;
+
+class InvertedIndex
+{
+public:
+  InvertedIndex() = default;
+  /// An empty index over `featureCount` features (1..MaximumIndexFeatures).
+  explicit InvertedIndex(int featureCount);
+
+  int FeatureCount() const { return this->Features; }
+  std::uint32_t SegmentCount() const { return static_cast<std::uint32_t>(this->Codes.size()); }
+
+  /// Appends one document's segmentation; returns its first global segment number.
+  std::uint32_t AppendDocument(const std::vector<Segment>& segments);
+
+  /// L(v): segments with code v, increasing. Empty for codes with no segment.
+  const std::vector<std::uint32_t>& List(std::uint32_t code) const;
+  std::uint32_t Code(std::uint32_t segment) const { return this->Codes[segment]; }
+  std::uint32_t StartFrame(std::uint32_t segment) const { return this->Starts[segment]; }
+
+  const std::vector<std::uint32_t>& SegmentCodes() const { return this->Codes; }
+  const std::vector<std::uint32_t>& SegmentStarts() const { return this->Starts; }
+  /// Bytes held for segments and lists (what grows with the database).
+  std::size_t MemoryBytes() const;
+
+private:
+  int Features = 0;
+  std::vector<std::uint32_t> Codes;
+  std::vector<std::uint32_t> Starts;
+  std::vector<std::vector<std::uint32_t>> Lists; // indexed by code, 2^Features entries
+};
+
+} // namespace mocap
+
+#endif

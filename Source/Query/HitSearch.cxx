@@ -1,0 +1,334 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Query/HitSearch.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace mocap
+{
+namespace
+{
+// Calls visit(v) for every code of the set within the index's feature width.
+template <typename Visit>
+void ForEachCode(const InvertedIndex& index, const FuzzySet& set, Visit visit)
+{
+  const std::uint32_t all = (std::uint32_t(1) << index.FeatureCount()) - 1;
+  const std::uint32_t free = ~set.Mask & all;
+  const std::uint32_t fixed = set.Code & set.Mask & all;
+  for (std::uint32_t sub = free;; sub = (sub - 1) & free)
+  {
+    visit(fixed | sub);
+    if (sub == 0)
+    {
+      break;
+    }
+  }
+}
+
+std::size_t FuzzyListSize(const InvertedIndex& index, const FuzzySet& set)
+{
+  std::size_t size = 0;
+  ForEachCode(index, set, [&](std::uint32_t code) { size += index.List(code).size(); });
+  return size;
+}
+
+bool SameDocumentSpan(
+  const DocumentStarts& documents, std::uint32_t document, long first, long last)
+{
+  return first >= static_cast<long>(documents[document]) &&
+    last < static_cast<long>(documents[document + 1]);
+}
+
+// Mismatches of the non-adaptive alignment of the query at start k; -1 if a position that may
+// not mismatch disagrees or the budget is exceeded.
+int CountMismatches(
+  const InvertedIndex& index, const SegmentQuery& query, std::uint32_t k, int budget)
+{
+  int mismatches = 0;
+  for (std::size_t n = 0; n < query.Positions.size(); ++n)
+  {
+    const QueryPosition& position = query.Positions[n];
+    if (!position.Set.Contains(index.Code(k + static_cast<std::uint32_t>(n))))
+    {
+      if (!position.Mismatchable || ++mismatches > budget)
+      {
+        return -1;
+      }
+    }
+  }
+  return mismatches;
+}
+
+// Adaptive alignment with mismatches: the fewest mismatches over all ways of consuming the
+// document's segments from `segment` on with positions n.. (a match absorbs a maximal run, a
+// mismatch one segment outside the set). Returns the mismatches used and the segment after the
+// last consumed one, or -1.
+struct Alignment
+{
+  int Mismatches = -1;
+  std::uint32_t End = 0;
+};
+
+Alignment AlignAdaptive(const InvertedIndex& index, const SegmentQuery& query, std::size_t n,
+  std::uint32_t segment, std::uint32_t documentEnd, int budget)
+{
+  if (n == query.Positions.size())
+  {
+    return { 0, segment };
+  }
+  if (segment >= documentEnd)
+  {
+    return {};
+  }
+  const QueryPosition& position = query.Positions[n];
+  Alignment best;
+  if (position.Set.Contains(index.Code(segment)))
+  {
+    std::uint32_t end = segment + 1;
+    while (end < documentEnd && position.Set.Contains(index.Code(end)))
+    {
+      ++end;
+    }
+    best = AlignAdaptive(index, query, n + 1, end, documentEnd, budget);
+  }
+  else if (position.Mismatchable && budget > 0)
+  {
+    Alignment rest = AlignAdaptive(index, query, n + 1, segment + 1, documentEnd, budget - 1);
+    if (rest.Mismatches >= 0)
+    {
+      best = { rest.Mismatches + 1, rest.End };
+    }
+  }
+  return best;
+}
+}
+
+int MismatchBudget(int mismatches, std::size_t positions)
+{
+  return std::max(0, std::min(mismatches, static_cast<int>(positions) - 2));
+}
+
+std::uint32_t DocumentOf(const DocumentStarts& documents, std::uint32_t segment)
+{
+  const auto after = std::upper_bound(documents.begin(), documents.end(), segment);
+  return static_cast<std::uint32_t>(after - documents.begin()) - 1;
+}
+
+std::vector<std::uint32_t> FuzzyList(const InvertedIndex& index, const FuzzySet& set)
+{
+  std::vector<std::uint32_t> list;
+  std::size_t lists = 0;
+  ForEachCode(index, set,
+    [&](std::uint32_t code)
+    {
+      const std::vector<std::uint32_t>& part = index.List(code);
+      list.insert(list.end(), part.begin(), part.end());
+      lists += part.empty() ? 0 : 1;
+    });
+  if (lists > 1)
+  {
+    std::sort(list.begin(), list.end());
+  }
+  return list;
+}
+
+Runs RunsOf(const std::vector<std::uint32_t>& list, const DocumentStarts& documents)
+{
+  Runs runs;
+  std::uint32_t document = 0;
+  for (std::size_t i = 0; i < list.size(); ++i)
+  {
+    const std::uint32_t segment = list[i];
+    while (segment >= documents[document + 1])
+    {
+      ++document;
+    }
+    const bool continues = i > 0 && list[i - 1] + 1 == segment && segment != documents[document];
+    if (continues)
+    {
+      ++runs.Lengths.back();
+    }
+    else
+    {
+      runs.Starts.push_back(segment);
+      runs.Lengths.push_back(1);
+    }
+  }
+  return runs;
+}
+
+std::vector<SegmentHit> FindFuzzyHits(const InvertedIndex& index, const DocumentStarts& documents,
+  const SegmentQuery& query, int mismatches)
+{
+  std::vector<SegmentHit> hits;
+  const std::size_t count = query.Positions.size();
+  if (count == 0)
+  {
+    return hits;
+  }
+  const int budget = MismatchBudget(mismatches, count);
+  // Anchors: with no budget the rarest position; otherwise the rarest position that may not
+  // mismatch, or else budget + 1 rarest positions, one of which every hit matches.
+  std::vector<std::pair<std::size_t, std::size_t>> bySize; // (list size, position)
+  for (std::size_t n = 0; n < count; ++n)
+  {
+    bySize.emplace_back(FuzzyListSize(index, query.Positions[n].Set), n);
+  }
+  std::sort(bySize.begin(), bySize.end());
+  std::vector<std::size_t> anchors;
+  const auto fixed = std::find_if(bySize.begin(), bySize.end(),
+    [&](const auto& entry) { return !query.Positions[entry.second].Mismatchable; });
+  if (budget == 0 || fixed != bySize.end())
+  {
+    anchors.push_back(budget == 0 ? bySize.front().second : fixed->second);
+  }
+  else
+  {
+    for (int a = 0; a <= budget; ++a)
+    {
+      anchors.push_back(bySize[a].second);
+    }
+  }
+
+  std::vector<std::uint32_t> starts;
+  for (std::size_t anchor : anchors)
+  {
+    for (std::uint32_t segment : FuzzyList(index, query.Positions[anchor].Set))
+    {
+      const long k = static_cast<long>(segment) - static_cast<long>(anchor);
+      const std::uint32_t document = DocumentOf(documents, segment);
+      if (SameDocumentSpan(documents, document, k, k + static_cast<long>(count) - 1))
+      {
+        starts.push_back(static_cast<std::uint32_t>(k));
+      }
+    }
+  }
+  if (anchors.size() > 1)
+  {
+    std::sort(starts.begin(), starts.end());
+    starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
+  }
+  for (std::uint32_t k : starts)
+  {
+    const int used = CountMismatches(index, query, k, budget);
+    if (used >= 0)
+    {
+      hits.push_back(
+        { DocumentOf(documents, k), k, k + static_cast<std::uint32_t>(count) - 1, used });
+    }
+  }
+  return hits;
+}
+
+std::vector<SegmentHit> FindAdaptiveHits(const InvertedIndex& index,
+  const DocumentStarts& documents, const SegmentQuery& query, int mismatches)
+{
+  std::vector<SegmentHit> hits;
+  const std::size_t count = query.Positions.size();
+  if (count == 0)
+  {
+    return hits;
+  }
+  const int budget = MismatchBudget(mismatches, count);
+  if (budget > 0)
+  {
+    // With mismatches the start need not lie in V_0: scan every maximal-run start.
+    for (std::uint32_t document = 0; document + 1 < documents.size(); ++document)
+    {
+      for (std::uint32_t k = documents[document]; k < documents[document + 1]; ++k)
+      {
+        const FuzzySet& first = query.Positions[0].Set;
+        if (k > documents[document] && first.Contains(index.Code(k)) &&
+          first.Contains(index.Code(k - 1)))
+        {
+          continue; // inside a run of V_0: the run's start is the hit
+        }
+        const Alignment alignment =
+          AlignAdaptive(index, query, 0, k, documents[document + 1], budget);
+        if (alignment.Mismatches >= 0)
+        {
+          hits.push_back({ document, k, alignment.End - 1, alignment.Mismatches });
+        }
+      }
+    }
+    return hits;
+  }
+
+  // Seed §3.4: P = run ends (one past), Q = absorbed lengths, S = hit starts.
+  const Runs first = RunsOf(FuzzyList(index, query.Positions[0].Set), documents);
+  std::vector<std::uint32_t> p, q, s;
+  for (std::size_t i = 0; i < first.Starts.size(); ++i)
+  {
+    p.push_back(first.Starts[i] + first.Lengths[i]);
+    q.push_back(first.Lengths[i]);
+    s.push_back(first.Starts[i]);
+  }
+  for (std::size_t n = 1; n < count && !p.empty(); ++n)
+  {
+    const Runs next = RunsOf(FuzzyList(index, query.Positions[n].Set), documents);
+    std::vector<std::uint32_t> p2, q2, s2;
+    std::size_t j = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+      while (j < next.Starts.size() && next.Starts[j] < p[i])
+      {
+        ++j;
+      }
+      if (j < next.Starts.size() && next.Starts[j] == p[i] &&
+        DocumentOf(documents, p[i]) == DocumentOf(documents, s[i]))
+      {
+        p2.push_back(next.Starts[j] + next.Lengths[j]);
+        q2.push_back(q[i] + next.Lengths[j]);
+        s2.push_back(s[i]);
+      }
+    }
+    p.swap(p2);
+    q.swap(q2);
+    s.swap(s2);
+  }
+  for (std::size_t i = 0; i < p.size(); ++i)
+  {
+    hits.push_back({ DocumentOf(documents, s[i]), p[i] - q[i], p[i] - 1, 0 });
+  }
+  return hits;
+}
+
+std::vector<SegmentHit> FindFuzzyHitsByListIntersection(
+  const InvertedIndex& index, const DocumentStarts& documents, const SegmentQuery& query)
+{
+  std::vector<SegmentHit> hits;
+  const std::size_t count = query.Positions.size();
+  if (count == 0)
+  {
+    return hits;
+  }
+  std::vector<std::uint32_t> current = FuzzyList(index, query.Positions[0].Set);
+  for (std::uint32_t& segment : current)
+  {
+    ++segment;
+  }
+  for (std::size_t n = 1; n < count; ++n)
+  {
+    const std::vector<std::uint32_t> list = FuzzyList(index, query.Positions[n].Set);
+    std::vector<std::uint32_t> both;
+    std::set_intersection(
+      current.begin(), current.end(), list.begin(), list.end(), std::back_inserter(both));
+    for (std::uint32_t& segment : both)
+    {
+      ++segment;
+    }
+    current.swap(both);
+  }
+  for (std::uint32_t end : current)
+  {
+    const std::uint32_t k = end - static_cast<std::uint32_t>(count);
+    const std::uint32_t document = DocumentOf(documents, k);
+    if (SameDocumentSpan(documents, document, k, end - 1))
+    {
+      hits.push_back({ document, k, end - 1, 0 });
+    }
+  }
+  return hits;
+}
+
+} // namespace mocap

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file HitSearch.h
+ * @brief Exact, fuzzy, adaptive fuzzy and m-mismatch hits of a segment query in one inverted
+ * index (seed §3.2-3.4, features.md §6.2-6.5). Hits never cross document boundaries.
+ */
+#ifndef mocap_HitSearch_h
+#define mocap_HitSearch_h
+
+#include "Index/InvertedIndex.h"
+#include "Query/SegmentQuery.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace mocap
+{
+
+/// Where each document's segments start in an index: DocumentStarts[d] is the first global
+/// segment of document d; the last entry is the index's segment count.
+using DocumentStarts = std::vector<std::uint32_t>;
+
+/// L(V) = union of L(v) over v in V, increasing.
+std::vector<std::uint32_t> FuzzyList(const InvertedIndex& index, const FuzzySet& set);
+
+/// Maximal runs of consecutive segment numbers in a list, split at document boundaries:
+/// R(V) and T(V) of seed §3.4.
+struct Runs
+{
+  std::vector<std::uint32_t> Starts;
+  std::vector<std::uint32_t> Lengths;
+};
+Runs RunsOf(const std::vector<std::uint32_t>& list, const DocumentStarts& documents);
+
+/// Fuzzy hits (seed eq. 7; exact hits, eq. 4, when every set is one vector): k with
+/// w_{k+n} in V_n for all n. Anchors on the position with the shortest list and checks the
+/// others against the stored segment codes. With mismatches > 0: up to that many mismatchable
+/// positions may disagree (counted per candidate start).
+std::vector<SegmentHit> FindFuzzyHits(const InvertedIndex& index, const DocumentStarts& documents,
+  const SegmentQuery& query, int mismatches = 0);
+
+/// Adaptive fuzzy hits (seed §3.4): the database segmentation coarsens to the query; each
+/// position absorbs a maximal run of consecutive segments in its set. The seed's R/T algorithm
+/// over the runs of every L(V_n). With mismatches > 0, a mismatchable position may instead
+/// consume exactly one segment outside its set (a scan over candidate starts, features.md §6.5).
+std::vector<SegmentHit> FindAdaptiveHits(const InvertedIndex& index,
+  const DocumentStarts& documents, const SegmentQuery& query, int mismatches = 0);
+
+/// The seed's literal fuzzy algorithm: L_0 = L(V_0) + 1, L_{n+1} = (L_n cap L(V_{n+1})) + 1,
+/// intersecting merged unions pairwise, as the authors' toolbox does. A baseline for benchmarks
+/// and a second implementation for tests; no mismatches.
+std::vector<SegmentHit> FindFuzzyHitsByListIntersection(
+  const InvertedIndex& index, const DocumentStarts& documents, const SegmentQuery& query);
+
+/// The mismatches a query of `positions` sets may use: at most positions - 2 (the seed's m < N
+/// for N + 1 sets, so at least two sets always match), never negative.
+int MismatchBudget(int mismatches, std::size_t positions);
+
+/// The document of a global segment number.
+std::uint32_t DocumentOf(const DocumentStarts& documents, std::uint32_t segment);
+
+} // namespace mocap
+
+#endif
