@@ -9,8 +9,10 @@ add_library(MocapApps STATIC
   Commands/BenchCommand.cxx
   Commands/ExportCommand.cxx
   Commands/FeaturesCommand.cxx
+  Commands/IndexCommand.cxx
   Commands/InfoCommand.cxx
   Commands/PlotCommand.cxx
+  Commands/QueryCommand.cxx
   Commands/SegmentCommand.cxx
   )
 set_target_properties(MocapApps PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -3,8 +3,10 @@
 #include "Commands/BenchCommand.h"
 #include "Commands/ExportCommand.h"
 #include "Commands/FeaturesCommand.h"
+#include "Commands/IndexCommand.h"
 #include "Commands/InfoCommand.h"
 #include "Commands/PlotCommand.h"
+#include "Commands/QueryCommand.h"
 #include "Commands/SegmentCommand.h"
 
 #include <iostream>
@@ -28,6 +30,8 @@ std::vector<std::unique_ptr<Command>> MakeCommands()
   commands.push_back(std::make_unique<mocap::apps::FeaturesCommand>());
   commands.push_back(std::make_unique<mocap::apps::SegmentCommand>());
   commands.push_back(std::make_unique<mocap::apps::PlotCommand>());
+  commands.push_back(std::make_unique<mocap::apps::IndexCommand>());
+  commands.push_back(std::make_unique<mocap::apps::QueryCommand>());
   commands.push_back(std::make_unique<mocap::apps::BenchCommand>());
   return commands;
 }
@@ -126,6 +130,12 @@ int main(int argc, char* argv[])
   {
     std::cerr << "mocap " << chosen->Name() << ": " << error.what() << "\n(see 'mocap "
               << chosen->Name() << " --help')\n";
+    return error.ExitCode;
+  }
+  catch (const mocap::apps::CommandError& error)
+  {
+    std::cerr << "mocap " << chosen->Name() << ": " << error.what() << '\n';
+    return error.ExitCode;
   }
   catch (const std::exception& error)
   {

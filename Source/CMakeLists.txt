@@ -11,8 +11,12 @@ add_library(MocapCore
   Features/FeatureTable.cxx
   Features/Primitives.cxx
   Features/RelationalFeatures.cxx
+  Index/IndexBuilder.cxx
+  Index/IndexFile.cxx
   Index/InvertedIndex.cxx
+  Index/MotionDatabase.cxx
   Query/HitSearch.cxx
+  Query/QueryEngine.cxx
   Query/SegmentQuery.cxx
   Readers/AmcReader.cxx
   Readers/AsfReader.cxx
@@ -22,5 +26,6 @@ add_library(MocapCore
   )
 add_library(Mocap::Core ALIAS MocapCore)
 target_include_directories(MocapCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(MocapCore PUBLIC Eigen3::Eigen)
+find_package(Threads REQUIRED)
+target_link_libraries(MocapCore PUBLIC Eigen3::Eigen PRIVATE Threads::Threads)
 target_compile_features(MocapCore PUBLIC cxx_std_17)

@@ -22,11 +22,17 @@ namespace apps
 {
 namespace po = boost::program_options;
 
-/// A failure the user can act on; its message is printed as "mocap <command>: <message>".
+/// A failure the user can act on; its message is printed as "mocap <command>: <message>" and
+/// the program exits with ExitCode (1 unless a command documents otherwise).
 class CommandError : public std::runtime_error
 {
 public:
-  using std::runtime_error::runtime_error;
+  explicit CommandError(const std::string& message, int exitCode = 1)
+    : std::runtime_error(message)
+    , ExitCode(exitCode)
+  {
+  }
+  int ExitCode;
 };
 
 /// Wrong or conflicting options: printed with a pointer to --help, exit code 1.

@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Commands/IndexCommand.h"
+
+#include "Index/IndexBuilder.h"
+#include "Index/IndexFile.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <ostream>
+#include <sstream>
+
+namespace mocap
+{
+namespace apps
+{
+namespace
+{
+std::vector<std::string> SplitGroups(const std::string& text)
+{
+  std::vector<std::string> groups;
+  std::stringstream stream(text);
+  std::string group;
+  while (std::getline(stream, group, ';'))
+  {
+    if (!group.empty())
+    {
+      groups.push_back(group);
+    }
+  }
+  return groups;
+}
+}
+
+std::string IndexCommand::Summary() const
+{
+  return "build or extend an inverted-list index of motion files";
+}
+
+std::string IndexCommand::Usage() const
+{
+  return "mocap index -o DB.mocapidx [--set A|B] [--groups G1;G2;...] [--append] PATH...\n\n"
+         "Folders are walked recursively; AMC files find their ASF as `mocap info` does (found in "
+         "a\n"
+         "folder without one, they are skipped). One index per feature group: by default set A's\n"
+         "A.lower, A.upper and A.mix (set B: B.upper, B.lower, B.mix); a group is a group name or\n"
+         "comma-separated features, at most 16. --append adds new files to an existing index.\n"
+         "The index is written to a temporary name and renamed.\n\n"
+         "Example: mocap index -o hdm05.mocapidx ../shared/data/hdm05";
+}
+
+void IndexCommand::AddOptions(
+  po::options_description& options, po::positional_options_description& positional)
+{
+  options.add_options()("path", po::value(&this->Paths)->multitoken(), "motion files or folders")(
+    "output,o", po::value(&this->OutputPath), "the index file to write")("set",
+    po::value(&this->Set)->default_value("A"),
+    "feature set of the default groups: A or B")("groups", po::value(&this->Groups),
+    "';'-separated feature groups, each a group name or comma-separated features (at most 16) "
+    "[Default: the set's lower, upper and mix groups]")("quirks",
+    po::value(&this->Quirks)->default_value("body-relative"),
+    "A10, A11, A27: body-relative or faithful")("append", po::bool_switch(&this->Append),
+    "add new files to the existing index at -o [Default: off]")("threads,j",
+    po::value(&this->Threads)->default_value(0),
+    "worker threads reading files; 0 uses every hardware thread")(
+    "quiet,q", po::bool_switch(&this->Quiet), "no progress display [Default: off]");
+  this->Input.AddOptions(options);
+  positional.add("path", -1);
+}
+
+void IndexCommand::Validate(const po::variables_map&)
+{
+  if (this->OutputPath.empty())
+  {
+    throw UsageError("expected an output index: -o DB.mocapidx");
+  }
+  if (this->Paths.empty() && !this->Append)
+  {
+    throw UsageError("expected motion files or folders to index");
+  }
+  if (this->Set != "A" && this->Set != "B")
+  {
+    throw UsageError("--set: expected A or B, found '" + this->Set + "'");
+  }
+  if (this->Quirks != "body-relative" && this->Quirks != "faithful")
+  {
+    throw UsageError("--quirks: expected body-relative or faithful, found '" + this->Quirks + "'");
+  }
+}
+
+int IndexCommand::Execute(std::ostream& out, std::ostream& err)
+{
+  const auto started = std::chrono::steady_clock::now();
+  Diagnostics diagnostics;
+  MotionDatabase database;
+  if (this->Append && std::filesystem::exists(this->OutputPath))
+  {
+    if (!LoadDatabase(this->OutputPath, database, diagnostics))
+    {
+      ThrowIfErrors(diagnostics);
+    }
+  }
+  else
+  {
+    const std::vector<std::string> groups = this->Groups.empty()
+      ? MotionDatabase::DefaultGroups(this->Set[0])
+      : SplitGroups(this->Groups);
+    const QuirkVariant variant =
+      this->Quirks == "faithful" ? QuirkVariant::Faithful : QuirkVariant::BodyRelative;
+    if (!database.Configure(groups, this->Set[0], variant, diagnostics))
+    {
+      throw UsageError(diagnostics.FirstError());
+    }
+  }
+
+  IndexBuildOptions options;
+  options.Paths = this->Paths;
+  options.SkeletonPath = this->Input.SkeletonPath;
+  options.FrameRate = this->Input.FrameRate;
+  options.RoleMapPath = this->Input.RoleMapPath;
+  options.Threads = this->Threads;
+  if (!this->Quiet)
+  {
+    options.Progress = [&err](std::size_t done, std::size_t total)
+    {
+      err << "\rindexing " << done << "/" << total << " files" << (done == total ? "\n" : "")
+          << std::flush;
+    };
+  }
+  IndexBuildReport report;
+  const bool built = AddMotionFiles(database, options, report, diagnostics);
+  PrintWarnings(diagnostics, err);
+  ThrowIfErrors(diagnostics);
+  if (!built)
+  {
+    throw CommandError("indexing failed");
+  }
+  for (const std::string& skipped : report.Skipped)
+  {
+    err << "warning: skipped " << skipped << ": no skeleton (ASF) found for it\n";
+  }
+  if (!SaveDatabase(database, this->OutputPath, diagnostics))
+  {
+    ThrowIfErrors(diagnostics);
+  }
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  out << this->OutputPath << ": " << database.Documents.size() << " documents (" << report.Added
+      << " added";
+  if (report.AlreadyIndexed)
+  {
+    out << ", " << report.AlreadyIndexed << " already indexed";
+  }
+  if (!report.Skipped.empty())
+  {
+    out << ", " << report.Skipped.size() << " skipped";
+  }
+  out << "), " << database.FrameCount() << " frames, "
+      << std::filesystem::file_size(this->OutputPath) << " bytes, ";
+  char time[32];
+  std::snprintf(time, sizeof(time), "%.2f s", seconds);
+  out << time << "\n";
+  for (const FeatureGroupIndex& group : database.Groups)
+  {
+    out << "  " << group.Name << ": " << group.Selection.Features.size() << " features, "
+        << group.Index.SegmentCount() << " segments\n";
+  }
+  return 0;
+}
+
+} // namespace apps
+} // namespace mocap

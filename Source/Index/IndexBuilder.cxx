@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Index/IndexBuilder.h"
+
+#include "Core/FileText.h"
+#include "Core/Motion.h"
+#include "Readers/MotionLoader.h"
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+namespace mocap
+{
+namespace
+{
+struct Job
+{
+  LoadOptions Load;
+  IndexedDocument Document;
+  std::vector<std::vector<Segment>> PerGroup;
+  Diagnostics Result;
+  bool Ok = false;
+};
+}
+
+bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
+  IndexBuildReport& report, Diagnostics& diagnostics)
+{
+  const std::vector<MotionFileEntry> files = CollectMotionFiles(options.Paths, diagnostics);
+  if (diagnostics.HasErrors())
+  {
+    return false;
+  }
+  std::vector<Job> jobs;
+  for (const MotionFileEntry& file : files)
+  {
+    if (database.FindDocument(file.Path) >= 0)
+    {
+      ++report.AlreadyIndexed;
+      continue;
+    }
+    Job job;
+    job.Load.Path = file.Path;
+    job.Load.FrameRate = options.FrameRate;
+    job.Load.RoleMapPath = options.RoleMapPath;
+    job.Load.SkeletonPath = options.SkeletonPath;
+    if (LowerExtension(file.Path) == ".amc" && job.Load.SkeletonPath.empty())
+    {
+      Diagnostics search;
+      job.Load.SkeletonPath = FindSkeletonFile(file.Path, search);
+      if (job.Load.SkeletonPath.empty())
+      {
+        if (file.FoundInFolder)
+        {
+          report.Skipped.push_back(file.Path);
+          continue;
+        }
+        diagnostics.Error(search.Entries().front().Path, 0, search.Entries().front().Message);
+        return false;
+      }
+    }
+    jobs.push_back(std::move(job));
+  }
+
+  std::atomic<std::size_t> next{ 0 };
+  std::size_t done = 0;
+  std::mutex mutex;
+  std::condition_variable finished;
+  const auto work = [&]
+  {
+    for (std::size_t i = next++; i < jobs.size(); i = next++)
+    {
+      Job& job = jobs[i];
+      Motion motion;
+      job.Ok = LoadMotion(job.Load, motion, job.Result) &&
+        database.Segment(motion, job.PerGroup, job.Result);
+      const bool isAmc = LowerExtension(job.Load.Path) == ".amc";
+      job.Document = { job.Load.Path, isAmc ? job.Load.SkeletonPath : std::string(),
+        motion.FrameCount, motion.FrameRate };
+      std::lock_guard<std::mutex> lock(mutex);
+      ++done;
+      finished.notify_one();
+    }
+  };
+  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t threadCount = std::min<std::size_t>(
+    options.Threads > 0 ? static_cast<std::size_t>(options.Threads) : hardware,
+    std::max<std::size_t>(1, jobs.size()));
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < threadCount; ++t)
+  {
+    threads.emplace_back(work);
+  }
+  {
+    std::unique_lock<std::mutex> lock(mutex);
+    std::size_t reported = 0;
+    while (reported < jobs.size())
+    {
+      finished.wait(lock, [&] { return done > reported; });
+      reported = done;
+      if (options.Progress)
+      {
+        lock.unlock();
+        options.Progress(reported, jobs.size());
+        lock.lock();
+      }
+    }
+  }
+  for (std::thread& thread : threads)
+  {
+    thread.join();
+  }
+
+  for (const Job& job : jobs)
+  {
+    if (!job.Ok)
+    {
+      for (const Diagnostic& entry : job.Result.Entries())
+      {
+        if (entry.Level == Severity::Error)
+        {
+          diagnostics.Error(entry.Path, entry.Line, entry.Message);
+          return false;
+        }
+      }
+    }
+  }
+  for (Job& job : jobs)
+  {
+    for (const Diagnostic& entry : job.Result.Entries())
+    {
+      diagnostics.Warning(entry.Path, entry.Line, entry.Message);
+    }
+    database.Append(std::move(job.Document), job.PerGroup);
+    ++report.Added;
+  }
+  return true;
+}
+
+} // namespace mocap

@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file IndexBuilder.h
+ * @brief Adds motion files and folders to a database: reads them on worker threads (reading and
+ * features dominate the cost), appends them in file order so builds are deterministic.
+ */
+#ifndef mocap_IndexBuilder_h
+#define mocap_IndexBuilder_h
+
+#include "Core/Diagnostics.h"
+#include "Index/MotionDatabase.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace mocap
+{
+
+struct IndexBuildOptions
+{
+  std::vector<std::string> Paths;
+  std::string SkeletonPath; ///< ASF for AMC files; empty: found beside each AMC
+  double FrameRate = 0.0;
+  std::string RoleMapPath;
+  int Threads = 0; ///< 0: one per hardware thread
+  /// Called from the calling thread as files complete: (files done, files in all).
+  std::function<void(std::size_t, std::size_t)> Progress;
+};
+
+struct IndexBuildReport
+{
+  std::size_t Added = 0;
+  std::size_t AlreadyIndexed = 0;
+  std::vector<std::string> Skipped; ///< AMC files found in folders without a skeleton
+};
+
+/// Reads every motion under the paths and appends the new ones (by path) to `database`. A file
+/// that fails to read or to evaluate fails the whole call with its error, leaving `database` as
+/// it was; AMC files walked from folders without an ASF are skipped, as `mocap info` does.
+bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
+  IndexBuildReport& report, Diagnostics& diagnostics);
+
+} // namespace mocap
+
+#endif

@@ -1,0 +1,332 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Index/IndexFile.h"
+
+#include "Core/FileText.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <unistd.h>
+
+namespace mocap
+{
+namespace
+{
+constexpr char Magic[8] = { 'M', 'O', 'C', 'A', 'P', 'I', 'D', 'X' };
+
+std::uint64_t Fnv1a(std::string_view bytes)
+{
+  std::uint64_t hash = 14695981039346656037ull;
+  for (char c : bytes)
+  {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 1099511628211ull;
+  }
+  return hash;
+}
+
+class Writer
+{
+public:
+  template <typename T>
+  void Put(T value)
+  {
+    char bytes[sizeof(T)];
+    std::memcpy(bytes, &value, sizeof(T)); // little-endian hosts only (x86-64, ARM64)
+    this->Bytes.append(bytes, sizeof(T));
+  }
+  void PutString(const std::string& text)
+  {
+    this->Put(static_cast<std::uint32_t>(text.size()));
+    this->Bytes += text;
+  }
+  void PutArray(const std::vector<std::uint32_t>& values)
+  {
+    this->Put(static_cast<std::uint32_t>(values.size()));
+    this->Bytes.append(reinterpret_cast<const char*>(values.data()), values.size() * 4);
+  }
+  std::string Bytes;
+};
+
+class Reader
+{
+public:
+  Reader(std::string_view bytes, std::size_t base, std::string_view path, Diagnostics& diagnostics)
+    : Bytes(bytes)
+    , Base(base)
+    , Path(path)
+    , Sink(diagnostics)
+  {
+  }
+  template <typename T>
+  bool Get(T& value, std::string_view what)
+  {
+    if (!this->Need(sizeof(T), what))
+    {
+      return false;
+    }
+    std::memcpy(&value, this->Bytes.data() + this->At, sizeof(T));
+    this->At += sizeof(T);
+    return true;
+  }
+  bool GetString(std::string& text, std::string_view what)
+  {
+    std::uint32_t size = 0;
+    if (!this->Get(size, what) || !this->Need(size, what))
+    {
+      return false;
+    }
+    text.assign(this->Bytes.data() + this->At, size);
+    this->At += size;
+    return true;
+  }
+  bool GetArray(std::vector<std::uint32_t>& values, std::size_t expected, std::string_view what)
+  {
+    std::uint32_t size = 0;
+    if (!this->Get(size, what))
+    {
+      return false;
+    }
+    if (size != expected)
+    {
+      return this->Fail(
+        std::string(what) + " of " + std::to_string(expected) + " entries", std::to_string(size));
+    }
+    if (!this->Need(std::size_t(size) * 4, what))
+    {
+      return false;
+    }
+    values.resize(size);
+    std::memcpy(values.data(), this->Bytes.data() + this->At, std::size_t(size) * 4);
+    this->At += std::size_t(size) * 4;
+    return true;
+  }
+  bool Fail(std::string_view expected, std::string_view found)
+  {
+    this->Sink.Error(this->Path, 0,
+      "byte " + std::to_string(this->Base + this->At) + ": expected " + std::string(expected) +
+        ", found " + std::string(found));
+    return false;
+  }
+  bool AtEnd() const { return this->At == this->Bytes.size(); }
+
+private:
+  bool Need(std::size_t count, std::string_view what)
+  {
+    if (this->Bytes.size() - this->At >= count)
+    {
+      return true;
+    }
+    return this->Fail(std::string(what) + " (" + std::to_string(count) + " bytes)",
+      "end of data after " + std::to_string(this->Bytes.size() - this->At) + " bytes");
+  }
+
+  std::string_view Bytes;
+  std::size_t Base;
+  std::size_t At = 0;
+  std::string_view Path;
+  Diagnostics& Sink;
+};
+
+bool ParsePayload(Reader& in, MotionDatabase& database, Diagnostics& diagnostics)
+{
+  std::uint8_t variant = 0;
+  std::string fingerprint;
+  std::uint32_t groupCount = 0;
+  if (!in.Get(variant, "the quirk variant") || variant > 1 ||
+    !in.GetString(fingerprint, "the feature definitions") || !in.Get(groupCount, "the group count"))
+  {
+    return diagnostics.HasErrors() ? false
+                                   : in.Fail("quirk variant 0 or 1", std::to_string(variant));
+  }
+  std::vector<std::string> specs;
+  for (std::uint32_t g = 0; g < groupCount; ++g)
+  {
+    std::string name;
+    if (!in.GetString(name, "a group name"))
+    {
+      return false;
+    }
+    specs.push_back(name);
+  }
+  Diagnostics configure;
+  if (!database.Configure(specs, 'A', static_cast<QuirkVariant>(variant), configure))
+  {
+    return in.Fail("feature groups this build knows", "'" + configure.FirstError() + "'");
+  }
+  if (database.Fingerprint() != fingerprint)
+  {
+    return in.Fail("the feature definitions of this build (the index was built with other "
+                   "features or thresholds; rebuild it with mocap index)",
+      "different definitions");
+  }
+  std::uint32_t documentCount = 0;
+  if (!in.Get(documentCount, "the document count"))
+  {
+    return false;
+  }
+  for (std::uint32_t d = 0; d < documentCount; ++d)
+  {
+    IndexedDocument document;
+    std::uint32_t frames = 0;
+    if (!in.GetString(document.Path, "a document path") ||
+      !in.GetString(document.SkeletonPath, "a skeleton path") || !in.Get(frames, "a frame count") ||
+      !in.Get(document.FrameRate, "a frame rate"))
+    {
+      return false;
+    }
+    document.FrameCount = static_cast<int>(frames);
+    database.Documents.push_back(std::move(document));
+  }
+  for (FeatureGroupIndex& group : database.Groups)
+  {
+    std::uint32_t segments = 0;
+    std::vector<std::uint32_t> starts, frames, codes;
+    if (!in.Get(segments, "a segment count") ||
+      !in.GetArray(starts, documentCount + 1, "document starts") ||
+      !in.GetArray(frames, segments, "segment start frames") ||
+      !in.GetArray(codes, segments, "segment codes"))
+    {
+      return false;
+    }
+    if (starts.front() != 0 || starts.back() != segments)
+    {
+      return in.Fail("document starts from 0 to the segment count", "other values");
+    }
+    const std::uint32_t limit = std::uint32_t(1) << group.Index.FeatureCount();
+    for (std::uint32_t d = 0; d < documentCount; ++d)
+    {
+      if (starts[d + 1] < starts[d])
+      {
+        return in.Fail("increasing document starts", "a decrease at document " + std::to_string(d));
+      }
+      std::vector<Segment> documentSegments;
+      for (std::uint32_t s = starts[d]; s < starts[d + 1]; ++s)
+      {
+        if (codes[s] >= limit ||
+          frames[s] >= static_cast<std::uint32_t>(database.Documents[d].FrameCount))
+        {
+          return in.Fail("segment codes and frames within range", "segment " + std::to_string(s));
+        }
+        documentSegments.push_back({ static_cast<int>(frames[s]), 0, codes[s] });
+      }
+      group.Index.AppendDocument(documentSegments);
+    }
+    group.Starts = starts;
+  }
+  if (!in.AtEnd())
+  {
+    return in.Fail("the end of the payload", "more bytes");
+  }
+  return true;
+}
+}
+
+std::string SerializeDatabase(const MotionDatabase& database)
+{
+  Writer payload;
+  payload.Put(static_cast<std::uint8_t>(database.Variant));
+  payload.PutString(database.Fingerprint());
+  payload.Put(static_cast<std::uint32_t>(database.Groups.size()));
+  for (const FeatureGroupIndex& group : database.Groups)
+  {
+    payload.PutString(group.Name);
+  }
+  payload.Put(static_cast<std::uint32_t>(database.Documents.size()));
+  for (const IndexedDocument& document : database.Documents)
+  {
+    payload.PutString(document.Path);
+    payload.PutString(document.SkeletonPath);
+    payload.Put(static_cast<std::uint32_t>(document.FrameCount));
+    payload.Put(document.FrameRate);
+  }
+  for (const FeatureGroupIndex& group : database.Groups)
+  {
+    payload.Put(group.Index.SegmentCount());
+    payload.PutArray(group.Starts);
+    payload.PutArray(group.Index.SegmentStarts());
+    payload.PutArray(group.Index.SegmentCodes());
+  }
+  Writer file;
+  file.Bytes.append(Magic, sizeof(Magic));
+  file.Put(IndexFileVersion);
+  file.Put(std::uint32_t(0));
+  file.Put(static_cast<std::uint64_t>(payload.Bytes.size()));
+  file.Bytes += payload.Bytes;
+  file.Put(Fnv1a(payload.Bytes));
+  return file.Bytes;
+}
+
+bool ParseDatabase(
+  std::string_view bytes, std::string_view path, MotionDatabase& database, Diagnostics& diagnostics)
+{
+  database = MotionDatabase();
+  Reader header(bytes, 0, path, diagnostics);
+  if (bytes.size() < 8 || std::memcmp(bytes.data(), Magic, 8) != 0)
+  {
+    diagnostics.Error(path, 0,
+      "byte 0: expected a mocap index (magic MOCAPIDX), found " +
+        Quote(bytes.substr(0, 8), bytes.empty()));
+    return false;
+  }
+  std::uint64_t skipMagic = 0, payloadSize = 0;
+  std::uint32_t version = 0, reserved = 0;
+  if (!header.Get(skipMagic, "the magic") || !header.Get(version, "the format version"))
+  {
+    return false;
+  }
+  if (version != IndexFileVersion)
+  {
+    return header.Fail("index format version " + std::to_string(IndexFileVersion) +
+        " (rebuild the index with this mocap)",
+      "version " + std::to_string(version));
+  }
+  if (!header.Get(reserved, "reserved bytes") || !header.Get(payloadSize, "the payload size"))
+  {
+    return false;
+  }
+  constexpr std::size_t headerSize = 24;
+  if (bytes.size() < headerSize + 8 || payloadSize != bytes.size() - headerSize - 8)
+  {
+    return header.Fail(std::to_string(payloadSize) + " payload bytes and a checksum",
+      std::to_string(bytes.size() - std::min<std::size_t>(bytes.size(), headerSize)) +
+        " bytes (a truncated or padded file)");
+  }
+  const std::string_view payload = bytes.substr(headerSize, payloadSize);
+  std::uint64_t checksum = 0;
+  std::memcpy(&checksum, bytes.data() + headerSize + payloadSize, 8);
+  if (checksum != Fnv1a(payload))
+  {
+    diagnostics.Error(path, 0,
+      "byte " + std::to_string(headerSize + payloadSize) +
+        ": expected the checksum of the payload, found another (the file is damaged)");
+    return false;
+  }
+  Reader in(payload, headerSize, path, diagnostics);
+  return ParsePayload(in, database, diagnostics);
+}
+
+bool SaveDatabase(const MotionDatabase& database, const std::string& path, Diagnostics& diagnostics)
+{
+  const std::string bytes = SerializeDatabase(database);
+  const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
+  std::FILE* file = std::fopen(temporary.c_str(), "wb");
+  const bool written = file && std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
+  const bool closed = file && std::fclose(file) == 0;
+  if (!written || !closed || std::rename(temporary.c_str(), path.c_str()) != 0)
+  {
+    diagnostics.Error(path, 0, std::string("cannot write the index: ") + std::strerror(errno));
+    std::remove(temporary.c_str());
+    return false;
+  }
+  return true;
+}
+
+bool LoadDatabase(const std::string& path, MotionDatabase& database, Diagnostics& diagnostics)
+{
+  std::string bytes;
+  return ReadFileText(path, bytes, diagnostics) &&
+    ParseDatabase(bytes, path, database, diagnostics);
+}
+
+} // namespace mocap

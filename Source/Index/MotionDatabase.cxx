@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Index/MotionDatabase.h"
+
+#include "Core/Motion.h"
+#include "Features/RelationalFeatures.h"
+
+#include <numeric>
+
+namespace mocap
+{
+
+std::vector<std::string> MotionDatabase::DefaultGroups(char set)
+{
+  if (set == 'B')
+  {
+    return { "B.upper", "B.lower", "B.mix" };
+  }
+  return { "A.lower", "A.upper", "A.mix" };
+}
+
+bool MotionDatabase::Configure(const std::vector<std::string>& groupSpecs, char defaultSet,
+  QuirkVariant variant, Diagnostics& diagnostics)
+{
+  this->Variant = variant;
+  this->Documents.clear();
+  this->Groups.clear();
+  for (const std::string& spec : groupSpecs)
+  {
+    FeatureGroupIndex group;
+    group.Name = spec;
+    if (!ParseFeatureSelection(spec, defaultSet, group.Selection, diagnostics))
+    {
+      return false;
+    }
+    const int features = static_cast<int>(group.Selection.Features.size());
+    if (features > MaximumIndexFeatures)
+    {
+      diagnostics.Error("index", 0,
+        "expected at most " + std::to_string(MaximumIndexFeatures) +
+          " features per index group, found " + std::to_string(features) + " in '" + spec + "'");
+      return false;
+    }
+    group.Selection.Variant = variant;
+    group.Index = InvertedIndex(features);
+    this->Groups.push_back(std::move(group));
+  }
+  if (this->Groups.empty())
+  {
+    diagnostics.Error("index", 0, "expected at least one feature group, found none");
+    return false;
+  }
+  return true;
+}
+
+bool MotionDatabase::Segment(const Motion& motion,
+  std::vector<std::vector<mocap::Segment>>& perGroup, Diagnostics& diagnostics) const
+{
+  perGroup.clear();
+  for (const FeatureGroupIndex& group : this->Groups)
+  {
+    FeatureMatrix matrix;
+    if (!ComputeFeatures(motion, group.Selection, matrix, diagnostics))
+    {
+      return false;
+    }
+    perGroup.push_back(SegmentCodes(matrix.Codes));
+  }
+  return true;
+}
+
+void MotionDatabase::Append(
+  IndexedDocument document, const std::vector<std::vector<mocap::Segment>>& perGroup)
+{
+  for (std::size_t g = 0; g < this->Groups.size(); ++g)
+  {
+    FeatureGroupIndex& group = this->Groups[g];
+    group.Index.AppendDocument(perGroup[g]);
+    group.Starts.push_back(group.Index.SegmentCount());
+  }
+  this->Documents.push_back(std::move(document));
+}
+
+bool MotionDatabase::Add(
+  const Motion& motion, const std::string& skeletonPath, Diagnostics& diagnostics)
+{
+  std::vector<std::vector<mocap::Segment>> perGroup;
+  if (!this->Segment(motion, perGroup, diagnostics))
+  {
+    return false;
+  }
+  this->Append({ motion.SourcePath, skeletonPath, motion.FrameCount, motion.FrameRate }, perGroup);
+  return true;
+}
+
+int MotionDatabase::FindDocument(const std::string& path) const
+{
+  for (std::size_t d = 0; d < this->Documents.size(); ++d)
+  {
+    if (this->Documents[d].Path == path)
+    {
+      return static_cast<int>(d);
+    }
+  }
+  return -1;
+}
+
+std::size_t MotionDatabase::SegmentCount() const
+{
+  std::size_t count = 0;
+  for (const FeatureGroupIndex& group : this->Groups)
+  {
+    count += group.Index.SegmentCount();
+  }
+  return count;
+}
+
+long MotionDatabase::FrameCount() const
+{
+  long frames = 0;
+  for (const IndexedDocument& document : this->Documents)
+  {
+    frames += document.FrameCount;
+  }
+  return frames;
+}
+
+std::string MotionDatabase::Fingerprint() const
+{
+  std::string text = "mocap features v1; native frame rate; velocity windows in ms; quirks " +
+    std::string(QuirkVariantName(this->Variant)) + "\n";
+  for (const FeatureGroupIndex& group : this->Groups)
+  {
+    text += "group " + group.Name + "\n";
+    for (const FeatureDefinition* feature : group.Selection.Features)
+    {
+      const Rule& rule = feature->RuleFor(this->Variant);
+      text += std::string(feature->Id) + " = " + DescribeScalar(*feature, this->Variant) + "; on " +
+        rule.On.ToString() + (rule.Hysteresis ? "; off " + rule.Off.ToString() : "") + "\n";
+    }
+  }
+  return text;
+}
+
+std::pair<int, int> MotionDatabase::FrameSpan(
+  std::size_t group, std::uint32_t first, std::uint32_t last) const
+{
+  const FeatureGroupIndex& g = this->Groups[group];
+  const std::uint32_t document = DocumentOf(g.Starts, first);
+  const int start = static_cast<int>(g.Index.StartFrame(first));
+  const int end = last + 1 < g.Starts[document + 1]
+    ? static_cast<int>(g.Index.StartFrame(last + 1)) - 1
+    : this->Documents[document].FrameCount - 1;
+  return { start, end };
+}
+
+std::vector<std::uint64_t> MotionDatabase::FrameCodes(
+  std::size_t group, std::uint32_t document) const
+{
+  const FeatureGroupIndex& g = this->Groups[group];
+  std::vector<std::uint64_t> codes(this->Documents[document].FrameCount, 0);
+  for (std::uint32_t s = g.Starts[document]; s < g.Starts[document + 1]; ++s)
+  {
+    const auto [start, end] = this->FrameSpan(group, s, s);
+    for (int t = start; t <= end && t < static_cast<int>(codes.size()); ++t)
+    {
+      codes[t] = g.Index.Code(s);
+    }
+  }
+  return codes;
+}
+
+} // namespace mocap

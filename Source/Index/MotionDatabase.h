@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file MotionDatabase.h
+ * @brief Indexed motions: a document table and one inverted index per feature group (seed §4.1:
+ * groups of at most 16 features, each queried separately).
+ */
+#ifndef mocap_MotionDatabase_h
+#define mocap_MotionDatabase_h
+
+#include "Core/Diagnostics.h"
+#include "Features/FeatureTable.h"
+#include "Index/InvertedIndex.h"
+#include "Query/HitSearch.h"
+
+#include <string>
+#include <vector>
+
+namespace mocap
+{
+struct Motion;
+
+struct IndexedDocument
+{
+  std::string Path;         ///< as given when indexed
+  std::string SkeletonPath; ///< the ASF used for an AMC, else empty
+  int FrameCount = 0;
+  double FrameRate = 0;
+};
+
+struct FeatureGroupIndex
+{
+  std::string Name; ///< "A.lower", or the feature list of a custom group
+  FeatureSelection Selection;
+  InvertedIndex Index;
+  DocumentStarts Starts{ 0 }; ///< first segment of each document, then the segment count
+};
+
+class MotionDatabase
+{
+public:
+  QuirkVariant Variant = QuirkVariant::BodyRelative;
+  std::vector<IndexedDocument> Documents;
+  std::vector<FeatureGroupIndex> Groups;
+
+  /// Sets up empty groups. Each spec is a group name (A.lower) or comma-separated features, at
+  /// most MaximumIndexFeatures each. Reports bad specs and returns false.
+  bool Configure(const std::vector<std::string>& groupSpecs, char defaultSet, QuirkVariant variant,
+    Diagnostics& diagnostics);
+
+  /// Default groups: set A's lower/upper/mix, or set B's upper/lower/mix.
+  static std::vector<std::string> DefaultGroups(char set);
+
+  /// Evaluates every group on a motion: one segmentation per group.
+  bool Segment(const Motion& motion, std::vector<std::vector<mocap::Segment>>& perGroup,
+    Diagnostics& diagnostics) const;
+  /// Appends a document with its per-group segmentations (from Segment).
+  void Append(IndexedDocument document, const std::vector<std::vector<mocap::Segment>>& perGroup);
+  /// Segment + Append.
+  bool Add(const Motion& motion, const std::string& skeletonPath, Diagnostics& diagnostics);
+
+  /// Index of the document with this path, or -1.
+  int FindDocument(const std::string& path) const;
+  std::size_t SegmentCount() const;
+  long FrameCount() const;
+
+  /// The feature definitions the groups were built with, as text: a query must use the same.
+  std::string Fingerprint() const;
+
+  /// First and last frame (inclusive) of segments [first, last] of a group.
+  std::pair<int, int> FrameSpan(std::size_t group, std::uint32_t first, std::uint32_t last) const;
+  /// Per-frame codes of one document in one group, rebuilt from its segments.
+  std::vector<std::uint64_t> FrameCodes(std::size_t group, std::uint32_t document) const;
+};
+
+} // namespace mocap
+
+#endif

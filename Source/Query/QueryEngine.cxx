@@ -1,0 +1,315 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Query/QueryEngine.h"
+
+#include "Core/Motion.h"
+#include "Features/RelationalFeatures.h"
+#include "Query/HitSearch.h"
+
+#include <algorithm>
+#include <bitset>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace mocap
+{
+namespace
+{
+// Uniformly resampled to at most `count` entries, so DTW stays cheap on long hits.
+std::vector<std::uint64_t> Resampled(const std::vector<std::uint64_t>& codes, std::size_t count)
+{
+  if (codes.size() <= count)
+  {
+    return codes;
+  }
+  std::vector<std::uint64_t> out(count);
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    out[i] = codes[i * codes.size() / count];
+  }
+  return out;
+}
+
+struct GroupQuery
+{
+  std::size_t Group;
+  std::uint32_t Mask;
+  SegmentQuery Query;
+  std::vector<std::uint64_t> FrameCodes; // the example's cropped per-frame codes
+};
+
+double Overlap(const FrameHit& a, const FrameHit& b)
+{
+  if (a.Document != b.Document)
+  {
+    return 0;
+  }
+  const int common = std::min(a.EndFrame, b.EndFrame) - std::max(a.StartFrame, b.StartFrame) + 1;
+  return std::max(0, common);
+}
+}
+
+std::string_view QueryModeName(QueryMode mode)
+{
+  switch (mode)
+  {
+    case QueryMode::Exact:
+      return "exact";
+    case QueryMode::Fuzzy:
+      return "fuzzy";
+    case QueryMode::Adaptive:
+      return "adaptive";
+  }
+  return "?";
+}
+
+double HammingDtw(
+  const std::vector<std::uint64_t>& a, const std::vector<std::uint64_t>& b, std::uint64_t mask)
+{
+  const std::size_t n = a.size(), m = b.size();
+  const int bits = static_cast<int>(std::bitset<64>(mask).count());
+  if (n == 0 || m == 0 || bits == 0)
+  {
+    return n == m ? 0.0 : 1.0;
+  }
+  // Accumulated cost and path length per cell, steps (1,0), (0,1), (1,1).
+  std::vector<double> cost((n + 1) * (m + 1), std::numeric_limits<double>::infinity());
+  std::vector<int> steps((n + 1) * (m + 1), 0);
+  const auto at = [m](std::size_t i, std::size_t j) { return i * (m + 1) + j; };
+  cost[at(0, 0)] = 0;
+  for (std::size_t i = 1; i <= n; ++i)
+  {
+    for (std::size_t j = 1; j <= m; ++j)
+    {
+      const double local =
+        static_cast<double>(std::bitset<64>((a[i - 1] ^ b[j - 1]) & mask).count()) / bits;
+      std::size_t best = at(i - 1, j - 1);
+      for (std::size_t previous : { at(i - 1, j), at(i, j - 1) })
+      {
+        if (cost[previous] < cost[best])
+        {
+          best = previous;
+        }
+      }
+      cost[at(i, j)] = cost[best] + local;
+      steps[at(i, j)] = steps[best] + 1;
+    }
+  }
+  return cost[at(n, m)] / steps[at(n, m)];
+}
+
+bool RunQuery(const MotionDatabase& database, const Motion& example, int first, int last,
+  const QueryOptions& options, QueryResult& result, Diagnostics& diagnostics)
+{
+  result = QueryResult();
+  const std::string where = example.SourcePath.empty() ? "query" : example.SourcePath;
+  if (last < 0)
+  {
+    last = example.FrameCount - 1;
+  }
+  if (first < 0 || first > last || last >= example.FrameCount)
+  {
+    diagnostics.Error(where, 0,
+      "expected example frames within 0.." + std::to_string(example.FrameCount - 1) +
+        " with start <= end, found " + std::to_string(first) + "-" + std::to_string(last));
+    return false;
+  }
+
+  // Which features to match on: all of every group, or the chosen ones (others masked).
+  std::vector<std::uint32_t> masks(database.Groups.size(), 0);
+  if (options.Features.empty())
+  {
+    for (std::size_t g = 0; g < database.Groups.size(); ++g)
+    {
+      masks[g] = (std::uint32_t(1) << database.Groups[g].Selection.Features.size()) - 1;
+    }
+  }
+  else
+  {
+    FeatureSelection chosen;
+    if (!ParseFeatureSelection(options.Features, 'A', chosen, diagnostics))
+    {
+      return false;
+    }
+    for (const FeatureDefinition* feature : chosen.Features)
+    {
+      bool found = false;
+      for (std::size_t g = 0; g < database.Groups.size(); ++g)
+      {
+        const auto& features = database.Groups[g].Selection.Features;
+        const auto it = std::find(features.begin(), features.end(), feature);
+        if (it != features.end())
+        {
+          masks[g] |= std::uint32_t(1) << (it - features.begin());
+          found = true;
+        }
+      }
+      if (!found)
+      {
+        std::string groups;
+        for (const FeatureGroupIndex& group : database.Groups)
+        {
+          groups += (groups.empty() ? "" : ", ") + group.Name;
+        }
+        diagnostics.Error("query", 0,
+          "expected features of the index's groups (" + groups + "), found '" +
+            std::string(feature->Id) + "'");
+        return false;
+      }
+    }
+  }
+
+  std::vector<GroupQuery> queries;
+  for (std::size_t g = 0; g < database.Groups.size(); ++g)
+  {
+    if (masks[g] == 0)
+    {
+      continue;
+    }
+    const FeatureGroupIndex& group = database.Groups[g];
+    FeatureMatrix matrix;
+    if (!ComputeFeatures(example, group.Selection, matrix, diagnostics))
+    {
+      return false;
+    }
+    GroupQuery query;
+    query.Group = g;
+    query.Mask = options.Mode == QueryMode::Exact
+      ? (std::uint32_t(1) << group.Selection.Features.size()) - 1
+      : masks[g];
+    query.FrameCodes.assign(matrix.Codes.begin() + first, matrix.Codes.begin() + last + 1);
+    query.Query = MakeSegmentQuery(query.FrameCodes, query.Mask);
+    const int positions = static_cast<int>(query.Query.Positions.size());
+    for (int fixed : options.FixedPositions)
+    {
+      const int index = fixed < 0 ? positions + fixed : fixed;
+      if (index >= 0 && index < positions)
+      {
+        query.Query.Positions[index].Mismatchable = false;
+      }
+    }
+    result.Groups.push_back(group.Name);
+    result.Statistics.QuerySegments.push_back(positions);
+    queries.push_back(std::move(query));
+  }
+
+  const auto started = std::chrono::steady_clock::now();
+  std::vector<FrameHit> combined;
+  for (std::size_t q = 0; q < queries.size(); ++q)
+  {
+    const GroupQuery& query = queries[q];
+    const FeatureGroupIndex& group = database.Groups[query.Group];
+    const std::vector<SegmentHit> segmentHits = options.Mode == QueryMode::Adaptive
+      ? FindAdaptiveHits(group.Index, group.Starts, query.Query, options.Mismatches)
+      : FindFuzzyHits(group.Index, group.Starts, query.Query, options.Mismatches);
+    std::vector<FrameHit> hits;
+    for (const SegmentHit& hit : segmentHits)
+    {
+      const auto [start, end] = database.FrameSpan(query.Group, hit.FirstSegment, hit.LastSegment);
+      hits.push_back({ hit.Document, start, end,
+        static_cast<int>(hit.LastSegment - hit.FirstSegment + 1), hit.Mismatches, 0.0 });
+    }
+    if (q == 0)
+    {
+      combined = std::move(hits);
+      continue;
+    }
+    // Frame-domain intersection with the hits of the groups before (features.md §6.7).
+    std::vector<FrameHit> both;
+    for (const FrameHit& a : combined)
+    {
+      for (const FrameHit& b : hits)
+      {
+        const double common = Overlap(a, b);
+        const int shorter = std::min(a.EndFrame - a.StartFrame, b.EndFrame - b.StartFrame) + 1;
+        if (common > 0 && common >= options.CombineOverlap * shorter)
+        {
+          both.push_back(
+            { a.Document, std::max(a.StartFrame, b.StartFrame), std::min(a.EndFrame, b.EndFrame),
+              a.Segments + b.Segments, a.Mismatches + b.Mismatches, 0.0 });
+        }
+      }
+    }
+    combined = std::move(both);
+  }
+  result.Statistics.Candidates = combined.size();
+
+  // Ranking: frame-level DTW on the chosen features of every involved group.
+  constexpr std::size_t samples = 64;
+  std::vector<std::vector<std::uint64_t>> queryCodes;
+  for (const GroupQuery& query : queries)
+  {
+    queryCodes.push_back(Resampled(query.FrameCodes, samples));
+  }
+  std::vector<std::vector<std::vector<std::uint64_t>>> documentCodes(queries.size());
+  int featureBits = 0;
+  for (const GroupQuery& query : queries)
+  {
+    featureBits += static_cast<int>(std::bitset<32>(query.Mask).count());
+  }
+  for (FrameHit& hit : combined)
+  {
+    double cost = 0;
+    for (std::size_t q = 0; q < queries.size(); ++q)
+    {
+      auto& cache = documentCodes[q];
+      if (cache.size() <= hit.Document)
+      {
+        cache.resize(database.Documents.size());
+      }
+      if (cache[hit.Document].empty())
+      {
+        cache[hit.Document] = database.FrameCodes(queries[q].Group, hit.Document);
+      }
+      const std::vector<std::uint64_t> span(cache[hit.Document].begin() + hit.StartFrame,
+        cache[hit.Document].begin() + hit.EndFrame + 1);
+      const int bits = static_cast<int>(std::bitset<32>(queries[q].Mask).count());
+      cost += HammingDtw(queryCodes[q], Resampled(span, samples), queries[q].Mask) * bits;
+    }
+    hit.Score = featureBits > 0 ? cost / featureBits : 0;
+  }
+  const double queryLength = last - first + 1;
+  const auto lengthRatio = [&](const FrameHit& hit)
+  { return std::abs(std::log((hit.EndFrame - hit.StartFrame + 1) / queryLength)); };
+  std::sort(combined.begin(), combined.end(),
+    [&](const FrameHit& a, const FrameHit& b)
+    {
+      if (a.Score != b.Score)
+      {
+        return a.Score < b.Score;
+      }
+      if (a.Mismatches != b.Mismatches)
+      {
+        return a.Mismatches < b.Mismatches;
+      }
+      if (lengthRatio(a) != lengthRatio(b))
+      {
+        return lengthRatio(a) < lengthRatio(b);
+      }
+      return a.Document != b.Document ? a.Document < b.Document : a.StartFrame < b.StartFrame;
+    });
+  // De-duplicate: drop a hit overlapping a better one by more than half of the shorter.
+  for (const FrameHit& hit : combined)
+  {
+    const bool duplicate = std::any_of(result.Hits.begin(), result.Hits.end(),
+      [&](const FrameHit& kept)
+      {
+        const int shorter =
+          std::min(kept.EndFrame - kept.StartFrame, hit.EndFrame - hit.StartFrame) + 1;
+        return Overlap(kept, hit) > 0.5 * shorter;
+      });
+    if (!duplicate)
+    {
+      result.Hits.push_back(hit);
+      if (options.Top > 0 && static_cast<int>(result.Hits.size()) >= options.Top)
+      {
+        break;
+      }
+    }
+  }
+  result.Statistics.Milliseconds =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  return true;
+}
+
+} // namespace mocap

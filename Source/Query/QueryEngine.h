@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file QueryEngine.h
+ * @brief Query by example over a MotionDatabase: the example's features on its whole motion,
+ * cropped to the chosen frames (features.md §6.1), one segment query per involved feature group
+ * (unchosen features masked, §6.3), hits per group combined in the frame domain (§6.7), then
+ * ranked by a frame-level DTW on the chosen features, de-duplicated and cut to the top K (§6.8).
+ */
+#ifndef mocap_QueryEngine_h
+#define mocap_QueryEngine_h
+
+#include "Core/Diagnostics.h"
+#include "Index/MotionDatabase.h"
+
+#include <string>
+#include <vector>
+
+namespace mocap
+{
+struct Motion;
+
+enum class QueryMode
+{
+  Exact,    ///< every feature of the involved groups fixed, segment for segment (seed eq. 4)
+  Fuzzy,    ///< unchosen features masked, segment for segment (seed eq. 7)
+  Adaptive, ///< unchosen features masked, database segments merged to the query (seed §3.4)
+};
+
+struct QueryOptions
+{
+  QueryMode Mode = QueryMode::Adaptive;
+  /// Feature groups or identifiers to match on (comma-separated); empty: every group's features.
+  std::string Features;
+  /// m of the m-mismatch search: query segments that may disagree completely (at most N - 1).
+  int Mismatches = 0;
+  /// Query segment positions that may not mismatch; negative counts from the end (-1 = last).
+  std::vector<int> FixedPositions;
+  /// Hits kept after ranking; 0 keeps all.
+  int Top = 20;
+  /// Hits of several groups combine when they overlap by this fraction of the shorter one.
+  double CombineOverlap = 0.5;
+};
+
+struct FrameHit
+{
+  std::uint32_t Document = 0;
+  int StartFrame = 0;
+  int EndFrame = 0; ///< inclusive
+  int Segments = 0; ///< database segments spanned, summed over groups
+  int Mismatches = 0;
+  double Score = 0; ///< DTW cost per step: mean fraction of chosen features that disagree
+};
+
+struct QueryStatistics
+{
+  std::vector<int> QuerySegments; ///< per involved group
+  std::size_t Candidates = 0;     ///< hits before ranking and de-duplication
+  double Milliseconds = 0;        ///< search, combination and ranking (not the example's features)
+};
+
+struct QueryResult
+{
+  std::vector<std::string> Groups; ///< the groups involved, in order
+  std::vector<FrameHit> Hits;      ///< best first
+  QueryStatistics Statistics;
+};
+
+/// Runs a query by example. `first`/`last` are 0-based inclusive frames of `example`; -1 for
+/// last means the end. Errors: frames out of range, unknown features, features outside every
+/// index group, skeleton roles missing.
+bool RunQuery(const MotionDatabase& database, const Motion& example, int first, int last,
+  const QueryOptions& options, QueryResult& result, Diagnostics& diagnostics);
+
+/// DTW cost between two code sequences on the bits of `mask`, normalised by the path length and
+/// the number of bits: 0 for equal sequences, at most 1.
+double HammingDtw(
+  const std::vector<std::uint64_t>& a, const std::vector<std::uint64_t>& b, std::uint64_t mask);
+
+std::string_view QueryModeName(QueryMode mode);
+
+} // namespace mocap
+
+#endif
