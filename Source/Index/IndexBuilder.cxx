@@ -136,6 +136,10 @@ bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
     database.Append(std::move(job.Document), job.PerGroup);
     ++report.Added;
   }
+  for (FeatureGroupIndex& group : database.Groups)
+  {
+    group.Index.Compact();
+  }
   return true;
 }
 

@@ -213,6 +213,7 @@ bool ParsePayload(Reader& in, MotionDatabase& database, Diagnostics& diagnostics
       group.Index.AppendDocument(documentSegments);
     }
     group.Starts = starts;
+    group.Index.Compact();
   }
   if (!in.AtEnd())
   {

@@ -23,6 +23,16 @@ std::uint32_t InvertedIndex::AppendDocument(const std::vector<Segment>& segments
   return first;
 }
 
+void InvertedIndex::Compact()
+{
+  this->Codes.shrink_to_fit();
+  this->Starts.shrink_to_fit();
+  for (auto& list : this->Lists)
+  {
+    list.shrink_to_fit();
+  }
+}
+
 const std::vector<std::uint32_t>& InvertedIndex::List(std::uint32_t code) const
 {
   static const std::vector<std::uint32_t> empty;

@@ -38,6 +38,9 @@ public:
   /// Appends one document's segmentation; returns its first global segment number.
   std::uint32_t AppendDocument(const std::vector<Segment>& segments);
 
+  /// Releases the spare capacity appending leaves (after a build or a load).
+  void Compact();
+
   /// L(v): segments with code v, increasing. Empty for codes with no segment.
   const std::vector<std::uint32_t>& List(std::uint32_t code) const;
   std::uint32_t Code(std::uint32_t segment) const { return this->Codes[segment]; }

@@ -9,7 +9,9 @@ add_executable(MocapCoreTests
   FeaturePrimitivesTest.cxx
   FeatureTableTest.cxx
   HitSearchTest.cxx
+  IndexFileTest.cxx
   RelationalFeaturesTest.cxx
+  RetrievalTest.cxx
   AsfAmcReaderTest.cxx
   BvhReaderTest.cxx
   CorpusTest.cxx

@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The index file: a real database survives a round trip bit for bit; damaged, truncated,
+// foreign and outdated files are refused with a message naming the byte; appending documents
+// gives the same index as building at once, whatever the thread count.
+#include "TestData.h"
+
+#include "Core/FileText.h"
+#include "Index/IndexBuilder.h"
+#include "Index/IndexFile.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+namespace mocap
+{
+namespace
+{
+MotionDatabase Build(const std::vector<std::string>& folders, int threads)
+{
+  MotionDatabase database;
+  Diagnostics diagnostics;
+  EXPECT_TRUE(database.Configure(MotionDatabase::DefaultGroups('A'), 'A',
+    QuirkVariant::BodyRelative, diagnostics));
+  IndexBuildOptions options;
+  for (const std::string& folder : folders)
+  {
+    options.Paths.push_back(test::DataPath(folder));
+  }
+  options.Threads = threads;
+  IndexBuildReport report;
+  EXPECT_TRUE(AddMotionFiles(database, options, report, diagnostics)) << diagnostics.Report();
+  return database;
+}
+
+std::string ParseError(const std::string& bytes)
+{
+  MotionDatabase database;
+  Diagnostics diagnostics;
+  EXPECT_FALSE(ParseDatabase(bytes, "db.mocapidx", database, diagnostics));
+  return diagnostics.FirstError();
+}
+}
+
+TEST(IndexFileTest, RoundTripIsExact)
+{
+  const MotionDatabase database = Build({ "hdm05/squat1Reps", "hdm05/kickLFront1Reps" }, 2);
+  ASSERT_EQ(database.Documents.size(), 36u + 18u);
+  const std::string bytes = SerializeDatabase(database);
+  MotionDatabase loaded;
+  Diagnostics diagnostics;
+  ASSERT_TRUE(ParseDatabase(bytes, "db.mocapidx", loaded, diagnostics)) << diagnostics.Report();
+  EXPECT_EQ(SerializeDatabase(loaded), bytes);
+  ASSERT_EQ(loaded.Groups.size(), 3u);
+  for (std::size_t g = 0; g < 3; ++g)
+  {
+    EXPECT_EQ(loaded.Groups[g].Index.SegmentCodes(), database.Groups[g].Index.SegmentCodes());
+    for (std::uint32_t code = 0; code < (1u << loaded.Groups[g].Index.FeatureCount()); ++code)
+    {
+      ASSERT_EQ(loaded.Groups[g].Index.List(code), database.Groups[g].Index.List(code));
+    }
+  }
+  EXPECT_EQ(loaded.Documents[3].Path, database.Documents[3].Path);
+  EXPECT_EQ(loaded.Documents[3].SkeletonPath, database.Documents[3].SkeletonPath);
+  // Linear in the segments: a few bytes per segment on disk, at most 16 in memory.
+  const std::size_t segments = database.SegmentCount();
+  EXPECT_LT(bytes.size(), 12 * segments + 200 * database.Documents.size() + 4096);
+  std::size_t memory = 0;
+  for (const FeatureGroupIndex& group : loaded.Groups)
+  {
+    memory += group.Index.MemoryBytes() - (std::size_t(1) << group.Index.FeatureCount()) * 24;
+  }
+  EXPECT_LE(memory, 16 * segments);
+}
+
+TEST(IndexFileTest, DamagedFilesAreRefusedWithTheirByteOffset)
+{
+  const std::string bytes = SerializeDatabase(Build({ "hdm05/squat1Reps" }, 1));
+  EXPECT_EQ(ParseError("not an index at all"),
+    "db.mocapidx: byte 0: expected a mocap index (magic MOCAPIDX), found 'not an i'");
+  std::string flipped = bytes;
+  flipped[bytes.size() / 2] ^= 0x10;
+  EXPECT_NE(ParseError(flipped).find("expected the checksum of the payload, found another"),
+    std::string::npos);
+  EXPECT_NE(ParseError(bytes.substr(0, bytes.size() - 100)).find("(a truncated or padded file)"),
+    std::string::npos);
+  std::string version = bytes;
+  version[8] = 99;
+  EXPECT_EQ(ParseError(version), "db.mocapidx: byte 12: expected index format version 1 (rebuild "
+                                 "the index with this mocap), found version 99");
+  EXPECT_NE(ParseError("").find("found end of file"), std::string::npos);
+}
+
+TEST(IndexFileTest, IndexesOfOtherFeatureDefinitionsAreRefused)
+{
+  std::string bytes = SerializeDatabase(Build({ "hdm05/squat1Reps" }, 1));
+  // Change one threshold in the stored definitions and re-seal the checksum, as a file written
+  // by a build with other thresholds would be.
+  const std::size_t at = bytes.find("on <= 110");
+  ASSERT_NE(at, std::string::npos);
+  bytes[at + 8] = '5';
+  std::uint64_t hash = 14695981039346656037ull;
+  for (std::size_t i = 24; i + 8 < bytes.size(); ++i)
+  {
+    hash = (hash ^ static_cast<unsigned char>(bytes[i])) * 1099511628211ull;
+  }
+  std::memcpy(&bytes[bytes.size() - 8], &hash, 8);
+  EXPECT_NE(ParseError(bytes).find("expected the feature definitions of this build"),
+    std::string::npos)
+    << ParseError(bytes);
+}
+
+TEST(IndexFileTest, AppendingEqualsBuildingAtOnceAndSavingIsAtomic)
+{
+  const MotionDatabase atOnce = Build({ "hdm05/squat1Reps", "hdm05/grabHighR" }, 2);
+  MotionDatabase appended = Build({ "hdm05/squat1Reps" }, 1);
+  IndexBuildOptions options;
+  options.Paths = { test::DataPath("hdm05/squat1Reps"), test::DataPath("hdm05/grabHighR") };
+  IndexBuildReport report;
+  Diagnostics diagnostics;
+  ASSERT_TRUE(AddMotionFiles(appended, options, report, diagnostics));
+  EXPECT_EQ(report.AlreadyIndexed, 36u);
+  EXPECT_EQ(report.Added, 16u);
+  EXPECT_EQ(SerializeDatabase(appended), SerializeDatabase(atOnce));
+
+  const std::string folder = test::MakeTemporaryFolder("index");
+  const std::string path = folder + "/db.mocapidx";
+  ASSERT_TRUE(SaveDatabase(atOnce, path, diagnostics));
+  MotionDatabase loaded;
+  ASSERT_TRUE(LoadDatabase(path, loaded, diagnostics)) << diagnostics.Report();
+  EXPECT_EQ(loaded.Documents.size(), atOnce.Documents.size());
+  EXPECT_FALSE(SaveDatabase(atOnce, folder + "/no/such/dir/db.mocapidx", diagnostics));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder),
+              std::filesystem::directory_iterator()),
+    1)
+    << "no temporary file left behind";
+  std::filesystem::remove_all(folder);
+}
+}

@@ -1,0 +1,192 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Query by example on HDM05 (11 classes, labels in the file names): one clip per class, a
+// feature choice for the class, precision and recall over documents; the floors sit just under
+// what Documentation/Retrieval.md records, so a regression fails.
+#include "TestData.h"
+
+#include "Index/IndexBuilder.h"
+#include "Query/QueryEngine.h"
+#include "Readers/MotionLoader.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <set>
+
+namespace mocap
+{
+namespace
+{
+std::string ClassOf(const std::string& path)
+{
+  const std::string name = std::filesystem::path(path).filename().string();
+  const std::size_t first = name.find('_', 4); // HDM_xx_<class>_...
+  return name.substr(first + 1, name.find('_', first + 1) - first - 1);
+}
+
+const MotionDatabase& Hdm05()
+{
+  static const MotionDatabase database = []
+  {
+    MotionDatabase db;
+    Diagnostics diagnostics;
+    db.Configure(MotionDatabase::DefaultGroups('A'), 'A', QuirkVariant::BodyRelative, diagnostics);
+    IndexBuildOptions options;
+    options.Paths = { test::DataPath("hdm05") };
+    IndexBuildReport report;
+    EXPECT_TRUE(AddMotionFiles(db, options, report, diagnostics)) << diagnostics.Report();
+    return db;
+  }();
+  return database;
+}
+
+struct Scores
+{
+  double Precision = 0;
+  double Recall = 0;
+  int Retrieved = 0;
+};
+
+// Documents retrieved by any hit, the query's own document left out.
+Scores Evaluate(const std::string& motionClass, const std::string& features, int mismatches)
+{
+  const MotionDatabase& db = Hdm05();
+  std::vector<std::string> members;
+  for (const IndexedDocument& document : db.Documents)
+  {
+    if (ClassOf(document.Path) == motionClass)
+    {
+      members.push_back(document.Path);
+    }
+  }
+  std::sort(members.begin(), members.end());
+  LoadOptions load;
+  load.Path = members.front();
+  Motion example;
+  Diagnostics diagnostics;
+  EXPECT_TRUE(LoadMotion(load, example, diagnostics)) << diagnostics.Report();
+  QueryOptions options;
+  options.Features = features;
+  options.Mismatches = mismatches;
+  options.Top = 0;
+  QueryResult result;
+  EXPECT_TRUE(RunQuery(db, example, 0, -1, options, result, diagnostics)) << diagnostics.Report();
+  std::set<std::string> retrieved;
+  for (const FrameHit& hit : result.Hits)
+  {
+    if (db.Documents[hit.Document].Path != members.front())
+    {
+      retrieved.insert(db.Documents[hit.Document].Path);
+    }
+  }
+  int relevant = 0;
+  for (const std::string& path : retrieved)
+  {
+    relevant += ClassOf(path) == motionClass ? 1 : 0;
+  }
+  Scores scores;
+  scores.Retrieved = static_cast<int>(retrieved.size());
+  scores.Precision = retrieved.empty() ? 0 : static_cast<double>(relevant) / retrieved.size();
+  scores.Recall = static_cast<double>(relevant) / (members.size() - 1);
+  return scores;
+}
+}
+
+struct RetrievalCase
+{
+  const char* Class;
+  const char* Features;
+  int Mismatches;
+  double PrecisionFloor;
+  double RecallFloor;
+};
+
+class RetrievalTest : public ::testing::TestWithParam<RetrievalCase>
+{
+};
+
+TEST_P(RetrievalTest, FindsMostOfItsClass)
+{
+  const RetrievalCase& c = GetParam();
+  const Scores scores = Evaluate(c.Class, c.Features, c.Mismatches);
+  std::printf("%-30s P=%.2f R=%.2f (%d documents retrieved)\n", c.Class, scores.Precision,
+    scores.Recall, scores.Retrieved);
+  EXPECT_GE(scores.Precision, c.PrecisionFloor);
+  EXPECT_GE(scores.Recall, c.RecallFloor);
+}
+
+// clang-format off
+INSTANTIATE_TEST_SUITE_P(Hdm05, RetrievalTest, ::testing::Values(
+  RetrievalCase{ "squat1Reps", "A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent", 1, 0.59, 0.66 },
+  RetrievalCase{ "kickLFront1Reps", "A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent", 0, 0.88, 0.71 },
+  RetrievalCase{ "hopBothLegs1hops", "A.handRightFront,A.handRightLift,A.elbowRightAngle,A.handRightHighVel", 0, 0.48, 0.61 },
+  RetrievalCase{ "jogLeftCircle4StepsRstart", "A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent", 0, 0.95, 0.95 },
+  RetrievalCase{ "elbowToKnee1RepsLelbowStart", "A.footLeftLift,A.footRightLift,A.footLeftHighVel,A.footRightHighVel", 1, 0.95, 0.83 },
+  RetrievalCase{ "sneak2StepsLStart", "A.footLeftLift,A.footRightLift,A.footLeftHighVel,A.footRightHighVel", 0, 0.55, 0.95 },
+  RetrievalCase{ "rotateArmsBothBackward1Reps", "A.handRightFront,A.handRightLift,A.elbowRightAngle,A.handRightHighVel", 0, 0.95, 0.95 },
+  RetrievalCase{ "grabHighR", "A.handRightLift,A.handLeftLift,A.elbowRightAngle,A.elbowLeftAngle", 1, 0.95, 0.42 },
+  RetrievalCase{ "depositFloorR", "A.handRightFront,A.handRightLift,A.elbowRightAngle,A.handRightHighVel", 1, 0.75, 0.42 },
+  RetrievalCase{ "throwBasketball", "A.handRightLift,A.handLeftLift", 1, 0.15, 0.45 },
+  RetrievalCase{ "lieDownFloor", "A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent", 0, 0.28, 0.18 }));
+// clang-format on
+
+TEST(QueryEngineTest, TheExampleItselfIsAHitWithTheBestScore)
+{
+  const MotionDatabase& db = Hdm05();
+  LoadOptions load;
+  load.Path = db.Documents[40].Path;
+  Motion example;
+  Diagnostics diagnostics;
+  ASSERT_TRUE(LoadMotion(load, example, diagnostics));
+  for (QueryMode mode : { QueryMode::Exact, QueryMode::Fuzzy, QueryMode::Adaptive })
+  {
+    QueryOptions options;
+    options.Mode = mode;
+    options.Features = mode == QueryMode::Exact ? "" : "A.lower";
+    QueryResult result;
+    ASSERT_TRUE(RunQuery(db, example, 10, 80, options, result, diagnostics))
+      << diagnostics.Report();
+    ASSERT_FALSE(result.Hits.empty()) << QueryModeName(mode);
+    EXPECT_EQ(result.Hits.front().Score, 0.0);
+    const auto self = std::find_if(result.Hits.begin(), result.Hits.end(),
+      [](const FrameHit& hit) { return hit.Document == 40; });
+    ASSERT_NE(self, result.Hits.end()) << QueryModeName(mode);
+    EXPECT_EQ(self->Score, 0.0);
+    EXPECT_LE(self->StartFrame, 10);
+    EXPECT_GE(self->EndFrame, 80);
+    for (std::size_t i = 1; i < result.Hits.size(); ++i)
+    {
+      EXPECT_LE(result.Hits[i - 1].Score, result.Hits[i].Score) << "ranked by score";
+    }
+  }
+}
+
+TEST(QueryEngineTest, ClearErrors)
+{
+  const MotionDatabase& db = Hdm05();
+  LoadOptions load;
+  load.Path = db.Documents[0].Path;
+  Motion example;
+  Diagnostics diagnostics;
+  ASSERT_TRUE(LoadMotion(load, example, diagnostics));
+  QueryOptions options;
+  QueryResult result;
+  EXPECT_FALSE(RunQuery(db, example, 0, example.FrameCount, options, result, diagnostics));
+  EXPECT_NE(diagnostics.FirstError().find("expected example frames within 0.."), std::string::npos);
+  diagnostics.Clear();
+  options.Features = "B.kneeRightBent";
+  EXPECT_FALSE(RunQuery(db, example, 0, -1, options, result, diagnostics));
+  EXPECT_EQ(diagnostics.FirstError(),
+    "query: expected features of the index's groups (A.lower, "
+    "A.upper, A.mix), found 'B.kneeRightBent'");
+}
+
+TEST(QueryEngineTest, HammingDtwOnCodes)
+{
+  EXPECT_EQ(HammingDtw({ 1, 1, 3, 3 }, { 1, 3 }, 3), 0.0) << "time warping absorbs repeats";
+  EXPECT_DOUBLE_EQ(HammingDtw({ 0, 0 }, { 3, 3 }, 3), 1.0);
+  EXPECT_DOUBLE_EQ(HammingDtw({ 0, 0 }, { 1, 1 }, 3), 0.5);
+  EXPECT_EQ(HammingDtw({ 0, 4 }, { 0, 0 }, 3), 0.0) << "masked bits do not count";
+}
+}
