@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands/IndexCommand.h"
 
+#include "Commands/InfoCommand.h"
 #include "Index/IndexBuilder.h"
 #include "Index/IndexFile.h"
 
@@ -52,7 +53,8 @@ std::string IndexCommand::Usage() const
 void IndexCommand::AddOptions(
   po::options_description& options, po::positional_options_description& positional)
 {
-  options.add_options()("path", po::value(&this->Paths)->multitoken(), "motion files or folders")(
+  options.add_options()("path", po::value(&this->Paths)->multitoken(),
+    "motion files or folders [Default: the default corpus of mocap info]")(
     "output,o", po::value(&this->OutputPath), "the index file to write")("set",
     po::value(&this->Set)->default_value("A"),
     "feature set of the default groups: A or B")("groups", po::value(&this->Groups),
@@ -74,10 +76,7 @@ void IndexCommand::Validate(const po::variables_map&)
   {
     throw UsageError("expected an output index: -o DB.mocapidx");
   }
-  if (this->Paths.empty() && !this->Append)
-  {
-    throw UsageError("expected motion files or folders to index");
-  }
+
   if (this->Set != "A" && this->Set != "B")
   {
     throw UsageError("--set: expected A or B, found '" + this->Set + "'");
@@ -114,7 +113,12 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
   }
 
   IndexBuildOptions options;
-  options.Paths = this->Paths;
+  options.Paths = this->Paths.empty() && !this->Append ? InfoCommand::DefaultCorpus() : this->Paths;
+  if (options.Paths.empty() && !this->Append)
+  {
+    throw CommandError("no path given and no default corpus found (install assimp-testmodels "
+                       "or pass motion files or folders)");
+  }
   options.SkeletonPath = this->Input.SkeletonPath;
   options.FrameRate = this->Input.FrameRate;
   options.RoleMapPath = this->Input.RoleMapPath;
@@ -137,7 +141,8 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
   }
   for (const std::string& skipped : report.Skipped)
   {
-    err << "warning: skipped " << skipped << ": no skeleton (ASF) found for it\n";
+    err << "warning: skipped " << skipped
+        << ": no skeleton (ASF) found for it, or its skeleton lacks roles the features read\n";
   }
   if (!SaveDatabase(database, this->OutputPath, diagnostics))
   {

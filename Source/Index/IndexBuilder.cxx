@@ -22,6 +22,8 @@ struct Job
   std::vector<std::vector<Segment>> PerGroup;
   Diagnostics Result;
   bool Ok = false;
+  bool FoundInFolder = false;
+  bool LacksRoles = false;
 };
 }
 
@@ -42,6 +44,7 @@ bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
       continue;
     }
     Job job;
+    job.FoundInFolder = file.FoundInFolder;
     job.Load.Path = file.Path;
     job.Load.FrameRate = options.FrameRate;
     job.Load.RoleMapPath = options.RoleMapPath;
@@ -74,8 +77,16 @@ bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
     {
       Job& job = jobs[i];
       Motion motion;
-      job.Ok = LoadMotion(job.Load, motion, job.Result) &&
-        database.Segment(motion, job.PerGroup, job.Result);
+      job.Ok = LoadMotion(job.Load, motion, job.Result);
+      if (job.Ok && job.FoundInFolder)
+      {
+        for (const FeatureGroupIndex& group : database.Groups)
+        {
+          job.LacksRoles = job.LacksRoles ||
+            !MissingRoles(motion.Skel, group.Selection.RolesUsed()).empty();
+        }
+      }
+      job.Ok = job.Ok && (job.LacksRoles || database.Segment(motion, job.PerGroup, job.Result));
       const bool isAmc = LowerExtension(job.Load.Path) == ".amc";
       job.Document = { job.Load.Path, isAmc ? job.Load.SkeletonPath : std::string(),
         motion.FrameCount, motion.FrameRate };
@@ -129,6 +140,11 @@ bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
   }
   for (Job& job : jobs)
   {
+    if (job.LacksRoles)
+    {
+      report.Skipped.push_back(job.Load.Path);
+      continue;
+    }
     for (const Diagnostic& entry : job.Result.Entries())
     {
       diagnostics.Warning(entry.Path, entry.Line, entry.Message);

@@ -32,12 +32,15 @@ struct IndexBuildReport
 {
   std::size_t Added = 0;
   std::size_t AlreadyIndexed = 0;
-  std::vector<std::string> Skipped; ///< AMC files found in folders without a skeleton
+  /// Files found in folders that cannot be indexed: AMC files without a skeleton, skeletons
+  /// without the roles the features read.
+  std::vector<std::string> Skipped;
 };
 
 /// Reads every motion under the paths and appends the new ones (by path) to `database`. A file
 /// that fails to read or to evaluate fails the whole call with its error, leaving `database` as
-/// it was; AMC files walked from folders without an ASF are skipped, as `mocap info` does.
+/// it was; files walked from folders that cannot be indexed (an AMC without its ASF, a skeleton
+/// lacking roles) are skipped and listed, as `mocap info` skips the former.
 bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
   IndexBuildReport& report, Diagnostics& diagnostics);
 

@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// `mocap index` and `mocap query` run as a user runs them.
+#include "RunMocap.h"
+#include "TestData.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <unistd.h>
+
+namespace mocap
+{
+using test::DataPath;
+using test::RunMocap;
+
+namespace
+{
+class MocapQueryTest : public ::testing::Test
+{
+protected:
+  static void SetUpTestSuite()
+  {
+    Index = "/tmp/mocap-query-test-" + std::to_string(::getpid()) + ".mocapidx";
+    const auto run = RunMocap("index -q -o " + Index + " '" + DataPath("hdm05/squat1Reps") + "' '" +
+      DataPath("hdm05/kickLFront1Reps") + "'");
+    ASSERT_EQ(run.ExitCode, 0) << run.Err;
+    Output = run.Out;
+  }
+  static void TearDownTestSuite() { std::remove(Index.c_str()); }
+  static std::string Index;
+  static std::string Output;
+};
+std::string MocapQueryTest::Index;
+std::string MocapQueryTest::Output;
+const std::string Squat = "hdm05/squat1Reps/HDM_bd_squat1Reps_001_120.amc";
+}
+
+TEST_F(MocapQueryTest, IndexReportsDocumentsFramesSegmentsAndBytes)
+{
+  EXPECT_NE(Output.find(": 54 documents (54 added)"), std::string::npos) << Output;
+  EXPECT_NE(Output.find("  A.lower: 11 features, "), std::string::npos);
+  EXPECT_NE(Output.find(" bytes, "), std::string::npos);
+  // Appending the same folder adds nothing.
+  const auto again =
+    RunMocap("index -q --append -o " + Index + " '" + DataPath("hdm05/squat1Reps") + "'");
+  EXPECT_EQ(again.ExitCode, 0) << again.Err;
+  EXPECT_NE(again.Out.find("54 documents (0 added, 36 already indexed)"), std::string::npos)
+    << again.Out;
+}
+
+TEST_F(MocapQueryTest, JsonHitsAreRankedWithFramesTimesAndScores)
+{
+  const auto run = RunMocap("query " + Index + " --example '" + DataPath(Squat) +
+    ":0-139' --features A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent --mismatches 1 --top 5 "
+    "--format json");
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  for (const char* key : { "\"query\": {", "\"start_frame\": 0", "\"end_frame\": 139",
+         "\"mode\": \"adaptive\"", "\"hits\": [", "\"rank\": 1", "\"score\": ", "\"segments\": ",
+         "\"mismatches\": ", "\"start_time\": ", "\"stats\": {\"time_ms\": " })
+  {
+    EXPECT_NE(run.Out.find(key), std::string::npos) << key << "\n" << run.Out;
+  }
+  EXPECT_NE(run.Out.find("\"rank\": 5"), std::string::npos);
+  EXPECT_EQ(run.Out.find("\"rank\": 6"), std::string::npos) << "--top 5";
+  EXPECT_NE(run.Out.find("squat1Reps"), std::string::npos);
+}
+
+TEST_F(MocapQueryTest, CsvAndTable)
+{
+  const auto csv =
+    RunMocap("query " + Index + " --example '" + DataPath(Squat) + "' --format csv --top 3");
+  ASSERT_EQ(csv.ExitCode, 0) << csv.Err;
+  EXPECT_EQ(
+    csv.Out.rfind(
+      "rank,document,start_frame,end_frame,start_time,end_time,segments,mismatches,score\n1,", 0),
+    0u)
+    << csv.Out;
+  const auto table =
+    RunMocap("query " + Index + " --example '" + DataPath(Squat) + "' --mode exact");
+  ASSERT_EQ(table.ExitCode, 0) << table.Err;
+  EXPECT_NE(table.Out.find("exact; A.lower "), std::string::npos) << table.Out;
+}
+
+TEST_F(MocapQueryTest, ErrorsAreOneLineAndExitTwo)
+{
+  const auto unknown =
+    RunMocap("query " + Index + " --example '" + DataPath(Squat) + "' --features A.kneeRightBent");
+  EXPECT_EQ(unknown.ExitCode, 2);
+  EXPECT_NE(unknown.Err.find("found 'A.kneeRightBent'"), std::string::npos) << unknown.Err;
+  const auto range = RunMocap("query " + Index + " --example '" + DataPath(Squat) + ":100-900'");
+  EXPECT_EQ(range.ExitCode, 2);
+  EXPECT_NE(range.Err.find("expected example frames within 0..139"), std::string::npos)
+    << range.Err;
+  const std::string bogus = Index + ".bogus";
+  std::FILE* file = std::fopen(bogus.c_str(), "wb");
+  const char header[12] = { 'M', 'O', 'C', 'A', 'P', 'I', 'D', 'X', 7, 0, 0, 0 };
+  std::fwrite(header, 1, sizeof(header), file);
+  std::fclose(file);
+  const auto version = RunMocap("query " + bogus + " --example '" + DataPath(Squat) + "'");
+  EXPECT_EQ(version.ExitCode, 2);
+  EXPECT_NE(version.Err.find("expected index format version 1"), std::string::npos) << version.Err;
+  std::remove(bogus.c_str());
+  const auto mode = RunMocap("query " + Index + " --example x.bvh --mode fast");
+  EXPECT_EQ(mode.ExitCode, 2);
+  EXPECT_EQ(std::count(mode.Err.begin(), mode.Err.end(), '\n'), 1) << mode.Err;
+}
+}
