@@ -1,5 +1,7 @@
 set(classes
   vtkMocapFeatureFilter
+  vtkMocapIndex
+  vtkMocapQueryFilter
   vtkMocapReader
   vtkMocapSegmentPlot
   vtkMocapSegmentationFilter

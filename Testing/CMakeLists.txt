@@ -3,6 +3,7 @@
 vtk_add_test_cxx(MocapFiltersCxxTests tests
   NO_DATA NO_VALID
   TestMocapFeatureFilter.cxx
+  TestMocapQueryFilter.cxx
   TestMocapReader.cxx
   TestMocapPolyData.cxx
   )

@@ -59,6 +59,24 @@ check(3 not in codes, "never both feet behind the other leg")
 check(segmentation.GetOutput().GetNumberOfLines() == 31 * segments.GetNumberOfRows(),
       "one polyline per joint and segment")
 
+# Query by example from Python: index two walks, query with a stretch of 07_01.
+index = mocap.vtkMocapIndex()
+check(index.AddPath(os.path.join(data, "cmu-amc", "amc")) == 1, "index the CMU AMC folder")
+check(index.GetNumberOfDocuments() == 14, "14 CMU AMC files have their ASF")
+query = mocap.vtkMocapQueryFilter()
+query.SetInputConnection(reader.GetOutputPort())
+query.SetIndex(index)
+query.SetFirstFrame(30)
+query.SetLastFrame(200)
+query.SetFeatures("A.footRightBack,A.footLeftBack")
+query.SetTop(5)
+query.Update()
+hits = query.GetOutput()
+check(hits.GetNumberOfRows() == 5, "five hits")
+documents = [hits.GetValueByName(row, "Document").ToString() for row in range(hits.GetNumberOfRows())]
+check(all("07_" in document for document in documents), "the hits are subject 07's walks")
+
 print(reader)
 print(features)
+print(query)
 sys.exit(1 if failures else 0)

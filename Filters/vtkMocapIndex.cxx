@@ -1,0 +1,195 @@
+/*=========================================================================
+
+  Program:   mocap
+  Module:    vtkMocapIndex.cxx
+
+  Copyright (c) the mocap authors. BSD-3-Clause; see README.md.
+
+=========================================================================*/
+#include "vtkMocapIndex.h"
+
+#include "vtkObjectFactory.h"
+
+#include "Index/IndexBuilder.h"
+#include "Index/IndexFile.h"
+
+#include <sstream>
+
+vtkStandardNewMacro(vtkMocapIndex);
+
+//------------------------------------------------------------------------------
+vtkMocapIndex::vtkMocapIndex()
+{
+  this->SetFeatureSet("A");
+}
+
+//------------------------------------------------------------------------------
+vtkMocapIndex::~vtkMocapIndex()
+{
+  this->SetFeatureSet(nullptr);
+  this->SetGroups(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkMocapIndex::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FeatureSet: " << (this->FeatureSet ? this->FeatureSet : "(none)") << "\n";
+  os << indent << "Groups: " << (this->Groups ? this->Groups : "(default)") << "\n";
+  os << indent << "QuirkVariant: " << this->QuirkVariant << "\n";
+  os << indent << "NumberOfDocuments: " << this->GetNumberOfDocuments() << "\n";
+  for (int g = 0; g < this->GetNumberOfGroups(); ++g)
+  {
+    os << indent << "Group " << this->GetGroupName(g) << ": " << this->GetNumberOfSegments(g)
+       << " segments\n";
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkMocapIndex::EnsureConfigured()
+{
+  if (this->Database)
+  {
+    return true;
+  }
+  const char set = this->FeatureSet && *this->FeatureSet == 'B' ? 'B' : 'A';
+  std::vector<std::string> groups;
+  std::stringstream stream(this->Groups ? this->Groups : "");
+  std::string group;
+  while (std::getline(stream, group, ';'))
+  {
+    if (!group.empty())
+    {
+      groups.push_back(group);
+    }
+  }
+  if (groups.empty())
+  {
+    groups = mocap::MotionDatabase::DefaultGroups(set);
+  }
+  auto database = std::make_unique<mocap::MotionDatabase>();
+  mocap::Diagnostics diagnostics;
+  if (!database->Configure(groups, set,
+        this->QuirkVariant ? mocap::QuirkVariant::Faithful : mocap::QuirkVariant::BodyRelative,
+        diagnostics))
+  {
+    vtkErrorMacro(<< diagnostics.FirstError());
+    return false;
+  }
+  this->Database = std::move(database);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapIndex::AddPath(const char* path)
+{
+  if (!path || !this->EnsureConfigured())
+  {
+    return 0;
+  }
+  mocap::IndexBuildOptions options;
+  options.Paths = { path };
+  mocap::IndexBuildReport report;
+  mocap::Diagnostics diagnostics;
+  if (!mocap::AddMotionFiles(*this->Database, options, report, diagnostics))
+  {
+    vtkErrorMacro(<< diagnostics.FirstError());
+    return 0;
+  }
+  for (const std::string& skipped : report.Skipped)
+  {
+    vtkWarningMacro(<< "skipped " << skipped << ": no skeleton or missing roles");
+  }
+  this->Modified();
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapIndex::Save(const char* fileName)
+{
+  mocap::Diagnostics diagnostics;
+  if (!fileName || !this->EnsureConfigured() ||
+    !mocap::SaveDatabase(*this->Database, fileName, diagnostics))
+  {
+    vtkErrorMacro(<< (fileName ? diagnostics.FirstError() : "a file name is required"));
+    return 0;
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapIndex::Load(const char* fileName)
+{
+  auto database = std::make_unique<mocap::MotionDatabase>();
+  mocap::Diagnostics diagnostics;
+  if (!fileName || !mocap::LoadDatabase(fileName, *database, diagnostics))
+  {
+    vtkErrorMacro(<< (fileName ? diagnostics.FirstError() : "a file name is required"));
+    return 0;
+  }
+  this->Database = std::move(database);
+  this->QuirkVariant = this->Database->Variant == mocap::QuirkVariant::Faithful ? 1 : 0;
+  std::string groups;
+  for (const mocap::FeatureGroupIndex& group : this->Database->Groups)
+  {
+    groups += (groups.empty() ? "" : ";") + group.Name;
+  }
+  this->SetGroups(groups.c_str());
+  this->Modified();
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkMocapIndex::Reset()
+{
+  this->Database.reset();
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkMocapIndex::GetNumberOfDocuments()
+{
+  return this->Database ? static_cast<vtkIdType>(this->Database->Documents.size()) : 0;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkMocapIndex::GetDocumentPath(vtkIdType document)
+{
+  return document >= 0 && document < this->GetNumberOfDocuments()
+    ? this->Database->Documents[document].Path.c_str()
+    : nullptr;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkMocapIndex::GetNumberOfFrames()
+{
+  return this->Database ? this->Database->FrameCount() : 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapIndex::GetNumberOfGroups()
+{
+  return this->Database ? static_cast<int>(this->Database->Groups.size()) : 0;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkMocapIndex::GetGroupName(int group)
+{
+  return group >= 0 && group < this->GetNumberOfGroups()
+    ? this->Database->Groups[group].Name.c_str()
+    : nullptr;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkMocapIndex::GetNumberOfSegments(int group)
+{
+  return group >= 0 && group < this->GetNumberOfGroups()
+    ? static_cast<vtkIdType>(this->Database->Groups[group].Index.SegmentCount())
+    : 0;
+}
+
+//------------------------------------------------------------------------------
+const mocap::MotionDatabase* vtkMocapIndex::GetDatabase() const
+{
+  return this->Database.get();
+}

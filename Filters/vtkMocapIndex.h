@@ -1,0 +1,112 @@
+/*=========================================================================
+
+  Program:   mocap
+  Module:    vtkMocapIndex.h
+
+  Copyright (c) the mocap authors. BSD-3-Clause; see README.md.
+
+=========================================================================*/
+/**
+ * @class   vtkMocapIndex
+ * @brief   an inverted-list index of motion files, to build, save, load and extend
+ *
+ * vtkMocapIndex holds the core's MotionDatabase: a document table and one inverted index per
+ * feature group. Configure the groups (FeatureSet, Groups, QuirkVariant) before the first
+ * AddPath; Load replaces everything with a saved index. vtkMocapQueryFilter queries it.
+ * Errors go through vtkErrorMacro; methods return 1 on success, 0 on failure.
+ */
+#ifndef vtkMocapIndex_h
+#define vtkMocapIndex_h
+
+#include "MocapFiltersModule.h" // For export macro
+#include "vtkObject.h"
+
+#include <memory> // For std::unique_ptr
+
+namespace mocap
+{
+class MotionDatabase;
+}
+
+class MOCAPFILTERS_EXPORT vtkMocapIndex : public vtkObject
+{
+public:
+  static vtkMocapIndex* New();
+  vtkTypeMacro(vtkMocapIndex, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Feature set of the default groups, "A" or "B". Default: "A".
+   */
+  vtkSetStringMacro(FeatureSet);
+  vtkGetStringMacro(FeatureSet);
+  ///@}
+
+  ///@{
+  /**
+   * ';'-separated feature groups, each a group name (A.lower) or comma-separated features, at
+   * most 16 each. Default: none (the set's lower, upper and mix groups).
+   */
+  vtkSetStringMacro(Groups);
+  vtkGetStringMacro(Groups);
+  ///@}
+
+  ///@{
+  /**
+   * 0 body-relative, 1 faithful (features A10, A11, A27). Default: 0.
+   */
+  vtkSetClampMacro(QuirkVariant, int, 0, 1);
+  vtkGetMacro(QuirkVariant, int);
+  ///@}
+
+  /**
+   * Indexes a motion file or, recursively, a folder (new paths only). The first call sets up
+   * the groups from the properties.
+   */
+  int AddPath(const char* path);
+
+  /**
+   * Saves to an index file (temporary name, then renamed).
+   */
+  int Save(const char* fileName);
+
+  /**
+   * Replaces the index with a saved one; the properties follow the file's groups.
+   */
+  int Load(const char* fileName);
+
+  /**
+   * Forgets every document and group.
+   */
+  void Reset();
+
+  vtkIdType GetNumberOfDocuments();
+  const char* GetDocumentPath(vtkIdType document);
+  vtkIdType GetNumberOfFrames();
+  int GetNumberOfGroups();
+  const char* GetGroupName(int group);
+  vtkIdType GetNumberOfSegments(int group);
+
+  /**
+   * The core database, for C++ callers (not wrapped). Null before the first AddPath or Load.
+   */
+  const mocap::MotionDatabase* GetDatabase() const;
+
+protected:
+  vtkMocapIndex();
+  ~vtkMocapIndex() override;
+
+  char* FeatureSet = nullptr;
+  char* Groups = nullptr;
+  int QuirkVariant = 0;
+
+private:
+  vtkMocapIndex(const vtkMocapIndex&) = delete;
+  void operator=(const vtkMocapIndex&) = delete;
+
+  bool EnsureConfigured();
+  std::unique_ptr<mocap::MotionDatabase> Database;
+};
+
+#endif

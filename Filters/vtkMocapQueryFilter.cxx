@@ -1,0 +1,137 @@
+/*=========================================================================
+
+  Program:   mocap
+  Module:    vtkMocapQueryFilter.cxx
+
+  Copyright (c) the mocap authors. BSD-3-Clause; see README.md.
+
+=========================================================================*/
+#include "vtkMocapQueryFilter.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMocapIndex.h"
+#include "vtkMocapPolyData.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+
+#include "Query/QueryEngine.h"
+
+vtkStandardNewMacro(vtkMocapQueryFilter);
+vtkCxxSetObjectMacro(vtkMocapQueryFilter, Index, vtkMocapIndex);
+
+//------------------------------------------------------------------------------
+vtkMocapQueryFilter::vtkMocapQueryFilter() = default;
+
+//------------------------------------------------------------------------------
+vtkMocapQueryFilter::~vtkMocapQueryFilter()
+{
+  this->SetIndex(nullptr);
+  this->SetFeatures(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkMocapQueryFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Index: " << this->Index << "\n";
+  os << indent << "FirstFrame: " << this->FirstFrame << "\n";
+  os << indent << "LastFrame: " << this->LastFrame << "\n";
+  os << indent << "Features: " << (this->Features ? this->Features : "(all)") << "\n";
+  os << indent << "Mode: "
+     << (this->Mode == EXACT      ? "EXACT"
+            : this->Mode == FUZZY ? "FUZZY"
+                                  : "ADAPTIVE")
+     << "\n";
+  os << indent << "Mismatches: " << this->Mismatches << "\n";
+  os << indent << "Top: " << this->Top << "\n";
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkMocapQueryFilter::GetMTime()
+{
+  const vtkMTimeType mine = this->Superclass::GetMTime();
+  return this->Index ? std::max(mine, this->Index->GetMTime()) : mine;
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapQueryFilter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapQueryFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkTable* output = vtkTable::GetData(outputVector, 0);
+  const mocap::MotionDatabase* database = this->Index ? this->Index->GetDatabase() : nullptr;
+  if (!database)
+  {
+    vtkErrorMacro(<< "expected an Index with documents (vtkMocapIndex::AddPath or Load)");
+    return 0;
+  }
+  mocap::Diagnostics diagnostics;
+  mocap::Motion example;
+  mocap::QueryOptions options;
+  options.Mode = this->Mode == EXACT ? mocap::QueryMode::Exact
+    : this->Mode == FUZZY            ? mocap::QueryMode::Fuzzy
+                                     : mocap::QueryMode::Adaptive;
+  options.Features = this->Features ? this->Features : "";
+  options.Mismatches = this->Mismatches;
+  options.Top = this->Top;
+  mocap::QueryResult result;
+  this->UpdateProgress(0.0);
+  if (!vtkMocapPolyData::ToMotion(input, example, diagnostics) ||
+    !mocap::RunQuery(
+      *database, example, this->FirstFrame, this->LastFrame, options, result, diagnostics))
+  {
+    vtkErrorMacro(<< diagnostics.FirstError());
+    return 0;
+  }
+  this->UpdateProgress(0.9);
+
+  vtkNew<vtkIntArray> rank, start, end, segments, mismatches;
+  vtkNew<vtkStringArray> document;
+  vtkNew<vtkDoubleArray> startTime, endTime, score;
+  rank->SetName("Rank");
+  document->SetName("Document");
+  start->SetName("StartFrame");
+  end->SetName("EndFrame");
+  startTime->SetName("StartTime");
+  endTime->SetName("EndTime");
+  segments->SetName("Segments");
+  mismatches->SetName("Mismatches");
+  score->SetName("Score");
+  for (std::size_t r = 0; r < result.Hits.size(); ++r)
+  {
+    const mocap::FrameHit& hit = result.Hits[r];
+    const mocap::IndexedDocument& doc = database->Documents[hit.Document];
+    rank->InsertNextValue(static_cast<int>(r + 1));
+    document->InsertNextValue(doc.Path);
+    start->InsertNextValue(hit.StartFrame);
+    end->InsertNextValue(hit.EndFrame);
+    startTime->InsertNextValue(hit.StartFrame / doc.FrameRate);
+    endTime->InsertNextValue(hit.EndFrame / doc.FrameRate);
+    segments->InsertNextValue(hit.Segments);
+    mismatches->InsertNextValue(hit.Mismatches);
+    score->InsertNextValue(hit.Score);
+  }
+  for (vtkAbstractArray* column : { static_cast<vtkAbstractArray*>(rank),
+         static_cast<vtkAbstractArray*>(document), static_cast<vtkAbstractArray*>(start),
+         static_cast<vtkAbstractArray*>(end), static_cast<vtkAbstractArray*>(startTime),
+         static_cast<vtkAbstractArray*>(endTime), static_cast<vtkAbstractArray*>(segments),
+         static_cast<vtkAbstractArray*>(mismatches), static_cast<vtkAbstractArray*>(score) })
+  {
+    output->AddColumn(column);
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}

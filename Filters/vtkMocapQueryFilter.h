@@ -1,0 +1,114 @@
+/*=========================================================================
+
+  Program:   mocap
+  Module:    vtkMocapQueryFilter.h
+
+  Copyright (c) the mocap authors. BSD-3-Clause; see README.md.
+
+=========================================================================*/
+/**
+ * @class   vtkMocapQueryFilter
+ * @brief   query by example: ranked hits of a skeleton sequence in a vtkMocapIndex
+ *
+ * Input: a skeleton sequence (the example, e.g. vtkMocapReader's output). Output: a vtkTable,
+ * one row per hit, best first: `Rank`, `Document` (path as indexed), `StartFrame`, `EndFrame`
+ * (inclusive), `StartTime`, `EndTime`, `Segments`, `Mismatches`, `Score` (DTW cost, 0 best).
+ * See `mocap query` and Documentation/Commands/query.md for the method.
+ */
+#ifndef vtkMocapQueryFilter_h
+#define vtkMocapQueryFilter_h
+
+#include "MocapFiltersModule.h" // For export macro
+#include "vtkTableAlgorithm.h"
+
+class vtkMocapIndex;
+
+class MOCAPFILTERS_EXPORT vtkMocapQueryFilter : public vtkTableAlgorithm
+{
+public:
+  static vtkMocapQueryFilter* New();
+  vtkTypeMacro(vtkMocapQueryFilter, vtkTableAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The index to query. Default: none (an error).
+   */
+  void SetIndex(vtkMocapIndex* index);
+  vtkGetObjectMacro(Index, vtkMocapIndex);
+  ///@}
+
+  ///@{
+  /**
+   * The example's frames, 0-based and inclusive; LastFrame -1 is the last frame. Default: 0, -1.
+   */
+  vtkSetMacro(FirstFrame, int);
+  vtkGetMacro(FirstFrame, int);
+  vtkSetMacro(LastFrame, int);
+  vtkGetMacro(LastFrame, int);
+  ///@}
+
+  ///@{
+  /**
+   * Groups or feature identifiers to match on, comma-separated. Default: none (every feature).
+   */
+  vtkSetStringMacro(Features);
+  vtkGetStringMacro(Features);
+  ///@}
+
+  enum Modes
+  {
+    EXACT = 0,
+    FUZZY = 1,
+    ADAPTIVE = 2
+  };
+
+  ///@{
+  /**
+   * EXACT, FUZZY or ADAPTIVE (fuzzy hits with the database segmentation merged to the query).
+   * Default: ADAPTIVE.
+   */
+  vtkSetClampMacro(Mode, int, EXACT, ADAPTIVE);
+  vtkGetMacro(Mode, int);
+  ///@}
+
+  ///@{
+  /**
+   * Query segments that may disagree completely (m-mismatch search). Default: 0.
+   */
+  vtkSetClampMacro(Mismatches, int, 0, VTK_INT_MAX);
+  vtkGetMacro(Mismatches, int);
+  ///@}
+
+  ///@{
+  /**
+   * Hits kept; 0 keeps all. Default: 20.
+   */
+  vtkSetClampMacro(Top, int, 0, VTK_INT_MAX);
+  vtkGetMacro(Top, int);
+  ///@}
+
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkMocapQueryFilter();
+  ~vtkMocapQueryFilter() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  vtkMocapIndex* Index = nullptr;
+  int FirstFrame = 0;
+  int LastFrame = -1;
+  char* Features = nullptr;
+  int Mode = ADAPTIVE;
+  int Mismatches = 0;
+  int Top = 20;
+
+private:
+  vtkMocapQueryFilter(const vtkMocapQueryFilter&) = delete;
+  void operator=(const vtkMocapQueryFilter&) = delete;
+};
+
+#endif
