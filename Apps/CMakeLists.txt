@@ -12,6 +12,7 @@ add_library(MocapApps STATIC
   Commands/IndexCommand.cxx
   Commands/InfoCommand.cxx
   Commands/PlotCommand.cxx
+  Commands/QueryBenchmark.cxx
   Commands/QueryCommand.cxx
   Commands/SegmentCommand.cxx
   )

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands/BenchCommand.h"
 
+#include "Commands/QueryBenchmark.h"
 #include "Core/Diagnostics.h"
 #include "Core/FileText.h"
 #include "Features/RelationalFeatures.h"
@@ -102,21 +103,24 @@ std::string BenchCommand::Usage() const
 void BenchCommand::AddOptions(
   po::options_description& options, po::positional_options_description& positional)
 {
-  options.add_options()("stage", po::value(&this->Stage), "what to measure: read")("path",
-    po::value(&this->Paths)->multitoken(),
-    "motion files or folders [Default: <data>/cmu-bvh and <data>/hdm05]")("repeat,n",
-    po::value(&this->Repeat)->default_value(3), "runs per figure; the best is reported")("assimp",
-    po::value(&this->Assimp)->default_value("assimp"),
-    "the assimp command line tool (Debian: assimp-utils); 'none' skips that baseline");
+  options.add_options()("stage", po::value(&this->Stage), "what to measure: read, features, query")(
+    "path", po::value(&this->Paths)->multitoken(),
+    "motion files or folders [Default: read: <data>/cmu-bvh and <data>/hdm05; features, query: "
+    "<data>]")("repeat,n", po::value(&this->Repeat)->default_value(3),
+    "runs per figure; the best is reported (read, features)")("queries",
+    po::value(&this->Queries)->default_value(10000), "random queries per scenario (query)")(
+    "assimp", po::value(&this->Assimp)->default_value("assimp"),
+    "the assimp command line tool (Debian: assimp-utils); 'none' skips that baseline (read)");
   this->Input.AddOptions(options);
   positional.add("stage", 1).add("path", -1);
 }
 
 void BenchCommand::Validate(const po::variables_map&)
 {
-  if (this->Stage != "read" && this->Stage != "features")
+  if (this->Stage != "read" && this->Stage != "features" && this->Stage != "query")
   {
-    throw UsageError("expected the stage 'read' or 'features', found '" + this->Stage + "'");
+    throw UsageError(
+      "expected the stage 'read', 'features' or 'query', found '" + this->Stage + "'");
   }
   if (this->Repeat < 1)
   {
@@ -169,6 +173,13 @@ int BenchCommand::Execute(std::ostream& out, std::ostream& err)
   if (this->Stage == "features")
   {
     return this->RunFeatures(this->CollectCorpus({ data }, err), out, err);
+  }
+  if (this->Stage == "query")
+  {
+    QueryBenchmarkOptions options;
+    options.Queries = this->Queries;
+    RunQueryBenchmark(this->CollectCorpus({ data }, err).Loads, options, out, err);
+    return 0;
   }
   return this->RunRead(this->CollectCorpus({ data + "/cmu-bvh", data + "/hdm05" }, err), out, err);
 }

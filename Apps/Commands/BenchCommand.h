@@ -52,6 +52,7 @@ private:
   std::string Stage;
   std::vector<std::string> Paths;
   int Repeat = 3;
+  int Queries = 10000;
   std::string Assimp;
   MotionInput Input;
 };

@@ -19,7 +19,9 @@ std::uint32_t InvertedIndex::AppendDocument(const std::vector<Segment>& segments
     this->Lists[code].push_back(this->SegmentCount());
     this->Codes.push_back(code);
     this->Starts.push_back(static_cast<std::uint32_t>(segment.StartFrame));
+    this->Documents.push_back(this->DocumentCount);
   }
+  ++this->DocumentCount;
   return first;
 }
 
@@ -27,6 +29,7 @@ void InvertedIndex::Compact()
 {
   this->Codes.shrink_to_fit();
   this->Starts.shrink_to_fit();
+  this->Documents.shrink_to_fit();
   for (auto& list : this->Lists)
   {
     list.shrink_to_fit();
@@ -41,7 +44,9 @@ const std::vector<std::uint32_t>& InvertedIndex::List(std::uint32_t code) const
 
 std::size_t InvertedIndex::MemoryBytes() const
 {
-  std::size_t bytes = (this->Codes.capacity() + this->Starts.capacity()) * sizeof(std::uint32_t);
+  std::size_t bytes =
+    (this->Codes.capacity() + this->Starts.capacity() + this->Documents.capacity()) *
+    sizeof(std::uint32_t);
   for (const auto& list : this->Lists)
   {
     bytes += list.capacity() * sizeof(std::uint32_t) + sizeof(list);

@@ -8,7 +8,8 @@
  * consecutive and a document is a range [FirstSegment, FirstSegment + SegmentCount). Per segment
  * the index keeps its start frame and code; L(v) holds segment numbers in increasing order.
  * Appending a document appends to the lists, which stay sorted: an index grows without rebuild.
- * Memory: 12 bytes per segment (start, code, one list entry) plus one list head per code.
+ * Memory: 16 bytes per segment (start, code, document, one list entry) plus one list head per
+ * code.
  */
 #ifndef mocap_InvertedIndex_h
 #define mocap_InvertedIndex_h
@@ -44,6 +45,8 @@ public:
   /// L(v): segments with code v, increasing. Empty for codes with no segment.
   const std::vector<std::uint32_t>& List(std::uint32_t code) const;
   std::uint32_t Code(std::uint32_t segment) const { return this->Codes[segment]; }
+  /// The document (0-based, in append order) a segment belongs to.
+  std::uint32_t Document(std::uint32_t segment) const { return this->Documents[segment]; }
   std::uint32_t StartFrame(std::uint32_t segment) const { return this->Starts[segment]; }
 
   const std::vector<std::uint32_t>& SegmentCodes() const { return this->Codes; }
@@ -55,6 +58,8 @@ private:
   int Features = 0;
   std::vector<std::uint32_t> Codes;
   std::vector<std::uint32_t> Starts;
+  std::vector<std::uint32_t> Documents; // per segment, so hit search needs no search for it
+  std::uint32_t DocumentCount = 0;
   std::vector<std::vector<std::uint32_t>> Lists; // indexed by code, 2^Features entries
 };
 

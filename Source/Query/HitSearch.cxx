@@ -190,32 +190,41 @@ std::vector<SegmentHit> FindFuzzyHits(const InvertedIndex& index, const Document
     }
   }
 
-  std::vector<std::uint32_t> starts;
-  for (std::size_t anchor : anchors)
-  {
-    for (std::uint32_t segment : FuzzyList(index, query.Positions[anchor].Set))
-    {
-      const long k = static_cast<long>(segment) - static_cast<long>(anchor);
-      const std::uint32_t document = DocumentOf(documents, segment);
-      if (SameDocumentSpan(documents, document, k, k + static_cast<long>(count) - 1))
-      {
-        starts.push_back(static_cast<std::uint32_t>(k));
-      }
-    }
-  }
-  if (anchors.size() > 1)
-  {
-    std::sort(starts.begin(), starts.end());
-    starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
-  }
-  for (std::uint32_t k : starts)
+  // Candidate starts straight from the anchors' lists (no union is materialised), checked
+  // against the stored codes as they come; the index knows each segment's document.
+  hits.reserve(bySize.front().first);
+  const auto verify = [&](std::uint32_t k)
   {
     const int used = CountMismatches(index, query, k, budget);
     if (used >= 0)
     {
-      hits.push_back(
-        { DocumentOf(documents, k), k, k + static_cast<std::uint32_t>(count) - 1, used });
+      hits.push_back({ index.Document(k), k, k + static_cast<std::uint32_t>(count) - 1, used });
     }
+  };
+  std::size_t lists = 0;
+  for (std::size_t anchor : anchors)
+  {
+    ForEachCode(index, query.Positions[anchor].Set,
+      [&](std::uint32_t code)
+      {
+        const std::vector<std::uint32_t>& list = index.List(code);
+        lists += list.empty() ? 0 : 1;
+        for (std::uint32_t segment : list)
+        {
+          const long k = static_cast<long>(segment) - static_cast<long>(anchor);
+          if (SameDocumentSpan(
+                documents, index.Document(segment), k, k + static_cast<long>(count) - 1))
+          {
+            verify(static_cast<std::uint32_t>(k));
+          }
+        }
+      });
+  }
+  if (lists > 1)
+  {
+    // Several lists: sort by start, and with several anchors drop the starts found twice.
+    std::sort(hits.begin(), hits.end());
+    hits.erase(std::unique(hits.begin(), hits.end()), hits.end());
   }
   return hits;
 }
@@ -254,6 +263,46 @@ std::vector<SegmentHit> FindAdaptiveHits(const InvertedIndex& index,
     return hits;
   }
 
+  // Candidates: run starts of L(V_0) (a segment in V_0 whose predecessor in the document is
+  // not), straight from the lists of V_0's codes; each absorbs its run, then the following
+  // positions' runs, by the stored codes.
+  const FuzzySet& firstSet = query.Positions[0].Set;
+  std::size_t lists = 0;
+  ForEachCode(index, firstSet,
+    [&](std::uint32_t code)
+    {
+      const std::vector<std::uint32_t>& list = index.List(code);
+      lists += list.empty() ? 0 : 1;
+      for (std::uint32_t k : list)
+      {
+        const std::uint32_t document = index.Document(k);
+        if (k > documents[document] && firstSet.Contains(index.Code(k - 1)))
+        {
+          continue;
+        }
+        const Alignment alignment = AlignAdaptive(index, query, 0, k, documents[document + 1], 0);
+        if (alignment.Mismatches == 0)
+        {
+          hits.push_back({ document, k, alignment.End - 1, 0 });
+        }
+      }
+    });
+  if (lists > 1)
+  {
+    std::sort(hits.begin(), hits.end());
+  }
+  return hits;
+}
+
+std::vector<SegmentHit> FindAdaptiveHitsByRuns(
+  const InvertedIndex& index, const DocumentStarts& documents, const SegmentQuery& query)
+{
+  std::vector<SegmentHit> hits;
+  const std::size_t count = query.Positions.size();
+  if (count == 0)
+  {
+    return hits;
+  }
   // Seed §3.4: P = run ends (one past), Q = absorbed lengths, S = hit starts.
   const Runs first = RunsOf(FuzzyList(index, query.Positions[0].Set), documents);
   std::vector<std::uint32_t> p, q, s;

@@ -40,11 +40,18 @@ std::vector<SegmentHit> FindFuzzyHits(const InvertedIndex& index, const Document
   const SegmentQuery& query, int mismatches = 0);
 
 /// Adaptive fuzzy hits (seed §3.4): the database segmentation coarsens to the query; each
-/// position absorbs a maximal run of consecutive segments in its set. The seed's R/T algorithm
-/// over the runs of every L(V_n). With mismatches > 0, a mismatchable position may instead
-/// consume exactly one segment outside its set (a scan over candidate starts, features.md §6.5).
+/// position absorbs a maximal run of consecutive segments in its set. Candidates are the run
+/// starts of L(V_0), each followed through the stored segment codes, which needs one list union
+/// instead of N + 1. With mismatches > 0, a mismatchable position may instead consume exactly
+/// one segment outside its set (a scan over candidate starts, features.md §6.5).
 std::vector<SegmentHit> FindAdaptiveHits(const InvertedIndex& index,
   const DocumentStarts& documents, const SegmentQuery& query, int mismatches = 0);
+
+/// Adaptive fuzzy hits by the seed's R/T algorithm over merged unions of every L(V_n), as the
+/// authors' toolbox computes them: a baseline for benchmarks and a second implementation for
+/// tests (FindAdaptiveHits walks the stored segment codes from the runs of L(V_0) instead).
+std::vector<SegmentHit> FindAdaptiveHitsByRuns(
+  const InvertedIndex& index, const DocumentStarts& documents, const SegmentQuery& query);
 
 /// The seed's literal fuzzy algorithm: L_0 = L(V_0) + 1, L_{n+1} = (L_n cap L(V_{n+1})) + 1,
 /// intersecting merged unions pairwise, as the authors' toolbox does. A baseline for benchmarks

@@ -272,6 +272,7 @@ TEST(HitSearchTest, SeedRunningExampleFuzzyAndAdaptiveHits)
   EXPECT_TRUE(FindFuzzyHits(walk.Index, walk.Starts, query).empty());
   const std::vector<SegmentHit> adaptive = FindAdaptiveHits(walk.Index, walk.Starts, query);
   EXPECT_EQ(Starts(adaptive), (std::vector<std::uint32_t>{ 2, 6 }));
+  EXPECT_EQ(FindAdaptiveHitsByRuns(walk.Index, walk.Starts, query), adaptive);
   // The first hit: V0 is segment 2, V1 segments 3-5, V2 segment 6.
   ASSERT_EQ(adaptive.size(), 2u);
   EXPECT_EQ(adaptive[0].LastSegment + 1, 6u);
@@ -331,8 +332,9 @@ TEST(HitSearchTest, AgreesWithTheOracleOnRandomSequences)
     if (budget == 0)
     {
       ASSERT_EQ(FindFuzzyHitsByListIntersection(db.Index, db.Starts, query), expected);
-      ASSERT_EQ(FindAdaptiveHits(db.Index, db.Starts, query), OracleAdaptive(db, query))
-        << "trial " << trial;
+      const auto adaptive = OracleAdaptive(db, query);
+      ASSERT_EQ(FindAdaptiveHits(db.Index, db.Starts, query), adaptive) << "trial " << trial;
+      ASSERT_EQ(FindAdaptiveHitsByRuns(db.Index, db.Starts, query), adaptive) << "trial " << trial;
     }
     nonEmpty += expected.empty() ? 0 : 1;
   }
@@ -366,6 +368,7 @@ TEST(HitSearchTest, AgreesWithTheOracleOnRealFeatureSequences)
     ASSERT_EQ(FindFuzzyHits(db.Index, db.Starts, query), expected);
     ASSERT_EQ(FindFuzzyHitsByListIntersection(db.Index, db.Starts, query), expected);
     ASSERT_EQ(FindAdaptiveHits(db.Index, db.Starts, query), OracleAdaptive(db, query));
+    ASSERT_EQ(FindAdaptiveHitsByRuns(db.Index, db.Starts, query), OracleAdaptive(db, query));
     ASSERT_EQ(FindFuzzyHits(db.Index, db.Starts, query, 1), OracleFuzzy(db, query, 1));
     nonEmpty += expected.empty() ? 0 : 1;
   }

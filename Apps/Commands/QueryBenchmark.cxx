@@ -1,0 +1,340 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Commands/QueryBenchmark.h"
+
+#include "Common/Command.h"
+#include "Core/Motion.h"
+#include "Index/IndexBuilder.h"
+#include "Index/MotionDatabase.h"
+#include "Query/HitSearch.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <ostream>
+#include <random>
+
+namespace mocap
+{
+namespace apps
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point since)
+{
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+std::string Format(const char* format, double value)
+{
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), format, value);
+  return buffer;
+}
+
+// One group's segmentation of every document, read back from an index.
+std::vector<std::vector<Segment>> Segmentations(const MotionDatabase& db, std::size_t group)
+{
+  const FeatureGroupIndex& g = db.Groups[group];
+  std::vector<std::vector<Segment>> documents(db.Documents.size());
+  for (std::size_t d = 0; d < db.Documents.size(); ++d)
+  {
+    for (std::uint32_t s = g.Starts[d]; s < g.Starts[d + 1]; ++s)
+    {
+      documents[d].push_back({ static_cast<int>(g.Index.StartFrame(s)), 0, g.Index.Code(s) });
+    }
+  }
+  return documents;
+}
+
+struct Scaled
+{
+  InvertedIndex Index;
+  DocumentStarts Starts{ 0 };
+  long Frames = 0;
+};
+
+Scaled Replicate(const MotionDatabase& db, std::size_t group, int copies)
+{
+  const auto documents = Segmentations(db, group);
+  Scaled scaled{ InvertedIndex(db.Groups[group].Index.FeatureCount()) };
+  for (int c = 0; c < copies; ++c)
+  {
+    for (std::size_t d = 0; d < documents.size(); ++d)
+    {
+      scaled.Index.AppendDocument(documents[d]);
+      scaled.Starts.push_back(scaled.Index.SegmentCount());
+      scaled.Frames += db.Documents[d].FrameCount;
+    }
+  }
+  scaled.Index.Compact();
+  return scaled;
+}
+
+// Baseline (a): every segment of the stored feature sequences as a start, no index.
+std::size_t LinearScan(const Scaled& db, const SegmentQuery& query)
+{
+  std::size_t hits = 0;
+  const std::size_t count = query.Positions.size();
+  const std::vector<std::uint32_t>& codes = db.Index.SegmentCodes();
+  for (std::size_t d = 0; d + 1 < db.Starts.size(); ++d)
+  {
+    for (std::uint32_t k = db.Starts[d]; k + count <= db.Starts[d + 1]; ++k)
+    {
+      std::size_t n = 0;
+      while (n < count && query.Positions[n].Set.Contains(codes[k + n]))
+      {
+        ++n;
+      }
+      hits += n == count ? 1 : 0;
+    }
+  }
+  return hits;
+}
+
+// A query of `positions` sets cut from the database, so it hits at least once: exact takes
+// consecutive codes, adaptive masks `free` features and merges equal neighbours.
+bool CutQuery(
+  const Scaled& db, std::mt19937& random, int positions, int freeFeatures, SegmentQuery& query)
+{
+  const int features = db.Index.FeatureCount();
+  std::uint32_t mask = (1u << features) - 1;
+  std::vector<int> order(features);
+  for (int i = 0; i < features; ++i)
+  {
+    order[i] = i;
+  }
+  std::shuffle(order.begin(), order.end(), random);
+  for (int i = 0; i < freeFeatures; ++i)
+  {
+    mask &= ~(1u << order[i]);
+  }
+  const std::uint32_t documents = static_cast<std::uint32_t>(db.Starts.size() - 1);
+  const std::uint32_t d = random() % documents;
+  const std::uint32_t begin = db.Starts[d], end = db.Starts[d + 1];
+  if (end - begin < static_cast<std::uint32_t>(positions))
+  {
+    return false;
+  }
+  std::uint32_t k = begin + random() % (end - begin);
+  if (freeFeatures > 0)
+  {
+    while (k > begin && (db.Index.Code(k - 1) & mask) == (db.Index.Code(k) & mask))
+    {
+      --k; // start at a run start of the masked codes
+    }
+  }
+  query.Positions.clear();
+  for (; k < end && static_cast<int>(query.Positions.size()) < positions; ++k)
+  {
+    const std::uint32_t code = db.Index.Code(k) & mask;
+    if (query.Positions.empty() || query.Positions.back().Set.Code != code)
+    {
+      query.Positions.push_back({ { mask, code }, true });
+    }
+  }
+  return static_cast<int>(query.Positions.size()) == positions;
+}
+
+struct Bucket
+{
+  long Queries = 0;
+  double Hits = 0;
+  double Ours = 0;
+  double Baseline = 0;
+};
+
+// Subsequence DTW over joint positions (24 roles, root-relative): seconds per cost-matrix cell.
+double DtwSecondsPerCell(const std::vector<Motion>& motions)
+{
+  std::vector<std::vector<double>> frames;
+  for (const Motion& motion : motions)
+  {
+    if (!MissingRoles(motion.Skel, AllRoles()).empty())
+    {
+      continue;
+    }
+    for (int t = 0; t < motion.FrameCount && frames.size() < 20000; ++t)
+    {
+      std::vector<double> pose;
+      for (Role role : AllRoles())
+      {
+        const Eigen::Vector3d p = motion.Position(t, role) - motion.Position(t, Role::Root);
+        pose.insert(pose.end(), { p.x(), p.y(), p.z() });
+      }
+      frames.push_back(std::move(pose));
+    }
+  }
+  const std::size_t queryLength = 120;
+  const std::size_t n = frames.size();
+  std::vector<double> previous(n + 1, 0.0), current(n + 1);
+  const auto started = Clock::now();
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < queryLength; ++i)
+  {
+    current[0] = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 1; j <= n; ++j)
+    {
+      double distance = 0;
+      const std::vector<double>& a = frames[(i * 37) % n];
+      const std::vector<double>& b = frames[j - 1];
+      for (std::size_t k = 0; k < a.size(); ++k)
+      {
+        distance += (a[k] - b[k]) * (a[k] - b[k]);
+      }
+      current[j] = std::sqrt(distance) + std::min({ previous[j], previous[j - 1], current[j - 1] });
+    }
+    std::swap(previous, current);
+  }
+  for (std::size_t j = 1; j <= n; ++j)
+  {
+    best = std::min(best, previous[j]);
+  }
+  const double seconds = Seconds(started);
+  return best >= 0 ? seconds / (queryLength * static_cast<double>(n)) : 0;
+}
+}
+
+void RunQueryBenchmark(const std::vector<LoadOptions>& loads, const QueryBenchmarkOptions& options,
+  std::ostream& out, std::ostream& err)
+{
+  // Plain reading against building the index from the same files, one thread each.
+  auto started = Clock::now();
+  std::vector<Motion> motions;
+  long frames = 0;
+  for (const LoadOptions& load : loads)
+  {
+    Motion motion;
+    Diagnostics diagnostics;
+    if (LoadMotion(load, motion, diagnostics))
+    {
+      frames += motion.FrameCount;
+      motions.push_back(std::move(motion));
+    }
+  }
+  const double readSeconds = Seconds(started);
+  MotionDatabase db;
+  Diagnostics diagnostics;
+  db.Configure(MotionDatabase::DefaultGroups('A'), 'A', QuirkVariant::BodyRelative, diagnostics);
+  IndexBuildOptions build;
+  for (const LoadOptions& load : loads)
+  {
+    build.Paths.push_back(load.Path);
+  }
+  build.Threads = 1;
+  IndexBuildReport report;
+  started = Clock::now();
+  if (!AddMotionFiles(db, build, report, diagnostics))
+  {
+    throw CommandError(diagnostics.FirstError());
+  }
+  const double buildSeconds = Seconds(started);
+  std::size_t segments = 0, bytes = 0;
+  for (FeatureGroupIndex& group : db.Groups)
+  {
+    segments += group.Index.SegmentCount();
+    bytes += group.Index.MemoryBytes() - (std::size_t(1) << group.Index.FeatureCount()) * 24;
+  }
+  out << "### Index build (" << db.Documents.size() << " documents, " << frames << " frames, "
+      << segments << " segments in A.lower/A.upper/A.mix)\n\n"
+      << "| measure | value |\n|---|---|\n"
+      << "| plain reading (read + FK, 1 thread) | " << Format("%.2f s", readSeconds) << " |\n"
+      << "| index build from the same files (read + FK + 31 features + segmentation + lists, 1 "
+         "thread) | "
+      << Format("%.2f s", buildSeconds) << " = " << Format("%.2fx", buildSeconds / readSeconds)
+      << " plain reading |\n"
+      << "| memory per segment (codes, start frames, lists) | "
+      << Format("%.1f bytes", static_cast<double>(bytes) / segments) << " |\n\n";
+
+  const std::size_t upper = 1; // A.upper, as the seed's Table 1
+  const int copies = static_cast<int>((options.TargetFrames + frames - 1) / frames);
+  const double dtwPerCell = DtwSecondsPerCell(motions);
+  for (int scale : { 1, 10 })
+  {
+    const Scaled scaled = Replicate(db, upper, copies * scale);
+    err << "bench query: scale " << scale << ", " << scaled.Frames << " frames, "
+        << scaled.Index.SegmentCount() << " A.upper segments\n";
+    out << "### " << scaled.Frames << " frames (" << copies * scale << " copies of the corpus), "
+        << scaled.Index.SegmentCount() << " segments in the A.upper index\n\n"
+        << "| query | hits | queries | mean hits | mean ms (index) | mean ms (baseline) | speed-up "
+           "|\n"
+        << "|---|---|---|---|---|---|---|\n";
+    std::mt19937 random(options.Seed + scale);
+    double adaptiveMs = 0;
+    long adaptiveCount = 0;
+    for (const bool adaptive : { false, true })
+    {
+      for (const int positions : { 5, 10, 20 })
+      {
+        Bucket buckets[4]; // 1-9, 10-99, >=100 hits, and all
+        SegmentQuery query;
+        for (int q = 0; q < options.Queries;)
+        {
+          if (!CutQuery(scaled, random, positions, adaptive ? 6 : 0, query))
+          {
+            continue;
+          }
+          ++q;
+          auto t0 = Clock::now();
+          const std::size_t hits = adaptive
+            ? FindAdaptiveHits(scaled.Index, scaled.Starts, query).size()
+            : FindFuzzyHits(scaled.Index, scaled.Starts, query).size();
+          const double ours = Seconds(t0);
+          t0 = Clock::now();
+          const std::size_t expected = adaptive
+            ? FindAdaptiveHitsByRuns(scaled.Index, scaled.Starts, query).size()
+            : LinearScan(scaled, query);
+          const double baseline = Seconds(t0);
+          if (hits != expected)
+          {
+            throw CommandError("benchmark: the index found " + std::to_string(hits) +
+              " hits, the baseline " + std::to_string(expected));
+          }
+          for (Bucket* bucket : { &buckets[hits < 10 ? 0 : hits < 100 ? 1 : 2], &buckets[3] })
+          {
+            ++bucket->Queries;
+            bucket->Hits += static_cast<double>(hits);
+            bucket->Ours += ours;
+            bucket->Baseline += baseline;
+          }
+          if (adaptive)
+          {
+            adaptiveMs += ours * 1000;
+            ++adaptiveCount;
+          }
+        }
+        const char* names[] = { "1-9", "10-99", ">=100", "all" };
+        for (int b = 0; b < 4; ++b)
+        {
+          const Bucket& bucket = buckets[b];
+          if (bucket.Queries == 0)
+          {
+            continue;
+          }
+          out << "| " << (adaptive ? "adaptive fuzzy, 64 codes per set" : "exact") << ", "
+              << positions << " segments vs "
+              << (adaptive ? "(b) seed R/T lists" : "(a) linear scan") << " | " << names[b] << " | "
+              << bucket.Queries << " | " << Format("%.1f", bucket.Hits / bucket.Queries) << " | "
+              << Format("%.3f", 1000 * bucket.Ours / bucket.Queries) << " | "
+              << Format("%.3f", 1000 * bucket.Baseline / bucket.Queries) << " | "
+              << Format("%.1fx", bucket.Baseline / std::max(bucket.Ours, 1e-12)) << " |\n";
+        }
+      }
+    }
+    // (c): subsequence DTW of a 120-frame query over every frame of this scale.
+    const double dtwMs = dtwPerCell * 120.0 * static_cast<double>(scaled.Frames) * 1000;
+    const double meanAdaptive = adaptiveCount ? adaptiveMs / adaptiveCount : 0;
+    out << "\n(c) subsequence DTW on joint positions (24 roles x 3, root-relative) of a 120-frame "
+           "query: "
+        << Format("%.2f ns", dtwPerCell * 1e9) << " per cell measured over 20,000 frames, "
+        << Format("%.0f ms", dtwMs) << " extrapolated to " << scaled.Frames
+        << " frames = " << Format("%.0fx", dtwMs / std::max(meanAdaptive, 1e-9))
+        << " the mean adaptive fuzzy index query (" << Format("%.3f ms", meanAdaptive) << ").\n\n";
+  }
+}
+
+} // namespace apps
+} // namespace mocap

@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file QueryBenchmark.h
+ * @brief `mocap bench query`: the seed's Table 1 on this project's data, with baselines run in
+ * the same process (a linear scan, the seed's list algorithms, subsequence DTW on positions).
+ */
+#ifndef mocap_apps_QueryBenchmark_h
+#define mocap_apps_QueryBenchmark_h
+
+#include "Readers/MotionLoader.h"
+
+#include <iosfwd>
+#include <vector>
+
+namespace mocap
+{
+namespace apps
+{
+
+struct QueryBenchmarkOptions
+{
+  int Queries = 10000;         ///< random queries per scenario
+  long TargetFrames = 1300000; ///< the seed's D180 scale; the large scale is 10 times this
+  unsigned Seed = 2005;
+};
+
+/// Runs the benchmark over the given motions and prints markdown tables to `out`.
+void RunQueryBenchmark(const std::vector<LoadOptions>& loads, const QueryBenchmarkOptions& options,
+  std::ostream& out, std::ostream& err);
+
+} // namespace apps
+} // namespace mocap
+
+#endif
