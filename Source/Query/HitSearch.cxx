@@ -294,8 +294,8 @@ std::vector<SegmentHit> FindAdaptiveHits(const InvertedIndex& index,
   return hits;
 }
 
-std::vector<SegmentHit> FindAdaptiveHitsByRuns(
-  const InvertedIndex& index, const DocumentStarts& documents, const SegmentQuery& query)
+std::vector<SegmentHit> FindAdaptiveHitsByRuns(const InvertedIndex& index,
+  const DocumentStarts& documents, const SegmentQuery& query, std::vector<Runs>* steps)
 {
   std::vector<SegmentHit> hits;
   const std::size_t count = query.Positions.size();
@@ -311,6 +311,10 @@ std::vector<SegmentHit> FindAdaptiveHitsByRuns(
     p.push_back(first.Starts[i] + first.Lengths[i]);
     q.push_back(first.Lengths[i]);
     s.push_back(first.Starts[i]);
+  }
+  if (steps)
+  {
+    steps->push_back({ p, q });
   }
   for (std::size_t n = 1; n < count && !p.empty(); ++n)
   {
@@ -334,6 +338,10 @@ std::vector<SegmentHit> FindAdaptiveHitsByRuns(
     p.swap(p2);
     q.swap(q2);
     s.swap(s2);
+    if (steps)
+    {
+      steps->push_back({ p, q });
+    }
   }
   for (std::size_t i = 0; i < p.size(); ++i)
   {

@@ -50,8 +50,9 @@ std::vector<SegmentHit> FindAdaptiveHits(const InvertedIndex& index,
 /// Adaptive fuzzy hits by the seed's R/T algorithm over merged unions of every L(V_n), as the
 /// authors' toolbox computes them: a baseline for benchmarks and a second implementation for
 /// tests (FindAdaptiveHits walks the stored segment codes from the runs of L(V_0) instead).
-std::vector<SegmentHit> FindAdaptiveHitsByRuns(
-  const InvertedIndex& index, const DocumentStarts& documents, const SegmentQuery& query);
+/// `steps`, when given, receives (R_n, T_n) after each step n = 0..N, as the seed prints them.
+std::vector<SegmentHit> FindAdaptiveHitsByRuns(const InvertedIndex& index,
+  const DocumentStarts& documents, const SegmentQuery& query, std::vector<Runs>* steps = nullptr);
 
 /// The seed's literal fuzzy algorithm: L_0 = L(V_0) + 1, L_{n+1} = (L_n cap L(V_{n+1})) + 1,
 /// intersecting merged unions pairwise, as the authors' toolbox does. A baseline for benchmarks

@@ -272,7 +272,18 @@ TEST(HitSearchTest, SeedRunningExampleFuzzyAndAdaptiveHits)
   EXPECT_TRUE(FindFuzzyHits(walk.Index, walk.Starts, query).empty());
   const std::vector<SegmentHit> adaptive = FindAdaptiveHits(walk.Index, walk.Starts, query);
   EXPECT_EQ(Starts(adaptive), (std::vector<std::uint32_t>{ 2, 6 }));
-  EXPECT_EQ(FindAdaptiveHitsByRuns(walk.Index, walk.Starts, query), adaptive);
+  // The seed's intermediate lists (1-based there): R0 = (3, 7, 11), T0 = (1, 1, 1);
+  // R1 = (6, 10, 12), T1 = (1, 1, 1) + (3, 3, 1), which the seed prints as (4, 4, 1) but sums to
+  // (4, 4, 2); R2 = (7, 11), T2 = (5, 5); hits R2 - T2 = (2, 6).
+  std::vector<Runs> steps;
+  EXPECT_EQ(FindAdaptiveHitsByRuns(walk.Index, walk.Starts, query, &steps), adaptive);
+  ASSERT_EQ(steps.size(), 3u);
+  EXPECT_EQ(plusOne(steps[0].Starts), (std::vector<std::uint32_t>{ 3, 7, 11 }));
+  EXPECT_EQ(steps[0].Lengths, (std::vector<std::uint32_t>{ 1, 1, 1 }));
+  EXPECT_EQ(plusOne(steps[1].Starts), (std::vector<std::uint32_t>{ 6, 10, 12 }));
+  EXPECT_EQ(steps[1].Lengths, (std::vector<std::uint32_t>{ 4, 4, 2 }));
+  EXPECT_EQ(plusOne(steps[2].Starts), (std::vector<std::uint32_t>{ 7, 11 }));
+  EXPECT_EQ(steps[2].Lengths, (std::vector<std::uint32_t>{ 5, 5 }));
   // The first hit: V0 is segment 2, V1 segments 3-5, V2 segment 6.
   ASSERT_EQ(adaptive.size(), 2u);
   EXPECT_EQ(adaptive[0].LastSegment + 1, 6u);
@@ -297,7 +308,8 @@ TEST(HitSearchTest, AgreesWithTheOracleOnRandomSequences)
 {
   std::mt19937 random(4242);
   int nonEmpty = 0;
-  for (int trial = 0; trial < 12000; ++trial)
+  int withMismatches = 0;
+  for (int trial = 0; trial < 30000; ++trial)
   {
     const int features = 1 + random() % 4;
     std::vector<std::vector<std::uint32_t>> documents(1 + random() % 4);
@@ -320,7 +332,8 @@ TEST(HitSearchTest, AgreesWithTheOracleOnRandomSequences)
     {
       continue;
     }
-    const int budget = trial % 3 == 0 ? static_cast<int>(random() % 3) : 0;
+    const int budget = trial % 3 == 0 ? static_cast<int>(1 + random() % 2) : 0;
+    withMismatches += budget > 0 ? 1 : 0;
     const auto expected = OracleFuzzy(db, query, budget);
     ASSERT_EQ(FindFuzzyHits(db.Index, db.Starts, query, budget), expected) << "trial " << trial;
     if (budget > 0)
@@ -338,12 +351,15 @@ TEST(HitSearchTest, AgreesWithTheOracleOnRandomSequences)
     }
     nonEmpty += expected.empty() ? 0 : 1;
   }
-  EXPECT_GT(nonEmpty, 3000) << "the queries must hit often enough to test something";
+  EXPECT_GT(nonEmpty, 8000) << "the queries must hit often enough to test something";
+  EXPECT_GE(withMismatches, 10000) << "at least 10,000 queries in each mismatch mode";
+  EXPECT_GE(30000 - withMismatches, 10000);
 }
 
 TEST(HitSearchTest, AgreesWithTheOracleOnRealFeatureSequences)
 {
-  // Three HDM05 classes through the A.lower features, 2,000 queries cut from them and masked.
+  // Four HDM05 clips through the A.lower features, 10,000 queries cut from them and masked, in
+  // every mode.
   Database db{ InvertedIndex(11) };
   for (const char* path : { "hdm05/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc",
          "hdm05/squat1Reps/HDM_bd_squat1Reps_001_120.amc",
@@ -361,9 +377,11 @@ TEST(HitSearchTest, AgreesWithTheOracleOnRealFeatureSequences)
   }
   std::mt19937 random(7);
   int nonEmpty = 0;
-  for (int trial = 0; trial < 2000; ++trial)
+  for (int trial = 0; trial < 10000; ++trial)
   {
     const SegmentQuery query = RandomQuery(random, 11, db, true);
+    ASSERT_EQ(
+      FindAdaptiveHits(db.Index, db.Starts, query, 1), OracleAdaptiveMismatch(db, query, 1));
     const auto expected = OracleFuzzy(db, query, 0);
     ASSERT_EQ(FindFuzzyHits(db.Index, db.Starts, query), expected);
     ASSERT_EQ(FindFuzzyHitsByListIntersection(db.Index, db.Starts, query), expected);
@@ -372,6 +390,6 @@ TEST(HitSearchTest, AgreesWithTheOracleOnRealFeatureSequences)
     ASSERT_EQ(FindFuzzyHits(db.Index, db.Starts, query, 1), OracleFuzzy(db, query, 1));
     nonEmpty += expected.empty() ? 0 : 1;
   }
-  EXPECT_GT(nonEmpty, 500);
+  EXPECT_GT(nonEmpty, 2500);
 }
 }
