@@ -13,8 +13,6 @@
 #include "Index/IndexBuilder.h"
 #include "Index/IndexFile.h"
 
-#include <sstream>
-
 vtkStandardNewMacro(vtkMocapIndex);
 
 //------------------------------------------------------------------------------
@@ -53,20 +51,8 @@ bool vtkMocapIndex::EnsureConfigured()
     return true;
   }
   const char set = this->FeatureSet && *this->FeatureSet == 'B' ? 'B' : 'A';
-  std::vector<std::string> groups;
-  std::stringstream stream(this->Groups ? this->Groups : "");
-  std::string group;
-  while (std::getline(stream, group, ';'))
-  {
-    if (!group.empty())
-    {
-      groups.push_back(group);
-    }
-  }
-  if (groups.empty())
-  {
-    groups = mocap::MotionDatabase::DefaultGroups(set);
-  }
+  const std::vector<std::string> groups =
+    mocap::MotionDatabase::ParseGroups(this->Groups ? this->Groups : "", set);
   auto database = std::make_unique<mocap::MotionDatabase>();
   mocap::Diagnostics diagnostics;
   if (!database->Configure(groups, set,

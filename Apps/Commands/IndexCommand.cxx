@@ -9,30 +9,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <ostream>
-#include <sstream>
 
 namespace mocap
 {
 namespace apps
 {
-namespace
-{
-std::vector<std::string> SplitGroups(const std::string& text)
-{
-  std::vector<std::string> groups;
-  std::stringstream stream(text);
-  std::string group;
-  while (std::getline(stream, group, ';'))
-  {
-    if (!group.empty())
-    {
-      groups.push_back(group);
-    }
-  }
-  return groups;
-}
-}
-
 std::string IndexCommand::Summary() const
 {
   return "build or extend an inverted-list index of motion files";

@@ -82,8 +82,8 @@ bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
       {
         for (const FeatureGroupIndex& group : database.Groups)
         {
-          job.LacksRoles = job.LacksRoles ||
-            !MissingRoles(motion.Skel, group.Selection.RolesUsed()).empty();
+          job.LacksRoles =
+            job.LacksRoles || !MissingRoles(motion.Skel, group.Selection.RolesUsed()).empty();
         }
       }
       job.Ok = job.Ok && (job.LacksRoles || database.Segment(motion, job.PerGroup, job.Result));

@@ -4,7 +4,7 @@
 #include "Core/Motion.h"
 #include "Features/RelationalFeatures.h"
 
-#include <numeric>
+#include <algorithm>
 
 namespace mocap
 {
@@ -16,6 +16,22 @@ std::vector<std::string> MotionDatabase::DefaultGroups(char set)
     return { "B.upper", "B.lower", "B.mix" };
   }
   return { "A.lower", "A.upper", "A.mix" };
+}
+
+std::vector<std::string> MotionDatabase::ParseGroups(const std::string& text, char set)
+{
+  std::vector<std::string> groups;
+  std::size_t start = 0;
+  while (start <= text.size())
+  {
+    const std::size_t end = std::min(text.find(';', start), text.size());
+    if (end > start)
+    {
+      groups.push_back(text.substr(start, end - start));
+    }
+    start = end + 1;
+  }
+  return groups.empty() ? DefaultGroups(set) : groups;
 }
 
 bool MotionDatabase::Configure(const std::vector<std::string>& groupSpecs, char defaultSet,

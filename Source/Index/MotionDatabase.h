@@ -49,6 +49,9 @@ public:
 
   /// Default groups: set A's lower/upper/mix, or set B's upper/lower/mix.
   static std::vector<std::string> DefaultGroups(char set);
+  /// Group specs from ';'-separated text ("A.lower;A.kneeRightAngle,A.kneeLeftAngle"); the
+  /// set's default groups when the text names none.
+  static std::vector<std::string> ParseGroups(const std::string& text, char set);
 
   /// Evaluates every group on a motion: one segmentation per group.
   bool Segment(const Motion& motion, std::vector<std::vector<mocap::Segment>>& perGroup,
