@@ -82,9 +82,7 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
   }
   else
   {
-    const std::vector<std::string> groups = this->Groups.empty()
-      ? MotionDatabase::DefaultGroups(this->Set[0])
-      : SplitGroups(this->Groups);
+    const std::vector<std::string> groups = MotionDatabase::ParseGroups(this->Groups, this->Set[0]);
     const QuirkVariant variant =
       this->Quirks == "faithful" ? QuirkVariant::Faithful : QuirkVariant::BodyRelative;
     if (!database.Configure(groups, this->Set[0], variant, diagnostics))
