@@ -45,6 +45,12 @@ public:
   /// L(v): segments with code v, increasing. Empty for codes with no segment.
   const std::vector<std::uint32_t>& List(std::uint32_t code) const;
   std::uint32_t Code(std::uint32_t segment) const { return this->Codes[segment]; }
+  /// Hints the memory system that a segment's code and document are about to be read.
+  void Prefetch(std::uint32_t segment) const
+  {
+    __builtin_prefetch(this->Codes.data() + segment);
+    __builtin_prefetch(this->Documents.data() + segment);
+  }
   /// The document (0-based, in append order) a segment belongs to.
   std::uint32_t Document(std::uint32_t segment) const { return this->Documents[segment]; }
   std::uint32_t StartFrame(std::uint32_t segment) const { return this->Starts[segment]; }

@@ -209,8 +209,15 @@ std::vector<SegmentHit> FindFuzzyHits(const InvertedIndex& index, const Document
       {
         const std::vector<std::uint32_t>& list = index.List(code);
         lists += list.empty() ? 0 : 1;
-        for (std::uint32_t segment : list)
+        // Candidates are scattered over the segment arrays: fetch a few ahead of their check.
+        constexpr std::size_t ahead = 8;
+        for (std::size_t i = 0; i < list.size(); ++i)
         {
+          if (i + ahead < list.size() && list[i + ahead] >= anchor)
+          {
+            index.Prefetch(list[i + ahead] - static_cast<std::uint32_t>(anchor));
+          }
+          const std::uint32_t segment = list[i];
           const long k = static_cast<long>(segment) - static_cast<long>(anchor);
           if (SameDocumentSpan(
                 documents, index.Document(segment), k, k + static_cast<long>(count) - 1))
