@@ -126,8 +126,12 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
   }
   else
   {
+    // Names without a set prefix are taken from the index's own set.
+    const char set = database.Groups.empty() || database.Groups[0].Selection.Features.empty()
+      ? 'A'
+      : database.Groups[0].Selection.Features[0]->Id[0];
     FeatureSelection chosen;
-    if (!ParseFeatureSelection(options.Features, 'A', chosen, diagnostics))
+    if (!ParseFeatureSelection(options.Features, set, chosen, diagnostics))
     {
       return false;
     }
