@@ -22,7 +22,8 @@ TEST(MocapInfoTest, HelpListsCommandsAndOptionsWithDefaults)
   EXPECT_EQ(info.ExitCode, 0);
   EXPECT_NE(info.Out.find("--json"), std::string::npos);
   EXPECT_NE(info.Out.find("--frame-rate ] arg (=0)"), std::string::npos) << info.Out;
-  EXPECT_EQ(RunMocap("--list-commands").Out, "info\nexport\nfeatures\nsegment\nplot\nindex\nquery\nbench\n");
+  EXPECT_EQ(RunMocap("--list-commands").Out,
+    "info\nexport\nfeatures\nsegment\nplot\nindex\nquery\nbench\n");
 }
 
 TEST(MocapInfoTest, DescribesBvhWithRolesFramesAndBounds)

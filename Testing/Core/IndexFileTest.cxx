@@ -22,8 +22,8 @@ MotionDatabase Build(const std::vector<std::string>& folders, int threads)
 {
   MotionDatabase database;
   Diagnostics diagnostics;
-  EXPECT_TRUE(database.Configure(MotionDatabase::DefaultGroups('A'), 'A',
-    QuirkVariant::BodyRelative, diagnostics));
+  EXPECT_TRUE(database.Configure(
+    MotionDatabase::DefaultGroups('A'), 'A', QuirkVariant::BodyRelative, diagnostics));
   IndexBuildOptions options;
   for (const std::string& folder : folders)
   {
@@ -88,8 +88,9 @@ TEST(IndexFileTest, DamagedFilesAreRefusedWithTheirByteOffset)
     std::string::npos);
   std::string version = bytes;
   version[8] = 99;
-  EXPECT_EQ(ParseError(version), "db.mocapidx: byte 12: expected index format version 1 (rebuild "
-                                 "the index with this mocap), found version 99");
+  EXPECT_EQ(ParseError(version),
+    "db.mocapidx: byte 12: expected index format version 1 (rebuild "
+    "the index with this mocap), found version 99");
   EXPECT_NE(ParseError("").find("found end of file"), std::string::npos);
 }
 
@@ -107,8 +108,8 @@ TEST(IndexFileTest, IndexesOfOtherFeatureDefinitionsAreRefused)
     hash = (hash ^ static_cast<unsigned char>(bytes[i])) * 1099511628211ull;
   }
   std::memcpy(&bytes[bytes.size() - 8], &hash, 8);
-  EXPECT_NE(ParseError(bytes).find("expected the feature definitions of this build"),
-    std::string::npos)
+  EXPECT_NE(
+    ParseError(bytes).find("expected the feature definitions of this build"), std::string::npos)
     << ParseError(bytes);
 }
 
@@ -132,8 +133,8 @@ TEST(IndexFileTest, AppendingEqualsBuildingAtOnceAndSavingIsAtomic)
   ASSERT_TRUE(LoadDatabase(path, loaded, diagnostics)) << diagnostics.Report();
   EXPECT_EQ(loaded.Documents.size(), atOnce.Documents.size());
   EXPECT_FALSE(SaveDatabase(atOnce, folder + "/no/such/dir/db.mocapidx", diagnostics));
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder),
-              std::filesystem::directory_iterator()),
+  EXPECT_EQ(std::distance(
+              std::filesystem::directory_iterator(folder), std::filesystem::directory_iterator()),
     1)
     << "no temporary file left behind";
   std::filesystem::remove_all(folder);
