@@ -16,25 +16,14 @@
 #include "vtkTable.h"
 #include "vtkTestErrorObserver.h"
 
+#include "MocapTestCheck.h"
+
 #include "Features/RelationalFeatures.h"
 #include "Readers/MotionLoader.h"
 #include "Segmentation/AdaptiveSegmenter.h"
 
 #include <iostream>
 #include <string>
-
-namespace
-{
-int failures = 0;
-void Check(bool ok, const char* what)
-{
-  if (!ok)
-  {
-    std::cerr << "check failed: " << what << "\n";
-    ++failures;
-  }
-}
-}
 
 int TestMocapFeatureFilter(int, char*[])
 {
@@ -125,5 +114,5 @@ int TestMocapFeatureFilter(int, char*[])
   broken->Update();
   Check(
     observer->CheckErrorMessage("expected field data JointNames") == 0, "plain polydata reported");
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return MocapTestResult();
 }

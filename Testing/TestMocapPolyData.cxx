@@ -7,19 +7,13 @@
 
 #include "Readers/MotionLoader.h"
 
+#include "MocapTestCheck.h"
+
 #include <iostream>
 
 int TestMocapPolyData(int, char*[])
 {
-  int failures = 0;
-  const auto check = [&](bool ok, const char* what)
-  {
-    if (!ok)
-    {
-      std::cerr << "check failed: " << what << "\n";
-      ++failures;
-    }
-  };
+  const auto check = Check;
   mocap::LoadOptions options;
   options.Path = std::string(MOCAP_DATA_DIR) + "/bandai-ds1/data/dataset-1_kick_normal_001.bvh";
   mocap::Motion motion;
@@ -47,5 +41,5 @@ int TestMocapPolyData(int, char*[])
   check(!vtkMocapPolyData::ToMotion(empty, back, rejected), "plain polydata is rejected");
   check(rejected.FirstError().find("expected field data JointNames") != std::string::npos,
     "the rejection names the missing field data");
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return MocapTestResult();
 }

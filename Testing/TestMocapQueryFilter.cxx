@@ -9,22 +9,11 @@
 #include "vtkTable.h"
 #include "vtkTestErrorObserver.h"
 
+#include "MocapTestCheck.h"
+
 #include <cstdio>
 #include <iostream>
 #include <string>
-
-namespace
-{
-int failures = 0;
-void Check(bool ok, const char* what)
-{
-  if (!ok)
-  {
-    std::cerr << "check failed: " << what << "\n";
-    ++failures;
-  }
-}
-}
 
 int TestMocapQueryFilter(int argc, char* argv[])
 {
@@ -93,5 +82,5 @@ int TestMocapQueryFilter(int argc, char* argv[])
   index->AddObserver(vtkCommand::ErrorEvent, indexObserver);
   Check(index->Load((temporary + "/no-such.mocapidx").c_str()) == 0, "missing file fails");
   Check(indexObserver->CheckErrorMessage("cannot open") == 0, "missing file reported");
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return MocapTestResult();
 }
