@@ -28,6 +28,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonExecutionModel
   CommonMisc
   FiltersCore
+  FiltersSources
   InteractionStyle
   IOImage
   RenderingAnnotation

@@ -1,5 +1,6 @@
 set(classes
   vtkMocapFeatureFilter
+  vtkMocapHitGallery
   vtkMocapIndex
   vtkMocapQueryFilter
   vtkMocapReader

@@ -13,6 +13,7 @@ target_compile_definitions(MocapFiltersCxxTests PRIVATE MOCAP_DATA_DIR="${MOCAP_
 # Image tests: rendered offscreen (under xvfb-run) and compared with Data/Baseline/<Test>.png.
 vtk_add_test_cxx(MocapFiltersRenderingCxxTests renderingTests
   NO_DATA
+  TestMocapHitGallery.cxx
   TestMocapSegmentPlot.cxx
   TestMocapTrajectoryView.cxx
   )

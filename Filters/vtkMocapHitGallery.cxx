@@ -1,0 +1,353 @@
+/*=========================================================================
+
+  Program:   mocap
+  Module:    vtkMocapHitGallery.cxx
+
+  Copyright (c) the mocap authors. BSD-3-Clause; see README.md.
+
+=========================================================================*/
+#include "vtkMocapHitGallery.h"
+
+#include "vtkActor.h"
+#include "vtkAppendPolyData.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkGlyph3D.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMocapIndex.h"
+#include "vtkMocapOffscreenImage.h"
+#include "vtkMocapPolyData.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSphereSource.h"
+#include "vtkTable.h"
+#include "vtkTextActor.h"
+#include "vtkTextProperty.h"
+#include "vtkTubeFilter.h"
+
+#include "Index/MotionDatabase.h"
+#include "Readers/MotionLoader.h"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+vtkStandardNewMacro(vtkMocapHitGallery);
+vtkCxxSetObjectMacro(vtkMocapHitGallery, Index, vtkMocapIndex);
+
+namespace
+{
+struct Tile
+{
+  const mocap::Motion* Motion = nullptr;
+  int First = 0;
+  int Last = 0;
+  std::string Label;
+  bool IsExample = false;
+};
+
+// The tile's poses, each root-centred in XZ, turned so the first pose faces +Z (the viewer)
+// and then by the azimuth,
+// standing on y = 0, placed left to right; returns the skeleton lines and the body height.
+vtkNew<vtkPolyData> PoseStrip(
+  const Tile& tile, int poses, double azimuthDegrees, double& height, double& width)
+{
+  const mocap::Motion& motion = *tile.Motion;
+  std::vector<int> frames;
+  for (int i = 0; i < poses; ++i)
+  {
+    frames.push_back(
+      poses == 1 ? tile.First : tile.First + (tile.Last - tile.First) * i / (poses - 1));
+  }
+  const auto p = [&](int frame, mocap::Role role)
+  { return Eigen::Vector3d(motion.Position(frame, role)); };
+  // Heading from the first pose's hip axis: forward = left x up (features.md §1.2).
+  Eigen::Vector3d left = p(frames[0], mocap::Role::LHip) - p(frames[0], mocap::Role::RHip);
+  left.y() = 0;
+  const Eigen::Vector3d forward = left.cross(Eigen::Vector3d::UnitY());
+  const double angle = std::atan2(forward.x(), forward.z());
+  const Eigen::Matrix3d turn =
+    Eigen::AngleAxisd(azimuthDegrees * M_PI / 180.0 - angle, Eigen::Vector3d::UnitY())
+      .toRotationMatrix();
+  double lowest = VTK_DOUBLE_MAX, highest = VTK_DOUBLE_MIN;
+  for (int frame : frames)
+  {
+    for (int j = 0; j < motion.JointCount(); ++j)
+    {
+      lowest = std::min(lowest, motion.Position(frame, j).y());
+      highest = std::max(highest, motion.Position(frame, j).y());
+    }
+  }
+  height = std::max(highest - lowest, 1e-6);
+  const double spacing = 0.75 * height;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  for (std::size_t i = 0; i < frames.size(); ++i)
+  {
+    const Eigen::Vector3d root = p(frames[i], mocap::Role::Root);
+    const vtkIdType base = points->GetNumberOfPoints();
+    for (int j = 0; j < motion.JointCount(); ++j)
+    {
+      Eigen::Vector3d q =
+        motion.Position(frames[i], j) - Eigen::Vector3d(root.x(), lowest, root.z());
+      q = turn * q;
+      points->InsertNextPoint(q.x() + spacing * static_cast<double>(i), q.y(), q.z());
+      const int parent = motion.Skel.Joints[j].Parent;
+      if (parent >= 0)
+      {
+        const vtkIdType segment[2] = { base + parent, base + j };
+        lines->InsertNextCell(2, segment);
+      }
+    }
+  }
+  // The ground line under the poses.
+  const vtkIdType a = points->InsertNextPoint(-0.4 * height, 0, 0);
+  const vtkIdType b = points->InsertNextPoint(spacing * (poses - 1) + 0.4 * height, 0, 0);
+  const vtkIdType ground[2] = { a, b };
+  lines->InsertNextCell(2, ground);
+  width = spacing * (poses - 1) + 0.8 * height;
+  vtkNew<vtkPolyData> strip;
+  strip->SetPoints(points);
+  strip->SetLines(lines);
+  return strip;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkMocapHitGallery::vtkMocapHitGallery()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+vtkMocapHitGallery::~vtkMocapHitGallery()
+{
+  this->SetIndex(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkMocapHitGallery::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Index: " << this->Index << "\n";
+  os << indent << "PosesPerHit: " << this->PosesPerHit << "\n";
+  os << indent << "FirstHit: " << this->FirstHit << "\n";
+  os << indent << "MaximumHits: " << this->MaximumHits << "\n";
+  os << indent << "Columns: " << this->Columns << "\n";
+  os << indent << "TileSize: " << this->TileSize[0] << " x " << this->TileSize[1] << "\n";
+  os << indent << "ViewAzimuth: " << this->ViewAzimuth << "\n";
+  os << indent << "ExampleFirstFrame: " << this->ExampleFirstFrame << "\n";
+  os << indent << "ExampleLastFrame: " << this->ExampleLastFrame << "\n";
+  os << indent << "HitColor: " << this->HitColor[0] << " " << this->HitColor[1] << " "
+     << this->HitColor[2] << "\n";
+  os << indent << "ExampleColor: " << this->ExampleColor[0] << " " << this->ExampleColor[1] << " "
+     << this->ExampleColor[2] << "\n";
+  os << indent << "ExampleBackground: " << this->ExampleBackground[0] << " "
+     << this->ExampleBackground[1] << " " << this->ExampleBackground[2] << "\n";
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkMocapHitGallery::GetMTime()
+{
+  const vtkMTimeType mine = this->Superclass::GetMTime();
+  return this->Index ? std::max(mine, this->Index->GetMTime()) : mine;
+}
+
+//------------------------------------------------------------------------------
+void vtkMocapHitGallery::GetImageSize(int hits, bool withExample, int size[2])
+{
+  const int tiles = std::max(1, hits + (withExample ? 1 : 0));
+  const int rows = (tiles + this->Columns - 1) / this->Columns;
+  size[0] = this->TileSize[0] * std::min(this->Columns, tiles);
+  size[1] = this->TileSize[1] * rows;
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapHitGallery::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkTable" : "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapHitGallery::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  // The size follows the properties, not the table, which does not exist yet.
+  int size[2];
+  this->GetImageSize(this->MaximumHits, this->GetNumberOfInputConnections(1) > 0, size);
+  vtkMocapOffscreenImage::SetOutputInformation(
+    outputVector->GetInformationObject(0), size[0], size[1]);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapHitGallery::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkTable* hits = vtkTable::GetData(inputVector[0], 0);
+  vtkPolyData* exampleData =
+    this->GetNumberOfInputConnections(1) > 0 ? vtkPolyData::GetData(inputVector[1], 0) : nullptr;
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  const mocap::MotionDatabase* database = this->Index ? this->Index->GetDatabase() : nullptr;
+  if (!database)
+  {
+    vtkErrorMacro(<< "expected an Index with documents (the one the hits come from)");
+    return 0;
+  }
+  if (!hits->GetColumnByName("Document") || !hits->GetColumnByName("StartFrame") ||
+    !hits->GetColumnByName("EndFrame"))
+  {
+    vtkErrorMacro(<< "expected a hit table (vtkMocapQueryFilter's output: Document, StartFrame, "
+                     "EndFrame, Rank, Score)");
+    return 0;
+  }
+
+  // The motions to draw: the example, then each hit's document (read once per document).
+  mocap::Diagnostics diagnostics;
+  mocap::Motion example;
+  std::map<std::string, mocap::Motion> documents;
+  std::vector<Tile> tiles;
+  if (exampleData)
+  {
+    if (!vtkMocapPolyData::ToMotion(exampleData, example, diagnostics))
+    {
+      vtkErrorMacro(<< diagnostics.FirstError());
+      return 0;
+    }
+    const int last = this->ExampleLastFrame < 0 ? example.FrameCount - 1 : this->ExampleLastFrame;
+    tiles.push_back({ &example, std::clamp(this->ExampleFirstFrame, 0, example.FrameCount - 1),
+      std::clamp(last, 0, example.FrameCount - 1),
+      "query  " + std::filesystem::path(example.SourcePath).filename().string(), true });
+  }
+  const vtkIdType end =
+    std::min<vtkIdType>(hits->GetNumberOfRows(), this->FirstHit + this->MaximumHits);
+  for (vtkIdType row = this->FirstHit; row < end; ++row)
+  {
+    const std::string path = hits->GetValueByName(row, "Document").ToString();
+    auto found = documents.find(path);
+    if (found == documents.end())
+    {
+      const int d = database->FindDocument(path);
+      mocap::LoadOptions options;
+      options.Path = path;
+      options.SkeletonPath = d >= 0 ? database->Documents[d].SkeletonPath : "";
+      mocap::Motion motion;
+      if (!mocap::LoadMotion(options, motion, diagnostics))
+      {
+        vtkErrorMacro(<< diagnostics.FirstError());
+        return 0;
+      }
+      found = documents.emplace(path, std::move(motion)).first;
+    }
+    char label[512];
+    std::snprintf(label, sizeof(label), "%d  %s  frames %d-%d  score %.4f",
+      hits->GetColumnByName("Rank") ? hits->GetValueByName(row, "Rank").ToInt() : int(row + 1),
+      std::filesystem::path(path).filename().string().c_str(),
+      hits->GetValueByName(row, "StartFrame").ToInt(),
+      hits->GetValueByName(row, "EndFrame").ToInt(),
+      hits->GetColumnByName("Score") ? hits->GetValueByName(row, "Score").ToDouble() : 0.0);
+    const int last =
+      std::min(hits->GetValueByName(row, "EndFrame").ToInt(), found->second.FrameCount - 1);
+    tiles.push_back({ &found->second,
+      std::clamp(hits->GetValueByName(row, "StartFrame").ToInt(), 0, last), last, label, false });
+  }
+  for (const Tile& tile : tiles)
+  {
+    if (!mocap::MissingRoles(
+          tile.Motion->Skel, { mocap::Role::Root, mocap::Role::LHip, mocap::Role::RHip })
+           .empty())
+    {
+      vtkErrorMacro(<< "expected the roles root, lhip and rhip in " << tile.Motion->SourcePath
+                    << " to place its poses");
+      return 0;
+    }
+  }
+  this->UpdateProgress(0.4);
+
+  int size[2];
+  this->GetImageSize(this->MaximumHits, exampleData != nullptr, size);
+  const int totalTiles = this->MaximumHits + (exampleData ? 1 : 0);
+  const int rows = (std::max(1, totalTiles) + this->Columns - 1) / this->Columns;
+  const int columns = std::min(this->Columns, std::max(1, totalTiles));
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(size[0], size[1]);
+  for (int t = 0; t < rows * columns; ++t)
+  {
+    const int row = t / columns, column = t % columns;
+    vtkNew<vtkRenderer> renderer;
+    renderer->SetViewport(static_cast<double>(column) / columns,
+      1.0 - static_cast<double>(row + 1) / rows, static_cast<double>(column + 1) / columns,
+      1.0 - static_cast<double>(row) / rows);
+    const bool filled = t < static_cast<int>(tiles.size());
+    const bool highlighted = filled && tiles[t].IsExample;
+    renderer->SetBackground(highlighted ? this->ExampleBackground[0] : 1.0,
+      highlighted ? this->ExampleBackground[1] : 1.0,
+      highlighted ? this->ExampleBackground[2] : 1.0);
+    window->AddRenderer(renderer);
+    if (!filled)
+    {
+      continue;
+    }
+    double height = 1, width = 1;
+    vtkNew<vtkPolyData> strip;
+    strip->ShallowCopy(PoseStrip(tiles[t], this->PosesPerHit, this->ViewAzimuth, height, width));
+    vtkNew<vtkTubeFilter> tubes;
+    tubes->SetInputData(strip);
+    tubes->SetRadius(0.012 * height);
+    tubes->SetNumberOfSides(8);
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetThetaResolution(12);
+    sphere->SetPhiResolution(8);
+    sphere->SetRadius(0.018 * height);
+    vtkNew<vtkGlyph3D> joints;
+    joints->SetInputData(strip);
+    joints->SetSourceConnection(sphere->GetOutputPort());
+    joints->ScalingOff();
+    vtkNew<vtkAppendPolyData> skeleton;
+    skeleton->AddInputConnection(tubes->GetOutputPort());
+    skeleton->AddInputConnection(joints->GetOutputPort());
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(skeleton->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    const double* color = highlighted ? this->ExampleColor : this->HitColor;
+    actor->GetProperty()->SetColor(color[0], color[1], color[2]);
+    renderer->AddActor(actor);
+    vtkNew<vtkTextActor> label;
+    label->SetInput(tiles[t].Label.c_str());
+    label->GetTextProperty()->SetFontSize(14);
+    label->GetTextProperty()->SetColor(0.15, 0.15, 0.15);
+    label->SetPosition(6, this->TileSize[1] - 20);
+    renderer->AddActor2D(label);
+    // Orthographic front view fitted to the strip, with room for the label at the top.
+    const double aspect = static_cast<double>(this->TileSize[0]) / this->TileSize[1];
+    vtkCamera* camera = renderer->GetActiveCamera();
+    camera->ParallelProjectionOn();
+    const double centerX = width / 2 - 0.4 * height, centerY = 0.56 * height;
+    camera->SetFocalPoint(centerX, centerY, 0);
+    camera->SetPosition(centerX, centerY, 10 * height);
+    camera->SetViewUp(0, 1, 0);
+    camera->SetParallelScale(std::max(0.62 * height, 0.52 * width / aspect));
+    camera->SetClippingRange(5 * height, 15 * height);
+  }
+  vtkMocapOffscreenImage::Capture(window, output);
+  this->UpdateProgress(1.0);
+  return 1;
+}

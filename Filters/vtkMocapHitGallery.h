@@ -1,0 +1,141 @@
+/*=========================================================================
+
+  Program:   mocap
+  Module:    vtkMocapHitGallery.h
+
+  Copyright (c) the mocap authors. BSD-3-Clause; see README.md.
+
+=========================================================================*/
+/**
+ * @class   vtkMocapHitGallery
+ * @brief   renders query hits as rows of poses (the seed's Fig. 7/8), offscreen
+ *
+ * Input port 0: the hit table of vtkMocapQueryFilter (`Rank`, `Document`, `StartFrame`,
+ * `EndFrame`, `Score`); the Index property opens each hit's document. Input port 1 (optional): the
+ * query example as a skeleton sequence, drawn first and highlighted, over ExampleFirstFrame to
+ * ExampleLastFrame. Each tile shows PosesPerHit poses sampled evenly across the frames, left to
+ * right, as tubes with spheres at the joints, normalised so each pose's root stands at the
+ * origin and the first pose faces the viewer turned by ViewAzimuth (heading from the hip axis),
+ * on a ground line, with a label (rank,
+ * document, frames, score). Fixed orthographic cameras: the output is deterministic.
+ * Output: an RGB vtkImageData of Columns x rows tiles of TileSize pixels.
+ */
+#ifndef vtkMocapHitGallery_h
+#define vtkMocapHitGallery_h
+
+#include "MocapFiltersModule.h" // For export macro
+#include "vtkImageAlgorithm.h"
+
+class vtkMocapIndex;
+
+class MOCAPFILTERS_EXPORT vtkMocapHitGallery : public vtkImageAlgorithm
+{
+public:
+  static vtkMocapHitGallery* New();
+  vtkTypeMacro(vtkMocapHitGallery, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The index the hits come from (to open their documents). Default: none (an error).
+   */
+  void SetIndex(vtkMocapIndex* index);
+  vtkGetObjectMacro(Index, vtkMocapIndex);
+  ///@}
+
+  ///@{
+  /**
+   * Poses drawn per tile, sampled evenly from the first to the last frame. Default: 6.
+   */
+  vtkSetClampMacro(PosesPerHit, int, 1, 64);
+  vtkGetMacro(PosesPerHit, int);
+  ///@}
+
+  ///@{
+  /**
+   * Hits drawn: rows FirstHit .. FirstHit + MaximumHits - 1 of the table. Default: 0 and 8.
+   */
+  vtkSetClampMacro(FirstHit, int, 0, VTK_INT_MAX);
+  vtkGetMacro(FirstHit, int);
+  vtkSetClampMacro(MaximumHits, int, 0, 1000);
+  vtkGetMacro(MaximumHits, int);
+  ///@}
+
+  ///@{
+  /**
+   * Tiles per row of the grid, and the pixel size of a tile. Default: 1 column, 900 x 150.
+   */
+  vtkSetClampMacro(Columns, int, 1, 16);
+  vtkGetMacro(Columns, int);
+  vtkSetVector2Macro(TileSize, int);
+  vtkGetVector2Macro(TileSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * Degrees the poses turn about the vertical from facing the viewer, for a three-quarter view.
+   * Default: 35.
+   */
+  vtkSetMacro(ViewAzimuth, double);
+  vtkGetMacro(ViewAzimuth, double);
+  ///@}
+
+  ///@{
+  /**
+   * The example's frames (input port 1), inclusive; -1 is the last. Default: 0, -1.
+   */
+  vtkSetMacro(ExampleFirstFrame, int);
+  vtkGetMacro(ExampleFirstFrame, int);
+  vtkSetMacro(ExampleLastFrame, int);
+  vtkGetMacro(ExampleLastFrame, int);
+  ///@}
+
+  ///@{
+  /**
+   * Colours of the hits' and the example's skeletons, and of the example's tile background.
+   * Default: steel blue, orange, pale yellow.
+   */
+  vtkSetVector3Macro(HitColor, double);
+  vtkGetVector3Macro(HitColor, double);
+  vtkSetVector3Macro(ExampleColor, double);
+  vtkGetVector3Macro(ExampleColor, double);
+  vtkSetVector3Macro(ExampleBackground, double);
+  vtkGetVector3Macro(ExampleBackground, double);
+  ///@}
+
+  /**
+   * The image size the current properties give for `hits` hits (plus the example when given).
+   */
+  void GetImageSize(int hits, bool withExample, int size[2]);
+
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkMocapHitGallery();
+  ~vtkMocapHitGallery() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  vtkMocapIndex* Index = nullptr;
+  int PosesPerHit = 6;
+  int FirstHit = 0;
+  int MaximumHits = 8;
+  int Columns = 1;
+  int TileSize[2] = { 900, 150 };
+  double ViewAzimuth = 35.0;
+  int ExampleFirstFrame = 0;
+  int ExampleLastFrame = -1;
+  double HitColor[3] = { 0.27, 0.51, 0.71 };
+  double ExampleColor[3] = { 0.95, 0.55, 0.15 };
+  double ExampleBackground[3] = { 1.0, 0.97, 0.86 };
+
+private:
+  vtkMocapHitGallery(const vtkMocapHitGallery&) = delete;
+  void operator=(const vtkMocapHitGallery&) = delete;
+};
+
+#endif

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkMocapHitGallery on real hits: HDM05 squats and kicks indexed, a squat as the example, the
+// example and the top four hits as rows of poses, compared with
+// Data/Baseline/TestMocapHitGallery.png.
+#include "vtkImageData.h"
+#include "vtkMocapHitGallery.h"
+#include "vtkMocapIndex.h"
+#include "vtkMocapQueryFilter.h"
+#include "vtkMocapReader.h"
+#include "vtkNew.h"
+#include "vtkTesting.h"
+
+#include <iostream>
+#include <string>
+
+int TestMocapHitGallery(int argc, char* argv[])
+{
+  const std::string data = MOCAP_DATA_DIR;
+  vtkNew<vtkMocapIndex> index;
+  index->AddPath((data + "/hdm05/squat1Reps").c_str());
+  index->AddPath((data + "/hdm05/kickLFront1Reps").c_str());
+  vtkNew<vtkMocapReader> reader;
+  reader->SetFileName((data + "/hdm05/squat1Reps/HDM_bd_squat1Reps_001_120.amc").c_str());
+  vtkNew<vtkMocapQueryFilter> query;
+  query->SetInputConnection(reader->GetOutputPort());
+  query->SetIndex(index);
+  query->SetFeatures("A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent");
+  query->SetMismatches(1);
+  query->SetTop(4);
+  vtkNew<vtkMocapHitGallery> gallery;
+  gallery->SetInputConnection(0, query->GetOutputPort());
+  gallery->SetInputConnection(1, reader->GetOutputPort());
+  gallery->SetIndex(index);
+  gallery->SetMaximumHits(4);
+  gallery->SetPosesPerHit(7);
+  gallery->SetTileSize(760, 130);
+  gallery->Update();
+  gallery->Print(std::cout);
+  int dimensions[3];
+  gallery->GetOutput()->GetDimensions(dimensions);
+  if (dimensions[0] != 760 || dimensions[1] != 5 * 130)
+  {
+    std::cerr << "unexpected size " << dimensions[0] << " x " << dimensions[1] << "\n";
+    return EXIT_FAILURE;
+  }
+  vtkNew<vtkTesting> testing;
+  for (int i = 0; i < argc; ++i)
+  {
+    testing->AddArgument(argv[i]);
+  }
+  return testing->RegressionTest(gallery, 10.0) == vtkTesting::PASSED ? EXIT_SUCCESS : EXIT_FAILURE;
+}
