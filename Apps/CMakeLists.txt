@@ -5,10 +5,12 @@ add_library(MocapApps STATIC
   Common/Json.cxx
   Common/MotionInput.cxx
   Common/OutputFile.cxx
+  Common/QueryArguments.cxx
   Common/VtkPipeline.cxx
   Commands/BenchCommand.cxx
   Commands/ExportCommand.cxx
   Commands/FeaturesCommand.cxx
+  Commands/GalleryCommand.cxx
   Commands/IndexCommand.cxx
   Commands/InfoCommand.cxx
   Commands/PlotCommand.cxx

@@ -3,6 +3,7 @@
 #include "Commands/BenchCommand.h"
 #include "Commands/ExportCommand.h"
 #include "Commands/FeaturesCommand.h"
+#include "Commands/GalleryCommand.h"
 #include "Commands/IndexCommand.h"
 #include "Commands/InfoCommand.h"
 #include "Commands/PlotCommand.h"
@@ -30,8 +31,10 @@ std::vector<std::unique_ptr<Command>> MakeCommands()
   commands.push_back(std::make_unique<mocap::apps::FeaturesCommand>());
   commands.push_back(std::make_unique<mocap::apps::SegmentCommand>());
   commands.push_back(std::make_unique<mocap::apps::PlotCommand>());
+  commands.push_back(std::make_unique<mocap::apps::PlotCommand>("render", "trajectories"));
   commands.push_back(std::make_unique<mocap::apps::IndexCommand>());
   commands.push_back(std::make_unique<mocap::apps::QueryCommand>());
+  commands.push_back(std::make_unique<mocap::apps::GalleryCommand>());
   commands.push_back(std::make_unique<mocap::apps::BenchCommand>());
   return commands;
 }

@@ -22,6 +22,9 @@
 
 #include "Query/QueryEngine.h"
 
+#include <cstdlib>
+#include <sstream>
+
 vtkStandardNewMacro(vtkMocapQueryFilter);
 vtkCxxSetObjectMacro(vtkMocapQueryFilter, Index, vtkMocapIndex);
 
@@ -33,6 +36,7 @@ vtkMocapQueryFilter::~vtkMocapQueryFilter()
 {
   this->SetIndex(nullptr);
   this->SetFeatures(nullptr);
+  this->SetFixedPositions(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -49,6 +53,8 @@ void vtkMocapQueryFilter::PrintSelf(ostream& os, vtkIndent indent)
                                   : "ADAPTIVE")
      << "\n";
   os << indent << "Mismatches: " << this->Mismatches << "\n";
+  os << indent << "FixedPositions: " << (this->FixedPositions ? this->FixedPositions : "(none)")
+     << "\n";
   os << indent << "Top: " << this->Top << "\n";
 }
 
@@ -87,6 +93,19 @@ int vtkMocapQueryFilter::RequestData(
   options.Features = this->Features ? this->Features : "";
   options.Mismatches = this->Mismatches;
   options.Top = this->Top;
+  std::stringstream positions(this->FixedPositions ? this->FixedPositions : "");
+  std::string item;
+  while (std::getline(positions, item, ','))
+  {
+    char* end = nullptr;
+    const long position = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0')
+    {
+      vtkErrorMacro(<< "expected FixedPositions as integers such as 0,-1, found '" << item << "'");
+      return 0;
+    }
+    options.FixedPositions.push_back(static_cast<int>(position));
+  }
   mocap::QueryResult result;
   this->UpdateProgress(0.0);
   if (!vtkMocapPolyData::ToMotion(input, example, diagnostics) ||

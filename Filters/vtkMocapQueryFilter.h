@@ -82,6 +82,15 @@ public:
 
   ///@{
   /**
+   * Query segments that may not mismatch, comma-separated; negative counts from the end
+   * ("0,-1": first and last). Default: none.
+   */
+  vtkSetStringMacro(FixedPositions);
+  vtkGetStringMacro(FixedPositions);
+  ///@}
+
+  ///@{
+  /**
    * Hits kept; 0 keeps all. Default: 20.
    */
   vtkSetClampMacro(Top, int, 0, VTK_INT_MAX);
@@ -104,6 +113,7 @@ protected:
   char* Features = nullptr;
   int Mode = ADAPTIVE;
   int Mismatches = 0;
+  char* FixedPositions = nullptr;
   int Top = 20;
 
 private:

@@ -21,18 +21,20 @@ namespace apps
 
 std::string PlotCommand::Summary() const
 {
-  return "render a segmentation plot and trajectories by segment to PNG";
+  return this->DefaultView == "trajectories"
+    ? "render chosen joints' trajectories coloured by feature segment to PNG"
+    : "render a segmentation plot and trajectories by segment to PNG";
 }
 
 std::string PlotCommand::Usage() const
 {
-  return "mocap plot FILE [--features a,b,... | --group NAME] [--joints rankle,lankle] -o "
-         "OUT.png\n\n"
-         "Renders offscreen (Debian's VTK needs an X display: run under xvfb-run on a server).\n"
-         "The strips show each feature over time, the first on top, with the segment boundaries;\n"
-         "the 3D view shows the chosen joints' trajectories coloured by segment code.\n\n"
-         "Example: xvfb-run -a mocap plot squat.amc --features A.kneeRightAngle,A.kneeLeftAngle "
-         "-o squat.png";
+  return "mocap " + this->CommandName +
+    " FILE [--features a,b,... | --group NAME] [--joints rankle,lankle] -o OUT.png\n\n"
+    "Renders offscreen (Debian's VTK needs an X display: run under xvfb-run on a server).\n"
+    "The strips show each feature over time, the first on top, with the segment boundaries;\n"
+    "the 3D view shows the chosen joints' trajectories coloured by segment code.\n\n"
+    "Example: xvfb-run -a mocap plot squat.amc --features A.kneeRightAngle,A.kneeLeftAngle "
+    "-o squat.png";
 }
 
 void PlotCommand::AddOptions(
@@ -42,7 +44,7 @@ void PlotCommand::AddOptions(
     "output,o", po::value(&this->OutputPath), "PNG file to write (temporary name, then renamed)")(
     "joints,j", po::value(&this->Joints)->default_value("rankle,lankle"),
     "joints of the 3D view, by canonical role or joint name")("view",
-    po::value(&this->View)->default_value("both"),
+    po::value(&this->View)->default_value(this->DefaultView),
     "what to draw: strips, trajectories, or both (strips above the 3D view)")(
     "title", po::value(&this->Title), "plot title [Default: the file name]")(
     "width", po::value(&this->Width)->default_value(800), "image width in pixels");

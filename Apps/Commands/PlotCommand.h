@@ -19,7 +19,14 @@ namespace apps
 class PlotCommand : public Command
 {
 public:
-  std::string Name() const override { return "plot"; }
+  /// `mocap plot` (strips and trajectories), or under another name with another default view:
+  /// `mocap render` is the trajectory view alone.
+  explicit PlotCommand(std::string name = "plot", std::string defaultView = "both")
+    : CommandName(std::move(name))
+    , DefaultView(std::move(defaultView))
+  {
+  }
+  std::string Name() const override { return this->CommandName; }
   std::string Summary() const override;
   std::string Usage() const override;
   void AddOptions(
@@ -28,6 +35,8 @@ public:
   int Execute(std::ostream& out, std::ostream& err) override;
 
 private:
+  std::string CommandName;
+  std::string DefaultView;
   std::string Path;
   std::string OutputPath;
   std::string Joints;

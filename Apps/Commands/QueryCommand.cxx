@@ -6,10 +6,8 @@
 #include "Index/IndexFile.h"
 #include "Query/QueryEngine.h"
 
-#include <charconv>
 #include <cstdio>
 #include <ostream>
-#include <sstream>
 
 namespace mocap
 {
@@ -17,17 +15,9 @@ namespace apps
 {
 namespace
 {
-constexpr int QueryErrorExit = 2;
-
 [[noreturn]] void Fail(const std::string& message)
 {
   throw CommandError(message, QueryErrorExit);
-}
-
-bool ParseInt(const std::string& text, int& value)
-{
-  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-  return !text.empty() && result.ec == std::errc() && result.ptr == text.data() + text.size();
 }
 
 std::string Number(const char* format, double value)
@@ -59,19 +49,9 @@ std::string QueryCommand::Usage() const
 void QueryCommand::AddOptions(
   po::options_description& options, po::positional_options_description& positional)
 {
-  options.add_options()("index", po::value(&this->IndexPath), "the index file (mocap index -o)")(
-    "example,e", po::value(&this->Example), "the query motion, FILE or FILE:START-END")(
-    "features,f", po::value(&this->Features),
-    "groups or feature identifiers to match on, comma-separated [Default: every feature of every "
-    "index group]")("mode,m", po::value(&this->Mode)->default_value("adaptive"),
-    "exact (every feature of the involved groups fixed), fuzzy (others masked) or adaptive "
-    "(fuzzy, database segments merged to the query)")("mismatches",
-    po::value(&this->Mismatches)->default_value(0),
-    "query segments that may disagree completely (at most segments - 2)")("fixed-positions",
-    po::value(&this->FixedPositions),
-    "query segment positions that may not mismatch, comma-separated; negative from the end "
-    "(0,-1: first and last) [Default: none]")(
-    "top,k", po::value(&this->Top)->default_value(20), "hits to print; 0 prints all")(
+  options.add_options()("index", po::value(&this->IndexPath), "the index file (mocap index -o)");
+  this->Query.AddOptions(options);
+  options.add_options()(
     "format", po::value(&this->Format)->default_value("table"), "table, json or csv");
   this->Input.AddOptions(options);
   positional.add("index", 1);
@@ -79,46 +59,15 @@ void QueryCommand::AddOptions(
 
 void QueryCommand::Validate(const po::variables_map&)
 {
-  if (this->IndexPath.empty() || this->Example.empty())
+  if (this->IndexPath.empty())
   {
     Fail("expected an index and --example FILE[:START-END] (see 'mocap query --help')");
   }
-  if (this->Mode != "exact" && this->Mode != "fuzzy" && this->Mode != "adaptive")
-  {
-    Fail("--mode: expected exact, fuzzy or adaptive, found '" + this->Mode + "'");
-  }
+  this->Query.Validate();
   if (this->Format != "table" && this->Format != "json" && this->Format != "csv")
   {
     Fail("--format: expected table, json or csv, found '" + this->Format + "'");
   }
-  if (this->Mismatches < 0 || this->Top < 0)
-  {
-    Fail("--mismatches and --top: expected 0 or more");
-  }
-}
-
-void QueryCommand::ParseExample(const std::string& text, std::string& path, int& first, int& last)
-{
-  path = text;
-  first = 0;
-  last = -1;
-  const std::size_t colon = text.rfind(':');
-  if (colon == std::string::npos)
-  {
-    return;
-  }
-  const std::string range = text.substr(colon + 1);
-  const std::size_t dash = range.find('-');
-  if (dash == std::string::npos || !ParseInt(range.substr(0, dash), first))
-  {
-    return; // a ':' that belongs to the path
-  }
-  const std::string end = range.substr(dash + 1);
-  if (!end.empty() && !ParseInt(end, last))
-  {
-    Fail("--example: expected FILE:START-END with frame numbers, found '" + text + "'");
-  }
-  path = text.substr(0, colon);
 }
 
 int QueryCommand::Execute(std::ostream& out, std::ostream& err)
@@ -131,7 +80,7 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
   }
   std::string path;
   int first = 0, last = -1;
-  ParseExample(this->Example, path, first, last);
+  this->Query.SplitExample(path, first, last);
 
   LoadOptions load;
   MotionInput input = this->Input;
@@ -147,24 +96,7 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
   }
   PrintWarnings(diagnostics, err);
 
-  QueryOptions options;
-  options.Mode = this->Mode == "exact" ? QueryMode::Exact
-    : this->Mode == "fuzzy"            ? QueryMode::Fuzzy
-                                       : QueryMode::Adaptive;
-  options.Features = this->Features;
-  options.Mismatches = this->Mismatches;
-  options.Top = this->Top;
-  std::stringstream positions(this->FixedPositions);
-  std::string item;
-  while (std::getline(positions, item, ','))
-  {
-    int position = 0;
-    if (!ParseInt(item, position))
-    {
-      Fail("--fixed-positions: expected integers such as 0,-1, found '" + item + "'");
-    }
-    options.FixedPositions.push_back(position);
-  }
+  const QueryOptions options = this->Query.ToQueryOptions();
   QueryResult result;
   if (!RunQuery(database, example, first, last, options, result, diagnostics))
   {
@@ -180,9 +112,9 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
   if (this->Format == "json")
   {
     out << "{\"query\": {\"example\": " << JsonString(path) << ", \"start_frame\": " << first
-        << ", \"end_frame\": " << last << ", \"mode\": " << JsonString(this->Mode)
-        << ", \"features\": " << JsonString(this->Features)
-        << ", \"mismatches\": " << this->Mismatches << ", \"groups\": [";
+        << ", \"end_frame\": " << last << ", \"mode\": " << JsonString(this->Query.Mode)
+        << ", \"features\": " << JsonString(this->Query.Features)
+        << ", \"mismatches\": " << this->Query.Mismatches << ", \"groups\": [";
     for (std::size_t g = 0; g < result.Groups.size(); ++g)
     {
       out << (g ? ", " : "") << "{\"name\": " << JsonString(result.Groups[g])
@@ -219,7 +151,7 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
     }
     return 0;
   }
-  out << "query " << path << " frames " << first << "-" << last << ", " << this->Mode;
+  out << "query " << path << " frames " << first << "-" << last << ", " << this->Query.Mode;
   for (std::size_t g = 0; g < result.Groups.size(); ++g)
   {
     out << (g ? ", " : "; ") << result.Groups[g] << " " << result.Statistics.QuerySegments[g]

@@ -8,6 +8,7 @@
 
 #include "Common/Command.h"
 #include "Common/MotionInput.h"
+#include "Common/QueryArguments.h"
 
 namespace mocap
 {
@@ -25,17 +26,9 @@ public:
   void Validate(const po::variables_map& variables) override;
   int Execute(std::ostream& out, std::ostream& err) override;
 
-  /// Splits "FILE[:START-END]" (0-based, inclusive; END may be empty for the last frame).
-  static void ParseExample(const std::string& text, std::string& path, int& first, int& last);
-
 private:
   std::string IndexPath;
-  std::string Example;
-  std::string Features;
-  std::string Mode;
-  int Mismatches = 0;
-  std::string FixedPositions;
-  int Top = 20;
+  QueryArguments Query;
   std::string Format;
   MotionInput Input;
 };

@@ -82,6 +82,31 @@ TEST_F(MocapQueryTest, CsvAndTable)
   EXPECT_NE(table.Out.find("exact; A.lower "), std::string::npos) << table.Out;
 }
 
+TEST_F(MocapQueryTest, GalleryWritesTheExampleAndOneRowPerHit)
+{
+  const std::string out = Index + ".png";
+  const auto run = RunMocap("gallery " + Index + " --example '" + DataPath(Squat) +
+    "' --features A.kneeRightAngle,A.kneeLeftAngle --top 3 --tile-width 400 --tile-height 100 "
+    "-o " +
+    out);
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  EXPECT_NE(run.Out.find("the example and 3 hits"), std::string::npos) << run.Out;
+  std::FILE* file = std::fopen(out.c_str(), "rb");
+  ASSERT_NE(file, nullptr);
+  unsigned char header[24] = {};
+  EXPECT_EQ(std::fread(header, 1, sizeof(header), file), sizeof(header));
+  std::fclose(file);
+  const unsigned width = (header[16] << 24) | (header[17] << 16) | (header[18] << 8) | header[19];
+  const unsigned height = (header[20] << 24) | (header[21] << 16) | (header[22] << 8) | header[23];
+  EXPECT_EQ(width, 400u);
+  EXPECT_EQ(height, 4u * 100u);
+  std::remove(out.c_str());
+  const auto missing =
+    RunMocap("gallery " + Index + ".missing --example '" + DataPath(Squat) + "' -o " + out);
+  EXPECT_EQ(missing.ExitCode, 2);
+  EXPECT_NE(missing.Err.find("cannot open"), std::string::npos) << missing.Err;
+}
+
 TEST_F(MocapQueryTest, ErrorsAreOneLineAndExitTwo)
 {
   const auto unknown =

@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Commands/GalleryCommand.h"
+
+#include "Common/VtkPipeline.h"
+
+#include "vtkMocapHitGallery.h"
+#include "vtkMocapIndex.h"
+#include "vtkMocapQueryFilter.h"
+#include "vtkMocapReader.h"
+#include "vtkNew.h"
+#include "vtkTable.h"
+
+#include "Index/IndexFile.h"
+
+#include <ostream>
+
+namespace mocap
+{
+namespace apps
+{
+
+std::string GalleryCommand::Summary() const
+{
+  return "query by example and render the hits as rows of poses to PNG";
+}
+
+std::string GalleryCommand::Usage() const
+{
+  return "mocap gallery DB.mocapidx --example FILE[:START-END] [query options] [--top N] -o "
+         "OUT.png\n\n"
+         "The example comes first (highlighted), then one row per hit: poses sampled evenly over\n"
+         "the hit's frames, each placed at the origin, the first facing the viewer. Renders\n"
+         "offscreen (under xvfb-run on a machine without a display). Errors exit 2.\n\n"
+         "Example: xvfb-run -a mocap gallery hdm05.mocapidx --example squat.amc "
+         "--features A.kneeRightAngle,A.kneeLeftAngle --top 8 -o squats.png";
+}
+
+void GalleryCommand::AddOptions(
+  po::options_description& options, po::positional_options_description& positional)
+{
+  options.add_options()("index", po::value(&this->IndexPath), "the index file (mocap index -o)")(
+    "output,o", po::value(&this->OutputPath), "PNG file to write (temporary name, then renamed)")(
+    "poses", po::value(&this->Poses)->default_value(6), "poses per row")(
+    "columns", po::value(&this->Columns)->default_value(1), "tiles per row of the grid")(
+    "tile-width", po::value(&this->TileWidth)->default_value(900), "tile width in pixels")(
+    "tile-height", po::value(&this->TileHeight)->default_value(150), "tile height in pixels");
+  this->Query.AddOptions(options);
+  this->Input.AddOptions(options);
+  positional.add("index", 1);
+}
+
+void GalleryCommand::Validate(const po::variables_map&)
+{
+  if (this->IndexPath.empty() || this->OutputPath.empty())
+  {
+    throw CommandError(
+      "expected an index, --example FILE[:START-END] and -o OUT.png", QueryErrorExit);
+  }
+  this->Query.Validate();
+  if (this->Poses < 1 || this->Poses > 64 || this->Columns < 1 || this->TileWidth < 64 ||
+    this->TileHeight < 64)
+  {
+    throw CommandError(
+      "expected 1-64 --poses, --columns >= 1 and tiles of at least 64 pixels", QueryErrorExit);
+  }
+}
+
+int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
+{
+  // The index is checked by the core first, for its one-line error.
+  Diagnostics diagnostics;
+  MotionDatabase database;
+  if (!LoadDatabase(this->IndexPath, database, diagnostics))
+  {
+    throw CommandError(diagnostics.FirstError(), QueryErrorExit);
+  }
+  vtkNew<vtkMocapIndex> index;
+  index->Load(this->IndexPath.c_str());
+  std::string path;
+  int first = 0, last = -1;
+  this->Query.SplitExample(path, first, last);
+  const int indexed = database.FindDocument(path);
+  vtkNew<vtkMocapReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->SetSkeletonFileName(indexed >= 0 && this->Input.SkeletonPath.empty()
+      ? database.Documents[indexed].SkeletonPath.c_str()
+      : this->Input.SkeletonPath.c_str());
+  reader->SetFrameRate(this->Input.FrameRate);
+  reader->SetRoleMapFileName(this->Input.RoleMapPath.c_str());
+  vtkNew<vtkMocapQueryFilter> query;
+  query->SetInputConnection(reader->GetOutputPort());
+  query->SetIndex(index);
+  query->SetFirstFrame(first);
+  query->SetLastFrame(last);
+  query->SetFeatures(this->Query.Features.c_str());
+  query->SetMode(this->Query.Mode == "exact" ? vtkMocapQueryFilter::EXACT
+      : this->Query.Mode == "fuzzy"          ? vtkMocapQueryFilter::FUZZY
+                                             : vtkMocapQueryFilter::ADAPTIVE);
+  query->SetMismatches(this->Query.Mismatches);
+  query->SetFixedPositions(this->Query.FixedPositions.c_str());
+  query->SetTop(this->Query.Top);
+  vtkNew<vtkMocapHitGallery> gallery;
+  gallery->SetInputConnection(0, query->GetOutputPort());
+  gallery->SetInputConnection(1, reader->GetOutputPort());
+  gallery->SetIndex(index);
+  gallery->SetMaximumHits(this->Query.Top > 0 ? this->Query.Top : 20);
+  gallery->SetPosesPerHit(this->Poses);
+  gallery->SetColumns(this->Columns);
+  gallery->SetTileSize(this->TileWidth, this->TileHeight);
+  gallery->SetExampleFirstFrame(first);
+  gallery->SetExampleLastFrame(last);
+  try
+  {
+    UpdatePipeline(gallery, { reader, query, gallery }, err);
+    WritePng(gallery, this->OutputPath);
+  }
+  catch (const CommandError& error)
+  {
+    throw CommandError(error.what(), QueryErrorExit);
+  }
+  out << this->OutputPath << ": the example and " << query->GetOutput()->GetNumberOfRows()
+      << " hits\n";
+  return 0;
+}
+
+} // namespace apps
+} // namespace mocap

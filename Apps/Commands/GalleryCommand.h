@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file GalleryCommand.h
+ * @brief `mocap gallery`: runs a query by example and renders the hits as rows of poses.
+ */
+#ifndef mocap_apps_GalleryCommand_h
+#define mocap_apps_GalleryCommand_h
+
+#include "Common/Command.h"
+#include "Common/MotionInput.h"
+#include "Common/QueryArguments.h"
+
+namespace mocap
+{
+namespace apps
+{
+
+class GalleryCommand : public Command
+{
+public:
+  std::string Name() const override { return "gallery"; }
+  std::string Summary() const override;
+  std::string Usage() const override;
+  void AddOptions(
+    po::options_description& options, po::positional_options_description& positional) override;
+  void Validate(const po::variables_map& variables) override;
+  int Execute(std::ostream& out, std::ostream& err) override;
+
+private:
+  std::string IndexPath;
+  std::string OutputPath;
+  int Poses = 6;
+  int Columns = 1;
+  int TileWidth = 900;
+  int TileHeight = 150;
+  QueryArguments Query;
+  MotionInput Input;
+};
+
+} // namespace apps
+} // namespace mocap
+
+#endif

@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Common/QueryArguments.h"
+
+#include <charconv>
+#include <sstream>
+
+namespace mocap
+{
+namespace apps
+{
+namespace
+{
+[[noreturn]] void Fail(const std::string& message)
+{
+  throw CommandError(message, QueryErrorExit);
+}
+
+bool ParseInt(const std::string& text, int& value)
+{
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+  return !text.empty() && result.ec == std::errc() && result.ptr == text.data() + text.size();
+}
+}
+
+void QueryArguments::AddOptions(po::options_description& options)
+{
+  options.add_options()("example,e", po::value(&this->Example),
+    "the query motion, FILE or FILE:START-END")("features,f", po::value(&this->Features),
+    "groups or feature identifiers to match on, comma-separated [Default: every feature of every "
+    "index group]")("mode,m", po::value(&this->Mode)->default_value("adaptive"),
+    "exact (every feature of the involved groups fixed), fuzzy (others masked) or adaptive "
+    "(fuzzy, database segments merged to the query)")("mismatches",
+    po::value(&this->Mismatches)->default_value(0),
+    "query segments that may disagree completely (at most segments - 2)")("fixed-positions",
+    po::value(&this->FixedPositions),
+    "query segment positions that may not mismatch, comma-separated; negative from the end "
+    "(0,-1: first and last) [Default: none]")(
+    "top,k", po::value(&this->Top)->default_value(20), "hits to show; 0 shows all");
+}
+
+void QueryArguments::Validate() const
+{
+  if (this->Example.empty())
+  {
+    Fail("expected --example FILE[:START-END]");
+  }
+  if (this->Mode != "exact" && this->Mode != "fuzzy" && this->Mode != "adaptive")
+  {
+    Fail("--mode: expected exact, fuzzy or adaptive, found '" + this->Mode + "'");
+  }
+  if (this->Mismatches < 0 || this->Top < 0)
+  {
+    Fail("--mismatches and --top: expected 0 or more");
+  }
+  this->ToQueryOptions();
+}
+
+QueryOptions QueryArguments::ToQueryOptions() const
+{
+  QueryOptions options;
+  options.Mode = this->Mode == "exact" ? QueryMode::Exact
+    : this->Mode == "fuzzy"            ? QueryMode::Fuzzy
+                                       : QueryMode::Adaptive;
+  options.Features = this->Features;
+  options.Mismatches = this->Mismatches;
+  options.Top = this->Top;
+  std::stringstream positions(this->FixedPositions);
+  std::string item;
+  while (std::getline(positions, item, ','))
+  {
+    int position = 0;
+    if (!ParseInt(item, position))
+    {
+      Fail("--fixed-positions: expected integers such as 0,-1, found '" + item + "'");
+    }
+    options.FixedPositions.push_back(position);
+  }
+  return options;
+}
+
+void QueryArguments::SplitExample(std::string& path, int& first, int& last) const
+{
+  path = this->Example;
+  first = 0;
+  last = -1;
+  const std::size_t colon = this->Example.rfind(':');
+  if (colon == std::string::npos)
+  {
+    return;
+  }
+  const std::string range = this->Example.substr(colon + 1);
+  const std::size_t dash = range.find('-');
+  if (dash == std::string::npos || !ParseInt(range.substr(0, dash), first))
+  {
+    first = 0;
+    return; // a ':' that belongs to the path
+  }
+  const std::string end = range.substr(dash + 1);
+  if (!end.empty() && !ParseInt(end, last))
+  {
+    Fail("--example: expected FILE:START-END with frame numbers, found '" + this->Example + "'");
+  }
+  path = this->Example.substr(0, colon);
+}
+
+} // namespace apps
+} // namespace mocap

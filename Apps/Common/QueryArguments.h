@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file QueryArguments.h
+ * @brief The query-by-example options `mocap query` and `mocap gallery` share, declared once.
+ */
+#ifndef mocap_apps_QueryArguments_h
+#define mocap_apps_QueryArguments_h
+
+#include "Common/Command.h"
+#include "Query/QueryEngine.h"
+
+#include <string>
+
+namespace mocap
+{
+namespace apps
+{
+
+/// Query errors exit with this code (one line on standard error).
+constexpr int QueryErrorExit = 2;
+
+struct QueryArguments
+{
+  std::string Example;
+  std::string Features;
+  std::string Mode = "adaptive";
+  int Mismatches = 0;
+  std::string FixedPositions;
+  int Top = 20;
+
+  void AddOptions(po::options_description& options);
+  /// Checks the values; throws CommandError with QueryErrorExit.
+  void Validate() const;
+  /// The engine's options from the arguments.
+  QueryOptions ToQueryOptions() const;
+  /// Splits Example "FILE[:START-END]" (0-based, inclusive; END may be empty for the last frame).
+  void SplitExample(std::string& path, int& first, int& last) const;
+};
+
+} // namespace apps
+} // namespace mocap
+
+#endif
