@@ -30,5 +30,16 @@ set_tests_properties(Mocap::FiltersPython-TestMocapPython PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}"
   FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ")
 
+# The Python examples of Documentation/Examples, each checked against its baseline image.
+foreach (example IN ITEMS trajectories_by_segment query_gallery segmentation_plot)
+  add_test(NAME Mocap::FiltersPython-Example-${example}
+    COMMAND "${MOCAP_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/CheckExampleImage.py"
+            "${CMAKE_SOURCE_DIR}/Documentation/Examples/${example}.py" "${MOCAP_DATA_DIR}"
+            "${CMAKE_BINARY_DIR}/Testing/Temporary/Example-${example}.png"
+            "${CMAKE_SOURCE_DIR}/Data/Baseline/Example-${example}.png")
+  set_tests_properties(Mocap::FiltersPython-Example-${example} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}")
+endforeach ()
+
 add_subdirectory(Core)
 add_subdirectory(Apps)
