@@ -9,6 +9,9 @@ if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif ()
 set(BUILD_SHARED_LIBS ON)
+# Installed binaries, libraries and the Python module find each other relative to themselves:
+# bin/ -> lib/, lib/ -> lib/, lib/python3/dist-packages/mocap/ -> lib/.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib;$ORIGIN;$ORIGIN/../../..")
 
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
@@ -81,5 +84,7 @@ vtk_module_wrap_python(
   INSTALL_HEADERS     OFF)
 configure_file("${CMAKE_CURRENT_SOURCE_DIR}/Filters/__init__.py.in"
   "${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}/mocap/__init__.py" COPYONLY)
+install(FILES "${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}/mocap/__init__.py"
+  DESTINATION "${MOCAP_PYTHON_DESTINATION}/mocap")
 
 add_subdirectory(Apps)

@@ -30,6 +30,16 @@ set_tests_properties(Mocap::FiltersPython-TestMocapPython PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}"
   FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ")
 
+# `cmake --install` into a scratch prefix, then the package imported and run from there.
+add_test(NAME Mocap::FiltersPython-InstalledPackage
+  COMMAND "${CMAKE_COMMAND}"
+          "-DBUILD_DIR=${CMAKE_BINARY_DIR}"
+          "-DPREFIX=${CMAKE_BINARY_DIR}/Testing/Temporary/prefix"
+          "-DPYTHON=${MOCAP_PYTHON_EXECUTABLE}"
+          "-DPACKAGE_DIR=${MOCAP_PYTHON_DESTINATION}"
+          "-DDATA=${MOCAP_DATA_DIR}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/TestInstalledPackage.cmake")
+
 # The Python examples of Documentation/Examples, each checked against its baseline image.
 foreach (example IN ITEMS trajectories_by_segment query_gallery segmentation_plot)
   add_test(NAME Mocap::FiltersPython-Example-${example}
