@@ -114,6 +114,16 @@ TEST(MocapFeaturesTest, PlotWritesOnePngWithStripsAboveTrajectories)
   EXPECT_EQ(height, (90u + 34u * 2u) + 400u * 3u / 5u);
   std::remove(out.c_str());
 
+  // `mocap render` is the trajectory view alone: width x 3/5 width.
+  const auto render =
+    RunMocap("render '" + DataPath(Squat) + "' --features A.kneeRightAngle --width 500 -o " + out);
+  ASSERT_EQ(render.ExitCode, 0) << render.Err;
+  std::ifstream rendered(out, std::ios::binary);
+  rendered.read(reinterpret_cast<char*>(header), sizeof(header));
+  EXPECT_EQ((header[16] << 24) | (header[17] << 16) | (header[18] << 8) | header[19], 500);
+  EXPECT_EQ((header[20] << 24) | (header[21] << 16) | (header[22] << 8) | header[23], 300);
+  std::remove(out.c_str());
+
   const auto badJoint = RunMocap("plot '" + DataPath(Squat) + "' --joints elbow -o " + out);
   EXPECT_EQ(badJoint.ExitCode, 1);
   EXPECT_NE(badJoint.Err.find("found 'elbow'"), std::string::npos) << badJoint.Err;
