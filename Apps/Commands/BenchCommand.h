@@ -26,12 +26,8 @@ class BenchCommand : public Command
 {
 public:
   std::string Name() const override { return "bench"; }
-  std::string Summary() const override;
-  std::string Usage() const override;
-  void AddOptions(
-    po::options_description& options, po::positional_options_description& positional) override;
+  mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
-  int Execute(std::ostream& out, std::ostream& err) override;
 
 private:
   struct Corpus

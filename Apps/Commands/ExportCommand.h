@@ -20,12 +20,8 @@ class ExportCommand : public Command
 {
 public:
   std::string Name() const override { return "export"; }
-  std::string Summary() const override;
-  std::string Usage() const override;
-  void AddOptions(
-    po::options_description& options, po::positional_options_description& positional) override;
+  mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
-  int Execute(std::ostream& out, std::ostream& err) override;
 
   /// Parses "0,99,200-210" into sorted unique frame indices; throws UsageError.
   static std::vector<int> ParseFrameList(const std::string& text);

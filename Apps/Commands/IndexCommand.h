@@ -20,12 +20,8 @@ class IndexCommand : public Command
 {
 public:
   std::string Name() const override { return "index"; }
-  std::string Summary() const override;
-  std::string Usage() const override;
-  void AddOptions(
-    po::options_description& options, po::positional_options_description& positional) override;
+  mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
-  int Execute(std::ostream& out, std::ostream& err) override;
 
 private:
   std::vector<std::string> Paths;

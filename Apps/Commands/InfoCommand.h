@@ -20,11 +20,7 @@ class InfoCommand : public Command
 {
 public:
   std::string Name() const override { return "info"; }
-  std::string Summary() const override;
-  std::string Usage() const override;
-  void AddOptions(
-    po::options_description& options, po::positional_options_description& positional) override;
-  int Execute(std::ostream& out, std::ostream& err) override;
+  mocapCommandOverrides();
 
   /// The folders `mocap info` reads when given no path: Debian's assimp-testmodels BVH files and
   /// the shared data folder, those that exist.

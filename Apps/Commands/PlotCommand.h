@@ -27,12 +27,8 @@ public:
   {
   }
   std::string Name() const override { return this->CommandName; }
-  std::string Summary() const override;
-  std::string Usage() const override;
-  void AddOptions(
-    po::options_description& options, po::positional_options_description& positional) override;
+  mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
-  int Execute(std::ostream& out, std::ostream& err) override;
 
 private:
   std::string CommandName;

@@ -19,12 +19,8 @@ class QueryCommand : public Command
 {
 public:
   std::string Name() const override { return "query"; }
-  std::string Summary() const override;
-  std::string Usage() const override;
-  void AddOptions(
-    po::options_description& options, po::positional_options_description& positional) override;
+  mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
-  int Execute(std::ostream& out, std::ostream& err) override;
 
 private:
   std::string IndexPath;

@@ -42,6 +42,15 @@ public:
   using CommandError::CommandError;
 };
 
+/// Declares the overrides every subcommand implements (Name, Validate and any extra state are
+/// declared by the command itself), in the manner of vtkTypeMacro.
+#define mocapCommandOverrides()                                                                    \
+  std::string Summary() const override;                                                            \
+  std::string Usage() const override;                                                              \
+  void AddOptions(                                                                                 \
+    po::options_description& options, po::positional_options_description& positional) override;    \
+  int Execute(std::ostream& out, std::ostream& err) override
+
 class Command
 {
 public:
