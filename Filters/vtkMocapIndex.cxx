@@ -106,11 +106,26 @@ int vtkMocapIndex::Save(const char* fileName)
 //------------------------------------------------------------------------------
 int vtkMocapIndex::Load(const char* fileName)
 {
-  auto database = std::make_unique<mocap::MotionDatabase>();
   mocap::Diagnostics diagnostics;
-  if (!fileName || !mocap::LoadDatabase(fileName, *database, diagnostics))
+  if (!this->Load(fileName, diagnostics))
   {
-    vtkErrorMacro(<< (fileName ? diagnostics.FirstError() : "a file name is required"));
+    vtkErrorMacro(<< diagnostics.FirstError());
+    return 0;
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapIndex::Load(const char* fileName, mocap::Diagnostics& diagnostics)
+{
+  auto database = std::make_unique<mocap::MotionDatabase>();
+  if (!fileName)
+  {
+    diagnostics.Error("index", 0, "expected an index file name, found none");
+    return 0;
+  }
+  if (!mocap::LoadDatabase(fileName, *database, diagnostics))
+  {
     return 0;
   }
   this->Database = std::move(database);

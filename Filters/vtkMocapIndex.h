@@ -25,6 +25,7 @@
 
 namespace mocap
 {
+class Diagnostics;
 class MotionDatabase;
 }
 
@@ -75,6 +76,14 @@ public:
    * Replaces the index with a saved one; the properties follow the file's groups.
    */
   int Load(const char* fileName);
+
+#ifndef __VTK_WRAP__
+  /**
+   * Load for C++ callers that report errors themselves: no vtkErrorMacro, the error goes to
+   * `diagnostics`. Not wrapped.
+   */
+  int Load(const char* fileName, mocap::Diagnostics& diagnostics);
+#endif
 
   /**
    * Forgets every document and group.

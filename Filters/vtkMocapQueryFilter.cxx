@@ -22,9 +22,6 @@
 
 #include "Query/QueryEngine.h"
 
-#include <cstdlib>
-#include <sstream>
-
 vtkStandardNewMacro(vtkMocapQueryFilter);
 vtkCxxSetObjectMacro(vtkMocapQueryFilter, Index, vtkMocapIndex);
 
@@ -93,18 +90,11 @@ int vtkMocapQueryFilter::RequestData(
   options.Features = this->Features ? this->Features : "";
   options.Mismatches = this->Mismatches;
   options.Top = this->Top;
-  std::stringstream positions(this->FixedPositions ? this->FixedPositions : "");
-  std::string item;
-  while (std::getline(positions, item, ','))
+  if (!mocap::ParseFixedPositions(
+        this->FixedPositions ? this->FixedPositions : "", options.FixedPositions, diagnostics))
   {
-    char* end = nullptr;
-    const long position = std::strtol(item.c_str(), &end, 10);
-    if (item.empty() || *end != '\0')
-    {
-      vtkErrorMacro(<< "expected FixedPositions as integers such as 0,-1, found '" << item << "'");
-      return 0;
-    }
-    options.FixedPositions.push_back(static_cast<int>(position));
+    vtkErrorMacro(<< diagnostics.FirstError());
+    return 0;
   }
   mocap::QueryResult result;
   this->UpdateProgress(0.0);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands/BenchCommand.h"
 
+#include "Common/Json.h"
+
 #include "Commands/QueryBenchmark.h"
 #include "Core/Diagnostics.h"
 #include "Core/FileText.h"
@@ -63,13 +65,6 @@ double TokenizeNumbers(const std::string& path, Diagnostics& diagnostics)
     }
   }
   return sum;
-}
-
-std::string Format(const char* format, double value)
-{
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), format, value);
-  return buffer;
 }
 
 std::string ShellQuote(const std::string& text)
@@ -158,7 +153,7 @@ BenchCommand::Corpus BenchCommand::CollectCorpus(
     throw CommandError("no motion files under the given paths");
   }
   err << "bench " << this->Stage << ": " << corpus.Loads.size() << " files ("
-      << corpus.BvhFiles.size() << " BVH), " << Format("%.1f", corpus.Bytes / 1e6) << " MB";
+      << corpus.BvhFiles.size() << " BVH), " << FormatNumber("%.1f", corpus.Bytes / 1e6) << " MB";
   if (corpus.Skipped)
   {
     err << ", " << corpus.Skipped << " AMC without skeleton skipped";
@@ -211,9 +206,9 @@ long BenchCommand::ReadAll(const Corpus& corpus, bool bvhOnly, std::vector<Motio
 void BenchCommand::PrintRow(std::ostream& out, const std::string& name, double seconds,
   double bytes, long frames, const std::string& ratio)
 {
-  out << "| " << name << " | " << Format("%.3f", seconds) << " | "
-      << (bytes > 0 ? Format("%.1f", bytes / 1e6 / seconds) : std::string("-")) << " | "
-      << Format("%.0f", frames / seconds) << " | " << ratio << " |\n";
+  out << "| " << name << " | " << FormatNumber("%.3f", seconds) << " | "
+      << (bytes > 0 ? FormatNumber("%.1f", bytes / 1e6 / seconds) : std::string("-")) << " | "
+      << FormatNumber("%.0f", frames / seconds) << " | " << ratio << " |\n";
 }
 
 int BenchCommand::RunFeatures(const Corpus& corpus, std::ostream& out, std::ostream&)
@@ -248,7 +243,7 @@ int BenchCommand::RunFeatures(const Corpus& corpus, std::ostream& out, std::ostr
       std::string("features + segmentation, set ") + set + " (" +
         std::to_string(selection.Features.size()) + " features, " + std::to_string(segments) +
         " segments)",
-      seconds, 0, frames, Format("%.2f", seconds / readSeconds) + "x read + FK time");
+      seconds, 0, frames, FormatNumber("%.2f", seconds / readSeconds) + "x read + FK time");
   }
   return 0;
 }
@@ -274,16 +269,11 @@ int BenchCommand::RunRead(const Corpus& corpus, std::ostream& out, std::ostream&
     BestSeconds(this->Repeat, [&] { bvhFrames = ReadAll(corpus, true, nullptr); });
 
   out << "| measure | seconds | MB/s | frames/s | ratio |\n|---|---|---|---|---|\n";
-  const auto row =
-    [&](const std::string& name, double seconds, double mb, long count, const std::string& ratio)
-  {
-    out << "| " << name << " | " << Format("%.3f", seconds) << " | "
-        << Format("%.1f", mb / 1e6 / seconds) << " | " << Format("%.0f", count / seconds) << " | "
-        << ratio << " |\n";
-  };
+  const auto row = [&](const std::string& name, double seconds, double mb, long count,
+                     const std::string& ratio) { PrintRow(out, name, seconds, mb, count, ratio); };
   row("(a) from_chars tokenize, all files", tokenizeSeconds, bytes, frames, "1.00 (baseline a)");
   row("read + FK, all files", readSeconds, bytes, frames,
-    Format("%.2f", readSeconds / tokenizeSeconds) + "x (a)'s time");
+    FormatNumber("%.2f", readSeconds / tokenizeSeconds) + "x (a)'s time");
   row("read + FK, BVH files", bvhReadSeconds, bvhBytes, bvhFrames, "1.00 (baseline for b)");
 
   if (this->Assimp != "none" && !bvhFiles.empty())
@@ -313,9 +303,9 @@ int BenchCommand::RunRead(const Corpus& corpus, std::ostream& out, std::ostream&
           }
         });
       row("(b) assimp info, BVH files", assimpSeconds, bvhBytes, bvhFrames,
-        Format("%.1f", assimpSeconds / bvhReadSeconds) + "x our time");
+        FormatNumber("%.1f", assimpSeconds / bvhReadSeconds) + "x our time");
       row("(b) minus process start-up", assimpSeconds - startupSeconds, bvhBytes, bvhFrames,
-        Format("%.1f", (assimpSeconds - startupSeconds) / bvhReadSeconds) + "x our time");
+        FormatNumber("%.1f", (assimpSeconds - startupSeconds) / bvhReadSeconds) + "x our time");
     }
   }
   err << "checksum " << checksum << '\n';

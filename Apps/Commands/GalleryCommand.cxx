@@ -10,7 +10,8 @@
 #include "vtkNew.h"
 #include "vtkTable.h"
 
-#include "Index/IndexFile.h"
+#include "Core/Diagnostics.h"
+#include "Index/MotionDatabase.h"
 
 #include <ostream>
 
@@ -67,15 +68,13 @@ void GalleryCommand::Validate(const po::variables_map&)
 
 int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
 {
-  // The index is checked by the core first, for its one-line error.
   Diagnostics diagnostics;
-  MotionDatabase database;
-  if (!LoadDatabase(this->IndexPath, database, diagnostics))
+  vtkNew<vtkMocapIndex> index;
+  if (!index->Load(this->IndexPath.c_str(), diagnostics))
   {
     throw CommandError(diagnostics.FirstError(), QueryErrorExit);
   }
-  vtkNew<vtkMocapIndex> index;
-  index->Load(this->IndexPath.c_str());
+  const MotionDatabase& database = *index->GetDatabase();
   std::string path;
   int first = 0, last = -1;
   this->Query.SplitExample(path, first, last);

@@ -55,13 +55,6 @@ MotionSummary Summarize(const Motion& motion)
   return summary;
 }
 
-std::string Fixed(double value, int digits = 3)
-{
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
-  return buffer;
-}
-
 std::string Join(const std::vector<std::string>& items)
 {
   std::string text;
@@ -88,11 +81,12 @@ void PrintText(const MotionSummary& s, std::ostream& out)
     out << "; unmapped: " << Join(s.UnmappedRoles);
   }
   out << '\n';
-  out << "  frames    " << s.Frames << " at " << Fixed(s.FrameRate, 2) << " Hz, "
-      << Fixed(s.Duration) << " s\n";
-  out << "  bounds    x [" << Fixed(s.Bounds[0]) << ", " << Fixed(s.Bounds[1]) << "]  y ["
-      << Fixed(s.Bounds[2]) << ", " << Fixed(s.Bounds[3]) << "]  z [" << Fixed(s.Bounds[4]) << ", "
-      << Fixed(s.Bounds[5]) << "]\n";
+  out << "  frames    " << s.Frames << " at " << FormatNumber("%.2f", s.FrameRate) << " Hz, "
+      << FormatNumber("%.3f", s.Duration) << " s\n";
+  out << "  bounds    x [" << FormatNumber("%.3f", s.Bounds[0]) << ", "
+      << FormatNumber("%.3f", s.Bounds[1]) << "]  y [" << FormatNumber("%.3f", s.Bounds[2]) << ", "
+      << FormatNumber("%.3f", s.Bounds[3]) << "]  z [" << FormatNumber("%.3f", s.Bounds[4]) << ", "
+      << FormatNumber("%.3f", s.Bounds[5]) << "]\n";
 }
 
 std::string JsonStrings(const std::vector<std::string>& items)
@@ -222,8 +216,8 @@ int InfoCommand::Execute(std::ostream& out, std::ostream& err)
   {
     out << "\n]\n";
   }
-  err << read << " motions read (" << totalFrames << " frames, " << Fixed(totalSeconds / 60.0, 1)
-      << " min)";
+  err << read << " motions read (" << totalFrames << " frames, "
+      << FormatNumber("%.1f", totalSeconds / 60.0) << " min)";
   if (skipped)
   {
     err << ", " << skipped << " skipped";

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands/QueryBenchmark.h"
 
+#include "Common/Json.h"
+
 #include "Common/Command.h"
 #include "Core/Motion.h"
 #include "Index/IndexBuilder.h"
@@ -26,13 +28,6 @@ using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point since)
 {
   return std::chrono::duration<double>(Clock::now() - since).count();
-}
-
-std::string Format(const char* format, double value)
-{
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), format, value);
-  return buffer;
 }
 
 // One group's segmentation of every document, read back from an index.
@@ -241,13 +236,13 @@ void RunQueryBenchmark(const std::vector<LoadOptions>& loads, const QueryBenchma
   out << "### Index build (" << db.Documents.size() << " documents, " << frames << " frames, "
       << segments << " segments in A.lower/A.upper/A.mix)\n\n"
       << "| measure | value |\n|---|---|\n"
-      << "| plain reading (read + FK, 1 thread) | " << Format("%.2f s", readSeconds) << " |\n"
+      << "| plain reading (read + FK, 1 thread) | " << FormatNumber("%.2f s", readSeconds) << " |\n"
       << "| index build from the same files (read + FK + 31 features + segmentation + lists, 1 "
          "thread) | "
-      << Format("%.2f s", buildSeconds) << " = " << Format("%.2fx", buildSeconds / readSeconds)
-      << " plain reading |\n"
+      << FormatNumber("%.2f s", buildSeconds) << " = "
+      << FormatNumber("%.2fx", buildSeconds / readSeconds) << " plain reading |\n"
       << "| memory per segment (codes, start frames, lists) | "
-      << Format("%.1f bytes", static_cast<double>(bytes) / segments) << " |\n\n";
+      << FormatNumber("%.1f bytes", static_cast<double>(bytes) / segments) << " |\n\n";
 
   const std::size_t upper = 1; // A.upper, as the seed's Table 1
   const int copies = static_cast<int>((options.TargetFrames + frames - 1) / frames);
@@ -317,10 +312,10 @@ void RunQueryBenchmark(const std::vector<LoadOptions>& loads, const QueryBenchma
           out << "| " << (adaptive ? "adaptive fuzzy, 64 codes per set" : "exact") << ", "
               << positions << " segments vs "
               << (adaptive ? "(b) seed R/T lists" : "(a) linear scan") << " | " << names[b] << " | "
-              << bucket.Queries << " | " << Format("%.1f", bucket.Hits / bucket.Queries) << " | "
-              << Format("%.3f", 1000 * bucket.Ours / bucket.Queries) << " | "
-              << Format("%.3f", 1000 * bucket.Baseline / bucket.Queries) << " | "
-              << Format("%.1fx", bucket.Baseline / std::max(bucket.Ours, 1e-12)) << " |\n";
+              << bucket.Queries << " | " << FormatNumber("%.1f", bucket.Hits / bucket.Queries)
+              << " | " << FormatNumber("%.3f", 1000 * bucket.Ours / bucket.Queries) << " | "
+              << FormatNumber("%.3f", 1000 * bucket.Baseline / bucket.Queries) << " | "
+              << FormatNumber("%.1fx", bucket.Baseline / std::max(bucket.Ours, 1e-12)) << " |\n";
         }
       }
     }
@@ -329,10 +324,11 @@ void RunQueryBenchmark(const std::vector<LoadOptions>& loads, const QueryBenchma
     const double meanAdaptive = adaptiveCount ? adaptiveMs / adaptiveCount : 0;
     out << "\n(c) subsequence DTW on joint positions (24 roles x 3, root-relative) of a 120-frame "
            "query: "
-        << Format("%.2f ns", dtwPerCell * 1e9) << " per cell measured over 20,000 frames, "
-        << Format("%.0f ms", dtwMs) << " extrapolated to " << scaled.Frames
-        << " frames = " << Format("%.0fx", dtwMs / std::max(meanAdaptive, 1e-9))
-        << " the mean adaptive fuzzy index query (" << Format("%.3f ms", meanAdaptive) << ").\n\n";
+        << FormatNumber("%.2f ns", dtwPerCell * 1e9) << " per cell measured over 20,000 frames, "
+        << FormatNumber("%.0f ms", dtwMs) << " extrapolated to " << scaled.Frames
+        << " frames = " << FormatNumber("%.0fx", dtwMs / std::max(meanAdaptive, 1e-9))
+        << " the mean adaptive fuzzy index query (" << FormatNumber("%.3f ms", meanAdaptive)
+        << ").\n\n";
   }
 }
 

@@ -20,12 +20,6 @@ namespace
   throw CommandError(message, QueryErrorExit);
 }
 
-std::string Number(const char* format, double value)
-{
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), format, value);
-  return buffer;
-}
 }
 
 std::string QueryCommand::Summary() const
@@ -145,9 +139,9 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
     {
       const FrameHit& hit = result.Hits[r];
       out << r + 1 << ',' << database.Documents[hit.Document].Path << ',' << hit.StartFrame << ','
-          << hit.EndFrame << ',' << Number("%.4f", time(hit, hit.StartFrame)) << ','
-          << Number("%.4f", time(hit, hit.EndFrame)) << ',' << hit.Segments << ',' << hit.Mismatches
-          << ',' << Number("%.4f", hit.Score) << '\n';
+          << hit.EndFrame << ',' << FormatNumber("%.4f", time(hit, hit.StartFrame)) << ','
+          << FormatNumber("%.4f", time(hit, hit.EndFrame)) << ',' << hit.Segments << ','
+          << hit.Mismatches << ',' << FormatNumber("%.4f", hit.Score) << '\n';
     }
     return 0;
   }
@@ -159,7 +153,7 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
   }
   out << "\n"
       << result.Statistics.Candidates << " candidate hits, " << result.Hits.size() << " shown, "
-      << Number("%.2f", result.Statistics.Milliseconds) << " ms\n";
+      << FormatNumber("%.2f", result.Statistics.Milliseconds) << " ms\n";
   out << "rank  score   frames        seconds          segs  mm  document\n";
   for (std::size_t r = 0; r < result.Hits.size(); ++r)
   {

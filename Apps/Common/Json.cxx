@@ -65,15 +65,16 @@ std::string JsonString(std::string_view text)
   return out + "\"";
 }
 
+std::string FormatNumber(const char* format, double value)
+{
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), format, value);
+  return buffer;
+}
+
 std::string JsonNumber(double value)
 {
-  if (!std::isfinite(value))
-  {
-    return "null";
-  }
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.10g", value);
-  return buffer;
+  return std::isfinite(value) ? FormatNumber("%.10g", value) : "null";
 }
 
 }

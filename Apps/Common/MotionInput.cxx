@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Common/MotionInput.h"
 
-#include "Core/FileText.h"
-
 #ifndef MOCAP_DEFAULT_DATA_DIR
 #define MOCAP_DEFAULT_DATA_DIR ""
 #endif
@@ -37,12 +35,7 @@ bool MotionInput::MakeLoadOptions(
   options.FrameRate = this->FrameRate;
   options.RoleMapPath = this->RoleMapPath;
   options.SkeletonPath = this->SkeletonPath;
-  if (LowerExtension(path) == ".amc" && options.SkeletonPath.empty())
-  {
-    options.SkeletonPath = FindSkeletonFile(path, diagnostics);
-    return !options.SkeletonPath.empty();
-  }
-  return true;
+  return ResolveSkeletonPath(options, diagnostics);
 }
 
 } // namespace apps

@@ -2,7 +2,6 @@
 #include "Common/QueryArguments.h"
 
 #include <charconv>
-#include <sstream>
 
 namespace mocap
 {
@@ -64,16 +63,10 @@ QueryOptions QueryArguments::ToQueryOptions() const
   options.Features = this->Features;
   options.Mismatches = this->Mismatches;
   options.Top = this->Top;
-  std::stringstream positions(this->FixedPositions);
-  std::string item;
-  while (std::getline(positions, item, ','))
+  Diagnostics diagnostics;
+  if (!ParseFixedPositions(this->FixedPositions, options.FixedPositions, diagnostics))
   {
-    int position = 0;
-    if (!ParseInt(item, position))
-    {
-      Fail("--fixed-positions: expected integers such as 0,-1, found '" + item + "'");
-    }
-    options.FixedPositions.push_back(position);
+    Fail("--fixed-positions: " + diagnostics.Entries().front().Message);
   }
   return options;
 }

@@ -43,13 +43,6 @@ struct BodyMeasures
   /// LengthUnit / 2.54 file units for ASF skeletons (Acclaim lengths are inches times the
   /// `:units length` multiplier) and one file unit otherwise (BVH taken as centimetres).
   static BodyMeasures FromFirstFrame(const Motion& motion);
-  /// Every measure 1: thresholds already multiplied out.
-  static BodyMeasures Unit()
-  {
-    BodyMeasures unit;
-    unit.Values.fill(1.0);
-    return unit;
-  }
 };
 
 } // namespace mocap

@@ -87,9 +87,15 @@ struct Threshold
   double Factor;
   Measure Of = Measure::None;
 
+  /// The limit in file units (Factor times the measure).
+  double Limit(const BodyMeasures& measures) const { return this->Factor * measures[this->Of]; }
   bool Holds(double scalar, const BodyMeasures& measures) const
   {
-    const double limit = this->Factor * measures[this->Of];
+    return this->HoldsAt(scalar, this->Limit(measures));
+  }
+  /// The comparison against a limit already resolved with Limit.
+  bool HoldsAt(double scalar, double limit) const
+  {
     switch (this->Op)
     {
       case Compare::Greater:

@@ -325,15 +325,15 @@ bool ComputeFeatures(const Motion& motion, const FeatureSelection& selection, Fe
     const Rule& rule = feature.RuleFor(selection.Variant);
     const std::vector<double> s = ScalarOf(motion, feature, rule);
     // Thresholds resolved once, then the hysteresis machine of features.md §2.2 in one pass.
-    const Threshold on = { rule.On.Op, rule.On.Factor * measures[rule.On.Of], Measure::None };
-    const Threshold off = { rule.Off.Op, rule.Off.Factor * measures[rule.Off.Of], Measure::None };
-    const BodyMeasures unit = BodyMeasures::Unit();
+    const double onLimit = rule.On.Limit(measures);
+    const double offLimit = rule.Off.Limit(measures);
     const std::uint64_t bit = std::uint64_t(1) << i;
     std::uint8_t state = 0;
     for (int t = 0; t < frames; ++t)
     {
-      const bool strict = on.Holds(s[t], unit);
-      state = HysteresisStep(state, strict, rule.Hysteresis ? !off.Holds(s[t], unit) : strict);
+      const bool strict = rule.On.HoldsAt(s[t], onLimit);
+      state =
+        HysteresisStep(state, strict, rule.Hysteresis ? !rule.Off.HoldsAt(s[t], offLimit) : strict);
       matrix.Bits[static_cast<std::size_t>(t) * count + i] = state;
       matrix.Codes[t] |= state ? bit : 0;
     }

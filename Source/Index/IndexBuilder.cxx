@@ -49,20 +49,16 @@ bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
     job.Load.FrameRate = options.FrameRate;
     job.Load.RoleMapPath = options.RoleMapPath;
     job.Load.SkeletonPath = options.SkeletonPath;
-    if (LowerExtension(file.Path) == ".amc" && job.Load.SkeletonPath.empty())
+    Diagnostics search;
+    if (!ResolveSkeletonPath(job.Load, search))
     {
-      Diagnostics search;
-      job.Load.SkeletonPath = FindSkeletonFile(file.Path, search);
-      if (job.Load.SkeletonPath.empty())
+      if (file.FoundInFolder)
       {
-        if (file.FoundInFolder)
-        {
-          report.Skipped.push_back(file.Path);
-          continue;
-        }
-        diagnostics.Error(search.Entries().front().Path, 0, search.Entries().front().Message);
-        return false;
+        report.Skipped.push_back(file.Path);
+        continue;
       }
+      diagnostics.Error(search.Entries().front().Path, 0, search.Entries().front().Message);
+      return false;
     }
     jobs.push_back(std::move(job));
   }

@@ -128,16 +128,23 @@ private:
   Diagnostics& Sink;
 };
 
-bool ParsePayload(Reader& in, MotionDatabase& database, Diagnostics& diagnostics)
+bool ParsePayload(Reader& in, MotionDatabase& database)
 {
   std::uint8_t variant = 0;
   std::string fingerprint;
   std::uint32_t groupCount = 0;
-  if (!in.Get(variant, "the quirk variant") || variant > 1 ||
-    !in.GetString(fingerprint, "the feature definitions") || !in.Get(groupCount, "the group count"))
+  if (!in.Get(variant, "the quirk variant"))
   {
-    return diagnostics.HasErrors() ? false
-                                   : in.Fail("quirk variant 0 or 1", std::to_string(variant));
+    return false;
+  }
+  if (variant > 1)
+  {
+    return in.Fail("quirk variant 0 or 1", std::to_string(variant));
+  }
+  if (!in.GetString(fingerprint, "the feature definitions") ||
+    !in.Get(groupCount, "the group count"))
+  {
+    return false;
   }
   std::vector<std::string> specs;
   for (std::uint32_t g = 0; g < groupCount; ++g)
@@ -304,7 +311,7 @@ bool ParseDatabase(
     return false;
   }
   Reader in(payload, headerSize, path, diagnostics);
-  return ParsePayload(in, database, diagnostics);
+  return ParsePayload(in, database);
 }
 
 bool SaveDatabase(const MotionDatabase& database, const std::string& path, Diagnostics& diagnostics)

@@ -161,7 +161,7 @@ std::pair<int, int> MotionDatabase::FrameSpan(
   std::size_t group, std::uint32_t first, std::uint32_t last) const
 {
   const FeatureGroupIndex& g = this->Groups[group];
-  const std::uint32_t document = DocumentOf(g.Starts, first);
+  const std::uint32_t document = g.Index.Document(first);
   const int start = static_cast<int>(g.Index.StartFrame(first));
   const int end = last + 1 < g.Starts[document + 1]
     ? static_cast<int>(g.Index.StartFrame(last + 1)) - 1

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <bitset>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -61,6 +62,28 @@ std::string_view QueryModeName(QueryMode mode)
       return "adaptive";
   }
   return "?";
+}
+
+bool ParseFixedPositions(
+  std::string_view text, std::vector<int>& positions, Diagnostics& diagnostics)
+{
+  positions.clear();
+  while (!text.empty())
+  {
+    const std::size_t comma = text.find(',');
+    const std::string_view item = text.substr(0, comma);
+    int position = 0;
+    const auto parsed = std::from_chars(item.data(), item.data() + item.size(), position);
+    if (item.empty() || parsed.ec != std::errc() || parsed.ptr != item.data() + item.size())
+    {
+      diagnostics.Error("query", 0,
+        "expected fixed positions as integers such as 0,-1, found '" + std::string(item) + "'");
+      return false;
+    }
+    positions.push_back(position);
+    text = comma == std::string_view::npos ? std::string_view() : text.substr(comma + 1);
+  }
+  return true;
 }
 
 double HammingDtw(

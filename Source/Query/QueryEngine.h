@@ -78,6 +78,10 @@ double HammingDtw(
 
 std::string_view QueryModeName(QueryMode mode);
 
+/// Parses "0,-1"-style positions for QueryOptions::FixedPositions; reports the bad item.
+bool ParseFixedPositions(
+  std::string_view text, std::vector<int>& positions, Diagnostics& diagnostics);
+
 } // namespace mocap
 
 #endif

@@ -20,6 +20,16 @@ bool IsMotionFile(const std::string& path)
   return extension == ".bvh" || extension == ".amc";
 }
 
+bool ResolveSkeletonPath(LoadOptions& options, Diagnostics& diagnostics)
+{
+  if (LowerExtension(options.Path) != ".amc" || !options.SkeletonPath.empty())
+  {
+    return true;
+  }
+  options.SkeletonPath = FindSkeletonFile(options.Path, diagnostics);
+  return !options.SkeletonPath.empty();
+}
+
 bool LoadMotion(const LoadOptions& options, Motion& motion, Diagnostics& diagnostics)
 {
   const std::string extension = LowerExtension(options.Path);
@@ -30,11 +40,10 @@ bool LoadMotion(const LoadOptions& options, Motion& motion, Diagnostics& diagnos
   }
   else if (extension == ".amc")
   {
-    const std::string skeletonPath = options.SkeletonPath.empty()
-      ? FindSkeletonFile(options.Path, diagnostics)
-      : options.SkeletonPath;
+    LoadOptions resolved = options;
     motion = Motion();
-    ok = !skeletonPath.empty() && ReadAsfFile(skeletonPath, motion.Skel, diagnostics) &&
+    ok = ResolveSkeletonPath(resolved, diagnostics) &&
+      ReadAsfFile(resolved.SkeletonPath, motion.Skel, diagnostics) &&
       ReadAmcFile(options.Path, motion, diagnostics, options.FrameRate);
   }
   else

@@ -31,6 +31,10 @@ struct LoadOptions
 /// True for the extensions LoadMotion reads: .bvh, .amc.
 bool IsMotionFile(const std::string& path);
 
+/// Fills options.SkeletonPath for an AMC that has none with FindSkeletonFile; false (with that
+/// error) when none is found. Other files and given skeletons are left as they are.
+bool ResolveSkeletonPath(LoadOptions& options, Diagnostics& diagnostics);
+
 /// Reads any supported motion. Returns false after reporting one error.
 bool LoadMotion(const LoadOptions& options, Motion& motion, Diagnostics& diagnostics);
 
