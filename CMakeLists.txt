@@ -20,7 +20,36 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 
 include(CTest)
 
+# MOCAP_CORE_ONLY builds the VTK-independent core and its GoogleTest suite alone: the sanitizer
+# build (.ci/sanitize) and the fuzz targets (MOCAP_FUZZ, Testing/Fuzz) need nothing else.
+option(MOCAP_CORE_ONLY "Build only Source/ and its unit tests (no VTK, no command line)" OFF)
+option(MOCAP_FUZZ "Build the libFuzzer targets of Testing/Fuzz (needs clang)" OFF)
+set(MOCAP_SANITIZE "" CACHE STRING
+  "Sanitizers for every target, as for -fsanitize= (e.g. address,undefined); empty: none")
+if (MOCAP_SANITIZE)
+  add_compile_options(-fsanitize=${MOCAP_SANITIZE} -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${MOCAP_SANITIZE})
+endif ()
+
+# Real recordings used by tests and benchmarks, read in place (never copied into the tree).
+set(MOCAP_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
+  "Folder of the shared real motion data (see its README)")
+get_filename_component(MOCAP_DATA_DIR "${MOCAP_DATA_DIR}" ABSOLUTE)
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+if (MOCAP_CORE_ONLY OR MOCAP_FUZZ)
+  add_subdirectory(Source)
+  if (BUILD_TESTING AND NOT MOCAP_FUZZ)
+    find_package(GTest REQUIRED)
+    add_subdirectory(Testing/Core)
+  endif ()
+  if (MOCAP_FUZZ)
+    add_subdirectory(Testing/Fuzz)
+  endif ()
+  return()
+endif ()
+
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(GTest REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS
@@ -46,10 +75,6 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   WrappingPythonCore
   Python)
 
-# Real recordings used by tests and benchmarks, read in place (never copied into the tree).
-set(MOCAP_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
-  "Folder of the shared real motion data (see its README)")
-get_filename_component(MOCAP_DATA_DIR "${MOCAP_DATA_DIR}" ABSOLUTE)
 # Python that carries Debian's VTK bindings (python3-vtk9).
 set(MOCAP_PYTHON_EXECUTABLE "/usr/bin/python3" CACHE FILEPATH "Python with VTK 9.1 bindings")
 set(MOCAP_PYTHON_DESTINATION "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")

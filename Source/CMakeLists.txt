@@ -3,6 +3,7 @@ add_library(MocapCore
   Core/Diagnostics.cxx
   Core/FileText.cxx
   Core/ForwardKinematics.cxx
+  Core/InputLimits.cxx
   Core/Motion.cxx
   Core/Roles.cxx
   Core/Skeleton.cxx

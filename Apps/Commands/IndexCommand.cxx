@@ -98,9 +98,7 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
     throw CommandError("no path given and no default corpus found (install assimp-testmodels "
                        "or pass motion files or folders)");
   }
-  options.SkeletonPath = this->Input.SkeletonPath;
-  options.FrameRate = this->Input.FrameRate;
-  options.RoleMapPath = this->Input.RoleMapPath;
+  options.Load = this->Input.BaseLoadOptions();
   options.Threads = this->Threads;
   if (!this->Quiet)
   {

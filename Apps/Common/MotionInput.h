@@ -2,7 +2,7 @@
 /**
  * @file MotionInput.h
  * @brief The options every command that reads motions shares: --skeleton, --frame-rate,
- * --role-map, declared once.
+ * --role-map and the input limits (--max-*), declared once.
  */
 #ifndef mocap_apps_MotionInput_h
 #define mocap_apps_MotionInput_h
@@ -25,8 +25,12 @@ struct MotionInput
   std::string SkeletonPath;
   double FrameRate = 0.0;
   std::string RoleMapPath;
+  InputLimits Limits;
+  std::uint64_t MaximumFileMiB = InputLimits().MaximumFileBytes >> 20;
 
   void AddOptions(po::options_description& options);
+  /// Load options of these settings, without a path.
+  LoadOptions BaseLoadOptions() const;
   /// Load options for one file. For an AMC without --skeleton the ASF is searched here, so the
   /// caller can tell "no skeleton" apart from a malformed file: returns false (with the error in
   /// `diagnostics`) when no skeleton was found.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Core/Diagnostics.h"
 
+#include <charconv>
+
 namespace mocap
 {
 
@@ -64,6 +66,13 @@ void Diagnostics::Clear()
 {
   this->Items.clear();
   this->ErrorCount = 0;
+}
+
+std::string QuoteNumber(double value)
+{
+  char text[32];
+  const auto result = std::to_chars(text, text + sizeof(text), value);
+  return "'" + std::string(text, result.ptr) + "'";
 }
 
 std::string Quote(std::string_view token, bool atEndOfFile)

@@ -60,6 +60,8 @@ private:
 
 /// A token quoted for a message: 'abc', or "end of line" / "end of file" when empty.
 std::string Quote(std::string_view token, bool atEndOfFile = false);
+/// A number quoted for a message in its shortest exact form: '-10', '0.0083'.
+std::string QuoteNumber(double value);
 
 } // namespace mocap
 

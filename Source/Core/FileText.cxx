@@ -2,6 +2,7 @@
 #include "Core/FileText.h"
 
 #include "Core/Diagnostics.h"
+#include "Core/InputLimits.h"
 #include "Core/TextCursor.h"
 
 #include <cerrno>
@@ -13,7 +14,8 @@
 namespace mocap
 {
 
-bool ReadFileText(const std::string& path, std::string& text, Diagnostics& diagnostics)
+bool ReadFileText(const std::string& path, std::string& text, Diagnostics& diagnostics,
+  std::uint64_t maximumBytes, const char* limitOption)
 {
   std::error_code code;
   if (std::filesystem::is_directory(path, code))
@@ -30,6 +32,17 @@ bool ReadFileText(const std::string& path, std::string& text, Diagnostics& diagn
   // One allocation of the file's size, then one read; loop for files that grow or lie about it.
   std::error_code sizeError;
   const auto size = std::filesystem::file_size(path, sizeError);
+  const auto tooLarge = [&](std::uint64_t bytes)
+  {
+    diagnostics.Expected(path, 0,
+      InputLimits::Describe(static_cast<std::int64_t>(maximumBytes), "bytes", limitOption),
+      "a file of " + std::to_string(bytes) + " bytes");
+    return false;
+  };
+  if (!sizeError && size > maximumBytes)
+  {
+    return tooLarge(size);
+  }
   text.assign(sizeError ? 0 : static_cast<std::size_t>(size), '\0');
   std::size_t filled = text.empty() ? 0 : std::fread(text.data(), 1, text.size(), file.get());
   text.resize(filled);
@@ -37,6 +50,10 @@ bool ReadFileText(const std::string& path, std::string& text, Diagnostics& diagn
   std::size_t count = 0;
   while ((count = std::fread(buffer, 1, sizeof(buffer), file.get())) > 0)
   {
+    if (text.size() + count > maximumBytes)
+    {
+      return tooLarge(text.size() + count);
+    }
     text.append(buffer, count);
   }
   if (std::ferror(file.get()))

@@ -2,6 +2,7 @@
 #include "Core/TextCursor.h"
 
 #include <cctype>
+#include <cmath>
 #include <charconv>
 #include <cstdint>
 
@@ -179,7 +180,17 @@ bool TextCursor::ParseNumber(std::string_view word, double& value)
     return true;
   }
   const auto result = std::from_chars(first, last, value);
-  return result.ec == std::errc() && result.ptr == last;
+  return result.ec == std::errc() && result.ptr == last && std::abs(value) < MaximumMagnitude;
+}
+
+std::string TextCursor::QuoteNonNumber(std::string_view word, bool atEndOfFile)
+{
+  double value = 0;
+  const auto result = std::from_chars(word.data(), word.data() + word.size(), value);
+  const bool outOfRange = !word.empty() && result.ptr == word.data() + word.size() &&
+    (result.ec == std::errc::result_out_of_range || !(std::abs(value) < MaximumMagnitude));
+  return Quote(word, atEndOfFile) +
+    (outOfRange ? " (numbers must be finite and below 1e15 in magnitude)" : "");
 }
 
 bool TextCursor::Number(double& value, std::string_view what)
@@ -189,7 +200,7 @@ bool TextCursor::Number(double& value, std::string_view what)
   {
     return true;
   }
-  this->Fail(what, Quote(word, this->AtEnd()));
+  this->Fail(what, TextCursor::QuoteNonNumber(word, this->AtEnd()));
   return false;
 }
 

@@ -62,8 +62,14 @@ public:
   void FailAtWord(std::string_view what);
   Diagnostics& Report() { return this->Sink; }
 
-  /// Parses a whole word as a number; false if it is not one.
+  /// Parses a whole word as a finite number of magnitude below MaximumMagnitude; false if it is
+  /// not one (so "nan", "inf" and "1e999" are refused like any other non-number).
   static bool ParseNumber(std::string_view word, double& value);
+  /// Numbers at or beyond this magnitude are refused: no real coordinate, angle or time comes
+  /// near it, and forward kinematics of larger values overflows to infinity.
+  static constexpr double MaximumMagnitude = 1e15;
+  /// How a word ParseNumber refused is quoted in "found ...": a number out of range says so.
+  static std::string QuoteNonNumber(std::string_view word, bool atEndOfFile);
 
   /// Fast path for frame rows: reads the next word of the line as a number. On failure (line end,
   /// or a word that is not a number) the cursor stays at that word and false is returned, so the

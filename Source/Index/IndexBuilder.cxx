@@ -45,10 +45,8 @@ bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
     }
     Job job;
     job.FoundInFolder = file.FoundInFolder;
+    job.Load = options.Load;
     job.Load.Path = file.Path;
-    job.Load.FrameRate = options.FrameRate;
-    job.Load.RoleMapPath = options.RoleMapPath;
-    job.Load.SkeletonPath = options.SkeletonPath;
     Diagnostics search;
     if (!ResolveSkeletonPath(job.Load, search))
     {

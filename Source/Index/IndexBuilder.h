@@ -9,6 +9,7 @@
 
 #include "Core/Diagnostics.h"
 #include "Index/MotionDatabase.h"
+#include "Readers/MotionLoader.h"
 
 #include <functional>
 #include <string>
@@ -20,9 +21,9 @@ namespace mocap
 struct IndexBuildOptions
 {
   std::vector<std::string> Paths;
-  std::string SkeletonPath; ///< ASF for AMC files; empty: found beside each AMC
-  double FrameRate = 0.0;
-  std::string RoleMapPath;
+  /// How each file is read: every field but Path (an empty SkeletonPath finds the ASF beside
+  /// each AMC).
+  LoadOptions Load;
   int Threads = 0; ///< 0: one per hardware thread
   /// Called from the calling thread as files complete: (files done, files in all).
   std::function<void(std::size_t, std::size_t)> Progress;

@@ -3,19 +3,20 @@
 
 #include "Core/FileText.h"
 
+#include <atomic>
 #include <cerrno>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <unistd.h>
 
 namespace mocap
 {
-namespace
-{
-constexpr char Magic[8] = { 'M', 'O', 'C', 'A', 'P', 'I', 'D', 'X' };
 
-std::uint64_t Fnv1a(std::string_view bytes)
+std::uint64_t IndexChecksum(std::string_view bytes)
 {
+  // FNV-1a: each step is a bijection of the state, so any single changed byte changes the sum.
   std::uint64_t hash = 14695981039346656037ull;
   for (char c : bytes)
   {
@@ -24,6 +25,11 @@ std::uint64_t Fnv1a(std::string_view bytes)
   }
   return hash;
 }
+
+namespace
+{
+constexpr char Magic[8] = { 'M', 'O', 'C', 'A', 'P', 'I', 'D', 'X' };
+
 
 class Writer
 {
@@ -182,6 +188,13 @@ bool ParsePayload(Reader& in, MotionDatabase& database)
     {
       return false;
     }
+    if (frames > static_cast<std::uint32_t>(INT32_MAX) || !std::isfinite(document.FrameRate) ||
+      !(document.FrameRate > 0))
+    {
+      return in.Fail("a frame count below 2^31 and a positive frame rate",
+        "document " + std::to_string(d) + " with " + std::to_string(frames) + " frames at " +
+          QuoteNumber(document.FrameRate) + " Hz");
+    }
     document.FrameCount = static_cast<int>(frames);
     database.Documents.push_back(std::move(document));
   }
@@ -210,10 +223,17 @@ bool ParsePayload(Reader& in, MotionDatabase& database)
       std::vector<Segment> documentSegments;
       for (std::uint32_t s = starts[d]; s < starts[d + 1]; ++s)
       {
+        // Segments are maximal runs: the first starts at frame 0, starts increase, and
+        // neighbours differ in code.
+        const bool first = s == starts[d];
         if (codes[s] >= limit ||
-          frames[s] >= static_cast<std::uint32_t>(database.Documents[d].FrameCount))
+          frames[s] >= static_cast<std::uint32_t>(database.Documents[d].FrameCount) ||
+          (first && frames[s] != 0) ||
+          (!first && (frames[s] <= frames[s - 1] || codes[s] == codes[s - 1])))
         {
-          return in.Fail("segment codes and frames within range", "segment " + std::to_string(s));
+          return in.Fail("segments of increasing start frames within the document and codes "
+                         "within range, neighbours differing",
+            "segment " + std::to_string(s));
         }
         documentSegments.push_back({ static_cast<int>(frames[s]), 0, codes[s] });
       }
@@ -261,7 +281,7 @@ std::string SerializeDatabase(const MotionDatabase& database)
   file.Put(std::uint32_t(0));
   file.Put(static_cast<std::uint64_t>(payload.Bytes.size()));
   file.Bytes += payload.Bytes;
-  file.Put(Fnv1a(payload.Bytes));
+  file.Put(IndexChecksum(file.Bytes));
   return file.Bytes;
 }
 
@@ -293,23 +313,29 @@ bool ParseDatabase(
   {
     return false;
   }
-  constexpr std::size_t headerSize = 24;
+  constexpr std::size_t headerSize = IndexHeaderBytes;
   if (bytes.size() < headerSize + 8 || payloadSize != bytes.size() - headerSize - 8)
   {
     return header.Fail(std::to_string(payloadSize) + " payload bytes and a checksum",
       std::to_string(bytes.size() - std::min<std::size_t>(bytes.size(), headerSize)) +
         " bytes (a truncated or padded file)");
   }
-  const std::string_view payload = bytes.substr(headerSize, payloadSize);
+  const std::size_t checksumAt = headerSize + payloadSize;
   std::uint64_t checksum = 0;
-  std::memcpy(&checksum, bytes.data() + headerSize + payloadSize, 8);
-  if (checksum != Fnv1a(payload))
+  std::memcpy(&checksum, bytes.data() + checksumAt, 8);
+  if (checksum != IndexChecksum(bytes.substr(0, checksumAt)))
   {
     diagnostics.Error(path, 0,
-      "byte " + std::to_string(headerSize + payloadSize) +
-        ": expected the checksum of the payload, found another (the file is damaged)");
+      "byte " + std::to_string(checksumAt) +
+        ": expected the checksum of the bytes before it, found another (the file is damaged)");
     return false;
   }
+  if (reserved != 0)
+  {
+    diagnostics.Error(path, 0, "byte 12: expected reserved bytes 0, found " + std::to_string(reserved));
+    return false;
+  }
+  const std::string_view payload = bytes.substr(headerSize, payloadSize);
   Reader in(payload, headerSize, path, diagnostics);
   return ParsePayload(in, database);
 }
@@ -317,13 +343,40 @@ bool ParseDatabase(
 bool SaveDatabase(const MotionDatabase& database, const std::string& path, Diagnostics& diagnostics)
 {
   const std::string bytes = SerializeDatabase(database);
-  const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
-  std::FILE* file = std::fopen(temporary.c_str(), "wb");
-  const bool written = file && std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
-  const bool closed = file && std::fclose(file) == 0;
-  if (!written || !closed || std::rename(temporary.c_str(), path.c_str()) != 0)
+  // Beside the target (rename is atomic only within one file system), unique per process and
+  // call so concurrent writers never share one.
+  static std::atomic<unsigned> calls{ 0 };
+  const std::string temporary =
+    path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(calls++);
+  int error = 0; // the first failure's errno
+  const auto succeeded = [&error](bool done)
   {
-    diagnostics.Error(path, 0, std::string("cannot write the index: ") + std::strerror(errno));
+    if (!done && error == 0)
+    {
+      error = errno != 0 ? errno : EIO;
+    }
+    return error == 0;
+  };
+  errno = 0;
+  std::FILE* file = std::fopen(temporary.c_str(), "wb");
+  if (succeeded(file != nullptr))
+  {
+    // On disk before the rename makes it visible: a crash then leaves the old index or the new
+    // one, never an empty file under the target's name.
+    if (succeeded(std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size()) &&
+      succeeded(std::fflush(file) == 0))
+    {
+      succeeded(::fsync(::fileno(file)) == 0);
+    }
+    succeeded(std::fclose(file) == 0);
+  }
+  if (error == 0)
+  {
+    succeeded(std::rename(temporary.c_str(), path.c_str()) == 0);
+  }
+  if (error != 0)
+  {
+    diagnostics.Error(path, 0, std::string("cannot write the index: ") + std::strerror(error));
     std::remove(temporary.c_str());
     return false;
   }

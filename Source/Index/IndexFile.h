@@ -4,10 +4,13 @@
  * @brief The persistent index file (`.mocapidx`): magic, format version, the exact feature
  * definitions used, documents, per group the segments (start frame, code), and a checksum.
  *
- * Layout, little-endian: "MOCAPIDX", u32 version, u32 reserved, u64 payload bytes, payload,
- * u64 FNV-1a checksum of the payload. Strings are u32 length + bytes. The inverted lists are
- * rebuilt from the segments at load, in one linear pass. Writing goes to a temporary name that
- * is renamed onto the target, so a failed write never leaves a partial index.
+ * Layout, little-endian: "MOCAPIDX", u32 version, u32 reserved (0), u64 payload bytes, payload,
+ * u64 FNV-1a checksum of every byte before it. Strings are u32 length + bytes. The inverted lists
+ * are rebuilt from the segments at load, in one linear pass. Loading checks the size, the
+ * checksum (FNV-1a detects every single-byte change), then every count and range of the payload.
+ * Writing goes to a temporary file beside the target, flushed to disk and renamed onto it, so a
+ * failed or interrupted write leaves the previous index, and readers that opened it keep reading
+ * it whole.
  */
 #ifndef mocap_IndexFile_h
 #define mocap_IndexFile_h
@@ -21,7 +24,13 @@
 namespace mocap
 {
 
-constexpr std::uint32_t IndexFileVersion = 1;
+/// 2: the checksum covers the header too, and reserved bytes must be 0.
+constexpr std::uint32_t IndexFileVersion = 2;
+/// Magic, version, reserved, payload size.
+constexpr std::size_t IndexHeaderBytes = 24;
+
+/// The checksum stored after `bytes`, every byte of the file before the checksum.
+std::uint64_t IndexChecksum(std::string_view bytes);
 
 /// The file's bytes for a database.
 std::string SerializeDatabase(const MotionDatabase& database);

@@ -22,7 +22,7 @@ bool IsFrameNumber(std::string_view word, long& number)
 }
 
 bool ParseAmcString(std::string_view text, std::string_view path, Motion& motion,
-  Diagnostics& diagnostics, double frameRate)
+  Diagnostics& diagnostics, double frameRate, const InputLimits& limits)
 {
   const Skeleton& skeleton = motion.Skel;
   const std::vector<int> starts = skeleton.ChannelStarts();
@@ -66,6 +66,11 @@ bool ParseAmcString(std::string_view text, std::string_view path, Motion& motion
     long frameNumber = 0;
     if (IsFrameNumber(word, frameNumber))
     {
+      if (frameNumber < 0 || frameNumber >= (long(1) << 62))
+      {
+        cursor.Fail("a frame number from 0 to 2^62", Quote(word));
+        return false;
+      }
       if (expectedFrame >= 0 && frameNumber != expectedFrame)
       {
         cursor.Fail("frame number " + std::to_string(expectedFrame), Quote(word));
@@ -74,6 +79,12 @@ bool ParseAmcString(std::string_view text, std::string_view path, Motion& motion
       if (!cursor.AtLineEnd())
       {
         cursor.FailAtWord("end of line after frame number " + std::string(word));
+        return false;
+      }
+      const std::string exceeded = limits.CheckFrames(motion.FrameCount + 1, skeleton.JointCount());
+      if (!exceeded.empty())
+      {
+        cursor.Fail(exceeded, "frame " + std::to_string(motion.FrameCount + 1));
         return false;
       }
       expectedFrame = frameNumber + 1;
@@ -118,7 +129,7 @@ bool ParseAmcString(std::string_view text, std::string_view path, Motion& motion
         {
           cursor.Fail(std::to_string(channels.size()) + " numbers for bone " + Quote(word) +
               (token.empty() ? " (" + std::to_string(c) + " given)" : ""),
-            Quote(token, cursor.AtEnd()));
+            TextCursor::QuoteNonNumber(token, cursor.AtEnd()));
           return false;
         }
       }
@@ -141,12 +152,12 @@ bool ParseAmcString(std::string_view text, std::string_view path, Motion& motion
   return true;
 }
 
-bool ReadAmcFile(
-  const std::string& path, Motion& motion, Diagnostics& diagnostics, double frameRate)
+bool ReadAmcFile(const std::string& path, Motion& motion, Diagnostics& diagnostics,
+  double frameRate, const InputLimits& limits)
 {
   std::string text;
-  return ReadFileText(path, text, diagnostics) &&
-    ParseAmcString(text, path, motion, diagnostics, frameRate);
+  return ReadFileText(path, text, diagnostics, limits.MaximumFileBytes, "--max-file-mib") &&
+    ParseAmcString(text, path, motion, diagnostics, frameRate, limits);
 }
 
 } // namespace mocap

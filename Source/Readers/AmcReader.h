@@ -11,6 +11,7 @@
 #define mocap_AmcReader_h
 
 #include "Core/Diagnostics.h"
+#include "Core/InputLimits.h"
 #include "Core/Motion.h"
 
 #include <string>
@@ -25,9 +26,9 @@ constexpr double DefaultAmcFrameRate = 120.0;
 /// Parses AMC text into motion.ChannelValues and computes positions. `motion.Skel` must hold the
 /// ASF skeleton; `frameRate` <= 0 means DefaultAmcFrameRate.
 bool ParseAmcString(std::string_view text, std::string_view path, Motion& motion,
-  Diagnostics& diagnostics, double frameRate = 0.0);
-bool ReadAmcFile(
-  const std::string& path, Motion& motion, Diagnostics& diagnostics, double frameRate = 0.0);
+  Diagnostics& diagnostics, double frameRate = 0.0, const InputLimits& limits = InputLimits());
+bool ReadAmcFile(const std::string& path, Motion& motion, Diagnostics& diagnostics,
+  double frameRate = 0.0, const InputLimits& limits = InputLimits());
 
 } // namespace mocap
 

@@ -5,6 +5,7 @@
 #include "Core/ForwardKinematics.h"
 #include "Core/TextCursor.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <map>
@@ -113,9 +114,15 @@ bool ParseLimits(TextCursor& cursor, std::size_t count, double angleScale,
       continue;
     }
     double value = 0;
-    if (!TextCursor::ParseNumber(word, value))
+    // Acclaim writes unbounded limits as "inf"; limits are the one place a file may.
+    const std::string lower = ToLower(word);
+    if (lower == "inf" || lower == "+inf" || lower == "-inf")
     {
-      cursor.Fail("a limit value", Quote(word));
+      value = lower[0] == '-' ? -HUGE_VAL : HUGE_VAL;
+    }
+    else if (!TextCursor::ParseNumber(word, value))
+    {
+      cursor.Fail("a limit value", TextCursor::QuoteNonNumber(word, cursor.AtEnd()));
       return false;
     }
     values.push_back(value);
@@ -132,9 +139,11 @@ bool ParseLimits(TextCursor& cursor, std::size_t count, double angleScale,
 class AsfParser
 {
 public:
-  AsfParser(std::string_view text, std::string_view path, Diagnostics& diagnostics)
+  AsfParser(std::string_view text, std::string_view path, Diagnostics& diagnostics,
+    const InputLimits& limits)
     : Cursor(text, path, diagnostics)
     , Path(path)
+    , Limits(limits)
   {
   }
 
@@ -158,6 +167,7 @@ private:
 
   TextCursor Cursor;
   std::string_view Path;
+  const InputLimits& Limits;
   double AngleScale = DegreesToRadians;
   bool SawUnits = false;
   bool SawRoot = false;
@@ -168,6 +178,7 @@ private:
   std::vector<AsfBone> Bones;
   std::map<std::string, std::vector<std::string>> Children;
   std::map<std::string, std::size_t> ChildLines;
+  std::map<std::string, std::size_t> ParentLines;
 };
 
 bool AsfParser::Parse(Skeleton& skeleton)
@@ -257,6 +268,11 @@ bool AsfParser::ParseUnits(Skeleton& skeleton)
       {
         return false;
       }
+      if (!(value > 0))
+      {
+        this->Cursor.Fail("a positive " + key + " unit multiplier", QuoteNumber(value));
+        return false;
+      }
       (key == "length" ? skeleton.LengthUnit : skeleton.MassUnit) = value;
     }
     else
@@ -327,6 +343,13 @@ bool AsfParser::ParseBoneData()
   this->Cursor.NextLine();
   while (!IsSectionStart(this->Cursor))
   {
+    // The root is a joint too.
+    if (static_cast<std::int64_t>(this->Bones.size()) + 1 >= this->Limits.MaximumJoints)
+    {
+      this->Cursor.FailAtWord(
+        InputLimits::Describe(this->Limits.MaximumJoints - 1, "bones", "--max-joints"));
+      return false;
+    }
     if (!this->Cursor.Keyword("begin") || !this->ParseBone())
     {
       return false;
@@ -376,6 +399,11 @@ bool AsfParser::ParseBone()
     else if (key == "length")
     {
       ok = this->Cursor.Number(bone.Length, "a bone length");
+      if (ok && bone.Length < 0)
+      {
+        this->Cursor.Fail("a bone length of 0 or more", QuoteNumber(bone.Length));
+        return false;
+      }
     }
     else if (key == "axis")
     {
@@ -396,6 +424,11 @@ bool AsfParser::ParseBone()
           this->Cursor.Fail("a bone dof rx, ry or rz (translation and length dofs are not "
                             "supported)",
             Quote(dof));
+          return false;
+        }
+        if (std::find(bone.Channels.begin(), bone.Channels.end(), *channel) != bone.Channels.end())
+        {
+          this->Cursor.Fail("each of rx, ry and rz at most once in 'dof'", Quote(dof) + " again");
           return false;
         }
         bone.Channels.push_back(*channel);
@@ -433,6 +466,13 @@ bool AsfParser::ParseBone()
       this->Path, bone.Line, "a 'name' in the bone begun here", "none");
     return false;
   }
+  if (bone.Length > 0 && bone.Direction.squaredNorm() == 0)
+  {
+    this->Cursor.Report().Expected(this->Path, bone.Line,
+      "a nonzero 'direction' for bone " + Quote(bone.Name) + ", whose length is not 0",
+      "direction 0 0 0");
+    return false;
+  }
   this->Bones.push_back(std::move(bone));
   return true;
 }
@@ -462,6 +502,7 @@ bool AsfParser::ParseHierarchy()
       this->Cursor.NextLine();
       return true;
     }
+    this->ParentLines.emplace(parent, line);
     std::vector<std::string>& children = this->Children[parent];
     while (!this->Cursor.AtLineEnd())
     {
@@ -482,6 +523,15 @@ bool AsfParser::Build(Skeleton& skeleton)
     {
       this->Cursor.Report().Expected(
         this->Path, this->Bones[i].Line, "a bone name not used before", Quote(this->Bones[i].Name));
+      return false;
+    }
+  }
+  for (const auto& [parent, line] : this->ParentLines)
+  {
+    if (parent != "root" && !boneIndex.count(parent))
+    {
+      this->Cursor.Report().Expected(
+        this->Path, line, "'root' or a bone defined in ':bonedata' as a parent", Quote(parent));
       return false;
     }
   }
@@ -567,19 +617,21 @@ bool AsfParser::Build(Skeleton& skeleton)
 }
 }
 
-bool ParseAsfString(
-  std::string_view text, std::string_view path, Skeleton& skeleton, Diagnostics& diagnostics)
+bool ParseAsfString(std::string_view text, std::string_view path, Skeleton& skeleton,
+  Diagnostics& diagnostics, const InputLimits& limits)
 {
   skeleton = Skeleton();
   skeleton.IsAcclaim = true;
-  AsfParser parser(text, path, diagnostics);
+  AsfParser parser(text, path, diagnostics, limits);
   return parser.Parse(skeleton);
 }
 
-bool ReadAsfFile(const std::string& path, Skeleton& skeleton, Diagnostics& diagnostics)
+bool ReadAsfFile(const std::string& path, Skeleton& skeleton, Diagnostics& diagnostics,
+  const InputLimits& limits)
 {
   std::string text;
-  return ReadFileText(path, text, diagnostics) && ParseAsfString(text, path, skeleton, diagnostics);
+  return ReadFileText(path, text, diagnostics, limits.MaximumFileBytes, "--max-file-mib") &&
+    ParseAsfString(text, path, skeleton, diagnostics, limits);
 }
 
 } // namespace mocap

@@ -10,6 +10,7 @@
 #define mocap_AsfReader_h
 
 #include "Core/Diagnostics.h"
+#include "Core/InputLimits.h"
 #include "Core/Skeleton.h"
 
 #include <string>
@@ -19,9 +20,10 @@ namespace mocap
 {
 
 /// Parses ASF text; `path` names the source in messages. Returns false after one error.
-bool ParseAsfString(
-  std::string_view text, std::string_view path, Skeleton& skeleton, Diagnostics& diagnostics);
-bool ReadAsfFile(const std::string& path, Skeleton& skeleton, Diagnostics& diagnostics);
+bool ParseAsfString(std::string_view text, std::string_view path, Skeleton& skeleton,
+  Diagnostics& diagnostics, const InputLimits& limits = InputLimits());
+bool ReadAsfFile(const std::string& path, Skeleton& skeleton, Diagnostics& diagnostics,
+  const InputLimits& limits = InputLimits());
 
 } // namespace mocap
 

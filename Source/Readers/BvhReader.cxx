@@ -9,6 +9,7 @@
 #include <cctype>
 #include <cmath>
 #include <optional>
+#include <unordered_map>
 
 namespace mocap
 {
@@ -32,10 +33,12 @@ std::optional<Channel> ChannelFromName(std::string_view name)
 class BvhParser
 {
 public:
-  BvhParser(std::string_view text, std::string_view path, Diagnostics& diagnostics)
+  BvhParser(std::string_view text, std::string_view path, Diagnostics& diagnostics,
+    const InputLimits& limits)
     : Cursor(text, path, diagnostics)
     , Path(path)
     , TextSize(text.size())
+    , Limits(limits)
   {
   }
 
@@ -66,13 +69,17 @@ private:
     }
     this->Cursor.Fail(std::to_string(valuesPerFrame) + " values in frame " + std::to_string(row) +
         (token.empty() ? " (" + std::to_string(column) + " given)" : ""),
-      Quote(token, this->Cursor.AtEnd()));
+      TextCursor::QuoteNonNumber(token, this->Cursor.AtEnd()));
     return false;
   }
 
   TextCursor Cursor;
   std::string_view Path;
   std::size_t TextSize;
+  const InputLimits& Limits;
+  // Line of each joint name's first use: names must be unique, roles and AMC-style lookups key
+  // on them.
+  std::unordered_map<std::string, std::size_t> NameLines;
 };
 
 bool BvhParser::Parse(Motion& motion, double frameRate)
@@ -111,11 +118,24 @@ bool BvhParser::ParseJoint(
   Skeleton& skeleton, std::string name, int parent, bool endSite, int depth)
 {
   // Real skeletons nest a few dozen levels; a limit keeps corrupt files off the call stack.
-  constexpr int maximumDepth = 1000;
-  if (depth > maximumDepth)
+  if (depth >= this->Limits.MaximumNestingDepth)
   {
-    this->Cursor.Fail("joints nested at most " + std::to_string(maximumDepth) + " deep",
+    this->Cursor.Fail("joints nested " +
+        InputLimits::Describe(this->Limits.MaximumNestingDepth, "deep", "--max-depth"),
       "deeper nesting at joint " + Quote(name));
+    return false;
+  }
+  if (skeleton.JointCount() >= this->Limits.MaximumJoints)
+  {
+    this->Cursor.Fail(InputLimits::Describe(this->Limits.MaximumJoints, "joints", "--max-joints"),
+      "joint " + Quote(name) + ", one more");
+    return false;
+  }
+  const auto [previous, isNew] = this->NameLines.emplace(name, this->Cursor.Line());
+  if (!isNew)
+  {
+    this->Cursor.Fail("a joint name not used before",
+      Quote(name) + ", named first on line " + std::to_string(previous->second));
     return false;
   }
   if (!this->Expect("{"))
@@ -249,6 +269,13 @@ bool BvhParser::ParseMotion(Motion& motion, double frameRate)
     cursor.Fail("a frame count of 0 or more", Quote(std::to_string(declaredFrames)));
     return false;
   }
+  if (declaredFrames > this->Limits.MaximumFrames)
+  {
+    cursor.Fail(
+      "a frame count of " + InputLimits::Describe(this->Limits.MaximumFrames, "frames", "--max-frames"),
+      Quote(std::to_string(declaredFrames)));
+    return false;
+  }
   cursor.SkipWhitespace();
   if (!cursor.Keyword("Frame") || !cursor.Keyword("Time:"))
   {
@@ -261,7 +288,7 @@ bool BvhParser::ParseMotion(Motion& motion, double frameRate)
   }
   if (!(frameTime > 0))
   {
-    cursor.Fail("a positive frame time", Quote(std::to_string(frameTime)));
+    cursor.Fail("a positive frame time", QuoteNumber(frameTime));
     return false;
   }
   motion.FrameRate = frameRate > 0 ? frameRate : FrameRateFromFrameTime(frameTime);
@@ -294,6 +321,12 @@ bool BvhParser::ParseMotion(Motion& motion, double frameRate)
       }
       cursor.NextLine();
       continue;
+    }
+    const std::string exceeded = this->Limits.CheckFrames(rows + 1, motion.Skel.JointCount());
+    if (!exceeded.empty())
+    {
+      cursor.Fail(exceeded, "frame " + std::to_string(rows + 1));
+      return false;
     }
     motion.ChannelValues.resize(motion.ChannelValues.size() + valuesPerFrame);
     double* row = motion.ChannelValues.data() + motion.ChannelValues.size() - valuesPerFrame;
@@ -335,18 +368,18 @@ double FrameRateFromFrameTime(double frameTime)
 }
 
 bool ParseBvhString(std::string_view text, std::string_view path, Motion& motion,
-  Diagnostics& diagnostics, double frameRate)
+  Diagnostics& diagnostics, double frameRate, const InputLimits& limits)
 {
-  BvhParser parser(text, path, diagnostics);
+  BvhParser parser(text, path, diagnostics, limits);
   return parser.Parse(motion, frameRate);
 }
 
-bool ReadBvhFile(
-  const std::string& path, Motion& motion, Diagnostics& diagnostics, double frameRate)
+bool ReadBvhFile(const std::string& path, Motion& motion, Diagnostics& diagnostics,
+  double frameRate, const InputLimits& limits)
 {
   std::string text;
-  return ReadFileText(path, text, diagnostics) &&
-    ParseBvhString(text, path, motion, diagnostics, frameRate);
+  return ReadFileText(path, text, diagnostics, limits.MaximumFileBytes, "--max-file-mib") &&
+    ParseBvhString(text, path, motion, diagnostics, frameRate, limits);
 }
 
 } // namespace mocap

@@ -12,6 +12,7 @@
 #define mocap_BvhReader_h
 
 #include "Core/Diagnostics.h"
+#include "Core/InputLimits.h"
 #include "Core/Motion.h"
 
 #include <string>
@@ -22,9 +23,9 @@ namespace mocap
 
 /// Parses BVH text into a motion. `frameRate` > 0 overrides the file's `Frame Time`.
 bool ParseBvhString(std::string_view text, std::string_view path, Motion& motion,
-  Diagnostics& diagnostics, double frameRate = 0.0);
-bool ReadBvhFile(
-  const std::string& path, Motion& motion, Diagnostics& diagnostics, double frameRate = 0.0);
+  Diagnostics& diagnostics, double frameRate = 0.0, const InputLimits& limits = InputLimits());
+bool ReadBvhFile(const std::string& path, Motion& motion, Diagnostics& diagnostics,
+  double frameRate = 0.0, const InputLimits& limits = InputLimits());
 
 /// 1 / frameTime, snapped to the nearest integer rate when within 0.05 % of it: BVH writers
 /// round the frame time (0.0083333 s), and an unsnapped 120.0005 Hz would shift velocity windows.

@@ -36,15 +36,15 @@ bool LoadMotion(const LoadOptions& options, Motion& motion, Diagnostics& diagnos
   bool ok = false;
   if (extension == ".bvh")
   {
-    ok = ReadBvhFile(options.Path, motion, diagnostics, options.FrameRate);
+    ok = ReadBvhFile(options.Path, motion, diagnostics, options.FrameRate, options.Limits);
   }
   else if (extension == ".amc")
   {
     LoadOptions resolved = options;
     motion = Motion();
     ok = ResolveSkeletonPath(resolved, diagnostics) &&
-      ReadAsfFile(resolved.SkeletonPath, motion.Skel, diagnostics) &&
-      ReadAmcFile(options.Path, motion, diagnostics, options.FrameRate);
+      ReadAsfFile(resolved.SkeletonPath, motion.Skel, diagnostics, options.Limits) &&
+      ReadAmcFile(options.Path, motion, diagnostics, options.FrameRate, options.Limits);
   }
   else
   {

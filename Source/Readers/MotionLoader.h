@@ -8,6 +8,7 @@
 #define mocap_MotionLoader_h
 
 #include "Core/Diagnostics.h"
+#include "Core/InputLimits.h"
 #include "Core/Motion.h"
 
 #include <string>
@@ -26,6 +27,8 @@ struct LoadOptions
   double FrameRate = 0.0;
   /// Role map replacing the built-in role conventions; empty: built-in.
   std::string RoleMapPath;
+  /// Bounds on file size, joints and frames (InputLimits.h).
+  InputLimits Limits;
 };
 
 /// True for the extensions LoadMotion reads: .bvh, .amc.

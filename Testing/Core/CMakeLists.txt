@@ -10,6 +10,7 @@ add_executable(MocapCoreTests
   FeatureTableTest.cxx
   HitSearchTest.cxx
   IndexFileTest.cxx
+  IndexIntegrityTest.cxx
   RelationalFeaturesTest.cxx
   RetrievalTest.cxx
   AsfAmcReaderTest.cxx

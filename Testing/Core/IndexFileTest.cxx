@@ -82,14 +82,14 @@ TEST(IndexFileTest, DamagedFilesAreRefusedWithTheirByteOffset)
     "db.mocapidx: byte 0: expected a mocap index (magic MOCAPIDX), found 'not an i'");
   std::string flipped = bytes;
   flipped[bytes.size() / 2] ^= 0x10;
-  EXPECT_NE(ParseError(flipped).find("expected the checksum of the payload, found another"),
+  EXPECT_NE(ParseError(flipped).find("expected the checksum of the bytes before it, found another"),
     std::string::npos);
   EXPECT_NE(ParseError(bytes.substr(0, bytes.size() - 100)).find("(a truncated or padded file)"),
     std::string::npos);
   std::string version = bytes;
   version[8] = 99;
   EXPECT_EQ(ParseError(version),
-    "db.mocapidx: byte 12: expected index format version 1 (rebuild "
+    "db.mocapidx: byte 12: expected index format version 2 (rebuild "
     "the index with this mocap), found version 99");
   EXPECT_NE(ParseError("").find("found end of file"), std::string::npos);
 }
@@ -102,11 +102,7 @@ TEST(IndexFileTest, IndexesOfOtherFeatureDefinitionsAreRefused)
   const std::size_t at = bytes.find("on <= 110");
   ASSERT_NE(at, std::string::npos);
   bytes[at + 8] = '5';
-  std::uint64_t hash = 14695981039346656037ull;
-  for (std::size_t i = 24; i + 8 < bytes.size(); ++i)
-  {
-    hash = (hash ^ static_cast<unsigned char>(bytes[i])) * 1099511628211ull;
-  }
+  const std::uint64_t hash = IndexChecksum(std::string_view(bytes).substr(0, bytes.size() - 8));
   std::memcpy(&bytes[bytes.size() - 8], &hash, 8);
   EXPECT_NE(
     ParseError(bytes).find("expected the feature definitions of this build"), std::string::npos)
