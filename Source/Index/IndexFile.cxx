@@ -30,7 +30,6 @@ namespace
 {
 constexpr char Magic[8] = { 'M', 'O', 'C', 'A', 'P', 'I', 'D', 'X' };
 
-
 class Writer
 {
 public:
@@ -67,6 +66,7 @@ public:
   template <typename T>
   bool Get(T& value, std::string_view what)
   {
+    this->FieldStart = this->At;
     if (!this->Need(sizeof(T), what))
     {
       return false;
@@ -103,16 +103,17 @@ public:
       return false;
     }
     values.resize(size);
-    std::memcpy(values.data(), this->Bytes.data() + this->At, std::size_t(size) * 4);
+    if (size > 0) // memcpy from or to an empty vector's null data() is undefined
+    {
+      std::memcpy(values.data(), this->Bytes.data() + this->At, std::size_t(size) * 4);
+    }
     this->At += std::size_t(size) * 4;
     return true;
   }
+  /// An error about the value of the field read last, located at its first byte.
   bool Fail(std::string_view expected, std::string_view found)
   {
-    this->Sink.Error(this->Path, 0,
-      "byte " + std::to_string(this->Base + this->At) + ": expected " + std::string(expected) +
-        ", found " + std::string(found));
-    return false;
+    return this->FailAt(this->FieldStart, expected, found);
   }
   bool AtEnd() const { return this->At == this->Bytes.size(); }
 
@@ -123,13 +124,21 @@ private:
     {
       return true;
     }
-    return this->Fail(std::string(what) + " (" + std::to_string(count) + " bytes)",
+    return this->FailAt(this->At, std::string(what) + " (" + std::to_string(count) + " bytes)",
       "end of data after " + std::to_string(this->Bytes.size() - this->At) + " bytes");
+  }
+  bool FailAt(std::size_t at, std::string_view expected, std::string_view found)
+  {
+    this->Sink.Error(this->Path, 0,
+      "byte " + std::to_string(this->Base + at) + ": expected " + std::string(expected) +
+        ", found " + std::string(found));
+    return false;
   }
 
   std::string_view Bytes;
   std::size_t Base;
   std::size_t At = 0;
+  std::size_t FieldStart = 0;
   std::string_view Path;
   Diagnostics& Sink;
 };
@@ -332,7 +341,8 @@ bool ParseDatabase(
   }
   if (reserved != 0)
   {
-    diagnostics.Error(path, 0, "byte 12: expected reserved bytes 0, found " + std::to_string(reserved));
+    diagnostics.Error(
+      path, 0, "byte 12: expected reserved bytes 0, found " + std::to_string(reserved));
     return false;
   }
   const std::string_view payload = bytes.substr(headerSize, payloadSize);

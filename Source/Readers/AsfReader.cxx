@@ -626,8 +626,8 @@ bool ParseAsfString(std::string_view text, std::string_view path, Skeleton& skel
   return parser.Parse(skeleton);
 }
 
-bool ReadAsfFile(const std::string& path, Skeleton& skeleton, Diagnostics& diagnostics,
-  const InputLimits& limits)
+bool ReadAsfFile(
+  const std::string& path, Skeleton& skeleton, Diagnostics& diagnostics, const InputLimits& limits)
 {
   std::string text;
   return ReadFileText(path, text, diagnostics, limits.MaximumFileBytes, "--max-file-mib") &&

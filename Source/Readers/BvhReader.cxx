@@ -128,7 +128,7 @@ bool BvhParser::ParseJoint(
   if (skeleton.JointCount() >= this->Limits.MaximumJoints)
   {
     this->Cursor.Fail(InputLimits::Describe(this->Limits.MaximumJoints, "joints", "--max-joints"),
-      "joint " + Quote(name) + ", one more");
+      "a further joint " + Quote(name));
     return false;
   }
   const auto [previous, isNew] = this->NameLines.emplace(name, this->Cursor.Line());
@@ -271,8 +271,8 @@ bool BvhParser::ParseMotion(Motion& motion, double frameRate)
   }
   if (declaredFrames > this->Limits.MaximumFrames)
   {
-    cursor.Fail(
-      "a frame count of " + InputLimits::Describe(this->Limits.MaximumFrames, "frames", "--max-frames"),
+    cursor.Fail("a frame count of " +
+        InputLimits::Describe(this->Limits.MaximumFrames, "frames", "--max-frames"),
       Quote(std::to_string(declaredFrames)));
     return false;
   }

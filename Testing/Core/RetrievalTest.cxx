@@ -102,6 +102,11 @@ struct RetrievalCase
   double RecallFloor;
 };
 
+void PrintTo(const RetrievalCase& c, std::ostream* out)
+{
+  *out << c.Class;
+}
+
 class RetrievalTest : public ::testing::TestWithParam<RetrievalCase>
 {
 };
@@ -128,7 +133,8 @@ INSTANTIATE_TEST_SUITE_P(Hdm05, RetrievalTest, ::testing::Values(
   RetrievalCase{ "grabHighR", "A.handRightLift,A.handLeftLift,A.elbowRightAngle,A.elbowLeftAngle", 1, 0.95, 0.42 },
   RetrievalCase{ "depositFloorR", "A.handRightFront,A.handRightLift,A.elbowRightAngle,A.handRightHighVel", 1, 0.75, 0.42 },
   RetrievalCase{ "throwBasketball", "A.handRightLift,A.handLeftLift", 1, 0.15, 0.45 },
-  RetrievalCase{ "lieDownFloor", "A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent", 0, 0.28, 0.18 }));
+  RetrievalCase{ "lieDownFloor", "A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent", 0, 0.28, 0.18 }),
+  [](const ::testing::TestParamInfo<RetrievalCase>& info) { return std::string(info.param.Class); });
 // clang-format on
 
 TEST(QueryEngineTest, TheExampleItselfIsAHitWithTheBestScore)
