@@ -39,6 +39,11 @@ get_filename_component(MOCAP_DATA_DIR "${MOCAP_DATA_DIR}" ABSOLUTE)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 if (MOCAP_CORE_ONLY OR MOCAP_FUZZ)
+  if (MOCAP_FUZZ)
+    # Coverage instrumentation for libFuzzer in the core; static so the targets stand alone.
+    add_compile_options(-fsanitize=fuzzer-no-link)
+    set(BUILD_SHARED_LIBS OFF)
+  endif ()
   add_subdirectory(Source)
   if (BUILD_TESTING AND NOT MOCAP_FUZZ)
     find_package(GTest REQUIRED)

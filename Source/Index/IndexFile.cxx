@@ -115,7 +115,16 @@ public:
   {
     return this->FailAt(this->FieldStart, expected, found);
   }
+  /// An error located at byte `at` of this reader's bytes.
+  bool FailAt(std::size_t at, std::string_view expected, std::string_view found)
+  {
+    this->Sink.Error(this->Path, 0,
+      "byte " + std::to_string(this->Base + at) + ": expected " + std::string(expected) +
+        ", found " + std::string(found));
+    return false;
+  }
   bool AtEnd() const { return this->At == this->Bytes.size(); }
+  std::size_t Offset() const { return this->At; }
 
 private:
   bool Need(std::size_t count, std::string_view what)
@@ -126,13 +135,6 @@ private:
     }
     return this->FailAt(this->At, std::string(what) + " (" + std::to_string(count) + " bytes)",
       "end of data after " + std::to_string(this->Bytes.size() - this->At) + " bytes");
-  }
-  bool FailAt(std::size_t at, std::string_view expected, std::string_view found)
-  {
-    this->Sink.Error(this->Path, 0,
-      "byte " + std::to_string(this->Base + at) + ": expected " + std::string(expected) +
-        ", found " + std::string(found));
-    return false;
   }
 
   std::string_view Bytes;
@@ -211,6 +213,7 @@ bool ParsePayload(Reader& in, MotionDatabase& database)
   {
     std::uint32_t segments = 0;
     std::vector<std::uint32_t> starts, frames, codes;
+    const std::size_t startsAt = in.Offset() + 4 + 4; // after the segment count and array size
     if (!in.Get(segments, "a segment count") ||
       !in.GetArray(starts, documentCount + 1, "document starts") ||
       !in.GetArray(frames, segments, "segment start frames") ||
@@ -218,17 +221,28 @@ bool ParsePayload(Reader& in, MotionDatabase& database)
     {
       return false;
     }
+    // Every start is checked before any is used to index the segment arrays.
     if (starts.front() != 0 || starts.back() != segments)
     {
       return in.Fail("document starts from 0 to the segment count", "other values");
     }
+    for (std::uint32_t d = 0; d < documentCount; ++d)
+    {
+      // A document has segments exactly when it has frames, and starts never decrease.
+      if (starts[d + 1] < starts[d] ||
+        (starts[d + 1] > starts[d]) != (database.Documents[d].FrameCount > 0))
+      {
+        return in.FailAt(startsAt + 4 * (d + 1),
+          "document starts that never decrease, giving segments to the documents with frames",
+          "start " + std::to_string(starts[d + 1]) + " after " + std::to_string(starts[d]) +
+            " for document " + std::to_string(d) + " of " +
+            std::to_string(database.Documents[d].FrameCount) + " frames");
+      }
+    }
+    const std::size_t framesAt = startsAt + 4 * (std::size_t(documentCount) + 1) + 4;
     const std::uint32_t limit = std::uint32_t(1) << group.Index.FeatureCount();
     for (std::uint32_t d = 0; d < documentCount; ++d)
     {
-      if (starts[d + 1] < starts[d])
-      {
-        return in.Fail("increasing document starts", "a decrease at document " + std::to_string(d));
-      }
       std::vector<Segment> documentSegments;
       for (std::uint32_t s = starts[d]; s < starts[d + 1]; ++s)
       {
@@ -240,8 +254,9 @@ bool ParsePayload(Reader& in, MotionDatabase& database)
           (first && frames[s] != 0) ||
           (!first && (frames[s] <= frames[s - 1] || codes[s] == codes[s - 1])))
         {
-          return in.Fail("segments of increasing start frames within the document and codes "
-                         "within range, neighbours differing",
+          return in.FailAt(framesAt + 4 * std::size_t(s),
+            "segments of increasing start frames within the document and codes within range, "
+            "neighbours differing",
             "segment " + std::to_string(s));
         }
         documentSegments.push_back({ static_cast<int>(frames[s]), 0, codes[s] });

@@ -18,12 +18,16 @@ add_executable(MocapCoreTests
   CorpusTest.cxx
   CrossFormatTest.cxx
   FkrefTest.cxx
+  FuzzRegressionTest.cxx
+  ../Fuzz/FuzzChecks.cxx
   MalformedInputTest.cxx
   RolesTest.cxx
   SkeletonFinderTest.cxx
   TextCursorTest.cxx
   )
 target_link_libraries(MocapCoreTests PRIVATE MocapTestSupport GTest::gtest_main)
-target_compile_definitions(MocapCoreTests PRIVATE MOCAP_DATA_DIR="${MOCAP_DATA_DIR}")
+target_compile_definitions(MocapCoreTests PRIVATE MOCAP_DATA_DIR="${MOCAP_DATA_DIR}"
+  MOCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(MocapCoreTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Fuzz")
 include(GoogleTest)
 gtest_discover_tests(MocapCoreTests DISCOVERY_TIMEOUT 60)

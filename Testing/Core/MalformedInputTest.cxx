@@ -3,6 +3,8 @@
 // here, with the one error it must produce (file, line or byte, what was expected, what was
 // found). Then properties over every truncation point, and the limits that keep huge headers
 // and hostile nesting from allocating or recursing.
+#include "FuzzChecks.h"
+
 #include "Index/IndexFile.h"
 #include "Readers/AmcReader.h"
 #include "Readers/AsfReader.h"
@@ -173,6 +175,20 @@ std::string Sealed(std::string bytes, std::size_t at, const std::string& value)
   return bytes;
 }
 
+// Offset of a byte pattern (little-endian u32 values) in an index.
+std::size_t Find(const std::string& bytes, const std::vector<std::uint32_t>& values)
+{
+  const std::string pattern(reinterpret_cast<const char*>(values.data()), 4 * values.size());
+  const std::size_t at = bytes.find(pattern);
+  EXPECT_NE(at, std::string::npos);
+  return at;
+}
+
+std::string U32(std::uint32_t value)
+{
+  return std::string(reinterpret_cast<const char*>(&value), 4);
+}
+
 std::string Flipped(std::string bytes, std::size_t at)
 {
   bytes[at] ^= 0x20;
@@ -252,6 +268,10 @@ std::vector<MalformedCase> Catalogue()
   const std::string index = GoodIndex();
   const std::string junk("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16);
   const std::size_t checksumAt = index.size() - 8;
+  const std::string seed = SerializeDatabase(fuzz::SeedDatabase());
+  // Group 0: 4 segments; document starts {0, 3, 4} as an array of 3; start frames {0, 30, 50, 0}.
+  const std::size_t starts = Find(seed, { 4, 3, 0, 3, 4 }) + 8;
+  const std::size_t frames = Find(seed, { 4, 0, 30, 50, 0 }) + 4;
   return {
     // BVH
     { "BvhEmpty", Format::Bvh, "", "bad.bvh:1: expected 'HIERARCHY', found end of file" },
@@ -423,6 +443,19 @@ std::vector<MalformedCase> Catalogue()
       "bad.mocapidx: byte 29: expected the feature definitions (2147483647 bytes), found end of "
       "data after " +
         std::to_string(index.size() - 8 - 29) + " bytes" },
+    { "IndexDocumentStartPastTheSegments", Format::Index, Sealed(seed, starts + 4, U32(100)),
+      "bad.mocapidx: byte " + std::to_string(starts + 8) +
+        ": expected document starts that never decrease, giving segments to the documents with "
+        "frames, found start 4 after 100 for document 1 of 12 frames" },
+    { "IndexDocumentWithFramesButNoSegments", Format::Index,
+      Sealed(Sealed(seed, starts + 4, U32(4)), frames, U32(0) + U32(30) + U32(50) + U32(70)),
+      "bad.mocapidx: byte " + std::to_string(starts + 8) +
+        ": expected document starts that never decrease, giving segments to the documents with "
+        "frames, found start 4 after 4 for document 1 of 12 frames" },
+    { "IndexSegmentStartsOutOfOrder", Format::Index, Sealed(seed, frames + 4, U32(60)),
+      "bad.mocapidx: byte " + std::to_string(frames + 8) +
+        ": expected segments of increasing start frames within the document and codes within "
+        "range, neighbours differing, found segment 2" },
   };
 }
 

@@ -1,0 +1,143 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "FuzzChecks.h"
+
+#include "Core/ForwardKinematics.h"
+#include "Core/Motion.h"
+#include "Index/IndexFile.h"
+#include "Readers/AmcReader.h"
+#include "Readers/AsfReader.h"
+#include "Readers/BvhReader.h"
+
+#include <cstring>
+
+namespace mocap
+{
+namespace fuzz
+{
+namespace
+{
+const char* const AmcSkeleton = ":version 1.10\n"
+                                ":units\n  mass 1.0\n  length 0.45\n  angle deg\n"
+                                ":root\n  order TX TY TZ RX RY RZ\n  axis XYZ\n"
+                                "  position 0 0 0\n  orientation 0 0 0\n"
+                                ":bonedata\n"
+                                "  begin\n    id 1\n    name lhipjoint\n"
+                                "    direction 0.6 -0.7 0.3\n    length 2.4\n"
+                                "    axis 0 0 0 XYZ\n  end\n"
+                                "  begin\n    id 2\n    name lfemur\n    direction 0.34 -0.93 0\n"
+                                "    length 7.1\n    axis 0 0 20 XYZ\n    dof rx ry rz\n"
+                                "    limits (-160.0 20.0)\n           (-70.0 70.0)\n"
+                                "           (-60.0 70.0)\n  end\n"
+                                "  begin\n    id 3\n    name ltibia\n    direction 0.34 -0.93 0\n"
+                                "    length 7.5\n    axis 0 0 20 XYZ\n    dof rx\n"
+                                "    limits (-10.0 170.0)\n  end\n"
+                                "  begin\n    id 4\n    name lfoot\n    direction 0 0 1\n"
+                                "    length 2.0\n    axis -90 7 20 XYZ\n    dof rx rz\n"
+                                "    limits (-45.0 90.0)\n           (-70.0 20.0)\n  end\n"
+                                ":hierarchy\n  begin\n    root lhipjoint\n    lhipjoint lfemur\n"
+                                "    lfemur ltibia\n    ltibia lfoot\n  end\n";
+
+// The properties every motion parse keeps.
+std::string CheckMotion(bool parsed, const Motion& motion, const Diagnostics& diagnostics)
+{
+  if (parsed == diagnostics.HasErrors() || parsed != diagnostics.FirstError().empty())
+  {
+    return "the result and the errors disagree";
+  }
+  if (parsed &&
+    motion.Positions.size() !=
+      3 * static_cast<std::size_t>(motion.FrameCount) * motion.Skel.JointCount())
+  {
+    return "positions missing for some frames";
+  }
+  return std::string();
+}
+}
+
+MotionDatabase SeedDatabase()
+{
+  MotionDatabase database;
+  Diagnostics diagnostics;
+  database.Configure({ "A.kneeRightAngle,A.kneeLeftAngle", "A.handRightLift" }, 'A',
+    QuirkVariant::Faithful, diagnostics);
+  database.Append({ "walk.bvh", "", 90, 120.0 },
+    { { { 0, 30, 0 }, { 30, 20, 3 }, { 50, 40, 1 } }, { { 0, 45, 1 }, { 45, 45, 0 } } });
+  database.Append(
+    { "07_01.amc", "07.asf", 12, 60.0 }, { { { 0, 12, 2 } }, { { 0, 5, 0 }, { 5, 7, 1 } } });
+  return database;
+}
+
+InputLimits Limits()
+{
+  InputLimits limits;
+  limits.MaximumJoints = 2000;
+  limits.MaximumNestingDepth = 200;
+  limits.MaximumFrames = 100000;
+  limits.MaximumJointFrames = 2000000;
+  return limits;
+}
+
+std::string CheckAsf(std::string_view input)
+{
+  Motion motion;
+  Diagnostics diagnostics;
+  const bool parsed = ParseAsfString(input, "fuzz.asf", motion.Skel, diagnostics, Limits());
+  if (parsed)
+  {
+    motion.FrameCount = 1;
+    motion.ChannelValues.assign(motion.Skel.ChannelCount(), 0.0);
+    ComputePositions(motion);
+  }
+  return CheckMotion(parsed, motion, diagnostics);
+}
+
+std::string CheckAmc(std::string_view input)
+{
+  Motion motion;
+  Diagnostics diagnostics;
+  if (!ParseAsfString(AmcSkeleton, "fuzz.asf", motion.Skel, diagnostics))
+  {
+    return "the fixed skeleton does not parse: " + diagnostics.FirstError();
+  }
+  const bool parsed = ParseAmcString(input, "fuzz.amc", motion, diagnostics, 0.0, Limits());
+  return CheckMotion(parsed, motion, diagnostics);
+}
+
+std::string CheckBvh(std::string_view input)
+{
+  Motion motion;
+  Diagnostics diagnostics;
+  const bool parsed = ParseBvhString(input, "fuzz.bvh", motion, diagnostics, 0.0, Limits());
+  return CheckMotion(parsed, motion, diagnostics);
+}
+
+std::string CheckIndex(std::string_view input)
+{
+  if (input.empty())
+  {
+    return std::string();
+  }
+  std::string bytes(input.substr(1));
+  if ((input[0] & 1) == 0 && bytes.size() >= IndexHeaderBytes + 8)
+  {
+    const std::uint64_t payload = bytes.size() - IndexHeaderBytes - 8;
+    std::memcpy(&bytes[16], &payload, 8);
+    const std::uint64_t checksum =
+      IndexChecksum(std::string_view(bytes).substr(0, bytes.size() - 8));
+    std::memcpy(&bytes[bytes.size() - 8], &checksum, 8);
+  }
+  MotionDatabase database;
+  Diagnostics diagnostics;
+  const bool parsed = ParseDatabase(bytes, "fuzz.mocapidx", database, diagnostics);
+  if (parsed != diagnostics.FirstError().empty())
+  {
+    return "the result and the errors disagree";
+  }
+  if (parsed && SerializeDatabase(database) != bytes)
+  {
+    return "the loaded index does not write back to the same bytes";
+  }
+  return std::string();
+}
+}
+}
