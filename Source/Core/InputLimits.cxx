@@ -18,7 +18,8 @@ std::string InputLimits::CheckFrames(std::int64_t frames, int joints) const
   if (frames * joints > this->MaximumJointFrames)
   {
     return Describe(this->MaximumJointFrames,
-      "joint-frames (" + std::to_string(joints) + " joints times the frames)", "--max-joint-frames");
+      "joint-frames (" + std::to_string(joints) + " joints times the frames)",
+      "--max-joint-frames");
   }
   return std::string();
 }

@@ -2,8 +2,8 @@
 #include "Core/TextCursor.h"
 
 #include <cctype>
-#include <cmath>
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 
 namespace mocap

@@ -83,3 +83,31 @@ TEST(MocapInfoTest, ErrorsNameTheFileAndExitNonZero)
   EXPECT_EQ(RunMocap("nosuchcommand").ExitCode, 1);
 }
 }
+
+namespace mocap
+{
+// The input limits are set from the command line, and a file over one names the option.
+TEST(MocapInfoTest, InputLimitsAreOptionsNamedInTheirErrors)
+{
+  const std::string walk = "'" + test::DataPath("cmu-bvh/07/07_01.bvh") + "'";
+  const auto joints = test::RunMocap("info " + walk + " --max-joints 20");
+  EXPECT_EQ(joints.ExitCode, 1);
+  EXPECT_NE(
+    joints.Err.find("expected at most 20 joints (raise with --max-joints), found a further joint"),
+    std::string::npos)
+    << joints.Err;
+  const auto frames = test::RunMocap("info " + walk + " --max-frames 100");
+  EXPECT_NE(frames.Err.find("07_01.bvh:"), std::string::npos) << frames.Err;
+  EXPECT_NE(frames.Err.find("expected a frame count of at most 100 frames (raise with "
+                            "--max-frames), found '317'"),
+    std::string::npos)
+    << frames.Err;
+  const auto size = test::RunMocap("info " + walk + " --max-file-mib 0");
+  EXPECT_NE(size.Err.find("expected at most 0 bytes (raise with --max-file-mib), found a file of"),
+    std::string::npos)
+    << size.Err;
+  EXPECT_EQ(test::RunMocap("info " + walk + " --max-joints 38 --max-frames 317").ExitCode, 0);
+  EXPECT_NE(test::RunMocap("info --help").Out.find("--max-joint-frames arg (=100000000)"),
+    std::string::npos);
+}
+}

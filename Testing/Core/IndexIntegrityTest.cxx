@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -73,6 +74,7 @@ TEST(IndexIntegrityTest, EveryTruncationIsRefused)
 {
   const std::string bytes = SerializeDatabase(SmallDatabase(SquatFiles));
   ASSERT_LT(bytes.size(), 20000u) << "keep the exhaustive tests small";
+  std::printf("small index: %zu bytes\n", bytes.size());
   for (std::size_t size = 0; size < bytes.size(); ++size)
   {
     MotionDatabase database;

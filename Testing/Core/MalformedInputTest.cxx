@@ -419,7 +419,10 @@ std::vector<MalformedCase> Catalogue()
     { "IndexEmpty", Format::Index, "",
       "bad.mocapidx: byte 0: expected a mocap index (magic MOCAPIDX), found end of file" },
     { "IndexBinaryJunk", Format::Index, junk,
-      "bad.mocapidx: byte 0: expected a mocap index (magic MOCAPIDX), found '?PNG????'" },
+      "bad.mocapidx: byte 0: expected a mocap index (magic MOCAPIDX), found '?PNG?"
+      "?"
+      "?"
+      "?'" },
     { "IndexTruncatedInHeader", Format::Index, index.substr(0, 14),
       "bad.mocapidx: byte 12: expected reserved bytes (4 bytes), found end of data after 2 bytes" },
     { "IndexTruncatedPayload", Format::Index, index.substr(0, index.size() - 9),
