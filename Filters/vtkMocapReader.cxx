@@ -24,6 +24,12 @@ vtkStandardNewMacro(vtkMocapReader);
 vtkMocapReader::vtkMocapReader()
 {
   this->SetNumberOfInputPorts(0);
+  const mocap::InputLimits defaults;
+  this->MaximumFileMiB = static_cast<vtkIdType>(defaults.MaximumFileBytes >> 20);
+  this->MaximumJoints = defaults.MaximumJoints;
+  this->MaximumNestingDepth = defaults.MaximumNestingDepth;
+  this->MaximumFrames = defaults.MaximumFrames;
+  this->MaximumJointFrames = defaults.MaximumJointFrames;
 }
 
 //------------------------------------------------------------------------------
@@ -45,6 +51,11 @@ void vtkMocapReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FrameRate: " << this->FrameRate << "\n";
   os << indent << "RoleMapFileName: " << (this->RoleMapFileName ? this->RoleMapFileName : "(none)")
      << "\n";
+  os << indent << "MaximumFileMiB: " << this->MaximumFileMiB << "\n";
+  os << indent << "MaximumJoints: " << this->MaximumJoints << "\n";
+  os << indent << "MaximumNestingDepth: " << this->MaximumNestingDepth << "\n";
+  os << indent << "MaximumFrames: " << this->MaximumFrames << "\n";
+  os << indent << "MaximumJointFrames: " << this->MaximumJointFrames << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -66,6 +77,11 @@ int vtkMocapReader::RequestData(
   options.SkeletonPath = this->SkeletonFileName ? this->SkeletonFileName : "";
   options.FrameRate = this->FrameRate;
   options.RoleMapPath = this->RoleMapFileName ? this->RoleMapFileName : "";
+  options.Limits.MaximumFileBytes = static_cast<std::uint64_t>(this->MaximumFileMiB) << 20;
+  options.Limits.MaximumJoints = this->MaximumJoints;
+  options.Limits.MaximumNestingDepth = this->MaximumNestingDepth;
+  options.Limits.MaximumFrames = this->MaximumFrames;
+  options.Limits.MaximumJointFrames = this->MaximumJointFrames;
   mocap::Diagnostics diagnostics;
   mocap::Motion motion;
   const bool loaded = mocap::LoadMotion(options, motion, diagnostics);

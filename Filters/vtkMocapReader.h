@@ -66,6 +66,24 @@ public:
   vtkGetStringMacro(RoleMapFileName);
   ///@}
 
+  ///@{
+  /**
+   * Input limits (Documentation/Readers.md, "Input limits"): a file asking for more is refused
+   * with an error naming the limit, before anything is allocated for it. Defaults: 2048 MiB,
+   * 10000 joints, nesting 1000 deep, 10^7 frames, 10^8 joints times frames.
+   */
+  vtkSetClampMacro(MaximumFileMiB, vtkIdType, 0, VTK_ID_MAX >> 20);
+  vtkGetMacro(MaximumFileMiB, vtkIdType);
+  vtkSetClampMacro(MaximumJoints, int, 1, VTK_INT_MAX);
+  vtkGetMacro(MaximumJoints, int);
+  vtkSetClampMacro(MaximumNestingDepth, int, 1, VTK_INT_MAX);
+  vtkGetMacro(MaximumNestingDepth, int);
+  vtkSetClampMacro(MaximumFrames, vtkIdType, 1, VTK_ID_MAX);
+  vtkGetMacro(MaximumFrames, vtkIdType);
+  vtkSetClampMacro(MaximumJointFrames, vtkIdType, 1, VTK_ID_MAX);
+  vtkGetMacro(MaximumJointFrames, vtkIdType);
+  ///@}
+
 protected:
   vtkMocapReader();
   ~vtkMocapReader() override;
@@ -77,6 +95,11 @@ protected:
   char* SkeletonFileName = nullptr;
   double FrameRate = 0.0;
   char* RoleMapFileName = nullptr;
+  vtkIdType MaximumFileMiB;
+  int MaximumJoints;
+  int MaximumNestingDepth;
+  vtkIdType MaximumFrames;
+  vtkIdType MaximumJointFrames;
 
 private:
   vtkMocapReader(const vtkMocapReader&) = delete;

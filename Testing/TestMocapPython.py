@@ -43,6 +43,15 @@ broken.SetSkeletonFileName(os.path.join(data, "cmu-amc", "asf", "07-walk.asf"))
 broken.Update()
 check(broken.GetOutput().GetNumberOfPoints() > 0, "49_08 loads with an explicit CMU ASF")
 
+# Input limits are reader properties: below the skeleton's 31 joints the file is refused.
+errors.clear()
+broken.SetMaximumJoints(20)
+broken.Update()
+check(broken.GetMaximumJoints() == 20 and broken.GetErrorCode() != 0, "a joint limit refuses the file")
+broken.SetMaximumJoints(31)
+broken.Update()
+check(broken.GetOutput().GetNumberOfPoints() > 0, "the file loads within the limit")
+
 # A pipeline as in ParaView: reader -> features -> segmentation.
 features = mocap.vtkMocapFeatureFilter()
 features.SetInputConnection(reader.GetOutputPort())

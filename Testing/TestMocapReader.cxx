@@ -106,6 +106,29 @@ void TestMalformed(const std::string& temporary)
   CHECK(reader->GetErrorCode() == vtkErrorCode::FileFormatError);
   std::remove(path.c_str());
 }
+
+// The input limits are properties; a file over one fails with the core's message.
+void TestLimits()
+{
+  vtkNew<vtkTest::ErrorObserver> observer;
+  vtkNew<vtkMocapReader> reader;
+  reader->AddObserver(vtkCommand::ErrorEvent, observer);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  CHECK(reader->GetMaximumJoints() == 10000 && reader->GetMaximumFrames() == 10000000);
+  const std::string walk = Data + "/cmu-bvh/07/07_01.bvh";
+  reader->SetFileName(walk.c_str());
+  reader->SetMaximumFrames(100);
+  reader->Update();
+  CHECK(observer->GetError());
+  CHECK(observer->CheckErrorMessage(walk +
+          ":186: expected a frame count of at most 100 frames (raise with --max-frames), found "
+          "'317'") == 0);
+  observer->Clear();
+  reader->SetMaximumFrames(317);
+  reader->Update();
+  CHECK(!observer->GetError());
+  CHECK(reader->GetOutput()->GetNumberOfPoints() == 317 * 38);
+}
 }
 
 int TestMocapReader(int argc, char* argv[])
@@ -121,5 +144,6 @@ int TestMocapReader(int argc, char* argv[])
   TestBvh();
   TestAmcFindsSkeleton();
   TestMalformed(temporary);
+  TestLimits();
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
