@@ -8,6 +8,7 @@ add_library(MocapApps STATIC
   Common/QueryArguments.cxx
   Common/VtkPipeline.cxx
   Commands/BenchCommand.cxx
+  Commands/EvalCommand.cxx
   Commands/ExportCommand.cxx
   Commands/FeaturesCommand.cxx
   Commands/GalleryCommand.cxx

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The `mocap` command line: dispatches to one Command per subcommand and holds the one catch.
 #include "Commands/BenchCommand.h"
+#include "Commands/EvalCommand.h"
 #include "Commands/ExportCommand.h"
 #include "Commands/FeaturesCommand.h"
 #include "Commands/GalleryCommand.h"
@@ -35,6 +36,7 @@ std::vector<std::unique_ptr<Command>> MakeCommands()
   commands.push_back(std::make_unique<mocap::apps::IndexCommand>());
   commands.push_back(std::make_unique<mocap::apps::QueryCommand>());
   commands.push_back(std::make_unique<mocap::apps::GalleryCommand>());
+  commands.push_back(std::make_unique<mocap::apps::EvalCommand>());
   commands.push_back(std::make_unique<mocap::apps::BenchCommand>());
   return commands;
 }

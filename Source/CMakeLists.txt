@@ -8,6 +8,9 @@ add_library(MocapCore
   Core/Roles.cxx
   Core/Skeleton.cxx
   Core/TextCursor.cxx
+  Evaluation/ClipLabels.cxx
+  Evaluation/Evaluation.cxx
+  Evaluation/RetrievalScores.cxx
   Features/BodyMeasures.cxx
   Features/FeatureTable.cxx
   Features/Primitives.cxx

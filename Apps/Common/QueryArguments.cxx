@@ -23,8 +23,12 @@ bool ParseInt(const std::string& text, int& value)
 
 void QueryArguments::AddOptions(po::options_description& options)
 {
-  options.add_options()("example,e", po::value(&this->Example),
-    "the query motion, FILE or FILE:START-END")("features,f", po::value(&this->Features),
+  if (this->TakesExample)
+  {
+    options.add_options()(
+      "example,e", po::value(&this->Example), "the query motion, FILE or FILE:START-END");
+  }
+  options.add_options()("features,f", po::value(&this->Features),
     "groups or feature identifiers to match on, comma-separated [Default: every feature of every "
     "index group]")("mode,m", po::value(&this->Mode)->default_value("adaptive"),
     "exact (every feature of the involved groups fixed), fuzzy (others masked) or adaptive "
@@ -34,12 +38,12 @@ void QueryArguments::AddOptions(po::options_description& options)
     po::value(&this->FixedPositions),
     "query segment positions that may not mismatch, comma-separated; negative from the end "
     "(0,-1: first and last) [Default: none]")(
-    "top,k", po::value(&this->Top)->default_value(20), "hits to show; 0 shows all");
+    "top,k", po::value(&this->Top)->default_value(this->Top), "hits to keep; 0 keeps all");
 }
 
 void QueryArguments::Validate() const
 {
-  if (this->Example.empty())
+  if (this->TakesExample && this->Example.empty())
   {
     Fail("expected --example FILE[:START-END]");
   }

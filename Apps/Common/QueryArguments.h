@@ -21,6 +21,8 @@ constexpr int QueryErrorExit = 2;
 
 struct QueryArguments
 {
+  /// False for commands whose examples come from elsewhere (mocap eval): no --example option.
+  bool TakesExample = true;
   std::string Example;
   std::string Features;
   std::string Mode = "adaptive";

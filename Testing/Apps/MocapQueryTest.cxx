@@ -131,3 +131,47 @@ TEST_F(MocapQueryTest, ErrorsAreOneLineAndExitTwo)
   EXPECT_EQ(std::count(mode.Err.begin(), mode.Err.end(), '\n'), 1) << mode.Err;
 }
 }
+
+namespace mocap
+{
+// `mocap eval` on the two-class index: leave-one-out scores per class in every format, and the
+// same figures from labels.tsv as from the file-name pattern.
+TEST_F(MocapQueryTest, EvalScoresEveryClassInEveryFormat)
+{
+  const std::string features = " --features A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent";
+  const auto table = RunMocap("eval -q " + Index + " --labels '" + DataPath("labels.tsv") + "'" +
+    features + " --mismatches 1");
+  ASSERT_EQ(table.ExitCode, 0) << table.Err;
+  EXPECT_NE(
+    table.Out.find("class                           queries  precision  recall"), std::string::npos)
+    << table.Out;
+  EXPECT_NE(table.Out.find("\nkickLFront1Reps                      18  "), std::string::npos);
+  EXPECT_NE(table.Out.find("\nsquat1Reps                           36  "), std::string::npos);
+  EXPECT_NE(table.Out.find("\noverall                              54  "), std::string::npos);
+
+  const auto csv = RunMocap("eval -q " + Index +
+    " --label-pattern 'HDM_<subject>_<label>_<t>_<r>'" + features + " --mismatches 1 --format csv");
+  ASSERT_EQ(csv.ExitCode, 0) << csv.Err;
+  EXPECT_EQ(csv.Out.substr(0, csv.Out.find('\n')),
+    "class,queries,precision,recall,f1,average_precision,milliseconds_per_query");
+  // The table's figures again (the time column differs run to run).
+  const std::size_t squat = csv.Out.find("squat1Reps,36,");
+  ASSERT_NE(squat, std::string::npos) << csv.Out;
+  const std::string squatRow = csv.Out.substr(squat, csv.Out.find('\n', squat) - squat);
+  const std::string precision = squatRow.substr(14, 6);
+  EXPECT_NE(table.Out.find(precision.substr(0, 5)), std::string::npos) << squatRow;
+
+  const auto json =
+    RunMocap("eval -q " + Index + " --label-pattern 'HDM_<subject>_<label>_<t>_<r>'" + features +
+      " --cross-subject --format json");
+  ASSERT_EQ(json.ExitCode, 0) << json.Err;
+  EXPECT_NE(json.Out.find("\"cross_subject\": true"), std::string::npos);
+  EXPECT_NE(json.Out.find("\"label\": \"squat1Reps\", \"queries\": 36"), std::string::npos);
+  EXPECT_NE(json.Out.find("\"subject\": \"bd\""), std::string::npos);
+
+  const auto unlabelled = RunMocap("eval -q " + Index + " --label-pattern 'walk_<label>'");
+  EXPECT_EQ(unlabelled.ExitCode, 1);
+  EXPECT_NE(unlabelled.Err.find("no labelled recording in the database"), std::string::npos)
+    << unlabelled.Err;
+}
+}

@@ -17,6 +17,7 @@ add_executable(MocapCoreTests
   BvhReaderTest.cxx
   CorpusTest.cxx
   CrossFormatTest.cxx
+  EvaluationTest.cxx
   FkrefTest.cxx
   FuzzRegressionTest.cxx
   ../Fuzz/FuzzChecks.cxx

@@ -1,0 +1,275 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Commands/EvalCommand.h"
+
+#include "Common/Json.h"
+#include "Common/OutputFile.h"
+#include "Core/FileText.h"
+#include "Evaluation/Evaluation.h"
+#include "Index/IndexBuilder.h"
+#include "Index/IndexFile.h"
+
+#include <cstdio>
+#include <ostream>
+
+namespace mocap
+{
+namespace apps
+{
+namespace
+{
+struct Row
+{
+  std::string Name;
+  std::size_t Queries;
+  const RetrievalScores* Scores;
+};
+
+void WriteTable(const std::vector<Row>& rows, double classMap, std::ostream& out)
+{
+  out << "class                           queries  precision  recall     F1     AP  ms/query\n";
+  for (const Row& row : rows)
+  {
+    char line[256];
+    std::snprintf(line, sizeof(line), "%-30s %8zu  %9.3f  %6.3f  %5.3f  %5.3f  %8.2f\n",
+      row.Name.c_str(), row.Queries, row.Scores->Precision, row.Scores->Recall, row.Scores->F1,
+      row.Scores->AveragePrecision, row.Scores->Milliseconds);
+    out << line;
+  }
+  out << "mean AP of the classes: " << FormatNumber("%.3f", classMap) << "\n";
+}
+
+void WriteCsv(const std::vector<Row>& rows, std::ostream& out)
+{
+  out << "class,queries,precision,recall,f1,average_precision,milliseconds_per_query\n";
+  for (const Row& row : rows)
+  {
+    out << row.Name << ',' << row.Queries << ',' << FormatNumber("%.4f", row.Scores->Precision)
+        << ',' << FormatNumber("%.4f", row.Scores->Recall) << ','
+        << FormatNumber("%.4f", row.Scores->F1) << ','
+        << FormatNumber("%.4f", row.Scores->AveragePrecision) << ','
+        << FormatNumber("%.3f", row.Scores->Milliseconds) << '\n';
+  }
+}
+
+std::string JsonScores(const RetrievalScores& s)
+{
+  return "\"precision\": " + JsonNumber(s.Precision) + ", \"recall\": " + JsonNumber(s.Recall) +
+    ", \"f1\": " + JsonNumber(s.F1) + ", \"average_precision\": " + JsonNumber(s.AveragePrecision) +
+    ", \"milliseconds\": " + JsonNumber(s.Milliseconds);
+}
+
+void WriteJson(const EvaluationReport& report, const std::vector<EvaluationClip>& queries,
+  bool crossSubject, const std::string& features, std::ostream& out)
+{
+  out << "{\"protocol\": {\"method\": \"index\", \"features\": " << JsonString(features)
+      << ", \"cross_subject\": " << (crossSubject ? "true" : "false") << "},\n \"classes\": [";
+  for (std::size_t c = 0; c < report.Classes.size(); ++c)
+  {
+    const ClassOutcome& outcome = report.Classes[c];
+    out << (c ? ",\n  " : "\n  ") << "{\"label\": " << JsonString(outcome.Label)
+        << ", \"queries\": " << outcome.Queries << ", " << JsonScores(outcome.Mean) << "}";
+  }
+  out << "],\n \"overall\": {\"queries\": " << report.Queries.size() << ", "
+      << JsonScores(report.Overall)
+      << ", \"class_mean_average_precision\": " << JsonNumber(report.MeanAveragePrecisionOfClasses)
+      << "},\n \"queries\": [";
+  for (std::size_t q = 0; q < report.Queries.size(); ++q)
+  {
+    const QueryOutcome& outcome = report.Queries[q];
+    const EvaluationClip& query = queries[outcome.Query];
+    out << (q ? ",\n  " : "\n  ") << "{\"path\": " << JsonString(query.Path)
+        << ", \"label\": " << JsonString(query.Label.Label)
+        << ", \"subject\": " << JsonString(query.Label.Subject)
+        << ", \"returned\": " << outcome.Scores.Returned
+        << ", \"relevant_returned\": " << outcome.Scores.RelevantReturned
+        << ", \"relevant\": " << outcome.Scores.Relevant << ", " << JsonScores(outcome.Scores)
+        << "}";
+  }
+  out << "]}\n";
+}
+}
+
+EvalCommand::EvalCommand()
+{
+  this->Query.TakesExample = false;
+  this->Query.Top = 0;
+}
+
+std::string EvalCommand::Summary() const
+{
+  return "precision, recall, F1 and average precision per class of query by example";
+}
+
+std::string EvalCommand::Usage() const
+{
+  return "mocap eval DB.mocapidx|PATH... (--labels TSV | --label-pattern PATTERN)\n"
+         "           [--queries PATH...] [--cross-subject] [--features F] [--mismatches M]\n"
+         "           [--format table|csv|json] [-o OUT]\n\n"
+         "Every labelled recording of the database is queried in turn, whole, and left out of the\n"
+         "database for its own query (leave-one-out); --queries runs those recordings instead.\n"
+         "A hit is relevant when it overlaps a clip of the query's class by at least half of the\n"
+         "shorter; each clip counts once. Scores per class and overall are means over queries.\n"
+         "Paths that are not one .mocapidx are indexed in memory first (set A's groups).\n\n"
+         "Example: mocap eval hdm05.mocapidx --label-pattern 'HDM_<subject>_<label>_<take>_<rate>'"
+         "\n             --features A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent --mismatches 1";
+}
+
+void EvalCommand::AddOptions(
+  po::options_description& options, po::positional_options_description& positional)
+{
+  options.add_options()("database", po::value(&this->Paths)->multitoken(),
+    "an index (.mocapidx), or motion files and folders to index in memory")("labels",
+    po::value(&this->LabelsPath),
+    "TSV of labels: a header naming 'path' and 'label' columns ('subject' optional), paths "
+    "relative to the table (like ../shared/data/labels.tsv)")("label-pattern",
+    po::value(&this->LabelPattern),
+    "labels from file names without extension, for recordings the table lacks: text with "
+    "<label>, <subject> and other <name> placeholders, e.g. HDM_<subject>_<label>_<take>_<rate>")(
+    "queries", po::value(&this->QueryPaths)->multitoken(),
+    "labelled recordings to query with, whole [Default: every labelled recording of the "
+    "database, leave-one-out]")("cross-subject", po::bool_switch(&this->CrossSubject),
+    "queries of one subject against the other subjects' recordings only [Default: off]")(
+    "format", po::value(&this->Format)->default_value("table"), "table, csv or json")("output,o",
+    po::value(&this->OutputPath), "write the report to a file [Default: standard output]")(
+    "quiet,q", po::bool_switch(&this->Quiet), "no progress display [Default: off]");
+  this->Query.AddOptions(options);
+  this->Input.AddOptions(options);
+  positional.add("database", -1);
+}
+
+void EvalCommand::Validate(const po::variables_map&)
+{
+  if (this->Paths.empty())
+  {
+    throw UsageError("expected an index or motion files to evaluate on");
+  }
+  if (this->LabelsPath.empty() && this->LabelPattern.empty())
+  {
+    throw UsageError("expected --labels TSV or --label-pattern PATTERN");
+  }
+  if (this->Format != "table" && this->Format != "csv" && this->Format != "json")
+  {
+    throw UsageError("--format: expected table, csv or json, found '" + this->Format + "'");
+  }
+  this->Query.Validate();
+}
+
+int EvalCommand::Execute(std::ostream& out, std::ostream& err)
+{
+  Diagnostics diagnostics;
+  ClipLabels labels;
+  if ((!this->LabelsPath.empty() && !labels.ReadTable(this->LabelsPath, diagnostics)) ||
+    (!this->LabelPattern.empty() && !labels.SetPattern(this->LabelPattern, diagnostics)))
+  {
+    ThrowIfErrors(diagnostics);
+  }
+
+  MotionDatabase database;
+  const bool isIndex = this->Paths.size() == 1 && LowerExtension(this->Paths[0]) == ".mocapidx";
+  if (isIndex)
+  {
+    if (!LoadDatabase(this->Paths[0], database, diagnostics))
+    {
+      ThrowIfErrors(diagnostics);
+    }
+  }
+  else
+  {
+    database.Configure(
+      MotionDatabase::DefaultGroups('A'), 'A', QuirkVariant::BodyRelative, diagnostics);
+    IndexBuildOptions build;
+    build.Paths = this->Paths;
+    build.Load = this->Input.BaseLoadOptions();
+    if (!this->Quiet)
+    {
+      build.Progress = [&err](std::size_t done, std::size_t total)
+      {
+        err << "\rindexing " << done << "/" << total << " files" << (done == total ? "\n" : "")
+            << std::flush;
+      };
+    }
+    IndexBuildReport report;
+    if (!AddMotionFiles(database, build, report, diagnostics))
+    {
+      ThrowIfErrors(diagnostics);
+    }
+  }
+
+  const std::vector<EvaluationClip> clips = ClipsOfDatabase(database, labels);
+  std::vector<EvaluationClip> queries;
+  if (this->QueryPaths.empty())
+  {
+    queries = clips;
+  }
+  else
+  {
+    for (const MotionFileEntry& entry : CollectMotionFiles(this->QueryPaths, diagnostics))
+    {
+      EvaluationClip query;
+      if (!labels.Find(entry.Path, query.Label))
+      {
+        throw CommandError(entry.Path + ": expected a label for the query, found none in " +
+          (this->LabelsPath.empty() ? "the pattern" : this->LabelsPath));
+      }
+      query.Path = entry.Path;
+      query.Document = database.FindDocument(entry.Path);
+      queries.push_back(std::move(query));
+    }
+    ThrowIfErrors(diagnostics);
+  }
+  if (queries.empty())
+  {
+    throw CommandError("no labelled recording in the database to query with (check --labels "
+                       "or --label-pattern)");
+  }
+
+  EvaluationOptions options;
+  options.CrossSubject = this->CrossSubject;
+  options.Load = this->Input.BaseLoadOptions();
+  if (!this->Quiet)
+  {
+    options.Progress = [&err](std::size_t done, std::size_t total)
+    { err << "\rquerying " << done << "/" << total << (done == total ? "\n" : "") << std::flush; };
+  }
+  EvaluationReport report;
+  const QueryOptions query = this->Query.ToQueryOptions();
+  if (!EvaluateRetrieval(
+        database, clips, queries, IndexRetriever(database, query), options, report, diagnostics))
+  {
+    ThrowIfErrors(diagnostics);
+  }
+  PrintWarnings(diagnostics, err);
+
+  std::vector<Row> rows;
+  for (const ClassOutcome& outcome : report.Classes)
+  {
+    rows.push_back({ outcome.Label, outcome.Queries, &outcome.Mean });
+  }
+  rows.push_back({ "overall", report.Queries.size(), &report.Overall });
+  std::unique_ptr<OutputFile> file;
+  if (!this->OutputPath.empty())
+  {
+    file = std::make_unique<OutputFile>(this->OutputPath);
+  }
+  std::ostream& stream = file ? file->Stream() : out;
+  if (this->Format == "json")
+  {
+    WriteJson(report, queries, this->CrossSubject, this->Query.Features, stream);
+  }
+  else if (this->Format == "csv")
+  {
+    WriteCsv(rows, stream);
+  }
+  else
+  {
+    WriteTable(rows, report.MeanAveragePrecisionOfClasses, stream);
+  }
+  if (file)
+  {
+    file->Commit();
+  }
+  return 0;
+}
+
+} // namespace apps
+} // namespace mocap

@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file EvalCommand.h
+ * @brief `mocap eval`: precision, recall, F1 and average precision per class of query by example
+ * over labelled recordings (Documentation/Retrieval.md, "Protocol").
+ */
+#ifndef mocap_apps_EvalCommand_h
+#define mocap_apps_EvalCommand_h
+
+#include "Common/Command.h"
+#include "Common/MotionInput.h"
+#include "Common/QueryArguments.h"
+
+#include <vector>
+
+namespace mocap
+{
+namespace apps
+{
+
+class EvalCommand : public Command
+{
+public:
+  EvalCommand();
+  std::string Name() const override { return "eval"; }
+  mocapCommandOverrides();
+  void Validate(const po::variables_map& variables) override;
+
+private:
+  std::vector<std::string> Paths;
+  std::string LabelsPath;
+  std::string LabelPattern;
+  std::vector<std::string> QueryPaths;
+  bool CrossSubject = false;
+  std::string Format;
+  std::string OutputPath;
+  bool Quiet = false;
+  QueryArguments Query;
+  MotionInput Input;
+};
+
+} // namespace apps
+} // namespace mocap
+
+#endif

@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Evaluation/ClipLabels.h"
+
+#include "Core/FileText.h"
+
+#include <filesystem>
+#include <sstream>
+
+namespace mocap
+{
+namespace
+{
+std::vector<std::string> SplitTabs(const std::string& line)
+{
+  std::vector<std::string> fields;
+  std::size_t start = 0;
+  for (;;)
+  {
+    const std::size_t tab = line.find('\t', start);
+    fields.push_back(
+      line.substr(start, tab == std::string::npos ? std::string::npos : tab - start));
+    if (tab == std::string::npos)
+    {
+      return fields;
+    }
+    start = tab + 1;
+  }
+}
+
+int ColumnOf(const std::vector<std::string>& header, const std::string& name)
+{
+  for (std::size_t c = 0; c < header.size(); ++c)
+  {
+    if (header[c] == name)
+    {
+      return static_cast<int>(c);
+    }
+  }
+  return -1;
+}
+}
+
+std::string NormalPath(const std::string& path)
+{
+  std::error_code error;
+  const std::filesystem::path absolute = std::filesystem::absolute(path, error);
+  return (error ? std::filesystem::path(path) : absolute).lexically_normal().string();
+}
+
+bool ClipLabels::ReadTable(const std::string& tsvPath, Diagnostics& diagnostics)
+{
+  std::string text;
+  if (!ReadFileText(tsvPath, text, diagnostics))
+  {
+    return false;
+  }
+  const std::filesystem::path folder = std::filesystem::path(tsvPath).parent_path();
+  std::istringstream lines(text);
+  std::string line;
+  std::getline(lines, line);
+  if (!line.empty() && line.back() == '\r')
+  {
+    line.pop_back();
+  }
+  const std::vector<std::string> header = SplitTabs(line);
+  const int pathColumn = ColumnOf(header, "path");
+  const int labelColumn = ColumnOf(header, "label");
+  const int subjectColumn = ColumnOf(header, "subject");
+  if (pathColumn < 0 || labelColumn < 0)
+  {
+    diagnostics.Expected(tsvPath, 1, "a tab-separated header naming 'path' and 'label' columns",
+      Quote(line, text.empty()));
+    return false;
+  }
+  std::size_t number = 1;
+  while (std::getline(lines, line))
+  {
+    ++number;
+    if (!line.empty() && line.back() == '\r')
+    {
+      line.pop_back();
+    }
+    if (line.empty())
+    {
+      continue;
+    }
+    const std::vector<std::string> fields = SplitTabs(line);
+    const int needed = std::max(pathColumn, labelColumn) + 1;
+    if (static_cast<int>(fields.size()) < needed || fields[pathColumn].empty())
+    {
+      diagnostics.Expected(tsvPath, number,
+        "at least " + std::to_string(needed) + " tab-separated fields with a path",
+        std::to_string(fields.size()) + " fields");
+      return false;
+    }
+    ClipLabel label;
+    label.Label = fields[labelColumn];
+    if (subjectColumn >= 0 && subjectColumn < static_cast<int>(fields.size()))
+    {
+      label.Subject = fields[subjectColumn];
+    }
+    std::filesystem::path path(fields[pathColumn]);
+    if (path.is_relative())
+    {
+      path = folder / path;
+    }
+    this->Table[NormalPath(path.string())] = label;
+  }
+  return true;
+}
+
+bool ClipLabels::SetPattern(const std::string& pattern, Diagnostics& diagnostics)
+{
+  std::string expression;
+  int group = 0;
+  this->LabelGroup = this->SubjectGroup = 0;
+  for (std::size_t i = 0; i < pattern.size();)
+  {
+    if (pattern[i] == '<')
+    {
+      const std::size_t close = pattern.find('>', i);
+      if (close == std::string::npos || close == i + 1)
+      {
+        diagnostics.Expected(
+          "--label-pattern", 0, "'<name>' placeholders closed by '>'", Quote(pattern.substr(i)));
+        return false;
+      }
+      const std::string name = pattern.substr(i + 1, close - i - 1);
+      ++group;
+      if (name == "label")
+      {
+        this->LabelGroup = group;
+      }
+      else if (name == "subject")
+      {
+        this->SubjectGroup = group;
+      }
+      expression += "(.+?)";
+      i = close + 1;
+      continue;
+    }
+    if (std::string("\\^$.|?*+()[]{}").find(pattern[i]) != std::string::npos)
+    {
+      expression += '\\';
+    }
+    expression += pattern[i++];
+  }
+  if (this->LabelGroup == 0)
+  {
+    diagnostics.Expected("--label-pattern", 0, "a '<label>' placeholder", Quote(pattern));
+    return false;
+  }
+  this->Pattern = std::regex(expression);
+  this->HasPattern = true;
+  return true;
+}
+
+bool ClipLabels::Find(const std::string& path, ClipLabel& label) const
+{
+  const auto found = this->Table.find(NormalPath(path));
+  if (found != this->Table.end())
+  {
+    label = found->second;
+    return true;
+  }
+  if (!this->HasPattern)
+  {
+    return false;
+  }
+  const std::string stem = std::filesystem::path(path).stem().string();
+  std::smatch match;
+  if (!std::regex_match(stem, match, this->Pattern))
+  {
+    return false;
+  }
+  label.Label = match[this->LabelGroup];
+  label.Subject = this->SubjectGroup ? std::string(match[this->SubjectGroup]) : std::string();
+  return true;
+}
+
+} // namespace mocap

@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Evaluation/Evaluation.h"
+
+#include "Core/Motion.h"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+
+namespace mocap
+{
+
+std::vector<EvaluationClip> ClipsOfDatabase(
+  const MotionDatabase& database, const ClipLabels& labels)
+{
+  std::vector<EvaluationClip> clips;
+  for (std::size_t d = 0; d < database.Documents.size(); ++d)
+  {
+    const IndexedDocument& document = database.Documents[d];
+    EvaluationClip clip;
+    if (labels.Find(document.Path, clip.Label))
+    {
+      clip.Path = document.Path;
+      clip.SkeletonPath = document.SkeletonPath;
+      clip.Last = document.FrameCount - 1;
+      clip.Document = static_cast<int>(d);
+      clips.push_back(std::move(clip));
+    }
+  }
+  return clips;
+}
+
+Retriever IndexRetriever(const MotionDatabase& database, const QueryOptions& options)
+{
+  return [&database, options](const Motion& example, int first, int last,
+           std::vector<FrameHit>& hits, Diagnostics& diagnostics)
+  {
+    QueryResult result;
+    if (!RunQuery(database, example, first, last, options, result, diagnostics))
+    {
+      return false;
+    }
+    hits = std::move(result.Hits);
+    return true;
+  };
+}
+
+bool EvaluateRetrieval(const MotionDatabase& database, const std::vector<EvaluationClip>& clips,
+  const std::vector<EvaluationClip>& queries, const Retriever& retrieve,
+  const EvaluationOptions& options, EvaluationReport& report, Diagnostics& diagnostics)
+{
+  report = EvaluationReport();
+  std::vector<std::vector<std::size_t>> clipsOfDocument(database.Documents.size());
+  for (std::size_t c = 0; c < clips.size(); ++c)
+  {
+    if (clips[c].Document >= 0)
+    {
+      clipsOfDocument[clips[c].Document].push_back(c);
+    }
+  }
+  std::map<std::string, std::vector<RetrievalScores>> byClass;
+  std::vector<RetrievalScores> all;
+  for (std::size_t q = 0; q < queries.size(); ++q)
+  {
+    const EvaluationClip& query = queries[q];
+    // Documents the query may not retrieve: its own, and in a cross-subject run its subject's.
+    const auto excluded = [&](std::size_t document)
+    {
+      if (static_cast<int>(document) == query.Document)
+      {
+        return true;
+      }
+      if (!options.CrossSubject || query.Label.Subject.empty())
+      {
+        return false;
+      }
+      const std::vector<std::size_t>& own = clipsOfDocument[document];
+      return !own.empty() && clips[own.front()].Label.Subject == query.Label.Subject;
+    };
+
+    LoadOptions load = options.Load;
+    load.Path = query.Path;
+    load.SkeletonPath = query.SkeletonPath.empty() ? options.Load.SkeletonPath : query.SkeletonPath;
+    Motion example;
+    std::vector<FrameHit> hits;
+    if (!LoadMotion(load, example, diagnostics))
+    {
+      return false;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    if (!retrieve(example, query.First, query.Last, hits, diagnostics))
+    {
+      return false;
+    }
+    const double milliseconds =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+    std::vector<int> clipOfHit;
+    for (const FrameHit& hit : hits)
+    {
+      if (excluded(hit.Document))
+      {
+        continue;
+      }
+      int found = -1;
+      for (std::size_t c : clipsOfDocument[hit.Document])
+      {
+        if (clips[c].Label.Label == query.Label.Label &&
+          OverlapsByHalf(hit.StartFrame, hit.EndFrame, clips[c].First, clips[c].Last))
+        {
+          found = static_cast<int>(c);
+          break;
+        }
+      }
+      clipOfHit.push_back(found);
+    }
+    int relevant = 0;
+    for (const EvaluationClip& clip : clips)
+    {
+      relevant += clip.Label.Label == query.Label.Label && clip.Document >= 0 &&
+        !excluded(static_cast<std::size_t>(clip.Document));
+    }
+    RetrievalScores scores = RetrievalScores::FromRanking(clipOfHit, relevant);
+    scores.Milliseconds = milliseconds;
+    report.Queries.push_back({ q, scores });
+    byClass[query.Label.Label].push_back(scores);
+    all.push_back(scores);
+    if (options.Progress)
+    {
+      options.Progress(q + 1, queries.size());
+    }
+  }
+  for (const auto& [label, scores] : byClass)
+  {
+    report.Classes.push_back({ label, scores.size(), RetrievalScores::Mean(scores) });
+    report.MeanAveragePrecisionOfClasses += report.Classes.back().Mean.AveragePrecision;
+  }
+  if (!report.Classes.empty())
+  {
+    report.MeanAveragePrecisionOfClasses /= static_cast<double>(report.Classes.size());
+  }
+  report.Overall = RetrievalScores::Mean(all);
+  return true;
+}
+
+} // namespace mocap

@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file Evaluation.h
+ * @brief Retrieval evaluation: labelled queries run against a database by some retrieval method,
+ * each ranked hit list judged against the labelled clips, scores per query, per class, overall
+ * (Documentation/Retrieval.md, "Protocol").
+ */
+#ifndef mocap_Evaluation_h
+#define mocap_Evaluation_h
+
+#include "Evaluation/ClipLabels.h"
+#include "Evaluation/RetrievalScores.h"
+#include "Query/QueryEngine.h"
+#include "Readers/MotionLoader.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace mocap
+{
+
+struct EvaluationClip
+{
+  std::string Path;         ///< the recording
+  std::string SkeletonPath; ///< its ASF for an AMC
+  int First = 0;            ///< first frame of the clip
+  int Last = -1;            ///< last frame (inclusive); -1: the recording's end
+  ClipLabel Label;
+  int Document = -1; ///< its document in the database, or -1 when it is not indexed
+};
+
+/// Labelled documents of a database as whole-recording clips; unlabelled documents stay in the
+/// database as distractors but are no clip.
+std::vector<EvaluationClip> ClipsOfDatabase(
+  const MotionDatabase& database, const ClipLabels& labels);
+
+/// The method under evaluation: the ranked hits of frames [first, last] of an example.
+using Retriever = std::function<bool(const Motion& example, int first, int last,
+  std::vector<FrameHit>& hits, Diagnostics& diagnostics)>;
+
+/// Query by example through the index (RunQuery).
+Retriever IndexRetriever(const MotionDatabase& database, const QueryOptions& options);
+
+struct EvaluationOptions
+{
+  /// Queries from one subject against the database's other subjects: hits in documents of the
+  /// query's subject are dropped and their clips are not counted as relevant.
+  bool CrossSubject = false;
+  /// How query recordings are read (every field but the paths).
+  LoadOptions Load;
+  /// Called after each query: (queries done, queries in all).
+  std::function<void(std::size_t, std::size_t)> Progress;
+};
+
+struct QueryOutcome
+{
+  std::size_t Query = 0; ///< index into the queries
+  RetrievalScores Scores;
+};
+
+struct ClassOutcome
+{
+  std::string Label;
+  std::size_t Queries = 0;
+  RetrievalScores Mean;
+};
+
+struct EvaluationReport
+{
+  std::vector<QueryOutcome> Queries;
+  std::vector<ClassOutcome> Classes;        ///< sorted by label
+  RetrievalScores Overall;                  ///< mean over all queries
+  double MeanAveragePrecisionOfClasses = 0; ///< mean of the classes' mean AP
+};
+
+/// Runs every query and scores it. A query's own document (Document >= 0) is left out of the
+/// database. Fails on the first query that cannot be read or run.
+bool EvaluateRetrieval(const MotionDatabase& database, const std::vector<EvaluationClip>& clips,
+  const std::vector<EvaluationClip>& queries, const Retriever& retrieve,
+  const EvaluationOptions& options, EvaluationReport& report, Diagnostics& diagnostics);
+
+} // namespace mocap
+
+#endif

@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Retrieval evaluation: scores of hand-made rankings, labels from the shared table and from
+// HDM05's file-name pattern, and a leave-one-out run over real HDM05 recordings.
+#include "TestData.h"
+
+#include "Evaluation/Evaluation.h"
+#include "Index/IndexBuilder.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace mocap
+{
+TEST(RetrievalScoresTest, EachRelevantClipCountsOnce)
+{
+  // Ranks 1 and 3 find clips 3 and 5; rank 2 is irrelevant; rank 4 finds clip 3 again.
+  const RetrievalScores s = RetrievalScores::FromRanking({ 3, -1, 5, 3 }, 4);
+  EXPECT_EQ(s.Returned, 4);
+  EXPECT_EQ(s.RelevantReturned, 2);
+  EXPECT_DOUBLE_EQ(s.Precision, 0.5);
+  EXPECT_DOUBLE_EQ(s.Recall, 0.5);
+  EXPECT_DOUBLE_EQ(s.F1, 0.5);
+  EXPECT_DOUBLE_EQ(s.AveragePrecision, (1.0 / 1 + 2.0 / 3) / 4);
+  const RetrievalScores none = RetrievalScores::FromRanking({}, 3);
+  EXPECT_EQ(none.Precision, 0.0);
+  EXPECT_EQ(none.F1, 0.0);
+  const RetrievalScores perfect = RetrievalScores::FromRanking({ 0, 1 }, 2);
+  EXPECT_DOUBLE_EQ(perfect.AveragePrecision, 1.0);
+  const RetrievalScores mean = RetrievalScores::Mean({ s, perfect });
+  EXPECT_DOUBLE_EQ(mean.Precision, 0.75);
+  EXPECT_EQ(mean.Returned, 6);
+}
+
+TEST(RetrievalScoresTest, OverlapByHalfOfTheShorter)
+{
+  EXPECT_TRUE(OverlapsByHalf(0, 99, 50, 60)); // contained
+  EXPECT_TRUE(OverlapsByHalf(0, 9, 5, 100));  // 5 of the shorter 10
+  EXPECT_FALSE(OverlapsByHalf(0, 9, 6, 100)); // 4 of 10
+  EXPECT_FALSE(OverlapsByHalf(0, 9, 10, 20)); // disjoint
+  EXPECT_TRUE(OverlapsByHalf(10, 20, 0, 10) == OverlapsByHalf(0, 10, 10, 20));
+}
+
+TEST(ClipLabelsTest, TableAndFileNamePattern)
+{
+  ClipLabels labels;
+  Diagnostics diagnostics;
+  ASSERT_TRUE(labels.ReadTable(test::DataPath("labels.tsv"), diagnostics)) << diagnostics.Report();
+  EXPECT_EQ(labels.TableSize(), 482u);
+  ClipLabel label;
+  ASSERT_TRUE(labels.Find(test::DataPath("hdm05/squat1Reps/HDM_bd_squat1Reps_001_120.amc"), label));
+  EXPECT_EQ(label.Label, "squat1Reps");
+  EXPECT_EQ(label.Subject, "bd");
+  ASSERT_TRUE(labels.Find(test::DataPath("bandai-ds1/data/dataset-1_bow_angry_001.bvh"), label));
+  EXPECT_EQ(label.Label, "bow");
+  EXPECT_FALSE(labels.Find("/elsewhere/HDM_bk_grabHighR_003_120.amc", label));
+
+  ClipLabels pattern;
+  ASSERT_TRUE(pattern.SetPattern("HDM_<subject>_<label>_<take>_<rate>", diagnostics));
+  ASSERT_TRUE(pattern.Find("/elsewhere/HDM_bk_grabHighR_003_120.amc", label));
+  EXPECT_EQ(label.Label, "grabHighR");
+  EXPECT_EQ(label.Subject, "bk");
+  EXPECT_FALSE(pattern.Find("/elsewhere/07_01.bvh", label));
+  EXPECT_FALSE(pattern.SetPattern("HDM_<subject>_<take", diagnostics));
+  EXPECT_EQ(diagnostics.FirstError(),
+    "--label-pattern: expected '<name>' placeholders closed by '>', found '<take'");
+
+  const std::string folder = test::MakeTemporaryFolder("labels");
+  std::ofstream(folder + "/bad.tsv") << "file\tclass\nx.bvh\twalk\n";
+  Diagnostics bad;
+  EXPECT_FALSE(ClipLabels().ReadTable(folder + "/bad.tsv", bad));
+  EXPECT_EQ(bad.FirstError(),
+    folder +
+      "/bad.tsv:1: expected a tab-separated header naming 'path' and 'label' columns, found "
+      "'file?class'");
+}
+
+// Leave-one-out over two HDM05 classes with knee and torso features: squats find squats, and the
+// query's own recording is never among its hits.
+TEST(EvaluationTest, LeaveOneOutOnHdm05Squats)
+{
+  MotionDatabase database;
+  Diagnostics diagnostics;
+  ASSERT_TRUE(database.Configure(
+    MotionDatabase::DefaultGroups('A'), 'A', QuirkVariant::BodyRelative, diagnostics));
+  IndexBuildOptions build;
+  build.Paths = { test::DataPath("hdm05/squat1Reps"), test::DataPath("hdm05/kickLFront1Reps") };
+  IndexBuildReport built;
+  ASSERT_TRUE(AddMotionFiles(database, build, built, diagnostics)) << diagnostics.Report();
+  ClipLabels labels;
+  ASSERT_TRUE(labels.SetPattern("HDM_<subject>_<label>_<take>_<rate>", diagnostics));
+  const std::vector<EvaluationClip> clips = ClipsOfDatabase(database, labels);
+  ASSERT_EQ(clips.size(), 54u);
+
+  QueryOptions query;
+  query.Features = "A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent";
+  query.Mismatches = 1;
+  query.Top = 0;
+  std::size_t ownDocumentHits = 0;
+  const Retriever index = IndexRetriever(database, query);
+  const Retriever spy = [&](const Motion& example, int first, int last, std::vector<FrameHit>& hits,
+                          Diagnostics& errors)
+  {
+    const bool ok = index(example, first, last, hits, errors);
+    for (const FrameHit& hit : hits)
+    {
+      ownDocumentHits += database.Documents[hit.Document].Path == example.SourcePath;
+    }
+    return ok;
+  };
+  EvaluationReport report;
+  ASSERT_TRUE(
+    EvaluateRetrieval(database, clips, clips, spy, EvaluationOptions(), report, diagnostics))
+    << diagnostics.Report();
+  ASSERT_EQ(report.Queries.size(), 54u);
+  ASSERT_EQ(report.Classes.size(), 2u);
+  EXPECT_EQ(report.Classes[0].Label, "kickLFront1Reps");
+  EXPECT_EQ(report.Classes[1].Label, "squat1Reps");
+  EXPECT_GT(ownDocumentHits, 40u) << "the index finds each query's own recording";
+  for (const QueryOutcome& outcome : report.Queries)
+  {
+    const bool squat = clips[outcome.Query].Label.Label == "squat1Reps";
+    EXPECT_EQ(outcome.Scores.Relevant, squat ? 35 : 17) << "its own clip left out";
+  }
+  const RetrievalScores& squats = report.Classes[1].Mean;
+  std::printf("squats P=%.3f R=%.3f AP=%.3f; kicks P=%.3f R=%.3f AP=%.3f\n", squats.Precision,
+    squats.Recall, squats.AveragePrecision, report.Classes[0].Mean.Precision,
+    report.Classes[0].Mean.Recall, report.Classes[0].Mean.AveragePrecision);
+  EXPECT_GT(squats.Precision, 0.5);
+  EXPECT_GT(squats.Recall, 0.3);
+
+  // Cross-subject: an HDM_bd query may not retrieve bd recordings, nor count them as relevant.
+  EvaluationOptions cross;
+  cross.CrossSubject = true;
+  EvaluationReport crossReport;
+  ASSERT_TRUE(EvaluateRetrieval(database, clips, clips, index, cross, crossReport, diagnostics));
+  for (const QueryOutcome& outcome : crossReport.Queries)
+  {
+    const EvaluationClip& clip = clips[outcome.Query];
+    int sameClassOtherSubjects = 0;
+    for (const EvaluationClip& other : clips)
+    {
+      sameClassOtherSubjects +=
+        other.Label.Label == clip.Label.Label && other.Label.Subject != clip.Label.Subject;
+    }
+    EXPECT_EQ(outcome.Scores.Relevant, sameClassOtherSubjects);
+  }
+}
+}
