@@ -20,6 +20,7 @@ add_library(MocapCore
   Index/InvertedIndex.cxx
   Index/MotionDatabase.cxx
   Query/HitSearch.cxx
+  Query/PoseDtw.cxx
   Query/QueryEngine.cxx
   Query/SegmentQuery.cxx
   Readers/AmcReader.cxx

@@ -59,9 +59,10 @@ std::string JsonScores(const RetrievalScores& s)
 }
 
 void WriteJson(const EvaluationReport& report, const std::vector<EvaluationClip>& queries,
-  bool crossSubject, const std::string& features, std::ostream& out)
+  const std::string& method, bool crossSubject, const std::string& features, std::ostream& out)
 {
-  out << "{\"protocol\": {\"method\": \"index\", \"features\": " << JsonString(features)
+  out << "{\"protocol\": {\"method\": " << JsonString(method)
+      << ", \"features\": " << JsonString(features)
       << ", \"cross_subject\": " << (crossSubject ? "true" : "false") << "},\n \"classes\": [";
   for (std::size_t c = 0; c < report.Classes.size(); ++c)
   {
@@ -93,6 +94,7 @@ EvalCommand::EvalCommand()
 {
   this->Query.TakesExample = false;
   this->Query.Top = 0;
+  this->DtwThreshold = PoseDtwOptions().Threshold;
 }
 
 std::string EvalCommand::Summary() const
@@ -128,7 +130,14 @@ void EvalCommand::AddOptions(
     "queries", po::value(&this->QueryPaths)->multitoken(),
     "labelled recordings to query with, whole [Default: every labelled recording of the "
     "database, leave-one-out]")("cross-subject", po::bool_switch(&this->CrossSubject),
-    "queries of one subject against the other subjects' recordings only [Default: off]")(
+    "queries of one subject against the other subjects' recordings only [Default: off]")("method",
+    po::value(&this->Method)->default_value("index"),
+    "index (query by example through the index) or dtw (the numerical baseline: subsequence DTW "
+    "over normalised joint positions)")("dtw-threshold",
+    po::value(&this->DtwThreshold)->default_value(this->DtwThreshold),
+    "dtw: highest hit cost, the mean joint distance along the path in body lengths")("dtw-step",
+    po::value(&this->DtwStep)->default_value(1),
+    "dtw: compare every N-th frame (N = 4 samples 120 Hz recordings at 30 Hz)")(
     "format", po::value(&this->Format)->default_value("table"), "table, csv or json")("output,o",
     po::value(&this->OutputPath), "write the report to a file [Default: standard output]")(
     "quiet,q", po::bool_switch(&this->Quiet), "no progress display [Default: off]");
@@ -150,6 +159,14 @@ void EvalCommand::Validate(const po::variables_map&)
   if (this->Format != "table" && this->Format != "csv" && this->Format != "json")
   {
     throw UsageError("--format: expected table, csv or json, found '" + this->Format + "'");
+  }
+  if (this->Method != "index" && this->Method != "dtw")
+  {
+    throw UsageError("--method: expected index or dtw, found '" + this->Method + "'");
+  }
+  if (this->DtwStep < 1 || !(this->DtwThreshold > 0))
+  {
+    throw UsageError("--dtw-step and --dtw-threshold: expected positive values");
   }
   this->Query.Validate();
 }
@@ -231,10 +248,31 @@ int EvalCommand::Execute(std::ostream& out, std::ostream& err)
     options.Progress = [&err](std::size_t done, std::size_t total)
     { err << "\rquerying " << done << "/" << total << (done == total ? "\n" : "") << std::flush; };
   }
-  EvaluationReport report;
   const QueryOptions query = this->Query.ToQueryOptions();
-  if (!EvaluateRetrieval(
-        database, clips, queries, IndexRetriever(database, query), options, report, diagnostics))
+  Retriever retrieve = IndexRetriever(database, query);
+  std::vector<PoseSequence> poses;
+  if (this->Method == "dtw")
+  {
+    std::function<void(std::size_t, std::size_t)> progress;
+    if (!this->Quiet)
+    {
+      progress = [&err](std::size_t done, std::size_t total)
+      {
+        err << "\rposes of " << done << "/" << total << " recordings" << (done == total ? "\n" : "")
+            << std::flush;
+      };
+    }
+    if (!LoadDocumentPoses(database, options.Load, this->DtwStep, poses, diagnostics, progress))
+    {
+      ThrowIfErrors(diagnostics);
+    }
+    PoseDtwOptions dtw;
+    dtw.Threshold = this->DtwThreshold;
+    dtw.Top = this->Query.Top;
+    retrieve = DtwRetriever(poses, this->DtwStep, dtw);
+  }
+  EvaluationReport report;
+  if (!EvaluateRetrieval(database, clips, queries, retrieve, options, report, diagnostics))
   {
     ThrowIfErrors(diagnostics);
   }
@@ -254,7 +292,7 @@ int EvalCommand::Execute(std::ostream& out, std::ostream& err)
   std::ostream& stream = file ? file->Stream() : out;
   if (this->Format == "json")
   {
-    WriteJson(report, queries, this->CrossSubject, this->Query.Features, stream);
+    WriteJson(report, queries, this->Method, this->CrossSubject, this->Query.Features, stream);
   }
   else if (this->Format == "csv")
   {

@@ -10,6 +10,7 @@
 #include "Common/Command.h"
 #include "Common/MotionInput.h"
 #include "Common/QueryArguments.h"
+#include "Query/PoseDtw.h"
 
 #include <vector>
 
@@ -32,6 +33,9 @@ private:
   std::string LabelPattern;
   std::vector<std::string> QueryPaths;
   bool CrossSubject = false;
+  std::string Method;
+  double DtwThreshold = 0;
+  int DtwStep = 1;
   std::string Format;
   std::string OutputPath;
   bool Quiet = false;

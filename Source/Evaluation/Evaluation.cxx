@@ -45,6 +45,46 @@ Retriever IndexRetriever(const MotionDatabase& database, const QueryOptions& opt
   };
 }
 
+bool LoadDocumentPoses(const MotionDatabase& database, const LoadOptions& load, int step,
+  std::vector<PoseSequence>& poses, Diagnostics& diagnostics,
+  const std::function<void(std::size_t, std::size_t)>& progress)
+{
+  poses.assign(database.Documents.size(), PoseSequence());
+  for (std::size_t d = 0; d < database.Documents.size(); ++d)
+  {
+    LoadOptions options = load;
+    options.Path = database.Documents[d].Path;
+    options.SkeletonPath = database.Documents[d].SkeletonPath;
+    Motion motion;
+    if (!LoadMotion(options, motion, diagnostics) ||
+      !MakePoseSequence(motion, 0, -1, step, poses[d], diagnostics))
+    {
+      return false;
+    }
+    if (progress)
+    {
+      progress(d + 1, database.Documents.size());
+    }
+  }
+  return true;
+}
+
+Retriever DtwRetriever(
+  const std::vector<PoseSequence>& documents, int step, const PoseDtwOptions& options)
+{
+  return [&documents, step, options](const Motion& example, int first, int last,
+           std::vector<FrameHit>& hits, Diagnostics& diagnostics)
+  {
+    PoseSequence query;
+    if (!MakePoseSequence(example, first, last, step, query, diagnostics))
+    {
+      return false;
+    }
+    hits = SearchPoseDtw(documents, query, options);
+    return true;
+  };
+}
+
 bool EvaluateRetrieval(const MotionDatabase& database, const std::vector<EvaluationClip>& clips,
   const std::vector<EvaluationClip>& queries, const Retriever& retrieve,
   const EvaluationOptions& options, EvaluationReport& report, Diagnostics& diagnostics)

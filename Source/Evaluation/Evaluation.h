@@ -10,6 +10,7 @@
 
 #include "Evaluation/ClipLabels.h"
 #include "Evaluation/RetrievalScores.h"
+#include "Query/PoseDtw.h"
 #include "Query/QueryEngine.h"
 #include "Readers/MotionLoader.h"
 
@@ -41,6 +42,16 @@ using Retriever = std::function<bool(const Motion& example, int first, int last,
 
 /// Query by example through the index (RunQuery).
 Retriever IndexRetriever(const MotionDatabase& database, const QueryOptions& options);
+
+/// Normalised poses of every document of a database, every `step` frames, for the DTW baseline.
+bool LoadDocumentPoses(const MotionDatabase& database, const LoadOptions& load, int step,
+  std::vector<PoseSequence>& poses, Diagnostics& diagnostics,
+  const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+/// The numerical baseline: subsequence DTW of the example's poses (sampled like the documents')
+/// against every document's (PoseDtw.h).
+Retriever DtwRetriever(
+  const std::vector<PoseSequence>& documents, int step, const PoseDtwOptions& options);
 
 struct EvaluationOptions
 {

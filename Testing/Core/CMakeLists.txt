@@ -9,6 +9,7 @@ add_executable(MocapCoreTests
   FeaturePrimitivesTest.cxx
   FeatureTableTest.cxx
   HitSearchTest.cxx
+  PoseDtwTest.cxx
   IndexFileTest.cxx
   IndexIntegrityTest.cxx
   RelationalFeaturesTest.cxx
