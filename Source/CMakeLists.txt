@@ -19,6 +19,7 @@ add_library(MocapCore
   Index/IndexFile.cxx
   Index/InvertedIndex.cxx
   Index/MotionDatabase.cxx
+  Query/AutomaticFeatures.cxx
   Query/HitSearch.cxx
   Query/PoseDtw.cxx
   Query/QueryEngine.cxx

@@ -151,7 +151,9 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
     out << (g ? ", " : "; ") << result.Groups[g] << " " << result.Statistics.QuerySegments[g]
         << " segments";
   }
-  out << "\n"
+  out << "\nmatching on " << (result.Features.empty() ? std::string("every feature") : result.Features)
+      << (options.AutomaticFeatures ? " (chosen from the example)" : "") << ", "
+      << result.Mismatches << " mismatches\n"
       << result.Statistics.Candidates << " candidate hits, " << result.Hits.size() << " shown, "
       << FormatNumber("%.2f", result.Statistics.Milliseconds) << " ms\n";
   out << "rank  score   frames        seconds          segs  mm  document\n";

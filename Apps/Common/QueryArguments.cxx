@@ -29,8 +29,10 @@ void QueryArguments::AddOptions(po::options_description& options)
       "example,e", po::value(&this->Example), "the query motion, FILE or FILE:START-END");
   }
   options.add_options()("features,f", po::value(&this->Features),
-    "groups or feature identifiers to match on, comma-separated [Default: every feature of every "
-    "index group]")("mode,m", po::value(&this->Mode)->default_value("adaptive"),
+    "groups or feature identifiers to match on, comma-separated, or 'all' for every feature of "
+    "every index group [Default: chosen from the example, widening to more mismatches while "
+    "fewer than 20 hits are found; see Retrieval.md]")("mode,m",
+    po::value(&this->Mode)->default_value("adaptive"),
     "exact (every feature of the involved groups fixed), fuzzy (others masked) or adaptive "
     "(fuzzy, database segments merged to the query)")("mismatches",
     po::value(&this->Mismatches)->default_value(0),
@@ -64,7 +66,8 @@ QueryOptions QueryArguments::ToQueryOptions() const
   options.Mode = this->Mode == "exact" ? QueryMode::Exact
     : this->Mode == "fuzzy"            ? QueryMode::Fuzzy
                                        : QueryMode::Adaptive;
-  options.Features = this->Features;
+  options.AutomaticFeatures = this->Features.empty();
+  options.Features = this->Features == "all" ? std::string() : this->Features;
   options.Mismatches = this->Mismatches;
   options.Top = this->Top;
   Diagnostics diagnostics;

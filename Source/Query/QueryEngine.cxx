@@ -3,6 +3,7 @@
 
 #include "Core/Motion.h"
 #include "Features/RelationalFeatures.h"
+#include "Query/AutomaticFeatures.h"
 #include "Query/HitSearch.h"
 
 #include <algorithm>
@@ -121,10 +122,14 @@ double HammingDtw(
   return cost[at(n, m)] / steps[at(n, m)];
 }
 
-bool RunQuery(const MotionDatabase& database, const Motion& example, int first, int last,
+namespace
+{
+bool RunFixedQuery(const MotionDatabase& database, const Motion& example, int first, int last,
   const QueryOptions& options, QueryResult& result, Diagnostics& diagnostics)
 {
   result = QueryResult();
+  result.Features = options.Features;
+  result.Mismatches = options.Mismatches;
   const std::string where = example.SourcePath.empty() ? "query" : example.SourcePath;
   if (last < 0)
   {
@@ -336,6 +341,53 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
   }
   result.Statistics.Milliseconds =
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  return true;
+}
+}
+
+bool RunQuery(const MotionDatabase& database, const Motion& example, int first, int last,
+  const QueryOptions& options, QueryResult& result, Diagnostics& diagnostics)
+{
+  if (!options.AutomaticFeatures)
+  {
+    return RunFixedQuery(database, example, first, last, options, result, diagnostics);
+  }
+  FeatureChoice choice;
+  if (first >= 0 && first < example.FrameCount && last < example.FrameCount &&
+    !ChooseQueryFeatures(
+      database, example, first, last, FeatureChoiceOptions(), choice, diagnostics))
+  {
+    return false;
+  }
+  // Every hit is gathered, and the search widened while it finds too few; the top K is cut last.
+  QueryOptions fixed = options;
+  fixed.AutomaticFeatures = false;
+  fixed.Features = choice.Features;
+  fixed.Top = 0;
+  double milliseconds = 0;
+  for (int extra = 0;; ++extra)
+  {
+    if (!RunFixedQuery(database, example, first, last, fixed, result, diagnostics))
+    {
+      return false;
+    }
+    milliseconds += result.Statistics.Milliseconds;
+    const int segments = result.Statistics.QuerySegments.empty()
+      ? 0
+      : *std::max_element(
+          result.Statistics.QuerySegments.begin(), result.Statistics.QuerySegments.end());
+    if (static_cast<int>(result.Hits.size()) >= options.MinimumHits || extra == 2 ||
+      fixed.Mismatches + 1 > segments - 2)
+    {
+      break;
+    }
+    ++fixed.Mismatches;
+  }
+  result.Statistics.Milliseconds = milliseconds;
+  if (options.Top > 0 && static_cast<int>(result.Hits.size()) > options.Top)
+  {
+    result.Hits.resize(options.Top);
+  }
   return true;
 }
 

@@ -39,6 +39,11 @@ struct QueryOptions
   int Top = 20;
   /// Hits of several groups combine when they overlap by this fraction of the shorter one.
   double CombineOverlap = 0.5;
+  /// Choose the features from the example instead of `Features` (AutomaticFeatures.h), and
+  /// widen the search, one more mismatch at a time up to two more, while it finds fewer than
+  /// `MinimumHits` hits.
+  bool AutomaticFeatures = false;
+  int MinimumHits = 20;
 };
 
 struct FrameHit
@@ -60,6 +65,8 @@ struct QueryStatistics
 
 struct QueryResult
 {
+  std::string Features; ///< what was matched on: the chosen features, or "" for every feature
+  int Mismatches = 0;   ///< the mismatches allowed in the end
   std::vector<std::string> Groups; ///< the groups involved, in order
   std::vector<FrameHit> Hits;      ///< best first
   QueryStatistics Statistics;

@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Query/AutomaticFeatures.h"
+
+#include "Core/Motion.h"
+#include "Features/RelationalFeatures.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mocap
+{
+namespace
+{
+struct FeatureRuns
+{
+  std::string Id;
+  int Switches = 0;
+  int Flicker = 0;     ///< interior runs shorter than the minimum
+  int ShortestRun = 0; ///< over interior runs; the clip length when there are none
+  bool OnThroughout = false;
+};
+
+FeatureRuns Analyse(const FeatureMatrix& matrix, int feature, int first, int last, int minimumRun)
+{
+  FeatureRuns runs;
+  runs.Id = matrix.Ids[feature];
+  runs.ShortestRun = last - first + 1;
+  int runStart = first;
+  for (int frame = first + 1; frame <= last + 1; ++frame)
+  {
+    if (frame <= last && matrix.Bit(frame, feature) == matrix.Bit(frame - 1, feature))
+    {
+      continue;
+    }
+    // A run [runStart, frame - 1] ends; border runs may be cut by the clip and are no flicker.
+    const int length = frame - runStart;
+    const bool interior = runStart > first && frame <= last;
+    if (interior)
+    {
+      runs.ShortestRun = std::min(runs.ShortestRun, length);
+      runs.Flicker += length < minimumRun;
+    }
+    runs.Switches += frame <= last;
+    runStart = frame;
+  }
+  runs.OnThroughout = runs.Switches == 0 && matrix.Bit(first, feature) == 1;
+  return runs;
+}
+}
+
+FeatureChoice ChooseFeatures(const std::vector<FeatureMatrix>& matrices, int first, int last,
+  double frameRate, const FeatureChoiceOptions& options)
+{
+  FeatureChoice choice;
+  const int minimumRun =
+    std::max(2, static_cast<int>(std::lround(options.MinimumRunSeconds * frameRate)));
+  std::vector<FeatureRuns> switching, steady;
+  for (const FeatureMatrix& matrix : matrices)
+  {
+    for (int f = 0; f < matrix.FeatureCount(); ++f)
+    {
+      const FeatureRuns runs = Analyse(matrix, f, first, last, minimumRun);
+      if (runs.Flicker > 0 || (runs.Switches == 0 && !runs.OnThroughout))
+      {
+        choice.Masked.push_back(runs.Id);
+      }
+      else
+      {
+        (runs.Switches > 0 ? switching : steady).push_back(runs);
+      }
+    }
+  }
+  std::stable_sort(switching.begin(), switching.end(),
+    [](const FeatureRuns& a, const FeatureRuns& b) { return a.ShortestRun > b.ShortestRun; });
+  switching.insert(switching.end(), steady.begin(), steady.end());
+  for (std::size_t k = 0; k < switching.size(); ++k)
+  {
+    const FeatureRuns& runs = switching[k];
+    if (static_cast<int>(k) >= options.MaximumFeatures)
+    {
+      choice.Masked.push_back(runs.Id);
+      continue;
+    }
+    (runs.Switches > 0 ? choice.Switching : choice.SteadyOn).push_back(runs.Id);
+    choice.Features += (choice.Features.empty() ? "" : ",") + runs.Id;
+  }
+  return choice;
+}
+
+bool ChooseQueryFeatures(const MotionDatabase& database, const Motion& example, int first, int last,
+  const FeatureChoiceOptions& options, FeatureChoice& choice, Diagnostics& diagnostics)
+{
+  std::vector<FeatureMatrix> matrices(database.Groups.size());
+  for (std::size_t g = 0; g < database.Groups.size(); ++g)
+  {
+    if (!ComputeFeatures(example, database.Groups[g].Selection, matrices[g], diagnostics))
+    {
+      return false;
+    }
+  }
+  choice = ChooseFeatures(
+    matrices, first, last < 0 ? example.FrameCount - 1 : last, example.FrameRate, options);
+  return true;
+}
+
+} // namespace mocap

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file AutomaticFeatures.h
+ * @brief Chooses what a query by example matches on from the example alone, so users need not
+ * know the feature names (Documentation/Retrieval.md, "Automatic feature selection").
+ *
+ * Each feature of the index groups is read over the example clip as runs of equal values. Runs
+ * shorter than a tenth of a second inside the clip are flicker. A feature is kept when it does
+ * not flicker and either switches (it changes decisively) or is on throughout (it stays
+ * decisively on); features that flicker or stay off are masked. At most MaximumFeatures are kept,
+ * those that switch first, the steadiest (longest shortest run) first among them.
+ */
+#ifndef mocap_AutomaticFeatures_h
+#define mocap_AutomaticFeatures_h
+
+#include "Core/Diagnostics.h"
+#include "Features/RelationalFeatures.h"
+#include "Index/MotionDatabase.h"
+
+#include <string>
+#include <vector>
+
+namespace mocap
+{
+struct Motion;
+
+struct FeatureChoice
+{
+  /// The kept features, comma-separated (QueryOptions::Features); empty when none qualifies.
+  std::string Features;
+  std::vector<std::string> Switching; ///< kept: change decisively
+  std::vector<std::string> SteadyOn;  ///< kept: on throughout
+  std::vector<std::string> Masked;    ///< flicker, stay off, or beyond MaximumFeatures
+};
+
+struct FeatureChoiceOptions
+{
+  /// Runs shorter than this inside the clip are flicker.
+  double MinimumRunSeconds = 0.1;
+  /// More features make a query stricter: on HDM05, 3 gave the best mean AP of 2 to 6.
+  int MaximumFeatures = 3;
+};
+
+/// The choice over frames [first, last] of feature matrices (one per index group) of a motion
+/// recorded at `frameRate`.
+FeatureChoice ChooseFeatures(const std::vector<FeatureMatrix>& matrices, int first, int last,
+  double frameRate, const FeatureChoiceOptions& options);
+
+/// Chooses the features of frames [first, last] of `example` among the index's groups.
+bool ChooseQueryFeatures(const MotionDatabase& database, const Motion& example, int first, int last,
+  const FeatureChoiceOptions& options, FeatureChoice& choice, Diagnostics& diagnostics);
+
+} // namespace mocap
+
+#endif

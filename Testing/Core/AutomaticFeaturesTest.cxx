@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Automatic feature selection: the rule on hand-made feature columns, the choice on a real squat
+// (the knees and the torso, as a user would pick), and the widening to more mismatches.
+#include "TestData.h"
+
+#include "Core/Motion.h"
+#include "Index/IndexBuilder.h"
+#include "Query/AutomaticFeatures.h"
+#include "Query/QueryEngine.h"
+
+#include <gtest/gtest.h>
+
+namespace mocap
+{
+namespace
+{
+// Columns given as strings of '0'/'1', one character a frame.
+FeatureMatrix Columns(const std::vector<std::pair<std::string, std::string>>& columns)
+{
+  FeatureMatrix matrix;
+  matrix.FrameCount = static_cast<int>(columns.front().second.size());
+  for (const auto& column : columns)
+  {
+    matrix.Ids.push_back(column.first);
+  }
+  for (int frame = 0; frame < matrix.FrameCount; ++frame)
+  {
+    for (const auto& column : columns)
+    {
+      matrix.Bits.push_back(column.second[frame] == '1');
+    }
+  }
+  return matrix;
+}
+}
+
+TEST(AutomaticFeaturesTest, KeepsDecisiveSwitchesAndSteadyOnMasksFlickerAndOff)
+{
+  // At 20 Hz the minimum run is 2 frames.
+  const FeatureMatrix matrix =
+    Columns({ { "once", "000000111111" }, { "flicker", "000010000000" }, { "on", "111111111111" },
+      { "off", "000000000000" }, { "borderBlip", "100000000001" }, { "twice", "000111000111" } });
+  FeatureChoiceOptions options;
+  options.MaximumFeatures = 5;
+  const FeatureChoice choice = ChooseFeatures({ matrix }, 0, 11, 20.0, options);
+  EXPECT_EQ(choice.Switching, (std::vector<std::string>{ "once", "borderBlip", "twice" }));
+  EXPECT_EQ(choice.SteadyOn, (std::vector<std::string>{ "on" }));
+  EXPECT_EQ(choice.Masked, (std::vector<std::string>{ "flicker", "off" }));
+  EXPECT_EQ(choice.Features, "once,borderBlip,twice,on");
+
+  // The cap keeps the steadiest switches first; the clip bounds what is read.
+  options.MaximumFeatures = 1;
+  EXPECT_EQ(ChooseFeatures({ matrix }, 0, 11, 20.0, options).Features, "once");
+  options.MaximumFeatures = 5;
+  // Frames 6-11: "once" is on throughout there, "flicker" off.
+  EXPECT_EQ(ChooseFeatures({ matrix }, 6, 11, 20.0, options).Features, "borderBlip,twice,once,on");
+}
+
+TEST(AutomaticFeaturesTest, ASquatChoosesKneesAndTorsoAndWidensUntilItFindsEnough)
+{
+  MotionDatabase database;
+  Diagnostics diagnostics;
+  ASSERT_TRUE(database.Configure(
+    MotionDatabase::DefaultGroups('A'), 'A', QuirkVariant::BodyRelative, diagnostics));
+  IndexBuildOptions build;
+  build.Paths = { test::DataPath("hdm05/squat1Reps"), test::DataPath("hdm05/kickLFront1Reps") };
+  IndexBuildReport report;
+  ASSERT_TRUE(AddMotionFiles(database, build, report, diagnostics)) << diagnostics.Report();
+  const Motion squat = test::Load("hdm05/squat1Reps/HDM_bd_squat1Reps_001_120.amc");
+
+  FeatureChoice choice;
+  ASSERT_TRUE(
+    ChooseQueryFeatures(database, squat, 0, -1, FeatureChoiceOptions(), choice, diagnostics));
+  EXPECT_EQ(choice.Features, "A.kneeLeftAngle,A.kneeRightAngle,A.torsoBent");
+
+  QueryOptions automatic;
+  automatic.AutomaticFeatures = true;
+  automatic.Top = 0;
+  QueryResult result;
+  ASSERT_TRUE(RunQuery(database, squat, 0, -1, automatic, result, diagnostics));
+  EXPECT_EQ(result.Features, choice.Features);
+  // With no mismatch the squat finds fewer than 20 hits, so one mismatch is allowed.
+  QueryOptions strict;
+  strict.Features = choice.Features;
+  strict.Top = 0;
+  QueryResult strictResult;
+  ASSERT_TRUE(RunQuery(database, squat, 0, -1, strict, strictResult, diagnostics));
+  ASSERT_LT(strictResult.Hits.size(), 20u);
+  EXPECT_EQ(result.Mismatches, 1);
+  EXPECT_GE(result.Hits.size(), 20u);
+  automatic.Top = 5;
+  ASSERT_TRUE(RunQuery(database, squat, 0, -1, automatic, result, diagnostics));
+  EXPECT_EQ(result.Hits.size(), 5u);
+}
+}
