@@ -7,7 +7,6 @@
 #include "Query/HitSearch.h"
 
 #include <algorithm>
-#include <bitset>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -39,6 +38,19 @@ struct GroupQuery
   SegmentQuery Query;
   std::vector<std::uint64_t> FrameCodes; // the example's cropped per-frame codes
 };
+
+// Set bits, without a library call on CPUs compiled for without a popcount instruction.
+inline int Popcount(std::uint64_t x)
+{
+#if defined(__POPCNT__)
+  return __builtin_popcountll(x);
+#else
+  x = x - ((x >> 1) & 0x5555555555555555ull);
+  x = (x & 0x3333333333333333ull) + ((x >> 2) & 0x3333333333333333ull);
+  x = (x + (x >> 4)) & 0x0f0f0f0f0f0f0f0full;
+  return static_cast<int>((x * 0x0101010101010101ull) >> 56);
+#endif
+}
 
 double Overlap(const FrameHit& a, const FrameHit& b)
 {
@@ -91,41 +103,79 @@ double HammingDtw(
   const std::vector<std::uint64_t>& a, const std::vector<std::uint64_t>& b, std::uint64_t mask)
 {
   const std::size_t n = a.size(), m = b.size();
-  const int bits = static_cast<int>(std::bitset<64>(mask).count());
+  const int bits = Popcount(mask);
   if (n == 0 || m == 0 || bits == 0)
   {
     return n == m ? 0.0 : 1.0;
   }
-  // Accumulated cost and path length per cell, steps (1,0), (0,1), (1,1).
-  std::vector<double> cost((n + 1) * (m + 1), std::numeric_limits<double>::infinity());
-  std::vector<int> steps((n + 1) * (m + 1), 0);
-  const auto at = [m](std::size_t i, std::size_t j) { return i * (m + 1) + j; };
-  cost[at(0, 0)] = 0;
+  // Accumulated cost and path length per cell, steps (1,0), (0,1), (1,1); ranking calls this
+  // for every candidate hit, so the buffers are reused and the rows walked by pointer.
+  thread_local std::vector<double> cost;
+  thread_local std::vector<int> steps;
+  cost.assign((n + 1) * (m + 1), std::numeric_limits<double>::infinity());
+  steps.assign((n + 1) * (m + 1), 0);
+  cost[0] = 0;
+  const double perBit = 1.0 / bits;
   for (std::size_t i = 1; i <= n; ++i)
   {
+    const double* costUp = cost.data() + (i - 1) * (m + 1);
+    double* costRow = cost.data() + i * (m + 1);
+    const int* stepsUp = steps.data() + (i - 1) * (m + 1);
+    int* stepsRow = steps.data() + i * (m + 1);
+    const std::uint64_t code = a[i - 1] & mask;
     for (std::size_t j = 1; j <= m; ++j)
     {
-      const double local =
-        static_cast<double>(std::bitset<64>((a[i - 1] ^ b[j - 1]) & mask).count()) / bits;
-      std::size_t best = at(i - 1, j - 1);
-      for (std::size_t previous : { at(i - 1, j), at(i, j - 1) })
+      const double local = Popcount((code ^ b[j - 1]) & mask) * perBit;
+      // Diagonal first, then up, then left: the first of equal costs wins.
+      double best = costUp[j - 1];
+      int length = stepsUp[j - 1];
+      if (costUp[j] < best)
       {
-        if (cost[previous] < cost[best])
-        {
-          best = previous;
-        }
+        best = costUp[j];
+        length = stepsUp[j];
       }
-      cost[at(i, j)] = cost[best] + local;
-      steps[at(i, j)] = steps[best] + 1;
+      if (costRow[j - 1] < best)
+      {
+        best = costRow[j - 1];
+        length = stepsRow[j - 1];
+      }
+      costRow[j] = best + local;
+      stepsRow[j] = length + 1;
     }
   }
-  return cost[at(n, m)] / steps[at(n, m)];
+  return cost[n * (m + 1) + m] / steps[n * (m + 1) + m];
 }
 
 namespace
 {
+// Drops hits overlapping a kept one by more than half of the shorter, in the order given.
+void DropDuplicates(const std::vector<FrameHit>& hits, int top, std::vector<FrameHit>& kept)
+{
+  kept.clear();
+  for (const FrameHit& hit : hits)
+  {
+    const bool duplicate = std::any_of(kept.begin(), kept.end(),
+      [&](const FrameHit& other)
+      {
+        const int shorter =
+          std::min(other.EndFrame - other.StartFrame, hit.EndFrame - hit.StartFrame) + 1;
+        return Overlap(other, hit) > 0.5 * shorter;
+      });
+    if (!duplicate)
+    {
+      kept.push_back(hit);
+      if (top > 0 && static_cast<int>(kept.size()) >= top)
+      {
+        break;
+      }
+    }
+  }
+}
+
+// The query with fixed features. Without `rank`, the hits are the distinct candidates in
+// database order, unscored: enough to count them.
 bool RunFixedQuery(const MotionDatabase& database, const Motion& example, int first, int last,
-  const QueryOptions& options, QueryResult& result, Diagnostics& diagnostics)
+  const QueryOptions& options, bool rank, QueryResult& result, Diagnostics& diagnostics)
 {
   result = QueryResult();
   result.Features = options.Features;
@@ -265,6 +315,14 @@ bool RunFixedQuery(const MotionDatabase& database, const Motion& example, int fi
     combined = std::move(both);
   }
   result.Statistics.Candidates = combined.size();
+  if (!rank)
+  {
+    std::sort(combined.begin(), combined.end(),
+      [](const FrameHit& a, const FrameHit& b)
+      { return a.Document != b.Document ? a.Document < b.Document : a.StartFrame < b.StartFrame; });
+    DropDuplicates(combined, 0, result.Hits);
+    return true;
+  }
 
   // Ranking: frame-level DTW on the chosen features of every involved group.
   constexpr std::size_t samples = 64;
@@ -277,7 +335,7 @@ bool RunFixedQuery(const MotionDatabase& database, const Motion& example, int fi
   int featureBits = 0;
   for (const GroupQuery& query : queries)
   {
-    featureBits += static_cast<int>(std::bitset<32>(query.Mask).count());
+    featureBits += Popcount(query.Mask);
   }
   for (FrameHit& hit : combined)
   {
@@ -295,7 +353,7 @@ bool RunFixedQuery(const MotionDatabase& database, const Motion& example, int fi
       }
       const std::vector<std::uint64_t> span(cache[hit.Document].begin() + hit.StartFrame,
         cache[hit.Document].begin() + hit.EndFrame + 1);
-      const int bits = static_cast<int>(std::bitset<32>(queries[q].Mask).count());
+      const int bits = Popcount(queries[q].Mask);
       cost += HammingDtw(queryCodes[q], Resampled(span, samples), queries[q].Mask) * bits;
     }
     hit.Score = featureBits > 0 ? cost / featureBits : 0;
@@ -321,24 +379,7 @@ bool RunFixedQuery(const MotionDatabase& database, const Motion& example, int fi
       return a.Document != b.Document ? a.Document < b.Document : a.StartFrame < b.StartFrame;
     });
   // De-duplicate: drop a hit overlapping a better one by more than half of the shorter.
-  for (const FrameHit& hit : combined)
-  {
-    const bool duplicate = std::any_of(result.Hits.begin(), result.Hits.end(),
-      [&](const FrameHit& kept)
-      {
-        const int shorter =
-          std::min(kept.EndFrame - kept.StartFrame, hit.EndFrame - hit.StartFrame) + 1;
-        return Overlap(kept, hit) > 0.5 * shorter;
-      });
-    if (!duplicate)
-    {
-      result.Hits.push_back(hit);
-      if (options.Top > 0 && static_cast<int>(result.Hits.size()) >= options.Top)
-      {
-        break;
-      }
-    }
-  }
+  DropDuplicates(combined, options.Top, result.Hits);
   result.Statistics.Milliseconds =
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
   return true;
@@ -350,7 +391,7 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
 {
   if (!options.AutomaticFeatures)
   {
-    return RunFixedQuery(database, example, first, last, options, result, diagnostics);
+    return RunFixedQuery(database, example, first, last, options, true, result, diagnostics);
   }
   FeatureChoice choice;
   if (first >= 0 && first < example.FrameCount && last < example.FrameCount &&
@@ -365,9 +406,10 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
   fixed.Features = choice.Features;
   fixed.Top = 0;
   double milliseconds = 0;
+  // Widening counts distinct candidates without ranking them; only the final search ranks.
   for (int extra = 0;; ++extra)
   {
-    if (!RunFixedQuery(database, example, first, last, fixed, result, diagnostics))
+    if (!RunFixedQuery(database, example, first, last, fixed, false, result, diagnostics))
     {
       return false;
     }
@@ -383,7 +425,11 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
     }
     ++fixed.Mismatches;
   }
-  result.Statistics.Milliseconds = milliseconds;
+  if (!RunFixedQuery(database, example, first, last, fixed, true, result, diagnostics))
+  {
+    return false;
+  }
+  result.Statistics.Milliseconds += milliseconds;
   if (options.Top > 0 && static_cast<int>(result.Hits.size()) > options.Top)
   {
     result.Hits.resize(options.Top);
