@@ -2,6 +2,7 @@ set(classes
   vtkMocapFeatureFilter
   vtkMocapHitGallery
   vtkMocapIndex
+  vtkMocapPrecisionRecallPlot
   vtkMocapQueryFilter
   vtkMocapReader
   vtkMocapSegmentPlot

@@ -14,6 +14,7 @@ target_compile_definitions(MocapFiltersCxxTests PRIVATE MOCAP_DATA_DIR="${MOCAP_
 vtk_add_test_cxx(MocapFiltersRenderingCxxTests renderingTests
   NO_DATA
   TestMocapHitGallery.cxx
+  TestMocapPrecisionRecallPlot.cxx
   TestMocapSegmentPlot.cxx
   TestMocapTrajectoryView.cxx
   )

@@ -3,10 +3,16 @@
 
 #include "Common/Json.h"
 #include "Common/OutputFile.h"
+#include "Common/VtkPipeline.h"
 #include "Core/FileText.h"
 #include "Evaluation/Evaluation.h"
 #include "Index/IndexBuilder.h"
 #include "Index/IndexFile.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkMocapPrecisionRecallPlot.h"
+#include "vtkNew.h"
+#include "vtkTable.h"
 
 #include <cstdio>
 #include <ostream>
@@ -88,6 +94,39 @@ void WriteJson(const EvaluationReport& report, const std::vector<EvaluationClip>
   }
   out << "]}\n";
 }
+
+// Precision at the 11 recall levels, overall and per class, rendered offscreen to a PNG.
+void WritePrecisionRecallPlot(const EvaluationReport& report, const std::string& method,
+  const std::string& path, std::ostream& err)
+{
+  vtkNew<vtkTable> table;
+  const auto addColumn = [&table](const std::string& name, const RetrievalScores* scores)
+  {
+    vtkNew<vtkDoubleArray> column;
+    column->SetName(name.c_str());
+    const std::size_t levels = RetrievalScores().InterpolatedPrecision.size();
+    column->SetNumberOfValues(static_cast<vtkIdType>(levels));
+    for (std::size_t level = 0; level < levels; ++level)
+    {
+      column->SetValue(static_cast<vtkIdType>(level),
+        scores ? scores->InterpolatedPrecision[level] : level / double(levels - 1));
+    }
+    table->AddColumn(column);
+  };
+  addColumn("Recall", nullptr);
+  addColumn("overall", &report.Overall);
+  for (const ClassOutcome& outcome : report.Classes)
+  {
+    addColumn(outcome.Label, &outcome.Mean);
+  }
+  vtkNew<vtkMocapPrecisionRecallPlot> plot;
+  plot->SetInputData(table);
+  plot->SetTitle(("Precision and recall, " + method + " (mean AP of the classes " +
+    FormatNumber("%.3f", report.MeanAveragePrecisionOfClasses) + ")")
+                   .c_str());
+  UpdatePipeline(plot, { plot }, err);
+  WritePng(plot, path);
+}
 }
 
 EvalCommand::EvalCommand()
@@ -139,7 +178,10 @@ void EvalCommand::AddOptions(
     po::value(&this->DtwStep)->default_value(1),
     "dtw: compare every N-th frame (N = 4 samples 120 Hz recordings at 30 Hz)")(
     "format", po::value(&this->Format)->default_value("table"), "table, csv or json")("output,o",
-    po::value(&this->OutputPath), "write the report to a file [Default: standard output]")(
+    po::value(&this->OutputPath),
+    "write the report to a file [Default: standard output]")("plot", po::value(&this->PlotPath),
+    "write a PNG of the precision/recall curves (11-point interpolated precision), overall and "
+    "per class [Default: none]")(
     "quiet,q", po::bool_switch(&this->Quiet), "no progress display [Default: off]");
   this->Query.AddOptions(options);
   this->Input.AddOptions(options);
@@ -305,6 +347,10 @@ int EvalCommand::Execute(std::ostream& out, std::ostream& err)
   if (file)
   {
     file->Commit();
+  }
+  if (!this->PlotPath.empty())
+  {
+    WritePrecisionRecallPlot(report, this->Method, this->PlotPath, err);
   }
   return 0;
 }

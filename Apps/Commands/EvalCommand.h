@@ -38,6 +38,7 @@ private:
   int DtwStep = 1;
   std::string Format;
   std::string OutputPath;
+  std::string PlotPath;
   bool Quiet = false;
   QueryArguments Query;
   MotionInput Input;

@@ -20,6 +20,17 @@ RetrievalScores RetrievalScores::FromRanking(const std::vector<int>& clipOfHit, 
     {
       precisionSum += static_cast<double>(found.size()) / static_cast<double>(rank + 1);
     }
+    const double precision = static_cast<double>(found.size()) / static_cast<double>(rank + 1);
+    const double recall = relevant ? static_cast<double>(found.size()) / relevant : 0.0;
+    for (std::size_t level = 0; level < scores.InterpolatedPrecision.size(); ++level)
+    {
+      // A small tolerance so that recall 3/10 reaches the level 0.3.
+      if (relevant && recall + 1e-9 >= level / 10.0)
+      {
+        double& point = scores.InterpolatedPrecision[level];
+        point = std::max(point, precision);
+      }
+    }
   }
   scores.RelevantReturned = static_cast<int>(found.size());
   scores.Precision = scores.Returned ? double(scores.RelevantReturned) / scores.Returned : 0.0;
@@ -47,6 +58,10 @@ RetrievalScores RetrievalScores::Mean(const std::vector<RetrievalScores>& scores
     mean.F1 += s.F1;
     mean.AveragePrecision += s.AveragePrecision;
     mean.Milliseconds += s.Milliseconds;
+    for (std::size_t level = 0; level < s.InterpolatedPrecision.size(); ++level)
+    {
+      mean.InterpolatedPrecision[level] += s.InterpolatedPrecision[level];
+    }
   }
   const double n = static_cast<double>(scores.size());
   mean.Precision /= n;
@@ -54,6 +69,10 @@ RetrievalScores RetrievalScores::Mean(const std::vector<RetrievalScores>& scores
   mean.F1 /= n;
   mean.AveragePrecision /= n;
   mean.Milliseconds /= n;
+  for (double& point : mean.InterpolatedPrecision)
+  {
+    point /= n;
+  }
   return mean;
 }
 

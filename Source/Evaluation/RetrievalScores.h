@@ -10,6 +10,7 @@
 #ifndef mocap_RetrievalScores_h
 #define mocap_RetrievalScores_h
 
+#include <array>
 #include <vector>
 
 namespace mocap
@@ -25,6 +26,9 @@ struct RetrievalScores
   double F1 = 0;
   double AveragePrecision = 0; ///< mean over relevant clips of the precision at the rank found
   double Milliseconds = 0;     ///< query time
+  /// Interpolated precision at recall 0, 0.1, ..., 1: the best precision at any rank whose
+  /// recall reaches the level (0 when it never does), the points of a precision/recall curve.
+  std::array<double, 11> InterpolatedPrecision{};
 
   /// Scores a ranked list: `clipOfHit[k]` is the relevant clip the k-th hit finds, or -1.
   static RetrievalScores FromRanking(const std::vector<int>& clipOfHit, int relevant);

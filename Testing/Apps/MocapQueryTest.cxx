@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <unistd.h>
 
 namespace mocap
@@ -168,6 +169,16 @@ TEST_F(MocapQueryTest, EvalScoresEveryClassInEveryFormat)
   EXPECT_NE(json.Out.find("\"cross_subject\": true"), std::string::npos);
   EXPECT_NE(json.Out.find("\"label\": \"squat1Reps\", \"queries\": 36"), std::string::npos);
   EXPECT_NE(json.Out.find("\"subject\": \"bd\""), std::string::npos);
+
+  const std::string plot = Index + ".png";
+  const auto plotted = RunMocap("eval -q " + Index +
+    " --label-pattern 'HDM_<subject>_<label>_<t>_<r>' --method dtw --dtw-step 8 --plot " + plot);
+  ASSERT_EQ(plotted.ExitCode, 0) << plotted.Err;
+  std::ifstream png(plot, std::ios::binary);
+  char signature[8] = {};
+  png.read(signature, 8);
+  EXPECT_EQ(std::string(signature + 1, 3), "PNG") << "a PNG of the curves";
+  std::remove(plot.c_str());
 
   const auto unlabelled = RunMocap("eval -q " + Index + " --label-pattern 'walk_<label>'");
   EXPECT_EQ(unlabelled.ExitCode, 1);

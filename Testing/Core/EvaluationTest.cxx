@@ -22,6 +22,12 @@ TEST(RetrievalScoresTest, EachRelevantClipCountsOnce)
   EXPECT_DOUBLE_EQ(s.Recall, 0.5);
   EXPECT_DOUBLE_EQ(s.F1, 0.5);
   EXPECT_DOUBLE_EQ(s.AveragePrecision, (1.0 / 1 + 2.0 / 3) / 4);
+  // Recall 0.25 at rank 1 (precision 1), 0.5 at rank 3 (2/3), never more.
+  EXPECT_DOUBLE_EQ(s.InterpolatedPrecision[0], 1.0);
+  EXPECT_DOUBLE_EQ(s.InterpolatedPrecision[2], 1.0);
+  EXPECT_DOUBLE_EQ(s.InterpolatedPrecision[3], 2.0 / 3);
+  EXPECT_DOUBLE_EQ(s.InterpolatedPrecision[5], 2.0 / 3);
+  EXPECT_DOUBLE_EQ(s.InterpolatedPrecision[6], 0.0);
   const RetrievalScores none = RetrievalScores::FromRanking({}, 3);
   EXPECT_EQ(none.Precision, 0.0);
   EXPECT_EQ(none.F1, 0.0);

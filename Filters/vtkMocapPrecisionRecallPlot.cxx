@@ -1,0 +1,143 @@
+/*=========================================================================
+
+  Program:   mocap
+  Module:    vtkMocapPrecisionRecallPlot.cxx
+
+  Copyright (c) the mocap authors. BSD-3-Clause; see README.md.
+
+=========================================================================*/
+#include "vtkMocapPrecisionRecallPlot.h"
+
+#include "vtkAxis.h"
+#include "vtkChartLegend.h"
+#include "vtkChartXY.h"
+#include "vtkColorSeries.h"
+#include "vtkContextScene.h"
+#include "vtkContextView.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMocapOffscreenImage.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPen.h"
+#include "vtkPlot.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTable.h"
+#include "vtkTextProperty.h"
+
+#include <string>
+
+vtkStandardNewMacro(vtkMocapPrecisionRecallPlot);
+
+//------------------------------------------------------------------------------
+vtkMocapPrecisionRecallPlot::vtkMocapPrecisionRecallPlot()
+{
+  this->SetTitle("Precision and recall");
+  this->SetHighlightedCurve("overall");
+}
+
+//------------------------------------------------------------------------------
+vtkMocapPrecisionRecallPlot::~vtkMocapPrecisionRecallPlot()
+{
+  this->SetTitle(nullptr);
+  this->SetHighlightedCurve(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkMocapPrecisionRecallPlot::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Title: " << (this->Title ? this->Title : "(none)") << "\n";
+  os << indent
+     << "HighlightedCurve: " << (this->HighlightedCurve ? this->HighlightedCurve : "(none)")
+     << "\n";
+  os << indent << "Width: " << this->Width << "\n";
+  os << indent << "Height: " << this->Height << "\n";
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapPrecisionRecallPlot::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkTable");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapPrecisionRecallPlot::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkMocapOffscreenImage::SetOutputInformation(
+    outputVector->GetInformationObject(0), this->Width, this->Height);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapPrecisionRecallPlot::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkTable* input = vtkTable::GetData(inputVector[0], 0);
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  vtkDataArray* recall =
+    input ? vtkArrayDownCast<vtkDataArray>(input->GetColumnByName("Recall")) : nullptr;
+  if (!recall || input->GetNumberOfColumns() < 2)
+  {
+    vtkErrorMacro(<< "expected a table of a Recall column and precision columns, found "
+                  << (recall ? "no precision column" : "no Recall column"));
+    return 0;
+  }
+  this->UpdateProgress(0.1);
+
+  vtkNew<vtkContextView> view;
+  view->GetRenderWindow()->SetOffScreenRendering(1);
+  view->GetRenderWindow()->SetSize(this->Width, this->Height);
+  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+  vtkNew<vtkChartXY> chart;
+  view->GetScene()->AddItem(chart);
+  chart->SetTitle(this->Title ? this->Title : "");
+  chart->GetTitleProperties()->SetFontSize(16);
+  chart->SetShowLegend(true);
+  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+
+  vtkNew<vtkColorSeries> palette;
+  palette->SetColorScheme(vtkColorSeries::BREWER_QUALITATIVE_PAIRED);
+  const std::string highlighted = this->HighlightedCurve ? this->HighlightedCurve : "";
+  int curve = 0;
+  for (vtkIdType c = 0; c < input->GetNumberOfColumns(); ++c)
+  {
+    const char* name = input->GetColumnName(c);
+    if (!name || std::string(name) == "Recall" ||
+      !vtkArrayDownCast<vtkDataArray>(input->GetColumn(c)))
+    {
+      continue;
+    }
+    vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+    line->SetInputData(input, "Recall", name);
+    if (name == highlighted)
+    {
+      line->SetColor(0, 0, 0, 255);
+      line->SetWidth(4.0);
+    }
+    else
+    {
+      const vtkColor3ub color = palette->GetColorRepeating(curve++);
+      line->SetColor(color.GetRed(), color.GetGreen(), color.GetBlue(), 255);
+      line->SetWidth(1.5);
+    }
+  }
+  for (int axis : { vtkAxis::LEFT, vtkAxis::BOTTOM })
+  {
+    vtkAxis* a = chart->GetAxis(axis);
+    a->SetBehavior(vtkAxis::FIXED);
+    a->SetRange(0.0, 1.0);
+    a->SetTitle(axis == vtkAxis::LEFT ? "precision" : "recall");
+  }
+  this->UpdateProgress(0.5);
+
+  vtkMocapOffscreenImage::Capture(view->GetRenderWindow(), output);
+  this->UpdateProgress(1.0);
+  return 1;
+}
