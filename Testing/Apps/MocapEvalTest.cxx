@@ -1,0 +1,166 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The retrieval proof on all of ../shared/data/hdm05 (189 clips, 11 classes, 3 actors), run as
+// a user runs `mocap eval`: leave-one-out and cross-subject average precision of the fixed
+// feature groups, of automatic feature selection and of the DTW baseline, each asserted just
+// under what Documentation/Retrieval.md records; automatic selection beats every fixed group.
+#include "RunMocap.h"
+#include "TestData.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <map>
+#include <sstream>
+#include <unistd.h>
+
+namespace mocap
+{
+using test::DataPath;
+using test::RunMocap;
+
+namespace
+{
+struct ClassScores
+{
+  std::map<std::string, double> AveragePrecision; ///< per class
+  double Overall = 0;                             ///< mean AP over all queries
+  double ClassMean = 0;                           ///< mean of the classes' AP
+};
+
+class MocapEvalTest : public ::testing::Test
+{
+protected:
+  static void SetUpTestSuite()
+  {
+    const std::string stem = "/tmp/mocap-eval-test-" + std::to_string(::getpid());
+    IndexA = stem + "-A.mocapidx";
+    IndexB = stem + "-B.mocapidx";
+    for (const auto& [index, set] : { std::pair{ IndexA, "A" }, { IndexB, "B" } })
+    {
+      const auto run = RunMocap(
+        "index -q --set " + std::string(set) + " -o " + index + " '" + DataPath("hdm05") + "'");
+      ASSERT_EQ(run.ExitCode, 0) << run.Err;
+    }
+  }
+  static void TearDownTestSuite()
+  {
+    std::remove(IndexA.c_str());
+    std::remove(IndexB.c_str());
+  }
+
+  static ClassScores Evaluate(const std::string& index, const std::string& arguments)
+  {
+    const auto run = RunMocap(
+      "eval -q " + index + " --labels '" + DataPath("labels.tsv") + "' --format csv " + arguments);
+    EXPECT_EQ(run.ExitCode, 0) << run.Err;
+    ClassScores scores;
+    std::istringstream lines(run.Out);
+    std::string line;
+    std::getline(lines, line); // header
+    while (std::getline(lines, line))
+    {
+      std::vector<std::string> fields;
+      std::istringstream row(line);
+      for (std::string field; std::getline(row, field, ',');)
+      {
+        fields.push_back(field);
+      }
+      const double ap = std::stod(fields.at(5));
+      if (fields[0] == "overall")
+      {
+        scores.Overall = ap;
+      }
+      else
+      {
+        scores.AveragePrecision[fields[0]] = ap;
+        scores.ClassMean += ap;
+      }
+    }
+    EXPECT_EQ(scores.AveragePrecision.size(), 11u) << arguments;
+    scores.ClassMean /= std::max<std::size_t>(1, scores.AveragePrecision.size());
+    return scores;
+  }
+
+  static void ExpectFloors(const ClassScores& scores, const std::map<std::string, double>& floors)
+  {
+    for (const auto& [label, floor] : floors)
+    {
+      EXPECT_GE(scores.AveragePrecision.at(label), floor) << label;
+    }
+  }
+
+  static std::string IndexA;
+  static std::string IndexB;
+};
+std::string MocapEvalTest::IndexA;
+std::string MocapEvalTest::IndexB;
+}
+
+TEST_F(MocapEvalTest, AutomaticSelectionBeatsEveryFixedGroupOnHdm05)
+{
+  // Mean AP of the classes, measured 2026-12-13, for mismatches 0, 1, 2.
+  const std::map<std::string, std::array<double, 3>> fixedFloors = {
+    { "A.lower", { 0.07, 0.09, 0.11 } }, { "A.upper", { 0.01, 0.03, 0.05 } },
+    { "A.mix", { 0.16, 0.18, 0.20 } }, { "B.lower", { 0.03, 0.05, 0.07 } },
+    { "B.upper", { 0.0, 0.0, 0.0 } }, { "B.mix", { 0.02, 0.04, 0.07 } }
+  };
+  double bestClassMean = 0, bestOverall = 0;
+  std::string best;
+  for (const auto& [group, floors] : fixedFloors)
+  {
+    for (int m = 0; m < 3; ++m)
+    {
+      const ClassScores fixed = Evaluate(group[0] == 'A' ? IndexA : IndexB,
+        "--features " + group + " --mismatches " + std::to_string(m));
+      EXPECT_GE(fixed.ClassMean, floors[m]) << group << " m=" << m;
+      if (fixed.ClassMean > bestClassMean)
+      {
+        bestClassMean = fixed.ClassMean;
+        best = group + " m=" + std::to_string(m);
+      }
+      bestOverall = std::max(bestOverall, fixed.Overall);
+    }
+  }
+
+  const ClassScores automatic = Evaluate(IndexA, "");
+  EXPECT_GE(automatic.ClassMean, 0.28);
+  EXPECT_GE(automatic.Overall, 0.27);
+  ExpectFloors(automatic,
+    { { "depositFloorR", 0.32 }, { "elbowToKnee1RepsLelbowStart", 0.33 }, { "grabHighR", 0.23 },
+      { "hopBothLegs1hops", 0.18 }, { "jogLeftCircle4StepsRstart", 0.20 },
+      { "kickLFront1Reps", 0.07 }, { "lieDownFloor", 0.53 },
+      { "rotateArmsBothBackward1Reps", 0.64 }, { "sneak2StepsLStart", 0.16 },
+      { "squat1Reps", 0.31 }, { "throwBasketball", 0.09 } });
+  EXPECT_GT(automatic.ClassMean, bestClassMean) << "best fixed group: " << best;
+  EXPECT_GT(automatic.Overall, bestOverall);
+
+  // Across actors: the best fixed group stays behind too.
+  const ClassScores crossAutomatic = Evaluate(IndexA, "--cross-subject");
+  const ClassScores crossFixed =
+    Evaluate(IndexA, "--features A.mix --mismatches 2 --cross-subject");
+  EXPECT_GE(crossAutomatic.ClassMean, 0.26);
+  EXPECT_GE(crossFixed.ClassMean, 0.17);
+  EXPECT_GT(crossAutomatic.ClassMean, crossFixed.ClassMean);
+}
+
+// The numerical baseline at 30 Hz (every 4th frame: the full rate takes 16 times longer and
+// scores within 0.01, Retrieval.md).
+TEST_F(MocapEvalTest, DtwBaselineOnHdm05)
+{
+  const ClassScores dtw = Evaluate(IndexA, "--method dtw --dtw-step 4");
+  EXPECT_GE(dtw.ClassMean, 0.55);
+  ExpectFloors(dtw,
+    { { "depositFloorR", 0.28 }, { "elbowToKnee1RepsLelbowStart", 0.43 }, { "grabHighR", 0.90 },
+      { "hopBothLegs1hops", 0.52 }, { "jogLeftCircle4StepsRstart", 0.93 },
+      { "kickLFront1Reps", 0.16 }, { "lieDownFloor", 0.24 },
+      { "rotateArmsBothBackward1Reps", 0.92 }, { "sneak2StepsLStart", 0.64 },
+      { "squat1Reps", 0.83 }, { "throwBasketball", 0.22 } });
+  // Across actors DTW loses the kicks and throws entirely, which the index still finds.
+  const ClassScores cross = Evaluate(IndexA, "--method dtw --dtw-step 4 --cross-subject");
+  EXPECT_GE(cross.ClassMean, 0.43);
+  EXPECT_LT(cross.AveragePrecision.at("kickLFront1Reps"), 0.01);
+  const ClassScores crossAutomatic = Evaluate(IndexA, "--cross-subject");
+  EXPECT_GT(crossAutomatic.AveragePrecision.at("kickLFront1Reps"), 0.05);
+  EXPECT_GT(crossAutomatic.AveragePrecision.at("throwBasketball"), 0.05);
+}
+}
