@@ -173,9 +173,11 @@ void DropDuplicates(const std::vector<FrameHit>& hits, int top, std::vector<Fram
 }
 
 // The query with fixed features. Without `rank`, the hits are the distinct candidates in
-// database order, unscored: enough to count them.
+// database order, unscored: enough to count them. `matrices`, when given, are the example's
+// features per index group, computed once for several searches.
 bool RunFixedQuery(const MotionDatabase& database, const Motion& example, int first, int last,
-  const QueryOptions& options, bool rank, QueryResult& result, Diagnostics& diagnostics)
+  const QueryOptions& options, bool rank, const std::vector<FeatureMatrix>* matrices,
+  QueryResult& result, Diagnostics& diagnostics)
 {
   result = QueryResult();
   result.Features = options.Features;
@@ -249,11 +251,12 @@ bool RunFixedQuery(const MotionDatabase& database, const Motion& example, int fi
       continue;
     }
     const FeatureGroupIndex& group = database.Groups[g];
-    FeatureMatrix matrix;
-    if (!ComputeFeatures(example, group.Selection, matrix, diagnostics))
+    FeatureMatrix computed;
+    if (!matrices && !ComputeFeatures(example, group.Selection, computed, diagnostics))
     {
       return false;
     }
+    const FeatureMatrix& matrix = matrices ? (*matrices)[g] : computed;
     GroupQuery query;
     query.Group = g;
     query.Mask = options.Mode == QueryMode::Exact
@@ -391,15 +394,23 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
 {
   if (!options.AutomaticFeatures)
   {
-    return RunFixedQuery(database, example, first, last, options, true, result, diagnostics);
+    return RunFixedQuery(
+      database, example, first, last, options, true, nullptr, result, diagnostics);
   }
-  FeatureChoice choice;
-  if (first >= 0 && first < example.FrameCount && last < example.FrameCount &&
-    !ChooseQueryFeatures(
-      database, example, first, last, FeatureChoiceOptions(), choice, diagnostics))
+  // The example's features of every group, computed once for the choice and every search.
+  std::vector<FeatureMatrix> matrices(database.Groups.size());
+  for (std::size_t g = 0; g < database.Groups.size(); ++g)
   {
-    return false;
+    if (!ComputeFeatures(example, database.Groups[g].Selection, matrices[g], diagnostics))
+    {
+      return false;
+    }
   }
+  // Out-of-range frames choose nothing; the search below reports them.
+  const int end = last < 0 ? example.FrameCount - 1 : last;
+  const FeatureChoice choice = first >= 0 && first <= end && end < example.FrameCount
+    ? ChooseFeatures(matrices, first, end, example.FrameRate, FeatureChoiceOptions())
+    : FeatureChoice();
   // Every hit is gathered, and the search widened while it finds too few; the top K is cut last.
   QueryOptions fixed = options;
   fixed.AutomaticFeatures = false;
@@ -409,7 +420,8 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
   // Widening counts distinct candidates without ranking them; only the final search ranks.
   for (int extra = 0;; ++extra)
   {
-    if (!RunFixedQuery(database, example, first, last, fixed, false, result, diagnostics))
+    if (!RunFixedQuery(
+          database, example, first, last, fixed, false, &matrices, result, diagnostics))
     {
       return false;
     }
@@ -425,7 +437,7 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
     }
     ++fixed.Mismatches;
   }
-  if (!RunFixedQuery(database, example, first, last, fixed, true, result, diagnostics))
+  if (!RunFixedQuery(database, example, first, last, fixed, true, &matrices, result, diagnostics))
   {
     return false;
   }
