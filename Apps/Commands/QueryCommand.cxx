@@ -151,7 +151,8 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
     out << (g ? ", " : "; ") << result.Groups[g] << " " << result.Statistics.QuerySegments[g]
         << " segments";
   }
-  out << "\nmatching on " << (result.Features.empty() ? std::string("every feature") : result.Features)
+  out << "\nmatching on "
+      << (result.Features.empty() ? std::string("every feature") : result.Features)
       << (options.AutomaticFeatures ? " (chosen from the example)" : "") << ", "
       << result.Mismatches << " mismatches\n"
       << result.Statistics.Candidates << " candidate hits, " << result.Hits.size() << " shown, "

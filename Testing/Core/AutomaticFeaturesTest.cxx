@@ -58,14 +58,8 @@ TEST(AutomaticFeaturesTest, KeepsDecisiveSwitchesAndSteadyOnMasksFlickerAndOff)
 
 TEST(AutomaticFeaturesTest, ASquatChoosesKneesAndTorsoAndWidensUntilItFindsEnough)
 {
-  MotionDatabase database;
+  const MotionDatabase database = test::IndexOf({ "hdm05/squat1Reps", "hdm05/kickLFront1Reps" });
   Diagnostics diagnostics;
-  ASSERT_TRUE(database.Configure(
-    MotionDatabase::DefaultGroups('A'), 'A', QuirkVariant::BodyRelative, diagnostics));
-  IndexBuildOptions build;
-  build.Paths = { test::DataPath("hdm05/squat1Reps"), test::DataPath("hdm05/kickLFront1Reps") };
-  IndexBuildReport report;
-  ASSERT_TRUE(AddMotionFiles(database, build, report, diagnostics)) << diagnostics.Report();
   const Motion squat = test::Load("hdm05/squat1Reps/HDM_bd_squat1Reps_001_120.amc");
 
   FeatureChoice choice;

@@ -85,14 +85,8 @@ TEST(ClipLabelsTest, TableAndFileNamePattern)
 // query's own recording is never among its hits.
 TEST(EvaluationTest, LeaveOneOutOnHdm05Squats)
 {
-  MotionDatabase database;
+  const MotionDatabase database = test::IndexOf({ "hdm05/squat1Reps", "hdm05/kickLFront1Reps" });
   Diagnostics diagnostics;
-  ASSERT_TRUE(database.Configure(
-    MotionDatabase::DefaultGroups('A'), 'A', QuirkVariant::BodyRelative, diagnostics));
-  IndexBuildOptions build;
-  build.Paths = { test::DataPath("hdm05/squat1Reps"), test::DataPath("hdm05/kickLFront1Reps") };
-  IndexBuildReport built;
-  ASSERT_TRUE(AddMotionFiles(database, build, built, diagnostics)) << diagnostics.Report();
   ClipLabels labels;
   ASSERT_TRUE(labels.SetPattern("HDM_<subject>_<label>_<take>_<rate>", diagnostics));
   const std::vector<EvaluationClip> clips = ClipsOfDatabase(database, labels);

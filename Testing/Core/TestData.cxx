@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "TestData.h"
 
+#include "Index/IndexBuilder.h"
 #include "Readers/MotionLoader.h"
 
 #include <gtest/gtest.h>
@@ -17,6 +18,22 @@ namespace test
 std::string DataPath(const std::string& relative)
 {
   return std::string(MOCAP_DATA_DIR) + "/" + relative;
+}
+
+MotionDatabase IndexOf(const std::vector<std::string>& relativePaths)
+{
+  MotionDatabase database;
+  Diagnostics diagnostics;
+  EXPECT_TRUE(database.Configure(
+    MotionDatabase::DefaultGroups('A'), 'A', QuirkVariant::BodyRelative, diagnostics));
+  IndexBuildOptions build;
+  for (const std::string& path : relativePaths)
+  {
+    build.Paths.push_back(DataPath(path));
+  }
+  IndexBuildReport report;
+  EXPECT_TRUE(AddMotionFiles(database, build, report, diagnostics)) << diagnostics.Report();
+  return database;
 }
 
 Motion Load(const std::string& relative, const std::string& skeletonRelative)

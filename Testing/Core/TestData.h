@@ -4,6 +4,7 @@
 #define mocap_TestData_h
 
 #include "Core/Motion.h"
+#include "Index/MotionDatabase.h"
 
 #include <Eigen/Core>
 
@@ -32,6 +33,10 @@ PositionRows ReadFkref(const std::string& csvName);
 
 /// Rows of labels.tsv as column name -> value maps.
 std::vector<std::map<std::string, std::string>> ReadLabels();
+
+/// An index of the shared data's folders or files with set A's default groups; fails the test on
+/// error.
+MotionDatabase IndexOf(const std::vector<std::string>& relativePaths);
 
 /// A fresh empty folder under the system temporary directory.
 std::string MakeTemporaryFolder(const std::string& name);
