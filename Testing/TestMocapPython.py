@@ -85,6 +85,24 @@ check(hits.GetNumberOfRows() == 5, "five hits")
 documents = [hits.GetValueByName(row, "Document").ToString() for row in range(hits.GetNumberOfRows())]
 check(all("07_" in document for document in documents), "the hits are subject 07's walks")
 
+# The precision/recall plot renders a table of curves offscreen (run under xvfb-run).
+from vtkmodules.vtkCommonCore import vtkDoubleArray
+from vtkmodules.vtkCommonDataModel import vtkTable
+curves = vtkTable()
+for name, values in (("Recall", [level / 10 for level in range(11)]),
+                     ("overall", [0.9 - 0.8 * level / 10 for level in range(11)])):
+    column = vtkDoubleArray()
+    column.SetName(name)
+    for value in values:
+        column.InsertNextValue(value)
+    curves.AddColumn(column)
+plot = mocap.vtkMocapPrecisionRecallPlot()
+plot.SetInputData(curves)
+plot.SetWidth(320)
+plot.SetHeight(240)
+plot.Update()
+check(plot.GetOutput().GetDimensions() == (320, 240, 1), "a 320 x 240 precision/recall image")
+
 print(reader)
 print(features)
 print(query)
