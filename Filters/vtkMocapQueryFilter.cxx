@@ -9,6 +9,7 @@
 #include "vtkMocapQueryFilter.h"
 
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
@@ -44,6 +45,7 @@ void vtkMocapQueryFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FirstFrame: " << this->FirstFrame << "\n";
   os << indent << "LastFrame: " << this->LastFrame << "\n";
   os << indent << "Features: " << (this->Features ? this->Features : "(all)") << "\n";
+  os << indent << "AutomaticFeatures: " << (this->AutomaticFeatures ? "On" : "Off") << "\n";
   os << indent << "Mode: "
      << (this->Mode == EXACT      ? "EXACT"
             : this->Mode == FUZZY ? "FUZZY"
@@ -88,6 +90,7 @@ int vtkMocapQueryFilter::RequestData(
     : this->Mode == FUZZY            ? mocap::QueryMode::Fuzzy
                                      : mocap::QueryMode::Adaptive;
   options.Features = this->Features ? this->Features : "";
+  options.AutomaticFeatures = this->AutomaticFeatures;
   options.Mismatches = this->Mismatches;
   options.Top = this->Top;
   if (!mocap::ParseFixedPositions(
@@ -141,6 +144,14 @@ int vtkMocapQueryFilter::RequestData(
   {
     output->AddColumn(column);
   }
+  vtkNew<vtkStringArray> matched;
+  matched->SetName("MatchedFeatures");
+  matched->InsertNextValue(result.Features);
+  vtkNew<vtkIntArray> matchedMismatches;
+  matchedMismatches->SetName("MatchedMismatches");
+  matchedMismatches->InsertNextValue(result.Mismatches);
+  output->GetFieldData()->AddArray(matched);
+  output->GetFieldData()->AddArray(matchedMismatches);
   this->UpdateProgress(1.0);
   return 1;
 }

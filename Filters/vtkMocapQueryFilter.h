@@ -12,7 +12,9 @@
  *
  * Input: a skeleton sequence (the example, e.g. vtkMocapReader's output). Output: a vtkTable,
  * one row per hit, best first: `Rank`, `Document` (path as indexed), `StartFrame`, `EndFrame`
- * (inclusive), `StartTime`, `EndTime`, `Segments`, `Mismatches`, `Score` (DTW cost, 0 best).
+ * (inclusive), `StartTime`, `EndTime`, `Segments`, `Mismatches`, `Score` (DTW cost, 0 best);
+ * field data `MatchedFeatures` (what was matched on; empty for every feature) and
+ * `MatchedMismatches`.
  * See `mocap query` and Documentation/Commands/query.md for the method.
  */
 #ifndef vtkMocapQueryFilter_h
@@ -54,6 +56,18 @@ public:
    */
   vtkSetStringMacro(Features);
   vtkGetStringMacro(Features);
+  ///@}
+
+  ///@{
+  /**
+   * Choose the features from the example instead of Features, widening to more mismatches while
+   * fewer than 20 hits are found (Documentation/Retrieval.md, "Automatic feature selection").
+   * The output's field data `MatchedFeatures` and `MatchedMismatches` say what was used.
+   * Default: off.
+   */
+  vtkSetMacro(AutomaticFeatures, bool);
+  vtkGetMacro(AutomaticFeatures, bool);
+  vtkBooleanMacro(AutomaticFeatures, bool);
   ///@}
 
   enum Modes
@@ -111,6 +125,7 @@ protected:
   int FirstFrame = 0;
   int LastFrame = -1;
   char* Features = nullptr;
+  bool AutomaticFeatures = false;
   int Mode = ADAPTIVE;
   int Mismatches = 0;
   char* FixedPositions = nullptr;

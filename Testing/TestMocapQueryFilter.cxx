@@ -2,10 +2,12 @@
 // vtkMocapIndex and vtkMocapQueryFilter: index two HDM05 classes, save, load, query with a
 // squat read by vtkMocapReader; the hits are squats, best first; errors go through vtkErrorMacro.
 #include "vtkExecutive.h"
+#include "vtkFieldData.h"
 #include "vtkMocapIndex.h"
 #include "vtkMocapQueryFilter.h"
 #include "vtkMocapReader.h"
 #include "vtkNew.h"
+#include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkTestErrorObserver.h"
 
@@ -64,6 +66,21 @@ int TestMocapQueryFilter(int argc, char* argv[])
   }
   Check(squats >= 8, "the top hits are squats");
   Check(hits->GetValueByName(0, "Score").ToDouble() == 0.0, "the best hit matches exactly");
+  const auto matched = [](vtkTable* table)
+  {
+    auto* names =
+      vtkStringArray::SafeDownCast(table->GetFieldData()->GetAbstractArray("MatchedFeatures"));
+    return names && names->GetNumberOfValues() == 1 ? names->GetValue(0) : std::string("?");
+  };
+  Check(matched(hits) == "A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent", "matched as given");
+
+  // Automatic selection picks the knees and the torso of the squat by itself.
+  query->SetFeatures(nullptr);
+  query->AutomaticFeaturesOn();
+  query->Update();
+  Check(matched(query->GetOutput()) == "A.kneeLeftAngle,A.kneeRightAngle,A.torsoBent",
+    "features chosen from the example");
+  Check(query->GetOutput()->GetNumberOfRows() == 10, "top 10 automatic hits");
 
   vtkNew<vtkTest::ErrorObserver> observer;
   vtkNew<vtkMocapQueryFilter> broken;

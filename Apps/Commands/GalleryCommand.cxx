@@ -3,11 +3,14 @@
 
 #include "Common/VtkPipeline.h"
 
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
 #include "vtkMocapHitGallery.h"
 #include "vtkMocapIndex.h"
 #include "vtkMocapQueryFilter.h"
 #include "vtkMocapReader.h"
 #include "vtkNew.h"
+#include "vtkStringArray.h"
 #include "vtkTable.h"
 
 #include "Core/Diagnostics.h"
@@ -86,12 +89,20 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
       : this->Input.SkeletonPath.c_str());
   reader->SetFrameRate(this->Input.FrameRate);
   reader->SetRoleMapFileName(this->Input.RoleMapPath.c_str());
+  const InputLimits limits = this->Input.BaseLoadOptions().Limits;
+  reader->SetMaximumFileMiB(static_cast<vtkIdType>(limits.MaximumFileBytes >> 20));
+  reader->SetMaximumJoints(limits.MaximumJoints);
+  reader->SetMaximumNestingDepth(limits.MaximumNestingDepth);
+  reader->SetMaximumFrames(limits.MaximumFrames);
+  reader->SetMaximumJointFrames(limits.MaximumJointFrames);
   vtkNew<vtkMocapQueryFilter> query;
   query->SetInputConnection(reader->GetOutputPort());
   query->SetIndex(index);
   query->SetFirstFrame(first);
   query->SetLastFrame(last);
-  query->SetFeatures(this->Query.Features.c_str());
+  const QueryOptions options = this->Query.ToQueryOptions();
+  query->SetFeatures(options.Features.c_str());
+  query->SetAutomaticFeatures(options.AutomaticFeatures);
   query->SetMode(this->Query.Mode == "exact" ? vtkMocapQueryFilter::EXACT
       : this->Query.Mode == "fuzzy"          ? vtkMocapQueryFilter::FUZZY
                                              : vtkMocapQueryFilter::ADAPTIVE);
@@ -117,8 +128,20 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
   {
     throw CommandError(error.what(), QueryErrorExit);
   }
-  out << this->OutputPath << ": the example and " << query->GetOutput()->GetNumberOfRows()
-      << " hits\n";
+  vtkTable* hits = query->GetOutput();
+  auto* matched =
+    vtkStringArray::SafeDownCast(hits->GetFieldData()->GetAbstractArray("MatchedFeatures"));
+  auto* mismatches =
+    vtkIntArray::SafeDownCast(hits->GetFieldData()->GetAbstractArray("MatchedMismatches"));
+  out << this->OutputPath << ": the example and " << hits->GetNumberOfRows() << " hits";
+  if (matched && mismatches && matched->GetNumberOfValues() == 1)
+  {
+    const std::string features = matched->GetValue(0);
+    out << ", matching on " << (features.empty() ? std::string("every feature") : features)
+        << (options.AutomaticFeatures ? " (chosen from the example)" : "") << ", "
+        << mismatches->GetValue(0) << " mismatches";
+  }
+  out << "\n";
   return 0;
 }
 
