@@ -16,6 +16,36 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkWindowToImageFilter.h"
 
+#include <X11/Xlib.h>
+
+#include <chrono>
+#include <thread>
+
+namespace
+{
+// One X connection for every offscreen image of the process, opened with retries: Xvfb refuses
+// rapid connection attempts now and then (733 of 3000 XOpenDisplay calls in a row failed, each
+// then succeeding within a few retries), and VTK 9.1 aborts with "bad X server connection" when
+// its own single attempt fails. Never closed: it ends with the process.
+void* SharedDisplay()
+{
+  static Display* const display = []
+  {
+    Display* opened = nullptr;
+    for (int attempt = 0; attempt < 100 && !opened; ++attempt)
+    {
+      opened = XOpenDisplay(nullptr);
+      if (!opened)
+      {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
+    }
+    return opened;
+  }();
+  return display;
+}
+}
+
 //------------------------------------------------------------------------------
 void vtkMocapOffscreenImage::SetOutputInformation(vtkInformation* outInfo, int width, int height)
 {
@@ -27,6 +57,13 @@ void vtkMocapOffscreenImage::SetOutputInformation(vtkInformation* outInfo, int w
 //------------------------------------------------------------------------------
 void vtkMocapOffscreenImage::Capture(vtkRenderWindow* window, vtkImageData* output)
 {
+  // vtkContextView attaches an X interactor, which the first Render initialises on a connection
+  // of its own and crashes in XSync when that connection failed. An offscreen image needs none.
+  window->SetInteractor(nullptr);
+  if (void* display = SharedDisplay())
+  {
+    window->SetDisplayId(display); // without one, VTK opens its own and reports its failure
+  }
   window->Render();
   vtkNew<vtkWindowToImageFilter> capture;
   capture->SetInput(window);

@@ -20,6 +20,12 @@ vtk_add_test_cxx(MocapFiltersRenderingCxxTests renderingTests
   )
 vtk_test_cxx_executable(MocapFiltersRenderingCxxTests renderingTests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
+# Tests that render share one Xvfb server under `ctest -j2`; Mesa has crashed creating a context
+# while another test rendered, so they take turns (RESOURCE_LOCK xserver).
+foreach (test IN ITEMS TestMocapHitGallery TestMocapPrecisionRecallPlot TestMocapSegmentPlot
+    TestMocapTrajectoryView)
+  set_tests_properties(Mocap::FiltersCxx-${test} PROPERTIES RESOURCE_LOCK xserver)
+endforeach ()
 target_compile_definitions(MocapFiltersRenderingCxxTests PRIVATE
   MOCAP_DATA_DIR="${MOCAP_DATA_DIR}")
 
@@ -29,7 +35,8 @@ add_test(NAME Mocap::FiltersPython-TestMocapPython
           "${MOCAP_DATA_DIR}")
 set_tests_properties(Mocap::FiltersPython-TestMocapPython PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}"
-  FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ")
+  FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: "
+  RESOURCE_LOCK xserver)
 
 # `cmake --install` into a scratch prefix, then the package imported and run from there.
 add_test(NAME Mocap::FiltersPython-InstalledPackage
@@ -49,7 +56,8 @@ foreach (example IN ITEMS trajectories_by_segment query_gallery segmentation_plo
             "${CMAKE_BINARY_DIR}/Testing/Temporary/Example-${example}.png"
             "${CMAKE_SOURCE_DIR}/Data/Baseline/Example-${example}.png")
   set_tests_properties(Mocap::FiltersPython-Example-${example} PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}")
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}"
+    RESOURCE_LOCK xserver)
 endforeach ()
 
 add_subdirectory(Core)

@@ -7,4 +7,6 @@ target_compile_definitions(MocapAppsTests PRIVATE
   MOCAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(MocapAppsTests mocap)
 include(GoogleTest)
-gtest_discover_tests(MocapAppsTests DISCOVERY_TIMEOUT 60)
+# Several commands render (plot, render, gallery, eval --plot): they take turns on the X server
+# with the other rendering tests (Testing/CMakeLists.txt).
+gtest_discover_tests(MocapAppsTests DISCOVERY_TIMEOUT 60 PROPERTIES RESOURCE_LOCK xserver)
