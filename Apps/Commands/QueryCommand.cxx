@@ -90,7 +90,22 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
   }
   PrintWarnings(diagnostics, err);
 
-  const QueryOptions options = this->Query.ToQueryOptions();
+  QueryOptions options = this->Query.ToQueryOptions();
+  std::vector<Motion> more(this->Query.MoreExamples.size());
+  for (std::size_t e = 0; e < more.size(); ++e)
+  {
+    std::string morePath;
+    int moreFirst = 0, moreLast = -1;
+    QueryArguments::SplitExample(
+      this->Query.MoreExamples[e], "--also", morePath, moreFirst, moreLast);
+    LoadOptions moreLoad;
+    if (!input.MakeLoadOptions(morePath, moreLoad, diagnostics) ||
+      !LoadMotion(moreLoad, more[e], diagnostics))
+    {
+      Fail(diagnostics.FirstError());
+    }
+    options.MoreExamples.push_back({ &more[e], moreFirst, moreLast });
+  }
   QueryResult result;
   if (!RunQuery(database, example, first, last, options, result, diagnostics))
   {
@@ -153,8 +168,10 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
   }
   out << "\nmatching on "
       << (result.Features.empty() ? std::string("every feature") : result.Features)
-      << (options.AutomaticFeatures ? " (chosen from the example)" : "") << ", "
-      << result.Mismatches << " mismatches\n"
+      << (!options.AutomaticFeatures ? ""
+             : more.empty()          ? " (chosen from the example)"
+                            : " (chosen from " + std::to_string(more.size() + 1) + " examples)")
+      << ", " << result.Mismatches << " mismatches\n"
       << result.Statistics.Candidates << " candidate hits, " << result.Hits.size() << " shown, "
       << FormatNumber("%.2f", result.Statistics.Milliseconds) << " ms\n";
   out << "rank  score   frames        seconds          segs  mm  document\n";

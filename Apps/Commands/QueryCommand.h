@@ -18,6 +18,7 @@ namespace apps
 class QueryCommand : public Command
 {
 public:
+  QueryCommand() { this->Query.TakesMoreExamples = true; }
   std::string Name() const override { return "query"; }
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;

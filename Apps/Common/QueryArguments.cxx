@@ -28,6 +28,13 @@ void QueryArguments::AddOptions(po::options_description& options)
     options.add_options()(
       "example,e", po::value(&this->Example), "the query motion, FILE or FILE:START-END");
   }
+  if (this->TakesMoreExamples)
+  {
+    options.add_options()("also", po::value(&this->MoreExamples)->multitoken(),
+      "further examples of the same class, FILE or FILE:START-END, that the automatic feature "
+      "choice must agree with (only features decisive in every example are kept; the search "
+      "uses --example) [Default: none]");
+  }
   options.add_options()("features,f", po::value(&this->Features),
     "groups or feature identifiers to match on, comma-separated, or 'all' for every feature of "
     "every index group [Default: chosen from the example, widening to more mismatches while "
@@ -45,6 +52,10 @@ void QueryArguments::AddOptions(po::options_description& options)
 
 void QueryArguments::Validate() const
 {
+  if (!this->MoreExamples.empty() && !this->Features.empty())
+  {
+    Fail("--also: expected no --features (further examples only guide the automatic choice)");
+  }
   if (this->TakesExample && this->Example.empty())
   {
     Fail("expected --example FILE[:START-END]");
@@ -80,15 +91,21 @@ QueryOptions QueryArguments::ToQueryOptions() const
 
 void QueryArguments::SplitExample(std::string& path, int& first, int& last) const
 {
-  path = this->Example;
+  SplitExample(this->Example, "--example", path, first, last);
+}
+
+void QueryArguments::SplitExample(
+  const std::string& text, const char* option, std::string& path, int& first, int& last)
+{
+  path = text;
   first = 0;
   last = -1;
-  const std::size_t colon = this->Example.rfind(':');
+  const std::size_t colon = text.rfind(':');
   if (colon == std::string::npos)
   {
     return;
   }
-  const std::string range = this->Example.substr(colon + 1);
+  const std::string range = text.substr(colon + 1);
   const std::size_t dash = range.find('-');
   if (dash == std::string::npos || !ParseInt(range.substr(0, dash), first))
   {
@@ -98,9 +115,10 @@ void QueryArguments::SplitExample(std::string& path, int& first, int& last) cons
   const std::string end = range.substr(dash + 1);
   if (!end.empty() && !ParseInt(end, last))
   {
-    Fail("--example: expected FILE:START-END with frame numbers, found '" + this->Example + "'");
+    Fail(
+      std::string(option) + ": expected FILE:START-END with frame numbers, found '" + text + "'");
   }
-  path = this->Example.substr(0, colon);
+  path = text.substr(0, colon);
 }
 
 } // namespace apps

@@ -10,6 +10,7 @@
 #include "Query/QueryEngine.h"
 
 #include <string>
+#include <vector>
 
 namespace mocap
 {
@@ -23,7 +24,10 @@ struct QueryArguments
 {
   /// False for commands whose examples come from elsewhere (mocap eval): no --example option.
   bool TakesExample = true;
+  /// True for mocap query: --also, further examples for the automatic feature choice.
+  bool TakesMoreExamples = false;
   std::string Example;
+  std::vector<std::string> MoreExamples;
   std::string Features;
   std::string Mode = "adaptive";
   int Mismatches = 0;
@@ -37,6 +41,9 @@ struct QueryArguments
   QueryOptions ToQueryOptions() const;
   /// Splits Example "FILE[:START-END]" (0-based, inclusive; END may be empty for the last frame).
   void SplitExample(std::string& path, int& first, int& last) const;
+  /// The same for any "FILE[:START-END]" of `option`.
+  static void SplitExample(
+    const std::string& text, const char* option, std::string& path, int& first, int& last);
 };
 
 } // namespace apps

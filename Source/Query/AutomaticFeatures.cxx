@@ -48,26 +48,50 @@ FeatureRuns Analyse(const FeatureMatrix& matrix, int feature, int first, int las
 }
 }
 
-FeatureChoice ChooseFeatures(const std::vector<FeatureMatrix>& matrices, int first, int last,
-  double frameRate, const FeatureChoiceOptions& options)
+FeatureChoice ChooseFeatures(
+  const std::vector<ExampleFeatures>& examples, const FeatureChoiceOptions& options)
 {
   FeatureChoice choice;
-  const int minimumRun =
-    std::max(2, static_cast<int>(std::lround(options.MinimumRunSeconds * frameRate)));
-  std::vector<FeatureRuns> switching, steady;
-  for (const FeatureMatrix& matrix : matrices)
+  if (examples.empty())
   {
-    for (int f = 0; f < matrix.FeatureCount(); ++f)
+    return choice;
+  }
+  // Per feature (in the first example's order), its runs merged over the examples.
+  std::vector<FeatureRuns> merged;
+  std::vector<bool> qualifies;
+  for (const ExampleFeatures& example : examples)
+  {
+    const int minimumRun =
+      std::max(2, static_cast<int>(std::lround(options.MinimumRunSeconds * example.FrameRate)));
+    std::size_t k = 0;
+    for (const FeatureMatrix& matrix : example.Matrices)
     {
-      const FeatureRuns runs = Analyse(matrix, f, first, last, minimumRun);
-      if (runs.Flicker > 0 || (runs.Switches == 0 && !runs.OnThroughout))
+      for (int f = 0; f < matrix.FeatureCount(); ++f, ++k)
       {
-        choice.Masked.push_back(runs.Id);
+        const FeatureRuns runs = Analyse(matrix, f, example.First, example.Last, minimumRun);
+        const bool ok = runs.Flicker == 0 && (runs.Switches > 0 || runs.OnThroughout);
+        if (k == merged.size())
+        {
+          merged.push_back(runs);
+          qualifies.push_back(ok);
+          continue;
+        }
+        qualifies[k] = qualifies[k] && ok;
+        merged[k].Switches = std::max(merged[k].Switches, runs.Switches);
+        merged[k].ShortestRun = std::min(merged[k].ShortestRun, runs.ShortestRun);
       }
-      else
-      {
-        (runs.Switches > 0 ? switching : steady).push_back(runs);
-      }
+    }
+  }
+  std::vector<FeatureRuns> switching, steady;
+  for (std::size_t k = 0; k < merged.size(); ++k)
+  {
+    if (!qualifies[k])
+    {
+      choice.Masked.push_back(merged[k].Id);
+    }
+    else
+    {
+      (merged[k].Switches > 0 ? switching : steady).push_back(merged[k]);
     }
   }
   std::stable_sort(switching.begin(), switching.end(),
@@ -85,6 +109,12 @@ FeatureChoice ChooseFeatures(const std::vector<FeatureMatrix>& matrices, int fir
     choice.Features += (choice.Features.empty() ? "" : ",") + runs.Id;
   }
   return choice;
+}
+
+FeatureChoice ChooseFeatures(const std::vector<FeatureMatrix>& matrices, int first, int last,
+  double frameRate, const FeatureChoiceOptions& options)
+{
+  return ChooseFeatures({ ExampleFeatures{ matrices, first, last, frameRate } }, options);
 }
 
 bool ChooseQueryFeatures(const MotionDatabase& database, const Motion& example, int first, int last,

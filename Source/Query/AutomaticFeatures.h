@@ -41,6 +41,21 @@ struct FeatureChoiceOptions
   int MaximumFeatures = 3;
 };
 
+/// One example clip's features: a matrix per index group, the clip's frames (inclusive), its rate.
+struct ExampleFeatures
+{
+  std::vector<FeatureMatrix> Matrices;
+  int First = 0;
+  int Last = 0;
+  double FrameRate = 120.0;
+};
+
+/// The choice for several examples of one class: a feature is kept only when it qualifies in
+/// every example; it counts as switching when it switches in any, and its steadiness is its
+/// shortest interior run over all of them.
+FeatureChoice ChooseFeatures(
+  const std::vector<ExampleFeatures>& examples, const FeatureChoiceOptions& options);
+
 /// The choice over frames [first, last] of feature matrices (one per index group) of a motion
 /// recorded at `frameRate`.
 FeatureChoice ChooseFeatures(const std::vector<FeatureMatrix>& matrices, int first, int last,

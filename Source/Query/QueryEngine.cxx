@@ -148,6 +148,23 @@ double HammingDtw(
 
 namespace
 {
+// Resolves `last` -1 to the example's end; reports frames outside the example.
+bool ResolveExampleFrames(const Motion& example, int first, int& last, Diagnostics& diagnostics)
+{
+  if (last < 0)
+  {
+    last = example.FrameCount - 1;
+  }
+  if (first < 0 || first > last || last >= example.FrameCount)
+  {
+    diagnostics.Error(example.SourcePath.empty() ? "query" : example.SourcePath, 0,
+      "expected example frames within 0.." + std::to_string(example.FrameCount - 1) +
+        " with start <= end, found " + std::to_string(first) + "-" + std::to_string(last));
+    return false;
+  }
+  return true;
+}
+
 // Drops hits overlapping a kept one by more than half of the shorter, in the order given.
 void DropDuplicates(const std::vector<FrameHit>& hits, int top, std::vector<FrameHit>& kept)
 {
@@ -182,16 +199,8 @@ bool RunFixedQuery(const MotionDatabase& database, const Motion& example, int fi
   result = QueryResult();
   result.Features = options.Features;
   result.Mismatches = options.Mismatches;
-  const std::string where = example.SourcePath.empty() ? "query" : example.SourcePath;
-  if (last < 0)
+  if (!ResolveExampleFrames(example, first, last, diagnostics))
   {
-    last = example.FrameCount - 1;
-  }
-  if (first < 0 || first > last || last >= example.FrameCount)
-  {
-    diagnostics.Error(where, 0,
-      "expected example frames within 0.." + std::to_string(example.FrameCount - 1) +
-        " with start <= end, found " + std::to_string(first) + "-" + std::to_string(last));
     return false;
   }
 
@@ -406,11 +415,31 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
       return false;
     }
   }
-  // Out-of-range frames choose nothing; the search below reports them.
-  const int end = last < 0 ? example.FrameCount - 1 : last;
-  const FeatureChoice choice = first >= 0 && first <= end && end < example.FrameCount
-    ? ChooseFeatures(matrices, first, end, example.FrameRate, FeatureChoiceOptions())
-    : FeatureChoice();
+  int end = last;
+  if (!ResolveExampleFrames(example, first, end, diagnostics))
+  {
+    return false;
+  }
+  std::vector<ExampleFeatures> examples{ { matrices, first, end, example.FrameRate } };
+  for (const QueryOptions::Example& more : options.MoreExamples)
+  {
+    const Motion& clip = *more.Clip;
+    ExampleFeatures features{ std::vector<FeatureMatrix>(database.Groups.size()), more.First,
+      more.Last, clip.FrameRate };
+    if (!ResolveExampleFrames(clip, features.First, features.Last, diagnostics))
+    {
+      return false;
+    }
+    for (std::size_t g = 0; g < database.Groups.size(); ++g)
+    {
+      if (!ComputeFeatures(clip, database.Groups[g].Selection, features.Matrices[g], diagnostics))
+      {
+        return false;
+      }
+    }
+    examples.push_back(std::move(features));
+  }
+  const FeatureChoice choice = ChooseFeatures(examples, FeatureChoiceOptions());
   // Every hit is gathered, and the search widened while it finds too few; the top K is cut last.
   QueryOptions fixed = options;
   fixed.AutomaticFeatures = false;

@@ -44,6 +44,15 @@ struct QueryOptions
   /// `MinimumHits` hits.
   bool AutomaticFeatures = false;
   int MinimumHits = 20;
+  /// Further examples of the same class the automatic choice must agree with (the search itself
+  /// uses the main example); frames inclusive, Last -1 for the end. Not owned.
+  struct Example
+  {
+    const Motion* Clip = nullptr;
+    int First = 0;
+    int Last = -1;
+  };
+  std::vector<Example> MoreExamples;
 };
 
 struct FrameHit

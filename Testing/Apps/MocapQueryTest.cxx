@@ -186,3 +186,29 @@ TEST_F(MocapQueryTest, EvalScoresEveryClassInEveryFormat)
     << unlabelled.Err;
 }
 }
+
+namespace mocap
+{
+// Without --features the query chooses them from the example, or from several with --also.
+TEST_F(MocapQueryTest, FeaturesAreChosenFromOneOrSeveralExamples)
+{
+  const std::string kick = "hdm05/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc";
+  const auto one = RunMocap("query " + Index + " --example '" + DataPath(kick) + "' --top 3");
+  ASSERT_EQ(one.ExitCode, 0) << one.Err;
+  EXPECT_NE(one.Out.find("(chosen from the example)"), std::string::npos) << one.Out;
+  const auto several = RunMocap("query " + Index + " --example '" + DataPath(kick) + "' --also '" +
+    DataPath("hdm05/kickLFront1Reps/HDM_bk_kickLFront1Reps_007_120.amc") + "' '" +
+    DataPath("hdm05/kickLFront1Reps/HDM_dg_kickLFront1Reps_013_120.amc") + ":0-' --top 3");
+  ASSERT_EQ(several.ExitCode, 0) << several.Err;
+  EXPECT_NE(several.Out.find("A.footLeftLift"), std::string::npos) << several.Out;
+  EXPECT_NE(several.Out.find("(chosen from 3 examples)"), std::string::npos) << several.Out;
+  const auto every =
+    RunMocap("query " + Index + " --example '" + DataPath(kick) + "' --features all");
+  EXPECT_NE(every.Out.find("matching on every feature, 0 mismatches"), std::string::npos)
+    << every.Out;
+  const auto both = RunMocap("query " + Index + " --example '" + DataPath(kick) + "' --also '" +
+    DataPath(kick) + "' --features A.lower");
+  EXPECT_EQ(both.ExitCode, 2);
+  EXPECT_NE(both.Err.find("--also: expected no --features"), std::string::npos) << both.Err;
+}
+}

@@ -56,6 +56,45 @@ TEST(AutomaticFeaturesTest, KeepsDecisiveSwitchesAndSteadyOnMasksFlickerAndOff)
   EXPECT_EQ(ChooseFeatures({ matrix }, 6, 11, 20.0, options).Features, "borderBlip,twice,once,on");
 }
 
+TEST(AutomaticFeaturesTest, SeveralExamplesKeepOnlyWhatQualifiesInEvery)
+{
+  const FeatureMatrix first = Columns(
+    { { "once", "000000111111" }, { "steady", "111111111111" }, { "shaky", "000000111111" } });
+  const FeatureMatrix second = Columns(
+    { { "once", "000111111111" }, { "steady", "111111111111" }, { "shaky", "000101111111" } });
+  FeatureChoiceOptions options;
+  const FeatureChoice choice =
+    ChooseFeatures({ { { first }, 0, 11, 20.0 }, { { second }, 0, 11, 20.0 } }, options);
+  EXPECT_EQ(choice.Features, "once,steady");
+  EXPECT_EQ(choice.Masked, (std::vector<std::string>{ "shaky" })) << "it flickers in the second";
+}
+
+// Kicks of three actors agree on the kicking leg, which one kick alone does not single out.
+TEST(AutomaticFeaturesTest, KicksOfThreeActorsChooseTheKickingLeg)
+{
+  const MotionDatabase database = test::IndexOf({ "hdm05/kickLFront1Reps" });
+  const Motion bd = test::Load("hdm05/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc");
+  const Motion bk = test::Load("hdm05/kickLFront1Reps/HDM_bk_kickLFront1Reps_007_120.amc");
+  const Motion dg = test::Load("hdm05/kickLFront1Reps/HDM_dg_kickLFront1Reps_013_120.amc");
+  QueryOptions options;
+  options.AutomaticFeatures = true;
+  options.Top = 0;
+  QueryResult alone, together;
+  Diagnostics diagnostics;
+  ASSERT_TRUE(RunQuery(database, bd, 0, -1, options, alone, diagnostics)) << diagnostics.Report();
+  options.MoreExamples = { { &bk, 0, -1 }, { &dg, 0, -1 } };
+  ASSERT_TRUE(RunQuery(database, bd, 0, -1, options, together, diagnostics))
+    << diagnostics.Report();
+  EXPECT_EQ(alone.Features.find("A.footLeftLift"), std::string::npos) << alone.Features;
+  EXPECT_NE(together.Features.find("A.footLeftLift"), std::string::npos) << together.Features;
+  EXPECT_NE(together.Features.find("A.kneeLeftAngle"), std::string::npos) << together.Features;
+  EXPECT_GT(together.Hits.size(), alone.Hits.size());
+
+  options.MoreExamples = { { &bk, 0, 5000 } };
+  EXPECT_FALSE(RunQuery(database, bd, 0, -1, options, together, diagnostics));
+  EXPECT_NE(diagnostics.FirstError().find("expected example frames within 0.."), std::string::npos);
+}
+
 TEST(AutomaticFeaturesTest, ASquatChoosesKneesAndTorsoAndWidensUntilItFindsEnough)
 {
   const MotionDatabase database = test::IndexOf({ "hdm05/squat1Reps", "hdm05/kickLFront1Reps" });
