@@ -241,11 +241,7 @@ int EvalCommand::Execute(std::ostream& out, std::ostream& err)
     build.Load = this->Input.BaseLoadOptions();
     if (!this->Quiet)
     {
-      build.Progress = [&err](std::size_t done, std::size_t total)
-      {
-        err << "\rindexing " << done << "/" << total << " files" << (done == total ? "\n" : "")
-            << std::flush;
-      };
+      build.Progress = ProgressLine(err, "indexing", "files");
     }
     IndexBuildReport report;
     if (!AddMotionFiles(database, build, report, diagnostics))
@@ -287,8 +283,7 @@ int EvalCommand::Execute(std::ostream& out, std::ostream& err)
   options.Load = this->Input.BaseLoadOptions();
   if (!this->Quiet)
   {
-    options.Progress = [&err](std::size_t done, std::size_t total)
-    { err << "\rquerying " << done << "/" << total << (done == total ? "\n" : "") << std::flush; };
+    options.Progress = ProgressLine(err, "querying", "");
   }
   const QueryOptions query = this->Query.ToQueryOptions();
   Retriever retrieve = IndexRetriever(database, query);
@@ -298,11 +293,7 @@ int EvalCommand::Execute(std::ostream& out, std::ostream& err)
     std::function<void(std::size_t, std::size_t)> progress;
     if (!this->Quiet)
     {
-      progress = [&err](std::size_t done, std::size_t total)
-      {
-        err << "\rposes of " << done << "/" << total << " recordings" << (done == total ? "\n" : "")
-            << std::flush;
-      };
+      progress = ProgressLine(err, "poses of", "recordings");
     }
     if (!LoadDocumentPoses(database, options.Load, this->DtwStep, poses, diagnostics, progress))
     {

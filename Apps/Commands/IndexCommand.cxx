@@ -102,11 +102,7 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
   options.Threads = this->Threads;
   if (!this->Quiet)
   {
-    options.Progress = [&err](std::size_t done, std::size_t total)
-    {
-      err << "\rindexing " << done << "/" << total << " files" << (done == total ? "\n" : "")
-          << std::flush;
-    };
+    options.Progress = ProgressLine(err, "indexing", "files");
   }
   IndexBuildReport report;
   const bool built = AddMotionFiles(database, options, report, diagnostics);

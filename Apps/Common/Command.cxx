@@ -38,5 +38,15 @@ void PrintWarnings(const Diagnostics& diagnostics, std::ostream& err)
   }
 }
 
+std::function<void(std::size_t, std::size_t)> ProgressLine(
+  std::ostream& err, const std::string& verb, const std::string& unit)
+{
+  return [&err, verb, unit](std::size_t done, std::size_t total)
+  {
+    err << "\r" << verb << " " << done << "/" << total << (unit.empty() ? "" : " ") << unit
+        << (done == total ? "\n" : "") << std::flush;
+  };
+}
+
 } // namespace apps
 } // namespace mocap

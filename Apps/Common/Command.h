@@ -10,6 +10,8 @@
 
 #include <boost/program_options.hpp>
 
+#include <cstddef>
+#include <functional>
 #include <iosfwd>
 #include <stdexcept>
 #include <string>
@@ -72,6 +74,11 @@ public:
 void ThrowIfErrors(const Diagnostics& diagnostics);
 /// Prints warnings of `diagnostics` to `err` as "warning: path:line: ...".
 void PrintWarnings(const Diagnostics& diagnostics, std::ostream& err);
+
+/// A progress callback for long work: rewrites "<verb> done/total <unit>" on one line of `err`,
+/// ending it with a newline when done == total.
+std::function<void(std::size_t, std::size_t)> ProgressLine(
+  std::ostream& err, const std::string& verb, const std::string& unit);
 
 } // namespace apps
 } // namespace mocap

@@ -20,19 +20,7 @@ namespace
 {
 MotionDatabase Build(const std::vector<std::string>& folders, int threads)
 {
-  MotionDatabase database;
-  Diagnostics diagnostics;
-  EXPECT_TRUE(database.Configure(
-    MotionDatabase::DefaultGroups('A'), 'A', QuirkVariant::BodyRelative, diagnostics));
-  IndexBuildOptions options;
-  for (const std::string& folder : folders)
-  {
-    options.Paths.push_back(test::DataPath(folder));
-  }
-  options.Threads = threads;
-  IndexBuildReport report;
-  EXPECT_TRUE(AddMotionFiles(database, options, report, diagnostics)) << diagnostics.Report();
-  return database;
+  return test::IndexOf(folders, threads);
 }
 
 std::string ParseError(const std::string& bytes)

@@ -20,7 +20,7 @@ std::string DataPath(const std::string& relative)
   return std::string(MOCAP_DATA_DIR) + "/" + relative;
 }
 
-MotionDatabase IndexOf(const std::vector<std::string>& relativePaths)
+MotionDatabase IndexOf(const std::vector<std::string>& relativePaths, int threads)
 {
   MotionDatabase database;
   Diagnostics diagnostics;
@@ -31,6 +31,7 @@ MotionDatabase IndexOf(const std::vector<std::string>& relativePaths)
   {
     build.Paths.push_back(DataPath(path));
   }
+  build.Threads = threads;
   IndexBuildReport report;
   EXPECT_TRUE(AddMotionFiles(database, build, report, diagnostics)) << diagnostics.Report();
   return database;

@@ -34,9 +34,9 @@ PositionRows ReadFkref(const std::string& csvName);
 /// Rows of labels.tsv as column name -> value maps.
 std::vector<std::map<std::string, std::string>> ReadLabels();
 
-/// An index of the shared data's folders or files with set A's default groups; fails the test on
-/// error.
-MotionDatabase IndexOf(const std::vector<std::string>& relativePaths);
+/// An index of the shared data's folders or files with set A's default groups, built on
+/// `threads` threads (0: all); fails the test on error.
+MotionDatabase IndexOf(const std::vector<std::string>& relativePaths, int threads = 0);
 
 /// A fresh empty folder under the system temporary directory.
 std::string MakeTemporaryFolder(const std::string& name);
