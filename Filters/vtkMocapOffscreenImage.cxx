@@ -8,12 +8,17 @@
 =========================================================================*/
 #include "vtkMocapOffscreenImage.h"
 
+#include "vtkChartXY.h"
+#include "vtkContextScene.h"
+#include "vtkContextView.h"
 #include "vtkDataObject.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTextProperty.h"
 #include "vtkWindowToImageFilter.h"
 
 #include <X11/Xlib.h>
@@ -71,4 +76,16 @@ void vtkMocapOffscreenImage::Capture(vtkRenderWindow* window, vtkImageData* outp
   capture->ReadFrontBufferOff();
   capture->Update();
   output->ShallowCopy(capture->GetOutput());
+}
+
+//------------------------------------------------------------------------------
+void vtkMocapOffscreenImage::SetUpChart(
+  vtkContextView* view, vtkChartXY* chart, int width, int height, const char* title)
+{
+  view->GetRenderWindow()->SetOffScreenRendering(1);
+  view->GetRenderWindow()->SetSize(width, height);
+  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+  view->GetScene()->AddItem(chart);
+  chart->SetTitle(title ? title : "");
+  chart->GetTitleProperties()->SetFontSize(16);
 }

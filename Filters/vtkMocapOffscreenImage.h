@@ -18,6 +18,8 @@
 
 #include "MocapFiltersModule.h" // For export macro
 
+class vtkChartXY;
+class vtkContextView;
 class vtkImageData;
 class vtkInformation;
 class vtkRenderWindow;
@@ -31,6 +33,11 @@ public:
   /// Renders `window` (set to render offscreen before its first render) and copies its RGB
   /// pixels into `output`.
   static void Capture(vtkRenderWindow* window, vtkImageData* output);
+
+  /// Sets up `view` as a white offscreen window of width x height showing `chart`, titled
+  /// `title` (16 pt), as the chart images share.
+  static void SetUpChart(
+    vtkContextView* view, vtkChartXY* chart, int width, int height, const char* title);
 };
 
 #endif

@@ -12,7 +12,6 @@
 #include "vtkChartLegend.h"
 #include "vtkChartXY.h"
 #include "vtkColorSeries.h"
-#include "vtkContextScene.h"
 #include "vtkContextView.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -24,9 +23,7 @@
 #include "vtkPen.h"
 #include "vtkPlot.h"
 #include "vtkRenderWindow.h"
-#include "vtkRenderer.h"
 #include "vtkTable.h"
-#include "vtkTextProperty.h"
 
 #include <string>
 
@@ -91,13 +88,8 @@ int vtkMocapPrecisionRecallPlot::RequestData(
   this->UpdateProgress(0.1);
 
   vtkNew<vtkContextView> view;
-  view->GetRenderWindow()->SetOffScreenRendering(1);
-  view->GetRenderWindow()->SetSize(this->Width, this->Height);
-  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
   vtkNew<vtkChartXY> chart;
-  view->GetScene()->AddItem(chart);
-  chart->SetTitle(this->Title ? this->Title : "");
-  chart->GetTitleProperties()->SetFontSize(16);
+  vtkMocapOffscreenImage::SetUpChart(view, chart, this->Width, this->Height, this->Title);
   chart->SetShowLegend(true);
   chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
   chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);

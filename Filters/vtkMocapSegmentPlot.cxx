@@ -11,7 +11,6 @@
 #include "vtkAxis.h"
 #include "vtkChartXY.h"
 #include "vtkColorSeries.h"
-#include "vtkContextScene.h"
 #include "vtkContextView.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -26,10 +25,8 @@
 #include "vtkPlotArea.h"
 #include "vtkPlotLine.h"
 #include "vtkRenderWindow.h"
-#include "vtkRenderer.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
-#include "vtkTextProperty.h"
 
 #include "Core/Diagnostics.h"
 
@@ -151,13 +148,8 @@ int vtkMocapSegmentPlot::RequestData(
   plotTable->AddColumn(x);
 
   vtkNew<vtkContextView> view;
-  view->GetRenderWindow()->SetOffScreenRendering(1);
-  view->GetRenderWindow()->SetSize(this->Width, this->Height);
-  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
   vtkNew<vtkChartXY> chart;
-  view->GetScene()->AddItem(chart);
-  chart->SetTitle(this->Title ? this->Title : "");
-  chart->GetTitleProperties()->SetFontSize(16);
+  vtkMocapOffscreenImage::SetUpChart(view, chart, this->Width, this->Height, this->Title);
   chart->SetShowLegend(false);
 
   vtkNew<vtkColorSeries> palette;

@@ -82,19 +82,14 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
   int first = 0, last = -1;
   this->Query.SplitExample(path, first, last);
   const int indexed = database.FindDocument(path);
+  // An indexed example reuses its indexed skeleton unless --skeleton says otherwise.
+  MotionInput input = this->Input;
+  if (indexed >= 0 && input.SkeletonPath.empty())
+  {
+    input.SkeletonPath = database.Documents[indexed].SkeletonPath;
+  }
   vtkNew<vtkMocapReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->SetSkeletonFileName(indexed >= 0 && this->Input.SkeletonPath.empty()
-      ? database.Documents[indexed].SkeletonPath.c_str()
-      : this->Input.SkeletonPath.c_str());
-  reader->SetFrameRate(this->Input.FrameRate);
-  reader->SetRoleMapFileName(this->Input.RoleMapPath.c_str());
-  const InputLimits limits = this->Input.BaseLoadOptions().Limits;
-  reader->SetMaximumFileMiB(static_cast<vtkIdType>(limits.MaximumFileBytes >> 20));
-  reader->SetMaximumJoints(limits.MaximumJoints);
-  reader->SetMaximumNestingDepth(limits.MaximumNestingDepth);
-  reader->SetMaximumFrames(limits.MaximumFrames);
-  reader->SetMaximumJointFrames(limits.MaximumJointFrames);
+  ConfigureReader(reader, path, input);
   vtkNew<vtkMocapQueryFilter> query;
   query->SetInputConnection(reader->GetOutputPort());
   query->SetIndex(index);

@@ -82,10 +82,7 @@ int PlotCommand::Execute(std::ostream&, std::ostream& err)
     this->Title.empty() ? std::filesystem::path(this->Path).filename().string() : this->Title;
 
   vtkNew<vtkMocapReader> reader;
-  reader->SetFileName(this->Path.c_str());
-  reader->SetSkeletonFileName(this->Input.SkeletonPath.c_str());
-  reader->SetFrameRate(this->Input.FrameRate);
-  reader->SetRoleMapFileName(this->Input.RoleMapPath.c_str());
+  ConfigureReader(reader, this->Path, this->Input);
   vtkNew<vtkMocapFeatureFilter> features;
   features->SetInputConnection(reader->GetOutputPort());
   features->SetFeatureNames(names.c_str());

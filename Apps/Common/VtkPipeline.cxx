@@ -2,11 +2,13 @@
 #include "Common/VtkPipeline.h"
 
 #include "Common/Command.h"
+#include "Common/MotionInput.h"
 #include "Common/OutputFile.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
 #include "vtkExecutive.h"
+#include "vtkMocapReader.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkUnsignedCharArray.h"
@@ -97,6 +99,20 @@ void WritePng(vtkAlgorithm* image, const std::string& path)
   file.Stream().write(
     reinterpret_cast<const char*>(bytes->GetPointer(0)), bytes->GetNumberOfValues());
   file.Commit();
+}
+
+void ConfigureReader(vtkMocapReader* reader, const std::string& path, const MotionInput& input)
+{
+  const LoadOptions load = input.BaseLoadOptions();
+  reader->SetFileName(path.c_str());
+  reader->SetSkeletonFileName(load.SkeletonPath.c_str());
+  reader->SetFrameRate(load.FrameRate);
+  reader->SetRoleMapFileName(load.RoleMapPath.c_str());
+  reader->SetMaximumFileMiB(static_cast<vtkIdType>(load.Limits.MaximumFileBytes >> 20));
+  reader->SetMaximumJoints(load.Limits.MaximumJoints);
+  reader->SetMaximumNestingDepth(load.Limits.MaximumNestingDepth);
+  reader->SetMaximumFrames(load.Limits.MaximumFrames);
+  reader->SetMaximumJointFrames(load.Limits.MaximumJointFrames);
 }
 
 } // namespace apps

@@ -12,6 +12,7 @@
 #include <string>
 
 class vtkAlgorithm;
+class vtkMocapReader;
 
 namespace mocap
 {
@@ -25,6 +26,10 @@ void UpdatePipeline(
 
 /// Writes a vtkImageData-producing algorithm's output as PNG (temporary name, then renamed).
 void WritePng(vtkAlgorithm* image, const std::string& path);
+
+struct MotionInput;
+/// Reads `path` with the shared motion options: skeleton, frame rate, role map, input limits.
+void ConfigureReader(vtkMocapReader* reader, const std::string& path, const MotionInput& input);
 
 } // namespace apps
 } // namespace mocap

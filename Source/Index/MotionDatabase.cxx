@@ -68,17 +68,31 @@ bool MotionDatabase::Configure(const std::vector<std::string>& groupSpecs, char 
   return true;
 }
 
+bool MotionDatabase::ComputeGroupFeatures(
+  const Motion& motion, std::vector<FeatureMatrix>& matrices, Diagnostics& diagnostics) const
+{
+  matrices.assign(this->Groups.size(), FeatureMatrix());
+  for (std::size_t g = 0; g < this->Groups.size(); ++g)
+  {
+    if (!ComputeFeatures(motion, this->Groups[g].Selection, matrices[g], diagnostics))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 bool MotionDatabase::Segment(const Motion& motion,
   std::vector<std::vector<mocap::Segment>>& perGroup, Diagnostics& diagnostics) const
 {
   perGroup.clear();
-  for (const FeatureGroupIndex& group : this->Groups)
+  std::vector<FeatureMatrix> matrices;
+  if (!this->ComputeGroupFeatures(motion, matrices, diagnostics))
   {
-    FeatureMatrix matrix;
-    if (!ComputeFeatures(motion, group.Selection, matrix, diagnostics))
-    {
-      return false;
-    }
+    return false;
+  }
+  for (const FeatureMatrix& matrix : matrices)
+  {
     perGroup.push_back(SegmentCodes(matrix.Codes));
   }
   return true;

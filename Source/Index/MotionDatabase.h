@@ -9,6 +9,7 @@
 
 #include "Core/Diagnostics.h"
 #include "Features/FeatureTable.h"
+#include "Features/RelationalFeatures.h"
 #include "Index/InvertedIndex.h"
 #include "Query/HitSearch.h"
 
@@ -53,6 +54,9 @@ public:
   /// set's default groups when the text names none.
   static std::vector<std::string> ParseGroups(const std::string& text, char set);
 
+  /// Evaluates every group's features on a motion: one matrix per group.
+  bool ComputeGroupFeatures(
+    const Motion& motion, std::vector<FeatureMatrix>& matrices, Diagnostics& diagnostics) const;
   /// Evaluates every group on a motion: one segmentation per group.
   bool Segment(const Motion& motion, std::vector<std::vector<mocap::Segment>>& perGroup,
     Diagnostics& diagnostics) const;

@@ -120,13 +120,10 @@ FeatureChoice ChooseFeatures(const std::vector<FeatureMatrix>& matrices, int fir
 bool ChooseQueryFeatures(const MotionDatabase& database, const Motion& example, int first, int last,
   const FeatureChoiceOptions& options, FeatureChoice& choice, Diagnostics& diagnostics)
 {
-  std::vector<FeatureMatrix> matrices(database.Groups.size());
-  for (std::size_t g = 0; g < database.Groups.size(); ++g)
+  std::vector<FeatureMatrix> matrices;
+  if (!database.ComputeGroupFeatures(example, matrices, diagnostics))
   {
-    if (!ComputeFeatures(example, database.Groups[g].Selection, matrices[g], diagnostics))
-    {
-      return false;
-    }
+    return false;
   }
   choice = ChooseFeatures(
     matrices, first, last < 0 ? example.FrameCount - 1 : last, example.FrameRate, options);

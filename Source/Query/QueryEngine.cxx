@@ -406,39 +406,30 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
     return RunFixedQuery(
       database, example, first, last, options, true, nullptr, result, diagnostics);
   }
-  // The example's features of every group, computed once for the choice and every search.
-  std::vector<FeatureMatrix> matrices(database.Groups.size());
-  for (std::size_t g = 0; g < database.Groups.size(); ++g)
+  // Every example's features of every group, computed once for the choice; the main example's
+  // (first) serve every search too.
+  const auto describe = [&](const Motion& clip, int from, int to, ExampleFeatures& features)
   {
-    if (!ComputeFeatures(example, database.Groups[g].Selection, matrices[g], diagnostics))
-    {
-      return false;
-    }
-  }
-  int end = last;
-  if (!ResolveExampleFrames(example, first, end, diagnostics))
+    features.First = from;
+    features.Last = to;
+    features.FrameRate = clip.FrameRate;
+    return ResolveExampleFrames(clip, features.First, features.Last, diagnostics) &&
+      database.ComputeGroupFeatures(clip, features.Matrices, diagnostics);
+  };
+  std::vector<ExampleFeatures> examples(1 + options.MoreExamples.size());
+  if (!describe(example, first, last, examples[0]))
   {
     return false;
   }
-  std::vector<ExampleFeatures> examples{ { matrices, first, end, example.FrameRate } };
-  for (const QueryOptions::Example& more : options.MoreExamples)
+  for (std::size_t e = 0; e < options.MoreExamples.size(); ++e)
   {
-    const Motion& clip = *more.Clip;
-    ExampleFeatures features{ std::vector<FeatureMatrix>(database.Groups.size()), more.First,
-      more.Last, clip.FrameRate };
-    if (!ResolveExampleFrames(clip, features.First, features.Last, diagnostics))
+    const QueryOptions::Example& more = options.MoreExamples[e];
+    if (!describe(*more.Clip, more.First, more.Last, examples[e + 1]))
     {
       return false;
     }
-    for (std::size_t g = 0; g < database.Groups.size(); ++g)
-    {
-      if (!ComputeFeatures(clip, database.Groups[g].Selection, features.Matrices[g], diagnostics))
-      {
-        return false;
-      }
-    }
-    examples.push_back(std::move(features));
   }
+  const std::vector<FeatureMatrix>& matrices = examples.front().Matrices;
   const FeatureChoice choice = ChooseFeatures(examples, FeatureChoiceOptions());
   // Every hit is gathered, and the search widened while it finds too few; the top K is cut last.
   QueryOptions fixed = options;

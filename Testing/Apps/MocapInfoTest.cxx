@@ -107,6 +107,10 @@ TEST(MocapInfoTest, InputLimitsAreOptionsNamedInTheirErrors)
     std::string::npos)
     << size.Err;
   EXPECT_EQ(test::RunMocap("info " + walk + " --max-joints 38 --max-frames 317").ExitCode, 0);
+  // The commands that read through vtkMocapReader (plot, render, gallery) apply them too.
+  const auto plot = test::RunMocap("plot " + walk + " --max-joints 20 -o /tmp/never-written.png");
+  EXPECT_NE(plot.ExitCode, 0);
+  EXPECT_NE(plot.Err.find("(raise with --max-joints)"), std::string::npos) << plot.Err;
   EXPECT_NE(test::RunMocap("info --help").Out.find("--max-joint-frames arg (=100000000)"),
     std::string::npos);
 }

@@ -61,11 +61,8 @@ Scores Evaluate(const std::string& motionClass, const std::string& features, int
     }
   }
   std::sort(members.begin(), members.end());
-  LoadOptions load;
-  load.Path = members.front();
-  Motion example;
+  const Motion example = test::LoadFile(members.front());
   Diagnostics diagnostics;
-  EXPECT_TRUE(LoadMotion(load, example, diagnostics)) << diagnostics.Report();
   QueryOptions options;
   options.Features = features;
   options.Mismatches = mismatches;
@@ -140,11 +137,9 @@ INSTANTIATE_TEST_SUITE_P(Hdm05, RetrievalTest, ::testing::Values(
 TEST(QueryEngineTest, TheExampleItselfIsAHitWithTheBestScore)
 {
   const MotionDatabase& db = Hdm05();
-  LoadOptions load;
-  load.Path = db.Documents[40].Path;
-  Motion example;
+  const Motion example = test::LoadFile(db.Documents[40].Path);
+  ASSERT_GT(example.FrameCount, 0);
   Diagnostics diagnostics;
-  ASSERT_TRUE(LoadMotion(load, example, diagnostics));
   for (QueryMode mode : { QueryMode::Exact, QueryMode::Fuzzy, QueryMode::Adaptive })
   {
     QueryOptions options;
@@ -171,11 +166,9 @@ TEST(QueryEngineTest, TheExampleItselfIsAHitWithTheBestScore)
 TEST(QueryEngineTest, ClearErrors)
 {
   const MotionDatabase& db = Hdm05();
-  LoadOptions load;
-  load.Path = db.Documents[0].Path;
-  Motion example;
+  const Motion example = test::LoadFile(db.Documents[0].Path);
+  ASSERT_GT(example.FrameCount, 0);
   Diagnostics diagnostics;
-  ASSERT_TRUE(LoadMotion(load, example, diagnostics));
   QueryOptions options;
   QueryResult result;
   EXPECT_FALSE(RunQuery(db, example, 0, example.FrameCount, options, result, diagnostics));

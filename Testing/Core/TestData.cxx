@@ -39,9 +39,14 @@ MotionDatabase IndexOf(const std::vector<std::string>& relativePaths, int thread
 
 Motion Load(const std::string& relative, const std::string& skeletonRelative)
 {
+  return LoadFile(DataPath(relative), skeletonRelative.empty() ? "" : DataPath(skeletonRelative));
+}
+
+Motion LoadFile(const std::string& path, const std::string& skeletonPath)
+{
   LoadOptions options;
-  options.Path = DataPath(relative);
-  options.SkeletonPath = skeletonRelative.empty() ? "" : DataPath(skeletonRelative);
+  options.Path = path;
+  options.SkeletonPath = skeletonPath;
   Motion motion;
   Diagnostics diagnostics;
   EXPECT_TRUE(LoadMotion(options, motion, diagnostics)) << diagnostics.Report();

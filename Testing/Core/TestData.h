@@ -23,6 +23,8 @@ std::string DataPath(const std::string& relative);
 
 /// Loads a motion through LoadMotion (optionally with an explicit ASF); fails the test on error.
 Motion Load(const std::string& relative, const std::string& skeletonRelative = "");
+/// The same for a path as given (e.g. an indexed document's).
+Motion LoadFile(const std::string& path, const std::string& skeletonPath = "");
 
 /// Positions of a `file,frame,joint,x,y,z` CSV keyed by (frame as written, joint name).
 using PositionRows = std::map<std::pair<int, std::string>, Eigen::Vector3d>;

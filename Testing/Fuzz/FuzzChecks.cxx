@@ -93,12 +93,21 @@ std::string CheckAsf(std::string_view input)
 
 std::string CheckAmc(std::string_view input)
 {
-  Motion motion;
-  Diagnostics diagnostics;
-  if (!ParseAsfString(AmcSkeleton, "fuzz.asf", motion.Skel, diagnostics))
+  // Parsed once: every input reads against the same skeleton.
+  static Diagnostics skeletonDiagnostics;
+  static const Skeleton skeleton = []
   {
-    return "the fixed skeleton does not parse: " + diagnostics.FirstError();
+    Skeleton parsed;
+    ParseAsfString(AmcSkeleton, "fuzz.asf", parsed, skeletonDiagnostics);
+    return parsed;
+  }();
+  if (skeletonDiagnostics.HasErrors())
+  {
+    return "the fixed skeleton does not parse: " + skeletonDiagnostics.FirstError();
   }
+  Motion motion;
+  motion.Skel = skeleton;
+  Diagnostics diagnostics;
   const bool parsed = ParseAmcString(input, "fuzz.amc", motion, diagnostics, 0.0, Limits());
   return CheckMotion(parsed, motion, diagnostics);
 }
