@@ -21,13 +21,17 @@
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 
+#include "Core/Motion.h"
 #include "Query/QueryEngine.h"
 
 vtkStandardNewMacro(vtkMocapQueryFilter);
 vtkCxxSetObjectMacro(vtkMocapQueryFilter, Index, vtkMocapIndex);
 
 //------------------------------------------------------------------------------
-vtkMocapQueryFilter::vtkMocapQueryFilter() = default;
+vtkMocapQueryFilter::vtkMocapQueryFilter()
+{
+  this->SetNumberOfInputPorts(2);
+}
 
 //------------------------------------------------------------------------------
 vtkMocapQueryFilter::~vtkMocapQueryFilter()
@@ -46,6 +50,12 @@ void vtkMocapQueryFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastFrame: " << this->LastFrame << "\n";
   os << indent << "Features: " << (this->Features ? this->Features : "(all)") << "\n";
   os << indent << "AutomaticFeatures: " << (this->AutomaticFeatures ? "On" : "Off") << "\n";
+  os << indent << "MoreExamples: " << this->GetNumberOfInputConnections(1) << "\n";
+  for (int e = 0; e < this->GetNumberOfInputConnections(1); ++e)
+  {
+    os << indent.GetNextIndent() << "Frames of " << e << ": " << this->GetMoreExampleFirstFrame(e)
+       << ", " << this->GetMoreExampleLastFrame(e) << "\n";
+  }
   os << indent << "Mode: "
      << (this->Mode == EXACT      ? "EXACT"
             : this->Mode == FUZZY ? "FUZZY"
@@ -65,9 +75,55 @@ vtkMTimeType vtkMocapQueryFilter::GetMTime()
 }
 
 //------------------------------------------------------------------------------
-int vtkMocapQueryFilter::FillInputPortInformation(int, vtkInformation* info)
+void vtkMocapQueryFilter::AddMoreExampleConnection(vtkAlgorithmOutput* output)
+{
+  this->AddInputConnection(1, output);
+}
+
+//------------------------------------------------------------------------------
+void vtkMocapQueryFilter::SetMoreExampleFrames(int connection, int first, int last)
+{
+  if (connection < 0)
+  {
+    vtkErrorMacro(<< "expected a further example's connection index >= 0, found " << connection);
+    return;
+  }
+  if (static_cast<std::size_t>(connection) >= this->MoreExampleFrames.size())
+  {
+    this->MoreExampleFrames.resize(connection + 1, { 0, -1 });
+  }
+  if (this->MoreExampleFrames[connection] != std::make_pair(first, last))
+  {
+    this->MoreExampleFrames[connection] = { first, last };
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapQueryFilter::GetMoreExampleFirstFrame(int connection) const
+{
+  return connection >= 0 && static_cast<std::size_t>(connection) < this->MoreExampleFrames.size()
+    ? this->MoreExampleFrames[connection].first
+    : 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapQueryFilter::GetMoreExampleLastFrame(int connection) const
+{
+  return connection >= 0 && static_cast<std::size_t>(connection) < this->MoreExampleFrames.size()
+    ? this->MoreExampleFrames[connection].second
+    : -1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapQueryFilter::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    info->Set(vtkAlgorithm::INPUT_IS_REPEATABLE(), 1);
+  }
   return 1;
 }
 
@@ -98,6 +154,24 @@ int vtkMocapQueryFilter::RequestData(
   {
     vtkErrorMacro(<< diagnostics.FirstError());
     return 0;
+  }
+  const int moreCount = inputVector[1]->GetNumberOfInformationObjects();
+  if (moreCount > 0 && !this->AutomaticFeatures)
+  {
+    vtkErrorMacro(<< "expected AutomaticFeatures on with further examples on input 1 (they only "
+                     "guide the automatic feature choice), found it off");
+    return 0;
+  }
+  std::vector<mocap::Motion> more(moreCount);
+  for (int e = 0; e < moreCount; ++e)
+  {
+    if (!vtkMocapPolyData::ToMotion(vtkPolyData::GetData(inputVector[1], e), more[e], diagnostics))
+    {
+      vtkErrorMacro(<< "further example " << e << ": " << diagnostics.FirstError());
+      return 0;
+    }
+    options.MoreExamples.push_back(
+      { &more[e], this->GetMoreExampleFirstFrame(e), this->GetMoreExampleLastFrame(e) });
   }
   mocap::QueryResult result;
   this->UpdateProgress(0.0);

@@ -10,7 +10,9 @@
  * @class   vtkMocapQueryFilter
  * @brief   query by example: ranked hits of a skeleton sequence in a vtkMocapIndex
  *
- * Input: a skeleton sequence (the example, e.g. vtkMocapReader's output). Output: a vtkTable,
+ * Input 0: a skeleton sequence (the example, e.g. vtkMocapReader's output). Input 1, optional and
+ * repeatable: further examples of the same class, which the automatic feature choice must agree
+ * with (AddMoreExampleConnection; SetMoreExampleFrames crops them). Output: a vtkTable,
  * one row per hit, best first: `Rank`, `Document` (path as indexed), `StartFrame`, `EndFrame`
  * (inclusive), `StartTime`, `EndTime`, `Segments`, `Mismatches`, `Score` (DTW cost, 0 best);
  * field data `MatchedFeatures` (what was matched on; empty for every feature) and
@@ -22,6 +24,9 @@
 
 #include "MocapFiltersModule.h" // For export macro
 #include "vtkTableAlgorithm.h"
+
+#include <utility> // For std::pair
+#include <vector>  // For std::vector
 
 class vtkMocapIndex;
 
@@ -68,6 +73,24 @@ public:
   vtkSetMacro(AutomaticFeatures, bool);
   vtkGetMacro(AutomaticFeatures, bool);
   vtkBooleanMacro(AutomaticFeatures, bool);
+  ///@}
+
+  /**
+   * Adds a further example of the example's class on input 1: with AutomaticFeatures, only
+   * features decisive in every example are kept (the search itself uses input 0). Further
+   * examples without AutomaticFeatures are an error. `SetInputConnection(1, nullptr)` removes
+   * them all.
+   */
+  void AddMoreExampleConnection(vtkAlgorithmOutput* output);
+
+  ///@{
+  /**
+   * The frames of further example `connection` (0-based, in the order added), inclusive; last
+   * -1 is the last frame. Default for every further example: 0, -1 (all of it).
+   */
+  void SetMoreExampleFrames(int connection, int first, int last);
+  int GetMoreExampleFirstFrame(int connection) const;
+  int GetMoreExampleLastFrame(int connection) const;
   ///@}
 
   enum Modes
@@ -130,6 +153,7 @@ protected:
   int Mismatches = 0;
   char* FixedPositions = nullptr;
   int Top = 20;
+  std::vector<std::pair<int, int>> MoreExampleFrames; // per further example; missing: 0, -1
 
 private:
   vtkMocapQueryFilter(const vtkMocapQueryFilter&) = delete;

@@ -23,6 +23,7 @@ add_library(MocapCore
   Query/HitSearch.cxx
   Query/PoseDtw.cxx
   Query/QueryEngine.cxx
+  Query/RunDtw.cxx
   Query/SegmentQuery.cxx
   Readers/AmcReader.cxx
   Readers/AsfReader.cxx

@@ -85,6 +85,29 @@ check(hits.GetNumberOfRows() == 5, "five hits")
 documents = [hits.GetValueByName(row, "Document").ToString() for row in range(hits.GetNumberOfRows())]
 check(all("07_" in document for document in documents), "the hits are subject 07's walks")
 
+# Further examples of the class on input 1 guide the automatic choice, cropped per example:
+# another walk of the actor agrees with the feet the first walk alone chooses.
+def matched_features(table):
+    return table.GetFieldData().GetAbstractArray("MatchedFeatures").GetValue(0)
+
+
+query.SetFeatures(None)
+query.AutomaticFeaturesOn()
+query.Update()
+alone = matched_features(query.GetOutput())
+check("A.footRightHighVel" in alone, "one walk chooses the feet: " + alone)
+another = mocap.vtkMocapReader()
+another.SetFileName(os.path.join(data, "cmu-amc", "amc", "07_02-walk.amc"))
+query.AddMoreExampleConnection(another.GetOutputPort())
+query.SetMoreExampleFrames(0, 30, 200)
+query.Update()
+check(query.GetNumberOfInputConnections(1) == 1, "one further example")
+check(query.GetMoreExampleFirstFrame(0) == 30 and query.GetMoreExampleLastFrame(0) == 200,
+      "its frames")
+chosen = matched_features(query.GetOutput())
+check(chosen == alone, "two walks agree with the first: " + chosen)
+check(query.GetOutput().GetNumberOfRows() == 5, "five hits from two examples")
+
 # The precision/recall plot renders a table of curves offscreen (run under xvfb-run).
 from vtkmodules.vtkCommonCore import vtkDoubleArray
 from vtkmodules.vtkCommonDataModel import vtkTable

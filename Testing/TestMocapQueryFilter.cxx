@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkMocapIndex and vtkMocapQueryFilter: index two HDM05 classes, save, load, query with a
-// squat read by vtkMocapReader; the hits are squats, best first; errors go through vtkErrorMacro.
+// squat read by vtkMocapReader; the hits are squats, best first; further examples on input 1
+// guide the automatic choice; errors go through vtkErrorMacro.
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkMocapIndex.h"
@@ -81,6 +82,51 @@ int TestMocapQueryFilter(int argc, char* argv[])
   Check(matched(query->GetOutput()) == "A.kneeLeftAngle,A.kneeRightAngle,A.torsoBent",
     "features chosen from the example");
   Check(query->GetOutput()->GetNumberOfRows() == 10, "top 10 automatic hits");
+
+  // Kicks of two more actors on input 1 make the choice agree on the kicking leg, which one
+  // kick alone does not single out.
+  vtkNew<vtkMocapReader> kick, kickBk, kickDg;
+  kick->SetFileName((data + "/hdm05/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc").c_str());
+  kickBk->SetFileName((data + "/hdm05/kickLFront1Reps/HDM_bk_kickLFront1Reps_007_120.amc").c_str());
+  kickDg->SetFileName((data + "/hdm05/kickLFront1Reps/HDM_dg_kickLFront1Reps_013_120.amc").c_str());
+  vtkNew<vtkMocapQueryFilter> kicks;
+  kicks->SetInputConnection(kick->GetOutputPort());
+  kicks->SetIndex(index);
+  kicks->AutomaticFeaturesOn();
+  kicks->Update();
+  const std::string alone = matched(kicks->GetOutput());
+  Check(alone.find("A.footLeftLift") == std::string::npos, "one kick: not the kicking leg");
+  kicks->AddMoreExampleConnection(kickBk->GetOutputPort());
+  kicks->AddMoreExampleConnection(kickDg->GetOutputPort());
+  kicks->Update();
+  const std::string together = matched(kicks->GetOutput());
+  Check(together.find("A.footLeftLift") != std::string::npos &&
+      together.find("A.kneeLeftAngle") != std::string::npos,
+    ("three kicks: the kicking leg, chose " + together).c_str());
+  Check(kicks->GetNumberOfInputConnections(1) == 2, "two further examples");
+  kicks->Print(std::cout);
+
+  vtkNew<vtkTest::ErrorObserver> kickObserver;
+  kicks->AddObserver(vtkCommand::ErrorEvent, kickObserver);
+  kicks->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, kickObserver);
+  kicks->SetMoreExampleFrames(1, 0, 5000);
+  Check(kicks->GetMoreExampleFirstFrame(1) == 0 && kicks->GetMoreExampleLastFrame(1) == 5000 &&
+      kicks->GetMoreExampleLastFrame(0) == -1,
+    "frames per further example");
+  kicks->Update();
+  Check(kickObserver->CheckErrorMessage("expected example frames within 0..") == 0,
+    "a further example's frames out of range reported");
+  kickObserver->Clear();
+  kicks->SetMoreExampleFrames(1, 0, -1);
+  kicks->AutomaticFeaturesOff();
+  kicks->Update();
+  Check(kickObserver->CheckErrorMessage("expected AutomaticFeatures on with further examples") == 0,
+    "further examples without the automatic choice reported");
+  kickObserver->Clear();
+  kicks->SetInputConnection(1, nullptr);
+  kicks->Update();
+  Check(kicks->GetNumberOfInputConnections(1) == 0 && kicks->GetOutput()->GetNumberOfRows() > 0,
+    "further examples removed");
 
   vtkNew<vtkTest::ErrorObserver> observer;
   vtkNew<vtkMocapQueryFilter> broken;

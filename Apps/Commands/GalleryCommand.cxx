@@ -10,6 +10,7 @@
 #include "vtkMocapQueryFilter.h"
 #include "vtkMocapReader.h"
 #include "vtkNew.h"
+#include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 
@@ -17,6 +18,7 @@
 #include "Index/MotionDatabase.h"
 
 #include <ostream>
+#include <vector>
 
 namespace mocap
 {
@@ -30,8 +32,8 @@ std::string GalleryCommand::Summary() const
 
 std::string GalleryCommand::Usage() const
 {
-  return "mocap gallery DB.mocapidx --example FILE[:START-END] [query options] [--top N] -o "
-         "OUT.png\n\n"
+  return "mocap gallery DB.mocapidx --example FILE[:START-END] [--also FILE[:START-END]...]\n"
+         "              [query options] [--top N] -o OUT.png\n\n"
          "The example comes first (highlighted), then one row per hit: poses sampled evenly over\n"
          "the hit's frames, each placed at the origin, the first facing the viewer. Renders\n"
          "offscreen (under xvfb-run on a machine without a display). Errors exit 2.\n\n"
@@ -104,6 +106,17 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
   query->SetMismatches(this->Query.Mismatches);
   query->SetFixedPositions(this->Query.FixedPositions.c_str());
   query->SetTop(this->Query.Top);
+  std::vector<vtkSmartPointer<vtkMocapReader>> moreReaders;
+  for (const std::string& more : this->Query.MoreExamples)
+  {
+    std::string morePath;
+    int moreFirst = 0, moreLast = -1;
+    QueryArguments::SplitExample(more, "--also", morePath, moreFirst, moreLast);
+    moreReaders.push_back(vtkSmartPointer<vtkMocapReader>::New());
+    ConfigureReader(moreReaders.back(), morePath, this->Input);
+    query->AddMoreExampleConnection(moreReaders.back()->GetOutputPort());
+    query->SetMoreExampleFrames(static_cast<int>(moreReaders.size()) - 1, moreFirst, moreLast);
+  }
   vtkNew<vtkMocapHitGallery> gallery;
   gallery->SetInputConnection(0, query->GetOutputPort());
   gallery->SetInputConnection(1, reader->GetOutputPort());
@@ -116,7 +129,12 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
   gallery->SetExampleLastFrame(last);
   try
   {
-    UpdatePipeline(gallery, { reader, query, gallery }, err);
+    std::vector<vtkAlgorithm*> watched = { reader, query, gallery };
+    for (vtkMocapReader* more : moreReaders)
+    {
+      watched.push_back(more);
+    }
+    UpdatePipeline(gallery, watched, err);
     WritePng(gallery, this->OutputPath);
   }
   catch (const CommandError& error)
@@ -133,8 +151,7 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
   {
     const std::string features = matched->GetValue(0);
     out << ", matching on " << (features.empty() ? std::string("every feature") : features)
-        << (options.AutomaticFeatures ? " (chosen from the example)" : "") << ", "
-        << mismatches->GetValue(0) << " mismatches";
+        << this->Query.ChoiceNote() << ", " << mismatches->GetValue(0) << " mismatches";
   }
   out << "\n";
   return 0;

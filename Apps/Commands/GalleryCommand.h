@@ -18,6 +18,7 @@ namespace apps
 class GalleryCommand : public Command
 {
 public:
+  GalleryCommand() { this->Query.TakesMoreExamples = true; }
   std::string Name() const override { return "gallery"; }
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;

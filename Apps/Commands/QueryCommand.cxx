@@ -35,7 +35,8 @@ std::string QueryCommand::Usage() const
          "The example's features are computed on its whole motion, then cropped to frames\n"
          "START-END (0-based, inclusive). --features chooses what must match (groups or feature\n"
          "identifiers of the index); the index's other features are masked. Hits are ranked by a\n"
-         "frame-level DTW on the chosen features; overlapping duplicates are dropped. Errors exit "
+         "DTW over the runs of the chosen features; overlapping duplicates are dropped. Errors "
+         "exit "
          "2.\n\n"
          "Example: mocap query hdm05.mocapidx --example squat.amc:20-120 --features A.lower";
 }
@@ -168,10 +169,7 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
   }
   out << "\nmatching on "
       << (result.Features.empty() ? std::string("every feature") : result.Features)
-      << (!options.AutomaticFeatures ? ""
-             : more.empty()          ? " (chosen from the example)"
-                            : " (chosen from " + std::to_string(more.size() + 1) + " examples)")
-      << ", " << result.Mismatches << " mismatches\n"
+      << this->Query.ChoiceNote() << ", " << result.Mismatches << " mismatches\n"
       << result.Statistics.Candidates << " candidate hits, " << result.Hits.size() << " shown, "
       << FormatNumber("%.2f", result.Statistics.Milliseconds) << " ms\n";
   out << "rank  score   frames        seconds          segs  mm  document\n";

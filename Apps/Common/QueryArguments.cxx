@@ -71,6 +71,17 @@ void QueryArguments::Validate() const
   this->ToQueryOptions();
 }
 
+std::string QueryArguments::ChoiceNote() const
+{
+  if (!this->Features.empty())
+  {
+    return "";
+  }
+  return this->MoreExamples.empty()
+    ? " (chosen from the example)"
+    : " (chosen from " + std::to_string(this->MoreExamples.size() + 1) + " examples)";
+}
+
 QueryOptions QueryArguments::ToQueryOptions() const
 {
   QueryOptions options;

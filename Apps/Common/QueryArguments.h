@@ -24,7 +24,7 @@ struct QueryArguments
 {
   /// False for commands whose examples come from elsewhere (mocap eval): no --example option.
   bool TakesExample = true;
-  /// True for mocap query: --also, further examples for the automatic feature choice.
+  /// True for mocap query and gallery: --also, further examples for the automatic choice.
   bool TakesMoreExamples = false;
   std::string Example;
   std::vector<std::string> MoreExamples;
@@ -39,6 +39,9 @@ struct QueryArguments
   void Validate() const;
   /// The engine's options from the arguments.
   QueryOptions ToQueryOptions() const;
+  /// What a report adds after the matched features: where they were chosen from, or nothing
+  /// when --features gave them.
+  std::string ChoiceNote() const;
   /// Splits Example "FILE[:START-END]" (0-based, inclusive; END may be empty for the last frame).
   void SplitExample(std::string& path, int& first, int& last) const;
   /// The same for any "FILE[:START-END]" of `option`.

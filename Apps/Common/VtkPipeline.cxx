@@ -53,7 +53,7 @@ void Collect(vtkObject*, unsigned long event, void* clientData, void* callData)
 }
 
 void UpdatePipeline(
-  vtkAlgorithm* last, std::initializer_list<vtkAlgorithm*> watched, std::ostream& err)
+  vtkAlgorithm* last, const std::vector<vtkAlgorithm*>& watched, std::ostream& err)
 {
   Messages messages;
   vtkNew<vtkCallbackCommand> callback;

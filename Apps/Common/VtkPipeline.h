@@ -7,9 +7,9 @@
 #ifndef mocap_apps_VtkPipeline_h
 #define mocap_apps_VtkPipeline_h
 
-#include <initializer_list>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 class vtkAlgorithm;
 class vtkMocapReader;
@@ -22,7 +22,7 @@ namespace apps
 /// Updates `last` while watching every algorithm of `watched` (and their executives); throws
 /// CommandError with the first error message.
 void UpdatePipeline(
-  vtkAlgorithm* last, std::initializer_list<vtkAlgorithm*> watched, std::ostream& err);
+  vtkAlgorithm* last, const std::vector<vtkAlgorithm*>& watched, std::ostream& err);
 
 /// Writes a vtkImageData-producing algorithm's output as PNG (temporary name, then renamed).
 void WritePng(vtkAlgorithm* image, const std::string& path);

@@ -3,6 +3,7 @@
 
 #include "Core/Motion.h"
 #include "Features/RelationalFeatures.h"
+#include "Query/RunDtw.h"
 
 #include <algorithm>
 
@@ -183,20 +184,24 @@ std::pair<int, int> MotionDatabase::FrameSpan(
   return { start, end };
 }
 
-std::vector<std::uint64_t> MotionDatabase::FrameCodes(
-  std::size_t group, std::uint32_t document) const
+void MotionDatabase::SpanRuns(std::size_t group, std::uint32_t document, int first, int last,
+  std::uint64_t mask, std::vector<mocap::Segment>& runs) const
 {
   const FeatureGroupIndex& g = this->Groups[group];
-  std::vector<std::uint64_t> codes(this->Documents[document].FrameCount, 0);
-  for (std::uint32_t s = g.Starts[document]; s < g.Starts[document + 1]; ++s)
+  const std::uint32_t begin = g.Starts[document], end = g.Starts[document + 1];
+  const std::vector<std::uint32_t>& starts = g.Index.SegmentStarts();
+  // The segment holding `first`: the last one starting at or before it.
+  std::uint32_t s =
+    static_cast<std::uint32_t>(std::upper_bound(starts.begin() + begin, starts.begin() + end,
+                                 static_cast<std::uint32_t>(first)) -
+      starts.begin());
+  s = s > begin ? s - 1 : begin;
+  for (; s < end && static_cast<int>(starts[s]) <= last; ++s)
   {
-    const auto [start, end] = this->FrameSpan(group, s, s);
-    for (int t = start; t <= end && t < static_cast<int>(codes.size()); ++t)
-    {
-      codes[t] = g.Index.Code(s);
-    }
+    const int from = std::max(first, static_cast<int>(starts[s]));
+    const int to = std::min(last, this->FrameSpan(group, s, s).second);
+    AppendRun(runs, { from, to - from + 1, g.Index.Code(s) }, mask);
   }
-  return codes;
 }
 
 } // namespace mocap

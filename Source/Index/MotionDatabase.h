@@ -75,8 +75,10 @@ public:
 
   /// First and last frame (inclusive) of segments [first, last] of a group.
   std::pair<int, int> FrameSpan(std::size_t group, std::uint32_t first, std::uint32_t last) const;
-  /// Per-frame codes of one document in one group, rebuilt from its segments.
-  std::vector<std::uint64_t> FrameCodes(std::size_t group, std::uint32_t document) const;
+  /// Appends to `runs` the maximal runs, on the bits of `mask`, of one group's codes over frames
+  /// [first, last] of a document (RunDtw.h): the database side of ranking a hit.
+  void SpanRuns(std::size_t group, std::uint32_t document, int first, int last, std::uint64_t mask,
+    std::vector<mocap::Segment>& runs) const;
 };
 
 } // namespace mocap

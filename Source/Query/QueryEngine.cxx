@@ -5,32 +5,19 @@
 #include "Features/RelationalFeatures.h"
 #include "Query/AutomaticFeatures.h"
 #include "Query/HitSearch.h"
+#include "Query/RunDtw.h"
 
 #include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 namespace mocap
 {
 namespace
 {
-// Uniformly resampled to at most `count` entries, so DTW stays cheap on long hits.
-std::vector<std::uint64_t> Resampled(const std::vector<std::uint64_t>& codes, std::size_t count)
-{
-  if (codes.size() <= count)
-  {
-    return codes;
-  }
-  std::vector<std::uint64_t> out(count);
-  for (std::size_t i = 0; i < count; ++i)
-  {
-    out[i] = codes[i * codes.size() / count];
-  }
-  return out;
-}
-
 struct GroupQuery
 {
   std::size_t Group;
@@ -38,19 +25,6 @@ struct GroupQuery
   SegmentQuery Query;
   std::vector<std::uint64_t> FrameCodes; // the example's cropped per-frame codes
 };
-
-// Set bits, without a library call on CPUs compiled for without a popcount instruction.
-inline int Popcount(std::uint64_t x)
-{
-#if defined(__POPCNT__)
-  return __builtin_popcountll(x);
-#else
-  x = x - ((x >> 1) & 0x5555555555555555ull);
-  x = (x & 0x3333333333333333ull) + ((x >> 2) & 0x3333333333333333ull);
-  x = (x + (x >> 4)) & 0x0f0f0f0f0f0f0f0full;
-  return static_cast<int>((x * 0x0101010101010101ull) >> 56);
-#endif
-}
 
 double Overlap(const FrameHit& a, const FrameHit& b)
 {
@@ -99,53 +73,6 @@ bool ParseFixedPositions(
   return true;
 }
 
-double HammingDtw(
-  const std::vector<std::uint64_t>& a, const std::vector<std::uint64_t>& b, std::uint64_t mask)
-{
-  const std::size_t n = a.size(), m = b.size();
-  const int bits = Popcount(mask);
-  if (n == 0 || m == 0 || bits == 0)
-  {
-    return n == m ? 0.0 : 1.0;
-  }
-  // Accumulated cost and path length per cell, steps (1,0), (0,1), (1,1); ranking calls this
-  // for every candidate hit, so the buffers are reused and the rows walked by pointer.
-  thread_local std::vector<double> cost;
-  thread_local std::vector<int> steps;
-  cost.assign((n + 1) * (m + 1), std::numeric_limits<double>::infinity());
-  steps.assign((n + 1) * (m + 1), 0);
-  cost[0] = 0;
-  const double perBit = 1.0 / bits;
-  for (std::size_t i = 1; i <= n; ++i)
-  {
-    const double* costUp = cost.data() + (i - 1) * (m + 1);
-    double* costRow = cost.data() + i * (m + 1);
-    const int* stepsUp = steps.data() + (i - 1) * (m + 1);
-    int* stepsRow = steps.data() + i * (m + 1);
-    const std::uint64_t code = a[i - 1] & mask;
-    for (std::size_t j = 1; j <= m; ++j)
-    {
-      const double local = Popcount((code ^ b[j - 1]) & mask) * perBit;
-      // Diagonal first, then up, then left: the first of equal costs wins.
-      double best = costUp[j - 1];
-      int length = stepsUp[j - 1];
-      if (costUp[j] < best)
-      {
-        best = costUp[j];
-        length = stepsUp[j];
-      }
-      if (costRow[j - 1] < best)
-      {
-        best = costRow[j - 1];
-        length = stepsRow[j - 1];
-      }
-      costRow[j] = best + local;
-      stepsRow[j] = length + 1;
-    }
-  }
-  return cost[n * (m + 1) + m] / steps[n * (m + 1) + m];
-}
-
 namespace
 {
 // Resolves `last` -1 to the example's end; reports frames outside the example.
@@ -169,17 +96,22 @@ bool ResolveExampleFrames(const Motion& example, int first, int& last, Diagnosti
 void DropDuplicates(const std::vector<FrameHit>& hits, int top, std::vector<FrameHit>& kept)
 {
   kept.clear();
+  // Only hits of one document can overlap: each is compared with the kept ones of its document.
+  std::unordered_map<std::uint32_t, std::vector<std::size_t>> keptOfDocument;
   for (const FrameHit& hit : hits)
   {
-    const bool duplicate = std::any_of(kept.begin(), kept.end(),
-      [&](const FrameHit& other)
+    std::vector<std::size_t>& same = keptOfDocument[hit.Document];
+    const bool duplicate = std::any_of(same.begin(), same.end(),
+      [&](std::size_t k)
       {
+        const FrameHit& other = kept[k];
         const int shorter =
           std::min(other.EndFrame - other.StartFrame, hit.EndFrame - hit.StartFrame) + 1;
         return Overlap(other, hit) > 0.5 * shorter;
       });
     if (!duplicate)
     {
+      same.push_back(kept.size());
       kept.push_back(hit);
       if (top > 0 && static_cast<int>(kept.size()) >= top)
       {
@@ -189,21 +121,26 @@ void DropDuplicates(const std::vector<FrameHit>& hits, int top, std::vector<Fram
   }
 }
 
-// The query with fixed features. Without `rank`, the hits are the distinct candidates in
-// database order, unscored: enough to count them. `matrices`, when given, are the example's
-// features per index group, computed once for several searches.
-bool RunFixedQuery(const MotionDatabase& database, const Motion& example, int first, int last,
-  const QueryOptions& options, bool rank, const std::vector<FeatureMatrix>* matrices,
-  QueryResult& result, Diagnostics& diagnostics)
+bool InDatabaseOrder(const FrameHit& a, const FrameHit& b)
 {
-  result = QueryResult();
-  result.Features = options.Features;
-  result.Mismatches = options.Mismatches;
-  if (!ResolveExampleFrames(example, first, last, diagnostics))
-  {
-    return false;
-  }
+  return a.Document != b.Document ? a.Document < b.Document : a.StartFrame < b.StartFrame;
+}
 
+// A query with fixed features, ready to search: one segment query per involved group.
+struct PreparedQuery
+{
+  std::vector<GroupQuery> Queries;
+  std::vector<std::string> Groups;
+  std::vector<int> QuerySegments;
+};
+
+// Masks, segment queries and fixed positions from the options' features. `matrices`, when
+// given, are the example's features per index group, computed once for several searches;
+// `first` and `last` are resolved frames.
+bool PrepareQuery(const MotionDatabase& database, const Motion& example, int first, int last,
+  const QueryOptions& options, const std::vector<FeatureMatrix>* matrices, PreparedQuery& prepared,
+  Diagnostics& diagnostics)
+{
   // Which features to match on: all of every group, or the chosen ones (others masked).
   std::vector<std::uint32_t> masks(database.Groups.size(), 0);
   if (options.Features.empty())
@@ -252,7 +189,6 @@ bool RunFixedQuery(const MotionDatabase& database, const Motion& example, int fi
     }
   }
 
-  std::vector<GroupQuery> queries;
   for (std::size_t g = 0; g < database.Groups.size(); ++g)
   {
     if (masks[g] == 0)
@@ -282,20 +218,25 @@ bool RunFixedQuery(const MotionDatabase& database, const Motion& example, int fi
         query.Query.Positions[index].Mismatchable = false;
       }
     }
-    result.Groups.push_back(group.Name);
-    result.Statistics.QuerySegments.push_back(positions);
-    queries.push_back(std::move(query));
+    prepared.Groups.push_back(group.Name);
+    prepared.QuerySegments.push_back(positions);
+    prepared.Queries.push_back(std::move(query));
   }
+  return true;
+}
 
-  const auto started = std::chrono::steady_clock::now();
+// The candidates of an m-mismatch search: every group's hits, intersected in the frame domain.
+std::vector<FrameHit> SearchCandidates(const MotionDatabase& database,
+  const PreparedQuery& prepared, QueryMode mode, int mismatches, double combineOverlap)
+{
   std::vector<FrameHit> combined;
-  for (std::size_t q = 0; q < queries.size(); ++q)
+  for (std::size_t q = 0; q < prepared.Queries.size(); ++q)
   {
-    const GroupQuery& query = queries[q];
+    const GroupQuery& query = prepared.Queries[q];
     const FeatureGroupIndex& group = database.Groups[query.Group];
-    const std::vector<SegmentHit> segmentHits = options.Mode == QueryMode::Adaptive
-      ? FindAdaptiveHits(group.Index, group.Starts, query.Query, options.Mismatches)
-      : FindFuzzyHits(group.Index, group.Starts, query.Query, options.Mismatches);
+    const std::vector<SegmentHit> segmentHits = mode == QueryMode::Adaptive
+      ? FindAdaptiveHits(group.Index, group.Starts, query.Query, mismatches)
+      : FindFuzzyHits(group.Index, group.Starts, query.Query, mismatches);
     std::vector<FrameHit> hits;
     for (const SegmentHit& hit : segmentHits)
     {
@@ -308,72 +249,62 @@ bool RunFixedQuery(const MotionDatabase& database, const Motion& example, int fi
       combined = std::move(hits);
       continue;
     }
-    // Frame-domain intersection with the hits of the groups before (features.md §6.7).
+    // Frame-domain intersection with the hits of the groups before (features.md §6.7), each
+    // hit against those of its own document.
+    std::sort(hits.begin(), hits.end(), InDatabaseOrder);
     std::vector<FrameHit> both;
     for (const FrameHit& a : combined)
     {
-      for (const FrameHit& b : hits)
+      const auto sameDocument = std::lower_bound(hits.begin(), hits.end(), a.Document,
+        [](const FrameHit& hit, std::uint32_t document) { return hit.Document < document; });
+      for (auto b = sameDocument;
+           b != hits.end() && b->Document == a.Document && b->StartFrame <= a.EndFrame; ++b)
       {
-        const double common = Overlap(a, b);
-        const int shorter = std::min(a.EndFrame - a.StartFrame, b.EndFrame - b.StartFrame) + 1;
-        if (common > 0 && common >= options.CombineOverlap * shorter)
+        const double common = Overlap(a, *b);
+        const int shorter = std::min(a.EndFrame - a.StartFrame, b->EndFrame - b->StartFrame) + 1;
+        if (common > 0 && common >= combineOverlap * shorter)
         {
           both.push_back(
-            { a.Document, std::max(a.StartFrame, b.StartFrame), std::min(a.EndFrame, b.EndFrame),
-              a.Segments + b.Segments, a.Mismatches + b.Mismatches, 0.0 });
+            { a.Document, std::max(a.StartFrame, b->StartFrame), std::min(a.EndFrame, b->EndFrame),
+              a.Segments + b->Segments, a.Mismatches + b->Mismatches, 0.0 });
         }
       }
     }
     combined = std::move(both);
   }
-  result.Statistics.Candidates = combined.size();
-  if (!rank)
-  {
-    std::sort(combined.begin(), combined.end(),
-      [](const FrameHit& a, const FrameHit& b)
-      { return a.Document != b.Document ? a.Document < b.Document : a.StartFrame < b.StartFrame; });
-    DropDuplicates(combined, 0, result.Hits);
-    return true;
-  }
+  return combined;
+}
 
-  // Ranking: frame-level DTW on the chosen features of every involved group.
-  constexpr std::size_t samples = 64;
-  std::vector<std::vector<std::uint64_t>> queryCodes;
-  for (const GroupQuery& query : queries)
-  {
-    queryCodes.push_back(Resampled(query.FrameCodes, samples));
-  }
-  std::vector<std::vector<std::vector<std::uint64_t>>> documentCodes(queries.size());
+// Ranks candidates best first (features.md §6.8), drops overlapping duplicates and keeps `top`.
+void RankCandidates(const MotionDatabase& database, const PreparedQuery& prepared, int first,
+  int last, std::vector<FrameHit>& candidates, int top, std::vector<FrameHit>& hits)
+{
+  // The cost: DTW over the runs of the chosen features of every involved group (RunDtw.h).
+  std::vector<std::vector<Segment>> queryRuns;
   int featureBits = 0;
-  for (const GroupQuery& query : queries)
+  for (const GroupQuery& query : prepared.Queries)
   {
-    featureBits += Popcount(query.Mask);
+    queryRuns.push_back(MaskedRuns(query.FrameCodes, query.Mask));
+    featureBits += CountBits(query.Mask);
   }
-  for (FrameHit& hit : combined)
+  std::vector<Segment> hitRuns;
+  for (FrameHit& hit : candidates)
   {
     double cost = 0;
-    for (std::size_t q = 0; q < queries.size(); ++q)
+    for (std::size_t q = 0; q < prepared.Queries.size(); ++q)
     {
-      auto& cache = documentCodes[q];
-      if (cache.size() <= hit.Document)
-      {
-        cache.resize(database.Documents.size());
-      }
-      if (cache[hit.Document].empty())
-      {
-        cache[hit.Document] = database.FrameCodes(queries[q].Group, hit.Document);
-      }
-      const std::vector<std::uint64_t> span(cache[hit.Document].begin() + hit.StartFrame,
-        cache[hit.Document].begin() + hit.EndFrame + 1);
-      const int bits = Popcount(queries[q].Mask);
-      cost += HammingDtw(queryCodes[q], Resampled(span, samples), queries[q].Mask) * bits;
+      hitRuns.clear();
+      database.SpanRuns(prepared.Queries[q].Group, hit.Document, hit.StartFrame, hit.EndFrame,
+        prepared.Queries[q].Mask, hitRuns);
+      cost += RunDtw(queryRuns[q], hitRuns, prepared.Queries[q].Mask) *
+        CountBits(prepared.Queries[q].Mask);
     }
     hit.Score = featureBits > 0 ? cost / featureBits : 0;
   }
   const double queryLength = last - first + 1;
   const auto lengthRatio = [&](const FrameHit& hit)
   { return std::abs(std::log((hit.EndFrame - hit.StartFrame + 1) / queryLength)); };
-  std::sort(combined.begin(), combined.end(),
+  std::sort(candidates.begin(), candidates.end(),
     [&](const FrameHit& a, const FrameHit& b)
     {
       if (a.Score != b.Score)
@@ -388,26 +319,63 @@ bool RunFixedQuery(const MotionDatabase& database, const Motion& example, int fi
       {
         return lengthRatio(a) < lengthRatio(b);
       }
-      return a.Document != b.Document ? a.Document < b.Document : a.StartFrame < b.StartFrame;
+      return InDatabaseOrder(a, b);
     });
   // De-duplicate: drop a hit overlapping a better one by more than half of the shorter.
-  DropDuplicates(combined, options.Top, result.Hits);
-  result.Statistics.Milliseconds =
-    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
-  return true;
+  DropDuplicates(candidates, top, hits);
+}
+
+// How many candidates are distinct (no two overlapping by more than half of the shorter).
+std::size_t DistinctCount(std::vector<FrameHit> candidates)
+{
+  std::sort(candidates.begin(), candidates.end(), InDatabaseOrder);
+  std::vector<FrameHit> distinct;
+  DropDuplicates(candidates, 0, distinct);
+  return distinct.size();
+}
+
+double MillisecondsSince(std::chrono::steady_clock::time_point started)
+{
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+    .count();
+}
+
+void Describe(const PreparedQuery& prepared, QueryResult& result)
+{
+  result.Groups = prepared.Groups;
+  result.Statistics.QuerySegments = prepared.QuerySegments;
 }
 }
 
 bool RunQuery(const MotionDatabase& database, const Motion& example, int first, int last,
   const QueryOptions& options, QueryResult& result, Diagnostics& diagnostics)
 {
+  result = QueryResult();
+  result.Features = options.Features;
+  result.Mismatches = options.Mismatches;
+  if (!ResolveExampleFrames(example, first, last, diagnostics))
+  {
+    return false;
+  }
+  PreparedQuery prepared;
   if (!options.AutomaticFeatures)
   {
-    return RunFixedQuery(
-      database, example, first, last, options, true, nullptr, result, diagnostics);
+    if (!PrepareQuery(database, example, first, last, options, nullptr, prepared, diagnostics))
+    {
+      return false;
+    }
+    Describe(prepared, result);
+    const auto started = std::chrono::steady_clock::now();
+    std::vector<FrameHit> candidates = SearchCandidates(
+      database, prepared, options.Mode, options.Mismatches, options.CombineOverlap);
+    result.Statistics.Candidates = candidates.size();
+    RankCandidates(database, prepared, first, last, candidates, options.Top, result.Hits);
+    result.Statistics.Milliseconds = MillisecondsSince(started);
+    return true;
   }
+
   // Every example's features of every group, computed once for the choice; the main example's
-  // (first) serve every search too.
+  // (first) serve the search too.
   const auto describe = [&](const Motion& clip, int from, int to, ExampleFeatures& features)
   {
     features.First = from;
@@ -429,43 +397,38 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
       return false;
     }
   }
-  const std::vector<FeatureMatrix>& matrices = examples.front().Matrices;
-  const FeatureChoice choice = ChooseFeatures(examples, FeatureChoiceOptions());
-  // Every hit is gathered, and the search widened while it finds too few; the top K is cut last.
-  QueryOptions fixed = options;
-  fixed.AutomaticFeatures = false;
-  fixed.Features = choice.Features;
-  fixed.Top = 0;
-  double milliseconds = 0;
-  // Widening counts distinct candidates without ranking them; only the final search ranks.
-  for (int extra = 0;; ++extra)
-  {
-    if (!RunFixedQuery(
-          database, example, first, last, fixed, false, &matrices, result, diagnostics))
-    {
-      return false;
-    }
-    milliseconds += result.Statistics.Milliseconds;
-    const int segments = result.Statistics.QuerySegments.empty()
-      ? 0
-      : *std::max_element(
-          result.Statistics.QuerySegments.begin(), result.Statistics.QuerySegments.end());
-    if (static_cast<int>(result.Hits.size()) >= options.MinimumHits || extra == 2 ||
-      fixed.Mismatches + 1 > segments - 2)
-    {
-      break;
-    }
-    ++fixed.Mismatches;
-  }
-  if (!RunFixedQuery(database, example, first, last, fixed, true, &matrices, result, diagnostics))
+  QueryOptions chosen = options;
+  chosen.Features = ChooseFeatures(examples, FeatureChoiceOptions()).Features;
+  if (!PrepareQuery(
+        database, example, first, last, chosen, &examples.front().Matrices, prepared, diagnostics))
   {
     return false;
   }
-  result.Statistics.Milliseconds += milliseconds;
-  if (options.Top > 0 && static_cast<int>(result.Hits.size()) > options.Top)
+  Describe(prepared, result);
+  result.Features = chosen.Features;
+
+  // Widen one mismatch at a time, up to two more, while too few distinct hits are found; the
+  // last search's candidates are ranked.
+  const auto started = std::chrono::steady_clock::now();
+  const int segments = prepared.QuerySegments.empty()
+    ? 0
+    : *std::max_element(prepared.QuerySegments.begin(), prepared.QuerySegments.end());
+  int mismatches = options.Mismatches;
+  std::vector<FrameHit> candidates;
+  for (int extra = 0;; ++extra, ++mismatches)
   {
-    result.Hits.resize(options.Top);
+    candidates =
+      SearchCandidates(database, prepared, options.Mode, mismatches, options.CombineOverlap);
+    if (static_cast<int>(DistinctCount(candidates)) >= options.MinimumHits || extra == 2 ||
+      mismatches + 1 > segments - 2)
+    {
+      break;
+    }
   }
+  result.Mismatches = mismatches;
+  result.Statistics.Candidates = candidates.size();
+  RankCandidates(database, prepared, first, last, candidates, options.Top, result.Hits);
+  result.Statistics.Milliseconds = MillisecondsSince(started);
   return true;
 }
 

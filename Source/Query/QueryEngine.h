@@ -4,7 +4,8 @@
  * @brief Query by example over a MotionDatabase: the example's features on its whole motion,
  * cropped to the chosen frames (features.md §6.1), one segment query per involved feature group
  * (unchosen features masked, §6.3), hits per group combined in the frame domain (§6.7), then
- * ranked by a frame-level DTW on the chosen features, de-duplicated and cut to the top K (§6.8).
+ * ranked by a DTW over the runs of the chosen features (RunDtw.h), de-duplicated and cut to the top
+ * K (§6.8).
  */
 #ifndef mocap_QueryEngine_h
 #define mocap_QueryEngine_h
@@ -86,11 +87,6 @@ struct QueryResult
 /// index group, skeleton roles missing.
 bool RunQuery(const MotionDatabase& database, const Motion& example, int first, int last,
   const QueryOptions& options, QueryResult& result, Diagnostics& diagnostics);
-
-/// DTW cost between two code sequences on the bits of `mask`, normalised by the path length and
-/// the number of bits: 0 for equal sequences, at most 1.
-double HammingDtw(
-  const std::vector<std::uint64_t>& a, const std::vector<std::uint64_t>& b, std::uint64_t mask);
 
 std::string_view QueryModeName(QueryMode mode);
 

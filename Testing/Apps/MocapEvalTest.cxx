@@ -123,14 +123,14 @@ TEST_F(MocapEvalTest, AutomaticSelectionBeatsEveryFixedGroupOnHdm05)
   }
 
   const ClassScores automatic = Evaluate(IndexA, "");
-  EXPECT_GE(automatic.ClassMean, 0.28);
-  EXPECT_GE(automatic.Overall, 0.27);
+  EXPECT_GE(automatic.ClassMean, 0.29);
+  EXPECT_GE(automatic.Overall, 0.28);
   ExpectFloors(automatic,
-    { { "depositFloorR", 0.32 }, { "elbowToKnee1RepsLelbowStart", 0.33 }, { "grabHighR", 0.23 },
-      { "hopBothLegs1hops", 0.18 }, { "jogLeftCircle4StepsRstart", 0.20 },
-      { "kickLFront1Reps", 0.07 }, { "lieDownFloor", 0.53 },
-      { "rotateArmsBothBackward1Reps", 0.64 }, { "sneak2StepsLStart", 0.16 },
-      { "squat1Reps", 0.31 }, { "throwBasketball", 0.09 } });
+    { { "depositFloorR", 0.32 }, { "elbowToKnee1RepsLelbowStart", 0.32 }, { "grabHighR", 0.23 },
+      { "hopBothLegs1hops", 0.18 }, { "jogLeftCircle4StepsRstart", 0.21 },
+      { "kickLFront1Reps", 0.08 }, { "lieDownFloor", 0.59 },
+      { "rotateArmsBothBackward1Reps", 0.64 }, { "sneak2StepsLStart", 0.15 },
+      { "squat1Reps", 0.32 }, { "throwBasketball", 0.09 } });
   EXPECT_GT(automatic.ClassMean, bestClassMean) << "best fixed group: " << best;
   EXPECT_GT(automatic.Overall, bestOverall);
 
@@ -138,7 +138,7 @@ TEST_F(MocapEvalTest, AutomaticSelectionBeatsEveryFixedGroupOnHdm05)
   const ClassScores crossAutomatic = Evaluate(IndexA, "--cross-subject");
   const ClassScores crossFixed =
     Evaluate(IndexA, "--features A.mix --mismatches 2 --cross-subject");
-  EXPECT_GE(crossAutomatic.ClassMean, 0.26);
+  EXPECT_GE(crossAutomatic.ClassMean, 0.27);
   EXPECT_GE(crossFixed.ClassMean, 0.17);
   EXPECT_GT(crossAutomatic.ClassMean, crossFixed.ClassMean);
 }

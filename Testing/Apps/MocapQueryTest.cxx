@@ -210,5 +210,23 @@ TEST_F(MocapQueryTest, FeaturesAreChosenFromOneOrSeveralExamples)
     DataPath(kick) + "' --features A.lower");
   EXPECT_EQ(both.ExitCode, 2);
   EXPECT_NE(both.Err.find("--also: expected no --features"), std::string::npos) << both.Err;
+
+  // The gallery takes further examples the same way.
+  const std::string out = Index + "-also.png";
+  const auto gallery = RunMocap("gallery " + Index + " --example '" + DataPath(kick) +
+    "' --also '" + DataPath("hdm05/kickLFront1Reps/HDM_bk_kickLFront1Reps_007_120.amc") + "' '" +
+    DataPath("hdm05/kickLFront1Reps/HDM_dg_kickLFront1Reps_013_120.amc") +
+    ":0-' --top 2 --tile-width 200 --tile-height 64 -o " + out);
+  ASSERT_EQ(gallery.ExitCode, 0) << gallery.Err;
+  EXPECT_NE(gallery.Out.find("A.footLeftLift"), std::string::npos) << gallery.Out;
+  EXPECT_NE(gallery.Out.find("(chosen from 3 examples)"), std::string::npos) << gallery.Out;
+  EXPECT_TRUE(std::filesystem::exists(out));
+  std::remove(out.c_str());
+  const auto badFrames = RunMocap("gallery " + Index + " --example '" + DataPath(kick) +
+    "' --also '" + DataPath(kick) + ":0-9999' -o " + out);
+  EXPECT_EQ(badFrames.ExitCode, 2);
+  EXPECT_NE(badFrames.Err.find("expected example frames within 0.."), std::string::npos)
+    << badFrames.Err;
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 }

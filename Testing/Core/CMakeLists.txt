@@ -15,6 +15,7 @@ add_executable(MocapCoreTests
   IndexIntegrityTest.cxx
   RelationalFeaturesTest.cxx
   RetrievalTest.cxx
+  RunDtwTest.cxx
   AsfAmcReaderTest.cxx
   BvhReaderTest.cxx
   CorpusTest.cxx

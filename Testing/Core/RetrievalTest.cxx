@@ -180,12 +180,4 @@ TEST(QueryEngineTest, ClearErrors)
     "query: expected features of the index's groups (A.lower, "
     "A.upper, A.mix), found 'B.kneeRightBent'");
 }
-
-TEST(QueryEngineTest, HammingDtwOnCodes)
-{
-  EXPECT_EQ(HammingDtw({ 1, 1, 3, 3 }, { 1, 3 }, 3), 0.0) << "time warping absorbs repeats";
-  EXPECT_DOUBLE_EQ(HammingDtw({ 0, 0 }, { 3, 3 }, 3), 1.0);
-  EXPECT_DOUBLE_EQ(HammingDtw({ 0, 0 }, { 1, 1 }, 3), 0.5);
-  EXPECT_EQ(HammingDtw({ 0, 4 }, { 0, 0 }, 3), 0.0) << "masked bits do not count";
-}
 }
