@@ -169,8 +169,12 @@ void EvalCommand::AddOptions(
     "queries", po::value(&this->QueryPaths)->multitoken(),
     "labelled recordings to query with, whole [Default: every labelled recording of the "
     "database, leave-one-out]")("cross-subject", po::bool_switch(&this->CrossSubject),
-    "queries of one subject against the other subjects' recordings only [Default: off]")("method",
-    po::value(&this->Method)->default_value("index"),
+    "queries of one subject against the other subjects' recordings only [Default: off]")("examples",
+    po::value(&this->Examples)->default_value(1),
+    "examples per query: the query and the next N-1 clips of its class (of its subject with "
+    "--cross-subject), whose recordings are left out too; for the index method they guide the "
+    "automatic feature choice (no --features), for dtw each example's hits are merged by cost")(
+    "method", po::value(&this->Method)->default_value("index"),
     "index (query by example through the index) or dtw (the numerical baseline: subsequence DTW "
     "over normalised joint positions)")("dtw-threshold",
     po::value(&this->DtwThreshold)->default_value(this->DtwThreshold),
@@ -209,6 +213,15 @@ void EvalCommand::Validate(const po::variables_map&)
   if (this->DtwStep < 1 || !(this->DtwThreshold > 0))
   {
     throw UsageError("--dtw-step and --dtw-threshold: expected positive values");
+  }
+  if (this->Examples < 1)
+  {
+    throw UsageError("--examples: expected 1 or more, found " + std::to_string(this->Examples));
+  }
+  if (this->Examples > 1 && this->Method == "index" && !this->Query.Features.empty())
+  {
+    throw UsageError(
+      "--examples: expected no --features (further examples only guide the automatic choice)");
   }
   this->Query.Validate();
 }
@@ -280,6 +293,7 @@ int EvalCommand::Execute(std::ostream& out, std::ostream& err)
 
   EvaluationOptions options;
   options.CrossSubject = this->CrossSubject;
+  options.ExamplesPerQuery = this->Examples;
   options.Load = this->Input.BaseLoadOptions();
   if (!this->Quiet)
   {

@@ -33,6 +33,7 @@ private:
   std::string LabelPattern;
   std::vector<std::string> QueryPaths;
   bool CrossSubject = false;
+  int Examples = 1;
   std::string Method;
   double DtwThreshold = 0;
   int DtwStep = 1;

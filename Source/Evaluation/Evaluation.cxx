@@ -33,10 +33,13 @@ std::vector<EvaluationClip> ClipsOfDatabase(
 Retriever IndexRetriever(const MotionDatabase& database, const QueryOptions& options)
 {
   return [&database, options](const Motion& example, int first, int last,
-           std::vector<FrameHit>& hits, Diagnostics& diagnostics)
+           const std::vector<QueryOptions::Example>& more, std::vector<FrameHit>& hits,
+           Diagnostics& diagnostics)
   {
+    QueryOptions withMore = options;
+    withMore.MoreExamples.insert(withMore.MoreExamples.end(), more.begin(), more.end());
     QueryResult result;
-    if (!RunQuery(database, example, first, last, options, result, diagnostics))
+    if (!RunQuery(database, example, first, last, withMore, result, diagnostics))
     {
       return false;
     }
@@ -73,14 +76,35 @@ Retriever DtwRetriever(
   const std::vector<PoseSequence>& documents, int step, const PoseDtwOptions& options)
 {
   return [&documents, step, options](const Motion& example, int first, int last,
-           std::vector<FrameHit>& hits, Diagnostics& diagnostics)
+           const std::vector<QueryOptions::Example>& more, std::vector<FrameHit>& hits,
+           Diagnostics& diagnostics)
   {
     PoseSequence query;
     if (!MakePoseSequence(example, first, last, step, query, diagnostics))
     {
       return false;
     }
-    hits = SearchPoseDtw(documents, query, options);
+    if (more.empty())
+    {
+      hits = SearchPoseDtw(documents, query, options);
+      return true;
+    }
+    // Every example's hits, cheapest first, then the overlapping ones dropped.
+    PoseDtwOptions all = options;
+    all.Top = 0;
+    std::vector<FrameHit> merged = SearchPoseDtw(documents, query, all);
+    for (const QueryOptions::Example& other : more)
+    {
+      if (!MakePoseSequence(*other.Clip, other.First, other.Last, step, query, diagnostics))
+      {
+        return false;
+      }
+      const std::vector<FrameHit> its = SearchPoseDtw(documents, query, all);
+      merged.insert(merged.end(), its.begin(), its.end());
+    }
+    std::stable_sort(merged.begin(), merged.end(),
+      [](const FrameHit& a, const FrameHit& b) { return a.Score < b.Score; });
+    DropOverlappingHits(merged, options.Top, hits);
     return true;
   };
 }
@@ -100,13 +124,42 @@ bool EvaluateRetrieval(const MotionDatabase& database, const std::vector<Evaluat
   }
   std::map<std::string, std::vector<RetrievalScores>> byClass;
   std::vector<RetrievalScores> all;
+  const auto load = [&](const EvaluationClip& clip, Motion& motion)
+  {
+    LoadOptions load = options.Load;
+    load.Path = clip.Path;
+    load.SkeletonPath = clip.SkeletonPath.empty() ? options.Load.SkeletonPath : clip.SkeletonPath;
+    return LoadMotion(load, motion, diagnostics);
+  };
   for (std::size_t q = 0; q < queries.size(); ++q)
   {
     const EvaluationClip& query = queries[q];
-    // Documents the query may not retrieve: its own, and in a cross-subject run its subject's.
+    // Further examples: the clips of the query's class (and, across subjects, its subject)
+    // after it in clip order, wrapping around, in documents other than the query's.
+    std::vector<const EvaluationClip*> further;
+    const auto position = std::find_if(clips.begin(), clips.end(),
+      [&](const EvaluationClip& clip)
+      { return clip.Path == query.Path && clip.First == query.First; });
+    const EvaluationClip* self = position == clips.end() ? nullptr : &*position;
+    const std::size_t from = self ? position - clips.begin() + 1 : 0;
+    for (std::size_t k = 0;
+         k < clips.size() && static_cast<int>(further.size()) + 1 < options.ExamplesPerQuery; ++k)
+    {
+      const EvaluationClip& clip = clips[(from + k) % clips.size()];
+      if (clip.Label.Label == query.Label.Label && &clip != self &&
+        (clip.Document < 0 || clip.Document != query.Document) &&
+        (!options.CrossSubject || clip.Label.Subject == query.Label.Subject))
+      {
+        further.push_back(&clip);
+      }
+    }
+    // Documents the query may not retrieve: its own and its further examples', and in a
+    // cross-subject run its subject's.
     const auto excluded = [&](std::size_t document)
     {
-      if (static_cast<int>(document) == query.Document)
+      if (static_cast<int>(document) == query.Document ||
+        std::any_of(further.begin(), further.end(),
+          [&](const EvaluationClip* clip) { return clip->Document == static_cast<int>(document); }))
       {
         return true;
       }
@@ -118,17 +171,24 @@ bool EvaluateRetrieval(const MotionDatabase& database, const std::vector<Evaluat
       return !own.empty() && clips[own.front()].Label.Subject == query.Label.Subject;
     };
 
-    LoadOptions load = options.Load;
-    load.Path = query.Path;
-    load.SkeletonPath = query.SkeletonPath.empty() ? options.Load.SkeletonPath : query.SkeletonPath;
     Motion example;
+    std::vector<Motion> furtherMotions(further.size());
+    std::vector<QueryOptions::Example> more;
     std::vector<FrameHit> hits;
-    if (!LoadMotion(load, example, diagnostics))
+    if (!load(query, example))
     {
       return false;
     }
+    for (std::size_t e = 0; e < further.size(); ++e)
+    {
+      if (!load(*further[e], furtherMotions[e]))
+      {
+        return false;
+      }
+      more.push_back({ &furtherMotions[e], further[e]->First, further[e]->Last });
+    }
     const auto start = std::chrono::steady_clock::now();
-    if (!retrieve(example, query.First, query.Last, hits, diagnostics))
+    if (!retrieve(example, query.First, query.Last, more, hits, diagnostics))
     {
       return false;
     }

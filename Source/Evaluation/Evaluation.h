@@ -36,11 +36,13 @@ struct EvaluationClip
 std::vector<EvaluationClip> ClipsOfDatabase(
   const MotionDatabase& database, const ClipLabels& labels);
 
-/// The method under evaluation: the ranked hits of frames [first, last] of an example.
+/// The method under evaluation: the ranked hits of frames [first, last] of an example, with
+/// further examples of its class (EvaluationOptions::ExamplesPerQuery; usually none).
 using Retriever = std::function<bool(const Motion& example, int first, int last,
-  std::vector<FrameHit>& hits, Diagnostics& diagnostics)>;
+  const std::vector<QueryOptions::Example>& more, std::vector<FrameHit>& hits,
+  Diagnostics& diagnostics)>;
 
-/// Query by example through the index (RunQuery).
+/// Query by example through the index (RunQuery; further examples guide the automatic choice).
 Retriever IndexRetriever(const MotionDatabase& database, const QueryOptions& options);
 
 /// Normalised poses of every document of a database, every `step` frames, for the DTW baseline.
@@ -49,7 +51,8 @@ bool LoadDocumentPoses(const MotionDatabase& database, const LoadOptions& load, 
   const std::function<void(std::size_t, std::size_t)>& progress = {});
 
 /// The numerical baseline: subsequence DTW of the example's poses (sampled like the documents')
-/// against every document's (PoseDtw.h).
+/// against every document's (PoseDtw.h). With further examples, each example's hits are merged
+/// by cost, a hit overlapping a cheaper one by more than half of the shorter dropped.
 Retriever DtwRetriever(
   const std::vector<PoseSequence>& documents, int step, const PoseDtwOptions& options);
 
@@ -58,6 +61,10 @@ struct EvaluationOptions
   /// Queries from one subject against the database's other subjects: hits in documents of the
   /// query's subject are dropped and their clips are not counted as relevant.
   bool CrossSubject = false;
+  /// Examples per query: the query and the next ExamplesPerQuery - 1 clips of its class, in clip
+  /// order and wrapping around (of its subject in a cross-subject run). Their documents are left
+  /// out like the query's own.
+  int ExamplesPerQuery = 1;
   /// How query recordings are read (every field but the paths).
   LoadOptions Load;
   /// Called after each query: (queries done, queries in all).
@@ -85,8 +92,9 @@ struct EvaluationReport
   double MeanAveragePrecisionOfClasses = 0; ///< mean of the classes' mean AP
 };
 
-/// Runs every query and scores it. A query's own document (Document >= 0) is left out of the
-/// database. Fails on the first query that cannot be read or run.
+/// Runs every query and scores it. A query's own document (Document >= 0), and those of its
+/// further examples, are left out of the database. Fails on the first query that cannot be read
+/// or run.
 bool EvaluateRetrieval(const MotionDatabase& database, const std::vector<EvaluationClip>& clips,
   const std::vector<EvaluationClip>& queries, const Retriever& retrieve,
   const EvaluationOptions& options, EvaluationReport& report, Diagnostics& diagnostics);

@@ -92,35 +92,6 @@ bool ResolveExampleFrames(const Motion& example, int first, int& last, Diagnosti
   return true;
 }
 
-// Drops hits overlapping a kept one by more than half of the shorter, in the order given.
-void DropDuplicates(const std::vector<FrameHit>& hits, int top, std::vector<FrameHit>& kept)
-{
-  kept.clear();
-  // Only hits of one document can overlap: each is compared with the kept ones of its document.
-  std::unordered_map<std::uint32_t, std::vector<std::size_t>> keptOfDocument;
-  for (const FrameHit& hit : hits)
-  {
-    std::vector<std::size_t>& same = keptOfDocument[hit.Document];
-    const bool duplicate = std::any_of(same.begin(), same.end(),
-      [&](std::size_t k)
-      {
-        const FrameHit& other = kept[k];
-        const int shorter =
-          std::min(other.EndFrame - other.StartFrame, hit.EndFrame - hit.StartFrame) + 1;
-        return Overlap(other, hit) > 0.5 * shorter;
-      });
-    if (!duplicate)
-    {
-      same.push_back(kept.size());
-      kept.push_back(hit);
-      if (top > 0 && static_cast<int>(kept.size()) >= top)
-      {
-        break;
-      }
-    }
-  }
-}
-
 bool InDatabaseOrder(const FrameHit& a, const FrameHit& b)
 {
   return a.Document != b.Document ? a.Document < b.Document : a.StartFrame < b.StartFrame;
@@ -322,7 +293,7 @@ void RankCandidates(const MotionDatabase& database, const PreparedQuery& prepare
       return InDatabaseOrder(a, b);
     });
   // De-duplicate: drop a hit overlapping a better one by more than half of the shorter.
-  DropDuplicates(candidates, top, hits);
+  DropOverlappingHits(candidates, top, hits);
 }
 
 // How many candidates are distinct (no two overlapping by more than half of the shorter).
@@ -330,7 +301,7 @@ std::size_t DistinctCount(std::vector<FrameHit> candidates)
 {
   std::sort(candidates.begin(), candidates.end(), InDatabaseOrder);
   std::vector<FrameHit> distinct;
-  DropDuplicates(candidates, 0, distinct);
+  DropOverlappingHits(candidates, 0, distinct);
   return distinct.size();
 }
 
@@ -345,6 +316,34 @@ void Describe(const PreparedQuery& prepared, QueryResult& result)
   result.Groups = prepared.Groups;
   result.Statistics.QuerySegments = prepared.QuerySegments;
 }
+}
+
+void DropOverlappingHits(const std::vector<FrameHit>& hits, int top, std::vector<FrameHit>& kept)
+{
+  kept.clear();
+  // Only hits of one document can overlap: each is compared with the kept ones of its document.
+  std::unordered_map<std::uint32_t, std::vector<std::size_t>> keptOfDocument;
+  for (const FrameHit& hit : hits)
+  {
+    std::vector<std::size_t>& same = keptOfDocument[hit.Document];
+    const bool duplicate = std::any_of(same.begin(), same.end(),
+      [&](std::size_t k)
+      {
+        const FrameHit& other = kept[k];
+        const int shorter =
+          std::min(other.EndFrame - other.StartFrame, hit.EndFrame - hit.StartFrame) + 1;
+        return Overlap(other, hit) > 0.5 * shorter;
+      });
+    if (!duplicate)
+    {
+      same.push_back(kept.size());
+      kept.push_back(hit);
+      if (top > 0 && static_cast<int>(kept.size()) >= top)
+      {
+        break;
+      }
+    }
+  }
 }
 
 bool RunQuery(const MotionDatabase& database, const Motion& example, int first, int last,

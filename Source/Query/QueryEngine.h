@@ -88,6 +88,10 @@ struct QueryResult
 bool RunQuery(const MotionDatabase& database, const Motion& example, int first, int last,
   const QueryOptions& options, QueryResult& result, Diagnostics& diagnostics);
 
+/// Keeps `hits` (best first) but those overlapping a kept one by more than half of the shorter,
+/// at most `top` (0: all).
+void DropOverlappingHits(const std::vector<FrameHit>& hits, int top, std::vector<FrameHit>& kept);
+
 std::string_view QueryModeName(QueryMode mode);
 
 /// Parses "0,-1"-style positions for QueryOptions::FixedPositions; reports the bad item.

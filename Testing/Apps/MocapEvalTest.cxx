@@ -143,6 +143,32 @@ TEST_F(MocapEvalTest, AutomaticSelectionBeatsEveryFixedGroupOnHdm05)
   EXPECT_GT(crossAutomatic.ClassMean, crossFixed.ClassMean);
 }
 
+// Several examples of the class per query: features decisive in all of them are kept, so what
+// one take does by chance drops out. Three examples beat one, and the generic knees + torso.
+TEST_F(MocapEvalTest, SeveralExamplesPerQueryRaiseAveragePrecision)
+{
+  const ClassScores one = Evaluate(IndexA, "");
+  const ClassScores three = Evaluate(IndexA, "--examples 3");
+  const ClassScores generic =
+    Evaluate(IndexA, "--features A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent --mismatches 1");
+  EXPECT_GE(three.ClassMean, 0.44);
+  EXPECT_GE(three.Overall, 0.40);
+  EXPECT_GT(three.ClassMean, one.ClassMean + 0.1);
+  EXPECT_GT(three.Overall, generic.Overall);
+  const ClassScores crossThree = Evaluate(IndexA, "--examples 3 --cross-subject");
+  EXPECT_GE(crossThree.ClassMean, 0.42);
+
+  const auto zero =
+    RunMocap("eval -q " + IndexA + " --labels '" + DataPath("labels.tsv") + "' --examples 0");
+  EXPECT_NE(zero.ExitCode, 0);
+  EXPECT_NE(zero.Err.find("--examples: expected 1 or more, found 0"), std::string::npos)
+    << zero.Err;
+  const auto fixed = RunMocap("eval -q " + IndexA + " --labels '" + DataPath("labels.tsv") +
+    "' --examples 2 --features A.lower");
+  EXPECT_NE(fixed.ExitCode, 0);
+  EXPECT_NE(fixed.Err.find("--examples: expected no --features"), std::string::npos) << fixed.Err;
+}
+
 // The numerical baseline at 30 Hz (every 4th frame: the full rate takes 16 times longer and
 // scores within 0.01, Retrieval.md).
 TEST_F(MocapEvalTest, DtwBaselineOnHdm05)

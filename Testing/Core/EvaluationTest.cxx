@@ -81,15 +81,43 @@ TEST(ClipLabelsTest, TableAndFileNamePattern)
       "'file?class'");
 }
 
+namespace
+{
+// HDM05's squats and left front kicks indexed once, labelled by file name, one clip per
+// recording.
+class SquatsAndKicks : public ::testing::Test
+{
+protected:
+  static void SetUpTestSuite()
+  {
+    Database = new MotionDatabase(test::IndexOf({ "hdm05/squat1Reps", "hdm05/kickLFront1Reps" }));
+    Labels = new ClipLabels();
+    Diagnostics diagnostics;
+    EXPECT_TRUE(Labels->SetPattern("HDM_<subject>_<label>_<take>_<rate>", diagnostics));
+    Clips = new std::vector<EvaluationClip>(ClipsOfDatabase(*Database, *Labels));
+  }
+  static void TearDownTestSuite()
+  {
+    delete Database;
+    delete Labels;
+    delete Clips;
+  }
+  static MotionDatabase* Database;
+  static ClipLabels* Labels;
+  static std::vector<EvaluationClip>* Clips;
+};
+MotionDatabase* SquatsAndKicks::Database = nullptr;
+ClipLabels* SquatsAndKicks::Labels = nullptr;
+std::vector<EvaluationClip>* SquatsAndKicks::Clips = nullptr;
+}
+
 // Leave-one-out over two HDM05 classes with knee and torso features: squats find squats, and the
 // query's own recording is never among its hits.
-TEST(EvaluationTest, LeaveOneOutOnHdm05Squats)
+TEST_F(SquatsAndKicks, LeaveOneOutScoresSquatsAndLeavesTheQueryOut)
 {
-  const MotionDatabase database = test::IndexOf({ "hdm05/squat1Reps", "hdm05/kickLFront1Reps" });
+  const MotionDatabase& database = *Database;
+  const std::vector<EvaluationClip>& clips = *Clips;
   Diagnostics diagnostics;
-  ClipLabels labels;
-  ASSERT_TRUE(labels.SetPattern("HDM_<subject>_<label>_<take>_<rate>", diagnostics));
-  const std::vector<EvaluationClip> clips = ClipsOfDatabase(database, labels);
   ASSERT_EQ(clips.size(), 54u);
 
   QueryOptions query;
@@ -98,10 +126,11 @@ TEST(EvaluationTest, LeaveOneOutOnHdm05Squats)
   query.Top = 0;
   std::size_t ownDocumentHits = 0;
   const Retriever index = IndexRetriever(database, query);
-  const Retriever spy = [&](const Motion& example, int first, int last, std::vector<FrameHit>& hits,
-                          Diagnostics& errors)
+  const Retriever spy = [&](const Motion& example, int first, int last,
+                          const std::vector<QueryOptions::Example>& more,
+                          std::vector<FrameHit>& hits, Diagnostics& errors)
   {
-    const bool ok = index(example, first, last, hits, errors);
+    const bool ok = index(example, first, last, more, hits, errors);
     for (const FrameHit& hit : hits)
     {
       ownDocumentHits += database.Documents[hit.Document].Path == example.SourcePath;
@@ -145,5 +174,122 @@ TEST(EvaluationTest, LeaveOneOutOnHdm05Squats)
     }
     EXPECT_EQ(outcome.Scores.Relevant, sameClassOtherSubjects);
   }
+}
+
+// Three examples per query: the query and the next two clips of its class, all three left out.
+TEST_F(SquatsAndKicks, FurtherExamplesComeFromTheQuerysClassAndAreLeftOut)
+{
+  const MotionDatabase& database = *Database;
+  const std::vector<EvaluationClip>& clips = *Clips;
+  Diagnostics diagnostics;
+  QueryOptions query;
+  query.AutomaticFeatures = true;
+  query.Top = 0;
+  const Retriever index = IndexRetriever(database, query);
+  std::size_t calls = 0, furtherOfOtherClass = 0, furtherOfOwnDocument = 0;
+  std::size_t hitsInExampleDocuments = 0;
+  const Retriever spy = [&](const Motion& example, int first, int last,
+                          const std::vector<QueryOptions::Example>& more,
+                          std::vector<FrameHit>& hits, Diagnostics& errors)
+  {
+    ++calls;
+    EXPECT_EQ(more.size(), 2u);
+    for (const QueryOptions::Example& other : more)
+    {
+      ClipLabel label, own;
+      Labels->Find(other.Clip->SourcePath, label);
+      Labels->Find(example.SourcePath, own);
+      furtherOfOtherClass += label.Label != own.Label;
+      furtherOfOwnDocument += other.Clip->SourcePath == example.SourcePath;
+    }
+    const bool ok = index(example, first, last, more, hits, errors);
+    for (const FrameHit& hit : hits)
+    {
+      for (const QueryOptions::Example& other : more)
+      {
+        hitsInExampleDocuments += database.Documents[hit.Document].Path == other.Clip->SourcePath;
+      }
+    }
+    return ok;
+  };
+  EvaluationOptions three;
+  three.ExamplesPerQuery = 3;
+  EvaluationReport report;
+  ASSERT_TRUE(EvaluateRetrieval(database, clips, clips, spy, three, report, diagnostics))
+    << diagnostics.Report();
+  EXPECT_EQ(calls, clips.size());
+  EXPECT_EQ(furtherOfOtherClass, 0u);
+  EXPECT_EQ(furtherOfOwnDocument, 0u);
+  EXPECT_GT(hitsInExampleDocuments, 0u) << "the index finds the further examples...";
+  for (const QueryOutcome& outcome : report.Queries)
+  {
+    const bool squat = clips[outcome.Query].Label.Label == "squat1Reps";
+    EXPECT_EQ(outcome.Scores.Relevant, squat ? 33 : 15) << "...but they are left out";
+  }
+
+  // Across subjects the further examples are the query's own subject's.
+  three.CrossSubject = true;
+  std::size_t otherSubject = 0;
+  const Retriever subjects = [&](const Motion& example, int first, int last,
+                               const std::vector<QueryOptions::Example>& more,
+                               std::vector<FrameHit>& hits, Diagnostics& errors)
+  {
+    ClipLabel own;
+    Labels->Find(example.SourcePath, own);
+    for (const QueryOptions::Example& other : more)
+    {
+      ClipLabel label;
+      Labels->Find(other.Clip->SourcePath, label);
+      otherSubject += label.Subject != own.Subject;
+    }
+    return index(example, first, last, more, hits, errors);
+  };
+  ASSERT_TRUE(EvaluateRetrieval(database, clips, clips, subjects, three, report, diagnostics));
+  EXPECT_EQ(otherSubject, 0u);
+}
+
+// The baseline with several examples: every example's DTW hits merged by cost, overlaps dropped.
+TEST(EvaluationTest, DtwMergesTheHitsOfEveryExampleByCost)
+{
+  const MotionDatabase database = test::IndexOf({ "hdm05/squat1Reps" });
+  std::vector<PoseSequence> poses;
+  Diagnostics diagnostics;
+  ASSERT_TRUE(LoadDocumentPoses(database, LoadOptions(), 4, poses, diagnostics))
+    << diagnostics.Report();
+  PoseDtwOptions options;
+  options.Top = 10;
+  const Retriever dtw = DtwRetriever(poses, 4, options);
+  const Motion first = test::LoadFile(database.Documents[0].Path);
+  const Motion second = test::LoadFile(database.Documents[20].Path);
+  std::vector<FrameHit> alone, other, merged;
+  ASSERT_TRUE(dtw(first, 0, -1, {}, alone, diagnostics));
+  ASSERT_TRUE(dtw(second, 0, -1, {}, other, diagnostics));
+  ASSERT_TRUE(dtw(first, 0, -1, { { &second, 0, -1 } }, merged, diagnostics));
+  ASSERT_FALSE(alone.empty());
+  ASSERT_FALSE(other.empty());
+  ASSERT_EQ(merged.size(), 10u);
+  EXPECT_EQ(merged.front().Score, std::min(alone.front().Score, other.front().Score));
+  for (std::size_t i = 0; i < merged.size(); ++i)
+  {
+    EXPECT_TRUE(i == 0 || merged[i - 1].Score <= merged[i].Score) << "cheapest first";
+    for (std::size_t j = 0; j < i; ++j)
+    {
+      const int common = std::min(merged[i].EndFrame, merged[j].EndFrame) -
+        std::max(merged[i].StartFrame, merged[j].StartFrame) + 1;
+      const int shorter = std::min(merged[i].EndFrame - merged[i].StartFrame,
+                            merged[j].EndFrame - merged[j].StartFrame) +
+        1;
+      EXPECT_FALSE(merged[i].Document == merged[j].Document && common > 0.5 * shorter)
+        << "no two hits overlap by more than half";
+    }
+  }
+  // Each example finds its own recording best; merged, both are among the hits.
+  const auto finds = [&](std::size_t document)
+  {
+    return std::any_of(
+      merged.begin(), merged.end(), [&](const FrameHit& hit) { return hit.Document == document; });
+  };
+  EXPECT_TRUE(finds(0));
+  EXPECT_TRUE(finds(20));
 }
 }
