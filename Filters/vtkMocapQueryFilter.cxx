@@ -50,6 +50,8 @@ void vtkMocapQueryFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastFrame: " << this->LastFrame << "\n";
   os << indent << "Features: " << (this->Features ? this->Features : "(all)") << "\n";
   os << indent << "AutomaticFeatures: " << (this->AutomaticFeatures ? "On" : "Off") << "\n";
+  os << indent << "MaximumAutomaticFeatures: " << this->MaximumAutomaticFeatures << "\n";
+  os << indent << "RankOnAllFeatures: " << (this->RankOnAllFeatures ? "On" : "Off") << "\n";
   os << indent << "MoreExamples: " << this->GetNumberOfInputConnections(1) << "\n";
   for (int e = 0; e < this->GetNumberOfInputConnections(1); ++e)
   {
@@ -147,6 +149,9 @@ int vtkMocapQueryFilter::RequestData(
                                      : mocap::QueryMode::Adaptive;
   options.Features = this->Features ? this->Features : "";
   options.AutomaticFeatures = this->AutomaticFeatures;
+  options.Choice.MaximumFeatures = this->MaximumAutomaticFeatures;
+  options.Ranking = this->RankOnAllFeatures ? mocap::QueryRanking::AllFeatures
+                                            : mocap::QueryRanking::ChosenFeatures;
   options.Mismatches = this->Mismatches;
   options.Top = this->Top;
   if (!mocap::ParseFixedPositions(

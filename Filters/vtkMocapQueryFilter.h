@@ -75,6 +75,25 @@ public:
   vtkBooleanMacro(AutomaticFeatures, bool);
   ///@}
 
+  ///@{
+  /**
+   * With AutomaticFeatures: the most features the choice keeps. They only find the candidates,
+   * which RankOnAllFeatures orders. Default: 1.
+   */
+  vtkSetClampMacro(MaximumAutomaticFeatures, int, 1, 64);
+  vtkGetMacro(MaximumAutomaticFeatures, int);
+  ///@}
+
+  ///@{
+  /**
+   * Rank the hits by their DTW cost against the example on every feature of every index group
+   * (on), or on the matched features only (off). Default: on.
+   */
+  vtkSetMacro(RankOnAllFeatures, bool);
+  vtkGetMacro(RankOnAllFeatures, bool);
+  vtkBooleanMacro(RankOnAllFeatures, bool);
+  ///@}
+
   /**
    * Adds a further example of the example's class on input 1: with AutomaticFeatures, only
    * features decisive in every example are kept (the search itself uses input 0). Further
@@ -149,6 +168,8 @@ protected:
   int LastFrame = -1;
   char* Features = nullptr;
   bool AutomaticFeatures = false;
+  int MaximumAutomaticFeatures = 1;
+  bool RankOnAllFeatures = true;
   int Mode = ADAPTIVE;
   int Mismatches = 0;
   char* FixedPositions = nullptr;

@@ -75,9 +75,13 @@ int TestMocapQueryFilter(int argc, char* argv[])
   };
   Check(matched(hits) == "A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent", "matched as given");
 
-  // Automatic selection picks the knees and the torso of the squat by itself.
+  // Automatic selection picks the knees and the torso of the squat by itself (given room for
+  // three features; one by default).
   query->SetFeatures(nullptr);
   query->AutomaticFeaturesOn();
+  query->Update();
+  Check(matched(query->GetOutput()) == "A.kneeLeftAngle", "one feature by default");
+  query->SetMaximumAutomaticFeatures(3);
   query->Update();
   Check(matched(query->GetOutput()) == "A.kneeLeftAngle,A.kneeRightAngle,A.torsoBent",
     "features chosen from the example");
@@ -93,6 +97,7 @@ int TestMocapQueryFilter(int argc, char* argv[])
   kicks->SetInputConnection(kick->GetOutputPort());
   kicks->SetIndex(index);
   kicks->AutomaticFeaturesOn();
+  kicks->SetMaximumAutomaticFeatures(3);
   kicks->Update();
   const std::string alone = matched(kicks->GetOutput());
   Check(alone.find("A.footLeftLift") == std::string::npos, "one kick: not the kicking leg");

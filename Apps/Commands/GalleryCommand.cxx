@@ -100,6 +100,8 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
   const QueryOptions options = this->Query.ToQueryOptions();
   query->SetFeatures(options.Features.c_str());
   query->SetAutomaticFeatures(options.AutomaticFeatures);
+  query->SetMaximumAutomaticFeatures(options.Choice.MaximumFeatures);
+  query->SetRankOnAllFeatures(options.Ranking == QueryRanking::AllFeatures);
   query->SetMode(this->Query.Mode == "exact" ? vtkMocapQueryFilter::EXACT
       : this->Query.Mode == "fuzzy"          ? vtkMocapQueryFilter::FUZZY
                                              : vtkMocapQueryFilter::ADAPTIVE);

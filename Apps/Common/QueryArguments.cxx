@@ -46,8 +46,14 @@ void QueryArguments::AddOptions(po::options_description& options)
     "query segments that may disagree completely (at most segments - 2)")("fixed-positions",
     po::value(&this->FixedPositions),
     "query segment positions that may not mismatch, comma-separated; negative from the end "
-    "(0,-1: first and last) [Default: none]")(
-    "top,k", po::value(&this->Top)->default_value(this->Top), "hits to keep; 0 keeps all");
+    "(0,-1: first and last) [Default: none]")("top,k",
+    po::value(&this->Top)->default_value(this->Top), "hits to keep; 0 keeps all")("auto-features",
+    po::value(&this->AutoFeatures)->default_value(this->AutoFeatures),
+    "without --features: the automatic choice keeps at most this many features (they find the "
+    "candidates; ranking on every feature orders them)")("rank",
+    po::value(&this->Rank)->default_value(this->Rank),
+    "all (rank hits by their DTW cost against the example on every feature of every index "
+    "group) or chosen (on the matched features only)");
 }
 
 void QueryArguments::Validate() const
@@ -67,6 +73,14 @@ void QueryArguments::Validate() const
   if (this->Mismatches < 0 || this->Top < 0)
   {
     Fail("--mismatches and --top: expected 0 or more");
+  }
+  if (this->AutoFeatures < 1)
+  {
+    Fail("--auto-features: expected 1 or more, found " + std::to_string(this->AutoFeatures));
+  }
+  if (this->Rank != "all" && this->Rank != "chosen")
+  {
+    Fail("--rank: expected all or chosen, found '" + this->Rank + "'");
   }
   this->ToQueryOptions();
 }
@@ -92,6 +106,9 @@ QueryOptions QueryArguments::ToQueryOptions() const
   options.Features = this->Features == "all" ? std::string() : this->Features;
   options.Mismatches = this->Mismatches;
   options.Top = this->Top;
+  options.Choice.MaximumFeatures = this->AutoFeatures;
+  options.Ranking =
+    this->Rank == "chosen" ? QueryRanking::ChosenFeatures : QueryRanking::AllFeatures;
   Diagnostics diagnostics;
   if (!ParseFixedPositions(this->FixedPositions, options.FixedPositions, diagnostics))
   {

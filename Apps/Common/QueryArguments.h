@@ -33,6 +33,8 @@ struct QueryArguments
   int Mismatches = 0;
   std::string FixedPositions;
   int Top = 20;
+  int AutoFeatures = 1;
+  std::string Rank = "all";
 
   void AddOptions(po::options_description& options);
   /// Checks the values; throws CommandError with QueryErrorExit.

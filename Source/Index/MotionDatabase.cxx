@@ -196,10 +196,12 @@ void MotionDatabase::SpanRuns(std::size_t group, std::uint32_t document, int fir
                                  static_cast<std::uint32_t>(first)) -
       starts.begin());
   s = s > begin ? s - 1 : begin;
+  const int documentEnd = this->Documents[document].FrameCount - 1;
   for (; s < end && static_cast<int>(starts[s]) <= last; ++s)
   {
     const int from = std::max(first, static_cast<int>(starts[s]));
-    const int to = std::min(last, this->FrameSpan(group, s, s).second);
+    const int segmentEnd = s + 1 < end ? static_cast<int>(starts[s + 1]) - 1 : documentEnd;
+    const int to = std::min(last, segmentEnd);
     AppendRun(runs, { from, to - from + 1, g.Index.Code(s) }, mask);
   }
 }

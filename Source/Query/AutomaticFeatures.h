@@ -37,8 +37,9 @@ struct FeatureChoiceOptions
 {
   /// Runs shorter than this inside the clip are flicker.
   double MinimumRunSeconds = 0.1;
-  /// More features make a query stricter: on HDM05, 3 gave the best mean AP of 2 to 6.
-  int MaximumFeatures = 3;
+  /// The kept features only find the candidates, which ranking on every feature orders: more
+  /// make the search stricter. On HDM05 one gave the best mean AP of 1 to 5 (Retrieval.md).
+  int MaximumFeatures = 1;
 };
 
 /// One example clip's features: a matrix per index group, the clip's frames (inclusive), its rate.

@@ -11,6 +11,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <unordered_map>
 
@@ -35,6 +36,11 @@ double Overlap(const FrameHit& a, const FrameHit& b)
   const int common = std::min(a.EndFrame, b.EndFrame) - std::max(a.StartFrame, b.StartFrame) + 1;
   return std::max(0, common);
 }
+}
+
+std::string_view QueryRankingName(QueryRanking ranking)
+{
+  return ranking == QueryRanking::AllFeatures ? "all" : "chosen";
 }
 
 std::string_view QueryModeName(QueryMode mode)
@@ -97,12 +103,23 @@ bool InDatabaseOrder(const FrameHit& a, const FrameHit& b)
   return a.Document != b.Document ? a.Document < b.Document : a.StartFrame < b.StartFrame;
 }
 
-// A query with fixed features, ready to search: one segment query per involved group.
+// What a hit is compared on: one group's features of `Mask`, and the example's runs of them.
+struct RankingTerm
+{
+  std::size_t Group;
+  std::uint64_t Mask;
+  std::vector<Segment> ExampleRuns;
+};
+
+// A query with fixed features, ready to search: one segment query per involved group; the
+// chosen features to compare hits on, and every feature when they rank on all.
 struct PreparedQuery
 {
   std::vector<GroupQuery> Queries;
   std::vector<std::string> Groups;
   std::vector<int> QuerySegments;
+  std::vector<RankingTerm> Chosen;
+  std::vector<RankingTerm> All;
 };
 
 // Masks, segment queries and fixed positions from the options' features. `matrices`, when
@@ -160,26 +177,50 @@ bool PrepareQuery(const MotionDatabase& database, const Motion& example, int fir
     }
   }
 
+  // Ranking on every feature needs every group's; otherwise the involved groups' suffice.
+  const bool rankAll = options.Ranking == QueryRanking::AllFeatures;
+  std::vector<FeatureMatrix> computed;
+  if (!matrices && rankAll)
+  {
+    if (!database.ComputeGroupFeatures(example, computed, diagnostics))
+    {
+      return false;
+    }
+    matrices = &computed;
+  }
+  const auto cropped = [&](const FeatureMatrix& matrix)
+  {
+    return std::vector<std::uint64_t>(
+      matrix.Codes.begin() + first, matrix.Codes.begin() + last + 1);
+  };
   for (std::size_t g = 0; g < database.Groups.size(); ++g)
   {
+    const FeatureGroupIndex& group = database.Groups[g];
+    const std::uint32_t all = (std::uint32_t(1) << group.Selection.Features.size()) - 1;
+    if (masks[g] == 0 && !rankAll)
+    {
+      continue;
+    }
+    FeatureMatrix own;
+    if (!matrices && !ComputeFeatures(example, group.Selection, own, diagnostics))
+    {
+      return false;
+    }
+    const FeatureMatrix& matrix = matrices ? (*matrices)[g] : own;
+    if (rankAll)
+    {
+      prepared.All.push_back({ g, all, MaskedRuns(cropped(matrix), all) });
+    }
     if (masks[g] == 0)
     {
       continue;
     }
-    const FeatureGroupIndex& group = database.Groups[g];
-    FeatureMatrix computed;
-    if (!matrices && !ComputeFeatures(example, group.Selection, computed, diagnostics))
-    {
-      return false;
-    }
-    const FeatureMatrix& matrix = matrices ? (*matrices)[g] : computed;
     GroupQuery query;
     query.Group = g;
-    query.Mask = options.Mode == QueryMode::Exact
-      ? (std::uint32_t(1) << group.Selection.Features.size()) - 1
-      : masks[g];
-    query.FrameCodes.assign(matrix.Codes.begin() + first, matrix.Codes.begin() + last + 1);
+    query.Mask = options.Mode == QueryMode::Exact ? all : masks[g];
+    query.FrameCodes = cropped(matrix);
     query.Query = MakeSegmentQuery(query.FrameCodes, query.Mask);
+    prepared.Chosen.push_back({ g, query.Mask, MaskedRuns(query.FrameCodes, query.Mask) });
     const int positions = static_cast<int>(query.Query.Positions.size());
     for (int fixed : options.FixedPositions)
     {
@@ -247,53 +288,85 @@ std::vector<FrameHit> SearchCandidates(const MotionDatabase& database,
 }
 
 // Ranks candidates best first (features.md §6.8), drops overlapping duplicates and keeps `top`.
+// The DTW cost of a hit over the runs of the terms' features, group by group (RunDtw.h),
+// weighted by their numbers of features.
+double HitCost(const MotionDatabase& database, const std::vector<RankingTerm>& terms,
+  const FrameHit& hit, std::vector<Segment>& hitRuns)
+{
+  double cost = 0;
+  int bits = 0;
+  for (const RankingTerm& term : terms)
+  {
+    hitRuns.clear();
+    database.SpanRuns(term.Group, hit.Document, hit.StartFrame, hit.EndFrame, term.Mask, hitRuns);
+    cost += RunDtw(term.ExampleRuns, hitRuns, term.Mask) * CountBits(term.Mask);
+    bits += CountBits(term.Mask);
+  }
+  return bits > 0 ? cost / bits : 0;
+}
+
+// Ranks candidates best first (features.md §6.8), drops overlapping duplicates and keeps `top`.
+// The chosen features' cost decides which of overlapping candidates stays; with every feature
+// to rank on, the distinct hits (a sixth of the candidates on HDM05) are then ordered by it.
 void RankCandidates(const MotionDatabase& database, const PreparedQuery& prepared, int first,
   int last, std::vector<FrameHit>& candidates, int top, std::vector<FrameHit>& hits)
 {
-  // The cost: DTW over the runs of the chosen features of every involved group (RunDtw.h).
-  std::vector<std::vector<Segment>> queryRuns;
-  int featureBits = 0;
-  for (const GroupQuery& query : prepared.Queries)
-  {
-    queryRuns.push_back(MaskedRuns(query.FrameCodes, query.Mask));
-    featureBits += CountBits(query.Mask);
-  }
   std::vector<Segment> hitRuns;
   for (FrameHit& hit : candidates)
   {
-    double cost = 0;
-    for (std::size_t q = 0; q < prepared.Queries.size(); ++q)
-    {
-      hitRuns.clear();
-      database.SpanRuns(prepared.Queries[q].Group, hit.Document, hit.StartFrame, hit.EndFrame,
-        prepared.Queries[q].Mask, hitRuns);
-      cost += RunDtw(queryRuns[q], hitRuns, prepared.Queries[q].Mask) *
-        CountBits(prepared.Queries[q].Mask);
-    }
-    hit.Score = featureBits > 0 ? cost / featureBits : 0;
+    hit.Score = HitCost(database, prepared.Chosen, hit, hitRuns);
   }
+  // How far a hit's length is from the query's (a tie-breaker), computed once per hit.
   const double queryLength = last - first + 1;
   const auto lengthRatio = [&](const FrameHit& hit)
   { return std::abs(std::log((hit.EndFrame - hit.StartFrame + 1) / queryLength)); };
-  std::sort(candidates.begin(), candidates.end(),
-    [&](const FrameHit& a, const FrameHit& b)
+  const auto better = [](const std::pair<FrameHit, double>& a, const std::pair<FrameHit, double>& b)
+  {
+    if (a.first.Score != b.first.Score)
     {
-      if (a.Score != b.Score)
-      {
-        return a.Score < b.Score;
-      }
-      if (a.Mismatches != b.Mismatches)
-      {
-        return a.Mismatches < b.Mismatches;
-      }
-      if (lengthRatio(a) != lengthRatio(b))
-      {
-        return lengthRatio(a) < lengthRatio(b);
-      }
-      return InDatabaseOrder(a, b);
-    });
+      return a.first.Score < b.first.Score;
+    }
+    if (a.first.Mismatches != b.first.Mismatches)
+    {
+      return a.first.Mismatches < b.first.Mismatches;
+    }
+    if (a.second != b.second)
+    {
+      return a.second < b.second;
+    }
+    return InDatabaseOrder(a.first, b.first);
+  };
+  const auto sortHits = [&](std::vector<FrameHit>& ranked)
+  {
+    std::vector<std::pair<FrameHit, double>> keyed;
+    keyed.reserve(ranked.size());
+    for (const FrameHit& hit : ranked)
+    {
+      keyed.emplace_back(hit, lengthRatio(hit));
+    }
+    std::sort(keyed.begin(), keyed.end(), better);
+    for (std::size_t i = 0; i < keyed.size(); ++i)
+    {
+      ranked[i] = keyed[i].first;
+    }
+  };
+  sortHits(candidates);
   // De-duplicate: drop a hit overlapping a better one by more than half of the shorter.
-  DropOverlappingHits(candidates, top, hits);
+  if (prepared.All.empty())
+  {
+    DropOverlappingHits(candidates, top, hits);
+    return;
+  }
+  DropOverlappingHits(candidates, 0, hits);
+  for (FrameHit& hit : hits)
+  {
+    hit.Score = HitCost(database, prepared.All, hit, hitRuns);
+  }
+  sortHits(hits);
+  if (top > 0 && static_cast<int>(hits.size()) > top)
+  {
+    hits.resize(top);
+  }
 }
 
 // How many candidates are distinct (no two overlapping by more than half of the shorter).
@@ -397,7 +470,7 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
     }
   }
   QueryOptions chosen = options;
-  chosen.Features = ChooseFeatures(examples, FeatureChoiceOptions()).Features;
+  chosen.Features = ChooseFeatures(examples, options.Choice).Features;
   if (!PrepareQuery(
         database, example, first, last, chosen, &examples.front().Matrices, prepared, diagnostics))
   {

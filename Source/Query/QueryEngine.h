@@ -4,14 +4,15 @@
  * @brief Query by example over a MotionDatabase: the example's features on its whole motion,
  * cropped to the chosen frames (features.md §6.1), one segment query per involved feature group
  * (unchosen features masked, §6.3), hits per group combined in the frame domain (§6.7), then
- * ranked by a DTW over the runs of the chosen features (RunDtw.h), de-duplicated and cut to the top
- * K (§6.8).
+ * ranked by a DTW over the runs of every feature (or the chosen ones; RunDtw.h), de-duplicated and
+ * cut to the top K (§6.8).
  */
 #ifndef mocap_QueryEngine_h
 #define mocap_QueryEngine_h
 
 #include "Core/Diagnostics.h"
 #include "Index/MotionDatabase.h"
+#include "Query/AutomaticFeatures.h"
 
 #include <string>
 #include <vector>
@@ -27,6 +28,13 @@ enum class QueryMode
   Adaptive, ///< unchosen features masked, database segments merged to the query (seed §3.4)
 };
 
+/// What orders the hits found.
+enum class QueryRanking
+{
+  AllFeatures,    ///< every feature of every index group: how alike hit and example are overall
+  ChosenFeatures, ///< only the features matched on
+};
+
 struct QueryOptions
 {
   QueryMode Mode = QueryMode::Adaptive;
@@ -38,12 +46,15 @@ struct QueryOptions
   std::vector<int> FixedPositions;
   /// Hits kept after ranking; 0 keeps all.
   int Top = 20;
+  /// The chosen features decide which hits are found; this decides their order.
+  QueryRanking Ranking = QueryRanking::AllFeatures;
   /// Hits of several groups combine when they overlap by this fraction of the shorter one.
   double CombineOverlap = 0.5;
   /// Choose the features from the example instead of `Features` (AutomaticFeatures.h), and
   /// widen the search, one more mismatch at a time up to two more, while it finds fewer than
   /// `MinimumHits` hits.
   bool AutomaticFeatures = false;
+  FeatureChoiceOptions Choice; ///< the automatic choice's rule
   int MinimumHits = 20;
   /// Further examples of the same class the automatic choice must agree with (the search itself
   /// uses the main example); frames inclusive, Last -1 for the end. Not owned.
@@ -63,7 +74,9 @@ struct FrameHit
   int EndFrame = 0; ///< inclusive
   int Segments = 0; ///< database segments spanned, summed over groups
   int Mismatches = 0;
-  double Score = 0; ///< DTW cost per step: mean fraction of chosen features that disagree
+  /// Ranking cost (RunDtw.h) on the features QueryOptions::Ranking names: the mean fraction of
+  /// them that disagree along the warping path, 0 for the same codes in the same order.
+  double Score = 0;
 };
 
 struct QueryStatistics
@@ -93,6 +106,7 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
 void DropOverlappingHits(const std::vector<FrameHit>& hits, int top, std::vector<FrameHit>& kept);
 
 std::string_view QueryModeName(QueryMode mode);
+std::string_view QueryRankingName(QueryRanking ranking);
 
 /// Parses "0,-1"-style positions for QueryOptions::FixedPositions; reports the bad item.
 bool ParseFixedPositions(

@@ -7,21 +7,6 @@
 namespace mocap
 {
 
-void AppendRun(std::vector<Segment>& runs, const Segment& segment, std::uint64_t mask)
-{
-  const std::uint64_t code = segment.Code & mask;
-  if (segment.Length <= 0)
-  {
-    return;
-  }
-  if (!runs.empty() && runs.back().Code == code)
-  {
-    runs.back().Length += segment.Length;
-    return;
-  }
-  runs.push_back({ segment.StartFrame, segment.Length, code });
-}
-
 std::vector<Segment> MaskedRuns(const std::vector<std::uint64_t>& codes, std::uint64_t mask)
 {
   std::vector<Segment> runs;
@@ -32,53 +17,79 @@ std::vector<Segment> MaskedRuns(const std::vector<std::uint64_t>& codes, std::ui
   return runs;
 }
 
-double RunDtw(const std::vector<Segment>& a, const std::vector<Segment>& b, std::uint64_t mask)
+// With a popcount instruction where the CPU has one: GCC compiles the table loop twice and picks
+// at load time (the x86-64 baseline lacks the instruction; the generic bit count costs ten).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__POPCNT__)
+#define mocap_PopcountClones __attribute__((target_clones("popcnt", "default")))
+#else
+#define mocap_PopcountClones
+#endif
+
+mocap_PopcountClones double RunDtw(
+  const std::vector<Segment>& a, const std::vector<Segment>& b, std::uint64_t mask)
 {
   const std::size_t n = a.size(), m = b.size();
-  const int bits = CountBits(mask);
+  const int bits = __builtin_popcountll(mask);
   if (n == 0 || m == 0 || bits == 0)
   {
     return n == m ? 0.0 : 1.0;
   }
-  // Costs are whole numbers (bits times frames), so the table is exact and ties are real ties.
-  // Ranking calls this for every candidate hit: the table is reused and walked by row pointers.
-  struct Cell
+  // A cell packs its accumulated cost (bits times frames, a whole number) above the complement
+  // of its path length in frames: one unsigned minimum picks the cheapest path and, among equal
+  // costs, the longest, whose normalised cost is lowest. Only the last cell is needed: two rows,
+  // reused across calls, as ranking calls this for every hit.
+  constexpr int lengthBits = 32;
+  constexpr std::uint64_t lengthMask = (std::uint64_t(1) << lengthBits) - 1;
+  constexpr std::uint64_t unreachable = ~std::uint64_t(0) >> 1;
+  // Costs stay below 2^30, so reachable cells stay far below `unreachable` and no sum wraps,
+  // while bits times all frames do; beyond (150 hours at 120 Hz for 16 features) run lengths
+  // are counted in units of `scale` frames.
+  std::uint64_t frames = 0;
+  for (const std::vector<Segment>* runs : { &a, &b })
   {
-    std::int64_t Cost;
-    std::int64_t Frames; // path length
-  };
-  constexpr std::int64_t unreachable = std::numeric_limits<std::int64_t>::max() / 4;
-  thread_local std::vector<Cell> table;
-  table.assign((n + 1) * (m + 1), { unreachable, 0 });
-  table[0] = { 0, 0 };
-  for (std::size_t k = 1; k <= n; ++k)
-  {
-    const Cell* up = table.data() + (k - 1) * (m + 1);
-    Cell* row = table.data() + k * (m + 1);
-    const std::uint64_t code = a[k - 1].Code & mask;
-    const std::int64_t rowFrames = a[k - 1].Length;
-    for (std::size_t l = 1; l <= m; ++l)
+    for (const Segment& run : *runs)
     {
-      const std::int64_t distance = CountBits((code ^ b[l - 1].Code) & mask);
-      const std::int64_t columnFrames = b[l - 1].Length;
-      // Diagonal first, then up, then left: the first of equal costs wins.
-      const std::int64_t diagonalFrames = std::max(rowFrames, columnFrames);
-      Cell best = { up[l - 1].Cost + distance * diagonalFrames, up[l - 1].Frames + diagonalFrames };
-      const std::int64_t fromUp = up[l].Cost + distance * rowFrames;
-      if (fromUp < best.Cost)
-      {
-        best = { fromUp, up[l].Frames + rowFrames };
-      }
-      const std::int64_t fromLeft = row[l - 1].Cost + distance * columnFrames;
-      if (fromLeft < best.Cost)
-      {
-        best = { fromLeft, row[l - 1].Frames + columnFrames };
-      }
-      row[l] = best;
+      frames += static_cast<std::uint64_t>(std::max(run.Length, 0));
     }
   }
-  const Cell& end = table[n * (m + 1) + m];
-  return static_cast<double>(end.Cost) / (static_cast<double>(end.Frames) * bits);
+  const std::uint64_t scale = 1 + frames * bits / (std::uint64_t(1) << 30);
+  const auto length = [scale](const Segment& run)
+  { return (static_cast<std::uint64_t>(std::max(run.Length, 0)) + scale - 1) / scale; };
+  thread_local std::vector<std::uint64_t> columnCodes, columnLengths;
+  columnCodes.resize(m);
+  columnLengths.resize(m);
+  for (std::size_t l = 0; l < m; ++l)
+  {
+    columnCodes[l] = b[l].Code & mask;
+    columnLengths[l] = length(b[l]);
+  }
+  const auto step = [](std::uint64_t cell, std::uint64_t cost, std::uint64_t frames)
+  { return cell + (cost << lengthBits) - frames; };
+  thread_local std::vector<std::uint64_t> rows;
+  rows.assign(2 * (m + 1), unreachable);
+  std::uint64_t* up = rows.data();
+  std::uint64_t* row = rows.data() + (m + 1);
+  up[0] = lengthMask; // cost 0, length 0
+  for (std::size_t k = 1; k <= n; ++k)
+  {
+    const std::uint64_t code = a[k - 1].Code & mask;
+    const std::uint64_t rowFrames = length(a[k - 1]);
+    row[0] = unreachable;
+    for (std::size_t l = 1; l <= m; ++l)
+    {
+      const std::uint64_t distance = __builtin_popcountll(code ^ columnCodes[l - 1]);
+      const std::uint64_t columnFrames = columnLengths[l - 1];
+      const std::uint64_t diagonalFrames = std::max(rowFrames, columnFrames);
+      row[l] = std::min({ step(up[l - 1], distance * diagonalFrames, diagonalFrames),
+        step(up[l], distance * rowFrames, rowFrames),
+        step(row[l - 1], distance * columnFrames, columnFrames) });
+    }
+    std::swap(up, row);
+  }
+  const std::uint64_t end = up[m];
+  const double cost = static_cast<double>(end >> lengthBits);
+  const double pathFrames = static_cast<double>(lengthMask - (end & lengthMask));
+  return pathFrames > 0 ? cost / (pathFrames * bits) : 0.0;
 }
 
 double HammingDtw(

@@ -9,8 +9,8 @@
  * the run-level table has about a thousandth of the frame-level cells, and needs no resampling.
  * A step into cell (k, l) pairs run k of one sequence with run l of the other and costs their
  * Hamming distance on the mask times the frames the step covers: the longer of the two runs for
- * the diagonal step, the newly entered run otherwise. With one-frame runs this is the
- * frame-level DTW with steps (1,0), (0,1), (1,1).
+ * the diagonal step, the newly entered run otherwise; of equally cheap paths the longest counts.
+ * With one-frame runs this is the frame-level DTW with steps (1,0), (0,1), (1,1).
  */
 #ifndef mocap_RunDtw_h
 #define mocap_RunDtw_h
@@ -39,7 +39,20 @@ inline int CountBits(std::uint64_t x)
 /// Appends the frames of `segment`, which follow the last run's, with its code on the bits of
 /// `mask`, lengthening the last run when that code is the same: the runs stay maximal. Empty
 /// segments add nothing.
-void AppendRun(std::vector<Segment>& runs, const Segment& segment, std::uint64_t mask);
+inline void AppendRun(std::vector<Segment>& runs, const Segment& segment, std::uint64_t mask)
+{
+  const std::uint64_t code = segment.Code & mask;
+  if (segment.Length <= 0)
+  {
+    return;
+  }
+  if (!runs.empty() && runs.back().Code == code)
+  {
+    runs.back().Length += segment.Length;
+    return;
+  }
+  runs.push_back({ segment.StartFrame, segment.Length, code });
+}
 
 /// Maximal runs of `codes` on the bits of `mask`.
 std::vector<Segment> MaskedRuns(const std::vector<std::uint64_t>& codes, std::uint64_t mask);

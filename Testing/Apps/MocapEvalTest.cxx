@@ -98,11 +98,12 @@ std::string MocapEvalTest::IndexB;
 
 TEST_F(MocapEvalTest, AutomaticSelectionBeatsEveryFixedGroupOnHdm05)
 {
-  // Mean AP of the classes, measured 2026-12-13, for mismatches 0, 1, 2.
+  // Mean AP of the classes, measured 2026-12-13, for mismatches 0, 1, 2 (hits ranked on every
+  // feature).
   const std::map<std::string, std::array<double, 3>> fixedFloors = {
-    { "A.lower", { 0.07, 0.09, 0.11 } }, { "A.upper", { 0.01, 0.03, 0.05 } },
-    { "A.mix", { 0.16, 0.18, 0.20 } }, { "B.lower", { 0.03, 0.05, 0.07 } },
-    { "B.upper", { 0.0, 0.0, 0.0 } }, { "B.mix", { 0.02, 0.04, 0.07 } }
+    { "A.lower", { 0.11, 0.13, 0.15 } }, { "A.upper", { 0.01, 0.04, 0.07 } },
+    { "A.mix", { 0.26, 0.29, 0.32 } }, { "B.lower", { 0.11, 0.14, 0.17 } },
+    { "B.upper", { 0.0, 0.0, 0.0 } }, { "B.mix", { 0.03, 0.05, 0.08 } }
   };
   double bestClassMean = 0, bestOverall = 0;
   std::string best;
@@ -123,14 +124,14 @@ TEST_F(MocapEvalTest, AutomaticSelectionBeatsEveryFixedGroupOnHdm05)
   }
 
   const ClassScores automatic = Evaluate(IndexA, "");
-  EXPECT_GE(automatic.ClassMean, 0.29);
-  EXPECT_GE(automatic.Overall, 0.28);
+  EXPECT_GE(automatic.ClassMean, 0.56);
+  EXPECT_GE(automatic.Overall, 0.58);
   ExpectFloors(automatic,
-    { { "depositFloorR", 0.32 }, { "elbowToKnee1RepsLelbowStart", 0.32 }, { "grabHighR", 0.23 },
-      { "hopBothLegs1hops", 0.18 }, { "jogLeftCircle4StepsRstart", 0.21 },
-      { "kickLFront1Reps", 0.08 }, { "lieDownFloor", 0.59 },
-      { "rotateArmsBothBackward1Reps", 0.64 }, { "sneak2StepsLStart", 0.15 },
-      { "squat1Reps", 0.32 }, { "throwBasketball", 0.09 } });
+    { { "depositFloorR", 0.30 }, { "elbowToKnee1RepsLelbowStart", 0.56 }, { "grabHighR", 0.48 },
+      { "hopBothLegs1hops", 0.58 }, { "jogLeftCircle4StepsRstart", 0.76 },
+      { "kickLFront1Reps", 0.26 }, { "lieDownFloor", 0.98 },
+      { "rotateArmsBothBackward1Reps", 0.76 }, { "sneak2StepsLStart", 0.35 },
+      { "squat1Reps", 0.78 }, { "throwBasketball", 0.28 } });
   EXPECT_GT(automatic.ClassMean, bestClassMean) << "best fixed group: " << best;
   EXPECT_GT(automatic.Overall, bestOverall);
 
@@ -138,9 +139,15 @@ TEST_F(MocapEvalTest, AutomaticSelectionBeatsEveryFixedGroupOnHdm05)
   const ClassScores crossAutomatic = Evaluate(IndexA, "--cross-subject");
   const ClassScores crossFixed =
     Evaluate(IndexA, "--features A.mix --mismatches 2 --cross-subject");
-  EXPECT_GE(crossAutomatic.ClassMean, 0.27);
-  EXPECT_GE(crossFixed.ClassMean, 0.17);
+  EXPECT_GE(crossAutomatic.ClassMean, 0.53);
+  EXPECT_GE(crossFixed.ClassMean, 0.29);
   EXPECT_GT(crossAutomatic.ClassMean, crossFixed.ClassMean);
+
+  // Ranking on every feature is what lifts them: on the chosen features alone, the automatic
+  // choice scores about 0.33.
+  const ClassScores chosenRanking = Evaluate(IndexA, "--rank chosen");
+  EXPECT_GE(chosenRanking.ClassMean, 0.32);
+  EXPECT_GT(automatic.ClassMean, chosenRanking.ClassMean + 0.2);
 }
 
 // Several examples of the class per query: features decisive in all of them are kept, so what
@@ -151,12 +158,19 @@ TEST_F(MocapEvalTest, SeveralExamplesPerQueryRaiseAveragePrecision)
   const ClassScores three = Evaluate(IndexA, "--examples 3");
   const ClassScores generic =
     Evaluate(IndexA, "--features A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent --mismatches 1");
-  EXPECT_GE(three.ClassMean, 0.44);
-  EXPECT_GE(three.Overall, 0.40);
+  EXPECT_GE(three.ClassMean, 0.73);
+  EXPECT_GE(three.Overall, 0.73);
   EXPECT_GT(three.ClassMean, one.ClassMean + 0.1);
+  EXPECT_GT(three.ClassMean, generic.ClassMean);
   EXPECT_GT(three.Overall, generic.Overall);
+  ExpectFloors(three,
+    { { "depositFloorR", 0.73 }, { "elbowToKnee1RepsLelbowStart", 0.72 }, { "grabHighR", 0.91 },
+      { "hopBothLegs1hops", 0.72 }, { "jogLeftCircle4StepsRstart", 0.72 },
+      { "kickLFront1Reps", 0.35 }, { "lieDownFloor", 0.98 },
+      { "rotateArmsBothBackward1Reps", 0.98 }, { "sneak2StepsLStart", 0.44 },
+      { "squat1Reps", 0.81 }, { "throwBasketball", 0.59 } });
   const ClassScores crossThree = Evaluate(IndexA, "--examples 3 --cross-subject");
-  EXPECT_GE(crossThree.ClassMean, 0.42);
+  EXPECT_GE(crossThree.ClassMean, 0.73);
 
   const auto zero =
     RunMocap("eval -q " + IndexA + " --labels '" + DataPath("labels.tsv") + "' --examples 0");
@@ -188,5 +202,6 @@ TEST_F(MocapEvalTest, DtwBaselineOnHdm05)
   const ClassScores crossAutomatic = Evaluate(IndexA, "--cross-subject");
   EXPECT_GT(crossAutomatic.AveragePrecision.at("kickLFront1Reps"), 0.05);
   EXPECT_GT(crossAutomatic.AveragePrecision.at("throwBasketball"), 0.05);
+  EXPECT_GT(crossAutomatic.ClassMean, cross.ClassMean) << "and beats DTW across actors";
 }
 }

@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <unistd.h>
 
 namespace mocap
@@ -130,6 +132,51 @@ TEST_F(MocapQueryTest, ErrorsAreOneLineAndExitTwo)
   const auto mode = RunMocap("query " + Index + " --example x.bvh --mode fast");
   EXPECT_EQ(mode.ExitCode, 2);
   EXPECT_EQ(std::count(mode.Err.begin(), mode.Err.end(), '\n'), 1) << mode.Err;
+  const auto rank = RunMocap("query " + Index + " --example x.bvh --rank best");
+  EXPECT_EQ(rank.ExitCode, 2);
+  EXPECT_NE(rank.Err.find("--rank: expected all or chosen, found 'best'"), std::string::npos)
+    << rank.Err;
+  const auto automatic = RunMocap("query " + Index + " --example x.bvh --auto-features 0");
+  EXPECT_EQ(automatic.ExitCode, 2);
+  EXPECT_NE(automatic.Err.find("--auto-features: expected 1 or more, found 0"), std::string::npos)
+    << automatic.Err;
+}
+
+// The chosen features find the hits; --rank decides their order: on every feature (the
+// default), the squat's own recording comes first and the kicks that also bend a knee go last.
+TEST_F(MocapQueryTest, RankingOnEveryFeatureOrFromTheChosenOnes)
+{
+  const std::string query = "query " + Index + " --example '" + DataPath(Squat) +
+    "' --features A.kneeLeftAngle --top 0 --format csv";
+  const auto all = RunMocap(query);
+  const auto chosen = RunMocap(query + " --rank chosen");
+  ASSERT_EQ(all.ExitCode, 0) << all.Err;
+  ASSERT_EQ(chosen.ExitCode, 0) << chosen.Err;
+  const auto documents = [](const std::string& csv)
+  {
+    std::vector<std::string> rows;
+    std::istringstream lines(csv);
+    std::string line;
+    std::getline(lines, line);
+    while (std::getline(lines, line))
+    {
+      rows.push_back(line);
+    }
+    return rows;
+  };
+  const std::vector<std::string> byAll = documents(all.Out), byChosen = documents(chosen.Out);
+  ASSERT_GT(byAll.size(), 20u);
+  EXPECT_EQ(byAll.size(), byChosen.size()) << "the same hits";
+  EXPECT_NE(byAll, byChosen) << "in another order";
+  EXPECT_NE(byAll.front().find(Squat.substr(Squat.rfind('/') + 1)), std::string::npos)
+    << byAll.front();
+  const auto squats = [](const std::vector<std::string>& rows, std::size_t count)
+  {
+    return std::count_if(rows.begin(), rows.begin() + count,
+      [](const std::string& row) { return row.find("squat1Reps") != std::string::npos; });
+  };
+  EXPECT_EQ(squats(byAll, 20), 20) << "the best 20 on every feature are squats";
+  EXPECT_LT(squats(byChosen, 20), 20) << "on the knee alone, kicks are as good";
 }
 }
 
@@ -198,7 +245,8 @@ TEST_F(MocapQueryTest, FeaturesAreChosenFromOneOrSeveralExamples)
   EXPECT_NE(one.Out.find("(chosen from the example)"), std::string::npos) << one.Out;
   const auto several = RunMocap("query " + Index + " --example '" + DataPath(kick) + "' --also '" +
     DataPath("hdm05/kickLFront1Reps/HDM_bk_kickLFront1Reps_007_120.amc") + "' '" +
-    DataPath("hdm05/kickLFront1Reps/HDM_dg_kickLFront1Reps_013_120.amc") + ":0-' --top 3");
+    DataPath("hdm05/kickLFront1Reps/HDM_dg_kickLFront1Reps_013_120.amc") +
+    ":0-' --auto-features 3 --top 3");
   ASSERT_EQ(several.ExitCode, 0) << several.Err;
   EXPECT_NE(several.Out.find("A.footLeftLift"), std::string::npos) << several.Out;
   EXPECT_NE(several.Out.find("(chosen from 3 examples)"), std::string::npos) << several.Out;
@@ -216,7 +264,7 @@ TEST_F(MocapQueryTest, FeaturesAreChosenFromOneOrSeveralExamples)
   const auto gallery = RunMocap("gallery " + Index + " --example '" + DataPath(kick) +
     "' --also '" + DataPath("hdm05/kickLFront1Reps/HDM_bk_kickLFront1Reps_007_120.amc") + "' '" +
     DataPath("hdm05/kickLFront1Reps/HDM_dg_kickLFront1Reps_013_120.amc") +
-    ":0-' --top 2 --tile-width 200 --tile-height 64 -o " + out);
+    ":0-' --auto-features 3 --top 2 --tile-width 200 --tile-height 64 -o " + out);
   ASSERT_EQ(gallery.ExitCode, 0) << gallery.Err;
   EXPECT_NE(gallery.Out.find("A.footLeftLift"), std::string::npos) << gallery.Out;
   EXPECT_NE(gallery.Out.find("(chosen from 3 examples)"), std::string::npos) << gallery.Out;

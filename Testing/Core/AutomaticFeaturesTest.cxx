@@ -63,13 +63,15 @@ TEST(AutomaticFeaturesTest, SeveralExamplesKeepOnlyWhatQualifiesInEvery)
   const FeatureMatrix second = Columns(
     { { "once", "000111111111" }, { "steady", "111111111111" }, { "shaky", "000101111111" } });
   FeatureChoiceOptions options;
+  options.MaximumFeatures = 3;
   const FeatureChoice choice =
     ChooseFeatures({ { { first }, 0, 11, 20.0 }, { { second }, 0, 11, 20.0 } }, options);
   EXPECT_EQ(choice.Features, "once,steady");
   EXPECT_EQ(choice.Masked, (std::vector<std::string>{ "shaky" })) << "it flickers in the second";
 }
 
-// Kicks of three actors agree on the kicking leg, which one kick alone does not single out.
+// Kicks of three actors agree on the kicking leg, which one kick alone does not single out
+// (three features kept, as a user would pick them).
 TEST(AutomaticFeaturesTest, KicksOfThreeActorsChooseTheKickingLeg)
 {
   const MotionDatabase database = test::IndexOf({ "hdm05/kickLFront1Reps" });
@@ -78,6 +80,7 @@ TEST(AutomaticFeaturesTest, KicksOfThreeActorsChooseTheKickingLeg)
   const Motion dg = test::Load("hdm05/kickLFront1Reps/HDM_dg_kickLFront1Reps_013_120.amc");
   QueryOptions options;
   options.AutomaticFeatures = true;
+  options.Choice.MaximumFeatures = 3;
   options.Top = 0;
   QueryResult alone, together;
   Diagnostics diagnostics;
@@ -101,13 +104,20 @@ TEST(AutomaticFeaturesTest, ASquatChoosesKneesAndTorsoAndWidensUntilItFindsEnoug
   Diagnostics diagnostics;
   const Motion squat = test::Load("hdm05/squat1Reps/HDM_bd_squat1Reps_001_120.amc");
 
+  // By default the one steadiest decisive feature, a knee; with room for three, the knees and
+  // the torso, as a user would pick them.
   FeatureChoice choice;
   ASSERT_TRUE(
     ChooseQueryFeatures(database, squat, 0, -1, FeatureChoiceOptions(), choice, diagnostics));
+  EXPECT_EQ(choice.Features, "A.kneeLeftAngle");
+  FeatureChoiceOptions three;
+  three.MaximumFeatures = 3;
+  ASSERT_TRUE(ChooseQueryFeatures(database, squat, 0, -1, three, choice, diagnostics));
   EXPECT_EQ(choice.Features, "A.kneeLeftAngle,A.kneeRightAngle,A.torsoBent");
 
   QueryOptions automatic;
   automatic.AutomaticFeatures = true;
+  automatic.Choice = three;
   automatic.Top = 0;
   QueryResult result;
   ASSERT_TRUE(RunQuery(database, squat, 0, -1, automatic, result, diagnostics));
@@ -124,5 +134,18 @@ TEST(AutomaticFeaturesTest, ASquatChoosesKneesAndTorsoAndWidensUntilItFindsEnoug
   automatic.Top = 5;
   ASSERT_TRUE(RunQuery(database, squat, 0, -1, automatic, result, diagnostics));
   EXPECT_EQ(result.Hits.size(), 5u);
+
+  // The default: one knee finds candidates among squats and kicks alike; ranked on every
+  // feature, the best ten are squats.
+  automatic.Choice = FeatureChoiceOptions();
+  automatic.Top = 10;
+  ASSERT_TRUE(RunQuery(database, squat, 0, -1, automatic, result, diagnostics));
+  EXPECT_EQ(result.Features, "A.kneeLeftAngle");
+  ASSERT_EQ(result.Hits.size(), 10u);
+  for (const FrameHit& hit : result.Hits)
+  {
+    EXPECT_NE(database.Documents[hit.Document].Path.find("squat1Reps"), std::string::npos)
+      << database.Documents[hit.Document].Path;
+  }
 }
 }

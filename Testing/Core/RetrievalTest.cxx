@@ -134,31 +134,48 @@ INSTANTIATE_TEST_SUITE_P(Hdm05, RetrievalTest, ::testing::Values(
   [](const ::testing::TestParamInfo<RetrievalCase>& info) { return std::string(info.param.Class); });
 // clang-format on
 
+// Ranked on the chosen features, the example's own recording scores 0, the best there is;
+// ranked on every feature, it is the first hit (its frames beyond the example's differ on
+// features not chosen, so it scores a little above 0).
 TEST(QueryEngineTest, TheExampleItselfIsAHitWithTheBestScore)
 {
   const MotionDatabase& db = Hdm05();
   const Motion example = test::LoadFile(db.Documents[40].Path);
   ASSERT_GT(example.FrameCount, 0);
   Diagnostics diagnostics;
-  for (QueryMode mode : { QueryMode::Exact, QueryMode::Fuzzy, QueryMode::Adaptive })
+  for (QueryRanking ranking : { QueryRanking::ChosenFeatures, QueryRanking::AllFeatures })
   {
-    QueryOptions options;
-    options.Mode = mode;
-    options.Features = mode == QueryMode::Exact ? "" : "A.lower";
-    QueryResult result;
-    ASSERT_TRUE(RunQuery(db, example, 10, 80, options, result, diagnostics))
-      << diagnostics.Report();
-    ASSERT_FALSE(result.Hits.empty()) << QueryModeName(mode);
-    EXPECT_EQ(result.Hits.front().Score, 0.0);
-    const auto self = std::find_if(result.Hits.begin(), result.Hits.end(),
-      [](const FrameHit& hit) { return hit.Document == 40; });
-    ASSERT_NE(self, result.Hits.end()) << QueryModeName(mode);
-    EXPECT_EQ(self->Score, 0.0);
-    EXPECT_LE(self->StartFrame, 10);
-    EXPECT_GE(self->EndFrame, 80);
-    for (std::size_t i = 1; i < result.Hits.size(); ++i)
+    for (QueryMode mode : { QueryMode::Exact, QueryMode::Fuzzy, QueryMode::Adaptive })
     {
-      EXPECT_LE(result.Hits[i - 1].Score, result.Hits[i].Score) << "ranked by score";
+      QueryOptions options;
+      options.Mode = mode;
+      options.Ranking = ranking;
+      options.Features = mode == QueryMode::Exact ? "" : "A.lower";
+      QueryResult result;
+      ASSERT_TRUE(RunQuery(db, example, 10, 80, options, result, diagnostics))
+        << diagnostics.Report();
+      const std::string what =
+        std::string(QueryModeName(mode)) + ", ranked on " + std::string(QueryRankingName(ranking));
+      ASSERT_FALSE(result.Hits.empty()) << what;
+      const auto self = std::find_if(result.Hits.begin(), result.Hits.end(),
+        [](const FrameHit& hit) { return hit.Document == 40; });
+      ASSERT_NE(self, result.Hits.end()) << what;
+      EXPECT_LE(self->StartFrame, 10);
+      EXPECT_GE(self->EndFrame, 80);
+      if (ranking == QueryRanking::ChosenFeatures)
+      {
+        EXPECT_EQ(result.Hits.front().Score, 0.0) << what;
+        EXPECT_EQ(self->Score, 0.0) << what;
+      }
+      else
+      {
+        EXPECT_EQ(self, result.Hits.begin()) << what;
+        EXPECT_LT(self->Score, 0.05) << what;
+      }
+      for (std::size_t i = 1; i < result.Hits.size(); ++i)
+      {
+        EXPECT_LE(result.Hits[i - 1].Score, result.Hits[i].Score) << "ranked by score";
+      }
     }
   }
 }

@@ -15,8 +15,8 @@ namespace mocap
 {
 namespace
 {
-// The textbook frame-level DTW with steps (1,0), (0,1), (1,1), the first of equal costs winning
-// in that order, normalised by the path length and the bits: what RunDtw generalises.
+// The textbook frame-level DTW with steps (1,0), (0,1), (1,1), the longest of equally cheap
+// paths counting, normalised by the path length and the bits: what RunDtw generalises.
 double FrameDtw(
   const std::vector<std::uint64_t>& a, const std::vector<std::uint64_t>& b, std::uint64_t mask)
 {
@@ -31,15 +31,14 @@ double FrameDtw(
     for (std::size_t j = 1; j <= m; ++j)
     {
       std::size_t bi = i - 1, bj = j - 1;
-      if (cost[i - 1][j] < cost[bi][bj])
+      for (const auto& [pi, pj] : { std::pair{ i - 1, j }, std::pair{ i, j - 1 } })
       {
-        bi = i - 1;
-        bj = j;
-      }
-      if (cost[i][j - 1] < cost[bi][bj])
-      {
-        bi = i;
-        bj = j - 1;
+        if (cost[pi][pj] < cost[bi][bj] ||
+          (cost[pi][pj] == cost[bi][bj] && length[pi][pj] > length[bi][bj]))
+        {
+          bi = pi;
+          bj = pj;
+        }
       }
       cost[i][j] = cost[bi][bj] + CountBits((a[i - 1] ^ b[j - 1]) & mask);
       length[i][j] = length[bi][bj] + 1;
@@ -107,6 +106,19 @@ TEST(RunDtwTest, CostGrowsWithTheFramesThatDisagree)
   }
   EXPECT_EQ(RunDtw({}, {}, 3), 0.0);
   EXPECT_EQ(RunDtw(example, {}, 3), 1.0);
+}
+
+TEST(RunDtwTest, RecordingsOfDaysCompareAtACoarserTimeScale)
+{
+  // 2.4 * 10^9 frames in all: counted in units of 3 frames, which divide every run here.
+  const std::vector<Segment> a = { { 0, 1200000000, 0 } };
+  const std::vector<Segment> b = { { 0, 300000000, 0 }, { 300000000, 900000000, 1 } };
+  const std::vector<Segment> small = { { 0, 4, 0 } };
+  const std::vector<Segment> smallB = { { 0, 1, 0 }, { 1, 3, 1 } };
+  const double cost = RunDtw(a, b, 1);
+  EXPECT_GT(cost, 0.0);
+  EXPECT_LT(cost, 1.0);
+  EXPECT_DOUBLE_EQ(cost, RunDtw(small, smallB, 1));
 }
 
 TEST(RunDtwTest, AppendRunKeepsRunsMaximalOnTheMask)
