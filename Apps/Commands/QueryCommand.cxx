@@ -34,10 +34,9 @@ std::string QueryCommand::Usage() const
          "table|json|csv]\n\n"
          "The example's features are computed on its whole motion, then cropped to frames\n"
          "START-END (0-based, inclusive). --features chooses what must match (groups or feature\n"
-         "identifiers of the index); the index's other features are masked. Hits are ranked by a\n"
-         "DTW over the runs of the chosen features; overlapping duplicates are dropped. Errors "
-         "exit "
-         "2.\n\n"
+         "identifiers of the index); the index's other features are masked in the search. Hits\n"
+         "are ranked by a DTW against the example on every feature (--rank); overlapping\n"
+         "duplicates are dropped. Errors exit 2.\n\n"
          "Example: mocap query hdm05.mocapidx --example squat.amc:20-120 --features A.lower";
 }
 

@@ -287,11 +287,10 @@ std::vector<FrameHit> SearchCandidates(const MotionDatabase& database,
   return combined;
 }
 
-// Ranks candidates best first (features.md §6.8), drops overlapping duplicates and keeps `top`.
 // The DTW cost of a hit over the runs of the terms' features, group by group (RunDtw.h),
 // weighted by their numbers of features.
 double HitCost(const MotionDatabase& database, const std::vector<RankingTerm>& terms,
-  const FrameHit& hit, std::vector<Segment>& hitRuns)
+  const FrameHit& hit, std::vector<Segment>& hitRuns, RunDtwBuffers& buffers)
 {
   double cost = 0;
   int bits = 0;
@@ -299,7 +298,7 @@ double HitCost(const MotionDatabase& database, const std::vector<RankingTerm>& t
   {
     hitRuns.clear();
     database.SpanRuns(term.Group, hit.Document, hit.StartFrame, hit.EndFrame, term.Mask, hitRuns);
-    cost += RunDtw(term.ExampleRuns, hitRuns, term.Mask) * CountBits(term.Mask);
+    cost += RunDtw(term.ExampleRuns, hitRuns, term.Mask, buffers) * CountBits(term.Mask);
     bits += CountBits(term.Mask);
   }
   return bits > 0 ? cost / bits : 0;
@@ -307,14 +306,15 @@ double HitCost(const MotionDatabase& database, const std::vector<RankingTerm>& t
 
 // Ranks candidates best first (features.md §6.8), drops overlapping duplicates and keeps `top`.
 // The chosen features' cost decides which of overlapping candidates stays; with every feature
-// to rank on, the distinct hits (a sixth of the candidates on HDM05) are then ordered by it.
+// to rank on, the distinct hits are then ordered by it, so no duplicate costs a full DTW.
 void RankCandidates(const MotionDatabase& database, const PreparedQuery& prepared, int first,
   int last, std::vector<FrameHit>& candidates, int top, std::vector<FrameHit>& hits)
 {
   std::vector<Segment> hitRuns;
+  RunDtwBuffers buffers;
   for (FrameHit& hit : candidates)
   {
-    hit.Score = HitCost(database, prepared.Chosen, hit, hitRuns);
+    hit.Score = HitCost(database, prepared.Chosen, hit, hitRuns, buffers);
   }
   // How far a hit's length is from the query's (a tie-breaker), computed once per hit.
   const double queryLength = last - first + 1;
@@ -360,7 +360,7 @@ void RankCandidates(const MotionDatabase& database, const PreparedQuery& prepare
   DropOverlappingHits(candidates, 0, hits);
   for (FrameHit& hit : hits)
   {
-    hit.Score = HitCost(database, prepared.All, hit, hitRuns);
+    hit.Score = HitCost(database, prepared.All, hit, hitRuns, buffers);
   }
   sortHits(hits);
   if (top > 0 && static_cast<int>(hits.size()) > top)

@@ -25,8 +25,8 @@ std::vector<Segment> MaskedRuns(const std::vector<std::uint64_t>& codes, std::ui
 #define mocap_PopcountClones
 #endif
 
-mocap_PopcountClones double RunDtw(
-  const std::vector<Segment>& a, const std::vector<Segment>& b, std::uint64_t mask)
+mocap_PopcountClones double RunDtw(const std::vector<Segment>& a, const std::vector<Segment>& b,
+  std::uint64_t mask, RunDtwBuffers& buffers)
 {
   const std::size_t n = a.size(), m = b.size();
   const int bits = __builtin_popcountll(mask);
@@ -36,8 +36,7 @@ mocap_PopcountClones double RunDtw(
   }
   // A cell packs its accumulated cost (bits times frames, a whole number) above the complement
   // of its path length in frames: one unsigned minimum picks the cheapest path and, among equal
-  // costs, the longest, whose normalised cost is lowest. Only the last cell is needed: two rows,
-  // reused across calls, as ranking calls this for every hit.
+  // costs, the longest, whose normalised cost is lowest. Only the last cell is needed: two rows.
   constexpr int lengthBits = 32;
   constexpr std::uint64_t lengthMask = (std::uint64_t(1) << lengthBits) - 1;
   constexpr std::uint64_t unreachable = ~std::uint64_t(0) >> 1;
@@ -55,7 +54,8 @@ mocap_PopcountClones double RunDtw(
   const std::uint64_t scale = 1 + frames * bits / (std::uint64_t(1) << 30);
   const auto length = [scale](const Segment& run)
   { return (static_cast<std::uint64_t>(std::max(run.Length, 0)) + scale - 1) / scale; };
-  thread_local std::vector<std::uint64_t> columnCodes, columnLengths;
+  std::vector<std::uint64_t>& columnCodes = buffers.Codes;
+  std::vector<std::uint64_t>& columnLengths = buffers.Lengths;
   columnCodes.resize(m);
   columnLengths.resize(m);
   for (std::size_t l = 0; l < m; ++l)
@@ -65,7 +65,7 @@ mocap_PopcountClones double RunDtw(
   }
   const auto step = [](std::uint64_t cell, std::uint64_t cost, std::uint64_t frames)
   { return cell + (cost << lengthBits) - frames; };
-  thread_local std::vector<std::uint64_t> rows;
+  std::vector<std::uint64_t>& rows = buffers.Rows;
   rows.assign(2 * (m + 1), unreachable);
   std::uint64_t* up = rows.data();
   std::uint64_t* row = rows.data() + (m + 1);
@@ -90,6 +90,12 @@ mocap_PopcountClones double RunDtw(
   const double cost = static_cast<double>(end >> lengthBits);
   const double pathFrames = static_cast<double>(lengthMask - (end & lengthMask));
   return pathFrames > 0 ? cost / (pathFrames * bits) : 0.0;
+}
+
+double RunDtw(const std::vector<Segment>& a, const std::vector<Segment>& b, std::uint64_t mask)
+{
+  RunDtwBuffers buffers;
+  return RunDtw(a, b, mask, buffers);
 }
 
 double HammingDtw(

@@ -57,8 +57,16 @@ inline void AppendRun(std::vector<Segment>& runs, const Segment& segment, std::u
 /// Maximal runs of `codes` on the bits of `mask`.
 std::vector<Segment> MaskedRuns(const std::vector<std::uint64_t>& codes, std::uint64_t mask);
 
+/// Working memory of RunDtw, reused across calls when ranking many hits.
+struct RunDtwBuffers
+{
+  std::vector<std::uint64_t> Rows, Codes, Lengths;
+};
+
 /// DTW cost of two run sequences on the bits of `mask`, divided by the path length in frames and
 /// the number of bits: 0 when they agree up to run lengths, at most 1.
+double RunDtw(const std::vector<Segment>& a, const std::vector<Segment>& b, std::uint64_t mask,
+  RunDtwBuffers& buffers);
 double RunDtw(const std::vector<Segment>& a, const std::vector<Segment>& b, std::uint64_t mask);
 
 /// RunDtw of the maximal runs of two per-frame code sequences.
