@@ -16,6 +16,7 @@ add_library(MocapApps STATIC
   Commands/InfoCommand.cxx
   Commands/PlotCommand.cxx
   Commands/QueryBenchmark.cxx
+  Commands/RetrievalBenchmark.cxx
   Commands/QueryCommand.cxx
   Commands/SegmentCommand.cxx
   )

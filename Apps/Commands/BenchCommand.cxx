@@ -4,6 +4,7 @@
 #include "Common/Json.h"
 
 #include "Commands/QueryBenchmark.h"
+#include "Commands/RetrievalBenchmark.h"
 #include "Core/Diagnostics.h"
 #include "Core/FileText.h"
 #include "Features/RelationalFeatures.h"
@@ -80,31 +81,38 @@ std::string ShellQuote(const std::string& text)
 
 std::string BenchCommand::Summary() const
 {
-  return "measure throughput against baselines run in the same process (stage: read)";
+  return "measure throughput against baselines run in the same process (read, features, query, "
+         "retrieval)";
 }
 
 std::string BenchCommand::Usage() const
 {
-  return "mocap bench read [PATH...] [--repeat N] [--assimp PROGRAM]\n\n"
+  return "mocap bench read|features|query|retrieval [PATH...] [--repeat N] [--queries N]\n\n"
          "Reads every motion under PATH (default: the shared data's cmu-bvh and hdm05 folders)\n"
          "and reports read + forward kinematics in MB/s and frames/s, beside (a) a pass over the\n"
          "same files that only reads the bytes and converts numbers with std::from_chars, and\n"
          "(b) `assimp info` on the BVH files (process start-up measured with `assimp version` and\n"
          "reported separately). Each figure is the best of N runs; ratios compare figures of the\n"
-         "same run, since absolute times on a shared machine are noisy.\n\n"
+         "same run, since absolute times on a shared machine are noisy. features: features and\n"
+         "segmentation beside read + FK. query: the seed's Table 1 search scenarios beside a\n"
+         "linear scan, the seed's list algorithms and DTW. retrieval: whole automatic queries\n"
+         "(features, search, ranking) beside the DTW baseline, query after query (default: the\n"
+         "shared data's hdm05 folder). Documentation/Commands/bench.md has the details.\n\n"
          "Example: mocap bench read --repeat 5";
 }
 
 void BenchCommand::AddOptions(
   po::options_description& options, po::positional_options_description& positional)
 {
-  options.add_options()("stage", po::value(&this->Stage), "what to measure: read, features, query")(
-    "path", po::value(&this->Paths)->multitoken(),
+  options.add_options()(
+    "stage", po::value(&this->Stage), "what to measure: read, features, query, retrieval")("path",
+    po::value(&this->Paths)->multitoken(),
     "motion files or folders [Default: read: <data>/cmu-bvh and <data>/hdm05; features, query: "
-    "<data>]")("repeat,n", po::value(&this->Repeat)->default_value(3),
+    "<data>; retrieval: <data>/hdm05]")("repeat,n", po::value(&this->Repeat)->default_value(3),
     "runs per figure; the best is reported (read, features)")("queries",
-    po::value(&this->Queries)->default_value(10000), "random queries per scenario (query)")(
-    "assimp", po::value(&this->Assimp)->default_value("assimp"),
+    po::value(&this->Queries)->default_value(10000),
+    "random queries per scenario (query); example recordings, evenly spread, at most one per "
+    "document (retrieval)")("assimp", po::value(&this->Assimp)->default_value("assimp"),
     "the assimp command line tool (Debian: assimp-utils); 'none' skips that baseline (read)");
   this->Input.AddOptions(options);
   positional.add("stage", 1).add("path", -1);
@@ -112,10 +120,15 @@ void BenchCommand::AddOptions(
 
 void BenchCommand::Validate(const po::variables_map&)
 {
-  if (this->Stage != "read" && this->Stage != "features" && this->Stage != "query")
+  if (this->Stage != "read" && this->Stage != "features" && this->Stage != "query" &&
+    this->Stage != "retrieval")
   {
     throw UsageError(
-      "expected the stage 'read', 'features' or 'query', found '" + this->Stage + "'");
+      "expected the stage 'read', 'features', 'query' or 'retrieval', found '" + this->Stage + "'");
+  }
+  if (this->Queries < 1)
+  {
+    throw UsageError("--queries: expected at least 1, found " + std::to_string(this->Queries));
   }
   if (this->Repeat < 1)
   {
@@ -174,6 +187,13 @@ int BenchCommand::Execute(std::ostream& out, std::ostream& err)
     QueryBenchmarkOptions options;
     options.Queries = this->Queries;
     RunQueryBenchmark(this->CollectCorpus({ data }, err).Loads, options, out, err);
+    return 0;
+  }
+  if (this->Stage == "retrieval")
+  {
+    RetrievalBenchmarkOptions options;
+    options.Queries = this->Queries;
+    RunRetrievalBenchmark(this->CollectCorpus({ data + "/hdm05" }, err).Loads, options, out, err);
     return 0;
   }
   return this->RunRead(this->CollectCorpus({ data + "/cmu-bvh", data + "/hdm05" }, err), out, err);

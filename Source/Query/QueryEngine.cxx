@@ -11,7 +11,6 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 #include <unordered_map>
 
@@ -305,16 +304,20 @@ double HitCost(const MotionDatabase& database, const std::vector<RankingTerm>& t
 }
 
 // Ranks candidates best first (features.md §6.8), drops overlapping duplicates and keeps `top`.
-// The chosen features' cost decides which of overlapping candidates stays; with every feature
-// to rank on, the distinct hits are then ordered by it, so no duplicate costs a full DTW.
+// With every feature to rank on, the distinct hits are ordered by it, so no duplicate costs a
+// full DTW.
 void RankCandidates(const MotionDatabase& database, const PreparedQuery& prepared, int first,
   int last, std::vector<FrameHit>& candidates, int top, std::vector<FrameHit>& hits)
 {
+  // Ranked on the chosen features, their cost orders the candidates; ranked on every feature,
+  // overlapping candidates are told apart by mismatches and length alone (every chosen cost is
+  // close to 0 when few features are chosen), and only the survivors cost a DTW.
   std::vector<Segment> hitRuns;
   RunDtwBuffers buffers;
   for (FrameHit& hit : candidates)
   {
-    hit.Score = HitCost(database, prepared.Chosen, hit, hitRuns, buffers);
+    hit.Score =
+      prepared.All.empty() ? HitCost(database, prepared.Chosen, hit, hitRuns, buffers) : 0;
   }
   // How far a hit's length is from the query's (a tie-breaker), computed once per hit.
   const double queryLength = last - first + 1;

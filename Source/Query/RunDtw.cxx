@@ -6,7 +6,6 @@
 
 namespace mocap
 {
-
 std::vector<Segment> MaskedRuns(const std::vector<std::uint64_t>& codes, std::uint64_t mask)
 {
   std::vector<Segment> runs;
@@ -43,25 +42,29 @@ mocap_PopcountClones double RunDtw(const std::vector<Segment>& a, const std::vec
   // Costs stay below 2^30, so reachable cells stay far below `unreachable` and no sum wraps,
   // while bits times all frames do; beyond (150 hours at 120 Hz for 16 features) run lengths
   // are counted in units of `scale` frames.
-  std::uint64_t frames = 0;
-  for (const std::vector<Segment>* runs : { &a, &b })
-  {
-    for (const Segment& run : *runs)
-    {
-      frames += static_cast<std::uint64_t>(std::max(run.Length, 0));
-    }
-  }
-  const std::uint64_t scale = 1 + frames * bits / (std::uint64_t(1) << 30);
-  const auto length = [scale](const Segment& run)
-  { return (static_cast<std::uint64_t>(std::max(run.Length, 0)) + scale - 1) / scale; };
   std::vector<std::uint64_t>& columnCodes = buffers.Codes;
   std::vector<std::uint64_t>& columnLengths = buffers.Lengths;
   columnCodes.resize(m);
   columnLengths.resize(m);
+  std::uint64_t frames = 0;
   for (std::size_t l = 0; l < m; ++l)
   {
     columnCodes[l] = b[l].Code & mask;
-    columnLengths[l] = length(b[l]);
+    columnLengths[l] = static_cast<std::uint64_t>(std::max(b[l].Length, 0));
+    frames += columnLengths[l];
+  }
+  for (const Segment& run : a)
+  {
+    frames += static_cast<std::uint64_t>(std::max(run.Length, 0));
+  }
+  const std::uint64_t scale = 1 + frames * bits / (std::uint64_t(1) << 30);
+  const auto length = [scale](std::uint64_t frames) { return (frames + scale - 1) / scale; };
+  if (scale > 1)
+  {
+    for (std::uint64_t& columnLength : columnLengths)
+    {
+      columnLength = length(columnLength);
+    }
   }
   const auto step = [](std::uint64_t cell, std::uint64_t cost, std::uint64_t frames)
   { return cell + (cost << lengthBits) - frames; };
@@ -73,7 +76,8 @@ mocap_PopcountClones double RunDtw(const std::vector<Segment>& a, const std::vec
   for (std::size_t k = 1; k <= n; ++k)
   {
     const std::uint64_t code = a[k - 1].Code & mask;
-    const std::uint64_t rowFrames = length(a[k - 1]);
+    const std::uint64_t rowFrames =
+      length(static_cast<std::uint64_t>(std::max(a[k - 1].Length, 0)));
     row[0] = unreachable;
     for (std::size_t l = 1; l <= m; ++l)
     {
