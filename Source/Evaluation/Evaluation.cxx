@@ -126,10 +126,10 @@ bool EvaluateRetrieval(const MotionDatabase& database, const std::vector<Evaluat
   std::vector<RetrievalScores> all;
   const auto load = [&](const EvaluationClip& clip, Motion& motion)
   {
-    LoadOptions load = options.Load;
-    load.Path = clip.Path;
-    load.SkeletonPath = clip.SkeletonPath.empty() ? options.Load.SkeletonPath : clip.SkeletonPath;
-    return LoadMotion(load, motion, diagnostics);
+    LoadOptions read = options.Load;
+    read.Path = clip.Path;
+    read.SkeletonPath = clip.SkeletonPath.empty() ? options.Load.SkeletonPath : clip.SkeletonPath;
+    return LoadMotion(read, motion, diagnostics);
   };
   for (std::size_t q = 0; q < queries.size(); ++q)
   {

@@ -3,7 +3,6 @@
 
 #include "Core/Motion.h"
 #include "Features/RelationalFeatures.h"
-#include "Query/RunDtw.h"
 
 #include <algorithm>
 

@@ -107,18 +107,19 @@ struct RankingTerm
 {
   std::size_t Group;
   std::uint64_t Mask;
+  int Bits; // features in Mask
   std::vector<Segment> ExampleRuns;
 };
 
-// A query with fixed features, ready to search: one segment query per involved group; the
-// chosen features to compare hits on, and every feature when they rank on all.
+// A query with fixed features, ready to search: one segment query per involved group, and what
+// ranks the hits: the chosen features, or every feature of every group.
 struct PreparedQuery
 {
   std::vector<GroupQuery> Queries;
   std::vector<std::string> Groups;
   std::vector<int> QuerySegments;
-  std::vector<RankingTerm> Chosen;
-  std::vector<RankingTerm> All;
+  bool RankOnAll = false;
+  std::vector<RankingTerm> Ranking;
 };
 
 // Masks, segment queries and fixed positions from the options' features. `matrices`, when
@@ -178,6 +179,11 @@ bool PrepareQuery(const MotionDatabase& database, const Motion& example, int fir
 
   // Ranking on every feature needs every group's; otherwise the involved groups' suffice.
   const bool rankAll = options.Ranking == QueryRanking::AllFeatures;
+  prepared.RankOnAll = rankAll;
+  const auto rankOn = [&](std::size_t g, std::uint64_t mask,
+                        const std::vector<std::uint64_t>& codes) {
+    prepared.Ranking.push_back({ g, mask, CountBits(mask), MaskedRuns(codes, mask) });
+  };
   std::vector<FeatureMatrix> computed;
   if (!matrices && rankAll)
   {
@@ -208,7 +214,7 @@ bool PrepareQuery(const MotionDatabase& database, const Motion& example, int fir
     const FeatureMatrix& matrix = matrices ? (*matrices)[g] : own;
     if (rankAll)
     {
-      prepared.All.push_back({ g, all, MaskedRuns(cropped(matrix), all) });
+      rankOn(g, all, cropped(matrix));
     }
     if (masks[g] == 0)
     {
@@ -219,7 +225,10 @@ bool PrepareQuery(const MotionDatabase& database, const Motion& example, int fir
     query.Mask = options.Mode == QueryMode::Exact ? all : masks[g];
     query.FrameCodes = cropped(matrix);
     query.Query = MakeSegmentQuery(query.FrameCodes, query.Mask);
-    prepared.Chosen.push_back({ g, query.Mask, MaskedRuns(query.FrameCodes, query.Mask) });
+    if (!rankAll)
+    {
+      rankOn(g, query.Mask, query.FrameCodes);
+    }
     const int positions = static_cast<int>(query.Query.Positions.size());
     for (int fixed : options.FixedPositions)
     {
@@ -297,8 +306,8 @@ double HitCost(const MotionDatabase& database, const std::vector<RankingTerm>& t
   {
     hitRuns.clear();
     database.SpanRuns(term.Group, hit.Document, hit.StartFrame, hit.EndFrame, term.Mask, hitRuns);
-    cost += RunDtw(term.ExampleRuns, hitRuns, term.Mask, buffers) * CountBits(term.Mask);
-    bits += CountBits(term.Mask);
+    cost += RunDtw(term.ExampleRuns, hitRuns, term.Mask, buffers) * term.Bits;
+    bits += term.Bits;
   }
   return bits > 0 ? cost / bits : 0;
 }
@@ -316,8 +325,7 @@ void RankCandidates(const MotionDatabase& database, const PreparedQuery& prepare
   RunDtwBuffers buffers;
   for (FrameHit& hit : candidates)
   {
-    hit.Score =
-      prepared.All.empty() ? HitCost(database, prepared.Chosen, hit, hitRuns, buffers) : 0;
+    hit.Score = prepared.RankOnAll ? 0 : HitCost(database, prepared.Ranking, hit, hitRuns, buffers);
   }
   // How far a hit's length is from the query's (a tie-breaker), computed once per hit.
   const double queryLength = last - first + 1;
@@ -355,7 +363,7 @@ void RankCandidates(const MotionDatabase& database, const PreparedQuery& prepare
   };
   sortHits(candidates);
   // De-duplicate: drop a hit overlapping a better one by more than half of the shorter.
-  if (prepared.All.empty())
+  if (!prepared.RankOnAll)
   {
     DropOverlappingHits(candidates, top, hits);
     return;
@@ -363,7 +371,7 @@ void RankCandidates(const MotionDatabase& database, const PreparedQuery& prepare
   DropOverlappingHits(candidates, 0, hits);
   for (FrameHit& hit : hits)
   {
-    hit.Score = HitCost(database, prepared.All, hit, hitRuns, buffers);
+    hit.Score = HitCost(database, prepared.Ranking, hit, hitRuns, buffers);
   }
   sortHits(hits);
   if (top > 0 && static_cast<int>(hits.size()) > top)

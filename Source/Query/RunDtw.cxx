@@ -6,16 +6,6 @@
 
 namespace mocap
 {
-std::vector<Segment> MaskedRuns(const std::vector<std::uint64_t>& codes, std::uint64_t mask)
-{
-  std::vector<Segment> runs;
-  for (std::size_t t = 0; t < codes.size(); ++t)
-  {
-    AppendRun(runs, { static_cast<int>(t), 1, codes[t] }, mask);
-  }
-  return runs;
-}
-
 // With a popcount instruction where the CPU has one: GCC compiles the table loop twice and picks
 // at load time (the x86-64 baseline lacks the instruction; the generic bit count costs ten).
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__POPCNT__)

@@ -4,18 +4,19 @@
 namespace mocap
 {
 
-std::vector<Segment> SegmentCodes(const std::vector<std::uint64_t>& codes)
+std::vector<Segment> MaskedRuns(const std::vector<std::uint64_t>& codes, std::uint64_t mask)
 {
-  std::vector<Segment> segments;
+  std::vector<Segment> runs;
   for (std::size_t t = 0; t < codes.size(); ++t)
   {
-    if (segments.empty() || segments.back().Code != codes[t])
-    {
-      segments.push_back({ static_cast<int>(t), 0, codes[t] });
-    }
-    ++segments.back().Length;
+    AppendRun(runs, { static_cast<int>(t), 1, codes[t] }, mask);
   }
-  return segments;
+  return runs;
+}
+
+std::vector<Segment> SegmentCodes(const std::vector<std::uint64_t>& codes)
+{
+  return MaskedRuns(codes, ~std::uint64_t(0));
 }
 
 std::vector<std::uint64_t> FeatureSequence(const std::vector<Segment>& segments)

@@ -22,7 +22,29 @@ struct Segment
   int EndFrame() const { return this->StartFrame + this->Length - 1; }
 };
 
-/// The maximal runs of equal codes, in frame order; adjacent segments always differ in code.
+/// Appends the frames of `segment`, which follow the last run's, with its code on the bits of
+/// `mask`, lengthening the last run when that code is the same: the runs stay maximal. Empty
+/// segments add nothing.
+inline void AppendRun(std::vector<Segment>& runs, const Segment& segment, std::uint64_t mask)
+{
+  const std::uint64_t code = segment.Code & mask;
+  if (segment.Length <= 0)
+  {
+    return;
+  }
+  if (!runs.empty() && runs.back().Code == code)
+  {
+    runs.back().Length += segment.Length;
+    return;
+  }
+  runs.push_back({ segment.StartFrame, segment.Length, code });
+}
+
+/// Maximal runs of `codes` on the bits of `mask`.
+std::vector<Segment> MaskedRuns(const std::vector<std::uint64_t>& codes, std::uint64_t mask);
+
+/// The maximal runs of equal codes, in frame order; adjacent segments always differ in code
+/// (MaskedRuns on every bit).
 std::vector<Segment> SegmentCodes(const std::vector<std::uint64_t>& codes);
 
 /// F[D]: the code of each segment.
