@@ -1,10 +1,12 @@
 # The command layer as a library, so tests can call commands' helpers directly.
 add_library(MocapApps STATIC
   Common/Command.cxx
+  Common/Csv.cxx
   Common/FeatureOptions.cxx
   Common/Json.cxx
   Common/MotionInput.cxx
   Common/OutputFile.cxx
+  Common/OutputSafety.cxx
   Common/QueryArguments.cxx
   Common/VtkPipeline.cxx
   Commands/BenchCommand.cxx

@@ -10,6 +10,7 @@
 #include "Commands/PlotCommand.h"
 #include "Commands/QueryCommand.h"
 #include "Commands/SegmentCommand.h"
+#include "Common/OutputSafety.h"
 
 #include <iostream>
 #include <memory>
@@ -57,6 +58,30 @@ void PrintHelp(const std::vector<std::unique_ptr<Command>>& commands, std::ostre
          "  --debug               let errors escape uncaught (for a debugger)\n";
 }
 
+// An option given an empty text ('--features ""') never means its default: refuse it.
+void RefuseEmptyValues(const po::variables_map& variables)
+{
+  for (const auto& [name, variable] : variables)
+  {
+    if (variable.defaulted())
+    {
+      continue;
+    }
+    const auto* text = boost::any_cast<std::string>(&variable.value());
+    const auto* texts = boost::any_cast<std::vector<std::string>>(&variable.value());
+    bool empty = text && text->empty();
+    for (std::size_t i = 0; texts && i < texts->size(); ++i)
+    {
+      empty = empty || (*texts)[i].empty();
+    }
+    if (empty)
+    {
+      throw mocap::apps::UsageError(
+        (name.size() > 1 ? "--" : "-") + name + ": expected a value, found an empty text");
+    }
+  }
+}
+
 int Run(Command& command, const std::vector<std::string>& arguments, bool& debug)
 {
   po::options_description options("Options of 'mocap " + command.Name() + "'");
@@ -80,7 +105,9 @@ int Run(Command& command, const std::vector<std::string>& arguments, bool& debug
   {
     throw mocap::apps::UsageError(error.what());
   }
+  RefuseEmptyValues(variables);
   command.Validate(variables);
+  mocap::apps::CheckOutputs(command.OutputPaths(), command.InputPaths());
   return command.Execute(std::cout, std::cerr);
 }
 }
@@ -115,7 +142,7 @@ int main(int argc, char* argv[])
   if (!chosen)
   {
     std::cerr << "mocap: unknown command '" << arguments[0] << "'; try 'mocap --help'\n";
-    return 1;
+    return mocap::apps::UsageExit;
   }
   const std::vector<std::string> rest(arguments.begin() + 1, arguments.end());
   bool debug = false;

@@ -17,6 +17,7 @@ add_library(MocapCore
   Features/RelationalFeatures.cxx
   Index/IndexBuilder.cxx
   Index/IndexFile.cxx
+  Index/IndexLock.cxx
   Index/InvertedIndex.cxx
   Index/MotionDatabase.cxx
   Query/AutomaticFeatures.cxx

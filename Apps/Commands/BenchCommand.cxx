@@ -126,14 +126,9 @@ void BenchCommand::Validate(const po::variables_map&)
     throw UsageError(
       "expected the stage 'read', 'features', 'query' or 'retrieval', found '" + this->Stage + "'");
   }
-  if (this->Queries < 1)
-  {
-    throw UsageError("--queries: expected at least 1, found " + std::to_string(this->Queries));
-  }
-  if (this->Repeat < 1)
-  {
-    throw UsageError("--repeat: expected at least 1, found " + std::to_string(this->Repeat));
-  }
+  RequireRange("--queries", this->Queries, 1, 100000000);
+  RequireRange("--repeat", this->Repeat, 1, 1000);
+  this->Input.Validate();
 }
 
 BenchCommand::Corpus BenchCommand::CollectCorpus(

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands/EvalCommand.h"
 
+#include "Common/Csv.h"
 #include "Common/Json.h"
 #include "Common/OutputFile.h"
 #include "Common/VtkPipeline.h"
@@ -49,7 +50,7 @@ void WriteCsv(const std::vector<Row>& rows, std::ostream& out)
   out << "class,queries,precision,recall,f1,average_precision,milliseconds_per_query\n";
   for (const Row& row : rows)
   {
-    out << row.Name << ',' << row.Queries << ',' << FormatNumber("%.4f", row.Scores->Precision)
+    out << CsvField(row.Name) << ',' << row.Queries << ',' << FormatNumber("%.4f", row.Scores->Precision)
         << ',' << FormatNumber("%.4f", row.Scores->Recall) << ','
         << FormatNumber("%.4f", row.Scores->F1) << ','
         << FormatNumber("%.4f", row.Scores->AveragePrecision) << ','
@@ -192,6 +193,14 @@ void EvalCommand::AddOptions(
   positional.add("database", -1);
 }
 
+std::vector<std::string> EvalCommand::EvalInputs() const
+{
+  std::vector<std::string> inputs = this->Paths;
+  inputs.push_back(this->LabelsPath);
+  inputs.insert(inputs.end(), this->QueryPaths.begin(), this->QueryPaths.end());
+  return inputs;
+}
+
 void EvalCommand::Validate(const po::variables_map&)
 {
   if (this->Paths.empty())
@@ -210,14 +219,11 @@ void EvalCommand::Validate(const po::variables_map&)
   {
     throw UsageError("--method: expected index or dtw, found '" + this->Method + "'");
   }
-  if (this->DtwStep < 1 || !(this->DtwThreshold > 0))
-  {
-    throw UsageError("--dtw-step and --dtw-threshold: expected positive values");
-  }
-  if (this->Examples < 1)
-  {
-    throw UsageError("--examples: expected 1 or more, found " + std::to_string(this->Examples));
-  }
+  // An infinite threshold would make every cell of every DTW matrix a hit to extract.
+  RequireRange("--dtw-threshold", this->DtwThreshold, 1e-9, 1e6);
+  RequireRange("--dtw-step", this->DtwStep, 1, 1000);
+  RequireRange("--examples", this->Examples, 1, 1000);
+  this->Input.Validate();
   if (this->Examples > 1 && this->Method == "index" && !this->Query.Features.empty())
   {
     throw UsageError(

@@ -26,8 +26,16 @@ public:
   std::string Name() const override { return "eval"; }
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
+  std::vector<std::string> InputPaths() const override { return this->Input.With(this->EvalInputs()); }
+  std::vector<NamedOutput> OutputPaths() const override
+  {
+    return { { "-o", this->OutputPath }, { "--plot", this->PlotPath } };
+  }
 
 private:
+  /// The database paths, the labels table and the --queries paths.
+  std::vector<std::string> EvalInputs() const;
+
   std::vector<std::string> Paths;
   std::string LabelsPath;
   std::string LabelPattern;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands/ExportCommand.h"
 
+#include "Common/Csv.h"
 #include "Common/OutputFile.h"
 #include "Core/Diagnostics.h"
 
@@ -34,15 +35,15 @@ void WriteCsv(
   const Motion& motion, const std::string& label, const std::vector<int>& frames, std::ostream& out)
 {
   out << "file,frame,joint,x,y,z\n";
+  const std::string file = CsvField(label);
   char line[512];
   for (int frame : frames)
   {
     for (int joint = 0; joint < motion.JointCount(); ++joint)
     {
       const auto p = motion.Position(frame, joint);
-      std::snprintf(line, sizeof(line), ",%d,%s,%.15g,%.15g,%.15g\n", frame,
-        motion.Skel.Joints[joint].Name.c_str(), p.x(), p.y(), p.z());
-      out << label << line;
+      std::snprintf(line, sizeof(line), ",%.15g,%.15g,%.15g\n", p.x(), p.y(), p.z());
+      out << file << ',' << frame << ',' << CsvField(motion.Skel.Joints[joint].Name) << line;
     }
   }
 }
@@ -81,6 +82,7 @@ void ExportCommand::Validate(const po::variables_map& variables)
   {
     throw UsageError("expected a motion FILE");
   }
+  this->Input.Validate();
   if (!this->Frames.empty())
   {
     ParseFrameList(this->Frames);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands/FeaturesCommand.h"
 
+#include "Common/Csv.h"
 #include "Common/OutputFile.h"
 #include "Core/Motion.h"
 #include "Features/RelationalFeatures.h"
@@ -21,7 +22,7 @@ void WriteValuesCsv(const Motion& motion, const FeatureSelection& selection, std
   out << "frame,time";
   for (const FeatureDefinition* feature : selection.Features)
   {
-    out << ',' << feature->Id;
+    out << ',' << CsvField(feature->Id);
     columns.push_back(FeatureScalar(motion, *feature, selection.Variant));
   }
   out << '\n';
@@ -44,7 +45,7 @@ void WriteCsv(const Motion& motion, const FeatureMatrix& matrix, std::ostream& o
   out << "frame,time";
   for (const std::string& id : matrix.Ids)
   {
-    out << ',' << id;
+    out << ',' << CsvField(id);
   }
   out << ",code\n";
   std::string line;
@@ -113,6 +114,7 @@ void FeaturesCommand::Validate(const po::variables_map& variables)
     throw UsageError("expected a motion FILE (or --list)");
   }
   this->Selection.Validate();
+  this->Input.Validate();
 }
 
 int FeaturesCommand::Execute(std::ostream& out, std::ostream& err)

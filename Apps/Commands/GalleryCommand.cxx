@@ -59,15 +59,27 @@ void GalleryCommand::Validate(const po::variables_map&)
 {
   if (this->IndexPath.empty() || this->OutputPath.empty())
   {
-    throw CommandError(
-      "expected an index, --example FILE[:START-END] and -o OUT.png", QueryErrorExit);
+    throw UsageError("expected an index, --example FILE[:START-END] and -o OUT.png");
   }
   this->Query.Validate();
-  if (this->Poses < 1 || this->Poses > 64 || this->Columns < 1 || this->TileWidth < 64 ||
-    this->TileHeight < 64)
+  this->Input.Validate();
+  RequireRange("--poses", this->Poses, 1, 64);
+  RequireRange("--columns", this->Columns, 1, 64);
+  RequireRange("--tile-width", this->TileWidth, 64, MaximumTileSide);
+  RequireRange("--tile-height", this->TileHeight, 64, MaximumTileSide);
+  // The example's tile and one per hit, in rows of --columns tiles: the whole image is held in
+  // memory and encoded at once, so it is bounded too.
+  const long long tiles = (this->Query.Top > 0 ? this->Query.Top : 20) + 1;
+  const long long rows = (tiles + this->Columns - 1) / this->Columns;
+  const long long width = static_cast<long long>(this->Columns) * this->TileWidth;
+  const long long height = rows * this->TileHeight;
+  if (width > MaximumImageSide || height > MaximumImageSide)
   {
-    throw CommandError(
-      "expected 1-64 --poses, --columns >= 1 and tiles of at least 64 pixels", QueryErrorExit);
+    throw UsageError("--columns, --tile-width, --tile-height and --top: expected an image of at "
+                     "most " +
+      std::to_string(MaximumImageSide) + " pixels a side, found " + std::to_string(width) + "x" +
+      std::to_string(height) + " (" + std::to_string(rows) + " rows of " +
+      std::to_string(this->Columns) + " tiles)");
   }
 }
 

@@ -22,10 +22,19 @@ public:
   std::string Name() const override { return "gallery"; }
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
+  std::vector<std::string> InputPaths() const override { return this->Input.With(this->Query.ExamplePaths({ this->IndexPath })); }
+  std::vector<NamedOutput> OutputPaths() const override
+  {
+    return { { "-o", this->OutputPath } };
+  }
 
 private:
   std::string IndexPath;
   std::string OutputPath;
+  /// Bounds on the tiles and the whole image, in pixels.
+  static constexpr int MaximumTileSide = 4096;
+  static constexpr int MaximumImageSide = 16384;
+
   int Poses = 6;
   int Columns = 1;
   int TileWidth = 900;

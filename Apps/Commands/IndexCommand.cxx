@@ -4,6 +4,9 @@
 #include "Commands/InfoCommand.h"
 #include "Index/IndexBuilder.h"
 #include "Index/IndexFile.h"
+#include "Index/IndexLock.h"
+
+#include <sys/stat.h>
 
 #include <chrono>
 #include <cstdio>
@@ -66,6 +69,58 @@ void IndexCommand::Validate(const po::variables_map&)
   {
     throw UsageError("--quirks: expected body-relative or faithful, found '" + this->Quirks + "'");
   }
+  RequireRange("--threads", this->Threads, 0, 1024);
+  this->Input.Validate();
+}
+
+IndexCommand::IndexStamp IndexCommand::StampOf(const std::string& path)
+{
+  struct stat status = {};
+  if (::stat(path.c_str(), &status) != 0)
+  {
+    return {};
+  }
+  return { true, status.st_dev, status.st_ino, status.st_size, status.st_mtim.tv_sec,
+    status.st_mtim.tv_nsec };
+}
+
+void IndexCommand::Commit(MotionDatabase& database, std::size_t firstNew,
+  const IndexStamp& loadedStamp, std::ostream& err) const
+{
+  // Files are read without the lock (that is the slow part); the exclusive lock covers only
+  // re-reading the index if another writer replaced it meanwhile, merging, and the rename. So
+  // concurrent appends serialise here and keep every run's documents.
+  Diagnostics diagnostics;
+  IndexLock lock;
+  if (!lock.Acquire(this->OutputPath, IndexLockMode::Exclusive, diagnostics))
+  {
+    ThrowIfErrors(diagnostics);
+  }
+  const IndexStamp now = StampOf(this->OutputPath);
+  if (this->Append && now.Exists && !(now == loadedStamp))
+  {
+    MotionDatabase current;
+    if (!LoadDatabase(this->OutputPath, current, diagnostics, IndexLocking::Held,
+          this->Input.BaseLoadOptions().Limits))
+    {
+      ThrowIfErrors(diagnostics);
+    }
+    if (current.Fingerprint() != database.Fingerprint())
+    {
+      throw CommandError(this->OutputPath +
+        ": expected the feature groups this run appends to, found an index rebuilt with other "
+        "groups while it ran; nothing was written (run the append again)");
+    }
+    const std::size_t kept = current.Documents.size();
+    const std::size_t merged = current.AppendDocumentsOf(database, firstNew);
+    err << "note: " << this->OutputPath << " was replaced by another run meanwhile: its " << kept
+        << " documents are kept and this run's " << merged << " new ones added\n";
+    database = std::move(current);
+  }
+  if (!SaveDatabase(database, this->OutputPath, diagnostics, IndexLocking::Held))
+  {
+    ThrowIfErrors(diagnostics);
+  }
 }
 
 int IndexCommand::Execute(std::ostream& out, std::ostream& err)
@@ -73,9 +128,12 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
   const auto started = std::chrono::steady_clock::now();
   Diagnostics diagnostics;
   MotionDatabase database;
+  IndexStamp loadedStamp;
   if (this->Append && std::filesystem::exists(this->OutputPath))
   {
-    if (!LoadDatabase(this->OutputPath, database, diagnostics))
+    loadedStamp = StampOf(this->OutputPath);
+    if (!LoadDatabase(this->OutputPath, database, diagnostics, IndexLocking::Take,
+          this->Input.BaseLoadOptions().Limits))
     {
       ThrowIfErrors(diagnostics);
     }
@@ -105,6 +163,7 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
     options.Progress = ProgressLine(err, "indexing", "files");
   }
   IndexBuildReport report;
+  const std::size_t firstNew = database.Documents.size();
   const bool built = AddMotionFiles(database, options, report, diagnostics);
   PrintWarnings(diagnostics, err);
   ThrowIfErrors(diagnostics);
@@ -117,10 +176,7 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
     err << "warning: skipped " << skipped
         << ": no skeleton (ASF) found for it, or its skeleton lacks roles the features read\n";
   }
-  if (!SaveDatabase(database, this->OutputPath, diagnostics))
-  {
-    ThrowIfErrors(diagnostics);
-  }
+  this->Commit(database, firstNew, loadedStamp, err);
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   out << this->OutputPath << ": " << database.Documents.size() << " documents (" << report.Added

@@ -21,6 +21,7 @@ class InfoCommand : public Command
 public:
   std::string Name() const override { return "info"; }
   mocapCommandOverrides();
+  void Validate(const po::variables_map&) override { this->Input.Validate(); }
 
   /// The folders `mocap info` reads when given no path: Debian's assimp-testmodels BVH files and
   /// the shared data folder, those that exist.

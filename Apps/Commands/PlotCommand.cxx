@@ -68,6 +68,7 @@ void PlotCommand::Validate(const po::variables_map& variables)
     throw UsageError("--width: expected 64 to 8192 pixels, found " + std::to_string(this->Width));
   }
   this->Selection.Validate();
+  this->Input.Validate();
 }
 
 int PlotCommand::Execute(std::ostream&, std::ostream& err)

@@ -29,6 +29,11 @@ public:
   std::string Name() const override { return this->CommandName; }
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
+  std::vector<std::string> InputPaths() const override { return this->Input.With({ this->Path }); }
+  std::vector<NamedOutput> OutputPaths() const override
+  {
+    return { { "-o", this->OutputPath } };
+  }
 
 private:
   std::string CommandName;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands/QueryCommand.h"
 
+#include "Common/Csv.h"
 #include "Common/Json.h"
 #include "Core/Motion.h"
 #include "Index/IndexFile.h"
@@ -58,6 +59,7 @@ void QueryCommand::Validate(const po::variables_map&)
     Fail("expected an index and --example FILE[:START-END] (see 'mocap query --help')");
   }
   this->Query.Validate();
+  this->Input.Validate();
   if (this->Format != "table" && this->Format != "json" && this->Format != "csv")
   {
     Fail("--format: expected table, json or csv, found '" + this->Format + "'");
@@ -91,6 +93,7 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
   PrintWarnings(diagnostics, err);
 
   QueryOptions options = this->Query.ToQueryOptions();
+  options.RefuseExcessMismatches = true;
   std::vector<Motion> more(this->Query.MoreExamples.size());
   for (std::size_t e = 0; e < more.size(); ++e)
   {
@@ -153,7 +156,7 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
     for (std::size_t r = 0; r < result.Hits.size(); ++r)
     {
       const FrameHit& hit = result.Hits[r];
-      out << r + 1 << ',' << database.Documents[hit.Document].Path << ',' << hit.StartFrame << ','
+      out << r + 1 << ',' << CsvField(database.Documents[hit.Document].Path) << ',' << hit.StartFrame << ','
           << hit.EndFrame << ',' << FormatNumber("%.4f", time(hit, hit.StartFrame)) << ','
           << FormatNumber("%.4f", time(hit, hit.EndFrame)) << ',' << hit.Segments << ','
           << hit.Mismatches << ',' << FormatNumber("%.4f", hit.Score) << '\n';

@@ -2,6 +2,7 @@
 #include "Commands/SegmentCommand.h"
 
 #include "Commands/FeaturesCommand.h"
+#include "Common/Csv.h"
 #include "Common/OutputFile.h"
 #include "Core/Motion.h"
 #include "Features/RelationalFeatures.h"
@@ -18,21 +19,22 @@ namespace
 void WriteSegments(
   const FeatureMatrix& matrix, const std::vector<Segment>& segments, std::ostream& out)
 {
-  out << "# bits: ";
-  for (int i = 0; i < matrix.FeatureCount(); ++i)
+  // One 0/1 column per feature, named by its identifier, as `mocap features` writes them.
+  out << "start,end,frames,code";
+  for (const std::string& id : matrix.Ids)
   {
-    out << (i ? "," : "") << matrix.Ids[i];
+    out << ',' << CsvField(id);
   }
-  out << "\nstart,end,frames,code,bits\n";
+  out << '\n';
   for (const Segment& segment : segments)
   {
-    std::string bits;
+    out << segment.StartFrame << ',' << segment.EndFrame() << ',' << segment.Length << ','
+        << segment.Code;
     for (int i = 0; i < matrix.FeatureCount(); ++i)
     {
-      bits += matrix.Bit(segment.StartFrame, i) ? '1' : '0';
+      out << (matrix.Bit(segment.StartFrame, i) ? ",1" : ",0");
     }
-    out << segment.StartFrame << ',' << segment.EndFrame() << ',' << segment.Length << ','
-        << segment.Code << ',' << bits << '\n';
+    out << '\n';
   }
 }
 }
@@ -68,6 +70,7 @@ void SegmentCommand::Validate(const po::variables_map& variables)
     throw UsageError("expected a motion FILE");
   }
   this->Selection.Validate();
+  this->Input.Validate();
 }
 
 int SegmentCommand::Execute(std::ostream& out, std::ostream& err)

@@ -21,6 +21,11 @@ public:
   std::string Name() const override { return "segment"; }
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
+  std::vector<std::string> InputPaths() const override { return this->Input.With({ this->Path }); }
+  std::vector<NamedOutput> OutputPaths() const override
+  {
+    return { { "--csv", this->CsvPath } };
+  }
 
 private:
   std::string Path;

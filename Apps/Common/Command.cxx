@@ -3,12 +3,37 @@
 
 #include "Core/Diagnostics.h"
 
+#include <cstdio>
 #include <ostream>
 
 namespace mocap
 {
 namespace apps
 {
+
+void RequireRange(const char* option, double value, double low, double high)
+{
+  if (!(value >= low && value <= high))
+  {
+    const auto text = [](double number)
+    {
+      char buffer[32];
+      std::snprintf(buffer, sizeof(buffer), "%g", number);
+      return std::string(buffer);
+    };
+    throw UsageError(std::string(option) + ": expected " + text(low) + " to " + text(high) +
+      ", found " + text(value));
+  }
+}
+
+void RequireRange(const char* option, long long value, long long low, long long high)
+{
+  if (value < low || value > high)
+  {
+    throw UsageError(std::string(option) + ": expected " + std::to_string(low) + " to " +
+      std::to_string(high) + ", found " + std::to_string(value));
+  }
+}
 
 void ThrowIfErrors(const Diagnostics& diagnostics)
 {

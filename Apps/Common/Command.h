@@ -15,6 +15,7 @@
 #include <iosfwd>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace mocap
 {
@@ -37,11 +38,25 @@ public:
   int ExitCode;
 };
 
-/// Wrong or conflicting options: printed with a pointer to --help, exit code 1.
+/// Exit code of a refused command line: unknown, malformed, out-of-range or conflicting options,
+/// or an output that would overwrite an input. Refused before any work is done.
+constexpr int UsageExit = 2;
+
+/// Wrong or conflicting options: printed with a pointer to --help, exit code UsageExit.
 class UsageError : public CommandError
 {
 public:
-  using CommandError::CommandError;
+  explicit UsageError(const std::string& message)
+    : CommandError(message, UsageExit)
+  {
+  }
+};
+
+/// A file a command writes, and the option that names it (for messages).
+struct NamedOutput
+{
+  std::string Option;
+  std::string Path;
 };
 
 /// Declares the overrides every subcommand implements (Name, Validate and any extra state are
@@ -66,9 +81,24 @@ public:
     po::options_description& options, po::positional_options_description& positional) = 0;
   /// Checks option combinations; throws UsageError.
   virtual void Validate(const po::variables_map&) {}
+  /// Every file or folder the command reads, as given (OutputSafety.h checks outputs against
+  /// them). Folders count with the recordings and skeletons they hold.
+  virtual std::vector<std::string> InputPaths() const { return {}; }
+  /// Every file the command writes; empty paths (standard output) are ignored.
+  virtual std::vector<NamedOutput> OutputPaths() const { return {}; }
   /// Runs the command; returns the exit code. Throws CommandError on failure.
   virtual int Execute(std::ostream& out, std::ostream& err) = 0;
 };
+
+/// Throws UsageError "<option>: expected <low> to <high>, found <value>" unless low <= value <=
+/// high (NaN is outside every range).
+void RequireRange(const char* option, double value, double low, double high);
+/// The same for integers.
+void RequireRange(const char* option, long long value, long long low, long long high);
+inline void RequireRange(const char* option, int value, long long low, long long high)
+{
+  RequireRange(option, static_cast<long long>(value), low, high);
+}
 
 /// Throws CommandError with every error of `diagnostics` when there is one.
 void ThrowIfErrors(const Diagnostics& diagnostics);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Common/MotionInput.h"
 
+#include <cstdint>
+
 #ifndef MOCAP_DEFAULT_DATA_DIR
 #define MOCAP_DEFAULT_DATA_DIR ""
 #endif
@@ -19,25 +21,63 @@ void MotionInput::AddOptions(po::options_description& options)
 {
   options.add_options()("skeleton,s", po::value(&this->SkeletonPath),
     "ASF skeleton for AMC files [Default: the ASF found beside each AMC by subject prefix, e.g. "
-    "HDM_bd.asf for HDM_bd_*.amc, 07-*.asf for 07_01*.amc]")("frame-rate,r",
-    po::value(&this->FrameRate)->default_value(0.0),
-    "frame rate override in Hz; 0 keeps the BVH Frame Time, or 120 Hz for AMC")("role-map",
-    po::value(&this->RoleMapPath),
+    "HDM_bd.asf for HDM_bd_*.amc, 07-*.asf for 07_01*.amc]");
+  options.add_options()("frame-rate,r", po::value(&this->FrameRate)->default_value(0.0),
+    "frame rate override in Hz, from 1 to --max-rate; 0 keeps the BVH Frame Time, or 120 Hz for "
+    "AMC");
+  options.add_options()("role-map", po::value(&this->RoleMapPath),
     "role-map file ('role joint_name' per line, '#' comments) replacing the built-in role "
     "conventions [Default: built-in: CMU/HDM05 ASF, CMU cgspeed BVH, Bandai Namco BVH]");
   // Input limits: corrupt headers and hostile files get an error naming the limit, never an
-  // allocation the machine cannot make (Documentation/Readers.md, "Input limits").
+  // allocation the machine cannot make (Documentation/Readers.md, "Input limits"). Signed
+  // values, so that "-5" is refused rather than wrapped to a huge unsigned number.
   options.add_options()("max-file-mib",
     po::value(&this->MaximumFileMiB)->default_value(this->MaximumFileMiB),
-    "largest motion or skeleton file read, in MiB")("max-joints",
-    po::value(&this->Limits.MaximumJoints)->default_value(this->Limits.MaximumJoints),
-    "most joints a skeleton may have")("max-depth",
-    po::value(&this->Limits.MaximumNestingDepth)->default_value(this->Limits.MaximumNestingDepth),
-    "deepest BVH joint nesting")("max-frames",
-    po::value(&this->Limits.MaximumFrames)->default_value(this->Limits.MaximumFrames),
-    "most frames a motion may have or a BVH header may declare")("max-joint-frames",
-    po::value(&this->Limits.MaximumJointFrames)->default_value(this->Limits.MaximumJointFrames),
-    "most joints times frames of one motion (each costs 24 bytes of positions)");
+    "largest motion or skeleton file read, in MiB (1 to 1048576)");
+  options.add_options()("max-joints", po::value(&this->MaximumJoints)->default_value(this->MaximumJoints),
+    "most joints a skeleton may have (1 to 1000000)");
+  options.add_options()("max-depth",
+    po::value(&this->MaximumNestingDepth)->default_value(this->MaximumNestingDepth),
+    "deepest BVH joint nesting (1 to 1000000)");
+  options.add_options()("max-frames", po::value(&this->MaximumFrames)->default_value(this->MaximumFrames),
+    "most frames a motion may have or a BVH header may declare (1 to 2147483647)");
+  options.add_options()("max-joint-frames",
+    po::value(&this->MaximumJointFrames)->default_value(this->MaximumJointFrames),
+    "most joints times frames of one motion, each costs 24 bytes of positions (1 to 10^12)");
+  options.add_options()("max-expansion",
+    po::value(&this->MaximumExpansion)->default_value(this->MaximumExpansion),
+    "most bytes of motion (positions, channel values) per byte of file, past the first 64 MiB "
+    "(1 to 100000)");
+  options.add_options()("max-rate", po::value(&this->MaximumFrameRate)->default_value(this->MaximumFrameRate),
+    "highest frame rate in Hz a recording may have or -r may set (1 to 1000000)");
+}
+
+void MotionInput::Validate() const
+{
+  RequireRange("--max-file-mib", this->MaximumFileMiB, 1, 1ll << 20);
+  RequireRange("--max-joints", this->MaximumJoints, 1, 1000000);
+  RequireRange("--max-depth", this->MaximumNestingDepth, 1, 1000000);
+  RequireRange("--max-frames", this->MaximumFrames, 1, INT32_MAX);
+  RequireRange("--max-joint-frames", this->MaximumJointFrames, 1, 1000000000000ll);
+  RequireRange("--max-expansion", this->MaximumExpansion, 1, 100000);
+  RequireRange("--max-rate", this->MaximumFrameRate, InputLimits::MinimumFrameRate, 1e6);
+  if (this->FrameRate != 0.0)
+  {
+    RequireRange("--frame-rate", this->FrameRate, InputLimits::MinimumFrameRate,
+      this->MaximumFrameRate);
+  }
+}
+
+std::vector<std::string> MotionInput::With(std::vector<std::string> paths) const
+{
+  for (const std::string* path : { &this->SkeletonPath, &this->RoleMapPath })
+  {
+    if (!path->empty())
+    {
+      paths.push_back(*path);
+    }
+  }
+  return paths;
 }
 
 LoadOptions MotionInput::BaseLoadOptions() const
@@ -46,8 +86,13 @@ LoadOptions MotionInput::BaseLoadOptions() const
   options.FrameRate = this->FrameRate;
   options.RoleMapPath = this->RoleMapPath;
   options.SkeletonPath = this->SkeletonPath;
-  options.Limits = this->Limits;
-  options.Limits.MaximumFileBytes = this->MaximumFileMiB << 20;
+  options.Limits.MaximumFileBytes = static_cast<std::uint64_t>(this->MaximumFileMiB) << 20;
+  options.Limits.MaximumJoints = static_cast<int>(this->MaximumJoints);
+  options.Limits.MaximumNestingDepth = static_cast<int>(this->MaximumNestingDepth);
+  options.Limits.MaximumFrames = this->MaximumFrames;
+  options.Limits.MaximumJointFrames = this->MaximumJointFrames;
+  options.Limits.MaximumExpansion = static_cast<int>(this->MaximumExpansion);
+  options.Limits.MaximumFrameRate = this->MaximumFrameRate;
   return options;
 }
 

@@ -11,6 +11,7 @@
 #include "Readers/MotionLoader.h"
 
 #include <string>
+#include <vector>
 
 namespace mocap
 {
@@ -25,10 +26,20 @@ struct MotionInput
   std::string SkeletonPath;
   double FrameRate = 0.0;
   std::string RoleMapPath;
-  InputLimits Limits;
-  std::uint64_t MaximumFileMiB = InputLimits().MaximumFileBytes >> 20;
+  // The input limits as given (InputLimits.h), signed and wide so any typed value is checked.
+  long long MaximumFileMiB = static_cast<long long>(InputLimits().MaximumFileBytes >> 20);
+  long long MaximumJoints = InputLimits().MaximumJoints;
+  long long MaximumNestingDepth = InputLimits().MaximumNestingDepth;
+  long long MaximumFrames = InputLimits().MaximumFrames;
+  long long MaximumJointFrames = InputLimits().MaximumJointFrames;
+  long long MaximumExpansion = InputLimits().MaximumExpansion;
+  double MaximumFrameRate = InputLimits().MaximumFrameRate;
 
   void AddOptions(po::options_description& options);
+  /// Checks the values (rates, limits); throws UsageError naming the option.
+  void Validate() const;
+  /// `paths` and the files these options read (--skeleton, --role-map): a command's inputs.
+  std::vector<std::string> With(std::vector<std::string> paths) const;
   /// Load options of these settings, without a path.
   LoadOptions BaseLoadOptions() const;
   /// Load options for one file. For an AMC without --skeleton the ASF is searched here, so the

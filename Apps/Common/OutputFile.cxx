@@ -2,7 +2,10 @@
 #include "Common/OutputFile.h"
 
 #include "Common/Command.h"
+#include "Core/Diagnostics.h"
+#include "Core/FileText.h"
 
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -13,14 +16,36 @@ namespace mocap
 namespace apps
 {
 
-OutputFile::OutputFile(std::string path)
-  : FinalPath(std::move(path))
-  , TemporaryPath(this->FinalPath + ".tmp-" + std::to_string(::getpid()))
+namespace
+{
+// Through a symbolic link, the link's target; the link itself is never replaced.
+std::string WrittenPath(const std::string& path)
+{
+  Diagnostics diagnostics;
+  std::string target;
+  if (!ResolveOutputPath(path, target, diagnostics))
+  {
+    throw CommandError(diagnostics.FirstError());
+  }
+  return target;
+}
+
+// Unique per process and call, beside the target (rename is atomic within one file system).
+std::string TemporaryName(const std::string& path)
+{
+  static std::atomic<unsigned> calls{ 0 };
+  return path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(calls++);
+}
+}
+
+OutputFile::OutputFile(const std::string& path)
+  : FinalPath(WrittenPath(path))
+  , TemporaryPath(TemporaryName(this->FinalPath))
   , File(this->TemporaryPath, std::ios::binary | std::ios::trunc)
 {
   if (!this->File)
   {
-    throw CommandError(this->FinalPath + ": cannot open for writing: " + std::strerror(errno));
+    throw CommandError(path + ": cannot open for writing: " + std::strerror(errno));
   }
 }
 

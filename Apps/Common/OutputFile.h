@@ -18,8 +18,9 @@ namespace apps
 class OutputFile
 {
 public:
-  /// Opens `<path>.tmp-<pid>` for writing; throws CommandError when it cannot.
-  explicit OutputFile(std::string path);
+  /// Opens `<path>.tmp-<pid>-<n>` for writing (through a symbolic link, beside the link's
+  /// target, which Commit replaces); throws CommandError when it cannot.
+  explicit OutputFile(const std::string& path);
   /// Removes the temporary file unless Commit succeeded.
   ~OutputFile();
   OutputFile(const OutputFile&) = delete;

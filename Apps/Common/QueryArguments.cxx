@@ -70,19 +70,41 @@ void QueryArguments::Validate() const
   {
     Fail("--mode: expected exact, fuzzy or adaptive, found '" + this->Mode + "'");
   }
-  if (this->Mismatches < 0 || this->Top < 0)
-  {
-    Fail("--mismatches and --top: expected 0 or more");
-  }
-  if (this->AutoFeatures < 1)
-  {
-    Fail("--auto-features: expected 1 or more, found " + std::to_string(this->AutoFeatures));
-  }
+  RequireRange("--mismatches", this->Mismatches, 0, 1000);
+  RequireRange("--top", this->Top, 0, 1000000);
+  RequireRange("--auto-features", this->AutoFeatures, 1, 64);
   if (this->Rank != "all" && this->Rank != "chosen")
   {
     Fail("--rank: expected all or chosen, found '" + this->Rank + "'");
   }
   this->ToQueryOptions();
+  std::string path;
+  int first = 0, last = -1;
+  if (this->TakesExample)
+  {
+    this->SplitExample(path, first, last);
+  }
+  for (const std::string& more : this->MoreExamples)
+  {
+    SplitExample(more, "--also", path, first, last);
+  }
+}
+
+std::vector<std::string> QueryArguments::ExamplePaths(std::vector<std::string> paths) const
+{
+  std::string path;
+  int first = 0, last = -1;
+  if (this->TakesExample && !this->Example.empty())
+  {
+    this->SplitExample(path, first, last);
+    paths.push_back(path);
+  }
+  for (const std::string& more : this->MoreExamples)
+  {
+    SplitExample(more, "--also", path, first, last);
+    paths.push_back(path);
+  }
+  return paths;
 }
 
 std::string QueryArguments::ChoiceNote() const
@@ -141,10 +163,12 @@ void QueryArguments::SplitExample(
     return; // a ':' that belongs to the path
   }
   const std::string end = range.substr(dash + 1);
-  if (!end.empty() && !ParseInt(end, last))
+  // "START-" runs to the last frame; an END before START (or "0--1") is refused, not read as
+  // "to the end".
+  if (first < 0 || (!end.empty() && (!ParseInt(end, last) || last < first)))
   {
-    Fail(
-      std::string(option) + ": expected FILE:START-END with frame numbers, found '" + text + "'");
+    Fail(std::string(option) +
+      ": expected FILE:START-END with frame numbers 0 <= START <= END, found '" + text + "'");
   }
   path = text.substr(0, colon);
 }

@@ -39,6 +39,8 @@ struct QueryArguments
   void AddOptions(po::options_description& options);
   /// Checks the values; throws CommandError with QueryErrorExit.
   void Validate() const;
+  /// `paths` and the files of --example and --also (without their frame ranges).
+  std::vector<std::string> ExamplePaths(std::vector<std::string> paths) const;
   /// The engine's options from the arguments.
   QueryOptions ToQueryOptions() const;
   /// What a report adds after the matched features: where they were chosen from, or nothing

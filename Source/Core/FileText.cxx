@@ -11,27 +11,51 @@
 #include <filesystem>
 #include <memory>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 namespace mocap
 {
+
+std::string NonRegularFileKind(unsigned mode)
+{
+  return S_ISDIR(mode) ? "a directory"
+    : S_ISFIFO(mode)   ? "a FIFO (named pipe)"
+    : S_ISCHR(mode)    ? "a character device"
+    : S_ISBLK(mode)    ? "a block device"
+    : S_ISSOCK(mode)   ? "a socket"
+                       : "not a regular file";
+}
 
 bool ReadFileText(const std::string& path, std::string& text, Diagnostics& diagnostics,
   std::uint64_t maximumBytes, const char* limitOption)
 {
-  std::error_code code;
-  if (std::filesystem::is_directory(path, code))
+  // O_NONBLOCK: opening a FIFO must not wait for a writer; fstat then refuses it by name.
+  const int descriptor = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (descriptor < 0)
   {
-    diagnostics.Error(path, 0, "expected a file, found a directory");
+    diagnostics.Error(path, 0,
+      errno == ENOENT ? std::string("cannot open: no such file")
+                      : std::string("cannot open: ") + std::strerror(errno));
     return false;
   }
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(::fdopen(descriptor, "rb"), std::fclose);
   if (!file)
   {
+    ::close(descriptor);
     diagnostics.Error(path, 0, std::string("cannot open: ") + std::strerror(errno));
     return false;
   }
+  struct stat status = {};
+  if (::fstat(descriptor, &status) != 0 || !S_ISREG(status.st_mode))
+  {
+    diagnostics.Expected(path, 0, "a regular file", NonRegularFileKind(status.st_mode));
+    return false;
+  }
+  ::fcntl(descriptor, F_SETFL, ::fcntl(descriptor, F_GETFL) & ~O_NONBLOCK);
   // One allocation of the file's size, then one read; loop for files that grow or lie about it.
-  std::error_code sizeError;
-  const auto size = std::filesystem::file_size(path, sizeError);
+  const auto size = static_cast<std::uint64_t>(status.st_size);
   const auto tooLarge = [&](std::uint64_t bytes)
   {
     diagnostics.Expected(path, 0,
@@ -39,11 +63,11 @@ bool ReadFileText(const std::string& path, std::string& text, Diagnostics& diagn
       "a file of " + std::to_string(bytes) + " bytes");
     return false;
   };
-  if (!sizeError && size > maximumBytes)
+  if (size > maximumBytes)
   {
     return tooLarge(size);
   }
-  text.assign(sizeError ? 0 : static_cast<std::size_t>(size), '\0');
+  text.assign(static_cast<std::size_t>(size), '\0');
   std::size_t filled = text.empty() ? 0 : std::fread(text.data(), 1, text.size(), file.get());
   text.resize(filled);
   char buffer[1 << 16];
@@ -59,6 +83,52 @@ bool ReadFileText(const std::string& path, std::string& text, Diagnostics& diagn
   if (std::ferror(file.get()))
   {
     diagnostics.Error(path, 0, std::string("cannot read: ") + std::strerror(errno));
+    return false;
+  }
+  return true;
+}
+
+bool CheckReadableFile(const std::string& path, Diagnostics& diagnostics)
+{
+  struct stat status = {};
+  if (::stat(path.c_str(), &status) != 0)
+  {
+    diagnostics.Error(path, 0,
+      errno == ENOENT ? std::string("cannot open: no such file")
+                      : std::string("cannot open: ") + std::strerror(errno));
+    return false;
+  }
+  if (!S_ISREG(status.st_mode))
+  {
+    diagnostics.Expected(path, 0, "a regular file", NonRegularFileKind(status.st_mode));
+    return false;
+  }
+  return true;
+}
+
+std::string CanonicalPath(const std::string& path)
+{
+  std::error_code code;
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, code);
+  if (!code)
+  {
+    return canonical.string();
+  }
+  return std::filesystem::absolute(path, code).lexically_normal().string();
+}
+
+bool ResolveOutputPath(const std::string& path, std::string& target, Diagnostics& diagnostics)
+{
+  struct stat status = {};
+  target = path;
+  if (::lstat(path.c_str(), &status) == 0 && S_ISLNK(status.st_mode))
+  {
+    target = CanonicalPath(path);
+  }
+  if (::stat(target.c_str(), &status) == 0 && !S_ISREG(status.st_mode))
+  {
+    diagnostics.Expected(path, 0, "a regular file or a new file name to write",
+      NonRegularFileKind(status.st_mode));
     return false;
   }
   return true;

@@ -14,10 +14,28 @@ namespace mocap
 class Diagnostics;
 
 /// Reads the file's bytes into `text`; on failure reports "path: cannot open ..." and returns
-/// false. A file larger than `maximumBytes` is refused before anything is allocated;
+/// false. Only regular files are read: a FIFO, device, socket or directory is refused by name
+/// without blocking. A file larger than `maximumBytes` is refused before anything is allocated;
 /// `limitOption` names the option that raises the limit in that message.
 bool ReadFileText(const std::string& path, std::string& text, Diagnostics& diagnostics,
   std::uint64_t maximumBytes = UINT64_MAX, const char* limitOption = "");
+
+/// True when `path` names an existing regular file (following links); otherwise reports "cannot
+/// open: no such file" or what it is instead, and returns false. For reporting a missing file as
+/// missing before looking for its companions (an AMC's ASF).
+bool CheckReadableFile(const std::string& path, Diagnostics& diagnostics);
+
+/// What a non-regular file is ("a FIFO (named pipe)", "a directory", ...), for messages.
+std::string NonRegularFileKind(unsigned mode);
+
+/// The absolute path with `.`, `..` and symbolic links resolved (as far as the path exists):
+/// one spelling per file, so `db`, `./db` and `$PWD/db` name the same documents.
+std::string CanonicalPath(const std::string& path);
+
+/// The file a write to `path` replaces: `path` itself or, for a symbolic link, the file it leads
+/// to, so that writing through a link updates its target and keeps the link. False, with an error
+/// naming `path`, when that exists and is not a regular file (a directory, FIFO or device).
+bool ResolveOutputPath(const std::string& path, std::string& target, Diagnostics& diagnostics);
 
 /// Lower-cased file extension with its dot ("x/y.AMC" -> ".amc"); empty when there is none.
 std::string LowerExtension(const std::string& path);

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Core/InputLimits.h"
 
+#include <cmath>
+#include <cstdio>
+
 namespace mocap
 {
 
@@ -9,7 +12,8 @@ std::string InputLimits::Describe(std::int64_t limit, const std::string& what, c
   return "at most " + std::to_string(limit) + " " + what + " (raise with " + option + ")";
 }
 
-std::string InputLimits::CheckFrames(std::int64_t frames, int joints) const
+std::string InputLimits::CheckFrames(
+  std::int64_t frames, int joints, std::int64_t frameBytes, std::uint64_t fileBytes) const
 {
   if (frames > this->MaximumFrames)
   {
@@ -21,7 +25,30 @@ std::string InputLimits::CheckFrames(std::int64_t frames, int joints) const
       "joint-frames (" + std::to_string(joints) + " joints times the frames)",
       "--max-joint-frames");
   }
+  // Compared in long double: frames * frameBytes stays far below its range.
+  if (fileBytes > 0 &&
+    static_cast<long double>(frames) * frameBytes >
+      static_cast<long double>(this->MaximumExpansion) * fileBytes + ExpansionAllowance)
+  {
+    return Describe(this->MaximumExpansion,
+      "bytes of motion per byte of a " + std::to_string(fileBytes) + "-byte file, past the first " +
+        std::to_string(ExpansionAllowance >> 20) + " MiB (" + std::to_string(frameBytes) +
+        " bytes a frame)",
+      "--max-expansion");
+  }
   return std::string();
+}
+
+std::string InputLimits::CheckFrameRate(double rate, const std::string& what) const
+{
+  if (std::isfinite(rate) && rate >= MinimumFrameRate && rate <= this->MaximumFrameRate)
+  {
+    return std::string();
+  }
+  char range[96];
+  std::snprintf(range, sizeof(range), "%g to %g frames per second", MinimumFrameRate,
+    this->MaximumFrameRate);
+  return what + " giving " + range + " (raise the upper bound with --max-rate)";
 }
 
 } // namespace mocap

@@ -2,11 +2,12 @@
 /**
  * @file InputLimits.h
  * @brief Bounds every reader enforces before it allocates, so a corrupt or hostile file gets an
- * error naming the limit instead of exhausting memory or the stack.
+ * error naming the limit instead of exhausting memory, time or the stack.
  *
  * The defaults sit far above any real recording (HDM05 and CMU skeletons have 31 joints and at
- * most a few tens of thousands of frames) yet keep one motion under about 3 GiB. The command line
- * sets them with --max-file-mib, --max-joints, --max-depth, --max-frames, --max-joint-frames.
+ * most a few tens of thousands of frames) yet keep one motion under about 3 GiB, and its memory
+ * within a small multiple of its file's size. The command line sets them with --max-file-mib,
+ * --max-joints, --max-depth, --max-frames, --max-joint-frames, --max-expansion and --max-rate.
  */
 #ifndef mocap_InputLimits_h
 #define mocap_InputLimits_h
@@ -23,19 +24,38 @@ struct InputLimits
   std::uint64_t MaximumFileBytes = std::uint64_t(2) << 30;
   /// Joints of a skeleton: BVH joints and End Sites, or ASF bones plus the root.
   int MaximumJoints = 10000;
-  /// Nesting depth of a BVH hierarchy (its parser recurses once per level).
+  /// Nesting depth of a BVH hierarchy (parsed without recursion, so any depth is safe).
   int MaximumNestingDepth = 1000;
   /// Frames of one motion, as read or as a BVH `Frames:` header declares.
   std::int64_t MaximumFrames = 10000000;
   /// Frames times joints: the positions computed (24 bytes each) and the rest-pose channels an
   /// AMC may leave out of a frame.
   std::int64_t MaximumJointFrames = 100000000;
+  /// Bytes of motion (positions and channel values) per byte of file, beyond a first
+  /// ExpansionAllowance: an AMC of bare frame numbers or a BVH of channel-less joints would
+  /// otherwise turn a few megabytes of text into gigabytes.
+  int MaximumExpansion = 32;
+  /// Highest frame rate in Hz, of the file or of an override. Per-frame work (velocity windows,
+  /// DTW steps) scales with the rate, so 1e300 Hz would never finish.
+  double MaximumFrameRate = 10000.0;
+
+  /// Lowest frame rate in Hz any recording may have; not adjustable.
+  static constexpr double MinimumFrameRate = 1.0;
+  /// Motion bytes every file may use whatever its size (MaximumExpansion applies past them).
+  static constexpr std::int64_t ExpansionAllowance = std::int64_t(64) << 20;
+  /// Memory of one frame: its positions and channel values.
+  static std::int64_t FrameBytes(int joints, int channels) { return 24ll * joints + 8ll * channels; }
 
   /// "at most N <what> (<option>)", the start of a limit error, naming the option that raises it.
   static std::string Describe(std::int64_t limit, const std::string& what, const char* option);
   /// Empty when `frames` frames of a `joints`-joint skeleton fit the frame limits; otherwise the
-  /// "expected" part of the error.
-  std::string CheckFrames(std::int64_t frames, int joints) const;
+  /// "expected" part of the error. With `fileBytes`, the frames' memory (`frameBytes` each) must
+  /// also fit MaximumExpansion.
+  std::string CheckFrames(std::int64_t frames, int joints, std::int64_t frameBytes = 0,
+    std::uint64_t fileBytes = 0) const;
+  /// Empty when `rate` lies from MinimumFrameRate to MaximumFrameRate; otherwise the "expected"
+  /// part of the error, about `what` ("a frame time", "a frame rate").
+  std::string CheckFrameRate(double rate, const std::string& what) const;
 };
 
 } // namespace mocap

@@ -12,7 +12,13 @@ namespace
 {
 inline bool IsBlank(char c)
 {
-  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+  return c == ' ' || c == '\t' || c == '\v' || c == '\f';
+}
+
+// LF, CRLF and a lone CR (classic Mac OS) each end a line.
+inline bool IsLineBreak(char c)
+{
+  return c == '\n' || c == '\r';
 }
 }
 
@@ -44,18 +50,25 @@ bool TextCursor::AtLineEnd()
   {
     ++this->Position;
   }
-  return this->Position >= this->Text.size() || this->Text[this->Position] == '\n';
+  return this->Position >= this->Text.size() || IsLineBreak(this->Text[this->Position]);
 }
 
 void TextCursor::NextLine()
 {
-  const std::size_t newline = this->Text.find('\n', this->Position);
-  if (newline == std::string_view::npos)
+  const std::size_t size = this->Text.size();
+  std::size_t at = this->Position;
+  while (at < size && !IsLineBreak(this->Text[at]))
   {
-    this->Position = this->Text.size();
+    ++at;
+  }
+  if (at == size)
+  {
+    this->Position = size;
     return;
   }
-  this->Position = newline + 1;
+  // CRLF is one line break.
+  at += this->Text[at] == '\r' && at + 1 < size && this->Text[at + 1] == '\n' ? 2 : 1;
+  this->Position = at;
   ++this->CurrentLine;
 }
 
@@ -64,11 +77,14 @@ void TextCursor::SkipWhitespace()
   while (this->Position < this->Text.size())
   {
     const char c = this->Text[this->Position];
-    if (c == '\n')
+    // A CR counts as a line unless an LF follows it (CRLF counts once, at the LF).
+    if (c == '\n' ||
+      (c == '\r' &&
+        (this->Position + 1 == this->Text.size() || this->Text[this->Position + 1] != '\n')))
     {
       ++this->CurrentLine;
     }
-    else if (!IsBlank(c))
+    else if (!IsBlank(c) && c != '\r')
     {
       return;
     }
@@ -99,7 +115,7 @@ std::string_view TextCursor::Word()
   while (this->Position < this->Text.size())
   {
     const char c = this->Text[this->Position];
-    if (c == '\n' || IsBlank(c))
+    if (IsLineBreak(c) || IsBlank(c))
     {
       break;
     }
@@ -120,10 +136,10 @@ std::string_view TextCursor::RestOfLine()
 {
   this->AtLineEnd();
   const std::size_t start = this->Position;
-  std::size_t end = this->Text.find('\n', start);
-  if (end == std::string_view::npos)
+  std::size_t end = start;
+  while (end < this->Text.size() && !IsLineBreak(this->Text[end]))
   {
-    end = this->Text.size();
+    ++end;
   }
   std::size_t last = end;
   while (last > start && IsBlank(this->Text[last - 1]))

@@ -3,8 +3,8 @@
  * @file TextCursor.h
  * @brief Line-aware tokenizer shared by the text readers (ASF, AMC, BVH, role maps).
  *
- * Works on a whole file held in memory. Words are separated by spaces, tabs, CR, VT and FF, so
- * CRLF, LF and mixed line endings all read the same. Numbers are parsed with std::from_chars:
+ * Works on a whole file held in memory. Words are separated by spaces, tabs, VT and FF; LF, CRLF
+ * and a lone CR each end a line, so files of any of those line endings, or mixed ones, read alike. Numbers are parsed with std::from_chars:
  * locale-independent and without allocation, which keeps frame rows fast.
  */
 #ifndef mocap_TextCursor_h
@@ -79,7 +79,7 @@ public:
     const char* const text = this->Text.data();
     const std::size_t size = this->Text.size();
     std::size_t at = this->Position;
-    while (at < size && (text[at] == ' ' || text[at] == '\t' || text[at] == '\r'))
+    while (at < size && (text[at] == ' ' || text[at] == '\t'))
     {
       ++at;
     }

@@ -10,6 +10,7 @@
 #include <condition_variable>
 #include <mutex>
 #include <thread>
+#include <unordered_set>
 
 namespace mocap
 {
@@ -35,10 +36,19 @@ bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
   {
     return false;
   }
+  // Documents are keyed by canonical path, so no spelling of a file (`db`, `./db`, a link)
+  // indexes it twice, and the index works from any directory.
+  std::unordered_set<std::string> indexed;
+  for (const IndexedDocument& document : database.Documents)
+  {
+    indexed.insert(document.Path);
+    indexed.insert(CanonicalPath(document.Path));
+  }
   std::vector<Job> jobs;
   for (const MotionFileEntry& file : files)
   {
-    if (database.FindDocument(file.Path) >= 0)
+    const std::string canonical = CanonicalPath(file.Path);
+    if (!indexed.insert(canonical).second)
     {
       ++report.AlreadyIndexed;
       continue;
@@ -82,8 +92,9 @@ bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
       }
       job.Ok = job.Ok && (job.LacksRoles || database.Segment(motion, job.PerGroup, job.Result));
       const bool isAmc = LowerExtension(job.Load.Path) == ".amc";
-      job.Document = { job.Load.Path, isAmc ? job.Load.SkeletonPath : std::string(),
-        motion.FrameCount, motion.FrameRate };
+      job.Document = { CanonicalPath(job.Load.Path),
+        isAmc ? CanonicalPath(job.Load.SkeletonPath) : std::string(), motion.FrameCount,
+        motion.FrameRate };
       std::lock_guard<std::mutex> lock(mutex);
       ++done;
       finished.notify_one();

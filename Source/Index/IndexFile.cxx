@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <unistd.h>
+#include <unordered_set>
 
 namespace mocap
 {
@@ -145,8 +146,9 @@ private:
   Diagnostics& Sink;
 };
 
-bool ParsePayload(Reader& in, MotionDatabase& database)
+bool ParsePayload(Reader& in, MotionDatabase& database, const InputLimits& limits)
 {
+  std::unordered_set<std::string> paths;
   std::uint8_t variant = 0;
   std::string fingerprint;
   std::uint32_t groupCount = 0;
@@ -199,12 +201,23 @@ bool ParsePayload(Reader& in, MotionDatabase& database)
     {
       return false;
     }
-    if (frames > static_cast<std::uint32_t>(INT32_MAX) || !std::isfinite(document.FrameRate) ||
-      !(document.FrameRate > 0))
+    // The checksum proves the bytes are those written, not that a writer told the truth: every
+    // value is held to what the readers could have produced.
+    if (static_cast<std::int64_t>(frames) > limits.MaximumFrames ||
+      !limits.CheckFrameRate(document.FrameRate, "").empty())
     {
-      return in.Fail("a frame count below 2^31 and a positive frame rate",
+      return in.Fail("a frame count of " +
+          InputLimits::Describe(limits.MaximumFrames, "frames", "--max-frames") +
+          " and a frame rate from " + QuoteNumber(InputLimits::MinimumFrameRate) + " to " +
+          QuoteNumber(limits.MaximumFrameRate) + " Hz (--max-rate)",
         "document " + std::to_string(d) + " with " + std::to_string(frames) + " frames at " +
           QuoteNumber(document.FrameRate) + " Hz");
+    }
+    if (document.Path.empty() || document.Path.find('\0') != std::string::npos ||
+      !paths.insert(document.Path).second)
+    {
+      return in.Fail("a document path, not empty and not indexed before",
+        "document " + std::to_string(d) + " " + Quote(document.Path, false));
     }
     document.FrameCount = static_cast<int>(frames);
     database.Documents.push_back(std::move(document));
@@ -309,8 +322,8 @@ std::string SerializeDatabase(const MotionDatabase& database)
   return file.Bytes;
 }
 
-bool ParseDatabase(
-  std::string_view bytes, std::string_view path, MotionDatabase& database, Diagnostics& diagnostics)
+bool ParseDatabase(std::string_view bytes, std::string_view path, MotionDatabase& database,
+  Diagnostics& diagnostics, const InputLimits& limits)
 {
   database = MotionDatabase();
   Reader header(bytes, 0, path, diagnostics);
@@ -362,11 +375,23 @@ bool ParseDatabase(
   }
   const std::string_view payload = bytes.substr(headerSize, payloadSize);
   Reader in(payload, headerSize, path, diagnostics);
-  return ParsePayload(in, database);
+  return ParsePayload(in, database, limits);
 }
 
-bool SaveDatabase(const MotionDatabase& database, const std::string& path, Diagnostics& diagnostics)
+bool SaveDatabase(const MotionDatabase& database, const std::string& requestedPath,
+  Diagnostics& diagnostics, IndexLocking locking)
 {
+  std::string path;
+  if (!ResolveOutputPath(requestedPath, path, diagnostics))
+  {
+    return false;
+  }
+  IndexLock lock;
+  if (locking == IndexLocking::Take && !lock.Acquire(path, IndexLockMode::Exclusive, diagnostics))
+  {
+    return false;
+  }
+  RemoveStaleTemporaries(path);
   const std::string bytes = SerializeDatabase(database);
   // Beside the target (rename is atomic only within one file system), unique per process and
   // call so concurrent writers never share one.
@@ -408,11 +433,17 @@ bool SaveDatabase(const MotionDatabase& database, const std::string& path, Diagn
   return true;
 }
 
-bool LoadDatabase(const std::string& path, MotionDatabase& database, Diagnostics& diagnostics)
+bool LoadDatabase(const std::string& path, MotionDatabase& database, Diagnostics& diagnostics,
+  IndexLocking locking, const InputLimits& limits)
 {
+  IndexLock lock;
+  if (locking == IndexLocking::Take && !lock.Acquire(path, IndexLockMode::Shared, diagnostics))
+  {
+    return false;
+  }
   std::string bytes;
   return ReadFileText(path, bytes, diagnostics) &&
-    ParseDatabase(bytes, path, database, diagnostics);
+    ParseDatabase(bytes, path, database, diagnostics, limits);
 }
 
 } // namespace mocap

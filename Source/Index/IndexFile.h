@@ -10,12 +10,14 @@
  * checksum (FNV-1a detects every single-byte change), then every count and range of the payload.
  * Writing goes to a temporary file beside the target, flushed to disk and renamed onto it, so a
  * failed or interrupted write leaves the previous index, and readers that opened it keep reading
- * it whole.
+ * it whole. Writers hold the index's exclusive lock, readers a shared one (IndexLock.h).
  */
 #ifndef mocap_IndexFile_h
 #define mocap_IndexFile_h
 
 #include "Core/Diagnostics.h"
+#include "Core/InputLimits.h"
+#include "Index/IndexLock.h"
 #include "Index/MotionDatabase.h"
 
 #include <string>
@@ -36,13 +38,19 @@ std::uint64_t IndexChecksum(std::string_view bytes);
 std::string SerializeDatabase(const MotionDatabase& database);
 
 /// Parses a file's bytes; errors name `path`, the byte offset and what was expected. The stored
-/// feature definitions must equal those this build computes, or the index is refused.
+/// feature definitions must equal those this build computes, or the index is refused, and every
+/// document's frame count and rate must lie within `limits`, as the readers would have held them.
 bool ParseDatabase(std::string_view bytes, std::string_view path, MotionDatabase& database,
-  Diagnostics& diagnostics);
+  Diagnostics& diagnostics, const InputLimits& limits = InputLimits());
 
-bool SaveDatabase(
-  const MotionDatabase& database, const std::string& path, Diagnostics& diagnostics);
-bool LoadDatabase(const std::string& path, MotionDatabase& database, Diagnostics& diagnostics);
+/// Writes the index under the exclusive lock of `path` (IndexLock.h; `Held`: the caller holds
+/// it), removing temporaries that dead writers left. Through a symbolic link, the link's target
+/// is replaced and the link kept.
+bool SaveDatabase(const MotionDatabase& database, const std::string& path,
+  Diagnostics& diagnostics, IndexLocking locking = IndexLocking::Take);
+/// Reads an index under its shared lock (`Held`: the caller holds a lock).
+bool LoadDatabase(const std::string& path, MotionDatabase& database, Diagnostics& diagnostics,
+  IndexLocking locking = IndexLocking::Take, const InputLimits& limits = InputLimits());
 
 } // namespace mocap
 

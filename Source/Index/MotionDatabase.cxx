@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Index/MotionDatabase.h"
 
+#include "Core/FileText.h"
+
 #include "Core/Motion.h"
 #include "Features/RelationalFeatures.h"
 
 #include <algorithm>
+#include <unordered_set>
 
 namespace mocap
 {
@@ -110,6 +113,41 @@ void MotionDatabase::Append(
   this->Documents.push_back(std::move(document));
 }
 
+std::size_t MotionDatabase::AppendDocumentsOf(const MotionDatabase& other, std::size_t first)
+{
+  std::unordered_set<std::string> present;
+  for (const IndexedDocument& document : this->Documents)
+  {
+    present.insert(document.Path);
+  }
+  std::size_t added = 0;
+  std::vector<std::vector<mocap::Segment>> perGroup(other.Groups.size());
+  for (std::size_t d = first; d < other.Documents.size(); ++d)
+  {
+    if (!present.insert(other.Documents[d].Path).second)
+    {
+      continue;
+    }
+    for (std::size_t g = 0; g < other.Groups.size(); ++g)
+    {
+      const FeatureGroupIndex& group = other.Groups[g];
+      const std::vector<std::uint32_t>& starts = group.Index.SegmentStarts();
+      const std::vector<std::uint32_t>& codes = group.Index.SegmentCodes();
+      perGroup[g].clear();
+      for (std::uint32_t i = group.Starts[d]; i < group.Starts[d + 1]; ++i)
+      {
+        const int end = i + 1 < group.Starts[d + 1] ? static_cast<int>(starts[i + 1])
+                                                    : other.Documents[d].FrameCount;
+        perGroup[g].push_back(
+          { static_cast<int>(starts[i]), end - static_cast<int>(starts[i]), codes[i] });
+      }
+    }
+    this->Append(other.Documents[d], perGroup);
+    ++added;
+  }
+  return added;
+}
+
 bool MotionDatabase::Add(
   const Motion& motion, const std::string& skeletonPath, Diagnostics& diagnostics)
 {
@@ -118,17 +156,24 @@ bool MotionDatabase::Add(
   {
     return false;
   }
-  this->Append({ motion.SourcePath, skeletonPath, motion.FrameCount, motion.FrameRate }, perGroup);
+  this->Append({ motion.SourcePath.empty() ? std::string() : CanonicalPath(motion.SourcePath),
+                 skeletonPath.empty() ? std::string() : CanonicalPath(skeletonPath),
+                 motion.FrameCount, motion.FrameRate },
+    perGroup);
   return true;
 }
 
 int MotionDatabase::FindDocument(const std::string& path) const
 {
-  for (std::size_t d = 0; d < this->Documents.size(); ++d)
+  const std::string canonical = CanonicalPath(path);
+  for (const std::string* wanted : { &path, &canonical })
   {
-    if (this->Documents[d].Path == path)
+    for (std::size_t d = 0; d < this->Documents.size(); ++d)
     {
-      return static_cast<int>(d);
+      if (this->Documents[d].Path == *wanted)
+      {
+        return static_cast<int>(d);
+      }
     }
   }
   return -1;

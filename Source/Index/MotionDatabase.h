@@ -22,8 +22,8 @@ struct Motion;
 
 struct IndexedDocument
 {
-  std::string Path;         ///< as given when indexed
-  std::string SkeletonPath; ///< the ASF used for an AMC, else empty
+  std::string Path;         ///< canonical absolute path (CanonicalPath) since format 2's builds
+  std::string SkeletonPath; ///< canonical path of the ASF used for an AMC, else empty
   int FrameCount = 0;
   double FrameRate = 0;
 };
@@ -62,10 +62,13 @@ public:
     Diagnostics& diagnostics) const;
   /// Appends a document with its per-group segmentations (from Segment).
   void Append(IndexedDocument document, const std::vector<std::vector<mocap::Segment>>& perGroup);
+  /// Appends the documents of `other` from index `first` on that this database lacks (by path),
+  /// with their segments; `other` must have the same groups (Fingerprint). Returns how many.
+  std::size_t AppendDocumentsOf(const MotionDatabase& other, std::size_t first);
   /// Segment + Append.
   bool Add(const Motion& motion, const std::string& skeletonPath, Diagnostics& diagnostics);
 
-  /// Index of the document with this path, or -1.
+  /// Index of the document with this path, as stored or as its canonical spelling, or -1.
   int FindDocument(const std::string& path) const;
   std::size_t SegmentCount() const;
   long FrameCount() const;

@@ -430,6 +430,27 @@ void DropOverlappingHits(const std::vector<FrameHit>& hits, int top, std::vector
   }
 }
 
+// Mismatches beyond what the example's query can spend (two segments must match) would be
+// clamped silently: refuse them instead.
+static bool CheckMismatches(
+  const PreparedQuery& prepared, int mismatches, const Motion& example, Diagnostics& diagnostics)
+{
+  const int segments = prepared.QuerySegments.empty()
+    ? 0
+    : *std::max_element(prepared.QuerySegments.begin(), prepared.QuerySegments.end());
+  const int most = std::max(0, segments - 2);
+  if (mismatches <= most)
+  {
+    return true;
+  }
+  diagnostics.Expected(example.SourcePath, 0,
+    "0 to " + std::to_string(most) + " mismatches for this example of " +
+      std::to_string(segments) + (segments == 1 ? " segment" : " segments") +
+      " (at least two must match)",
+    std::to_string(mismatches));
+  return false;
+}
+
 bool RunQuery(const MotionDatabase& database, const Motion& example, int first, int last,
   const QueryOptions& options, QueryResult& result, Diagnostics& diagnostics)
 {
@@ -443,7 +464,9 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
   PreparedQuery prepared;
   if (!options.AutomaticFeatures)
   {
-    if (!PrepareQuery(database, example, first, last, options, nullptr, prepared, diagnostics))
+    if (!PrepareQuery(database, example, first, last, options, nullptr, prepared, diagnostics) ||
+      (options.RefuseExcessMismatches &&
+        !CheckMismatches(prepared, options.Mismatches, example, diagnostics)))
     {
       return false;
     }
@@ -483,7 +506,9 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
   QueryOptions chosen = options;
   chosen.Features = ChooseFeatures(examples, options.Choice).Features;
   if (!PrepareQuery(
-        database, example, first, last, chosen, &examples.front().Matrices, prepared, diagnostics))
+        database, example, first, last, chosen, &examples.front().Matrices, prepared, diagnostics) ||
+    (options.RefuseExcessMismatches &&
+      !CheckMismatches(prepared, options.Mismatches, example, diagnostics)))
   {
     return false;
   }

@@ -40,8 +40,12 @@ struct QueryOptions
   QueryMode Mode = QueryMode::Adaptive;
   /// Feature groups or identifiers to match on (comma-separated); empty: every group's features.
   std::string Features;
-  /// m of the m-mismatch search: query segments that may disagree completely (at most N - 1).
+  /// m of the m-mismatch search: query segments that may disagree completely; each group's
+  /// search spends at most its query segments - 2.
   int Mismatches = 0;
+  /// True: more Mismatches than the example's longest query can spend (segments - 2) is an
+  /// error, for one query by hand; false: they are clamped, for evaluations over many examples.
+  bool RefuseExcessMismatches = false;
   /// Query segment positions that may not mismatch; negative counts from the end (-1 = last).
   std::vector<int> FixedPositions;
   /// Hits kept after ranking; 0 keeps all.

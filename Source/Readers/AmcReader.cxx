@@ -39,6 +39,12 @@ bool ParseAmcString(std::string_view text, std::string_view path, Motion& motion
   motion.ChannelValues.clear();
 
   TextCursor cursor(text, path, diagnostics);
+  const std::string badRate = limits.CheckFrameRate(motion.FrameRate, "a frame rate override");
+  if (!badRate.empty())
+  {
+    diagnostics.Expected(path, 0, badRate, QuoteNumber(motion.FrameRate) + " Hz");
+    return false;
+  }
   double angleScale = M_PI / 180.0;
   long expectedFrame = -1;
   std::vector<std::size_t> seenInFrame(skeleton.JointCount(), 0);
@@ -81,7 +87,8 @@ bool ParseAmcString(std::string_view text, std::string_view path, Motion& motion
         cursor.FailAtWord("end of line after frame number " + std::string(word));
         return false;
       }
-      const std::string exceeded = limits.CheckFrames(motion.FrameCount + 1, skeleton.JointCount());
+      const std::string exceeded = limits.CheckFrames(motion.FrameCount + 1, skeleton.JointCount(),
+        InputLimits::FrameBytes(skeleton.JointCount(), valuesPerFrame), text.size());
       if (!exceeded.empty())
       {
         cursor.Fail(exceeded, "frame " + std::to_string(motion.FrameCount + 1));

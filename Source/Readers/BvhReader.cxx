@@ -56,7 +56,11 @@ private:
     this->Cursor.SkipWhitespace();
     return this->Cursor.Keyword(keyword);
   }
-  bool ParseJoint(Skeleton& skeleton, std::string name, int parent, bool endSite, int depth = 0);
+  // The hierarchy is parsed with an explicit stack of open joints, not recursion, so no nesting
+  // depth can overflow the call stack.
+  bool ParseHierarchy(Skeleton& skeleton, std::string rootName);
+  // A joint's name checks, '{', OFFSET and CHANNELS; its index, or -1 after an error.
+  int ParseJointHeader(Skeleton& skeleton, std::string name, int parent, bool endSite, int depth);
   std::size_t RemainingBytes() const { return this->TextSize - this->Cursor.Offset(); }
   bool ParseMotion(Motion& motion, double frameRate);
   // A row value the fast path could not take: unusual blanks, or an error to report.
@@ -96,7 +100,7 @@ bool BvhParser::Parse(Motion& motion, double frameRate)
     this->Cursor.Fail("a root joint name after ROOT", "end of line");
     return false;
   }
-  if (!this->ParseJoint(motion.Skel, std::string(rootName), -1, false))
+  if (!this->ParseHierarchy(motion.Skel, std::string(rootName)))
   {
     return false;
   }
@@ -114,33 +118,33 @@ bool BvhParser::Parse(Motion& motion, double frameRate)
   return this->ParseMotion(motion, frameRate);
 }
 
-bool BvhParser::ParseJoint(
+int BvhParser::ParseJointHeader(
   Skeleton& skeleton, std::string name, int parent, bool endSite, int depth)
 {
-  // Real skeletons nest a few dozen levels; a limit keeps corrupt files off the call stack.
+  // Real skeletons nest a few dozen levels; deeper ones are corrupt or hostile.
   if (depth >= this->Limits.MaximumNestingDepth)
   {
     this->Cursor.Fail("joints nested " +
         InputLimits::Describe(this->Limits.MaximumNestingDepth, "deep", "--max-depth"),
       "deeper nesting at joint " + Quote(name));
-    return false;
+    return -1;
   }
   if (skeleton.JointCount() >= this->Limits.MaximumJoints)
   {
     this->Cursor.Fail(InputLimits::Describe(this->Limits.MaximumJoints, "joints", "--max-joints"),
       "a further joint " + Quote(name));
-    return false;
+    return -1;
   }
   const auto [previous, isNew] = this->NameLines.emplace(name, this->Cursor.Line());
   if (!isNew)
   {
     this->Cursor.Fail("a joint name not used before",
       Quote(name) + ", named first on line " + std::to_string(previous->second));
-    return false;
+    return -1;
   }
   if (!this->Expect("{"))
   {
-    return false;
+    return -1;
   }
   const int index = skeleton.JointCount();
   Joint joint;
@@ -150,14 +154,14 @@ bool BvhParser::ParseJoint(
   joint.Model = JointModel::Bvh;
   if (!this->Expect("OFFSET"))
   {
-    return false;
+    return -1;
   }
   for (int k = 0; k < 3; ++k)
   {
     this->Cursor.SkipWhitespace();
     if (!this->Cursor.Number(joint.Offset[k], "an OFFSET coordinate"))
     {
-      return false;
+      return -1;
     }
   }
   this->Cursor.SkipWhitespace();
@@ -168,12 +172,12 @@ bool BvhParser::ParseJoint(
     this->Cursor.SkipWhitespace();
     if (!this->Cursor.Integer(count, "a channel count"))
     {
-      return false;
+      return -1;
     }
     if (count < 0 || count > 6)
     {
       this->Cursor.Fail("a channel count from 0 to 6", Quote(std::to_string(count)));
-      return false;
+      return -1;
     }
     int rotations = 0;
     bool usedAxis[3] = { false, false, false };
@@ -184,7 +188,7 @@ bool BvhParser::ParseJoint(
       if (!channel)
       {
         this->Cursor.Fail("a channel name such as Xposition or Zrotation", Quote(word));
-        return false;
+        return -1;
       }
       joint.Channels.push_back(*channel);
       const int value = static_cast<int>(*channel);
@@ -203,15 +207,33 @@ bool BvhParser::ParseJoint(
     }
   }
   skeleton.Joints.push_back(std::move(joint));
+  return index;
+}
 
-  int endSites = 0;
-  for (;;)
+bool BvhParser::ParseHierarchy(Skeleton& skeleton, std::string rootName)
+{
+  struct OpenJoint
+  {
+    int Index;
+    int EndSites;
+  };
+  const int root = this->ParseJointHeader(skeleton, std::move(rootName), -1, false, 0);
+  if (root < 0)
+  {
+    return false;
+  }
+  std::vector<OpenJoint> open{ { root, 0 } };
+  while (!open.empty())
   {
     const std::string_view word = this->Token();
     if (word == "}")
     {
-      return true;
+      open.pop_back();
+      continue;
     }
+    const int parent = open.back().Index;
+    const int depth = static_cast<int>(open.size());
+    int child = -1;
     if (word == "JOINT")
     {
       const std::string_view childName = this->Cursor.Word();
@@ -220,10 +242,7 @@ bool BvhParser::ParseJoint(
         this->Cursor.Fail("a joint name after JOINT", "end of line");
         return false;
       }
-      if (!this->ParseJoint(skeleton, std::string(childName), index, false, depth + 1))
-      {
-        return false;
-      }
+      child = this->ParseJointHeader(skeleton, std::string(childName), parent, false, depth);
     }
     else if (word == "End")
     {
@@ -231,23 +250,26 @@ bool BvhParser::ParseJoint(
       {
         return false;
       }
-      std::string nubName = skeleton.Joints[index].Name + "_Nub";
-      if (endSites++ > 0)
+      std::string nubName = skeleton.Joints[parent].Name + "_Nub";
+      if (open.back().EndSites++ > 0)
       {
-        nubName += std::to_string(endSites);
+        nubName += std::to_string(open.back().EndSites);
       }
-      if (!this->ParseJoint(skeleton, nubName, index, true, depth + 1))
-      {
-        return false;
-      }
+      child = this->ParseJointHeader(skeleton, nubName, parent, true, depth);
     }
     else
     {
-      this->Cursor.Fail("'JOINT', 'End Site' or '}' in joint " + Quote(skeleton.Joints[index].Name),
+      this->Cursor.Fail("'JOINT', 'End Site' or '}' in joint " + Quote(skeleton.Joints[parent].Name),
         Quote(word, this->Cursor.AtEnd()));
       return false;
     }
+    if (child < 0)
+    {
+      return false;
+    }
+    open.push_back({ child, 0 });
   }
+  return true;
 }
 
 bool BvhParser::ParseMotion(Motion& motion, double frameRate)
@@ -292,6 +314,15 @@ bool BvhParser::ParseMotion(Motion& motion, double frameRate)
     return false;
   }
   motion.FrameRate = frameRate > 0 ? frameRate : FrameRateFromFrameTime(frameTime);
+  const std::string badRate = this->Limits.CheckFrameRate(
+    motion.FrameRate, frameRate > 0 ? "a frame rate override" : "a frame time");
+  if (!badRate.empty())
+  {
+    cursor.Fail(badRate,
+      frameRate > 0 ? QuoteNumber(frameRate) + " Hz"
+                    : QuoteNumber(frameTime) + " s (" + QuoteNumber(motion.FrameRate) + " Hz)");
+    return false;
+  }
   cursor.NextLine();
 
   const int valuesPerFrame = motion.Skel.ChannelCount();
@@ -322,7 +353,8 @@ bool BvhParser::ParseMotion(Motion& motion, double frameRate)
       cursor.NextLine();
       continue;
     }
-    const std::string exceeded = this->Limits.CheckFrames(rows + 1, motion.Skel.JointCount());
+    const std::string exceeded = this->Limits.CheckFrames(rows + 1, motion.Skel.JointCount(),
+      InputLimits::FrameBytes(motion.Skel.JointCount(), valuesPerFrame), this->TextSize);
     if (!exceeded.empty())
     {
       cursor.Fail(exceeded, "frame " + std::to_string(rows + 1));

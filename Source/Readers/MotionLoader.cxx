@@ -26,6 +26,11 @@ bool ResolveSkeletonPath(LoadOptions& options, Diagnostics& diagnostics)
   {
     return true;
   }
+  // A missing AMC is reported as missing, not as an AMC without a skeleton.
+  if (!CheckReadableFile(options.Path, diagnostics))
+  {
+    return false;
+  }
   options.SkeletonPath = FindSkeletonFile(options.Path, diagnostics);
   return !options.SkeletonPath.empty();
 }

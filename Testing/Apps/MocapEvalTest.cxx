@@ -175,7 +175,7 @@ TEST_F(MocapEvalTest, SeveralExamplesPerQueryRaiseAveragePrecision)
   const auto zero =
     RunMocap("eval -q " + IndexA + " --labels '" + DataPath("labels.tsv") + "' --examples 0");
   EXPECT_NE(zero.ExitCode, 0);
-  EXPECT_NE(zero.Err.find("--examples: expected 1 or more, found 0"), std::string::npos)
+  EXPECT_NE(zero.Err.find("--examples: expected 1 to 1000, found 0"), std::string::npos)
     << zero.Err;
   const auto fixed = RunMocap("eval -q " + IndexA + " --labels '" + DataPath("labels.tsv") +
     "' --examples 2 --features A.lower");

@@ -76,7 +76,7 @@ TEST(MocapExportTest, WritesFileAtomicallyAndRejectsBadFrames)
 
   const auto late = test::RunMocap("export '" +
     test::DataPath("bandai-ds1/data/dataset-1_kick_normal_001.bvh") + "' --frames 400 -o " + out);
-  EXPECT_EQ(late.ExitCode, 1);
+  EXPECT_EQ(late.ExitCode, 2);
   EXPECT_NE(late.Err.find("expected frames 0..357"), std::string::npos) << late.Err;
   EXPECT_FALSE(std::ifstream(out).good()) << "no output on failure";
 }

@@ -53,10 +53,10 @@ TEST(MocapFeaturesTest, SegmentsTileTheMotion)
   ASSERT_EQ(run.ExitCode, 0) << run.Err;
   const auto lines = Lines(run.Out);
   ASSERT_GE(lines.size(), 4u);
-  EXPECT_EQ(lines[0], "# bits: A.kneeRightAngle,A.kneeLeftAngle");
-  EXPECT_EQ(lines[1], "start,end,frames,code,bits");
+  ASSERT_GE(lines.size(), 3u);
+  EXPECT_EQ(lines[0], "start,end,frames,code,A.kneeRightAngle,A.kneeLeftAngle");
   int next = 0;
-  for (std::size_t i = 2; i < lines.size(); ++i)
+  for (std::size_t i = 1; i < lines.size(); ++i)
   {
     int start = 0, end = 0, frames = 0;
     ASSERT_EQ(std::sscanf(lines[i].c_str(), "%d,%d,%d", &start, &end, &frames), 3);
@@ -65,7 +65,7 @@ TEST(MocapFeaturesTest, SegmentsTileTheMotion)
     next = end + 1;
   }
   EXPECT_EQ(next, 140);
-  EXPECT_NE(run.Out.find(",3,11\n"), std::string::npos) << "a segment with both knees bent";
+  EXPECT_NE(run.Out.find(",3,1,1\n"), std::string::npos) << "a segment with both knees bent";
 }
 
 TEST(MocapFeaturesTest, ListAndErrors)
@@ -78,10 +78,10 @@ TEST(MocapFeaturesTest, ListAndErrors)
       "B.kneeRightBent\tB.lower\tF20\tangle\tangleJoint(rhip, rankle; rknee)\t<= 110\t> 120"),
     std::string::npos);
   const auto unknown = RunMocap("features '" + DataPath(Squat) + "' --features A.kneeRightBent");
-  EXPECT_EQ(unknown.ExitCode, 1);
+  EXPECT_EQ(unknown.ExitCode, 2);
   EXPECT_NE(unknown.Err.find("found 'A.kneeRightBent'"), std::string::npos) << unknown.Err;
   const auto both = RunMocap("features '" + DataPath(Squat) + "' --group A.lower --features x");
-  EXPECT_EQ(both.ExitCode, 1);
+  EXPECT_EQ(both.ExitCode, 2);
   EXPECT_NE(both.Err.find("give one of them"), std::string::npos);
 }
 

@@ -78,9 +78,9 @@ TEST(MocapInfoTest, ErrorsNameTheFileAndExitNonZero)
     missing.Err.find("/no/such/file.bvh: expected a motion file or folder"), std::string::npos)
     << missing.Err;
   const auto usage = RunMocap("info --frame-rate fast");
-  EXPECT_EQ(usage.ExitCode, 1);
+  EXPECT_EQ(usage.ExitCode, 2);
   EXPECT_NE(usage.Err.find("see 'mocap info --help'"), std::string::npos) << usage.Err;
-  EXPECT_EQ(RunMocap("nosuchcommand").ExitCode, 1);
+  EXPECT_EQ(RunMocap("nosuchcommand").ExitCode, 2);
 }
 }
 
@@ -102,10 +102,16 @@ TEST(MocapInfoTest, InputLimitsAreOptionsNamedInTheirErrors)
                             "--max-frames), found '317'"),
     std::string::npos)
     << frames.Err;
-  const auto size = test::RunMocap("info " + walk + " --max-file-mib 0");
-  EXPECT_NE(size.Err.find("expected at most 0 bytes (raise with --max-file-mib), found a file of"),
+  const std::string large = "'" + test::DataPath("cmu-bvh/01/01_06.bvh") + "'";
+  const auto size = test::RunMocap("info " + large + " --max-file-mib 1");
+  EXPECT_NE(size.Err.find("expected at most 1048576 bytes (raise with --max-file-mib), found a "
+                          "file of 3888173 bytes"),
     std::string::npos)
     << size.Err;
+  const auto zero = test::RunMocap("info " + walk + " --max-file-mib 0");
+  EXPECT_EQ(zero.ExitCode, 2);
+  EXPECT_NE(zero.Err.find("--max-file-mib: expected 1 to 1048576, found 0"), std::string::npos)
+    << zero.Err;
   EXPECT_EQ(test::RunMocap("info " + walk + " --max-joints 38 --max-frames 317").ExitCode, 0);
   // The commands that read through vtkMocapReader (plot, render, gallery) apply them too.
   const auto plot = test::RunMocap("plot " + walk + " --max-joints 20 -o /tmp/never-written.png");

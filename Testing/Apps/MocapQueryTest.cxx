@@ -138,7 +138,7 @@ TEST_F(MocapQueryTest, ErrorsAreOneLineAndExitTwo)
     << rank.Err;
   const auto automatic = RunMocap("query " + Index + " --example x.bvh --auto-features 0");
   EXPECT_EQ(automatic.ExitCode, 2);
-  EXPECT_NE(automatic.Err.find("--auto-features: expected 1 or more, found 0"), std::string::npos)
+  EXPECT_NE(automatic.Err.find("--auto-features: expected 1 to 64, found 0"), std::string::npos)
     << automatic.Err;
 }
 
@@ -298,7 +298,7 @@ TEST(MocapBenchTest, RetrievalTimesTheIndexAndDtwOnTheSameExamples)
     << run.Out;
   const auto none = test::RunMocap("bench retrieval --queries 0");
   EXPECT_NE(none.ExitCode, 0);
-  EXPECT_NE(none.Err.find("--queries: expected at least 1, found 0"), std::string::npos)
+  EXPECT_NE(none.Err.find("--queries: expected 1 to 100000000, found 0"), std::string::npos)
     << none.Err;
 }
 }

@@ -119,8 +119,8 @@ TEST(IndexFileTest, AppendingEqualsBuildingAtOnceAndSavingIsAtomic)
   EXPECT_FALSE(SaveDatabase(atOnce, folder + "/no/such/dir/db.mocapidx", diagnostics));
   EXPECT_EQ(std::distance(
               std::filesystem::directory_iterator(folder), std::filesystem::directory_iterator()),
-    1)
-    << "no temporary file left behind";
+    2)
+    << "the index and its lock file, no temporary file";
   std::filesystem::remove_all(folder);
 }
 }

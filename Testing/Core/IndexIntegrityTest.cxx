@@ -140,7 +140,7 @@ TEST(IndexIntegrityTest, AWriteFailingMidwayLeavesThePreviousIndex)
   EXPECT_FALSE(saved2);
   EXPECT_EQ(failure.FirstError(), path + ": cannot write the index: File too large");
   EXPECT_EQ(FileBytes(path), previous) << "the previous index is untouched";
-  EXPECT_EQ(FileCount(folder), 1u) << "no temporary file left behind";
+  EXPECT_EQ(FileCount(folder), 2u) << "the index and its lock file, no temporary file";
   MotionDatabase loaded;
   EXPECT_TRUE(LoadDatabase(path, loaded, diagnostics)) << diagnostics.Report();
   EXPECT_EQ(loaded.Documents.size(), KickFiles.size());
@@ -194,7 +194,7 @@ TEST(IndexIntegrityTest, ReadersKeepWorkingWhileANewIndexIsWritten)
     ++loads;
   }
   writer.join();
-  EXPECT_EQ(FileCount(folder), 1u) << "no temporary file left behind";
+  EXPECT_EQ(FileCount(folder), 2u) << "the index and its lock file, no temporary file";
   std::filesystem::remove_all(folder);
 }
 }
