@@ -16,6 +16,7 @@ add_library(MocapApps STATIC
   Commands/GalleryCommand.cxx
   Commands/IndexCommand.cxx
   Commands/InfoCommand.cxx
+  Commands/MemoryBenchmark.cxx
   Commands/PlotCommand.cxx
   Commands/QueryBenchmark.cxx
   Commands/RetrievalBenchmark.cxx

@@ -3,6 +3,7 @@
 
 #include "Common/Json.h"
 
+#include "Commands/MemoryBenchmark.h"
 #include "Commands/QueryBenchmark.h"
 #include "Commands/RetrievalBenchmark.h"
 #include "Core/Diagnostics.h"
@@ -87,7 +88,7 @@ std::string BenchCommand::Summary() const
 
 std::string BenchCommand::Usage() const
 {
-  return "mocap bench read|features|query|retrieval [PATH...] [--repeat N] [--queries N]\n\n"
+  return "mocap bench read|features|query|retrieval|memory [PATH...] [--repeat N] [--queries N]\n\n"
          "Reads every motion under PATH (default: the shared data's cmu-bvh and hdm05 folders)\n"
          "and reports read + forward kinematics in MB/s and frames/s, beside (a) a pass over the\n"
          "same files that only reads the bytes and converts numbers with std::from_chars, and\n"
@@ -97,7 +98,9 @@ std::string BenchCommand::Usage() const
          "segmentation beside read + FK. query: the seed's Table 1 search scenarios beside a\n"
          "linear scan, the seed's list algorithms and DTW. retrieval: whole automatic queries\n"
          "(features, search, ranking) beside the DTW baseline, query after query (default: the\n"
-         "shared data's hdm05 folder). Documentation/Commands/bench.md has the details.\n\n"
+         "shared data's hdm05 folder). memory: the peak memory of reading the three largest\n"
+         "recordings and two hostile files, each in a child process, against the documented\n"
+         "bound (exits 1 beyond it). Documentation/Commands/bench.md has the details.\n\n"
          "Example: mocap bench read --repeat 5";
 }
 
@@ -105,7 +108,7 @@ void BenchCommand::AddOptions(
   po::options_description& options, po::positional_options_description& positional)
 {
   options.add_options()(
-    "stage", po::value(&this->Stage), "what to measure: read, features, query, retrieval")("path",
+    "stage", po::value(&this->Stage), "what to measure: read, features, query, retrieval, memory")("path",
     po::value(&this->Paths)->multitoken(),
     "motion files or folders [Default: read: <data>/cmu-bvh and <data>/hdm05; features, query: "
     "<data>; retrieval: <data>/hdm05]")("repeat,n", po::value(&this->Repeat)->default_value(3),
@@ -121,10 +124,11 @@ void BenchCommand::AddOptions(
 void BenchCommand::Validate(const po::variables_map&)
 {
   if (this->Stage != "read" && this->Stage != "features" && this->Stage != "query" &&
-    this->Stage != "retrieval")
+    this->Stage != "retrieval" && this->Stage != "memory")
   {
-    throw UsageError(
-      "expected the stage 'read', 'features', 'query' or 'retrieval', found '" + this->Stage + "'");
+    throw UsageError("expected the stage 'read', 'features', 'query', 'retrieval' or 'memory', "
+                     "found '" +
+      this->Stage + "'");
   }
   RequireRange("--queries", this->Queries, 1, 100000000);
   RequireRange("--repeat", this->Repeat, 1, 1000);
@@ -182,6 +186,32 @@ int BenchCommand::Execute(std::ostream& out, std::ostream& err)
     QueryBenchmarkOptions options;
     options.Queries = this->Queries;
     RunQueryBenchmark(this->CollectCorpus({ data }, err).Loads, options, out, err);
+    return 0;
+  }
+  if (this->Stage == "memory")
+  {
+    // The largest recordings, where reading needs the most memory.
+    std::vector<LoadOptions> loads =
+      this->CollectCorpus({ data + "/cmu-bvh", data + "/hdm05", data + "/bandai-ds1" }, err).Loads;
+    std::vector<std::pair<std::uintmax_t, std::size_t>> sizes;
+    for (std::size_t i = 0; i < loads.size(); ++i)
+    {
+      std::error_code code;
+      sizes.emplace_back(std::filesystem::file_size(loads[i].Path, code), i);
+    }
+    std::sort(sizes.rbegin(), sizes.rend());
+    std::vector<LoadOptions> largest;
+    for (std::size_t i = 0; i < sizes.size() && i < 3; ++i)
+    {
+      largest.push_back(loads[sizes[i].second]);
+    }
+    const std::string skeleton = data + "/hdm05/HDM_bd.asf";
+    const bool within = RunMemoryBenchmark(
+      largest, std::filesystem::exists(skeleton) ? skeleton : std::string(), out, err);
+    if (!within)
+    {
+      throw CommandError("bench memory: reading a file took more memory than the bound");
+    }
     return 0;
   }
   if (this->Stage == "retrieval")

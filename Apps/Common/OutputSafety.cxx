@@ -59,6 +59,7 @@ void CheckOutputs(const std::vector<NamedOutput>& outputs, const std::vector<std
     }
   }
   std::vector<std::pair<FileIdentity, std::string>> written;
+  std::vector<std::pair<std::string, std::string>> newFiles;
   for (const NamedOutput& output : outputs)
   {
     if (output.Path.empty())
@@ -71,6 +72,17 @@ void CheckOutputs(const std::vector<NamedOutput>& outputs, const std::vector<std
     {
       throw UsageError(output.Option + ": " + diagnostics.FirstError());
     }
+    // Two options naming one new file are caught by its canonical spelling.
+    const std::string canonical = CanonicalPath(target);
+    for (const auto& [other, option] : newFiles)
+    {
+      if (other == canonical)
+      {
+        throw UsageError(output.Option + ": expected a file other than " + option + "'s, found " +
+          output.Path + " again");
+      }
+    }
+    newFiles.emplace_back(canonical, output.Option);
     FileIdentity identity;
     if (!Identify(target, identity))
     {

@@ -75,4 +75,26 @@ TEST(TextCursorTest, LinesCountAcrossLineEndings)
   EXPECT_TRUE(cursor.AtEnd());
   EXPECT_EQ(cursor.Line(), 5u);
 }
+
+// Classic Mac OS files end lines in a lone CR: each is a line, and CRLF still counts once.
+TEST(TextCursorTest, ALoneCarriageReturnEndsALine)
+{
+  Diagnostics diagnostics;
+  TextCursor cursor("a 1\rb 2\r\rc\r\nd", "t.txt", diagnostics);
+  double value = 0;
+  EXPECT_EQ(cursor.Word(), "a");
+  EXPECT_TRUE(cursor.NextNumber(value));
+  EXPECT_EQ(value, 1.0);
+  EXPECT_TRUE(cursor.AtLineEnd());
+  cursor.NextLine();
+  EXPECT_EQ(cursor.Line(), 2u);
+  EXPECT_EQ(cursor.RestOfLine(), "b 2");
+  cursor.SkipWhitespace();
+  EXPECT_EQ(cursor.Line(), 4u);
+  EXPECT_EQ(cursor.Word(), "c");
+  EXPECT_TRUE(cursor.AtLineEnd());
+  cursor.NextLine();
+  EXPECT_EQ(cursor.Line(), 5u);
+  EXPECT_EQ(cursor.Word(), "d");
+}
 }

@@ -70,8 +70,10 @@ MotionDatabase SeedDatabase()
 InputLimits Limits()
 {
   InputLimits limits;
-  limits.MaximumJoints = 2000;
-  limits.MaximumNestingDepth = 200;
+  // Depth as high as joints: the BVH hierarchy is parsed without recursion, so any depth the
+  // input can spell must be safe.
+  limits.MaximumJoints = 100000;
+  limits.MaximumNestingDepth = 100000;
   limits.MaximumFrames = 100000;
   limits.MaximumJointFrames = 2000000;
   return limits;

@@ -1,0 +1,316 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The findings of the adversarial pass (issue 12), one test each: no command destroys an input,
+// loses documents, aborts, hangs, or accepts a meaningless value.
+#include "RunMocap.h"
+
+#include "TestData.h"
+
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace mocap
+{
+namespace
+{
+namespace fs = std::filesystem;
+using test::DataPath;
+using test::RunMocap;
+
+const char* const Walk = "cmu-bvh/07/07_01.bvh";
+const char* const Squat = "hdm05/squat1Reps/HDM_bd_squat1Reps_001_120.amc";
+
+std::string Bytes(const std::string& path)
+{
+  std::ifstream file(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << file.rdbuf();
+  return bytes.str();
+}
+
+void Write(const std::string& path, const std::string& bytes)
+{
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+std::string Q(const std::string& path)
+{
+  return "'" + path + "'";
+}
+
+// A folder holding copies of a BVH, an AMC and its ASF, as a user's library would.
+class MocapHostileInputTest : public testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    this->Folder = test::MakeTemporaryFolder("hostile");
+    this->Library = this->Folder + "/d";
+    fs::create_directories(this->Library);
+    fs::copy_file(DataPath(Walk), this->Library + "/a.bvh");
+    fs::copy_file(DataPath(Squat), this->Library + "/HDM_bd_squat1Reps_001_120.amc");
+    fs::copy_file(DataPath("hdm05/HDM_bd.asf"), this->Library + "/HDM_bd.asf");
+    this->Bvh = this->Library + "/a.bvh";
+    this->Amc = this->Library + "/HDM_bd_squat1Reps_001_120.amc";
+    this->Asf = this->Library + "/HDM_bd.asf";
+  }
+  void TearDown() override { fs::remove_all(this->Folder); }
+
+  // Runs a command that must be refused with exit 2 naming `option`, before writing anything.
+  void ExpectRefused(const std::string& arguments, const std::string& option)
+  {
+    const std::string bvh = Bytes(this->Bvh), amc = Bytes(this->Amc), asf = Bytes(this->Asf);
+    const auto run = RunMocap(arguments);
+    EXPECT_EQ(run.ExitCode, 2) << arguments << "\n" << run.Err;
+    // "<option>: expected ...", "<option>: <path>: expected ..." or Boost's "the argument
+    // ('x') for option '<option>' is invalid".
+    const bool named = run.Err.find(option + ": ") != std::string::npos ||
+      run.Err.find("option '" + option + "' is invalid") != std::string::npos;
+    EXPECT_TRUE(named) << arguments << "\n" << run.Err;
+    EXPECT_EQ(Bytes(this->Bvh), bvh) << arguments;
+    EXPECT_EQ(Bytes(this->Amc), amc) << arguments;
+    EXPECT_EQ(Bytes(this->Asf), asf) << arguments;
+  }
+
+  std::string Folder, Library, Bvh, Amc, Asf;
+};
+
+// Finding 1: every command that writes refuses to write over one of its inputs, whatever the
+// spelling, and refuses before any work (the inputs stay byte for byte).
+TEST_F(MocapHostileInputTest, NoCommandWritesOverItsInputs)
+{
+  const std::string dotted = this->Library + "/../d/a.bvh";
+  ExpectRefused("index -q -o " + Q(this->Bvh) + " " + Q(this->Library), "-o");
+  ExpectRefused("index -o " + Q(this->Asf) + " " + Q(this->Library), "-o");
+  ExpectRefused("export " + Q(this->Amc) + " -o " + Q(this->Amc), "-o");
+  ExpectRefused("export " + Q(this->Amc) + " -o " + Q(this->Asf), "-o");
+  ExpectRefused("features " + Q(this->Bvh) + " --csv " + Q(dotted), "--csv");
+  ExpectRefused("segment " + Q(this->Bvh) + " --csv " + Q(this->Bvh), "--csv");
+  ExpectRefused("plot " + Q(this->Bvh) + " -o " + Q(this->Bvh), "-o");
+  ExpectRefused("render " + Q(this->Amc) + " -o " + Q(this->Asf), "-o");
+  // Through a symbolic link to a recording, and to a recording under another name.
+  fs::create_symlink(this->Bvh, this->Folder + "/alias.bvh");
+  fs::create_symlink(this->Bvh, this->Folder + "/alias.csv");
+  ExpectRefused(
+    "features " + Q(this->Folder + "/alias.bvh") + " --csv " + Q(this->Folder + "/alias.csv"),
+    "--csv");
+
+  // Inputs that are not recordings are compared by identity: an index, a labels table.
+  const std::string index = this->Folder + "/db.mocapidx";
+  ASSERT_EQ(RunMocap("index -q -o " + Q(index) + " " + Q(this->Bvh)).ExitCode, 0);
+  const std::string indexBytes = Bytes(index);
+  fs::create_symlink(index, this->Folder + "/db-link");
+  const std::string labels = this->Folder + "/labels.tsv";
+  Write(labels, "file\tlabel\na.bvh\twalk\n");
+  const std::string eval = "eval " + Q(this->Folder + "/db-link") + " --labels " + Q(labels);
+  ExpectRefused(eval + " -o " + Q(labels), "-o");
+  ExpectRefused(eval + " --plot " + Q(index), "--plot");
+  ExpectRefused(eval + " -o " + Q(this->Folder + "/r.csv") + " --plot " +
+      Q(this->Folder + "/./r.csv"),
+    "--plot");
+  ExpectRefused("gallery " + Q(index) + " --example " + Q(this->Bvh) + " -o " + Q(index), "-o");
+  EXPECT_EQ(Bytes(index), indexBytes);
+  // A FIFO or a folder is never replaced.
+  ASSERT_EQ(::mkfifo((this->Folder + "/pipe.csv").c_str(), 0600), 0);
+  ExpectRefused("features " + Q(this->Bvh) + " --csv " + Q(this->Folder + "/pipe.csv"), "--csv");
+  ExpectRefused("export " + Q(this->Bvh) + " -o " + Q(this->Library), "-o");
+}
+
+// Finding 1, last part: -o through a symbolic link writes the link's target and keeps the link.
+TEST_F(MocapHostileInputTest, WritingThroughALinkUpdatesItsTarget)
+{
+  const std::string target = this->Folder + "/real.csv";
+  const std::string link = this->Folder + "/link.csv";
+  Write(target, "old\n");
+  fs::create_symlink(target, link);
+  const auto run = RunMocap("export " + Q(this->Bvh) + " --frames 0 -o " + Q(link));
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(Bytes(target).rfind("file,frame,joint,x,y,z\n", 0), 0u) << Bytes(target);
+}
+
+// Finding 2: two appends at once keep both runs' documents; spellings of one folder index it
+// once; stored paths are absolute; temporaries of killed writers are removed.
+TEST_F(MocapHostileInputTest, ConcurrentAppendsKeepEveryDocument)
+{
+  const std::string index = this->Folder + "/db.mocapidx";
+  ASSERT_EQ(RunMocap("index -q -o " + Q(index) + " " + Q(DataPath("hdm05/squat1Reps"))).ExitCode,
+    0);
+  Write(index + ".tmp-999999-0", "a dead writer's leftover");
+  test::RunResult first, second;
+  std::thread one([&] {
+    first = RunMocap("index -q --append -o " + Q(index) + " " + Q(DataPath("hdm05/grabHighR")));
+  });
+  std::thread two([&] {
+    second = RunMocap(
+      "index -q --append -o " + Q(index) + " " + Q(DataPath("hdm05/kickLFront1Reps")));
+  });
+  one.join();
+  two.join();
+  ASSERT_EQ(first.ExitCode, 0) << first.Err;
+  ASSERT_EQ(second.ExitCode, 0) << second.Err;
+  const auto count = [](const std::string& folder)
+  {
+    int files = 0;
+    for (const auto& entry : fs::directory_iterator(folder))
+    {
+      files += entry.path().extension() == ".amc";
+    }
+    return files;
+  };
+  const int expected = count(DataPath("hdm05/squat1Reps")) + count(DataPath("hdm05/grabHighR")) +
+    count(DataPath("hdm05/kickLFront1Reps"));
+  const auto query = "query " + Q(index) + " --example " + Q(DataPath(Squat)) +
+    " --features A.kneeLeftAngle --format json --top 1";
+  const auto documents = RunMocap(query);
+  ASSERT_EQ(documents.ExitCode, 0) << documents.Err;
+  EXPECT_NE(documents.Out.find("\"documents\": " + std::to_string(expected)), std::string::npos)
+    << documents.Out;
+  EXPECT_FALSE(fs::exists(index + ".tmp-999999-0")) << "stale temporary removed";
+
+  // The same folder spelled three ways adds nothing; paths are stored absolute, so the index
+  // answers from another working directory.
+  const std::string relative =
+    fs::relative(DataPath("hdm05/grabHighR"), fs::current_path()).string();
+  const auto again = RunMocap("index --append -o " + Q(index) + " " + Q(relative) + " " +
+    Q("./" + relative) + " " + Q(DataPath("hdm05/grabHighR")));
+  ASSERT_EQ(again.ExitCode, 0) << again.Err;
+  EXPECT_NE(again.Out.find(std::to_string(expected) + " documents (0 added"), std::string::npos)
+    << again.Out;
+  const auto elsewhere = RunMocap("query " + Q(index) + " --example " + Q(DataPath(Squat)) +
+    " --features A.kneeLeftAngle --format csv --top 1");
+  ASSERT_EQ(elsewhere.ExitCode, 0) << elsewhere.Err;
+  EXPECT_NE(elsewhere.Out.find("," + fs::canonical(DataPath(Squat)).string() + ","),
+    std::string::npos)
+    << elsewhere.Out;
+}
+
+// Findings 3 and 4: absurd frame rates, huge images, deep hierarchies and FIFOs end in an
+// error naming the file or option, never an abort, a crash or a hang.
+TEST_F(MocapHostileInputTest, HostileSizesEndInErrorsNotAbortsOrHangs)
+{
+  std::string text = Bytes(this->Bvh);
+  const std::size_t at = text.find("Frame Time:");
+  const std::string fast = this->Folder + "/fast.bvh";
+  Write(fast, text.substr(0, at) + "Frame Time: 1e-300\n" + text.substr(text.find('\n', at) + 1));
+  for (const char* command : { "index -q -o db.mocapidx", "features", "info" })
+  {
+    const auto run = RunMocap(std::string(command) + " " + Q(fast));
+    EXPECT_EQ(run.ExitCode, 1) << command << run.Err;
+    EXPECT_NE(run.Err.find("fast.bvh:187: expected a frame time giving 1 to 10000 frames per "
+                           "second (raise the upper bound with --max-rate), found '1e-300' s"),
+      std::string::npos)
+      << run.Err;
+  }
+  ExpectRefused("features " + Q(this->Bvh) + " -r 1e300", "--frame-rate");
+  ExpectRefused("features " + Q(this->Bvh) + " -r -5", "--frame-rate");
+  ExpectRefused("features " + Q(this->Bvh) + " -r nan", "--frame-rate");
+  ExpectRefused("info " + Q(this->Bvh) + " --max-rate inf", "--max-rate");
+  ExpectRefused("info " + Q(this->Bvh) + " --max-frames -5", "--max-frames");
+  ExpectRefused("info " + Q(this->Bvh) + " --max-file-mib -1", "--max-file-mib");
+  const std::string index = this->Folder + "/db.mocapidx";
+  ASSERT_EQ(RunMocap("index -q -o " + Q(index) + " " + Q(this->Bvh)).ExitCode, 0);
+  const std::string gallery = "gallery " + Q(index) + " --example " + Q(this->Bvh) + " -o " +
+    Q(this->Folder + "/g.png");
+  ExpectRefused(gallery + " --tile-width 2147483647", "--tile-width");
+  ExpectRefused(gallery + " --tile-width 4096 --tile-height 4096", "--tile-height and --top");
+  ExpectRefused("eval " + Q(index) + " --label-pattern 'HDM_<subject>_<label>_<take>_<rate>' " +
+      "--method dtw --dtw-threshold inf",
+    "--dtw-threshold");
+
+  // 20,000 nested joints with raised limits: parsed without recursion, no stack overflow.
+  std::string deep = "HIERARCHY\nROOT j0\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition "
+                     "Zposition\n";
+  for (int j = 1; j < 20000; ++j)
+  {
+    deep += "JOINT j" + std::to_string(j) + "\n{\nOFFSET 0 1 0\n";
+  }
+  deep += "End Site\n{\nOFFSET 0 1 0\n}\n";
+  for (int j = 0; j < 20000; ++j)
+  {
+    deep += "}\n";
+  }
+  deep += "MOTION\nFrames: 1\nFrame Time: 0.01\n0 0 0\n";
+  Write(this->Folder + "/deep.bvh", deep);
+  const auto nested = RunMocap(
+    "info " + Q(this->Folder + "/deep.bvh") + " --max-depth 30000 --max-joints 30000");
+  EXPECT_EQ(nested.ExitCode, 0) << nested.Err;
+  EXPECT_NE(nested.Out.find("BVH, 20001 joints (1 end sites)"), std::string::npos) << nested.Out;
+
+  // A FIFO as a recording or an index is refused by name at once, not waited on.
+  const std::string pipe = this->Folder + "/pipe.bvh";
+  ASSERT_EQ(::mkfifo(pipe.c_str(), 0600), 0);
+  const auto fifo = RunMocap("features " + Q(pipe));
+  EXPECT_EQ(fifo.ExitCode, 1);
+  EXPECT_NE(fifo.Err.find("pipe.bvh: expected a regular file, found a FIFO (named pipe)"),
+    std::string::npos)
+    << fifo.Err;
+  const auto fifoIndex = RunMocap("query " + Q(pipe) + " --example " + Q(this->Bvh));
+  EXPECT_NE(fifoIndex.Err.find("expected a regular file, found a FIFO"), std::string::npos)
+    << fifoIndex.Err;
+}
+
+// Finding 5: CR-only files read; CSV fields are quoted; meaningless values are refused naming
+// their option; a missing example is reported as missing.
+TEST_F(MocapHostileInputTest, WrongOrSilentCasesAreRightOrRefused)
+{
+  std::string text = Bytes(this->Bvh);
+  for (char& c : text)
+  {
+    c = c == '\n' ? '\r' : c;
+  }
+  const std::string crOnly = this->Folder + "/cr,\"only\".bvh";
+  Write(crOnly, text);
+  const auto info = RunMocap("info " + Q(crOnly));
+  ASSERT_EQ(info.ExitCode, 0) << info.Err;
+  EXPECT_NE(info.Out.find("frames    317 at 120.00 Hz"), std::string::npos) << info.Out;
+  const auto csv = RunMocap("export " + Q(crOnly) + " --frames 0");
+  ASSERT_EQ(csv.ExitCode, 0) << csv.Err;
+  const std::string quoted = "\"" + crOnly.substr(0, crOnly.find('"')) + "\"\"only\"\".bvh\",0,";
+  EXPECT_NE(csv.Out.find("\n" + quoted), std::string::npos) << csv.Out.substr(0, 300);
+
+  const std::string index = this->Folder + "/db.mocapidx";
+  ASSERT_EQ(RunMocap("index -q -o " + Q(index) + " " + Q(this->Bvh)).ExitCode, 0);
+  const std::string query = "query " + Q(index) + " --example ";
+  ExpectRefused(query + Q(this->Bvh + ":0--1"), "--example");
+  ExpectRefused(query + Q(this->Bvh + ":50-10"), "--example");
+  ExpectRefused(query + Q(this->Bvh) + " --features ''", "--features");
+  ExpectRefused(query + Q(this->Bvh) + " --mismatches -1", "--mismatches");
+  ExpectRefused(query + Q(this->Bvh) + " --top -1", "--top");
+  ExpectRefused(query + Q(this->Bvh) + " --top many", "--top");
+  const auto mismatches =
+    RunMocap(query + Q(this->Bvh + ":0-20") + " --features A.footRightLift --mismatches 100");
+  EXPECT_EQ(mismatches.ExitCode, 2);
+  EXPECT_NE(mismatches.Err.find("expected 0 to 0 mismatches for this example of"),
+    std::string::npos)
+    << mismatches.Err;
+  const auto missing = RunMocap(query + Q(this->Library + "/HDM_bd_nothing_001_120.amc"));
+  EXPECT_EQ(missing.ExitCode, 2);
+  EXPECT_NE(missing.Err.find("HDM_bd_nothing_001_120.amc: cannot open: no such file"),
+    std::string::npos)
+    << missing.Err;
+}
+}
+}
+
+namespace mocap
+{
+// Finding 6: reading stays within the documented multiple of the file size, on the largest
+// real recordings and on hostile files (peak memory per child process, not a timing).
+TEST(MocapBenchTest, MemoryOfReadingStaysWithinItsBound)
+{
+  const auto run = test::RunMocap("bench memory");
+  ASSERT_EQ(run.ExitCode, 0) << run.Out << run.Err;
+  EXPECT_NE(run.Out.find("| hostile: 3x10^6 bare AMC frame numbers | 22.9 | refused: expected "
+                         "at most 32 bytes of motion per byte"),
+    std::string::npos)
+    << run.Out;
+  EXPECT_EQ(run.Out.find("| NO |"), std::string::npos) << run.Out;
+  EXPECT_NE(run.Out.find("01_06.bvh | 3.9 | read |"), std::string::npos) << run.Out;
+}
+}
