@@ -107,8 +107,8 @@ std::string BenchCommand::Usage() const
 void BenchCommand::AddOptions(
   po::options_description& options, po::positional_options_description& positional)
 {
-  options.add_options()(
-    "stage", po::value(&this->Stage), "what to measure: read, features, query, retrieval, memory")("path",
+  options.add_options()("stage", po::value(&this->Stage),
+    "what to measure: read, features, query, retrieval, memory")("path",
     po::value(&this->Paths)->multitoken(),
     "motion files or folders [Default: read: <data>/cmu-bvh and <data>/hdm05; features, query: "
     "<data>; retrieval: <data>/hdm05]")("repeat,n", po::value(&this->Repeat)->default_value(3),

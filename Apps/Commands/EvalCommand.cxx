@@ -50,10 +50,10 @@ void WriteCsv(const std::vector<Row>& rows, std::ostream& out)
   out << "class,queries,precision,recall,f1,average_precision,milliseconds_per_query\n";
   for (const Row& row : rows)
   {
-    out << CsvField(row.Name) << ',' << row.Queries << ',' << FormatNumber("%.4f", row.Scores->Precision)
-        << ',' << FormatNumber("%.4f", row.Scores->Recall) << ','
-        << FormatNumber("%.4f", row.Scores->F1) << ','
-        << FormatNumber("%.4f", row.Scores->AveragePrecision) << ','
+    out << CsvField(row.Name) << ',' << row.Queries << ','
+        << FormatNumber("%.4f", row.Scores->Precision) << ','
+        << FormatNumber("%.4f", row.Scores->Recall) << ',' << FormatNumber("%.4f", row.Scores->F1)
+        << ',' << FormatNumber("%.4f", row.Scores->AveragePrecision) << ','
         << FormatNumber("%.3f", row.Scores->Milliseconds) << '\n';
   }
 }

@@ -26,7 +26,10 @@ public:
   std::string Name() const override { return "eval"; }
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
-  std::vector<std::string> InputPaths() const override { return this->Input.With(this->EvalInputs()); }
+  std::vector<std::string> InputPaths() const override
+  {
+    return this->Input.With(this->EvalInputs());
+  }
   std::vector<NamedOutput> OutputPaths() const override
   {
     return { { "-o", this->OutputPath }, { "--plot", this->PlotPath } };

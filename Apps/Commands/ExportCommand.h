@@ -23,10 +23,7 @@ public:
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
   std::vector<std::string> InputPaths() const override { return this->Input.With({ this->Path }); }
-  std::vector<NamedOutput> OutputPaths() const override
-  {
-    return { { "-o", this->OutputPath } };
-  }
+  std::vector<NamedOutput> OutputPaths() const override { return { { "-o", this->OutputPath } }; }
 
   /// Parses "0,99,200-210" into sorted unique frame indices; throws UsageError.
   static std::vector<int> ParseFrameList(const std::string& text);

@@ -25,10 +25,7 @@ public:
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
   std::vector<std::string> InputPaths() const override { return this->Input.With({ this->Path }); }
-  std::vector<NamedOutput> OutputPaths() const override
-  {
-    return { { "--csv", this->CsvPath } };
-  }
+  std::vector<NamedOutput> OutputPaths() const override { return { { "--csv", this->CsvPath } }; }
 
 private:
   std::string Path;

@@ -22,11 +22,11 @@ public:
   std::string Name() const override { return "gallery"; }
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
-  std::vector<std::string> InputPaths() const override { return this->Input.With(this->Query.ExamplePaths({ this->IndexPath })); }
-  std::vector<NamedOutput> OutputPaths() const override
+  std::vector<std::string> InputPaths() const override
   {
-    return { { "-o", this->OutputPath } };
+    return this->Input.With(this->Query.ExamplePaths({ this->IndexPath }));
   }
+  std::vector<NamedOutput> OutputPaths() const override { return { { "-o", this->OutputPath } }; }
 
 private:
   std::string IndexPath;

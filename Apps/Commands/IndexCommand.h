@@ -26,10 +26,7 @@ public:
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
   std::vector<std::string> InputPaths() const override { return this->Input.With(this->Paths); }
-  std::vector<NamedOutput> OutputPaths() const override
-  {
-    return { { "-o", this->OutputPath } };
-  }
+  std::vector<NamedOutput> OutputPaths() const override { return { { "-o", this->OutputPath } }; }
 
 private:
   // What identifies one version of the index file: a rename gives a new inode.

@@ -163,9 +163,9 @@ bool RunMemoryBenchmark(const std::vector<LoadOptions>& loads, const std::string
     {
       outcome += ": " + measured.Error.substr(measured.Error.find(": ") + 2, 90);
     }
-    out << "| " << name << " | " << FormatNumber("%.1f", bytes / 1e6) << " | " << outcome
-        << " | " << FormatNumber("%.0f", measured.PeakMiB) << " | " << FormatNumber("%.0f", above)
-        << " | " << FormatNumber("%.1f", bytes > 0 ? above * (1 << 20) / bytes : 0.0) << " | "
+    out << "| " << name << " | " << FormatNumber("%.1f", bytes / 1e6) << " | " << outcome << " | "
+        << FormatNumber("%.0f", measured.PeakMiB) << " | " << FormatNumber("%.0f", above) << " | "
+        << FormatNumber("%.1f", bytes > 0 ? above * (1 << 20) / bytes : 0.0) << " | "
         << FormatNumber("%.0f", bound) << " | " << (ok ? "yes" : "NO") << " |\n";
   }
   out << "Process baseline (a child that reads nothing): " << FormatNumber("%.0f", baseline.PeakMiB)

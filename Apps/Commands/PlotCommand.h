@@ -30,10 +30,7 @@ public:
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
   std::vector<std::string> InputPaths() const override { return this->Input.With({ this->Path }); }
-  std::vector<NamedOutput> OutputPaths() const override
-  {
-    return { { "-o", this->OutputPath } };
-  }
+  std::vector<NamedOutput> OutputPaths() const override { return { { "-o", this->OutputPath } }; }
 
 private:
   std::string CommandName;

@@ -156,8 +156,9 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
     for (std::size_t r = 0; r < result.Hits.size(); ++r)
     {
       const FrameHit& hit = result.Hits[r];
-      out << r + 1 << ',' << CsvField(database.Documents[hit.Document].Path) << ',' << hit.StartFrame << ','
-          << hit.EndFrame << ',' << FormatNumber("%.4f", time(hit, hit.StartFrame)) << ','
+      out << r + 1 << ',' << CsvField(database.Documents[hit.Document].Path) << ','
+          << hit.StartFrame << ',' << hit.EndFrame << ','
+          << FormatNumber("%.4f", time(hit, hit.StartFrame)) << ','
           << FormatNumber("%.4f", time(hit, hit.EndFrame)) << ',' << hit.Segments << ','
           << hit.Mismatches << ',' << FormatNumber("%.4f", hit.Score) << '\n';
     }

@@ -34,12 +34,14 @@ void MotionInput::AddOptions(po::options_description& options)
   options.add_options()("max-file-mib",
     po::value(&this->MaximumFileMiB)->default_value(this->MaximumFileMiB),
     "largest motion or skeleton file read, in MiB (1 to 1048576)");
-  options.add_options()("max-joints", po::value(&this->MaximumJoints)->default_value(this->MaximumJoints),
+  options.add_options()("max-joints",
+    po::value(&this->MaximumJoints)->default_value(this->MaximumJoints),
     "most joints a skeleton may have (1 to 1000000)");
   options.add_options()("max-depth",
     po::value(&this->MaximumNestingDepth)->default_value(this->MaximumNestingDepth),
     "deepest BVH joint nesting (1 to 1000000)");
-  options.add_options()("max-frames", po::value(&this->MaximumFrames)->default_value(this->MaximumFrames),
+  options.add_options()("max-frames",
+    po::value(&this->MaximumFrames)->default_value(this->MaximumFrames),
     "most frames a motion may have or a BVH header may declare (1 to 2147483647)");
   options.add_options()("max-joint-frames",
     po::value(&this->MaximumJointFrames)->default_value(this->MaximumJointFrames),
@@ -48,7 +50,8 @@ void MotionInput::AddOptions(po::options_description& options)
     po::value(&this->MaximumExpansion)->default_value(this->MaximumExpansion),
     "most bytes of motion (positions, channel values) per byte of file, past the first 64 MiB "
     "(1 to 100000)");
-  options.add_options()("max-rate", po::value(&this->MaximumFrameRate)->default_value(this->MaximumFrameRate),
+  options.add_options()("max-rate",
+    po::value(&this->MaximumFrameRate)->default_value(this->MaximumFrameRate),
     "highest frame rate in Hz a recording may have or -r may set (1 to 1000000)");
 }
 
@@ -63,8 +66,8 @@ void MotionInput::Validate() const
   RequireRange("--max-rate", this->MaximumFrameRate, InputLimits::MinimumFrameRate, 1e6);
   if (this->FrameRate != 0.0)
   {
-    RequireRange("--frame-rate", this->FrameRate, InputLimits::MinimumFrameRate,
-      this->MaximumFrameRate);
+    RequireRange(
+      "--frame-rate", this->FrameRate, InputLimits::MinimumFrameRate, this->MaximumFrameRate);
   }
 }
 

@@ -127,8 +127,8 @@ bool ResolveOutputPath(const std::string& path, std::string& target, Diagnostics
   }
   if (::stat(target.c_str(), &status) == 0 && !S_ISREG(status.st_mode))
   {
-    diagnostics.Expected(path, 0, "a regular file or a new file name to write",
-      NonRegularFileKind(status.st_mode));
+    diagnostics.Expected(
+      path, 0, "a regular file or a new file name to write", NonRegularFileKind(status.st_mode));
     return false;
   }
   return true;

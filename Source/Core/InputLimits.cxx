@@ -28,11 +28,11 @@ std::string InputLimits::CheckFrames(
   // Compared in long double: frames * frameBytes stays far below its range.
   if (fileBytes > 0 &&
     static_cast<long double>(frames) * frameBytes >
-      static_cast<long double>(this->MaximumExpansion) * fileBytes + ExpansionAllowance)
+      static_cast<long double>(this->MaximumExpansion) * fileBytes + this->ExpansionAllowance)
   {
     return Describe(this->MaximumExpansion,
       "bytes of motion per byte of a " + std::to_string(fileBytes) + "-byte file, past the first " +
-        std::to_string(ExpansionAllowance >> 20) + " MiB (" + std::to_string(frameBytes) +
+        std::to_string(this->ExpansionAllowance >> 20) + " MiB (" + std::to_string(frameBytes) +
         " bytes a frame)",
       "--max-expansion");
   }
@@ -46,8 +46,8 @@ std::string InputLimits::CheckFrameRate(double rate, const std::string& what) co
     return std::string();
   }
   char range[96];
-  std::snprintf(range, sizeof(range), "%g to %g frames per second", MinimumFrameRate,
-    this->MaximumFrameRate);
+  std::snprintf(
+    range, sizeof(range), "%g to %g frames per second", MinimumFrameRate, this->MaximumFrameRate);
   return what + " giving " + range + " (raise the upper bound with --max-rate)";
 }
 

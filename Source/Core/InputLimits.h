@@ -35,16 +35,19 @@ struct InputLimits
   /// ExpansionAllowance: an AMC of bare frame numbers or a BVH of channel-less joints would
   /// otherwise turn a few megabytes of text into gigabytes.
   int MaximumExpansion = 32;
+  /// Motion bytes every file may use whatever its size (MaximumExpansion applies past them).
+  std::int64_t ExpansionAllowance = std::int64_t(64) << 20;
   /// Highest frame rate in Hz, of the file or of an override. Per-frame work (velocity windows,
   /// DTW steps) scales with the rate, so 1e300 Hz would never finish.
   double MaximumFrameRate = 10000.0;
 
   /// Lowest frame rate in Hz any recording may have; not adjustable.
   static constexpr double MinimumFrameRate = 1.0;
-  /// Motion bytes every file may use whatever its size (MaximumExpansion applies past them).
-  static constexpr std::int64_t ExpansionAllowance = std::int64_t(64) << 20;
   /// Memory of one frame: its positions and channel values.
-  static std::int64_t FrameBytes(int joints, int channels) { return 24ll * joints + 8ll * channels; }
+  static std::int64_t FrameBytes(int joints, int channels)
+  {
+    return 24ll * joints + 8ll * channels;
+  }
 
   /// "at most N <what> (<option>)", the start of a limit error, naming the option that raises it.
   static std::string Describe(std::int64_t limit, const std::string& what, const char* option);

@@ -4,8 +4,9 @@
  * @brief Line-aware tokenizer shared by the text readers (ASF, AMC, BVH, role maps).
  *
  * Works on a whole file held in memory. Words are separated by spaces, tabs, VT and FF; LF, CRLF
- * and a lone CR each end a line, so files of any of those line endings, or mixed ones, read alike. Numbers are parsed with std::from_chars:
- * locale-independent and without allocation, which keeps frame rows fast.
+ * and a lone CR each end a line, so files of any of those line endings, or mixed ones, read alike.
+ * Numbers are parsed with std::from_chars: locale-independent and without allocation, which keeps
+ * frame rows fast.
  */
 #ifndef mocap_TextCursor_h
 #define mocap_TextCursor_h

@@ -46,8 +46,8 @@ bool ParseDatabase(std::string_view bytes, std::string_view path, MotionDatabase
 /// Writes the index under the exclusive lock of `path` (IndexLock.h; `Held`: the caller holds
 /// it), removing temporaries that dead writers left. Through a symbolic link, the link's target
 /// is replaced and the link kept.
-bool SaveDatabase(const MotionDatabase& database, const std::string& path,
-  Diagnostics& diagnostics, IndexLocking locking = IndexLocking::Take);
+bool SaveDatabase(const MotionDatabase& database, const std::string& path, Diagnostics& diagnostics,
+  IndexLocking locking = IndexLocking::Take);
 /// Reads an index under its shared lock (`Held`: the caller holds a lock).
 bool LoadDatabase(const std::string& path, MotionDatabase& database, Diagnostics& diagnostics,
   IndexLocking locking = IndexLocking::Take, const InputLimits& limits = InputLimits());

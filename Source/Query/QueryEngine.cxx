@@ -444,9 +444,8 @@ static bool CheckMismatches(
     return true;
   }
   diagnostics.Expected(example.SourcePath, 0,
-    "0 to " + std::to_string(most) + " mismatches for this example of " +
-      std::to_string(segments) + (segments == 1 ? " segment" : " segments") +
-      " (at least two must match)",
+    "0 to " + std::to_string(most) + " mismatches for this example of " + std::to_string(segments) +
+      (segments == 1 ? " segment" : " segments") + " (at least two must match)",
     std::to_string(mismatches));
   return false;
 }
@@ -505,8 +504,8 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
   }
   QueryOptions chosen = options;
   chosen.Features = ChooseFeatures(examples, options.Choice).Features;
-  if (!PrepareQuery(
-        database, example, first, last, chosen, &examples.front().Matrices, prepared, diagnostics) ||
+  if (!PrepareQuery(database, example, first, last, chosen, &examples.front().Matrices, prepared,
+        diagnostics) ||
     (options.RefuseExcessMismatches &&
       !CheckMismatches(prepared, options.Mismatches, example, diagnostics)))
   {

@@ -259,7 +259,8 @@ bool BvhParser::ParseHierarchy(Skeleton& skeleton, std::string rootName)
     }
     else
     {
-      this->Cursor.Fail("'JOINT', 'End Site' or '}' in joint " + Quote(skeleton.Joints[parent].Name),
+      this->Cursor.Fail(
+        "'JOINT', 'End Site' or '}' in joint " + Quote(skeleton.Joints[parent].Name),
         Quote(word, this->Cursor.AtEnd()));
       return false;
     }

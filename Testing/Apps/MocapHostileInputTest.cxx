@@ -9,6 +9,7 @@
 
 #include <sys/stat.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -80,46 +81,90 @@ protected:
   std::string Folder, Library, Bvh, Amc, Asf;
 };
 
-// Finding 1: every command that writes refuses to write over one of its inputs, whatever the
-// spelling, and refuses before any work (the inputs stay byte for byte).
-TEST_F(MocapHostileInputTest, NoCommandWritesOverItsInputs)
+// Finding 1, one case per command that writes: it refuses to write over any of its inputs,
+// whatever the spelling, before any work (the inputs stay byte for byte). In the templates,
+// {bvh}, {amc}, {asf}, {library}, {index}, {labels} and {folder} name the fixture's files.
+struct OutputSafetyCase
 {
-  const std::string dotted = this->Library + "/../d/a.bvh";
-  ExpectRefused("index -q -o " + Q(this->Bvh) + " " + Q(this->Library), "-o");
-  ExpectRefused("index -o " + Q(this->Asf) + " " + Q(this->Library), "-o");
-  ExpectRefused("export " + Q(this->Amc) + " -o " + Q(this->Amc), "-o");
-  ExpectRefused("export " + Q(this->Amc) + " -o " + Q(this->Asf), "-o");
-  ExpectRefused("features " + Q(this->Bvh) + " --csv " + Q(dotted), "--csv");
-  ExpectRefused("segment " + Q(this->Bvh) + " --csv " + Q(this->Bvh), "--csv");
-  ExpectRefused("plot " + Q(this->Bvh) + " -o " + Q(this->Bvh), "-o");
-  ExpectRefused("render " + Q(this->Amc) + " -o " + Q(this->Asf), "-o");
-  // Through a symbolic link to a recording, and to a recording under another name.
-  fs::create_symlink(this->Bvh, this->Folder + "/alias.bvh");
-  fs::create_symlink(this->Bvh, this->Folder + "/alias.csv");
-  ExpectRefused(
-    "features " + Q(this->Folder + "/alias.bvh") + " --csv " + Q(this->Folder + "/alias.csv"),
-    "--csv");
+  const char* Command;
+  std::vector<std::pair<std::string, std::string>> Runs; // arguments, the option refused
+};
 
-  // Inputs that are not recordings are compared by identity: an index, a labels table.
-  const std::string index = this->Folder + "/db.mocapidx";
-  ASSERT_EQ(RunMocap("index -q -o " + Q(index) + " " + Q(this->Bvh)).ExitCode, 0);
-  const std::string indexBytes = Bytes(index);
-  fs::create_symlink(index, this->Folder + "/db-link");
-  const std::string labels = this->Folder + "/labels.tsv";
-  Write(labels, "file\tlabel\na.bvh\twalk\n");
-  const std::string eval = "eval " + Q(this->Folder + "/db-link") + " --labels " + Q(labels);
-  ExpectRefused(eval + " -o " + Q(labels), "-o");
-  ExpectRefused(eval + " --plot " + Q(index), "--plot");
-  ExpectRefused(eval + " -o " + Q(this->Folder + "/r.csv") + " --plot " +
-      Q(this->Folder + "/./r.csv"),
-    "--plot");
-  ExpectRefused("gallery " + Q(index) + " --example " + Q(this->Bvh) + " -o " + Q(index), "-o");
-  EXPECT_EQ(Bytes(index), indexBytes);
-  // A FIFO or a folder is never replaced.
-  ASSERT_EQ(::mkfifo((this->Folder + "/pipe.csv").c_str(), 0600), 0);
-  ExpectRefused("features " + Q(this->Bvh) + " --csv " + Q(this->Folder + "/pipe.csv"), "--csv");
-  ExpectRefused("export " + Q(this->Bvh) + " -o " + Q(this->Library), "-o");
+void PrintTo(const OutputSafetyCase& row, std::ostream* out)
+{
+  *out << row.Command;
 }
+
+class OutputSafetyTest
+  : public MocapHostileInputTest
+  , public testing::WithParamInterface<OutputSafetyCase>
+{
+protected:
+  void SetUp() override
+  {
+    MocapHostileInputTest::SetUp();
+    this->Index = this->Folder + "/db.mocapidx";
+    ASSERT_EQ(RunMocap("index -q -o " + Q(this->Index) + " " + Q(this->Bvh)).ExitCode, 0);
+    this->Labels = this->Folder + "/labels.tsv";
+    Write(this->Labels, "file\tlabel\na.bvh\twalk\n");
+    fs::create_symlink(this->Bvh, this->Folder + "/alias.bvh");
+    fs::create_symlink(this->Bvh, this->Folder + "/alias.csv");
+    fs::create_symlink(this->Index, this->Folder + "/db-link");
+    ASSERT_EQ(::mkfifo((this->Folder + "/pipe.out").c_str(), 0600), 0);
+  }
+  std::string Expand(std::string text) const
+  {
+    const std::pair<const char*, std::string> names[] = { { "{bvh}", Q(this->Bvh) },
+      { "{amc}", Q(this->Amc) }, { "{asf}", Q(this->Asf) }, { "{library}", Q(this->Library) },
+      { "{index}", Q(this->Index) }, { "{labels}", Q(this->Labels) },
+      { "{folder}", this->Folder } };
+    for (const auto& [name, value] : names)
+    {
+      for (std::size_t at = text.find(name); at != std::string::npos; at = text.find(name))
+      {
+        text.replace(at, std::strlen(name), value);
+      }
+    }
+    return text;
+  }
+  std::string Index, Labels;
+};
+
+TEST_P(OutputSafetyTest, RefusesToWriteOverItsInputs)
+{
+  const std::string indexBytes = Bytes(this->Index);
+  for (const auto& [arguments, option] : GetParam().Runs)
+  {
+    ExpectRefused(GetParam().Command + std::string(" ") + this->Expand(arguments), option);
+  }
+  EXPECT_EQ(Bytes(this->Index), indexBytes);
+}
+
+INSTANTIATE_TEST_SUITE_P(Commands, OutputSafetyTest,
+  testing::Values(OutputSafetyCase{ "index",
+                    { { "-q -o {bvh} {library}", "-o" }, { "-o {asf} {library}", "-o" },
+                      { "-o {folder}/pipe.out {library}", "-o" } } },
+    OutputSafetyCase{ "export",
+      { { "{amc} -o {amc}", "-o" }, { "{amc} -o {asf}", "-o" }, { "{bvh} -o {library}", "-o" },
+        { "{folder}/alias.bvh -o {folder}/alias.csv", "-o" } } },
+    OutputSafetyCase{ "features",
+      { { "{bvh} --csv {library}/../d/a.bvh", "--csv" },
+        { "{folder}/alias.bvh --csv {folder}/alias.csv", "--csv" },
+        { "{bvh} --csv {folder}/pipe.out", "--csv" } } },
+    OutputSafetyCase{
+      "segment", { { "{bvh} --csv {bvh}", "--csv" }, { "{amc} --csv {asf}", "--csv" } } },
+    OutputSafetyCase{ "plot", { { "{bvh} -o {bvh}", "-o" }, { "{amc} -o {asf}", "-o" } } },
+    OutputSafetyCase{ "render",
+      { { "{amc} -o {asf}", "-o" }, { "{folder}/alias.bvh -o {folder}/alias.csv", "-o" } } },
+    OutputSafetyCase{ "gallery",
+      { { "{index} --example {bvh} -o {index}", "-o" },
+        { "{folder}/db-link --example {bvh} -o {index}", "-o" },
+        { "{index} --example {bvh} -o {bvh}", "-o" } } },
+    OutputSafetyCase{ "eval",
+      { { "{folder}/db-link --labels {labels} -o {labels}", "-o" },
+        { "{folder}/db-link --labels {labels} --plot {index}", "--plot" },
+        { "{index} --labels {labels} -o {folder}/r.csv --plot {folder}/./r.csv", "--plot" } } }),
+  [](const testing::TestParamInfo<OutputSafetyCase>& info) { return info.param.Command; });
 
 // Finding 1, last part: -o through a symbolic link writes the link's target and keeps the link.
 TEST_F(MocapHostileInputTest, WritingThroughALinkUpdatesItsTarget)
@@ -139,17 +184,20 @@ TEST_F(MocapHostileInputTest, WritingThroughALinkUpdatesItsTarget)
 TEST_F(MocapHostileInputTest, ConcurrentAppendsKeepEveryDocument)
 {
   const std::string index = this->Folder + "/db.mocapidx";
-  ASSERT_EQ(RunMocap("index -q -o " + Q(index) + " " + Q(DataPath("hdm05/squat1Reps"))).ExitCode,
-    0);
+  ASSERT_EQ(
+    RunMocap("index -q -o " + Q(index) + " " + Q(DataPath("hdm05/squat1Reps"))).ExitCode, 0);
   Write(index + ".tmp-999999-0", "a dead writer's leftover");
   test::RunResult first, second;
-  std::thread one([&] {
-    first = RunMocap("index -q --append -o " + Q(index) + " " + Q(DataPath("hdm05/grabHighR")));
-  });
-  std::thread two([&] {
-    second = RunMocap(
-      "index -q --append -o " + Q(index) + " " + Q(DataPath("hdm05/kickLFront1Reps")));
-  });
+  std::thread one(
+    [&] {
+      first = RunMocap("index -q --append -o " + Q(index) + " " + Q(DataPath("hdm05/grabHighR")));
+    });
+  std::thread two(
+    [&]
+    {
+      second =
+        RunMocap("index -q --append -o " + Q(index) + " " + Q(DataPath("hdm05/kickLFront1Reps")));
+    });
   one.join();
   two.join();
   ASSERT_EQ(first.ExitCode, 0) << first.Err;
@@ -185,8 +233,8 @@ TEST_F(MocapHostileInputTest, ConcurrentAppendsKeepEveryDocument)
   const auto elsewhere = RunMocap("query " + Q(index) + " --example " + Q(DataPath(Squat)) +
     " --features A.kneeLeftAngle --format csv --top 1");
   ASSERT_EQ(elsewhere.ExitCode, 0) << elsewhere.Err;
-  EXPECT_NE(elsewhere.Out.find("," + fs::canonical(DataPath(Squat)).string() + ","),
-    std::string::npos)
+  EXPECT_NE(
+    elsewhere.Out.find("," + fs::canonical(DataPath(Squat)).string() + ","), std::string::npos)
     << elsewhere.Out;
 }
 
@@ -215,8 +263,8 @@ TEST_F(MocapHostileInputTest, HostileSizesEndInErrorsNotAbortsOrHangs)
   ExpectRefused("info " + Q(this->Bvh) + " --max-file-mib -1", "--max-file-mib");
   const std::string index = this->Folder + "/db.mocapidx";
   ASSERT_EQ(RunMocap("index -q -o " + Q(index) + " " + Q(this->Bvh)).ExitCode, 0);
-  const std::string gallery = "gallery " + Q(index) + " --example " + Q(this->Bvh) + " -o " +
-    Q(this->Folder + "/g.png");
+  const std::string gallery =
+    "gallery " + Q(index) + " --example " + Q(this->Bvh) + " -o " + Q(this->Folder + "/g.png");
   ExpectRefused(gallery + " --tile-width 2147483647", "--tile-width");
   ExpectRefused(gallery + " --tile-width 4096 --tile-height 4096", "--tile-height and --top");
   ExpectRefused("eval " + Q(index) + " --label-pattern 'HDM_<subject>_<label>_<take>_<rate>' " +
@@ -237,8 +285,8 @@ TEST_F(MocapHostileInputTest, HostileSizesEndInErrorsNotAbortsOrHangs)
   }
   deep += "MOTION\nFrames: 1\nFrame Time: 0.01\n0 0 0\n";
   Write(this->Folder + "/deep.bvh", deep);
-  const auto nested = RunMocap(
-    "info " + Q(this->Folder + "/deep.bvh") + " --max-depth 30000 --max-joints 30000");
+  const auto nested =
+    RunMocap("info " + Q(this->Folder + "/deep.bvh") + " --max-depth 30000 --max-joints 30000");
   EXPECT_EQ(nested.ExitCode, 0) << nested.Err;
   EXPECT_NE(nested.Out.find("BVH, 20001 joints (1 end sites)"), std::string::npos) << nested.Out;
 
@@ -286,13 +334,13 @@ TEST_F(MocapHostileInputTest, WrongOrSilentCasesAreRightOrRefused)
   const auto mismatches =
     RunMocap(query + Q(this->Bvh + ":0-20") + " --features A.footRightLift --mismatches 100");
   EXPECT_EQ(mismatches.ExitCode, 2);
-  EXPECT_NE(mismatches.Err.find("expected 0 to 0 mismatches for this example of"),
-    std::string::npos)
+  EXPECT_NE(
+    mismatches.Err.find("expected 0 to 0 mismatches for this example of"), std::string::npos)
     << mismatches.Err;
   const auto missing = RunMocap(query + Q(this->Library + "/HDM_bd_nothing_001_120.amc"));
   EXPECT_EQ(missing.ExitCode, 2);
-  EXPECT_NE(missing.Err.find("HDM_bd_nothing_001_120.amc: cannot open: no such file"),
-    std::string::npos)
+  EXPECT_NE(
+    missing.Err.find("HDM_bd_nothing_001_120.amc: cannot open: no such file"), std::string::npos)
     << missing.Err;
 }
 }

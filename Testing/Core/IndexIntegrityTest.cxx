@@ -232,8 +232,8 @@ TEST(IndexIntegrityTest, DeclaredValuesAreValidatedEvenWithAValidChecksum)
     << refused(twice);
   Diagnostics diagnostics;
   MotionDatabase loaded;
-  EXPECT_TRUE(
-    ParseDatabase(SerializeDatabase(SmallDatabase(KickFiles)), "good.mocapidx", loaded, diagnostics))
+  EXPECT_TRUE(ParseDatabase(
+    SerializeDatabase(SmallDatabase(KickFiles)), "good.mocapidx", loaded, diagnostics))
     << diagnostics.Report();
 }
 }

@@ -258,6 +258,22 @@ InputLimits Limited(int joints, std::int64_t frames, std::int64_t jointFrames)
   return limits;
 }
 
+InputLimits RateLimited(double hertz)
+{
+  InputLimits limits;
+  limits.MaximumFrameRate = hertz;
+  return limits;
+}
+
+// MaximumExpansion `factor` past `allowance` bytes, so that a small text reaches it.
+InputLimits Expansion(int factor, std::int64_t allowance)
+{
+  InputLimits limits;
+  limits.MaximumExpansion = factor;
+  limits.ExpansionAllowance = allowance;
+  return limits;
+}
+
 const std::string NumberRule = " (numbers must be finite and below 1e15 in magnitude)";
 
 std::vector<MalformedCase> Catalogue()
@@ -296,6 +312,28 @@ std::vector<MalformedCase> Catalogue()
       "bad.bvh:20: expected 7 values in frame 1, found '1e300'" + NumberRule },
     { "BvhOverflowingOffset", Format::Bvh, Replace(bvh, "OFFSET 0 -10 0", "OFFSET 0 1e999 0"),
       "bad.bvh:8: expected an OFFSET coordinate, found '1e999'" + NumberRule },
+    { "BvhFrameTimeGivingAbsurdRate", Format::Bvh,
+      Replace(bvh, "Frame Time: 0.1", "Frame Time: 1e-300"),
+      "bad.bvh:18: expected a frame time giving 1 to 10000 frames per second (raise the upper "
+      "bound with --max-rate), found '1e-300' s ('9.999999999999999e+299' Hz)" },
+    { "BvhFrameTimeBelowOneHertz", Format::Bvh, Replace(bvh, "Frame Time: 0.1", "Frame Time: 2"),
+      "bad.bvh:18: expected a frame time giving 1 to 10000 frames per second (raise the upper "
+      "bound with --max-rate), found '2' s ('0.5' Hz)" },
+    { "BvhFrameRateAboveARaisedLimit", Format::Bvh,
+      Replace(bvh, "Frame Time: 0.1", "Frame Time: 0.0001"),
+      "bad.bvh:18: expected a frame time giving 1 to 1000 frames per second (raise the upper "
+      "bound with --max-rate), found '1e-04' s ('10000' Hz)",
+      RateLimited(1000) },
+    { "BvhRowsBeyondTheMemoryOfTheirBytes", Format::Bvh,
+      Replace(bvh, "1 20 0 0 0 0 90\n", "1 20 0 0 0 0 90\n0 0 0 0 0 0 0\n"),
+      "bad.bvh:21: expected at most 1 bytes of motion per byte of a 301-byte file, past the first "
+      "0 MiB (128 bytes a frame) (raise with --max-expansion), found frame 3",
+      Expansion(1, 0) },
+    { "AmcBareFramesBeyondTheMemoryOfTheirBytes", Format::Amc,
+      std::string(":FULLY-SPECIFIED\n:DEGREES\n1\n2\n3\n4\n5\n6\n7\n8\n9\n"),
+      "bad.amc:3: expected at most 1 bytes of motion per byte of a 44-byte file, past the first 0 "
+      "MiB (144 bytes a frame) (raise with --max-expansion), found frame 1",
+      Expansion(1, 0) },
     { "BvhHeaderDeclares2To31Frames", Format::Bvh, Replace(bvh, "Frames: 2", "Frames: 2147483648"),
       "bad.bvh:17: expected a frame count of at most 10000000 frames (raise with --max-frames), "
       "found '2147483648'" },
@@ -474,6 +512,48 @@ TEST_P(MalformedInputTest, GivesItsError)
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, MalformedInputTest, testing::ValuesIn(Catalogue()),
   [](const testing::TestParamInfo<MalformedCase>& info) { return info.param.Label; });
+}
+
+// LF, CRLF and a lone CR read the same motion (a CR-only file once read as zero frames).
+TEST(MalformedInputTest, EveryLineEndReadsAlike)
+{
+  const auto lineEnds = [](std::string text, const char* end)
+  {
+    std::string converted;
+    for (char c : text)
+    {
+      converted += c == '\n' ? std::string(end) : std::string(1, c);
+    }
+    return converted;
+  };
+  Motion lf;
+  Diagnostics diagnostics;
+  ASSERT_TRUE(ParseBvhString(GoodBvh, "lf.bvh", lf, diagnostics));
+  Motion asfAmc;
+  ASSERT_TRUE(ParseAsfString(GoodAsf, "lf.asf", asfAmc.Skel, diagnostics));
+  ASSERT_TRUE(ParseAmcString(GoodAmc, "lf.amc", asfAmc, diagnostics));
+  for (const char* end : { "\r\n", "\r" })
+  {
+    Motion bvh;
+    ASSERT_TRUE(ParseBvhString(lineEnds(GoodBvh, end), "x.bvh", bvh, diagnostics))
+      << diagnostics.Report();
+    EXPECT_EQ(bvh.FrameCount, 2);
+    EXPECT_EQ(bvh.Positions, lf.Positions);
+    Motion amc;
+    ASSERT_TRUE(ParseAsfString(lineEnds(GoodAsf, end), "x.asf", amc.Skel, diagnostics))
+      << diagnostics.Report();
+    ASSERT_TRUE(ParseAmcString(lineEnds(GoodAmc, end), "x.amc", amc, diagnostics))
+      << diagnostics.Report();
+    EXPECT_EQ(amc.Positions, asfAmc.Positions);
+  }
+  EXPECT_FALSE(diagnostics.HasErrors());
+  // Line numbers count a CR as a line, and CRLF once.
+  for (const char* end : { "\r\n", "\r" })
+  {
+    EXPECT_EQ(FirstError(Format::Bvh, lineEnds(Replace(GoodBvh, "1 20 0 0", "1 20 0 x"), end)),
+      "bad.bvh:20: expected 7 values in frame 1, found 'x'")
+      << end;
+  }
 }
 
 TEST(MalformedInputTest, WellFormedFixturesParse)
