@@ -64,6 +64,8 @@ void vtkMocapQueryFilter::PrintSelf(ostream& os, vtkIndent indent)
                                   : "ADAPTIVE")
      << "\n";
   os << indent << "Mismatches: " << this->Mismatches << "\n";
+  os << indent << "RefuseExcessMismatches: " << (this->RefuseExcessMismatches ? "On" : "Off")
+     << "\n";
   os << indent << "FixedPositions: " << (this->FixedPositions ? this->FixedPositions : "(none)")
      << "\n";
   os << indent << "Top: " << this->Top << "\n";
@@ -153,6 +155,7 @@ int vtkMocapQueryFilter::RequestData(
   options.Ranking = this->RankOnAllFeatures ? mocap::QueryRanking::AllFeatures
                                             : mocap::QueryRanking::ChosenFeatures;
   options.Mismatches = this->Mismatches;
+  options.RefuseExcessMismatches = this->RefuseExcessMismatches;
   options.Top = this->Top;
   if (!mocap::ParseFixedPositions(
         this->FixedPositions ? this->FixedPositions : "", options.FixedPositions, diagnostics))

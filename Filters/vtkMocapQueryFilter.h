@@ -138,6 +138,17 @@ public:
 
   ///@{
   /**
+   * On: more Mismatches than the example's longest query can spend (its segments - 2) is an
+   * error; off: each group's search clamps them (for evaluations over many examples).
+   * Default: off.
+   */
+  vtkSetMacro(RefuseExcessMismatches, bool);
+  vtkGetMacro(RefuseExcessMismatches, bool);
+  vtkBooleanMacro(RefuseExcessMismatches, bool);
+  ///@}
+
+  ///@{
+  /**
    * Query segments that may not mismatch, comma-separated; negative counts from the end
    * ("0,-1": first and last). Default: none.
    */
@@ -172,6 +183,7 @@ protected:
   bool RankOnAllFeatures = true;
   int Mode = ADAPTIVE;
   int Mismatches = 0;
+  bool RefuseExcessMismatches = false;
   char* FixedPositions = nullptr;
   int Top = 20;
   std::vector<std::pair<int, int>> MoreExampleFrames; // per further example; missing: 0, -1

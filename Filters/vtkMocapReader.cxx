@@ -8,6 +8,8 @@
 =========================================================================*/
 #include "vtkMocapReader.h"
 
+#include "Core/InputLimits.h"
+
 #include "vtkErrorCode.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -24,12 +26,33 @@ vtkStandardNewMacro(vtkMocapReader);
 vtkMocapReader::vtkMocapReader()
 {
   this->SetNumberOfInputPorts(0);
-  const mocap::InputLimits defaults;
-  this->MaximumFileMiB = static_cast<vtkIdType>(defaults.MaximumFileBytes >> 20);
-  this->MaximumJoints = defaults.MaximumJoints;
-  this->MaximumNestingDepth = defaults.MaximumNestingDepth;
-  this->MaximumFrames = defaults.MaximumFrames;
-  this->MaximumJointFrames = defaults.MaximumJointFrames;
+  this->SetInputLimits(mocap::InputLimits());
+}
+
+//------------------------------------------------------------------------------
+void vtkMocapReader::SetInputLimits(const mocap::InputLimits& limits)
+{
+  this->SetMaximumFileMiB(static_cast<vtkIdType>(limits.MaximumFileBytes >> 20));
+  this->SetMaximumJoints(limits.MaximumJoints);
+  this->SetMaximumNestingDepth(limits.MaximumNestingDepth);
+  this->SetMaximumFrames(limits.MaximumFrames);
+  this->SetMaximumJointFrames(limits.MaximumJointFrames);
+  this->SetMaximumExpansion(limits.MaximumExpansion);
+  this->SetMaximumFrameRate(limits.MaximumFrameRate);
+}
+
+//------------------------------------------------------------------------------
+mocap::InputLimits vtkMocapReader::GetInputLimits() const
+{
+  mocap::InputLimits limits;
+  limits.MaximumFileBytes = static_cast<std::uint64_t>(this->MaximumFileMiB) << 20;
+  limits.MaximumJoints = this->MaximumJoints;
+  limits.MaximumNestingDepth = this->MaximumNestingDepth;
+  limits.MaximumFrames = this->MaximumFrames;
+  limits.MaximumJointFrames = this->MaximumJointFrames;
+  limits.MaximumExpansion = this->MaximumExpansion;
+  limits.MaximumFrameRate = this->MaximumFrameRate;
+  return limits;
 }
 
 //------------------------------------------------------------------------------
@@ -56,6 +79,8 @@ void vtkMocapReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumNestingDepth: " << this->MaximumNestingDepth << "\n";
   os << indent << "MaximumFrames: " << this->MaximumFrames << "\n";
   os << indent << "MaximumJointFrames: " << this->MaximumJointFrames << "\n";
+  os << indent << "MaximumExpansion: " << this->MaximumExpansion << "\n";
+  os << indent << "MaximumFrameRate: " << this->MaximumFrameRate << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -77,11 +102,7 @@ int vtkMocapReader::RequestData(
   options.SkeletonPath = this->SkeletonFileName ? this->SkeletonFileName : "";
   options.FrameRate = this->FrameRate;
   options.RoleMapPath = this->RoleMapFileName ? this->RoleMapFileName : "";
-  options.Limits.MaximumFileBytes = static_cast<std::uint64_t>(this->MaximumFileMiB) << 20;
-  options.Limits.MaximumJoints = this->MaximumJoints;
-  options.Limits.MaximumNestingDepth = this->MaximumNestingDepth;
-  options.Limits.MaximumFrames = this->MaximumFrames;
-  options.Limits.MaximumJointFrames = this->MaximumJointFrames;
+  options.Limits = this->GetInputLimits();
   mocap::Diagnostics diagnostics;
   mocap::Motion motion;
   const bool loaded = mocap::LoadMotion(options, motion, diagnostics);

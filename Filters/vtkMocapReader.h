@@ -23,6 +23,11 @@
 #include "MocapFiltersModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
 
+namespace mocap
+{
+struct InputLimits;
+}
+
 class MOCAPFILTERS_EXPORT vtkMocapReader : public vtkPolyDataAlgorithm
 {
 public:
@@ -70,7 +75,8 @@ public:
   /**
    * Input limits (Documentation/Readers.md, "Input limits"): a file asking for more is refused
    * with an error naming the limit, before anything is allocated for it. Defaults: 2048 MiB,
-   * 10000 joints, nesting 1000 deep, 10^7 frames, 10^8 joints times frames.
+   * 10000 joints, nesting 1000 deep, 10^7 frames, 10^8 joints times frames, 32 bytes of motion
+   * per byte of file (past 64 MiB), frame rates up to 10000 Hz (1 Hz is the fixed minimum).
    */
   vtkSetClampMacro(MaximumFileMiB, vtkIdType, 0, VTK_ID_MAX >> 20);
   vtkGetMacro(MaximumFileMiB, vtkIdType);
@@ -82,7 +88,21 @@ public:
   vtkGetMacro(MaximumFrames, vtkIdType);
   vtkSetClampMacro(MaximumJointFrames, vtkIdType, 1, VTK_ID_MAX);
   vtkGetMacro(MaximumJointFrames, vtkIdType);
+  vtkSetClampMacro(MaximumExpansion, int, 1, VTK_INT_MAX);
+  vtkGetMacro(MaximumExpansion, int);
+  vtkSetClampMacro(MaximumFrameRate, double, 1.0, 1e6);
+  vtkGetMacro(MaximumFrameRate, double);
   ///@}
+
+#ifndef __VTK_WRAP__
+  ///@{
+  /**
+   * All the input limits at once, as the core holds them (C++ only).
+   */
+  void SetInputLimits(const mocap::InputLimits& limits);
+  mocap::InputLimits GetInputLimits() const;
+  ///@}
+#endif
 
 protected:
   vtkMocapReader();
@@ -100,6 +120,8 @@ protected:
   int MaximumNestingDepth;
   vtkIdType MaximumFrames;
   vtkIdType MaximumJointFrames;
+  int MaximumExpansion;
+  double MaximumFrameRate;
 
 private:
   vtkMocapReader(const vtkMocapReader&) = delete;

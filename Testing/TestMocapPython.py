@@ -51,6 +51,14 @@ check(broken.GetMaximumJoints() == 20 and broken.GetErrorCode() != 0, "a joint l
 broken.SetMaximumJoints(31)
 broken.Update()
 check(broken.GetOutput().GetNumberOfPoints() > 0, "the file loads within the limit")
+# AMC files are read at 120 Hz: a frame-rate limit below that refuses them.
+broken.SetMaximumFrameRate(60)
+broken.Update()
+check(broken.GetMaximumFrameRate() == 60 and broken.GetErrorCode() != 0, "a rate limit refuses the file")
+broken.SetMaximumFrameRate(10000)
+broken.Update()
+check(broken.GetOutput().GetNumberOfPoints() > 0 and broken.GetMaximumExpansion() == 32,
+      "the file loads within the rate limit")
 
 # A pipeline as in ParaView: reader -> features -> segmentation.
 features = mocap.vtkMocapFeatureFilter()

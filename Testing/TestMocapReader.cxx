@@ -128,6 +128,21 @@ void TestLimits()
   reader->Update();
   CHECK(!observer->GetError());
   CHECK(reader->GetOutput()->GetNumberOfPoints() == 317 * 38);
+  // The walk is at 120 Hz: a rate limit below it refuses the file, an override above it too.
+  CHECK(reader->GetMaximumFrameRate() == 10000.0 && reader->GetMaximumExpansion() == 32);
+  reader->SetMaximumFrameRate(100);
+  reader->Update();
+  CHECK(observer->CheckErrorMessage(walk +
+          ":187: expected a frame time giving 1 to 100 frames per second (raise the upper bound "
+          "with --max-rate), found '0.0083333' s ('120' Hz)") == 0);
+  observer->Clear();
+  reader->SetMaximumFrameRate(10000);
+  reader->SetFrameRate(20000);
+  reader->Update();
+  CHECK(observer->CheckErrorMessage("expected a frame rate override giving 1 to 10000 frames "
+                                    "per second") == 0);
+  observer->Clear();
+  reader->SetFrameRate(0);
 }
 }
 

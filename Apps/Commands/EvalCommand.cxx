@@ -246,7 +246,8 @@ int EvalCommand::Execute(std::ostream& out, std::ostream& err)
   const bool isIndex = this->Paths.size() == 1 && LowerExtension(this->Paths[0]) == ".mocapidx";
   if (isIndex)
   {
-    if (!LoadDatabase(this->Paths[0], database, diagnostics))
+    if (!LoadDatabase(this->Paths[0], database, diagnostics, IndexLocking::Take,
+          this->Input.BaseLoadOptions().Limits))
     {
       ThrowIfErrors(diagnostics);
     }

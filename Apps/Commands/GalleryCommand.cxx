@@ -118,6 +118,7 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
       : this->Query.Mode == "fuzzy"          ? vtkMocapQueryFilter::FUZZY
                                              : vtkMocapQueryFilter::ADAPTIVE);
   query->SetMismatches(this->Query.Mismatches);
+  query->RefuseExcessMismatchesOn();
   query->SetFixedPositions(this->Query.FixedPositions.c_str());
   query->SetTop(this->Query.Top);
   std::vector<vtkSmartPointer<vtkMocapReader>> moreReaders;

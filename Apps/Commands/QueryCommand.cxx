@@ -70,7 +70,8 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
 {
   Diagnostics diagnostics;
   MotionDatabase database;
-  if (!LoadDatabase(this->IndexPath, database, diagnostics))
+  if (!LoadDatabase(this->IndexPath, database, diagnostics, IndexLocking::Take,
+        this->Input.BaseLoadOptions().Limits))
   {
     Fail(diagnostics.FirstError());
   }

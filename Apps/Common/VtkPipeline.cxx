@@ -108,11 +108,7 @@ void ConfigureReader(vtkMocapReader* reader, const std::string& path, const Moti
   reader->SetSkeletonFileName(load.SkeletonPath.c_str());
   reader->SetFrameRate(load.FrameRate);
   reader->SetRoleMapFileName(load.RoleMapPath.c_str());
-  reader->SetMaximumFileMiB(static_cast<vtkIdType>(load.Limits.MaximumFileBytes >> 20));
-  reader->SetMaximumJoints(load.Limits.MaximumJoints);
-  reader->SetMaximumNestingDepth(load.Limits.MaximumNestingDepth);
-  reader->SetMaximumFrames(load.Limits.MaximumFrames);
-  reader->SetMaximumJointFrames(load.Limits.MaximumJointFrames);
+  reader->SetInputLimits(load.Limits);
 }
 
 } // namespace apps

@@ -337,6 +337,14 @@ TEST_F(MocapHostileInputTest, WrongOrSilentCasesAreRightOrRefused)
   EXPECT_NE(
     mismatches.Err.find("expected 0 to 0 mismatches for this example of"), std::string::npos)
     << mismatches.Err;
+  const auto galleryMismatches =
+    RunMocap("gallery " + Q(index) + " --example " + Q(this->Bvh + ":0-20") +
+      " --features A.footRightLift --mismatches 100 -o " + Q(this->Folder + "/g.png"));
+  EXPECT_EQ(galleryMismatches.ExitCode, 2);
+  EXPECT_NE(
+    galleryMismatches.Err.find("expected 0 to 0 mismatches for this example of"), std::string::npos)
+    << galleryMismatches.Err;
+  EXPECT_FALSE(fs::exists(this->Folder + "/g.png"));
   const auto missing = RunMocap(query + Q(this->Library + "/HDM_bd_nothing_001_120.amc"));
   EXPECT_EQ(missing.ExitCode, 2);
   EXPECT_NE(
