@@ -85,13 +85,13 @@ void ExportCommand::Validate(const po::variables_map& variables)
   this->Input.Validate();
   if (!this->Frames.empty())
   {
-    ParseFrameList(this->Frames);
+    ParseFrameRanges(this->Frames);
   }
 }
 
-std::vector<int> ExportCommand::ParseFrameList(const std::string& text)
+std::vector<std::pair<int, int>> ExportCommand::ParseFrameRanges(const std::string& text)
 {
-  std::vector<int> frames;
+  std::vector<std::pair<int, int>> ranges;
   std::stringstream stream(text);
   std::string item;
   while (std::getline(stream, item, ','))
@@ -99,7 +99,8 @@ std::vector<int> ExportCommand::ParseFrameList(const std::string& text)
     const std::size_t dash = item.find('-');
     if (dash == std::string::npos)
     {
-      frames.push_back(ParseIndex(item, text));
+      const int frame = ParseIndex(item, text);
+      ranges.emplace_back(frame, frame);
       continue;
     }
     const int first = ParseIndex(item.substr(0, dash), text);
@@ -109,14 +110,29 @@ std::vector<int> ExportCommand::ParseFrameList(const std::string& text)
       throw UsageError(
         "--frames: expected ranges first-last with first <= last, found '" + item + "'");
     }
+    ranges.emplace_back(first, last);
+  }
+  if (ranges.empty())
+  {
+    throw UsageError("--frames: expected at least one frame index, found '" + text + "'");
+  }
+  return ranges;
+}
+
+std::vector<int> ExportCommand::ParseFrameList(const std::string& text)
+{
+  return Expand(ParseFrameRanges(text));
+}
+
+std::vector<int> ExportCommand::Expand(const std::vector<std::pair<int, int>>& ranges)
+{
+  std::vector<int> frames;
+  for (const auto& [first, last] : ranges)
+  {
     for (int frame = first; frame <= last; ++frame)
     {
       frames.push_back(frame);
     }
-  }
-  if (frames.empty())
-  {
-    throw UsageError("--frames: expected at least one frame index, found '" + text + "'");
   }
   std::sort(frames.begin(), frames.end());
   frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
@@ -145,12 +161,17 @@ int ExportCommand::Execute(std::ostream& out, std::ostream& err)
   }
   else
   {
-    frames = ParseFrameList(this->Frames);
-    if (frames.back() >= motion.FrameCount)
+    // Checked before expanding, so "0-2000000000" costs nothing.
+    const std::vector<std::pair<int, int>> ranges = ParseFrameRanges(this->Frames);
+    for (const auto& range : ranges)
     {
-      throw UsageError("--frames: expected frames 0.." + std::to_string(motion.FrameCount - 1) +
-        " of " + this->Path + ", found " + std::to_string(frames.back()));
+      if (range.second >= motion.FrameCount)
+      {
+        throw UsageError("--frames: expected frames 0.." + std::to_string(motion.FrameCount - 1) +
+          " of " + this->Path + ", found " + std::to_string(range.second));
+      }
     }
+    frames = Expand(ranges);
   }
   if (this->OutputPath.empty())
   {

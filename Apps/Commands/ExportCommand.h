@@ -9,6 +9,7 @@
 #include "Common/Command.h"
 #include "Common/MotionInput.h"
 
+#include <utility>
 #include <vector>
 
 namespace mocap
@@ -27,6 +28,10 @@ public:
 
   /// Parses "0,99,200-210" into sorted unique frame indices; throws UsageError.
   static std::vector<int> ParseFrameList(const std::string& text);
+  /// The same as (first, last) ranges, not expanded, for checking before expanding.
+  static std::vector<std::pair<int, int>> ParseFrameRanges(const std::string& text);
+  /// The sorted unique frames of ranges.
+  static std::vector<int> Expand(const std::vector<std::pair<int, int>>& ranges);
 
 private:
   std::string Path;

@@ -40,13 +40,6 @@ int ColumnOf(const std::vector<std::string>& header, const std::string& name)
 }
 }
 
-std::string NormalPath(const std::string& path)
-{
-  std::error_code error;
-  const std::filesystem::path absolute = std::filesystem::absolute(path, error);
-  return (error ? std::filesystem::path(path) : absolute).lexically_normal().string();
-}
-
 bool ClipLabels::ReadTable(const std::string& tsvPath, Diagnostics& diagnostics)
 {
   std::string text;
@@ -54,14 +47,25 @@ bool ClipLabels::ReadTable(const std::string& tsvPath, Diagnostics& diagnostics)
   {
     return false;
   }
+  // CRLF and lone CR line ends read as LF.
+  std::string unified;
+  unified.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i)
+  {
+    if (text[i] != '\r')
+    {
+      unified += text[i];
+    }
+    else if (i + 1 == text.size() || text[i + 1] != '\n')
+    {
+      unified += '\n';
+    }
+  }
+  text.swap(unified);
   const std::filesystem::path folder = std::filesystem::path(tsvPath).parent_path();
   std::istringstream lines(text);
   std::string line;
   std::getline(lines, line);
-  if (!line.empty() && line.back() == '\r')
-  {
-    line.pop_back();
-  }
   const std::vector<std::string> header = SplitTabs(line);
   const int pathColumn = ColumnOf(header, "path");
   const int labelColumn = ColumnOf(header, "label");
@@ -76,10 +80,6 @@ bool ClipLabels::ReadTable(const std::string& tsvPath, Diagnostics& diagnostics)
   while (std::getline(lines, line))
   {
     ++number;
-    if (!line.empty() && line.back() == '\r')
-    {
-      line.pop_back();
-    }
     if (line.empty())
     {
       continue;
@@ -104,7 +104,7 @@ bool ClipLabels::ReadTable(const std::string& tsvPath, Diagnostics& diagnostics)
     {
       path = folder / path;
     }
-    this->Table[NormalPath(path.string())] = label;
+    this->Table[CanonicalPath(path.string())] = label; // as documents are stored
   }
   return true;
 }
@@ -157,7 +157,7 @@ bool ClipLabels::SetPattern(const std::string& pattern, Diagnostics& diagnostics
 
 bool ClipLabels::Find(const std::string& path, ClipLabel& label) const
 {
-  const auto found = this->Table.find(NormalPath(path));
+  const auto found = this->Table.find(CanonicalPath(path));
   if (found != this->Table.end())
   {
     label = found->second;

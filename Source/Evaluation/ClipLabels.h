@@ -48,9 +48,6 @@ private:
   int SubjectGroup = 0;
 };
 
-/// `path` absolute and lexically normal, the form table rows and database paths are compared in.
-std::string NormalPath(const std::string& path);
-
 } // namespace mocap
 
 #endif

@@ -43,6 +43,14 @@ bool MotionDatabase::Configure(const std::vector<std::string>& groupSpecs, char 
   this->Variant = variant;
   this->Documents.clear();
   this->Groups.clear();
+  // Each group costs a segmentation of every document: a bound keeps a typo from multiplying it.
+  if (groupSpecs.size() > MaximumIndexGroups)
+  {
+    diagnostics.Error("--groups", 0,
+      "expected at most " + std::to_string(MaximumIndexGroups) + " feature groups, found " +
+        std::to_string(groupSpecs.size()));
+    return false;
+  }
   for (const std::string& spec : groupSpecs)
   {
     FeatureGroupIndex group;

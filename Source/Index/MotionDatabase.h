@@ -36,6 +36,9 @@ struct FeatureGroupIndex
   DocumentStarts Starts{ 0 }; ///< first segment of each document, then the segment count
 };
 
+/// Feature groups one index may hold.
+constexpr std::size_t MaximumIndexGroups = 64;
+
 class MotionDatabase
 {
 public:

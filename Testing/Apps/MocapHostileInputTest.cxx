@@ -259,6 +259,16 @@ TEST_F(MocapHostileInputTest, HostileSizesEndInErrorsNotAbortsOrHangs)
   ExpectRefused("features " + Q(this->Bvh) + " -r -5", "--frame-rate");
   ExpectRefused("features " + Q(this->Bvh) + " -r nan", "--frame-rate");
   ExpectRefused("info " + Q(this->Bvh) + " --max-rate inf", "--max-rate");
+  std::string groups = "A.lower";
+  for (int g = 0; g < 64; ++g)
+  {
+    groups += ";A.upper";
+  }
+  ExpectRefused("index -q -o " + Q(this->Folder + "/many.mocapidx") + " --groups '" + groups +
+      "' " + Q(this->Bvh),
+    "--groups");
+  // A frame range is checked against the recording before it is expanded.
+  ExpectRefused("export " + Q(this->Bvh) + " --frames 0-2000000000", "--frames");
   ExpectRefused("info " + Q(this->Bvh) + " --max-frames -5", "--max-frames");
   ExpectRefused("info " + Q(this->Bvh) + " --max-file-mib -1", "--max-file-mib");
   const std::string index = this->Folder + "/db.mocapidx";

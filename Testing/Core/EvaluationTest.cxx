@@ -79,6 +79,14 @@ TEST(ClipLabelsTest, TableAndFileNamePattern)
     folder +
       "/bad.tsv:1: expected a tab-separated header naming 'path' and 'label' columns, found "
       "'file?class'");
+
+  // Lone CR line ends (classic Mac OS) read like LF; a row's path is relative to the table.
+  std::ofstream(folder + "/cr.tsv", std::ios::binary) << "path\tlabel\rx.bvh\twalk\r\ry.bvh\trun";
+  ClipLabels cr;
+  ASSERT_TRUE(cr.ReadTable(folder + "/cr.tsv", diagnostics)) << diagnostics.Report();
+  EXPECT_EQ(cr.TableSize(), 2u);
+  ASSERT_TRUE(cr.Find(folder + "/./y.bvh", label));
+  EXPECT_EQ(label.Label, "run");
 }
 
 namespace
