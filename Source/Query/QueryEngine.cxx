@@ -431,21 +431,34 @@ void DropOverlappingHits(const std::vector<FrameHit>& hits, int top, std::vector
 }
 
 // Mismatches beyond what the example's query can spend (two segments must match) would be
-// clamped silently: refuse them instead.
-static bool CheckMismatches(
-  const PreparedQuery& prepared, int mismatches, const Motion& example, Diagnostics& diagnostics)
+// clamped silently, fixed positions beyond it ignored: refuse them instead.
+static bool CheckMismatches(const PreparedQuery& prepared, int mismatches,
+  const std::vector<int>& fixedPositions, const Motion& example, Diagnostics& diagnostics)
 {
   const int segments = prepared.QuerySegments.empty()
     ? 0
     : *std::max_element(prepared.QuerySegments.begin(), prepared.QuerySegments.end());
+  const std::string ofThisExample = " for this example of " + std::to_string(segments) +
+    (segments == 1 ? " segment" : " segments");
+  // A fixed position outside the longest query would be ignored by every group.
+  for (int fixed : fixedPositions)
+  {
+    if (fixed >= segments || fixed < -segments)
+    {
+      diagnostics.Expected(example.SourcePath, 0,
+        "fixed positions from " + std::to_string(-segments) + " to " +
+          std::to_string(segments - 1) + ofThisExample,
+        std::to_string(fixed));
+      return false;
+    }
+  }
   const int most = std::max(0, segments - 2);
   if (mismatches <= most)
   {
     return true;
   }
   diagnostics.Expected(example.SourcePath, 0,
-    "0 to " + std::to_string(most) + " mismatches for this example of " + std::to_string(segments) +
-      (segments == 1 ? " segment" : " segments") + " (at least two must match)",
+    "0 to " + std::to_string(most) + " mismatches" + ofThisExample + " (at least two must match)",
     std::to_string(mismatches));
   return false;
 }
@@ -465,7 +478,7 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
   {
     if (!PrepareQuery(database, example, first, last, options, nullptr, prepared, diagnostics) ||
       (options.RefuseExcessMismatches &&
-        !CheckMismatches(prepared, options.Mismatches, example, diagnostics)))
+        !CheckMismatches(prepared, options.Mismatches, options.FixedPositions, example, diagnostics)))
     {
       return false;
     }
@@ -507,7 +520,7 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
   if (!PrepareQuery(database, example, first, last, chosen, &examples.front().Matrices, prepared,
         diagnostics) ||
     (options.RefuseExcessMismatches &&
-      !CheckMismatches(prepared, options.Mismatches, example, diagnostics)))
+      !CheckMismatches(prepared, options.Mismatches, options.FixedPositions, example, diagnostics)))
   {
     return false;
   }

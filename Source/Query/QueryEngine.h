@@ -43,8 +43,9 @@ struct QueryOptions
   /// m of the m-mismatch search: query segments that may disagree completely; each group's
   /// search spends at most its query segments - 2.
   int Mismatches = 0;
-  /// True: more Mismatches than the example's longest query can spend (segments - 2) is an
-  /// error, for one query by hand; false: they are clamped, for evaluations over many examples.
+  /// True: more Mismatches than the example's longest query can spend (segments - 2), or a
+  /// fixed position outside it, is an error, for one query by hand; false: they are clamped and
+  /// ignored, for evaluations over many examples.
   bool RefuseExcessMismatches = false;
   /// Query segment positions that may not mismatch; negative counts from the end (-1 = last).
   std::vector<int> FixedPositions;

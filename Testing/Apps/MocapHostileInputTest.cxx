@@ -347,6 +347,13 @@ TEST_F(MocapHostileInputTest, WrongOrSilentCasesAreRightOrRefused)
   EXPECT_NE(
     mismatches.Err.find("expected 0 to 0 mismatches for this example of"), std::string::npos)
     << mismatches.Err;
+  const auto fixed =
+    RunMocap(query + Q(this->Bvh + ":0-20") + " --features A.footRightLift --fixed-positions 5");
+  EXPECT_EQ(fixed.ExitCode, 2);
+  EXPECT_NE(fixed.Err.find("expected fixed positions from -1 to 0 for this example of 1 segment, "
+                           "found 5"),
+    std::string::npos)
+    << fixed.Err;
   const auto galleryMismatches =
     RunMocap("gallery " + Q(index) + " --example " + Q(this->Bvh + ":0-20") +
       " --features A.footRightLift --mismatches 100 -o " + Q(this->Folder + "/g.png"));
