@@ -255,6 +255,14 @@ TEST_F(MocapHostileInputTest, HostileSizesEndInErrorsNotAbortsOrHangs)
       std::string::npos)
       << run.Err;
   }
+  // The 18 KB BVH at 10^7 Hz that ran for over ten minutes: refused as it is read.
+  const std::string head = text.substr(0, 18000);
+  const std::size_t time = head.find("Frame Time:");
+  Write(this->Folder + "/dense.bvh",
+    head.substr(0, time) + "Frame Time: 1e-7\n" + head.substr(head.find('\n', time) + 1));
+  const auto dense = RunMocap("features " + Q(this->Folder + "/dense.bvh"));
+  EXPECT_EQ(dense.ExitCode, 1);
+  EXPECT_NE(dense.Err.find("found '1e-07' s ('1e+07' Hz)"), std::string::npos) << dense.Err;
   ExpectRefused("features " + Q(this->Bvh) + " -r 1e300", "--frame-rate");
   ExpectRefused("features " + Q(this->Bvh) + " -r -5", "--frame-rate");
   ExpectRefused("features " + Q(this->Bvh) + " -r nan", "--frame-rate");
