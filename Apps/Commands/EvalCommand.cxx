@@ -33,13 +33,16 @@ struct Row
 
 void WriteTable(const std::vector<Row>& rows, double classMap, std::ostream& out)
 {
-  out << "class                           queries  precision  recall     F1     AP  ms/query\n";
+  out << "class                           queries  precision  recall     F1     AP    P@1    P@5   "
+         "P@10  R-prec  ms/query\n";
   for (const Row& row : rows)
   {
-    char line[256];
-    std::snprintf(line, sizeof(line), "%-30s %8zu  %9.3f  %6.3f  %5.3f  %5.3f  %8.2f\n",
+    char line[320];
+    std::snprintf(line, sizeof(line),
+      "%-30s %8zu  %9.3f  %6.3f  %5.3f  %5.3f  %5.3f  %5.3f  %5.3f  %6.3f  %8.2f\n",
       row.Name.c_str(), row.Queries, row.Scores->Precision, row.Scores->Recall, row.Scores->F1,
-      row.Scores->AveragePrecision, row.Scores->Milliseconds);
+      row.Scores->AveragePrecision, row.Scores->PrecisionAt1, row.Scores->PrecisionAt5,
+      row.Scores->PrecisionAt10, row.Scores->RPrecision, row.Scores->Milliseconds);
     out << line;
   }
   out << "mean AP of the classes: " << FormatNumber("%.3f", classMap) << "\n";
@@ -47,14 +50,18 @@ void WriteTable(const std::vector<Row>& rows, double classMap, std::ostream& out
 
 void WriteCsv(const std::vector<Row>& rows, std::ostream& out)
 {
-  out << "class,queries,precision,recall,f1,average_precision,milliseconds_per_query\n";
+  out << "class,queries,precision,recall,f1,average_precision,precision_at_1,precision_at_5,"
+         "precision_at_10,r_precision,milliseconds_per_query\n";
   for (const Row& row : rows)
   {
-    out << CsvField(row.Name) << ',' << row.Queries << ','
-        << FormatNumber("%.4f", row.Scores->Precision) << ','
-        << FormatNumber("%.4f", row.Scores->Recall) << ',' << FormatNumber("%.4f", row.Scores->F1)
-        << ',' << FormatNumber("%.4f", row.Scores->AveragePrecision) << ','
-        << FormatNumber("%.3f", row.Scores->Milliseconds) << '\n';
+    out << CsvField(row.Name) << ',' << row.Queries;
+    for (double value : { row.Scores->Precision, row.Scores->Recall, row.Scores->F1,
+           row.Scores->AveragePrecision, row.Scores->PrecisionAt1, row.Scores->PrecisionAt5,
+           row.Scores->PrecisionAt10, row.Scores->RPrecision })
+    {
+      out << ',' << FormatNumber("%.4f", value);
+    }
+    out << ',' << FormatNumber("%.3f", row.Scores->Milliseconds) << '\n';
   }
 }
 
@@ -62,6 +69,10 @@ std::string JsonScores(const RetrievalScores& s)
 {
   return "\"precision\": " + JsonNumber(s.Precision) + ", \"recall\": " + JsonNumber(s.Recall) +
     ", \"f1\": " + JsonNumber(s.F1) + ", \"average_precision\": " + JsonNumber(s.AveragePrecision) +
+    ", \"precision_at_1\": " + JsonNumber(s.PrecisionAt1) +
+    ", \"precision_at_5\": " + JsonNumber(s.PrecisionAt5) +
+    ", \"precision_at_10\": " + JsonNumber(s.PrecisionAt10) +
+    ", \"r_precision\": " + JsonNumber(s.RPrecision) +
     ", \"milliseconds\": " + JsonNumber(s.Milliseconds);
 }
 

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file RetrievalScores.h
- * @brief Precision, recall, F1 and average precision of one ranked hit list, and their means.
+ * @brief Precision, recall, F1, average precision, precision at 1, 5 and 10 and R-precision of one
+ * ranked hit list, and their means.
  *
  * A hit is relevant when it finds a clip of the query's class not found by a better-ranked hit:
  * each relevant clip counts once, and a second hit on a found clip counts as returned but not
@@ -25,6 +26,13 @@ struct RetrievalScores
   double Recall = 0;        ///< RelevantReturned / Relevant
   double F1 = 0;
   double AveragePrecision = 0; ///< mean over relevant clips of the precision at the rank found
+  /// Distinct relevant clips among the first k hits, over k (a list shorter than k counts its
+  /// missing ranks as misses): what a user looking at the top of the list sees.
+  double PrecisionAt1 = 0;
+  double PrecisionAt5 = 0;
+  double PrecisionAt10 = 0;
+  /// Precision at rank R, R the relevant clips: 1 when the first R hits find them all.
+  double RPrecision = 0;
   double Milliseconds = 0;     ///< query time
   /// Interpolated precision at recall 0, 0.1, ..., 1: the best precision at any rank whose
   /// recall reaches the level (0 when it never does), the points of a precision/recall curve.

@@ -201,7 +201,8 @@ TEST_F(MocapQueryTest, EvalScoresEveryClassInEveryFormat)
     " --label-pattern 'HDM_<subject>_<label>_<t>_<r>'" + features + " --mismatches 1 --format csv");
   ASSERT_EQ(csv.ExitCode, 0) << csv.Err;
   EXPECT_EQ(csv.Out.substr(0, csv.Out.find('\n')),
-    "class,queries,precision,recall,f1,average_precision,milliseconds_per_query");
+    "class,queries,precision,recall,f1,average_precision,precision_at_1,precision_at_5,"
+    "precision_at_10,r_precision,milliseconds_per_query");
   // The table's figures again (the time column differs run to run).
   const std::size_t squat = csv.Out.find("squat1Reps,36,");
   ASSERT_NE(squat, std::string::npos) << csv.Out;
@@ -216,6 +217,16 @@ TEST_F(MocapQueryTest, EvalScoresEveryClassInEveryFormat)
   EXPECT_NE(json.Out.find("\"cross_subject\": true"), std::string::npos);
   EXPECT_NE(json.Out.find("\"label\": \"squat1Reps\", \"queries\": 36"), std::string::npos);
   EXPECT_NE(json.Out.find("\"subject\": \"bd\""), std::string::npos);
+  // The figures at the top of the list: a squat example finds a squat first (P@1 of the class
+  // mean over its queries is well above chance, 36 of 54 clips) and the CSV agrees with the
+  // table's columns.
+  const std::size_t squatJson = json.Out.find("\"label\": \"squat1Reps\"");
+  ASSERT_NE(squatJson, std::string::npos) << json.Out;
+  const std::size_t at1 = json.Out.find("\"precision_at_1\": ", squatJson);
+  ASSERT_NE(at1, std::string::npos) << json.Out;
+  EXPECT_GT(std::stod(json.Out.substr(at1 + 19, 8)), 0.8) << json.Out.substr(squatJson, 400);
+  EXPECT_NE(json.Out.find("\"r_precision\": ", squatJson), std::string::npos);
+  EXPECT_NE(table.Out.find("P@1    P@5   P@10  R-prec"), std::string::npos) << table.Out;
 
   const std::string plot = Index + ".png";
   const auto plotted = RunMocap("eval -q " + Index +

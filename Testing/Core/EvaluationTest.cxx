@@ -38,6 +38,27 @@ TEST(RetrievalScoresTest, EachRelevantClipCountsOnce)
   EXPECT_EQ(mean.Returned, 6);
 }
 
+// Precision at k counts distinct relevant clips among the first k hits over k; a short list
+// counts its missing ranks as misses; R-precision cuts at the relevant count.
+TEST(RetrievalScoresTest, PrecisionAtKAndRPrecision)
+{
+  const RetrievalScores s = RetrievalScores::FromRanking({ 3, -1, 5, 3 }, 4);
+  EXPECT_DOUBLE_EQ(s.PrecisionAt1, 1.0);
+  EXPECT_DOUBLE_EQ(s.PrecisionAt5, 2.0 / 5);
+  EXPECT_DOUBLE_EQ(s.PrecisionAt10, 2.0 / 10);
+  EXPECT_DOUBLE_EQ(s.RPrecision, 2.0 / 4); // the duplicate at rank 4 finds nothing new
+  const RetrievalScores late = RetrievalScores::FromRanking({ -1, -1, 7, 8, 9, 4 }, 3);
+  EXPECT_DOUBLE_EQ(late.PrecisionAt1, 0.0);
+  EXPECT_DOUBLE_EQ(late.PrecisionAt5, 3.0 / 5);
+  EXPECT_DOUBLE_EQ(late.RPrecision, 1.0 / 3);
+  const RetrievalScores none = RetrievalScores::FromRanking({}, 3);
+  EXPECT_EQ(none.PrecisionAt1, 0.0);
+  EXPECT_EQ(none.RPrecision, 0.0);
+  const RetrievalScores mean = RetrievalScores::Mean({ s, late });
+  EXPECT_DOUBLE_EQ(mean.PrecisionAt5, 0.5);
+  EXPECT_DOUBLE_EQ(mean.RPrecision, (0.5 + 1.0 / 3) / 2);
+}
+
 TEST(RetrievalScoresTest, OverlapByHalfOfTheShorter)
 {
   EXPECT_TRUE(OverlapsByHalf(0, 99, 50, 60)); // contained
