@@ -15,8 +15,10 @@
 #include "vtkNew.h"
 #include "vtkTable.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <ostream>
+#include <unordered_set>
 
 namespace mocap
 {
@@ -178,7 +180,10 @@ void EvalCommand::AddOptions(
     po::value(&this->LabelPattern),
     "labels from file names without extension, for recordings the table lacks: text with "
     "<label>, <subject> and other <name> placeholders, e.g. HDM_<subject>_<label>_<take>_<rate>")(
-    "queries", po::value(&this->QueryPaths)->multitoken(),
+    "distractors", po::value(&this->DistractorPaths)->multitoken(),
+    "motion files and folders searched as unlabelled recordings: they are indexed with the "
+    "database (in memory, also beside an index), never queried with and never relevant, "
+    "whatever their labels [Default: none]")("queries", po::value(&this->QueryPaths)->multitoken(),
     "labelled recordings to query with, whole [Default: every labelled recording of the "
     "database, leave-one-out]")("cross-subject", po::bool_switch(&this->CrossSubject),
     "queries of one subject against the other subjects' recordings only [Default: off]")("examples",
@@ -209,6 +214,7 @@ std::vector<std::string> EvalCommand::EvalInputs() const
   std::vector<std::string> inputs = this->Paths;
   inputs.push_back(this->LabelsPath);
   inputs.insert(inputs.end(), this->QueryPaths.begin(), this->QueryPaths.end());
+  inputs.insert(inputs.end(), this->DistractorPaths.begin(), this->DistractorPaths.end());
   return inputs;
 }
 
@@ -267,8 +273,14 @@ int EvalCommand::Execute(std::ostream& out, std::ostream& err)
   {
     database.Configure(
       MotionDatabase::DefaultGroups('A'), 'A', QuirkVariant::BodyRelative, diagnostics);
-    IndexBuildOptions build;
-    build.Paths = this->Paths;
+  }
+  // The recordings to index in memory: the paths (unless an index was given) and the
+  // distractors (beside an index, those it lacks).
+  IndexBuildOptions build;
+  build.Paths = isIndex ? std::vector<std::string>() : this->Paths;
+  build.Paths.insert(build.Paths.end(), this->DistractorPaths.begin(), this->DistractorPaths.end());
+  if (!build.Paths.empty())
+  {
     build.Load = this->Input.BaseLoadOptions();
     if (!this->Quiet)
     {
@@ -280,8 +292,22 @@ int EvalCommand::Execute(std::ostream& out, std::ostream& err)
       ThrowIfErrors(diagnostics);
     }
   }
-
-  const std::vector<EvaluationClip> clips = ClipsOfDatabase(database, labels);
+  std::vector<EvaluationClip> clips = ClipsOfDatabase(database, labels);
+  if (!this->DistractorPaths.empty())
+  {
+    // Distractors are unlabelled whatever the labels say: drop their clips.
+    std::unordered_set<std::string> distractors;
+    for (const MotionFileEntry& entry : CollectMotionFiles(this->DistractorPaths, diagnostics))
+    {
+      distractors.insert(CanonicalPath(entry.Path));
+    }
+    clips.erase(std::remove_if(clips.begin(), clips.end(),
+                  [&](const EvaluationClip& clip)
+                  { return distractors.count(CanonicalPath(clip.Path)) > 0; }),
+      clips.end());
+    err << "eval: " << clips.size() << " labelled recordings, "
+        << database.Documents.size() - clips.size() << " unlabelled ones searched as distractors\n";
+  }
   std::vector<EvaluationClip> queries;
   if (this->QueryPaths.empty())
   {

@@ -43,6 +43,7 @@ private:
   std::string LabelsPath;
   std::string LabelPattern;
   std::vector<std::string> QueryPaths;
+  std::vector<std::string> DistractorPaths;
   bool CrossSubject = false;
   int Examples = 1;
   std::string Method;

@@ -204,4 +204,28 @@ TEST_F(MocapEvalTest, DtwBaselineOnHdm05)
   EXPECT_GT(crossAutomatic.AveragePrecision.at("throwBasketball"), 0.05);
   EXPECT_GT(crossAutomatic.ClassMean, cross.ClassMean) << "and beats DTW across actors";
 }
+
+// The distractor protocol (Retrieval.md, "Distractors"): HDM05 queried across actors with every
+// other shared recording searched as unlabelled motion. labels.tsv labels the CMU and Bandai
+// recordings too; as distractors they are neither queried nor relevant. Floors sit just under
+// the figures Retrieval.md records for today's automatic selection.
+TEST_F(MocapEvalTest, DistractorsAreSearchedButNeverRelevant)
+{
+  const std::string distractors = " --distractors '" + DataPath("cmu-bvh") + "' '" +
+    DataPath("cmu-amc") + "' '" + DataPath("bandai-ds1") + "'";
+  const auto run = RunMocap("eval -q '" + DataPath("hdm05") + "' --labels '" +
+    DataPath("labels.tsv") + "' --cross-subject --format csv" + distractors);
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  EXPECT_NE(run.Err.find("eval: 189 labelled recordings, 286 unlabelled ones searched as "
+                         "distractors"),
+    std::string::npos)
+    << run.Err;
+  EXPECT_NE(run.Out.find("\noverall,189,"), std::string::npos) << run.Out;
+  const ClassScores with = Evaluate(DataPath("hdm05"), "--cross-subject" + distractors);
+  const ClassScores without = Evaluate(IndexA, "--cross-subject");
+  EXPECT_GT(with.ClassMean, 0.42);
+  EXPECT_GT(with.AveragePrecision.at("kickLFront1Reps"), 0.045);
+  // Distractors can only push true hits down the ranking.
+  EXPECT_LT(with.ClassMean, without.ClassMean);
+}
 }
