@@ -52,6 +52,7 @@ void vtkMocapQueryFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AutomaticFeatures: " << (this->AutomaticFeatures ? "On" : "Off") << "\n";
   os << indent << "MaximumAutomaticFeatures: " << this->MaximumAutomaticFeatures << "\n";
   os << indent << "RankOnAllFeatures: " << (this->RankOnAllFeatures ? "On" : "Off") << "\n";
+  os << indent << "LengthPenalty: " << this->LengthPenalty << "\n";
   os << indent << "MoreExamples: " << this->GetNumberOfInputConnections(1) << "\n";
   for (int e = 0; e < this->GetNumberOfInputConnections(1); ++e)
   {
@@ -154,6 +155,7 @@ int vtkMocapQueryFilter::RequestData(
   options.Choice.MaximumFeatures = this->MaximumAutomaticFeatures;
   options.Ranking = this->RankOnAllFeatures ? mocap::QueryRanking::AllFeatures
                                             : mocap::QueryRanking::ChosenFeatures;
+  options.LengthPenalty = this->LengthPenalty;
   options.Mismatches = this->Mismatches;
   options.RefuseExcessMismatches = this->RefuseExcessMismatches;
   options.Top = this->Top;

@@ -94,6 +94,16 @@ public:
   vtkBooleanMacro(RankOnAllFeatures, bool);
   ///@}
 
+  ///@{
+  /**
+   * Added to a hit's ranking cost per unit of |log(hit length / example length)|: snippets far
+   * shorter or longer than the example rank lower; 0.03 to 0.05 rank better on HDM05.
+   * Default: 0 (off).
+   */
+  vtkSetClampMacro(LengthPenalty, double, 0.0, 1.0);
+  vtkGetMacro(LengthPenalty, double);
+  ///@}
+
   /**
    * Adds a further example of the example's class on input 1: with AutomaticFeatures, only
    * features decisive in every example are kept (the search itself uses input 0). Further
@@ -181,6 +191,7 @@ protected:
   bool AutomaticFeatures = false;
   int MaximumAutomaticFeatures = 1;
   bool RankOnAllFeatures = true;
+  double LengthPenalty = 0.0;
   int Mode = ADAPTIVE;
   int Mismatches = 0;
   bool RefuseExcessMismatches = false;

@@ -114,6 +114,7 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
   query->SetAutomaticFeatures(options.AutomaticFeatures);
   query->SetMaximumAutomaticFeatures(options.Choice.MaximumFeatures);
   query->SetRankOnAllFeatures(options.Ranking == QueryRanking::AllFeatures);
+  query->SetLengthPenalty(options.LengthPenalty);
   query->SetMode(this->Query.Mode == "exact" ? vtkMocapQueryFilter::EXACT
       : this->Query.Mode == "fuzzy"          ? vtkMocapQueryFilter::FUZZY
                                              : vtkMocapQueryFilter::ADAPTIVE);

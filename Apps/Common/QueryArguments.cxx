@@ -54,6 +54,11 @@ void QueryArguments::AddOptions(po::options_description& options)
     po::value(&this->Rank)->default_value(this->Rank),
     "all (rank hits by their DTW cost against the example on every feature of every index "
     "group) or chosen (on the matched features only)");
+  options.add_options()("length-penalty",
+    po::value(&this->LengthPenalty)->default_value(this->LengthPenalty),
+    "added to a hit's ranking cost per unit of |log(hit length / example length)|, 0 to 1: "
+    "snippets far shorter or longer than the example rank lower; 0.03 to 0.05 rank better on "
+    "HDM05, with and without distractors (Retrieval.md, \"Distractors\")");
 }
 
 void QueryArguments::Validate() const
@@ -73,6 +78,7 @@ void QueryArguments::Validate() const
   RequireRange("--mismatches", this->Mismatches, 0, 1000);
   RequireRange("--top", this->Top, 0, 1000000);
   RequireRange("--auto-features", this->AutoFeatures, 1, 64);
+  RequireRange("--length-penalty", this->LengthPenalty, 0.0, 1.0);
   if (this->Rank != "all" && this->Rank != "chosen")
   {
     Fail("--rank: expected all or chosen, found '" + this->Rank + "'");
@@ -131,6 +137,7 @@ QueryOptions QueryArguments::ToQueryOptions() const
   options.Choice.MaximumFeatures = this->AutoFeatures;
   options.Ranking =
     this->Rank == "chosen" ? QueryRanking::ChosenFeatures : QueryRanking::AllFeatures;
+  options.LengthPenalty = this->LengthPenalty;
   Diagnostics diagnostics;
   if (!ParseFixedPositions(this->FixedPositions, options.FixedPositions, diagnostics))
   {

@@ -35,6 +35,7 @@ struct QueryArguments
   int Top = 20;
   int AutoFeatures = 1;
   std::string Rank = "all";
+  double LengthPenalty = QueryOptions().LengthPenalty;
 
   void AddOptions(po::options_description& options);
   /// Checks the values; throws CommandError with QueryErrorExit.

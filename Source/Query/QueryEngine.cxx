@@ -316,21 +316,26 @@ double HitCost(const MotionDatabase& database, const std::vector<RankingTerm>& t
 // With every feature to rank on, the distinct hits are ordered by it, so no duplicate costs a
 // full DTW.
 void RankCandidates(const MotionDatabase& database, const PreparedQuery& prepared, int first,
-  int last, std::vector<FrameHit>& candidates, int top, std::vector<FrameHit>& hits)
+  int last, double lengthPenalty, std::vector<FrameHit>& candidates, int top,
+  std::vector<FrameHit>& hits)
 {
   // Ranked on the chosen features, their cost orders the candidates; ranked on every feature,
   // overlapping candidates are told apart by mismatches and length alone (every chosen cost is
   // close to 0 when few features are chosen), and only the survivors cost a DTW.
   std::vector<Segment> hitRuns;
   RunDtwBuffers buffers;
-  for (FrameHit& hit : candidates)
-  {
-    hit.Score = prepared.RankOnAll ? 0 : HitCost(database, prepared.Ranking, hit, hitRuns, buffers);
-  }
-  // How far a hit's length is from the query's (a tie-breaker), computed once per hit.
+  // How far a hit's length is from the query's: part of the cost (lengthPenalty per unit of
+  // log ratio: a snippet a third of the example's length pays 0.044 at 0.04), and the
+  // tie-breaker of equal costs.
   const double queryLength = last - first + 1;
   const auto lengthRatio = [&](const FrameHit& hit)
   { return std::abs(std::log((hit.EndFrame - hit.StartFrame + 1) / queryLength)); };
+  for (FrameHit& hit : candidates)
+  {
+    hit.Score = prepared.RankOnAll ? 0
+                                   : HitCost(database, prepared.Ranking, hit, hitRuns, buffers) +
+        lengthPenalty * lengthRatio(hit);
+  }
   const auto better = [](const std::pair<FrameHit, double>& a, const std::pair<FrameHit, double>& b)
   {
     if (a.first.Score != b.first.Score)
@@ -371,7 +376,8 @@ void RankCandidates(const MotionDatabase& database, const PreparedQuery& prepare
   DropOverlappingHits(candidates, 0, hits);
   for (FrameHit& hit : hits)
   {
-    hit.Score = HitCost(database, prepared.Ranking, hit, hitRuns, buffers);
+    hit.Score =
+      HitCost(database, prepared.Ranking, hit, hitRuns, buffers) + lengthPenalty * lengthRatio(hit);
   }
   sortHits(hits);
   if (top > 0 && static_cast<int>(hits.size()) > top)
@@ -438,8 +444,8 @@ static bool CheckMismatches(const PreparedQuery& prepared, int mismatches,
   const int segments = prepared.QuerySegments.empty()
     ? 0
     : *std::max_element(prepared.QuerySegments.begin(), prepared.QuerySegments.end());
-  const std::string ofThisExample = " for this example of " + std::to_string(segments) +
-    (segments == 1 ? " segment" : " segments");
+  const std::string ofThisExample =
+    " for this example of " + std::to_string(segments) + (segments == 1 ? " segment" : " segments");
   // A fixed position outside the longest query would be ignored by every group.
   for (int fixed : fixedPositions)
   {
@@ -478,7 +484,8 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
   {
     if (!PrepareQuery(database, example, first, last, options, nullptr, prepared, diagnostics) ||
       (options.RefuseExcessMismatches &&
-        !CheckMismatches(prepared, options.Mismatches, options.FixedPositions, example, diagnostics)))
+        !CheckMismatches(
+          prepared, options.Mismatches, options.FixedPositions, example, diagnostics)))
     {
       return false;
     }
@@ -487,7 +494,8 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
     std::vector<FrameHit> candidates = SearchCandidates(
       database, prepared, options.Mode, options.Mismatches, options.CombineOverlap);
     result.Statistics.Candidates = candidates.size();
-    RankCandidates(database, prepared, first, last, candidates, options.Top, result.Hits);
+    RankCandidates(
+      database, prepared, first, last, options.LengthPenalty, candidates, options.Top, result.Hits);
     result.Statistics.Milliseconds = MillisecondsSince(started);
     return true;
   }
@@ -547,7 +555,8 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
   }
   result.Mismatches = mismatches;
   result.Statistics.Candidates = candidates.size();
-  RankCandidates(database, prepared, first, last, candidates, options.Top, result.Hits);
+  RankCandidates(
+    database, prepared, first, last, options.LengthPenalty, candidates, options.Top, result.Hits);
   result.Statistics.Milliseconds = MillisecondsSince(started);
   return true;
 }

@@ -53,6 +53,11 @@ struct QueryOptions
   int Top = 20;
   /// The chosen features decide which hits are found; this decides their order.
   QueryRanking Ranking = QueryRanking::AllFeatures;
+  /// Added to a hit's ranking cost per unit of |log(hit length / example length)|, so that a
+  /// snippet far shorter (or a stretch far longer) than the example ranks below a hit of the
+  /// example's length. 0 (off) keeps the rankings Retrieval.md's tables were measured with;
+  /// 0.03 to 0.05 raise every one of them (Retrieval.md, "Distractors").
+  double LengthPenalty = 0.0;
   /// Hits of several groups combine when they overlap by this fraction of the shorter one.
   double CombineOverlap = 0.5;
   /// Choose the features from the example instead of `Features` (AutomaticFeatures.h), and

@@ -227,5 +227,10 @@ TEST_F(MocapEvalTest, DistractorsAreSearchedButNeverRelevant)
   EXPECT_GT(with.AveragePrecision.at("kickLFront1Reps"), 0.045);
   // Distractors can only push true hits down the ranking.
   EXPECT_LT(with.ClassMean, without.ClassMean);
+  // The length penalty (Retrieval.md, "Distractors": 0.431 -> 0.450) ranks snippets lower.
+  const ClassScores penalised =
+    Evaluate(DataPath("hdm05"), "--cross-subject --length-penalty 0.04" + distractors);
+  EXPECT_GT(penalised.ClassMean, with.ClassMean + 0.01);
+  EXPECT_GT(penalised.ClassMean, 0.44);
 }
 }

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -137,6 +138,43 @@ INSTANTIATE_TEST_SUITE_P(Hdm05, RetrievalTest, ::testing::Values(
 // Ranked on the chosen features, the example's own recording scores 0, the best there is;
 // ranked on every feature, it is the first hit (its frames beyond the example's differ on
 // features not chosen, so it scores a little above 0).
+// The length penalty adds to each hit's cost in proportion to how far its length is from the
+// example's, on a log scale: the same hits, each dearer by exactly that much.
+TEST(QueryEngineTest, LengthPenaltyAddsTheLogLengthRatio)
+{
+  const MotionDatabase& db = Hdm05();
+  const Motion example = test::LoadFile(db.Documents[40].Path);
+  Diagnostics diagnostics;
+  QueryOptions options;
+  options.Features = "A.kneeLeftAngle,A.kneeRightAngle";
+  options.Top = 0;
+  QueryResult plain, penalised;
+  ASSERT_TRUE(RunQuery(db, example, 10, 80, options, plain, diagnostics)) << diagnostics.Report();
+  options.LengthPenalty = 0.5;
+  ASSERT_TRUE(RunQuery(db, example, 10, 80, options, penalised, diagnostics));
+  ASSERT_EQ(plain.Hits.size(), penalised.Hits.size());
+  ASSERT_GT(plain.Hits.size(), 3u);
+  int differing = 0;
+  for (const FrameHit& hit : penalised.Hits)
+  {
+    const auto same = std::find_if(plain.Hits.begin(), plain.Hits.end(),
+      [&](const FrameHit& other)
+      {
+        return other.Document == hit.Document && other.StartFrame == hit.StartFrame &&
+          other.EndFrame == hit.EndFrame;
+      });
+    ASSERT_NE(same, plain.Hits.end());
+    const double ratio = std::abs(std::log((hit.EndFrame - hit.StartFrame + 1) / 71.0));
+    EXPECT_NEAR(hit.Score, same->Score + 0.5 * ratio, 1e-12);
+    differing += (same - plain.Hits.begin()) != (&hit - penalised.Hits.data());
+  }
+  EXPECT_GT(differing, 0) << "the penalty reorders some hits";
+  for (std::size_t i = 1; i < penalised.Hits.size(); ++i)
+  {
+    EXPECT_LE(penalised.Hits[i - 1].Score, penalised.Hits[i].Score);
+  }
+}
+
 TEST(QueryEngineTest, TheExampleItselfIsAHitWithTheBestScore)
 {
   const MotionDatabase& db = Hdm05();
