@@ -53,6 +53,8 @@ void vtkMocapQueryFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumAutomaticFeatures: " << this->MaximumAutomaticFeatures << "\n";
   os << indent << "RankOnAllFeatures: " << (this->RankOnAllFeatures ? "On" : "Off") << "\n";
   os << indent << "LengthPenalty: " << this->LengthPenalty << "\n";
+  os << indent << "AutomaticFeatureOrder: "
+     << (this->AutomaticFeatureOrder == STEADINESS ? "STEADINESS" : "ACTIVITY") << "\n";
   os << indent << "MoreExamples: " << this->GetNumberOfInputConnections(1) << "\n";
   for (int e = 0; e < this->GetNumberOfInputConnections(1); ++e)
   {
@@ -156,6 +158,8 @@ int vtkMocapQueryFilter::RequestData(
   options.Ranking = this->RankOnAllFeatures ? mocap::QueryRanking::AllFeatures
                                             : mocap::QueryRanking::ChosenFeatures;
   options.LengthPenalty = this->LengthPenalty;
+  options.Choice.Order = this->AutomaticFeatureOrder == STEADINESS ? mocap::FeatureOrder::Steadiness
+                                                                   : mocap::FeatureOrder::Activity;
   options.Mismatches = this->Mismatches;
   options.RefuseExcessMismatches = this->RefuseExcessMismatches;
   options.Top = this->Top;

@@ -96,6 +96,20 @@ public:
 
   ///@{
   /**
+   * With AutomaticFeatures: which decisive features are kept first, ACTIVITY (those whose body
+   * parts move most in the example) or STEADINESS (the longest shortest run). Default: ACTIVITY.
+   */
+  enum FeatureOrders
+  {
+    ACTIVITY = 0,
+    STEADINESS = 1
+  };
+  vtkSetClampMacro(AutomaticFeatureOrder, int, ACTIVITY, STEADINESS);
+  vtkGetMacro(AutomaticFeatureOrder, int);
+  ///@}
+
+  ///@{
+  /**
    * Added to a hit's ranking cost per unit of |log(hit length / example length)|: snippets far
    * shorter or longer than the example rank lower; 0.03 to 0.05 rank better on HDM05.
    * Default: 0 (off).
@@ -192,6 +206,7 @@ protected:
   int MaximumAutomaticFeatures = 1;
   bool RankOnAllFeatures = true;
   double LengthPenalty = 0.0;
+  int AutomaticFeatureOrder = ACTIVITY;
   int Mode = ADAPTIVE;
   int Mismatches = 0;
   bool RefuseExcessMismatches = false;

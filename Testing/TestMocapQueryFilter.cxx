@@ -75,20 +75,26 @@ int TestMocapQueryFilter(int argc, char* argv[])
   };
   Check(matched(hits) == "A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent", "matched as given");
 
-  // Automatic selection picks the knees and the torso of the squat by itself (given room for
-  // three features; one by default).
+  // Automatic selection picks the knees of the squat by itself (given room for three features,
+  // one by default), then by activity what moves next, the feet relative to the sinking root,
+  // or by steadiness the torso.
   query->SetFeatures(nullptr);
   query->AutomaticFeaturesOn();
   query->Update();
   Check(matched(query->GetOutput()) == "A.kneeLeftAngle", "one feature by default");
   query->SetMaximumAutomaticFeatures(3);
   query->Update();
+  Check(matched(query->GetOutput()) == "A.kneeLeftAngle,A.kneeRightAngle,A.footLeftLift",
+    "features chosen from the example by activity");
+  query->SetAutomaticFeatureOrder(vtkMocapQueryFilter::STEADINESS);
+  query->Update();
   Check(matched(query->GetOutput()) == "A.kneeLeftAngle,A.kneeRightAngle,A.torsoBent",
-    "features chosen from the example");
+    "features chosen from the example by steadiness");
   Check(query->GetOutput()->GetNumberOfRows() == 10, "top 10 automatic hits");
 
-  // Kicks of two more actors on input 1 make the choice agree on the kicking leg, which one
-  // kick alone does not single out.
+  // By activity, one kick alone chooses its kicking foot first; by steadiness, kicks of two
+  // more actors on input 1 make the choice agree on the kicking leg, which one kick alone does
+  // not single out.
   vtkNew<vtkMocapReader> kick, kickBk, kickDg;
   kick->SetFileName((data + "/hdm05/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc").c_str());
   kickBk->SetFileName((data + "/hdm05/kickLFront1Reps/HDM_bk_kickLFront1Reps_007_120.amc").c_str());
@@ -98,6 +104,10 @@ int TestMocapQueryFilter(int argc, char* argv[])
   kicks->SetIndex(index);
   kicks->AutomaticFeaturesOn();
   kicks->SetMaximumAutomaticFeatures(3);
+  kicks->Update();
+  Check(matched(kicks->GetOutput()).rfind("A.footLeftLift,", 0) == 0,
+    ("one kick by activity: the kicking foot, chose " + matched(kicks->GetOutput())).c_str());
+  kicks->SetAutomaticFeatureOrder(vtkMocapQueryFilter::STEADINESS);
   kicks->Update();
   const std::string alone = matched(kicks->GetOutput());
   Check(alone.find("A.footLeftLift") == std::string::npos, "one kick: not the kicking leg");

@@ -115,6 +115,9 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
   query->SetMaximumAutomaticFeatures(options.Choice.MaximumFeatures);
   query->SetRankOnAllFeatures(options.Ranking == QueryRanking::AllFeatures);
   query->SetLengthPenalty(options.LengthPenalty);
+  query->SetAutomaticFeatureOrder(options.Choice.Order == FeatureOrder::Steadiness
+      ? vtkMocapQueryFilter::STEADINESS
+      : vtkMocapQueryFilter::ACTIVITY);
   query->SetMode(this->Query.Mode == "exact" ? vtkMocapQueryFilter::EXACT
       : this->Query.Mode == "fuzzy"          ? vtkMocapQueryFilter::FUZZY
                                              : vtkMocapQueryFilter::ADAPTIVE);

@@ -54,6 +54,10 @@ void QueryArguments::AddOptions(po::options_description& options)
     po::value(&this->Rank)->default_value(this->Rank),
     "all (rank hits by their DTW cost against the example on every feature of every index "
     "group) or chosen (on the matched features only)");
+  options.add_options()("auto-order", po::value(&this->AutoOrder)->default_value(this->AutoOrder),
+    "without --features: which decisive features the automatic choice keeps first: activity "
+    "(those whose body parts move most in the example) or steadiness (the longest shortest run, "
+    "the choice before 2026-12-15)");
   options.add_options()("length-penalty",
     po::value(&this->LengthPenalty)->default_value(this->LengthPenalty),
     "added to a hit's ranking cost per unit of |log(hit length / example length)|, 0 to 1: "
@@ -79,6 +83,10 @@ void QueryArguments::Validate() const
   RequireRange("--top", this->Top, 0, 1000000);
   RequireRange("--auto-features", this->AutoFeatures, 1, 64);
   RequireRange("--length-penalty", this->LengthPenalty, 0.0, 1.0);
+  if (this->AutoOrder != "activity" && this->AutoOrder != "steadiness")
+  {
+    Fail("--auto-order: expected activity or steadiness, found '" + this->AutoOrder + "'");
+  }
   if (this->Rank != "all" && this->Rank != "chosen")
   {
     Fail("--rank: expected all or chosen, found '" + this->Rank + "'");
@@ -138,6 +146,8 @@ QueryOptions QueryArguments::ToQueryOptions() const
   options.Ranking =
     this->Rank == "chosen" ? QueryRanking::ChosenFeatures : QueryRanking::AllFeatures;
   options.LengthPenalty = this->LengthPenalty;
+  options.Choice.Order =
+    this->AutoOrder == "steadiness" ? FeatureOrder::Steadiness : FeatureOrder::Activity;
   Diagnostics diagnostics;
   if (!ParseFixedPositions(this->FixedPositions, options.FixedPositions, diagnostics))
   {

@@ -36,6 +36,7 @@ struct QueryArguments
   int AutoFeatures = 1;
   std::string Rank = "all";
   double LengthPenalty = QueryOptions().LengthPenalty;
+  std::string AutoOrder = "activity";
 
   void AddOptions(po::options_description& options);
   /// Checks the values; throws CommandError with QueryErrorExit.

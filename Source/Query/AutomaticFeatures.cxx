@@ -18,6 +18,7 @@ struct FeatureRuns
   int Flicker = 0;     ///< interior runs shorter than the minimum
   int ShortestRun = 0; ///< over interior runs; the clip length when there are none
   bool OnThroughout = false;
+  double Activity = 0; ///< FeatureActivity, the least over the examples
 };
 
 FeatureRuns Analyse(const FeatureMatrix& matrix, int feature, int first, int last, int minimumRun)
@@ -68,7 +69,8 @@ FeatureChoice ChooseFeatures(
     {
       for (int f = 0; f < matrix.FeatureCount(); ++f, ++k)
       {
-        const FeatureRuns runs = Analyse(matrix, f, example.First, example.Last, minimumRun);
+        FeatureRuns runs = Analyse(matrix, f, example.First, example.Last, minimumRun);
+        runs.Activity = k < example.Activity.size() ? example.Activity[k] : 0.0;
         const bool ok = runs.Flicker == 0 && (runs.Switches > 0 || runs.OnThroughout);
         if (k == merged.size())
         {
@@ -79,6 +81,7 @@ FeatureChoice ChooseFeatures(
         qualifies[k] = qualifies[k] && ok;
         merged[k].Switches = std::max(merged[k].Switches, runs.Switches);
         merged[k].ShortestRun = std::min(merged[k].ShortestRun, runs.ShortestRun);
+        merged[k].Activity = std::min(merged[k].Activity, runs.Activity);
       }
     }
   }
@@ -94,8 +97,17 @@ FeatureChoice ChooseFeatures(
       (merged[k].Switches > 0 ? switching : steady).push_back(merged[k]);
     }
   }
+  // The features whose body parts move most in the example first (a left kick's left foot, not
+  // its swinging hands), the steadiest first among equals; or the steadiest first.
   std::stable_sort(switching.begin(), switching.end(),
-    [](const FeatureRuns& a, const FeatureRuns& b) { return a.ShortestRun > b.ShortestRun; });
+    [&options](const FeatureRuns& a, const FeatureRuns& b)
+    {
+      if (options.Order == FeatureOrder::Activity && a.Activity != b.Activity)
+      {
+        return a.Activity > b.Activity;
+      }
+      return a.ShortestRun > b.ShortestRun;
+    });
   switching.insert(switching.end(), steady.begin(), steady.end());
   for (std::size_t k = 0; k < switching.size(); ++k)
   {
@@ -109,6 +121,46 @@ FeatureChoice ChooseFeatures(
     choice.Features += (choice.Features.empty() ? "" : ",") + runs.Id;
   }
   return choice;
+}
+
+std::vector<double> FeatureActivity(
+  const MotionDatabase& database, const Motion& motion, int first, int last)
+{
+  const int root = motion.Skel.RoleJoint(Role::Root);
+  // Mean root-relative speed of each role over the clip, computed once per role.
+  std::vector<double> speed(RoleCount, -1.0);
+  const auto roleSpeed = [&](Role role)
+  {
+    double& cached = speed[static_cast<int>(role)];
+    const int joint = motion.Skel.RoleJoint(role);
+    if (cached < 0 && joint >= 0 && root >= 0 && last > first)
+    {
+      double sum = 0;
+      for (int frame = first; frame < last; ++frame)
+      {
+        const Eigen::Vector3d now = motion.Position(frame, joint) - motion.Position(frame, root);
+        const Eigen::Vector3d next =
+          motion.Position(frame + 1, joint) - motion.Position(frame + 1, root);
+        sum += (next - now).norm();
+      }
+      cached = sum * motion.FrameRate / (last - first);
+    }
+    return std::max(cached, 0.0);
+  };
+  std::vector<double> activity;
+  for (const FeatureGroupIndex& group : database.Groups)
+  {
+    for (const FeatureDefinition* feature : group.Selection.Features)
+    {
+      double fastest = 0;
+      for (Role role : feature->RolesUsed())
+      {
+        fastest = std::max(fastest, roleSpeed(role));
+      }
+      activity.push_back(fastest);
+    }
+  }
+  return activity;
 }
 
 FeatureChoice ChooseFeatures(const std::vector<FeatureMatrix>& matrices, int first, int last,
@@ -125,8 +177,10 @@ bool ChooseQueryFeatures(const MotionDatabase& database, const Motion& example, 
   {
     return false;
   }
-  choice = ChooseFeatures(
-    matrices, first, last < 0 ? example.FrameCount - 1 : last, example.FrameRate, options);
+  const int end = last < 0 ? example.FrameCount - 1 : last;
+  choice = ChooseFeatures({ ExampleFeatures{ matrices, first, end, example.FrameRate,
+                            FeatureActivity(database, example, first, end) } },
+    options);
   return true;
 }
 

@@ -8,7 +8,9 @@
  * shorter than a tenth of a second inside the clip are flicker. A feature is kept when it does
  * not flicker and either switches (it changes decisively) or is on throughout (it stays
  * decisively on); features that flicker or stay off are masked. At most MaximumFeatures are kept,
- * those that switch first, the steadiest (longest shortest run) first among them.
+ * those that switch first: among them those whose body parts move most in the example (the
+ * fastest root-relative mean speed of the roles a feature reads), the steadiest (longest
+ * shortest run) first among equals.
  */
 #ifndef mocap_AutomaticFeatures_h
 #define mocap_AutomaticFeatures_h
@@ -33,8 +35,16 @@ struct FeatureChoice
   std::vector<std::string> Masked;    ///< flicker, stay off, or beyond MaximumFeatures
 };
 
+/// Which qualifying switching features the choice keeps first.
+enum class FeatureOrder
+{
+  Activity,  ///< those whose body parts move fastest in the example (FeatureActivity)
+  Steadiness ///< those with the longest shortest interior run (the choice before 2026-12-15)
+};
+
 struct FeatureChoiceOptions
 {
+  FeatureOrder Order = FeatureOrder::Activity;
   /// Runs shorter than this inside the clip are flicker.
   double MinimumRunSeconds = 0.1;
   /// The kept features only find the candidates, which ranking on every feature orders: more
@@ -49,7 +59,16 @@ struct ExampleFeatures
   int First = 0;
   int Last = 0;
   double FrameRate = 120.0;
+  /// Per feature, in the matrices' order: how much the body parts it reads move in the clip
+  /// (FeatureActivity); empty when unknown.
+  std::vector<double> Activity;
 };
+
+/// Per feature of the database's groups (in their order): the fastest root-relative mean speed,
+/// over frames [first, last] of `motion`, of the roles the feature reads, in units of the
+/// motion per second.
+std::vector<double> FeatureActivity(
+  const MotionDatabase& database, const Motion& motion, int first, int last);
 
 /// The choice for several examples of one class: a feature is kept only when it qualifies in
 /// every example; it counts as switching when it switches in any, and its steadiness is its

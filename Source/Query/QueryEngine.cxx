@@ -507,8 +507,13 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
     features.First = from;
     features.Last = to;
     features.FrameRate = clip.FrameRate;
-    return ResolveExampleFrames(clip, features.First, features.Last, diagnostics) &&
-      database.ComputeGroupFeatures(clip, features.Matrices, diagnostics);
+    if (!ResolveExampleFrames(clip, features.First, features.Last, diagnostics) ||
+      !database.ComputeGroupFeatures(clip, features.Matrices, diagnostics))
+    {
+      return false;
+    }
+    features.Activity = FeatureActivity(database, clip, features.First, features.Last);
+    return true;
   };
   std::vector<ExampleFeatures> examples(1 + options.MoreExamples.size());
   if (!describe(example, first, last, examples[0]))

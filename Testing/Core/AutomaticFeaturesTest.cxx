@@ -70,8 +70,9 @@ TEST(AutomaticFeaturesTest, SeveralExamplesKeepOnlyWhatQualifiesInEvery)
   EXPECT_EQ(choice.Masked, (std::vector<std::string>{ "shaky" })) << "it flickers in the second";
 }
 
-// Kicks of three actors agree on the kicking leg, which one kick alone does not single out
-// (three features kept, as a user would pick them).
+// Kicks of three actors agree on the kicking leg, which one kick alone does not single out by
+// steadiness (three features kept, as a user would pick them); by activity, one kick alone
+// picks the kicking foot, the body part that moves most.
 TEST(AutomaticFeaturesTest, KicksOfThreeActorsChooseTheKickingLeg)
 {
   const MotionDatabase database = test::IndexOf({ "hdm05/kickLFront1Reps" });
@@ -84,6 +85,13 @@ TEST(AutomaticFeaturesTest, KicksOfThreeActorsChooseTheKickingLeg)
   options.Top = 0;
   QueryResult alone, together;
   Diagnostics diagnostics;
+  for (const Motion* kick : { &bd, &bk, &dg })
+  {
+    ASSERT_TRUE(RunQuery(database, *kick, 0, -1, options, alone, diagnostics));
+    EXPECT_EQ(alone.Features.rfind("A.footLeft", 0), 0u)
+      << kick->SourcePath << ": " << alone.Features;
+  }
+  options.Choice.Order = FeatureOrder::Steadiness;
   ASSERT_TRUE(RunQuery(database, bd, 0, -1, options, alone, diagnostics)) << diagnostics.Report();
   options.MoreExamples = { { &bk, 0, -1 }, { &dg, 0, -1 } };
   ASSERT_TRUE(RunQuery(database, bd, 0, -1, options, together, diagnostics))
@@ -104,14 +112,18 @@ TEST(AutomaticFeaturesTest, ASquatChoosesKneesAndTorsoAndWidensUntilItFindsEnoug
   Diagnostics diagnostics;
   const Motion squat = test::Load("hdm05/squat1Reps/HDM_bd_squat1Reps_001_120.amc");
 
-  // By default the one steadiest decisive feature, a knee; with room for three, the knees and
-  // the torso, as a user would pick them.
+  // By default the decisive feature whose body parts move most, a knee (the steadiest is a knee
+  // too); with room for three, the knees and what moves next, the feet relative to the sinking
+  // root, or by steadiness the knees and the torso, as a user would pick them.
   FeatureChoice choice;
   ASSERT_TRUE(
     ChooseQueryFeatures(database, squat, 0, -1, FeatureChoiceOptions(), choice, diagnostics));
   EXPECT_EQ(choice.Features, "A.kneeLeftAngle");
   FeatureChoiceOptions three;
   three.MaximumFeatures = 3;
+  ASSERT_TRUE(ChooseQueryFeatures(database, squat, 0, -1, three, choice, diagnostics));
+  EXPECT_EQ(choice.Features, "A.kneeLeftAngle,A.kneeRightAngle,A.footLeftLift");
+  three.Order = FeatureOrder::Steadiness;
   ASSERT_TRUE(ChooseQueryFeatures(database, squat, 0, -1, three, choice, diagnostics));
   EXPECT_EQ(choice.Features, "A.kneeLeftAngle,A.kneeRightAngle,A.torsoBent");
 
