@@ -111,8 +111,7 @@ public:
   ///@{
   /**
    * Added to a hit's ranking cost per unit of |log(hit length / example length)|: snippets far
-   * shorter or longer than the example rank lower; 0.03 to 0.05 rank better on HDM05.
-   * Default: 0 (off).
+   * shorter or longer than the example rank lower; 0 turns it off. Default: 0.04.
    */
   vtkSetClampMacro(LengthPenalty, double, 0.0, 1.0);
   vtkGetMacro(LengthPenalty, double);
@@ -205,7 +204,7 @@ protected:
   bool AutomaticFeatures = false;
   int MaximumAutomaticFeatures = 1;
   bool RankOnAllFeatures = true;
-  double LengthPenalty = 0.0;
+  double LengthPenalty = 0.04;
   int AutomaticFeatureOrder = ACTIVITY;
   int Mode = ADAPTIVE;
   int Mismatches = 0;

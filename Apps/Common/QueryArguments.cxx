@@ -2,6 +2,7 @@
 #include "Common/QueryArguments.h"
 
 #include <charconv>
+#include <cstdio>
 
 namespace mocap
 {
@@ -58,11 +59,13 @@ void QueryArguments::AddOptions(po::options_description& options)
     "without --features: which decisive features the automatic choice keeps first: activity "
     "(those whose body parts move most in the example) or steadiness (the longest shortest run, "
     "the choice before 2026-12-15)");
+  char penalty[32];
+  std::snprintf(penalty, sizeof(penalty), "%g", this->LengthPenalty);
   options.add_options()("length-penalty",
-    po::value(&this->LengthPenalty)->default_value(this->LengthPenalty),
+    po::value(&this->LengthPenalty)->default_value(this->LengthPenalty, penalty),
     "added to a hit's ranking cost per unit of |log(hit length / example length)|, 0 to 1: "
-    "snippets far shorter or longer than the example rank lower; 0.03 to 0.05 rank better on "
-    "HDM05, with and without distractors (Retrieval.md, \"Distractors\")");
+    "snippets far shorter or longer than the example rank lower; 0 turns it off (Retrieval.md, "
+    "\"Distractors\")");
 }
 
 void QueryArguments::Validate() const

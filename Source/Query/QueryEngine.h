@@ -55,9 +55,9 @@ struct QueryOptions
   QueryRanking Ranking = QueryRanking::AllFeatures;
   /// Added to a hit's ranking cost per unit of |log(hit length / example length)|, so that a
   /// snippet far shorter (or a stretch far longer) than the example ranks below a hit of the
-  /// example's length. 0 (off) keeps the rankings Retrieval.md's tables were measured with;
-  /// 0.03 to 0.05 raise every one of them (Retrieval.md, "Distractors").
-  double LengthPenalty = 0.0;
+  /// example's length. 0.02 to 0.05 raised every protocol measured, 0.1 and more lowered them;
+  /// 0.04 is the default (Retrieval.md, "Distractors").
+  double LengthPenalty = 0.04;
   /// Hits of several groups combine when they overlap by this fraction of the shorter one.
   double CombineOverlap = 0.5;
   /// Choose the features from the example instead of `Features` (AutomaticFeatures.h), and

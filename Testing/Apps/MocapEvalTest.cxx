@@ -123,19 +123,19 @@ TEST_F(MocapEvalTest, AutomaticSelectionBeatsEveryFixedGroupOnHdm05)
     }
   }
 
-  // Measured 2026-12-15 with the choice by activity (Retrieval.md); by steadiness, the choice
-  // before, 0.569.
+  // Measured 2026-12-15 with the choice by activity and the length penalty (Retrieval.md); by
+  // steadiness without the penalty, the choice before, 0.569.
   const ClassScores automatic = Evaluate(IndexA, "");
-  EXPECT_GE(automatic.ClassMean, 0.72);
+  EXPECT_GE(automatic.ClassMean, 0.73);
   EXPECT_GE(automatic.Overall, 0.74);
   ExpectFloors(automatic,
-    { { "depositFloorR", 0.61 }, { "elbowToKnee1RepsLelbowStart", 0.78 }, { "grabHighR", 0.64 },
-      { "hopBothLegs1hops", 0.61 }, { "jogLeftCircle4StepsRstart", 0.89 },
-      { "kickLFront1Reps", 0.56 }, { "lieDownFloor", 0.73 },
-      { "rotateArmsBothBackward1Reps", 0.99 }, { "sneak2StepsLStart", 0.72 },
-      { "squat1Reps", 0.99 }, { "throwBasketball", 0.41 } });
+    { { "depositFloorR", 0.61 }, { "elbowToKnee1RepsLelbowStart", 0.77 }, { "grabHighR", 0.62 },
+      { "hopBothLegs1hops", 0.62 }, { "jogLeftCircle4StepsRstart", 0.89 },
+      { "kickLFront1Reps", 0.56 }, { "lieDownFloor", 0.74 },
+      { "rotateArmsBothBackward1Reps", 0.99 }, { "sneak2StepsLStart", 0.75 },
+      { "squat1Reps", 0.99 }, { "throwBasketball", 0.46 } });
   const ClassScores steadiness = Evaluate(IndexA, "--auto-order steadiness");
-  EXPECT_GE(steadiness.ClassMean, 0.56);
+  EXPECT_GE(steadiness.ClassMean, 0.57);
   EXPECT_GT(automatic.ClassMean, steadiness.ClassMean + 0.1) << "activity beats steadiness";
   EXPECT_GT(automatic.ClassMean, bestClassMean) << "best fixed group: " << best;
   EXPECT_GT(automatic.Overall, bestOverall);
@@ -144,7 +144,7 @@ TEST_F(MocapEvalTest, AutomaticSelectionBeatsEveryFixedGroupOnHdm05)
   const ClassScores crossAutomatic = Evaluate(IndexA, "--cross-subject");
   const ClassScores crossFixed =
     Evaluate(IndexA, "--features A.mix --mismatches 2 --cross-subject");
-  EXPECT_GE(crossAutomatic.ClassMean, 0.70);
+  EXPECT_GE(crossAutomatic.ClassMean, 0.71);
   EXPECT_GE(crossFixed.ClassMean, 0.29);
   EXPECT_GT(crossAutomatic.ClassMean, crossFixed.ClassMean);
 
@@ -163,19 +163,19 @@ TEST_F(MocapEvalTest, SeveralExamplesPerQueryRaiseAveragePrecision)
   const ClassScores three = Evaluate(IndexA, "--examples 3");
   const ClassScores generic =
     Evaluate(IndexA, "--features A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent --mismatches 1");
-  EXPECT_GE(three.ClassMean, 0.80);
-  EXPECT_GE(three.Overall, 0.81);
+  EXPECT_GE(three.ClassMean, 0.82);
+  EXPECT_GE(three.Overall, 0.83);
   EXPECT_GT(three.ClassMean, one.ClassMean + 0.07);
   EXPECT_GT(three.ClassMean, generic.ClassMean);
   EXPECT_GT(three.Overall, generic.Overall);
   ExpectFloors(three,
-    { { "depositFloorR", 0.63 }, { "elbowToKnee1RepsLelbowStart", 0.88 }, { "grabHighR", 0.82 },
-      { "hopBothLegs1hops", 0.74 }, { "jogLeftCircle4StepsRstart", 0.99 },
+    { { "depositFloorR", 0.64 }, { "elbowToKnee1RepsLelbowStart", 0.87 }, { "grabHighR", 0.81 },
+      { "hopBothLegs1hops", 0.75 }, { "jogLeftCircle4StepsRstart", 0.99 },
       { "kickLFront1Reps", 0.79 }, { "lieDownFloor", 0.71 },
-      { "rotateArmsBothBackward1Reps", 0.99 }, { "sneak2StepsLStart", 0.75 },
-      { "squat1Reps", 0.98 }, { "throwBasketball", 0.56 } });
+      { "rotateArmsBothBackward1Reps", 0.99 }, { "sneak2StepsLStart", 0.81 },
+      { "squat1Reps", 0.98 }, { "throwBasketball", 0.66 } });
   const ClassScores crossThree = Evaluate(IndexA, "--examples 3 --cross-subject");
-  EXPECT_GE(crossThree.ClassMean, 0.81);
+  EXPECT_GE(crossThree.ClassMean, 0.82);
 
   const auto zero =
     RunMocap("eval -q " + IndexA + " --labels '" + DataPath("labels.tsv") + "' --examples 0");
@@ -228,14 +228,15 @@ TEST_F(MocapEvalTest, DistractorsAreSearchedButNeverRelevant)
   EXPECT_NE(run.Out.find("\noverall,189,"), std::string::npos) << run.Out;
   const ClassScores with = Evaluate(DataPath("hdm05"), "--cross-subject" + distractors);
   const ClassScores without = Evaluate(IndexA, "--cross-subject");
-  EXPECT_GT(with.ClassMean, 0.55);
-  EXPECT_GT(with.AveragePrecision.at("kickLFront1Reps"), 0.28);
+  EXPECT_GT(with.ClassMean, 0.59);
+  EXPECT_GT(with.AveragePrecision.at("kickLFront1Reps"), 0.31);
   // Distractors can only push true hits down the ranking.
   EXPECT_LT(with.ClassMean, without.ClassMean);
-  // The length penalty (Retrieval.md, "Distractors": 0.560 -> 0.599) ranks snippets lower.
-  const ClassScores penalised =
-    Evaluate(DataPath("hdm05"), "--cross-subject --length-penalty 0.04" + distractors);
-  EXPECT_GT(penalised.ClassMean, with.ClassMean + 0.02);
-  EXPECT_GT(penalised.ClassMean, 0.59);
+  // The length penalty, on by default (Retrieval.md, "Distractors": 0.560 without, 0.599 with),
+  // ranks snippets lower.
+  const ClassScores unpenalised =
+    Evaluate(DataPath("hdm05"), "--cross-subject --length-penalty 0" + distractors);
+  EXPECT_GT(with.ClassMean, unpenalised.ClassMean + 0.02);
+  EXPECT_GT(unpenalised.ClassMean, 0.55);
 }
 }

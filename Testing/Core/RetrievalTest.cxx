@@ -148,6 +148,7 @@ TEST(QueryEngineTest, LengthPenaltyAddsTheLogLengthRatio)
   QueryOptions options;
   options.Features = "A.kneeLeftAngle,A.kneeRightAngle";
   options.Top = 0;
+  options.LengthPenalty = 0;
   QueryResult plain, penalised;
   ASSERT_TRUE(RunQuery(db, example, 10, 80, options, plain, diagnostics)) << diagnostics.Report();
   options.LengthPenalty = 0.5;
@@ -188,6 +189,7 @@ TEST(QueryEngineTest, TheExampleItselfIsAHitWithTheBestScore)
       QueryOptions options;
       options.Mode = mode;
       options.Ranking = ranking;
+      options.LengthPenalty = 0; // the features' cost alone (LengthPenaltyAddsTheLogLengthRatio)
       options.Features = mode == QueryMode::Exact ? "" : "A.lower";
       QueryResult result;
       ASSERT_TRUE(RunQuery(db, example, 10, 80, options, result, diagnostics))
