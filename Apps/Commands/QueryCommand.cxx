@@ -21,6 +21,22 @@ namespace
   throw CommandError(message, QueryErrorExit);
 }
 
+// "", "2nd ", "3rd ", "4th ", ...: the fastest, the 2nd fastest, ...
+std::string OrdinalOf(std::size_t rank)
+{
+  if (rank <= 1)
+  {
+    return "";
+  }
+  const std::size_t tens = rank % 100;
+  const char* suffix = tens >= 11 && tens <= 13 ? "th"
+    : rank % 10 == 1                            ? "st"
+    : rank % 10 == 2                            ? "nd"
+    : rank % 10 == 3                            ? "rd"
+                                                : "th";
+  return std::to_string(rank) + suffix + " ";
+}
+
 }
 
 std::string QueryCommand::Summary() const
@@ -127,7 +143,18 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
     out << "{\"query\": {\"example\": " << JsonString(path) << ", \"start_frame\": " << first
         << ", \"end_frame\": " << last << ", \"mode\": " << JsonString(this->Query.Mode)
         << ", \"features\": " << JsonString(this->Query.Features)
-        << ", \"mismatches\": " << this->Query.Mismatches << ", \"groups\": [";
+        << ", \"mismatches\": " << this->Query.Mismatches << ", \"chosen\": [";
+    for (std::size_t c = 0; c < result.Choice.size(); ++c)
+    {
+      const ChosenFeature& reason = result.Choice[c];
+      out << (c ? ", " : "") << "{\"feature\": " << JsonString(reason.Id)
+          << ", \"switches\": " << reason.Switches
+          << ", \"shortest_run_s\": " << JsonNumber(reason.ShortestRunSeconds)
+          << ", \"activity\": " << JsonNumber(reason.Activity)
+          << ", \"rank_of_activity\": " << reason.RankOfActivity
+          << ", \"decisive_features\": " << reason.Qualifying << "}";
+    }
+    out << "], \"groups\": [";
     for (std::size_t g = 0; g < result.Groups.size(); ++g)
     {
       out << (g ? ", " : "") << "{\"name\": " << JsonString(result.Groups[g])
@@ -173,8 +200,19 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
   }
   out << "\nmatching on "
       << (result.Features.empty() ? std::string("every feature") : result.Features)
-      << this->Query.ChoiceNote() << ", " << result.Mismatches << " mismatches\n"
-      << result.Statistics.Candidates << " candidate hits, " << result.Hits.size() << " shown, "
+      << this->Query.ChoiceNote() << ", " << result.Mismatches << " mismatches\n";
+  for (const ChosenFeature& reason : result.Choice)
+  {
+    out << "  why " << reason.Id << ": "
+        << (reason.Switches > 0 ? "switches " + std::to_string(reason.Switches) +
+                 (reason.Switches == 1 ? " time" : " times") + ", its shortest run " +
+                 FormatNumber("%.2f s", reason.ShortestRunSeconds)
+                                : std::string("on throughout"))
+        << "; its body parts move at " << FormatNumber("%.2f", reason.Activity) << " units/s, the "
+        << OrdinalOf(reason.RankOfActivity) << "fastest of " << reason.Qualifying
+        << " decisive features\n";
+  }
+  out << result.Statistics.Candidates << " candidate hits, " << result.Hits.size() << " shown, "
       << FormatNumber("%.2f", result.Statistics.Milliseconds) << " ms\n";
   out << "rank  score   frames        seconds          segs  mm  document\n";
   for (std::size_t r = 0; r < result.Hits.size(); ++r)

@@ -119,6 +119,16 @@ FeatureChoice ChooseFeatures(
     }
     (runs.Switches > 0 ? choice.Switching : choice.SteadyOn).push_back(runs.Id);
     choice.Features += (choice.Features.empty() ? "" : ",") + runs.Id;
+    ChosenFeature reason;
+    reason.Id = runs.Id;
+    reason.Switches = runs.Switches;
+    reason.ShortestRunSeconds = runs.ShortestRun / examples.front().FrameRate;
+    reason.Activity = runs.Activity;
+    reason.Qualifying = switching.size();
+    reason.RankOfActivity = 1 +
+      static_cast<std::size_t>(std::count_if(switching.begin(), switching.end(),
+        [&runs](const FeatureRuns& other) { return other.Activity > runs.Activity; }));
+    choice.Reasons.push_back(reason);
   }
   return choice;
 }

@@ -26,8 +26,21 @@ namespace mocap
 {
 struct Motion;
 
+/// Why a feature was kept: what the choice saw of it in the example(s).
+struct ChosenFeature
+{
+  std::string Id;
+  int Switches = 0;               ///< changes of value inside the clip (0: on throughout)
+  double ShortestRunSeconds = 0;  ///< its shortest interior run, the clip when there is none
+  double Activity = 0;            ///< FeatureActivity: how fast its body parts move
+  std::size_t RankOfActivity = 0; ///< 1 for the fastest of the qualifying features
+  std::size_t Qualifying = 0;     ///< features that qualified (did not flicker, not off)
+};
+
 struct FeatureChoice
 {
+  /// One entry per kept feature, in the order of Features.
+  std::vector<ChosenFeature> Reasons;
   /// The kept features, comma-separated (QueryOptions::Features); empty when none qualifies.
   std::string Features;
   std::vector<std::string> Switching; ///< kept: change decisively

@@ -529,7 +529,8 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
     }
   }
   QueryOptions chosen = options;
-  chosen.Features = ChooseFeatures(examples, options.Choice).Features;
+  FeatureChoice choice = ChooseFeatures(examples, options.Choice);
+  chosen.Features = choice.Features;
   if (!PrepareQuery(database, example, first, last, chosen, &examples.front().Matrices, prepared,
         diagnostics) ||
     (options.RefuseExcessMismatches &&
@@ -539,6 +540,7 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
   }
   Describe(prepared, result);
   result.Features = chosen.Features;
+  result.Choice = std::move(choice.Reasons);
 
   // Widen one mismatch at a time, up to two more, while too few distinct hits are found; the
   // last search's candidates are ranked.

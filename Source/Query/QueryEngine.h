@@ -103,6 +103,8 @@ struct QueryResult
   std::vector<std::string> Groups; ///< the groups involved, in order
   std::vector<FrameHit> Hits;      ///< best first
   QueryStatistics Statistics;
+  /// With AutomaticFeatures: why each matched feature was chosen; empty otherwise.
+  std::vector<ChosenFeature> Choice;
 };
 
 /// Runs a query by example. `first`/`last` are 0-based inclusive frames of `example`; -1 for

@@ -253,7 +253,17 @@ TEST_F(MocapQueryTest, FeaturesAreChosenFromOneOrSeveralExamples)
   const std::string kick = "hdm05/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc";
   const auto one = RunMocap("query " + Index + " --example '" + DataPath(kick) + "' --top 3");
   ASSERT_EQ(one.ExitCode, 0) << one.Err;
-  EXPECT_NE(one.Out.find("(chosen from the example)"), std::string::npos) << one.Out;
+  EXPECT_NE(one.Out.find("matching on A.footLeftLift (chosen from the example)"), std::string::npos)
+    << one.Out;
+  // It says why: how the feature switches, and that its body parts move fastest.
+  EXPECT_NE(one.Out.find("\n  why A.footLeftLift: switches "), std::string::npos) << one.Out;
+  EXPECT_NE(one.Out.find(" units/s, the fastest of "), std::string::npos) << one.Out;
+  const auto json =
+    RunMocap("query " + Index + " --example '" + DataPath(kick) + "' --top 3 --format json");
+  EXPECT_NE(json.Out.find("\"chosen\": [{\"feature\": \"A.footLeftLift\", \"switches\": "),
+    std::string::npos)
+    << json.Out;
+  EXPECT_NE(json.Out.find("\"rank_of_activity\": 1, "), std::string::npos) << json.Out;
   const auto several = RunMocap("query " + Index + " --example '" + DataPath(kick) + "' --also '" +
     DataPath("hdm05/kickLFront1Reps/HDM_bk_kickLFront1Reps_007_120.amc") + "' '" +
     DataPath("hdm05/kickLFront1Reps/HDM_dg_kickLFront1Reps_013_120.amc") +
@@ -265,6 +275,7 @@ TEST_F(MocapQueryTest, FeaturesAreChosenFromOneOrSeveralExamples)
     RunMocap("query " + Index + " --example '" + DataPath(kick) + "' --features all");
   EXPECT_NE(every.Out.find("matching on every feature, 0 mismatches"), std::string::npos)
     << every.Out;
+  EXPECT_EQ(every.Out.find("  why "), std::string::npos) << "nothing chosen, nothing to explain";
   const auto both = RunMocap("query " + Index + " --example '" + DataPath(kick) + "' --also '" +
     DataPath(kick) + "' --features A.lower");
   EXPECT_EQ(both.ExitCode, 2);

@@ -90,6 +90,14 @@ TEST(AutomaticFeaturesTest, KicksOfThreeActorsChooseTheKickingLeg)
     ASSERT_TRUE(RunQuery(database, *kick, 0, -1, options, alone, diagnostics));
     EXPECT_EQ(alone.Features.rfind("A.footLeft", 0), 0u)
       << kick->SourcePath << ": " << alone.Features;
+    // The reasons say why: the first kept is the fastest-moving of the decisive features.
+    ASSERT_EQ(alone.Choice.size(), 3u);
+    EXPECT_EQ(alone.Features.rfind(alone.Choice[0].Id + ",", 0), 0u);
+    EXPECT_EQ(alone.Choice[0].RankOfActivity, 1u);
+    EXPECT_GT(alone.Choice[0].Switches, 0);
+    EXPECT_GE(alone.Choice[0].Activity, alone.Choice[1].Activity);
+    EXPECT_GE(alone.Choice[0].Qualifying, 3u);
+    EXPECT_GT(alone.Choice[0].ShortestRunSeconds, 0.1);
   }
   options.Choice.Order = FeatureOrder::Steadiness;
   ASSERT_TRUE(RunQuery(database, bd, 0, -1, options, alone, diagnostics)) << diagnostics.Report();
