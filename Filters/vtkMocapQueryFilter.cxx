@@ -53,6 +53,7 @@ void vtkMocapQueryFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumAutomaticFeatures: " << this->MaximumAutomaticFeatures << "\n";
   os << indent << "RankOnAllFeatures: " << (this->RankOnAllFeatures ? "On" : "Off") << "\n";
   os << indent << "LengthPenalty: " << this->LengthPenalty << "\n";
+  os << indent << "Mirror: " << (this->Mirror ? "On" : "Off") << "\n";
   os << indent << "AutomaticFeatureOrder: "
      << (this->AutomaticFeatureOrder == STEADINESS ? "STEADINESS" : "ACTIVITY") << "\n";
   os << indent << "MoreExamples: " << this->GetNumberOfInputConnections(1) << "\n";
@@ -158,6 +159,7 @@ int vtkMocapQueryFilter::RequestData(
   options.Ranking = this->RankOnAllFeatures ? mocap::QueryRanking::AllFeatures
                                             : mocap::QueryRanking::ChosenFeatures;
   options.LengthPenalty = this->LengthPenalty;
+  options.Mirror = this->Mirror;
   options.Choice.Order = this->AutomaticFeatureOrder == STEADINESS ? mocap::FeatureOrder::Steadiness
                                                                    : mocap::FeatureOrder::Activity;
   options.Mismatches = this->Mismatches;
@@ -198,7 +200,7 @@ int vtkMocapQueryFilter::RequestData(
   }
   this->UpdateProgress(0.9);
 
-  vtkNew<vtkIntArray> rank, start, end, segments, mismatches;
+  vtkNew<vtkIntArray> rank, start, end, segments, mismatches, mirrored;
   vtkNew<vtkStringArray> document;
   vtkNew<vtkDoubleArray> startTime, endTime, score;
   rank->SetName("Rank");
@@ -210,6 +212,7 @@ int vtkMocapQueryFilter::RequestData(
   segments->SetName("Segments");
   mismatches->SetName("Mismatches");
   score->SetName("Score");
+  mirrored->SetName("Mirrored");
   for (std::size_t r = 0; r < result.Hits.size(); ++r)
   {
     const mocap::FrameHit& hit = result.Hits[r];
@@ -223,12 +226,14 @@ int vtkMocapQueryFilter::RequestData(
     segments->InsertNextValue(hit.Segments);
     mismatches->InsertNextValue(hit.Mismatches);
     score->InsertNextValue(hit.Score);
+    mirrored->InsertNextValue(hit.Mirrored ? 1 : 0);
   }
-  for (vtkAbstractArray* column : { static_cast<vtkAbstractArray*>(rank),
-         static_cast<vtkAbstractArray*>(document), static_cast<vtkAbstractArray*>(start),
-         static_cast<vtkAbstractArray*>(end), static_cast<vtkAbstractArray*>(startTime),
-         static_cast<vtkAbstractArray*>(endTime), static_cast<vtkAbstractArray*>(segments),
-         static_cast<vtkAbstractArray*>(mismatches), static_cast<vtkAbstractArray*>(score) })
+  for (vtkAbstractArray* column :
+    { static_cast<vtkAbstractArray*>(rank), static_cast<vtkAbstractArray*>(document),
+      static_cast<vtkAbstractArray*>(start), static_cast<vtkAbstractArray*>(end),
+      static_cast<vtkAbstractArray*>(startTime), static_cast<vtkAbstractArray*>(endTime),
+      static_cast<vtkAbstractArray*>(segments), static_cast<vtkAbstractArray*>(mismatches),
+      static_cast<vtkAbstractArray*>(score), static_cast<vtkAbstractArray*>(mirrored) })
   {
     output->AddColumn(column);
   }

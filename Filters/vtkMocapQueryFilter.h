@@ -14,7 +14,8 @@
  * repeatable: further examples of the same class, which the automatic feature choice must agree
  * with (AddMoreExampleConnection; SetMoreExampleFrames crops them). Output: a vtkTable,
  * one row per hit, best first: `Rank`, `Document` (path as indexed), `StartFrame`, `EndFrame`
- * (inclusive), `StartTime`, `EndTime`, `Segments`, `Mismatches`, `Score` (DTW cost, 0 best);
+ * (inclusive), `StartTime`, `EndTime`, `Segments`, `Mismatches`, `Score` (DTW cost, 0 best),
+ * `Mirrored` (1 for a hit of the mirrored example, with Mirror on);
  * field data `MatchedFeatures` (what was matched on; empty for every feature) and
  * `MatchedMismatches`.
  * See `mocap query` and Documentation/Commands/query.md for the method.
@@ -106,6 +107,16 @@ public:
   };
   vtkSetClampMacro(AutomaticFeatureOrder, int, ACTIVITY, STEADINESS);
   vtkGetMacro(AutomaticFeatureOrder, int);
+  ///@}
+
+  ///@{
+  /**
+   * Also query with the example mirrored left to right, so a left kick finds right kicks too;
+   * the hits of both are ranked together. Default: off.
+   */
+  vtkSetMacro(Mirror, bool);
+  vtkGetMacro(Mirror, bool);
+  vtkBooleanMacro(Mirror, bool);
   ///@}
 
   ///@{
@@ -206,6 +217,7 @@ protected:
   bool RankOnAllFeatures = true;
   double LengthPenalty = 0.04;
   int AutomaticFeatureOrder = ACTIVITY;
+  bool Mirror = false;
   int Mode = ADAPTIVE;
   int Mismatches = 0;
   bool RefuseExcessMismatches = false;

@@ -52,7 +52,7 @@ int TestMocapQueryFilter(int argc, char* argv[])
   query->Print(std::cout);
   vtkTable* hits = query->GetOutput();
   Check(hits->GetNumberOfRows() == 10, "top 10 hits");
-  Check(hits->GetNumberOfColumns() == 9, "nine columns");
+  Check(hits->GetNumberOfColumns() == 10, "ten columns");
   int squats = 0;
   for (vtkIdType row = 0; row < hits->GetNumberOfRows(); ++row)
   {
@@ -119,6 +119,21 @@ int TestMocapQueryFilter(int argc, char* argv[])
       together.find("A.kneeLeftAngle") != std::string::npos,
     ("three kicks: the kicking leg, chose " + together).c_str());
   Check(kicks->GetNumberOfInputConnections(1) == 2, "two further examples");
+  // Mirrored, a kick also matches on the other leg; hits of the mirrored example are marked.
+  vtkNew<vtkMocapQueryFilter> eitherLeg;
+  eitherLeg->SetInputConnection(kick->GetOutputPort());
+  eitherLeg->SetIndex(index);
+  eitherLeg->AutomaticFeaturesOn();
+  eitherLeg->MirrorOn();
+  eitherLeg->SetTop(0);
+  eitherLeg->Update();
+  int mirroredHits = 0;
+  for (vtkIdType row = 0; row < eitherLeg->GetOutput()->GetNumberOfRows(); ++row)
+  {
+    mirroredHits += eitherLeg->GetOutput()->GetValueByName(row, "Mirrored").ToInt();
+  }
+  Check(mirroredHits > 0, "mirrored hits marked");
+  eitherLeg->Print(std::cout);
   kicks->Print(std::cout);
 
   vtkNew<vtkTest::ErrorObserver> kickObserver;

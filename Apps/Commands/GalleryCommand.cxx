@@ -115,6 +115,7 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
   query->SetMaximumAutomaticFeatures(options.Choice.MaximumFeatures);
   query->SetRankOnAllFeatures(options.Ranking == QueryRanking::AllFeatures);
   query->SetLengthPenalty(options.LengthPenalty);
+  query->SetMirror(options.Mirror);
   query->SetAutomaticFeatureOrder(options.Choice.Order == FeatureOrder::Steadiness
       ? vtkMocapQueryFilter::STEADINESS
       : vtkMocapQueryFilter::ACTIVITY);

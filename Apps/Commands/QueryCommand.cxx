@@ -143,7 +143,9 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
     out << "{\"query\": {\"example\": " << JsonString(path) << ", \"start_frame\": " << first
         << ", \"end_frame\": " << last << ", \"mode\": " << JsonString(this->Query.Mode)
         << ", \"features\": " << JsonString(this->Query.Features)
-        << ", \"mismatches\": " << this->Query.Mismatches << ", \"chosen\": [";
+        << ", \"mismatches\": " << this->Query.Mismatches
+        << ", \"mirror\": " << (this->Query.Mirror ? "true" : "false")
+        << ", \"mirrored_features\": " << JsonString(result.MirroredFeatures) << ", \"chosen\": [";
     for (std::size_t c = 0; c < result.Choice.size(); ++c)
     {
       const ChosenFeature& reason = result.Choice[c];
@@ -170,7 +172,8 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
           << ", \"start_time\": " << JsonNumber(time(hit, hit.StartFrame))
           << ", \"end_time\": " << JsonNumber(time(hit, hit.EndFrame))
           << ", \"segments\": " << hit.Segments << ", \"mismatches\": " << hit.Mismatches
-          << ", \"score\": " << JsonNumber(hit.Score) << "}";
+          << ", \"score\": " << JsonNumber(hit.Score)
+          << ", \"mirrored\": " << (hit.Mirrored ? "true" : "false") << "}";
     }
     out << "],\n \"stats\": {\"time_ms\": " << JsonNumber(result.Statistics.Milliseconds)
         << ", \"candidates\": " << result.Statistics.Candidates
@@ -200,7 +203,12 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
   }
   out << "\nmatching on "
       << (result.Features.empty() ? std::string("every feature") : result.Features)
-      << this->Query.ChoiceNote() << ", " << result.Mismatches << " mismatches\n";
+      << this->Query.ChoiceNote()
+      << (this->Query.Mirror ? ", mirrored on " +
+               (result.MirroredFeatures.empty() ? std::string("every feature")
+                                                : result.MirroredFeatures)
+                             : std::string())
+      << ", " << result.Mismatches << " mismatches\n";
   for (const ChosenFeature& reason : result.Choice)
   {
     out << "  why " << reason.Id << ": "
@@ -222,7 +230,8 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
     std::snprintf(line, sizeof(line), "%4zu  %.4f  %5d-%-6d  %7.3f-%-7.3f  %4d  %2d  ", r + 1,
       hit.Score, hit.StartFrame, hit.EndFrame, time(hit, hit.StartFrame), time(hit, hit.EndFrame),
       hit.Segments, hit.Mismatches);
-    out << line << database.Documents[hit.Document].Path << '\n';
+    out << line << database.Documents[hit.Document].Path << (hit.Mirrored ? "  (mirrored)" : "")
+        << '\n';
   }
   return 0;
 }

@@ -59,6 +59,9 @@ void QueryArguments::AddOptions(po::options_description& options)
     "without --features: which decisive features the automatic choice keeps first: activity "
     "(those whose body parts move most in the example) or steadiness (the longest shortest run, "
     "the choice before 2026-12-15)");
+  options.add_options()("mirror", po::bool_switch(&this->Mirror),
+    "also query with the example mirrored left to right, so a left kick finds right kicks too; "
+    "hits of both are ranked together [Default: off]");
   char penalty[32];
   std::snprintf(penalty, sizeof(penalty), "%g", this->LengthPenalty);
   options.add_options()("length-penalty",
@@ -149,6 +152,7 @@ QueryOptions QueryArguments::ToQueryOptions() const
   options.Ranking =
     this->Rank == "chosen" ? QueryRanking::ChosenFeatures : QueryRanking::AllFeatures;
   options.LengthPenalty = this->LengthPenalty;
+  options.Mirror = this->Mirror;
   options.Choice.Order =
     this->AutoOrder == "steadiness" ? FeatureOrder::Steadiness : FeatureOrder::Activity;
   Diagnostics diagnostics;

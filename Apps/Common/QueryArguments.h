@@ -37,6 +37,7 @@ struct QueryArguments
   std::string Rank = "all";
   double LengthPenalty = QueryOptions().LengthPenalty;
   std::string AutoOrder = "activity";
+  bool Mirror = false;
 
   void AddOptions(po::options_description& options);
   /// Checks the values; throws CommandError with QueryErrorExit.

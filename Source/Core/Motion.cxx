@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 namespace mocap
 {
@@ -21,6 +22,27 @@ std::array<double, 6> Motion::Bounds() const
     }
   }
   return bounds;
+}
+
+Motion MirroredMotion(const Motion& motion)
+{
+  Motion mirrored = motion;
+  mirrored.ChannelValues.clear();
+  for (std::size_t i = 0; i < mirrored.Positions.size(); i += 3)
+  {
+    mirrored.Positions[i] = -mirrored.Positions[i];
+  }
+  const std::pair<Role, Role> sides[] = { { Role::LHip, Role::RHip }, { Role::LKnee, Role::RKnee },
+    { Role::LAnkle, Role::RAnkle }, { Role::LToes, Role::RToes },
+    { Role::LClavicle, Role::RClavicle }, { Role::LShoulder, Role::RShoulder },
+    { Role::LElbow, Role::RElbow }, { Role::LWrist, Role::RWrist },
+    { Role::LFingers, Role::RFingers } };
+  for (const auto& [left, right] : sides)
+  {
+    std::swap(
+      mirrored.Skel.Roles[static_cast<int>(left)], mirrored.Skel.Roles[static_cast<int>(right)]);
+  }
+  return mirrored;
 }
 
 } // namespace mocap

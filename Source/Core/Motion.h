@@ -49,6 +49,12 @@ struct Motion
   std::array<double, 6> Bounds() const;
 };
 
+/// The motion mirrored left to right: positions reflected in the plane x = 0 and every left
+/// role swapped with its right one, so a left kick becomes a right kick that every relational
+/// feature reads as such (reflection alone would turn the body's handedness; the swap turns it
+/// back). Channel values are dropped: they would describe the unmirrored motion.
+Motion MirroredMotion(const Motion& motion);
+
 } // namespace mocap
 
 #endif

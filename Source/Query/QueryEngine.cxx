@@ -469,7 +469,57 @@ static bool CheckMismatches(const PreparedQuery& prepared, int mismatches,
   return false;
 }
 
+namespace
+{
+bool RunOneQuery(const MotionDatabase& database, const Motion& example, int first, int last,
+  const QueryOptions& options, QueryResult& result, Diagnostics& diagnostics);
+}
+
 bool RunQuery(const MotionDatabase& database, const Motion& example, int first, int last,
+  const QueryOptions& options, QueryResult& result, Diagnostics& diagnostics)
+{
+  if (!options.Mirror)
+  {
+    return RunOneQuery(database, example, first, last, options, result, diagnostics);
+  }
+  // The example and its mirror image, every hit of each ranked against its own example, then
+  // ranked together; the examples' further examples are mirrored with it.
+  QueryOptions each = options;
+  each.Mirror = false;
+  each.Top = 0;
+  QueryResult mirrored;
+  const Motion mirror = MirroredMotion(example);
+  std::vector<Motion> mirrorMore;
+  mirrorMore.reserve(options.MoreExamples.size());
+  QueryOptions mirrorOptions = each;
+  for (QueryOptions::Example& more : mirrorOptions.MoreExamples)
+  {
+    mirrorMore.push_back(MirroredMotion(*more.Clip));
+    more.Clip = &mirrorMore.back();
+  }
+  if (!RunOneQuery(database, example, first, last, each, result, diagnostics) ||
+    !RunOneQuery(database, mirror, first, last, mirrorOptions, mirrored, diagnostics))
+  {
+    return false;
+  }
+  std::vector<FrameHit> hits = result.Hits;
+  for (FrameHit hit : mirrored.Hits)
+  {
+    hit.Mirrored = true;
+    hits.push_back(hit);
+  }
+  std::stable_sort(hits.begin(), hits.end(),
+    [](const FrameHit& a, const FrameHit& b) { return a.Score < b.Score; });
+  DropOverlappingHits(hits, options.Top, result.Hits);
+  result.MirroredFeatures = mirrored.Features;
+  result.Statistics.Candidates += mirrored.Statistics.Candidates;
+  result.Statistics.Milliseconds += mirrored.Statistics.Milliseconds;
+  return true;
+}
+
+namespace
+{
+bool RunOneQuery(const MotionDatabase& database, const Motion& example, int first, int last,
   const QueryOptions& options, QueryResult& result, Diagnostics& diagnostics)
 {
   result = QueryResult();
@@ -566,6 +616,8 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
     database, prepared, first, last, options.LengthPenalty, candidates, options.Top, result.Hits);
   result.Statistics.Milliseconds = MillisecondsSince(started);
   return true;
+}
+
 }
 
 } // namespace mocap

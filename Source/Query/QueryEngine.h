@@ -58,6 +58,9 @@ struct QueryOptions
   /// example's length. 0.02 to 0.05 raised every protocol measured, 0.1 and more lowered them;
   /// 0.04 is the default (Retrieval.md, "Distractors").
   double LengthPenalty = 0.04;
+  /// Also query with the example mirrored left to right (MirroredMotion), so one left kick
+  /// finds right kicks too; the hits of both are ranked together, overlapping ones dropped.
+  bool Mirror = false;
   /// Hits of several groups combine when they overlap by this fraction of the shorter one.
   double CombineOverlap = 0.5;
   /// Choose the features from the example instead of `Features` (AutomaticFeatures.h), and
@@ -87,6 +90,9 @@ struct FrameHit
   /// Ranking cost (RunDtw.h) on the features QueryOptions::Ranking names: the mean fraction of
   /// them that disagree along the warping path, 0 for the same codes in the same order.
   double Score = 0;
+  /// Found by the mirrored example (QueryOptions::Mirror): the motion with left and right
+  /// swapped.
+  bool Mirrored = false;
 };
 
 struct QueryStatistics
@@ -105,6 +111,8 @@ struct QueryResult
   QueryStatistics Statistics;
   /// With AutomaticFeatures: why each matched feature was chosen; empty otherwise.
   std::vector<ChosenFeature> Choice;
+  /// With Mirror: what the mirrored example matched on ("" for every feature).
+  std::string MirroredFeatures;
 };
 
 /// Runs a query by example. `first`/`last` are 0-based inclusive frames of `example`; -1 for

@@ -276,6 +276,21 @@ TEST_F(MocapQueryTest, FeaturesAreChosenFromOneOrSeveralExamples)
   EXPECT_NE(every.Out.find("matching on every feature, 0 mismatches"), std::string::npos)
     << every.Out;
   EXPECT_EQ(every.Out.find("  why "), std::string::npos) << "nothing chosen, nothing to explain";
+  // Mirrored, the left kick also matches on the right foot.
+  const auto mirrored =
+    RunMocap("query " + Index + " --example '" + DataPath(kick) + "' --mirror --top 0");
+  ASSERT_EQ(mirrored.ExitCode, 0) << mirrored.Err;
+  EXPECT_NE(mirrored.Out.find(
+              "matching on A.footLeftLift (chosen from the example), mirrored on A.footRightLift"),
+    std::string::npos)
+    << mirrored.Out;
+  EXPECT_NE(mirrored.Out.find("  (mirrored)\n"), std::string::npos) << mirrored.Out;
+  const auto mirroredJson = RunMocap(
+    "query " + Index + " --example '" + DataPath(kick) + "' --mirror --top 0 --format json");
+  EXPECT_NE(mirroredJson.Out.find("\"mirror\": true, \"mirrored_features\": \"A.footRightLift\""),
+    std::string::npos)
+    << mirroredJson.Out.substr(0, 400);
+  EXPECT_NE(mirroredJson.Out.find("\"mirrored\": true}"), std::string::npos);
   const auto both = RunMocap("query " + Index + " --example '" + DataPath(kick) + "' --also '" +
     DataPath(kick) + "' --features A.lower");
   EXPECT_EQ(both.ExitCode, 2);

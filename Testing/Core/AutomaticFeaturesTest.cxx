@@ -169,3 +169,51 @@ TEST(AutomaticFeaturesTest, ASquatChoosesKneesAndTorsoAndWidensUntilItFindsEnoug
   }
 }
 }
+
+namespace mocap
+{
+// A left kick mirrored is a right kick: its left-foot features read the right foot. Queried with
+// --mirror, the left kick finds the mirrored recording as well as it finds itself.
+TEST(MirrorTest, AMirroredQueryFindsTheOtherSide)
+{
+  MotionDatabase database = test::IndexOf({ "hdm05/kickLFront1Reps", "hdm05/squat1Reps" });
+  const Motion kick = test::Load("hdm05/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc");
+  Motion rightKick = MirroredMotion(kick);
+  rightKick.SourcePath = "/mirrored/HDM_bd_kickRFront1Reps_001_120.amc";
+  Diagnostics diagnostics;
+  ASSERT_TRUE(database.Add(rightKick, "", diagnostics)) << diagnostics.Report();
+  const std::uint32_t mirroredDocument = static_cast<std::uint32_t>(database.Documents.size() - 1);
+
+  // Mirroring twice gives the motion back, positions and roles alike.
+  const Motion twice = MirroredMotion(rightKick);
+  EXPECT_EQ(twice.Positions, kick.Positions);
+  EXPECT_EQ(twice.Skel.Roles, kick.Skel.Roles);
+  EXPECT_EQ(rightKick.Skel.RoleJoint(Role::LAnkle), kick.Skel.RoleJoint(Role::RAnkle));
+
+  QueryOptions options;
+  options.AutomaticFeatures = true;
+  options.Top = 0;
+  QueryResult plain, mirrored;
+  ASSERT_TRUE(RunQuery(database, kick, 0, -1, options, plain, diagnostics));
+  options.Mirror = true;
+  ASSERT_TRUE(RunQuery(database, kick, 0, -1, options, mirrored, diagnostics));
+  EXPECT_EQ(plain.Features, "A.footLeftLift");
+  EXPECT_EQ(mirrored.MirroredFeatures, "A.footRightLift");
+  const auto rankOf = [&](const QueryResult& result)
+  {
+    for (std::size_t r = 0; r < result.Hits.size(); ++r)
+    {
+      if (result.Hits[r].Document == mirroredDocument)
+      {
+        return r;
+      }
+    }
+    return result.Hits.size();
+  };
+  EXPECT_GT(rankOf(plain), 5u) << "a right kick is no left kick";
+  ASSERT_LT(rankOf(mirrored), 2u) << "found as well as the example's own recording";
+  EXPECT_TRUE(mirrored.Hits[rankOf(mirrored)].Mirrored);
+  EXPECT_EQ(mirrored.Hits[rankOf(mirrored)].Score, mirrored.Hits.front().Score);
+  EXPECT_GE(mirrored.Hits.size(), plain.Hits.size());
+}
+}
