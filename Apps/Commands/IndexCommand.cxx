@@ -6,8 +6,6 @@
 #include "Index/IndexFile.h"
 #include "Index/IndexLock.h"
 
-#include <sys/stat.h>
-
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -73,19 +71,8 @@ void IndexCommand::Validate(const po::variables_map&)
   this->Input.Validate();
 }
 
-IndexCommand::IndexStamp IndexCommand::StampOf(const std::string& path)
-{
-  struct stat status = {};
-  if (::stat(path.c_str(), &status) != 0)
-  {
-    return {};
-  }
-  return { true, status.st_dev, status.st_ino, status.st_size, status.st_mtim.tv_sec,
-    status.st_mtim.tv_nsec };
-}
-
 void IndexCommand::Commit(MotionDatabase& database, std::size_t firstNew,
-  const IndexStamp& loadedStamp, std::ostream& err) const
+  const FileStamp& loadedStamp, std::ostream& err) const
 {
   // Files are read without the lock (that is the slow part); the exclusive lock covers only
   // re-reading the index if another writer replaced it meanwhile, merging, and the rename. So
@@ -96,7 +83,7 @@ void IndexCommand::Commit(MotionDatabase& database, std::size_t firstNew,
   {
     ThrowIfErrors(diagnostics);
   }
-  const IndexStamp now = StampOf(this->OutputPath);
+  const FileStamp now = StampOf(this->OutputPath);
   if (this->Append && now.Exists && !(now == loadedStamp))
   {
     MotionDatabase current;
@@ -128,7 +115,7 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
   const auto started = std::chrono::steady_clock::now();
   Diagnostics diagnostics;
   MotionDatabase database;
-  IndexStamp loadedStamp;
+  FileStamp loadedStamp;
   if (this->Append && std::filesystem::exists(this->OutputPath))
   {
     loadedStamp = StampOf(this->OutputPath);

@@ -8,9 +8,8 @@
 
 #include "Common/Command.h"
 #include "Common/MotionInput.h"
+#include "Core/FileText.h"
 #include "Index/MotionDatabase.h"
-
-#include <sys/types.h>
 
 #include <vector>
 
@@ -29,24 +28,8 @@ public:
   std::vector<NamedOutput> OutputPaths() const override { return { { "-o", this->OutputPath } }; }
 
 private:
-  // What identifies one version of the index file: a rename gives a new inode.
-  struct IndexStamp
-  {
-    bool Exists = false;
-    dev_t Device = 0;
-    ino_t Inode = 0;
-    off_t Size = 0;
-    time_t Seconds = 0;
-    long Nanoseconds = 0;
-    bool operator==(const IndexStamp& o) const
-    {
-      return Exists == o.Exists && Device == o.Device && Inode == o.Inode && Size == o.Size &&
-        Seconds == o.Seconds && Nanoseconds == o.Nanoseconds;
-    }
-  };
-  static IndexStamp StampOf(const std::string& path);
   /// Saves under the exclusive lock, first merging in what another run appended meanwhile.
-  void Commit(MotionDatabase& database, std::size_t firstNew, const IndexStamp& loadedStamp,
+  void Commit(MotionDatabase& database, std::size_t firstNew, const FileStamp& loadedStamp,
     std::ostream& err) const;
 
   std::vector<std::string> Paths;

@@ -4,36 +4,10 @@
 #include "Core/Diagnostics.h"
 #include "Core/FileText.h"
 
-#include <sys/stat.h>
-
 namespace mocap
 {
 namespace apps
 {
-namespace
-{
-struct FileIdentity
-{
-  dev_t Device = 0;
-  ino_t Inode = 0;
-  bool operator==(const FileIdentity& other) const
-  {
-    return this->Device == other.Device && this->Inode == other.Inode;
-  }
-};
-
-bool Identify(const std::string& path, FileIdentity& identity)
-{
-  struct stat status = {};
-  if (::stat(path.c_str(), &status) != 0)
-  {
-    return false;
-  }
-  identity = { status.st_dev, status.st_ino };
-  return true;
-}
-}
-
 bool IsRecordingOrSkeleton(const std::string& path)
 {
   const std::string extension = LowerExtension(path);
@@ -49,17 +23,23 @@ bool IsRecordingOrSkeleton(const std::string& path)
 
 void CheckOutputs(const std::vector<NamedOutput>& outputs, const std::vector<std::string>& inputs)
 {
-  std::vector<std::pair<FileIdentity, std::string>> read;
+  std::vector<std::pair<FileStamp, std::string>> read;
   for (const std::string& input : inputs)
   {
-    FileIdentity identity;
-    if (!input.empty() && Identify(input, identity))
+    if (!input.empty())
     {
-      read.emplace_back(identity, input);
+      read.emplace_back(StampOf(input), input);
     }
   }
-  std::vector<std::pair<FileIdentity, std::string>> written;
-  std::vector<std::pair<std::string, std::string>> newFiles;
+  // Each output written so far: its canonical target (new files have no inode yet), its stamp
+  // (hard links have no common spelling) and its option.
+  struct Written
+  {
+    std::string Canonical;
+    FileStamp Stamp;
+    std::string Option;
+  };
+  std::vector<Written> written;
   for (const NamedOutput& output : outputs)
   {
     if (output.Path.empty())
@@ -72,19 +52,17 @@ void CheckOutputs(const std::vector<NamedOutput>& outputs, const std::vector<std
     {
       throw UsageError(output.Option + ": " + diagnostics.FirstError());
     }
-    // Two options naming one new file are caught by its canonical spelling.
-    const std::string canonical = CanonicalPath(target);
-    for (const auto& [other, option] : newFiles)
+    const Written current{ CanonicalPath(target), StampOf(target), output.Option };
+    for (const Written& other : written)
     {
-      if (other == canonical)
+      if (other.Canonical == current.Canonical || other.Stamp.SameFile(current.Stamp))
       {
-        throw UsageError(output.Option + ": expected a file other than " + option + "'s, found " +
-          output.Path + " again");
+        throw UsageError(output.Option + ": expected a file other than " + other.Option +
+          "'s, found " + output.Path + " again");
       }
     }
-    newFiles.emplace_back(canonical, output.Option);
-    FileIdentity identity;
-    if (!Identify(target, identity))
+    written.push_back(current);
+    if (!current.Stamp.Exists)
     {
       continue; // a new file
     }
@@ -95,22 +73,13 @@ void CheckOutputs(const std::vector<NamedOutput>& outputs, const std::vector<std
     }
     for (const auto& [input, name] : read)
     {
-      if (input == identity)
+      if (input.SameFile(current.Stamp))
       {
         throw UsageError(output.Option + ": expected a file other than the inputs, found " +
           output.Path + (name == output.Path ? "" : " (the same file as " + name + ")") +
           ", which this command reads");
       }
     }
-    for (const auto& [other, option] : written)
-    {
-      if (other == identity)
-      {
-        throw UsageError(output.Option + ": expected a file other than " + option + "'s, found " +
-          output.Path + " again");
-      }
-    }
-    written.emplace_back(identity, output.Option);
   }
 }
 

@@ -28,6 +28,17 @@ std::string NonRegularFileKind(unsigned mode)
                        : "not a regular file";
 }
 
+namespace
+{
+// "cannot open: no such file" or the system's reason, from errno.
+void ReportCannotOpen(const std::string& path, Diagnostics& diagnostics)
+{
+  diagnostics.Error(path, 0,
+    errno == ENOENT ? std::string("cannot open: no such file")
+                    : std::string("cannot open: ") + std::strerror(errno));
+}
+}
+
 bool ReadFileText(const std::string& path, std::string& text, Diagnostics& diagnostics,
   std::uint64_t maximumBytes, const char* limitOption)
 {
@@ -35,9 +46,7 @@ bool ReadFileText(const std::string& path, std::string& text, Diagnostics& diagn
   const int descriptor = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (descriptor < 0)
   {
-    diagnostics.Error(path, 0,
-      errno == ENOENT ? std::string("cannot open: no such file")
-                      : std::string("cannot open: ") + std::strerror(errno));
+    ReportCannotOpen(path, diagnostics);
     return false;
   }
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(::fdopen(descriptor, "rb"), std::fclose);
@@ -93,9 +102,7 @@ bool CheckReadableFile(const std::string& path, Diagnostics& diagnostics)
   struct stat status = {};
   if (::stat(path.c_str(), &status) != 0)
   {
-    diagnostics.Error(path, 0,
-      errno == ENOENT ? std::string("cannot open: no such file")
-                      : std::string("cannot open: ") + std::strerror(errno));
+    ReportCannotOpen(path, diagnostics);
     return false;
   }
   if (!S_ISREG(status.st_mode))
@@ -104,6 +111,18 @@ bool CheckReadableFile(const std::string& path, Diagnostics& diagnostics)
     return false;
   }
   return true;
+}
+
+FileStamp StampOf(const std::string& path)
+{
+  struct stat status = {};
+  if (::stat(path.c_str(), &status) != 0)
+  {
+    return {};
+  }
+  return { true, static_cast<std::uint64_t>(status.st_dev),
+    static_cast<std::uint64_t>(status.st_ino), static_cast<std::int64_t>(status.st_size),
+    static_cast<std::int64_t>(status.st_mtim.tv_sec) * 1000000000 + status.st_mtim.tv_nsec };
 }
 
 std::string CanonicalPath(const std::string& path)

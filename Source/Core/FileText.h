@@ -37,6 +37,34 @@ std::string CanonicalPath(const std::string& path);
 /// naming `path`, when that exists and is not a regular file (a directory, FIFO or device).
 bool ResolveOutputPath(const std::string& path, std::string& target, Diagnostics& diagnostics);
 
+/// What identifies one version of a file (following links): its device and inode, which say
+/// whether two paths name the same file, and its size and modification time, which change when
+/// it is rewritten (a rename gives a new inode too).
+struct FileStamp
+{
+  bool Exists = false;
+  std::uint64_t Device = 0;
+  std::uint64_t Inode = 0;
+  std::int64_t Size = 0;
+  std::int64_t ModifiedNanoseconds = 0;
+
+  /// Same device and inode: two names of one existing file.
+  bool SameFile(const FileStamp& other) const
+  {
+    return this->Exists && other.Exists && this->Device == other.Device &&
+      this->Inode == other.Inode;
+  }
+  bool operator==(const FileStamp& other) const
+  {
+    return this->Exists == other.Exists && this->Device == other.Device &&
+      this->Inode == other.Inode && this->Size == other.Size &&
+      this->ModifiedNanoseconds == other.ModifiedNanoseconds;
+  }
+};
+
+/// The stamp of `path` now; Exists is false when it cannot be stat'ed.
+FileStamp StampOf(const std::string& path);
+
 /// Lower-cased file extension with its dot ("x/y.AMC" -> ".amc"); empty when there is none.
 std::string LowerExtension(const std::string& path);
 }

@@ -33,7 +33,7 @@ struct RetrievalScores
   double PrecisionAt10 = 0;
   /// Precision at rank R, R the relevant clips: 1 when the first R hits find them all.
   double RPrecision = 0;
-  double Milliseconds = 0;     ///< query time
+  double Milliseconds = 0; ///< query time
   /// Interpolated precision at recall 0, 0.1, ..., 1: the best precision at any rank whose
   /// recall reaches the level (0 when it never does), the points of a precision/recall curve.
   std::array<double, 11> InterpolatedPrecision{};
