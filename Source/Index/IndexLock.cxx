@@ -67,6 +67,24 @@ void IndexLock::Release()
   }
 }
 
+namespace
+{
+// Exactly what SaveDatabase writes, `<name>.tmp-<pid>-<call>`, so that no file of the user's
+// that merely starts alike is ever removed.
+bool IsTemporaryName(const std::string& name, const std::string& prefix)
+{
+  if (name.compare(0, prefix.size(), prefix) != 0)
+  {
+    return false;
+  }
+  const std::string rest = name.substr(prefix.size());
+  const std::size_t dash = rest.find('-');
+  const auto digits = [](const std::string& text)
+  { return !text.empty() && text.find_first_not_of("0123456789") == std::string::npos; };
+  return dash != std::string::npos && digits(rest.substr(0, dash)) && digits(rest.substr(dash + 1));
+}
+}
+
 int RemoveStaleTemporaries(const std::string& indexPath)
 {
   namespace fs = std::filesystem;
@@ -78,8 +96,7 @@ int RemoveStaleTemporaries(const std::string& indexPath)
        it.increment(code))
   {
     const std::string name = it->path().filename().string();
-    if (name.compare(0, prefix.size(), prefix) == 0 && it->is_regular_file(code) &&
-      fs::remove(it->path(), code))
+    if (IsTemporaryName(name, prefix) && it->is_regular_file(code) && fs::remove(it->path(), code))
     {
       ++removed;
     }

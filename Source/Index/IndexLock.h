@@ -55,7 +55,8 @@ private:
   int Descriptor = -1;
 };
 
-/// Removes the temporaries `<index>.tmp-*` that writers killed mid-save left beside the index;
+/// Removes the temporaries `<index>.tmp-<pid>-<n>` that writers killed mid-save left beside the
+/// index (nothing else, whatever its name begins with);
 /// returns how many. Call only while holding the index's exclusive lock: every live writer holds
 /// it while its temporary exists, so then every such file is stale.
 int RemoveStaleTemporaries(const std::string& indexPath);

@@ -187,6 +187,7 @@ TEST_F(MocapHostileInputTest, ConcurrentAppendsKeepEveryDocument)
   ASSERT_EQ(
     RunMocap("index -q -o " + Q(index) + " " + Q(DataPath("hdm05/squat1Reps"))).ExitCode, 0);
   Write(index + ".tmp-999999-0", "a dead writer's leftover");
+  Write(index + ".tmp-notes.txt", "a user's file that only looks alike");
   test::RunResult first, second;
   std::thread one(
     [&] {
@@ -220,6 +221,7 @@ TEST_F(MocapHostileInputTest, ConcurrentAppendsKeepEveryDocument)
   EXPECT_NE(documents.Out.find("\"documents\": " + std::to_string(expected)), std::string::npos)
     << documents.Out;
   EXPECT_FALSE(fs::exists(index + ".tmp-999999-0")) << "stale temporary removed";
+  EXPECT_TRUE(fs::exists(index + ".tmp-notes.txt")) << "a file of the user's is kept";
 
   // The same folder spelled three ways adds nothing; paths are stored absolute, so the index
   // answers from another working directory.
