@@ -12,6 +12,7 @@ add_library(MocapCore
   Evaluation/Evaluation.cxx
   Evaluation/RetrievalScores.cxx
   Features/BodyMeasures.cxx
+  Features/FeatureTrace.cxx
   Features/FeatureTable.cxx
   Features/Primitives.cxx
   Features/RelationalFeatures.cxx
@@ -22,10 +23,12 @@ add_library(MocapCore
   Index/MotionDatabase.cxx
   Query/AutomaticFeatures.cxx
   Query/HitSearch.cxx
+  Query/MotionTemplate.cxx
   Query/PoseDtw.cxx
   Query/QueryEngine.cxx
   Query/RunDtw.cxx
   Query/SegmentQuery.cxx
+  Query/TraceDtw.cxx
   Readers/AmcReader.cxx
   Readers/AsfReader.cxx
   Readers/BvhReader.cxx

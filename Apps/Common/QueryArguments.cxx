@@ -53,8 +53,9 @@ void QueryArguments::AddOptions(po::options_description& options)
     "without --features: the automatic choice keeps at most this many features (they find the "
     "candidates; ranking on every feature orders them)")("rank",
     po::value(&this->Rank)->default_value(this->Rank),
-    "all (rank hits by their DTW cost against the example on every feature of every index "
-    "group) or chosen (on the matched features only)");
+    "traces (rank hits by a DTW against the example on how decisively every feature of every "
+    "index group holds, the index's traces; on their codes for an index without traces), all "
+    "(the DTW on every feature's codes) or chosen (on the matched features' codes only)");
   options.add_options()("auto-order", po::value(&this->AutoOrder)->default_value(this->AutoOrder),
     "without --features: which decisive features the automatic choice keeps first: activity "
     "(those whose body parts move most in the example) or steadiness (the longest shortest run, "
@@ -93,9 +94,9 @@ void QueryArguments::Validate() const
   {
     Fail("--auto-order: expected activity or steadiness, found '" + this->AutoOrder + "'");
   }
-  if (this->Rank != "all" && this->Rank != "chosen")
+  if (this->Rank != "traces" && this->Rank != "all" && this->Rank != "chosen")
   {
-    Fail("--rank: expected all or chosen, found '" + this->Rank + "'");
+    Fail("--rank: expected traces, all or chosen, found '" + this->Rank + "'");
   }
   this->ToQueryOptions();
   std::string path;
@@ -149,8 +150,9 @@ QueryOptions QueryArguments::ToQueryOptions() const
   options.Mismatches = this->Mismatches;
   options.Top = this->Top;
   options.Choice.MaximumFeatures = this->AutoFeatures;
-  options.Ranking =
-    this->Rank == "chosen" ? QueryRanking::ChosenFeatures : QueryRanking::AllFeatures;
+  options.Ranking = this->Rank == "chosen" ? QueryRanking::ChosenFeatures
+    : this->Rank == "all"                  ? QueryRanking::AllFeatures
+                                           : QueryRanking::Traces;
   options.LengthPenalty = this->LengthPenalty;
   options.Mirror = this->Mirror;
   options.Choice.Order =

@@ -34,7 +34,7 @@ struct QueryArguments
   std::string FixedPositions;
   int Top = 20;
   int AutoFeatures = 1;
-  std::string Rank = "all";
+  std::string Rank = "traces";
   double LengthPenalty = QueryOptions().LengthPenalty;
   std::string AutoOrder = "activity";
   bool Mirror = false;

@@ -5,6 +5,7 @@
 #include "Core/InputLimits.h"
 #include "Core/TextCursor.h"
 
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -156,6 +157,50 @@ bool ResolveOutputPath(const std::string& path, std::string& target, Diagnostics
 std::string LowerExtension(const std::string& path)
 {
   return ToLower(std::filesystem::path(path).extension().string());
+}
+
+bool WriteFileAtomically(
+  const std::string& path, std::string_view bytes, Diagnostics& diagnostics, std::string_view what)
+{
+  // Beside the target (rename is atomic only within one file system), unique per process and
+  // call so concurrent writers never share one.
+  static std::atomic<unsigned> calls{ 0 };
+  const std::string temporary =
+    path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(calls++);
+  int error = 0; // the first failure's errno
+  const auto succeeded = [&error](bool done)
+  {
+    if (!done && error == 0)
+    {
+      error = errno != 0 ? errno : EIO;
+    }
+    return error == 0;
+  };
+  errno = 0;
+  std::FILE* file = std::fopen(temporary.c_str(), "wb");
+  if (succeeded(file != nullptr))
+  {
+    // On disk before the rename makes it visible: a crash then leaves the old file or the new
+    // one, never an empty file under the target's name.
+    if (succeeded(std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size()) &&
+      succeeded(std::fflush(file) == 0))
+    {
+      succeeded(::fsync(::fileno(file)) == 0);
+    }
+    succeeded(std::fclose(file) == 0);
+  }
+  if (error == 0)
+  {
+    succeeded(std::rename(temporary.c_str(), path.c_str()) == 0);
+  }
+  if (error != 0)
+  {
+    diagnostics.Error(
+      path, 0, "cannot write " + std::string(what) + ": " + std::string(std::strerror(error)));
+    std::remove(temporary.c_str());
+    return false;
+  }
+  return true;
 }
 
 } // namespace mocap

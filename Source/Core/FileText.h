@@ -37,6 +37,12 @@ std::string CanonicalPath(const std::string& path);
 /// naming `path`, when that exists and is not a regular file (a directory, FIFO or device).
 bool ResolveOutputPath(const std::string& path, std::string& target, Diagnostics& diagnostics);
 
+/// Writes `bytes` to `path` (already resolved with ResolveOutputPath) through a temporary file
+/// beside it, flushed to disk and renamed into place: a crash leaves the old file or the new one,
+/// never a part. The temporary is `<path>.tmp-<pid>-<n>`.
+bool WriteFileAtomically(const std::string& path, std::string_view bytes, Diagnostics& diagnostics,
+  std::string_view what = "the file");
+
 /// What identifies one version of a file (following links): its device and inode, which say
 /// whether two paths name the same file, and its size and modification time, which change when
 /// it is rewritten (a rename gives a new inode too).

@@ -302,7 +302,7 @@ std::vector<double> FeatureScalar(
 }
 
 bool ComputeFeatures(const Motion& motion, const FeatureSelection& selection, FeatureMatrix& matrix,
-  Diagnostics& diagnostics)
+  Diagnostics& diagnostics, FeatureTrace* trace)
 {
   if (!RequireRoles(motion.Skel, selection.RolesUsed(), motion.SourcePath, diagnostics))
   {
@@ -314,6 +314,12 @@ bool ComputeFeatures(const Motion& motion, const FeatureSelection& selection, Fe
   matrix.FrameCount = frames;
   matrix.Bits.assign(static_cast<std::size_t>(frames) * count, 0);
   matrix.Codes.assign(frames, 0);
+  if (trace)
+  {
+    trace->Features = count;
+    trace->Columns = TraceColumns(frames, motion.FrameRate);
+    trace->Values.assign(static_cast<std::size_t>(trace->Columns) * count, 0);
+  }
   if (frames == 0)
   {
     return true;
@@ -336,6 +342,10 @@ bool ComputeFeatures(const Motion& motion, const FeatureSelection& selection, Fe
         HysteresisStep(state, strict, rule.Hysteresis ? !rule.Off.HoldsAt(s[t], offLimit) : strict);
       matrix.Bits[static_cast<std::size_t>(t) * count + i] = state;
       matrix.Codes[t] |= state ? bit : 0;
+    }
+    if (trace)
+    {
+      AddToTrace(feature, rule, s, measures, motion.FrameRate, i, *trace);
     }
   }
   return true;

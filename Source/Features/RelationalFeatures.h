@@ -9,6 +9,7 @@
 
 #include "Core/Diagnostics.h"
 #include "Features/FeatureTable.h"
+#include "Features/FeatureTrace.h"
 
 #include <cstdint>
 #include <string>
@@ -40,8 +41,9 @@ struct FeatureMatrix
 
 /// Computes the selected features of every frame. Body measures come from frame 0. Fails (one
 /// error listing missing roles and available joints) when the skeleton lacks a role in use.
+/// With `trace`, also how decisively each feature holds, at TraceRate (FeatureTrace.h).
 bool ComputeFeatures(const Motion& motion, const FeatureSelection& selection, FeatureMatrix& matrix,
-  Diagnostics& diagnostics);
+  Diagnostics& diagnostics, FeatureTrace* trace = nullptr);
 
 /// The real-valued scalar a feature thresholds, per frame (for plots, tests and debugging);
 /// empty when the skeleton lacks a role the feature reads.

@@ -21,6 +21,7 @@ struct Job
   LoadOptions Load;
   IndexedDocument Document;
   std::vector<std::vector<Segment>> PerGroup;
+  std::vector<FeatureTrace> Traces;
   Diagnostics Result;
   bool Ok = false;
   bool FoundInFolder = false;
@@ -90,7 +91,8 @@ bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
             job.LacksRoles || !MissingRoles(motion.Skel, group.Selection.RolesUsed()).empty();
         }
       }
-      job.Ok = job.Ok && (job.LacksRoles || database.Segment(motion, job.PerGroup, job.Result));
+      job.Ok = job.Ok &&
+        (job.LacksRoles || database.Segment(motion, job.PerGroup, job.Result, &job.Traces));
       const bool isAmc = LowerExtension(job.Load.Path) == ".amc";
       job.Document = { CanonicalPath(job.Load.Path),
         isAmc ? CanonicalPath(job.Load.SkeletonPath) : std::string(), motion.FrameCount,
@@ -154,7 +156,7 @@ bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
     {
       diagnostics.Warning(entry.Path, entry.Line, entry.Message);
     }
-    database.Append(std::move(job.Document), job.PerGroup);
+    database.Append(std::move(job.Document), job.PerGroup, std::move(job.Traces));
     ++report.Added;
   }
   for (FeatureGroupIndex& group : database.Groups)

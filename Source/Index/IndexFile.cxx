@@ -51,6 +51,10 @@ public:
     this->Put(static_cast<std::uint32_t>(values.size()));
     this->Bytes.append(reinterpret_cast<const char*>(values.data()), values.size() * 4);
   }
+  void PutBytes(const std::vector<std::uint8_t>& values)
+  {
+    this->Bytes.append(reinterpret_cast<const char*>(values.data()), values.size());
+  }
   std::string Bytes;
 };
 
@@ -109,6 +113,17 @@ public:
       std::memcpy(values.data(), this->Bytes.data() + this->At, std::size_t(size) * 4);
     }
     this->At += std::size_t(size) * 4;
+    return true;
+  }
+  bool GetBytes(std::vector<std::uint8_t>& values, std::size_t count, std::string_view what)
+  {
+    this->FieldStart = this->At;
+    if (!this->Need(count, what))
+    {
+      return false;
+    }
+    values.assign(this->Bytes.data() + this->At, this->Bytes.data() + this->At + count);
+    this->At += count;
     return true;
   }
   /// An error about the value of the field read last, located at its first byte.
@@ -278,6 +293,29 @@ bool ParsePayload(Reader& in, MotionDatabase& database, const InputLimits& limit
     }
     group.Starts = starts;
     group.Index.Compact();
+    // Traces: a flag, then per document its columns' bytes (their count follows from the
+    // document's frames and rate).
+    std::uint8_t hasTraces = 0;
+    if (!in.Get(hasTraces, "the traces flag"))
+    {
+      return false;
+    }
+    if (hasTraces > 1)
+    {
+      return in.Fail("a traces flag of 0 or 1", std::to_string(hasTraces));
+    }
+    for (std::uint32_t d = 0; hasTraces && d < documentCount; ++d)
+    {
+      FeatureTrace trace;
+      trace.Features = group.Index.FeatureCount();
+      trace.Columns =
+        TraceColumns(database.Documents[d].FrameCount, database.Documents[d].FrameRate);
+      if (!in.GetBytes(trace.Values, std::size_t(trace.Columns) * trace.Features, "a trace"))
+      {
+        return false;
+      }
+      group.Traces.push_back(std::move(trace));
+    }
   }
   if (!in.AtEnd())
   {
@@ -311,6 +349,12 @@ std::string SerializeDatabase(const MotionDatabase& database)
     payload.PutArray(group.Starts);
     payload.PutArray(group.Index.SegmentStarts());
     payload.PutArray(group.Index.SegmentCodes());
+    const bool hasTraces = database.HasTraces();
+    payload.Put(static_cast<std::uint8_t>(hasTraces));
+    for (std::size_t d = 0; hasTraces && d < database.Documents.size(); ++d)
+    {
+      payload.PutBytes(group.Traces[d].Values);
+    }
   }
   Writer file;
   file.Bytes.append(Magic, sizeof(Magic));
@@ -393,44 +437,7 @@ bool SaveDatabase(const MotionDatabase& database, const std::string& requestedPa
   }
   RemoveStaleTemporaries(path);
   const std::string bytes = SerializeDatabase(database);
-  // Beside the target (rename is atomic only within one file system), unique per process and
-  // call so concurrent writers never share one.
-  static std::atomic<unsigned> calls{ 0 };
-  const std::string temporary =
-    path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(calls++);
-  int error = 0; // the first failure's errno
-  const auto succeeded = [&error](bool done)
-  {
-    if (!done && error == 0)
-    {
-      error = errno != 0 ? errno : EIO;
-    }
-    return error == 0;
-  };
-  errno = 0;
-  std::FILE* file = std::fopen(temporary.c_str(), "wb");
-  if (succeeded(file != nullptr))
-  {
-    // On disk before the rename makes it visible: a crash then leaves the old index or the new
-    // one, never an empty file under the target's name.
-    if (succeeded(std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size()) &&
-      succeeded(std::fflush(file) == 0))
-    {
-      succeeded(::fsync(::fileno(file)) == 0);
-    }
-    succeeded(std::fclose(file) == 0);
-  }
-  if (error == 0)
-  {
-    succeeded(std::rename(temporary.c_str(), path.c_str()) == 0);
-  }
-  if (error != 0)
-  {
-    diagnostics.Error(path, 0, std::string("cannot write the index: ") + std::strerror(error));
-    std::remove(temporary.c_str());
-    return false;
-  }
-  return true;
+  return WriteFileAtomically(path, bytes, diagnostics, "the index");
 }
 
 bool LoadDatabase(const std::string& path, MotionDatabase& database, Diagnostics& diagnostics,

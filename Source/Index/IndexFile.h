@@ -26,8 +26,9 @@
 namespace mocap
 {
 
-/// 2: the checksum covers the header too, and reserved bytes must be 0.
-constexpr std::uint32_t IndexFileVersion = 2;
+/// 2: the checksum covers the header too, and reserved bytes must be 0. 3: each group may carry
+/// its documents' feature traces (FeatureTrace.h), for ranking.
+constexpr std::uint32_t IndexFileVersion = 3;
 /// Magic, version, reserved, payload size.
 constexpr std::size_t IndexHeaderBytes = 24;
 

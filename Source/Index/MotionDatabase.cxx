@@ -79,13 +79,19 @@ bool MotionDatabase::Configure(const std::vector<std::string>& groupSpecs, char 
   return true;
 }
 
-bool MotionDatabase::ComputeGroupFeatures(
-  const Motion& motion, std::vector<FeatureMatrix>& matrices, Diagnostics& diagnostics) const
+bool MotionDatabase::ComputeGroupFeatures(const Motion& motion,
+  std::vector<FeatureMatrix>& matrices, Diagnostics& diagnostics,
+  std::vector<FeatureTrace>* traces) const
 {
   matrices.assign(this->Groups.size(), FeatureMatrix());
+  if (traces)
+  {
+    traces->assign(this->Groups.size(), FeatureTrace());
+  }
   for (std::size_t g = 0; g < this->Groups.size(); ++g)
   {
-    if (!ComputeFeatures(motion, this->Groups[g].Selection, matrices[g], diagnostics))
+    if (!ComputeFeatures(motion, this->Groups[g].Selection, matrices[g], diagnostics,
+          traces ? &(*traces)[g] : nullptr))
     {
       return false;
     }
@@ -94,11 +100,12 @@ bool MotionDatabase::ComputeGroupFeatures(
 }
 
 bool MotionDatabase::Segment(const Motion& motion,
-  std::vector<std::vector<mocap::Segment>>& perGroup, Diagnostics& diagnostics) const
+  std::vector<std::vector<mocap::Segment>>& perGroup, Diagnostics& diagnostics,
+  std::vector<FeatureTrace>* traces) const
 {
   perGroup.clear();
   std::vector<FeatureMatrix> matrices;
-  if (!this->ComputeGroupFeatures(motion, matrices, diagnostics))
+  if (!this->ComputeGroupFeatures(motion, matrices, diagnostics, traces))
   {
     return false;
   }
@@ -109,16 +116,34 @@ bool MotionDatabase::Segment(const Motion& motion,
   return true;
 }
 
-void MotionDatabase::Append(
-  IndexedDocument document, const std::vector<std::vector<mocap::Segment>>& perGroup)
+void MotionDatabase::Append(IndexedDocument document,
+  const std::vector<std::vector<mocap::Segment>>& perGroup, std::vector<FeatureTrace> traces)
 {
   for (std::size_t g = 0; g < this->Groups.size(); ++g)
   {
     FeatureGroupIndex& group = this->Groups[g];
     group.Index.AppendDocument(perGroup[g]);
     group.Starts.push_back(group.Index.SegmentCount());
+    group.Traces.push_back(g < traces.size() ? std::move(traces[g]) : FeatureTrace());
   }
   this->Documents.push_back(std::move(document));
+}
+
+bool MotionDatabase::HasTraces() const
+{
+  for (const FeatureGroupIndex& group : this->Groups)
+  {
+    for (std::size_t d = 0; d < this->Documents.size(); ++d)
+    {
+      if (d >= group.Traces.size() || group.Traces[d].Features == 0 ||
+        group.Traces[d].Columns !=
+          TraceColumns(this->Documents[d].FrameCount, this->Documents[d].FrameRate))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
 }
 
 std::size_t MotionDatabase::AppendDocumentsOf(const MotionDatabase& other, std::size_t first)
@@ -136,9 +161,14 @@ std::size_t MotionDatabase::AppendDocumentsOf(const MotionDatabase& other, std::
     {
       continue;
     }
+    std::vector<FeatureTrace> traces(other.Groups.size());
     for (std::size_t g = 0; g < other.Groups.size(); ++g)
     {
       const FeatureGroupIndex& group = other.Groups[g];
+      if (d < group.Traces.size())
+      {
+        traces[g] = group.Traces[d];
+      }
       const std::vector<std::uint32_t>& starts = group.Index.SegmentStarts();
       const std::vector<std::uint32_t>& codes = group.Index.SegmentCodes();
       perGroup[g].clear();
@@ -150,7 +180,7 @@ std::size_t MotionDatabase::AppendDocumentsOf(const MotionDatabase& other, std::
           { static_cast<int>(starts[i]), end - static_cast<int>(starts[i]), codes[i] });
       }
     }
-    this->Append(other.Documents[d], perGroup);
+    this->Append(other.Documents[d], perGroup, std::move(traces));
     ++added;
   }
   return added;
@@ -160,14 +190,15 @@ bool MotionDatabase::Add(
   const Motion& motion, const std::string& skeletonPath, Diagnostics& diagnostics)
 {
   std::vector<std::vector<mocap::Segment>> perGroup;
-  if (!this->Segment(motion, perGroup, diagnostics))
+  std::vector<FeatureTrace> traces;
+  if (!this->Segment(motion, perGroup, diagnostics, &traces))
   {
     return false;
   }
   this->Append({ motion.SourcePath.empty() ? std::string() : CanonicalPath(motion.SourcePath),
                  skeletonPath.empty() ? std::string() : CanonicalPath(skeletonPath),
                  motion.FrameCount, motion.FrameRate },
-    perGroup);
+    perGroup, std::move(traces));
   return true;
 }
 

@@ -34,6 +34,9 @@ struct FeatureGroupIndex
   FeatureSelection Selection;
   InvertedIndex Index;
   DocumentStarts Starts{ 0 }; ///< first segment of each document, then the segment count
+  /// Per document, how decisively each feature holds at TraceRate (FeatureTrace.h), for ranking;
+  /// empty when the index was built without traces.
+  std::vector<FeatureTrace> Traces;
 };
 
 /// Feature groups one index may hold.
@@ -58,13 +61,17 @@ public:
   static std::vector<std::string> ParseGroups(const std::string& text, char set);
 
   /// Evaluates every group's features on a motion: one matrix per group.
-  bool ComputeGroupFeatures(
-    const Motion& motion, std::vector<FeatureMatrix>& matrices, Diagnostics& diagnostics) const;
+  /// With `traces`, one trace per group too.
+  bool ComputeGroupFeatures(const Motion& motion, std::vector<FeatureMatrix>& matrices,
+    Diagnostics& diagnostics, std::vector<FeatureTrace>* traces = nullptr) const;
   /// Evaluates every group on a motion: one segmentation per group.
   bool Segment(const Motion& motion, std::vector<std::vector<mocap::Segment>>& perGroup,
-    Diagnostics& diagnostics) const;
-  /// Appends a document with its per-group segmentations (from Segment).
-  void Append(IndexedDocument document, const std::vector<std::vector<mocap::Segment>>& perGroup);
+    Diagnostics& diagnostics, std::vector<FeatureTrace>* traces = nullptr) const;
+  /// Appends a document with its per-group segmentations and traces (from Segment).
+  void Append(IndexedDocument document, const std::vector<std::vector<mocap::Segment>>& perGroup,
+    std::vector<FeatureTrace> traces = {});
+  /// True when every document has its traces.
+  bool HasTraces() const;
   /// Appends the documents of `other` from index `first` on that this database lacks (by path),
   /// with their segments; `other` must have the same groups (Fingerprint). Returns how many.
   std::size_t AppendDocumentsOf(const MotionDatabase& other, std::size_t first);

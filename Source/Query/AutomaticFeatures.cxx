@@ -173,6 +173,37 @@ std::vector<double> FeatureActivity(
   return activity;
 }
 
+bool ResolveExampleFrames(const Motion& clip, int first, int& last, Diagnostics& diagnostics)
+{
+  if (last < 0)
+  {
+    last = clip.FrameCount - 1;
+  }
+  if (first < 0 || first > last || last >= clip.FrameCount)
+  {
+    diagnostics.Error(clip.SourcePath.empty() ? "query" : clip.SourcePath, 0,
+      "expected example frames within 0.." + std::to_string(clip.FrameCount - 1) +
+        " with start <= end, found " + std::to_string(first) + "-" + std::to_string(last));
+    return false;
+  }
+  return true;
+}
+
+bool DescribeExample(const MotionDatabase& database, const Motion& clip, int first, int last,
+  ExampleFeatures& features, Diagnostics& diagnostics)
+{
+  features.First = first;
+  features.Last = last;
+  features.FrameRate = clip.FrameRate;
+  if (!ResolveExampleFrames(clip, features.First, features.Last, diagnostics) ||
+    !database.ComputeGroupFeatures(clip, features.Matrices, diagnostics, &features.Traces))
+  {
+    return false;
+  }
+  features.Activity = FeatureActivity(database, clip, features.First, features.Last);
+  return true;
+}
+
 FeatureChoice ChooseFeatures(const std::vector<FeatureMatrix>& matrices, int first, int last,
   double frameRate, const FeatureChoiceOptions& options)
 {

@@ -75,7 +75,16 @@ struct ExampleFeatures
   /// Per feature, in the matrices' order: how much the body parts it reads move in the clip
   /// (FeatureActivity); empty when unknown.
   std::vector<double> Activity;
+  std::vector<FeatureTrace> Traces; ///< per group, beside Matrices; empty when not computed
 };
+
+/// Resolves `last` -1 to the clip's end; reports frames outside the clip.
+bool ResolveExampleFrames(const Motion& clip, int first, int& last, Diagnostics& diagnostics);
+
+/// Frames [first, last] (-1: the end) of a clip described on the database's groups: features and
+/// traces of the whole clip, the frames resolved, the activity of each feature over them.
+bool DescribeExample(const MotionDatabase& database, const Motion& clip, int first, int last,
+  ExampleFeatures& features, Diagnostics& diagnostics);
 
 /// Per feature of the database's groups (in their order): the fastest root-relative mean speed,
 /// over frames [first, last] of `motion`, of the roles the feature reads, in units of the

@@ -5,7 +5,9 @@
 #include "Features/RelationalFeatures.h"
 #include "Query/AutomaticFeatures.h"
 #include "Query/HitSearch.h"
+#include "Query/MotionTemplate.h"
 #include "Query/RunDtw.h"
+#include "Query/TraceDtw.h"
 
 #include <algorithm>
 #include <charconv>
@@ -39,7 +41,16 @@ double Overlap(const FrameHit& a, const FrameHit& b)
 
 std::string_view QueryRankingName(QueryRanking ranking)
 {
-  return ranking == QueryRanking::AllFeatures ? "all" : "chosen";
+  switch (ranking)
+  {
+    case QueryRanking::Traces:
+      return "traces";
+    case QueryRanking::AllFeatures:
+      return "all";
+    case QueryRanking::ChosenFeatures:
+      return "chosen";
+  }
+  return "?";
 }
 
 std::string_view QueryModeName(QueryMode mode)
@@ -80,23 +91,6 @@ bool ParseFixedPositions(
 
 namespace
 {
-// Resolves `last` -1 to the example's end; reports frames outside the example.
-bool ResolveExampleFrames(const Motion& example, int first, int& last, Diagnostics& diagnostics)
-{
-  if (last < 0)
-  {
-    last = example.FrameCount - 1;
-  }
-  if (first < 0 || first > last || last >= example.FrameCount)
-  {
-    diagnostics.Error(example.SourcePath.empty() ? "query" : example.SourcePath, 0,
-      "expected example frames within 0.." + std::to_string(example.FrameCount - 1) +
-        " with start <= end, found " + std::to_string(first) + "-" + std::to_string(last));
-    return false;
-  }
-  return true;
-}
-
 bool InDatabaseOrder(const FrameHit& a, const FrameHit& b)
 {
   return a.Document != b.Document ? a.Document < b.Document : a.StartFrame < b.StartFrame;
@@ -109,6 +103,18 @@ struct RankingTerm
   std::uint64_t Mask;
   int Bits; // features in Mask
   std::vector<Segment> ExampleRuns;
+  // When ranking on traces: the example's trace columns of its frames as 0-1 values, and each
+  // cell's weight (1 for an example, a template's reliability).
+  int TraceColumns = 0;
+  std::vector<float> TraceValues, TraceWeights;
+};
+
+// Working memory of ranking, reused across hits.
+struct RankingBuffers
+{
+  std::vector<Segment> HitRuns;
+  RunDtwBuffers Runs;
+  TraceDtwBuffers Traces;
 };
 
 // A query with fixed features, ready to search: one segment query per involved group, and what
@@ -118,7 +124,8 @@ struct PreparedQuery
   std::vector<GroupQuery> Queries;
   std::vector<std::string> Groups;
   std::vector<int> QuerySegments;
-  bool RankOnAll = false;
+  bool RankOnAll = false;    // every feature of every group, not only the chosen ones
+  bool RankOnTraces = false; // their traces where the database has them, else their codes
   std::vector<RankingTerm> Ranking;
 };
 
@@ -126,8 +133,8 @@ struct PreparedQuery
 // given, are the example's features per index group, computed once for several searches;
 // `first` and `last` are resolved frames.
 bool PrepareQuery(const MotionDatabase& database, const Motion& example, int first, int last,
-  const QueryOptions& options, const std::vector<FeatureMatrix>* matrices, PreparedQuery& prepared,
-  Diagnostics& diagnostics)
+  const QueryOptions& options, const std::vector<FeatureMatrix>* matrices,
+  const std::vector<FeatureTrace>* traces, PreparedQuery& prepared, Diagnostics& diagnostics)
 {
   // Which features to match on: all of every group, or the chosen ones (others masked).
   std::vector<std::uint32_t> masks(database.Groups.size(), 0);
@@ -178,21 +185,38 @@ bool PrepareQuery(const MotionDatabase& database, const Motion& example, int fir
   }
 
   // Ranking on every feature needs every group's; otherwise the involved groups' suffice.
-  const bool rankAll = options.Ranking == QueryRanking::AllFeatures;
+  const bool rankAll = options.Ranking != QueryRanking::ChosenFeatures;
   prepared.RankOnAll = rankAll;
+  prepared.RankOnTraces = options.Ranking == QueryRanking::Traces;
   const auto rankOn = [&](std::size_t g, std::uint64_t mask,
                         const std::vector<std::uint64_t>& codes) {
     prepared.Ranking.push_back({ g, mask, CountBits(mask), MaskedRuns(codes, mask) });
   };
   std::vector<FeatureMatrix> computed;
+  std::vector<FeatureTrace> computedTraces;
   if (!matrices && rankAll)
   {
-    if (!database.ComputeGroupFeatures(example, computed, diagnostics))
+    if (!database.ComputeGroupFeatures(example, computed, diagnostics, &computedTraces))
     {
       return false;
     }
     matrices = &computed;
+    traces = &computedTraces;
   }
+  // The example's trace columns of frames [first, last], every cell weighing 1.
+  const auto rankOnTrace = [&](RankingTerm& term, const FeatureTrace& trace)
+  {
+    const int from = TraceColumn(first, example.FrameRate);
+    const int to = std::min(TraceColumn(last, example.FrameRate), trace.Columns - 1);
+    term.TraceColumns = std::max(0, to - from + 1);
+    const std::size_t cells = static_cast<std::size_t>(term.TraceColumns) * trace.Features;
+    term.TraceValues.resize(cells);
+    for (std::size_t i = 0; i < cells; ++i)
+    {
+      term.TraceValues[i] = trace.Column(from)[i] / 255.0f;
+    }
+    term.TraceWeights.assign(cells, 1.0f);
+  };
   const auto cropped = [&](const FeatureMatrix& matrix)
   {
     return std::vector<std::uint64_t>(
@@ -215,6 +239,10 @@ bool PrepareQuery(const MotionDatabase& database, const Motion& example, int fir
     if (rankAll)
     {
       rankOn(g, all, cropped(matrix));
+      if (prepared.RankOnTraces && traces && g < traces->size() && (*traces)[g].Columns > 0)
+      {
+        rankOnTrace(prepared.Ranking.back(), (*traces)[g]);
+      }
     }
     if (masks[g] == 0)
     {
@@ -295,18 +323,36 @@ std::vector<FrameHit> SearchCandidates(const MotionDatabase& database,
   return combined;
 }
 
-// The DTW cost of a hit over the runs of the terms' features, group by group (RunDtw.h),
-// weighted by their numbers of features.
+// The cost of a hit, group by group weighted by their numbers of features: a DTW over the traces
+// of the terms' features where both sides have them (TraceDtw.h), else over their runs of
+// codes (RunDtw.h).
 double HitCost(const MotionDatabase& database, const std::vector<RankingTerm>& terms,
-  const FrameHit& hit, std::vector<Segment>& hitRuns, RunDtwBuffers& buffers)
+  const FrameHit& hit, RankingBuffers& buffers)
 {
   double cost = 0;
   int bits = 0;
   for (const RankingTerm& term : terms)
   {
-    hitRuns.clear();
-    database.SpanRuns(term.Group, hit.Document, hit.StartFrame, hit.EndFrame, term.Mask, hitRuns);
-    cost += RunDtw(term.ExampleRuns, hitRuns, term.Mask, buffers) * term.Bits;
+    const FeatureGroupIndex& group = database.Groups[term.Group];
+    if (term.TraceColumns > 0 && hit.Document < group.Traces.size() &&
+      group.Traces[hit.Document].Columns > 0)
+    {
+      const FeatureTrace& trace = group.Traces[hit.Document];
+      const double rate = database.Documents[hit.Document].FrameRate;
+      const int from = std::min(TraceColumn(hit.StartFrame, rate), trace.Columns - 1);
+      const int to = std::min(TraceColumn(hit.EndFrame, rate), trace.Columns - 1);
+      const TraceSpan example{ nullptr, term.TraceValues.data(), term.TraceWeights.data(),
+        term.TraceColumns, trace.Features };
+      const TraceSpan found{ trace.Column(from), nullptr, nullptr, to - from + 1, trace.Features };
+      cost += TraceDtw(example, found, buffers.Traces) * term.Bits;
+    }
+    else
+    {
+      buffers.HitRuns.clear();
+      database.SpanRuns(
+        term.Group, hit.Document, hit.StartFrame, hit.EndFrame, term.Mask, buffers.HitRuns);
+      cost += RunDtw(term.ExampleRuns, buffers.HitRuns, term.Mask, buffers.Runs) * term.Bits;
+    }
     bits += term.Bits;
   }
   return bits > 0 ? cost / bits : 0;
@@ -315,26 +361,29 @@ double HitCost(const MotionDatabase& database, const std::vector<RankingTerm>& t
 // Ranks candidates best first (features.md §6.8), drops overlapping duplicates and keeps `top`.
 // With every feature to rank on, the distinct hits are ordered by it, so no duplicate costs a
 // full DTW.
-void RankCandidates(const MotionDatabase& database, const PreparedQuery& prepared, int first,
-  int last, double lengthPenalty, std::vector<FrameHit>& candidates, int top,
+void RankCandidates(const MotionDatabase& database, const PreparedQuery& prepared,
+  double exampleSeconds, double lengthPenalty, std::vector<FrameHit>& candidates, int top,
   std::vector<FrameHit>& hits)
 {
   // Ranked on the chosen features, their cost orders the candidates; ranked on every feature,
   // overlapping candidates are told apart by mismatches and length alone (every chosen cost is
   // close to 0 when few features are chosen), and only the survivors cost a DTW.
-  std::vector<Segment> hitRuns;
-  RunDtwBuffers buffers;
+  RankingBuffers buffers;
   // How far a hit's length is from the query's: part of the cost (lengthPenalty per unit of
   // log ratio: a snippet a third of the example's length pays 0.044 at 0.04), and the
   // tie-breaker of equal costs.
-  const double queryLength = last - first + 1;
+  // Durations, not frames: documents may be recorded at other rates than the example.
   const auto lengthRatio = [&](const FrameHit& hit)
-  { return std::abs(std::log((hit.EndFrame - hit.StartFrame + 1) / queryLength)); };
+  {
+    const double seconds =
+      (hit.EndFrame - hit.StartFrame + 1) / database.Documents[hit.Document].FrameRate;
+    return std::abs(std::log(seconds / exampleSeconds));
+  };
   for (FrameHit& hit : candidates)
   {
-    hit.Score = prepared.RankOnAll ? 0
-                                   : HitCost(database, prepared.Ranking, hit, hitRuns, buffers) +
-        lengthPenalty * lengthRatio(hit);
+    hit.Score = prepared.RankOnAll
+      ? 0
+      : HitCost(database, prepared.Ranking, hit, buffers) + lengthPenalty * lengthRatio(hit);
   }
   const auto better = [](const std::pair<FrameHit, double>& a, const std::pair<FrameHit, double>& b)
   {
@@ -377,7 +426,7 @@ void RankCandidates(const MotionDatabase& database, const PreparedQuery& prepare
   for (FrameHit& hit : hits)
   {
     hit.Score =
-      HitCost(database, prepared.Ranking, hit, hitRuns, buffers) + lengthPenalty * lengthRatio(hit);
+      HitCost(database, prepared.Ranking, hit, buffers) + lengthPenalty * lengthRatio(hit);
   }
   sortHits(hits);
   if (top > 0 && static_cast<int>(hits.size()) > top)
@@ -471,6 +520,142 @@ static bool CheckMismatches(const PreparedQuery& prepared, int mismatches,
 
 namespace
 {
+// Searches the prepared query and ranks its candidates into `result`. With `widen`, one more
+// mismatch at a time, up to two more, while too few distinct hits are found; the last search's
+// candidates are ranked.
+void SearchAndRank(const MotionDatabase& database, const PreparedQuery& prepared,
+  const QueryOptions& options, double exampleSeconds, bool widen, QueryResult& result)
+{
+  const auto started = std::chrono::steady_clock::now();
+  const int segments = prepared.QuerySegments.empty()
+    ? 0
+    : *std::max_element(prepared.QuerySegments.begin(), prepared.QuerySegments.end());
+  int mismatches = options.Mismatches;
+  std::vector<FrameHit> candidates;
+  for (int extra = 0;; ++extra, ++mismatches)
+  {
+    candidates =
+      SearchCandidates(database, prepared, options.Mode, mismatches, options.CombineOverlap);
+    if (!widen || static_cast<int>(DistinctCount(candidates)) >= options.MinimumHits ||
+      extra == 2 || mismatches + 1 > segments - 2)
+    {
+      break;
+    }
+  }
+  result.Mismatches = mismatches;
+  result.Statistics.Candidates = candidates.size();
+  RankCandidates(database, prepared, exampleSeconds, options.LengthPenalty, candidates, options.Top,
+    result.Hits);
+  result.Statistics.Milliseconds = MillisecondsSince(started);
+}
+
+// Ranks on the template's values and weights instead of the example's trace.
+void RankOnTemplate(const MotionTemplate& motionTemplate, PreparedQuery& prepared)
+{
+  const int features = motionTemplate.FeatureCount();
+  for (RankingTerm& term : prepared.Ranking)
+  {
+    int offset = 0;
+    for (std::size_t g = 0; g < term.Group; ++g)
+    {
+      offset += static_cast<int>(motionTemplate.GroupFeatures[g].size());
+    }
+    const int count = static_cast<int>(motionTemplate.GroupFeatures[term.Group].size());
+    term.TraceColumns = motionTemplate.Columns;
+    term.TraceValues.resize(static_cast<std::size_t>(term.TraceColumns) * count);
+    term.TraceWeights.resize(term.TraceValues.size());
+    for (int c = 0; c < term.TraceColumns; ++c)
+    {
+      for (int f = 0; f < count; ++f)
+      {
+        const std::size_t from = static_cast<std::size_t>(c) * features + offset + f;
+        term.TraceValues[static_cast<std::size_t>(c) * count + f] = motionTemplate.Values[from];
+        term.TraceWeights[static_cast<std::size_t>(c) * count + f] = motionTemplate.Weights[from];
+      }
+    }
+  }
+}
+
+// A template read as an example at the trace rate: per group, its codes (a feature holds where
+// its value is at least 0.5) and its values as a trace.
+void TemplateAsExample(const MotionTemplate& motionTemplate, std::vector<FeatureMatrix>& matrices,
+  std::vector<FeatureTrace>& traces)
+{
+  const int features = motionTemplate.FeatureCount();
+  matrices.assign(motionTemplate.Groups.size(), FeatureMatrix());
+  traces.assign(motionTemplate.Groups.size(), FeatureTrace());
+  int offset = 0;
+  for (std::size_t g = 0; g < motionTemplate.Groups.size(); ++g)
+  {
+    const int count = static_cast<int>(motionTemplate.GroupFeatures[g].size());
+    FeatureMatrix& matrix = matrices[g];
+    FeatureTrace& trace = traces[g];
+    matrix.Ids = motionTemplate.GroupFeatures[g];
+    matrix.FrameCount = motionTemplate.Columns;
+    matrix.Bits.assign(static_cast<std::size_t>(motionTemplate.Columns) * count, 0);
+    matrix.Codes.assign(motionTemplate.Columns, 0);
+    trace.Features = count;
+    trace.Columns = motionTemplate.Columns;
+    trace.Values.resize(matrix.Bits.size());
+    for (int c = 0; c < motionTemplate.Columns; ++c)
+    {
+      for (int f = 0; f < count; ++f)
+      {
+        const float value =
+          motionTemplate.Values[static_cast<std::size_t>(c) * features + offset + f];
+        const bool on = value >= 0.5f;
+        matrix.Bits[static_cast<std::size_t>(c) * count + f] = on;
+        matrix.Codes[c] |= on ? std::uint64_t(1) << f : 0;
+        trace.Values[static_cast<std::size_t>(c) * count + f] =
+          static_cast<std::uint8_t>(std::lround(value * 255.0f));
+      }
+    }
+    offset += count;
+  }
+}
+}
+
+bool RunTemplateQuery(const MotionDatabase& database, const MotionTemplate& motionTemplate,
+  const QueryOptions& options, QueryResult& result, Diagnostics& diagnostics)
+{
+  result = QueryResult();
+  const std::string name =
+    "template" + (motionTemplate.Label.empty() ? std::string() : " " + motionTemplate.Label);
+  if (!CheckTemplateMatches(motionTemplate, database, name, diagnostics))
+  {
+    return false;
+  }
+  Motion columns;
+  columns.SourcePath = name;
+  columns.FrameRate = TraceRate;
+  columns.FrameCount = motionTemplate.Columns;
+  std::vector<FeatureMatrix> matrices;
+  std::vector<FeatureTrace> traces;
+  TemplateAsExample(motionTemplate, matrices, traces);
+  QueryOptions searched = options;
+  searched.AutomaticFeatures = false;
+  if (options.AutomaticFeatures || searched.Features.empty())
+  {
+    searched.Features = motionTemplate.SearchFeatures;
+  }
+  PreparedQuery prepared;
+  if (!PrepareQuery(database, columns, 0, motionTemplate.Columns - 1, searched, &matrices, &traces,
+        prepared, diagnostics))
+  {
+    return false;
+  }
+  if (prepared.RankOnTraces)
+  {
+    RankOnTemplate(motionTemplate, prepared);
+  }
+  Describe(prepared, result);
+  result.Features = searched.Features;
+  SearchAndRank(database, prepared, searched, motionTemplate.Seconds(), true, result);
+  return true;
+}
+
+namespace
+{
 bool RunOneQuery(const MotionDatabase& database, const Motion& example, int first, int last,
   const QueryOptions& options, QueryResult& result, Diagnostics& diagnostics);
 }
@@ -532,7 +717,8 @@ bool RunOneQuery(const MotionDatabase& database, const Motion& example, int firs
   PreparedQuery prepared;
   if (!options.AutomaticFeatures)
   {
-    if (!PrepareQuery(database, example, first, last, options, nullptr, prepared, diagnostics) ||
+    if (!PrepareQuery(
+          database, example, first, last, options, nullptr, nullptr, prepared, diagnostics) ||
       (options.RefuseExcessMismatches &&
         !CheckMismatches(
           prepared, options.Mismatches, options.FixedPositions, example, diagnostics)))
@@ -540,40 +726,22 @@ bool RunOneQuery(const MotionDatabase& database, const Motion& example, int firs
       return false;
     }
     Describe(prepared, result);
-    const auto started = std::chrono::steady_clock::now();
-    std::vector<FrameHit> candidates = SearchCandidates(
-      database, prepared, options.Mode, options.Mismatches, options.CombineOverlap);
-    result.Statistics.Candidates = candidates.size();
-    RankCandidates(
-      database, prepared, first, last, options.LengthPenalty, candidates, options.Top, result.Hits);
-    result.Statistics.Milliseconds = MillisecondsSince(started);
+    SearchAndRank(
+      database, prepared, options, (last - first + 1) / example.FrameRate, false, result);
     return true;
   }
 
   // Every example's features of every group, computed once for the choice; the main example's
   // (first) serve the search too.
-  const auto describe = [&](const Motion& clip, int from, int to, ExampleFeatures& features)
-  {
-    features.First = from;
-    features.Last = to;
-    features.FrameRate = clip.FrameRate;
-    if (!ResolveExampleFrames(clip, features.First, features.Last, diagnostics) ||
-      !database.ComputeGroupFeatures(clip, features.Matrices, diagnostics))
-    {
-      return false;
-    }
-    features.Activity = FeatureActivity(database, clip, features.First, features.Last);
-    return true;
-  };
   std::vector<ExampleFeatures> examples(1 + options.MoreExamples.size());
-  if (!describe(example, first, last, examples[0]))
+  if (!DescribeExample(database, example, first, last, examples[0], diagnostics))
   {
     return false;
   }
   for (std::size_t e = 0; e < options.MoreExamples.size(); ++e)
   {
     const QueryOptions::Example& more = options.MoreExamples[e];
-    if (!describe(*more.Clip, more.First, more.Last, examples[e + 1]))
+    if (!DescribeExample(database, *more.Clip, more.First, more.Last, examples[e + 1], diagnostics))
     {
       return false;
     }
@@ -581,8 +749,8 @@ bool RunOneQuery(const MotionDatabase& database, const Motion& example, int firs
   QueryOptions chosen = options;
   FeatureChoice choice = ChooseFeatures(examples, options.Choice);
   chosen.Features = choice.Features;
-  if (!PrepareQuery(database, example, first, last, chosen, &examples.front().Matrices, prepared,
-        diagnostics) ||
+  if (!PrepareQuery(database, example, first, last, chosen, &examples.front().Matrices,
+        &examples.front().Traces, prepared, diagnostics) ||
     (options.RefuseExcessMismatches &&
       !CheckMismatches(prepared, options.Mismatches, options.FixedPositions, example, diagnostics)))
   {
@@ -592,29 +760,16 @@ bool RunOneQuery(const MotionDatabase& database, const Motion& example, int firs
   result.Features = chosen.Features;
   result.Choice = std::move(choice.Reasons);
 
-  // Widen one mismatch at a time, up to two more, while too few distinct hits are found; the
-  // last search's candidates are ranked.
-  const auto started = std::chrono::steady_clock::now();
-  const int segments = prepared.QuerySegments.empty()
-    ? 0
-    : *std::max_element(prepared.QuerySegments.begin(), prepared.QuerySegments.end());
-  int mismatches = options.Mismatches;
-  std::vector<FrameHit> candidates;
-  for (int extra = 0;; ++extra, ++mismatches)
+  // Several examples: ranked against what they have in common, their template.
+  double exampleSeconds = (last - first + 1) / example.FrameRate;
+  if (examples.size() > 1 && prepared.RankOnTraces)
   {
-    candidates =
-      SearchCandidates(database, prepared, options.Mode, mismatches, options.CombineOverlap);
-    if (static_cast<int>(DistinctCount(candidates)) >= options.MinimumHits || extra == 2 ||
-      mismatches + 1 > segments - 2)
-    {
-      break;
-    }
+    MotionTemplate learnt;
+    LearnTemplateOf(database, examples, TemplateOptions(), learnt);
+    RankOnTemplate(learnt, prepared);
+    exampleSeconds = learnt.Seconds();
   }
-  result.Mismatches = mismatches;
-  result.Statistics.Candidates = candidates.size();
-  RankCandidates(
-    database, prepared, first, last, options.LengthPenalty, candidates, options.Top, result.Hits);
-  result.Statistics.Milliseconds = MillisecondsSince(started);
+  SearchAndRank(database, prepared, options, exampleSeconds, true, result);
   return true;
 }
 

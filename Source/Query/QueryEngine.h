@@ -20,6 +20,7 @@
 namespace mocap
 {
 struct Motion;
+struct MotionTemplate;
 
 enum class QueryMode
 {
@@ -31,8 +32,11 @@ enum class QueryMode
 /// What orders the hits found.
 enum class QueryRanking
 {
-  AllFeatures,    ///< every feature of every index group: how alike hit and example are overall
-  ChosenFeatures, ///< only the features matched on
+  /// Every feature of every index group, on their traces (how decisively each holds,
+  /// FeatureTrace.h) where the index has them, else on their codes.
+  Traces,
+  AllFeatures,    ///< every feature of every index group, on their codes
+  ChosenFeatures, ///< only the features matched on, on their codes
 };
 
 struct QueryOptions
@@ -52,7 +56,7 @@ struct QueryOptions
   /// Hits kept after ranking; 0 keeps all.
   int Top = 20;
   /// The chosen features decide which hits are found; this decides their order.
-  QueryRanking Ranking = QueryRanking::AllFeatures;
+  QueryRanking Ranking = QueryRanking::Traces;
   /// Added to a hit's ranking cost per unit of |log(hit length / example length)|, so that a
   /// snippet far shorter (or a stretch far longer) than the example ranks below a hit of the
   /// example's length. 0.02 to 0.05 raised every protocol measured, 0.1 and more lowered them;
@@ -119,6 +123,12 @@ struct QueryResult
 /// last means the end. Errors: frames out of range, unknown features, features outside every
 /// index group, skeleton roles missing.
 bool RunQuery(const MotionDatabase& database, const Motion& example, int first, int last,
+  const QueryOptions& options, QueryResult& result, Diagnostics& diagnostics);
+
+/// Query by a motion template (MotionTemplate.h): candidates from its search features (or
+/// options.Features) on its codes, ranked by the masked DTW against it. Errors: a template of
+/// other feature groups than the index's.
+bool RunTemplateQuery(const MotionDatabase& database, const MotionTemplate& motionTemplate,
   const QueryOptions& options, QueryResult& result, Diagnostics& diagnostics);
 
 /// Keeps `hits` (best first) but those overlapping a kept one by more than half of the shorter,

@@ -228,15 +228,15 @@ TEST_F(MocapEvalTest, DistractorsAreSearchedButNeverRelevant)
   EXPECT_NE(run.Out.find("\noverall,189,"), std::string::npos) << run.Out;
   const ClassScores with = Evaluate(DataPath("hdm05"), "--cross-subject" + distractors);
   const ClassScores without = Evaluate(IndexA, "--cross-subject");
-  EXPECT_GT(with.ClassMean, 0.59);
-  EXPECT_GT(with.AveragePrecision.at("kickLFront1Reps"), 0.31);
+  EXPECT_GT(with.ClassMean, 0.63);
+  EXPECT_GT(with.AveragePrecision.at("kickLFront1Reps"), 0.30);
   // Distractors can only push true hits down the ranking.
   EXPECT_LT(with.ClassMean, without.ClassMean);
-  // The length penalty, on by default (Retrieval.md, "Distractors": 0.560 without, 0.599 with),
+  // The length penalty, on by default (Retrieval.md, "Distractors": 0.625 without, 0.644 with),
   // ranks snippets lower.
   const ClassScores unpenalised =
     Evaluate(DataPath("hdm05"), "--cross-subject --length-penalty 0" + distractors);
-  EXPECT_GT(with.ClassMean, unpenalised.ClassMean + 0.02);
-  EXPECT_GT(unpenalised.ClassMean, 0.55);
+  EXPECT_GT(with.ClassMean, unpenalised.ClassMean + 0.01);
+  EXPECT_GT(unpenalised.ClassMean, 0.60);
 }
 }

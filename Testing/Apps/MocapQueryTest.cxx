@@ -127,14 +127,15 @@ TEST_F(MocapQueryTest, ErrorsAreOneLineAndExitTwo)
   std::fclose(file);
   const auto version = RunMocap("query " + bogus + " --example '" + DataPath(Squat) + "'");
   EXPECT_EQ(version.ExitCode, 2);
-  EXPECT_NE(version.Err.find("expected index format version 2"), std::string::npos) << version.Err;
+  EXPECT_NE(version.Err.find("expected index format version 3"), std::string::npos) << version.Err;
   std::remove(bogus.c_str());
   const auto mode = RunMocap("query " + Index + " --example x.bvh --mode fast");
   EXPECT_EQ(mode.ExitCode, 2);
   EXPECT_EQ(std::count(mode.Err.begin(), mode.Err.end(), '\n'), 1) << mode.Err;
   const auto rank = RunMocap("query " + Index + " --example x.bvh --rank best");
   EXPECT_EQ(rank.ExitCode, 2);
-  EXPECT_NE(rank.Err.find("--rank: expected all or chosen, found 'best'"), std::string::npos)
+  EXPECT_NE(
+    rank.Err.find("--rank: expected traces, all or chosen, found 'best'"), std::string::npos)
     << rank.Err;
   const auto automatic = RunMocap("query " + Index + " --example x.bvh --auto-features 0");
   EXPECT_EQ(automatic.ExitCode, 2);

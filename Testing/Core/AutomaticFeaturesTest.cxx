@@ -213,7 +213,7 @@ TEST(MirrorTest, AMirroredQueryFindsTheOtherSide)
   EXPECT_GT(rankOf(plain), 5u) << "a right kick is no left kick";
   ASSERT_LT(rankOf(mirrored), 2u) << "found as well as the example's own recording";
   EXPECT_TRUE(mirrored.Hits[rankOf(mirrored)].Mirrored);
-  EXPECT_EQ(mirrored.Hits[rankOf(mirrored)].Score, mirrored.Hits.front().Score);
+  EXPECT_NEAR(mirrored.Hits[rankOf(mirrored)].Score, mirrored.Hits.front().Score, 1e-6);
   EXPECT_GE(mirrored.Hits.size(), plain.Hits.size());
 }
 }

@@ -52,9 +52,22 @@ TEST(IndexFileTest, RoundTripIsExact)
   }
   EXPECT_EQ(loaded.Documents[3].Path, database.Documents[3].Path);
   EXPECT_EQ(loaded.Documents[3].SkeletonPath, database.Documents[3].SkeletonPath);
-  // Linear in the segments: a few bytes per segment on disk, at most 16 in memory.
+  // Linear in the segments and frames: a few bytes per segment on disk, a byte per feature and
+  // trace column (0.1 s), at most 16 bytes per segment in memory.
   const std::size_t segments = database.SegmentCount();
-  EXPECT_LT(bytes.size(), 12 * segments + 200 * database.Documents.size() + 4096);
+  std::size_t traceBytes = 0;
+  ASSERT_TRUE(database.HasTraces());
+  ASSERT_TRUE(loaded.HasTraces());
+  for (std::size_t g = 0; g < database.Groups.size(); ++g)
+  {
+    for (std::size_t d = 0; d < database.Documents.size(); ++d)
+    {
+      EXPECT_EQ(loaded.Groups[g].Traces[d].Values, database.Groups[g].Traces[d].Values);
+      traceBytes += database.Groups[g].Traces[d].Values.size();
+    }
+  }
+  EXPECT_GT(traceBytes, 0u);
+  EXPECT_LT(bytes.size(), 12 * segments + traceBytes + 200 * database.Documents.size() + 4096);
   std::size_t memory = 0;
   for (const FeatureGroupIndex& group : loaded.Groups)
   {
@@ -77,7 +90,7 @@ TEST(IndexFileTest, DamagedFilesAreRefusedWithTheirByteOffset)
   std::string version = bytes;
   version[8] = 99;
   EXPECT_EQ(ParseError(version),
-    "db.mocapidx: byte 8: expected index format version 2 (rebuild "
+    "db.mocapidx: byte 8: expected index format version 3 (rebuild "
     "the index with this mocap), found version 99");
   EXPECT_NE(ParseError("").find("found end of file"), std::string::npos);
 }

@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file FeatureTrace.h
+ * @brief How decisively each feature holds, sampled at a low fixed rate: the continuous side of
+ * a relational feature, for ranking hits and for motion templates (Müller and Röder, SCA 2006,
+ * who compare feature matrices at 10 Hz).
+ *
+ * A bit only says on or off; two motions can share every bit and still differ in how far a knee
+ * bends or how fast a foot moves (a sneak and a walk). A trace keeps the margin: the feature's
+ * scalar minus its on-threshold, in the body unit of the threshold (degrees / 30 for angles),
+ * passed through a logistic, so 0.5 is at the threshold, about 0.88 one unit beyond it and 0.12
+ * one unit short. Values are averaged over each 0.1 s column and stored as bytes (0-255).
+ */
+#ifndef mocap_FeatureTrace_h
+#define mocap_FeatureTrace_h
+
+#include "Features/BodyMeasures.h"
+#include "Features/FeatureTable.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace mocap
+{
+
+/// Columns per second of every trace.
+constexpr double TraceRate = 10.0;
+
+struct FeatureTrace
+{
+  int Features = 0;
+  int Columns = 0;
+  /// Columns x Features bytes, column-major: 0 far below the threshold, 255 far beyond it.
+  std::vector<std::uint8_t> Values;
+
+  const std::uint8_t* Column(int column) const
+  {
+    return this->Values.data() + static_cast<std::size_t>(column) * this->Features;
+  }
+};
+
+/// The trace column holding a frame of a recording at `frameRate`.
+int TraceColumn(int frame, double frameRate);
+/// Columns of a recording of `frames` frames at `frameRate`.
+int TraceColumns(int frames, double frameRate);
+
+/// The byte (0-255) of a feature's scalar against its rule's on-threshold (`limit`, resolved).
+std::uint8_t TraceValue(const FeatureDefinition& feature, const Rule& rule, double scalar,
+  double limit, const BodyMeasures& measures);
+
+/// Adds one feature's per-frame scalars to `trace` as feature `index` (Features and Columns set).
+void AddToTrace(const FeatureDefinition& feature, const Rule& rule,
+  const std::vector<double>& scalar, const BodyMeasures& measures, double frameRate, int index,
+  FeatureTrace& trace);
+
+} // namespace mocap
+
+#endif
