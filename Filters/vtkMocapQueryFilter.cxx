@@ -51,7 +51,10 @@ void vtkMocapQueryFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Features: " << (this->Features ? this->Features : "(all)") << "\n";
   os << indent << "AutomaticFeatures: " << (this->AutomaticFeatures ? "On" : "Off") << "\n";
   os << indent << "MaximumAutomaticFeatures: " << this->MaximumAutomaticFeatures << "\n";
+  os << indent << "Searches: " << this->Searches << "\n";
   os << indent << "RankOnAllFeatures: " << (this->RankOnAllFeatures ? "On" : "Off") << "\n";
+  os << indent << "RankOnTraces: " << (this->RankOnTraces ? "On" : "Off") << "\n";
+  os << indent << "ActivityWeighting: " << this->ActivityWeighting << "\n";
   os << indent << "LengthPenalty: " << this->LengthPenalty << "\n";
   os << indent << "Mirror: " << (this->Mirror ? "On" : "Off") << "\n";
   os << indent << "AutomaticFeatureOrder: "
@@ -156,8 +159,11 @@ int vtkMocapQueryFilter::RequestData(
   options.Features = this->Features ? this->Features : "";
   options.AutomaticFeatures = this->AutomaticFeatures;
   options.Choice.MaximumFeatures = this->MaximumAutomaticFeatures;
-  options.Ranking = this->RankOnAllFeatures ? mocap::QueryRanking::AllFeatures
-                                            : mocap::QueryRanking::ChosenFeatures;
+  options.Searches = this->Searches;
+  options.ActivityWeighting = this->ActivityWeighting;
+  options.Ranking = !this->RankOnAllFeatures ? mocap::QueryRanking::ChosenFeatures
+    : this->RankOnTraces                     ? mocap::QueryRanking::Traces
+                                             : mocap::QueryRanking::AllFeatures;
   options.LengthPenalty = this->LengthPenalty;
   options.Mirror = this->Mirror;
   options.Choice.Order = this->AutomaticFeatureOrder == STEADINESS ? mocap::FeatureOrder::Steadiness

@@ -78,11 +78,21 @@ public:
 
   ///@{
   /**
-   * With AutomaticFeatures: the most features the choice keeps. They only find the candidates,
-   * which RankOnAllFeatures orders. Default: 1.
+   * With AutomaticFeatures: the most features the choice keeps for one search. They only find
+   * the candidates, which RankOnAllFeatures orders. Default: 1.
    */
   vtkSetClampMacro(MaximumAutomaticFeatures, int, 1, 64);
   vtkGetMacro(MaximumAutomaticFeatures, int);
+  ///@}
+
+  ///@{
+  /**
+   * With AutomaticFeatures: this many searches, each on the next MaximumAutomaticFeatures
+   * features of the choice; the union of their candidates is ranked. `MatchedFeatures` lists
+   * them with ';' between searches. Default: 4.
+   */
+  vtkSetClampMacro(Searches, int, 1, 64);
+  vtkGetMacro(Searches, int);
   ///@}
 
   ///@{
@@ -93,6 +103,26 @@ public:
   vtkSetMacro(RankOnAllFeatures, bool);
   vtkGetMacro(RankOnAllFeatures, bool);
   vtkBooleanMacro(RankOnAllFeatures, bool);
+  ///@}
+
+  ///@{
+  /**
+   * With RankOnAllFeatures: rank on the index's feature traces (how decisively each feature
+   * holds, every feature of sets A and B) where it has them (on), or on the groups' codes (off).
+   * Default: on.
+   */
+  vtkSetMacro(RankOnTraces, bool);
+  vtkGetMacro(RankOnTraces, bool);
+  vtkBooleanMacro(RankOnTraces, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Ranking on traces: each feature counts (its activity / the highest)^this, its activity how
+   * fast its body parts move in the example; 0 counts all alike. Default: 0.5.
+   */
+  vtkSetClampMacro(ActivityWeighting, double, 0.0, 10.0);
+  vtkGetMacro(ActivityWeighting, double);
   ///@}
 
   ///@{
@@ -214,7 +244,10 @@ protected:
   char* Features = nullptr;
   bool AutomaticFeatures = false;
   int MaximumAutomaticFeatures = 1;
+  int Searches = 4;
   bool RankOnAllFeatures = true;
+  bool RankOnTraces = true;
+  double ActivityWeighting = 0.5;
   double LengthPenalty = 0.04;
   int AutomaticFeatureOrder = ACTIVITY;
   bool Mirror = false;

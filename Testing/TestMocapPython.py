@@ -101,6 +101,7 @@ def matched_features(table):
 
 query.SetFeatures(None)
 query.AutomaticFeaturesOn()
+query.SetSearches(1)
 query.Update()
 alone = matched_features(query.GetOutput())
 check(alone.startswith("A.foot"), "one walk chooses the feet: " + alone)

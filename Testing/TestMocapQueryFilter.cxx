@@ -81,7 +81,10 @@ int TestMocapQueryFilter(int argc, char* argv[])
   query->SetFeatures(nullptr);
   query->AutomaticFeaturesOn();
   query->Update();
-  Check(matched(query->GetOutput()) == "A.kneeLeftAngle", "one feature by default");
+  Check(
+    matched(query->GetOutput()) == "A.kneeLeftAngle;A.kneeRightAngle;A.footLeftLift;A.torsoBent",
+    "four searches of one feature by default");
+  query->SetSearches(1);
   query->SetMaximumAutomaticFeatures(3);
   query->Update();
   Check(matched(query->GetOutput()) == "A.kneeLeftAngle,A.kneeRightAngle,A.footLeftLift",
@@ -103,6 +106,7 @@ int TestMocapQueryFilter(int argc, char* argv[])
   kicks->SetInputConnection(kick->GetOutputPort());
   kicks->SetIndex(index);
   kicks->AutomaticFeaturesOn();
+  kicks->SetSearches(1);
   kicks->SetMaximumAutomaticFeatures(3);
   kicks->Update();
   Check(matched(kicks->GetOutput()).rfind("A.footLeftLift,", 0) == 0,

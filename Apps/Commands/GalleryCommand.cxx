@@ -113,7 +113,10 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
   query->SetFeatures(options.Features.c_str());
   query->SetAutomaticFeatures(options.AutomaticFeatures);
   query->SetMaximumAutomaticFeatures(options.Choice.MaximumFeatures);
-  query->SetRankOnAllFeatures(options.Ranking == QueryRanking::AllFeatures);
+  query->SetSearches(options.Searches);
+  query->SetRankOnAllFeatures(options.Ranking != QueryRanking::ChosenFeatures);
+  query->SetRankOnTraces(options.Ranking == QueryRanking::Traces);
+  query->SetActivityWeighting(options.ActivityWeighting);
   query->SetLengthPenalty(options.LengthPenalty);
   query->SetMirror(options.Mirror);
   query->SetAutomaticFeatureOrder(options.Choice.Order == FeatureOrder::Steadiness

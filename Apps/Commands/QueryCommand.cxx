@@ -201,13 +201,22 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
     out << (g ? ", " : "; ") << result.Groups[g] << " " << result.Statistics.QuerySegments[g]
         << " segments";
   }
-  out << "\nmatching on "
-      << (result.Features.empty() ? std::string("every feature") : result.Features)
-      << this->Query.ChoiceNote()
-      << (this->Query.Mirror ? ", mirrored on " +
-               (result.MirroredFeatures.empty() ? std::string("every feature")
-                                                : result.MirroredFeatures)
-                             : std::string())
+  // Searches apart by "; ": each found candidates on its own.
+  const auto searches = [](const std::string& features)
+  {
+    if (features.empty())
+    {
+      return std::string("every feature");
+    }
+    std::string text;
+    for (char c : features)
+    {
+      text += c == ';' ? std::string("; ") : std::string(1, c);
+    }
+    return text;
+  };
+  out << "\nmatching on " << searches(result.Features) << this->Query.ChoiceNote()
+      << (this->Query.Mirror ? ", mirrored on " + searches(result.MirroredFeatures) : std::string())
       << ", " << result.Mismatches << " mismatches\n";
   for (const ChosenFeature& reason : result.Choice)
   {

@@ -50,8 +50,15 @@ void QueryArguments::AddOptions(po::options_description& options)
     "(0,-1: first and last) [Default: none]")("top,k",
     po::value(&this->Top)->default_value(this->Top), "hits to keep; 0 keeps all")("auto-features",
     po::value(&this->AutoFeatures)->default_value(this->AutoFeatures),
-    "without --features: the automatic choice keeps at most this many features (they find the "
-    "candidates; ranking on every feature orders them)")("rank",
+    "without --features: the automatic choice keeps at most this many features a search (they "
+    "find the candidates; ranking on every feature orders them)")("searches",
+    po::value(&this->Searches)->default_value(this->Searches),
+    "without --features: this many searches, each on the next --auto-features features of the "
+    "automatic choice; the union of their candidates is ranked (more find more, and cost more)")(
+    "activity-weighting",
+    po::value(&this->ActivityWeighting)->default_value(this->ActivityWeighting),
+    "ranking on traces: each feature counts (activity / the highest)^this, its activity how fast "
+    "its body parts move in the example; 0 counts every feature alike")("rank",
     po::value(&this->Rank)->default_value(this->Rank),
     "traces (rank hits by a DTW against the example on how decisively every feature of every "
     "index group holds, the index's traces; on their codes for an index without traces), all "
@@ -89,6 +96,8 @@ void QueryArguments::Validate() const
   RequireRange("--mismatches", this->Mismatches, 0, 1000);
   RequireRange("--top", this->Top, 0, 1000000);
   RequireRange("--auto-features", this->AutoFeatures, 1, 64);
+  RequireRange("--searches", this->Searches, 1, 64);
+  RequireRange("--activity-weighting", this->ActivityWeighting, 0.0, 10.0);
   RequireRange("--length-penalty", this->LengthPenalty, 0.0, 1.0);
   if (this->AutoOrder != "activity" && this->AutoOrder != "steadiness")
   {
@@ -150,6 +159,8 @@ QueryOptions QueryArguments::ToQueryOptions() const
   options.Mismatches = this->Mismatches;
   options.Top = this->Top;
   options.Choice.MaximumFeatures = this->AutoFeatures;
+  options.Searches = this->Searches;
+  options.ActivityWeighting = this->ActivityWeighting;
   options.Ranking = this->Rank == "chosen" ? QueryRanking::ChosenFeatures
     : this->Rank == "all"                  ? QueryRanking::AllFeatures
                                            : QueryRanking::Traces;

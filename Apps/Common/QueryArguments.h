@@ -34,6 +34,8 @@ struct QueryArguments
   std::string FixedPositions;
   int Top = 20;
   int AutoFeatures = 1;
+  int Searches = QueryOptions().Searches;
+  double ActivityWeighting = QueryOptions().ActivityWeighting;
   std::string Rank = "traces";
   double LengthPenalty = QueryOptions().LengthPenalty;
   std::string AutoOrder = "activity";

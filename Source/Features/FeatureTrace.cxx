@@ -17,6 +17,60 @@ int TraceColumns(int frames, double frameRate)
   return frames > 0 ? TraceColumn(frames - 1, frameRate) + 1 : 0;
 }
 
+FeatureTrace FeatureTrace::Zero(int features, int columns)
+{
+  FeatureTrace trace;
+  trace.Features = features;
+  trace.Columns = columns;
+  trace.Stride = StrideOf(features);
+  trace.Values.assign(static_cast<std::size_t>(columns) * trace.Stride, 0);
+  return trace;
+}
+
+FeatureTrace CoarserTrace(const FeatureTrace& trace, int factor)
+{
+  if (factor <= 1)
+  {
+    return trace;
+  }
+  FeatureTrace coarse = FeatureTrace::Zero(trace.Features, (trace.Columns + factor - 1) / factor);
+  for (int c = 0; c < coarse.Columns; ++c)
+  {
+    const int from = c * factor, to = std::min(trace.Columns, from + factor);
+    for (int f = 0; f < trace.Features; ++f)
+    {
+      int sum = 0;
+      for (int k = from; k < to; ++k)
+      {
+        sum += trace.Column(k)[f];
+      }
+      coarse.Column(c)[f] = static_cast<std::uint8_t>((sum + (to - from) / 2) / (to - from));
+    }
+  }
+  return coarse;
+}
+
+FeatureTrace JoinTraces(const std::vector<FeatureTrace>& traces)
+{
+  int features = 0, columns = 0;
+  for (const FeatureTrace& trace : traces)
+  {
+    features += trace.Features;
+    columns = std::max(columns, trace.Columns);
+  }
+  FeatureTrace joined = FeatureTrace::Zero(features, columns);
+  int offset = 0;
+  for (const FeatureTrace& trace : traces)
+  {
+    for (int c = 0; c < trace.Columns; ++c)
+    {
+      std::copy(trace.Column(c), trace.Column(c) + trace.Features, joined.Column(c) + offset);
+    }
+    offset += trace.Features;
+  }
+  return joined;
+}
+
 std::uint8_t TraceValue(const FeatureDefinition& feature, const Rule& rule, double scalar,
   double limit, const BodyMeasures& measures)
 {
@@ -49,7 +103,7 @@ void AddToTrace(const FeatureDefinition& feature, const Rule& rule,
   }
   for (int c = 0; c < trace.Columns; ++c)
   {
-    trace.Values[static_cast<std::size_t>(c) * trace.Features + index] =
+    trace.Column(c)[index] =
       count[c] > 0 ? static_cast<std::uint8_t>(std::lround(sum[c] / count[c])) : 0;
   }
 }

@@ -30,14 +30,30 @@ struct FeatureTrace
 {
   int Features = 0;
   int Columns = 0;
-  /// Columns x Features bytes, column-major: 0 far below the threshold, 255 far beyond it.
+  /// Bytes per column: Features rounded up to a multiple of 16, the padding 0, so that a column
+  /// compares in whole vector registers (TraceDtw.h).
+  int Stride = 0;
+  /// Columns x Stride bytes, column-major: 0 far below the threshold, 255 far beyond it.
   std::vector<std::uint8_t> Values;
 
+  /// An all-zero trace of this shape.
+  static FeatureTrace Zero(int features, int columns);
+  static int StrideOf(int features) { return (features + 15) / 16 * 16; }
   const std::uint8_t* Column(int column) const
   {
-    return this->Values.data() + static_cast<std::size_t>(column) * this->Features;
+    return this->Values.data() + static_cast<std::size_t>(column) * this->Stride;
+  }
+  std::uint8_t* Column(int column)
+  {
+    return this->Values.data() + static_cast<std::size_t>(column) * this->Stride;
   }
 };
+
+/// The trace at a `factor` times coarser rate: each column the mean of `factor` columns.
+FeatureTrace CoarserTrace(const FeatureTrace& trace, int factor);
+
+/// The traces of several feature groups of one motion side by side: their features in order.
+FeatureTrace JoinTraces(const std::vector<FeatureTrace>& traces);
 
 /// The trace column holding a frame of a recording at `frameRate`.
 int TraceColumn(int frame, double frameRate);

@@ -316,9 +316,7 @@ bool ComputeFeatures(const Motion& motion, const FeatureSelection& selection, Fe
   matrix.Codes.assign(frames, 0);
   if (trace)
   {
-    trace->Features = count;
-    trace->Columns = TraceColumns(frames, motion.FrameRate);
-    trace->Values.assign(static_cast<std::size_t>(trace->Columns) * count, 0);
+    *trace = FeatureTrace::Zero(count, TraceColumns(frames, motion.FrameRate));
   }
   if (frames == 0)
   {

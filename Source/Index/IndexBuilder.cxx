@@ -21,7 +21,7 @@ struct Job
   LoadOptions Load;
   IndexedDocument Document;
   std::vector<std::vector<Segment>> PerGroup;
-  std::vector<FeatureTrace> Traces;
+  FeatureTrace Trace;
   Diagnostics Result;
   bool Ok = false;
   bool FoundInFolder = false;
@@ -92,7 +92,7 @@ bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
         }
       }
       job.Ok = job.Ok &&
-        (job.LacksRoles || database.Segment(motion, job.PerGroup, job.Result, &job.Traces));
+        (job.LacksRoles || database.Segment(motion, job.PerGroup, job.Result, &job.Trace));
       const bool isAmc = LowerExtension(job.Load.Path) == ".amc";
       job.Document = { CanonicalPath(job.Load.Path),
         isAmc ? CanonicalPath(job.Load.SkeletonPath) : std::string(), motion.FrameCount,
@@ -156,7 +156,7 @@ bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
     {
       diagnostics.Warning(entry.Path, entry.Line, entry.Message);
     }
-    database.Append(std::move(job.Document), job.PerGroup, std::move(job.Traces));
+    database.Append(std::move(job.Document), job.PerGroup, std::move(job.Trace));
     ++report.Added;
   }
   for (FeatureGroupIndex& group : database.Groups)

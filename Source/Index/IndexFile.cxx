@@ -3,6 +3,7 @@
 
 #include "Core/FileText.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cmath>
@@ -51,9 +52,9 @@ public:
     this->Put(static_cast<std::uint32_t>(values.size()));
     this->Bytes.append(reinterpret_cast<const char*>(values.data()), values.size() * 4);
   }
-  void PutBytes(const std::vector<std::uint8_t>& values)
+  void PutBytes(const std::uint8_t* values, std::size_t count)
   {
-    this->Bytes.append(reinterpret_cast<const char*>(values.data()), values.size());
+    this->Bytes.append(reinterpret_cast<const char*>(values), count);
   }
   std::string Bytes;
 };
@@ -293,29 +294,35 @@ bool ParsePayload(Reader& in, MotionDatabase& database, const InputLimits& limit
     }
     group.Starts = starts;
     group.Index.Compact();
-    // Traces: a flag, then per document its columns' bytes (their count follows from the
-    // document's frames and rate).
-    std::uint8_t hasTraces = 0;
-    if (!in.Get(hasTraces, "the traces flag"))
+  }
+  // Traces: a flag, then per document its columns' bytes, every feature of every group (their
+  // count follows from the document's frames and rate).
+  std::uint8_t hasTraces = 0;
+  if (!in.Get(hasTraces, "the traces flag"))
+  {
+    return false;
+  }
+  if (hasTraces > 1)
+  {
+    return in.Fail("a traces flag of 0 or 1", std::to_string(hasTraces));
+  }
+  const int features = static_cast<int>(database.TraceFeatures.Features.size());
+  std::vector<std::uint8_t> bytes;
+  for (std::uint32_t d = 0; hasTraces && d < documentCount; ++d)
+  {
+    const IndexedDocument& document = database.Documents[d];
+    FeatureTrace trace =
+      FeatureTrace::Zero(features, TraceColumns(document.FrameCount, document.FrameRate));
+    if (!in.GetBytes(bytes, std::size_t(trace.Columns) * features, "a trace"))
     {
       return false;
     }
-    if (hasTraces > 1)
+    for (int c = 0; c < trace.Columns; ++c)
     {
-      return in.Fail("a traces flag of 0 or 1", std::to_string(hasTraces));
+      std::copy(bytes.begin() + std::size_t(c) * features,
+        bytes.begin() + std::size_t(c + 1) * features, trace.Column(c));
     }
-    for (std::uint32_t d = 0; hasTraces && d < documentCount; ++d)
-    {
-      FeatureTrace trace;
-      trace.Features = group.Index.FeatureCount();
-      trace.Columns =
-        TraceColumns(database.Documents[d].FrameCount, database.Documents[d].FrameRate);
-      if (!in.GetBytes(trace.Values, std::size_t(trace.Columns) * trace.Features, "a trace"))
-      {
-        return false;
-      }
-      group.Traces.push_back(std::move(trace));
-    }
+    database.Traces.push_back(std::move(trace));
   }
   if (!in.AtEnd())
   {
@@ -349,11 +356,15 @@ std::string SerializeDatabase(const MotionDatabase& database)
     payload.PutArray(group.Starts);
     payload.PutArray(group.Index.SegmentStarts());
     payload.PutArray(group.Index.SegmentCodes());
-    const bool hasTraces = database.HasTraces();
-    payload.Put(static_cast<std::uint8_t>(hasTraces));
-    for (std::size_t d = 0; hasTraces && d < database.Documents.size(); ++d)
+  }
+  const bool hasTraces = database.HasTraces();
+  payload.Put(static_cast<std::uint8_t>(hasTraces));
+  for (std::size_t d = 0; hasTraces && d < database.Documents.size(); ++d)
+  {
+    const FeatureTrace& trace = database.Traces[d];
+    for (int c = 0; c < trace.Columns; ++c)
     {
-      payload.PutBytes(group.Traces[d].Values);
+      payload.PutBytes(trace.Column(c), trace.Features);
     }
   }
   Writer file;

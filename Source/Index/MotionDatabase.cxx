@@ -76,36 +76,121 @@ bool MotionDatabase::Configure(const std::vector<std::string>& groupSpecs, char 
     diagnostics.Error("index", 0, "expected at least one feature group, found none");
     return false;
   }
+  this->TraceFeatures.Features.clear();
+  for (const FeatureDefinition& feature : FeatureCatalog())
+  {
+    this->TraceFeatures.Features.push_back(&feature);
+  }
+  this->TraceFeatures.Variant = variant;
   return true;
 }
 
 bool MotionDatabase::ComputeGroupFeatures(const Motion& motion,
-  std::vector<FeatureMatrix>& matrices, Diagnostics& diagnostics,
-  std::vector<FeatureTrace>* traces) const
+  std::vector<FeatureMatrix>& matrices, Diagnostics& diagnostics, FeatureTrace* trace) const
 {
   matrices.assign(this->Groups.size(), FeatureMatrix());
-  if (traces)
+  if (trace && !MissingRoles(motion.Skel, this->TraceFeatures.RolesUsed()).empty())
   {
-    traces->assign(this->Groups.size(), FeatureTrace());
+    // A skeleton without a role some trace feature reads: those features' traces stay 0.
+    FeatureSelection available;
+    available.Variant = this->TraceFeatures.Variant;
+    for (const FeatureDefinition* feature : this->TraceFeatures.Features)
+    {
+      if (MissingRoles(motion.Skel, feature->RolesUsed()).empty())
+      {
+        available.Features.push_back(feature);
+      }
+    }
+    FeatureMatrix partial;
+    FeatureTrace some;
+    if (!this->ComputeGroupFeatures(motion, matrices, diagnostics) ||
+      !ComputeFeatures(motion, available, partial, diagnostics, &some))
+    {
+      return false;
+    }
+    *trace =
+      FeatureTrace::Zero(static_cast<int>(this->TraceFeatures.Features.size()), some.Columns);
+    for (std::size_t f = 0; f < available.Features.size(); ++f)
+    {
+      const int to = this->TraceFeatureIndex(available.Features[f]->Id);
+      for (int c = 0; c < some.Columns; ++c)
+      {
+        trace->Column(c)[to] = some.Column(c)[f];
+      }
+    }
+    return true;
+  }
+  if (!trace)
+  {
+    for (std::size_t g = 0; g < this->Groups.size(); ++g)
+    {
+      if (!ComputeFeatures(motion, this->Groups[g].Selection, matrices[g], diagnostics))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+  // The trace features hold every group's: each feature is evaluated once, the groups' bits
+  // taken from the trace features' matrix.
+  FeatureMatrix traced;
+  if (!ComputeFeatures(motion, this->TraceFeatures, traced, diagnostics, trace))
+  {
+    return false;
   }
   for (std::size_t g = 0; g < this->Groups.size(); ++g)
   {
-    if (!ComputeFeatures(motion, this->Groups[g].Selection, matrices[g], diagnostics,
-          traces ? &(*traces)[g] : nullptr))
+    const FeatureSelection& selection = this->Groups[g].Selection;
+    FeatureMatrix& matrix = matrices[g];
+    const int count = static_cast<int>(selection.Features.size());
+    matrix.Ids = selection.Ids();
+    matrix.FrameCount = traced.FrameCount;
+    matrix.Bits.assign(static_cast<std::size_t>(traced.FrameCount) * count, 0);
+    matrix.Codes.assign(traced.FrameCount, 0);
+    for (int f = 0; f < count; ++f)
     {
-      return false;
+      const int from = this->TraceFeatureIndex(selection.Features[f]->Id);
+      for (int t = 0; t < traced.FrameCount; ++t)
+      {
+        const std::uint8_t bit = traced.Bit(t, from);
+        matrix.Bits[static_cast<std::size_t>(t) * count + f] = bit;
+        matrix.Codes[t] |= static_cast<std::uint64_t>(bit) << f;
+      }
     }
   }
   return true;
 }
 
+int MotionDatabase::TraceFeatureIndex(std::string_view id) const
+{
+  const auto& features = this->TraceFeatures.Features;
+  for (std::size_t f = 0; f < features.size(); ++f)
+  {
+    if (features[f]->Id == id)
+    {
+      return static_cast<int>(f);
+    }
+  }
+  return -1;
+}
+
+int MotionDatabase::FeatureCount() const
+{
+  int count = 0;
+  for (const FeatureGroupIndex& group : this->Groups)
+  {
+    count += static_cast<int>(group.Selection.Features.size());
+  }
+  return count;
+}
+
 bool MotionDatabase::Segment(const Motion& motion,
   std::vector<std::vector<mocap::Segment>>& perGroup, Diagnostics& diagnostics,
-  std::vector<FeatureTrace>* traces) const
+  FeatureTrace* trace) const
 {
   perGroup.clear();
   std::vector<FeatureMatrix> matrices;
-  if (!this->ComputeGroupFeatures(motion, matrices, diagnostics, traces))
+  if (!this->ComputeGroupFeatures(motion, matrices, diagnostics, trace))
   {
     return false;
   }
@@ -117,30 +202,32 @@ bool MotionDatabase::Segment(const Motion& motion,
 }
 
 void MotionDatabase::Append(IndexedDocument document,
-  const std::vector<std::vector<mocap::Segment>>& perGroup, std::vector<FeatureTrace> traces)
+  const std::vector<std::vector<mocap::Segment>>& perGroup, FeatureTrace trace)
 {
   for (std::size_t g = 0; g < this->Groups.size(); ++g)
   {
     FeatureGroupIndex& group = this->Groups[g];
     group.Index.AppendDocument(perGroup[g]);
     group.Starts.push_back(group.Index.SegmentCount());
-    group.Traces.push_back(g < traces.size() ? std::move(traces[g]) : FeatureTrace());
   }
   this->Documents.push_back(std::move(document));
+  this->Traces.push_back(std::move(trace));
 }
 
 bool MotionDatabase::HasTraces() const
 {
-  for (const FeatureGroupIndex& group : this->Groups)
+  if (this->Traces.size() != this->Documents.size())
   {
-    for (std::size_t d = 0; d < this->Documents.size(); ++d)
+    return false;
+  }
+  const int features = static_cast<int>(this->TraceFeatures.Features.size());
+  for (std::size_t d = 0; d < this->Documents.size(); ++d)
+  {
+    const FeatureTrace& trace = this->Traces[d];
+    if (trace.Features != features ||
+      trace.Columns != TraceColumns(this->Documents[d].FrameCount, this->Documents[d].FrameRate))
     {
-      if (d >= group.Traces.size() || group.Traces[d].Features == 0 ||
-        group.Traces[d].Columns !=
-          TraceColumns(this->Documents[d].FrameCount, this->Documents[d].FrameRate))
-      {
-        return false;
-      }
+      return false;
     }
   }
   return true;
@@ -161,14 +248,9 @@ std::size_t MotionDatabase::AppendDocumentsOf(const MotionDatabase& other, std::
     {
       continue;
     }
-    std::vector<FeatureTrace> traces(other.Groups.size());
     for (std::size_t g = 0; g < other.Groups.size(); ++g)
     {
       const FeatureGroupIndex& group = other.Groups[g];
-      if (d < group.Traces.size())
-      {
-        traces[g] = group.Traces[d];
-      }
       const std::vector<std::uint32_t>& starts = group.Index.SegmentStarts();
       const std::vector<std::uint32_t>& codes = group.Index.SegmentCodes();
       perGroup[g].clear();
@@ -180,7 +262,8 @@ std::size_t MotionDatabase::AppendDocumentsOf(const MotionDatabase& other, std::
           { static_cast<int>(starts[i]), end - static_cast<int>(starts[i]), codes[i] });
       }
     }
-    this->Append(other.Documents[d], perGroup, std::move(traces));
+    this->Append(
+      other.Documents[d], perGroup, d < other.Traces.size() ? other.Traces[d] : FeatureTrace());
     ++added;
   }
   return added;
@@ -190,15 +273,15 @@ bool MotionDatabase::Add(
   const Motion& motion, const std::string& skeletonPath, Diagnostics& diagnostics)
 {
   std::vector<std::vector<mocap::Segment>> perGroup;
-  std::vector<FeatureTrace> traces;
-  if (!this->Segment(motion, perGroup, diagnostics, &traces))
+  FeatureTrace trace;
+  if (!this->Segment(motion, perGroup, diagnostics, &trace))
   {
     return false;
   }
   this->Append({ motion.SourcePath.empty() ? std::string() : CanonicalPath(motion.SourcePath),
                  skeletonPath.empty() ? std::string() : CanonicalPath(skeletonPath),
                  motion.FrameCount, motion.FrameRate },
-    perGroup, std::move(traces));
+    perGroup, std::move(trace));
   return true;
 }
 
@@ -251,6 +334,13 @@ std::string MotionDatabase::Fingerprint() const
       text += std::string(feature->Id) + " = " + DescribeScalar(*feature, this->Variant) + "; on " +
         rule.On.ToString() + (rule.Hysteresis ? "; off " + rule.Off.ToString() : "") + "\n";
     }
+  }
+  text += "traces at " + std::to_string(static_cast<int>(TraceRate)) + " Hz\n";
+  for (const FeatureDefinition* feature : this->TraceFeatures.Features)
+  {
+    const Rule& rule = feature->RuleFor(this->Variant);
+    text += std::string(feature->Id) + " = " + DescribeScalar(*feature, this->Variant) + "; on " +
+      rule.On.ToString() + "\n";
   }
   return text;
 }

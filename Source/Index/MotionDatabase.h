@@ -34,9 +34,6 @@ struct FeatureGroupIndex
   FeatureSelection Selection;
   InvertedIndex Index;
   DocumentStarts Starts{ 0 }; ///< first segment of each document, then the segment count
-  /// Per document, how decisively each feature holds at TraceRate (FeatureTrace.h), for ranking;
-  /// empty when the index was built without traces.
-  std::vector<FeatureTrace> Traces;
 };
 
 /// Feature groups one index may hold.
@@ -48,6 +45,12 @@ public:
   QuirkVariant Variant = QuirkVariant::BodyRelative;
   std::vector<IndexedDocument> Documents;
   std::vector<FeatureGroupIndex> Groups;
+  /// The features whose traces rank hits, whatever the groups search on: every feature of sets A
+  /// and B (70), so that ranking sees more of the motion than the search needs.
+  FeatureSelection TraceFeatures;
+  /// Per document, how decisively each trace feature holds at TraceRate (FeatureTrace.h), for
+  /// ranking; empty when the index was built without them.
+  std::vector<FeatureTrace> Traces;
 
   /// Sets up empty groups. Each spec is a group name (A.lower) or comma-separated features, at
   /// most MaximumIndexFeatures each. Reports bad specs and returns false.
@@ -61,16 +64,21 @@ public:
   static std::vector<std::string> ParseGroups(const std::string& text, char set);
 
   /// Evaluates every group's features on a motion: one matrix per group.
-  /// With `traces`, one trace per group too.
+  /// With `trace`, the trace of the trace features too.
   bool ComputeGroupFeatures(const Motion& motion, std::vector<FeatureMatrix>& matrices,
-    Diagnostics& diagnostics, std::vector<FeatureTrace>* traces = nullptr) const;
+    Diagnostics& diagnostics, FeatureTrace* trace = nullptr) const;
+  /// Features in all groups.
+  int FeatureCount() const;
+  /// The index of trace feature `id`, or -1.
+  int TraceFeatureIndex(std::string_view id) const;
   /// Evaluates every group on a motion: one segmentation per group.
   bool Segment(const Motion& motion, std::vector<std::vector<mocap::Segment>>& perGroup,
-    Diagnostics& diagnostics, std::vector<FeatureTrace>* traces = nullptr) const;
-  /// Appends a document with its per-group segmentations and traces (from Segment).
+    Diagnostics& diagnostics, FeatureTrace* trace = nullptr) const;
+  /// Appends a document with its per-group segmentations and its trace (from Segment; an empty
+  /// trace leaves the database without traces).
   void Append(IndexedDocument document, const std::vector<std::vector<mocap::Segment>>& perGroup,
-    std::vector<FeatureTrace> traces = {});
-  /// True when every document has its traces.
+    FeatureTrace trace = {});
+  /// True when every document has its trace.
   bool HasTraces() const;
   /// Appends the documents of `other` from index `first` on that this database lacks (by path),
   /// with their segments; `other` must have the same groups (Fingerprint). Returns how many.

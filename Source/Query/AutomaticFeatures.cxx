@@ -136,6 +136,18 @@ FeatureChoice ChooseFeatures(
 std::vector<double> FeatureActivity(
   const MotionDatabase& database, const Motion& motion, int first, int last)
 {
+  std::vector<const FeatureDefinition*> features;
+  for (const FeatureGroupIndex& group : database.Groups)
+  {
+    features.insert(
+      features.end(), group.Selection.Features.begin(), group.Selection.Features.end());
+  }
+  return FeatureActivity(features, motion, first, last);
+}
+
+std::vector<double> FeatureActivity(
+  const std::vector<const FeatureDefinition*>& features, const Motion& motion, int first, int last)
+{
   const int root = motion.Skel.RoleJoint(Role::Root);
   // Mean root-relative speed of each role over the clip, computed once per role.
   std::vector<double> speed(RoleCount, -1.0);
@@ -158,19 +170,33 @@ std::vector<double> FeatureActivity(
     return std::max(cached, 0.0);
   };
   std::vector<double> activity;
-  for (const FeatureGroupIndex& group : database.Groups)
+  for (const FeatureDefinition* feature : features)
   {
-    for (const FeatureDefinition* feature : group.Selection.Features)
+    double fastest = 0;
+    for (Role role : feature->RolesUsed())
     {
-      double fastest = 0;
-      for (Role role : feature->RolesUsed())
-      {
-        fastest = std::max(fastest, roleSpeed(role));
-      }
-      activity.push_back(fastest);
+      fastest = std::max(fastest, roleSpeed(role));
     }
+    activity.push_back(fastest);
   }
   return activity;
+}
+
+FeatureChoice ChooseSearches(
+  const std::vector<ExampleFeatures>& examples, const FeatureChoiceOptions& options, int searches)
+{
+  FeatureChoiceOptions all = options;
+  all.MaximumFeatures = std::max(1, options.MaximumFeatures) * std::max(1, searches);
+  FeatureChoice choice = ChooseFeatures(examples, all);
+  // The kept features in order, a search per MaximumFeatures of them.
+  std::string features;
+  for (std::size_t k = 0; k < choice.Reasons.size(); ++k)
+  {
+    const bool next = k > 0 && k % std::max(1, options.MaximumFeatures) == 0;
+    features += (k == 0 ? "" : next ? ";" : ",") + choice.Reasons[k].Id;
+  }
+  choice.Features = features;
+  return choice;
 }
 
 bool ResolveExampleFrames(const Motion& clip, int first, int& last, Diagnostics& diagnostics)
@@ -196,11 +222,13 @@ bool DescribeExample(const MotionDatabase& database, const Motion& clip, int fir
   features.Last = last;
   features.FrameRate = clip.FrameRate;
   if (!ResolveExampleFrames(clip, features.First, features.Last, diagnostics) ||
-    !database.ComputeGroupFeatures(clip, features.Matrices, diagnostics, &features.Traces))
+    !database.ComputeGroupFeatures(clip, features.Matrices, diagnostics, &features.Trace))
   {
     return false;
   }
   features.Activity = FeatureActivity(database, clip, features.First, features.Last);
+  features.TraceActivity =
+    FeatureActivity(database.TraceFeatures.Features, clip, features.First, features.Last);
   return true;
 }
 

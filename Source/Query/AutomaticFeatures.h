@@ -75,7 +75,8 @@ struct ExampleFeatures
   /// Per feature, in the matrices' order: how much the body parts it reads move in the clip
   /// (FeatureActivity); empty when unknown.
   std::vector<double> Activity;
-  std::vector<FeatureTrace> Traces; ///< per group, beside Matrices; empty when not computed
+  FeatureTrace Trace;                ///< the database's trace features; empty when not computed
+  std::vector<double> TraceActivity; ///< FeatureActivity of the trace features
 };
 
 /// Resolves `last` -1 to the clip's end; reports frames outside the clip.
@@ -91,12 +92,20 @@ bool DescribeExample(const MotionDatabase& database, const Motion& clip, int fir
 /// motion per second.
 std::vector<double> FeatureActivity(
   const MotionDatabase& database, const Motion& motion, int first, int last);
+/// The same for any features, in their order.
+std::vector<double> FeatureActivity(
+  const std::vector<const FeatureDefinition*>& features, const Motion& motion, int first, int last);
 
 /// The choice for several examples of one class: a feature is kept only when it qualifies in
 /// every example; it counts as switching when it switches in any, and its steadiness is its
 /// shortest interior run over all of them.
 FeatureChoice ChooseFeatures(
   const std::vector<ExampleFeatures>& examples, const FeatureChoiceOptions& options);
+
+/// `searches` choices of options.MaximumFeatures features each, in the order ChooseFeatures
+/// keeps them: Features lists them ';' between searches, ',' within one (QueryOptions::Searches).
+FeatureChoice ChooseSearches(
+  const std::vector<ExampleFeatures>& examples, const FeatureChoiceOptions& options, int searches);
 
 /// The choice over frames [first, last] of feature matrices (one per index group) of a motion
 /// recorded at `frameRate`.

@@ -17,12 +17,7 @@ namespace mocap
 
 int MotionTemplate::FeatureCount() const
 {
-  int count = 0;
-  for (const std::vector<std::string>& features : this->GroupFeatures)
-  {
-    count += static_cast<int>(features.size());
-  }
-  return count;
+  return static_cast<int>(this->Features.size());
 }
 
 double MotionTemplate::Seconds() const
@@ -32,43 +27,59 @@ double MotionTemplate::Seconds() const
 
 double MotionTemplate::MaskedFraction() const
 {
-  if (this->Weights.empty())
+  if (this->Reliable.empty())
   {
     return 0;
   }
-  const auto masked = std::count(this->Weights.begin(), this->Weights.end(), 0.0f);
-  return static_cast<double>(masked) / this->Weights.size();
+  const auto masked = std::count(this->Reliable.begin(), this->Reliable.end(), std::uint8_t(0));
+  return static_cast<double>(masked) / this->Reliable.size();
+}
+
+FeatureTrace MotionTemplate::AsTrace() const
+{
+  const int features = this->FeatureCount();
+  FeatureTrace trace = FeatureTrace::Zero(features, this->Columns);
+  for (int c = 0; c < this->Columns; ++c)
+  {
+    for (int f = 0; f < features; ++f)
+    {
+      trace.Column(c)[f] = static_cast<std::uint8_t>(
+        std::lround(this->Values[static_cast<std::size_t>(c) * features + f] * 255.0f));
+    }
+  }
+  return trace;
+}
+
+std::vector<std::uint8_t> MotionTemplate::Mask() const
+{
+  const int features = this->FeatureCount();
+  FeatureTrace mask = FeatureTrace::Zero(features, this->Columns);
+  for (int c = 0; c < this->Columns; ++c)
+  {
+    for (int f = 0; f < features; ++f)
+    {
+      mask.Column(c)[f] = this->Reliable[static_cast<std::size_t>(c) * features + f] ? 255 : 0;
+    }
+  }
+  return mask.Values;
 }
 
 namespace
 {
-// Frames [First, Last] of an example as 0-1 values over every group's features, column-major.
-std::vector<float> ExampleMatrix(const ExampleFeatures& example, int& columns)
+// Frames [First, Last] of an example: their trace columns, every group's features.
+FeatureTrace ExampleColumns(const ExampleFeatures& example)
 {
-  int features = 0;
-  for (const FeatureTrace& trace : example.Traces)
-  {
-    features += trace.Features;
-  }
-  const int from = TraceColumn(example.First, example.FrameRate);
-  const int to = TraceColumn(example.Last, example.FrameRate);
-  columns = to - from + 1;
-  std::vector<float> values(static_cast<std::size_t>(columns) * features);
-  for (int c = 0; c < columns; ++c)
-  {
-    int offset = 0;
-    for (const FeatureTrace& trace : example.Traces)
-    {
-      const int column = std::min(from + c, trace.Columns - 1);
-      for (int f = 0; f < trace.Features; ++f)
-      {
-        values[static_cast<std::size_t>(c) * features + offset + f] =
-          trace.Column(column)[f] / 255.0f;
-      }
-      offset += trace.Features;
-    }
-  }
-  return values;
+  const FeatureTrace& trace = example.Trace;
+  const int from = std::min(TraceColumn(example.First, example.FrameRate), trace.Columns - 1);
+  const int to = std::min(TraceColumn(example.Last, example.FrameRate), trace.Columns - 1);
+  FeatureTrace columns = FeatureTrace::Zero(trace.Features, std::max(0, to - from + 1));
+  std::copy(trace.Column(from), trace.Column(from) + columns.Values.size(), columns.Values.begin());
+  return columns;
+}
+
+TraceSpan SpanOf(const FeatureTrace& trace)
+{
+  return { trace.Values.data(), nullptr, trace.Columns, trace.Stride, trace.Features };
 }
 }
 
@@ -103,47 +114,51 @@ void LearnTemplateOf(const MotionDatabase& database, const std::vector<ExampleFe
     learnt.Groups.push_back(group.Name);
     learnt.GroupFeatures.push_back(group.Selection.Ids());
   }
+  learnt.Features = database.TraceFeatures.Ids();
   const int features = learnt.FeatureCount();
-  learnt.SearchFeatures = ChooseFeatures(described, options.Choice).Features;
+  learnt.SearchFeatures = ChooseSearches(described, options.Choice, options.Searches).Features;
+  learnt.Activity.assign(features, 0.0);
+  for (const ExampleFeatures& example : described)
+  {
+    for (int f = 0; f < features && f < static_cast<int>(example.TraceActivity.size()); ++f)
+    {
+      learnt.Activity[f] += example.TraceActivity[f] / described.size();
+    }
+  }
   learnt.Examples = static_cast<int>(described.size());
 
-  std::vector<std::vector<float>> matrices(described.size());
-  std::vector<int> columns(described.size());
-  for (std::size_t e = 0; e < described.size(); ++e)
+  std::vector<FeatureTrace> examples;
+  for (const ExampleFeatures& example : described)
   {
-    matrices[e] = ExampleMatrix(described[e], columns[e]);
+    examples.push_back(ExampleColumns(example));
   }
   // The reference: the example of median length, so the template keeps a typical duration.
-  std::vector<std::size_t> byLength(described.size());
+  std::vector<std::size_t> byLength(examples.size());
   for (std::size_t e = 0; e < byLength.size(); ++e)
   {
     byLength[e] = e;
   }
   std::sort(byLength.begin(), byLength.end(),
-    [&](std::size_t a, std::size_t b) { return columns[a] < columns[b]; });
-  const std::size_t reference = byLength[byLength.size() / 2];
-  learnt.Columns = columns[reference];
-  learnt.Values = matrices[reference];
-  learnt.Weights.assign(learnt.Values.size(), 1.0f);
-
-  const std::size_t cells = learnt.Values.size();
+    [&](std::size_t a, std::size_t b) { return examples[a].Columns < examples[b].Columns; });
+  FeatureTrace reference = examples[byLength[byLength.size() / 2]];
+  learnt.Columns = reference.Columns;
+  const std::size_t cells = static_cast<std::size_t>(learnt.Columns) * features;
+  learnt.Values.assign(cells, 0.0f);
+  learnt.Reliable.assign(cells, 1);
   for (int round = 0; round < std::max(1, options.Iterations); ++round)
   {
-    // Each example's values warped onto the template's columns: the mean of the example columns
-    // the path pairs with each template column.
+    // Each example's values warped onto the reference's columns: the mean of the example columns
+    // the path pairs with each reference column.
     std::vector<double> sum(cells, 0.0), squares(cells, 0.0);
-    for (std::size_t e = 0; e < described.size(); ++e)
+    for (const FeatureTrace& example : examples)
     {
-      const TraceSpan onto{ nullptr, learnt.Values.data(), nullptr, learnt.Columns, features };
-      const TraceSpan example{ nullptr, matrices[e].data(), nullptr, columns[e], features };
       std::vector<double> warped(cells, 0.0);
       std::vector<int> pairs(learnt.Columns, 0);
-      for (const auto& [i, j] : TracePath(onto, example))
+      for (const auto& [i, j] : TracePath(SpanOf(reference), SpanOf(example)))
       {
         for (int f = 0; f < features; ++f)
         {
-          warped[static_cast<std::size_t>(i) * features + f] +=
-            matrices[e][static_cast<std::size_t>(j) * features + f];
+          warped[static_cast<std::size_t>(i) * features + f] += example.Column(j)[f] / 255.0;
         }
         ++pairs[i];
       }
@@ -154,15 +169,16 @@ void LearnTemplateOf(const MotionDatabase& database, const std::vector<ExampleFe
         squares[cell] += value * value;
       }
     }
-    const double count = static_cast<double>(described.size());
+    const double count = static_cast<double>(examples.size());
     for (std::size_t cell = 0; cell < cells; ++cell)
     {
       const double mean = sum[cell] / count;
       const double deviation = std::sqrt(std::max(0.0, squares[cell] / count - mean * mean));
       learnt.Values[cell] = static_cast<float>(mean);
-      learnt.Weights[cell] = static_cast<float>(
-        std::clamp(1.0 - deviation / std::max(1e-9, options.MaskDeviation), 0.0, 1.0));
+      learnt.Reliable[cell] = deviation < options.MaskDeviation;
     }
+    // The next round aligns to the mean.
+    reference = learnt.AsTrace();
   }
 }
 
@@ -174,7 +190,8 @@ bool CheckTemplateMatches(const MotionTemplate& motionTemplate, const MotionData
   {
     theirs += (g ? ";" : "") + motionTemplate.Groups[g];
   }
-  bool same = motionTemplate.Groups.size() == database.Groups.size();
+  bool same = motionTemplate.Groups.size() == database.Groups.size() &&
+    motionTemplate.Features == database.TraceFeatures.Ids();
   for (std::size_t g = 0; g < database.Groups.size(); ++g)
   {
     ours += (g ? ";" : "") + database.Groups[g].Name;
@@ -184,7 +201,8 @@ bool CheckTemplateMatches(const MotionTemplate& motionTemplate, const MotionData
   if (!same)
   {
     diagnostics.Expected(path, 0,
-      "a template of the index's feature groups (" + ours + "; learn it on this index)",
+      "a template of the index's feature groups and trace features (" + ours +
+        "; learn it on this index)",
       "one of " + theirs);
   }
   return same;
@@ -194,6 +212,18 @@ namespace
 {
 constexpr std::string_view TemplateMagic = "mocap-template";
 constexpr int TemplateVersion = 1;
+
+std::vector<std::string> SplitIds(std::string_view ids)
+{
+  std::vector<std::string> split;
+  for (std::size_t start = 0; !ids.empty() && start <= ids.size();)
+  {
+    const std::size_t comma = std::min(ids.find(',', start), ids.size());
+    split.emplace_back(ids.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return split;
+}
 
 std::string JoinedIds(const std::vector<std::string>& ids)
 {
@@ -205,8 +235,10 @@ std::string JoinedIds(const std::vector<std::string>& ids)
   return text;
 }
 
-void AppendMatrix(
-  std::string& text, const char* name, const std::vector<float>& values, int columns, int features)
+// A matrix a column a line; `format` prints one cell.
+template <typename T>
+void AppendMatrix(std::string& text, const char* name, const std::vector<T>& values, int columns,
+  int features, const char* format)
 {
   text += name;
   text += '\n';
@@ -215,8 +247,9 @@ void AppendMatrix(
   {
     for (int f = 0; f < features; ++f)
     {
-      std::snprintf(number, sizeof(number), f ? " %.3f" : "%.3f",
-        values[static_cast<std::size_t>(c) * features + f]);
+      std::snprintf(
+        number, sizeof(number), format, values[static_cast<std::size_t>(c) * features + f]);
+      text += f ? " " : "";
       text += number;
     }
     text += '\n';
@@ -239,9 +272,11 @@ std::string SerializeTemplate(const MotionTemplate& motionTemplate)
     text +=
       "group " + motionTemplate.Groups[g] + " " + JoinedIds(motionTemplate.GroupFeatures[g]) + "\n";
   }
+  text += "features " + JoinedIds(motionTemplate.Features) + "\n";
   const int features = motionTemplate.FeatureCount();
-  AppendMatrix(text, "values", motionTemplate.Values, motionTemplate.Columns, features);
-  AppendMatrix(text, "weights", motionTemplate.Weights, motionTemplate.Columns, features);
+  AppendMatrix(text, "activity", motionTemplate.Activity, 1, features, "%.4g");
+  AppendMatrix(text, "values", motionTemplate.Values, motionTemplate.Columns, features, "%.3f");
+  AppendMatrix(text, "reliable", motionTemplate.Reliable, motionTemplate.Columns, features, "%d");
   char checksum[40];
   std::snprintf(checksum, sizeof(checksum), "checksum %016" PRIx64 "\n", IndexChecksum(text));
   return text + checksum;
@@ -341,13 +376,7 @@ bool ParseTemplate(std::string_view text, const std::string& path, MotionTemplat
     }
     motionTemplate.Groups.emplace_back(in.Word());
     const std::string_view ids = in.Word();
-    std::vector<std::string> features;
-    for (std::size_t start = 0; start <= ids.size();)
-    {
-      const std::size_t comma = std::min(ids.find(',', start), ids.size());
-      features.emplace_back(ids.substr(start, comma - start));
-      start = comma + 1;
-    }
+    std::vector<std::string> features = SplitIds(ids);
     if (ids.empty() || features.size() > static_cast<std::size_t>(MaximumIndexFeatures))
     {
       in.Fail("a group name and 1 to " + std::to_string(MaximumIndexFeatures) +
@@ -357,16 +386,55 @@ bool ParseTemplate(std::string_view text, const std::string& path, MotionTemplat
     }
     motionTemplate.GroupFeatures.push_back(std::move(features));
   }
+  if (!keyword("features"))
+  {
+    return false;
+  }
+  motionTemplate.Features = SplitIds(in.Word());
   const int features = motionTemplate.FeatureCount();
+  if (features < 1 || features > 64 * 64)
+  {
+    in.Fail("the values' features, comma-separated", "none");
+    return false;
+  }
   const std::size_t cells = static_cast<std::size_t>(columns) * features;
-  for (auto [name, matrix] : { std::pair{ "values", &motionTemplate.Values },
-         std::pair{ "weights", &motionTemplate.Weights } })
+  // The features' activity (speeds, not negative), a line.
+  const auto readActivity = [&]
+  {
+    if (!keyword("activity"))
+    {
+      return false;
+    }
+    in.SkipWhitespace();
+    for (int f = 0; f < features; ++f)
+    {
+      double value = 0;
+      if (!in.Number(value, "a feature's activity (a speed, at least 0)"))
+      {
+        return false;
+      }
+      if (value < 0)
+      {
+        in.Fail("a feature's activity (a speed, at least 0)", QuoteNumber(value));
+        return false;
+      }
+      motionTemplate.Activity[f] = value;
+    }
+    if (!in.AtLineEnd())
+    {
+      in.FailAtWord(std::to_string(features) + " values a line");
+      return false;
+    }
+    return true;
+  };
+  // Values 0 to 1, then the mask: 1 reliable, 0 masked.
+  const auto readMatrix = [&](const char* name, bool binary, auto store)
   {
     if (!keyword(name))
     {
       return false;
     }
-    matrix->resize(cells);
+    const std::string what = binary ? std::string("0 or 1 in the mask") : "a value from 0 to 1";
     for (std::size_t cell = 0; cell < cells; ++cell)
     {
       if (cell % features == 0)
@@ -374,22 +442,35 @@ bool ParseTemplate(std::string_view text, const std::string& path, MotionTemplat
         in.SkipWhitespace();
       }
       double value = 0;
-      if (!in.Number(value, std::string("a value from 0 to 1 of the ") + name))
+      if (!in.Number(value, what))
       {
         return false;
       }
-      if (value < 0 || value > 1)
+      if (value < 0 || value > 1 || (binary && value != 0 && value != 1))
       {
-        in.Fail(std::string("a value from 0 to 1 of the ") + name, std::to_string(value));
+        in.Fail(what, QuoteNumber(value));
         return false;
       }
-      (*matrix)[cell] = static_cast<float>(value);
+      store(cell, value);
       if (cell % features == static_cast<std::size_t>(features - 1) && !in.AtLineEnd())
       {
         in.FailAtWord(std::to_string(features) + " values a line");
         return false;
       }
     }
+    return true;
+  };
+  motionTemplate.Values.resize(cells);
+  motionTemplate.Reliable.resize(cells);
+  motionTemplate.Activity.resize(features);
+  if (!readActivity() ||
+    !readMatrix("values", false,
+      [&](std::size_t cell, double value)
+      { motionTemplate.Values[cell] = static_cast<float>(value); }) ||
+    !readMatrix("reliable", true,
+      [&](std::size_t cell, double value) { motionTemplate.Reliable[cell] = value == 1; }))
+  {
+    return false;
   }
   in.SkipWhitespace();
   if (!in.AtEnd())

@@ -6,11 +6,11 @@
  * in common, as a feature-by-time matrix.
  *
  * Learning aligns the examples' feature traces (FeatureTrace.h, 10 Hz) to a reference by DTW,
- * averages them column by column, and weighs each cell by how well the examples agree on it:
- * 1 where they agree, falling to 0 (masked) where their values spread by MaskDeviation or more.
- * Matching is a DTW of the template against a stretch of a database trace whose cost of a column
- * pair is the weighted mean absolute difference over the reliable cells (TraceDtw.h); the index
- * finds the candidate stretches from the template's search features (QueryEngine.h).
+ * averages them column by column, and masks the cells the examples disagree on: those whose
+ * values spread (standard deviation) by MaskDeviation or more. Matching is a DTW of the template
+ * against a stretch of a database trace whose cost of a column pair is the mean absolute
+ * difference over the reliable cells (TraceDtw.h); the index finds the candidate stretches from
+ * the template's search features (QueryEngine.h).
  */
 #ifndef mocap_MotionTemplate_h
 #define mocap_MotionTemplate_h
@@ -33,19 +33,28 @@ struct MotionTemplate
   /// template matches an index with the same groups.
   std::vector<std::string> Groups;
   std::vector<std::vector<std::string>> GroupFeatures;
-  /// What finds the candidates: the automatic choice over the examples (AutomaticFeatures.h).
+  /// The features of the values: the index's trace features (MotionDatabase::TraceFeatures).
+  std::vector<std::string> Features;
+  /// What finds the candidates: the automatic choice over the examples (ChooseSearches, ';'
+  /// between searches).
   std::string SearchFeatures;
   int Examples = 0;
   int Columns = 0; ///< at TraceRate
-  /// Columns x every feature (groups concatenated), column-major: the mean value, 0 to 1, and
-  /// the cell's weight, 0 (masked) to 1 (the examples agree).
+  /// Columns x Features, column-major: the mean value, 0 to 1, and
+  /// whether the cell is reliable (1: the examples agree) or masked (0).
   std::vector<float> Values;
-  std::vector<float> Weights;
+  std::vector<std::uint8_t> Reliable;
+  /// Per feature, how fast its body parts move in the examples (their mean FeatureActivity), for
+  /// weighing the features in matching (QueryOptions::ActivityWeighting).
+  std::vector<double> Activity;
 
   int FeatureCount() const;
   double Seconds() const;
-  /// The fraction of cells with weight 0.
+  /// The fraction of cells masked.
   double MaskedFraction() const;
+  /// The values as a trace, and the mask beside it (255 reliable, 0 masked), for TraceDtw.
+  FeatureTrace AsTrace() const;
+  std::vector<std::uint8_t> Mask() const;
 };
 
 /// One example of a template: frames [First, Last] (inclusive, -1 for the end) of a clip.
@@ -58,12 +67,12 @@ struct TemplateExample
 
 struct TemplateOptions
 {
-  /// A cell whose examples' values spread (standard deviation) by this much or more is masked;
-  /// less spread weighs linearly more, up to 1 for examples that agree.
+  /// A cell whose examples' values spread (standard deviation) by this much or more is masked.
   double MaskDeviation = 0.25;
   /// Rounds of aligning every example to the current template and averaging again.
   int Iterations = 2;
   FeatureChoiceOptions Choice; ///< how the search features are chosen from the examples
+  int Searches = 4;            ///< as QueryOptions::Searches
 };
 
 /// Learns a template of the examples on the database's groups. Errors: no example, frames out of

@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <unordered_map>
 
 namespace mocap
@@ -103,10 +104,6 @@ struct RankingTerm
   std::uint64_t Mask;
   int Bits; // features in Mask
   std::vector<Segment> ExampleRuns;
-  // When ranking on traces: the example's trace columns of its frames as 0-1 values, and each
-  // cell's weight (1 for an example, a template's reliability).
-  int TraceColumns = 0;
-  std::vector<float> TraceValues, TraceWeights;
 };
 
 // Working memory of ranking, reused across hits.
@@ -115,6 +112,10 @@ struct RankingBuffers
   std::vector<Segment> HitRuns;
   RunDtwBuffers Runs;
   TraceDtwBuffers Traces;
+  std::unique_ptr<TraceColumnCosts> Columns; // with a trace to rank on
+  std::uint32_t Document = ~0u;              // whose columns Columns holds
+  int DocumentColumns = 0;
+  FeatureTrace Coarse; // that document's trace at the ranking's coarser rate
 };
 
 // A query with fixed features, ready to search: one segment query per involved group, and what
@@ -127,14 +128,77 @@ struct PreparedQuery
   bool RankOnAll = false;    // every feature of every group, not only the chosen ones
   bool RankOnTraces = false; // their traces where the database has them, else their codes
   std::vector<RankingTerm> Ranking;
+  // With RankOnTraces: the example's trace columns of its frames, and which cells are reliable
+  // (empty: all; a template's mask otherwise).
+  FeatureTrace Trace;
+  std::vector<std::uint8_t> TraceMask;
+  TraceWeights Weights; // per feature of Trace (applied to it already); empty: all count alike
+  // Trace is this many times coarser than TraceRate (a long example's: CoarsenRanking).
+  int TraceFactor = 1;
 };
+
+// A long example (or template) is compared at a coarser rate, at most this many columns, so that
+// a hit costs at most this squared, whatever the example's length.
+constexpr int MaximumRankingColumns = 40;
+
+// Coarsens the ranking trace (and its mask: a coarse cell is reliable when all its cells are)
+// to at most MaximumRankingColumns columns.
+void CoarsenRanking(PreparedQuery& prepared)
+{
+  const int factor = (prepared.Trace.Columns + MaximumRankingColumns - 1) / MaximumRankingColumns;
+  if (factor <= 1)
+  {
+    return;
+  }
+  prepared.TraceFactor = factor;
+  prepared.Trace = CoarserTrace(prepared.Trace, factor);
+  if (!prepared.TraceMask.empty())
+  {
+    FeatureTrace mask;
+    mask.Features = prepared.Trace.Features;
+    mask.Stride = prepared.Trace.Stride;
+    mask.Columns = static_cast<int>(prepared.TraceMask.size()) / mask.Stride;
+    mask.Values = prepared.TraceMask;
+    const FeatureTrace coarse = CoarserTrace(mask, factor);
+    prepared.TraceMask.assign(coarse.Values.size(), 0);
+    for (std::size_t k = 0; k < coarse.Values.size(); ++k)
+    {
+      prepared.TraceMask[k] = coarse.Values[k] == 255 ? 255 : 0;
+    }
+  }
+}
+
+// Weighs the ranking's features by how much their body parts move in the examples (`activity`,
+// one per feature, FeatureActivity): (activity / the highest)^exponent, so that the features a
+// motion is about count most; 0 weighs all alike.
+void WeighFeatures(PreparedQuery& prepared, const std::vector<double>& activity, double exponent)
+{
+  const int features = prepared.Trace.Features;
+  if (exponent <= 0 || prepared.Trace.Columns == 0 || static_cast<int>(activity.size()) != features)
+  {
+    return;
+  }
+  const double top = *std::max_element(activity.begin(), activity.end());
+  if (!(top > 0))
+  {
+    return;
+  }
+  prepared.Weights.assign(prepared.Trace.Stride, 0);
+  for (int f = 0; f < features; ++f)
+  {
+    prepared.Weights[f] = static_cast<std::uint16_t>(
+      std::lround(256.0 * std::pow(std::max(0.0, activity[f]) / top, exponent)));
+  }
+  WeighColumns(prepared.Trace.Values.data(), prepared.Trace.Columns, prepared.Trace.Stride,
+    prepared.Weights, prepared.Trace.Values.data());
+}
 
 // Masks, segment queries and fixed positions from the options' features. `matrices`, when
 // given, are the example's features per index group, computed once for several searches;
 // `first` and `last` are resolved frames.
 bool PrepareQuery(const MotionDatabase& database, const Motion& example, int first, int last,
   const QueryOptions& options, const std::vector<FeatureMatrix>* matrices,
-  const std::vector<FeatureTrace>* traces, PreparedQuery& prepared, Diagnostics& diagnostics)
+  const FeatureTrace* trace, PreparedQuery& prepared, Diagnostics& diagnostics)
 {
   // Which features to match on: all of every group, or the chosen ones (others masked).
   std::vector<std::uint32_t> masks(database.Groups.size(), 0);
@@ -193,30 +257,25 @@ bool PrepareQuery(const MotionDatabase& database, const Motion& example, int fir
     prepared.Ranking.push_back({ g, mask, CountBits(mask), MaskedRuns(codes, mask) });
   };
   std::vector<FeatureMatrix> computed;
-  std::vector<FeatureTrace> computedTraces;
+  FeatureTrace computedTrace;
   if (!matrices && rankAll)
   {
-    if (!database.ComputeGroupFeatures(example, computed, diagnostics, &computedTraces))
+    if (!database.ComputeGroupFeatures(example, computed, diagnostics, &computedTrace))
     {
       return false;
     }
     matrices = &computed;
-    traces = &computedTraces;
+    trace = &computedTrace;
   }
-  // The example's trace columns of frames [first, last], every cell weighing 1.
-  const auto rankOnTrace = [&](RankingTerm& term, const FeatureTrace& trace)
+  // The example's trace columns of frames [first, last].
+  if (prepared.RankOnTraces && trace && trace->Columns > 0)
   {
-    const int from = TraceColumn(first, example.FrameRate);
-    const int to = std::min(TraceColumn(last, example.FrameRate), trace.Columns - 1);
-    term.TraceColumns = std::max(0, to - from + 1);
-    const std::size_t cells = static_cast<std::size_t>(term.TraceColumns) * trace.Features;
-    term.TraceValues.resize(cells);
-    for (std::size_t i = 0; i < cells; ++i)
-    {
-      term.TraceValues[i] = trace.Column(from)[i] / 255.0f;
-    }
-    term.TraceWeights.assign(cells, 1.0f);
-  };
+    const int from = std::min(TraceColumn(first, example.FrameRate), trace->Columns - 1);
+    const int to = std::min(TraceColumn(last, example.FrameRate), trace->Columns - 1);
+    prepared.Trace = FeatureTrace::Zero(trace->Features, to - from + 1);
+    std::copy(trace->Column(from), trace->Column(from) + prepared.Trace.Values.size(),
+      prepared.Trace.Values.begin());
+  }
   const auto cropped = [&](const FeatureMatrix& matrix)
   {
     return std::vector<std::uint64_t>(
@@ -239,10 +298,6 @@ bool PrepareQuery(const MotionDatabase& database, const Motion& example, int fir
     if (rankAll)
     {
       rankOn(g, all, cropped(matrix));
-      if (prepared.RankOnTraces && traces && g < traces->size() && (*traces)[g].Columns > 0)
-      {
-        rankOnTrace(prepared.Ranking.back(), (*traces)[g]);
-      }
     }
     if (masks[g] == 0)
     {
@@ -323,36 +378,43 @@ std::vector<FrameHit> SearchCandidates(const MotionDatabase& database,
   return combined;
 }
 
-// The cost of a hit, group by group weighted by their numbers of features: a DTW over the traces
-// of the terms' features where both sides have them (TraceDtw.h), else over their runs of
-// codes (RunDtw.h).
-double HitCost(const MotionDatabase& database, const std::vector<RankingTerm>& terms,
-  const FrameHit& hit, RankingBuffers& buffers)
+// The cost of a hit: a DTW over the traces of every feature where both sides have them
+// (TraceDtw.h), else over the runs of the terms' codes (RunDtw.h), group by group weighted by
+// their numbers of features. Hits of one document in a row share the costs of its columns.
+double HitCost(const MotionDatabase& database, const PreparedQuery& prepared, const FrameHit& hit,
+  RankingBuffers& buffers)
 {
+  if (buffers.Columns && hit.Document < database.Traces.size() &&
+    database.Traces[hit.Document].Columns > 0)
+  {
+    const int factor = prepared.TraceFactor;
+    if (buffers.Document != hit.Document)
+    {
+      const FeatureTrace* trace = &database.Traces[hit.Document];
+      if (factor > 1)
+      {
+        buffers.Coarse = CoarserTrace(*trace, factor);
+        trace = &buffers.Coarse;
+      }
+      buffers.Columns->SetDocument(
+        { trace->Values.data(), nullptr, trace->Columns, trace->Stride, trace->Features });
+      buffers.Document = hit.Document;
+      buffers.DocumentColumns = trace->Columns;
+    }
+    const double rate = database.Documents[hit.Document].FrameRate;
+    const int from =
+      std::min(TraceColumn(hit.StartFrame, rate) / factor, buffers.DocumentColumns - 1);
+    const int to = std::min(TraceColumn(hit.EndFrame, rate) / factor, buffers.DocumentColumns - 1);
+    return TraceDtw(*buffers.Columns, from, to, buffers.Traces);
+  }
   double cost = 0;
   int bits = 0;
-  for (const RankingTerm& term : terms)
+  for (const RankingTerm& term : prepared.Ranking)
   {
-    const FeatureGroupIndex& group = database.Groups[term.Group];
-    if (term.TraceColumns > 0 && hit.Document < group.Traces.size() &&
-      group.Traces[hit.Document].Columns > 0)
-    {
-      const FeatureTrace& trace = group.Traces[hit.Document];
-      const double rate = database.Documents[hit.Document].FrameRate;
-      const int from = std::min(TraceColumn(hit.StartFrame, rate), trace.Columns - 1);
-      const int to = std::min(TraceColumn(hit.EndFrame, rate), trace.Columns - 1);
-      const TraceSpan example{ nullptr, term.TraceValues.data(), term.TraceWeights.data(),
-        term.TraceColumns, trace.Features };
-      const TraceSpan found{ trace.Column(from), nullptr, nullptr, to - from + 1, trace.Features };
-      cost += TraceDtw(example, found, buffers.Traces) * term.Bits;
-    }
-    else
-    {
-      buffers.HitRuns.clear();
-      database.SpanRuns(
-        term.Group, hit.Document, hit.StartFrame, hit.EndFrame, term.Mask, buffers.HitRuns);
-      cost += RunDtw(term.ExampleRuns, buffers.HitRuns, term.Mask, buffers.Runs) * term.Bits;
-    }
+    buffers.HitRuns.clear();
+    database.SpanRuns(
+      term.Group, hit.Document, hit.StartFrame, hit.EndFrame, term.Mask, buffers.HitRuns);
+    cost += RunDtw(term.ExampleRuns, buffers.HitRuns, term.Mask, buffers.Runs) * term.Bits;
     bits += term.Bits;
   }
   return bits > 0 ? cost / bits : 0;
@@ -361,14 +423,22 @@ double HitCost(const MotionDatabase& database, const std::vector<RankingTerm>& t
 // Ranks candidates best first (features.md §6.8), drops overlapping duplicates and keeps `top`.
 // With every feature to rank on, the distinct hits are ordered by it, so no duplicate costs a
 // full DTW.
-void RankCandidates(const MotionDatabase& database, const PreparedQuery& prepared,
-  double exampleSeconds, double lengthPenalty, std::vector<FrameHit>& candidates, int top,
-  std::vector<FrameHit>& hits)
+void RankCandidates(const MotionDatabase& database, PreparedQuery prepared, double exampleSeconds,
+  double lengthPenalty, std::vector<FrameHit>& candidates, int top, std::vector<FrameHit>& hits)
 {
   // Ranked on the chosen features, their cost orders the candidates; ranked on every feature,
   // overlapping candidates are told apart by mismatches and length alone (every chosen cost is
   // close to 0 when few features are chosen), and only the survivors cost a DTW.
   RankingBuffers buffers;
+  CoarsenRanking(prepared);
+  if (prepared.Trace.Columns > 0 && database.HasTraces())
+  {
+    buffers.Columns = std::make_unique<TraceColumnCosts>(
+      TraceSpan{ prepared.Trace.Values.data(),
+        prepared.TraceMask.empty() ? nullptr : prepared.TraceMask.data(), prepared.Trace.Columns,
+        prepared.Trace.Stride, prepared.Trace.Features },
+      prepared.Weights);
+  }
   // How far a hit's length is from the query's: part of the cost (lengthPenalty per unit of
   // log ratio: a snippet a third of the example's length pays 0.044 at 0.04), and the
   // tie-breaker of equal costs.
@@ -383,7 +453,7 @@ void RankCandidates(const MotionDatabase& database, const PreparedQuery& prepare
   {
     hit.Score = prepared.RankOnAll
       ? 0
-      : HitCost(database, prepared.Ranking, hit, buffers) + lengthPenalty * lengthRatio(hit);
+      : HitCost(database, prepared, hit, buffers) + lengthPenalty * lengthRatio(hit);
   }
   const auto better = [](const std::pair<FrameHit, double>& a, const std::pair<FrameHit, double>& b)
   {
@@ -423,10 +493,18 @@ void RankCandidates(const MotionDatabase& database, const PreparedQuery& prepare
     return;
   }
   DropOverlappingHits(candidates, 0, hits);
-  for (FrameHit& hit : hits)
+  // Costed document by document, so each document's columns are compared once.
+  std::vector<std::size_t> order(hits.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
   {
-    hit.Score =
-      HitCost(database, prepared.Ranking, hit, buffers) + lengthPenalty * lengthRatio(hit);
+    order[k] = k;
+  }
+  std::sort(order.begin(), order.end(),
+    [&](std::size_t a, std::size_t b) { return InDatabaseOrder(hits[a], hits[b]); });
+  for (std::size_t k : order)
+  {
+    hits[k].Score =
+      HitCost(database, prepared, hits[k], buffers) + lengthPenalty * lengthRatio(hits[k]);
   }
   sortHits(hits);
   if (top > 0 && static_cast<int>(hits.size()) > top)
@@ -450,10 +528,14 @@ double MillisecondsSince(std::chrono::steady_clock::time_point started)
     .count();
 }
 
-void Describe(const PreparedQuery& prepared, QueryResult& result)
+void Describe(const std::vector<PreparedQuery>& searches, QueryResult& result)
 {
-  result.Groups = prepared.Groups;
-  result.Statistics.QuerySegments = prepared.QuerySegments;
+  for (const PreparedQuery& search : searches)
+  {
+    result.Groups.insert(result.Groups.end(), search.Groups.begin(), search.Groups.end());
+    result.Statistics.QuerySegments.insert(result.Statistics.QuerySegments.end(),
+      search.QuerySegments.begin(), search.QuerySegments.end());
+  }
 }
 }
 
@@ -520,97 +602,128 @@ static bool CheckMismatches(const PreparedQuery& prepared, int mismatches,
 
 namespace
 {
-// Searches the prepared query and ranks its candidates into `result`. With `widen`, one more
-// mismatch at a time, up to two more, while too few distinct hits are found; the last search's
-// candidates are ranked.
-void SearchAndRank(const MotionDatabase& database, const PreparedQuery& prepared,
+// Searches each prepared query and ranks the union of their candidates into `result`, by the
+// first one's ranking. With `widen`, each search takes one more mismatch at a time, up to two
+// more, while it finds too few distinct hits.
+void SearchAndRank(const MotionDatabase& database, const std::vector<PreparedQuery>& searches,
   const QueryOptions& options, double exampleSeconds, bool widen, QueryResult& result)
 {
   const auto started = std::chrono::steady_clock::now();
-  const int segments = prepared.QuerySegments.empty()
-    ? 0
-    : *std::max_element(prepared.QuerySegments.begin(), prepared.QuerySegments.end());
-  int mismatches = options.Mismatches;
   std::vector<FrameHit> candidates;
-  for (int extra = 0;; ++extra, ++mismatches)
+  for (const PreparedQuery& search : searches)
   {
-    candidates =
-      SearchCandidates(database, prepared, options.Mode, mismatches, options.CombineOverlap);
-    if (!widen || static_cast<int>(DistinctCount(candidates)) >= options.MinimumHits ||
-      extra == 2 || mismatches + 1 > segments - 2)
+    const int segments = search.QuerySegments.empty()
+      ? 0
+      : *std::max_element(search.QuerySegments.begin(), search.QuerySegments.end());
+    int mismatches = options.Mismatches;
+    std::vector<FrameHit> found;
+    for (int extra = 0;; ++extra, ++mismatches)
     {
-      break;
+      found = SearchCandidates(database, search, options.Mode, mismatches, options.CombineOverlap);
+      if (!widen || static_cast<int>(DistinctCount(found)) >= options.MinimumHits || extra == 2 ||
+        mismatches + 1 > segments - 2)
+      {
+        break;
+      }
     }
+    result.Mismatches = std::max(&search == &searches.front() ? 0 : result.Mismatches, mismatches);
+    candidates.insert(candidates.end(), found.begin(), found.end());
   }
-  result.Mismatches = mismatches;
+  if (searches.size() > 1)
+  {
+    std::sort(candidates.begin(), candidates.end(), InDatabaseOrder);
+  }
   result.Statistics.Candidates = candidates.size();
-  RankCandidates(database, prepared, exampleSeconds, options.LengthPenalty, candidates, options.Top,
-    result.Hits);
+  RankCandidates(database, searches.front(), exampleSeconds, options.LengthPenalty, candidates,
+    options.Top, result.Hits);
   result.Statistics.Milliseconds = MillisecondsSince(started);
 }
 
-// Ranks on the template's values and weights instead of the example's trace.
-void RankOnTemplate(const MotionTemplate& motionTemplate, PreparedQuery& prepared)
+// The searches of a feature list: ';' separates searches, ',' the features of one.
+std::vector<std::string> SplitSearches(const std::string& features)
 {
-  const int features = motionTemplate.FeatureCount();
-  for (RankingTerm& term : prepared.Ranking)
+  std::vector<std::string> searches;
+  for (std::size_t start = 0; start < features.size();)
   {
-    int offset = 0;
-    for (std::size_t g = 0; g < term.Group; ++g)
+    const std::size_t end = std::min(features.find(';', start), features.size());
+    if (end > start)
     {
-      offset += static_cast<int>(motionTemplate.GroupFeatures[g].size());
+      searches.push_back(features.substr(start, end - start));
     }
-    const int count = static_cast<int>(motionTemplate.GroupFeatures[term.Group].size());
-    term.TraceColumns = motionTemplate.Columns;
-    term.TraceValues.resize(static_cast<std::size_t>(term.TraceColumns) * count);
-    term.TraceWeights.resize(term.TraceValues.size());
-    for (int c = 0; c < term.TraceColumns; ++c)
+    start = end + 1;
+  }
+  return searches;
+}
+
+// Prepares one query per search of `features` (SplitSearches); the first also ranks.
+bool PrepareSearches(const MotionDatabase& database, const Motion& example, int first, int last,
+  const QueryOptions& options, const std::string& features,
+  const std::vector<FeatureMatrix>* matrices, const FeatureTrace* trace,
+  std::vector<PreparedQuery>& searches, Diagnostics& diagnostics)
+{
+  std::vector<std::string> each = SplitSearches(features);
+  if (each.empty())
+  {
+    each.emplace_back(); // every feature
+  }
+  searches.assign(each.size(), PreparedQuery());
+  for (std::size_t k = 0; k < each.size(); ++k)
+  {
+    QueryOptions one = options;
+    one.Features = each[k];
+    if (!PrepareQuery(
+          database, example, first, last, one, matrices, trace, searches[k], diagnostics))
     {
-      for (int f = 0; f < count; ++f)
-      {
-        const std::size_t from = static_cast<std::size_t>(c) * features + offset + f;
-        term.TraceValues[static_cast<std::size_t>(c) * count + f] = motionTemplate.Values[from];
-        term.TraceWeights[static_cast<std::size_t>(c) * count + f] = motionTemplate.Weights[from];
-      }
+      return false;
     }
   }
+  return true;
 }
 
 // A template read as an example at the trace rate: per group, its codes (a feature holds where
-// its value is at least 0.5) and its values as a trace.
-void TemplateAsExample(const MotionTemplate& motionTemplate, std::vector<FeatureMatrix>& matrices,
-  std::vector<FeatureTrace>& traces)
+// its value is at least 0.5); its values as the trace.
+void TemplateAsExample(const MotionTemplate& motionTemplate, std::vector<FeatureMatrix>& matrices)
 {
   const int features = motionTemplate.FeatureCount();
   matrices.assign(motionTemplate.Groups.size(), FeatureMatrix());
-  traces.assign(motionTemplate.Groups.size(), FeatureTrace());
-  int offset = 0;
   for (std::size_t g = 0; g < motionTemplate.Groups.size(); ++g)
   {
     const int count = static_cast<int>(motionTemplate.GroupFeatures[g].size());
     FeatureMatrix& matrix = matrices[g];
-    FeatureTrace& trace = traces[g];
     matrix.Ids = motionTemplate.GroupFeatures[g];
     matrix.FrameCount = motionTemplate.Columns;
     matrix.Bits.assign(static_cast<std::size_t>(motionTemplate.Columns) * count, 0);
     matrix.Codes.assign(motionTemplate.Columns, 0);
-    trace.Features = count;
-    trace.Columns = motionTemplate.Columns;
-    trace.Values.resize(matrix.Bits.size());
-    for (int c = 0; c < motionTemplate.Columns; ++c)
+    for (int f = 0; f < count; ++f)
     {
-      for (int f = 0; f < count; ++f)
+      // The group's feature among the values' (CheckTemplateMatches made sure it is there).
+      const auto found = std::find(motionTemplate.Features.begin(), motionTemplate.Features.end(),
+        motionTemplate.GroupFeatures[g][f]);
+      if (found == motionTemplate.Features.end())
       {
-        const float value =
-          motionTemplate.Values[static_cast<std::size_t>(c) * features + offset + f];
-        const bool on = value >= 0.5f;
+        continue;
+      }
+      const std::size_t at = found - motionTemplate.Features.begin();
+      for (int c = 0; c < motionTemplate.Columns; ++c)
+      {
+        const bool on = motionTemplate.Values[static_cast<std::size_t>(c) * features + at] >= 0.5f;
         matrix.Bits[static_cast<std::size_t>(c) * count + f] = on;
         matrix.Codes[c] |= on ? std::uint64_t(1) << f : 0;
-        trace.Values[static_cast<std::size_t>(c) * count + f] =
-          static_cast<std::uint8_t>(std::lround(value * 255.0f));
       }
     }
-    offset += count;
+  }
+}
+
+// Ranks on the template's values and mask instead of the example's trace, its features weighed
+// by their activity in its examples.
+void RankOnTemplate(
+  const MotionTemplate& motionTemplate, double activityWeighting, PreparedQuery& prepared)
+{
+  if (prepared.RankOnTraces)
+  {
+    prepared.Trace = motionTemplate.AsTrace();
+    prepared.TraceMask = motionTemplate.Mask();
+    WeighFeatures(prepared, motionTemplate.Activity, activityWeighting);
   }
 }
 }
@@ -630,27 +743,24 @@ bool RunTemplateQuery(const MotionDatabase& database, const MotionTemplate& moti
   columns.FrameRate = TraceRate;
   columns.FrameCount = motionTemplate.Columns;
   std::vector<FeatureMatrix> matrices;
-  std::vector<FeatureTrace> traces;
-  TemplateAsExample(motionTemplate, matrices, traces);
+  TemplateAsExample(motionTemplate, matrices);
+  const FeatureTrace trace = motionTemplate.AsTrace();
   QueryOptions searched = options;
   searched.AutomaticFeatures = false;
   if (options.AutomaticFeatures || searched.Features.empty())
   {
     searched.Features = motionTemplate.SearchFeatures;
   }
-  PreparedQuery prepared;
-  if (!PrepareQuery(database, columns, 0, motionTemplate.Columns - 1, searched, &matrices, &traces,
-        prepared, diagnostics))
+  std::vector<PreparedQuery> searches;
+  if (!PrepareSearches(database, columns, 0, motionTemplate.Columns - 1, searched,
+        searched.Features, &matrices, &trace, searches, diagnostics))
   {
     return false;
   }
-  if (prepared.RankOnTraces)
-  {
-    RankOnTemplate(motionTemplate, prepared);
-  }
-  Describe(prepared, result);
+  RankOnTemplate(motionTemplate, options.ActivityWeighting, searches.front());
+  Describe(searches, result);
   result.Features = searched.Features;
-  SearchAndRank(database, prepared, searched, motionTemplate.Seconds(), true, result);
+  SearchAndRank(database, searches, searched, motionTemplate.Seconds(), true, result);
   return true;
 }
 
@@ -714,25 +824,28 @@ bool RunOneQuery(const MotionDatabase& database, const Motion& example, int firs
   {
     return false;
   }
-  PreparedQuery prepared;
+  const double exampleSeconds = (last - first + 1) / example.FrameRate;
+  std::vector<PreparedQuery> searches;
   if (!options.AutomaticFeatures)
   {
-    if (!PrepareQuery(
-          database, example, first, last, options, nullptr, nullptr, prepared, diagnostics) ||
+    ExampleFeatures described;
+    if (!DescribeExample(database, example, first, last, described, diagnostics) ||
+      !PrepareSearches(database, example, first, last, options, options.Features,
+        &described.Matrices, &described.Trace, searches, diagnostics) ||
       (options.RefuseExcessMismatches &&
         !CheckMismatches(
-          prepared, options.Mismatches, options.FixedPositions, example, diagnostics)))
+          searches.front(), options.Mismatches, options.FixedPositions, example, diagnostics)))
     {
       return false;
     }
-    Describe(prepared, result);
-    SearchAndRank(
-      database, prepared, options, (last - first + 1) / example.FrameRate, false, result);
+    WeighFeatures(searches.front(), described.TraceActivity, options.ActivityWeighting);
+    Describe(searches, result);
+    SearchAndRank(database, searches, options, exampleSeconds, false, result);
     return true;
   }
 
   // Every example's features of every group, computed once for the choice; the main example's
-  // (first) serve the search too.
+  // (first) serve the searches too.
   std::vector<ExampleFeatures> examples(1 + options.MoreExamples.size());
   if (!DescribeExample(database, example, first, last, examples[0], diagnostics))
   {
@@ -746,30 +859,33 @@ bool RunOneQuery(const MotionDatabase& database, const Motion& example, int firs
       return false;
     }
   }
-  QueryOptions chosen = options;
-  FeatureChoice choice = ChooseFeatures(examples, options.Choice);
-  chosen.Features = choice.Features;
-  if (!PrepareQuery(database, example, first, last, chosen, &examples.front().Matrices,
-        &examples.front().Traces, prepared, diagnostics) ||
+  FeatureChoice choice = ChooseSearches(examples, options.Choice, options.Searches);
+  if (!PrepareSearches(database, example, first, last, options, choice.Features,
+        &examples.front().Matrices, &examples.front().Trace, searches, diagnostics) ||
     (options.RefuseExcessMismatches &&
-      !CheckMismatches(prepared, options.Mismatches, options.FixedPositions, example, diagnostics)))
+      !CheckMismatches(
+        searches.front(), options.Mismatches, options.FixedPositions, example, diagnostics)))
   {
     return false;
   }
-  Describe(prepared, result);
-  result.Features = chosen.Features;
+  Describe(searches, result);
+  result.Features = choice.Features;
   result.Choice = std::move(choice.Reasons);
 
   // Several examples: ranked against what they have in common, their template.
-  double exampleSeconds = (last - first + 1) / example.FrameRate;
-  if (examples.size() > 1 && prepared.RankOnTraces)
+  double seconds = exampleSeconds;
+  if (examples.size() > 1 && searches.front().RankOnTraces)
   {
     MotionTemplate learnt;
     LearnTemplateOf(database, examples, TemplateOptions(), learnt);
-    RankOnTemplate(learnt, prepared);
-    exampleSeconds = learnt.Seconds();
+    RankOnTemplate(learnt, options.ActivityWeighting, searches.front());
+    seconds = learnt.Seconds();
   }
-  SearchAndRank(database, prepared, options, exampleSeconds, true, result);
+  else
+  {
+    WeighFeatures(searches.front(), examples.front().TraceActivity, options.ActivityWeighting);
+  }
+  SearchAndRank(database, searches, options, seconds, true, result);
   return true;
 }
 

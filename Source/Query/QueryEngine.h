@@ -43,6 +43,8 @@ struct QueryOptions
 {
   QueryMode Mode = QueryMode::Adaptive;
   /// Feature groups or identifiers to match on (comma-separated); empty: every group's features.
+  /// ';' separates searches, whose candidates are ranked together
+  /// ("A.footLeftLift;A.kneeLeftAngle").
   std::string Features;
   /// m of the m-mismatch search: query segments that may disagree completely; each group's
   /// search spends at most its query segments - 2.
@@ -72,7 +74,14 @@ struct QueryOptions
   /// `MinimumHits` hits.
   bool AutomaticFeatures = false;
   FeatureChoiceOptions Choice; ///< the automatic choice's rule
+  /// The automatic choice's best Choice.MaximumFeatures features search, then the next ones, up
+  /// to this many searches; the union of their candidates is ranked. Several searches find what
+  /// one feature's candidates miss (Retrieval.md, "Distractors": 4 measured best).
+  int Searches = 4;
   int MinimumHits = 20;
+  /// Features weigh (activity / the highest activity)^this in the ranking on traces: the
+  /// features of the body parts that move most in the example count most; 0 weighs all alike.
+  double ActivityWeighting = 0.5;
   /// Further examples of the same class the automatic choice must agree with (the search itself
   /// uses the main example); frames inclusive, Last -1 for the end. Not owned.
   struct Example
@@ -108,8 +117,9 @@ struct QueryStatistics
 
 struct QueryResult
 {
-  std::string Features; ///< what was matched on: the chosen features, or "" for every feature
-  int Mismatches = 0;   ///< the mismatches allowed in the end
+  /// What was matched on: the chosen features (';' between searches), or "" for every feature.
+  std::string Features;
+  int Mismatches = 0;              ///< the mismatches allowed in the end
   std::vector<std::string> Groups; ///< the groups involved, in order
   std::vector<FrameHit> Hits;      ///< best first
   QueryStatistics Statistics;

@@ -5,152 +5,236 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace mocap
 {
 namespace
 {
-// Column c of a span as 0-1 values into `out`.
-void ColumnValues(const TraceSpan& span, int c, float* out)
+// Sum over a column of |a - b| on the cells `mask` keeps (all without a mask).
+int ColumnDistance(
+  const std::uint8_t* a, const std::uint8_t* mask, const std::uint8_t* b, int stride)
 {
-  const std::size_t at = static_cast<std::size_t>(c) * span.Features;
-  for (int f = 0; f < span.Features; ++f)
+#if defined(__SSE2__)
+  __m128i sum = _mm_setzero_si128();
+  for (int k = 0; k < stride; k += 16)
   {
-    out[f] = span.Values ? span.Values[at + f] : span.Bytes[at + f] * (1.0f / 255.0f);
+    __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(a + k));
+    __m128i y = _mm_loadu_si128(reinterpret_cast<const __m128i*>(b + k));
+    if (mask)
+    {
+      const __m128i keep = _mm_loadu_si128(reinterpret_cast<const __m128i*>(mask + k));
+      x = _mm_and_si128(x, keep);
+      y = _mm_and_si128(y, keep);
+    }
+    sum = _mm_add_epi64(sum, _mm_sad_epu8(x, y));
   }
+  return _mm_cvtsi128_si32(sum) + _mm_cvtsi128_si32(_mm_srli_si128(sum, 8));
+#else
+  int sum = 0;
+  for (int k = 0; k < stride; ++k)
+  {
+    const int keep = mask ? mask[k] : 255;
+    sum += std::abs((a[k] & keep) - (b[k] & keep));
+  }
+  return sum;
+#endif
 }
 
-// Every column pair's weighted mean absolute difference into buffers.Costs (n x m, row-major).
-void LocalCosts(const TraceSpan& a, const TraceSpan& b, TraceDtwBuffers& buffers)
+bool Comparable(const TraceSpan& a, const TraceSpan& b)
 {
-  const int n = a.Columns, m = b.Columns, features = a.Features;
+  return a.Columns > 0 && b.Columns > 0 && a.Features > 0 && a.Stride == b.Stride &&
+    a.Stride % 16 == 0;
+}
 
-  std::vector<float>& left = buffers.Left;
-  std::vector<float>& weights = buffers.Weights;
-  std::vector<float>& weightSums = buffers.WeightSums;
-  std::vector<float>& right = buffers.Right;
-  left.resize(static_cast<std::size_t>(n) * features);
-  weights.assign(static_cast<std::size_t>(n) * features, 1.0f);
-  weightSums.assign(n, static_cast<float>(features));
-  right.resize(static_cast<std::size_t>(m) * features);
-  for (int i = 0; i < n; ++i)
-  {
-    ColumnValues(a, i, &left[static_cast<std::size_t>(i) * features]);
-    if (a.Weights)
-    {
-      float sum = 0;
-      for (int f = 0; f < features; ++f)
-      {
-        weights[static_cast<std::size_t>(i) * features + f] =
-          a.Weights[static_cast<std::size_t>(i) * features + f];
-        sum += a.Weights[static_cast<std::size_t>(i) * features + f];
-      }
-      weightSums[i] = sum;
-    }
-  }
+// Accumulated DTW of the cost columns (each `n` long, one per column of the second sequence),
+// divided by the length of the cheapest path; of equally cheap steps the diagonal is taken.
+template <typename ColumnOf>
+double Accumulate(int n, int m, ColumnOf column, TraceDtwBuffers& buffers)
+{
+  constexpr float infinity = std::numeric_limits<float>::infinity();
+  buffers.Previous.assign(n, infinity);
+  buffers.Current.assign(n, infinity);
+  buffers.PreviousLength.assign(n, 0);
+  buffers.CurrentLength.assign(n, 0);
+  // Wide enough that consecutive columns' bands overlap however steep the diagonal.
+  const double slope = m > 1 ? double(n - 1) / (m - 1) : n;
+  const int radius = std::max({ 2, static_cast<int>(std::ceil(TraceDtwBand * std::max(n, m))),
+    static_cast<int>(std::ceil(slope)) + 1 });
   for (int j = 0; j < m; ++j)
   {
-    ColumnValues(b, j, &right[static_cast<std::size_t>(j) * features]);
-  }
-  std::vector<float>& costs = buffers.Costs;
-  costs.resize(static_cast<std::size_t>(n) * m);
-  for (int i = 0; i < n; ++i)
-  {
-    const float* x = &left[static_cast<std::size_t>(i) * features];
-    const float* w = &weights[static_cast<std::size_t>(i) * features];
-    const float norm = weightSums[i] > 0 ? 1.0f / weightSums[i] : 0.0f;
-    for (int j = 0; j < m; ++j)
+    const float* cost = column(j);
+    const int centre = m > 1 ? static_cast<int>(std::lround(double(j) * (n - 1) / (m - 1))) : 0;
+    const int low = std::max(0, centre - radius), high = std::min(n - 1, centre + radius);
+    for (int i = 0; i < low; ++i)
     {
-      const float* y = &right[static_cast<std::size_t>(j) * features];
-      float sum = 0;
-      for (int f = 0; f < features; ++f)
-      {
-        sum += w[f] * std::fabs(x[f] - y[f]);
-      }
-      costs[static_cast<std::size_t>(i) * m + j] = sum * norm;
+      buffers.Current[i] = infinity;
     }
-  }
-}
-}
-
-double TraceDtw(const TraceSpan& a, const TraceSpan& b, TraceDtwBuffers& buffers)
-{
-  const int n = a.Columns, m = b.Columns, features = a.Features;
-  if (n == 0 || m == 0 || features == 0 || b.Features != features)
-  {
-    return 1.0;
-  }
-  LocalCosts(a, b, buffers);
-  const std::vector<float>& costs = buffers.Costs;
-  // Accumulated costs row by row, with the length of the path that reached each cell.
-  constexpr float infinity = std::numeric_limits<float>::infinity();
-  buffers.Previous.assign(m, infinity);
-  buffers.Current.assign(m, infinity);
-  buffers.PreviousLength.assign(m, 0);
-  buffers.CurrentLength.assign(m, 0);
-  for (int i = 0; i < n; ++i)
-  {
-    for (int j = 0; j < m; ++j)
+    for (int i = high + 1; i < n; ++i)
     {
-      const float local = costs[static_cast<std::size_t>(i) * m + j];
+      buffers.Current[i] = infinity;
+    }
+    for (int i = low; i <= high; ++i)
+    {
       if (i == 0 && j == 0)
       {
-        buffers.Current[0] = local;
+        buffers.Current[0] = cost[0];
         buffers.CurrentLength[0] = 1;
         continue;
       }
       float best = infinity;
       int length = 0;
-      const auto consider = [&](float cost, int steps)
-      {
-        if (cost < best)
-        {
-          best = cost;
-          length = steps;
-        }
-      };
       if (i > 0 && j > 0)
       {
-        consider(buffers.Previous[j - 1], buffers.PreviousLength[j - 1]);
+        best = buffers.Previous[i - 1];
+        length = buffers.PreviousLength[i - 1];
       }
-      if (i > 0)
+      if (j > 0 && buffers.Previous[i] < best)
       {
-        consider(buffers.Previous[j], buffers.PreviousLength[j]);
+        best = buffers.Previous[i];
+        length = buffers.PreviousLength[i];
       }
-      if (j > 0)
+      if (i > 0 && buffers.Current[i - 1] < best)
       {
-        consider(buffers.Current[j - 1], buffers.CurrentLength[j - 1]);
+        best = buffers.Current[i - 1];
+        length = buffers.CurrentLength[i - 1];
       }
-      buffers.Current[j] = best + local;
-      buffers.CurrentLength[j] = length + 1;
+      buffers.Current[i] = best + cost[i];
+      buffers.CurrentLength[i] = length + 1;
     }
     std::swap(buffers.Previous, buffers.Current);
     std::swap(buffers.PreviousLength, buffers.CurrentLength);
   }
-  return buffers.Previous[m - 1] / buffers.PreviousLength[m - 1];
+  return buffers.Previous[n - 1] / buffers.PreviousLength[n - 1];
+}
+}
+
+void WeighColumns(const std::uint8_t* bytes, int columns, int stride, const TraceWeights& weights,
+  std::uint8_t* out)
+{
+  const std::size_t total = static_cast<std::size_t>(columns) * stride;
+#if defined(__SSE2__)
+  const __m128i zero = _mm_setzero_si128();
+  for (std::size_t k = 0; k < total; k += 16)
+  {
+    const std::size_t f = k % stride;
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bytes + k));
+    const __m128i low = _mm_mullo_epi16(_mm_unpacklo_epi8(v, zero),
+      _mm_loadu_si128(reinterpret_cast<const __m128i*>(weights.data() + f)));
+    const __m128i high = _mm_mullo_epi16(_mm_unpackhi_epi8(v, zero),
+      _mm_loadu_si128(reinterpret_cast<const __m128i*>(weights.data() + f + 8)));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + k),
+      _mm_packus_epi16(_mm_srli_epi16(low, 8), _mm_srli_epi16(high, 8)));
+  }
+#else
+  for (std::size_t k = 0; k < total; ++k)
+  {
+    out[k] = static_cast<std::uint8_t>((bytes[k] * weights[k % stride]) >> 8);
+  }
+#endif
+}
+
+TraceColumnCosts::TraceColumnCosts(const TraceSpan& example, TraceWeights weights)
+  : Example(example)
+  , Weights(std::move(weights))
+{
+  this->Scales.resize(example.Columns);
+  for (int i = 0; i < example.Columns; ++i)
+  {
+    // The weight of the column's reliable cells, in 1/256; a column with every cell masked
+    // agrees with anything.
+    const std::uint8_t* keep =
+      example.Mask ? example.Mask + static_cast<std::size_t>(i) * example.Stride : nullptr;
+    long reliable = 0;
+    for (int f = 0; f < example.Features; ++f)
+    {
+      reliable += (keep ? keep[f] == 255 : 1) * (this->Weights.empty() ? 256 : this->Weights[f]);
+    }
+    this->Scales[i] = reliable > 0 ? 256.0f / (255.0f * reliable) : 0.0f;
+  }
+}
+
+void TraceColumnCosts::SetDocument(const TraceSpan& document)
+{
+  this->Document = document;
+  this->Done.assign(document.Columns, 0);
+  this->Costs.resize(static_cast<std::size_t>(document.Columns) * this->Example.Columns);
+}
+
+const float* TraceColumnCosts::Column(int column)
+{
+  float* costs = &this->Costs[static_cast<std::size_t>(column) * this->Example.Columns];
+  if (this->Done[column])
+  {
+    return costs;
+  }
+  const int stride = this->Example.Stride;
+  const std::uint8_t* bytes = this->Document.Bytes + static_cast<std::size_t>(column) * stride;
+  if (!this->Weights.empty())
+  {
+    this->Weighed.resize(stride);
+    WeighColumns(bytes, 1, stride, this->Weights, this->Weighed.data());
+    bytes = this->Weighed.data();
+  }
+  for (int i = 0; i < this->Example.Columns; ++i)
+  {
+    const std::size_t at = static_cast<std::size_t>(i) * stride;
+    costs[i] = ColumnDistance(this->Example.Bytes + at,
+                 this->Example.Mask ? this->Example.Mask + at : nullptr, bytes, stride) *
+      this->Scales[i];
+  }
+  this->Done[column] = 1;
+  return costs;
+}
+
+double TraceDtw(TraceColumnCosts& costs, int first, int last, TraceDtwBuffers& buffers)
+{
+  const int n = costs.ExampleColumns(), m = last - first + 1;
+  if (n == 0 || m <= 0)
+  {
+    return 1.0;
+  }
+  return Accumulate(
+    n, m, [&](int j) { return costs.Column(first + j); }, buffers);
+}
+
+double TraceDtw(const TraceSpan& a, const TraceSpan& b, const TraceWeights& weights)
+{
+  if (!Comparable(a, b))
+  {
+    return 1.0;
+  }
+  TraceColumnCosts costs(a, weights);
+  costs.SetDocument(b);
+  TraceDtwBuffers buffers;
+  return TraceDtw(costs, 0, b.Columns - 1, buffers);
 }
 
 std::vector<std::pair<int, int>> TracePath(const TraceSpan& a, const TraceSpan& b)
 {
-  const int n = a.Columns, m = b.Columns;
-  if (n == 0 || m == 0 || a.Features == 0 || b.Features != a.Features)
+  if (!Comparable(a, b))
   {
     return {};
   }
-  TraceDtwBuffers buffers;
-  LocalCosts(a, b, buffers);
+  const int n = a.Columns, m = b.Columns;
+  TraceColumnCosts costs(a, {});
+  costs.SetDocument(b);
   // The whole accumulated table, for the way back.
   std::vector<float> total(static_cast<std::size_t>(n) * m);
   const auto at = [m](int i, int j) { return static_cast<std::size_t>(i) * m + j; };
   constexpr float infinity = std::numeric_limits<float>::infinity();
-  for (int i = 0; i < n; ++i)
+  for (int j = 0; j < m; ++j)
   {
-    for (int j = 0; j < m; ++j)
+    const float* cost = costs.Column(j);
+    for (int i = 0; i < n; ++i)
     {
       float best = i == 0 && j == 0 ? 0.0f : infinity;
       best = i > 0 && j > 0 ? std::min(best, total[at(i - 1, j - 1)]) : best;
-      best = i > 0 ? std::min(best, total[at(i - 1, j)]) : best;
       best = j > 0 ? std::min(best, total[at(i, j - 1)]) : best;
-      total[at(i, j)] = best + buffers.Costs[at(i, j)];
+      best = i > 0 ? std::min(best, total[at(i - 1, j)]) : best;
+      total[at(i, j)] = best + cost[i];
     }
   }
   std::vector<std::pair<int, int>> path{ { n - 1, m - 1 } };

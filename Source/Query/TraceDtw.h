@@ -2,9 +2,14 @@
 /**
  * @file TraceDtw.h
  * @brief DTW between two stretches of feature traces (FeatureTrace.h): the cost of two columns
- * is the mean absolute difference of their features' values (0 to 1), weighted per feature of
- * the first when weights are given (a motion template's reliable cells); steps (1,0), (0,1),
- * (1,1); the cost of the cheapest path divided by its length in steps.
+ * is the mean absolute difference of their features' values (0 to 1) over the cells of the
+ * first that are reliable (all of an example's; a motion template's unmasked ones), optionally
+ * weighted per feature; steps (1,0), (0,1), (1,1); the cost of the cheapest path divided by its
+ * length in steps, within a band around the diagonal (TraceDtwBand).
+ *
+ * Columns are compared 16 bytes at a time (a sum of absolute byte differences, one SSE2
+ * instruction on x86-64), and each database column once per query however many candidate hits
+ * cover it (TraceColumnCosts): ranking thousands of overlapping candidates costs milliseconds.
  */
 #ifndef mocap_TraceDtw_h
 #define mocap_TraceDtw_h
@@ -16,25 +21,67 @@
 namespace mocap
 {
 
-/// A stretch of columns of a trace-like matrix: Columns x Features values, column-major.
+/// A stretch of columns of a trace: Columns x Stride bytes, column-major, values 0-255 in the
+/// first Features bytes of each column and 0 after them.
 struct TraceSpan
 {
-  const std::uint8_t* Bytes = nullptr; ///< 0-255 values, or
-  const float* Values = nullptr;       ///< 0-1 values
-  const float* Weights = nullptr;      ///< optional per-cell weights beside Values
+  const std::uint8_t* Bytes = nullptr;
+  /// Optional, beside Bytes: 255 for a reliable cell, 0 for a masked one (and the padding).
+  const std::uint8_t* Mask = nullptr;
   int Columns = 0;
+  int Stride = 0; ///< a multiple of 16
   int Features = 0;
 };
+
+/// How much each feature counts: Stride entries, 256 for 1 (at most 256), 0 for the padding.
+using TraceWeights = std::vector<std::uint16_t>;
+
+/// Scales every column of `bytes` (columns x stride) by the weights: v * w / 256. `out` may be
+/// `bytes`.
+void WeighColumns(const std::uint8_t* bytes, int columns, int stride, const TraceWeights& weights,
+  std::uint8_t* out);
+
+/// The costs of an example's columns against the columns of one document's trace, each
+/// document column computed when first asked for.
+class TraceColumnCosts
+{
+public:
+  /// `example` (and its mask) must outlive this; with weights, it must be weighed already.
+  TraceColumnCosts(const TraceSpan& example, TraceWeights weights);
+  /// Forgets the costs of the document before. `document` spans the whole trace.
+  void SetDocument(const TraceSpan& document);
+  /// The example's Columns costs against column `column` of the document, 0 to 1.
+  const float* Column(int column);
+  int ExampleColumns() const { return this->Example.Columns; }
+
+private:
+  TraceSpan Example;
+  TraceWeights Weights;
+  std::vector<float> Scales; // per example column: 1 / (255 x its reliable weight)
+  TraceSpan Document;
+  std::vector<float> Costs;       // document columns x example columns
+  std::vector<std::uint8_t> Done; // per document column
+  std::vector<std::uint8_t> Weighed;
+};
+
+/// Paths stay within this fraction of the longer sequence of the diagonal (a Sakoe-Chiba band,
+/// at least 2 columns): a hit may not spend a third of its length on one moment of the example.
+/// 0.3 raised the distractor protocol's class-mean AP a little over no band (Retrieval.md).
+constexpr double TraceDtwBand = 0.3;
 
 /// Working memory of TraceDtw, reused across calls.
 struct TraceDtwBuffers
 {
-  std::vector<float> Left, Weights, WeightSums, Right, Costs, Previous, Current;
+  std::vector<float> Previous, Current;
   std::vector<int> PreviousLength, CurrentLength;
 };
 
-/// DTW cost of a against b, 0 (alike) to 1. Features must agree; empty spans cost 1.
-double TraceDtw(const TraceSpan& a, const TraceSpan& b, TraceDtwBuffers& buffers);
+/// DTW cost, 0 (alike) to 1, of the example against columns [first, last] of the document.
+double TraceDtw(TraceColumnCosts& costs, int first, int last, TraceDtwBuffers& buffers);
+
+/// DTW cost of a against b, 0 (alike) to 1. Strides must agree; empty spans cost 1. With
+/// `weights` (not empty), `a` must be weighed already (WeighColumns); `b` is weighed here.
+double TraceDtw(const TraceSpan& a, const TraceSpan& b, const TraceWeights& weights = {});
 
 /// The cheapest warping path of TraceDtw: (column of a, column of b) pairs from (0, 0) to both
 /// ends, for aligning examples; empty for empty spans.

@@ -123,20 +123,20 @@ TEST_F(MocapEvalTest, AutomaticSelectionBeatsEveryFixedGroupOnHdm05)
     }
   }
 
-  // Measured 2026-12-15 with the choice by activity and the length penalty (Retrieval.md); by
-  // steadiness without the penalty, the choice before, 0.569.
+  // Measured 2026-12-15 with four searches ranked on the traces of sets A and B, weighed by
+  // activity (Retrieval.md); before the traces, 0.743, and by steadiness on codes, 0.569.
   const ClassScores automatic = Evaluate(IndexA, "");
-  EXPECT_GE(automatic.ClassMean, 0.73);
-  EXPECT_GE(automatic.Overall, 0.74);
+  EXPECT_GE(automatic.ClassMean, 0.95);
+  EXPECT_GE(automatic.Overall, 0.95);
   ExpectFloors(automatic,
-    { { "depositFloorR", 0.61 }, { "elbowToKnee1RepsLelbowStart", 0.77 }, { "grabHighR", 0.62 },
-      { "hopBothLegs1hops", 0.62 }, { "jogLeftCircle4StepsRstart", 0.89 },
-      { "kickLFront1Reps", 0.56 }, { "lieDownFloor", 0.74 },
-      { "rotateArmsBothBackward1Reps", 0.99 }, { "sneak2StepsLStart", 0.75 },
-      { "squat1Reps", 0.99 }, { "throwBasketball", 0.46 } });
+    { { "depositFloorR", 0.95 }, { "elbowToKnee1RepsLelbowStart", 0.97 }, { "grabHighR", 0.99 },
+      { "hopBothLegs1hops", 0.95 }, { "jogLeftCircle4StepsRstart", 0.99 },
+      { "kickLFront1Reps", 0.80 }, { "lieDownFloor", 0.92 },
+      { "rotateArmsBothBackward1Reps", 0.99 }, { "sneak2StepsLStart", 0.98 },
+      { "squat1Reps", 0.99 }, { "throwBasketball", 0.95 } });
   const ClassScores steadiness = Evaluate(IndexA, "--auto-order steadiness");
-  EXPECT_GE(steadiness.ClassMean, 0.57);
-  EXPECT_GT(automatic.ClassMean, steadiness.ClassMean + 0.1) << "activity beats steadiness";
+  EXPECT_GE(steadiness.ClassMean, 0.94);
+  EXPECT_GT(automatic.ClassMean, steadiness.ClassMean) << "activity beats steadiness";
   EXPECT_GT(automatic.ClassMean, bestClassMean) << "best fixed group: " << best;
   EXPECT_GT(automatic.Overall, bestOverall);
 
@@ -144,15 +144,20 @@ TEST_F(MocapEvalTest, AutomaticSelectionBeatsEveryFixedGroupOnHdm05)
   const ClassScores crossAutomatic = Evaluate(IndexA, "--cross-subject");
   const ClassScores crossFixed =
     Evaluate(IndexA, "--features A.mix --mismatches 2 --cross-subject");
-  EXPECT_GE(crossAutomatic.ClassMean, 0.71);
+  EXPECT_GE(crossAutomatic.ClassMean, 0.94);
   EXPECT_GE(crossFixed.ClassMean, 0.29);
   EXPECT_GT(crossAutomatic.ClassMean, crossFixed.ClassMean);
 
-  // Ranking on every feature is what lifts them: on the chosen features alone, the automatic
-  // choice scores about 0.45.
+  // Ranking is what lifts them: on the chosen features' codes alone the same candidates score
+  // 0.489, on every feature's codes 0.898; one search finds fewer (0.778).
   const ClassScores chosenRanking = Evaluate(IndexA, "--rank chosen");
-  EXPECT_GE(chosenRanking.ClassMean, 0.44);
+  EXPECT_GE(chosenRanking.ClassMean, 0.48);
   EXPECT_GT(automatic.ClassMean, chosenRanking.ClassMean + 0.2);
+  const ClassScores codes = Evaluate(IndexA, "--rank all");
+  EXPECT_GE(codes.ClassMean, 0.89);
+  EXPECT_GT(automatic.ClassMean, codes.ClassMean + 0.04) << "traces beat codes";
+  const ClassScores oneSearch = Evaluate(IndexA, "--searches 1");
+  EXPECT_GT(automatic.ClassMean, oneSearch.ClassMean + 0.1) << "four searches beat one";
 }
 
 // Several examples of the class per query: features decisive in all of them are kept, so what
@@ -163,19 +168,19 @@ TEST_F(MocapEvalTest, SeveralExamplesPerQueryRaiseAveragePrecision)
   const ClassScores three = Evaluate(IndexA, "--examples 3");
   const ClassScores generic =
     Evaluate(IndexA, "--features A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent --mismatches 1");
-  EXPECT_GE(three.ClassMean, 0.82);
-  EXPECT_GE(three.Overall, 0.83);
-  EXPECT_GT(three.ClassMean, one.ClassMean + 0.07);
+  EXPECT_GE(three.ClassMean, 0.97);
+  EXPECT_GE(three.Overall, 0.97);
+  EXPECT_GT(three.ClassMean, one.ClassMean + 0.01);
   EXPECT_GT(three.ClassMean, generic.ClassMean);
   EXPECT_GT(three.Overall, generic.Overall);
   ExpectFloors(three,
-    { { "depositFloorR", 0.64 }, { "elbowToKnee1RepsLelbowStart", 0.87 }, { "grabHighR", 0.81 },
-      { "hopBothLegs1hops", 0.75 }, { "jogLeftCircle4StepsRstart", 0.99 },
-      { "kickLFront1Reps", 0.79 }, { "lieDownFloor", 0.71 },
-      { "rotateArmsBothBackward1Reps", 0.99 }, { "sneak2StepsLStart", 0.81 },
-      { "squat1Reps", 0.98 }, { "throwBasketball", 0.66 } });
+    { { "depositFloorR", 0.98 }, { "elbowToKnee1RepsLelbowStart", 0.99 }, { "grabHighR", 0.99 },
+      { "hopBothLegs1hops", 0.97 }, { "jogLeftCircle4StepsRstart", 0.99 },
+      { "kickLFront1Reps", 0.85 }, { "lieDownFloor", 0.94 },
+      { "rotateArmsBothBackward1Reps", 0.99 }, { "sneak2StepsLStart", 0.99 },
+      { "squat1Reps", 0.99 }, { "throwBasketball", 0.99 } });
   const ClassScores crossThree = Evaluate(IndexA, "--examples 3 --cross-subject");
-  EXPECT_GE(crossThree.ClassMean, 0.82);
+  EXPECT_GE(crossThree.ClassMean, 0.96);
 
   const auto zero =
     RunMocap("eval -q " + IndexA + " --labels '" + DataPath("labels.tsv") + "' --examples 0");
@@ -228,15 +233,24 @@ TEST_F(MocapEvalTest, DistractorsAreSearchedButNeverRelevant)
   EXPECT_NE(run.Out.find("\noverall,189,"), std::string::npos) << run.Out;
   const ClassScores with = Evaluate(DataPath("hdm05"), "--cross-subject" + distractors);
   const ClassScores without = Evaluate(IndexA, "--cross-subject");
-  EXPECT_GT(with.ClassMean, 0.63);
-  EXPECT_GT(with.AveragePrecision.at("kickLFront1Reps"), 0.30);
+  EXPECT_GT(with.ClassMean, 0.82);
+  ExpectFloors(with,
+    { { "depositFloorR", 0.84 }, { "elbowToKnee1RepsLelbowStart", 0.96 }, { "grabHighR", 0.98 },
+      { "hopBothLegs1hops", 0.91 }, { "jogLeftCircle4StepsRstart", 0.87 },
+      { "kickLFront1Reps", 0.41 }, { "lieDownFloor", 0.88 },
+      { "rotateArmsBothBackward1Reps", 0.99 }, { "sneak2StepsLStart", 0.62 },
+      { "squat1Reps", 0.99 }, { "throwBasketball", 0.54 } });
   // Distractors can only push true hits down the ranking.
   EXPECT_LT(with.ClassMean, without.ClassMean);
-  // The length penalty, on by default (Retrieval.md, "Distractors": 0.625 without, 0.644 with),
+  // The length penalty, on by default (Retrieval.md, "Distractors": 0.808 without, 0.825 with),
   // ranks snippets lower.
   const ClassScores unpenalised =
     Evaluate(DataPath("hdm05"), "--cross-subject --length-penalty 0" + distractors);
   EXPECT_GT(with.ClassMean, unpenalised.ClassMean + 0.01);
-  EXPECT_GT(unpenalised.ClassMean, 0.60);
+  EXPECT_GT(unpenalised.ClassMean, 0.80);
+  // Three examples, ranked against their motion template: the goal's 0.85 (Retrieval.md: 0.869).
+  const ClassScores three =
+    Evaluate(DataPath("hdm05"), "--cross-subject --examples 3" + distractors);
+  EXPECT_GT(three.ClassMean, 0.86);
 }
 }

@@ -254,7 +254,10 @@ TEST_F(MocapQueryTest, FeaturesAreChosenFromOneOrSeveralExamples)
   const std::string kick = "hdm05/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc";
   const auto one = RunMocap("query " + Index + " --example '" + DataPath(kick) + "' --top 3");
   ASSERT_EQ(one.ExitCode, 0) << one.Err;
-  EXPECT_NE(one.Out.find("matching on A.footLeftLift (chosen from the example)"), std::string::npos)
+  // Four searches by default, the kicking foot's first.
+  EXPECT_NE(one.Out.find("matching on A.footLeftLift; A.footRightBack; A.footLeftSideways; "
+                         "A.kneeLeftAngle (chosen from the example)"),
+    std::string::npos)
     << one.Out;
   // It says why: how the feature switches, and that its body parts move fastest.
   EXPECT_NE(one.Out.find("\n  why A.footLeftLift: switches "), std::string::npos) << one.Out;
@@ -281,14 +284,14 @@ TEST_F(MocapQueryTest, FeaturesAreChosenFromOneOrSeveralExamples)
   const auto mirrored =
     RunMocap("query " + Index + " --example '" + DataPath(kick) + "' --mirror --top 0");
   ASSERT_EQ(mirrored.ExitCode, 0) << mirrored.Err;
-  EXPECT_NE(mirrored.Out.find(
-              "matching on A.footLeftLift (chosen from the example), mirrored on A.footRightLift"),
+  EXPECT_NE(mirrored.Out.find("(chosen from the example), mirrored on A.footRightLift; "
+                              "A.footLeftBack; A.footRightSideways; A.kneeRightAngle"),
     std::string::npos)
     << mirrored.Out;
   EXPECT_NE(mirrored.Out.find("  (mirrored)\n"), std::string::npos) << mirrored.Out;
   const auto mirroredJson = RunMocap(
     "query " + Index + " --example '" + DataPath(kick) + "' --mirror --top 0 --format json");
-  EXPECT_NE(mirroredJson.Out.find("\"mirror\": true, \"mirrored_features\": \"A.footRightLift\""),
+  EXPECT_NE(mirroredJson.Out.find("\"mirror\": true, \"mirrored_features\": \"A.footRightLift;"),
     std::string::npos)
     << mirroredJson.Out.substr(0, 400);
   EXPECT_NE(mirroredJson.Out.find("\"mirrored\": true}"), std::string::npos);

@@ -82,6 +82,7 @@ TEST(AutomaticFeaturesTest, KicksOfThreeActorsChooseTheKickingLeg)
   QueryOptions options;
   options.AutomaticFeatures = true;
   options.Choice.MaximumFeatures = 3;
+  options.Searches = 1; // the choice of one search
   options.Top = 0;
   QueryResult alone, together;
   Diagnostics diagnostics;
@@ -138,6 +139,7 @@ TEST(AutomaticFeaturesTest, ASquatChoosesKneesAndTorsoAndWidensUntilItFindsEnoug
   QueryOptions automatic;
   automatic.AutomaticFeatures = true;
   automatic.Choice = three;
+  automatic.Searches = 1;
   automatic.Top = 0;
   QueryResult result;
   ASSERT_TRUE(RunQuery(database, squat, 0, -1, automatic, result, diagnostics));
@@ -155,12 +157,13 @@ TEST(AutomaticFeaturesTest, ASquatChoosesKneesAndTorsoAndWidensUntilItFindsEnoug
   ASSERT_TRUE(RunQuery(database, squat, 0, -1, automatic, result, diagnostics));
   EXPECT_EQ(result.Hits.size(), 5u);
 
-  // The default: one knee finds candidates among squats and kicks alike; ranked on every
-  // feature, the best ten are squats.
-  automatic.Choice = FeatureChoiceOptions();
+  // The default: four searches of one feature each, a knee first, find candidates among squats
+  // and kicks alike; ranked on every feature's trace, the best ten are squats.
+  automatic = QueryOptions();
+  automatic.AutomaticFeatures = true;
   automatic.Top = 10;
   ASSERT_TRUE(RunQuery(database, squat, 0, -1, automatic, result, diagnostics));
-  EXPECT_EQ(result.Features, "A.kneeLeftAngle");
+  EXPECT_EQ(result.Features, "A.kneeLeftAngle;A.kneeRightAngle;A.footLeftLift;A.torsoBent");
   ASSERT_EQ(result.Hits.size(), 10u);
   for (const FrameHit& hit : result.Hits)
   {
@@ -192,6 +195,7 @@ TEST(MirrorTest, AMirroredQueryFindsTheOtherSide)
 
   QueryOptions options;
   options.AutomaticFeatures = true;
+  options.Searches = 1;
   options.Top = 0;
   QueryResult plain, mirrored;
   ASSERT_TRUE(RunQuery(database, kick, 0, -1, options, plain, diagnostics));

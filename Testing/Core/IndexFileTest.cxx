@@ -58,13 +58,10 @@ TEST(IndexFileTest, RoundTripIsExact)
   std::size_t traceBytes = 0;
   ASSERT_TRUE(database.HasTraces());
   ASSERT_TRUE(loaded.HasTraces());
-  for (std::size_t g = 0; g < database.Groups.size(); ++g)
+  for (std::size_t d = 0; d < database.Documents.size(); ++d)
   {
-    for (std::size_t d = 0; d < database.Documents.size(); ++d)
-    {
-      EXPECT_EQ(loaded.Groups[g].Traces[d].Values, database.Groups[g].Traces[d].Values);
-      traceBytes += database.Groups[g].Traces[d].Values.size();
-    }
+    EXPECT_EQ(loaded.Traces[d].Values, database.Traces[d].Values);
+    traceBytes += std::size_t(database.Traces[d].Columns) * database.Traces[d].Features;
   }
   EXPECT_GT(traceBytes, 0u);
   EXPECT_LT(bytes.size(), 12 * segments + traceBytes + 200 * database.Documents.size() + 4096);
