@@ -22,6 +22,7 @@ add_library(MocapApps STATIC
   Commands/RetrievalBenchmark.cxx
   Commands/QueryCommand.cxx
   Commands/SegmentCommand.cxx
+  Commands/TemplateCommand.cxx
   )
 set_target_properties(MocapApps PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(MocapApps PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -10,6 +10,7 @@
 #include "Commands/PlotCommand.h"
 #include "Commands/QueryCommand.h"
 #include "Commands/SegmentCommand.h"
+#include "Commands/TemplateCommand.h"
 #include "Common/OutputSafety.h"
 
 #include <iostream>
@@ -37,6 +38,7 @@ std::vector<std::unique_ptr<Command>> MakeCommands()
   commands.push_back(std::make_unique<mocap::apps::IndexCommand>());
   commands.push_back(std::make_unique<mocap::apps::QueryCommand>());
   commands.push_back(std::make_unique<mocap::apps::GalleryCommand>());
+  commands.push_back(std::make_unique<mocap::apps::TemplateCommand>());
   commands.push_back(std::make_unique<mocap::apps::EvalCommand>());
   commands.push_back(std::make_unique<mocap::apps::BenchCommand>());
   return commands;

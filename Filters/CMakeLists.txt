@@ -7,6 +7,8 @@ set(classes
   vtkMocapReader
   vtkMocapSegmentPlot
   vtkMocapSegmentationFilter
+  vtkMocapTemplateFilter
+  vtkMocapTemplateHeatMap
   vtkMocapTrajectoryView
   )
 set(nowrap_classes

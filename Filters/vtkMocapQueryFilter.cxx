@@ -52,6 +52,7 @@ void vtkMocapQueryFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AutomaticFeatures: " << (this->AutomaticFeatures ? "On" : "Off") << "\n";
   os << indent << "MaximumAutomaticFeatures: " << this->MaximumAutomaticFeatures << "\n";
   os << indent << "Searches: " << this->Searches << "\n";
+  os << indent << "MinimumRelevance: " << this->MinimumRelevance << "\n";
   os << indent << "RankOnAllFeatures: " << (this->RankOnAllFeatures ? "On" : "Off") << "\n";
   os << indent << "RankOnTraces: " << (this->RankOnTraces ? "On" : "Off") << "\n";
   os << indent << "ActivityWeighting: " << this->ActivityWeighting << "\n";
@@ -160,6 +161,7 @@ int vtkMocapQueryFilter::RequestData(
   options.AutomaticFeatures = this->AutomaticFeatures;
   options.Choice.MaximumFeatures = this->MaximumAutomaticFeatures;
   options.Searches = this->Searches;
+  options.MinimumRelevance = this->MinimumRelevance;
   options.ActivityWeighting = this->ActivityWeighting;
   options.Ranking = !this->RankOnAllFeatures ? mocap::QueryRanking::ChosenFeatures
     : this->RankOnTraces                     ? mocap::QueryRanking::Traces
@@ -208,7 +210,7 @@ int vtkMocapQueryFilter::RequestData(
 
   vtkNew<vtkIntArray> rank, start, end, segments, mismatches, mirrored;
   vtkNew<vtkStringArray> document;
-  vtkNew<vtkDoubleArray> startTime, endTime, score;
+  vtkNew<vtkDoubleArray> startTime, endTime, score, relevance;
   rank->SetName("Rank");
   document->SetName("Document");
   start->SetName("StartFrame");
@@ -218,6 +220,7 @@ int vtkMocapQueryFilter::RequestData(
   segments->SetName("Segments");
   mismatches->SetName("Mismatches");
   score->SetName("Score");
+  relevance->SetName("Relevance");
   mirrored->SetName("Mirrored");
   for (std::size_t r = 0; r < result.Hits.size(); ++r)
   {
@@ -232,14 +235,15 @@ int vtkMocapQueryFilter::RequestData(
     segments->InsertNextValue(hit.Segments);
     mismatches->InsertNextValue(hit.Mismatches);
     score->InsertNextValue(hit.Score);
+    relevance->InsertNextValue(hit.Relevance);
     mirrored->InsertNextValue(hit.Mirrored ? 1 : 0);
   }
-  for (vtkAbstractArray* column :
-    { static_cast<vtkAbstractArray*>(rank), static_cast<vtkAbstractArray*>(document),
-      static_cast<vtkAbstractArray*>(start), static_cast<vtkAbstractArray*>(end),
-      static_cast<vtkAbstractArray*>(startTime), static_cast<vtkAbstractArray*>(endTime),
-      static_cast<vtkAbstractArray*>(segments), static_cast<vtkAbstractArray*>(mismatches),
-      static_cast<vtkAbstractArray*>(score), static_cast<vtkAbstractArray*>(mirrored) })
+  for (vtkAbstractArray* column : { static_cast<vtkAbstractArray*>(rank),
+         static_cast<vtkAbstractArray*>(document), static_cast<vtkAbstractArray*>(start),
+         static_cast<vtkAbstractArray*>(end), static_cast<vtkAbstractArray*>(startTime),
+         static_cast<vtkAbstractArray*>(endTime), static_cast<vtkAbstractArray*>(segments),
+         static_cast<vtkAbstractArray*>(mismatches), static_cast<vtkAbstractArray*>(score),
+         static_cast<vtkAbstractArray*>(relevance), static_cast<vtkAbstractArray*>(mirrored) })
   {
     output->AddColumn(column);
   }

@@ -228,6 +228,16 @@ public:
   vtkGetMacro(Top, int);
   ///@}
 
+  ///@{
+  /**
+   * Hits less likely relevant than this are dropped: the output's `Relevance` column, the
+   * probability that a hit is relevant calibrated on the shared data (Retrieval.md, "Calibrated
+   * scores"). 0.5 keeps what is likely relevant. Default: 0 (every candidate, up to Top).
+   */
+  vtkSetClampMacro(MinimumRelevance, double, 0.0, 1.0);
+  vtkGetMacro(MinimumRelevance, double);
+  ///@}
+
   vtkMTimeType GetMTime() override;
 
 protected:
@@ -256,6 +266,7 @@ protected:
   bool RefuseExcessMismatches = false;
   char* FixedPositions = nullptr;
   int Top = 20;
+  double MinimumRelevance = 0;
   std::vector<std::pair<int, int>> MoreExampleFrames; // per further example; missing: 0, -1
 
 private:

@@ -27,6 +27,7 @@ add_library(MocapCore
   Query/PoseDtw.cxx
   Query/QueryEngine.cxx
   Query/RunDtw.cxx
+  Query/ScoreCalibration.cxx
   Query/SegmentQuery.cxx
   Query/TraceDtw.cxx
   Readers/AmcReader.cxx

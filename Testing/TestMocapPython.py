@@ -117,6 +117,33 @@ chosen = matched_features(query.GetOutput())
 check(chosen == alone, "two walks agree with the first: " + chosen)
 check(query.GetOutput().GetNumberOfRows() == 5, "five hits from two examples")
 
+# A motion template of two walks: image data of columns x features, drawn as a heat map, saved
+# and read back.
+import tempfile
+walks = mocap.vtkMocapTemplateFilter()
+walks.AddInputConnection(reader.GetOutputPort())
+walks.AddInputConnection(another.GetOutputPort())
+walks.SetLabel("walk")
+walks.Update()
+learnt = walks.GetOutput()
+columns, features_count, _ = learnt.GetDimensions()
+check(features_count == 70, "a template row per feature of sets A and B")
+check(columns > 10, "a template column per 0.1 s: %d" % columns)
+check(learnt.GetPointData().GetArray("Value") is not None and
+      learnt.GetPointData().GetArray("Reliable") is not None, "values and their reliability")
+check(learnt.GetFieldData().GetAbstractArray("Label").GetValue(0) == "walk", "the label")
+heat = mocap.vtkMocapTemplateHeatMap()
+heat.SetInputConnection(walks.GetOutputPort())
+heat.SetCellSize(3)
+heat.Update()
+check(heat.GetOutput().GetDimensions() == (3 * columns, 3 * 70, 1), "a 3 px square per cell")
+saved = os.path.join(tempfile.mkdtemp(), "walk.mocaptpl")
+check(walks.SaveTemplate(saved) == 1, "the template saved")
+read = mocap.vtkMocapTemplateFilter()
+read.SetFileName(saved)
+read.Update()
+check(read.GetOutput().GetDimensions() == learnt.GetDimensions(), "read back alike")
+
 # The precision/recall plot renders a table of curves offscreen (run under xvfb-run).
 from vtkmodules.vtkCommonCore import vtkDoubleArray
 from vtkmodules.vtkCommonDataModel import vtkTable
@@ -138,4 +165,6 @@ check(plot.GetOutput().GetDimensions() == (320, 240, 1), "a 320 x 240 precision/
 print(reader)
 print(features)
 print(query)
+print(walks)
+print(heat)
 sys.exit(1 if failures else 0)

@@ -52,7 +52,7 @@ int TestMocapQueryFilter(int argc, char* argv[])
   query->Print(std::cout);
   vtkTable* hits = query->GetOutput();
   Check(hits->GetNumberOfRows() == 10, "top 10 hits");
-  Check(hits->GetNumberOfColumns() == 10, "ten columns");
+  Check(hits->GetNumberOfColumns() == 11, "eleven columns");
   int squats = 0;
   for (vtkIdType row = 0; row < hits->GetNumberOfRows(); ++row)
   {

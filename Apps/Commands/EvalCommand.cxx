@@ -147,6 +147,7 @@ EvalCommand::EvalCommand()
 {
   this->Query.TakesExample = false;
   this->Query.Top = 0;
+  this->Query.MinimumRelevance = 0; // average precision ranks every candidate
   this->DtwThreshold = PoseDtwOptions().Threshold;
 }
 
@@ -192,8 +193,9 @@ void EvalCommand::AddOptions(
     "--cross-subject), whose recordings are left out too; for the index method they guide the "
     "automatic feature choice (no --features), for dtw each example's hits are merged by cost")(
     "method", po::value(&this->Method)->default_value("index"),
-    "index (query by example through the index) or dtw (the numerical baseline: subsequence DTW "
-    "over normalised joint positions)")("dtw-threshold",
+    "index (query by example through the index), template (a motion template learnt from the "
+    "query's --examples, its own search and masked ranking) or dtw (the numerical baseline: "
+    "subsequence DTW over normalised joint positions)")("dtw-threshold",
     po::value(&this->DtwThreshold)->default_value(this->DtwThreshold),
     "dtw: highest hit cost, the mean joint distance along the path in body lengths")("dtw-step",
     po::value(&this->DtwStep)->default_value(1),
@@ -202,7 +204,9 @@ void EvalCommand::AddOptions(
     po::value(&this->OutputPath),
     "write the report to a file [Default: standard output]")("plot", po::value(&this->PlotPath),
     "write a PNG of the precision/recall curves (11-point interpolated precision), overall and "
-    "per class [Default: none]")(
+    "per class [Default: none]")("judgements", po::value(&this->JudgementsPath),
+    "write every returned hit as CSV: query, label, rank, document, frames, score, relevance, "
+    "whether it is relevant [Default: none]")(
     "quiet,q", po::bool_switch(&this->Quiet), "no progress display [Default: off]");
   this->Query.AddOptions(options);
   this->Input.AddOptions(options);
@@ -232,9 +236,9 @@ void EvalCommand::Validate(const po::variables_map&)
   {
     throw UsageError("--format: expected table, csv or json, found '" + this->Format + "'");
   }
-  if (this->Method != "index" && this->Method != "dtw")
+  if (this->Method != "index" && this->Method != "template" && this->Method != "dtw")
   {
-    throw UsageError("--method: expected index or dtw, found '" + this->Method + "'");
+    throw UsageError("--method: expected index, template or dtw, found '" + this->Method + "'");
   }
   // An infinite threshold would make every cell of every DTW matrix a hit to extract.
   RequireRange("--dtw-threshold", this->DtwThreshold, 1e-9, 1e6);
@@ -344,7 +348,9 @@ int EvalCommand::Execute(std::ostream& out, std::ostream& err)
     options.Progress = ProgressLine(err, "querying", "");
   }
   const QueryOptions query = this->Query.ToQueryOptions();
-  Retriever retrieve = IndexRetriever(database, query);
+  Retriever retrieve = this->Method == "template"
+    ? TemplateRetriever(database, query, TemplateOptions())
+    : IndexRetriever(database, query);
   std::vector<PoseSequence> poses;
   if (this->Method == "dtw")
   {
@@ -400,6 +406,26 @@ int EvalCommand::Execute(std::ostream& out, std::ostream& err)
   if (!this->PlotPath.empty())
   {
     WritePrecisionRecallPlot(report, this->Method, this->PlotPath, err);
+  }
+  if (!this->JudgementsPath.empty())
+  {
+    OutputFile file(this->JudgementsPath);
+    std::ostream& csv = file.Stream();
+    csv << "query,label,rank,document,start_frame,end_frame,score,relevance,relevant\n";
+    for (const QueryOutcome& outcome : report.Queries)
+    {
+      const EvaluationClip& query = queries[outcome.Query];
+      for (std::size_t r = 0; r < outcome.Hits.size(); ++r)
+      {
+        const FrameHit& hit = outcome.Hits[r].Hit;
+        csv << CsvField(query.Path) << ',' << CsvField(query.Label.Label) << ',' << r + 1 << ','
+            << CsvField(database.Documents[hit.Document].Path) << ',' << hit.StartFrame << ','
+            << hit.EndFrame << ',' << FormatNumber("%.5f", hit.Score) << ','
+            << FormatNumber("%.4f", hit.Relevance) << ',' << (outcome.Hits[r].Relevant ? 1 : 0)
+            << '\n';
+      }
+    }
+    file.Commit();
   }
   return 0;
 }

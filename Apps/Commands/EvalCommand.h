@@ -32,7 +32,8 @@ public:
   }
   std::vector<NamedOutput> OutputPaths() const override
   {
-    return { { "-o", this->OutputPath }, { "--plot", this->PlotPath } };
+    return { { "-o", this->OutputPath }, { "--plot", this->PlotPath },
+      { "--judgements", this->JudgementsPath } };
   }
 
 private:
@@ -52,6 +53,7 @@ private:
   std::string Format;
   std::string OutputPath;
   std::string PlotPath;
+  std::string JudgementsPath;
   bool Quiet = false;
   QueryArguments Query;
   MotionInput Input;

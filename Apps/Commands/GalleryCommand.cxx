@@ -114,6 +114,7 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
   query->SetAutomaticFeatures(options.AutomaticFeatures);
   query->SetMaximumAutomaticFeatures(options.Choice.MaximumFeatures);
   query->SetSearches(options.Searches);
+  query->SetMinimumRelevance(options.MinimumRelevance);
   query->SetRankOnAllFeatures(options.Ranking != QueryRanking::ChosenFeatures);
   query->SetRankOnTraces(options.Ranking == QueryRanking::Traces);
   query->SetActivityWeighting(options.ActivityWeighting);

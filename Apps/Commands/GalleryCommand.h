@@ -18,7 +18,11 @@ namespace apps
 class GalleryCommand : public Command
 {
 public:
-  GalleryCommand() { this->Query.TakesMoreExamples = true; }
+  GalleryCommand()
+  {
+    this->Query.TakesMoreExamples = true;
+    this->Query.MinimumRelevance = 0; // a gallery shows the best --top, likely relevant or not
+  }
   std::string Name() const override { return "gallery"; }
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;

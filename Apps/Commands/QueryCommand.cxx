@@ -61,6 +61,9 @@ void QueryCommand::AddOptions(
   po::options_description& options, po::positional_options_description& positional)
 {
   options.add_options()("index", po::value(&this->IndexPath), "the index file (mocap index -o)");
+  options.add_options()("template", po::value(&this->TemplatePath),
+    "query by a motion template (mocap template learn) instead of --example: candidates from "
+    "its search features, ranked by the masked DTW against it [Default: none]");
   this->Query.AddOptions(options);
   options.add_options()(
     "format", po::value(&this->Format)->default_value("table"), "table, json or csv");
@@ -73,6 +76,14 @@ void QueryCommand::Validate(const po::variables_map&)
   if (this->IndexPath.empty())
   {
     Fail("expected an index and --example FILE[:START-END] (see 'mocap query --help')");
+  }
+  if (!this->TemplatePath.empty())
+  {
+    if (!this->Query.Example.empty() || !this->Query.MoreExamples.empty() || this->Query.Mirror)
+    {
+      Fail("--template: expected no --example, --also or --mirror (the template is the example)");
+    }
+    this->Query.TakesExample = false;
   }
   this->Query.Validate();
   this->Input.Validate();
@@ -93,8 +104,34 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
   }
   std::string path;
   int first = 0, last = -1;
-  this->Query.SplitExample(path, first, last);
+  QueryOptions options = this->Query.ToQueryOptions();
+  options.RefuseExcessMismatches = true;
+  QueryResult result;
+  MotionTemplate motionTemplate;
+  const bool byTemplate = !this->TemplatePath.empty();
+  if (byTemplate)
+  {
+    path = this->TemplatePath;
+    if (!LoadTemplate(path, motionTemplate, diagnostics) ||
+      !RunTemplateQuery(database, motionTemplate, options, result, diagnostics))
+    {
+      Fail(diagnostics.FirstError());
+    }
+    last = motionTemplate.Columns - 1;
+  }
+  else
+  {
+    this->Query.SplitExample(path, first, last);
+    this->RunExample(database, path, first, last, options, result, err);
+  }
+  this->Report(database, path, first, last, byTemplate ? &motionTemplate : nullptr, result, out);
+  return 0;
+}
 
+void QueryCommand::RunExample(const MotionDatabase& database, const std::string& path, int first,
+  int& last, QueryOptions options, QueryResult& result, std::ostream& err) const
+{
+  Diagnostics diagnostics;
   LoadOptions load;
   MotionInput input = this->Input;
   const int indexed = database.FindDocument(path);
@@ -109,8 +146,6 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
   }
   PrintWarnings(diagnostics, err);
 
-  QueryOptions options = this->Query.ToQueryOptions();
-  options.RefuseExcessMismatches = true;
   std::vector<Motion> more(this->Query.MoreExamples.size());
   for (std::size_t e = 0; e < more.size(); ++e)
   {
@@ -126,7 +161,6 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
     }
     options.MoreExamples.push_back({ &more[e], moreFirst, moreLast });
   }
-  QueryResult result;
   if (!RunQuery(database, example, first, last, options, result, diagnostics))
   {
     Fail(diagnostics.FirstError());
@@ -135,12 +169,19 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
   {
     last = example.FrameCount - 1;
   }
+}
+
+void QueryCommand::Report(const MotionDatabase& database, const std::string& path, int first,
+  int last, const MotionTemplate* motionTemplate, const QueryResult& result,
+  std::ostream& out) const
+{
 
   const auto time = [&](const FrameHit& hit, int frame)
   { return frame / database.Documents[hit.Document].FrameRate; };
   if (this->Format == "json")
   {
-    out << "{\"query\": {\"example\": " << JsonString(path) << ", \"start_frame\": " << first
+    out << "{\"query\": {\"" << (motionTemplate ? "template" : "example")
+        << "\": " << JsonString(path) << ", \"start_frame\": " << first
         << ", \"end_frame\": " << last << ", \"mode\": " << JsonString(this->Query.Mode)
         << ", \"features\": " << JsonString(this->Query.Features)
         << ", \"mismatches\": " << this->Query.Mismatches
@@ -173,17 +214,19 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
           << ", \"end_time\": " << JsonNumber(time(hit, hit.EndFrame))
           << ", \"segments\": " << hit.Segments << ", \"mismatches\": " << hit.Mismatches
           << ", \"score\": " << JsonNumber(hit.Score)
+          << ", \"relevance\": " << JsonNumber(hit.Relevance)
           << ", \"mirrored\": " << (hit.Mirrored ? "true" : "false") << "}";
     }
     out << "],\n \"stats\": {\"time_ms\": " << JsonNumber(result.Statistics.Milliseconds)
         << ", \"candidates\": " << result.Statistics.Candidates
         << ", \"documents\": " << database.Documents.size()
         << ", \"frames\": " << database.FrameCount() << "}}\n";
-    return 0;
+    return;
   }
   if (this->Format == "csv")
   {
-    out << "rank,document,start_frame,end_frame,start_time,end_time,segments,mismatches,score\n";
+    out << "rank,document,start_frame,end_frame,start_time,end_time,segments,mismatches,score,"
+           "relevance\n";
     for (std::size_t r = 0; r < result.Hits.size(); ++r)
     {
       const FrameHit& hit = result.Hits[r];
@@ -191,11 +234,25 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
           << hit.StartFrame << ',' << hit.EndFrame << ','
           << FormatNumber("%.4f", time(hit, hit.StartFrame)) << ','
           << FormatNumber("%.4f", time(hit, hit.EndFrame)) << ',' << hit.Segments << ','
-          << hit.Mismatches << ',' << FormatNumber("%.4f", hit.Score) << '\n';
+          << hit.Mismatches << ',' << FormatNumber("%.4f", hit.Score) << ','
+          << FormatNumber("%.3f", hit.Relevance) << '\n';
     }
-    return 0;
+    return;
   }
-  out << "query " << path << " frames " << first << "-" << last << ", " << this->Query.Mode;
+  if (motionTemplate)
+  {
+    out << "query by template " << path << " ("
+        << (motionTemplate->Label.empty() ? std::string("unlabelled") : motionTemplate->Label)
+        << ", " << motionTemplate->Examples
+        << (motionTemplate->Examples == 1 ? " example, " : " examples, ")
+        << FormatNumber("%.1f s", motionTemplate->Seconds()) << ", "
+        << FormatNumber("%.0f%%", 100 * motionTemplate->MaskedFraction()) << " of cells masked), "
+        << this->Query.Mode;
+  }
+  else
+  {
+    out << "query " << path << " frames " << first << "-" << last << ", " << this->Query.Mode;
+  }
   for (std::size_t g = 0; g < result.Groups.size(); ++g)
   {
     out << (g ? ", " : "; ") << result.Groups[g] << " " << result.Statistics.QuerySegments[g]
@@ -215,7 +272,8 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
     }
     return text;
   };
-  out << "\nmatching on " << searches(result.Features) << this->Query.ChoiceNote()
+  out << "\nmatching on " << searches(result.Features)
+      << (motionTemplate ? std::string(" (the template's searches)") : this->Query.ChoiceNote())
       << (this->Query.Mirror ? ", mirrored on " + searches(result.MirroredFeatures) : std::string())
       << ", " << result.Mismatches << " mismatches\n";
   for (const ChosenFeature& reason : result.Choice)
@@ -231,18 +289,18 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
   }
   out << result.Statistics.Candidates << " candidate hits, " << result.Hits.size() << " shown, "
       << FormatNumber("%.2f", result.Statistics.Milliseconds) << " ms\n";
-  out << "rank  score   frames        seconds          segs  mm  document\n";
+  out << "rank  score   relev  frames        seconds          segs  mm  document\n";
   for (std::size_t r = 0; r < result.Hits.size(); ++r)
   {
     const FrameHit& hit = result.Hits[r];
     char line[256];
-    std::snprintf(line, sizeof(line), "%4zu  %.4f  %5d-%-6d  %7.3f-%-7.3f  %4d  %2d  ", r + 1,
-      hit.Score, hit.StartFrame, hit.EndFrame, time(hit, hit.StartFrame), time(hit, hit.EndFrame),
-      hit.Segments, hit.Mismatches);
+    std::snprintf(line, sizeof(line), "%4zu  %.4f  %.3f  %5d-%-6d  %7.3f-%-7.3f  %4d  %2d  ", r + 1,
+      hit.Score, hit.Relevance, hit.StartFrame, hit.EndFrame, time(hit, hit.StartFrame),
+      time(hit, hit.EndFrame), hit.Segments, hit.Mismatches);
     out << line << database.Documents[hit.Document].Path << (hit.Mirrored ? "  (mirrored)" : "")
         << '\n';
   }
-  return 0;
+  return;
 }
 
 } // namespace apps

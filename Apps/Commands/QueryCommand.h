@@ -9,6 +9,9 @@
 #include "Common/Command.h"
 #include "Common/MotionInput.h"
 #include "Common/QueryArguments.h"
+#include "Index/MotionDatabase.h"
+#include "Query/MotionTemplate.h"
+#include "Query/QueryEngine.h"
 
 namespace mocap
 {
@@ -24,7 +27,15 @@ public:
   void Validate(const po::variables_map& variables) override;
 
 private:
+  /// Reads --example and --also and runs the query; `last` -1 becomes the example's end.
+  void RunExample(const MotionDatabase& database, const std::string& path, int first, int& last,
+    QueryOptions options, QueryResult& result, std::ostream& err) const;
+  /// Writes the hits in the --format; `motionTemplate` when the query was by one.
+  void Report(const MotionDatabase& database, const std::string& path, int first, int last,
+    const MotionTemplate* motionTemplate, const QueryResult& result, std::ostream& out) const;
+
   std::string IndexPath;
+  std::string TemplatePath; ///< --template: query by a motion template instead of --example
   QueryArguments Query;
   std::string Format;
   MotionInput Input;

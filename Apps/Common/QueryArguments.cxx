@@ -48,7 +48,10 @@ void QueryArguments::AddOptions(po::options_description& options)
     po::value(&this->FixedPositions),
     "query segment positions that may not mismatch, comma-separated; negative from the end "
     "(0,-1: first and last) [Default: none]")("top,k",
-    po::value(&this->Top)->default_value(this->Top), "hits to keep; 0 keeps all")("auto-features",
+    po::value(&this->Top)->default_value(this->Top), "hits to keep; 0 keeps all")("min-relevance",
+    po::value(&this->MinimumRelevance)->default_value(this->MinimumRelevance),
+    "keep hits at least this likely relevant, 0 to 1 (the calibrated relevance, Retrieval.md "
+    "\"Calibrated scores\"); 0 keeps every candidate")("auto-features",
     po::value(&this->AutoFeatures)->default_value(this->AutoFeatures),
     "without --features: the automatic choice keeps at most this many features a search (they "
     "find the candidates; ranking on every feature orders them)")("searches",
@@ -95,6 +98,7 @@ void QueryArguments::Validate() const
   }
   RequireRange("--mismatches", this->Mismatches, 0, 1000);
   RequireRange("--top", this->Top, 0, 1000000);
+  RequireRange("--min-relevance", this->MinimumRelevance, 0.0, 1.0);
   RequireRange("--auto-features", this->AutoFeatures, 1, 64);
   RequireRange("--searches", this->Searches, 1, 64);
   RequireRange("--activity-weighting", this->ActivityWeighting, 0.0, 10.0);
@@ -158,6 +162,7 @@ QueryOptions QueryArguments::ToQueryOptions() const
   options.Features = this->Features == "all" ? std::string() : this->Features;
   options.Mismatches = this->Mismatches;
   options.Top = this->Top;
+  options.MinimumRelevance = this->MinimumRelevance;
   options.Choice.MaximumFeatures = this->AutoFeatures;
   options.Searches = this->Searches;
   options.ActivityWeighting = this->ActivityWeighting;

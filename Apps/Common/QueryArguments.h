@@ -33,6 +33,7 @@ struct QueryArguments
   int Mismatches = 0;
   std::string FixedPositions;
   int Top = 20;
+  double MinimumRelevance = 0.5;
   int AutoFeatures = 1;
   int Searches = QueryOptions().Searches;
   double ActivityWeighting = QueryOptions().ActivityWeighting;

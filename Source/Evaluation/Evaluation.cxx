@@ -48,6 +48,33 @@ Retriever IndexRetriever(const MotionDatabase& database, const QueryOptions& opt
   };
 }
 
+Retriever TemplateRetriever(const MotionDatabase& database, const QueryOptions& options,
+  const TemplateOptions& templateOptions)
+{
+  return [&database, options, templateOptions](const Motion& example, int first, int last,
+           const std::vector<QueryOptions::Example>& more, std::vector<FrameHit>& hits,
+           Diagnostics& diagnostics)
+  {
+    std::vector<TemplateExample> examples{ { &example, first, last } };
+    for (const QueryOptions::Example& other : more)
+    {
+      examples.push_back({ other.Clip, other.First, other.Last });
+    }
+    TemplateOptions learning = templateOptions;
+    learning.Choice = options.Choice;
+    learning.Searches = options.Searches;
+    MotionTemplate learnt;
+    QueryResult result;
+    if (!LearnTemplate(database, examples, learning, learnt, diagnostics) ||
+      !RunTemplateQuery(database, learnt, options, result, diagnostics))
+    {
+      return false;
+    }
+    hits = std::move(result.Hits);
+    return true;
+  };
+}
+
 bool LoadDocumentPoses(const MotionDatabase& database, const LoadOptions& load, int step,
   std::vector<PoseSequence>& poses, Diagnostics& diagnostics,
   const std::function<void(std::size_t, std::size_t)>& progress)
@@ -196,23 +223,30 @@ bool EvaluateRetrieval(const MotionDatabase& database, const std::vector<Evaluat
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
     std::vector<int> clipOfHit;
+    std::vector<JudgedHit> judged;
+    std::vector<bool> found(clips.size(), false);
     for (const FrameHit& hit : hits)
     {
       if (excluded(hit.Document))
       {
         continue;
       }
-      int found = -1;
+      int clip = -1;
       for (std::size_t c : clipsOfDocument[hit.Document])
       {
         if (clips[c].Label.Label == query.Label.Label &&
           OverlapsByHalf(hit.StartFrame, hit.EndFrame, clips[c].First, clips[c].Last))
         {
-          found = static_cast<int>(c);
+          clip = static_cast<int>(c);
           break;
         }
       }
-      clipOfHit.push_back(found);
+      clipOfHit.push_back(clip);
+      judged.push_back({ hit, clip >= 0 && !found[clip] });
+      if (clip >= 0)
+      {
+        found[clip] = true;
+      }
     }
     int relevant = 0;
     for (const EvaluationClip& clip : clips)
@@ -222,7 +256,7 @@ bool EvaluateRetrieval(const MotionDatabase& database, const std::vector<Evaluat
     }
     RetrievalScores scores = RetrievalScores::FromRanking(clipOfHit, relevant);
     scores.Milliseconds = milliseconds;
-    report.Queries.push_back({ q, scores });
+    report.Queries.push_back({ q, scores, std::move(judged) });
     byClass[query.Label.Label].push_back(scores);
     all.push_back(scores);
     if (options.Progress)

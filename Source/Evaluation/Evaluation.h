@@ -10,6 +10,7 @@
 
 #include "Evaluation/ClipLabels.h"
 #include "Evaluation/RetrievalScores.h"
+#include "Query/MotionTemplate.h"
 #include "Query/PoseDtw.h"
 #include "Query/QueryEngine.h"
 #include "Readers/MotionLoader.h"
@@ -45,6 +46,11 @@ using Retriever = std::function<bool(const Motion& example, int first, int last,
 /// Query by example through the index (RunQuery; further examples guide the automatic choice).
 Retriever IndexRetriever(const MotionDatabase& database, const QueryOptions& options);
 
+/// Query by a motion template learnt from the example and its further examples
+/// (MotionTemplate.h), the template's own search and its masked ranking.
+Retriever TemplateRetriever(const MotionDatabase& database, const QueryOptions& options,
+  const TemplateOptions& templateOptions);
+
 /// Normalised poses of every document of a database, every `step` frames, for the DTW baseline.
 bool LoadDocumentPoses(const MotionDatabase& database, const LoadOptions& load, int step,
   std::vector<PoseSequence>& poses, Diagnostics& diagnostics,
@@ -71,10 +77,18 @@ struct EvaluationOptions
   std::function<void(std::size_t, std::size_t)> Progress;
 };
 
+/// A returned hit and how it was judged.
+struct JudgedHit
+{
+  FrameHit Hit;
+  bool Relevant = false; ///< the first hit on a clip of the query's class
+};
+
 struct QueryOutcome
 {
   std::size_t Query = 0; ///< index into the queries
   RetrievalScores Scores;
+  std::vector<JudgedHit> Hits; ///< in rank order, those the protocol counts
 };
 
 struct ClassOutcome

@@ -71,6 +71,39 @@ FeatureTrace JoinTraces(const std::vector<FeatureTrace>& traces)
   return joined;
 }
 
+namespace
+{
+// The logistic 255 / (1 + exp(-2 m)) of a margin m, tabulated over [-MarginRange, MarginRange]
+// (beyond it the byte is 0 or 255): a trace costs a table lookup per frame and feature.
+constexpr double MarginRange = 4.0;
+constexpr int MarginSteps = 4096;
+
+std::uint8_t Logistic(double margin)
+{
+  static const std::vector<std::uint8_t> table = []
+  {
+    std::vector<std::uint8_t> bytes(MarginSteps + 1);
+    for (int k = 0; k <= MarginSteps; ++k)
+    {
+      const double m = -MarginRange + 2 * MarginRange * k / MarginSteps;
+      bytes[k] = static_cast<std::uint8_t>(std::lround(255.0 / (1.0 + std::exp(-2.0 * m))));
+    }
+    return bytes;
+  }();
+  const double position = (margin + MarginRange) * (MarginSteps / (2 * MarginRange));
+  return table[static_cast<int>(std::lround(std::clamp(position, 0.0, double(MarginSteps))))];
+}
+
+// The unit of a feature's margin: the threshold's body measure, 30 degrees for angles, else 1.
+double MarginUnit(const FeatureDefinition& feature, const Rule& rule, const BodyMeasures& measures)
+{
+  const double unit = rule.On.Of != Measure::None ? measures[rule.On.Of]
+    : feature.Type == "angle"                     ? 30.0
+                                                  : 1.0;
+  return unit > 0 ? unit : 1.0;
+}
+}
+
 std::uint8_t TraceValue(const FeatureDefinition& feature, const Rule& rule, double scalar,
   double limit, const BodyMeasures& measures)
 {
@@ -78,14 +111,8 @@ std::uint8_t TraceValue(const FeatureDefinition& feature, const Rule& rule, doub
   {
     return 0;
   }
-  // The unit of the margin: the threshold's body measure, 30 degrees for angles, else 1.
-  const double unit = rule.On.Of != Measure::None ? measures[rule.On.Of]
-    : feature.Type == "angle"                     ? 30.0
-                                                  : 1.0;
   const bool above = rule.On.Op == Compare::Greater || rule.On.Op == Compare::GreaterEqual;
-  const double margin = (above ? scalar - limit : limit - scalar) / (unit > 0 ? unit : 1.0);
-  const double value = 1.0 / (1.0 + std::exp(-2.0 * margin));
-  return static_cast<std::uint8_t>(std::lround(std::clamp(value, 0.0, 1.0) * 255.0));
+  return Logistic((above ? scalar - limit : limit - scalar) / MarginUnit(feature, rule, measures));
 }
 
 void AddToTrace(const FeatureDefinition& feature, const Rule& rule,

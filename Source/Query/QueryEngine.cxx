@@ -7,6 +7,7 @@
 #include "Query/HitSearch.h"
 #include "Query/MotionTemplate.h"
 #include "Query/RunDtw.h"
+#include "Query/ScoreCalibration.h"
 #include "Query/TraceDtw.h"
 
 #include <algorithm>
@@ -423,8 +424,63 @@ double HitCost(const MotionDatabase& database, const PreparedQuery& prepared, co
 // Ranks candidates best first (features.md §6.8), drops overlapping duplicates and keeps `top`.
 // With every feature to rank on, the distinct hits are ordered by it, so no duplicate costs a
 // full DTW.
+// What a stretch of the database of the example's duration costs in the median, whatever the
+// search found: the costs of BackgroundStretches stretches spread evenly over all frames.
+constexpr int BackgroundStretches = 64;
+double BackgroundCost(const MotionDatabase& database, const PreparedQuery& prepared,
+  double exampleSeconds, RankingBuffers& buffers)
+{
+  const long frames = database.FrameCount();
+  std::vector<double> costs;
+  if (frames <= 0)
+  {
+    return 0;
+  }
+  std::uint32_t document = 0;
+  long before = 0; // frames of the documents before `document`
+  for (int k = 0; k < BackgroundStretches; ++k)
+  {
+    const long at = (2 * k + 1) * frames / (2 * BackgroundStretches);
+    while (document + 1 < database.Documents.size() &&
+      at >= before + database.Documents[document].FrameCount)
+    {
+      before += database.Documents[document].FrameCount;
+      ++document;
+    }
+    const IndexedDocument& doc = database.Documents[document];
+    const int length = std::max(1, static_cast<int>(exampleSeconds * doc.FrameRate));
+    FrameHit stretch;
+    stretch.Document = document;
+    stretch.StartFrame =
+      std::max(0, std::min(static_cast<int>(at - before), doc.FrameCount - length));
+    stretch.EndFrame = std::min(doc.FrameCount - 1, stretch.StartFrame + length - 1);
+    costs.push_back(HitCost(database, prepared, stretch, buffers));
+  }
+  std::nth_element(costs.begin(), costs.begin() + costs.size() / 2, costs.end());
+  return costs[costs.size() / 2];
+}
+
+// Calibrates the ranked hits against the background cost (ScoreCalibration.h), then keeps those
+// at least `minimumRelevance` likely relevant, at most `top` (0: all).
+void KeepLikelyAndTop(
+  std::vector<FrameHit>& hits, double background, double minimumRelevance, int top)
+{
+  CalibrateHits(hits, background);
+  if (minimumRelevance > 0)
+  {
+    hits.erase(std::remove_if(hits.begin(), hits.end(),
+                 [&](const FrameHit& hit) { return hit.Relevance < minimumRelevance; }),
+      hits.end());
+  }
+  if (top > 0 && static_cast<int>(hits.size()) > top)
+  {
+    hits.resize(top);
+  }
+}
+
 void RankCandidates(const MotionDatabase& database, PreparedQuery prepared, double exampleSeconds,
-  double lengthPenalty, std::vector<FrameHit>& candidates, int top, std::vector<FrameHit>& hits)
+  double lengthPenalty, double minimumRelevance, std::vector<FrameHit>& candidates, int top,
+  std::vector<FrameHit>& hits)
 {
   // Ranked on the chosen features, their cost orders the candidates; ranked on every feature,
   // overlapping candidates are told apart by mismatches and length alone (every chosen cost is
@@ -489,7 +545,9 @@ void RankCandidates(const MotionDatabase& database, PreparedQuery prepared, doub
   // De-duplicate: drop a hit overlapping a better one by more than half of the shorter.
   if (!prepared.RankOnAll)
   {
-    DropOverlappingHits(candidates, top, hits);
+    DropOverlappingHits(candidates, 0, hits);
+    KeepLikelyAndTop(
+      hits, BackgroundCost(database, prepared, exampleSeconds, buffers), minimumRelevance, top);
     return;
   }
   DropOverlappingHits(candidates, 0, hits);
@@ -507,10 +565,8 @@ void RankCandidates(const MotionDatabase& database, PreparedQuery prepared, doub
       HitCost(database, prepared, hits[k], buffers) + lengthPenalty * lengthRatio(hits[k]);
   }
   sortHits(hits);
-  if (top > 0 && static_cast<int>(hits.size()) > top)
-  {
-    hits.resize(top);
-  }
+  KeepLikelyAndTop(
+    hits, BackgroundCost(database, prepared, exampleSeconds, buffers), minimumRelevance, top);
 }
 
 // How many candidates are distinct (no two overlapping by more than half of the shorter).
@@ -634,8 +690,8 @@ void SearchAndRank(const MotionDatabase& database, const std::vector<PreparedQue
     std::sort(candidates.begin(), candidates.end(), InDatabaseOrder);
   }
   result.Statistics.Candidates = candidates.size();
-  RankCandidates(database, searches.front(), exampleSeconds, options.LengthPenalty, candidates,
-    options.Top, result.Hits);
+  RankCandidates(database, searches.front(), exampleSeconds, options.LengthPenalty,
+    options.MinimumRelevance, candidates, options.Top, result.Hits);
   result.Statistics.Milliseconds = MillisecondsSince(started);
 }
 

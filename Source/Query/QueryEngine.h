@@ -57,6 +57,8 @@ struct QueryOptions
   std::vector<int> FixedPositions;
   /// Hits kept after ranking; 0 keeps all.
   int Top = 20;
+  /// Hits less likely relevant than this (FrameHit::Relevance) are dropped; 0 keeps all.
+  double MinimumRelevance = 0;
   /// The chosen features decide which hits are found; this decides their order.
   QueryRanking Ranking = QueryRanking::Traces;
   /// Added to a hit's ranking cost per unit of |log(hit length / example length)|, so that a
@@ -106,6 +108,9 @@ struct FrameHit
   /// Found by the mirrored example (QueryOptions::Mirror): the motion with left and right
   /// swapped.
   bool Mirrored = false;
+  /// How likely the hit is relevant, 0 to 1: Score calibrated against the query's other
+  /// candidates (ScoreCalibration.h). QueryOptions::MinimumRelevance cuts on it.
+  double Relevance = 0;
 };
 
 struct QueryStatistics

@@ -25,6 +25,7 @@ struct ClassScores
   std::map<std::string, double> AveragePrecision; ///< per class
   double Overall = 0;                             ///< mean AP over all queries
   double ClassMean = 0;                           ///< mean of the classes' AP
+  double Precision = 0, Recall = 0;               ///< of the returned sets, over all queries
 };
 
 class MocapEvalTest : public ::testing::Test
@@ -69,6 +70,8 @@ protected:
       if (fields[0] == "overall")
       {
         scores.Overall = ap;
+        scores.Precision = std::stod(fields.at(2));
+        scores.Recall = std::stod(fields.at(3));
       }
       else
       {
@@ -252,5 +255,16 @@ TEST_F(MocapEvalTest, DistractorsAreSearchedButNeverRelevant)
   const ClassScores three =
     Evaluate(DataPath("hdm05"), "--cross-subject --examples 3" + distractors);
   EXPECT_GT(three.ClassMean, 0.86);
+  // A template learnt from the three, searched with its own codes (Retrieval.md: 0.872).
+  const ClassScores learnt =
+    Evaluate(DataPath("hdm05"), "--cross-subject --examples 3 --method template" + distractors);
+  EXPECT_GT(learnt.ClassMean, 0.86);
+  // The calibrated cut-off: every candidate is returned without it (precision 0.02), while at
+  // 0.5 the returned hits are mostly relevant (Retrieval.md, "Calibrated scores": 0.83 / 0.63).
+  EXPECT_LT(with.Precision, 0.05);
+  const ClassScores likely =
+    Evaluate(DataPath("hdm05"), "--cross-subject --min-relevance 0.5" + distractors);
+  EXPECT_GT(likely.Precision, 0.8);
+  EXPECT_GT(likely.Recall, 0.6);
 }
 }

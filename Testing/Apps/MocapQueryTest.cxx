@@ -74,9 +74,10 @@ TEST_F(MocapQueryTest, CsvAndTable)
   const auto csv =
     RunMocap("query " + Index + " --example '" + DataPath(Squat) + "' --format csv --top 3");
   ASSERT_EQ(csv.ExitCode, 0) << csv.Err;
-  EXPECT_EQ(
-    csv.Out.rfind(
-      "rank,document,start_frame,end_frame,start_time,end_time,segments,mismatches,score\n1,", 0),
+  EXPECT_EQ(csv.Out.rfind(
+              "rank,document,start_frame,end_frame,start_time,end_time,segments,mismatches,score,"
+              "relevance\n1,",
+              0),
     0u)
     << csv.Out;
   const auto table =
@@ -148,7 +149,7 @@ TEST_F(MocapQueryTest, ErrorsAreOneLineAndExitTwo)
 TEST_F(MocapQueryTest, RankingOnEveryFeatureOrFromTheChosenOnes)
 {
   const std::string query = "query " + Index + " --example '" + DataPath(Squat) +
-    "' --features A.kneeLeftAngle --top 0 --format csv";
+    "' --features A.kneeLeftAngle --top 0 --min-relevance 0 --format csv";
   const auto all = RunMocap(query);
   const auto chosen = RunMocap(query + " --rank chosen");
   ASSERT_EQ(all.ExitCode, 0) << all.Err;
@@ -281,16 +282,16 @@ TEST_F(MocapQueryTest, FeaturesAreChosenFromOneOrSeveralExamples)
     << every.Out;
   EXPECT_EQ(every.Out.find("  why "), std::string::npos) << "nothing chosen, nothing to explain";
   // Mirrored, the left kick also matches on the right foot.
-  const auto mirrored =
-    RunMocap("query " + Index + " --example '" + DataPath(kick) + "' --mirror --top 0");
+  const auto mirrored = RunMocap(
+    "query " + Index + " --example '" + DataPath(kick) + "' --mirror --top 0 --min-relevance 0");
   ASSERT_EQ(mirrored.ExitCode, 0) << mirrored.Err;
   EXPECT_NE(mirrored.Out.find("(chosen from the example), mirrored on A.footRightLift; "
                               "A.footLeftBack; A.footRightSideways; A.kneeRightAngle"),
     std::string::npos)
     << mirrored.Out;
   EXPECT_NE(mirrored.Out.find("  (mirrored)\n"), std::string::npos) << mirrored.Out;
-  const auto mirroredJson = RunMocap(
-    "query " + Index + " --example '" + DataPath(kick) + "' --mirror --top 0 --format json");
+  const auto mirroredJson = RunMocap("query " + Index + " --example '" + DataPath(kick) +
+    "' --mirror --top 0 --min-relevance 0 --format json");
   EXPECT_NE(mirroredJson.Out.find("\"mirror\": true, \"mirrored_features\": \"A.footRightLift;"),
     std::string::npos)
     << mirroredJson.Out.substr(0, 400);
@@ -341,5 +342,71 @@ TEST(MocapBenchTest, RetrievalTimesTheIndexAndDtwOnTheSameExamples)
   EXPECT_NE(none.ExitCode, 0);
   EXPECT_NE(none.Err.find("--queries: expected 1 to 100000000, found 0"), std::string::npos)
     << none.Err;
+}
+
+// Motion templates on the command line: learnt from three kicks, shown, drawn and queried with;
+// hits carry a calibrated relevance, and by default query keeps only the likely relevant.
+TEST_F(MocapQueryTest, TemplatesAreLearntShownAndQueriedWith)
+{
+  const std::string kicks = DataPath("hdm05/kickLFront1Reps/");
+  const std::string tpl = "/tmp/mocap-query-test-" + std::to_string(::getpid()) + ".mocaptpl";
+  const std::string png = "/tmp/mocap-query-test-" + std::to_string(::getpid()) + "-tpl.png";
+  const auto learn = RunMocap("template learn '" + kicks + "HDM_bd_kickLFront1Reps_001_120.amc' '" +
+    kicks + "HDM_bd_kickLFront1Reps_002_120.amc' '" + kicks +
+    "HDM_bd_kickLFront1Reps_003_120.amc:0-' -o " + tpl + " --label kickLFront1Reps --index " +
+    Index);
+  ASSERT_EQ(learn.ExitCode, 0) << learn.Err;
+  EXPECT_NE(learn.Out.find(": 3 examples, "), std::string::npos) << learn.Out;
+  EXPECT_NE(learn.Out.find(" x 70 features, "), std::string::npos) << learn.Out;
+  EXPECT_NE(learn.Out.find("searches on A.footLeftLift;"), std::string::npos) << learn.Out;
+
+  const auto show = RunMocap("template show " + tpl + " -o " + png + " --cell-size 4");
+  ASSERT_EQ(show.ExitCode, 0) << show.Err;
+  EXPECT_NE(show.Out.find("label: kickLFront1Reps\nexamples: 3\n"), std::string::npos) << show.Out;
+  EXPECT_NE(show.Out.find(" x 280 px, a row per feature"), std::string::npos) << show.Out;
+  std::FILE* image = std::fopen(png.c_str(), "rb");
+  ASSERT_NE(image, nullptr);
+  char magic[4] = {};
+  EXPECT_EQ(std::fread(magic, 1, 4, image), 4u);
+  std::fclose(image);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+
+  // Queried with, the template finds the other actors' kicks first (bd's own are in the index
+  // too), each hit with its relevance.
+  const auto query = RunMocap(
+    "query " + Index + " --template " + tpl + " --min-relevance 0 " + "--top 12 --format csv");
+  ASSERT_EQ(query.ExitCode, 0) << query.Err;
+  int kickRows = 0, rows = -1; // the header is no hit
+  std::istringstream lines(query.Out);
+  for (std::string line; std::getline(lines, line);)
+  {
+    ++rows;
+    kickRows += line.find("kickLFront1Reps") != std::string::npos;
+  }
+  EXPECT_EQ(rows, 12);
+  EXPECT_GE(kickRows, 11) << query.Out;
+  const auto table = RunMocap("query " + Index + " --template " + tpl);
+  ASSERT_EQ(table.ExitCode, 0) << table.Err;
+  EXPECT_NE(table.Out.find("query by template " + tpl + " (kickLFront1Reps, 3 examples, "),
+    std::string::npos)
+    << table.Out;
+  EXPECT_NE(table.Out.find("(the template's searches)"), std::string::npos) << table.Out;
+  // The default cut-off keeps the likely relevant: fewer than the 20 of --top, all kicks.
+  const std::size_t shown = std::count(table.Out.begin(), table.Out.end(), '\n') - 4;
+  EXPECT_LT(shown, 20u) << table.Out;
+  EXPECT_EQ(table.Out.find("squat1Reps"), std::string::npos) << table.Out;
+
+  // Mistakes are usage errors: an example with a template, a template over its example.
+  const auto both = RunMocap("query " + Index + " --template " + tpl + " --example '" + kicks +
+    "HDM_bd_kickLFront1Reps_001_120.amc'");
+  EXPECT_EQ(both.ExitCode, 2);
+  EXPECT_NE(both.Err.find("--template: expected no --example"), std::string::npos) << both.Err;
+  const auto over = RunMocap("template learn " + tpl + " -o " + tpl);
+  EXPECT_EQ(over.ExitCode, 2) << over.Err;
+  const auto damaged = RunMocap("template show '" + kicks + "HDM_bd_kickLFront1Reps_001_120.amc'");
+  EXPECT_NE(damaged.ExitCode, 0);
+  EXPECT_NE(damaged.Err.find("ending in a checksum line"), std::string::npos) << damaged.Err;
+  std::remove(tpl.c_str());
+  std::remove(png.c_str());
 }
 }
