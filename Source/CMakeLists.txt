@@ -22,6 +22,7 @@ add_library(MocapCore
   Index/InvertedIndex.cxx
   Index/MotionDatabase.cxx
   Query/AutomaticFeatures.cxx
+  Query/HitRanking.cxx
   Query/HitSearch.cxx
   Query/MotionTemplate.cxx
   Query/PoseDtw.cxx

@@ -4,18 +4,16 @@
 #include "Core/Motion.h"
 #include "Features/RelationalFeatures.h"
 #include "Query/AutomaticFeatures.h"
+#include "Query/HitRanking.h"
 #include "Query/HitSearch.h"
 #include "Query/MotionTemplate.h"
 #include "Query/RunDtw.h"
-#include "Query/ScoreCalibration.h"
-#include "Query/TraceDtw.h"
 
 #include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <memory>
 #include <unordered_map>
 
 namespace mocap
@@ -93,106 +91,16 @@ bool ParseFixedPositions(
 
 namespace
 {
-bool InDatabaseOrder(const FrameHit& a, const FrameHit& b)
-{
-  return a.Document != b.Document ? a.Document < b.Document : a.StartFrame < b.StartFrame;
-}
-
-// What a hit is compared on: one group's features of `Mask`, and the example's runs of them.
-struct RankingTerm
-{
-  std::size_t Group;
-  std::uint64_t Mask;
-  int Bits; // features in Mask
-  std::vector<Segment> ExampleRuns;
-};
-
-// Working memory of ranking, reused across hits.
-struct RankingBuffers
-{
-  std::vector<Segment> HitRuns;
-  RunDtwBuffers Runs;
-  TraceDtwBuffers Traces;
-  std::unique_ptr<TraceColumnCosts> Columns; // with a trace to rank on
-  std::uint32_t Document = ~0u;              // whose columns Columns holds
-  int DocumentColumns = 0;
-  FeatureTrace Coarse; // that document's trace at the ranking's coarser rate
-};
 
 // A query with fixed features, ready to search: one segment query per involved group, and what
-// ranks the hits: the chosen features, or every feature of every group.
+// ranks the hits (HitRanking.h).
 struct PreparedQuery
 {
   std::vector<GroupQuery> Queries;
   std::vector<std::string> Groups;
   std::vector<int> QuerySegments;
-  bool RankOnAll = false;    // every feature of every group, not only the chosen ones
-  bool RankOnTraces = false; // their traces where the database has them, else their codes
-  std::vector<RankingTerm> Ranking;
-  // With RankOnTraces: the example's trace columns of its frames, and which cells are reliable
-  // (empty: all; a template's mask otherwise).
-  FeatureTrace Trace;
-  std::vector<std::uint8_t> TraceMask;
-  TraceWeights Weights; // per feature of Trace (applied to it already); empty: all count alike
-  // Trace is this many times coarser than TraceRate (a long example's: CoarsenRanking).
-  int TraceFactor = 1;
+  HitRanking Ranking;
 };
-
-// A long example (or template) is compared at a coarser rate, at most this many columns, so that
-// a hit costs at most this squared, whatever the example's length.
-constexpr int MaximumRankingColumns = 40;
-
-// Coarsens the ranking trace (and its mask: a coarse cell is reliable when all its cells are)
-// to at most MaximumRankingColumns columns.
-void CoarsenRanking(PreparedQuery& prepared)
-{
-  const int factor = (prepared.Trace.Columns + MaximumRankingColumns - 1) / MaximumRankingColumns;
-  if (factor <= 1)
-  {
-    return;
-  }
-  prepared.TraceFactor = factor;
-  prepared.Trace = CoarserTrace(prepared.Trace, factor);
-  if (!prepared.TraceMask.empty())
-  {
-    FeatureTrace mask;
-    mask.Features = prepared.Trace.Features;
-    mask.Stride = prepared.Trace.Stride;
-    mask.Columns = static_cast<int>(prepared.TraceMask.size()) / mask.Stride;
-    mask.Values = prepared.TraceMask;
-    const FeatureTrace coarse = CoarserTrace(mask, factor);
-    prepared.TraceMask.assign(coarse.Values.size(), 0);
-    for (std::size_t k = 0; k < coarse.Values.size(); ++k)
-    {
-      prepared.TraceMask[k] = coarse.Values[k] == 255 ? 255 : 0;
-    }
-  }
-}
-
-// Weighs the ranking's features by how much their body parts move in the examples (`activity`,
-// one per feature, FeatureActivity): (activity / the highest)^exponent, so that the features a
-// motion is about count most; 0 weighs all alike.
-void WeighFeatures(PreparedQuery& prepared, const std::vector<double>& activity, double exponent)
-{
-  const int features = prepared.Trace.Features;
-  if (exponent <= 0 || prepared.Trace.Columns == 0 || static_cast<int>(activity.size()) != features)
-  {
-    return;
-  }
-  const double top = *std::max_element(activity.begin(), activity.end());
-  if (!(top > 0))
-  {
-    return;
-  }
-  prepared.Weights.assign(prepared.Trace.Stride, 0);
-  for (int f = 0; f < features; ++f)
-  {
-    prepared.Weights[f] = static_cast<std::uint16_t>(
-      std::lround(256.0 * std::pow(std::max(0.0, activity[f]) / top, exponent)));
-  }
-  WeighColumns(prepared.Trace.Values.data(), prepared.Trace.Columns, prepared.Trace.Stride,
-    prepared.Weights, prepared.Trace.Values.data());
-}
 
 // Masks, segment queries and fixed positions from the options' features. `matrices`, when
 // given, are the example's features per index group, computed once for several searches;
@@ -251,11 +159,11 @@ bool PrepareQuery(const MotionDatabase& database, const Motion& example, int fir
 
   // Ranking on every feature needs every group's; otherwise the involved groups' suffice.
   const bool rankAll = options.Ranking != QueryRanking::ChosenFeatures;
-  prepared.RankOnAll = rankAll;
-  prepared.RankOnTraces = options.Ranking == QueryRanking::Traces;
+  prepared.Ranking.OnAll = rankAll;
+  prepared.Ranking.OnTraces = options.Ranking == QueryRanking::Traces;
   const auto rankOn = [&](std::size_t g, std::uint64_t mask,
                         const std::vector<std::uint64_t>& codes) {
-    prepared.Ranking.push_back({ g, mask, CountBits(mask), MaskedRuns(codes, mask) });
+    prepared.Ranking.Terms.push_back({ g, mask, CountBits(mask), MaskedRuns(codes, mask) });
   };
   std::vector<FeatureMatrix> computed;
   FeatureTrace computedTrace;
@@ -269,13 +177,13 @@ bool PrepareQuery(const MotionDatabase& database, const Motion& example, int fir
     trace = &computedTrace;
   }
   // The example's trace columns of frames [first, last].
-  if (prepared.RankOnTraces && trace && trace->Columns > 0)
+  if (prepared.Ranking.OnTraces && trace && trace->Columns > 0)
   {
     const int from = std::min(TraceColumn(first, example.FrameRate), trace->Columns - 1);
     const int to = std::min(TraceColumn(last, example.FrameRate), trace->Columns - 1);
-    prepared.Trace = FeatureTrace::Zero(trace->Features, to - from + 1);
-    std::copy(trace->Column(from), trace->Column(from) + prepared.Trace.Values.size(),
-      prepared.Trace.Values.begin());
+    prepared.Ranking.Trace = FeatureTrace::Zero(trace->Features, to - from + 1);
+    std::copy(trace->Column(from), trace->Column(from) + prepared.Ranking.Trace.Values.size(),
+      prepared.Ranking.Trace.Values.begin());
   }
   const auto cropped = [&](const FeatureMatrix& matrix)
   {
@@ -377,196 +285,6 @@ std::vector<FrameHit> SearchCandidates(const MotionDatabase& database,
     combined = std::move(both);
   }
   return combined;
-}
-
-// The cost of a hit: a DTW over the traces of every feature where both sides have them
-// (TraceDtw.h), else over the runs of the terms' codes (RunDtw.h), group by group weighted by
-// their numbers of features. Hits of one document in a row share the costs of its columns.
-double HitCost(const MotionDatabase& database, const PreparedQuery& prepared, const FrameHit& hit,
-  RankingBuffers& buffers)
-{
-  if (buffers.Columns && hit.Document < database.Traces.size() &&
-    database.Traces[hit.Document].Columns > 0)
-  {
-    const int factor = prepared.TraceFactor;
-    if (buffers.Document != hit.Document)
-    {
-      const FeatureTrace* trace = &database.Traces[hit.Document];
-      if (factor > 1)
-      {
-        buffers.Coarse = CoarserTrace(*trace, factor);
-        trace = &buffers.Coarse;
-      }
-      buffers.Columns->SetDocument(
-        { trace->Values.data(), nullptr, trace->Columns, trace->Stride, trace->Features });
-      buffers.Document = hit.Document;
-      buffers.DocumentColumns = trace->Columns;
-    }
-    const double rate = database.Documents[hit.Document].FrameRate;
-    const int from =
-      std::min(TraceColumn(hit.StartFrame, rate) / factor, buffers.DocumentColumns - 1);
-    const int to = std::min(TraceColumn(hit.EndFrame, rate) / factor, buffers.DocumentColumns - 1);
-    return TraceDtw(*buffers.Columns, from, to, buffers.Traces);
-  }
-  double cost = 0;
-  int bits = 0;
-  for (const RankingTerm& term : prepared.Ranking)
-  {
-    buffers.HitRuns.clear();
-    database.SpanRuns(
-      term.Group, hit.Document, hit.StartFrame, hit.EndFrame, term.Mask, buffers.HitRuns);
-    cost += RunDtw(term.ExampleRuns, buffers.HitRuns, term.Mask, buffers.Runs) * term.Bits;
-    bits += term.Bits;
-  }
-  return bits > 0 ? cost / bits : 0;
-}
-
-// Ranks candidates best first (features.md §6.8), drops overlapping duplicates and keeps `top`.
-// With every feature to rank on, the distinct hits are ordered by it, so no duplicate costs a
-// full DTW.
-// What a stretch of the database of the example's duration costs in the median, whatever the
-// search found: the costs of BackgroundStretches stretches spread evenly over all frames.
-constexpr int BackgroundStretches = 64;
-double BackgroundCost(const MotionDatabase& database, const PreparedQuery& prepared,
-  double exampleSeconds, RankingBuffers& buffers)
-{
-  const long frames = database.FrameCount();
-  std::vector<double> costs;
-  if (frames <= 0)
-  {
-    return 0;
-  }
-  std::uint32_t document = 0;
-  long before = 0; // frames of the documents before `document`
-  for (int k = 0; k < BackgroundStretches; ++k)
-  {
-    const long at = (2 * k + 1) * frames / (2 * BackgroundStretches);
-    while (document + 1 < database.Documents.size() &&
-      at >= before + database.Documents[document].FrameCount)
-    {
-      before += database.Documents[document].FrameCount;
-      ++document;
-    }
-    const IndexedDocument& doc = database.Documents[document];
-    const int length = std::max(1, static_cast<int>(exampleSeconds * doc.FrameRate));
-    FrameHit stretch;
-    stretch.Document = document;
-    stretch.StartFrame =
-      std::max(0, std::min(static_cast<int>(at - before), doc.FrameCount - length));
-    stretch.EndFrame = std::min(doc.FrameCount - 1, stretch.StartFrame + length - 1);
-    costs.push_back(HitCost(database, prepared, stretch, buffers));
-  }
-  std::nth_element(costs.begin(), costs.begin() + costs.size() / 2, costs.end());
-  return costs[costs.size() / 2];
-}
-
-// Calibrates the ranked hits against the background cost (ScoreCalibration.h), then keeps those
-// at least `minimumRelevance` likely relevant, at most `top` (0: all).
-void KeepLikelyAndTop(
-  std::vector<FrameHit>& hits, double background, double minimumRelevance, int top)
-{
-  CalibrateHits(hits, background);
-  if (minimumRelevance > 0)
-  {
-    hits.erase(std::remove_if(hits.begin(), hits.end(),
-                 [&](const FrameHit& hit) { return hit.Relevance < minimumRelevance; }),
-      hits.end());
-  }
-  if (top > 0 && static_cast<int>(hits.size()) > top)
-  {
-    hits.resize(top);
-  }
-}
-
-void RankCandidates(const MotionDatabase& database, PreparedQuery prepared, double exampleSeconds,
-  double lengthPenalty, double minimumRelevance, std::vector<FrameHit>& candidates, int top,
-  std::vector<FrameHit>& hits)
-{
-  // Ranked on the chosen features, their cost orders the candidates; ranked on every feature,
-  // overlapping candidates are told apart by mismatches and length alone (every chosen cost is
-  // close to 0 when few features are chosen), and only the survivors cost a DTW.
-  RankingBuffers buffers;
-  CoarsenRanking(prepared);
-  if (prepared.Trace.Columns > 0 && database.HasTraces())
-  {
-    buffers.Columns = std::make_unique<TraceColumnCosts>(
-      TraceSpan{ prepared.Trace.Values.data(),
-        prepared.TraceMask.empty() ? nullptr : prepared.TraceMask.data(), prepared.Trace.Columns,
-        prepared.Trace.Stride, prepared.Trace.Features },
-      prepared.Weights);
-  }
-  // How far a hit's length is from the query's: part of the cost (lengthPenalty per unit of
-  // log ratio: a snippet a third of the example's length pays 0.044 at 0.04), and the
-  // tie-breaker of equal costs.
-  // Durations, not frames: documents may be recorded at other rates than the example.
-  const auto lengthRatio = [&](const FrameHit& hit)
-  {
-    const double seconds =
-      (hit.EndFrame - hit.StartFrame + 1) / database.Documents[hit.Document].FrameRate;
-    return std::abs(std::log(seconds / exampleSeconds));
-  };
-  for (FrameHit& hit : candidates)
-  {
-    hit.Score = prepared.RankOnAll
-      ? 0
-      : HitCost(database, prepared, hit, buffers) + lengthPenalty * lengthRatio(hit);
-  }
-  const auto better = [](const std::pair<FrameHit, double>& a, const std::pair<FrameHit, double>& b)
-  {
-    if (a.first.Score != b.first.Score)
-    {
-      return a.first.Score < b.first.Score;
-    }
-    if (a.first.Mismatches != b.first.Mismatches)
-    {
-      return a.first.Mismatches < b.first.Mismatches;
-    }
-    if (a.second != b.second)
-    {
-      return a.second < b.second;
-    }
-    return InDatabaseOrder(a.first, b.first);
-  };
-  const auto sortHits = [&](std::vector<FrameHit>& ranked)
-  {
-    std::vector<std::pair<FrameHit, double>> keyed;
-    keyed.reserve(ranked.size());
-    for (const FrameHit& hit : ranked)
-    {
-      keyed.emplace_back(hit, lengthRatio(hit));
-    }
-    std::sort(keyed.begin(), keyed.end(), better);
-    for (std::size_t i = 0; i < keyed.size(); ++i)
-    {
-      ranked[i] = keyed[i].first;
-    }
-  };
-  sortHits(candidates);
-  // De-duplicate: drop a hit overlapping a better one by more than half of the shorter.
-  if (!prepared.RankOnAll)
-  {
-    DropOverlappingHits(candidates, 0, hits);
-    KeepLikelyAndTop(
-      hits, BackgroundCost(database, prepared, exampleSeconds, buffers), minimumRelevance, top);
-    return;
-  }
-  DropOverlappingHits(candidates, 0, hits);
-  // Costed document by document, so each document's columns are compared once.
-  std::vector<std::size_t> order(hits.size());
-  for (std::size_t k = 0; k < order.size(); ++k)
-  {
-    order[k] = k;
-  }
-  std::sort(order.begin(), order.end(),
-    [&](std::size_t a, std::size_t b) { return InDatabaseOrder(hits[a], hits[b]); });
-  for (std::size_t k : order)
-  {
-    hits[k].Score =
-      HitCost(database, prepared, hits[k], buffers) + lengthPenalty * lengthRatio(hits[k]);
-  }
-  sortHits(hits);
-  KeepLikelyAndTop(
-    hits, BackgroundCost(database, prepared, exampleSeconds, buffers), minimumRelevance, top);
 }
 
 // How many candidates are distinct (no two overlapping by more than half of the shorter).
@@ -690,7 +408,7 @@ void SearchAndRank(const MotionDatabase& database, const std::vector<PreparedQue
     std::sort(candidates.begin(), candidates.end(), InDatabaseOrder);
   }
   result.Statistics.Candidates = candidates.size();
-  RankCandidates(database, searches.front(), exampleSeconds, options.LengthPenalty,
+  RankHits(database, searches.front().Ranking, exampleSeconds, options.LengthPenalty,
     options.MinimumRelevance, candidates, options.Top, result.Hits);
   result.Statistics.Milliseconds = MillisecondsSince(started);
 }
@@ -770,18 +488,6 @@ void TemplateAsExample(const MotionTemplate& motionTemplate, std::vector<Feature
   }
 }
 
-// Ranks on the template's values and mask instead of the example's trace, its features weighed
-// by their activity in its examples.
-void RankOnTemplate(
-  const MotionTemplate& motionTemplate, double activityWeighting, PreparedQuery& prepared)
-{
-  if (prepared.RankOnTraces)
-  {
-    prepared.Trace = motionTemplate.AsTrace();
-    prepared.TraceMask = motionTemplate.Mask();
-    WeighFeatures(prepared, motionTemplate.Activity, activityWeighting);
-  }
-}
 }
 
 bool RunTemplateQuery(const MotionDatabase& database, const MotionTemplate& motionTemplate,
@@ -813,7 +519,7 @@ bool RunTemplateQuery(const MotionDatabase& database, const MotionTemplate& moti
   {
     return false;
   }
-  RankOnTemplate(motionTemplate, options.ActivityWeighting, searches.front());
+  RankOnTemplate(motionTemplate, options.ActivityWeighting, searches.front().Ranking);
   Describe(searches, result);
   result.Features = searched.Features;
   SearchAndRank(database, searches, searched, motionTemplate.Seconds(), true, result);
@@ -894,7 +600,7 @@ bool RunOneQuery(const MotionDatabase& database, const Motion& example, int firs
     {
       return false;
     }
-    WeighFeatures(searches.front(), described.TraceActivity, options.ActivityWeighting);
+    WeighFeatures(searches.front().Ranking, described.TraceActivity, options.ActivityWeighting);
     Describe(searches, result);
     SearchAndRank(database, searches, options, exampleSeconds, false, result);
     return true;
@@ -930,16 +636,17 @@ bool RunOneQuery(const MotionDatabase& database, const Motion& example, int firs
 
   // Several examples: ranked against what they have in common, their template.
   double seconds = exampleSeconds;
-  if (examples.size() > 1 && searches.front().RankOnTraces)
+  if (examples.size() > 1 && searches.front().Ranking.OnTraces)
   {
     MotionTemplate learnt;
     LearnTemplateOf(database, examples, TemplateOptions(), learnt);
-    RankOnTemplate(learnt, options.ActivityWeighting, searches.front());
+    RankOnTemplate(learnt, options.ActivityWeighting, searches.front().Ranking);
     seconds = learnt.Seconds();
   }
   else
   {
-    WeighFeatures(searches.front(), examples.front().TraceActivity, options.ActivityWeighting);
+    WeighFeatures(
+      searches.front().Ranking, examples.front().TraceActivity, options.ActivityWeighting);
   }
   SearchAndRank(database, searches, options, seconds, true, result);
   return true;

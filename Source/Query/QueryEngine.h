@@ -3,9 +3,10 @@
  * @file QueryEngine.h
  * @brief Query by example over a MotionDatabase: the example's features on its whole motion,
  * cropped to the chosen frames (features.md §6.1), one segment query per involved feature group
- * (unchosen features masked, §6.3), hits per group combined in the frame domain (§6.7), then
- * ranked by a DTW over the runs of every feature (or the chosen ones; RunDtw.h), de-duplicated and
- * cut to the top K (§6.8).
+ * (unchosen features masked, §6.3), hits per group combined in the frame domain (§6.7), the
+ * candidates of several searches united, then ranked by a DTW over every feature's trace
+ * (TraceDtw.h; or the codes of every feature or the chosen ones, RunDtw.h), de-duplicated,
+ * calibrated (ScoreCalibration.h) and cut to the likely relevant and the top K (§6.8).
  */
 #ifndef mocap_QueryEngine_h
 #define mocap_QueryEngine_h
@@ -102,8 +103,9 @@ struct FrameHit
   int EndFrame = 0; ///< inclusive
   int Segments = 0; ///< database segments spanned, summed over groups
   int Mismatches = 0;
-  /// Ranking cost (RunDtw.h) on the features QueryOptions::Ranking names: the mean fraction of
-  /// them that disagree along the warping path, 0 for the same codes in the same order.
+  /// Ranking cost on what QueryOptions::Ranking names, 0 for alike: on traces (TraceDtw.h) the
+  /// weighted mean absolute difference of the features' values along the warping path, on codes
+  /// (RunDtw.h) the mean fraction of features that disagree; plus the length penalty.
   double Score = 0;
   /// Found by the mirrored example (QueryOptions::Mirror): the motion with left and right
   /// swapped.

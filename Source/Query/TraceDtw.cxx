@@ -63,51 +63,55 @@ double Accumulate(int n, int m, ColumnOf column, TraceDtwBuffers& buffers)
   const double slope = m > 1 ? double(n - 1) / (m - 1) : n;
   const int radius = std::max({ 2, static_cast<int>(std::ceil(TraceDtwBand * std::max(n, m))),
     static_cast<int>(std::ceil(slope)) + 1 });
+  float* previous = buffers.Previous.data();
+  float* current = buffers.Current.data();
+  int* previousLength = buffers.PreviousLength.data();
+  int* currentLength = buffers.CurrentLength.data();
   for (int j = 0; j < m; ++j)
   {
     const float* cost = column(j);
-    const int centre = m > 1 ? static_cast<int>(std::lround(double(j) * (n - 1) / (m - 1))) : 0;
+    const int centre = m > 1 ? static_cast<int>(std::lround(j * slope)) : 0;
     const int low = std::max(0, centre - radius), high = std::min(n - 1, centre + radius);
-    for (int i = 0; i < low; ++i)
+    // Bands only move down: the cells just outside this one are all the next column can read
+    // besides it (older cells are behind its band).
+    if (low > 0)
     {
-      buffers.Current[i] = infinity;
+      current[low - 1] = infinity;
     }
-    for (int i = high + 1; i < n; ++i)
+    if (high + 1 < n)
     {
-      buffers.Current[i] = infinity;
+      current[high + 1] = infinity;
     }
-    for (int i = low; i <= high; ++i)
+    int i = low;
+    if (i == 0)
     {
-      if (i == 0 && j == 0)
-      {
-        buffers.Current[0] = cost[0];
-        buffers.CurrentLength[0] = 1;
-        continue;
-      }
-      float best = infinity;
-      int length = 0;
-      if (i > 0 && j > 0)
-      {
-        best = buffers.Previous[i - 1];
-        length = buffers.PreviousLength[i - 1];
-      }
-      if (j > 0 && buffers.Previous[i] < best)
-      {
-        best = buffers.Previous[i];
-        length = buffers.PreviousLength[i];
-      }
-      if (i > 0 && buffers.Current[i - 1] < best)
-      {
-        best = buffers.Current[i - 1];
-        length = buffers.CurrentLength[i - 1];
-      }
-      buffers.Current[i] = best + cost[i];
-      buffers.CurrentLength[i] = length + 1;
+      // The first row: from the left only (or the start).
+      current[0] = (j == 0 ? 0.0f : previous[0]) + cost[0];
+      currentLength[0] = (j == 0 ? 0 : previousLength[0]) + 1;
+      i = 1;
     }
-    std::swap(buffers.Previous, buffers.Current);
-    std::swap(buffers.PreviousLength, buffers.CurrentLength);
+    for (; i <= high; ++i)
+    {
+      // Of equally cheap steps the diagonal, then the one from the left.
+      float best = previous[i - 1];
+      int length = previousLength[i - 1];
+      if (previous[i] < best)
+      {
+        best = previous[i];
+        length = previousLength[i];
+      }
+      if (current[i - 1] < best)
+      {
+        best = current[i - 1];
+        length = currentLength[i - 1];
+      }
+      current[i] = best + cost[i];
+      currentLength[i] = length + 1;
+    }
+    std::swap(previous, current);
+    std::swap(previousLength, currentLength);
   }
-  return buffers.Previous[n - 1] / buffers.PreviousLength[n - 1];
+  return previous[n - 1] / previousLength[n - 1];
 }
 }
 

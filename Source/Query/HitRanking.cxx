@@ -1,0 +1,292 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Query/HitRanking.h"
+
+#include "Core/Motion.h"
+#include "Query/MotionTemplate.h"
+#include "Query/RunDtw.h"
+#include "Query/ScoreCalibration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+namespace mocap
+{
+
+bool InDatabaseOrder(const FrameHit& a, const FrameHit& b)
+{
+  return a.Document != b.Document ? a.Document < b.Document : a.StartFrame < b.StartFrame;
+}
+
+namespace
+{
+// Working memory of ranking, reused across hits.
+struct RankingBuffers
+{
+  std::vector<Segment> HitRuns;
+  RunDtwBuffers Runs;
+  TraceDtwBuffers Traces;
+  std::unique_ptr<TraceColumnCosts> Columns; // with a trace to rank on
+  std::uint32_t Document = ~0u;              // whose columns Columns holds
+  int DocumentColumns = 0;
+  FeatureTrace Coarse; // that document's trace at the ranking's coarser rate
+};
+
+// A long example (or template) is compared at a coarser rate, at most this many columns, so that
+// a hit costs at most this squared, whatever the example's length.
+constexpr int MaximumRankingColumns = 40;
+
+// Coarsens the ranking trace (and its mask: a coarse cell is reliable when all its cells are)
+// to at most MaximumRankingColumns columns.
+void CoarsenRanking(HitRanking& ranking)
+{
+  const int factor = (ranking.Trace.Columns + MaximumRankingColumns - 1) / MaximumRankingColumns;
+  if (factor <= 1)
+  {
+    return;
+  }
+  ranking.TraceFactor = factor;
+  ranking.Trace = CoarserTrace(ranking.Trace, factor);
+  if (!ranking.Mask.empty())
+  {
+    FeatureTrace mask;
+    mask.Features = ranking.Trace.Features;
+    mask.Stride = ranking.Trace.Stride;
+    mask.Columns = static_cast<int>(ranking.Mask.size()) / mask.Stride;
+    mask.Values = ranking.Mask;
+    const FeatureTrace coarse = CoarserTrace(mask, factor);
+    ranking.Mask.assign(coarse.Values.size(), 0);
+    for (std::size_t k = 0; k < coarse.Values.size(); ++k)
+    {
+      ranking.Mask[k] = coarse.Values[k] == 255 ? 255 : 0;
+    }
+  }
+}
+
+// The cost of a hit: a DTW over the traces of every feature where both sides have them
+// (TraceDtw.h), else over the runs of the terms' codes (RunDtw.h), group by group weighted by
+// their numbers of features. Hits of one document in a row share the costs of its columns.
+double HitCost(const MotionDatabase& database, const HitRanking& ranking, const FrameHit& hit,
+  RankingBuffers& buffers)
+{
+  if (buffers.Columns && hit.Document < database.Traces.size() &&
+    database.Traces[hit.Document].Columns > 0)
+  {
+    const int factor = ranking.TraceFactor;
+    if (buffers.Document != hit.Document)
+    {
+      const FeatureTrace* trace = &database.Traces[hit.Document];
+      if (factor > 1)
+      {
+        buffers.Coarse = CoarserTrace(*trace, factor);
+        trace = &buffers.Coarse;
+      }
+      buffers.Columns->SetDocument(
+        { trace->Values.data(), nullptr, trace->Columns, trace->Stride, trace->Features });
+      buffers.Document = hit.Document;
+      buffers.DocumentColumns = trace->Columns;
+    }
+    const double rate = database.Documents[hit.Document].FrameRate;
+    const int from =
+      std::min(TraceColumn(hit.StartFrame, rate) / factor, buffers.DocumentColumns - 1);
+    const int to = std::min(TraceColumn(hit.EndFrame, rate) / factor, buffers.DocumentColumns - 1);
+    return TraceDtw(*buffers.Columns, from, to, buffers.Traces);
+  }
+  double cost = 0;
+  int bits = 0;
+  for (const RankingTerm& term : ranking.Terms)
+  {
+    buffers.HitRuns.clear();
+    database.SpanRuns(
+      term.Group, hit.Document, hit.StartFrame, hit.EndFrame, term.Mask, buffers.HitRuns);
+    cost += RunDtw(term.ExampleRuns, buffers.HitRuns, term.Mask, buffers.Runs) * term.Bits;
+    bits += term.Bits;
+  }
+  return bits > 0 ? cost / bits : 0;
+}
+
+// What a stretch of the database of the example's duration costs in the median, whatever the
+// search found: the costs of BackgroundStretches stretches spread evenly over all frames.
+constexpr int BackgroundStretches = 64;
+double BackgroundCost(const MotionDatabase& database, const HitRanking& ranking,
+  double exampleSeconds, RankingBuffers& buffers)
+{
+  const long frames = database.FrameCount();
+  std::vector<double> costs;
+  if (frames <= 0)
+  {
+    return 0;
+  }
+  std::uint32_t document = 0;
+  long before = 0; // frames of the documents before `document`
+  for (int k = 0; k < BackgroundStretches; ++k)
+  {
+    const long at = (2 * k + 1) * frames / (2 * BackgroundStretches);
+    while (document + 1 < database.Documents.size() &&
+      at >= before + database.Documents[document].FrameCount)
+    {
+      before += database.Documents[document].FrameCount;
+      ++document;
+    }
+    const IndexedDocument& doc = database.Documents[document];
+    const int length = std::max(1, static_cast<int>(exampleSeconds * doc.FrameRate));
+    FrameHit stretch;
+    stretch.Document = document;
+    stretch.StartFrame =
+      std::max(0, std::min(static_cast<int>(at - before), doc.FrameCount - length));
+    stretch.EndFrame = std::min(doc.FrameCount - 1, stretch.StartFrame + length - 1);
+    costs.push_back(HitCost(database, ranking, stretch, buffers));
+  }
+  std::nth_element(costs.begin(), costs.begin() + costs.size() / 2, costs.end());
+  return costs[costs.size() / 2];
+}
+
+// Calibrates the ranked hits against the background cost (ScoreCalibration.h), then keeps those
+// at least `minimumRelevance` likely relevant, at most `top` (0: all).
+void KeepLikelyAndTop(
+  std::vector<FrameHit>& hits, double background, double minimumRelevance, int top)
+{
+  CalibrateHits(hits, background);
+  if (minimumRelevance > 0)
+  {
+    hits.erase(std::remove_if(hits.begin(), hits.end(),
+                 [&](const FrameHit& hit) { return hit.Relevance < minimumRelevance; }),
+      hits.end());
+  }
+  if (top > 0 && static_cast<int>(hits.size()) > top)
+  {
+    hits.resize(top);
+  }
+}
+
+}
+
+void RankHits(const MotionDatabase& database, HitRanking ranking, double exampleSeconds,
+  double lengthPenalty, double minimumRelevance, std::vector<FrameHit>& candidates, int top,
+  std::vector<FrameHit>& hits)
+{
+  // Ranked on the chosen features, their cost orders the candidates; ranked on every feature,
+  // overlapping candidates are told apart by mismatches and length alone (every chosen cost is
+  // close to 0 when few features are chosen), and only the survivors cost a DTW.
+  RankingBuffers buffers;
+  CoarsenRanking(ranking);
+  if (ranking.Trace.Columns > 0 && database.HasTraces())
+  {
+    buffers.Columns = std::make_unique<TraceColumnCosts>(
+      TraceSpan{ ranking.Trace.Values.data(), ranking.Mask.empty() ? nullptr : ranking.Mask.data(),
+        ranking.Trace.Columns, ranking.Trace.Stride, ranking.Trace.Features },
+      ranking.Weights);
+  }
+  // How far a hit's length is from the query's: part of the cost (lengthPenalty per unit of
+  // log ratio: a snippet a third of the example's length pays 0.044 at 0.04), and the
+  // tie-breaker of equal costs.
+  // Durations, not frames: documents may be recorded at other rates than the example.
+  const auto lengthRatio = [&](const FrameHit& hit)
+  {
+    const double seconds =
+      (hit.EndFrame - hit.StartFrame + 1) / database.Documents[hit.Document].FrameRate;
+    return std::abs(std::log(seconds / exampleSeconds));
+  };
+  for (FrameHit& hit : candidates)
+  {
+    hit.Score = ranking.OnAll
+      ? 0
+      : HitCost(database, ranking, hit, buffers) + lengthPenalty * lengthRatio(hit);
+  }
+  const auto better = [](const std::pair<FrameHit, double>& a, const std::pair<FrameHit, double>& b)
+  {
+    if (a.first.Score != b.first.Score)
+    {
+      return a.first.Score < b.first.Score;
+    }
+    if (a.first.Mismatches != b.first.Mismatches)
+    {
+      return a.first.Mismatches < b.first.Mismatches;
+    }
+    if (a.second != b.second)
+    {
+      return a.second < b.second;
+    }
+    return InDatabaseOrder(a.first, b.first);
+  };
+  const auto sortHits = [&](std::vector<FrameHit>& ranked)
+  {
+    std::vector<std::pair<FrameHit, double>> keyed;
+    keyed.reserve(ranked.size());
+    for (const FrameHit& hit : ranked)
+    {
+      keyed.emplace_back(hit, lengthRatio(hit));
+    }
+    std::sort(keyed.begin(), keyed.end(), better);
+    for (std::size_t i = 0; i < keyed.size(); ++i)
+    {
+      ranked[i] = keyed[i].first;
+    }
+  };
+  sortHits(candidates);
+  // De-duplicate: drop a hit overlapping a better one by more than half of the shorter.
+  if (!ranking.OnAll)
+  {
+    DropOverlappingHits(candidates, 0, hits);
+    KeepLikelyAndTop(
+      hits, BackgroundCost(database, ranking, exampleSeconds, buffers), minimumRelevance, top);
+    return;
+  }
+  DropOverlappingHits(candidates, 0, hits);
+  // Costed document by document, so each document's columns are compared once.
+  std::vector<std::size_t> order(hits.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+  {
+    order[k] = k;
+  }
+  std::sort(order.begin(), order.end(),
+    [&](std::size_t a, std::size_t b) { return InDatabaseOrder(hits[a], hits[b]); });
+  for (std::size_t k : order)
+  {
+    hits[k].Score =
+      HitCost(database, ranking, hits[k], buffers) + lengthPenalty * lengthRatio(hits[k]);
+  }
+  sortHits(hits);
+  KeepLikelyAndTop(
+    hits, BackgroundCost(database, ranking, exampleSeconds, buffers), minimumRelevance, top);
+}
+
+// Ranks on the template's values and mask instead of the example's trace, its features weighed
+// by their activity in its examples.
+void RankOnTemplate(
+  const MotionTemplate& motionTemplate, double activityWeighting, HitRanking& ranking)
+{
+  if (ranking.OnTraces)
+  {
+    ranking.Trace = motionTemplate.AsTrace();
+    ranking.Mask = motionTemplate.Mask();
+    WeighFeatures(ranking, motionTemplate.Activity, activityWeighting);
+  }
+}
+
+// Weighs the ranking's features by how much their body parts move in the examples (`activity`,
+// one per feature, FeatureActivity): (activity / the highest)^exponent, so that the features a
+// motion is about count most; 0 weighs all alike.
+void WeighFeatures(HitRanking& ranking, const std::vector<double>& activity, double exponent)
+{
+  const int features = ranking.Trace.Features;
+  if (exponent <= 0 || ranking.Trace.Columns == 0 || static_cast<int>(activity.size()) != features)
+  {
+    return;
+  }
+  const double top = *std::max_element(activity.begin(), activity.end());
+  if (!(top > 0))
+  {
+    return;
+  }
+  ranking.Weights.assign(ranking.Trace.Stride, 0);
+  for (int f = 0; f < features; ++f)
+  {
+    ranking.Weights[f] = static_cast<std::uint16_t>(
+      std::lround(256.0 * std::pow(std::max(0.0, activity[f]) / top, exponent)));
+  }
+  WeighColumns(ranking.Trace.Values.data(), ranking.Trace.Columns, ranking.Trace.Stride,
+    ranking.Weights, ranking.Trace.Values.data());
+}
+
+} // namespace mocap

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file HitRanking.h
+ * @brief What orders the candidates of a query (features.md §6.8): a DTW against the example,
+ * or its motion template, on every feature's trace (TraceDtw.h) or on codes (RunDtw.h), the
+ * length penalty, de-duplication, calibration (ScoreCalibration.h) and the cut.
+ */
+#ifndef mocap_HitRanking_h
+#define mocap_HitRanking_h
+
+#include "Features/FeatureTrace.h"
+#include "Index/MotionDatabase.h"
+#include "Query/QueryEngine.h"
+#include "Query/TraceDtw.h"
+#include "Segmentation/AdaptiveSegmenter.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace mocap
+{
+struct MotionTemplate;
+
+/// What a hit is compared on in the codes: one group's features of `Mask`, and the example's
+/// runs of them.
+struct RankingTerm
+{
+  std::size_t Group;
+  std::uint64_t Mask;
+  int Bits; ///< features in Mask
+  std::vector<Segment> ExampleRuns;
+};
+
+struct HitRanking
+{
+  bool OnAll = false;    ///< every feature of every group, not only the chosen ones
+  bool OnTraces = false; ///< their traces where the database has them, else their codes
+  std::vector<RankingTerm> Terms;
+  /// With OnTraces: the example's trace columns of its frames, and which cells are reliable
+  /// (empty: all; a template's mask otherwise).
+  FeatureTrace Trace;
+  std::vector<std::uint8_t> Mask;
+  /// Per feature of Trace (applied to it already); empty: all count alike.
+  TraceWeights Weights;
+  /// Trace is this many times coarser than TraceRate (a long example's).
+  int TraceFactor = 1;
+};
+
+/// Documents in order, hits of one document by start.
+bool InDatabaseOrder(const FrameHit& a, const FrameHit& b);
+
+/// Weighs the ranking's features by how much their body parts move in the examples (`activity`,
+/// one per trace feature, FeatureActivity): (activity / the highest)^exponent, so that the
+/// features a motion is about count most; 0 weighs all alike.
+void WeighFeatures(HitRanking& ranking, const std::vector<double>& activity, double exponent);
+
+/// Ranks on the template's values and mask instead of the example's trace, its features weighed
+/// by their activity in its examples.
+void RankOnTemplate(
+  const MotionTemplate& motionTemplate, double activityWeighting, HitRanking& ranking);
+
+/// Ranks candidates best first, drops overlapping duplicates, calibrates the rest and keeps
+/// those at least `minimumRelevance` likely relevant, at most `top` (0: all). Ranked on every
+/// feature, only the distinct candidates cost a DTW.
+void RankHits(const MotionDatabase& database, HitRanking ranking, double exampleSeconds,
+  double lengthPenalty, double minimumRelevance, std::vector<FrameHit>& candidates, int top,
+  std::vector<FrameHit>& hits);
+
+} // namespace mocap
+
+#endif
