@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "FuzzChecks.h"
 
+#include "Query/MotionTemplate.h"
+
 #include "Core/ForwardKinematics.h"
 #include "Core/Motion.h"
 #include "Index/IndexFile.h"
@@ -147,6 +149,54 @@ std::string CheckIndex(std::string_view input)
   if (parsed && SerializeDatabase(database) != bytes)
   {
     return "the loaded index does not write back to the same bytes";
+  }
+  return std::string();
+}
+
+std::string CheckTemplate(std::string_view input)
+{
+  if (input.empty())
+  {
+    return std::string();
+  }
+  std::string text(input.substr(1));
+  if ((input[0] & 1) == 0)
+  {
+    // Drop any checksum line, then append the right one.
+    const std::size_t last = text.rfind("\nchecksum ");
+    if (last != std::string::npos)
+    {
+      text.resize(last + 1);
+    }
+    if (text.empty() || text.back() != '\n')
+    {
+      text += '\n';
+    }
+    char line[40];
+    std::snprintf(line, sizeof(line), "checksum %016llx\n",
+      static_cast<unsigned long long>(IndexChecksum(text)));
+    text += line;
+  }
+  MotionTemplate parsed;
+  Diagnostics diagnostics;
+  const bool ok = ParseTemplate(text, "fuzz.mocaptpl", parsed, diagnostics);
+  if (ok != diagnostics.FirstError().empty())
+  {
+    return "the result and the errors disagree";
+  }
+  if (!ok)
+  {
+    return std::string();
+  }
+  MotionTemplate again;
+  Diagnostics second;
+  if (!ParseTemplate(SerializeTemplate(parsed), "again.mocaptpl", again, second))
+  {
+    return "a parsed template does not parse again: " + second.FirstError();
+  }
+  if (SerializeTemplate(again) != SerializeTemplate(parsed))
+  {
+    return "a parsed template does not write back alike";
   }
   return std::string();
 }

@@ -37,6 +37,11 @@ std::string CheckBvh(std::string_view input);
 /// even first fixes the payload size and seals the checksum, so mutations reach the payload.
 std::string CheckIndex(std::string_view input);
 
+/// A motion template's text after a mode byte: odd passes the rest as it is; even first seals it
+/// with the right checksum line, so mutations reach the values. A parsed template must write
+/// back to text that parses to the same template.
+std::string CheckTemplate(std::string_view input);
+
 /// A small real index of hand-made segmentations: two groups (one of two features, in the
 /// faithful variant), two documents whose segments are maximal runs. Group 0 has segments
 /// {0: code 0, 30: 3, 50: 1} in document 0 (90 frames) and {0: 2} in document 1 (12 frames).
