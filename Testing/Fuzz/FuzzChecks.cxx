@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "FuzzChecks.h"
 
-#include "Query/MotionTemplate.h"
-
 #include "Core/ForwardKinematics.h"
 #include "Core/Motion.h"
 #include "Index/IndexFile.h"
+#include "Query/MotionTemplate.h"
 #include "Readers/AmcReader.h"
 #include "Readers/AsfReader.h"
 #include "Readers/BvhReader.h"
