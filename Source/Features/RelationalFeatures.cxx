@@ -331,7 +331,8 @@ bool ComputeFeatures(const Motion& motion, const FeatureSelection& selection, Fe
     // Thresholds resolved once, then the hysteresis machine of features.md §2.2 in one pass.
     const double onLimit = rule.On.Limit(measures);
     const double offLimit = rule.Off.Limit(measures);
-    const std::uint64_t bit = std::uint64_t(1) << i;
+    // Codes hold the first 64 features (a selection of all 70 is evaluated for traces).
+    const std::uint64_t bit = i < 64 ? std::uint64_t(1) << i : 0;
     std::uint8_t state = 0;
     for (int t = 0; t < frames; ++t)
     {

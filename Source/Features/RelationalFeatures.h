@@ -25,7 +25,7 @@ struct FeatureMatrix
   int FrameCount = 0;
   /// FrameCount x FeatureCount values 0/1, frame-major.
   std::vector<std::uint8_t> Bits;
-  /// Per frame, sum of 2^i * b_i over the selection's order.
+  /// Per frame, sum of 2^i * b_i over the selection's order (its first 64 features).
   std::vector<std::uint64_t> Codes;
 
   int FeatureCount() const { return static_cast<int>(this->Ids.size()); }
