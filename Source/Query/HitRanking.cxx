@@ -28,8 +28,6 @@ struct RankingBuffers
   TraceDtwBuffers Traces;
   std::unique_ptr<TraceColumnCosts> Columns; // with a trace to rank on
   std::uint32_t Document = ~0u;              // whose columns Columns holds
-  int DocumentColumns = 0;
-  FeatureTrace Coarse; // that document's trace at the ranking's coarser rate
 };
 
 // A long example (or template) is compared at a coarser rate, at most this many columns, so that
@@ -75,21 +73,15 @@ double HitCost(const MotionDatabase& database, const HitRanking& ranking, const 
     const int factor = ranking.TraceFactor;
     if (buffers.Document != hit.Document)
     {
-      const FeatureTrace* trace = &database.Traces[hit.Document];
-      if (factor > 1)
-      {
-        buffers.Coarse = CoarserTrace(*trace, factor);
-        trace = &buffers.Coarse;
-      }
+      const FeatureTrace& trace = database.Traces[hit.Document];
       buffers.Columns->SetDocument(
-        { trace->Values.data(), nullptr, trace->Columns, trace->Stride, trace->Features });
+        { trace.Values.data(), nullptr, trace.Columns, trace.Stride, trace.Features }, factor);
       buffers.Document = hit.Document;
-      buffers.DocumentColumns = trace->Columns;
     }
     const double rate = database.Documents[hit.Document].FrameRate;
-    const int from =
-      std::min(TraceColumn(hit.StartFrame, rate) / factor, buffers.DocumentColumns - 1);
-    const int to = std::min(TraceColumn(hit.EndFrame, rate) / factor, buffers.DocumentColumns - 1);
+    const int columns = buffers.Columns->DocumentColumns();
+    const int from = std::min(TraceColumn(hit.StartFrame, rate) / factor, columns - 1);
+    const int to = std::min(TraceColumn(hit.EndFrame, rate) / factor, columns - 1);
     return TraceDtw(*buffers.Columns, from, to, buffers.Traces);
   }
   double cost = 0;

@@ -160,11 +160,13 @@ TraceColumnCosts::TraceColumnCosts(const TraceSpan& example, TraceWeights weight
   }
 }
 
-void TraceColumnCosts::SetDocument(const TraceSpan& document)
+void TraceColumnCosts::SetDocument(const TraceSpan& document, int factor)
 {
   this->Document = document;
-  this->Done.assign(document.Columns, 0);
-  this->Costs.resize(static_cast<std::size_t>(document.Columns) * this->Example.Columns);
+  this->Factor = std::max(1, factor);
+  const int columns = (document.Columns + this->Factor - 1) / this->Factor;
+  this->Done.assign(columns, 0);
+  this->Costs.resize(static_cast<std::size_t>(columns) * this->Example.Columns);
 }
 
 const float* TraceColumnCosts::Column(int column)
@@ -176,6 +178,23 @@ const float* TraceColumnCosts::Column(int column)
   }
   const int stride = this->Example.Stride;
   const std::uint8_t* bytes = this->Document.Bytes + static_cast<std::size_t>(column) * stride;
+  if (this->Factor > 1)
+  {
+    // The mean of the document columns this one covers, rounded as CoarserTrace rounds.
+    const int from = column * this->Factor;
+    const int to = std::min(this->Document.Columns, from + this->Factor);
+    this->Coarse.resize(stride);
+    for (int k = 0; k < stride; ++k)
+    {
+      int sum = 0;
+      for (int c = from; c < to; ++c)
+      {
+        sum += this->Document.Bytes[static_cast<std::size_t>(c) * stride + k];
+      }
+      this->Coarse[k] = static_cast<std::uint8_t>((sum + (to - from) / 2) / (to - from));
+    }
+    bytes = this->Coarse.data();
+  }
   if (!this->Weights.empty())
   {
     this->Weighed.resize(stride);

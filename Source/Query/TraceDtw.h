@@ -48,8 +48,12 @@ class TraceColumnCosts
 public:
   /// `example` (and its mask) must outlive this; with weights, it must be weighed already.
   TraceColumnCosts(const TraceSpan& example, TraceWeights weights);
-  /// Forgets the costs of the document before. `document` spans the whole trace.
-  void SetDocument(const TraceSpan& document);
+  /// Forgets the costs of the document before. `document` spans the whole trace; with `factor`
+  /// above 1 it is compared `factor` times coarser (each column the mean of `factor`, as
+  /// CoarserTrace), the coarse columns made as they are asked for.
+  void SetDocument(const TraceSpan& document, int factor = 1);
+  /// Columns of the document at the compared rate.
+  int DocumentColumns() const { return static_cast<int>(this->Done.size()); }
   /// The example's Columns costs against column `column` of the document, 0 to 1.
   const float* Column(int column);
   int ExampleColumns() const { return this->Example.Columns; }
@@ -59,9 +63,10 @@ private:
   TraceWeights Weights;
   std::vector<float> Scales; // per example column: 1 / (255 x its reliable weight)
   TraceSpan Document;
+  int Factor = 1;
   std::vector<float> Costs;       // document columns x example columns
   std::vector<std::uint8_t> Done; // per document column
-  std::vector<std::uint8_t> Weighed;
+  std::vector<std::uint8_t> Weighed, Coarse;
 };
 
 /// Paths stay within this fraction of the longer sequence of the diagonal (a Sakoe-Chiba band,

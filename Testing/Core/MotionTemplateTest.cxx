@@ -77,6 +77,22 @@ TEST(TraceDtwTest, AlikeStretchesCostNothingAndMaskedCellsDoNotCount)
   FeatureTrace weighed = a;
   WeighColumns(a.Values.data(), a.Columns, a.Stride, weights, weighed.Values.data());
   EXPECT_NEAR(TraceDtw(span(weighed), span(b), weights), 0.25 / 2.25, 0.01);
+  // A document compared three times coarser column by column costs what its coarser trace does.
+  FeatureTrace long_ = FeatureTrace::Zero(3, 17);
+  for (int c = 0; c < 17; ++c)
+  {
+    long_.Column(c)[0] = static_cast<std::uint8_t>(15 * c);
+    long_.Column(c)[2] = static_cast<std::uint8_t>(c % 3 == 0 ? 255 : 0);
+  }
+  const FeatureTrace coarse = CoarserTrace(long_, 3);
+  EXPECT_EQ(coarse.Columns, 6);
+  TraceColumnCosts lazily(span(a), {});
+  lazily.SetDocument(span(long_), 3);
+  EXPECT_EQ(lazily.DocumentColumns(), 6);
+  TraceDtwBuffers buffers;
+  EXPECT_DOUBLE_EQ(TraceDtw(lazily, 1, 5, buffers),
+    TraceDtw(span(a), TraceSpan{ coarse.Column(1), nullptr, 5, coarse.Stride, coarse.Features }));
+
   // The path runs from corner to corner.
   const auto path = TracePath(span(a), span(b));
   ASSERT_FALSE(path.empty());
