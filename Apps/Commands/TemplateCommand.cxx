@@ -29,7 +29,7 @@ std::string TemplateCommand::Summary() const
 
 std::string TemplateCommand::Usage() const
 {
-  return "Usage: mocap template learn EXAMPLE[:START-END]... -o CLASS.mocaptpl [--label L]\n"
+  return "mocap template learn EXAMPLE[:START-END]... -o CLASS.mocaptpl [--label L]\n"
          "           [--index DB.mocapidx | --set A|B] [--mask-deviation D]\n"
          "       mocap template show CLASS.mocaptpl [-o HEATMAP.png] [--cell-size PX]\n"
          "\n"
