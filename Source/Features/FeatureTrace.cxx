@@ -50,27 +50,6 @@ FeatureTrace CoarserTrace(const FeatureTrace& trace, int factor)
   return coarse;
 }
 
-FeatureTrace JoinTraces(const std::vector<FeatureTrace>& traces)
-{
-  int features = 0, columns = 0;
-  for (const FeatureTrace& trace : traces)
-  {
-    features += trace.Features;
-    columns = std::max(columns, trace.Columns);
-  }
-  FeatureTrace joined = FeatureTrace::Zero(features, columns);
-  int offset = 0;
-  for (const FeatureTrace& trace : traces)
-  {
-    for (int c = 0; c < trace.Columns; ++c)
-    {
-      std::copy(trace.Column(c), trace.Column(c) + trace.Features, joined.Column(c) + offset);
-    }
-    offset += trace.Features;
-  }
-  return joined;
-}
-
 namespace
 {
 // The logistic 255 / (1 + exp(-2 m)) of a margin m, tabulated over [-MarginRange, MarginRange]

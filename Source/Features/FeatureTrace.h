@@ -52,8 +52,6 @@ struct FeatureTrace
 /// The trace at a `factor` times coarser rate: each column the mean of `factor` columns.
 FeatureTrace CoarserTrace(const FeatureTrace& trace, int factor);
 
-/// The traces of several feature groups of one motion side by side: their features in order.
-FeatureTrace JoinTraces(const std::vector<FeatureTrace>& traces);
 
 /// The trace column holding a frame of a recording at `frameRate`.
 int TraceColumn(int frame, double frameRate);
