@@ -36,16 +36,8 @@ FeatureTrace CoarserTrace(const FeatureTrace& trace, int factor)
   FeatureTrace coarse = FeatureTrace::Zero(trace.Features, (trace.Columns + factor - 1) / factor);
   for (int c = 0; c < coarse.Columns; ++c)
   {
-    const int from = c * factor, to = std::min(trace.Columns, from + factor);
-    for (int f = 0; f < trace.Features; ++f)
-    {
-      int sum = 0;
-      for (int k = from; k < to; ++k)
-      {
-        sum += trace.Column(k)[f];
-      }
-      coarse.Column(c)[f] = static_cast<std::uint8_t>((sum + (to - from) / 2) / (to - from));
-    }
+    MeanOfColumns(trace.Values.data(), c * factor, std::min(trace.Columns, (c + 1) * factor),
+      trace.Stride, coarse.Column(c));
   }
   return coarse;
 }
@@ -83,28 +75,35 @@ double MarginUnit(const FeatureDefinition& feature, const Rule& rule, const Body
 }
 }
 
-std::uint8_t TraceValue(const FeatureDefinition& feature, const Rule& rule, double scalar,
-  double limit, const BodyMeasures& measures)
+void MeanOfColumns(const std::uint8_t* bytes, int first, int end, int stride, std::uint8_t* mean)
 {
-  if (std::isnan(scalar))
+  const int count = end - first;
+  for (int k = 0; k < stride; ++k)
   {
-    return 0;
+    int sum = 0;
+    for (int c = first; c < end; ++c)
+    {
+      sum += bytes[static_cast<std::size_t>(c) * stride + k];
+    }
+    mean[k] = static_cast<std::uint8_t>((sum + count / 2) / count);
   }
-  const bool above = rule.On.Op == Compare::Greater || rule.On.Op == Compare::GreaterEqual;
-  return Logistic((above ? scalar - limit : limit - scalar) / MarginUnit(feature, rule, measures));
 }
 
 void AddToTrace(const FeatureDefinition& feature, const Rule& rule,
   const std::vector<double>& scalar, const BodyMeasures& measures, double frameRate, int index,
   FeatureTrace& trace)
 {
+  // The margin's limit, direction and unit once; a table lookup per frame.
   const double limit = rule.On.Limit(measures);
+  const double toUnits =
+    (rule.On.Op == Compare::Greater || rule.On.Op == Compare::GreaterEqual ? 1.0 : -1.0) /
+    MarginUnit(feature, rule, measures);
   std::vector<double> sum(trace.Columns, 0.0);
   std::vector<int> count(trace.Columns, 0);
   for (std::size_t t = 0; t < scalar.size(); ++t)
   {
     const int column = std::min(TraceColumn(static_cast<int>(t), frameRate), trace.Columns - 1);
-    sum[column] += TraceValue(feature, rule, scalar[t], limit, measures);
+    sum[column] += std::isnan(scalar[t]) ? 0 : Logistic((scalar[t] - limit) * toUnits);
     ++count[column];
   }
   for (int c = 0; c < trace.Columns; ++c)

@@ -51,16 +51,13 @@ struct FeatureTrace
 
 /// The trace at a `factor` times coarser rate: each column the mean of `factor` columns.
 FeatureTrace CoarserTrace(const FeatureTrace& trace, int factor);
-
+/// The rounded mean of columns [first, end) of column-major bytes into `mean` (stride bytes).
+void MeanOfColumns(const std::uint8_t* bytes, int first, int end, int stride, std::uint8_t* mean);
 
 /// The trace column holding a frame of a recording at `frameRate`.
 int TraceColumn(int frame, double frameRate);
 /// Columns of a recording of `frames` frames at `frameRate`.
 int TraceColumns(int frames, double frameRate);
-
-/// The byte (0-255) of a feature's scalar against its rule's on-threshold (`limit`, resolved).
-std::uint8_t TraceValue(const FeatureDefinition& feature, const Rule& rule, double scalar,
-  double limit, const BodyMeasures& measures);
 
 /// Adds one feature's per-frame scalars to `trace` as feature `index` (Features and Columns set).
 void AddToTrace(const FeatureDefinition& feature, const Rule& rule,

@@ -89,37 +89,6 @@ bool MotionDatabase::ComputeGroupFeatures(const Motion& motion,
   std::vector<FeatureMatrix>& matrices, Diagnostics& diagnostics, FeatureTrace* trace) const
 {
   matrices.assign(this->Groups.size(), FeatureMatrix());
-  if (trace && !MissingRoles(motion.Skel, this->TraceFeatures.RolesUsed()).empty())
-  {
-    // A skeleton without a role some trace feature reads: those features' traces stay 0.
-    FeatureSelection available;
-    available.Variant = this->TraceFeatures.Variant;
-    for (const FeatureDefinition* feature : this->TraceFeatures.Features)
-    {
-      if (MissingRoles(motion.Skel, feature->RolesUsed()).empty())
-      {
-        available.Features.push_back(feature);
-      }
-    }
-    FeatureMatrix partial;
-    FeatureTrace some;
-    if (!this->ComputeGroupFeatures(motion, matrices, diagnostics) ||
-      !ComputeFeatures(motion, available, partial, diagnostics, &some))
-    {
-      return false;
-    }
-    *trace =
-      FeatureTrace::Zero(static_cast<int>(this->TraceFeatures.Features.size()), some.Columns);
-    for (std::size_t f = 0; f < available.Features.size(); ++f)
-    {
-      const int to = this->TraceFeatureIndex(available.Features[f]->Id);
-      for (int c = 0; c < some.Columns; ++c)
-      {
-        trace->Column(c)[to] = some.Column(c)[f];
-      }
-    }
-    return true;
-  }
   if (!trace)
   {
     for (std::size_t g = 0; g < this->Groups.size(); ++g)
@@ -131,12 +100,31 @@ bool MotionDatabase::ComputeGroupFeatures(const Motion& motion,
     }
     return true;
   }
-  // The trace features hold every group's: each feature is evaluated once, the groups' bits
-  // taken from the trace features' matrix.
+  // Each feature is evaluated once: the trace features the skeleton has the roles of (all but
+  // for rigs without some role; the others' traces stay 0), the groups' bits taken from them.
+  FeatureSelection available;
+  available.Variant = this->TraceFeatures.Variant;
+  for (const FeatureDefinition* feature : this->TraceFeatures.Features)
+  {
+    if (MissingRoles(motion.Skel, feature->RolesUsed()).empty())
+    {
+      available.Features.push_back(feature);
+    }
+  }
   FeatureMatrix traced;
-  if (!ComputeFeatures(motion, this->TraceFeatures, traced, diagnostics, trace))
+  FeatureTrace some;
+  if (!ComputeFeatures(motion, available, traced, diagnostics, &some))
   {
     return false;
+  }
+  *trace = FeatureTrace::Zero(static_cast<int>(this->TraceFeatures.Features.size()), some.Columns);
+  for (std::size_t f = 0; f < available.Features.size(); ++f)
+  {
+    const int to = this->TraceFeatureIndex(available.Features[f]->Id);
+    for (int c = 0; c < some.Columns; ++c)
+    {
+      trace->Column(c)[to] = some.Column(c)[f];
+    }
   }
   for (std::size_t g = 0; g < this->Groups.size(); ++g)
   {
@@ -149,7 +137,12 @@ bool MotionDatabase::ComputeGroupFeatures(const Motion& motion,
     matrix.Codes.assign(traced.FrameCount, 0);
     for (int f = 0; f < count; ++f)
     {
-      const int from = this->TraceFeatureIndex(selection.Features[f]->Id);
+      const int from = traced.Find(std::string(selection.Features[f]->Id));
+      if (from < 0)
+      {
+        // A group feature the skeleton lacks roles for: its own evaluation reports them.
+        return ComputeFeatures(motion, selection, matrix, diagnostics);
+      }
       for (int t = 0; t < traced.FrameCount; ++t)
       {
         const std::uint8_t bit = traced.Bit(t, from);

@@ -384,6 +384,7 @@ void SearchAndRank(const MotionDatabase& database, const std::vector<PreparedQue
 {
   const auto started = std::chrono::steady_clock::now();
   std::vector<FrameHit> candidates;
+  result.Mismatches = options.Mismatches; // the most any search widened to
   for (const PreparedQuery& search : searches)
   {
     const int segments = search.QuerySegments.empty()
@@ -400,7 +401,7 @@ void SearchAndRank(const MotionDatabase& database, const std::vector<PreparedQue
         break;
       }
     }
-    result.Mismatches = std::max(&search == &searches.front() ? 0 : result.Mismatches, mismatches);
+    result.Mismatches = std::max(result.Mismatches, mismatches);
     candidates.insert(candidates.end(), found.begin(), found.end());
   }
   if (searches.size() > 1)

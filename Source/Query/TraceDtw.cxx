@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Query/TraceDtw.h"
 
+#include "Features/FeatureTrace.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -177,23 +179,18 @@ const float* TraceColumnCosts::Column(int column)
     return costs;
   }
   const int stride = this->Example.Stride;
-  const std::uint8_t* bytes = this->Document.Bytes + static_cast<std::size_t>(column) * stride;
+  const std::uint8_t* bytes = nullptr;
   if (this->Factor > 1)
   {
-    // The mean of the document columns this one covers, rounded as CoarserTrace rounds.
     const int from = column * this->Factor;
-    const int to = std::min(this->Document.Columns, from + this->Factor);
     this->Coarse.resize(stride);
-    for (int k = 0; k < stride; ++k)
-    {
-      int sum = 0;
-      for (int c = from; c < to; ++c)
-      {
-        sum += this->Document.Bytes[static_cast<std::size_t>(c) * stride + k];
-      }
-      this->Coarse[k] = static_cast<std::uint8_t>((sum + (to - from) / 2) / (to - from));
-    }
+    MeanOfColumns(this->Document.Bytes, from, std::min(this->Document.Columns, from + this->Factor),
+      stride, this->Coarse.data());
     bytes = this->Coarse.data();
+  }
+  else
+  {
+    bytes = this->Document.Bytes + static_cast<std::size_t>(column) * stride;
   }
   if (!this->Weights.empty())
   {
