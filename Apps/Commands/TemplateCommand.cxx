@@ -40,7 +40,7 @@ std::string TemplateCommand::Usage() const
          "show prints what the template holds and, with -o, draws it: a row per feature, a\n"
          "column per 0.1 s, white (0) to dark blue (1), masked cells pale red.\n"
          "\n"
-         "Example: mocap template learn kick1.amc kick2.amc kick3.amc:0-200 -o kick.mocaptpl\n"
+         "Example: mocap template learn kick1.amc kick2.amc kick3.amc:0-120 -o kick.mocaptpl\n"
          "         mocap query kicks.mocapidx --template kick.mocaptpl";
 }
 
