@@ -12,6 +12,16 @@ int TraceColumn(int frame, double frameRate)
   return frameRate > 0 ? static_cast<int>(frame * TraceRate / frameRate) : 0;
 }
 
+std::vector<int> TraceColumnOfFrames(int frames, double frameRate, int columns)
+{
+  std::vector<int> column(std::max(0, frames));
+  for (int t = 0; t < frames; ++t)
+  {
+    column[t] = std::min(TraceColumn(t, frameRate), columns - 1);
+  }
+  return column;
+}
+
 int TraceColumns(int frames, double frameRate)
 {
   return frames > 0 ? TraceColumn(frames - 1, frameRate) + 1 : 0;
@@ -62,7 +72,9 @@ std::uint8_t Logistic(double margin)
     return bytes;
   }();
   const double position = (margin + MarginRange) * (MarginSteps / (2 * MarginRange));
-  return table[static_cast<int>(std::lround(std::clamp(position, 0.0, double(MarginSteps))))];
+  // Rounded by truncation of the clamped, non-negative position plus 0.5 (std::lround, without
+  // its call: a trace costs one of these per frame and feature).
+  return table[static_cast<int>(std::clamp(position, 0.0, double(MarginSteps)) + 0.5)];
 }
 
 // The unit of a feature's margin: the threshold's body measure, 30 degrees for angles, else 1.
@@ -77,21 +89,50 @@ double MarginUnit(const FeatureDefinition& feature, const Rule& rule, const Body
 
 void MeanOfColumns(const std::uint8_t* bytes, int first, int end, int stride, std::uint8_t* mean)
 {
-  const int count = end - first;
-  for (int k = 0; k < stride; ++k)
+  const std::uint32_t count = end - first;
+  // Column after column, 16 bytes at a time in 16-bit sums (which hold 257 columns of 255), so
+  // that the sums vectorise; the rest in 32 bits. The rounded quotient by a multiplication: a
+  // division per byte took more time than the sums (exact for sums below 2^17 and counts below
+  // 2^15, Granlund and Montgomery; others divide).
+  const std::uint64_t reciprocal = ((std::uint64_t(1) << 32) + count - 1) / count;
+  const auto quotient = [&](std::uint32_t sum)
   {
-    int sum = 0;
+    const std::uint32_t rounded = sum + count / 2;
+    return static_cast<std::uint8_t>(
+      rounded < (1u << 17) && count < (1u << 15) ? (rounded * reciprocal) >> 32 : rounded / count);
+  };
+  constexpr int Lanes = 16;
+  const int vectorised = count <= 257 ? stride / Lanes * Lanes : 0;
+  for (int from = 0; from < vectorised; from += Lanes)
+  {
+    std::uint16_t sum[Lanes] = {};
+    for (int c = first; c < end; ++c)
+    {
+      const std::uint8_t* column = bytes + static_cast<std::size_t>(c) * stride + from;
+      for (int k = 0; k < Lanes; ++k)
+      {
+        sum[k] = static_cast<std::uint16_t>(sum[k] + column[k]);
+      }
+    }
+    for (int k = 0; k < Lanes; ++k)
+    {
+      mean[from + k] = quotient(sum[k]);
+    }
+  }
+  for (int k = vectorised; k < stride; ++k)
+  {
+    std::uint32_t sum = 0;
     for (int c = first; c < end; ++c)
     {
       sum += bytes[static_cast<std::size_t>(c) * stride + k];
     }
-    mean[k] = static_cast<std::uint8_t>((sum + count / 2) / count);
+    mean[k] = quotient(sum);
   }
 }
 
 void AddToTrace(const FeatureDefinition& feature, const Rule& rule,
-  const std::vector<double>& scalar, const BodyMeasures& measures, double frameRate, int index,
-  FeatureTrace& trace)
+  const std::vector<double>& scalar, const BodyMeasures& measures,
+  const std::vector<int>& columnOfFrame, int index, FeatureTrace& trace)
 {
   // The margin's limit, direction and unit once; a table lookup per frame.
   const double limit = rule.On.Limit(measures);
@@ -102,7 +143,7 @@ void AddToTrace(const FeatureDefinition& feature, const Rule& rule,
   std::vector<int> count(trace.Columns, 0);
   for (std::size_t t = 0; t < scalar.size(); ++t)
   {
-    const int column = std::min(TraceColumn(static_cast<int>(t), frameRate), trace.Columns - 1);
+    const int column = columnOfFrame[t];
     sum[column] += std::isnan(scalar[t]) ? 0 : Logistic((scalar[t] - limit) * toUnits);
     ++count[column];
   }

@@ -56,13 +56,17 @@ void MeanOfColumns(const std::uint8_t* bytes, int first, int end, int stride, st
 
 /// The trace column holding a frame of a recording at `frameRate`.
 int TraceColumn(int frame, double frameRate);
+/// TraceColumn of each frame, at most `columns` - 1: computed once for all the features of a
+/// trace (AddToTrace).
+std::vector<int> TraceColumnOfFrames(int frames, double frameRate, int columns);
 /// Columns of a recording of `frames` frames at `frameRate`.
 int TraceColumns(int frames, double frameRate);
 
 /// Adds one feature's per-frame scalars to `trace` as feature `index` (Features and Columns set).
+/// `columnOfFrame` is TraceColumnOfFrames of the recording.
 void AddToTrace(const FeatureDefinition& feature, const Rule& rule,
-  const std::vector<double>& scalar, const BodyMeasures& measures, double frameRate, int index,
-  FeatureTrace& trace);
+  const std::vector<double>& scalar, const BodyMeasures& measures,
+  const std::vector<int>& columnOfFrame, int index, FeatureTrace& trace);
 
 } // namespace mocap
 

@@ -323,6 +323,8 @@ bool ComputeFeatures(const Motion& motion, const FeatureSelection& selection, Fe
     return true;
   }
   const BodyMeasures measures = BodyMeasures::FromFirstFrame(motion);
+  const std::vector<int> columnOfFrame =
+    trace ? TraceColumnOfFrames(frames, motion.FrameRate, trace->Columns) : std::vector<int>();
   for (int i = 0; i < count; ++i)
   {
     const FeatureDefinition& feature = *selection.Features[i];
@@ -344,7 +346,7 @@ bool ComputeFeatures(const Motion& motion, const FeatureSelection& selection, Fe
     }
     if (trace)
     {
-      AddToTrace(feature, rule, s, measures, motion.FrameRate, i, *trace);
+      AddToTrace(feature, rule, s, measures, columnOfFrame, i, *trace);
     }
   }
   return true;

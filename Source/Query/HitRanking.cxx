@@ -9,14 +9,10 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <tuple>
 
 namespace mocap
 {
-
-bool InDatabaseOrder(const FrameHit& a, const FrameHit& b)
-{
-  return a.Document != b.Document ? a.Document < b.Document : a.StartFrame < b.StartFrame;
-}
 
 namespace
 {
@@ -185,35 +181,40 @@ void RankHits(const MotionDatabase& database, HitRanking ranking, double example
       ? 0
       : HitCost(database, ranking, hit, buffers) + lengthPenalty * lengthRatio(hit);
   }
-  const auto better = [](const std::pair<FrameHit, double>& a, const std::pair<FrameHit, double>& b)
+  // Sorted by cost, then mismatches, length ratio and database order: the keys apart from the
+  // hits, so that the sort moves small records (thousands of candidates a query).
+  struct Key
   {
-    if (a.first.Score != b.first.Score)
-    {
-      return a.first.Score < b.first.Score;
-    }
-    if (a.first.Mismatches != b.first.Mismatches)
-    {
-      return a.first.Mismatches < b.first.Mismatches;
-    }
-    if (a.second != b.second)
-    {
-      return a.second < b.second;
-    }
-    return InDatabaseOrder(a.first, b.first);
+    double Score;
+    int Mismatches;
+    double Ratio;
+    std::uint32_t Document;
+    int StartFrame;
+    std::uint32_t Hit;
   };
+  std::vector<Key> keys;
+  std::vector<FrameHit> sorted;
   const auto sortHits = [&](std::vector<FrameHit>& ranked)
   {
-    std::vector<std::pair<FrameHit, double>> keyed;
-    keyed.reserve(ranked.size());
-    for (const FrameHit& hit : ranked)
+    keys.clear();
+    for (std::size_t k = 0; k < ranked.size(); ++k)
     {
-      keyed.emplace_back(hit, lengthRatio(hit));
+      const FrameHit& hit = ranked[k];
+      keys.push_back({ hit.Score, hit.Mismatches, lengthRatio(hit), hit.Document, hit.StartFrame,
+        static_cast<std::uint32_t>(k) });
     }
-    std::sort(keyed.begin(), keyed.end(), better);
-    for (std::size_t i = 0; i < keyed.size(); ++i)
+    std::sort(keys.begin(), keys.end(),
+      [](const Key& a, const Key& b)
+      {
+        return std::tie(a.Score, a.Mismatches, a.Ratio, a.Document, a.StartFrame) <
+          std::tie(b.Score, b.Mismatches, b.Ratio, b.Document, b.StartFrame);
+      });
+    sorted.clear();
+    for (const Key& key : keys)
     {
-      ranked[i] = keyed[i].first;
+      sorted.push_back(ranked[key.Hit]);
     }
+    ranked.swap(sorted);
   };
   sortHits(candidates);
   // De-duplicate: drop a hit overlapping a better one by more than half of the shorter.

@@ -47,7 +47,15 @@ struct HitRanking
 };
 
 /// Documents in order, hits of one document by start.
-bool InDatabaseOrder(const FrameHit& a, const FrameHit& b);
+inline bool InDatabaseOrder(const FrameHit& a, const FrameHit& b)
+{
+  return a.Document != b.Document ? a.Document < b.Document : a.StartFrame < b.StartFrame;
+}
+/// InDatabaseOrder for std::sort, inlined there (a function pointer is not).
+struct DatabaseOrder
+{
+  bool operator()(const FrameHit& a, const FrameHit& b) const { return InDatabaseOrder(a, b); }
+};
 
 /// Weighs the ranking's features by how much their body parts move in the examples (`activity`,
 /// one per trace feature, FeatureActivity): (activity / the highest)^exponent, so that the

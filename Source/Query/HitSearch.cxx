@@ -59,10 +59,10 @@ int CountMismatches(
   return mismatches;
 }
 
-// Adaptive alignment with mismatches: the fewest mismatches over all ways of consuming the
-// document's segments from `segment` on with positions n.. (a match absorbs a maximal run, a
-// mismatch one segment outside the set). Returns the mismatches used and the segment after the
-// last consumed one, or -1.
+// Adaptive alignment with mismatches: consumes the document's segments from `segment` on with
+// positions n.. (a match absorbs a maximal run, a mismatch one segment outside the set; the way is
+// forced, so there is one). Returns the mismatches used and the segment after the last consumed
+// one, or -1. A loop, not a recursion: every segment start of the database may take one.
 struct Alignment
 {
   int Mismatches = -1;
@@ -72,34 +72,33 @@ struct Alignment
 Alignment AlignAdaptive(const InvertedIndex& index, const SegmentQuery& query, std::size_t n,
   std::uint32_t segment, std::uint32_t documentEnd, int budget)
 {
-  if (n == query.Positions.size())
+  int mismatches = 0;
+  for (; n < query.Positions.size(); ++n)
   {
-    return { 0, segment };
-  }
-  if (segment >= documentEnd)
-  {
-    return {};
-  }
-  const QueryPosition& position = query.Positions[n];
-  Alignment best;
-  if (position.Set.Contains(index.Code(segment)))
-  {
-    std::uint32_t end = segment + 1;
-    while (end < documentEnd && position.Set.Contains(index.Code(end)))
+    if (segment >= documentEnd)
     {
-      ++end;
+      return {};
     }
-    best = AlignAdaptive(index, query, n + 1, end, documentEnd, budget);
-  }
-  else if (position.Mismatchable && budget > 0)
-  {
-    Alignment rest = AlignAdaptive(index, query, n + 1, segment + 1, documentEnd, budget - 1);
-    if (rest.Mismatches >= 0)
+    const QueryPosition& position = query.Positions[n];
+    if (position.Set.Contains(index.Code(segment)))
     {
-      best = { rest.Mismatches + 1, rest.End };
+      ++segment;
+      while (segment < documentEnd && position.Set.Contains(index.Code(segment)))
+      {
+        ++segment;
+      }
+    }
+    else if (position.Mismatchable && mismatches < budget)
+    {
+      ++mismatches;
+      ++segment;
+    }
+    else
+    {
+      return {};
     }
   }
-  return best;
+  return { mismatches, segment };
 }
 }
 

@@ -14,7 +14,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
 
 namespace mocap
 {
@@ -263,7 +262,7 @@ std::vector<FrameHit> SearchCandidates(const MotionDatabase& database,
     }
     // Frame-domain intersection with the hits of the groups before (features.md §6.7), each
     // hit against those of its own document.
-    std::sort(hits.begin(), hits.end(), InDatabaseOrder);
+    std::sort(hits.begin(), hits.end(), DatabaseOrder{});
     std::vector<FrameHit> both;
     for (const FrameHit& a : combined)
     {
@@ -287,12 +286,13 @@ std::vector<FrameHit> SearchCandidates(const MotionDatabase& database,
   return combined;
 }
 
-// How many candidates are distinct (no two overlapping by more than half of the shorter).
-std::size_t DistinctCount(std::vector<FrameHit> candidates)
+// How many candidates are distinct (no two overlapping by more than half of the shorter), up to
+// `enough` (0: all).
+std::size_t DistinctCount(std::vector<FrameHit> candidates, int enough)
 {
-  std::sort(candidates.begin(), candidates.end(), InDatabaseOrder);
+  std::sort(candidates.begin(), candidates.end(), DatabaseOrder{});
   std::vector<FrameHit> distinct;
-  DropOverlappingHits(candidates, 0, distinct);
+  DropOverlappingHits(candidates, enough, distinct);
   return distinct.size();
 }
 
@@ -317,7 +317,12 @@ void DropOverlappingHits(const std::vector<FrameHit>& hits, int top, std::vector
 {
   kept.clear();
   // Only hits of one document can overlap: each is compared with the kept ones of its document.
-  std::unordered_map<std::uint32_t, std::vector<std::size_t>> keptOfDocument;
+  std::uint32_t documents = 0;
+  for (const FrameHit& hit : hits)
+  {
+    documents = std::max(documents, hit.Document + 1);
+  }
+  std::vector<std::vector<std::size_t>> keptOfDocument(documents);
   for (const FrameHit& hit : hits)
   {
     std::vector<std::size_t>& same = keptOfDocument[hit.Document];
@@ -395,8 +400,9 @@ void SearchAndRank(const MotionDatabase& database, const std::vector<PreparedQue
     for (int extra = 0;; ++extra, ++mismatches)
     {
       found = SearchCandidates(database, search, options.Mode, mismatches, options.CombineOverlap);
-      if (!widen || static_cast<int>(DistinctCount(found)) >= options.MinimumHits || extra == 2 ||
-        mismatches + 1 > segments - 2)
+      if (!widen ||
+        static_cast<int>(DistinctCount(found, options.MinimumHits)) >= options.MinimumHits ||
+        extra == 2 || mismatches + 1 > segments - 2)
       {
         break;
       }
@@ -406,7 +412,7 @@ void SearchAndRank(const MotionDatabase& database, const std::vector<PreparedQue
   }
   if (searches.size() > 1)
   {
-    std::sort(candidates.begin(), candidates.end(), InDatabaseOrder);
+    std::sort(candidates.begin(), candidates.end(), DatabaseOrder{});
   }
   result.Statistics.Candidates = candidates.size();
   RankHits(database, searches.front().Ranking, exampleSeconds, options.LengthPenalty,

@@ -10,6 +10,9 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
 
 namespace mocap
 {
@@ -45,106 +48,215 @@ int ColumnDistance(
 #endif
 }
 
+// Column costs are distances times a per-column scale in fixed point of this many bits.
+constexpr int ScaleBits = 16;
+
+// The distances of every column of an unmasked example to one column `b`, `Chunks` x 16 bytes
+// each, times their scales: the hot loop of ranking, one kernel per column size.
+using DistanceKernel = void (*)(const std::uint8_t* example, int columns, const std::uint8_t* b,
+  const std::uint64_t* scales, std::uint32_t* out);
+
+// SSE2: b's chunks stay in registers across the example's columns.
+template <int Chunks>
+void UnmaskedDistances(const std::uint8_t* example, int columns, const std::uint8_t* b,
+  const std::uint64_t* scales, std::uint32_t* out)
+{
+#if defined(__SSE2__)
+  __m128i y[Chunks];
+  for (int k = 0; k < Chunks; ++k)
+  {
+    y[k] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(b + 16 * k));
+  }
+  for (int i = 0; i < columns; ++i)
+  {
+    const std::uint8_t* a = example + static_cast<std::size_t>(i) * Chunks * 16;
+    __m128i sum = _mm_setzero_si128();
+    for (int k = 0; k < Chunks; ++k)
+    {
+      sum = _mm_add_epi64(
+        sum, _mm_sad_epu8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(a + 16 * k)), y[k]));
+    }
+    const std::uint64_t distance =
+      _mm_cvtsi128_si32(sum) + _mm_cvtsi128_si32(_mm_srli_si128(sum, 8));
+    out[i] = static_cast<std::uint32_t>((distance * scales[i]) >> ScaleBits);
+  }
+#else
+  for (int i = 0; i < columns; ++i)
+  {
+    const std::uint64_t distance =
+      ColumnDistance(example + static_cast<std::size_t>(i) * Chunks * 16, nullptr, b, Chunks * 16);
+    out[i] = static_cast<std::uint32_t>((distance * scales[i]) >> ScaleBits);
+  }
+#endif
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define MOCAP_HAVE_AVX2_KERNELS
+// AVX2, where the processor has it (chosen at run time): 32 bytes a step, the same sums.
+template <int Chunks>
+__attribute__((target("avx2"))) void UnmaskedDistancesAvx2(const std::uint8_t* example, int columns,
+  const std::uint8_t* b, const std::uint64_t* scales, std::uint32_t* out)
+{
+  constexpr int Wide = Chunks / 2;
+  __m256i y[Wide > 0 ? Wide : 1];
+  for (int k = 0; k < Wide; ++k)
+  {
+    y[k] = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(b + 32 * k));
+  }
+  const __m128i last = Chunks % 2 ? _mm_loadu_si128(reinterpret_cast<const __m128i*>(b + 32 * Wide))
+                                  : _mm_setzero_si128();
+  for (int i = 0; i < columns; ++i)
+  {
+    const std::uint8_t* a = example + static_cast<std::size_t>(i) * Chunks * 16;
+    __m256i wide = _mm256_setzero_si256();
+    for (int k = 0; k < Wide; ++k)
+    {
+      wide = _mm256_add_epi64(wide,
+        _mm256_sad_epu8(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(a + 32 * k)), y[k]));
+    }
+    __m128i sum = _mm_add_epi64(_mm256_castsi256_si128(wide), _mm256_extracti128_si256(wide, 1));
+    if (Chunks % 2)
+    {
+      sum = _mm_add_epi64(
+        sum, _mm_sad_epu8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(a + 32 * Wide)), last));
+    }
+    const std::uint64_t distance =
+      _mm_cvtsi128_si32(sum) + _mm_cvtsi128_si32(_mm_srli_si128(sum, 8));
+    out[i] = static_cast<std::uint32_t>((distance * scales[i]) >> ScaleBits);
+  }
+}
+#endif
+
+// The kernel for columns of `stride` bytes; null beyond 128 (the generic loop serves).
+DistanceKernel KernelFor(int stride)
+{
+  static const DistanceKernel sse2[] = { UnmaskedDistances<1>, UnmaskedDistances<2>,
+    UnmaskedDistances<3>, UnmaskedDistances<4>, UnmaskedDistances<5>, UnmaskedDistances<6>,
+    UnmaskedDistances<7>, UnmaskedDistances<8> };
+  const int chunks = stride / 16;
+  if (chunks < 1 || chunks > 8)
+  {
+    return nullptr;
+  }
+#if defined(MOCAP_HAVE_AVX2_KERNELS)
+  static const DistanceKernel avx2[] = { UnmaskedDistancesAvx2<1>, UnmaskedDistancesAvx2<2>,
+    UnmaskedDistancesAvx2<3>, UnmaskedDistancesAvx2<4>, UnmaskedDistancesAvx2<5>,
+    UnmaskedDistancesAvx2<6>, UnmaskedDistancesAvx2<7>, UnmaskedDistancesAvx2<8> };
+  static const bool hasAvx2 = __builtin_cpu_supports("avx2");
+  if (hasAvx2)
+  {
+    return avx2[chunks - 1];
+  }
+#endif
+  return sse2[chunks - 1];
+}
+
 bool Comparable(const TraceSpan& a, const TraceSpan& b)
 {
   return a.Columns > 0 && b.Columns > 0 && a.Features > 0 && a.Stride == b.Stride &&
     a.Stride % 16 == 0;
 }
 
+// A partial path packed in one integer: its cost in TraceCostOne units above PathLengthBits bits
+// of its length in steps. The cheapest of two is the smaller number (of equal costs the shorter
+// path), so each cell of the DTW costs an integer minimum and an addition: a short dependency
+// chain from cell to cell, where floats and a separate length took three times as long.
+constexpr int PathLengthBits = 20;
+constexpr std::int64_t Unreached = std::int64_t(1) << 62;
+
 // Accumulated DTW of the cost columns (each `n` long, one per column of the second sequence),
-// divided by the length of the cheapest path; of equally cheap steps the diagonal is taken.
+// divided by the length of the cheapest path.
 template <typename ColumnOf>
 double Accumulate(int n, int m, ColumnOf column, TraceDtwBuffers& buffers)
 {
-  constexpr float infinity = std::numeric_limits<float>::infinity();
-  buffers.Previous.assign(n, infinity);
-  buffers.Current.assign(n, infinity);
-  buffers.PreviousLength.assign(n, 0);
-  buffers.CurrentLength.assign(n, 0);
+  buffers.Previous.assign(n, Unreached);
+  buffers.Current.assign(n, Unreached);
   // Wide enough that consecutive columns' bands overlap however steep the diagonal.
   const double slope = m > 1 ? double(n - 1) / (m - 1) : n;
   const int radius = std::max({ 2, static_cast<int>(std::ceil(TraceDtwBand * std::max(n, m))),
     static_cast<int>(std::ceil(slope)) + 1 });
-  float* previous = buffers.Previous.data();
-  float* current = buffers.Current.data();
-  int* previousLength = buffers.PreviousLength.data();
-  int* currentLength = buffers.CurrentLength.data();
+  std::int64_t* previous = buffers.Previous.data();
+  std::int64_t* current = buffers.Current.data();
+  const auto step = [](std::uint32_t cost)
+  { return (static_cast<std::int64_t>(cost) << PathLengthBits) + 1; };
   for (int j = 0; j < m; ++j)
   {
-    const float* cost = column(j);
+    const std::uint32_t* cost = column(j);
     const int centre = m > 1 ? static_cast<int>(std::lround(j * slope)) : 0;
     const int low = std::max(0, centre - radius), high = std::min(n - 1, centre + radius);
     // Bands only move down: the cells just outside this one are all the next column can read
     // besides it (older cells are behind its band).
     if (low > 0)
     {
-      current[low - 1] = infinity;
+      current[low - 1] = Unreached;
     }
     if (high + 1 < n)
     {
-      current[high + 1] = infinity;
+      current[high + 1] = Unreached;
     }
     int i = low;
+    std::int64_t above = Unreached; // current[i - 1]
     if (i == 0)
     {
       // The first row: from the left only (or the start).
-      current[0] = (j == 0 ? 0.0f : previous[0]) + cost[0];
-      currentLength[0] = (j == 0 ? 0 : previousLength[0]) + 1;
+      above = (j == 0 ? 0 : previous[0]) + step(cost[0]);
+      current[0] = above;
       i = 1;
     }
+    else
+    {
+      above = current[i - 1];
+    }
+    // Every cell of the band has a reached predecessor (the bands of consecutive columns
+    // overlap), so an unreached one is never the minimum and nothing grows past Unreached.
     for (; i <= high; ++i)
     {
-      // Of equally cheap steps the diagonal, then the one from the left.
-      float best = previous[i - 1];
-      int length = previousLength[i - 1];
-      if (previous[i] < best)
-      {
-        best = previous[i];
-        length = previousLength[i];
-      }
-      if (current[i - 1] < best)
-      {
-        best = current[i - 1];
-        length = currentLength[i - 1];
-      }
-      current[i] = best + cost[i];
-      currentLength[i] = length + 1;
+      const std::int64_t before = std::min(previous[i - 1], previous[i]);
+      above = std::min(before, above) + step(cost[i]);
+      current[i] = above;
     }
     std::swap(previous, current);
-    std::swap(previousLength, currentLength);
   }
-  return previous[n - 1] / previousLength[n - 1];
+  const std::int64_t path = previous[n - 1];
+  const std::int64_t length = path & ((std::int64_t(1) << PathLengthBits) - 1);
+  return length > 0 && path < Unreached
+    ? static_cast<double>(path >> PathLengthBits) / (double(TraceCostOne) * double(length))
+    : 1.0;
 }
 }
 
 void WeighColumns(const std::uint8_t* bytes, int columns, int stride, const TraceWeights& weights,
   std::uint8_t* out)
 {
-  const std::size_t total = static_cast<std::size_t>(columns) * stride;
+  for (int c = 0; c < columns; ++c)
+  {
+    const std::uint8_t* column = bytes + static_cast<std::size_t>(c) * stride;
+    std::uint8_t* weighed = out + static_cast<std::size_t>(c) * stride;
 #if defined(__SSE2__)
-  const __m128i zero = _mm_setzero_si128();
-  for (std::size_t k = 0; k < total; k += 16)
-  {
-    const std::size_t f = k % stride;
-    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bytes + k));
-    const __m128i low = _mm_mullo_epi16(_mm_unpacklo_epi8(v, zero),
-      _mm_loadu_si128(reinterpret_cast<const __m128i*>(weights.data() + f)));
-    const __m128i high = _mm_mullo_epi16(_mm_unpackhi_epi8(v, zero),
-      _mm_loadu_si128(reinterpret_cast<const __m128i*>(weights.data() + f + 8)));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + k),
-      _mm_packus_epi16(_mm_srli_epi16(low, 8), _mm_srli_epi16(high, 8)));
-  }
+    const __m128i zero = _mm_setzero_si128();
+    for (int f = 0; f < stride; f += 16)
+    {
+      const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(column + f));
+      const __m128i low = _mm_mullo_epi16(_mm_unpacklo_epi8(v, zero),
+        _mm_loadu_si128(reinterpret_cast<const __m128i*>(weights.data() + f)));
+      const __m128i high = _mm_mullo_epi16(_mm_unpackhi_epi8(v, zero),
+        _mm_loadu_si128(reinterpret_cast<const __m128i*>(weights.data() + f + 8)));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(weighed + f),
+        _mm_packus_epi16(_mm_srli_epi16(low, 8), _mm_srli_epi16(high, 8)));
+    }
 #else
-  for (std::size_t k = 0; k < total; ++k)
-  {
-    out[k] = static_cast<std::uint8_t>((bytes[k] * weights[k % stride]) >> 8);
-  }
+    for (int f = 0; f < stride; ++f)
+    {
+      weighed[f] = static_cast<std::uint8_t>((column[f] * weights[f]) >> 8);
+    }
 #endif
+  }
 }
 
 TraceColumnCosts::TraceColumnCosts(const TraceSpan& example, TraceWeights weights)
   : Example(example)
   , Weights(std::move(weights))
+  , Kernel(example.Mask ? nullptr : KernelFor(example.Stride))
 {
   this->Scales.resize(example.Columns);
   for (int i = 0; i < example.Columns; ++i)
@@ -158,7 +270,10 @@ TraceColumnCosts::TraceColumnCosts(const TraceSpan& example, TraceWeights weight
     {
       reliable += (keep ? keep[f] == 255 : 1) * (this->Weights.empty() ? 256 : this->Weights[f]);
     }
-    this->Scales[i] = reliable > 0 ? 256.0f / (255.0f * reliable) : 0.0f;
+    this->Scales[i] = reliable > 0
+      ? static_cast<std::uint64_t>(
+          std::llround(256.0 * TraceCostOne * (1 << ScaleBits) / (255.0 * reliable)))
+      : 0;
   }
 }
 
@@ -171,9 +286,9 @@ void TraceColumnCosts::SetDocument(const TraceSpan& document, int factor)
   this->Costs.resize(static_cast<std::size_t>(columns) * this->Example.Columns);
 }
 
-const float* TraceColumnCosts::Column(int column)
+const std::uint32_t* TraceColumnCosts::Column(int column)
 {
-  float* costs = &this->Costs[static_cast<std::size_t>(column) * this->Example.Columns];
+  std::uint32_t* costs = &this->Costs[static_cast<std::size_t>(column) * this->Example.Columns];
   if (this->Done[column])
   {
     return costs;
@@ -198,12 +313,21 @@ const float* TraceColumnCosts::Column(int column)
     WeighColumns(bytes, 1, stride, this->Weights, this->Weighed.data());
     bytes = this->Weighed.data();
   }
-  for (int i = 0; i < this->Example.Columns; ++i)
+  const int columns = this->Example.Columns;
+  const std::uint64_t* scales = this->Scales.data();
+  if (this->Kernel)
   {
-    const std::size_t at = static_cast<std::size_t>(i) * stride;
-    costs[i] = ColumnDistance(this->Example.Bytes + at,
-                 this->Example.Mask ? this->Example.Mask + at : nullptr, bytes, stride) *
-      this->Scales[i];
+    this->Kernel(this->Example.Bytes, columns, bytes, scales, costs);
+  }
+  else
+  {
+    for (int i = 0; i < columns; ++i)
+    {
+      const std::size_t at = static_cast<std::size_t>(i) * stride;
+      const std::uint64_t distance = ColumnDistance(this->Example.Bytes + at,
+        this->Example.Mask ? this->Example.Mask + at : nullptr, bytes, stride);
+      costs[i] = static_cast<std::uint32_t>((distance * scales[i]) >> ScaleBits);
+    }
   }
   this->Done[column] = 1;
   return costs;
@@ -242,15 +366,14 @@ std::vector<std::pair<int, int>> TracePath(const TraceSpan& a, const TraceSpan& 
   TraceColumnCosts costs(a, {});
   costs.SetDocument(b);
   // The whole accumulated table, for the way back.
-  std::vector<float> total(static_cast<std::size_t>(n) * m);
+  std::vector<std::int64_t> total(static_cast<std::size_t>(n) * m);
   const auto at = [m](int i, int j) { return static_cast<std::size_t>(i) * m + j; };
-  constexpr float infinity = std::numeric_limits<float>::infinity();
   for (int j = 0; j < m; ++j)
   {
-    const float* cost = costs.Column(j);
+    const std::uint32_t* cost = costs.Column(j);
     for (int i = 0; i < n; ++i)
     {
-      float best = i == 0 && j == 0 ? 0.0f : infinity;
+      std::int64_t best = i == 0 && j == 0 ? 0 : Unreached;
       best = i > 0 && j > 0 ? std::min(best, total[at(i - 1, j - 1)]) : best;
       best = j > 0 ? std::min(best, total[at(i, j - 1)]) : best;
       best = i > 0 ? std::min(best, total[at(i - 1, j)]) : best;

@@ -41,6 +41,10 @@ using TraceWeights = std::vector<std::uint16_t>;
 void WeighColumns(const std::uint8_t* bytes, int columns, int stride, const TraceWeights& weights,
   std::uint8_t* out);
 
+/// The cost of two columns that differ in every reliable cell by all they can: costs are fixed
+/// point, so that the DTW adds and compares integers.
+constexpr std::uint32_t TraceCostOne = 1u << 20;
+
 /// The costs of an example's columns against the columns of one document's trace, each
 /// document column computed when first asked for.
 class TraceColumnCosts
@@ -54,18 +58,23 @@ public:
   void SetDocument(const TraceSpan& document, int factor = 1);
   /// Columns of the document at the compared rate.
   int DocumentColumns() const { return static_cast<int>(this->Done.size()); }
-  /// The example's Columns costs against column `column` of the document, 0 to 1.
-  const float* Column(int column);
+  /// The example's Columns costs against column `column` of the document, 0 to TraceCostOne.
+  const std::uint32_t* Column(int column);
   int ExampleColumns() const { return this->Example.Columns; }
 
 private:
   TraceSpan Example;
   TraceWeights Weights;
-  std::vector<float> Scales; // per example column: 1 / (255 x its reliable weight)
+  // Per example column: TraceCostOne / (255 x its reliable weight), in fixed point.
+  std::vector<std::uint64_t> Scales;
   TraceSpan Document;
   int Factor = 1;
-  std::vector<float> Costs;       // document columns x example columns
-  std::vector<std::uint8_t> Done; // per document column
+  // The distances of an unmasked example's columns to one column (SSE2 or AVX2, by stride and
+  // processor); null for the generic loop.
+  void (*Kernel)(const std::uint8_t* example, int columns, const std::uint8_t* column,
+    const std::uint64_t* scales, std::uint32_t* costs) = nullptr;
+  std::vector<std::uint32_t> Costs; // document columns x example columns
+  std::vector<std::uint8_t> Done;   // per document column
   std::vector<std::uint8_t> Weighed, Coarse;
 };
 
@@ -77,8 +86,7 @@ constexpr double TraceDtwBand = 0.3;
 /// Working memory of TraceDtw, reused across calls.
 struct TraceDtwBuffers
 {
-  std::vector<float> Previous, Current;
-  std::vector<int> PreviousLength, CurrentLength;
+  std::vector<std::int64_t> Previous, Current;
 };
 
 /// DTW cost, 0 (alike) to 1, of the example against columns [first, last] of the document.

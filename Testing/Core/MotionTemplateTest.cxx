@@ -100,6 +100,91 @@ TEST(TraceDtwTest, AlikeStretchesCostNothingAndMaskedCellsDoNotCount)
   EXPECT_EQ(path.back(), std::make_pair(3, 5));
 }
 
+// The SIMD column kernels (SSE2 or AVX2, by processor), the fixed-point costs and the integer
+// DTW against a plain DTW in doubles, on 70 features (the stride of sets A and B) of random bytes;
+// three example columns, so that the band holds every cell.
+TEST(TraceDtwTest, FastKernelsAgreeWithAPlainDtw)
+{
+  std::uint32_t state = 12345;
+  const auto random = [&state]
+  {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<std::uint8_t>(state >> 24);
+  };
+  FeatureTrace a = FeatureTrace::Zero(70, 3), b = FeatureTrace::Zero(70, 11);
+  for (FeatureTrace* trace : { &a, &b })
+  {
+    for (int c = 0; c < trace->Columns; ++c)
+    {
+      for (int f = 0; f < trace->Features; ++f)
+      {
+        trace->Column(c)[f] = random();
+      }
+    }
+  }
+  const auto cost = [&](int i, int j)
+  {
+    double sum = 0;
+    for (int f = 0; f < 70; ++f)
+    {
+      sum += std::abs(a.Column(i)[f] - b.Column(j)[f]);
+    }
+    return sum / (255.0 * 70);
+  };
+  // Cheapest path (cost, then length) over the whole grid.
+  const int n = a.Columns, m = b.Columns;
+  std::vector<std::pair<double, int>> total(n * m);
+  for (int j = 0; j < m; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      std::pair<double, int> best{ i == 0 && j == 0 ? 0.0 : 1e300, 0 };
+      if (i > 0 && j > 0)
+      {
+        best = std::min(best, total[(i - 1) * m + j - 1]);
+      }
+      if (j > 0)
+      {
+        best = std::min(best, total[i * m + j - 1]);
+      }
+      if (i > 0)
+      {
+        best = std::min(best, total[(i - 1) * m + j]);
+      }
+      total[i * m + j] = { best.first + cost(i, j), best.second + 1 };
+    }
+  }
+  const std::pair<double, int> path = total[n * m - 1];
+  const auto span = [](const FeatureTrace& t) {
+    return TraceSpan{ t.Values.data(), nullptr, t.Columns, t.Stride, t.Features };
+  };
+  EXPECT_NEAR(TraceDtw(span(a), span(b)), path.first / path.second, 1e-5);
+  // One column against one: the kernel's distance alone.
+  EXPECT_NEAR(TraceDtw(TraceSpan{ a.Column(1), nullptr, 1, a.Stride, 70 },
+                TraceSpan{ b.Column(7), nullptr, 1, b.Stride, 70 }),
+    cost(1, 7), 1e-5);
+
+  // Coarser columns are rounded means, whatever the count.
+  for (int factor : { 2, 3, 4, 11 })
+  {
+    const FeatureTrace coarse = CoarserTrace(b, factor);
+    for (int c = 0; c < coarse.Columns; ++c)
+    {
+      const int from = c * factor, to = std::min(b.Columns, from + factor);
+      for (int f = 0; f < 70; ++f)
+      {
+        int sum = 0;
+        for (int k = from; k < to; ++k)
+        {
+          sum += b.Column(k)[f];
+        }
+        ASSERT_EQ(coarse.Column(c)[f], (sum + (to - from) / 2) / (to - from))
+          << "factor " << factor << ", column " << c << ", feature " << f;
+      }
+    }
+  }
+}
+
 TEST(MotionTemplateTest, OneExampleIsItsOwnTraceEveryCellReliable)
 {
   const Motion kick = test::Load(std::string(Kicks) + "HDM_bd_kickLFront1Reps_001_120.amc");
