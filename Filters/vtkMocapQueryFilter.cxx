@@ -56,6 +56,7 @@ void vtkMocapQueryFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RankOnAllFeatures: " << (this->RankOnAllFeatures ? "On" : "Off") << "\n";
   os << indent << "RankOnTraces: " << (this->RankOnTraces ? "On" : "Off") << "\n";
   os << indent << "ActivityWeighting: " << this->ActivityWeighting << "\n";
+  os << indent << "VariationWeighting: " << this->VariationWeighting << "\n";
   os << indent << "LengthPenalty: " << this->LengthPenalty << "\n";
   os << indent << "Mirror: " << (this->Mirror ? "On" : "Off") << "\n";
   os << indent << "AutomaticFeatureOrder: "
@@ -163,6 +164,7 @@ int vtkMocapQueryFilter::RequestData(
   options.Searches = this->Searches;
   options.MinimumRelevance = this->MinimumRelevance;
   options.ActivityWeighting = this->ActivityWeighting;
+  options.VariationWeighting = this->VariationWeighting;
   options.Ranking = !this->RankOnAllFeatures ? mocap::QueryRanking::ChosenFeatures
     : this->RankOnTraces                     ? mocap::QueryRanking::Traces
                                              : mocap::QueryRanking::AllFeatures;

@@ -118,11 +118,15 @@ public:
 
   ///@{
   /**
-   * Ranking on traces: each feature counts (its activity / the highest)^this, its activity how
-   * fast its body parts move in the example; 0 counts all alike. Default: 0.5.
+   * Ranking on traces: each feature counts (its activity / the highest)^ActivityWeighting, its
+   * activity how fast its body parts move in the example, times (its variation / the
+   * highest)^VariationWeighting, its variation the standard deviation of its trace over the
+   * example; both 0 count all alike. Defaults: 2.5 and 0.5.
    */
   vtkSetClampMacro(ActivityWeighting, double, 0.0, 10.0);
   vtkGetMacro(ActivityWeighting, double);
+  vtkSetClampMacro(VariationWeighting, double, 0.0, 10.0);
+  vtkGetMacro(VariationWeighting, double);
   ///@}
 
   ///@{
@@ -257,7 +261,8 @@ protected:
   int Searches = 4;
   bool RankOnAllFeatures = true;
   bool RankOnTraces = true;
-  double ActivityWeighting = 0.5;
+  double ActivityWeighting = 2.5;
+  double VariationWeighting = 0.5;
   double LengthPenalty = 0.04;
   int AutomaticFeatureOrder = ACTIVITY;
   bool Mirror = false;

@@ -118,6 +118,7 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
   query->SetRankOnAllFeatures(options.Ranking != QueryRanking::ChosenFeatures);
   query->SetRankOnTraces(options.Ranking == QueryRanking::Traces);
   query->SetActivityWeighting(options.ActivityWeighting);
+  query->SetVariationWeighting(options.VariationWeighting);
   query->SetLengthPenalty(options.LengthPenalty);
   query->SetMirror(options.Mirror);
   query->SetAutomaticFeatureOrder(options.Choice.Order == FeatureOrder::Steadiness

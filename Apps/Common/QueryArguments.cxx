@@ -61,7 +61,12 @@ void QueryArguments::AddOptions(po::options_description& options)
     "activity-weighting",
     po::value(&this->ActivityWeighting)->default_value(this->ActivityWeighting),
     "ranking on traces: each feature counts (activity / the highest)^this, its activity how fast "
-    "its body parts move in the example; 0 counts every feature alike")("rank",
+    "its body parts move in the example, times the --variation-weighting factor")(
+    "variation-weighting",
+    po::value(&this->VariationWeighting)->default_value(this->VariationWeighting),
+    "ranking on traces: each feature counts (variation / the highest)^this too, its variation "
+    "the standard deviation of its trace over the example (a posture held throughout counts "
+    "little); both 0 count every feature alike")("rank",
     po::value(&this->Rank)->default_value(this->Rank),
     "traces (rank hits by a DTW against the example on how decisively every feature of every "
     "index group holds, the index's traces; on their codes for an index without traces), all "
@@ -102,6 +107,7 @@ void QueryArguments::Validate() const
   RequireRange("--auto-features", this->AutoFeatures, 1, 64);
   RequireRange("--searches", this->Searches, 1, 64);
   RequireRange("--activity-weighting", this->ActivityWeighting, 0.0, 10.0);
+  RequireRange("--variation-weighting", this->VariationWeighting, 0.0, 10.0);
   RequireRange("--length-penalty", this->LengthPenalty, 0.0, 1.0);
   if (this->AutoOrder != "activity" && this->AutoOrder != "steadiness")
   {
@@ -166,6 +172,7 @@ QueryOptions QueryArguments::ToQueryOptions() const
   options.Choice.MaximumFeatures = this->AutoFeatures;
   options.Searches = this->Searches;
   options.ActivityWeighting = this->ActivityWeighting;
+  options.VariationWeighting = this->VariationWeighting;
   options.Ranking = this->Rank == "chosen" ? QueryRanking::ChosenFeatures
     : this->Rank == "all"                  ? QueryRanking::AllFeatures
                                            : QueryRanking::Traces;

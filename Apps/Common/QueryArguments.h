@@ -37,6 +37,7 @@ struct QueryArguments
   int AutoFeatures = 1;
   int Searches = QueryOptions().Searches;
   double ActivityWeighting = QueryOptions().ActivityWeighting;
+  double VariationWeighting = QueryOptions().VariationWeighting;
   std::string Rank = "traces";
   double LengthPenalty = QueryOptions().LengthPenalty;
   std::string AutoOrder = "activity";

@@ -93,17 +93,18 @@ double HitCost(const MotionDatabase& database, const HitRanking& ranking, const 
   return bits > 0 ? cost / bits : 0;
 }
 
-// What a stretch of the database of the example's duration costs in the median, whatever the
-// search found: the costs of BackgroundStretches stretches spread evenly over all frames.
+// What stretches of the database of the example's duration cost, whatever the search found: of
+// BackgroundStretches stretches spread evenly over all frames, the median and the mean of the
+// cheapest eighth.
 constexpr int BackgroundStretches = 64;
-double BackgroundCost(const MotionDatabase& database, const HitRanking& ranking,
+BackgroundCost Background(const MotionDatabase& database, const HitRanking& ranking,
   double exampleSeconds, RankingBuffers& buffers)
 {
   const long frames = database.FrameCount();
   std::vector<double> costs;
   if (frames <= 0)
   {
-    return 0;
+    return {};
   }
   std::uint32_t document = 0;
   long before = 0; // frames of the documents before `document`
@@ -125,14 +126,24 @@ double BackgroundCost(const MotionDatabase& database, const HitRanking& ranking,
     stretch.EndFrame = std::min(doc.FrameCount - 1, stretch.StartFrame + length - 1);
     costs.push_back(HitCost(database, ranking, stretch, buffers));
   }
+  BackgroundCost background;
   std::nth_element(costs.begin(), costs.begin() + costs.size() / 2, costs.end());
-  return costs[costs.size() / 2];
+  background.Median = costs[costs.size() / 2];
+  const std::size_t cheapest = std::max<std::size_t>(1, costs.size() / 8);
+  std::partial_sort(costs.begin(), costs.begin() + cheapest, costs.end());
+  double sum = 0;
+  for (std::size_t k = 0; k < cheapest; ++k)
+  {
+    sum += costs[k];
+  }
+  background.Nearest = sum / cheapest;
+  return background;
 }
 
-// Calibrates the ranked hits against the background cost (ScoreCalibration.h), then keeps those
-// at least `minimumRelevance` likely relevant, at most `top` (0: all).
+// Calibrates the ranked hits against the background (ScoreCalibration.h), then keeps those at
+// least `minimumRelevance` likely relevant, at most `top` (0: all).
 void KeepLikelyAndTop(
-  std::vector<FrameHit>& hits, double background, double minimumRelevance, int top)
+  std::vector<FrameHit>& hits, const BackgroundCost& background, double minimumRelevance, int top)
 {
   CalibrateHits(hits, background);
   if (minimumRelevance > 0)
@@ -222,7 +233,7 @@ void RankHits(const MotionDatabase& database, HitRanking ranking, double example
   {
     DropOverlappingHits(candidates, 0, hits);
     KeepLikelyAndTop(
-      hits, BackgroundCost(database, ranking, exampleSeconds, buffers), minimumRelevance, top);
+      hits, Background(database, ranking, exampleSeconds, buffers), minimumRelevance, top);
     return;
   }
   DropOverlappingHits(candidates, 0, hits);
@@ -241,42 +252,81 @@ void RankHits(const MotionDatabase& database, HitRanking ranking, double example
   }
   sortHits(hits);
   KeepLikelyAndTop(
-    hits, BackgroundCost(database, ranking, exampleSeconds, buffers), minimumRelevance, top);
+    hits, Background(database, ranking, exampleSeconds, buffers), minimumRelevance, top);
 }
 
 // Ranks on the template's values and mask instead of the example's trace, its features weighed
-// by their activity in its examples.
-void RankOnTemplate(
-  const MotionTemplate& motionTemplate, double activityWeighting, HitRanking& ranking)
+// by their activity in its examples and the variation of its values.
+void RankOnTemplate(const MotionTemplate& motionTemplate, double activityExponent,
+  double variationExponent, HitRanking& ranking)
 {
   if (ranking.OnTraces)
   {
     ranking.Trace = motionTemplate.AsTrace();
     ranking.Mask = motionTemplate.Mask();
-    WeighFeatures(ranking, motionTemplate.Activity, activityWeighting);
+    WeighFeatures(ranking, motionTemplate.Activity, activityExponent, variationExponent);
   }
 }
 
-// Weighs the ranking's features by how much their body parts move in the examples (`activity`,
-// one per feature, FeatureActivity): (activity / the highest)^exponent, so that the features a
-// motion is about count most; 0 weighs all alike.
-void WeighFeatures(HitRanking& ranking, const std::vector<double>& activity, double exponent)
+namespace
+{
+// The standard deviation of each feature's values (0 to 1) over the columns of a trace.
+std::vector<double> FeatureVariation(const FeatureTrace& trace)
+{
+  std::vector<double> variation(trace.Features, 0.0);
+  for (int f = 0; f < trace.Features && trace.Columns > 0; ++f)
+  {
+    double sum = 0, squares = 0;
+    for (int c = 0; c < trace.Columns; ++c)
+    {
+      const double value = trace.Column(c)[f] / 255.0;
+      sum += value;
+      squares += value * value;
+    }
+    const double mean = sum / trace.Columns;
+    variation[f] = std::sqrt(std::max(0.0, squares / trace.Columns - mean * mean));
+  }
+  return variation;
+}
+
+// (value / the highest)^exponent for every value; all 1 for exponent 0 or no positive value.
+std::vector<double> RelativePowers(const std::vector<double>& values, double exponent)
+{
+  std::vector<double> powers(values.size(), 1.0);
+  const double top = values.empty() ? 0 : *std::max_element(values.begin(), values.end());
+  if (exponent <= 0 || !(top > 0))
+  {
+    return powers;
+  }
+  for (std::size_t k = 0; k < values.size(); ++k)
+  {
+    powers[k] = std::pow(std::max(0.0, values[k]) / top, exponent);
+  }
+  return powers;
+}
+}
+
+// Weighs the ranking's features by how much their body parts move in the examples and how much
+// their values vary over the ranking's trace. The variation tells motion from posture: a kick's
+// arms move, but an elbow that stays bent throughout is how this performer holds it, not the
+// kick, and other actors' kicks differ there most (Retrieval.md, "Distractors").
+void WeighFeatures(HitRanking& ranking, const std::vector<double>& activity,
+  double activityExponent, double variationExponent)
 {
   const int features = ranking.Trace.Features;
-  if (exponent <= 0 || ranking.Trace.Columns == 0 || static_cast<int>(activity.size()) != features)
+  if ((activityExponent <= 0 && variationExponent <= 0) || ranking.Trace.Columns == 0 ||
+    static_cast<int>(activity.size()) != features)
   {
     return;
   }
-  const double top = *std::max_element(activity.begin(), activity.end());
-  if (!(top > 0))
-  {
-    return;
-  }
+  const std::vector<double> byActivity = RelativePowers(activity, activityExponent);
+  const std::vector<double> byVariation =
+    RelativePowers(FeatureVariation(ranking.Trace), variationExponent);
   ranking.Weights.assign(ranking.Trace.Stride, 0);
   for (int f = 0; f < features; ++f)
   {
-    ranking.Weights[f] = static_cast<std::uint16_t>(
-      std::lround(256.0 * std::pow(std::max(0.0, activity[f]) / top, exponent)));
+    ranking.Weights[f] =
+      static_cast<std::uint16_t>(std::lround(256.0 * byActivity[f] * byVariation[f]));
   }
   WeighColumns(ranking.Trace.Values.data(), ranking.Trace.Columns, ranking.Trace.Stride,
     ranking.Weights, ranking.Trace.Values.data());

@@ -58,14 +58,17 @@ struct DatabaseOrder
 };
 
 /// Weighs the ranking's features by how much their body parts move in the examples (`activity`,
-/// one per trace feature, FeatureActivity): (activity / the highest)^exponent, so that the
-/// features a motion is about count most; 0 weighs all alike.
-void WeighFeatures(HitRanking& ranking, const std::vector<double>& activity, double exponent);
+/// one per trace feature, FeatureActivity) and by how much their values vary over the ranking's
+/// trace (the standard deviation of each feature's row): (activity / the highest)^activityExponent
+/// x (variation / the highest)^variationExponent, so that the features a motion is about count
+/// most; 0 and 0 weigh all alike.
+void WeighFeatures(HitRanking& ranking, const std::vector<double>& activity,
+  double activityExponent, double variationExponent);
 
 /// Ranks on the template's values and mask instead of the example's trace, its features weighed
-/// by their activity in its examples.
-void RankOnTemplate(
-  const MotionTemplate& motionTemplate, double activityWeighting, HitRanking& ranking);
+/// by their activity in its examples and the variation of its values (WeighFeatures).
+void RankOnTemplate(const MotionTemplate& motionTemplate, double activityExponent,
+  double variationExponent, HitRanking& ranking);
 
 /// Ranks candidates best first, drops overlapping duplicates, calibrates the rest and keeps
 /// those at least `minimumRelevance` likely relevant, at most `top` (0: all). Ranked on every

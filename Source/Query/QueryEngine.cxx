@@ -526,7 +526,8 @@ bool RunTemplateQuery(const MotionDatabase& database, const MotionTemplate& moti
   {
     return false;
   }
-  RankOnTemplate(motionTemplate, options.ActivityWeighting, searches.front().Ranking);
+  RankOnTemplate(motionTemplate, options.ActivityWeighting, options.VariationWeighting,
+    searches.front().Ranking);
   Describe(searches, result);
   result.Features = searched.Features;
   SearchAndRank(database, searches, searched, motionTemplate.Seconds(), true, result);
@@ -607,7 +608,8 @@ bool RunOneQuery(const MotionDatabase& database, const Motion& example, int firs
     {
       return false;
     }
-    WeighFeatures(searches.front().Ranking, described.TraceActivity, options.ActivityWeighting);
+    WeighFeatures(searches.front().Ranking, described.TraceActivity, options.ActivityWeighting,
+      options.VariationWeighting);
     Describe(searches, result);
     SearchAndRank(database, searches, options, exampleSeconds, false, result);
     return true;
@@ -647,13 +649,14 @@ bool RunOneQuery(const MotionDatabase& database, const Motion& example, int firs
   {
     MotionTemplate learnt;
     LearnTemplateOf(database, examples, TemplateOptions(), learnt);
-    RankOnTemplate(learnt, options.ActivityWeighting, searches.front().Ranking);
+    RankOnTemplate(
+      learnt, options.ActivityWeighting, options.VariationWeighting, searches.front().Ranking);
     seconds = learnt.Seconds();
   }
   else
   {
-    WeighFeatures(
-      searches.front().Ranking, examples.front().TraceActivity, options.ActivityWeighting);
+    WeighFeatures(searches.front().Ranking, examples.front().TraceActivity,
+      options.ActivityWeighting, options.VariationWeighting);
   }
   SearchAndRank(database, searches, options, seconds, true, result);
   return true;

@@ -82,9 +82,12 @@ struct QueryOptions
   /// one feature's candidates miss (Retrieval.md, "Distractors": 4 measured best).
   int Searches = 4;
   int MinimumHits = 20;
-  /// Features weigh (activity / the highest activity)^this in the ranking on traces: the
-  /// features of the body parts that move most in the example count most; 0 weighs all alike.
-  double ActivityWeighting = 0.5;
+  /// Features weigh (activity / the highest activity)^ActivityWeighting x (variation / the
+  /// highest variation)^VariationWeighting in the ranking on traces (WeighFeatures): the
+  /// features of the body parts that move most count most, and of those the ones that change
+  /// during the example; 0 and 0 weigh all alike (Retrieval.md, "Distractors", measured 2.5, 0.5).
+  double ActivityWeighting = 2.5;
+  double VariationWeighting = 0.5;
   /// Further examples of the same class the automatic choice must agree with (the search itself
   /// uses the main example); frames inclusive, Last -1 for the end. Not owned.
   struct Example

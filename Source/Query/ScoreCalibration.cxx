@@ -9,17 +9,23 @@
 namespace mocap
 {
 
-double HitRelevance(double score, double background)
+double HitRelevance(double score, const BackgroundCost& background)
 {
-  // Fitted 2026-12-15 by maximum likelihood on the 179,826 judged hits of the distractor
-  // protocol, one example a query (Retrieval.md, "Calibrated scores"):
-  // log odds = a + b ln(score / background) + c score.
-  constexpr double a = -12.559, b = -16.572, c = 22.912;
-  const double relative = background > 0 ? std::max(score / background, 1e-4) : 1.0;
-  return 1.0 / (1.0 + std::exp(-(a + b * std::log(relative) + c * score)));
+  // Fitted 2026-12-17 by maximum likelihood on the judged hits of the distractor protocol (one
+  // example a query, 179,826 hits) and of HDM05 leave-one-out (28,504), weighed alike, ranked
+  // with the variation weighting (Retrieval.md, "Calibrated scores"):
+  // log odds = a + b ln(score / nearest) + c ln(score / median) + d score.
+  constexpr double a = 2.317, b = -1.947, c = -3.694, d = -30.342;
+  constexpr double least = 1e-4; // ratios at least this, so that the logarithms are finite
+  const auto logRatio = [&](double cost)
+  { return cost > 0 ? std::log(std::max(score / cost, least)) : 0.0; };
+  return 1.0 /
+    (1.0 +
+      std::exp(
+        -(a + b * logRatio(background.Nearest) + c * logRatio(background.Median) + d * score)));
 }
 
-void CalibrateHits(std::vector<FrameHit>& hits, double background)
+void CalibrateHits(std::vector<FrameHit>& hits, const BackgroundCost& background)
 {
   for (FrameHit& hit : hits)
   {

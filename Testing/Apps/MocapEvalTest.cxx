@@ -126,16 +126,17 @@ TEST_F(MocapEvalTest, AutomaticSelectionBeatsEveryFixedGroupOnHdm05)
     }
   }
 
-  // Measured 2026-12-15 with four searches ranked on the traces of sets A and B, weighed by
-  // activity (Retrieval.md); before the traces, 0.743, and by steadiness on codes, 0.569.
+  // Measured 2026-12-17 with four searches ranked on the traces of sets A and B, weighed by
+  // activity and variation (Retrieval.md: 0.967); before the traces, 0.743, and by steadiness on
+  // codes, 0.569.
   const ClassScores automatic = Evaluate(IndexA, "");
   EXPECT_GE(automatic.ClassMean, 0.95);
   EXPECT_GE(automatic.Overall, 0.95);
   ExpectFloors(automatic,
-    { { "depositFloorR", 0.95 }, { "elbowToKnee1RepsLelbowStart", 0.97 }, { "grabHighR", 0.99 },
-      { "hopBothLegs1hops", 0.95 }, { "jogLeftCircle4StepsRstart", 0.99 },
-      { "kickLFront1Reps", 0.80 }, { "lieDownFloor", 0.92 },
-      { "rotateArmsBothBackward1Reps", 0.99 }, { "sneak2StepsLStart", 0.98 },
+    { { "depositFloorR", 0.90 }, { "elbowToKnee1RepsLelbowStart", 0.97 }, { "grabHighR", 0.99 },
+      { "hopBothLegs1hops", 0.93 }, { "jogLeftCircle4StepsRstart", 0.99 },
+      { "kickLFront1Reps", 0.91 }, { "lieDownFloor", 0.95 },
+      { "rotateArmsBothBackward1Reps", 0.99 }, { "sneak2StepsLStart", 0.99 },
       { "squat1Reps", 0.99 }, { "throwBasketball", 0.95 } });
   const ClassScores steadiness = Evaluate(IndexA, "--auto-order steadiness");
   EXPECT_GE(steadiness.ClassMean, 0.94);
@@ -178,10 +179,10 @@ TEST_F(MocapEvalTest, SeveralExamplesPerQueryRaiseAveragePrecision)
   EXPECT_GT(three.Overall, generic.Overall);
   ExpectFloors(three,
     { { "depositFloorR", 0.98 }, { "elbowToKnee1RepsLelbowStart", 0.99 }, { "grabHighR", 0.99 },
-      { "hopBothLegs1hops", 0.97 }, { "jogLeftCircle4StepsRstart", 0.99 },
-      { "kickLFront1Reps", 0.85 }, { "lieDownFloor", 0.94 },
+      { "hopBothLegs1hops", 0.95 }, { "jogLeftCircle4StepsRstart", 0.99 },
+      { "kickLFront1Reps", 0.95 }, { "lieDownFloor", 0.97 },
       { "rotateArmsBothBackward1Reps", 0.99 }, { "sneak2StepsLStart", 0.99 },
-      { "squat1Reps", 0.99 }, { "throwBasketball", 0.99 } });
+      { "squat1Reps", 0.99 }, { "throwBasketball", 0.97 } });
   const ClassScores crossThree = Evaluate(IndexA, "--examples 3 --cross-subject");
   EXPECT_GE(crossThree.ClassMean, 0.96);
 
@@ -236,35 +237,51 @@ TEST_F(MocapEvalTest, DistractorsAreSearchedButNeverRelevant)
   EXPECT_NE(run.Out.find("\noverall,189,"), std::string::npos) << run.Out;
   const ClassScores with = Evaluate(DataPath("hdm05"), "--cross-subject" + distractors);
   const ClassScores without = Evaluate(IndexA, "--cross-subject");
-  EXPECT_GT(with.ClassMean, 0.82);
+  EXPECT_GT(with.ClassMean, 0.83);
   ExpectFloors(with,
-    { { "depositFloorR", 0.84 }, { "elbowToKnee1RepsLelbowStart", 0.96 }, { "grabHighR", 0.98 },
-      { "hopBothLegs1hops", 0.91 }, { "jogLeftCircle4StepsRstart", 0.87 },
-      { "kickLFront1Reps", 0.41 }, { "lieDownFloor", 0.88 },
-      { "rotateArmsBothBackward1Reps", 0.99 }, { "sneak2StepsLStart", 0.62 },
-      { "squat1Reps", 0.99 }, { "throwBasketball", 0.54 } });
+    { { "depositFloorR", 0.79 }, { "elbowToKnee1RepsLelbowStart", 0.95 }, { "grabHighR", 0.91 },
+      { "hopBothLegs1hops", 0.84 }, { "jogLeftCircle4StepsRstart", 0.87 },
+      { "kickLFront1Reps", 0.70 }, { "lieDownFloor", 0.91 },
+      { "rotateArmsBothBackward1Reps", 0.99 }, { "sneak2StepsLStart", 0.67 },
+      { "squat1Reps", 0.99 }, { "throwBasketball", 0.52 } });
   // Distractors can only push true hits down the ranking.
   EXPECT_LT(with.ClassMean, without.ClassMean);
-  // The length penalty, on by default (Retrieval.md, "Distractors": 0.808 without, 0.825 with),
+  // The length penalty, on by default (Retrieval.md, "Distractors": 0.776 without, 0.838 with),
   // ranks snippets lower.
   const ClassScores unpenalised =
     Evaluate(DataPath("hdm05"), "--cross-subject --length-penalty 0" + distractors);
   EXPECT_GT(with.ClassMean, unpenalised.ClassMean + 0.01);
-  EXPECT_GT(unpenalised.ClassMean, 0.80);
-  // Three examples, ranked against their motion template: the goal's 0.85 (Retrieval.md: 0.869).
+  EXPECT_GT(unpenalised.ClassMean, 0.77);
+  // The variation weighting, on by default (Retrieval.md, "Distractors"): the kick's 0.663
+  // without it, 0.708 with.
+  const ClassScores unvaried =
+    Evaluate(DataPath("hdm05"), "--cross-subject --variation-weighting 0" + distractors);
+  EXPECT_GT(with.AveragePrecision.at("kickLFront1Reps"),
+    unvaried.AveragePrecision.at("kickLFront1Reps") + 0.03);
+  // Three examples, ranked against their motion template: the goal's 0.85 (Retrieval.md: 0.893),
+  // every class at least 0.6, the kick 0.887.
   const ClassScores three =
     Evaluate(DataPath("hdm05"), "--cross-subject --examples 3" + distractors);
-  EXPECT_GT(three.ClassMean, 0.86);
-  // A template learnt from the three, searched with its own codes (Retrieval.md: 0.872).
+  EXPECT_GT(three.ClassMean, 0.89);
+  EXPECT_GT(three.AveragePrecision.at("kickLFront1Reps"), 0.88);
+  for (const auto& [label, ap] : three.AveragePrecision)
+  {
+    EXPECT_GT(ap, 0.6) << label;
+  }
+  // A template learnt from the three, searched with its own codes (Retrieval.md: 0.896).
   const ClassScores learnt =
     Evaluate(DataPath("hdm05"), "--cross-subject --examples 3 --method template" + distractors);
-  EXPECT_GT(learnt.ClassMean, 0.86);
+  EXPECT_GT(learnt.ClassMean, 0.89);
   // The calibrated cut-off: every candidate is returned without it (precision 0.02), while at
-  // 0.5 the returned hits are mostly relevant (Retrieval.md, "Calibrated scores": 0.83 / 0.63).
+  // 0.5 the returned hits are mostly relevant, among distractors and where the class is common
+  // (Retrieval.md, "Calibrated scores": 0.69 / 0.73, and 0.99 / 0.73 on HDM05 alone).
   EXPECT_LT(with.Precision, 0.05);
   const ClassScores likely =
     Evaluate(DataPath("hdm05"), "--cross-subject --min-relevance 0.5" + distractors);
-  EXPECT_GT(likely.Precision, 0.8);
-  EXPECT_GT(likely.Recall, 0.6);
+  EXPECT_GT(likely.Precision, 0.65);
+  EXPECT_GT(likely.Recall, 0.7);
+  const ClassScores likelyAlone = Evaluate(IndexA, "--min-relevance 0.5");
+  EXPECT_GT(likelyAlone.Precision, 0.95);
+  EXPECT_GT(likelyAlone.Recall, 0.7);
 }
 }

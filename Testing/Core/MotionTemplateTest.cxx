@@ -317,12 +317,15 @@ TEST(MotionTemplateTest, SavedAndLoadedTemplatesMatchAndDamageIsRefused)
 
 TEST(ScoreCalibrationTest, RelevanceFallsWithCostAndTheCutOffKeepsTheLikelyHits)
 {
-  // Cheaper than the background is more likely relevant; as costly, hardly.
-  EXPECT_GT(HitRelevance(0.05, 0.25), 0.95);
-  EXPECT_LT(HitRelevance(0.25, 0.25), 0.01);
+  // Cheaper than the nearest misses and the median stretch is likely relevant; as costly as the
+  // median, hardly; the cheaper, the likelier.
+  const BackgroundCost background{ 0.25, 0.2 };
+  EXPECT_GT(HitRelevance(0.05, background), 0.95);
+  EXPECT_LT(HitRelevance(0.25, background), 0.01);
+  EXPECT_GT(HitRelevance(0.15, background), HitRelevance(0.15, BackgroundCost{ 0.25, 0.1 }));
   for (double score = 0.01; score < 0.3; score += 0.01)
   {
-    EXPECT_GE(HitRelevance(score, 0.25), HitRelevance(score + 0.01, 0.25)) << score;
+    EXPECT_GE(HitRelevance(score, background), HitRelevance(score + 0.01, background)) << score;
   }
 
   const Motion kick = test::Load(std::string(Kicks) + "HDM_bd_kickLFront1Reps_001_120.amc");
