@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file QueryArguments.h
- * @brief The query-by-example options `mocap query` and `mocap gallery` share, declared once.
+ * @brief The query-by-example options `mocap query`, `mocap gallery`, `mocap eval` and `mocap
+ *   template` share, declared once.
  */
 #ifndef mocap_apps_QueryArguments_h
 #define mocap_apps_QueryArguments_h
