@@ -126,11 +126,10 @@ BackgroundCost Background(const MotionDatabase& database, const HitRanking& rank
     stretch.EndFrame = std::min(doc.FrameCount - 1, stretch.StartFrame + length - 1);
     costs.push_back(HitCost(database, ranking, stretch, buffers));
   }
+  std::sort(costs.begin(), costs.end());
   BackgroundCost background;
-  std::nth_element(costs.begin(), costs.begin() + costs.size() / 2, costs.end());
   background.Median = costs[costs.size() / 2];
   const std::size_t cheapest = std::max<std::size_t>(1, costs.size() / 8);
-  std::partial_sort(costs.begin(), costs.begin() + cheapest, costs.end());
   double sum = 0;
   for (std::size_t k = 0; k < cheapest; ++k)
   {
@@ -270,11 +269,12 @@ void RankOnTemplate(const MotionTemplate& motionTemplate, double activityExponen
 
 namespace
 {
-// The standard deviation of each feature's values (0 to 1) over the columns of a trace.
+// The standard deviation of each feature's values (0 to 1) over the columns of a trace (at
+// least one).
 std::vector<double> FeatureVariation(const FeatureTrace& trace)
 {
   std::vector<double> variation(trace.Features, 0.0);
-  for (int f = 0; f < trace.Features && trace.Columns > 0; ++f)
+  for (int f = 0; f < trace.Features; ++f)
   {
     double sum = 0, squares = 0;
     for (int c = 0; c < trace.Columns; ++c)

@@ -18,6 +18,14 @@ namespace mocap
 {
 namespace
 {
+#if defined(__SSE2__)
+// The sum of the two 64-bit halves of psadbw sums.
+int HalvesSum(__m128i sum)
+{
+  return _mm_cvtsi128_si32(sum) + _mm_cvtsi128_si32(_mm_srli_si128(sum, 8));
+}
+#endif
+
 // Sum over a column of |a - b| on the cells `mask` keeps (all without a mask).
 int ColumnDistance(
   const std::uint8_t* a, const std::uint8_t* mask, const std::uint8_t* b, int stride)
@@ -36,7 +44,7 @@ int ColumnDistance(
     }
     sum = _mm_add_epi64(sum, _mm_sad_epu8(x, y));
   }
-  return _mm_cvtsi128_si32(sum) + _mm_cvtsi128_si32(_mm_srli_si128(sum, 8));
+  return HalvesSum(sum);
 #else
   int sum = 0;
   for (int k = 0; k < stride; ++k)
@@ -51,10 +59,12 @@ int ColumnDistance(
 // Column costs are distances times a per-column scale in fixed point of this many bits.
 constexpr int ScaleBits = 16;
 
-// The distances of every column of an unmasked example to one column `b`, `Chunks` x 16 bytes
-// each, times their scales: the hot loop of ranking, one kernel per column size.
-using DistanceKernel = void (*)(const std::uint8_t* example, int columns, const std::uint8_t* b,
-  const std::uint64_t* scales, std::uint32_t* out);
+std::uint32_t ScaledCost(std::uint64_t distance, std::uint64_t scale)
+{
+  return static_cast<std::uint32_t>((distance * scale) >> ScaleBits);
+}
+
+using DistanceKernel = TraceColumnCosts::DistanceKernel;
 
 // SSE2: b's chunks stay in registers across the example's columns.
 template <int Chunks>
@@ -76,16 +86,14 @@ void UnmaskedDistances(const std::uint8_t* example, int columns, const std::uint
       sum = _mm_add_epi64(
         sum, _mm_sad_epu8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(a + 16 * k)), y[k]));
     }
-    const std::uint64_t distance =
-      _mm_cvtsi128_si32(sum) + _mm_cvtsi128_si32(_mm_srli_si128(sum, 8));
-    out[i] = static_cast<std::uint32_t>((distance * scales[i]) >> ScaleBits);
+    out[i] = ScaledCost(HalvesSum(sum), scales[i]);
   }
 #else
   for (int i = 0; i < columns; ++i)
   {
-    const std::uint64_t distance =
-      ColumnDistance(example + static_cast<std::size_t>(i) * Chunks * 16, nullptr, b, Chunks * 16);
-    out[i] = static_cast<std::uint32_t>((distance * scales[i]) >> ScaleBits);
+    out[i] = ScaledCost(
+      ColumnDistance(example + static_cast<std::size_t>(i) * Chunks * 16, nullptr, b, Chunks * 16),
+      scales[i]);
   }
 #endif
 }
@@ -120,9 +128,7 @@ __attribute__((target("avx2"))) void UnmaskedDistancesAvx2(const std::uint8_t* e
       sum = _mm_add_epi64(
         sum, _mm_sad_epu8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(a + 32 * Wide)), last));
     }
-    const std::uint64_t distance =
-      _mm_cvtsi128_si32(sum) + _mm_cvtsi128_si32(_mm_srli_si128(sum, 8));
-    out[i] = static_cast<std::uint32_t>((distance * scales[i]) >> ScaleBits);
+    out[i] = ScaledCost(HalvesSum(sum), scales[i]);
   }
 }
 #endif
@@ -195,17 +201,13 @@ double Accumulate(int n, int m, ColumnOf column, TraceDtwBuffers& buffers)
       current[high + 1] = Unreached;
     }
     int i = low;
-    std::int64_t above = Unreached; // current[i - 1]
+    std::int64_t above = Unreached; // current[i - 1], just reset above the band
     if (i == 0)
     {
       // The first row: from the left only (or the start).
       above = (j == 0 ? 0 : previous[0]) + step(cost[0]);
       current[0] = above;
       i = 1;
-    }
-    else
-    {
-      above = current[i - 1];
     }
     // Every cell of the band has a reached predecessor (the bands of consecutive columns
     // overlap), so an unreached one is never the minimum and nothing grows past Unreached.
@@ -324,9 +326,10 @@ const std::uint32_t* TraceColumnCosts::Column(int column)
     for (int i = 0; i < columns; ++i)
     {
       const std::size_t at = static_cast<std::size_t>(i) * stride;
-      const std::uint64_t distance = ColumnDistance(this->Example.Bytes + at,
-        this->Example.Mask ? this->Example.Mask + at : nullptr, bytes, stride);
-      costs[i] = static_cast<std::uint32_t>((distance * scales[i]) >> ScaleBits);
+      costs[i] =
+        ScaledCost(ColumnDistance(this->Example.Bytes + at,
+                     this->Example.Mask ? this->Example.Mask + at : nullptr, bytes, stride),
+          scales[i]);
     }
   }
   this->Done[column] = 1;

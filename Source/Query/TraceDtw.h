@@ -62,6 +62,12 @@ public:
   const std::uint32_t* Column(int column);
   int ExampleColumns() const { return this->Example.Columns; }
 
+  /// The costs of every column of an unmasked example (`columns` of them, each of the kernel's
+  /// stride) against one document column: distances times their fixed-point scales. SSE2 or AVX2
+  /// (TraceDtw.cxx), the hot loop of ranking.
+  using DistanceKernel = void (*)(const std::uint8_t* example, int columns,
+    const std::uint8_t* column, const std::uint64_t* scales, std::uint32_t* costs);
+
 private:
   TraceSpan Example;
   TraceWeights Weights;
@@ -69,10 +75,7 @@ private:
   std::vector<std::uint64_t> Scales;
   TraceSpan Document;
   int Factor = 1;
-  // The distances of an unmasked example's columns to one column (SSE2 or AVX2, by stride and
-  // processor); null for the generic loop.
-  void (*Kernel)(const std::uint8_t* example, int columns, const std::uint8_t* column,
-    const std::uint64_t* scales, std::uint32_t* costs) = nullptr;
+  DistanceKernel Kernel = nullptr;  // by stride and processor; null for the generic loop
   std::vector<std::uint32_t> Costs; // document columns x example columns
   std::vector<std::uint8_t> Done;   // per document column
   std::vector<std::uint8_t> Weighed, Coarse;
