@@ -80,11 +80,24 @@ vtkNew<vtkPolyData> PoseStrip(
   const Eigen::Matrix3d turn =
     Eigen::AngleAxisd(azimuthDegrees * M_PI / 180.0 - angle, Eigen::Vector3d::UnitY())
       .toRotationMatrix();
+  // Only the body drawn: joints above the root role (Bandai's joint_Root, SMPL's root on the
+  // floor) would draw a bone from the floor to the hips.
+  const int rootJoint = motion.Skel.RoleJoint(mocap::Role::Root);
+  std::vector<bool> inBody(motion.JointCount(), false);
+  for (int j = 0; j < motion.JointCount(); ++j)
+  {
+    const int parent = motion.Skel.Joints[j].Parent;
+    inBody[j] = j == rootJoint || (parent >= 0 && inBody[parent]);
+  }
   double lowest = VTK_DOUBLE_MAX, highest = VTK_DOUBLE_MIN;
   for (int frame : frames)
   {
     for (int j = 0; j < motion.JointCount(); ++j)
     {
+      if (!inBody[j])
+      {
+        continue;
+      }
       lowest = std::min(lowest, motion.Position(frame, j).y());
       highest = std::max(highest, motion.Position(frame, j).y());
     }
@@ -99,12 +112,13 @@ vtkNew<vtkPolyData> PoseStrip(
     const vtkIdType base = points->GetNumberOfPoints();
     for (int j = 0; j < motion.JointCount(); ++j)
     {
-      Eigen::Vector3d q =
-        motion.Position(frames[i], j) - Eigen::Vector3d(root.x(), lowest, root.z());
+      // Joints above the body are drawn at its root, out of sight.
+      Eigen::Vector3d q = (inBody[j] ? Eigen::Vector3d(motion.Position(frames[i], j)) : root) -
+        Eigen::Vector3d(root.x(), lowest, root.z());
       q = turn * q;
       points->InsertNextPoint(q.x() + spacing * static_cast<double>(i), q.y(), q.z());
       const int parent = motion.Skel.Joints[j].Parent;
-      if (parent >= 0)
+      if (parent >= 0 && inBody[parent])
       {
         const vtkIdType segment[2] = { base + parent, base + j };
         lines->InsertNextCell(2, segment);

@@ -82,9 +82,9 @@ int vtkMocapIndex::AddPath(const char* path)
     vtkErrorMacro(<< diagnostics.FirstError());
     return 0;
   }
-  for (const std::string& skipped : report.Skipped)
+  for (const mocap::SkippedFile& skipped : report.Skipped)
   {
-    vtkWarningMacro(<< "skipped " << skipped << ": no skeleton or missing roles");
+    vtkWarningMacro(<< "skipped " << skipped.Reason);
   }
   this->Modified();
   return 1;

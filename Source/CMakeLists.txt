@@ -5,6 +5,8 @@ add_library(MocapCore
   Core/ForwardKinematics.cxx
   Core/InputLimits.cxx
   Core/Motion.cxx
+  Core/JointNames.cxx
+  Core/RoleInference.cxx
   Core/Roles.cxx
   Core/Skeleton.cxx
   Core/TextCursor.cxx

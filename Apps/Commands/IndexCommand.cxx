@@ -23,9 +23,11 @@ std::string IndexCommand::Summary() const
 std::string IndexCommand::Usage() const
 {
   return "mocap index -o DB.mocapidx [--set A|B] [--groups G1;G2;...] [--append] PATH...\n\n"
-         "Folders are walked recursively; AMC files find their ASF as `mocap info` does (found in "
-         "a\n"
-         "folder without one, they are skipped). One index per feature group: by default set A's\n"
+         "Folders are walked recursively; AMC files find their ASF as `mocap info` does. A file\n"
+         "that cannot be indexed (malformed, an AMC without its ASF, a skeleton whose roles\n"
+         "cannot be found) is skipped with a warning naming it and why, and the rest indexed;\n"
+         "--strict fails instead. Roles are found on any humanoid rig (`mocap info --roles`\n"
+         "shows how). One index per feature group: by default set A's\n"
          "A.lower, A.upper and A.mix (set B: B.upper, B.lower, B.mix); a group is a group name or\n"
          "comma-separated features, at most 16. --append adds new files to an existing index.\n"
          "The index is written to a temporary name and renamed.\n\n"
@@ -47,7 +49,10 @@ void IndexCommand::AddOptions(
     "add new files to the existing index at -o [Default: off]")("threads,j",
     po::value(&this->Threads)->default_value(0),
     "worker threads reading files; 0 uses every hardware thread")(
-    "quiet,q", po::bool_switch(&this->Quiet), "no progress display [Default: off]");
+    "quiet,q", po::bool_switch(&this->Quiet), "no progress display [Default: off]")("strict",
+    po::bool_switch(&this->Strict),
+    "fail, writing nothing, at the first file that cannot be indexed [Default: off, skip it "
+    "with a warning]");
   this->Input.AddOptions(options);
   positional.add("path", -1);
 }
@@ -145,6 +150,7 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
   }
   options.Load = this->Input.BaseLoadOptions();
   options.Threads = this->Threads;
+  options.Strict = this->Strict;
   if (!this->Quiet)
   {
     options.Progress = ProgressLine(err, "indexing", "files");
@@ -158,10 +164,14 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
   {
     throw CommandError("indexing failed");
   }
-  for (const std::string& skipped : report.Skipped)
+  for (const SkippedFile& skipped : report.Skipped)
   {
-    err << "warning: skipped " << skipped
-        << ": no skeleton (ASF) found for it, or its skeleton lacks roles the features read\n";
+    err << "warning: skipped " << skipped.Reason << '\n';
+  }
+  if (report.Added == 0 && !report.Skipped.empty())
+  {
+    throw CommandError("none of the " + std::to_string(report.Skipped.size()) +
+      " new files could be indexed (see the warnings above); nothing was written");
   }
   this->Commit(database, firstNew, loadedStamp, err);
   const double seconds =

@@ -39,6 +39,7 @@ private:
   std::string Quirks;
   bool Append = false;
   bool Quiet = false;
+  bool Strict = false;
   int Threads = 0;
   MotionInput Input;
 };

@@ -25,6 +25,9 @@ struct MotionSummary
   std::string Convention;
   std::vector<std::string> MappedRoles;
   std::vector<std::string> UnmappedRoles;
+  /// Per role, the joint playing it ("" when none) and how it was chosen.
+  std::array<std::string, RoleCount> RoleJoints;
+  std::array<std::string, RoleCount> RoleRules;
   int Frames = 0;
   double FrameRate = 0;
   double Duration = 0;
@@ -43,10 +46,13 @@ MotionSummary Summarize(const Motion& motion)
   }
   summary.Channels = motion.Skel.ChannelCount();
   summary.Convention = motion.Skel.RoleConventionName;
+  summary.RoleRules = motion.Skel.RoleRules;
   for (Role role : AllRoles())
   {
-    (motion.Skel.RoleJoint(role) >= 0 ? summary.MappedRoles : summary.UnmappedRoles)
+    const int joint = motion.Skel.RoleJoint(role);
+    (joint >= 0 ? summary.MappedRoles : summary.UnmappedRoles)
       .push_back(std::string(RoleName(role)));
+    summary.RoleJoints[static_cast<int>(role)] = joint >= 0 ? motion.Skel.Joints[joint].Name : "";
   }
   summary.Frames = motion.FrameCount;
   summary.FrameRate = motion.FrameRate;
@@ -65,7 +71,7 @@ std::string Join(const std::vector<std::string>& items)
   return text;
 }
 
-void PrintText(const MotionSummary& s, std::ostream& out)
+void PrintText(const MotionSummary& s, bool roleTable, std::ostream& out)
 {
   out << s.Path << '\n';
   out << "  format    " << s.Format << ", " << s.Joints << " joints";
@@ -81,6 +87,13 @@ void PrintText(const MotionSummary& s, std::ostream& out)
     out << "; unmapped: " << Join(s.UnmappedRoles);
   }
   out << '\n';
+  for (int role = 0; roleTable && role < RoleCount; ++role)
+  {
+    char line[80];
+    std::snprintf(line, sizeof(line), "    %-10s %-24s ", RoleName(static_cast<Role>(role)).data(),
+      s.RoleJoints[role].empty() ? "-" : s.RoleJoints[role].c_str());
+    out << line << s.RoleRules[role] << '\n';
+  }
   out << "  frames    " << s.Frames << " at " << FormatNumber("%.2f", s.FrameRate) << " Hz, "
       << FormatNumber("%.3f", s.Duration) << " s\n";
   out << "  bounds    x [" << FormatNumber("%.3f", s.Bounds[0]) << ", "
@@ -105,8 +118,15 @@ void PrintJson(const MotionSummary& s, std::ostream& out)
       << ", \"joints\": " << s.Joints << ", \"endSites\": " << s.EndSites
       << ", \"channels\": " << s.Channels << ", \"roleConvention\": " << JsonString(s.Convention)
       << ", \"mappedRoles\": " << JsonStrings(s.MappedRoles)
-      << ", \"unmappedRoles\": " << JsonStrings(s.UnmappedRoles) << ", \"frames\": " << s.Frames
-      << ", \"frameRate\": " << JsonNumber(s.FrameRate)
+      << ", \"unmappedRoles\": " << JsonStrings(s.UnmappedRoles) << ", \"roles\": {";
+  for (int role = 0; role < RoleCount; ++role)
+  {
+    out << (role ? ", " : "") << JsonString(std::string(RoleName(static_cast<Role>(role))))
+        << ": {\"joint\": "
+        << (s.RoleJoints[role].empty() ? std::string("null") : JsonString(s.RoleJoints[role]))
+        << ", \"rule\": " << JsonString(s.RoleRules[role]) << "}";
+  }
+  out << "}, \"frames\": " << s.Frames << ", \"frameRate\": " << JsonNumber(s.FrameRate)
       << ", \"duration\": " << JsonNumber(s.Duration) << ", \"bounds\": [";
   for (int i = 0; i < 6; ++i)
   {
@@ -123,7 +143,7 @@ std::string InfoCommand::Summary() const
 
 std::string InfoCommand::Usage() const
 {
-  return "mocap info [PATH...] [--json] [--skeleton ASF]\n\n"
+  return "mocap info [PATH...] [--json] [--roles] [--skeleton ASF]\n\n"
          "Folders are walked recursively for .bvh and .amc files. With no PATH, reads the\n"
          "default corpus (Debian's assimp-testmodels BVH folder and the shared data folder).\n"
          "An AMC found in a folder without a matching ASF is skipped with a warning; named\n"
@@ -136,7 +156,10 @@ void InfoCommand::AddOptions(
 {
   options.add_options()("path", po::value(&this->Paths)->multitoken(),
     "motion files or folders [Default: the default corpus]")("json", po::bool_switch(&this->Json),
-    "print a JSON object per file, in a JSON array [Default: off, text]");
+    "print a JSON object per file, in a JSON array [Default: off, text]")("roles",
+    po::bool_switch(&this->RoleTable),
+    "list each role's joint and the convention or rule that chose it [Default: off; JSON "
+    "always has them]");
   this->Input.AddOptions(options);
   positional.add("path", -1);
 }
@@ -206,7 +229,7 @@ int InfoCommand::Execute(std::ostream& out, std::ostream& err)
     }
     else
     {
-      PrintText(summary, out);
+      PrintText(summary, this->RoleTable, out);
     }
     ++read;
     totalFrames += motion.FrameCount;

@@ -30,6 +30,7 @@ public:
 private:
   std::vector<std::string> Paths;
   bool Json = false;
+  bool RoleTable = false;
   MotionInput Input;
 };
 

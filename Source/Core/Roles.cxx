@@ -6,6 +6,8 @@
 #include "Core/Skeleton.h"
 #include "Core/TextCursor.h"
 
+#include <algorithm>
+
 namespace mocap
 {
 namespace
@@ -117,13 +119,16 @@ std::string ApplyBuiltInRoles(Skeleton& skeleton)
   if (!best || bestMatches * 2 < RoleCount)
   {
     skeleton.RoleConventionName = "none";
+    skeleton.RoleRules.fill("no built-in convention names half the roles");
     return skeleton.RoleConventionName;
   }
+  skeleton.RoleConventionName = std::string(best->Name);
   for (int role = 0; role < RoleCount; ++role)
   {
     skeleton.Roles[role] = FindAlternative(skeleton, best->JointNames[role]);
+    skeleton.RoleRules[role] = "convention " + skeleton.RoleConventionName +
+      (skeleton.Roles[role] >= 0 ? "" : ": no joint named " + std::string(best->JointNames[role]));
   }
-  skeleton.RoleConventionName = std::string(best->Name);
   return skeleton.RoleConventionName;
 }
 
@@ -160,6 +165,11 @@ bool ApplyRoleMapString(
   }
   skeleton.Roles = roles;
   skeleton.RoleConventionName = "role-map";
+  for (int role = 0; role < RoleCount; ++role)
+  {
+    skeleton.RoleRules[role] =
+      std::string(roles[role] >= 0 ? "role map " : "not in role map ") + std::string(path);
+  }
   return true;
 }
 
@@ -194,10 +204,27 @@ bool RequireRoles(const Skeleton& skeleton, const std::vector<Role>& needed, std
   {
     return true;
   }
-  std::string names;
+  // Missing roles that share a reason are listed together: "lknee, rknee: no knees: ...".
+  const std::array<std::string, RoleCount>& rules = skeleton.RoleRules;
+  std::vector<std::pair<std::string, std::string>> reasons;
   for (Role role : missing)
   {
-    names += (names.empty() ? "" : ", ") + std::string(RoleName(role));
+    const std::string& rule = rules[static_cast<int>(role)];
+    auto same = std::find_if(reasons.begin(), reasons.end(),
+      [&](const std::pair<std::string, std::string>& entry) { return entry.second == rule; });
+    if (same == reasons.end())
+    {
+      reasons.emplace_back(std::string(RoleName(role)), rule);
+    }
+    else
+    {
+      same->first += ", " + std::string(RoleName(role));
+    }
+  }
+  std::string names;
+  for (const auto& [roles, rule] : reasons)
+  {
+    names += (names.empty() ? "" : "; ") + roles + " (" + rule + ")";
   }
   diagnostics.Error(path, 0,
     "expected joints for the roles " + names + ", found them unmapped; joints available: " +

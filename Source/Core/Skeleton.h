@@ -79,8 +79,11 @@ struct Skeleton
   std::vector<Joint> Joints;
   /// Joint index per canonical role, -1 when unmapped.
   RoleTable Roles = MakeUnmappedRoles();
-  /// "asf", "cmu-bvh", "bandai-bvh", "role-map" or "none".
+  /// "asf", "cmu-bvh", "bandai-bvh", "motionbuilder-bvh", "inferred (names)", "inferred
+  /// (topology)", "inferred (names, topology)", "role-map", "polydata" or "none".
   std::string RoleConventionName = "none";
+  /// Per role, how it got its joint or why it has none (RoleInference.h), for messages.
+  std::array<std::string, RoleCount> RoleRules;
   /// ASF `:units`: kept for reference; positions stay in raw file units (length is not applied).
   double LengthUnit = 1.0;
   double MassUnit = 1.0;

@@ -24,9 +24,24 @@ struct Job
   FeatureTrace Trace;
   Diagnostics Result;
   bool Ok = false;
-  bool FoundInFolder = false;
-  bool LacksRoles = false;
 };
+
+// The roles any group of the database reads.
+std::vector<Role> RolesOfGroups(const MotionDatabase& database)
+{
+  std::vector<Role> roles;
+  for (const FeatureGroupIndex& group : database.Groups)
+  {
+    for (Role role : group.Selection.RolesUsed())
+    {
+      if (std::find(roles.begin(), roles.end(), role) == roles.end())
+      {
+        roles.push_back(role);
+      }
+    }
+  }
+  return roles;
+}
 }
 
 bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
@@ -55,23 +70,12 @@ bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
       continue;
     }
     Job job;
-    job.FoundInFolder = file.FoundInFolder;
     job.Load = options.Load;
     job.Load.Path = file.Path;
-    Diagnostics search;
-    if (!ResolveSkeletonPath(job.Load, search))
-    {
-      if (file.FoundInFolder)
-      {
-        report.Skipped.push_back(file.Path);
-        continue;
-      }
-      diagnostics.Error(search.Entries().front().Path, 0, search.Entries().front().Message);
-      return false;
-    }
     jobs.push_back(std::move(job));
   }
 
+  const std::vector<Role> rolesUsed = RolesOfGroups(database);
   std::atomic<std::size_t> next{ 0 };
   std::size_t done = 0;
   std::mutex mutex;
@@ -82,17 +86,10 @@ bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
     {
       Job& job = jobs[i];
       Motion motion;
-      job.Ok = LoadMotion(job.Load, motion, job.Result);
-      if (job.Ok && job.FoundInFolder)
-      {
-        for (const FeatureGroupIndex& group : database.Groups)
-        {
-          job.LacksRoles =
-            job.LacksRoles || !MissingRoles(motion.Skel, group.Selection.RolesUsed()).empty();
-        }
-      }
-      job.Ok = job.Ok &&
-        (job.LacksRoles || database.Segment(motion, job.PerGroup, job.Result, &job.Trace));
+      job.Ok = ResolveSkeletonPath(job.Load, job.Result) &&
+        LoadMotion(job.Load, motion, job.Result) &&
+        RequireRoles(motion.Skel, rolesUsed, job.Load.Path, job.Result) &&
+        database.Segment(motion, job.PerGroup, job.Result, &job.Trace);
       const bool isAmc = LowerExtension(job.Load.Path) == ".amc";
       job.Document = { CanonicalPath(job.Load.Path),
         isAmc ? CanonicalPath(job.Load.SkeletonPath) : std::string(), motion.FrameCount,
@@ -133,23 +130,20 @@ bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
 
   for (const Job& job : jobs)
   {
-    if (!job.Ok)
+    for (const Diagnostic& entry : job.Result.Entries())
     {
-      for (const Diagnostic& entry : job.Result.Entries())
+      if (!job.Ok && options.Strict && entry.Level == Severity::Error)
       {
-        if (entry.Level == Severity::Error)
-        {
-          diagnostics.Error(entry.Path, entry.Line, entry.Message);
-          return false;
-        }
+        diagnostics.Error(entry.Path, entry.Line, entry.Message);
+        return false;
       }
     }
   }
   for (Job& job : jobs)
   {
-    if (job.LacksRoles)
+    if (!job.Ok)
     {
-      report.Skipped.push_back(job.Load.Path);
+      report.Skipped.push_back({ job.Load.Path, job.Result.FirstError() });
       continue;
     }
     for (const Diagnostic& entry : job.Result.Entries())

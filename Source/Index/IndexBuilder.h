@@ -25,23 +25,32 @@ struct IndexBuildOptions
   /// each AMC).
   LoadOptions Load;
   int Threads = 0; ///< 0: one per hardware thread
+  /// Fail the whole call, appending nothing, at the first file that cannot be indexed; by
+  /// default such files are skipped and listed, and the rest indexed.
+  bool Strict = false;
   /// Called from the calling thread as files complete: (files done, files in all).
   std::function<void(std::size_t, std::size_t)> Progress;
+};
+
+/// A file that could not be indexed, and why: its first error, `path:line: expected ..., found
+/// ...` (an AMC without its ASF, a malformed file, a skeleton lacking roles, naming each).
+struct SkippedFile
+{
+  std::string Path;
+  std::string Reason;
 };
 
 struct IndexBuildReport
 {
   std::size_t Added = 0;
   std::size_t AlreadyIndexed = 0;
-  /// Files found in folders that cannot be indexed: AMC files without a skeleton, skeletons
-  /// without the roles the features read.
-  std::vector<std::string> Skipped;
+  std::vector<SkippedFile> Skipped;
 };
 
 /// Reads every motion under the paths and appends the new ones (by path) to `database`. A file
-/// that fails to read or to evaluate fails the whole call with its error, leaving `database` as
-/// it was; files walked from folders that cannot be indexed (an AMC without its ASF, a skeleton
-/// lacking roles) are skipped and listed, as `mocap info` skips the former.
+/// that cannot be indexed is skipped and listed in the report (or, with options.Strict, fails the
+/// whole call with its error, leaving `database` as it was): one bad recording never stops a
+/// build. Paths that do not exist are errors.
 bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
   IndexBuildReport& report, Diagnostics& diagnostics);
 

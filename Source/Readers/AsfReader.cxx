@@ -3,6 +3,7 @@
 
 #include "Core/FileText.h"
 #include "Core/ForwardKinematics.h"
+#include "Core/RoleInference.h"
 #include "Core/TextCursor.h"
 
 #include <algorithm>
@@ -612,7 +613,7 @@ bool AsfParser::Build(Skeleton& skeleton)
       return false;
     }
   }
-  ApplyBuiltInRoles(skeleton);
+  AssignRoles(skeleton);
   return true;
 }
 }

@@ -3,6 +3,7 @@
 
 #include "Core/FileText.h"
 #include "Core/ForwardKinematics.h"
+#include "Core/RoleInference.h"
 #include "Core/TextCursor.h"
 
 #include <algorithm>
@@ -114,7 +115,6 @@ bool BvhParser::Parse(Motion& motion, double frameRate)
   {
     return false;
   }
-  ApplyBuiltInRoles(motion.Skel);
   return this->ParseMotion(motion, frameRate);
 }
 
@@ -389,6 +389,9 @@ bool BvhParser::ParseMotion(Motion& motion, double frameRate)
   }
   motion.FrameCount = rows;
   ComputePositions(motion);
+  // The first frame tells left from right where the rest pose cannot (Bandai's offsets lie
+  // along each joint's own axis).
+  AssignRoles(motion.Skel, rows > 0 ? motion.Positions.data() : nullptr);
   return true;
 }
 }

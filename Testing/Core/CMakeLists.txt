@@ -26,6 +26,7 @@ add_executable(MocapCoreTests
   FuzzRegressionTest.cxx
   ../Fuzz/FuzzChecks.cxx
   MalformedInputTest.cxx
+  RoleInferenceTest.cxx
   RolesTest.cxx
   SkeletonFinderTest.cxx
   TextCursorTest.cxx

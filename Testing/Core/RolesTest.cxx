@@ -90,8 +90,8 @@ TEST(RolesTest, UnmappedRolesAreAnErrorListingThemAndTheJoints)
   EXPECT_FALSE(
     RequireRoles(motion.Skel, { Role::Root, Role::LKnee, Role::RKnee }, "walk.bvh", diagnostics));
   const std::string error = diagnostics.FirstError();
-  EXPECT_EQ(error.rfind("walk.bvh: expected joints for the roles lknee, rknee, found them "
-                        "unmapped; joints available: joint_Root, Hips,",
+  EXPECT_EQ(error.rfind("walk.bvh: expected joints for the roles lknee, rknee (not in role map "
+                        "rig.roles), found them unmapped; joints available: joint_Root, Hips,",
               0),
     0u)
     << error;

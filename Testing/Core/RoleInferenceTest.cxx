@@ -1,0 +1,193 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Roles inferred on real files of other rigs: by name per convention, by topology alone once the
+// names are erased, and the errors that name each missing role and why.
+#include "TestData.h"
+
+#include "Core/Diagnostics.h"
+#include "Core/JointNames.h"
+#include "Core/RoleInference.h"
+#include "Readers/BvhReader.h"
+
+#include <gtest/gtest.h>
+
+namespace mocap
+{
+namespace
+{
+// Per role in Role order, the joint name expected.
+using RoleJointNames = std::array<std::string, RoleCount>;
+
+void ExpectRoles(const Skeleton& skeleton, const RoleJointNames& expected, const std::string& file)
+{
+  for (int role = 0; role < RoleCount; ++role)
+  {
+    const int joint = skeleton.Roles[role];
+    ASSERT_GE(joint, 0) << file << ": " << RoleName(static_cast<Role>(role)) << " unmapped";
+    EXPECT_EQ(skeleton.Joints[joint].Name, expected[role])
+      << file << ": " << RoleName(static_cast<Role>(role));
+  }
+}
+
+// The same skeleton with every joint renamed `j<index>`: only topology and rest pose remain.
+Skeleton Anonymous(Skeleton skeleton)
+{
+  for (int j = 0; j < skeleton.JointCount(); ++j)
+  {
+    skeleton.Joints[j].Name = "j" + std::to_string(j);
+  }
+  return skeleton;
+}
+}
+
+TEST(JointNamesTest, WordsAndMeaningsAcrossConventions)
+{
+  EXPECT_EQ(NameWords("mixamorig:LeftUpLeg"), (std::vector<std::string>{ "left", "up", "leg" }));
+  EXPECT_EQ(NameWords("Bip01 L Thigh"), (std::vector<std::string>{ "bip", "01", "l", "thigh" }));
+  EXPECT_EQ(NameWords("LThigh"), (std::vector<std::string>{ "l", "thigh" }));
+  EXPECT_EQ(NameWords("f_avg_L_Knee"), (std::vector<std::string>{ "f", "avg", "l", "knee" }));
+  struct Case
+  {
+    const char* Name;
+    BodySide Side;
+    BodyPart Part;
+  };
+  for (const Case& c : { Case{ "mixamorig:LeftLeg", BodySide::Left, BodyPart::Knee },
+         Case{ "mixamorig:LeftUpLeg", BodySide::Left, BodyPart::Other },
+         Case{ "lShin", BodySide::Left, BodyPart::Knee },
+         Case{ "rForeArm", BodySide::Right, BodyPart::Elbow },
+         Case{ "f_avg_R_Elbow", BodySide::Right, BodyPart::Elbow },
+         Case{ "calf_l", BodySide::Left, BodyPart::Knee },
+         Case{ "calf_twist_01_l", BodySide::Left, BodyPart::Twist },
+         Case{ "lowerarm_r", BodySide::Right, BodyPart::Elbow },
+         Case{ "Bip01 L Calf", BodySide::Left, BodyPart::Knee },
+         Case{ "Bip01 R Forearm", BodySide::Right, BodyPart::Elbow },
+         Case{ "KneeLeft", BodySide::Left, BodyPart::Knee },
+         Case{ "RightLowerLeg", BodySide::Right, BodyPart::Knee },
+         Case{ "left_knee", BodySide::Left, BodyPart::Knee },
+         Case{ "LowerLeg_L", BodySide::Left, BodyPart::Knee },
+         Case{ "ltibia", BodySide::Left, BodyPart::Knee },
+         Case{ "neckDummy", BodySide::None, BodyPart::Neck },
+         Case{ "neck_01", BodySide::None, BodyPart::Neck },
+         Case{ "mixamorig:Head", BodySide::None, BodyPart::Head },
+         Case{ "leg_joint_L_1", BodySide::Left, BodyPart::Knee },
+         Case{ "Skeleton_arm_joint_L__3_", BodySide::Left, BodyPart::Other },
+         Case{ "root", BodySide::None, BodyPart::Other },
+         Case{ "radius", BodySide::None, BodyPart::Elbow } })
+  {
+    const JointNameMeaning meaning = ReadJointName(c.Name);
+    EXPECT_EQ(meaning.Side, c.Side) << c.Name;
+    EXPECT_EQ(meaning.Part, c.Part) << c.Name << " read as " << meaning.PartWords;
+  }
+}
+
+TEST(RoleInferenceTest, EveryConventionOfTheRigsFolderMapsEveryRoleByName)
+{
+  struct Rig
+  {
+    std::string File;
+    RoleJointNames Expected;
+  };
+  const std::vector<Rig> rigs = {
+    { "rigs/mixamo_freebvh.bvh",
+      { "mixamorig:Hips", "mixamorig:LeftUpLeg", "mixamorig:LeftLeg", "mixamorig:LeftFoot",
+        "mixamorig:LeftToeBase_Nub", "mixamorig:RightUpLeg", "mixamorig:RightLeg",
+        "mixamorig:RightFoot", "mixamorig:RightToeBase_Nub", "mixamorig:Spine1", "mixamorig:Spine2",
+        "mixamorig:Neck", "mixamorig:Head", "mixamorig:HeadTop_End_Nub", "mixamorig:LeftShoulder",
+        "mixamorig:LeftArm", "mixamorig:LeftForeArm", "mixamorig:LeftHand",
+        "mixamorig:LeftHandMiddle3_Nub", "mixamorig:RightShoulder", "mixamorig:RightArm",
+        "mixamorig:RightForeArm", "mixamorig:RightHand", "mixamorig:RightHandMiddle3_Nub" } },
+    { "rigs/poser_sl_angry_tantrum.bvh",
+      { "hip", "lThigh", "lShin", "lFoot", "lFoot_Nub", "rThigh", "rShin", "rFoot", "rFoot_Nub",
+        "abdomen", "chest", "neckDummy", "head", "figureHair_Nub", "lCollar", "lShldr", "lForeArm",
+        "lHand", "lHand_Nub", "rCollar", "rShldr", "rForeArm", "rHand", "rHand_Nub" } },
+    { "rigs/smpl_romp_dance2.bvh",
+      { "f_avg_Pelvis", "f_avg_L_Hip", "f_avg_L_Knee", "f_avg_L_Ankle", "f_avg_L_Foot_Nub",
+        "f_avg_R_Hip", "f_avg_R_Knee", "f_avg_R_Ankle", "f_avg_R_Foot_Nub", "f_avg_Spine1",
+        "f_avg_Spine3", "f_avg_Neck", "f_avg_Head", "f_avg_Head_Nub", "f_avg_L_Collar",
+        "f_avg_L_Shoulder", "f_avg_L_Elbow", "f_avg_L_Wrist", "f_avg_L_Hand_Nub", "f_avg_R_Collar",
+        "f_avg_R_Shoulder", "f_avg_R_Elbow", "f_avg_R_Wrist", "f_avg_R_Hand_Nub" } },
+    { "rigs/xsens_mvn_upperbody.bvh",
+      { "Hips", "LeftHip", "LeftKnee", "LeftAnkle", "LeftToe_Nub", "RightHip", "RightKnee",
+        "RightAnkle", "RightToe_Nub", "Chest2", "Chest3", "Neck", "Head", "Head_Nub", "LeftCollar",
+        "LeftShoulder", "LeftElbow", "LeftWrist", "LeftWrist_Nub", "RightCollar", "RightShoulder",
+        "RightElbow", "RightWrist", "RightWrist_Nub" } },
+    // 3ds Max BVH naming has no toes: the ankle's end site is the toe tip.
+    { "rigs/max_hips_chest_mocapbank.bvh",
+      { "Hips", "LeftHip", "LeftKnee", "LeftAnkle", "LeftAnkle_Nub", "RightHip", "RightKnee",
+        "RightAnkle", "RightAnkle_Nub", "Chest", "Chest2", "Neck", "Head", "Head_Nub", "LeftCollar",
+        "LeftShoulder", "LeftElbow", "LeftWrist", "LeftWrist_Nub", "RightCollar", "RightShoulder",
+        "RightElbow", "RightWrist", "RightWrist_Nub" } },
+  };
+  for (const Rig& rig : rigs)
+  {
+    const Motion motion = test::Load(rig.File);
+    EXPECT_EQ(motion.Skel.RoleConventionName, "inferred (names)") << rig.File;
+    ExpectRoles(motion.Skel, rig.Expected, rig.File);
+  }
+}
+
+TEST(RoleInferenceTest, TopologyAloneFindsTheLimbsOfEveryRig)
+{
+  // The limb roles every rig agrees on; the spine's split into belly and chest and the neck may
+  // differ by a joint between names and topology.
+  const std::vector<Role> limbRoles = { Role::Root, Role::LHip, Role::LKnee, Role::LAnkle,
+    Role::LToes, Role::RHip, Role::RKnee, Role::RAnkle, Role::RToes, Role::LShoulder, Role::LElbow,
+    Role::RShoulder, Role::RElbow, Role::HeadTop };
+  for (const std::string file :
+    { "rigs/mixamo_freebvh.bvh", "rigs/poser_sl_angry_tantrum.bvh", "rigs/smpl_romp_dance2.bvh",
+      "rigs/xsens_mvn_upperbody.bvh", "rigs/max_hips_chest_mocapbank.bvh", "cmu-bvh/07/07_01.bvh",
+      "bandai-ds1/data/dataset-1_walk_normal_001.bvh",
+      "hdm05/squat1Reps/HDM_bd_squat1Reps_001_120.amc" })
+  {
+    const Motion motion = test::Load(file);
+    const RoleInference inferred = InferRoles(Anonymous(motion.Skel), motion.Positions.data());
+    EXPECT_EQ(inferred.Method, "topology") << file;
+    for (Role role : limbRoles)
+    {
+      // The same point: Bandai's toe end sites sit on the toe joints, either will do.
+      const int r = static_cast<int>(role);
+      ASSERT_GE(inferred.Roles[r], 0)
+        << file << ": " << RoleName(role) << ": " << inferred.Rules[r];
+      EXPECT_TRUE(motion.Position(0, inferred.Roles[r]).isApprox(motion.Position(0, role)))
+        << file << ": " << RoleName(role) << " by topology is "
+        << motion.Skel.Joints[inferred.Roles[r]].Name << " (" << inferred.Rules[r] << ")";
+    }
+    for (int r = 0; r < RoleCount; ++r)
+    {
+      EXPECT_GE(inferred.Roles[r], 0) << file << ": " << inferred.Rules[r];
+    }
+  }
+}
+
+TEST(RoleInferenceTest, BuiltInConventionsStayExact)
+{
+  // HDM05, CMU and Bandai keep their tables (the retrieval figures rest on them), and the
+  // inference agrees with them on the legs and arms.
+  for (const std::string file :
+    { "cmu-bvh/07/07_01.bvh", "bandai-ds1/data/dataset-1_walk_normal_001.bvh",
+      "hdm05/squat1Reps/HDM_bd_squat1Reps_001_120.amc" })
+  {
+    const Motion motion = test::Load(file);
+    EXPECT_EQ(motion.Skel.RoleConventionName.rfind("inferred", 0), std::string::npos) << file;
+  }
+}
+
+TEST(RoleInferenceTest, ASkeletonWithoutLegsNamesEachMissingRoleAndWhy)
+{
+  const std::string text = "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xrotation "
+                           "Yrotation Zrotation\n JOINT Spine\n {\n  OFFSET 0 10 0\n  CHANNELS 3 "
+                           "Xrotation Yrotation Zrotation\n  End Site\n  {\n   OFFSET 0 10 0\n  "
+                           "}\n }\n}\nMOTION\nFrames: 1\nFrame Time: 0.01\n0 0 0 0 0 0\n";
+  Motion motion;
+  Diagnostics diagnostics;
+  ASSERT_TRUE(ParseBvhString(text, "stick.bvh", motion, diagnostics)) << diagnostics.Report();
+  EXPECT_EQ(motion.Skel.RoleConventionName, "none");
+  EXPECT_FALSE(RequireRoles(motion.Skel, { Role::Root, Role::LKnee }, "stick.bvh", diagnostics));
+  const std::string message = diagnostics.FirstError();
+  EXPECT_NE(message.find("stick.bvh"), std::string::npos) << message;
+  EXPECT_NE(message.find("root, lknee (no knees: no joint named as a knee"), std::string::npos)
+    << message;
+  EXPECT_NE(message.find("Hips, Spine"), std::string::npos) << message;
+}
+
+} // namespace mocap
