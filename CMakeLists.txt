@@ -38,6 +38,8 @@ set(MOCAP_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
 get_filename_component(MOCAP_DATA_DIR "${MOCAP_DATA_DIR}" ABSOLUTE)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# FBX, glTF and Collada input (Debian's libassimp-dev); BVH and ASF/AMC keep our own readers.
+find_package(assimp 5.2 REQUIRED)
 if (MOCAP_CORE_ONLY OR MOCAP_FUZZ)
   if (MOCAP_FUZZ)
     # Coverage instrumentation for libFuzzer in the core; static so the targets stand alone.

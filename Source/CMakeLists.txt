@@ -37,11 +37,12 @@ add_library(MocapCore
   Readers/AsfReader.cxx
   Readers/BvhReader.cxx
   Readers/MotionLoader.cxx
+  Readers/SceneReader.cxx
   Segmentation/AdaptiveSegmenter.cxx
   )
 add_library(Mocap::Core ALIAS MocapCore)
 target_include_directories(MocapCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 find_package(Threads REQUIRED)
-target_link_libraries(MocapCore PUBLIC Eigen3::Eigen PRIVATE Threads::Threads)
+target_link_libraries(MocapCore PUBLIC Eigen3::Eigen PRIVATE Threads::Threads assimp::assimp)
 target_compile_features(MocapCore PUBLIC cxx_std_17)
 install(TARGETS MocapCore LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")

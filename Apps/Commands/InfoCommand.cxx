@@ -34,11 +34,21 @@ struct MotionSummary
   std::array<double, 6> Bounds{};
 };
 
+std::string FormatName(const std::string& path)
+{
+  const std::string extension = LowerExtension(path);
+  return extension == ".bvh" ? "BVH"
+    : extension == ".amc"    ? "ASF/AMC"
+    : extension == ".fbx"    ? "FBX"
+    : extension == ".dae"    ? "Collada"
+                             : "glTF";
+}
+
 MotionSummary Summarize(const Motion& motion)
 {
   MotionSummary summary;
   summary.Path = motion.SourcePath;
-  summary.Format = LowerExtension(motion.SourcePath) == ".bvh" ? "BVH" : "ASF/AMC";
+  summary.Format = FormatName(motion.SourcePath);
   summary.Joints = motion.JointCount();
   for (const Joint& joint : motion.Skel.Joints)
   {
@@ -144,7 +154,8 @@ std::string InfoCommand::Summary() const
 std::string InfoCommand::Usage() const
 {
   return "mocap info [PATH...] [--json] [--roles] [--skeleton ASF]\n\n"
-         "Folders are walked recursively for .bvh and .amc files. With no PATH, reads the\n"
+         "Folders are walked recursively for .bvh, .amc, .fbx, .glb, .gltf and .dae files. With\n"
+         "no PATH, reads the\n"
          "default corpus (Debian's assimp-testmodels BVH folder and the shared data folder).\n"
          "An AMC found in a folder without a matching ASF is skipped with a warning; named\n"
          "directly, it is an error.\n\n"

@@ -5,6 +5,7 @@
 #include "Readers/AmcReader.h"
 #include "Readers/AsfReader.h"
 #include "Readers/BvhReader.h"
+#include "Readers/SceneReader.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -17,7 +18,7 @@ namespace mocap
 bool IsMotionFile(const std::string& path)
 {
   const std::string extension = LowerExtension(path);
-  return extension == ".bvh" || extension == ".amc";
+  return extension == ".bvh" || extension == ".amc" || IsSceneFile(path);
 }
 
 bool ResolveSkeletonPath(LoadOptions& options, Diagnostics& diagnostics)
@@ -51,9 +52,14 @@ bool LoadMotion(const LoadOptions& options, Motion& motion, Diagnostics& diagnos
       ReadAsfFile(resolved.SkeletonPath, motion.Skel, diagnostics, options.Limits) &&
       ReadAmcFile(options.Path, motion, diagnostics, options.FrameRate, options.Limits);
   }
+  else if (IsSceneFile(options.Path))
+  {
+    ok = ReadSceneFile(options.Path, motion, diagnostics, options.FrameRate, options.Limits);
+  }
   else
   {
-    diagnostics.Expected(options.Path, 0, "a motion file ending in .bvh or .amc",
+    diagnostics.Expected(options.Path, 0,
+      "a motion file ending in .bvh, .amc, .fbx, .glb, .gltf or .dae",
       extension.empty() ? "no extension" : "'" + extension + "'");
   }
   if (ok && !options.RoleMapPath.empty())

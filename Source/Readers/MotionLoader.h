@@ -19,7 +19,7 @@ namespace mocap
 
 struct LoadOptions
 {
-  /// A .bvh or .amc file (any letter case).
+  /// A .bvh, .amc, .fbx, .glb, .gltf or .dae file (any letter case).
   std::string Path;
   /// ASF for an AMC; empty: FindSkeletonFile.
   std::string SkeletonPath;
@@ -31,7 +31,7 @@ struct LoadOptions
   InputLimits Limits;
 };
 
-/// True for the extensions LoadMotion reads: .bvh, .amc.
+/// True for the extensions LoadMotion reads: .bvh, .amc and the scene formats of SceneReader.h.
 bool IsMotionFile(const std::string& path);
 
 /// Fills options.SkeletonPath for an AMC that has none with FindSkeletonFile; false (with that

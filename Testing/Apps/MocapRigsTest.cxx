@@ -62,7 +62,7 @@ TEST(MocapRigsTest, IndexSkipsBadRecordingsNamingThemAndIndexesTheRest)
   const auto run = RunMocap("index -q -o " + Q(index) + " " + Q(DataPath("rigs")) + " " +
     Q(folder + "/stick.bvh") + " " + Q(folder + "/cut.bvh"));
   ASSERT_EQ(run.ExitCode, 0) << run.Err;
-  EXPECT_NE(run.Out.find("6 documents (6 added, 2 skipped)"), std::string::npos) << run.Out;
+  EXPECT_NE(run.Out.find("7 documents (7 added, 2 skipped)"), std::string::npos) << run.Out;
   EXPECT_NE(run.Err.find("warning: skipped " + folder +
               "/stick.bvh: expected joints for the roles root, lhip, lknee"),
     std::string::npos)

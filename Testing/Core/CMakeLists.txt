@@ -27,6 +27,7 @@ add_executable(MocapCoreTests
   ../Fuzz/FuzzChecks.cxx
   MalformedInputTest.cxx
   RoleInferenceTest.cxx
+  SceneReaderTest.cxx
   RolesTest.cxx
   SkeletonFinderTest.cxx
   TextCursorTest.cxx

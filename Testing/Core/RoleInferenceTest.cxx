@@ -6,6 +6,8 @@
 #include "Core/Diagnostics.h"
 #include "Core/JointNames.h"
 #include "Core/RoleInference.h"
+#include "Index/IndexBuilder.h"
+#include "Readers/MotionLoader.h"
 #include "Readers/BvhReader.h"
 
 #include <gtest/gtest.h>
@@ -170,6 +172,27 @@ TEST(RoleInferenceTest, BuiltInConventionsStayExact)
     const Motion motion = test::Load(file);
     EXPECT_EQ(motion.Skel.RoleConventionName.rfind("inferred", 0), std::string::npos) << file;
   }
+}
+
+TEST(RoleInferenceTest, EverySharedRecordingIndexesWithEveryRole)
+{
+  // All of ../shared/data, rigs/ included: every file indexes but the seven CMU AMC files that
+  // have no ASF beside them (they load with one given), and every document maps all 24 roles.
+  IndexBuildReport report;
+  const MotionDatabase database = test::IndexOf({ "" }, 0, &report);
+  EXPECT_EQ(report.Skipped.size(), 7u);
+  Diagnostics diagnostics;
+  const std::size_t files = CollectMotionFiles({ test::DataPath("") }, diagnostics).size();
+  EXPECT_EQ(report.Added, files - 7);
+  EXPECT_EQ(database.Documents.size(), report.Added);
+  std::size_t rigs = 0;
+  for (const IndexedDocument& document : database.Documents)
+  {
+    rigs += document.Path.find("/rigs/") != std::string::npos ? 1 : 0;
+    const Motion motion = test::LoadFile(document.Path, document.SkeletonPath);
+    EXPECT_TRUE(MissingRoles(motion.Skel, AllRoles()).empty()) << document.Path;
+  }
+  EXPECT_EQ(rigs, 7u);
 }
 
 TEST(RoleInferenceTest, ASkeletonWithoutLegsNamesEachMissingRoleAndWhy)

@@ -20,7 +20,8 @@ std::string DataPath(const std::string& relative)
   return std::string(MOCAP_DATA_DIR) + "/" + relative;
 }
 
-MotionDatabase IndexOf(const std::vector<std::string>& relativePaths, int threads)
+MotionDatabase IndexOf(
+  const std::vector<std::string>& relativePaths, int threads, IndexBuildReport* reportOut)
 {
   MotionDatabase database;
   Diagnostics diagnostics;
@@ -34,6 +35,16 @@ MotionDatabase IndexOf(const std::vector<std::string>& relativePaths, int thread
   build.Threads = threads;
   IndexBuildReport report;
   EXPECT_TRUE(AddMotionFiles(database, build, report, diagnostics)) << diagnostics.Report();
+  // The shared data's only unindexable files are the AMC files without their ASF.
+  for (const SkippedFile& skipped : report.Skipped)
+  {
+    EXPECT_NE(skipped.Reason.find("expected a skeleton (ASF)"), std::string::npos)
+      << skipped.Reason;
+  }
+  if (reportOut)
+  {
+    *reportOut = report;
+  }
   return database;
 }
 

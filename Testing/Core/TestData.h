@@ -4,6 +4,7 @@
 #define mocap_TestData_h
 
 #include "Core/Motion.h"
+#include "Index/IndexBuilder.h"
 #include "Index/MotionDatabase.h"
 
 #include <Eigen/Core>
@@ -37,8 +38,10 @@ PositionRows ReadFkref(const std::string& csvName);
 std::vector<std::map<std::string, std::string>> ReadLabels();
 
 /// An index of the shared data's folders or files with set A's default groups, built on
-/// `threads` threads (0: all); fails the test on error.
-MotionDatabase IndexOf(const std::vector<std::string>& relativePaths, int threads = 0);
+/// `threads` threads (0: all); fails the test on error or on a skipped file other than an AMC
+/// without its ASF. `report`, when given, receives the build's report.
+MotionDatabase IndexOf(const std::vector<std::string>& relativePaths, int threads = 0,
+  IndexBuildReport* report = nullptr);
 
 /// A fresh empty folder under the system temporary directory.
 std::string MakeTemporaryFolder(const std::string& name);

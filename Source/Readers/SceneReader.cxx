@@ -1,0 +1,454 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Readers/SceneReader.h"
+
+#include "Core/FileText.h"
+#include "Core/RoleInference.h"
+#include "Readers/BvhReader.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/config.h>
+#include <assimp/scene.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace mocap
+{
+namespace
+{
+using Transform = Eigen::Affine3d;
+
+Eigen::Vector3d ToEigen(const aiVector3D& v)
+{
+  return { v.x, v.y, v.z };
+}
+
+Eigen::Quaterniond ToEigen(const aiQuaternion& q)
+{
+  return Eigen::Quaterniond(q.w, q.x, q.y, q.z);
+}
+
+Transform ToEigen(const aiMatrix4x4& m)
+{
+  Transform t = Transform::Identity();
+  t.matrix() << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, 0, 0, 0, 1;
+  return t;
+}
+
+// The key value at `tick`, linear between keys and held before the first and after the last.
+template <typename Key, typename Value, typename Blend>
+Value Sample(const Key* keys, unsigned count, double tick, const Value& fallback, Blend blend)
+{
+  if (count == 0)
+  {
+    return fallback;
+  }
+  const Key* end = keys + count;
+  const Key* after =
+    std::upper_bound(keys, end, tick, [](double t, const Key& key) { return t < key.mTime; });
+  if (after == keys)
+  {
+    return ToEigen(keys[0].mValue);
+  }
+  if (after == end)
+  {
+    return ToEigen(keys[count - 1].mValue);
+  }
+  const Key& before = after[-1];
+  const double span = after->mTime - before.mTime;
+  const double factor = span > 0 ? (tick - before.mTime) / span : 0.0;
+  return blend(ToEigen(before.mValue), ToEigen(after->mValue), factor);
+}
+
+struct SceneJoint
+{
+  const aiNode* Node = nullptr;
+  const aiNodeAnim* Channel = nullptr;
+  int Parent = -1;
+  /// The node's own transform split as channels replace it: translation, rotation, scaling.
+  Eigen::Vector3d Translation;
+  Eigen::Quaterniond Rotation;
+  Eigen::Vector3d Scaling;
+};
+
+Transform LocalTransform(const SceneJoint& joint, double tick)
+{
+  if (!joint.Channel)
+  {
+    return ToEigen(joint.Node->mTransformation);
+  }
+  const aiNodeAnim& channel = *joint.Channel;
+  const auto lerp = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b, double f)
+  { return Eigen::Vector3d(a + f * (b - a)); };
+  const auto slerp = [](const Eigen::Quaterniond& a, const Eigen::Quaterniond& b, double f)
+  { return a.slerp(f, b); };
+  const Eigen::Vector3d translation =
+    Sample(channel.mPositionKeys, channel.mNumPositionKeys, tick, joint.Translation, lerp);
+  const Eigen::Quaterniond rotation =
+    Sample(channel.mRotationKeys, channel.mNumRotationKeys, tick, joint.Rotation, slerp);
+  const Eigen::Vector3d scaling =
+    Sample(channel.mScalingKeys, channel.mNumScalingKeys, tick, joint.Scaling, lerp);
+  Transform t = Transform::Identity();
+  t.translate(translation).rotate(rotation.normalized()).scale(scaling);
+  return t;
+}
+
+const aiAnimation* FirstAnimationWithChannels(const aiScene& scene)
+{
+  for (unsigned i = 0; i < scene.mNumAnimations; ++i)
+  {
+    if (scene.mAnimations[i]->mNumChannels > 0)
+    {
+      return scene.mAnimations[i];
+    }
+  }
+  return nullptr;
+}
+
+/// Ticks between a channel's keys (the median gap of the channel with most keys), or 0.
+double KeyGap(const aiAnimation& animation)
+{
+  std::vector<double> times;
+  for (unsigned c = 0; c < animation.mNumChannels; ++c)
+  {
+    const aiNodeAnim& channel = *animation.mChannels[c];
+    std::vector<double> own;
+    for (unsigned k = 0; k < channel.mNumRotationKeys; ++k)
+    {
+      own.push_back(channel.mRotationKeys[k].mTime);
+    }
+    for (unsigned k = 0; own.size() < 2 && k < channel.mNumPositionKeys; ++k)
+    {
+      own.push_back(channel.mPositionKeys[k].mTime);
+    }
+    if (own.size() > times.size())
+    {
+      times = std::move(own);
+    }
+  }
+  std::vector<double> gaps;
+  for (std::size_t k = 1; k < times.size(); ++k)
+  {
+    if (times[k] > times[k - 1])
+    {
+      gaps.push_back(times[k] - times[k - 1]);
+    }
+  }
+  if (gaps.empty())
+  {
+    return 0.0;
+  }
+  std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
+  return gaps[gaps.size() / 2];
+}
+
+/// First and last key time over every channel, in ticks.
+std::pair<double, double> KeySpan(const aiAnimation& animation)
+{
+  double first = HUGE_VAL, last = -HUGE_VAL;
+  const auto extend = [&](double time)
+  {
+    first = std::min(first, time);
+    last = std::max(last, time);
+  };
+  for (unsigned c = 0; c < animation.mNumChannels; ++c)
+  {
+    const aiNodeAnim& channel = *animation.mChannels[c];
+    if (channel.mNumPositionKeys)
+    {
+      extend(channel.mPositionKeys[0].mTime);
+      extend(channel.mPositionKeys[channel.mNumPositionKeys - 1].mTime);
+    }
+    if (channel.mNumRotationKeys)
+    {
+      extend(channel.mRotationKeys[0].mTime);
+      extend(channel.mRotationKeys[channel.mNumRotationKeys - 1].mTime);
+    }
+  }
+  return first <= last ? std::pair{ first, last } : std::pair{ 0.0, 0.0 };
+}
+
+class SceneConverter
+{
+public:
+  SceneConverter(const aiScene& scene, const std::string& path, Diagnostics& diagnostics,
+    const InputLimits& limits)
+    : Scene(scene)
+    , Path(path)
+    , Report(diagnostics)
+    , Limits(limits)
+  {
+  }
+
+  bool Convert(Motion& motion, double frameRate)
+  {
+    const aiAnimation* animation = FirstAnimationWithChannels(this->Scene);
+    if (!animation)
+    {
+      this->Report.Expected(this->Path, 0, "a skeletal animation (keyframes on nodes)",
+        this->Scene.mNumAnimations ? "animations without node channels" : "no animation");
+      return false;
+    }
+    if (!this->CollectJoints(*animation))
+    {
+      return false;
+    }
+    const double ticksPerSecond =
+      animation->mTicksPerSecond > 0 ? animation->mTicksPerSecond : 25.0;
+    const double gap = KeyGap(*animation);
+    const double fileRate = gap > 0 ? FrameRateFromFrameTime(gap / ticksPerSecond) : 30.0;
+    motion = Motion();
+    motion.SourcePath = this->Path;
+    motion.FrameRate = frameRate > 0 ? frameRate : fileRate;
+    const std::string rateError =
+      this->Limits.CheckFrameRate(motion.FrameRate, frameRate > 0 ? "a frame rate" : "a key rate");
+    if (!rateError.empty())
+    {
+      this->Report.Expected(
+        this->Path, 0, rateError, "a rate of " + std::to_string(motion.FrameRate) + " Hz");
+      return false;
+    }
+    // At the file's own rate the frames are its keys, stepped by their gap (the rate is snapped
+    // to a whole number of Hz as for BVH, the step is not); at another rate, as many frames as fit.
+    const auto [first, last] = KeySpan(*animation);
+    const double step = frameRate > 0 || gap <= 0 ? ticksPerSecond / motion.FrameRate : gap;
+    const double frames = std::floor((last - first) / step + 1e-3) + 1;
+    const int joints = static_cast<int>(this->Joints.size());
+    const std::string framesError =
+      this->Limits.CheckFrames(static_cast<std::int64_t>(std::min(frames, 1e15)), joints,
+        InputLimits::FrameBytes(joints, 0));
+    if (!framesError.empty())
+    {
+      this->Report.Expected(
+        this->Path, 0, framesError, std::to_string(static_cast<long long>(frames)) + " frames");
+      return false;
+    }
+    motion.FrameCount = static_cast<int>(frames);
+    motion.Skel = this->MakeSkeleton();
+    motion.Positions.resize(3 * static_cast<std::size_t>(motion.FrameCount) * joints);
+    std::vector<Transform> global(joints);
+    for (int f = 0; f < motion.FrameCount; ++f)
+    {
+      const double tick = first + f * step;
+      double* out = motion.Positions.data() + 3 * static_cast<std::size_t>(f) * joints;
+      for (int j = 0; j < joints; ++j)
+      {
+        const SceneJoint& joint = this->Joints[j];
+        global[j] =
+          (joint.Parent >= 0 ? global[joint.Parent] : this->Base) * LocalTransform(joint, tick);
+        const Eigen::Vector3d position = global[j].translation();
+        std::copy(position.data(), position.data() + 3, out + 3 * j);
+      }
+    }
+    AssignRoles(motion.Skel, motion.Positions.data());
+    return true;
+  }
+
+private:
+  // Joints: animated and skinning nodes, the nodes between them, and the meshless leaves below
+  // them, in depth-first order from their common ancestor (parents before children).
+  bool CollectJoints(const aiAnimation& animation)
+  {
+    std::unordered_map<std::string, const aiNodeAnim*> channels;
+    for (unsigned c = 0; c < animation.mNumChannels; ++c)
+    {
+      channels.emplace(animation.mChannels[c]->mNodeName.C_Str(), animation.mChannels[c]);
+    }
+    std::unordered_set<std::string> bones;
+    for (unsigned m = 0; m < this->Scene.mNumMeshes; ++m)
+    {
+      const aiMesh& mesh = *this->Scene.mMeshes[m];
+      for (unsigned b = 0; b < mesh.mNumBones; ++b)
+      {
+        bones.insert(mesh.mBones[b]->mName.C_Str());
+      }
+    }
+    std::unordered_map<const aiNode*, bool> marked;
+    std::vector<const aiNode*> stack = { this->Scene.mRootNode };
+    std::vector<const aiNode*> order;
+    while (!stack.empty())
+    {
+      const aiNode* node = stack.back();
+      stack.pop_back();
+      order.push_back(node);
+      const std::string name = node->mName.C_Str();
+      marked[node] = channels.count(name) > 0 || bones.count(name) > 0;
+      for (unsigned c = node->mNumChildren; c-- > 0;)
+      {
+        stack.push_back(node->mChildren[c]);
+      }
+    }
+    // A node holds joints when it or a descendant is marked; the skeleton's root is the deepest
+    // node holding them all.
+    std::unordered_map<const aiNode*, int> held;
+    for (auto it = order.rbegin(); it != order.rend(); ++it)
+    {
+      int count = marked[*it] ? 1 : 0;
+      for (unsigned c = 0; c < (*it)->mNumChildren; ++c)
+      {
+        count += held[(*it)->mChildren[c]];
+      }
+      held[*it] = count;
+    }
+    const int total = held[this->Scene.mRootNode];
+    if (total == 0)
+    {
+      this->Report.Expected(this->Path, 0, "animation channels that name nodes of the scene",
+        "none of " + std::to_string(animation.mNumChannels) + " channels does");
+      return false;
+    }
+    const aiNode* root = this->Scene.mRootNode;
+    for (bool deeper = true; deeper && !marked[root];)
+    {
+      deeper = false;
+      for (unsigned c = 0; c < root->mNumChildren; ++c)
+      {
+        if (held[root->mChildren[c]] == total)
+        {
+          root = root->mChildren[c];
+          deeper = true;
+          break;
+        }
+      }
+    }
+    this->Base = Transform::Identity();
+    for (const aiNode* above = root->mParent; above; above = above->mParent)
+    {
+      this->Base = ToEigen(above->mTransformation) * this->Base;
+    }
+    std::vector<std::pair<const aiNode*, int>> todo = { { root, -1 } };
+    while (!todo.empty())
+    {
+      const auto [node, parent] = todo.back();
+      todo.pop_back();
+      const bool endSite = node->mNumChildren == 0 && node->mNumMeshes == 0 && parent >= 0;
+      if (held[node] == 0 && !endSite)
+      {
+        continue;
+      }
+      if (static_cast<int>(this->Joints.size()) >= this->Limits.MaximumJoints)
+      {
+        this->Report.Expected(this->Path, 0,
+          InputLimits::Describe(this->Limits.MaximumJoints, "joints", "--max-joints"),
+          "more nodes in the skeleton");
+        return false;
+      }
+      SceneJoint joint;
+      joint.Node = node;
+      joint.Parent = parent;
+      const auto channel = channels.find(node->mName.C_Str());
+      joint.Channel = channel == channels.end() ? nullptr : channel->second;
+      aiVector3D scaling, position;
+      aiQuaternion rotation;
+      node->mTransformation.Decompose(scaling, rotation, position);
+      joint.Translation = ToEigen(position);
+      joint.Rotation = ToEigen(rotation);
+      joint.Scaling = ToEigen(scaling);
+      this->Joints.push_back(joint);
+      const int index = static_cast<int>(this->Joints.size()) - 1;
+      for (unsigned c = node->mNumChildren; c-- > 0;)
+      {
+        todo.push_back({ node->mChildren[c], index });
+      }
+    }
+    return true;
+  }
+
+  // Names as our BVH reader gives them, offsets from the rest pose in world axes.
+  Skeleton MakeSkeleton() const
+  {
+    Skeleton skeleton;
+    skeleton.Name = std::filesystem::path(this->Path).stem().string();
+    std::vector<Transform> rest(this->Joints.size());
+    for (std::size_t j = 0; j < this->Joints.size(); ++j)
+    {
+      const SceneJoint& sceneJoint = this->Joints[j];
+      rest[j] = (sceneJoint.Parent >= 0 ? rest[sceneJoint.Parent] : this->Base) *
+        ToEigen(sceneJoint.Node->mTransformation);
+      Joint joint;
+      joint.Name = sceneJoint.Node->mName.C_Str();
+      joint.Parent = sceneJoint.Parent;
+      joint.Offset = rest[j].translation() -
+        (joint.Parent >= 0 ? Eigen::Vector3d(rest[joint.Parent].translation())
+                           : Eigen::Vector3d::Zero());
+      joint.IsEndSite = !sceneJoint.Channel && sceneJoint.Node->mNumChildren == 0;
+      const std::string endSitePrefix = "EndSite_";
+      if (joint.IsEndSite && joint.Name.rfind(endSitePrefix, 0) == 0)
+      {
+        joint.Name = joint.Name.substr(endSitePrefix.size()) + "_Nub";
+      }
+      skeleton.Joints.push_back(std::move(joint));
+    }
+    return skeleton;
+  }
+
+  const aiScene& Scene;
+  const std::string& Path;
+  Diagnostics& Report;
+  const InputLimits& Limits;
+  std::vector<SceneJoint> Joints;
+  /// The transforms of every node above the skeleton's root.
+  Transform Base = Transform::Identity();
+};
+
+bool ConvertImported(Assimp::Importer& importer, const aiScene* scene, const std::string& path,
+  Motion& motion, Diagnostics& diagnostics, double frameRate, const InputLimits& limits)
+{
+  if (!scene || !scene->mRootNode)
+  {
+    diagnostics.Expected(path, 0,
+      "a scene assimp can read (" + LowerExtension(path).substr(1) + ")",
+      importer.GetErrorString()[0] ? std::string(importer.GetErrorString()) : "none");
+    return false;
+  }
+  return SceneConverter(*scene, path, diagnostics, limits).Convert(motion, frameRate);
+}
+
+void Configure(Assimp::Importer& importer)
+{
+  // Without pivots, an FBX node is one transform, not a chain of $AssimpFbx$ helper nodes.
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
+}
+}
+
+bool IsSceneFile(const std::string& path)
+{
+  const std::string extension = LowerExtension(path);
+  return extension == ".fbx" || extension == ".glb" || extension == ".gltf" || extension == ".dae";
+}
+
+bool ReadSceneFile(const std::string& path, Motion& motion, Diagnostics& diagnostics,
+  double frameRate, const InputLimits& limits)
+{
+  std::string bytes;
+  if (!ReadFileText(path, bytes, diagnostics, limits.MaximumFileBytes, "--max-file-mib"))
+  {
+    return false;
+  }
+  if (LowerExtension(path) != ".gltf")
+  {
+    return ReadSceneMemory(bytes, path, motion, diagnostics, frameRate, limits);
+  }
+  // A .gltf names its buffers as files beside it, which only a read from the file system finds.
+  Assimp::Importer importer;
+  Configure(importer);
+  const aiScene* scene = importer.ReadFile(path, 0);
+  return ConvertImported(importer, scene, path, motion, diagnostics, frameRate, limits);
+}
+
+bool ReadSceneMemory(const std::string& bytes, const std::string& path, Motion& motion,
+  Diagnostics& diagnostics, double frameRate, const InputLimits& limits)
+{
+  Assimp::Importer importer;
+  Configure(importer);
+  const std::string hint = LowerExtension(path).empty() ? "" : LowerExtension(path).substr(1);
+  const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), 0, hint.c_str());
+  return ConvertImported(importer, scene, path, motion, diagnostics, frameRate, limits);
+}
+
+} // namespace mocap
