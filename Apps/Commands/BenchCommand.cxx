@@ -8,7 +8,9 @@
 #include "Commands/RetrievalBenchmark.h"
 #include "Core/Diagnostics.h"
 #include "Core/FileText.h"
+#include "Core/RoleInference.h"
 #include "Features/RelationalFeatures.h"
+#include "Readers/SceneReader.h"
 #include "Segmentation/AdaptiveSegmenter.h"
 
 #include <algorithm>
@@ -93,7 +95,9 @@ std::string BenchCommand::Usage() const
          "and reports read + forward kinematics in MB/s and frames/s, beside (a) a pass over the\n"
          "same files that only reads the bytes and converts numbers with std::from_chars, and\n"
          "(b) `assimp info` on the BVH files (process start-up measured with `assimp version` and\n"
-         "reported separately). Each figure is the best of N runs; ratios compare figures of the\n"
+         "reported separately), and (c) the BVH files read in process by assimp's importer and\n"
+         "the scene reader FBX and glTF files take; it also times role mapping alone. Each figure "
+         "is the best of N runs; ratios compare figures of the\n"
          "same run, since absolute times on a shared machine are noisy. features: features and\n"
          "segmentation beside read + FK. query: the seed's Table 1 search scenarios beside a\n"
          "linear scan, the seed's list algorithms and DTW. retrieval: whole automatic queries\n"
@@ -321,6 +325,38 @@ int BenchCommand::RunRead(const Corpus& corpus, std::ostream& out, std::ostream&
     FormatNumber("%.2f", readSeconds / tokenizeSeconds) + "x (a)'s time");
   row("read + FK, BVH files", bvhReadSeconds, bvhBytes, bvhFrames, "1.00 (baseline for b)");
 
+  // Role inference alone, on the skeletons just read (with their first frames, as readers run it).
+  std::vector<Motion> motions;
+  ReadAll(corpus, false, &motions);
+  const double rolesSeconds = BestSeconds(this->Repeat,
+    [&]
+    {
+      for (Motion& motion : motions)
+      {
+        AssignRoles(motion.Skel, motion.Positions.data());
+      }
+    });
+  row("role mapping (built-in or inferred), all files", rolesSeconds, 0, frames,
+    FormatNumber("%.3f", 100.0 * rolesSeconds / readSeconds) + " % of read + FK time");
+  // assimp's BVH importer in process, through the scene reader that FBX and glTF files take.
+  const double sceneSeconds = BestSeconds(this->Repeat,
+    [&]
+    {
+      for (const std::string& file : bvhFiles)
+      {
+        Motion motion;
+        Diagnostics local;
+        if (!ReadSceneFile(file, motion, local))
+        {
+          throw CommandError(local.FirstError());
+        }
+      }
+    });
+  if (!bvhFiles.empty())
+  {
+    row("(c) assimp library + scene sampling, BVH files", sceneSeconds, bvhBytes, bvhFrames,
+      FormatNumber("%.1f", sceneSeconds / bvhReadSeconds) + "x our time");
+  }
   if (this->Assimp != "none" && !bvhFiles.empty())
   {
     const std::string quiet = " > /dev/null 2>&1";

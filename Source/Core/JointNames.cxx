@@ -3,27 +3,80 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
+#include <cstdint>
 
 namespace mocap
 {
 namespace
 {
+// ASCII classes without the C locale's calls: names are read for every joint of every file.
 bool IsLower(char c)
 {
-  return std::islower(static_cast<unsigned char>(c)) != 0;
+  return c >= 'a' && c <= 'z';
 }
 bool IsUpper(char c)
 {
-  return std::isupper(static_cast<unsigned char>(c)) != 0;
+  return c >= 'A' && c <= 'Z';
 }
 bool IsDigit(char c)
 {
-  return std::isdigit(static_cast<unsigned char>(c)) != 0;
+  return c >= '0' && c <= '9';
 }
 bool IsAlphanumeric(char c)
 {
-  return std::isalnum(static_cast<unsigned char>(c)) != 0;
+  return IsLower(c) || IsUpper(c) || IsDigit(c);
+}
+char Lower(char c)
+{
+  return IsUpper(c) ? static_cast<char>(c - 'A' + 'a') : c;
+}
+
+// Calls `visit` with each lower-case word of the name (NameWords), without allocating.
+template <typename Visit>
+void ForEachWord(std::string_view name, Visit visit)
+{
+  for (std::size_t i = name.size(); i-- > 0;)
+  {
+    if (name[i] == ':' || name[i] == '|')
+    {
+      name.remove_prefix(i + 1);
+      break;
+    }
+  }
+  char word[64];
+  std::size_t length = 0;
+  const auto flush = [&]
+  {
+    if (length > 0)
+    {
+      visit(std::string_view(word, length));
+      length = 0;
+    }
+  };
+  for (std::size_t i = 0; i < name.size(); ++i)
+  {
+    const char c = name[i];
+    if (!IsAlphanumeric(c))
+    {
+      flush();
+      continue;
+    }
+    if (i > 0 && IsAlphanumeric(name[i - 1]))
+    {
+      const char previous = name[i - 1];
+      const bool caseRise = IsLower(previous) && IsUpper(c);
+      // "LThigh": an upper-case run ends before the capital that starts a word.
+      const bool runEnd =
+        IsUpper(previous) && IsUpper(c) && i + 1 < name.size() && IsLower(name[i + 1]);
+      const bool digitEdge = IsDigit(previous) != IsDigit(c);
+      if (caseRise || runEnd || digitEdge || length == sizeof(word))
+      {
+        flush();
+      }
+    }
+    word[length++] = Lower(c);
+  }
+  flush();
 }
 
 // Words rigs add to every joint name: namespaces, exporter and add-on prefixes, helper markers.
@@ -97,111 +150,136 @@ constexpr std::array<PartWord, 52> PartWords = { {
   { "eye", BodyPart::Other },
 } };
 
-const PartWord* FindPartWord(std::string_view words)
+/// What one word (or joined part words) is: a side, a filler, a twist marker or a part word.
+struct WordMeaning
 {
-  for (const PartWord& entry : PartWords)
+  BodySide Side = BodySide::None;
+  bool Filler = false;
+  bool Twist = false;
+  const PartWord* Part = nullptr;
+};
+
+// An open-addressing table over FNV-1a hashes: the lookup runs for every word of every joint of
+// every file, and a probe or two beats a search through a hundred words.
+class WordTable
+{
+public:
+  WordTable()
   {
-    if (entry.Words == words)
+    for (std::string_view left : { "l", "left", "lft" })
     {
-      return &entry;
+      this->Add(left).Side = BodySide::Left;
+    }
+    for (std::string_view right : { "r", "right", "rt", "rgt" })
+    {
+      this->Add(right).Side = BodySide::Right;
+    }
+    for (std::string_view filler : FillerWords)
+    {
+      this->Add(filler).Filler = true;
+    }
+    for (std::string_view twist : TwistWords)
+    {
+      this->Add(twist).Twist = true;
+    }
+    for (const PartWord& part : PartWords)
+    {
+      this->Add(part.Words).Part = &part;
     }
   }
-  return nullptr;
+
+  const WordMeaning* Find(std::string_view word) const
+  {
+    for (std::size_t slot = Hash(word) & Mask;; slot = (slot + 1) & Mask)
+    {
+      if (this->Words[slot].empty())
+      {
+        return nullptr;
+      }
+      if (this->Words[slot] == word)
+      {
+        return &this->Meanings[slot];
+      }
+    }
+  }
+
+private:
+  static constexpr std::size_t Mask = 511; // far more slots than words: short probes
+
+  static std::uint32_t Hash(std::string_view word)
+  {
+    std::uint32_t hash = 2166136261u;
+    for (char c : word)
+    {
+      hash = (hash ^ static_cast<unsigned char>(c)) * 16777619u;
+    }
+    return hash;
+  }
+
+  WordMeaning& Add(std::string_view word)
+  {
+    std::size_t slot = Hash(word) & Mask;
+    while (!this->Words[slot].empty() && this->Words[slot] != word)
+    {
+      slot = (slot + 1) & Mask;
+    }
+    this->Words[slot] = word;
+    return this->Meanings[slot];
+  }
+
+  std::array<std::string_view, Mask + 1> Words{};
+  std::array<WordMeaning, Mask + 1> Meanings{};
+};
+
+const WordMeaning* LookUp(std::string_view word)
+{
+  static const WordTable table;
+  return table.Find(word);
 }
 
-template <std::size_t N>
-bool IsOneOf(std::string_view word, const std::array<std::string_view, N>& list)
+const PartWord* FindPartWord(std::string_view words)
 {
-  return std::find(list.begin(), list.end(), word) != list.end();
-}
-
-BodySide SideOfWord(std::string_view word)
-{
-  if (word == "l" || word == "left" || word == "lft")
-  {
-    return BodySide::Left;
-  }
-  if (word == "r" || word == "right" || word == "rt" || word == "rgt")
-  {
-    return BodySide::Right;
-  }
-  return BodySide::None;
+  const WordMeaning* meaning = LookUp(words);
+  return meaning ? meaning->Part : nullptr;
 }
 }
 
 std::vector<std::string> NameWords(std::string_view name)
 {
-  const std::size_t separator = name.find_last_of(":|");
-  if (separator != std::string_view::npos)
-  {
-    name.remove_prefix(separator + 1);
-  }
   std::vector<std::string> words;
-  std::string word;
-  const auto flush = [&]
-  {
-    if (!word.empty())
-    {
-      words.push_back(word);
-      word.clear();
-    }
-  };
-  for (std::size_t i = 0; i < name.size(); ++i)
-  {
-    const char c = name[i];
-    if (!IsAlphanumeric(c))
-    {
-      flush();
-      continue;
-    }
-    if (i > 0 && IsAlphanumeric(name[i - 1]))
-    {
-      const char previous = name[i - 1];
-      const bool caseRise = IsLower(previous) && IsUpper(c);
-      // "LThigh": an upper-case run ends before the capital that starts a word.
-      const bool runEnd =
-        IsUpper(previous) && IsUpper(c) && i + 1 < name.size() && IsLower(name[i + 1]);
-      const bool digitEdge = IsDigit(previous) != IsDigit(c);
-      if (caseRise || runEnd || digitEdge)
-      {
-        flush();
-      }
-    }
-    word += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
-  flush();
+  ForEachWord(name, [&](std::string_view word) { words.emplace_back(word); });
   return words;
 }
 
 JointNameMeaning ReadJointName(std::string_view name)
 {
   JointNameMeaning meaning;
-  std::vector<std::string> partWords;
-  for (const std::string& word : NameWords(name))
-  {
-    const BodySide side = SideOfWord(word);
-    if (side != BodySide::None && meaning.Side == BodySide::None)
+  int partWordCount = 0;
+  ForEachWord(name,
+    [&](std::string_view word)
     {
-      meaning.Side = side;
-    }
-    else if (IsOneOf(word, TwistWords))
-    {
-      meaning.Part = BodyPart::Twist;
-    }
-    else if (!IsDigit(word[0]) && !IsOneOf(word, FillerWords) && side == BodySide::None)
-    {
-      partWords.push_back(word);
-    }
-  }
-  for (const std::string& word : partWords)
-  {
-    meaning.PartWords += word;
-  }
+      const WordMeaning* kind = IsDigit(word[0]) ? nullptr : LookUp(word);
+      const BodySide side = kind ? kind->Side : BodySide::None;
+      if (side != BodySide::None && meaning.Side == BodySide::None)
+      {
+        meaning.Side = side;
+      }
+      else if (kind && kind->Twist)
+      {
+        meaning.Part = BodyPart::Twist;
+      }
+      else if (!IsDigit(word[0]) && !(kind && kind->Filler) && side == BodySide::None)
+      {
+        meaning.PartWords += word;
+        ++partWordCount;
+      }
+    });
   // A side glued to a part word: `lfemur`, `rhand`, `lshldr`.
-  if (meaning.Side == BodySide::None && partWords.size() == 1 && !FindPartWord(meaning.PartWords) &&
-    meaning.PartWords.size() > 1 && FindPartWord(std::string_view(meaning.PartWords).substr(1)))
+  const std::string_view words = meaning.PartWords;
+  if (meaning.Side == BodySide::None && partWordCount == 1 && words.size() > 1 &&
+    !FindPartWord(words) && FindPartWord(words.substr(1)))
   {
-    meaning.Side = SideOfWord(meaning.PartWords.substr(0, 1));
+    meaning.Side = words[0] == 'l' ? BodySide::Left : BodySide::Right;
     meaning.PartWords.erase(0, 1);
   }
   if (meaning.Part == BodyPart::Twist)

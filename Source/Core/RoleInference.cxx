@@ -21,12 +21,13 @@ class SkeletonShape
 public:
   SkeletonShape(const Skeleton& skeleton, const double* pose)
     : Skel(skeleton)
-    , Children(skeleton.Joints.size())
+    , ChildStart(skeleton.Joints.size() + 1, 0)
     , Rest(skeleton.Joints.size(), Vector::Zero())
     , Reach(skeleton.Joints.size(), 0.0)
     , Size(skeleton.Joints.size(), 1)
     , Depth(skeleton.Joints.size(), 0)
   {
+    this->Names.reserve(skeleton.Joints.size());
     for (int j = 0; j < skeleton.JointCount(); ++j)
     {
       const Joint& joint = skeleton.Joints[j];
@@ -36,13 +37,27 @@ public:
         skeleton.IsAcclaim ? JointNameMeaning() : ReadJointName(skeleton.Joints[j].Name));
       if (joint.Parent >= 0)
       {
-        this->Children[joint.Parent].push_back(j);
+        ++this->ChildStart[joint.Parent + 1];
         this->Rest[j] = this->Rest[joint.Parent] + joint.Offset;
         this->Depth[j] = this->Depth[joint.Parent] + 1;
       }
       else
       {
         this->Rest[j] = joint.Offset;
+      }
+    }
+    // Children as one array, each joint's in a run (no allocation per joint).
+    for (std::size_t j = 1; j < this->ChildStart.size(); ++j)
+    {
+      this->ChildStart[j] += this->ChildStart[j - 1];
+    }
+    this->ChildList.resize(skeleton.Joints.size());
+    std::vector<int> filled(this->ChildStart.begin(), this->ChildStart.end() - 1);
+    for (int j = 0; j < skeleton.JointCount(); ++j)
+    {
+      if (skeleton.Joints[j].Parent >= 0)
+      {
+        this->ChildList[filled[skeleton.Joints[j].Parent]++] = j;
       }
     }
     this->Pose = this->Rest;
@@ -52,7 +67,7 @@ public:
     }
     for (int j = skeleton.JointCount() - 1; j >= 0; --j)
     {
-      for (int child : this->Children[j])
+      for (int child : this->Children(j))
       {
         this->Reach[j] = std::max(this->Reach[j], this->Length(j, child) + this->Reach[child]);
         this->Size[j] += this->Size[child];
@@ -97,7 +112,7 @@ public:
     double bestReach = -1;
     for (const bool allowTwist : { false, true })
     {
-      for (int child : this->Children[joint])
+      for (int child : this->Children(joint))
       {
         const double reach = this->Length(joint, child) + this->Reach[child];
         if ((allowTwist || this->Names[child].Part != BodyPart::Twist) && reach > bestReach)
@@ -128,21 +143,41 @@ public:
   /// The end (a joint without children) below `joint` farthest from it in the rest pose, or -1.
   int FarthestEnd(int joint) const
   {
+    // Parents precede children, so one pass forward marks the subtree.
     int best = -1;
     double bestDistance = -1;
-    std::vector<int> stack(this->Children[joint]);
-    while (!stack.empty())
+    this->InSubtree.assign(this->Rest.size(), 0);
+    this->InSubtree[joint] = 1;
+    for (int next = joint + 1; next < this->JointCount(); ++next)
     {
-      const int next = stack.back();
-      stack.pop_back();
-      stack.insert(stack.end(), this->Children[next].begin(), this->Children[next].end());
-      if (this->Children[next].empty() && this->Length(joint, next) > bestDistance)
+      const int parent = this->Parent(next);
+      this->InSubtree[next] = parent >= 0 && this->InSubtree[parent];
+      if (this->InSubtree[next] && this->Children(next).empty() &&
+        this->Length(joint, next) > bestDistance)
       {
         best = next;
         bestDistance = this->Length(joint, next);
       }
     }
     return best;
+  }
+
+  /// A joint's children, a run of one shared array.
+  struct ChildRange
+  {
+    const int* First;
+    const int* Last;
+    const int* begin() const { return this->First; }
+    const int* end() const { return this->Last; }
+    bool empty() const { return this->First == this->Last; }
+    std::size_t size() const { return static_cast<std::size_t>(this->Last - this->First); }
+    int operator[](std::size_t i) const { return this->First[i]; }
+  };
+
+  ChildRange Children(int joint) const
+  {
+    return { this->ChildList.data() + this->ChildStart[joint],
+      this->ChildList.data() + this->ChildStart[joint + 1] };
   }
 
   /// The child of `branch` on the way to `joint` (a descendant of it).
@@ -156,7 +191,9 @@ public:
   }
 
   const Skeleton& Skel;
-  std::vector<std::vector<int>> Children;
+  std::vector<int> ChildStart;
+  std::vector<int> ChildList;
+  mutable std::vector<char> InSubtree;
   /// Rest pose (offsets summed) for lengths; Pose, a posed frame when given, for directions.
   std::vector<Vector> Rest;
   std::vector<Vector> Pose;
@@ -181,7 +218,7 @@ std::vector<LimbPair> FindLimbPairs(const SkeletonShape& shape)
   std::vector<LimbPair> pairs;
   for (int j = 0; j < shape.JointCount(); ++j)
   {
-    const std::vector<int>& children = shape.Children[j];
+    const SkeletonShape::ChildRange children = shape.Children(j);
     for (std::size_t a = 0; a < children.size(); ++a)
     {
       for (std::size_t b = a + 1; b < children.size(); ++b)
@@ -356,7 +393,8 @@ public:
     this->Result.Roles.fill(-1);
   }
 
-  RoleInference Run()
+  /// Fills Result.
+  void Run()
   {
     const std::vector<LimbPair> pairs = FindLimbPairs(this->Shape);
     const AnchorPair knees = FindAnchors(this->Shape, BodyPart::Knee, pairs, {}, 0.0);
@@ -417,22 +455,22 @@ public:
     {
       this->MapArm(armSides[i] == 0, elbows.Joints[i], girdle, elbows.Why + ", " + sideWhy);
     }
-    return this->Result;
   }
+
+  RoleInference Result;
 
 private:
-  void Set(Role role, int joint, const std::string& why)
+  void Set(Role role, int joint, std::string why)
   {
     this->Result.Roles[static_cast<int>(role)] = joint;
-    this->Result.Rules[static_cast<int>(role)] = why;
+    this->Result.Rules[static_cast<int>(role)] = std::move(why);
   }
 
-  RoleInference Fail(const std::string& why)
+  void Fail(const std::string& why)
   {
     this->Result.Roles.fill(-1);
     this->Result.Rules.fill(why);
     this->Result.Method = "none";
-    return this->Result;
   }
 
   /// Left in the pose: up from the pelvis to the girdle, forward along the feet, left = up x
@@ -542,7 +580,7 @@ private:
       return neck;
     }
     double bestReach = -1;
-    for (int child : this->Shape.Children[girdle])
+    for (int child : this->Shape.Children(girdle))
     {
       const double reach = this->Shape.Length(girdle, child) + this->Shape.Reach[child];
       if (!inLimb(child) && reach > bestReach)
@@ -639,36 +677,37 @@ private:
   }
 
   SkeletonShape Shape;
-  RoleInference Result;
 };
 }
 
 RoleInference InferRoles(const Skeleton& skeleton, const double* pose)
 {
-  return Inference(skeleton, pose).Run();
+  Inference inference(skeleton, pose);
+  inference.Run();
+  return std::move(inference.Result);
 }
 
 void AssignRoles(Skeleton& skeleton, const double* pose)
 {
-  const auto mapped = [](const RoleTable& roles)
+  int builtIn = 0;
+  const RoleConvention* convention = MatchBuiltInConvention(skeleton, builtIn);
+  if (convention && builtIn == RoleCount)
   {
-    return static_cast<int>(
-      std::count_if(roles.begin(), roles.end(), [](int j) { return j >= 0; }));
-  };
-  ApplyBuiltInRoles(skeleton);
-  const int builtIn = mapped(skeleton.Roles);
-  if (builtIn == RoleCount)
-  {
+    ApplyRoleConvention(*convention, skeleton);
     return;
   }
-  const RoleInference inferred = InferRoles(skeleton, pose);
-  if (mapped(inferred.Roles) > builtIn || builtIn * 2 < RoleCount)
+  RoleInference inferred = InferRoles(skeleton, pose);
+  const int found = static_cast<int>(
+    std::count_if(inferred.Roles.begin(), inferred.Roles.end(), [](int j) { return j >= 0; }));
+  if (convention && builtIn * 2 >= RoleCount && builtIn >= found)
   {
-    skeleton.Roles = inferred.Roles;
-    skeleton.RoleRules = inferred.Rules;
-    skeleton.RoleConventionName =
-      inferred.Method == "none" ? "none" : "inferred (" + inferred.Method + ")";
+    ApplyRoleConvention(*convention, skeleton);
+    return;
   }
+  skeleton.Roles = inferred.Roles;
+  skeleton.RoleRules = std::move(inferred.Rules);
+  skeleton.RoleConventionName =
+    inferred.Method == "none" ? "none" : "inferred (" + inferred.Method + ")";
 }
 
 } // namespace mocap

@@ -98,37 +98,55 @@ const std::vector<RoleConvention>& BuiltInRoleConventions()
   return Conventions;
 }
 
-std::string ApplyBuiltInRoles(Skeleton& skeleton)
+const RoleConvention* MatchBuiltInConvention(const Skeleton& skeleton, int& matchedRoles)
 {
   const RoleConvention* best = nullptr;
-  int bestMatches = 0;
+  matchedRoles = 0;
   for (const RoleConvention& convention : Conventions)
   {
+    // A convention without its root is no match; most rigs fail here, at one lookup.
+    if (FindAlternative(skeleton, convention.JointNames[static_cast<int>(Role::Root)]) < 0)
+    {
+      continue;
+    }
     int matches = 0;
     for (std::string_view jointName : convention.JointNames)
     {
       matches += FindAlternative(skeleton, jointName) >= 0 ? 1 : 0;
     }
-    if (matches > bestMatches)
+    if (matches > matchedRoles)
     {
       best = &convention;
-      bestMatches = matches;
+      matchedRoles = matches;
     }
   }
-  skeleton.Roles.fill(-1);
-  if (!best || bestMatches * 2 < RoleCount)
+  return best;
+}
+
+void ApplyRoleConvention(const RoleConvention& convention, Skeleton& skeleton)
+{
+  skeleton.RoleConventionName = std::string(convention.Name);
+  for (int role = 0; role < RoleCount; ++role)
   {
+    skeleton.Roles[role] = FindAlternative(skeleton, convention.JointNames[role]);
+    skeleton.RoleRules[role] = "convention " + skeleton.RoleConventionName +
+      (skeleton.Roles[role] >= 0 ? ""
+                                 : ": no joint named " + std::string(convention.JointNames[role]));
+  }
+}
+
+std::string ApplyBuiltInRoles(Skeleton& skeleton)
+{
+  int matches = 0;
+  const RoleConvention* best = MatchBuiltInConvention(skeleton, matches);
+  if (!best || matches * 2 < RoleCount)
+  {
+    skeleton.Roles.fill(-1);
     skeleton.RoleConventionName = "none";
     skeleton.RoleRules.fill("no built-in convention names half the roles");
     return skeleton.RoleConventionName;
   }
-  skeleton.RoleConventionName = std::string(best->Name);
-  for (int role = 0; role < RoleCount; ++role)
-  {
-    skeleton.Roles[role] = FindAlternative(skeleton, best->JointNames[role]);
-    skeleton.RoleRules[role] = "convention " + skeleton.RoleConventionName +
-      (skeleton.Roles[role] >= 0 ? "" : ": no joint named " + std::string(best->JointNames[role]));
-  }
+  ApplyRoleConvention(*best, skeleton);
   return skeleton.RoleConventionName;
 }
 

@@ -72,6 +72,13 @@ struct RoleConvention
 /// "motionbuilder-bvh" (Hips/Ab/Chest/LeftCollar/LeftHip... naming).
 const std::vector<RoleConvention>& BuiltInRoleConventions();
 
+/// The built-in convention that names the most joints of the skeleton (its root among them), and
+/// how many roles it maps; nullptr (0) when none names the root.
+const RoleConvention* MatchBuiltInConvention(const Skeleton& skeleton, int& matchedRoles);
+
+/// Maps every role the convention names a joint of the skeleton for, the others unmapped.
+void ApplyRoleConvention(const RoleConvention& convention, Skeleton& skeleton);
+
 /// Maps roles with the built-in convention that matches the most joint names (at least half of the
 /// roles); leaves every role unmapped when none does. Returns the convention name or "none".
 std::string ApplyBuiltInRoles(Skeleton& skeleton);
