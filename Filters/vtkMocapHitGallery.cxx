@@ -257,10 +257,14 @@ int vtkMocapHitGallery::RequestData(
     auto found = documents.find(path);
     if (found == documents.end())
     {
+      // Read as indexed: its ASF and the roles it was indexed with.
       const int d = database->FindDocument(path);
       mocap::LoadOptions options;
       options.Path = path;
-      options.SkeletonPath = d >= 0 ? database->Documents[d].SkeletonPath : "";
+      if (d >= 0)
+      {
+        options = mocap::DocumentLoadOptions(database->Documents[d]);
+      }
       mocap::Motion motion;
       if (!mocap::LoadMotion(options, motion, diagnostics))
       {

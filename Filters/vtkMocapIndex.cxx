@@ -26,6 +26,7 @@ vtkMocapIndex::~vtkMocapIndex()
 {
   this->SetFeatureSet(nullptr);
   this->SetGroups(nullptr);
+  this->SetRoleMapFileName(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -35,6 +36,8 @@ void vtkMocapIndex::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeatureSet: " << (this->FeatureSet ? this->FeatureSet : "(none)") << "\n";
   os << indent << "Groups: " << (this->Groups ? this->Groups : "(default)") << "\n";
   os << indent << "QuirkVariant: " << this->QuirkVariant << "\n";
+  os << indent << "RoleMapFileName: " << (this->RoleMapFileName ? this->RoleMapFileName : "(none)")
+     << "\n";
   os << indent << "NumberOfDocuments: " << this->GetNumberOfDocuments() << "\n";
   for (int g = 0; g < this->GetNumberOfGroups(); ++g)
   {
@@ -75,6 +78,7 @@ int vtkMocapIndex::AddPath(const char* path)
   }
   mocap::IndexBuildOptions options;
   options.Paths = { path };
+  options.Load.RoleMapPath = this->RoleMapFileName ? this->RoleMapFileName : "";
   mocap::IndexBuildReport report;
   mocap::Diagnostics diagnostics;
   if (!mocap::AddMotionFiles(*this->Database, options, report, diagnostics))
@@ -82,9 +86,11 @@ int vtkMocapIndex::AddPath(const char* path)
     vtkErrorMacro(<< diagnostics.FirstError());
     return 0;
   }
+  this->Skipped.clear();
   for (const mocap::SkippedFile& skipped : report.Skipped)
   {
     vtkWarningMacro(<< "skipped " << skipped.Reason);
+    this->Skipped.emplace_back(skipped.Path, skipped.Reason);
   }
   this->Modified();
   return 1;
@@ -193,4 +199,49 @@ vtkIdType vtkMocapIndex::GetNumberOfSegments(int group)
 const mocap::MotionDatabase* vtkMocapIndex::GetDatabase() const
 {
   return this->Database.get();
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapIndex::GetNumberOfSkippedFiles()
+{
+  return static_cast<int>(this->Skipped.size());
+}
+
+//------------------------------------------------------------------------------
+const char* vtkMocapIndex::GetSkippedFile(int file)
+{
+  return file >= 0 && file < this->GetNumberOfSkippedFiles() ? this->Skipped[file].first.c_str()
+                                                             : nullptr;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkMocapIndex::GetSkippedReason(int file)
+{
+  return file >= 0 && file < this->GetNumberOfSkippedFiles() ? this->Skipped[file].second.c_str()
+                                                             : nullptr;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkMocapIndex::GetDocumentRoleConvention(vtkIdType document)
+{
+  if (!this->Database || document < 0 ||
+    document >= static_cast<vtkIdType>(this->Database->Documents.size()))
+  {
+    return nullptr;
+  }
+  const auto& roles = this->Database->Documents[document].Roles;
+  return roles ? roles->Convention.c_str() : "";
+}
+
+//------------------------------------------------------------------------------
+const char* vtkMocapIndex::GetDocumentRoleJoint(vtkIdType document, const char* role)
+{
+  const std::optional<mocap::Role> parsed =
+    role ? mocap::RoleFromName(role) : std::optional<mocap::Role>();
+  if (!parsed || !this->GetDocumentRoleConvention(document))
+  {
+    return nullptr;
+  }
+  const auto& roles = this->Database->Documents[document].Roles;
+  return roles ? roles->Joints[static_cast<int>(*parsed)].c_str() : "";
 }

@@ -21,7 +21,10 @@
 #include "MocapFiltersModule.h" // For export macro
 #include "vtkObject.h"
 
-#include <memory> // For std::unique_ptr
+#include <memory>  // For std::unique_ptr
+#include <string>  // For std::string
+#include <utility> // For std::pair
+#include <vector>  // For std::vector
 
 namespace mocap
 {
@@ -61,11 +64,43 @@ public:
   vtkGetMacro(QuirkVariant, int);
   ///@}
 
+  ///@{
+  /**
+   * A role map applied over the automatic roles of every file AddPath reads (after the
+   * `mocap.roles` beside a file): `role joint name` lines, `[pattern]` sections for some files
+   * (Documentation/Readers.md, "Roles"). The roles each document was indexed with are stored,
+   * so queries, galleries and readers given this index reuse them. Default: none.
+   */
+  vtkSetStringMacro(RoleMapFileName);
+  vtkGetStringMacro(RoleMapFileName);
+  ///@}
+
   /**
    * Indexes a motion file or, recursively, a folder (new paths only). The first call sets up
-   * the groups from the properties.
+   * the groups from the properties. A file that cannot be indexed (malformed, an AMC without its
+   * ASF, a skeleton whose roles cannot be found) is skipped with a warning and listed by
+   * GetSkippedFile; the rest are indexed.
    */
   int AddPath(const char* path);
+
+  ///@{
+  /**
+   * The files the last AddPath skipped, and why (`path:line: expected ..., found ...`).
+   */
+  int GetNumberOfSkippedFiles();
+  const char* GetSkippedFile(int file);
+  const char* GetSkippedReason(int file);
+  ///@}
+
+  ///@{
+  /**
+   * The roles a document was indexed with: the convention or rule that mapped them
+   * ("cmu-bvh", "inferred (names)", "role-map", ...), and a role's joint ("lknee" ->
+   * "LeftLeg"; empty when unmapped or unknown).
+   */
+  const char* GetDocumentRoleConvention(vtkIdType document);
+  const char* GetDocumentRoleJoint(vtkIdType document, const char* role);
+  ///@}
 
   /**
    * Saves to an index file (temporary name, then renamed).
@@ -109,6 +144,7 @@ protected:
   char* FeatureSet = nullptr;
   char* Groups = nullptr;
   int QuirkVariant = 0;
+  char* RoleMapFileName = nullptr;
 
 private:
   vtkMocapIndex(const vtkMocapIndex&) = delete;
@@ -116,6 +152,7 @@ private:
 
   bool EnsureConfigured();
   std::unique_ptr<mocap::MotionDatabase> Database;
+  std::vector<std::pair<std::string, std::string>> Skipped;
 };
 
 #endif

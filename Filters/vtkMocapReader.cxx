@@ -8,6 +8,8 @@
 =========================================================================*/
 #include "vtkMocapReader.h"
 
+#include "vtkMocapIndex.h"
+
 #include "Core/InputLimits.h"
 
 #include "vtkErrorCode.h"
@@ -18,9 +20,15 @@
 #include "vtkPolyData.h"
 
 #include "Core/Diagnostics.h"
+#include "Index/MotionDatabase.h"
 #include "Readers/MotionLoader.h"
 
+#include <algorithm>
+#include <optional>
+
 vtkStandardNewMacro(vtkMocapReader);
+vtkCxxSetObjectMacro(vtkMocapReader, Index, vtkMocapIndex);
+static_assert(mocap::RoleCount == 24, "vtkMocapReader::RoleRules holds one rule per role");
 
 //------------------------------------------------------------------------------
 vtkMocapReader::vtkMocapReader()
@@ -61,6 +69,7 @@ vtkMocapReader::~vtkMocapReader()
   this->SetFileName(nullptr);
   this->SetSkeletonFileName(nullptr);
   this->SetRoleMapFileName(nullptr);
+  this->SetIndex(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -72,6 +81,8 @@ void vtkMocapReader::PrintSelf(ostream& os, vtkIndent indent)
      << "SkeletonFileName: " << (this->SkeletonFileName ? this->SkeletonFileName : "(none)")
      << "\n";
   os << indent << "FrameRate: " << this->FrameRate << "\n";
+  os << indent << "Index: " << static_cast<void*>(this->Index) << "\n";
+  os << indent << "RoleConvention: " << this->RoleConvention << "\n";
   os << indent << "RoleMapFileName: " << (this->RoleMapFileName ? this->RoleMapFileName : "(none)")
      << "\n";
   os << indent << "MaximumFileMiB: " << this->MaximumFileMiB << "\n";
@@ -103,6 +114,13 @@ int vtkMocapReader::RequestData(
   options.FrameRate = this->FrameRate;
   options.RoleMapPath = this->RoleMapFileName ? this->RoleMapFileName : "";
   options.Limits = this->GetInputLimits();
+  const mocap::MotionDatabase* database = this->Index ? this->Index->GetDatabase() : nullptr;
+  const int document = database ? database->FindDocument(this->FileName) : -1;
+  if (document >= 0)
+  {
+    options = mocap::DocumentLoadOptions(database->Documents[document], options);
+    options.RoleMapPath.clear();
+  }
   mocap::Diagnostics diagnostics;
   mocap::Motion motion;
   const bool loaded = mocap::LoadMotion(options, motion, diagnostics);
@@ -124,7 +142,18 @@ int vtkMocapReader::RequestData(
   {
     return 1;
   }
+  this->RoleConvention = motion.Skel.RoleConventionName;
+  std::copy(motion.Skel.RoleRules.begin(), motion.Skel.RoleRules.end(), this->RoleRules);
   vtkMocapPolyData::FromMotion(motion, output);
   this->UpdateProgress(1.0);
   return 1;
+}
+
+
+//------------------------------------------------------------------------------
+const char* vtkMocapReader::GetRoleRule(const char* role)
+{
+  const std::optional<mocap::Role> parsed =
+    role ? mocap::RoleFromName(role) : std::optional<mocap::Role>();
+  return parsed ? this->RoleRules[static_cast<int>(*parsed)].c_str() : nullptr;
 }

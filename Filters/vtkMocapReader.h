@@ -8,12 +8,15 @@
 =========================================================================*/
 /**
  * @class   vtkMocapReader
- * @brief   reads a BVH or ASF/AMC recording into a skeleton sequence
+ * @brief   reads a BVH, ASF/AMC, FBX, glTF/GLB or Collada recording into a skeleton sequence
  *
  * vtkMocapReader is a source producing the skeleton-sequence vtkPolyData described in
  * vtkMocapPolyData (all frames at once; `FrameRate` in field data). Joint positions come from
- * forward kinematics, in file units and file axes. Canonical body roles are mapped with the
- * built-in conventions (CMU/HDM05 ASF, CMU cgspeed BVH, Bandai Namco BVH) or a role-map file.
+ * forward kinematics (BVH, ASF/AMC) or the scene's animation (FBX, glTF, Collada, through
+ * assimp), in file units and file axes. Canonical body roles are mapped automatically on any
+ * humanoid rig (built-in conventions, joint names, then topology), then by the `mocap.roles`
+ * beside the file and the RoleMapFileName; a file that an Index holds keeps the roles it was
+ * indexed with.
  * Malformed files raise one error naming the file, the line and what was expected, and set
  * the error code to vtkErrorCode::FileFormatError.
  */
@@ -22,6 +25,10 @@
 
 #include "MocapFiltersModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
+
+#include <string> // For std::string
+
+class vtkMocapIndex;
 
 namespace mocap
 {
@@ -37,7 +44,8 @@ public:
 
   ///@{
   /**
-   * The motion file: `.bvh` or `.amc` (any letter case). Default: none.
+   * The motion file: `.bvh`, `.amc`, `.fbx`, `.glb`, `.gltf` or `.dae` (any letter case).
+   * Default: none.
    */
   vtkSetStringMacro(FileName);
   vtkGetStringMacro(FileName);
@@ -64,12 +72,31 @@ public:
 
   ///@{
   /**
-   * A role-map text file (`role joint_name` per line, `#` comments) replacing the built-in role
-   * conventions. Default: none.
+   * A role-map text file (`role joint name` per line, `#` comments, `[pattern]` sections)
+   * applied over the automatic roles. Default: none.
    */
   vtkSetStringMacro(RoleMapFileName);
   vtkGetStringMacro(RoleMapFileName);
   ///@}
+
+  ///@{
+  /**
+   * An index: when FileName is one of its documents, the file is read with the skeleton (ASF)
+   * and the roles it was indexed with, and RoleMapFileName is ignored. Default: none.
+   */
+  virtual void SetIndex(vtkMocapIndex* index);
+  vtkGetObjectMacro(Index, vtkMocapIndex);
+  ///@}
+
+  /**
+   * How the last read mapped its roles: "cmu-bvh", "inferred (names)", "role-map", ...
+   */
+  const char* GetRoleConvention() { return this->RoleConvention.c_str(); }
+
+  /**
+   * Why the last read mapped `role` ("lknee") to its joint, or why to none.
+   */
+  const char* GetRoleRule(const char* role);
 
   ///@{
   /**
@@ -115,6 +142,9 @@ protected:
   char* SkeletonFileName = nullptr;
   double FrameRate = 0.0;
   char* RoleMapFileName = nullptr;
+  vtkMocapIndex* Index = nullptr;
+  std::string RoleConvention;
+  std::string RoleRules[24];
   vtkIdType MaximumFileMiB;
   int MaximumJoints;
   int MaximumNestingDepth;

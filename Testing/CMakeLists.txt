@@ -30,13 +30,15 @@ target_compile_definitions(MocapFiltersRenderingCxxTests PRIVATE
   MOCAP_DATA_DIR="${MOCAP_DATA_DIR}")
 
 # Python: the wrapped package imported from the build tree with Debian's python3-vtk9.
-add_test(NAME Mocap::FiltersPython-TestMocapPython
-  COMMAND "${MOCAP_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestMocapPython.py"
-          "${MOCAP_DATA_DIR}")
-set_tests_properties(Mocap::FiltersPython-TestMocapPython PROPERTIES
-  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}"
-  FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: "
-  RESOURCE_LOCK xserver)
+foreach (script IN ITEMS TestMocapPython TestMocapRigs)
+  add_test(NAME Mocap::FiltersPython-${script}
+    COMMAND "${MOCAP_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${script}.py"
+            "${MOCAP_DATA_DIR}")
+  set_tests_properties(Mocap::FiltersPython-${script} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}"
+    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: "
+    RESOURCE_LOCK xserver)
+endforeach ()
 
 # `cmake --install` into a scratch prefix, then the package imported and run from there.
 add_test(NAME Mocap::FiltersPython-InstalledPackage

@@ -3,17 +3,10 @@ import os
 import sys
 
 import mocap
+from checks import check, finish
 from vtkmodules.vtkCommonCore import vtkCommand
 
 data = sys.argv[1]
-failures = []
-
-
-def check(condition, what):
-    if not condition:
-        failures.append(what)
-        print("check failed: " + what, file=sys.stderr)
-
 
 reader = mocap.vtkMocapReader()
 reader.SetFileName(os.path.join(data, "cmu-amc", "amc", "07_01-walk.amc"))
@@ -167,4 +160,4 @@ print(features)
 print(query)
 print(walks)
 print(heat)
-sys.exit(1 if failures else 0)
+finish()

@@ -95,15 +95,9 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
   std::string path;
   int first = 0, last = -1;
   this->Query.SplitExample(path, first, last);
-  const int indexed = database.FindDocument(path);
-  // An indexed example reuses its indexed skeleton unless --skeleton says otherwise.
-  MotionInput input = this->Input;
-  if (indexed >= 0 && input.SkeletonPath.empty())
-  {
-    input.SkeletonPath = database.Documents[indexed].SkeletonPath;
-  }
+  // An indexed example is read as it was indexed (its ASF, its roles).
   vtkNew<vtkMocapReader> reader;
-  ConfigureReader(reader, path, input);
+  ConfigureReader(reader, path, this->Input, index);
   vtkNew<vtkMocapQueryFilter> query;
   query->SetInputConnection(reader->GetOutputPort());
   query->SetIndex(index);
@@ -138,7 +132,7 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
     int moreFirst = 0, moreLast = -1;
     QueryArguments::SplitExample(more, "--also", morePath, moreFirst, moreLast);
     moreReaders.push_back(vtkSmartPointer<vtkMocapReader>::New());
-    ConfigureReader(moreReaders.back(), morePath, this->Input);
+    ConfigureReader(moreReaders.back(), morePath, this->Input, index);
     query->AddMoreExampleConnection(moreReaders.back()->GetOutputPort());
     query->SetMoreExampleFrames(static_cast<int>(moreReaders.size()) - 1, moreFirst, moreLast);
   }

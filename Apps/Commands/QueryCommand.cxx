@@ -133,14 +133,10 @@ void QueryCommand::RunExample(const MotionDatabase& database, const std::string&
 {
   Diagnostics diagnostics;
   LoadOptions load;
-  MotionInput input = this->Input;
-  const int indexed = database.FindDocument(path);
-  if (input.SkeletonPath.empty() && indexed >= 0)
-  {
-    input.SkeletonPath = database.Documents[indexed].SkeletonPath;
-  }
+  const MotionInput& input = this->Input;
   Motion example;
-  if (!input.MakeLoadOptions(path, load, diagnostics) || !LoadMotion(load, example, diagnostics))
+  if (!input.MakeLoadOptions(path, load, diagnostics, &database) ||
+    !LoadMotion(load, example, diagnostics))
   {
     Fail(diagnostics.FirstError());
   }
@@ -154,7 +150,7 @@ void QueryCommand::RunExample(const MotionDatabase& database, const std::string&
     QueryArguments::SplitExample(
       this->Query.MoreExamples[e], "--also", morePath, moreFirst, moreLast);
     LoadOptions moreLoad;
-    if (!input.MakeLoadOptions(morePath, moreLoad, diagnostics) ||
+    if (!input.MakeLoadOptions(morePath, moreLoad, diagnostics, &database) ||
       !LoadMotion(moreLoad, more[e], diagnostics))
     {
       Fail(diagnostics.FirstError());

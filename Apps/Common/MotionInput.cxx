@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Common/MotionInput.h"
 
+#include "Index/MotionDatabase.h"
+
 #include <cstdint>
 
 #ifndef MOCAP_DEFAULT_DATA_DIR
@@ -99,11 +101,18 @@ LoadOptions MotionInput::BaseLoadOptions() const
   return options;
 }
 
-bool MotionInput::MakeLoadOptions(
-  const std::string& path, LoadOptions& options, Diagnostics& diagnostics) const
+bool MotionInput::MakeLoadOptions(const std::string& path, LoadOptions& options,
+  Diagnostics& diagnostics, const MotionDatabase* database) const
 {
   options = this->BaseLoadOptions();
   options.Path = path;
+  const int document = database && this->SkeletonPath.empty() && this->RoleMapPath.empty()
+    ? database->FindDocument(path)
+    : -1;
+  if (document >= 0)
+  {
+    options = DocumentLoadOptions(database->Documents[document], options);
+  }
   return ResolveSkeletonPath(options, diagnostics);
 }
 

@@ -15,6 +15,8 @@
 
 namespace mocap
 {
+class MotionDatabase;
+
 namespace apps
 {
 
@@ -45,8 +47,10 @@ struct MotionInput
   /// Load options for one file. For an AMC without --skeleton the ASF is searched here, so the
   /// caller can tell "no skeleton" apart from a malformed file: returns false (with the error in
   /// `diagnostics`) when no skeleton was found.
-  bool MakeLoadOptions(
-    const std::string& path, LoadOptions& options, Diagnostics& diagnostics) const;
+  /// With a `database` holding the file, and neither --skeleton nor --role-map given, the file
+  /// is read as it was indexed: its ASF and its stored roles.
+  bool MakeLoadOptions(const std::string& path, LoadOptions& options, Diagnostics& diagnostics,
+    const MotionDatabase* database = nullptr) const;
 };
 
 } // namespace apps

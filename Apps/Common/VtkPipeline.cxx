@@ -101,9 +101,15 @@ void WritePng(vtkAlgorithm* image, const std::string& path)
   file.Commit();
 }
 
-void ConfigureReader(vtkMocapReader* reader, const std::string& path, const MotionInput& input)
+void ConfigureReader(vtkMocapReader* reader, const std::string& path, const MotionInput& input,
+  vtkMocapIndex* index)
 {
   const LoadOptions load = input.BaseLoadOptions();
+  // An indexed file is read as it was indexed unless --skeleton or --role-map say otherwise.
+  if (input.SkeletonPath.empty() && input.RoleMapPath.empty())
+  {
+    reader->SetIndex(index);
+  }
   reader->SetFileName(path.c_str());
   reader->SetSkeletonFileName(load.SkeletonPath.c_str());
   reader->SetFrameRate(load.FrameRate);

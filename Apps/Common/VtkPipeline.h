@@ -12,6 +12,7 @@
 #include <vector>
 
 class vtkAlgorithm;
+class vtkMocapIndex;
 class vtkMocapReader;
 
 namespace mocap
@@ -29,7 +30,8 @@ void WritePng(vtkAlgorithm* image, const std::string& path);
 
 struct MotionInput;
 /// Reads `path` with the shared motion options: skeleton, frame rate, role map, input limits.
-void ConfigureReader(vtkMocapReader* reader, const std::string& path, const MotionInput& input);
+void ConfigureReader(vtkMocapReader* reader, const std::string& path, const MotionInput& input,
+  vtkMocapIndex* index = nullptr);
 
 } // namespace apps
 } // namespace mocap

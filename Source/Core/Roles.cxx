@@ -150,14 +150,66 @@ std::string ApplyBuiltInRoles(Skeleton& skeleton)
   return skeleton.RoleConventionName;
 }
 
-bool ApplyRoleMapString(
-  std::string_view text, std::string_view path, Skeleton& skeleton, Diagnostics& diagnostics)
+namespace
+{
+// Shell-style match of a file name: '*' any run, '?' one character.
+bool MatchesPattern(std::string_view pattern, std::string_view name)
+{
+  std::size_t p = 0, n = 0, starP = std::string_view::npos, starN = 0;
+  while (n < name.size())
+  {
+    if (p < pattern.size() && (pattern[p] == '?' || pattern[p] == name[n]))
+    {
+      ++p;
+      ++n;
+    }
+    else if (p < pattern.size() && pattern[p] == '*')
+    {
+      starP = p++;
+      starN = n;
+    }
+    else if (starP != std::string_view::npos)
+    {
+      p = starP + 1;
+      n = ++starN;
+    }
+    else
+    {
+      return false;
+    }
+  }
+  while (p < pattern.size() && pattern[p] == '*')
+  {
+    ++p;
+  }
+  return p == pattern.size();
+}
+}
+
+bool ApplyRoleMapString(std::string_view text, std::string_view path, Skeleton& skeleton,
+  Diagnostics& diagnostics, std::string_view fileName)
 {
   TextCursor cursor(text, path, diagnostics);
-  RoleTable roles;
-  roles.fill(-1);
+  RoleTable roles = skeleton.Roles;
+  std::array<std::string, RoleCount> rules = skeleton.RoleRules;
+  bool applies = true; // lines before any [pattern] apply to every file
+  bool changed = false;
   for (cursor.SkipBlankAndCommentLines('#'); !cursor.AtEnd(); cursor.SkipBlankAndCommentLines('#'))
   {
+    if (cursor.PeekWord()[0] == '[')
+    {
+      const std::string_view line = cursor.RestOfLine();
+      const std::string_view section = line.substr(0, line.find('#'));
+      const std::size_t close = section.find_last_not_of(" \t");
+      if (section.size() < 3 || section[close] != ']')
+      {
+        diagnostics.Expected(path, cursor.Line() - 1, "a file pattern in brackets ([*.bvh])",
+          Quote(std::string(line)));
+        return false;
+      }
+      applies = fileName.empty() || MatchesPattern(section.substr(1, close - 1), fileName);
+      continue;
+    }
     const std::string_view roleWord = cursor.Word();
     const std::optional<Role> role = RoleFromName(roleWord);
     if (!role)
@@ -165,40 +217,89 @@ bool ApplyRoleMapString(
       cursor.Fail("a role name (root, lhip, ..., rfingers)", Quote(roleWord));
       return false;
     }
-    const std::string_view jointName = cursor.Word();
+    // The joint name is the rest of the line, so `Bip01 L Calf` needs no quotes.
+    const std::size_t line = cursor.Line();
+    std::string_view jointName = cursor.RestOfLine();
+    jointName = jointName.substr(0, jointName.find('#'));
+    jointName = jointName.substr(0, jointName.find_last_not_of(" \t") + 1);
+    if (!applies)
+    {
+      continue;
+    }
     const int joint = skeleton.FindJoint(jointName);
     if (joint < 0)
     {
-      cursor.Fail(
-        "a joint name of the skeleton (" + skeleton.JointNameList() + ")", Quote(jointName));
-      return false;
-    }
-    if (!cursor.AtLineEnd() && cursor.PeekWord()[0] != '#')
-    {
-      cursor.FailAtWord("end of line after the joint name");
+      diagnostics.Expected(path, line,
+        "a joint name of the skeleton (" + skeleton.JointNameList() + ")",
+        jointName.empty() ? "end of line" : Quote(std::string(jointName)));
       return false;
     }
     roles[static_cast<int>(*role)] = joint;
-    cursor.NextLine();
+    rules[static_cast<int>(*role)] = "role map " + std::string(path) + ":" + std::to_string(line);
+    changed = true;
   }
-  skeleton.Roles = roles;
-  skeleton.RoleConventionName = "role-map";
-  for (int role = 0; role < RoleCount; ++role)
+  if (changed)
   {
-    skeleton.RoleRules[role] =
-      std::string(roles[role] >= 0 ? "role map " : "not in role map ") + std::string(path);
+    skeleton.Roles = roles;
+    skeleton.RoleRules = std::move(rules);
+    skeleton.RoleConventionName = "role-map";
   }
   return true;
 }
 
-bool ApplyRoleMapFile(const std::string& path, Skeleton& skeleton, Diagnostics& diagnostics)
+bool ApplyRoleMapFile(
+  const std::string& path, Skeleton& skeleton, Diagnostics& diagnostics, std::string_view fileName)
 {
   std::string text;
   if (!ReadFileText(path, text, diagnostics))
   {
     return false;
   }
-  return ApplyRoleMapString(text, path, skeleton, diagnostics);
+  return ApplyRoleMapString(text, path, skeleton, diagnostics, fileName);
+}
+
+RoleAssignment DescribeRoles(const Skeleton& skeleton)
+{
+  RoleAssignment assignment;
+  assignment.Convention = skeleton.RoleConventionName;
+  for (int role = 0; role < RoleCount; ++role)
+  {
+    const int joint = skeleton.Roles[role];
+    assignment.Joints[role] = joint >= 0 ? skeleton.Joints[joint].Name : std::string();
+  }
+  return assignment;
+}
+
+bool ApplyRoleAssignment(const RoleAssignment& assignment, std::string_view path,
+  Skeleton& skeleton, Diagnostics& diagnostics)
+{
+  RoleTable roles = Skeleton::MakeUnmappedRoles();
+  for (int role = 0; role < RoleCount; ++role)
+  {
+    const std::string& name = assignment.Joints[role];
+    if (name.empty())
+    {
+      continue;
+    }
+    roles[role] = skeleton.FindJoint(name);
+    if (roles[role] < 0)
+    {
+      diagnostics.Expected(path, 0,
+        "the joint " + Quote(name) + " the index maps " + std::string(RoleName(static_cast<Role>(role))) +
+          " to (the file changed since it was indexed: index it again)",
+        "a skeleton without it");
+      return false;
+    }
+  }
+  skeleton.Roles = roles;
+  skeleton.RoleConventionName = assignment.Convention;
+  for (int role = 0; role < RoleCount; ++role)
+  {
+    skeleton.RoleRules[role] = roles[role] >= 0
+      ? "stored in the index (" + assignment.Convention + ")"
+      : "unmapped in the index (" + assignment.Convention + ")";
+  }
+  return true;
 }
 
 std::vector<Role> MissingRoles(const Skeleton& skeleton, const std::vector<Role>& needed)

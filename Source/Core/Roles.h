@@ -83,11 +83,39 @@ void ApplyRoleConvention(const RoleConvention& convention, Skeleton& skeleton);
 /// roles); leaves every role unmapped when none does. Returns the convention name or "none".
 std::string ApplyBuiltInRoles(Skeleton& skeleton);
 
-/// Reads a role map ("role joint_name" per line, '#' comments) and applies it to the skeleton.
-/// Unknown roles and joints absent from the skeleton are errors.
-bool ApplyRoleMapString(
-  std::string_view text, std::string_view path, Skeleton& skeleton, Diagnostics& diagnostics);
-bool ApplyRoleMapFile(const std::string& path, Skeleton& skeleton, Diagnostics& diagnostics);
+/// Reads a role map and applies it over the skeleton's current roles: each `role joint name` line
+/// (the joint name is the rest of the line, '#' starts a comment) maps that role; roles the map
+/// does not name keep their mapping. A `[pattern]` line (shell-style, `*` and `?`) starts a
+/// section that applies only to files whose name matches it; lines before any section apply to
+/// every file. With an empty `fileName` every line applies. Unknown roles and joints absent from
+/// the skeleton are errors (in sections that apply); a failed map leaves the skeleton as it was.
+bool ApplyRoleMapString(std::string_view text, std::string_view path, Skeleton& skeleton,
+  Diagnostics& diagnostics, std::string_view fileName = {});
+bool ApplyRoleMapFile(const std::string& path, Skeleton& skeleton, Diagnostics& diagnostics,
+  std::string_view fileName = {});
+
+/// A skeleton's mapping by joint name, as an index stores it per document: it survives
+/// re-reading the file, whatever mapped it first (convention, inference, role map).
+struct RoleAssignment
+{
+  /// The skeleton's RoleConventionName when it was mapped.
+  std::string Convention;
+  /// Per role, the joint's name; empty when unmapped.
+  std::array<std::string, RoleCount> Joints;
+
+  bool Empty() const { return this->Convention.empty(); }
+  bool operator==(const RoleAssignment& other) const
+  {
+    return this->Convention == other.Convention && this->Joints == other.Joints;
+  }
+};
+
+RoleAssignment DescribeRoles(const Skeleton& skeleton);
+
+/// Maps the skeleton's roles to the assignment's joints. A joint the skeleton lacks is an error
+/// naming `path` (the file changed since it was indexed); the skeleton is then left as it was.
+bool ApplyRoleAssignment(const RoleAssignment& assignment, std::string_view path,
+  Skeleton& skeleton, Diagnostics& diagnostics);
 
 /// Roles of `needed` that the skeleton leaves unmapped.
 std::vector<Role> MissingRoles(const Skeleton& skeleton, const std::vector<Role>& needed);

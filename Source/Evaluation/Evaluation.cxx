@@ -82,9 +82,7 @@ bool LoadDocumentPoses(const MotionDatabase& database, const LoadOptions& load, 
   poses.assign(database.Documents.size(), PoseSequence());
   for (std::size_t d = 0; d < database.Documents.size(); ++d)
   {
-    LoadOptions options = load;
-    options.Path = database.Documents[d].Path;
-    options.SkeletonPath = database.Documents[d].SkeletonPath;
+    const LoadOptions options = DocumentLoadOptions(database.Documents[d], load);
     Motion motion;
     if (!LoadMotion(options, motion, diagnostics) ||
       !MakePoseSequence(motion, 0, -1, step, poses[d], diagnostics))
@@ -156,6 +154,10 @@ bool EvaluateRetrieval(const MotionDatabase& database, const std::vector<Evaluat
     LoadOptions read = options.Load;
     read.Path = clip.Path;
     read.SkeletonPath = clip.SkeletonPath.empty() ? options.Load.SkeletonPath : clip.SkeletonPath;
+    if (clip.Document >= 0)
+    {
+      read = DocumentLoadOptions(database.Documents[clip.Document], options.Load);
+    }
     return LoadMotion(read, motion, diagnostics);
   };
   for (std::size_t q = 0; q < queries.size(); ++q)

@@ -93,7 +93,7 @@ bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
       const bool isAmc = LowerExtension(job.Load.Path) == ".amc";
       job.Document = { CanonicalPath(job.Load.Path),
         isAmc ? CanonicalPath(job.Load.SkeletonPath) : std::string(), motion.FrameCount,
-        motion.FrameRate };
+        motion.FrameRate, std::make_shared<const RoleAssignment>(DescribeRoles(motion.Skel)) };
       std::lock_guard<std::mutex> lock(mutex);
       ++done;
       finished.notify_one();

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <unistd.h>
 #include <unordered_set>
 
@@ -31,6 +32,8 @@ std::uint64_t IndexChecksum(std::string_view bytes)
 namespace
 {
 constexpr char Magic[8] = { 'M', 'O', 'C', 'A', 'P', 'I', 'D', 'X' };
+// A document without known roles (built from a motion in memory without a mapping).
+constexpr std::uint32_t NoRoleAssignment = 0xffffffffu;
 
 class Writer
 {
@@ -202,6 +205,28 @@ bool ParsePayload(Reader& in, MotionDatabase& database, const InputLimits& limit
                    "features or thresholds; rebuild it with mocap index)",
       "different definitions");
   }
+  std::uint32_t assignmentCount = 0;
+  if (!in.Get(assignmentCount, "the role assignment count"))
+  {
+    return false;
+  }
+  std::vector<std::shared_ptr<const RoleAssignment>> assignments;
+  for (std::uint32_t a = 0; a < assignmentCount; ++a)
+  {
+    auto assignment = std::make_shared<RoleAssignment>();
+    if (!in.GetString(assignment->Convention, "a role convention"))
+    {
+      return false;
+    }
+    for (std::string& joint : assignment->Joints)
+    {
+      if (!in.GetString(joint, "a role's joint name"))
+      {
+        return false;
+      }
+    }
+    assignments.push_back(std::move(assignment));
+  }
   std::uint32_t documentCount = 0;
   if (!in.Get(documentCount, "the document count"))
   {
@@ -216,6 +241,20 @@ bool ParsePayload(Reader& in, MotionDatabase& database, const InputLimits& limit
       !in.Get(document.FrameRate, "a frame rate"))
     {
       return false;
+    }
+    std::uint32_t assignment = 0;
+    if (!in.Get(assignment, "a role assignment number"))
+    {
+      return false;
+    }
+    if (assignment != NoRoleAssignment && assignment >= assignments.size())
+    {
+      return in.Fail("a role assignment number below " + std::to_string(assignments.size()),
+        "document " + std::to_string(d) + " with " + std::to_string(assignment));
+    }
+    if (assignment != NoRoleAssignment)
+    {
+      document.Roles = assignments[assignment];
     }
     // The checksum proves the bytes are those written, not that a writer told the truth: every
     // value is held to what the readers could have produced.
@@ -342,13 +381,42 @@ std::string SerializeDatabase(const MotionDatabase& database)
   {
     payload.PutString(group.Name);
   }
-  payload.Put(static_cast<std::uint32_t>(database.Documents.size()));
+  // Each distinct role assignment once (a rig's documents share one), then the documents.
+  std::vector<const RoleAssignment*> assignments;
+  std::vector<std::uint32_t> assignmentOf;
   for (const IndexedDocument& document : database.Documents)
   {
+    std::uint32_t index = NoRoleAssignment;
+    if (document.Roles)
+    {
+      const auto same = std::find_if(assignments.begin(), assignments.end(),
+        [&](const RoleAssignment* known) { return *known == *document.Roles; });
+      index = static_cast<std::uint32_t>(same - assignments.begin());
+      if (same == assignments.end())
+      {
+        assignments.push_back(document.Roles.get());
+      }
+    }
+    assignmentOf.push_back(index);
+  }
+  payload.Put(static_cast<std::uint32_t>(assignments.size()));
+  for (const RoleAssignment* assignment : assignments)
+  {
+    payload.PutString(assignment->Convention);
+    for (const std::string& joint : assignment->Joints)
+    {
+      payload.PutString(joint);
+    }
+  }
+  payload.Put(static_cast<std::uint32_t>(database.Documents.size()));
+  for (std::size_t d = 0; d < database.Documents.size(); ++d)
+  {
+    const IndexedDocument& document = database.Documents[d];
     payload.PutString(document.Path);
     payload.PutString(document.SkeletonPath);
     payload.Put(static_cast<std::uint32_t>(document.FrameCount));
     payload.Put(document.FrameRate);
+    payload.Put(assignmentOf[d]);
   }
   for (const FeatureGroupIndex& group : database.Groups)
   {

@@ -27,8 +27,9 @@ namespace mocap
 {
 
 /// 2: the checksum covers the header too, and reserved bytes must be 0. 3: each group may carry
-/// its documents' feature traces (FeatureTrace.h), for ranking.
-constexpr std::uint32_t IndexFileVersion = 3;
+/// its documents' feature traces (FeatureTrace.h), for ranking. 4: each document carries the
+/// roles it was indexed with (RoleAssignment).
+constexpr std::uint32_t IndexFileVersion = 4;
 /// Magic, version, reserved, payload size.
 constexpr std::size_t IndexHeaderBytes = 24;
 

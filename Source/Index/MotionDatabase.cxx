@@ -273,9 +273,18 @@ bool MotionDatabase::Add(
   }
   this->Append({ motion.SourcePath.empty() ? std::string() : CanonicalPath(motion.SourcePath),
                  skeletonPath.empty() ? std::string() : CanonicalPath(skeletonPath),
-                 motion.FrameCount, motion.FrameRate },
+                 motion.FrameCount, motion.FrameRate,
+                 std::make_shared<const RoleAssignment>(DescribeRoles(motion.Skel)) },
     perGroup, std::move(trace));
   return true;
+}
+
+LoadOptions DocumentLoadOptions(const IndexedDocument& document, LoadOptions base)
+{
+  base.Path = document.Path;
+  base.SkeletonPath = document.SkeletonPath;
+  base.StoredRoles = document.Roles ? *document.Roles : RoleAssignment();
+  return base;
 }
 
 int MotionDatabase::FindDocument(const std::string& path) const

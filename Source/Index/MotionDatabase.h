@@ -12,7 +12,9 @@
 #include "Features/RelationalFeatures.h"
 #include "Index/InvertedIndex.h"
 #include "Query/HitSearch.h"
+#include "Readers/MotionLoader.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,7 +28,13 @@ struct IndexedDocument
   std::string SkeletonPath; ///< canonical path of the ASF used for an AMC, else empty
   int FrameCount = 0;
   double FrameRate = 0;
+  /// The roles the document was indexed with, shared by the documents of one rig (an index
+  /// file stores each distinct assignment once). Null when unknown.
+  std::shared_ptr<const RoleAssignment> Roles;
 };
+
+/// How to read an indexed document again as it was indexed: its path, its ASF, its roles.
+LoadOptions DocumentLoadOptions(const IndexedDocument& document, LoadOptions base = LoadOptions());
 
 struct FeatureGroupIndex
 {

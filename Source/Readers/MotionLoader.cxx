@@ -62,11 +62,28 @@ bool LoadMotion(const LoadOptions& options, Motion& motion, Diagnostics& diagnos
       "a motion file ending in .bvh, .amc, .fbx, .glb, .gltf or .dae",
       extension.empty() ? "no extension" : "'" + extension + "'");
   }
-  if (ok && !options.RoleMapPath.empty())
+  if (!ok)
   {
-    ok = ApplyRoleMapFile(options.RoleMapPath, motion.Skel, diagnostics);
+    return false;
   }
-  return ok;
+  if (!options.StoredRoles.Empty())
+  {
+    return ApplyRoleAssignment(options.StoredRoles, options.Path, motion.Skel, diagnostics);
+  }
+  const fs::path file(options.Path);
+  const std::string fileName = file.filename().string();
+  if (options.FolderRoleMap)
+  {
+    std::error_code code;
+    const fs::path folderMap = file.parent_path() / FolderRoleMapName;
+    if (fs::is_regular_file(folderMap, code) &&
+      !ApplyRoleMapFile(folderMap.string(), motion.Skel, diagnostics, fileName))
+    {
+      return false;
+    }
+  }
+  return options.RoleMapPath.empty() ||
+    ApplyRoleMapFile(options.RoleMapPath, motion.Skel, diagnostics, fileName);
 }
 
 std::string FindSkeletonFile(const std::string& amcPath, Diagnostics& diagnostics)

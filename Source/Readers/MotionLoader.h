@@ -25,8 +25,12 @@ struct LoadOptions
   std::string SkeletonPath;
   /// Overrides the file's rate (BVH) or the 120 Hz AMC default when > 0.
   double FrameRate = 0.0;
-  /// Role map replacing the built-in role conventions; empty: built-in.
+  /// Role map applied over the automatic roles (and a folder's `mocap.roles`); empty: none.
   std::string RoleMapPath;
+  /// Apply the `mocap.roles` beside the file, when there is one, over the automatic roles.
+  bool FolderRoleMap = true;
+  /// Roles an index stored for this document; when set they replace every other mapping.
+  RoleAssignment StoredRoles;
   /// Bounds on file size, joints and frames (InputLimits.h).
   InputLimits Limits;
 };
@@ -38,7 +42,12 @@ bool IsMotionFile(const std::string& path);
 /// error) when none is found. Other files and given skeletons are left as they are.
 bool ResolveSkeletonPath(LoadOptions& options, Diagnostics& diagnostics);
 
-/// Reads any supported motion. Returns false after reporting one error.
+/// The name of the role map a folder's files take automatically.
+constexpr const char* FolderRoleMapName = "mocap.roles";
+
+/// Reads any supported motion and maps its roles: automatically (RoleInference.h), then the
+/// folder's `mocap.roles`, then RoleMapPath, each over the last; or the StoredRoles alone.
+/// Returns false after reporting one error.
 bool LoadMotion(const LoadOptions& options, Motion& motion, Diagnostics& diagnostics);
 
 /// The ASF for an AMC, found by subject prefix: an ASF whose name up to its first '-' (the

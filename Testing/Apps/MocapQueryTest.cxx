@@ -128,7 +128,7 @@ TEST_F(MocapQueryTest, ErrorsAreOneLineAndExitTwo)
   std::fclose(file);
   const auto version = RunMocap("query " + bogus + " --example '" + DataPath(Squat) + "'");
   EXPECT_EQ(version.ExitCode, 2);
-  EXPECT_NE(version.Err.find("expected index format version 3"), std::string::npos) << version.Err;
+  EXPECT_NE(version.Err.find("expected index format version 4"), std::string::npos) << version.Err;
   std::remove(bogus.c_str());
   const auto mode = RunMocap("query " + Index + " --example x.bvh --mode fast");
   EXPECT_EQ(mode.ExitCode, 2);

@@ -34,6 +34,55 @@ void WriteBadRecordings(const std::string& folder)
 }
 }
 
+// A humanoid whose names say nothing and whose feet have no length: its roles cannot be
+// inferred (no side tells left from right), so only a role map maps it. Each frame bends the
+// knees a little more.
+void WriteAnonymousHumanoid(const std::string& path)
+{
+  std::ofstream bvh(path);
+  const auto chain = [&](const std::string& indent, const std::vector<std::string>& joints,
+                       const std::vector<std::string>& offsets)
+  {
+    for (std::size_t j = 0; j < joints.size(); ++j)
+    {
+      const std::string in = indent + std::string(j, ' ');
+      bvh << in << "JOINT " << joints[j] << "\n"
+          << in << "{\n"
+          << in << " OFFSET " << offsets[j] << "\n"
+          << in << " CHANNELS 3 Zrotation Xrotation Yrotation\n";
+    }
+    const std::string in = indent + std::string(joints.size(), ' ');
+    bvh << in << "End Site\n"
+        << in << "{\n"
+        << in << " OFFSET " << offsets.back() << "\n"
+        << in << "}\n";
+    for (std::size_t j = joints.size(); j-- > 0;)
+    {
+      bvh << indent << std::string(j, ' ') << "}\n";
+    }
+  };
+  bvh << "HIERARCHY\nROOT p\n{\n OFFSET 0 90 0\n CHANNELS 6 Xposition Yposition Zposition "
+         "Zrotation Xrotation Yrotation\n";
+  chain(" ", { "a1", "a2", "a3" }, { "10 -5 0", "0 -40 0", "0 -40 0", "0 0 0" });
+  chain(" ", { "b1", "b2", "b3" }, { "-10 -5 0", "0 -40 0", "0 -40 0", "0 0 0" });
+  bvh << " JOINT s1\n {\n  OFFSET 0 20 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
+         "  JOINT s2\n  {\n   OFFSET 0 20 0\n   CHANNELS 3 Zrotation Xrotation Yrotation\n";
+  chain("   ", { "n1", "n2" }, { "0 10 0", "0 10 0", "0 10 0" });
+  chain("   ", { "c1", "c2", "c3" }, { "15 5 0", "30 0 0", "25 0 0", "10 0 0" });
+  chain("   ", { "d1", "d2", "d3" }, { "-15 5 0", "-30 0 0", "-25 0 0", "-10 0 0" });
+  bvh << "  }\n }\n}\nMOTION\nFrames: 60\nFrame Time: 0.033333\n";
+  for (int f = 0; f < 60; ++f)
+  {
+    bvh << "0 90 " << f;
+    for (int joint = 0; joint < 17; ++joint)
+    {
+      const bool knee = joint == 2 || joint == 5;
+      bvh << " 0 " << (joint == 0 ? 0.0 : knee ? -1.5 * f : 0.0) << " 0";
+    }
+    bvh << "\n";
+  }
+}
+
 TEST(MocapRigsTest, InfoSaysWhichRuleMappedEachRole)
 {
   const auto run = RunMocap("info --roles " + Q(DataPath("rigs/poser_sl_angry_tantrum.bvh")));
@@ -113,6 +162,36 @@ TEST(MocapRigsTest, MixedRigIndexAnswersAndRendersHitsFromSeveralRigs)
     Q(DataPath("rigs/mixamo_freebvh.bvh")) + " --top 6 -o " + Q(png));
   ASSERT_EQ(gallery.ExitCode, 0) << gallery.Err;
   EXPECT_GT(std::filesystem::file_size(png), 10000u);
+  std::filesystem::remove_all(folder);
+}
+
+TEST(MocapRigsTest, IndexedRoleMapsServeQueriesAndGalleriesWithoutTheMap)
+{
+  const std::string folder = test::MakeTemporaryFolder("rigs-rolemap");
+  const std::string humanoid = folder + "/humanoid.bvh";
+  WriteAnonymousHumanoid(humanoid);
+  const auto info = RunMocap("info " + Q(humanoid));
+  EXPECT_NE(info.Out.find("0/24 mapped (none)"), std::string::npos) << info.Out;
+  std::ofstream(folder + "/rig.roles")
+    << "[humanoid.bvh]\nroot p\nlhip a1\nlknee a2\nlankle a3\nltoes a3_Nub\nrhip b1\n"
+       "rknee b2\nrankle b3\nrtoes b3_Nub\nbelly s1\nchest s2\nneck n1\nhead n2\n"
+       "headtop n2_Nub\nlclavicle s2\nlshoulder c1\nlelbow c2\nlwrist c3\nlfingers c3_Nub\n"
+       "rclavicle s2\nrshoulder d1\nrelbow d2\nrwrist d3\nrfingers d3_Nub\n";
+  const std::string index = folder + "/mapped.mocapidx";
+  const auto indexed = RunMocap("index -q -o " + Q(index) + " --role-map " +
+    Q(folder + "/rig.roles") + " " + Q(humanoid) + " " + Q(DataPath("hdm05/squat1Reps")));
+  ASSERT_EQ(indexed.ExitCode, 0) << indexed.Err;
+  EXPECT_NE(indexed.Out.find("37 documents (37 added)"), std::string::npos) << indexed.Out;
+  // No --role-map from here on: the index holds the humanoid's roles.
+  const auto query = RunMocap("query --index " + Q(index) + " --example " + Q(humanoid) +
+    " --features A.kneeLeftAngle,A.kneeRightAngle --top 3");
+  ASSERT_EQ(query.ExitCode, 0) << query.Err;
+  EXPECT_NE(query.Out.find("humanoid.bvh"), std::string::npos) << query.Out;
+  const std::string png = folder + "/humanoid.png";
+  const auto gallery = RunMocap("gallery --index " + Q(index) + " --example " + Q(humanoid) +
+    " --features A.kneeLeftAngle,A.kneeRightAngle --top 3 -o " + Q(png));
+  ASSERT_EQ(gallery.ExitCode, 0) << gallery.Err;
+  EXPECT_TRUE(std::filesystem::exists(png));
   std::filesystem::remove_all(folder);
 }
 

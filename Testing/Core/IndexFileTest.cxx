@@ -87,7 +87,7 @@ TEST(IndexFileTest, DamagedFilesAreRefusedWithTheirByteOffset)
   std::string version = bytes;
   version[8] = 99;
   EXPECT_EQ(ParseError(version),
-    "db.mocapidx: byte 8: expected index format version 3 (rebuild "
+    "db.mocapidx: byte 8: expected index format version 4 (rebuild "
     "the index with this mocap), found version 99");
   EXPECT_NE(ParseError("").find("found end of file"), std::string::npos);
 }
@@ -134,3 +134,73 @@ TEST(IndexFileTest, AppendingEqualsBuildingAtOnceAndSavingIsAtomic)
   std::filesystem::remove_all(folder);
 }
 }
+
+namespace mocap
+{
+
+// Each document keeps the roles it was indexed with: a role map given at indexing time, a
+// folder's mocap.roles, or the automatic mapping. Documents of one rig share one stored copy.
+TEST(IndexFileTest, DocumentsKeepTheRolesTheyWereIndexedWith)
+{
+  const std::string folder = test::MakeTemporaryFolder("stored-roles");
+  // The Poser file seen through a link, read in place, with a mocap.roles beside it.
+  std::filesystem::create_symlink(
+    test::DataPath("rigs/poser_sl_musclebeach.bvh"), folder + "/poser.bvh");
+  std::ofstream(folder + "/mocap.roles") << "[poser*.bvh]\nheadtop head\n";
+  std::ofstream(folder + "/belly.roles") << "[*.bvh]\nbelly chest\n";
+  MotionDatabase database;
+  Diagnostics diagnostics;
+  ASSERT_TRUE(database.Configure(
+    MotionDatabase::DefaultGroups('A'), 'A', QuirkVariant::BodyRelative, diagnostics));
+  IndexBuildOptions options;
+  options.Paths = { folder, test::DataPath("hdm05/squat1Reps") };
+  options.Load.RoleMapPath = folder + "/belly.roles";
+  IndexBuildReport report;
+  ASSERT_TRUE(AddMotionFiles(database, options, report, diagnostics)) << diagnostics.Report();
+  ASSERT_EQ(report.Added, 37u) << (report.Skipped.empty() ? "" : report.Skipped[0].Reason);
+
+  MotionDatabase loaded;
+  ASSERT_TRUE(ParseDatabase(SerializeDatabase(database), "db.mocapidx", loaded, diagnostics))
+    << diagnostics.Report();
+  const int poser = loaded.FindDocument(folder + "/poser.bvh");
+  ASSERT_GE(poser, 0);
+  const RoleAssignment& stored = *loaded.Documents[poser].Roles;
+  EXPECT_EQ(stored.Convention, "role-map");
+  EXPECT_EQ(stored.Joints[static_cast<int>(Role::HeadTop)], "head"); // mocap.roles
+  EXPECT_EQ(stored.Joints[static_cast<int>(Role::Belly)], "chest");  // the index's role map
+  EXPECT_EQ(stored.Joints[static_cast<int>(Role::LKnee)], "lShin");  // inferred
+  // The HDM05 documents (outside the map's [*.bvh]) share their actor's assignment.
+  EXPECT_EQ(loaded.Documents[1].Roles, loaded.Documents[2].Roles);
+  EXPECT_EQ(loaded.Documents[1].Roles->Convention, "asf");
+
+  // Read again as indexed: the stored roles, whatever the folder and role map say now.
+  std::filesystem::remove(folder + "/mocap.roles");
+  Motion motion;
+  ASSERT_TRUE(LoadMotion(DocumentLoadOptions(loaded.Documents[poser]), motion, diagnostics))
+    << diagnostics.Report();
+  EXPECT_EQ(motion.Skel.Joints[motion.Skel.RoleJoint(Role::HeadTop)].Name, "head");
+  EXPECT_EQ(motion.Skel.Joints[motion.Skel.RoleJoint(Role::Belly)].Name, "chest");
+  EXPECT_EQ(
+    motion.Skel.RoleRules[static_cast<int>(Role::HeadTop)], "stored in the index (role-map)");
+  Motion fresh;
+  LoadOptions plain;
+  plain.Path = loaded.Documents[poser].Path;
+  ASSERT_TRUE(LoadMotion(plain, fresh, diagnostics));
+  EXPECT_EQ(fresh.Skel.Joints[fresh.Skel.RoleJoint(Role::HeadTop)].Name, "figureHair_Nub");
+
+  // A stored joint the file no longer has: the file changed since it was indexed.
+  RoleAssignment changed = stored;
+  changed.Joints[static_cast<int>(Role::LKnee)] = "lKnee";
+  LoadOptions stale = DocumentLoadOptions(loaded.Documents[poser]);
+  stale.StoredRoles = changed;
+  Diagnostics staleDiagnostics;
+  EXPECT_FALSE(LoadMotion(stale, motion, staleDiagnostics));
+  // Documents are kept by canonical path: the file itself, where no mocap.roles lies.
+  EXPECT_EQ(staleDiagnostics.FirstError(),
+    CanonicalPath(test::DataPath("rigs/poser_sl_musclebeach.bvh")) +
+      ": expected the joint 'lKnee' the index maps lknee to (the file changed since it was "
+      "indexed: index it again), found a skeleton without it");
+  std::filesystem::remove_all(folder);
+}
+
+} // namespace mocap

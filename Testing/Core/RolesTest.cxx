@@ -48,7 +48,7 @@ TEST(RolesTest, BvhConventionsMapEveryRole)
   }
 }
 
-TEST(RolesTest, RoleMapFileReplacesBuiltInRoles)
+TEST(RolesTest, RoleMapOverridesTheRolesItNames)
 {
   Motion motion = test::Load("bandai-ds1/data/dataset-1_walk_normal_001.bvh");
   Diagnostics diagnostics;
@@ -58,7 +58,35 @@ TEST(RolesTest, RoleMapFileReplacesBuiltInRoles)
   EXPECT_EQ(motion.Skel.RoleConventionName, "role-map");
   EXPECT_EQ(motion.Skel.RoleJoint(Role::Root), motion.Skel.FindJoint("joint_Root"));
   EXPECT_EQ(motion.Skel.RoleJoint(Role::LKnee), motion.Skel.FindJoint("LowerLeg_L"));
-  EXPECT_EQ(motion.Skel.RoleJoint(Role::RKnee), -1);
+  EXPECT_EQ(motion.Skel.RoleRules[static_cast<int>(Role::Root)], "role map rig.roles:2");
+  // Roles the map leaves out keep the built-in convention's joints.
+  EXPECT_EQ(motion.Skel.RoleJoint(Role::RKnee), motion.Skel.FindJoint("LowerLeg_R"));
+  EXPECT_EQ(motion.Skel.RoleRules[static_cast<int>(Role::RKnee)], "convention bandai-bvh");
+}
+
+TEST(RolesTest, RoleMapSectionsApplyToTheFilesTheirPatternMatches)
+{
+  const std::string map = "root Hips\n[*_happy_*.bvh]  # happy walks only\nlknee Foot_L\n[other*]\n"
+                          "lknee No Such Joint\n";
+  Motion motion = test::Load("bandai-ds1/data/dataset-1_walk_normal_001.bvh");
+  const int knee = motion.Skel.RoleJoint(Role::LKnee);
+  Diagnostics diagnostics;
+  ASSERT_TRUE(ApplyRoleMapString(
+    map, "mocap.roles", motion.Skel, diagnostics, "dataset-1_walk_normal_001.bvh"))
+    << diagnostics.Report();
+  EXPECT_EQ(motion.Skel.RoleJoint(Role::LKnee), knee);
+  ASSERT_TRUE(ApplyRoleMapString(
+    map, "mocap.roles", motion.Skel, diagnostics, "dataset-1_walk_happy_001.bvh"))
+    << diagnostics.Report();
+  EXPECT_EQ(motion.Skel.RoleJoint(Role::LKnee), motion.Skel.FindJoint("Foot_L"));
+  // Joint names run to the end of the line (3ds Max Biped's have spaces), so a missing one is
+  // named whole.
+  EXPECT_FALSE(ApplyRoleMapString(map, "mocap.roles", motion.Skel, diagnostics, "other.bvh"));
+  EXPECT_EQ(diagnostics.FirstError().rfind(
+              "mocap.roles:5: expected a joint name of the skeleton (joint_Root, Hips,", 0),
+    0u)
+    << diagnostics.FirstError();
+  EXPECT_NE(diagnostics.FirstError().find("found 'No Such Joint'"), std::string::npos);
 }
 
 TEST(RolesTest, RoleMapErrorsNameLineAndWhatWasExpected)
@@ -80,18 +108,22 @@ TEST(RolesTest, RoleMapErrorsNameLineAndWhatWasExpected)
   EXPECT_EQ(motion.Skel.RoleConventionName, "bandai-bvh");
 }
 
-TEST(RolesTest, UnmappedRolesAreAnErrorListingThemAndTheJoints)
+TEST(RolesTest, UnmappedRolesAreAnErrorListingThemWhyAndTheJoints)
 {
+  Motion motion = test::Load("bandai-ds1/data/dataset-1_walk_normal_001.bvh");
+  Skeleton& skeleton = motion.Skel;
+  for (Role role : { Role::LKnee, Role::RKnee })
+  {
+    skeleton.Roles[static_cast<int>(role)] = -1;
+    skeleton.RoleRules[static_cast<int>(role)] = "not in the test's map";
+  }
   Diagnostics diagnostics;
-  Motion motion;
-  ASSERT_TRUE(ApplyRoleMapString("root Hips\n", "rig.roles",
-    (motion = test::Load("bandai-ds1/data/dataset-1_walk_normal_001.bvh")).Skel, diagnostics));
-  EXPECT_TRUE(RequireRoles(motion.Skel, { Role::Root }, "walk.bvh", diagnostics));
+  EXPECT_TRUE(RequireRoles(skeleton, { Role::Root }, "walk.bvh", diagnostics));
   EXPECT_FALSE(
-    RequireRoles(motion.Skel, { Role::Root, Role::LKnee, Role::RKnee }, "walk.bvh", diagnostics));
+    RequireRoles(skeleton, { Role::Root, Role::LKnee, Role::RKnee }, "walk.bvh", diagnostics));
   const std::string error = diagnostics.FirstError();
-  EXPECT_EQ(error.rfind("walk.bvh: expected joints for the roles lknee, rknee (not in role map "
-                        "rig.roles), found them unmapped; joints available: joint_Root, Hips,",
+  EXPECT_EQ(error.rfind("walk.bvh: expected joints for the roles lknee, rknee (not in the test's "
+                        "map), found them unmapped; joints available: joint_Root, Hips,",
               0),
     0u)
     << error;
