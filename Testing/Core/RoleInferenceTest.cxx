@@ -7,10 +7,12 @@
 #include "Core/JointNames.h"
 #include "Core/RoleInference.h"
 #include "Index/IndexBuilder.h"
-#include "Readers/MotionLoader.h"
 #include "Readers/BvhReader.h"
+#include "Readers/MotionLoader.h"
 
 #include <gtest/gtest.h>
+
+#include <map>
 
 namespace mocap
 {
@@ -125,6 +127,75 @@ TEST(RoleInferenceTest, EveryConventionOfTheRigsFolderMapsEveryRoleByName)
     const Motion motion = test::Load(rig.File);
     EXPECT_EQ(motion.Skel.RoleConventionName, "inferred (names)") << rig.File;
     ExpectRoles(motion.Skel, rig.Expected, rig.File);
+  }
+}
+
+TEST(RoleInferenceTest, EveryCommonNamingConventionMapsByName)
+{
+  // The SMPL file's real skeleton renamed joint by joint into each convention (its end sites
+  // keep their names): names alone must find the same 24 joints as SMPL's own names do.
+  const std::vector<std::string> smpl = { "root", "Pelvis", "L_Hip", "L_Knee", "L_Ankle", "L_Foot",
+    "R_Hip", "R_Knee", "R_Ankle", "R_Foot", "Spine1", "Spine2", "Spine3", "Neck", "Head",
+    "L_Collar", "L_Shoulder", "L_Elbow", "L_Wrist", "L_Hand", "R_Collar", "R_Shoulder", "R_Elbow",
+    "R_Wrist", "R_Hand" };
+  const std::map<std::string, std::vector<std::string>> conventions = {
+    { "SMPL-X",
+      { "root", "pelvis", "left_hip", "left_knee", "left_ankle", "left_foot", "right_hip",
+        "right_knee", "right_ankle", "right_foot", "spine1", "spine2", "spine3", "neck", "head",
+        "left_collar", "left_shoulder", "left_elbow", "left_wrist", "left_middle1", "right_collar",
+        "right_shoulder", "right_elbow", "right_wrist", "right_middle1" } },
+    { "Unreal",
+      { "root", "pelvis", "thigh_l", "calf_l", "foot_l", "ball_l", "thigh_r", "calf_r", "foot_r",
+        "ball_r", "spine_01", "spine_02", "spine_03", "neck_01", "head", "clavicle_l", "upperarm_l",
+        "lowerarm_l", "hand_l", "middle_01_l", "clavicle_r", "upperarm_r", "lowerarm_r", "hand_r",
+        "middle_01_r" } },
+    { "3ds Max Biped",
+      { "Bip01", "Bip01 Pelvis", "Bip01 L Thigh", "Bip01 L Calf", "Bip01 L Foot", "Bip01 L Toe0",
+        "Bip01 R Thigh", "Bip01 R Calf", "Bip01 R Foot", "Bip01 R Toe0", "Bip01 Spine",
+        "Bip01 Spine1", "Bip01 Spine2", "Bip01 Neck", "Bip01 Head", "Bip01 L Clavicle",
+        "Bip01 L UpperArm", "Bip01 L Forearm", "Bip01 L Hand", "Bip01 L Finger2",
+        "Bip01 R Clavicle", "Bip01 R UpperArm", "Bip01 R Forearm", "Bip01 R Hand",
+        "Bip01 R Finger2" } },
+    { "Xsens MVN",
+      { "Reference", "Pelvis", "LeftUpperLeg", "LeftLowerLeg", "LeftFoot", "LeftToe",
+        "RightUpperLeg", "RightLowerLeg", "RightFoot", "RightToe", "L5", "T12", "T8", "Neck",
+        "Head", "LeftShoulder", "LeftUpperArm", "LeftForeArm", "LeftHand", "LeftHandMiddle",
+        "RightShoulder", "RightUpperArm", "RightForeArm", "RightHand", "RightHandMiddle" } },
+    { "Kinect",
+      { "Root", "SpineBase", "HipLeft", "KneeLeft", "AnkleLeft", "FootLeft", "HipRight",
+        "KneeRight", "AnkleRight", "FootRight", "SpineMid", "SpineUpper", "SpineShoulder", "Neck",
+        "Head", "CollarLeft", "ShoulderLeft", "ElbowLeft", "WristLeft", "HandLeft", "CollarRight",
+        "ShoulderRight", "ElbowRight", "WristRight", "HandRight" } },
+    { "LAFAN1 / HumanIK / Perception Neuron",
+      { "Reference", "Hips", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToe", "RightUpLeg",
+        "RightLeg", "RightFoot", "RightToe", "Spine", "Spine1", "Spine2", "Neck", "Head",
+        "LeftShoulder", "LeftArm", "LeftForeArm", "LeftHand", "LeftHandMiddle1", "RightShoulder",
+        "RightArm", "RightForeArm", "RightHand", "RightHandMiddle1" } },
+    { "Rokoko",
+      { "Reference", "Hips", "LeftThigh", "LeftShin", "LeftFoot", "LeftToe", "RightThigh",
+        "RightShin", "RightFoot", "RightToe", "Spine1", "Spine2", "Spine3", "Neck", "Head",
+        "LeftShoulder", "LeftArm", "LeftForeArm", "LeftHand", "LeftFinger", "RightShoulder",
+        "RightArm", "RightForeArm", "RightHand", "RightFinger" } },
+  };
+  const Motion motion = test::Load("rigs/smpl_romp_dance2.bvh");
+  for (const auto& [convention, names] : conventions)
+  {
+    Skeleton renamed = motion.Skel;
+    for (std::size_t i = 0; i < smpl.size(); ++i)
+    {
+      const int joint = renamed.FindJoint("f_avg_" + smpl[i]);
+      ASSERT_GE(joint, 0) << smpl[i];
+      renamed.Joints[joint].Name = names[i];
+    }
+    const RoleInference inferred = InferRoles(renamed, motion.Positions.data());
+    EXPECT_EQ(inferred.Method, "names") << convention;
+    for (int role = 0; role < RoleCount; ++role)
+    {
+      EXPECT_EQ(inferred.Roles[role], motion.Skel.Roles[role])
+        << convention << ": " << RoleName(static_cast<Role>(role)) << " is "
+        << (inferred.Roles[role] >= 0 ? renamed.Joints[inferred.Roles[role]].Name : "none") << " ("
+        << inferred.Rules[role] << ")";
+    }
   }
 }
 
