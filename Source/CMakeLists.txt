@@ -36,6 +36,7 @@ add_library(MocapCore
   Readers/AmcReader.cxx
   Readers/AsfReader.cxx
   Readers/BvhReader.cxx
+  Readers/IsolatedRead.cxx
   Readers/MotionLoader.cxx
   Readers/SceneReader.cxx
   Segmentation/AdaptiveSegmenter.cxx

@@ -28,8 +28,10 @@ void MotionInput::AddOptions(po::options_description& options)
     "frame rate override in Hz, from 1 to --max-rate; 0 keeps the BVH Frame Time, or 120 Hz for "
     "AMC");
   options.add_options()("role-map", po::value(&this->RoleMapPath),
-    "role-map file ('role joint_name' per line, '#' comments) replacing the built-in role "
-    "conventions [Default: built-in: CMU/HDM05 ASF, CMU cgspeed BVH, Bandai Namco BVH]");
+    "role map applied over the automatic roles: 'role joint name' per line, '#' comments, "
+    "[pattern] sections for some files (DataModel.md, \"Role maps\") [Default: none; roles are "
+    "found on any humanoid rig, then a mocap.roles beside the files applies; an indexed file "
+    "keeps the roles it was indexed with]");
   // Input limits: corrupt headers and hostile files get an error naming the limit, never an
   // allocation the machine cannot make (Documentation/Readers.md, "Input limits"). Signed
   // values, so that "-5" is refused rather than wrapped to a huge unsigned number.

@@ -4,6 +4,7 @@
 #include "Core/FileText.h"
 #include "Core/RoleInference.h"
 #include "Readers/BvhReader.h"
+#include "Readers/IsolatedRead.h"
 
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
@@ -14,8 +15,23 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
+
+// Debian's libassimp 5.2 is built with ASSIMP_BUILD_DEBUG, so a failed internal assertion on a
+// malformed file calls this function, whose default aborts the process (a Collada file with one
+// byte inserted does it, found by FuzzScene). Defined here, it takes the library's place (an
+// exported function, called through the PLT, is looked up in libMocapCore, loaded first) and
+// throws instead: assimp's importers catch std::exception and fail the read with its message.
+namespace Assimp
+{
+void aiAssertViolation(const char* failedExpression, const char* file, int line)
+{
+  throw std::runtime_error(std::string("assimp's check ") + failedExpression + " failed (" +
+    std::filesystem::path(file).filename().string() + ":" + std::to_string(line) + ")");
+}
+}
 
 namespace mocap
 {
@@ -110,8 +126,8 @@ const aiAnimation* FirstAnimationWithChannels(const aiScene& scene)
   return nullptr;
 }
 
-/// Ticks between a channel's keys (the median gap of the channel with most keys), or 0.
-double KeyGap(const aiAnimation& animation)
+/// The key times of the channel with most keys (rotation keys, else position keys), in ticks.
+std::vector<double> KeyTimes(const aiAnimation& animation)
 {
   std::vector<double> times;
   for (unsigned c = 0; c < animation.mNumChannels; ++c)
@@ -131,6 +147,12 @@ double KeyGap(const aiAnimation& animation)
       times = std::move(own);
     }
   }
+  return times;
+}
+
+/// The median gap between key times, or 0.
+double KeyGap(const std::vector<double>& times)
+{
   std::vector<double> gaps;
   for (std::size_t k = 1; k < times.size(); ++k)
   {
@@ -200,7 +222,8 @@ public:
     }
     const double ticksPerSecond =
       animation->mTicksPerSecond > 0 ? animation->mTicksPerSecond : 25.0;
-    const double gap = KeyGap(*animation);
+    const std::vector<double> keys = KeyTimes(*animation);
+    const double gap = KeyGap(keys);
     const double fileRate = gap > 0 ? FrameRateFromFrameTime(gap / ticksPerSecond) : 30.0;
     motion = Motion();
     motion.SourcePath = this->Path;
@@ -213,19 +236,25 @@ public:
         this->Path, 0, rateError, "a rate of " + std::to_string(motion.FrameRate) + " Hz");
       return false;
     }
-    // At the file's own rate the frames are its keys, stepped by their gap (the rate is snapped
-    // to a whole number of Hz as for BVH, the step is not); at another rate, as many frames as fit.
+    // At the file's own rate the frames are its keys, at their own times when one channel keys
+    // the whole span (key times are often single floats, whose gaps a constant step would drift
+    // from; the rate is snapped to a whole number of Hz as for BVH); at another rate, as many
+    // frames as fit.
     const auto [first, last] = KeySpan(*animation);
+    const bool atKeys =
+      frameRate <= 0 && keys.size() >= 2 && keys.front() == first && keys.back() == last;
     const double step = frameRate > 0 || gap <= 0 ? ticksPerSecond / motion.FrameRate : gap;
-    const double frames = std::floor((last - first) / step + 1e-3) + 1;
+    const double span =
+      atKeys ? static_cast<double>(keys.size()) : std::floor((last - first) / step + 1e-3) + 1;
+    // Key times of 1e24 ticks are a file's to claim: held below 1e15 before any integer cast.
+    const auto frames =
+      static_cast<std::int64_t>(std::isfinite(span) ? std::min(span, 1e15) : 1e15);
     const int joints = static_cast<int>(this->Joints.size());
     const std::string framesError =
-      this->Limits.CheckFrames(static_cast<std::int64_t>(std::min(frames, 1e15)), joints,
-        InputLimits::FrameBytes(joints, 0));
+      this->Limits.CheckFrames(frames, joints, InputLimits::FrameBytes(joints, 0));
     if (!framesError.empty())
     {
-      this->Report.Expected(
-        this->Path, 0, framesError, std::to_string(static_cast<long long>(frames)) + " frames");
+      this->Report.Expected(this->Path, 0, framesError, std::to_string(frames) + " frames");
       return false;
     }
     motion.FrameCount = static_cast<int>(frames);
@@ -234,7 +263,7 @@ public:
     std::vector<Transform> global(joints);
     for (int f = 0; f < motion.FrameCount; ++f)
     {
-      const double tick = first + f * step;
+      const double tick = atKeys ? keys[f] : first + f * step;
       double* out = motion.Positions.data() + 3 * static_cast<std::size_t>(f) * joints;
       for (int j = 0; j < joints; ++j)
       {
@@ -268,7 +297,8 @@ private:
         bones.insert(mesh.mBones[b]->mName.C_Str());
       }
     }
-    std::unordered_map<const aiNode*, bool> marked;
+    // Per node: animated, and a joint (animated or skinned).
+    std::unordered_map<const aiNode*, bool> animated, joint;
     std::vector<const aiNode*> stack = { this->Scene.mRootNode };
     std::vector<const aiNode*> order;
     while (!stack.empty())
@@ -277,25 +307,28 @@ private:
       stack.pop_back();
       order.push_back(node);
       const std::string name = node->mName.C_Str();
-      marked[node] = channels.count(name) > 0 || bones.count(name) > 0;
+      animated[node] = channels.count(name) > 0;
+      joint[node] = animated[node] || bones.count(name) > 0;
       for (unsigned c = node->mNumChildren; c-- > 0;)
       {
         stack.push_back(node->mChildren[c]);
       }
     }
-    // A node holds joints when it or a descendant is marked; the skeleton's root is the deepest
-    // node holding them all.
-    std::unordered_map<const aiNode*, int> held;
+    // A node holds joints when it or a descendant is one. The skeleton's root is the deepest node
+    // holding every animated node: skinning alone can name nodes above the skeleton (assimp's
+    // Collada and BVH importers hang a skeleton mesh on the scene's root).
+    std::unordered_map<const aiNode*, int> held, heldAnimated;
     for (auto it = order.rbegin(); it != order.rend(); ++it)
     {
-      int count = marked[*it] ? 1 : 0;
+      held[*it] = joint[*it] ? 1 : 0;
+      heldAnimated[*it] = animated[*it] ? 1 : 0;
       for (unsigned c = 0; c < (*it)->mNumChildren; ++c)
       {
-        count += held[(*it)->mChildren[c]];
+        held[*it] += held[(*it)->mChildren[c]];
+        heldAnimated[*it] += heldAnimated[(*it)->mChildren[c]];
       }
-      held[*it] = count;
     }
-    const int total = held[this->Scene.mRootNode];
+    const int total = heldAnimated[this->Scene.mRootNode];
     if (total == 0)
     {
       this->Report.Expected(this->Path, 0, "animation channels that name nodes of the scene",
@@ -303,12 +336,12 @@ private:
       return false;
     }
     const aiNode* root = this->Scene.mRootNode;
-    for (bool deeper = true; deeper && !marked[root];)
+    for (bool deeper = true; deeper && !animated[root];)
     {
       deeper = false;
       for (unsigned c = 0; c < root->mNumChildren; ++c)
       {
-        if (held[root->mChildren[c]] == total)
+        if (heldAnimated[root->mChildren[c]] == total)
         {
           root = root->mChildren[c];
           deeper = true;
@@ -401,18 +434,50 @@ bool ConvertImported(Assimp::Importer& importer, const aiScene* scene, const std
 {
   if (!scene || !scene->mRootNode)
   {
+    // A read from memory names its buffer "$$$___magic___$$$.<ext>"; the user's file it is.
+    std::string error = importer.GetErrorString();
+    const std::string buffer = "$$$___magic___$$$" + LowerExtension(path);
+    for (std::size_t at = error.find(buffer); at != std::string::npos; at = error.find(buffer))
+    {
+      error.replace(at, buffer.size(), path);
+    }
     diagnostics.Expected(path, 0,
       "a scene assimp can read (" + LowerExtension(path).substr(1) + ")",
-      importer.GetErrorString()[0] ? std::string(importer.GetErrorString()) : "none");
+      error.empty() ? "none" : error);
     return false;
   }
   return SceneConverter(*scene, path, diagnostics, limits).Convert(motion, frameRate);
+}
+
+// A GLB header states the file's length (bytes 8-11): a truncated or padded download is told
+// as such, at the byte that says so, instead of as an unknown format.
+bool CheckGlbLength(const std::string& bytes, const std::string& path, Diagnostics& diagnostics)
+{
+  if (LowerExtension(path) != ".glb" || bytes.size() < 12 || bytes.compare(0, 4, "glTF") != 0)
+  {
+    return true;
+  }
+  std::uint32_t length = 0;
+  for (int i = 3; i >= 0; --i)
+  {
+    length = (length << 8) | static_cast<unsigned char>(bytes[8 + i]);
+  }
+  if (length == bytes.size())
+  {
+    return true;
+  }
+  diagnostics.Error(path, 0,
+    "byte 8: expected a GLB of " + std::to_string(length) + " bytes as its header says, found " +
+      std::to_string(bytes.size()) + " bytes (a truncated or padded file)");
+  return false;
 }
 
 void Configure(Assimp::Importer& importer)
 {
   // Without pivots, an FBX node is one transform, not a chain of $AssimpFbx$ helper nodes.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
+  // Collada nodes by their names (what role inference reads), not their XML ids.
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_USE_COLLADA_NAMES, true);
 }
 }
 
@@ -420,6 +485,38 @@ bool IsSceneFile(const std::string& path)
 {
   const std::string extension = LowerExtension(path);
   return extension == ".fbx" || extension == ".glb" || extension == ".gltf" || extension == ".dae";
+}
+
+namespace
+{
+bool ReadSceneMemoryHere(const std::string& bytes, const std::string& path, Motion& motion,
+  Diagnostics& diagnostics, double frameRate, const InputLimits& limits)
+{
+  if (!CheckGlbLength(bytes, path, diagnostics))
+  {
+    return false;
+  }
+  Assimp::Importer importer;
+  Configure(importer);
+  const std::string hint = LowerExtension(path).empty() ? "" : LowerExtension(path).substr(1);
+  const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), 0, hint.c_str());
+  return ConvertImported(importer, scene, path, motion, diagnostics, frameRate, limits);
+}
+
+// assimp runs in a child process (IsolatedRead.h): it crashes on some malformed files. The
+// roles are mapped here, from the skeleton and first frame the child sends back.
+bool ReadIsolated(const std::function<bool(Motion&, Diagnostics&)>& read, const std::string& path,
+  Motion& motion, Diagnostics& diagnostics)
+{
+  const std::string expected = "a scene assimp can read (" +
+    (LowerExtension(path).empty() ? "" : LowerExtension(path).substr(1)) + ")";
+  if (!ReadInChildProcess(read, path, expected, motion, diagnostics))
+  {
+    return false;
+  }
+  AssignRoles(motion.Skel, motion.FrameCount > 0 ? motion.Positions.data() : nullptr);
+  return true;
+}
 }
 
 bool ReadSceneFile(const std::string& path, Motion& motion, Diagnostics& diagnostics,
@@ -435,20 +532,22 @@ bool ReadSceneFile(const std::string& path, Motion& motion, Diagnostics& diagnos
     return ReadSceneMemory(bytes, path, motion, diagnostics, frameRate, limits);
   }
   // A .gltf names its buffers as files beside it, which only a read from the file system finds.
-  Assimp::Importer importer;
-  Configure(importer);
-  const aiScene* scene = importer.ReadFile(path, 0);
-  return ConvertImported(importer, scene, path, motion, diagnostics, frameRate, limits);
+  const auto read = [&](Motion& result, Diagnostics& report)
+  {
+    Assimp::Importer importer;
+    Configure(importer);
+    const aiScene* scene = importer.ReadFile(path, 0);
+    return ConvertImported(importer, scene, path, result, report, frameRate, limits);
+  };
+  return ReadIsolated(read, path, motion, diagnostics);
 }
 
 bool ReadSceneMemory(const std::string& bytes, const std::string& path, Motion& motion,
   Diagnostics& diagnostics, double frameRate, const InputLimits& limits)
 {
-  Assimp::Importer importer;
-  Configure(importer);
-  const std::string hint = LowerExtension(path).empty() ? "" : LowerExtension(path).substr(1);
-  const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), 0, hint.c_str());
-  return ConvertImported(importer, scene, path, motion, diagnostics, frameRate, limits);
+  const auto read = [&](Motion& result, Diagnostics& report)
+  { return ReadSceneMemoryHere(bytes, path, result, report, frameRate, limits); };
+  return ReadIsolated(read, path, motion, diagnostics);
 }
 
 } // namespace mocap

@@ -1,5 +1,5 @@
 # GoogleTest suites for the VTK-independent core, reading ../shared/data in place.
-add_library(MocapTestSupport STATIC TestData.cxx)
+add_library(MocapTestSupport STATIC TestData.cxx ColladaWriter.cxx)
 target_link_libraries(MocapTestSupport PUBLIC Mocap::Core GTest::gtest)
 target_include_directories(MocapTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(MocapTestSupport PRIVATE MOCAP_DATA_DIR="${MOCAP_DATA_DIR}")

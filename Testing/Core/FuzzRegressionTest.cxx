@@ -57,6 +57,7 @@ INSTANTIATE_TEST_SUITE_P(Targets, FuzzRegressionTest,
   testing::Values(FuzzTarget{ "Asf", "asf", fuzz::CheckAsf },
     FuzzTarget{ "Amc", "amc", fuzz::CheckAmc }, FuzzTarget{ "Bvh", "bvh", fuzz::CheckBvh },
     FuzzTarget{ "Index", "index", fuzz::CheckIndex },
+    FuzzTarget{ "Scene", "scene", fuzz::CheckScene },
     FuzzTarget{ "Template", "template", fuzz::CheckTemplate }),
   [](const testing::TestParamInfo<FuzzTarget>& info) { return std::string(info.param.Name); });
 }

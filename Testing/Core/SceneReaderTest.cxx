@@ -2,6 +2,7 @@
 // FBX, glTF and Collada through assimp: shared BVH files converted by `assimp export` read back
 // as our BVH reader reads them; the glTF skin of the rigs folder maps its roles by topology; and
 // the malformed-scene catalogue (Reliability.md) gives its exact errors.
+#include "ColladaWriter.h"
 #include "TestData.h"
 
 #include "Core/Diagnostics.h"
@@ -14,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 namespace mocap
 {
@@ -21,12 +23,18 @@ namespace
 {
 const std::string TestModels = "/usr/share/assimp/models";
 
-// Converts a shared BVH with Debian's assimp tool into `folder`; returns the new file's path.
-std::string AssimpExport(
+// Converts a shared BVH into `folder`: glTF with Debian's assimp tool, Collada with the tests'
+// writer (assimp's Collada and FBX exporters lose animations). Returns the new file's path.
+std::string Convert(
   const std::string& bvhRelative, const std::string& folder, const std::string& extension)
 {
   const std::string out =
     folder + "/" + std::filesystem::path(bvhRelative).stem().string() + extension;
+  if (extension == ".dae")
+  {
+    std::ofstream(out) << test::ColladaOfBvhMotion(test::Load(bvhRelative));
+    return out;
+  }
   const std::string command =
     "assimp export '" + test::DataPath(bvhRelative) + "' '" + out + "' > /dev/null 2>&1";
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
@@ -53,7 +61,7 @@ std::string ReadError(const std::string& path)
 }
 }
 
-TEST(SceneReaderTest, GltfConversionsOfSharedBvhFilesReadBackAsTheBvh)
+TEST(SceneReaderTest, GltfAndColladaConversionsOfSharedBvhFilesReadBackAsTheBvh)
 {
   const std::string folder = test::MakeTemporaryFolder("scene");
   for (const std::string bvhFile :
@@ -63,9 +71,9 @@ TEST(SceneReaderTest, GltfConversionsOfSharedBvhFilesReadBackAsTheBvh)
   {
     const Motion bvh = test::Load(bvhFile);
     const double tolerance = 1e-4 * BodyHeight(bvh);
-    for (const std::string extension : { ".glb", ".gltf" })
+    for (const std::string extension : { ".glb", ".gltf", ".dae" })
     {
-      const std::string converted = AssimpExport(bvhFile, folder, extension);
+      const std::string converted = Convert(bvhFile, folder, extension);
       const Motion scene = test::LoadFile(converted);
       ASSERT_EQ(scene.FrameCount, bvh.FrameCount) << converted;
       EXPECT_DOUBLE_EQ(scene.FrameRate, bvh.FrameRate) << converted;
@@ -127,18 +135,59 @@ TEST(SceneReaderTest, CesiumManMapsItsGenericJointsByTopology)
 TEST(SceneReaderTest, MalformedScenesGiveTheirErrors)
 {
   const std::string folder = test::MakeTemporaryFolder("scene-bad");
-  const std::string glb = AssimpExport("rigs/poser_sl_angry_tantrum.bvh", folder, ".glb");
+  const std::string glb = Convert("rigs/poser_sl_angry_tantrum.bvh", folder, ".glb");
   std::string bytes;
   {
     std::ifstream in(glb, std::ios::binary);
     bytes.assign(std::istreambuf_iterator<char>(in), {});
   }
   const std::string truncated = folder + "/truncated.glb";
-  std::ofstream(truncated, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
-  EXPECT_EQ(
-    ReadError(truncated).rfind(truncated + ": expected a scene assimp can read (glb), found ", 0),
-    0u)
-    << ReadError(truncated);
+  std::ofstream(truncated, std::ios::binary) << bytes.substr(0, 4000);
+  EXPECT_EQ(ReadError(truncated),
+    truncated + ": byte 8: expected a GLB of " + std::to_string(bytes.size()) +
+      " bytes as its header says, found 4000 bytes (a truncated or padded file)");
+  const std::string junk = folder + "/junk.glb";
+  std::ofstream(junk, std::ios::binary) << "\x89PNG\r\n";
+  EXPECT_EQ(ReadError(junk),
+    junk +
+      ": expected a scene assimp can read (glb), found No suitable "
+      "reader found for the file format of file \"" +
+      junk + "\".");
+  // Every prefix of a GLB and of a Collada file fails with one error naming the file.
+  const std::string collada =
+    test::ColladaOfBvhMotion(test::Load("rigs/poser_sl_angry_tantrum.bvh"));
+  for (const auto& [name, whole] :
+    { std::pair{ std::string("cut.glb"), bytes }, std::pair{ std::string("cut.dae"), collada } })
+  {
+    for (std::size_t length = 0; length < whole.size(); length += whole.size() / 37 + 1)
+    {
+      Motion motion;
+      Diagnostics diagnostics;
+      EXPECT_FALSE(ReadSceneMemory(whole.substr(0, length), name, motion, diagnostics))
+        << name << " cut at " << length;
+      EXPECT_EQ(diagnostics.FirstError().rfind(name + ": ", 0), 0u) << diagnostics.FirstError();
+    }
+  }
+
+  // Files that FuzzScene found to abort and to crash Debian's assimp: its assertions become
+  // errors, and a crash ends only the child process that reads the file.
+  for (const auto& [finding, name, error] :
+    { std::tuple{ "crash-6dacf967b9412490ca311fa5ca6085e7c6d3a37c", "assert.dae",
+        "assert.dae: expected a scene assimp can read (dae), found assimp's check pos < "
+        "pData.mValues.size() failed (ColladaLoader.cpp:1743)" },
+      std::tuple{ "crash-57708c6af4de88a1b12601a501caadf3843d3589", "segv.glb",
+        "segv.glb: expected a scene assimp can read (glb), found a file that crashed the "
+        "reader (signal 11, SIGSEGV)" } })
+  {
+    std::ifstream in(std::string(MOCAP_SOURCE_DIR) + "/Testing/Fuzz/Regressions/Scene/" + finding,
+      std::ios::binary);
+    const std::string found(std::istreambuf_iterator<char>(in), {});
+    ASSERT_GT(found.size(), 1u) << finding;
+    Motion motion;
+    Diagnostics diagnostics;
+    EXPECT_FALSE(ReadSceneMemory(found.substr(1), name, motion, diagnostics));
+    EXPECT_EQ(diagnostics.FirstError(), error);
+  }
 
   EXPECT_EQ(ReadError(TestModels + "/FBX/box.fbx"),
     TestModels +

@@ -8,6 +8,7 @@
 #include "Readers/AmcReader.h"
 #include "Readers/AsfReader.h"
 #include "Readers/BvhReader.h"
+#include "Readers/SceneReader.h"
 
 #include <cstring>
 
@@ -120,6 +121,20 @@ std::string CheckBvh(std::string_view input)
   Motion motion;
   Diagnostics diagnostics;
   const bool parsed = ParseBvhString(input, "fuzz.bvh", motion, diagnostics, 0.0, Limits());
+  return CheckMotion(parsed, motion, diagnostics);
+}
+
+std::string CheckScene(std::string_view input)
+{
+  if (input.empty())
+  {
+    return std::string();
+  }
+  constexpr const char* Names[4] = { "fuzz.glb", "fuzz.gltf", "fuzz.dae", "fuzz.fbx" };
+  Motion motion;
+  Diagnostics diagnostics;
+  const bool parsed = ReadSceneMemory(
+    std::string(input.substr(1)), Names[input[0] & 3], motion, diagnostics, 0.0, Limits());
   return CheckMotion(parsed, motion, diagnostics);
 }
 

@@ -33,6 +33,9 @@ std::string CheckAsf(std::string_view input);
 std::string CheckAmc(std::string_view input);
 /// BVH text: hierarchy, motion rows, forward kinematics.
 std::string CheckBvh(std::string_view input);
+/// A scene through assimp after a mode byte telling the format (0 glb, 1 glTF, 2 Collada, 3
+/// FBX, by its two low bits): import, joints, sampling, roles.
+std::string CheckScene(std::string_view input);
 /// An index file after a mode byte: odd passes the rest as it is (header and checksum checks);
 /// even first fixes the payload size and seals the checksum, so mutations reach the payload.
 std::string CheckIndex(std::string_view input);

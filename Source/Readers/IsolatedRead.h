@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file IsolatedRead.h
+ * @brief Runs a motion read in a child process, so a library that crashes on a malformed file
+ * (assimp does: FuzzScene found a GLB that makes its glTF importer dereference null) fails the
+ * read with an error instead of ending the program.
+ *
+ * The child (fork) runs the read and sends the motion's skeleton (names, parents, offsets, end
+ * sites), rate, frames, positions and the diagnostics back through a pipe; the parent rebuilds
+ * the motion, whose roles the caller maps. A child killed by a signal is reported as
+ * `path: expected <expected>, found a file that crashed the reader (signal N, NAME)`. Channel
+ * values do not cross (scene reads have none). When no process can be started, the read runs in
+ * this process.
+ */
+#ifndef mocap_IsolatedRead_h
+#define mocap_IsolatedRead_h
+
+#include "Core/Diagnostics.h"
+#include "Core/Motion.h"
+
+#include <functional>
+#include <string>
+
+namespace mocap
+{
+
+/// Runs `read` in a child process; returns its result with its motion and diagnostics.
+bool ReadInChildProcess(const std::function<bool(Motion&, Diagnostics&)>& read,
+  const std::string& path, const std::string& expected, Motion& motion, Diagnostics& diagnostics);
+
+} // namespace mocap
+
+#endif
