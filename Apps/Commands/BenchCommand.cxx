@@ -95,8 +95,9 @@ std::string BenchCommand::Usage() const
          "and reports read + forward kinematics in MB/s and frames/s, beside (a) a pass over the\n"
          "same files that only reads the bytes and converts numbers with std::from_chars, and\n"
          "(b) `assimp info` on the BVH files (process start-up measured with `assimp version` and\n"
-         "reported separately), and (c) the BVH files read in process by assimp's importer and\n"
-         "the scene reader FBX and glTF files take; it also times role mapping alone. Each figure "
+         "reported separately), and (c) the BVH files read by assimp's importer through the scene\n"
+         "reader FBX and glTF files take (in a child process); it also times role mapping alone. "
+         "Each figure "
          "is the best of N runs; ratios compare figures of the\n"
          "same run, since absolute times on a shared machine are noisy. features: features and\n"
          "segmentation beside read + FK. query: the seed's Table 1 search scenarios beside a\n"
@@ -325,20 +326,25 @@ int BenchCommand::RunRead(const Corpus& corpus, std::ostream& out, std::ostream&
     FormatNumber("%.2f", readSeconds / tokenizeSeconds) + "x (a)'s time");
   row("read + FK, BVH files", bvhReadSeconds, bvhBytes, bvhFrames, "1.00 (baseline for b)");
 
-  // Role inference alone, on the skeletons just read (with their first frames, as readers run it).
-  std::vector<Motion> motions;
-  ReadAll(corpus, false, &motions);
-  const double rolesSeconds = BestSeconds(this->Repeat,
-    [&]
-    {
-      for (Motion& motion : motions)
+  // Role inference alone, on the skeletons just read (with their first frames, as readers run
+  // it). The motions are freed before (c): each scene read forks, which costs with the memory held.
+  double rolesSeconds = 0;
+  {
+    std::vector<Motion> motions;
+    ReadAll(corpus, false, &motions);
+    rolesSeconds = BestSeconds(this->Repeat,
+      [&]
       {
-        AssignRoles(motion.Skel, motion.Positions.data());
-      }
-    });
+        for (Motion& motion : motions)
+        {
+          AssignRoles(motion.Skel, motion.Positions.data());
+        }
+      });
+  }
   row("role mapping (built-in or inferred), all files", rolesSeconds, 0, frames,
     FormatNumber("%.3f", 100.0 * rolesSeconds / readSeconds) + " % of read + FK time");
-  // assimp's BVH importer in process, through the scene reader that FBX and glTF files take.
+  // assimp's BVH importer through the scene reader that FBX and glTF files take (in a child
+  // process, as every scene read).
   const double sceneSeconds = BestSeconds(this->Repeat,
     [&]
     {
@@ -354,7 +360,10 @@ int BenchCommand::RunRead(const Corpus& corpus, std::ostream& out, std::ostream&
     });
   if (!bvhFiles.empty())
   {
-    row("(c) assimp library + scene sampling, BVH files", sceneSeconds, bvhBytes, bvhFrames,
+    row(std::getenv("MOCAP_SCENE_IN_PROCESS")
+        ? "(c) scene reader (assimp in process), BVH files"
+        : "(c) scene reader (assimp in a child process), BVH files",
+      sceneSeconds, bvhBytes, bvhFrames,
       FormatNumber("%.1f", sceneSeconds / bvhReadSeconds) + "x our time");
   }
   if (this->Assimp != "none" && !bvhFiles.empty())

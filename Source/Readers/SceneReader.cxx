@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 #include <unordered_map>
@@ -505,9 +506,15 @@ bool ReadSceneMemoryHere(const std::string& bytes, const std::string& path, Moti
 
 // assimp runs in a child process (IsolatedRead.h): it crashes on some malformed files. The
 // roles are mapped here, from the skeleton and first frame the child sends back.
+// MOCAP_SCENE_IN_PROCESS (set, to anything) reads in this process: faster, for benchmarks and
+// debuggers, but a file that crashes assimp then ends the program.
 bool ReadIsolated(const std::function<bool(Motion&, Diagnostics&)>& read, const std::string& path,
   Motion& motion, Diagnostics& diagnostics)
 {
+  if (std::getenv("MOCAP_SCENE_IN_PROCESS"))
+  {
+    return read(motion, diagnostics);
+  }
   const std::string expected = "a scene assimp can read (" +
     (LowerExtension(path).empty() ? "" : LowerExtension(path).substr(1)) + ")";
   if (!ReadInChildProcess(read, path, expected, motion, diagnostics))
