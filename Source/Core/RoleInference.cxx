@@ -616,7 +616,9 @@ private:
     }
     else
     {
-      // The last joint up the neck that is not an end site: BVH end sites mark the top of the head.
+      // The last joint up the neck that is not an end site: BVH end sites mark the top of the
+      // head. A neck that is itself an end site is its own head.
+      head = neck;
       for (int joint : this->Shape.Chain(neck))
       {
         if (!this->Shape.Skel.Joints[joint].IsEndSite)

@@ -266,6 +266,117 @@ TEST(RoleInferenceTest, EverySharedRecordingIndexesWithEveryRole)
   EXPECT_EQ(rigs, 7u);
 }
 
+TEST(RoleInferenceTest, ANeckThatIsAnEndSiteIsItsOwnHead)
+{
+  // Legs and arms of like chains, and above the girdle only an End Site: the neck found by
+  // topology has nothing above it.
+  const std::string text = R"(HIERARCHY
+ROOT p
+{
+ OFFSET 0 90 0
+ CHANNELS 3 Xrotation Yrotation Zrotation
+ JOINT a1
+ {
+  OFFSET 10 -5 0
+  CHANNELS 3 Xrotation Yrotation Zrotation
+  JOINT a2
+  {
+   OFFSET 0 -40 0
+   CHANNELS 3 Xrotation Yrotation Zrotation
+   JOINT a3
+   {
+    OFFSET 0 -40 0
+    CHANNELS 3 Xrotation Yrotation Zrotation
+    End Site
+    {
+     OFFSET 0 0 10
+    }
+   }
+  }
+ }
+ JOINT b1
+ {
+  OFFSET -10 -5 0
+  CHANNELS 3 Xrotation Yrotation Zrotation
+  JOINT b2
+  {
+   OFFSET 0 -40 0
+   CHANNELS 3 Xrotation Yrotation Zrotation
+   JOINT b3
+   {
+    OFFSET 0 -40 0
+    CHANNELS 3 Xrotation Yrotation Zrotation
+    End Site
+    {
+     OFFSET 0 0 10
+    }
+   }
+  }
+ }
+ JOINT g
+ {
+  OFFSET 0 50 0
+  CHANNELS 3 Xrotation Yrotation Zrotation
+  JOINT c1
+  {
+   OFFSET 15 0 0
+   CHANNELS 3 Xrotation Yrotation Zrotation
+   JOINT c2
+   {
+    OFFSET 30 0 0
+    CHANNELS 3 Xrotation Yrotation Zrotation
+    JOINT c3
+    {
+     OFFSET 25 0 0
+     CHANNELS 3 Xrotation Yrotation Zrotation
+     End Site
+     {
+      OFFSET 0 0 10
+     }
+    }
+   }
+  }
+  JOINT d1
+  {
+   OFFSET -15 0 0
+   CHANNELS 3 Xrotation Yrotation Zrotation
+   JOINT d2
+   {
+    OFFSET -30 0 0
+    CHANNELS 3 Xrotation Yrotation Zrotation
+    JOINT d3
+    {
+     OFFSET -25 0 0
+     CHANNELS 3 Xrotation Yrotation Zrotation
+     End Site
+     {
+      OFFSET 0 0 10
+     }
+    }
+   }
+  }
+  End Site
+  {
+   OFFSET 0 20 0
+  }
+ }
+}
+MOTION
+Frames: 1
+Frame Time: 0.01
+0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0
+)";
+  Motion motion;
+  Diagnostics diagnostics;
+  ASSERT_TRUE(ParseBvhString(text, "endsite-neck.bvh", motion, diagnostics))
+    << diagnostics.Report();
+  const Skeleton& s = motion.Skel;
+  ASSERT_EQ(s.RoleConventionName, "inferred (topology)") << s.RoleRules[0];
+  EXPECT_EQ(s.Joints[s.RoleJoint(Role::Neck)].Name, "g_Nub");
+  EXPECT_EQ(s.RoleJoint(Role::Head), s.RoleJoint(Role::Neck));
+  EXPECT_EQ(s.RoleJoint(Role::HeadTop), s.RoleJoint(Role::Neck));
+}
+
 TEST(RoleInferenceTest, ASkeletonWithoutLegsNamesEachMissingRoleAndWhy)
 {
   const std::string text = "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xrotation "
