@@ -18,12 +18,17 @@ vtk_add_test_cxx(MocapFiltersRenderingCxxTests renderingTests
   TestMocapSegmentPlot.cxx
   TestMocapTrajectoryView.cxx
   )
+# Rendered, checked by its properties rather than an image.
+vtk_add_test_cxx(MocapFiltersRenderingCxxTests renderingTests
+  NO_DATA NO_VALID
+  TestMocapMixedRigs.cxx
+  )
 vtk_test_cxx_executable(MocapFiltersRenderingCxxTests renderingTests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
 # Tests that render share one Xvfb server under `ctest -j2`; Mesa has crashed creating a context
 # while another test rendered, so they take turns (RESOURCE_LOCK xserver).
-foreach (test IN ITEMS TestMocapHitGallery TestMocapPrecisionRecallPlot TestMocapSegmentPlot
-    TestMocapTrajectoryView)
+foreach (test IN ITEMS TestMocapHitGallery TestMocapMixedRigs TestMocapPrecisionRecallPlot
+    TestMocapSegmentPlot TestMocapTrajectoryView)
   set_tests_properties(Mocap::FiltersCxx-${test} PROPERTIES RESOURCE_LOCK xserver)
 endforeach ()
 target_compile_definitions(MocapFiltersRenderingCxxTests PRIVATE

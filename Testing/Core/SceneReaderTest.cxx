@@ -189,6 +189,23 @@ TEST(SceneReaderTest, MalformedScenesGiveTheirErrors)
     EXPECT_EQ(diagnostics.FirstError(), error);
   }
 
+  // A truncated FBX (ASCII, as assimp exports it): assimp's parser says where it ran out.
+  const std::string fbx = folder + "/poser.fbx";
+  const std::string exportFbx = "assimp export '" +
+    test::DataPath("rigs/poser_sl_angry_tantrum.bvh") + "' '" + fbx + "' -ffbxa > /dev/null 2>&1";
+  ASSERT_EQ(std::system(exportFbx.c_str()), 0);
+  std::string fbxText;
+  {
+    std::ifstream in(fbx, std::ios::binary);
+    fbxText.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::string cutFbx = folder + "/cut.fbx";
+  std::ofstream(cutFbx, std::ios::binary) << fbxText.substr(0, fbxText.size() / 2);
+  EXPECT_EQ(ReadError(cutFbx).rfind(
+              cutFbx + ": expected a scene assimp can read (fbx), found FBX-Parser (", 0),
+    0u)
+    << ReadError(cutFbx);
+
   EXPECT_EQ(ReadError(TestModels + "/FBX/box.fbx"),
     TestModels +
       "/FBX/box.fbx: expected a skeletal animation (keyframes on nodes), found no "
