@@ -187,6 +187,10 @@ bool ReadInChildProcess(const std::function<bool(Motion&, Diagnostics&)>& read,
   }
   if (child == 0)
   {
+    // A fault ends the child by its own signal, also under a sanitizer that would turn it into a
+    // report and an abort.
+    ::signal(SIGSEGV, SIG_DFL);
+    ::signal(SIGBUS, SIG_DFL);
     ::close(channel[0]);
     Motion result;
     Diagnostics report;
