@@ -3,8 +3,12 @@
 
 #include "Core/Diagnostics.h"
 
+#include <chrono>
 #include <cstdio>
+#include <iostream>
+#include <memory>
 #include <ostream>
+#include <unistd.h>
 
 namespace mocap
 {
@@ -66,10 +70,29 @@ void PrintWarnings(const Diagnostics& diagnostics, std::ostream& err)
 std::function<void(std::size_t, std::size_t)> ProgressLine(
   std::ostream& err, const std::string& verb, const std::string& unit)
 {
-  return [&err, verb, unit](std::size_t done, std::size_t total)
+  // On a terminal the line redraws in place; in a log or a pipe a "\r" per step would leave
+  // thousands of fragments, so there a line is written per tenth of the work or per 5 s.
+  const bool terminal = &err == &std::cerr && ::isatty(STDERR_FILENO);
+  using Clock = std::chrono::steady_clock;
+  auto lastLine = std::make_shared<Clock::time_point>(Clock::now());
+  auto lastTenth = std::make_shared<std::size_t>(0);
+  return [&err, verb, unit, terminal, lastLine, lastTenth](std::size_t done, std::size_t total)
   {
-    err << "\r" << verb << " " << done << "/" << total << (unit.empty() ? "" : " ") << unit
-        << (done == total ? "\n" : "") << std::flush;
+    const std::string text = verb + " " + std::to_string(done) + "/" + std::to_string(total) +
+      (unit.empty() ? "" : " ") + unit;
+    if (terminal)
+    {
+      err << "\r" << text << (done == total ? "\n" : "") << std::flush;
+      return;
+    }
+    const std::size_t tenth = total > 0 ? 10 * done / total : 10;
+    const auto now = Clock::now();
+    if (done == total || tenth > *lastTenth || now - *lastLine >= std::chrono::seconds(5))
+    {
+      err << text << "\n" << std::flush;
+      *lastTenth = tenth;
+      *lastLine = now;
+    }
   };
 }
 

@@ -105,8 +105,9 @@ void ThrowIfErrors(const Diagnostics& diagnostics);
 /// Prints warnings of `diagnostics` to `err` as "warning: path:line: ...".
 void PrintWarnings(const Diagnostics& diagnostics, std::ostream& err);
 
-/// A progress callback for long work: rewrites "<verb> done/total <unit>" on one line of `err`,
-/// ending it with a newline when done == total.
+/// A progress callback for long work: "<verb> done/total <unit>". On a terminal (`err` is the
+/// process's standard error and a tty) it rewrites one line, ending it when done == total;
+/// elsewhere (a log, a pipe) it writes a line per tenth of the work or per 5 s, and the last.
 std::function<void(std::size_t, std::size_t)> ProgressLine(
   std::ostream& err, const std::string& verb, const std::string& unit);
 

@@ -52,6 +52,26 @@ TEST_F(MocapQueryTest, IndexReportsDocumentsFramesSegmentsAndBytes)
     << again.Out;
 }
 
+TEST_F(MocapQueryTest, ProgressInALogIsALinePerTenthNotARedrawPerFile)
+{
+  // Standard error is a pipe here, as in a log: no carriage returns, at most one line per tenth
+  // of the files (5 s would add more only on a slow machine), and the last.
+  const std::string index = Index + ".progress";
+  const auto run = RunMocap("index -o " + index + " '" + DataPath("hdm05/squat1Reps") + "'");
+  std::remove(index.c_str());
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  EXPECT_EQ(run.Err.find('\r'), std::string::npos) << run.Err;
+  std::size_t lines = 0;
+  for (std::size_t at = run.Err.find("indexing "); at != std::string::npos;
+       at = run.Err.find("indexing ", at + 1))
+  {
+    ++lines;
+  }
+  EXPECT_GE(lines, 2u) << run.Err;
+  EXPECT_LE(lines, 11u) << run.Err;
+  EXPECT_NE(run.Err.find("indexing 36/36 files\n"), std::string::npos) << run.Err;
+}
+
 TEST_F(MocapQueryTest, JsonHitsAreRankedWithFramesTimesAndScores)
 {
   const auto run = RunMocap("query " + Index + " --example '" + DataPath(Squat) +
