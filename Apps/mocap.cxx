@@ -12,6 +12,7 @@
 #include "Commands/SegmentCommand.h"
 #include "Commands/TemplateCommand.h"
 #include "Common/OutputSafety.h"
+#include "Core/Suggestions.h"
 
 #include <iostream>
 #include <memory>
@@ -103,6 +104,16 @@ int Run(Command& command, const std::vector<std::string>& arguments, bool& debug
     }
     po::notify(variables);
   }
+  catch (const po::unknown_option& error)
+  {
+    std::vector<std::string> names;
+    for (const auto& option : options.options())
+    {
+      names.push_back("--" + option->long_name());
+    }
+    throw mocap::apps::UsageError(
+      std::string(error.what()) + mocap::DidYouMean(error.get_option_name(), names));
+  }
   catch (const po::error& error)
   {
     throw mocap::apps::UsageError(error.what());
@@ -143,7 +154,13 @@ int main(int argc, char* argv[])
   }
   if (!chosen)
   {
-    std::cerr << "mocap: unknown command '" << arguments[0] << "'; try 'mocap --help'\n";
+    std::vector<std::string> names;
+    for (const auto& command : commands)
+    {
+      names.push_back(command->Name());
+    }
+    std::cerr << "mocap: unknown command '" << arguments[0] << "'"
+              << mocap::DidYouMean(arguments[0], names) << "; try 'mocap --help'\n";
     return mocap::apps::UsageExit;
   }
   const std::vector<std::string> rest(arguments.begin() + 1, arguments.end());

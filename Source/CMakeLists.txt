@@ -9,6 +9,7 @@ add_library(MocapCore
   Core/RoleInference.cxx
   Core/Roles.cxx
   Core/Skeleton.cxx
+  Core/Suggestions.cxx
   Core/TextCursor.cxx
   Evaluation/ClipLabels.cxx
   Evaluation/Evaluation.cxx

@@ -2,6 +2,7 @@
 #include "Features/FeatureTable.h"
 
 #include "Core/Diagnostics.h"
+#include "Core/Suggestions.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -610,10 +611,17 @@ bool ParseFeatureSelection(
       [&](const FeatureDefinition& feature) { return feature.Id == id; });
     if (found == FeatureCatalog().end())
     {
+      std::vector<std::string> names = { "A.lower", "A.upper", "A.mix", "B.upper", "B.lower",
+        "B.mix" };
+      for (const FeatureDefinition& feature : FeatureCatalog())
+      {
+        names.emplace_back(feature.Id);
+      }
       diagnostics.Error("features", 0,
         "expected a feature group (A.lower, A.upper, A.mix, B.upper, B.lower, B.mix), a set (A, "
         "B) or feature identifiers such as A.kneeRightAngle, found '" +
-          std::string(item) + "' (mocap features --list shows them all)");
+          std::string(item) + "'" + DidYouMean(item, names) +
+          " (mocap features --list shows them all)");
       return false;
     }
     if (std::find(selection.Features.begin(), selection.Features.end(), &*found) ==

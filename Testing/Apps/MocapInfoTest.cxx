@@ -71,6 +71,21 @@ TEST(MocapInfoTest, AmcWithoutSkeletonSkippedInFoldersButAnErrorWhenNamed)
   EXPECT_NE(given.Out.find("ASF/AMC, 31 joints"), std::string::npos);
 }
 
+TEST(MocapInfoTest, TyposGetASuggestion)
+{
+  const auto command = RunMocap("querry");
+  EXPECT_EQ(command.ExitCode, 2);
+  EXPECT_NE(command.Err.find("unknown command 'querry' (did you mean 'query'?)"), std::string::npos)
+    << command.Err;
+  const auto option = RunMocap("index --outptu x.mocapidx");
+  EXPECT_EQ(option.ExitCode, 2);
+  EXPECT_NE(
+    option.Err.find("unrecognised option '--outptu' (did you mean '--output'?)"), std::string::npos)
+    << option.Err;
+  const auto far = RunMocap("xyzzy");
+  EXPECT_EQ(far.Err.find("did you mean"), std::string::npos) << far.Err;
+}
+
 TEST(MocapInfoTest, ErrorsNameTheFileAndExitNonZero)
 {
   const auto missing = RunMocap("info /no/such/file.bvh");

@@ -30,6 +30,7 @@ add_executable(MocapCoreTests
   SceneReaderTest.cxx
   RolesTest.cxx
   SkeletonFinderTest.cxx
+  SuggestionsTest.cxx
   TextCursorTest.cxx
   )
 target_link_libraries(MocapCoreTests PRIVATE MocapTestSupport GTest::gtest_main)
