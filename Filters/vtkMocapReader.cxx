@@ -113,6 +113,7 @@ int vtkMocapReader::RequestData(
   options.SkeletonPath = this->SkeletonFileName ? this->SkeletonFileName : "";
   options.FrameRate = this->FrameRate;
   options.RoleMapPath = this->RoleMapFileName ? this->RoleMapFileName : "";
+  options.SkeletonOption = "SkeletonFileName";
   options.Limits = this->GetInputLimits();
   const mocap::MotionDatabase* database = this->Index ? this->Index->GetDatabase() : nullptr;
   const int document = database ? database->FindDocument(this->FileName) : -1;

@@ -93,6 +93,7 @@ LoadOptions MotionInput::BaseLoadOptions() const
   options.FrameRate = this->FrameRate;
   options.RoleMapPath = this->RoleMapPath;
   options.SkeletonPath = this->SkeletonPath;
+  options.SkeletonOption = "--skeleton (-s)";
   options.Limits.MaximumFileBytes = static_cast<std::uint64_t>(this->MaximumFileMiB) << 20;
   options.Limits.MaximumJoints = static_cast<int>(this->MaximumJoints);
   options.Limits.MaximumNestingDepth = static_cast<int>(this->MaximumNestingDepth);

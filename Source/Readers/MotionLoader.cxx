@@ -32,7 +32,7 @@ bool ResolveSkeletonPath(LoadOptions& options, Diagnostics& diagnostics)
   {
     return false;
   }
-  options.SkeletonPath = FindSkeletonFile(options.Path, diagnostics);
+  options.SkeletonPath = FindSkeletonFile(options.Path, diagnostics, options.SkeletonOption);
   return !options.SkeletonPath.empty();
 }
 
@@ -86,8 +86,12 @@ bool LoadMotion(const LoadOptions& options, Motion& motion, Diagnostics& diagnos
     ApplyRoleMapFile(options.RoleMapPath, motion.Skel, diagnostics, fileName);
 }
 
-std::string FindSkeletonFile(const std::string& amcPath, Diagnostics& diagnostics)
+std::string FindSkeletonFile(
+  const std::string& amcPath, Diagnostics& diagnostics, const std::string& skeletonOption)
 {
+  const std::string explicitly = skeletonOption.empty()
+    ? "pass the skeleton explicitly"
+    : "name the skeleton with " + skeletonOption;
   const fs::path amc(amcPath);
   const std::string stem = amc.stem().string();
   std::vector<fs::path> folders;
@@ -140,15 +144,25 @@ std::string FindSkeletonFile(const std::string& amcPath, Diagnostics& diagnostic
       std::sort(best.begin(), best.end());
       diagnostics.Error(amcPath, 0,
         "expected one skeleton (ASF) for subject of " + Quote(stem) + ", found " +
-          best[0].string() + " and " + best[1].string() + "; pass the skeleton explicitly");
+          best[0].string() + " and " + best[1].string() + "; " + explicitly);
       return {};
     }
   }
+  // Names the search accepts for this AMC: its name up to a '_' or '-', optionally followed by
+  // '-' and anything (HDM_bd.asf; 49.asf, 49-walk.asf).
+  std::string examples;
+  int listed = 0;
+  for (std::size_t cut = stem.find_first_of("_-", 1); cut != std::string::npos && listed < 2;
+       cut = stem.find_first_of("_-", cut + 1), ++listed)
+  {
+    examples += (examples.empty() ? "" : ", ") + stem.substr(0, cut) + ".asf";
+  }
   diagnostics.Error(amcPath, 0,
     "expected a skeleton (ASF) named after the subject prefix of " + Quote(stem) +
-      " (e.g. 07-walk.asf for 07_01.amc), found none in " +
-      (searched.empty() ? std::string("its folder") : searched) +
-      "; pass the skeleton explicitly (any ASF with the same bone names will do)");
+      (examples.empty() ? std::string()
+                        : " (" + examples + ", or such a name with '-' and more before .asf)") +
+      ", found none in " + (searched.empty() ? std::string("its folder") : searched) + "; " +
+      explicitly + " (any ASF with the same bone names will do)");
   return {};
 }
 

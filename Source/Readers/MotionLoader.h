@@ -33,6 +33,9 @@ struct LoadOptions
   RoleAssignment StoredRoles;
   /// Bounds on file size, joints and frames (InputLimits.h).
   InputLimits Limits;
+  /// How the caller lets a user name the skeleton ("--skeleton" for the command line,
+  /// "SkeletonFileName" for vtkMocapReader), for the message when none is found.
+  std::string SkeletonOption;
 };
 
 /// True for the extensions LoadMotion reads: .bvh, .amc and the scene formats of SceneReader.h.
@@ -54,8 +57,11 @@ bool LoadMotion(const LoadOptions& options, Motion& motion, Diagnostics& diagnos
 /// subject, e.g. `07` of `07-walk.asf`, `HDM_bd` of `HDM_bd.asf`) begins the AMC's name followed
 /// by '_' or '-' (`07_01-walk.amc`, `HDM_bd_kick_001_120.amc`). Looks in the AMC's folder, its
 /// parent and grandparent, and an `asf` folder in each, nearest first; the longest subject wins.
-/// Reports an error (no match, or two ASFs equally good) and returns "" on failure.
-std::string FindSkeletonFile(const std::string& amcPath, Diagnostics& diagnostics);
+/// Reports an error (no match, or two ASFs equally good) and returns "" on failure; the error
+/// gives names the search would accept for this AMC (`HDM_bd.asf` for `HDM_bd_kick_001_120.amc`,
+/// `49.asf` or `49-*.asf` for `49_08_cartwheel.amc`) and, when given, the option that names one.
+std::string FindSkeletonFile(const std::string& amcPath, Diagnostics& diagnostics,
+  const std::string& skeletonOption = std::string());
 
 struct MotionFileEntry
 {

@@ -48,6 +48,26 @@ TEST(SkeletonFinderTest, SubjectPrefixAcrossLayouts)
   std::filesystem::remove_all(root);
 }
 
+TEST(SkeletonFinderTest, NoSkeletonNamesWhatWouldMatchAndTheCallersOption)
+{
+  const std::string root = test::MakeTemporaryFolder("no-skeleton");
+  Touch(root + "/HDM_bd_kick_001_120.amc");
+  Diagnostics diagnostics;
+  EXPECT_EQ(
+    FindSkeletonFile(root + "/HDM_bd_kick_001_120.amc", diagnostics, "--skeleton (-s)"), "");
+  const std::string error = diagnostics.FirstError();
+  EXPECT_NE(error.find("'HDM_bd_kick_001_120' (HDM.asf, HDM_bd.asf, or such a name with '-' and "
+                       "more before .asf), found none in " +
+              root),
+    std::string::npos)
+    << error;
+  EXPECT_NE(error.find("; name the skeleton with --skeleton (-s) (any ASF with the same bone "
+                       "names will do)"),
+    std::string::npos)
+    << error;
+  std::filesystem::remove_all(root);
+}
+
 TEST(SkeletonFinderTest, TwoEquallyGoodSkeletonsAreAmbiguous)
 {
   const std::string root = test::MakeTemporaryFolder("ambiguous");
