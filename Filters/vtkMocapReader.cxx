@@ -150,7 +150,6 @@ int vtkMocapReader::RequestData(
   return 1;
 }
 
-
 //------------------------------------------------------------------------------
 const char* vtkMocapReader::GetRoleRule(const char* role)
 {

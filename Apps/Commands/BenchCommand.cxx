@@ -360,9 +360,8 @@ int BenchCommand::RunRead(const Corpus& corpus, std::ostream& out, std::ostream&
     });
   if (!bvhFiles.empty())
   {
-    row(std::getenv("MOCAP_SCENE_IN_PROCESS")
-        ? "(c) scene reader (assimp in process), BVH files"
-        : "(c) scene reader (assimp in a child process), BVH files",
+    row(SceneReadsInChildProcess() ? "(c) scene reader (assimp in a child process), BVH files"
+                                   : "(c) scene reader (assimp in process), BVH files",
       sceneSeconds, bvhBytes, bvhFrames,
       FormatNumber("%.1f", sceneSeconds / bvhReadSeconds) + "x our time");
   }

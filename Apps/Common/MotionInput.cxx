@@ -109,9 +109,8 @@ bool MotionInput::MakeLoadOptions(const std::string& path, LoadOptions& options,
 {
   options = this->BaseLoadOptions();
   options.Path = path;
-  const int document = database && this->SkeletonPath.empty() && this->RoleMapPath.empty()
-    ? database->FindDocument(path)
-    : -1;
+  const int document =
+    database && this->ReadsIndexedFilesAsIndexed() ? database->FindDocument(path) : -1;
   if (document >= 0)
   {
     options = DocumentLoadOptions(database->Documents[document], options);

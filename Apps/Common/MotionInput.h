@@ -47,8 +47,14 @@ struct MotionInput
   /// Load options for one file. For an AMC without --skeleton the ASF is searched here, so the
   /// caller can tell "no skeleton" apart from a malformed file: returns false (with the error in
   /// `diagnostics`) when no skeleton was found.
-  /// With a `database` holding the file, and neither --skeleton nor --role-map given, the file
-  /// is read as it was indexed: its ASF and its stored roles.
+  /// True when neither --skeleton nor --role-map is given: an indexed file is then read as it
+  /// was indexed, with its ASF and its stored roles.
+  bool ReadsIndexedFilesAsIndexed() const
+  {
+    return this->SkeletonPath.empty() && this->RoleMapPath.empty();
+  }
+  /// With a `database` holding the file and ReadsIndexedFilesAsIndexed(), the file is read as it
+  /// was indexed.
   bool MakeLoadOptions(const std::string& path, LoadOptions& options, Diagnostics& diagnostics,
     const MotionDatabase* database = nullptr) const;
 };

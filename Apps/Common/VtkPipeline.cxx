@@ -101,12 +101,11 @@ void WritePng(vtkAlgorithm* image, const std::string& path)
   file.Commit();
 }
 
-void ConfigureReader(vtkMocapReader* reader, const std::string& path, const MotionInput& input,
-  vtkMocapIndex* index)
+void ConfigureReader(
+  vtkMocapReader* reader, const std::string& path, const MotionInput& input, vtkMocapIndex* index)
 {
   const LoadOptions load = input.BaseLoadOptions();
-  // An indexed file is read as it was indexed unless --skeleton or --role-map say otherwise.
-  if (input.SkeletonPath.empty() && input.RoleMapPath.empty())
+  if (input.ReadsIndexedFilesAsIndexed())
   {
     reader->SetIndex(index);
   }

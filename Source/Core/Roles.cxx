@@ -285,7 +285,8 @@ bool ApplyRoleAssignment(const RoleAssignment& assignment, std::string_view path
     if (roles[role] < 0)
     {
       diagnostics.Expected(path, 0,
-        "the joint " + Quote(name) + " the index maps " + std::string(RoleName(static_cast<Role>(role))) +
+        "the joint " + Quote(name) + " the index maps " +
+          std::string(RoleName(static_cast<Role>(role))) +
           " to (the file changed since it was indexed: index it again)",
         "a skeleton without it");
       return false;

@@ -151,12 +151,16 @@ bool EvaluateRetrieval(const MotionDatabase& database, const std::vector<Evaluat
   std::vector<RetrievalScores> all;
   const auto load = [&](const EvaluationClip& clip, Motion& motion)
   {
+    // An indexed clip is read as indexed; another with the clip's ASF, else the options'.
     LoadOptions read = options.Load;
-    read.Path = clip.Path;
-    read.SkeletonPath = clip.SkeletonPath.empty() ? options.Load.SkeletonPath : clip.SkeletonPath;
     if (clip.Document >= 0)
     {
       read = DocumentLoadOptions(database.Documents[clip.Document], options.Load);
+    }
+    else
+    {
+      read.Path = clip.Path;
+      read.SkeletonPath = clip.SkeletonPath.empty() ? options.Load.SkeletonPath : clip.SkeletonPath;
     }
     return LoadMotion(read, motion, diagnostics);
   };

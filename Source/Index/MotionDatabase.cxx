@@ -271,10 +271,10 @@ bool MotionDatabase::Add(
   {
     return false;
   }
-  this->Append({ motion.SourcePath.empty() ? std::string() : CanonicalPath(motion.SourcePath),
-                 skeletonPath.empty() ? std::string() : CanonicalPath(skeletonPath),
-                 motion.FrameCount, motion.FrameRate,
-                 std::make_shared<const RoleAssignment>(DescribeRoles(motion.Skel)) },
+  this->Append(
+    { motion.SourcePath.empty() ? std::string() : CanonicalPath(motion.SourcePath),
+      skeletonPath.empty() ? std::string() : CanonicalPath(skeletonPath), motion.FrameCount,
+      motion.FrameRate, std::make_shared<const RoleAssignment>(DescribeRoles(motion.Skel)) },
     perGroup, std::move(trace));
   return true;
 }

@@ -275,7 +275,6 @@ public:
         std::copy(position.data(), position.data() + 3, out + 3 * j);
       }
     }
-    AssignRoles(motion.Skel, motion.Positions.data());
     return true;
   }
 
@@ -430,6 +429,18 @@ private:
   Transform Base = Transform::Identity();
 };
 
+// The format assimp is told ("glb"), from the file's extension; "" without one.
+std::string FormatHint(const std::string& path)
+{
+  const std::string extension = LowerExtension(path);
+  return extension.empty() ? std::string() : extension.substr(1);
+}
+
+std::string ExpectedScene(const std::string& path)
+{
+  return "a scene assimp can read (" + FormatHint(path) + ")";
+}
+
 bool ConvertImported(Assimp::Importer& importer, const aiScene* scene, const std::string& path,
   Motion& motion, Diagnostics& diagnostics, double frameRate, const InputLimits& limits)
 {
@@ -442,9 +453,7 @@ bool ConvertImported(Assimp::Importer& importer, const aiScene* scene, const std
     {
       error.replace(at, buffer.size(), path);
     }
-    diagnostics.Expected(path, 0,
-      "a scene assimp can read (" + LowerExtension(path).substr(1) + ")",
-      error.empty() ? "none" : error);
+    diagnostics.Expected(path, 0, ExpectedScene(path), error.empty() ? "none" : error);
     return false;
   }
   return SceneConverter(*scene, path, diagnostics, limits).Convert(motion, frameRate);
@@ -499,31 +508,30 @@ bool ReadSceneMemoryHere(const std::string& bytes, const std::string& path, Moti
   }
   Assimp::Importer importer;
   Configure(importer);
-  const std::string hint = LowerExtension(path).empty() ? "" : LowerExtension(path).substr(1);
+  const std::string hint = FormatHint(path);
   const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), 0, hint.c_str());
   return ConvertImported(importer, scene, path, motion, diagnostics, frameRate, limits);
 }
 
 // assimp runs in a child process (IsolatedRead.h): it crashes on some malformed files. The
-// roles are mapped here, from the skeleton and first frame the child sends back.
-// MOCAP_SCENE_IN_PROCESS (set, to anything) reads in this process: faster, for benchmarks and
-// debuggers, but a file that crashes assimp then ends the program.
+// roles are mapped here, from the skeleton and first frame the read gives back.
 bool ReadIsolated(const std::function<bool(Motion&, Diagnostics&)>& read, const std::string& path,
   Motion& motion, Diagnostics& diagnostics)
 {
-  if (std::getenv("MOCAP_SCENE_IN_PROCESS"))
+  const bool ok = SceneReadsInChildProcess()
+    ? ReadInChildProcess(read, path, ExpectedScene(path), motion, diagnostics)
+    : read(motion, diagnostics);
+  if (ok)
   {
-    return read(motion, diagnostics);
+    AssignRoles(motion.Skel, motion.FrameCount > 0 ? motion.Positions.data() : nullptr);
   }
-  const std::string expected = "a scene assimp can read (" +
-    (LowerExtension(path).empty() ? "" : LowerExtension(path).substr(1)) + ")";
-  if (!ReadInChildProcess(read, path, expected, motion, diagnostics))
-  {
-    return false;
-  }
-  AssignRoles(motion.Skel, motion.FrameCount > 0 ? motion.Positions.data() : nullptr);
-  return true;
+  return ok;
 }
+}
+
+bool SceneReadsInChildProcess()
+{
+  return std::getenv("MOCAP_SCENE_IN_PROCESS") == nullptr;
 }
 
 bool ReadSceneFile(const std::string& path, Motion& motion, Diagnostics& diagnostics,

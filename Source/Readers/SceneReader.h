@@ -28,6 +28,11 @@ namespace mocap
 /// True for the extensions ReadSceneFile reads: .fbx, .glb, .gltf, .dae.
 bool IsSceneFile(const std::string& path);
 
+/// False when the environment variable MOCAP_SCENE_IN_PROCESS is set: scenes are then read in
+/// this process (faster, for benchmarks and debuggers; a file that crashes assimp ends the
+/// program). Otherwise each read runs in a child process (IsolatedRead.h).
+bool SceneReadsInChildProcess();
+
 /// Reads the scene's first animation with channels. `frameRate` > 0 resamples at that rate.
 bool ReadSceneFile(const std::string& path, Motion& motion, Diagnostics& diagnostics,
   double frameRate = 0.0, const InputLimits& limits = InputLimits());
