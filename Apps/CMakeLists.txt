@@ -7,6 +7,7 @@ add_library(MocapApps STATIC
   Common/MotionInput.cxx
   Common/OutputFile.cxx
   Common/OutputSafety.cxx
+  Common/ExampleCut.cxx
   Common/QueryArguments.cxx
   Common/VtkPipeline.cxx
   Commands/BenchCommand.cxx

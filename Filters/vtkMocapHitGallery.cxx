@@ -284,6 +284,9 @@ int vtkMocapHitGallery::RequestData(
       std::min(hits->GetValueByName(row, "EndFrame").ToInt(), found->second.FrameCount - 1);
     tiles.push_back({ &found->second,
       std::clamp(hits->GetValueByName(row, "StartFrame").ToInt(), 0, last), last, label, false });
+    // Reading the hits' recordings takes most of the time; rendering them all the rest.
+    this->UpdateProgress(0.4 * static_cast<double>(row - this->FirstHit + 1) /
+      static_cast<double>(end - this->FirstHit));
   }
   for (const Tile& tile : tiles)
   {

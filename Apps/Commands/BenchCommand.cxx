@@ -31,7 +31,9 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 
-double BestSeconds(int repeat, const std::function<void()>& work)
+// The best of `repeat` runs; `progress` (if any) hears of each run done.
+double BestSeconds(int repeat, const std::function<void()>& work,
+  const std::function<void(std::size_t, std::size_t)>& progress)
 {
   double best = std::numeric_limits<double>::infinity();
   for (int i = 0; i < repeat; ++i)
@@ -39,6 +41,10 @@ double BestSeconds(int repeat, const std::function<void()>& work)
     const auto start = Clock::now();
     work();
     best = std::min(best, std::chrono::duration<double>(Clock::now() - start).count());
+    if (progress)
+    {
+      progress(i + 1, repeat);
+    }
   }
   return best;
 }
@@ -121,7 +127,8 @@ void BenchCommand::AddOptions(
     po::value(&this->Queries)->default_value(10000),
     "random queries per scenario (query); example recordings, evenly spread, at most one per "
     "document (retrieval)")("assimp", po::value(&this->Assimp)->default_value("assimp"),
-    "the assimp command line tool (Debian: assimp-utils); 'none' skips that baseline (read)");
+    "the assimp command line tool (Debian: assimp-utils); 'none' skips that baseline (read)")(
+    "quiet,q", po::bool_switch(&this->Quiet), "no progress display [Default: off]");
   this->Input.AddOptions(options);
   positional.add("stage", 1).add("path", -1);
 }
@@ -190,6 +197,10 @@ int BenchCommand::Execute(std::ostream& out, std::ostream& err)
   {
     QueryBenchmarkOptions options;
     options.Queries = this->Queries;
+    if (!this->Quiet)
+    {
+      options.Progress = ProgressLine(err, "bench query:", "scenarios");
+    }
     RunQueryBenchmark(this->CollectCorpus({ data }, err).Loads, options, out, err);
     return 0;
   }
@@ -223,10 +234,21 @@ int BenchCommand::Execute(std::ostream& out, std::ostream& err)
   {
     RetrievalBenchmarkOptions options;
     options.Queries = this->Queries;
+    if (!this->Quiet)
+    {
+      options.Progress = ProgressLine(err, "bench retrieval:", "queries");
+    }
     RunRetrievalBenchmark(this->CollectCorpus({ data + "/hdm05" }, err).Loads, options, out, err);
     return 0;
   }
   return this->RunRead(this->CollectCorpus({ data + "/cmu-bvh", data + "/hdm05" }, err), out, err);
+}
+
+double BenchCommand::Measure(
+  const std::string& what, std::ostream& err, const std::function<void()>& work) const
+{
+  return BestSeconds(this->Repeat, work,
+    this->Quiet ? nullptr : ProgressLine(err, "bench " + this->Stage + ": " + what + ", run", ""));
 }
 
 long BenchCommand::ReadAll(const Corpus& corpus, bool bvhOnly, std::vector<Motion>* motions)
@@ -261,11 +283,12 @@ void BenchCommand::PrintRow(std::ostream& out, const std::string& name, double s
       << FormatNumber("%.0f", frames / seconds) << " | " << ratio << " |\n";
 }
 
-int BenchCommand::RunFeatures(const Corpus& corpus, std::ostream& out, std::ostream&)
+int BenchCommand::RunFeatures(const Corpus& corpus, std::ostream& out, std::ostream& err)
 {
   std::vector<Motion> motions;
   const long frames = ReadAll(corpus, false, &motions);
-  const double readSeconds = BestSeconds(this->Repeat, [&] { ReadAll(corpus, false, nullptr); });
+  const double readSeconds =
+    this->Measure("read + FK, all files", err, [&] { ReadAll(corpus, false, nullptr); });
   out << "| measure | seconds | MB/s | frames/s | ratio |\n|---|---|---|---|---|\n";
   PrintRow(out, "read + FK, all files", readSeconds, corpus.Bytes, frames, "1.00 (baseline)");
   for (const char* set : { "A", "B" })
@@ -274,7 +297,7 @@ int BenchCommand::RunFeatures(const Corpus& corpus, std::ostream& out, std::ostr
     Diagnostics diagnostics;
     ParseFeatureSelection(set, 'A', selection, diagnostics);
     std::size_t segments = 0;
-    const double seconds = BestSeconds(this->Repeat,
+    const double seconds = this->Measure(std::string("features + segmentation, set ") + set, err,
       [&]
       {
         segments = 0;
@@ -304,7 +327,7 @@ int BenchCommand::RunRead(const Corpus& corpus, std::ostream& out, std::ostream&
   const std::vector<std::string>& bvhFiles = corpus.BvhFiles;
   long frames = 0, bvhFrames = 0;
   double checksum = 0;
-  const double tokenizeSeconds = BestSeconds(this->Repeat,
+  const double tokenizeSeconds = this->Measure("(a) tokenize, all files", err,
     [&]
     {
       for (const LoadOptions& options : corpus.Loads)
@@ -314,9 +337,9 @@ int BenchCommand::RunRead(const Corpus& corpus, std::ostream& out, std::ostream&
       }
     });
   const double readSeconds =
-    BestSeconds(this->Repeat, [&] { frames = ReadAll(corpus, false, nullptr); });
+    this->Measure("read + FK, all files", err, [&] { frames = ReadAll(corpus, false, nullptr); });
   const double bvhReadSeconds =
-    BestSeconds(this->Repeat, [&] { bvhFrames = ReadAll(corpus, true, nullptr); });
+    this->Measure("read + FK, BVH files", err, [&] { bvhFrames = ReadAll(corpus, true, nullptr); });
 
   out << "| measure | seconds | MB/s | frames/s | ratio |\n|---|---|---|---|---|\n";
   const auto row = [&](const std::string& name, double seconds, double mb, long count,
@@ -332,7 +355,7 @@ int BenchCommand::RunRead(const Corpus& corpus, std::ostream& out, std::ostream&
   {
     std::vector<Motion> motions;
     ReadAll(corpus, false, &motions);
-    rolesSeconds = BestSeconds(this->Repeat,
+    rolesSeconds = this->Measure("role mapping", err,
       [&]
       {
         for (Motion& motion : motions)
@@ -345,7 +368,7 @@ int BenchCommand::RunRead(const Corpus& corpus, std::ostream& out, std::ostream&
     FormatNumber("%.3f", 100.0 * rolesSeconds / readSeconds) + " % of read + FK time");
   // assimp's BVH importer through the scene reader that FBX and glTF files take (in a child
   // process, as every scene read).
-  const double sceneSeconds = BestSeconds(this->Repeat,
+  const double sceneSeconds = this->Measure("(c) scene reader, BVH files", err,
     [&]
     {
       for (const std::string& file : bvhFiles)
@@ -375,7 +398,7 @@ int BenchCommand::RunRead(const Corpus& corpus, std::ostream& out, std::ostream&
     }
     else
     {
-      const double startupSeconds = BestSeconds(this->Repeat,
+      const double startupSeconds = this->Measure("(b) assimp start-up", err,
         [&]
         {
           for (std::size_t i = 0; i < bvhFiles.size(); ++i)
@@ -383,7 +406,7 @@ int BenchCommand::RunRead(const Corpus& corpus, std::ostream& out, std::ostream&
             std::system((ShellQuote(this->Assimp) + " version" + quiet).c_str());
           }
         });
-      const double assimpSeconds = BestSeconds(this->Repeat,
+      const double assimpSeconds = this->Measure("(b) assimp info, BVH files", err,
         [&]
         {
           for (const std::string& file : bvhFiles)

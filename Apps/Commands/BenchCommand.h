@@ -42,12 +42,16 @@ private:
   int RunRead(const Corpus& corpus, std::ostream& out, std::ostream& err);
   int RunFeatures(const Corpus& corpus, std::ostream& out, std::ostream& err);
   static long ReadAll(const Corpus& corpus, bool bvhOnly, std::vector<Motion>* motions);
+  /// The best of --repeat runs of `work`, in seconds, its runs shown as progress of `what`.
+  double Measure(
+    const std::string& what, std::ostream& err, const std::function<void()>& work) const;
   static void PrintRow(std::ostream& out, const std::string& name, double seconds, double bytes,
     long frames, const std::string& ratio);
 
   std::string Stage;
   std::vector<std::string> Paths;
   int Repeat = 3;
+  bool Quiet = false;
   int Queries = 10000;
   std::string Assimp;
   MotionInput Input;

@@ -48,6 +48,10 @@ void WriteTable(const std::vector<Row>& rows, double classMap, std::ostream& out
     out << line;
   }
   out << "mean AP of the classes: " << FormatNumber("%.3f", classMap) << "\n";
+  out
+    << "precision, recall, F1: of the returned hits; AP: average precision over the ranked "
+       "list; P@k: distinct relevant clips among the first k hits, over k; R-prec: precision "
+       "at rank R, R the relevant clips; ms/query: mean query time (Retrieval.md, \"Protocol\")\n";
 }
 
 void WriteCsv(const std::vector<Row>& rows, std::ostream& out)

@@ -181,6 +181,10 @@ int ExportCommand::Execute(std::ostream& out, std::ostream& err)
   OutputFile file(this->OutputPath);
   WriteCsv(motion, this->Path, frames, file.Stream());
   file.Commit();
+  ReportWritten(err, this->OutputPath,
+    Counted(static_cast<long long>(frames.size()) * motion.JointCount(), "row") + " (" +
+      Counted(static_cast<long long>(frames.size()), "frame") + " x " +
+      Counted(motion.JointCount(), "joint") + ") of " + this->Path);
   return 0;
 }
 

@@ -33,7 +33,8 @@ void WriteValuesCsv(const Motion& motion, const FeatureSelection& selection, std
     out << value;
     for (const std::vector<double>& column : columns)
     {
-      std::snprintf(value, sizeof(value), ",%.6g", column[t]);
+      // + 0.0 turns -0 into 0: a scalar of exactly zero reads "0", not "-0".
+      std::snprintf(value, sizeof(value), ",%.6g", column[t] + 0.0);
       out << value;
     }
     out << '\n';
@@ -89,7 +90,8 @@ std::string FeaturesCommand::Usage() const
          "Columns: frame (0-based), time (s), one 0/1 column per feature named by its identifier,\n"
          "and code (sum of 2^i over the features that are 1, i in column order). Writes to\n"
          "standard output unless --csv is given.\n\n"
-         "Example: mocap features walk.bvh --group A.lower --csv walk-lower.csv";
+         "Example: mocap features ../shared/data/cmu-bvh/07/07_01.bvh --group A.lower --csv "
+         "walk-lower.csv";
 }
 
 void FeaturesCommand::AddOptions(
@@ -147,6 +149,10 @@ int FeaturesCommand::Execute(std::ostream& out, std::ostream& err)
   OutputFile file(this->CsvPath);
   write(file.Stream());
   file.Commit();
+  ReportWritten(err, this->CsvPath,
+    Counted(motion.FrameCount, "row") + ", a row per frame, " +
+      Counted(static_cast<long long>(selection.Features.size()), "feature") +
+      (this->Values ? " (their scalars)" : "") + " of " + this->Path);
   return 0;
 }
 

@@ -3,6 +3,8 @@
 
 #include "Common/VtkPipeline.h"
 
+#include "vtkCallbackCommand.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkMocapHitGallery.h"
@@ -10,6 +12,7 @@
 #include "vtkMocapQueryFilter.h"
 #include "vtkMocapReader.h"
 #include "vtkNew.h"
+#include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
@@ -17,6 +20,7 @@
 #include "Core/Diagnostics.h"
 #include "Index/MotionDatabase.h"
 
+#include <functional>
 #include <ostream>
 #include <vector>
 
@@ -24,6 +28,23 @@ namespace mocap
 {
 namespace apps
 {
+namespace
+{
+// The frame rate of the recording a reader reads (read now; the pipeline reuses the output),
+// for example cuts in seconds.
+double RecordingRate(vtkMocapReader* reader, std::ostream& err)
+{
+  UpdatePipeline(reader, { reader }, err);
+  auto* rate =
+    vtkDoubleArray::SafeDownCast(reader->GetOutput()->GetFieldData()->GetArray("FrameRate"));
+  if (!rate || rate->GetNumberOfValues() < 1)
+  {
+    throw CommandError(
+      std::string(reader->GetFileName()) + ": expected a frame rate, found none", QueryErrorExit);
+  }
+  return rate->GetValue(0);
+}
+}
 
 std::string GalleryCommand::Summary() const
 {
@@ -37,7 +58,8 @@ std::string GalleryCommand::Usage() const
          "The example comes first (highlighted), then one row per hit: poses sampled evenly over\n"
          "the hit's frames, each placed at the origin, the first facing the viewer. Renders\n"
          "offscreen (under xvfb-run on a machine without a display). Errors exit 2.\n\n"
-         "Example: xvfb-run -a mocap gallery hdm05.mocapidx --example squat.amc "
+         "Example: xvfb-run -a mocap gallery hdm05.mocapidx --example "
+         "../shared/data/hdm05/squat1Reps/HDM_bd_squat1Reps_001_120.amc "
          "--features A.kneeRightAngle,A.kneeLeftAngle --top 8 -o squats.png";
 }
 
@@ -49,7 +71,8 @@ void GalleryCommand::AddOptions(
     "poses", po::value(&this->Poses)->default_value(6), "poses per row")(
     "columns", po::value(&this->Columns)->default_value(1), "tiles per row of the grid")(
     "tile-width", po::value(&this->TileWidth)->default_value(900), "tile width in pixels")(
-    "tile-height", po::value(&this->TileHeight)->default_value(150), "tile height in pixels");
+    "tile-height", po::value(&this->TileHeight)->default_value(150), "tile height in pixels")(
+    "quiet,q", po::bool_switch(&this->Quiet), "no progress display [Default: off]");
   this->Query.AddOptions(options);
   this->Input.AddOptions(options);
   positional.add("index", 1);
@@ -67,9 +90,17 @@ void GalleryCommand::Validate(const po::variables_map&)
   RequireRange("--columns", this->Columns, 1, 64);
   RequireRange("--tile-width", this->TileWidth, 64, MaximumTileSide);
   RequireRange("--tile-height", this->TileHeight, 64, MaximumTileSide);
+  if (this->Query.Top > 0)
+  {
+    this->CheckImageSize(this->Query.Top);
+  }
+}
+
+void GalleryCommand::CheckImageSize(long long hits) const
+{
   // The example's tile and one per hit, in rows of --columns tiles: the whole image is held in
   // memory and encoded at once, so it is bounded too.
-  const long long tiles = (this->Query.Top > 0 ? this->Query.Top : 20) + 1;
+  const long long tiles = hits + 1;
   const long long rows = (tiles + this->Columns - 1) / this->Columns;
   const long long width = static_cast<long long>(this->Columns) * this->TileWidth;
   const long long height = rows * this->TileHeight;
@@ -79,7 +110,7 @@ void GalleryCommand::Validate(const po::variables_map&)
                      "most " +
       std::to_string(MaximumImageSide) + " pixels a side, found " + std::to_string(width) + "x" +
       std::to_string(height) + " (" + std::to_string(rows) + " rows of " +
-      std::to_string(this->Columns) + " tiles)");
+      std::to_string(this->Columns) + " tiles for " + Counted(hits, "hit") + " and the example)");
   }
 }
 
@@ -92,12 +123,12 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
     throw CommandError(diagnostics.FirstError(), QueryErrorExit);
   }
   const MotionDatabase& database = *index->GetDatabase();
-  std::string path;
-  int first = 0, last = -1;
-  this->Query.SplitExample(path, first, last);
+  const ExampleCut cut = this->Query.ExampleClip();
   // An indexed example is read as it was indexed (its ASF, its roles).
   vtkNew<vtkMocapReader> reader;
-  ConfigureReader(reader, path, this->Input, index);
+  ConfigureReader(reader, cut.Path, this->Input, index);
+  int first = 0, last = -1;
+  cut.Frames(cut.InSeconds() ? RecordingRate(reader, err) : 0, first, last);
   vtkNew<vtkMocapQueryFilter> query;
   query->SetInputConnection(reader->GetOutputPort());
   query->SetIndex(index);
@@ -128,11 +159,12 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
   std::vector<vtkSmartPointer<vtkMocapReader>> moreReaders;
   for (const std::string& more : this->Query.MoreExamples)
   {
-    std::string morePath;
-    int moreFirst = 0, moreLast = -1;
-    QueryArguments::SplitExample(more, "--also", morePath, moreFirst, moreLast);
+    const ExampleCut moreCut = QueryArguments::Clip(more, "--also");
     moreReaders.push_back(vtkSmartPointer<vtkMocapReader>::New());
-    ConfigureReader(moreReaders.back(), morePath, this->Input, index);
+    ConfigureReader(moreReaders.back(), moreCut.Path, this->Input, index);
+    int moreFirst = 0, moreLast = -1;
+    moreCut.Frames(
+      moreCut.InSeconds() ? RecordingRate(moreReaders.back(), err) : 0, moreFirst, moreLast);
     query->AddMoreExampleConnection(moreReaders.back()->GetOutputPort());
     query->SetMoreExampleFrames(static_cast<int>(moreReaders.size()) - 1, moreFirst, moreLast);
   }
@@ -140,7 +172,6 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
   gallery->SetInputConnection(0, query->GetOutputPort());
   gallery->SetInputConnection(1, reader->GetOutputPort());
   gallery->SetIndex(index);
-  gallery->SetMaximumHits(this->Query.Top > 0 ? this->Query.Top : 20);
   gallery->SetPosesPerHit(this->Poses);
   gallery->SetColumns(this->Columns);
   gallery->SetTileSize(this->TileWidth, this->TileHeight);
@@ -152,6 +183,21 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
     for (vtkMocapReader* more : moreReaders)
     {
       watched.push_back(more);
+    }
+    // The hits first: the image has a tile for each (--top 0: for every one) and the example's.
+    UpdatePipeline(query, watched, err);
+    const vtkIdType found = query->GetOutput()->GetNumberOfRows();
+    this->CheckImageSize(found);
+    gallery->SetMaximumHits(static_cast<int>(found));
+    vtkNew<vtkCallbackCommand> progress;
+    std::function<void(double)> show;
+    if (!this->Quiet)
+    {
+      show = ProgressPercent(err, "drawing " + Counted(found, "hit"));
+      progress->SetCallback([](vtkObject*, unsigned long, void* client, void* call)
+        { (*static_cast<std::function<void(double)>*>(client))(*static_cast<double*>(call)); });
+      progress->SetClientData(&show);
+      gallery->AddObserver(vtkCommand::ProgressEvent, progress);
     }
     UpdatePipeline(gallery, watched, err);
     WritePng(gallery, this->OutputPath);
@@ -165,12 +211,12 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
     vtkStringArray::SafeDownCast(hits->GetFieldData()->GetAbstractArray("MatchedFeatures"));
   auto* mismatches =
     vtkIntArray::SafeDownCast(hits->GetFieldData()->GetAbstractArray("MatchedMismatches"));
-  out << this->OutputPath << ": the example and " << hits->GetNumberOfRows() << " hits";
+  out << this->OutputPath << ": the example and " << Counted(hits->GetNumberOfRows(), "hit");
   if (matched && mismatches && matched->GetNumberOfValues() == 1)
   {
     const std::string features = matched->GetValue(0);
     out << ", matching on " << (features.empty() ? std::string("every feature") : features)
-        << this->Query.ChoiceNote() << ", " << mismatches->GetValue(0) << " mismatches";
+        << this->Query.ChoiceNote() << ", " << Counted(mismatches->GetValue(0), "mismatch");
   }
   out << "\n";
   return 0;

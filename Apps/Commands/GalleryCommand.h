@@ -39,7 +39,11 @@ private:
   static constexpr int MaximumTileSide = 4096;
   static constexpr int MaximumImageSide = 16384;
 
+  /// Throws UsageError when the image of `hits` and the example would be too large.
+  void CheckImageSize(long long hits) const;
+
   int Poses = 6;
+  bool Quiet = false;
   int Columns = 1;
   int TileWidth = 900;
   int TileHeight = 150;

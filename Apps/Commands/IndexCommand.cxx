@@ -15,6 +15,19 @@ namespace mocap
 {
 namespace apps
 {
+namespace
+{
+std::string GroupNames(const MotionDatabase& database)
+{
+  std::string names;
+  for (const FeatureGroupIndex& group : database.Groups)
+  {
+    names += (names.empty() ? "" : ";") + group.Name;
+  }
+  return names;
+}
+}
+
 std::string IndexCommand::Summary() const
 {
   return "build or extend an inverted-list index of motion files";
@@ -46,7 +59,8 @@ void IndexCommand::AddOptions(
     "[Default: the set's lower, upper and mix groups]")("quirks",
     po::value(&this->Quirks)->default_value("body-relative"),
     "A10, A11, A27: body-relative or faithful")("append", po::bool_switch(&this->Append),
-    "add new files to the existing index at -o [Default: off]")("threads,j",
+    "add new files to the existing index at -o, with its groups and quirks (--set, --groups or "
+    "--quirks naming others are refused) [Default: off]")("threads,j",
     po::value(&this->Threads)->default_value(0),
     "worker threads reading files; 0 uses every hardware thread")(
     "quiet,q", po::bool_switch(&this->Quiet), "no progress display [Default: off]")("strict",
@@ -57,8 +71,15 @@ void IndexCommand::AddOptions(
   positional.add("path", -1);
 }
 
-void IndexCommand::Validate(const po::variables_map&)
+void IndexCommand::Validate(const po::variables_map& variables)
 {
+  for (const char* option : { "set", "groups", "quirks" })
+  {
+    if (variables.count(option) && !variables[option].defaulted())
+    {
+      this->GroupOptions += std::string(this->GroupOptions.empty() ? "" : ", ") + "--" + option;
+    }
+  }
   if (this->OutputPath.empty())
   {
     throw UsageError("expected an output index: -o DB.mocapidx");
@@ -130,14 +151,30 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
       ThrowIfErrors(diagnostics);
     }
   }
-  else
+  if (database.Groups.empty() || !this->GroupOptions.empty())
   {
+    MotionDatabase configured;
     const std::vector<std::string> groups = MotionDatabase::ParseGroups(this->Groups, this->Set[0]);
     const QuirkVariant variant =
       this->Quirks == "faithful" ? QuirkVariant::Faithful : QuirkVariant::BodyRelative;
-    if (!database.Configure(groups, this->Set[0], variant, diagnostics))
+    if (!configured.Configure(groups, this->Set[0], variant, diagnostics))
     {
       throw UsageError(diagnostics.FirstError());
+    }
+    if (database.Groups.empty())
+    {
+      database = std::move(configured);
+    }
+    else if (configured.Fingerprint() != database.Fingerprint())
+    {
+      // An index has one set of groups: appending under others would search the new files on
+      // features the old ones were never segmented by.
+      throw UsageError(this->GroupOptions + ": expected the groups of " + this->OutputPath +
+        " to append to (" + GroupNames(database) + ", quirks " +
+        std::string(QuirkVariantName(database.Variant)) + "), found " + GroupNames(configured) +
+        ", quirks " + std::string(QuirkVariantName(configured.Variant)) +
+        "; nothing was written (leave the options out to append with the index's groups, or "
+        "write a new index)");
     }
   }
 

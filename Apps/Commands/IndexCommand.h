@@ -37,6 +37,9 @@ private:
   std::string Set;
   std::string Groups;
   std::string Quirks;
+  /// Which of --set, --groups and --quirks the command line gave ("--set, --groups"): with
+  /// --append they must describe the index's groups.
+  std::string GroupOptions;
   bool Append = false;
   bool Quiet = false;
   bool Strict = false;

@@ -31,7 +31,10 @@ struct MotionSummary
   int Frames = 0;
   double FrameRate = 0;
   double Duration = 0;
-  std::array<double, 6> Bounds{};
+  std::array<double, 6> Bounds{}; ///< in file units
+  /// How long a file unit is, where the format says (ASF: inches times its length unit); 0
+  /// where it does not (BVH, scenes).
+  double CentimetresPerUnit = 0;
 };
 
 std::string FormatName(const std::string& path)
@@ -68,6 +71,10 @@ MotionSummary Summarize(const Motion& motion)
   summary.FrameRate = motion.FrameRate;
   summary.Duration = motion.Duration();
   summary.Bounds = motion.Bounds();
+  if (motion.Skel.IsAcclaim && motion.Skel.LengthUnit > 0)
+  {
+    summary.CentimetresPerUnit = 2.54 / motion.Skel.LengthUnit;
+  }
   return summary;
 }
 
@@ -109,7 +116,11 @@ void PrintText(const MotionSummary& s, bool roleTable, std::ostream& out)
   out << "  bounds    x [" << FormatNumber("%.3f", s.Bounds[0]) << ", "
       << FormatNumber("%.3f", s.Bounds[1]) << "]  y [" << FormatNumber("%.3f", s.Bounds[2]) << ", "
       << FormatNumber("%.3f", s.Bounds[3]) << "]  z [" << FormatNumber("%.3f", s.Bounds[4]) << ", "
-      << FormatNumber("%.3f", s.Bounds[5]) << "]\n";
+      << FormatNumber("%.3f", s.Bounds[5]) << "] file units"
+      << (s.CentimetresPerUnit > 0
+             ? " (" + FormatNumber("%.3g", s.CentimetresPerUnit) + " cm each, from the ASF)"
+             : std::string(" (the format does not say how long)"))
+      << "\n";
 }
 
 std::string JsonStrings(const std::vector<std::string>& items)
@@ -142,7 +153,8 @@ void PrintJson(const MotionSummary& s, std::ostream& out)
   {
     out << (i ? ", " : "") << JsonNumber(s.Bounds[i]);
   }
-  out << "]}";
+  out << "], \"centimetresPerUnit\": "
+      << (s.CentimetresPerUnit > 0 ? JsonNumber(s.CentimetresPerUnit) : std::string("null")) << "}";
 }
 }
 

@@ -4,6 +4,7 @@
 #include "Common/VtkPipeline.h"
 
 #include "vtkImageAppend.h"
+#include "vtkImageData.h"
 #include "vtkMocapFeatureFilter.h"
 #include "vtkMocapReader.h"
 #include "vtkMocapSegmentPlot.h"
@@ -28,13 +29,24 @@ std::string PlotCommand::Summary() const
 
 std::string PlotCommand::Usage() const
 {
-  return "mocap " + this->CommandName +
+  const std::string usage = "mocap " + this->CommandName +
     " FILE [--features a,b,... | --group NAME] [--joints rankle,lankle] -o OUT.png\n\n"
-    "Renders offscreen (Debian's VTK needs an X display: run under xvfb-run on a server).\n"
+    "Renders offscreen (Debian's VTK needs an X display: run under xvfb-run on a server).\n";
+  if (this->DefaultView == "trajectories")
+  {
+    return usage +
+      "Draws the chosen joints' trajectories in 3D, coloured by the segment code of the chosen\n"
+      "features (a colour per code, with a legend); --view both adds the strips of `mocap "
+      "plot`.\n\n"
+      "Example: xvfb-run -a mocap render ../shared/data/cmu-amc/amc/07_01-walk.amc --features "
+      "A.footRightBack,A.footLeftBack --joints rankle,lankle,root -o walk.png";
+  }
+  return usage +
     "The strips show each feature over time, the first on top, with the segment boundaries;\n"
-    "the 3D view shows the chosen joints' trajectories coloured by segment code.\n\n"
-    "Example: xvfb-run -a mocap plot squat.amc --features A.kneeRightAngle,A.kneeLeftAngle "
-    "-o squat.png";
+    "the 3D view below them the chosen joints' trajectories coloured by segment code.\n\n"
+    "Example: xvfb-run -a mocap plot "
+    "../shared/data/hdm05/squat1Reps/HDM_bd_squat1Reps_001_120.amc --features "
+    "A.kneeRightAngle,A.kneeLeftAngle -o squat.png";
 }
 
 void PlotCommand::AddOptions(
@@ -114,6 +126,12 @@ int PlotCommand::Execute(std::ostream&, std::ostream& err)
                                               : static_cast<vtkAlgorithm*>(both);
   UpdatePipeline(last, { reader, features, strips, segmentation, trajectories }, err);
   WritePng(last, this->OutputPath);
+  int extent[6];
+  vtkImageData::SafeDownCast(last->GetOutputDataObject(0))->GetExtent(extent);
+  ReportWritten(err, this->OutputPath,
+    std::to_string(extent[1] - extent[0] + 1) + " x " + std::to_string(extent[3] - extent[2] + 1) +
+      " pixels, " + (this->View == "both" ? std::string("strips and trajectories") : this->View) +
+      " of " + Counted(static_cast<long long>(selection.Features.size()), "feature"));
   return 0;
 }
 

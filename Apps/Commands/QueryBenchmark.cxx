@@ -247,6 +247,7 @@ void RunQueryBenchmark(const std::vector<LoadOptions>& loads, const QueryBenchma
   const std::size_t upper = 1; // A.upper, as the seed's Table 1
   const int copies = static_cast<int>((options.TargetFrames + frames - 1) / frames);
   const double dtwPerCell = DtwSecondsPerCell(motions);
+  std::size_t scenario = 0; // 2 scales x 2 modes x 3 lengths
   for (int scale : { 1, 10 })
   {
     const Scaled scaled = Replicate(db, upper, copies * scale);
@@ -264,6 +265,10 @@ void RunQueryBenchmark(const std::vector<LoadOptions>& loads, const QueryBenchma
     {
       for (const int positions : { 5, 10, 20 })
       {
+        if (options.Progress)
+        {
+          options.Progress(++scenario, 12);
+        }
         Bucket buckets[4]; // 1-9, 10-99, >=100 hits, and all
         SegmentQuery query;
         for (int q = 0; q < options.Queries;)

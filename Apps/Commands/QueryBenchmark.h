@@ -9,6 +9,8 @@
 
 #include "Readers/MotionLoader.h"
 
+#include <cstddef>
+#include <functional>
 #include <iosfwd>
 #include <vector>
 
@@ -19,7 +21,9 @@ namespace apps
 
 struct QueryBenchmarkOptions
 {
-  int Queries = 10000;         ///< random queries per scenario
+  int Queries = 10000; ///< random queries per scenario
+  /// Hears of each scenario done, when set.
+  std::function<void(std::size_t, std::size_t)> Progress;
   long TargetFrames = 1300000; ///< the seed's D180 scale; the large scale is 10 times this
   unsigned Seed = 2005;
 };

@@ -49,12 +49,13 @@ std::string QueryCommand::Usage() const
   return "mocap query DB.mocapidx --example FILE[:START-END] [--features GROUPS|NAMES]\n"
          "            [--mode exact|fuzzy|adaptive] [--mismatches M] [--top K] [--format "
          "table|json|csv]\n\n"
-         "The example's features are computed on its whole motion, then cropped to frames\n"
-         "START-END (0-based, inclusive). --features chooses what must match (groups or feature\n"
-         "identifiers of the index); the index's other features are masked in the search. Hits\n"
+         "The example's features are computed on its whole motion, then cropped to START-END\n"
+         "(0-based frames, inclusive, or seconds: 1.5s-3.2s). --features chooses what must match\n"
+         "(groups or feature identifiers of the index); the other features are masked. Hits\n"
          "are ranked by a DTW against the example on every feature (--rank); overlapping\n"
          "duplicates are dropped. Errors exit 2.\n\n"
-         "Example: mocap query hdm05.mocapidx --example squat.amc:20-120 --features A.lower";
+         "Example: mocap query hdm05.mocapidx --example "
+         "../shared/data/hdm05/squat1Reps/HDM_bd_squat1Reps_001_120.amc:20-120 --features A.lower";
 }
 
 void QueryCommand::AddOptions(
@@ -104,6 +105,7 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
   }
   std::string path;
   int first = 0, last = -1;
+  double rate = 0;
   QueryOptions options = this->Query.ToQueryOptions();
   options.RefuseExcessMismatches = true;
   QueryResult result;
@@ -121,16 +123,19 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
   }
   else
   {
-    this->Query.SplitExample(path, first, last);
-    this->RunExample(database, path, first, last, options, result, err);
+    const ExampleCut cut = this->Query.ExampleClip();
+    path = cut.Path;
+    this->RunExample(database, cut, first, last, rate, options, result, err);
   }
-  this->Report(database, path, first, last, byTemplate ? &motionTemplate : nullptr, result, out);
+  this->Report(
+    database, path, first, last, rate, byTemplate ? &motionTemplate : nullptr, result, out);
   return 0;
 }
 
-void QueryCommand::RunExample(const MotionDatabase& database, const std::string& path, int first,
-  int& last, QueryOptions options, QueryResult& result, std::ostream& err) const
+void QueryCommand::RunExample(const MotionDatabase& database, const ExampleCut& cut, int& first,
+  int& last, double& rate, QueryOptions options, QueryResult& result, std::ostream& err) const
 {
+  const std::string& path = cut.Path;
   Diagnostics diagnostics;
   LoadOptions load;
   const MotionInput& input = this->Input;
@@ -141,20 +146,21 @@ void QueryCommand::RunExample(const MotionDatabase& database, const std::string&
     Fail(diagnostics.FirstError());
   }
   PrintWarnings(diagnostics, err);
+  cut.Frames(example.FrameRate, first, last);
+  rate = example.FrameRate;
 
   std::vector<Motion> more(this->Query.MoreExamples.size());
   for (std::size_t e = 0; e < more.size(); ++e)
   {
-    std::string morePath;
-    int moreFirst = 0, moreLast = -1;
-    QueryArguments::SplitExample(
-      this->Query.MoreExamples[e], "--also", morePath, moreFirst, moreLast);
+    const ExampleCut moreCut = QueryArguments::Clip(this->Query.MoreExamples[e], "--also");
     LoadOptions moreLoad;
-    if (!input.MakeLoadOptions(morePath, moreLoad, diagnostics, &database) ||
+    if (!input.MakeLoadOptions(moreCut.Path, moreLoad, diagnostics, &database) ||
       !LoadMotion(moreLoad, more[e], diagnostics))
     {
       Fail(diagnostics.FirstError());
     }
+    int moreFirst = 0, moreLast = -1;
+    moreCut.Frames(more[e].FrameRate, moreFirst, moreLast);
     options.MoreExamples.push_back({ &more[e], moreFirst, moreLast });
   }
   if (!RunQuery(database, example, first, last, options, result, diagnostics))
@@ -168,21 +174,66 @@ void QueryCommand::RunExample(const MotionDatabase& database, const std::string&
 }
 
 void QueryCommand::Report(const MotionDatabase& database, const std::string& path, int first,
-  int last, const MotionTemplate* motionTemplate, const QueryResult& result,
+  int last, double rate, const MotionTemplate* motionTemplate, const QueryResult& result,
   std::ostream& out) const
 {
-
   const auto time = [&](const FrameHit& hit, int frame)
   { return frame / database.Documents[hit.Document].FrameRate; };
   if (this->Format == "json")
   {
+    std::string rerun = "mocap query " + ShellWord(this->IndexPath);
+    rerun += motionTemplate
+      ? " --template " + ShellWord(path)
+      : this->Query.CommandLine(path + ":" + std::to_string(first) + "-" + std::to_string(last));
+    if (!this->Input.SkeletonPath.empty())
+    {
+      rerun += " --skeleton " + ShellWord(this->Input.SkeletonPath);
+    }
+    if (this->Input.FrameRate > 0)
+    {
+      rerun += " --frame-rate " + FormatNumber("%.10g", this->Input.FrameRate);
+    }
+    if (!this->Input.RoleMapPath.empty())
+    {
+      rerun += " --role-map " + ShellWord(this->Input.RoleMapPath);
+    }
+    rerun += " --format json";
+    char checksum[24];
+    std::snprintf(checksum, sizeof(checksum), "%016llx",
+      static_cast<unsigned long long>(database.FileChecksum));
     out << "{\"query\": {\"" << (motionTemplate ? "template" : "example")
         << "\": " << JsonString(path) << ", \"start_frame\": " << first
-        << ", \"end_frame\": " << last << ", \"mode\": " << JsonString(this->Query.Mode)
-        << ", \"features\": " << JsonString(this->Query.Features)
-        << ", \"mismatches\": " << this->Query.Mismatches
+        << ", \"end_frame\": " << last;
+    if (rate > 0)
+    {
+      out << ", \"start_time\": " << JsonNumber(first / rate)
+          << ", \"end_time\": " << JsonNumber(last / rate);
+    }
+    out << ", \"index\": " << JsonString(this->IndexPath)
+        << ", \"index_checksum\": " << JsonString(checksum)
+        << ", \"documents\": " << database.Documents.size()
+        << ", \"mode\": " << JsonString(this->Query.Mode)
+        << ", \"features\": " << JsonString(result.Features)
+        << ", \"features_given\": " << JsonString(this->Query.Features)
+        << ", \"automatic_features\": " << (this->Query.Features.empty() ? "true" : "false")
+        << ", \"mismatches\": " << result.Mismatches
+        << ", \"mismatches_given\": " << this->Query.Mismatches << ", \"searches\": [";
+    const std::vector<std::string> searched = SplitSearches(result.Features);
+    for (std::size_t k = 0; k < searched.size(); ++k)
+    {
+      out << (k ? ", " : "") << "{\"features\": " << JsonString(searched[k]) << ", \"mismatches\": "
+          << (k < result.SearchMismatches.size() ? result.SearchMismatches[k] : result.Mismatches)
+          << "}";
+    }
+    out << "], \"rank\": " << JsonString(this->Query.Rank)
+        << ", \"activity_weighting\": " << JsonNumber(this->Query.ActivityWeighting)
+        << ", \"variation_weighting\": " << JsonNumber(this->Query.VariationWeighting)
+        << ", \"length_penalty\": " << JsonNumber(this->Query.LengthPenalty)
+        << ", \"min_relevance\": " << JsonNumber(this->Query.MinimumRelevance)
+        << ", \"top\": " << this->Query.Top
         << ", \"mirror\": " << (this->Query.Mirror ? "true" : "false")
-        << ", \"mirrored_features\": " << JsonString(result.MirroredFeatures) << ", \"chosen\": [";
+        << ", \"mirrored_features\": " << JsonString(result.MirroredFeatures)
+        << ", \"command\": " << JsonString(rerun) << ", \"chosen\": [";
     for (std::size_t c = 0; c < result.Choice.size(); ++c)
     {
       const ChosenFeature& reason = result.Choice[c];
@@ -247,7 +298,13 @@ void QueryCommand::Report(const MotionDatabase& database, const std::string& pat
   }
   else
   {
-    out << "query " << path << " frames " << first << "-" << last << ", " << this->Query.Mode;
+    out << "query " << path << " frames " << first << "-" << last;
+    if (rate > 0)
+    {
+      out << " (" << FormatNumber("%.3f", first / rate) << "-"
+          << FormatNumber("%.3f s", last / rate) << ")";
+    }
+    out << ", " << this->Query.Mode;
   }
   for (std::size_t g = 0; g < result.Groups.size(); ++g)
   {
@@ -271,7 +328,7 @@ void QueryCommand::Report(const MotionDatabase& database, const std::string& pat
   out << "\nmatching on " << searches(result.Features)
       << (motionTemplate ? std::string(" (the template's searches)") : this->Query.ChoiceNote())
       << (this->Query.Mirror ? ", mirrored on " + searches(result.MirroredFeatures) : std::string())
-      << ", " << result.Mismatches << " mismatches\n";
+      << ", " << Counted(result.Mismatches, "mismatch") << "\n";
   for (const ChosenFeature& reason : result.Choice)
   {
     out << "  why " << reason.Id << ": "
@@ -296,7 +353,9 @@ void QueryCommand::Report(const MotionDatabase& database, const std::string& pat
     out << line << database.Documents[hit.Document].Path << (hit.Mirrored ? "  (mirrored)" : "")
         << '\n';
   }
-  return;
+  out << "score: ranking cost, 0 = alike; relev: probability the hit is relevant (calibrated); "
+         "frames, seconds: first-last, inclusive; segs: database segments the hit spans, summed "
+         "over groups; mm: query segments that mismatch\n";
 }
 
 } // namespace apps

@@ -27,12 +27,15 @@ public:
   void Validate(const po::variables_map& variables) override;
 
 private:
-  /// Reads --example and --also and runs the query; `last` -1 becomes the example's end.
-  void RunExample(const MotionDatabase& database, const std::string& path, int first, int& last,
-    QueryOptions options, QueryResult& result, std::ostream& err) const;
+  /// Reads --example (`cut`) and --also and runs the query; `first` and `last` become the
+  /// example's frames, `rate` its frame rate.
+  void RunExample(const MotionDatabase& database, const ExampleCut& cut, int& first, int& last,
+    double& rate, QueryOptions options, QueryResult& result, std::ostream& err) const;
   /// Writes the hits in the --format; `motionTemplate` when the query was by one.
+  /// `rate` is the example's frame rate (0 for a template).
   void Report(const MotionDatabase& database, const std::string& path, int first, int last,
-    const MotionTemplate* motionTemplate, const QueryResult& result, std::ostream& out) const;
+    double rate, const MotionTemplate* motionTemplate, const QueryResult& result,
+    std::ostream& out) const;
 
   std::string IndexPath;
   std::string TemplatePath; ///< --template: query by a motion template instead of --example

@@ -101,9 +101,11 @@ void RunRetrievalBenchmark(const std::vector<LoadOptions>& loads,
     indexMs.push_back(TimeQuery(index, load));
     dtwMs.push_back(TimeQuery(dtw, load));
     ratios.push_back(dtwMs.back() / std::max(indexMs.back(), 1e-6));
-    err << "\rretrieval: " << q + 1 << "/" << count << " queries" << std::flush;
+    if (options.Progress)
+    {
+      options.Progress(q + 1, count);
+    }
   }
-  err << "\n";
 
   out << "Whole queries by example, one after the other in this process: " << count
       << " recordings of " << poses.size() << " (" << frames

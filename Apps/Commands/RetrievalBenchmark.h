@@ -9,6 +9,8 @@
 
 #include "Readers/MotionLoader.h"
 
+#include <cstddef>
+#include <functional>
 #include <iosfwd>
 #include <vector>
 
@@ -21,6 +23,8 @@ struct RetrievalBenchmarkOptions
 {
   /// Queries: the whole recordings of this many documents, evenly spread; more: every document.
   int Queries = 10000;
+  /// Hears of each query done, when set.
+  std::function<void(std::size_t, std::size_t)> Progress;
 };
 
 /// Indexes the motions (set A's default groups) and their normalised poses, then times, for each

@@ -3,6 +3,7 @@
 
 #include "Commands/FeaturesCommand.h"
 #include "Common/Csv.h"
+#include "Common/Json.h"
 #include "Common/OutputFile.h"
 #include "Core/Motion.h"
 #include "Features/RelationalFeatures.h"
@@ -16,11 +17,12 @@ namespace apps
 {
 namespace
 {
-void WriteSegments(
-  const FeatureMatrix& matrix, const std::vector<Segment>& segments, std::ostream& out)
+void WriteSegments(const FeatureMatrix& matrix, const std::vector<Segment>& segments,
+  double frameRate, std::ostream& out)
 {
-  // One 0/1 column per feature, named by its identifier, as `mocap features` writes them.
-  out << "start,end,frames,code";
+  // Frames and the times of those frames (frame f at f / rate s, as `mocap features` writes
+  // `time`), then one 0/1 column per feature, named by its identifier.
+  out << "start,end,start_time,end_time,frames,code";
   for (const std::string& id : matrix.Ids)
   {
     out << ',' << CsvField(id);
@@ -28,7 +30,9 @@ void WriteSegments(
   out << '\n';
   for (const Segment& segment : segments)
   {
-    out << segment.StartFrame << ',' << segment.EndFrame() << ',' << segment.Length << ','
+    out << segment.StartFrame << ',' << segment.EndFrame() << ','
+        << FormatNumber("%.4f", segment.StartFrame / frameRate) << ','
+        << FormatNumber("%.4f", segment.EndFrame() / frameRate) << ',' << segment.Length << ','
         << segment.Code;
     for (int i = 0; i < matrix.FeatureCount(); ++i)
     {
@@ -47,9 +51,10 @@ std::string SegmentCommand::Summary() const
 std::string SegmentCommand::Usage() const
 {
   return "mocap segment FILE [--set A|B] [--group NAME | --features a,b,...] [--csv OUT]\n\n"
-         "One row per segment: start and end frame (0-based, inclusive), frames, code, and bits\n"
-         "(one 0/1 character per feature in the order of the '# bits:' line).\n\n"
-         "Example: mocap segment walk.amc --features A.footRightBack,A.footLeftBack";
+         "One CSV row per segment: start and end frame (0-based, inclusive), their times in\n"
+         "seconds, frames, code, then a 0/1 column per feature, named by its identifier.\n\n"
+         "Example: mocap segment ../shared/data/cmu-amc/amc/07_01-walk.amc --features "
+         "A.footRightBack,A.footLeftBack";
 }
 
 void SegmentCommand::AddOptions(
@@ -81,12 +86,16 @@ int SegmentCommand::Execute(std::ostream& out, std::ostream& err)
   const std::vector<Segment> segments = SegmentCodes(matrix.Codes);
   if (this->CsvPath.empty())
   {
-    WriteSegments(matrix, segments, out);
+    WriteSegments(matrix, segments, motion.FrameRate, out);
     return 0;
   }
   OutputFile file(this->CsvPath);
-  WriteSegments(matrix, segments, file.Stream());
+  WriteSegments(matrix, segments, motion.FrameRate, file.Stream());
   file.Commit();
+  ReportWritten(err, this->CsvPath,
+    Counted(static_cast<long long>(segments.size()), "segment") + " of " +
+      Counted(motion.FrameCount, "frame") + " on " + Counted(matrix.FeatureCount(), "feature") +
+      " of " + this->Path);
   return 0;
 }
 

@@ -40,8 +40,9 @@ std::string TemplateCommand::Usage() const
          "show prints what the template holds and, with -o, draws it: a row per feature, a\n"
          "column per 0.1 s, white (0) to dark blue (1), masked cells pale red.\n"
          "\n"
-         "Example: mocap template learn kick1.amc kick2.amc kick3.amc:0-120 -o kick.mocaptpl\n"
-         "         mocap query kicks.mocapidx --template kick.mocaptpl";
+         "Example: mocap template learn ../shared/data/hdm05/kickLFront1Reps/"
+         "HDM_bd_kickLFront1Reps_00{1,2,3}_120.amc -o kick.mocaptpl\n"
+         "         mocap query hdm05.mocapidx --template kick.mocaptpl";
 }
 
 void TemplateCommand::AddOptions(
@@ -106,10 +107,7 @@ std::vector<std::string> TemplateCommand::InputPaths() const
   std::vector<std::string> paths;
   for (const std::string& example : this->Paths)
   {
-    std::string path;
-    int first = 0, last = -1;
-    QueryArguments::SplitExample(example, "path", path, first, last);
-    paths.push_back(path);
+    paths.push_back(QueryArguments::Clip(example, "learn").Path);
   }
   if (!this->IndexPath.empty())
   {
@@ -149,15 +147,15 @@ int TemplateCommand::Learn(std::ostream& out, std::ostream& err)
   std::vector<TemplateExample> examples;
   for (std::size_t e = 0; e < this->Paths.size(); ++e)
   {
-    std::string path;
-    int first = 0, last = -1;
-    QueryArguments::SplitExample(this->Paths[e], "path", path, first, last);
+    const ExampleCut cut = QueryArguments::Clip(this->Paths[e], "learn");
     LoadOptions load;
-    if (!this->Input.MakeLoadOptions(path, load, diagnostics) ||
+    if (!this->Input.MakeLoadOptions(cut.Path, load, diagnostics) ||
       !LoadMotion(load, motions[e], diagnostics))
     {
       ThrowIfErrors(diagnostics);
     }
+    int first = 0, last = -1;
+    cut.Frames(motions[e].FrameRate, first, last);
     examples.push_back({ &motions[e], first, last });
   }
   PrintWarnings(diagnostics, err);

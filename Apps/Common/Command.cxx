@@ -3,6 +3,7 @@
 
 #include "Core/Diagnostics.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -67,19 +68,19 @@ void PrintWarnings(const Diagnostics& diagnostics, std::ostream& err)
   }
 }
 
-std::function<void(std::size_t, std::size_t)> ProgressLine(
-  std::ostream& err, const std::string& verb, const std::string& unit)
+namespace
 {
-  // On a terminal the line redraws in place; in a log or a pipe a "\r" per step would leave
-  // thousands of fragments, so there a line is written per tenth of the work or per 5 s.
+// Writes progress texts: on a terminal one line redrawn in place; in a log or a pipe, where a
+// "\r" per step would leave thousands of fragments, a line per tenth of the work or per 5 s.
+std::function<void(const std::string&, std::size_t, std::size_t)> ProgressWriter(std::ostream& err)
+{
   const bool terminal = &err == &std::cerr && ::isatty(STDERR_FILENO);
   using Clock = std::chrono::steady_clock;
   auto lastLine = std::make_shared<Clock::time_point>(Clock::now());
   auto lastTenth = std::make_shared<std::size_t>(0);
-  return [&err, verb, unit, terminal, lastLine, lastTenth](std::size_t done, std::size_t total)
+  return [&err, terminal, lastLine, lastTenth](
+           const std::string& text, std::size_t done, std::size_t total)
   {
-    const std::string text = verb + " " + std::to_string(done) + "/" + std::to_string(total) +
-      (unit.empty() ? "" : " ") + unit;
     if (terminal)
     {
       err << "\r" << text << (done == total ? "\n" : "") << std::flush;
@@ -94,6 +95,47 @@ std::function<void(std::size_t, std::size_t)> ProgressLine(
       *lastLine = now;
     }
   };
+}
+}
+
+std::function<void(std::size_t, std::size_t)> ProgressLine(
+  std::ostream& err, const std::string& verb, const std::string& unit)
+{
+  auto write = ProgressWriter(err);
+  return [write, verb, unit](std::size_t done, std::size_t total)
+  {
+    write(verb + " " + std::to_string(done) + "/" + std::to_string(total) +
+        (unit.empty() ? "" : " ") + unit,
+      done, total);
+  };
+}
+
+std::function<void(double)> ProgressPercent(std::ostream& err, const std::string& verb)
+{
+  auto write = ProgressWriter(err);
+  auto shown = std::make_shared<int>(-1);
+  return [write, verb, shown](double fraction)
+  {
+    const int percent = static_cast<int>(100 * std::clamp(fraction, 0.0, 1.0));
+    if (percent != *shown)
+    {
+      *shown = percent;
+      write(verb + " " + std::to_string(percent) + "%", percent, 100);
+    }
+  };
+}
+
+void ReportWritten(std::ostream& err, const std::string& path, const std::string& what)
+{
+  err << "wrote " << path << ": " << what << '\n';
+}
+
+std::string Counted(long long count, const std::string& noun)
+{
+  const auto endsIn = [&noun](const char* end)
+  { return noun.size() >= 2 && noun.compare(noun.size() - 2, 2, end) == 0; };
+  const bool sibilant = noun.back() == 's' || noun.back() == 'x' || endsIn("ch") || endsIn("sh");
+  return std::to_string(count) + " " + noun + (count == 1 ? "" : sibilant ? "es" : "s");
 }
 
 } // namespace apps

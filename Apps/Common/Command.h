@@ -110,6 +110,13 @@ void PrintWarnings(const Diagnostics& diagnostics, std::ostream& err);
 /// elsewhere (a log, a pipe) it writes a line per tenth of the work or per 5 s, and the last.
 std::function<void(std::size_t, std::size_t)> ProgressLine(
   std::ostream& err, const std::string& verb, const std::string& unit);
+/// The same for work measured as a fraction (a VTK algorithm's progress): "<verb> 40%".
+std::function<void(double)> ProgressPercent(std::ostream& err, const std::string& verb);
+
+/// Says on `err` what a command wrote to a file: "wrote <path>: <what>".
+void ReportWritten(std::ostream& err, const std::string& path, const std::string& what);
+/// "1 frame", "2 frames", "1 mismatch", "3 mismatches".
+std::string Counted(long long count, const std::string& noun);
 
 } // namespace apps
 } // namespace mocap

@@ -2,6 +2,7 @@
 #include "Common/FeatureOptions.h"
 
 #include "Core/Diagnostics.h"
+#include "Features/BodyMeasures.h"
 
 #include <ostream>
 
@@ -73,6 +74,21 @@ void PrintFeatureCatalog(std::ostream& out)
     }
     out << '\n';
   }
+  // The columns' abbreviations, once, after the table ('#' lines, as comments of a TSV).
+  out << "# on, off: a feature switches on when `on` holds and off when `off` holds (\"-\": one "
+         "threshold, no hysteresis); thresholds are multiples of body measures from the first "
+         "frame:";
+  for (int m = static_cast<int>(Measure::HumerusRight); m < MeasureCount; ++m)
+  {
+    out << (m > 1 ? "," : "") << ' ' << MeasureName(static_cast<Measure>(m)) << ' '
+        << MeasureMeaning(static_cast<Measure>(m));
+  }
+  out << "; speeds per second, angles in degrees\n"
+         "# scalar: plane3(a, b, c; q) distance of q from the plane through a, b, c; "
+         "nplane(a->b; c; q) distance of q from the plane through c normal to a->b; "
+         "angleJoint(a, b; c) the angle at c; angleSeg, |angleVec| angles between segments; "
+         "touch(...) the smallest distance over capsules; speed(j, W) j's speed smoothed over W; "
+         "y(j) height; Documentation/Features.md has them all\n";
 }
 
 } // namespace apps

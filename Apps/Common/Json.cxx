@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Common/Json.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -77,5 +79,25 @@ std::string JsonNumber(double value)
   return std::isfinite(value) ? FormatNumber("%.10g", value) : "null";
 }
 
+std::string ShellWord(std::string_view text)
+{
+  const bool plain = !text.empty() &&
+    std::all_of(text.begin(), text.end(),
+      [](char c)
+      {
+        return std::isalnum(static_cast<unsigned char>(c)) ||
+          std::string_view("@%+=:,./_-").find(c) != std::string_view::npos;
+      });
+  if (plain)
+  {
+    return std::string(text);
+  }
+  std::string quoted = "'";
+  for (char c : text)
+  {
+    quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  }
+  return quoted + "'";
+}
 }
 }

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Common/QueryArguments.h"
 
-#include <charconv>
+#include "Common/Json.h"
+
 #include <cstdio>
 
 namespace mocap
@@ -14,20 +15,15 @@ namespace
 {
   throw CommandError(message, QueryErrorExit);
 }
-
-bool ParseInt(const std::string& text, int& value)
-{
-  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-  return !text.empty() && result.ec == std::errc() && result.ptr == text.data() + text.size();
-}
 }
 
 void QueryArguments::AddOptions(po::options_description& options)
 {
   if (this->TakesExample)
   {
-    options.add_options()(
-      "example,e", po::value(&this->Example), "the query motion, FILE or FILE:START-END");
+    options.add_options()("example,e", po::value(&this->Example),
+      "the query motion, FILE or FILE:START-END, each end a 0-based frame (120) or seconds "
+      "(1.5s)");
   }
   if (this->TakesMoreExamples)
   {
@@ -118,31 +114,25 @@ void QueryArguments::Validate() const
     Fail("--rank: expected traces, all or chosen, found '" + this->Rank + "'");
   }
   this->ToQueryOptions();
-  std::string path;
-  int first = 0, last = -1;
   if (this->TakesExample)
   {
-    this->SplitExample(path, first, last);
+    this->ExampleClip();
   }
   for (const std::string& more : this->MoreExamples)
   {
-    SplitExample(more, "--also", path, first, last);
+    Clip(more, "--also");
   }
 }
 
 std::vector<std::string> QueryArguments::ExamplePaths(std::vector<std::string> paths) const
 {
-  std::string path;
-  int first = 0, last = -1;
   if (this->TakesExample && !this->Example.empty())
   {
-    this->SplitExample(path, first, last);
-    paths.push_back(path);
+    paths.push_back(this->ExampleClip().Path);
   }
   for (const std::string& more : this->MoreExamples)
   {
-    SplitExample(more, "--also", path, first, last);
-    paths.push_back(path);
+    paths.push_back(Clip(more, "--also").Path);
   }
   return paths;
 }
@@ -188,38 +178,61 @@ QueryOptions QueryArguments::ToQueryOptions() const
   return options;
 }
 
-void QueryArguments::SplitExample(std::string& path, int& first, int& last) const
+std::string QueryArguments::CommandLine(const std::string& example) const
 {
-  SplitExample(this->Example, "--example", path, first, last);
+  std::string line;
+  const auto add = [&line](const std::string& option, const std::string& value)
+  { line += " " + option + (value.empty() ? "" : " " + ShellWord(value)); };
+  const auto number = [](double value) { return FormatNumber("%.10g", value); };
+  if (!example.empty())
+  {
+    add("--example", example);
+  }
+  if (!this->MoreExamples.empty())
+  {
+    line += " --also";
+    for (const std::string& more : this->MoreExamples)
+    {
+      line += " " + ShellWord(more);
+    }
+  }
+  if (!this->Features.empty())
+  {
+    add("--features", this->Features);
+  }
+  else
+  {
+    add("--searches", std::to_string(this->Searches));
+    add("--auto-features", std::to_string(this->AutoFeatures));
+    add("--auto-order", this->AutoOrder);
+  }
+  add("--mode", this->Mode);
+  add("--mismatches", std::to_string(this->Mismatches));
+  if (!this->FixedPositions.empty())
+  {
+    add("--fixed-positions", this->FixedPositions);
+  }
+  add("--rank", this->Rank);
+  add("--activity-weighting", number(this->ActivityWeighting));
+  add("--variation-weighting", number(this->VariationWeighting));
+  add("--length-penalty", number(this->LengthPenalty));
+  add("--min-relevance", number(this->MinimumRelevance));
+  add("--top", std::to_string(this->Top));
+  if (this->Mirror)
+  {
+    add("--mirror", "");
+  }
+  return line;
 }
 
-void QueryArguments::SplitExample(
-  const std::string& text, const char* option, std::string& path, int& first, int& last)
+ExampleCut QueryArguments::ExampleClip() const
 {
-  path = text;
-  first = 0;
-  last = -1;
-  const std::size_t colon = text.rfind(':');
-  if (colon == std::string::npos)
-  {
-    return;
-  }
-  const std::string range = text.substr(colon + 1);
-  const std::size_t dash = range.find('-');
-  if (dash == std::string::npos || !ParseInt(range.substr(0, dash), first))
-  {
-    first = 0;
-    return; // a ':' that belongs to the path
-  }
-  const std::string end = range.substr(dash + 1);
-  // "START-" runs to the last frame; an END before START (or "0--1") is refused, not read as
-  // "to the end".
-  if (first < 0 || (!end.empty() && (!ParseInt(end, last) || last < first)))
-  {
-    Fail(std::string(option) +
-      ": expected FILE:START-END with frame numbers 0 <= START <= END, found '" + text + "'");
-  }
-  path = text.substr(0, colon);
+  return Clip(this->Example, "--example");
+}
+
+ExampleCut QueryArguments::Clip(const std::string& text, const char* option)
+{
+  return ExampleCut::Parse(text, option, QueryErrorExit);
 }
 
 } // namespace apps

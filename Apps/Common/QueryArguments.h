@@ -8,6 +8,7 @@
 #define mocap_apps_QueryArguments_h
 
 #include "Common/Command.h"
+#include "Common/ExampleCut.h"
 #include "Query/QueryEngine.h"
 
 #include <string>
@@ -54,11 +55,13 @@ struct QueryArguments
   /// What a report adds after the matched features: where they were chosen from, or nothing
   /// when --features gave them.
   std::string ChoiceNote() const;
-  /// Splits Example "FILE[:START-END]" (0-based, inclusive; END may be empty for the last frame).
-  void SplitExample(std::string& path, int& first, int& last) const;
-  /// The same for any "FILE[:START-END]" of `option`.
-  static void SplitExample(
-    const std::string& text, const char* option, std::string& path, int& first, int& last);
+  /// The options as a command line would give them, every one that decides the hits, with
+  /// `example` for --example (frames resolved): " --example 'a.amc:0-139' --mode adaptive ...".
+  std::string CommandLine(const std::string& example) const;
+  /// --example as a cut (ExampleCut.h: frames 0-based and inclusive, or seconds).
+  ExampleCut ExampleClip() const;
+  /// Any "FILE[:START-END]" of `option`, refused with QueryErrorExit.
+  static ExampleCut Clip(const std::string& text, const char* option);
 };
 
 } // namespace apps

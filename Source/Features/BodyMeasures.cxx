@@ -13,6 +13,17 @@ std::string_view MeasureName(Measure measure)
   return names[static_cast<int>(measure)];
 }
 
+std::string_view MeasureMeaning(Measure measure)
+{
+  static constexpr std::string_view meanings[MeasureCount] = { "a plain number",
+    "right humerus length |rshoulder - relbow|", "left humerus length |lshoulder - lelbow|",
+    "right femur length |rhip - rknee|", "left femur length |lhip - lknee|",
+    "hip width |lhip - rhip|", "shoulder width |lshoulder - rshoulder|",
+    "chest length |chest - neck|", "body length (shin, femur and root to headtop)",
+    "a centimetre" };
+  return meanings[static_cast<int>(measure)];
+}
+
 BodyMeasures BodyMeasures::FromFirstFrame(const Motion& motion)
 {
   BodyMeasures measures;

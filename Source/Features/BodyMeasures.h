@@ -31,6 +31,8 @@ enum class Measure : std::uint8_t
 constexpr int MeasureCount = 10;
 
 std::string_view MeasureName(Measure measure);
+/// What the measure is, for legends: "right femur length |rhip - rknee|".
+std::string_view MeasureMeaning(Measure measure);
 
 /// Body measures of one motion, from its first frame, in file units.
 struct BodyMeasures

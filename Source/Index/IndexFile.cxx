@@ -498,7 +498,12 @@ bool ParseDatabase(std::string_view bytes, std::string_view path, MotionDatabase
   }
   const std::string_view payload = bytes.substr(headerSize, payloadSize);
   Reader in(payload, headerSize, path, diagnostics);
-  return ParsePayload(in, database, limits);
+  if (!ParsePayload(in, database, limits))
+  {
+    return false;
+  }
+  database.FileChecksum = checksum;
+  return true;
 }
 
 bool SaveDatabase(const MotionDatabase& database, const std::string& requestedPath,

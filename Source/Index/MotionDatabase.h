@@ -14,6 +14,7 @@
 #include "Query/HitSearch.h"
 #include "Readers/MotionLoader.h"
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -59,6 +60,9 @@ public:
   /// Per document, how decisively each trace feature holds at TraceRate (FeatureTrace.h), for
   /// ranking; empty when the index was built without them.
   std::vector<FeatureTrace> Traces;
+  /// The checksum stored in the index file this was read from (IndexFile.h), which names the
+  /// exact index a query ran on; 0 for a database built in memory.
+  std::uint64_t FileChecksum = 0;
 
   /// Sets up empty groups. Each spec is a group name (A.lower) or comma-separated features, at
   /// most MaximumIndexFeatures each. Reports bad specs and returns false.

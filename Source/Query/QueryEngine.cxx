@@ -379,6 +379,21 @@ static bool CheckMismatches(const PreparedQuery& prepared, int mismatches,
   return false;
 }
 
+std::vector<std::string> SplitSearches(const std::string& features)
+{
+  std::vector<std::string> searches;
+  for (std::size_t start = 0; start < features.size();)
+  {
+    const std::size_t end = std::min(features.find(';', start), features.size());
+    if (end > start)
+    {
+      searches.push_back(features.substr(start, end - start));
+    }
+    start = end + 1;
+  }
+  return searches;
+}
+
 namespace
 {
 // Searches each prepared query and ranks the union of their candidates into `result`, by the
@@ -390,6 +405,7 @@ void SearchAndRank(const MotionDatabase& database, const std::vector<PreparedQue
   const auto started = std::chrono::steady_clock::now();
   std::vector<FrameHit> candidates;
   result.Mismatches = options.Mismatches; // the most any search widened to
+  result.SearchMismatches.clear();
   for (const PreparedQuery& search : searches)
   {
     const int segments = search.QuerySegments.empty()
@@ -408,6 +424,7 @@ void SearchAndRank(const MotionDatabase& database, const std::vector<PreparedQue
       }
     }
     result.Mismatches = std::max(result.Mismatches, mismatches);
+    result.SearchMismatches.push_back(mismatches);
     candidates.insert(candidates.end(), found.begin(), found.end());
   }
   if (searches.size() > 1)
@@ -418,22 +435,6 @@ void SearchAndRank(const MotionDatabase& database, const std::vector<PreparedQue
   RankHits(database, searches.front().Ranking, exampleSeconds, options.LengthPenalty,
     options.MinimumRelevance, candidates, options.Top, result.Hits);
   result.Statistics.Milliseconds = MillisecondsSince(started);
-}
-
-// The searches of a feature list: ';' separates searches, ',' the features of one.
-std::vector<std::string> SplitSearches(const std::string& features)
-{
-  std::vector<std::string> searches;
-  for (std::size_t start = 0; start < features.size();)
-  {
-    const std::size_t end = std::min(features.find(';', start), features.size());
-    if (end > start)
-    {
-      searches.push_back(features.substr(start, end - start));
-    }
-    start = end + 1;
-  }
-  return searches;
 }
 
 // Prepares one query per search of `features` (SplitSearches); the first also ranks.

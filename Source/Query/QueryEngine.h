@@ -129,7 +129,9 @@ struct QueryResult
 {
   /// What was matched on: the chosen features (';' between searches), or "" for every feature.
   std::string Features;
-  int Mismatches = 0;              ///< the mismatches allowed in the end
+  int Mismatches = 0; ///< the mismatches allowed in the end
+  /// Per search of Features (';' apart), the mismatches it searched with, widened or not.
+  std::vector<int> SearchMismatches;
   std::vector<std::string> Groups; ///< the groups involved, in order
   std::vector<FrameHit> Hits;      ///< best first
   QueryStatistics Statistics;
@@ -138,6 +140,10 @@ struct QueryResult
   /// With Mirror: what the mirrored example matched on ("" for every feature).
   std::string MirroredFeatures;
 };
+
+/// The searches of a feature list: ';' separates searches, ',' the features of one; empty
+/// searches are dropped.
+std::vector<std::string> SplitSearches(const std::string& features);
 
 /// Runs a query by example. `first`/`last` are 0-based inclusive frames of `example`; -1 for
 /// last means the end. Errors: frames out of range, unknown features, features outside every

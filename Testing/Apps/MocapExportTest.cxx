@@ -72,6 +72,8 @@ TEST(MocapExportTest, WritesFileAtomicallyAndRejectsBadFrames)
   std::ifstream file(out);
   const test::PositionRows rows = test::ParsePositionCsv(file);
   EXPECT_EQ(rows.size(), 3u * 27u);
+  EXPECT_NE(ok.Err.find("wrote " + out + ": 81 rows (3 frames x 27 joints) of "), std::string::npos)
+    << ok.Err;
   std::remove(out.c_str());
 
   const auto late = test::RunMocap("export '" +

@@ -28,6 +28,19 @@ std::vector<std::string> Lines(const std::string& text)
   }
   return lines;
 }
+// The rows of a tab-separated table, without its '#' legend lines.
+std::vector<std::string> TableLines(const std::string& text)
+{
+  std::vector<std::string> rows;
+  for (const std::string& line : Lines(text))
+  {
+    if (line.rfind("#", 0) != 0)
+    {
+      rows.push_back(line);
+    }
+  }
+  return rows;
+}
 const std::string Squat = "hdm05/squat1Reps/HDM_bd_squat1Reps_001_120.amc";
 }
 
@@ -53,15 +66,21 @@ TEST(MocapFeaturesTest, SegmentsTileTheMotion)
   ASSERT_EQ(run.ExitCode, 0) << run.Err;
   const auto lines = Lines(run.Out);
   ASSERT_GE(lines.size(), 4u);
-  ASSERT_GE(lines.size(), 3u);
-  EXPECT_EQ(lines[0], "start,end,frames,code,A.kneeRightAngle,A.kneeLeftAngle");
+  EXPECT_EQ(lines[0], "start,end,start_time,end_time,frames,code,A.kneeRightAngle,A.kneeLeftAngle");
   int next = 0;
   for (std::size_t i = 1; i < lines.size(); ++i)
   {
     int start = 0, end = 0, frames = 0;
-    ASSERT_EQ(std::sscanf(lines[i].c_str(), "%d,%d,%d", &start, &end, &frames), 3);
+    double startTime = -1, endTime = -1;
+    ASSERT_EQ(std::sscanf(
+                lines[i].c_str(), "%d,%d,%lf,%lf,%d", &start, &end, &startTime, &endTime, &frames),
+      5)
+      << lines[i];
     EXPECT_EQ(start, next);
     EXPECT_EQ(frames, end - start + 1);
+    // Seconds beside frames: frame f at f / 120 s.
+    EXPECT_NEAR(startTime, start / 120.0, 1e-4) << lines[i];
+    EXPECT_NEAR(endTime, end / 120.0, 1e-4) << lines[i];
     next = end + 1;
   }
   EXPECT_EQ(next, 140);
@@ -72,7 +91,13 @@ TEST(MocapFeaturesTest, ListAndErrors)
 {
   const auto list = RunMocap("features --list");
   EXPECT_EQ(list.ExitCode, 0);
-  EXPECT_EQ(Lines(list.Out).size(), 71u);
+  EXPECT_EQ(TableLines(list.Out).size(), 71u);
+  // The abbreviations of the on and off columns are spelt out after the table.
+  for (const char* legend : { "\n# on, off: ", " fl_R right femur length |rhip - rknee|",
+         " hw hip width |lhip - rhip|", " cl chest length |chest - neck|", "\n# scalar: " })
+  {
+    EXPECT_NE(list.Out.find(legend), std::string::npos) << legend << "\n" << list.Out;
+  }
   EXPECT_NE(
     list.Out.find(
       "B.kneeRightBent\tB.lower\tF20\tangle\tangleJoint(rhip, rankle; rknee)\t<= 110\t> 120"),
@@ -83,6 +108,34 @@ TEST(MocapFeaturesTest, ListAndErrors)
   const auto both = RunMocap("features '" + DataPath(Squat) + "' --group A.lower --features x");
   EXPECT_EQ(both.ExitCode, 2);
   EXPECT_NE(both.Err.find("give one of them"), std::string::npos);
+}
+
+// B.handsMoveTogether and the feet's B.*RelHips velocities of this recording are exactly zero,
+// some of them negative zeros, on 77 frames: they read "0", never "-0".
+TEST(MocapFeaturesTest, ValuesOfZeroHaveNoSign)
+{
+  const auto run = RunMocap("features '" + DataPath("cmu-bvh/06/06_02.bvh") + "' --set B --values");
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  EXPECT_EQ(run.Out.find(",-0,"), std::string::npos);
+  EXPECT_EQ(run.Out.find(",-0\n"), std::string::npos);
+  EXPECT_NE(run.Out.find(",0,"), std::string::npos);
+}
+
+TEST(MocapFeaturesTest, WrittenFilesAreReported)
+{
+  const std::string csv = "/tmp/mocap-features-test-" + std::to_string(::getpid()) + ".csv";
+  const auto features = RunMocap("features '" + DataPath(Squat) + "' --group A.lower --csv " + csv);
+  ASSERT_EQ(features.ExitCode, 0) << features.Err;
+  EXPECT_NE(features.Err.find("wrote " + csv + ": 140 rows, a row per frame, 11 features of "),
+    std::string::npos)
+    << features.Err;
+  const auto segments = RunMocap(
+    "segment '" + DataPath(Squat) + "' --features kneeRightAngle,kneeLeftAngle --csv " + csv);
+  ASSERT_EQ(segments.ExitCode, 0) << segments.Err;
+  EXPECT_NE(segments.Err.find("wrote " + csv + ": "), std::string::npos) << segments.Err;
+  EXPECT_NE(segments.Err.find(" segments of 140 frames on 2 features of "), std::string::npos)
+    << segments.Err;
+  std::remove(csv.c_str());
 }
 
 TEST(MocapFeaturesTest, ValuesGiveTheThresholdedScalars)
@@ -141,7 +194,7 @@ TEST(MocapFeaturesTest, CatalogTableInDocumentationIsCurrent)
   ASSERT_TRUE(file.good());
   std::stringstream doc;
   doc << file.rdbuf();
-  const auto list = Lines(RunMocap("features --list").Out);
+  const auto list = TableLines(RunMocap("features --list").Out);
   ASSERT_EQ(list.size(), 71u);
   for (std::size_t i = 1; i < list.size(); ++i)
   {

@@ -27,6 +27,30 @@ TEST(MocapInfoTest, HelpListsCommandsAndOptionsWithDefaults)
     "\n");
 }
 
+// Each command's help is its own: render's describes trajectories and shows `mocap render`, and
+// every example in a help names a file that exists in the shared data.
+TEST(MocapInfoTest, HelpOfEachCommandIsItsOwn)
+{
+  const auto render = RunMocap("render --help");
+  ASSERT_EQ(render.ExitCode, 0) << render.Err;
+  EXPECT_NE(render.Out.find("Example: xvfb-run -a mocap render ../shared/data/"), std::string::npos)
+    << render.Out;
+  EXPECT_EQ(render.Out.find("mocap plot "), std::string::npos) << render.Out;
+  EXPECT_EQ(render.Out.find("The strips show"), std::string::npos) << render.Out;
+  const auto plot = RunMocap("plot --help");
+  EXPECT_NE(plot.Out.find("Example: xvfb-run -a mocap plot ../shared/data/"), std::string::npos);
+  for (const char* command :
+    { "export", "features", "segment", "plot", "render", "index", "query", "gallery", "template" })
+  {
+    const auto help = RunMocap(std::string(command) + " --help");
+    for (const char* missing : { " walk.bvh", " squat.amc", " kick_bd.amc", " motions/",
+           " kick1.amc", " walk.amc", " kicks.mocapidx" })
+    {
+      EXPECT_EQ(help.Out.find(missing), std::string::npos) << command << " --help names" << missing;
+    }
+  }
+}
+
 TEST(MocapInfoTest, DescribesBvhWithRolesFramesAndBounds)
 {
   const auto run = RunMocap("info '" + DataPath("cmu-bvh/07/07_01.bvh") + "'");
@@ -34,6 +58,17 @@ TEST(MocapInfoTest, DescribesBvhWithRolesFramesAndBounds)
   EXPECT_NE(run.Out.find("BVH, 38 joints (7 end sites), 96 channels"), std::string::npos);
   EXPECT_NE(run.Out.find("24/24 mapped (cmu-bvh)"), std::string::npos);
   EXPECT_NE(run.Out.find("317 at 120.00 Hz, 2.642 s"), std::string::npos) << run.Out;
+  // BVH does not say how long its unit is; an ASF does (HDM05: inches / 0.45 = 5.64 cm).
+  EXPECT_NE(run.Out.find("] file units (the format does not say how long)\n"), std::string::npos)
+    << run.Out;
+  const auto amc =
+    RunMocap("info '" + DataPath("hdm05/squat1Reps/HDM_bd_squat1Reps_001_120.amc") + "'");
+  ASSERT_EQ(amc.ExitCode, 0) << amc.Err;
+  EXPECT_NE(amc.Out.find("] file units (5.64 cm each, from the ASF)\n"), std::string::npos)
+    << amc.Out;
+  const auto json =
+    RunMocap("info --json '" + DataPath("hdm05/squat1Reps/HDM_bd_squat1Reps_001_120.amc") + "'");
+  EXPECT_NE(json.Out.find("\"centimetresPerUnit\": 5.644444444"), std::string::npos) << json.Out;
 }
 
 TEST(MocapInfoTest, JsonForAFolderWalkedRecursively)

@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <unistd.h>
 
@@ -37,6 +39,17 @@ protected:
 std::string MocapQueryTest::Index;
 std::string MocapQueryTest::Output;
 const std::string Squat = "hdm05/squat1Reps/HDM_bd_squat1Reps_001_120.amc";
+const std::string Kick = "hdm05/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc";
+
+// Width and height from a PNG's IHDR chunk; 0, 0 for a file that is not there.
+std::pair<unsigned, unsigned> PngSize(const std::string& path)
+{
+  unsigned char header[24] = {};
+  std::ifstream(path, std::ios::binary).read(reinterpret_cast<char*>(header), sizeof(header));
+  const auto big = [&](int at)
+  { return (header[at] << 24) | (header[at + 1] << 16) | (header[at + 2] << 8) | header[at + 3]; };
+  return { static_cast<unsigned>(big(16)), static_cast<unsigned>(big(20)) };
+}
 }
 
 TEST_F(MocapQueryTest, IndexReportsDocumentsFramesSegmentsAndBytes)
@@ -89,6 +102,132 @@ TEST_F(MocapQueryTest, JsonHitsAreRankedWithFramesTimesAndScores)
   EXPECT_NE(run.Out.find("squat1Reps"), std::string::npos);
 }
 
+// The JSON says what the query did and how to run it again: the automatically chosen features,
+// the mismatches each search spent, and the index by path and checksum (its file's last 8
+// bytes); its "command" run again gives the same hits.
+TEST_F(MocapQueryTest, JsonCarriesWhatReproducesTheQuery)
+{
+  const auto run =
+    RunMocap("query " + Index + " --example '" + DataPath(Kick) + ":40-130' --format json");
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  const auto field = [&](const std::string& key)
+  {
+    const std::size_t at = run.Out.find("\"" + key + "\": ");
+    EXPECT_NE(at, std::string::npos) << key << "\n" << run.Out;
+    const std::size_t start = at + key.size() + 4;
+    const bool quoted = run.Out[start] == '"';
+    const std::size_t end =
+      quoted ? run.Out.find('"', start + 1) : run.Out.find_first_of(",}", start);
+    return run.Out.substr(quoted ? start + 1 : start, end - start - (quoted ? 1 : 0));
+  };
+  EXPECT_EQ(field("automatic_features"), "true");
+  EXPECT_EQ(field("features_given"), "");
+  EXPECT_NE(field("features"), "") << "the chosen features, not the empty option";
+  EXPECT_NE(field("features").find(';'), std::string::npos) << "four searches";
+  EXPECT_NE(run.Out.find("\"searches\": [{\"features\": \"A."), std::string::npos) << run.Out;
+  EXPECT_EQ(field("start_frame"), "40");
+  EXPECT_EQ(field("end_frame"), "130");
+  EXPECT_EQ(field("index"), Index);
+
+  std::ifstream file(Index, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 8u);
+  char hex[17];
+  std::uint64_t stored = 0;
+  for (int b = 7; b >= 0; --b)
+  {
+    stored = (stored << 8) | static_cast<unsigned char>(bytes[bytes.size() - 8 + b]);
+  }
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(stored));
+  EXPECT_EQ(field("index_checksum"), hex);
+
+  std::string command;
+  for (std::size_t at = run.Out.find("\"command\": \"") + 12; run.Out[at] != '"'; ++at)
+  {
+    command += run.Out[at] == '\\' ? run.Out[++at] : run.Out[at];
+  }
+  ASSERT_EQ(command.rfind("mocap query ", 0), 0u) << command;
+  const auto again = RunMocap(command.substr(6));
+  ASSERT_EQ(again.ExitCode, 0) << command << "\n" << again.Err;
+  const auto hits = [](const std::string& out)
+  { return out.substr(out.find("\"hits\": ["), out.find("\"stats\"") - out.find("\"hits\": [")); };
+  EXPECT_EQ(hits(again.Out), hits(run.Out)) << command;
+}
+
+// "FILE:1.5s-3.2s": each end a time in seconds, its nearest frame (120 Hz here).
+TEST_F(MocapQueryTest, ExampleCutsInSeconds)
+{
+  const std::string options = " --features A.kneeRightAngle,A.kneeLeftAngle --format json";
+  const auto seconds =
+    RunMocap("query " + Index + " --example '" + DataPath(Squat) + ":0.25s-1.0s'" + options);
+  ASSERT_EQ(seconds.ExitCode, 0) << seconds.Err;
+  EXPECT_NE(seconds.Out.find("\"start_frame\": 30, \"end_frame\": 120, \"start_time\": 0.25, "
+                             "\"end_time\": 1"),
+    std::string::npos)
+    << seconds.Out;
+  const auto frames =
+    RunMocap("query " + Index + " --example '" + DataPath(Squat) + ":30-120'" + options);
+  const auto hits = [](const std::string& out) { return out.substr(out.find("\"hits\": [")); };
+  EXPECT_EQ(hits(seconds.Out).substr(0, 2000), hits(frames.Out).substr(0, 2000));
+  const auto mixed =
+    RunMocap("query " + Index + " --example '" + DataPath(Squat) + ":30-1.0s'" + options);
+  EXPECT_NE(mixed.Out.find("\"start_frame\": 30, \"end_frame\": 120"), std::string::npos)
+    << mixed.Out << mixed.Err;
+  const auto backwards =
+    RunMocap("query " + Index + " --example '" + DataPath(Squat) + ":1.0s-0.5s'" + options);
+  EXPECT_EQ(backwards.ExitCode, 2);
+  EXPECT_NE(backwards.Err.find("each a frame (120) or seconds (1.5s)"), std::string::npos)
+    << backwards.Err;
+  const auto late =
+    RunMocap("query " + Index + " --example '" + DataPath(Squat) + ":0.5s-9s'" + options);
+  EXPECT_EQ(late.ExitCode, 2);
+  EXPECT_NE(late.Err.find("1080"), std::string::npos) << "9 s is frame 1080: " << late.Err;
+}
+
+// The table names its columns in a footer; counts read "1 mismatch", "2 mismatches".
+TEST_F(MocapQueryTest, TableExplainsItsColumns)
+{
+  const auto run = RunMocap("query " + Index + " --example '" + DataPath(Squat) +
+    ":0s-' --features A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent --mismatches 1");
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  EXPECT_NE(run.Out.find(" frames 0-139 (0.000-1.158 s), adaptive"), std::string::npos) << run.Out;
+  EXPECT_NE(run.Out.find(", 1 mismatch\n"), std::string::npos) << run.Out;
+  EXPECT_NE(run.Out.find("\nscore: ranking cost, 0 = alike; relev: "), std::string::npos)
+    << run.Out;
+  EXPECT_NE(run.Out.find("; segs: database segments the hit spans"), std::string::npos);
+  EXPECT_NE(run.Out.find("; mm: query segments that mismatch\n"), std::string::npos);
+}
+
+// An index has one set of groups: --append under another --set, --groups or --quirks is refused
+// and the index left as it was; the index's own groups are accepted.
+TEST_F(MocapQueryTest, AppendWithOtherGroupsIsRefused)
+{
+  std::ifstream before(Index, std::ios::binary);
+  const std::string bytes(
+    (std::istreambuf_iterator<char>(before)), std::istreambuf_iterator<char>());
+  const std::string more = "'" + DataPath("hdm05/hopBothLegs1hops") + "'";
+  for (const std::string options : { "--set B", "--groups A.lower", "--quirks faithful" })
+  {
+    const auto run = RunMocap("index -q --append -o " + Index + " " + options + " " + more);
+    EXPECT_EQ(run.ExitCode, 2) << options;
+    EXPECT_NE(run.Err.find(options.substr(0, options.find(' ')) + ": expected the groups of " +
+                Index + " to append to (A.lower;A.upper;A.mix, quirks body-relative), found "),
+      std::string::npos)
+      << run.Err;
+    EXPECT_NE(run.Err.find("nothing was written"), std::string::npos) << run.Err;
+    std::ifstream after(Index, std::ios::binary);
+    EXPECT_EQ(
+      std::string((std::istreambuf_iterator<char>(after)), std::istreambuf_iterator<char>()), bytes)
+      << options;
+  }
+  const std::string copy = Index + ".append";
+  std::filesystem::copy_file(Index, copy);
+  const auto same = RunMocap("index -q --append --set A -o " + copy + " " + more);
+  std::remove(copy.c_str());
+  EXPECT_EQ(same.ExitCode, 0) << same.Err;
+  EXPECT_NE(same.Out.find(" added"), std::string::npos) << same.Out;
+}
+
 TEST_F(MocapQueryTest, CsvAndTable)
 {
   const auto csv =
@@ -115,15 +254,27 @@ TEST_F(MocapQueryTest, GalleryWritesTheExampleAndOneRowPerHit)
     out);
   ASSERT_EQ(run.ExitCode, 0) << run.Err;
   EXPECT_NE(run.Out.find("the example and 3 hits"), std::string::npos) << run.Out;
-  std::FILE* file = std::fopen(out.c_str(), "rb");
-  ASSERT_NE(file, nullptr);
-  unsigned char header[24] = {};
-  EXPECT_EQ(std::fread(header, 1, sizeof(header), file), sizeof(header));
-  std::fclose(file);
-  const unsigned width = (header[16] << 24) | (header[17] << 16) | (header[18] << 8) | header[19];
-  const unsigned height = (header[20] << 24) | (header[21] << 16) | (header[22] << 8) | header[23];
+  const auto [width, height] = PngSize(out);
   EXPECT_EQ(width, 400u);
   EXPECT_EQ(height, 4u * 100u);
+  std::remove(out.c_str());
+  // Progress goes to standard error (a pipe here: lines, no redraws); -q silences it.
+  EXPECT_NE(run.Err.find("drawing 3 hits 100%\n"), std::string::npos) << run.Err;
+  EXPECT_EQ(run.Err.find('\r'), std::string::npos);
+
+  // --top 0: a tile for every hit, however many, and the example's.
+  const auto all = RunMocap("gallery -q " + Index + " --example '" + DataPath(Squat) +
+    ":0.5s-1s' --features A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent --top 0 --tile-width 100 "
+    "--tile-height 64 --poses 2 --columns 8 -o " +
+    out);
+  ASSERT_EQ(all.ExitCode, 0) << all.Err;
+  EXPECT_EQ(all.Err.find("drawing"), std::string::npos) << all.Err;
+  const std::size_t says = all.Out.find("the example and ");
+  ASSERT_NE(says, std::string::npos) << all.Out;
+  const int hits = std::stoi(all.Out.substr(says + 16));
+  EXPECT_GT(hits, 20) << "more than the default --top: " << all.Out;
+  const unsigned allHeight = PngSize(out).second;
+  EXPECT_EQ(allHeight, 64u * static_cast<unsigned>((hits + 1 + 7) / 8)) << hits << " hits";
   std::remove(out.c_str());
   const auto missing =
     RunMocap("gallery " + Index + ".missing --example '" + DataPath(Squat) + "' -o " + out);
@@ -358,6 +509,9 @@ TEST(MocapBenchTest, RetrievalTimesTheIndexAndDtwOnTheSameExamples)
   EXPECT_NE(run.Out.find("| DTW on normalised joint positions, full frame rate (baseline) | "),
     std::string::npos)
     << run.Out;
+  // Progress for people, a line per step in a log.
+  EXPECT_NE(run.Err.find("bench retrieval: 3/3 queries\n"), std::string::npos) << run.Err;
+  EXPECT_EQ(run.Err.find('\r'), std::string::npos) << run.Err;
   const auto none = test::RunMocap("bench retrieval --queries 0");
   EXPECT_NE(none.ExitCode, 0);
   EXPECT_NE(none.Err.find("--queries: expected 1 to 100000000, found 0"), std::string::npos)
