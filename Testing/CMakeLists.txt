@@ -69,3 +69,4 @@ endforeach ()
 
 add_subdirectory(Core)
 add_subdirectory(Apps)
+add_subdirectory(Docs)
