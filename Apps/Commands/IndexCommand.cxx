@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands/IndexCommand.h"
 
-#include "Commands/InfoCommand.h"
 #include "Index/IndexBuilder.h"
 #include "Index/IndexFile.h"
 #include "Index/IndexLock.h"
@@ -179,7 +178,7 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
   }
 
   IndexBuildOptions options;
-  options.Paths = this->Paths.empty() && !this->Append ? InfoCommand::DefaultCorpus() : this->Paths;
+  options.Paths = this->Paths.empty() && !this->Append ? DefaultCorpus() : this->Paths;
   if (options.Paths.empty() && !this->Append)
   {
     throw CommandError("no path given and no default corpus found (install assimp-testmodels "
@@ -213,8 +212,9 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
   this->Commit(database, firstNew, loadedStamp, err);
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  out << this->OutputPath << ": " << database.Documents.size() << " documents (" << report.Added
-      << " added";
+  out << this->OutputPath << ": "
+      << Counted(static_cast<long long>(database.Documents.size()), "document") << " ("
+      << report.Added << " added";
   if (report.AlreadyIndexed)
   {
     out << ", " << report.AlreadyIndexed << " already indexed";
@@ -223,15 +223,17 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
   {
     out << ", " << report.Skipped.size() << " skipped";
   }
-  out << "), " << database.FrameCount() << " frames, "
-      << std::filesystem::file_size(this->OutputPath) << " bytes, ";
+  out << "), " << Counted(database.FrameCount(), "frame") << ", "
+      << Counted(static_cast<long long>(std::filesystem::file_size(this->OutputPath)), "byte")
+      << ", ";
   char time[32];
   std::snprintf(time, sizeof(time), "%.2f s", seconds);
   out << time << "\n";
   for (const FeatureGroupIndex& group : database.Groups)
   {
-    out << "  " << group.Name << ": " << group.Selection.Features.size() << " features, "
-        << group.Index.SegmentCount() << " segments\n";
+    out << "  " << group.Name << ": "
+        << Counted(static_cast<long long>(group.Selection.Features.size()), "feature") << ", "
+        << Counted(static_cast<long long>(group.Index.SegmentCount()), "segment") << "\n";
   }
   return 0;
 }

@@ -187,21 +187,6 @@ void InfoCommand::AddOptions(
   positional.add("path", -1);
 }
 
-std::vector<std::string> InfoCommand::DefaultCorpus()
-{
-  std::vector<std::string> corpus;
-  for (const std::string& candidate :
-    { std::string("/usr/share/assimp/models/BVH"), DefaultDataDirectory() })
-  {
-    std::error_code code;
-    if (!candidate.empty() && std::filesystem::is_directory(candidate, code))
-    {
-      corpus.emplace_back(candidate);
-    }
-  }
-  return corpus;
-}
-
 int InfoCommand::Execute(std::ostream& out, std::ostream& err)
 {
   const std::vector<std::string> paths = this->Paths.empty() ? DefaultCorpus() : this->Paths;
@@ -262,7 +247,7 @@ int InfoCommand::Execute(std::ostream& out, std::ostream& err)
   {
     out << "\n]\n";
   }
-  err << read << " motions read (" << totalFrames << " frames, "
+  err << Counted(read, "motion") << " read (" << Counted(totalFrames, "frame") << ", "
       << FormatNumber("%.1f", totalSeconds / 60.0) << " min)";
   if (skipped)
   {

@@ -23,10 +23,6 @@ public:
   mocapCommandOverrides();
   void Validate(const po::variables_map&) override { this->Input.Validate(); }
 
-  /// The folders `mocap info` reads when given no path: Debian's assimp-testmodels BVH files and
-  /// the shared data folder, those that exist.
-  static std::vector<std::string> DefaultCorpus();
-
 private:
   std::vector<std::string> Paths;
   bool Json = false;

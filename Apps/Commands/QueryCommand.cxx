@@ -308,8 +308,8 @@ void QueryCommand::Report(const MotionDatabase& database, const std::string& pat
   }
   for (std::size_t g = 0; g < result.Groups.size(); ++g)
   {
-    out << (g ? ", " : "; ") << result.Groups[g] << " " << result.Statistics.QuerySegments[g]
-        << " segments";
+    out << (g ? ", " : "; ") << result.Groups[g] << " "
+        << Counted(result.Statistics.QuerySegments[g], "segment");
   }
   // Searches apart by "; ": each found candidates on its own.
   const auto searches = [](const std::string& features)
@@ -340,8 +340,9 @@ void QueryCommand::Report(const MotionDatabase& database, const std::string& pat
         << OrdinalOf(reason.RankOfActivity) << "fastest of " << reason.Qualifying
         << " decisive features\n";
   }
-  out << result.Statistics.Candidates << " candidate hits, " << result.Hits.size() << " shown, "
-      << FormatNumber("%.2f", result.Statistics.Milliseconds) << " ms\n";
+  out << Counted(static_cast<long long>(result.Statistics.Candidates), "candidate hit") << ", "
+      << result.Hits.size() << " shown, " << FormatNumber("%.2f", result.Statistics.Milliseconds)
+      << " ms\n";
   out << "rank  score   relev  frames        seconds          segs  mm  document\n";
   for (std::size_t r = 0; r < result.Hits.size(); ++r)
   {

@@ -4,6 +4,7 @@
 #include "Index/MotionDatabase.h"
 
 #include <cstdint>
+#include <filesystem>
 
 #ifndef MOCAP_DEFAULT_DATA_DIR
 #define MOCAP_DEFAULT_DATA_DIR ""
@@ -17,6 +18,21 @@ namespace apps
 std::string DefaultDataDirectory()
 {
   return MOCAP_DEFAULT_DATA_DIR;
+}
+
+std::vector<std::string> DefaultCorpus()
+{
+  std::vector<std::string> corpus;
+  for (const std::string& candidate :
+    { std::string("/usr/share/assimp/models/BVH"), DefaultDataDirectory() })
+  {
+    std::error_code code;
+    if (!candidate.empty() && std::filesystem::is_directory(candidate, code))
+    {
+      corpus.emplace_back(candidate);
+    }
+  }
+  return corpus;
 }
 
 void MotionInput::AddOptions(po::options_description& options)

@@ -22,6 +22,9 @@ namespace apps
 
 /// The shared real-data folder configured at build time (MOCAP_DATA_DIR); may not exist.
 std::string DefaultDataDirectory();
+/// The folders `mocap info` and `mocap index` read when given no path: Debian's
+/// assimp-testmodels BVH files and DefaultDataDirectory(), those that exist.
+std::vector<std::string> DefaultCorpus();
 
 struct MotionInput
 {

@@ -380,20 +380,3 @@ TEST_F(MocapHostileInputTest, WrongOrSilentCasesAreRightOrRefused)
 }
 }
 }
-
-namespace mocap
-{
-// Finding 6: reading stays within the documented multiple of the file size, on the largest
-// real recordings and on hostile files (peak memory per child process, not a timing).
-TEST(MocapBenchTest, MemoryOfReadingStaysWithinItsBound)
-{
-  const auto run = test::RunMocap("bench memory");
-  ASSERT_EQ(run.ExitCode, 0) << run.Out << run.Err;
-  EXPECT_NE(run.Out.find("| hostile: 3x10^6 bare AMC frame numbers | 22.9 | refused: expected "
-                         "at most 32 bytes of motion per byte"),
-    std::string::npos)
-    << run.Out;
-  EXPECT_EQ(run.Out.find("| NO |"), std::string::npos) << run.Out;
-  EXPECT_NE(run.Out.find("01_06.bvh | 3.9 | read |"), std::string::npos) << run.Out;
-}
-}

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <unistd.h>
+
 namespace mocap
 {
 using test::DataPath;
@@ -25,6 +28,16 @@ TEST(MocapInfoTest, HelpListsCommandsAndOptionsWithDefaults)
   EXPECT_EQ(RunMocap("--list-commands").Out,
     "info\nexport\nfeatures\nsegment\nplot\nrender\nindex\nquery\ngallery\ntemplate\neval\nbench"
     "\n");
+}
+
+// Counts of one are singular: an index of one recording has "1 document".
+TEST(MocapInfoTest, CountsOfOneAreSingular)
+{
+  const std::string index = "/tmp/mocap-info-test-" + std::to_string(::getpid()) + ".mocapidx";
+  const auto run = RunMocap("index -q -o " + index + " '" + DataPath("cmu-bvh/07/07_01.bvh") + "'");
+  std::remove(index.c_str());
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  EXPECT_NE(run.Out.find(": 1 document (1 added), 317 frames, "), std::string::npos) << run.Out;
 }
 
 // Each command's help is its own: render's describes trajectories and shows `mocap render`, and
@@ -58,6 +71,7 @@ TEST(MocapInfoTest, DescribesBvhWithRolesFramesAndBounds)
   EXPECT_NE(run.Out.find("BVH, 38 joints (7 end sites), 96 channels"), std::string::npos);
   EXPECT_NE(run.Out.find("24/24 mapped (cmu-bvh)"), std::string::npos);
   EXPECT_NE(run.Out.find("317 at 120.00 Hz, 2.642 s"), std::string::npos) << run.Out;
+  EXPECT_NE(run.Err.find("1 motion read (317 frames, "), std::string::npos) << run.Err;
   // BVH does not say how long its unit is; an ASF does (HDM05: inches / 0.45 = 5.64 cm).
   EXPECT_NE(run.Out.find("] file units (the format does not say how long)\n"), std::string::npos)
     << run.Out;

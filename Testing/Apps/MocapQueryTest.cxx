@@ -496,28 +496,6 @@ namespace mocap
 {
 // `mocap bench retrieval` times both methods on the same examples; only the report's shape is
 // checked here (speed is measured, not tested: Documentation/Benchmarks.md).
-TEST(MocapBenchTest, RetrievalTimesTheIndexAndDtwOnTheSameExamples)
-{
-  const auto run =
-    test::RunMocap("bench retrieval '" + test::DataPath("hdm05/squat1Reps") + "' --queries 3");
-  ASSERT_EQ(run.ExitCode, 0) << run.Err;
-  EXPECT_NE(run.Out.find("3 recordings of 36 (6147 frames) as examples"), std::string::npos)
-    << run.Out;
-  EXPECT_NE(run.Out.find("| index, automatic selection, every hit ranked on every feature | "),
-    std::string::npos)
-    << run.Out;
-  EXPECT_NE(run.Out.find("| DTW on normalised joint positions, full frame rate (baseline) | "),
-    std::string::npos)
-    << run.Out;
-  // Progress for people, a line per step in a log.
-  EXPECT_NE(run.Err.find("bench retrieval: 3/3 queries\n"), std::string::npos) << run.Err;
-  EXPECT_EQ(run.Err.find('\r'), std::string::npos) << run.Err;
-  const auto none = test::RunMocap("bench retrieval --queries 0");
-  EXPECT_NE(none.ExitCode, 0);
-  EXPECT_NE(none.Err.find("--queries: expected 1 to 100000000, found 0"), std::string::npos)
-    << none.Err;
-}
-
 // Motion templates on the command line: learnt from three kicks, shown, drawn and queried with;
 // hits carry a calibrated relevance, and by default query keeps only the likely relevant.
 TEST_F(MocapQueryTest, TemplatesAreLearntShownAndQueriedWith)

@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// `mocap bench` stages the test suite can afford: what they report and that they show progress.
+// Their figures of time are measured, not tested (Documentation/Benchmarks.md).
+#include "RunMocap.h"
+#include "TestData.h"
+
+#include <gtest/gtest.h>
+
+namespace mocap
+{
+// Finding 6: reading stays within the documented multiple of the file size, on the largest
+// real recordings and on hostile files (peak memory per child process, not a timing).
+TEST(MocapBenchTest, MemoryOfReadingStaysWithinItsBound)
+{
+  const auto run = test::RunMocap("bench memory");
+  ASSERT_EQ(run.ExitCode, 0) << run.Out << run.Err;
+  EXPECT_NE(run.Out.find("| hostile: 3x10^6 bare AMC frame numbers | 22.9 | refused: expected "
+                         "at most 32 bytes of motion per byte"),
+    std::string::npos)
+    << run.Out;
+  EXPECT_EQ(run.Out.find("| NO |"), std::string::npos) << run.Out;
+  EXPECT_NE(run.Out.find("01_06.bvh | 3.9 | read |"), std::string::npos) << run.Out;
+}
+
+TEST(MocapBenchTest, RetrievalTimesTheIndexAndDtwOnTheSameExamples)
+{
+  const auto run =
+    test::RunMocap("bench retrieval '" + test::DataPath("hdm05/squat1Reps") + "' --queries 3");
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  EXPECT_NE(run.Out.find("3 recordings of 36 (6147 frames) as examples"), std::string::npos)
+    << run.Out;
+  EXPECT_NE(run.Out.find("| index, automatic selection, every hit ranked on every feature | "),
+    std::string::npos)
+    << run.Out;
+  EXPECT_NE(run.Out.find("| DTW on normalised joint positions, full frame rate (baseline) | "),
+    std::string::npos)
+    << run.Out;
+  // Progress for people, a line per step in a log.
+  EXPECT_NE(run.Err.find("bench retrieval: 3/3 queries\n"), std::string::npos) << run.Err;
+  EXPECT_EQ(run.Err.find('\r'), std::string::npos) << run.Err;
+  const auto none = test::RunMocap("bench retrieval --queries 0");
+  EXPECT_NE(none.ExitCode, 0);
+  EXPECT_NE(none.Err.find("--queries: expected 1 to 100000000, found 0"), std::string::npos)
+    << none.Err;
+}
+}
