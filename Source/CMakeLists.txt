@@ -5,6 +5,7 @@ add_library(MocapCore
   Core/ForwardKinematics.cxx
   Core/InputLimits.cxx
   Core/Motion.cxx
+  Core/Parallel.cxx
   Core/JointNames.cxx
   Core/RoleInference.cxx
   Core/Roles.cxx

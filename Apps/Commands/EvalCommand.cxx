@@ -212,6 +212,9 @@ void EvalCommand::AddOptions(
     "write every returned hit as CSV: query, label, rank, document, frames, score, relevance, "
     "whether it is relevant [Default: none]")(
     "quiet,q", po::bool_switch(&this->Quiet), "no progress display [Default: off]");
+  options.add_options()("threads,j", po::value(&this->Threads)->default_value(0),
+    "queries (and recordings read) at once, each on a thread; 0 uses every hardware thread, 1 "
+    "runs serially; the report is the same whatever the count, but for the times");
   this->Query.AddOptions(options);
   this->Input.AddOptions(options);
   positional.add("database", -1);
@@ -248,6 +251,7 @@ void EvalCommand::Validate(const po::variables_map&)
   RequireRange("--dtw-threshold", this->DtwThreshold, 1e-9, 1e6);
   RequireRange("--dtw-step", this->DtwStep, 1, 1000);
   RequireRange("--examples", this->Examples, 1, 1000);
+  RequireRange("--threads", this->Threads, 0, 1024);
   this->Input.Validate();
   if (this->Examples > 1 && this->Method == "index" && !this->Query.Features.empty())
   {
@@ -290,6 +294,7 @@ int EvalCommand::Execute(std::ostream& out, std::ostream& err)
   if (!build.Paths.empty())
   {
     build.Load = this->Input.BaseLoadOptions();
+    build.Threads = this->Threads;
     if (!this->Quiet)
     {
       build.Progress = ProgressLine(err, "indexing", "files");
@@ -347,6 +352,7 @@ int EvalCommand::Execute(std::ostream& out, std::ostream& err)
   options.CrossSubject = this->CrossSubject;
   options.ExamplesPerQuery = this->Examples;
   options.Load = this->Input.BaseLoadOptions();
+  options.Threads = this->Threads;
   if (!this->Quiet)
   {
     options.Progress = ProgressLine(err, "querying", "");
@@ -363,7 +369,8 @@ int EvalCommand::Execute(std::ostream& out, std::ostream& err)
     {
       progress = ProgressLine(err, "poses of", "recordings");
     }
-    if (!LoadDocumentPoses(database, options.Load, this->DtwStep, poses, diagnostics, progress))
+    if (!LoadDocumentPoses(
+          database, options.Load, this->DtwStep, poses, diagnostics, progress, this->Threads))
     {
       ThrowIfErrors(diagnostics);
     }
@@ -415,18 +422,21 @@ int EvalCommand::Execute(std::ostream& out, std::ostream& err)
   {
     OutputFile file(this->JudgementsPath);
     std::ostream& csv = file.Stream();
-    csv << "query,label,rank,document,start_frame,end_frame,score,relevance,relevant\n";
+    csv << "query,label,rank,document,start_frame,end_frame,start_time,end_time,score,relevance,"
+           "relevant\n";
     for (const QueryOutcome& outcome : report.Queries)
     {
       const EvaluationClip& query = queries[outcome.Query];
       for (std::size_t r = 0; r < outcome.Hits.size(); ++r)
       {
         const FrameHit& hit = outcome.Hits[r].Hit;
+        const double rate = database.Documents[hit.Document].FrameRate;
         csv << CsvField(query.Path) << ',' << CsvField(query.Label.Label) << ',' << r + 1 << ','
             << CsvField(database.Documents[hit.Document].Path) << ',' << hit.StartFrame << ','
-            << hit.EndFrame << ',' << FormatNumber("%.5f", hit.Score) << ','
-            << FormatNumber("%.4f", hit.Relevance) << ',' << (outcome.Hits[r].Relevant ? 1 : 0)
-            << '\n';
+            << hit.EndFrame << ',' << FormatNumber("%.4f", hit.StartFrame / rate) << ','
+            << FormatNumber("%.4f", hit.EndFrame / rate) << ',' << FormatNumber("%.5f", hit.Score)
+            << ',' << FormatNumber("%.4f", hit.Relevance) << ','
+            << (outcome.Hits[r].Relevant ? 1 : 0) << '\n';
       }
     }
     file.Commit();

@@ -55,6 +55,7 @@ private:
   std::string PlotPath;
   std::string JudgementsPath;
   bool Quiet = false;
+  int Threads = 0; ///< -j: queries at once (0: every hardware thread)
   QueryArguments Query;
   MotionInput Input;
 };

@@ -29,6 +29,12 @@ void Diagnostics::Warning(std::string_view path, std::size_t line, std::string m
   this->Items.push_back({ Severity::Warning, std::string(path), line, std::move(message) });
 }
 
+void Diagnostics::Append(const Diagnostics& other)
+{
+  this->Items.insert(this->Items.end(), other.Items.begin(), other.Items.end());
+  this->ErrorCount += other.ErrorCount;
+}
+
 void Diagnostics::Expected(
   std::string_view path, std::size_t line, std::string_view expected, std::string_view found)
 {

@@ -45,6 +45,9 @@ public:
   void Expected(
     std::string_view path, std::size_t line, std::string_view expected, std::string_view found);
 
+  /// Adds every entry of `other`, in order (work done apart, on another thread, reported here).
+  void Append(const Diagnostics& other);
+
   bool HasErrors() const { return this->ErrorCount > 0; }
   const std::vector<Diagnostic>& Entries() const { return this->Items; }
   /// The first error as a string; empty when there is none.

@@ -2,6 +2,7 @@
 #include "Evaluation/Evaluation.h"
 
 #include "Core/Motion.h"
+#include "Core/Parallel.h"
 
 #include <algorithm>
 #include <chrono>
@@ -77,21 +78,29 @@ Retriever TemplateRetriever(const MotionDatabase& database, const QueryOptions& 
 
 bool LoadDocumentPoses(const MotionDatabase& database, const LoadOptions& load, int step,
   std::vector<PoseSequence>& poses, Diagnostics& diagnostics,
-  const std::function<void(std::size_t, std::size_t)>& progress)
+  const std::function<void(std::size_t, std::size_t)>& progress, int threads)
 {
-  poses.assign(database.Documents.size(), PoseSequence());
-  for (std::size_t d = 0; d < database.Documents.size(); ++d)
+  const std::size_t count = database.Documents.size();
+  poses.assign(count, PoseSequence());
+  std::vector<Diagnostics> results(count);
+  std::vector<char> ok(count, 0);
+  ParallelFor(
+    count, threads,
+    [&](std::size_t d)
+    {
+      const LoadOptions options = DocumentLoadOptions(database.Documents[d], load);
+      Motion motion;
+      ok[d] = LoadMotion(options, motion, results[d]) &&
+        MakePoseSequence(motion, 0, -1, step, poses[d], results[d]);
+    },
+    progress);
+  // Messages in document order, up to the first document that failed, as a serial run.
+  for (std::size_t d = 0; d < count; ++d)
   {
-    const LoadOptions options = DocumentLoadOptions(database.Documents[d], load);
-    Motion motion;
-    if (!LoadMotion(options, motion, diagnostics) ||
-      !MakePoseSequence(motion, 0, -1, step, poses[d], diagnostics))
+    diagnostics.Append(results[d]);
+    if (!ok[d])
     {
       return false;
-    }
-    if (progress)
-    {
-      progress(d + 1, database.Documents.size());
     }
   }
   return true;
@@ -147,9 +156,7 @@ bool EvaluateRetrieval(const MotionDatabase& database, const std::vector<Evaluat
       clipsOfDocument[clips[c].Document].push_back(c);
     }
   }
-  std::map<std::string, std::vector<RetrievalScores>> byClass;
-  std::vector<RetrievalScores> all;
-  const auto load = [&](const EvaluationClip& clip, Motion& motion)
+  const auto load = [&](const EvaluationClip& clip, Motion& motion, Diagnostics& diagnostics)
   {
     // An indexed clip is read as indexed; another with the clip's ASF, else the options'.
     LoadOptions read = options.Load;
@@ -164,9 +171,18 @@ bool EvaluateRetrieval(const MotionDatabase& database, const std::vector<Evaluat
     }
     return LoadMotion(read, motion, diagnostics);
   };
-  for (std::size_t q = 0; q < queries.size(); ++q)
+  // Each query's run owns its outcome and messages; they are gathered in query order below.
+  struct QueryRun
+  {
+    bool Ok = false;
+    QueryOutcome Outcome;
+    Diagnostics Result;
+  };
+  std::vector<QueryRun> runs(queries.size());
+  const auto evaluate = [&](std::size_t q)
   {
     const EvaluationClip& query = queries[q];
+    Diagnostics& diagnostics = runs[q].Result;
     // Further examples: the clips of the query's class (and, across subjects, its subject)
     // after it in clip order, wrapping around, in documents other than the query's.
     std::vector<const EvaluationClip*> further;
@@ -208,22 +224,22 @@ bool EvaluateRetrieval(const MotionDatabase& database, const std::vector<Evaluat
     std::vector<Motion> furtherMotions(further.size());
     std::vector<QueryOptions::Example> more;
     std::vector<FrameHit> hits;
-    if (!load(query, example))
+    if (!load(query, example, diagnostics))
     {
-      return false;
+      return;
     }
     for (std::size_t e = 0; e < further.size(); ++e)
     {
-      if (!load(*further[e], furtherMotions[e]))
+      if (!load(*further[e], furtherMotions[e], diagnostics))
       {
-        return false;
+        return;
       }
       more.push_back({ &furtherMotions[e], further[e]->First, further[e]->Last });
     }
     const auto start = std::chrono::steady_clock::now();
     if (!retrieve(example, query.First, query.Last, more, hits, diagnostics))
     {
-      return false;
+      return;
     }
     const double milliseconds =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -262,13 +278,23 @@ bool EvaluateRetrieval(const MotionDatabase& database, const std::vector<Evaluat
     }
     RetrievalScores scores = RetrievalScores::FromRanking(clipOfHit, relevant);
     scores.Milliseconds = milliseconds;
-    report.Queries.push_back({ q, scores, std::move(judged) });
-    byClass[query.Label.Label].push_back(scores);
-    all.push_back(scores);
-    if (options.Progress)
+    runs[q].Outcome = { q, scores, std::move(judged) };
+    runs[q].Ok = true;
+  };
+  ParallelFor(queries.size(), options.Threads, evaluate, options.Progress);
+
+  std::map<std::string, std::vector<RetrievalScores>> byClass;
+  std::vector<RetrievalScores> all;
+  for (QueryRun& run : runs)
+  {
+    diagnostics.Append(run.Result);
+    if (!run.Ok)
     {
-      options.Progress(q + 1, queries.size());
+      return false;
     }
+    byClass[queries[run.Outcome.Query].Label.Label].push_back(run.Outcome.Scores);
+    all.push_back(run.Outcome.Scores);
+    report.Queries.push_back(std::move(run.Outcome));
   }
   for (const auto& [label, scores] : byClass)
   {

@@ -51,10 +51,11 @@ Retriever IndexRetriever(const MotionDatabase& database, const QueryOptions& opt
 Retriever TemplateRetriever(const MotionDatabase& database, const QueryOptions& options,
   const TemplateOptions& templateOptions);
 
-/// Normalised poses of every document of a database, every `step` frames, for the DTW baseline.
+/// Normalised poses of every document of a database, every `step` frames, for the DTW baseline,
+/// read on `threads` threads (0: one per hardware thread; Parallel.h).
 bool LoadDocumentPoses(const MotionDatabase& database, const LoadOptions& load, int step,
   std::vector<PoseSequence>& poses, Diagnostics& diagnostics,
-  const std::function<void(std::size_t, std::size_t)>& progress = {});
+  const std::function<void(std::size_t, std::size_t)>& progress = {}, int threads = 0);
 
 /// The numerical baseline: subsequence DTW of the example's poses (sampled like the documents')
 /// against every document's (PoseDtw.h). With further examples, each example's hits are merged
@@ -73,8 +74,11 @@ struct EvaluationOptions
   int ExamplesPerQuery = 1;
   /// How query recordings are read (every field but the paths).
   LoadOptions Load;
-  /// Called after each query: (queries done, queries in all).
+  /// Called as queries finish: (queries done, queries in all).
   std::function<void(std::size_t, std::size_t)> Progress;
+  /// Queries run at once, each on a thread (Parallel.h); 0: one per hardware thread. The report
+  /// is the serial run's, in query order, whatever the count (but for the times measured).
+  int Threads = 0;
 };
 
 /// A returned hit and how it was judged.
@@ -107,8 +111,8 @@ struct EvaluationReport
 };
 
 /// Runs every query and scores it. A query's own document (Document >= 0), and those of its
-/// further examples, are left out of the database. Fails on the first query that cannot be read
-/// or run.
+/// further examples, are left out of the database. Fails on the first query (in query order)
+/// that cannot be read or run. `retrieve` is called from several threads at once.
 bool EvaluateRetrieval(const MotionDatabase& database, const std::vector<EvaluationClip>& clips,
   const std::vector<EvaluationClip>& queries, const Retriever& retrieve,
   const EvaluationOptions& options, EvaluationReport& report, Diagnostics& diagnostics);

@@ -3,13 +3,10 @@
 
 #include "Core/FileText.h"
 #include "Core/Motion.h"
+#include "Core/Parallel.h"
 #include "Readers/MotionLoader.h"
 
 #include <algorithm>
-#include <atomic>
-#include <condition_variable>
-#include <mutex>
-#include <thread>
 #include <unordered_set>
 
 namespace mocap
@@ -76,57 +73,22 @@ bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
   }
 
   const std::vector<Role> rolesUsed = RolesOfGroups(database);
-  std::atomic<std::size_t> next{ 0 };
-  std::size_t done = 0;
-  std::mutex mutex;
-  std::condition_variable finished;
-  const auto work = [&]
+  // Each job owns its results; they are merged below in file order, whatever order the
+  // threads finished in, so the index equals a serial build's.
+  const auto read = [&](std::size_t i)
   {
-    for (std::size_t i = next++; i < jobs.size(); i = next++)
-    {
-      Job& job = jobs[i];
-      Motion motion;
-      job.Ok = ResolveSkeletonPath(job.Load, job.Result) &&
-        LoadMotion(job.Load, motion, job.Result) &&
-        RequireRoles(motion.Skel, rolesUsed, job.Load.Path, job.Result) &&
-        database.Segment(motion, job.PerGroup, job.Result, &job.Trace);
-      const bool isAmc = LowerExtension(job.Load.Path) == ".amc";
-      job.Document = { CanonicalPath(job.Load.Path),
-        isAmc ? CanonicalPath(job.Load.SkeletonPath) : std::string(), motion.FrameCount,
-        motion.FrameRate, std::make_shared<const RoleAssignment>(DescribeRoles(motion.Skel)) };
-      std::lock_guard<std::mutex> lock(mutex);
-      ++done;
-      finished.notify_one();
-    }
+    Job& job = jobs[i];
+    Motion motion;
+    job.Ok = ResolveSkeletonPath(job.Load, job.Result) &&
+      LoadMotion(job.Load, motion, job.Result) &&
+      RequireRoles(motion.Skel, rolesUsed, job.Load.Path, job.Result) &&
+      database.Segment(motion, job.PerGroup, job.Result, &job.Trace);
+    const bool isAmc = LowerExtension(job.Load.Path) == ".amc";
+    job.Document = { CanonicalPath(job.Load.Path),
+      isAmc ? CanonicalPath(job.Load.SkeletonPath) : std::string(), motion.FrameCount,
+      motion.FrameRate, std::make_shared<const RoleAssignment>(DescribeRoles(motion.Skel)) };
   };
-  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t threadCount = std::min<std::size_t>(
-    options.Threads > 0 ? static_cast<std::size_t>(options.Threads) : hardware,
-    std::max<std::size_t>(1, jobs.size()));
-  std::vector<std::thread> threads;
-  for (std::size_t t = 0; t < threadCount; ++t)
-  {
-    threads.emplace_back(work);
-  }
-  {
-    std::unique_lock<std::mutex> lock(mutex);
-    std::size_t reported = 0;
-    while (reported < jobs.size())
-    {
-      finished.wait(lock, [&] { return done > reported; });
-      reported = done;
-      if (options.Progress)
-      {
-        lock.unlock();
-        options.Progress(reported, jobs.size());
-        lock.lock();
-      }
-    }
-  }
-  for (std::thread& thread : threads)
-  {
-    thread.join();
-  }
+  ParallelFor(jobs.size(), options.Threads, read, options.Progress);
 
   for (const Job& job : jobs)
   {

@@ -9,6 +9,9 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <unistd.h>
@@ -199,6 +202,69 @@ TEST_F(MocapEvalTest, SeveralExamplesPerQueryRaiseAveragePrecision)
 
 // The numerical baseline at 30 Hz (every 4th frame: the full rate takes 16 times longer and
 // scores within 0.01, Retrieval.md).
+// Progress for people, silence for logs: in a pipe a line per tenth of the queries (and the
+// last), no redraws; -q none.
+TEST_F(MocapEvalTest, ProgressIsALinePerTenthAndQuietSilencesIt)
+{
+  const std::string labels = " --labels '" + DataPath("labels.tsv") + "' --format csv";
+  const auto shown = RunMocap("eval " + IndexA + labels);
+  ASSERT_EQ(shown.ExitCode, 0) << shown.Err;
+  EXPECT_EQ(shown.Err.find('\r'), std::string::npos);
+  EXPECT_NE(shown.Err.find("querying 189/189\n"), std::string::npos) << shown.Err;
+  std::size_t lines = 0;
+  for (std::size_t at = shown.Err.find("querying "); at != std::string::npos;
+       at = shown.Err.find("querying ", at + 1))
+  {
+    ++lines;
+  }
+  EXPECT_LE(lines, 11u) << shown.Err;
+  const auto quiet = RunMocap("eval -q " + IndexA + labels);
+  EXPECT_EQ(quiet.Err.find("querying"), std::string::npos) << quiet.Err;
+  EXPECT_NE(quiet.Out.find("\noverall,189,"), std::string::npos) << quiet.Out;
+}
+
+// Queries run on every core; the report is the serial one: every judged hit in the same order
+// with the same scores, and the same figures but for the times (the last column).
+TEST_F(MocapEvalTest, TwoThreadsGiveTheSerialReport)
+{
+  const auto withoutTimes = [](const std::string& csv)
+  {
+    std::string kept;
+    std::istringstream lines(csv);
+    for (std::string line; std::getline(lines, line);)
+    {
+      kept += line.substr(0, line.rfind(',')) + "\n";
+    }
+    return kept;
+  };
+  const auto bytes = [](const std::string& path)
+  {
+    std::ifstream file(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  };
+  const std::string stem = "/tmp/mocap-eval-threads-" + std::to_string(::getpid());
+  for (const std::string& method : { std::string("--method index"),
+         "--method dtw --dtw-step 8 --queries '" + DataPath("hdm05/squat1Reps") + "' '" +
+           DataPath("hdm05/kickLFront1Reps") + "'" })
+  {
+    std::string reports[2], judged[2];
+    for (int threads : { 1, 2 })
+    {
+      const std::string judgements = stem + "-" + std::to_string(threads) + ".csv";
+      const auto run =
+        RunMocap("eval -q -j " + std::to_string(threads) + " " + IndexA + " --labels '" +
+          DataPath("labels.tsv") + "' --format csv --judgements " + judgements + " " + method);
+      ASSERT_EQ(run.ExitCode, 0) << method << "\n" << run.Err;
+      reports[threads - 1] = withoutTimes(run.Out);
+      judged[threads - 1] = bytes(judgements);
+      std::remove(judgements.c_str());
+    }
+    EXPECT_GT(judged[0].size(), 1000u) << method;
+    EXPECT_EQ(judged[1], judged[0]) << method;
+    EXPECT_EQ(reports[1], reports[0]) << method;
+  }
+}
+
 TEST_F(MocapEvalTest, DtwBaselineOnHdm05)
 {
   const ClassScores dtw = Evaluate(IndexA, "--method dtw --dtw-step 4");

@@ -11,6 +11,7 @@ add_executable(MocapCoreTests
   FeaturePrimitivesTest.cxx
   FeatureTableTest.cxx
   HitSearchTest.cxx
+  ParallelTest.cxx
   PoseDtwTest.cxx
   IndexFileTest.cxx
   IndexIntegrityTest.cxx
