@@ -1,5 +1,6 @@
 # The command layer as a library, so tests can call commands' helpers directly.
 add_library(MocapApps STATIC
+  Common/ChangedRecordings.cxx
   Common/Command.cxx
   Common/Csv.cxx
   Common/FeatureOptions.cxx

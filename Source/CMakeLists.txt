@@ -25,6 +25,7 @@ add_library(MocapCore
   Index/IndexLock.cxx
   Index/InvertedIndex.cxx
   Index/MotionDatabase.cxx
+  Index/RecordingStamp.cxx
   Query/AutomaticFeatures.cxx
   Query/HitRanking.cxx
   Query/HitSearch.cxx

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands/EvalCommand.h"
 
+#include "Common/ChangedRecordings.h"
 #include "Common/Csv.h"
 #include "Common/Json.h"
 #include "Common/OutputFile.h"
@@ -378,6 +379,16 @@ int EvalCommand::Execute(std::ostream& out, std::ostream& err)
     dtw.Threshold = this->DtwThreshold;
     dtw.Top = this->Query.Top;
     retrieve = DtwRetriever(poses, this->DtwStep, dtw);
+  }
+  if (isIndex)
+  {
+    // Every document may be queried with or found: a changed one skews the figures.
+    std::vector<std::size_t> documents(database.Documents.size());
+    for (std::size_t d = 0; d < documents.size(); ++d)
+    {
+      documents[d] = d;
+    }
+    WarnOfChangedRecordings(database, documents, this->Paths.front(), err);
   }
   EvaluationReport report;
   if (!EvaluateRetrieval(database, clips, queries, retrieve, options, report, diagnostics))

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands/GalleryCommand.h"
 
+#include "Common/ChangedRecordings.h"
 #include "Common/VtkPipeline.h"
 
 #include "vtkCallbackCommand.h"
@@ -187,6 +188,17 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
     // The hits first: the image has a tile for each (--top 0: for every one) and the example's.
     UpdatePipeline(query, watched, err);
     const vtkIdType found = query->GetOutput()->GetNumberOfRows();
+    std::vector<std::size_t> hitDocuments;
+    for (vtkIdType row = 0; row < found; ++row)
+    {
+      const int d =
+        database.FindDocument(query->GetOutput()->GetValueByName(row, "Document").ToString());
+      if (d >= 0)
+      {
+        hitDocuments.push_back(static_cast<std::size_t>(d));
+      }
+    }
+    WarnOfChangedRecordings(database, hitDocuments, this->IndexPath, err);
     this->CheckImageSize(found);
     gallery->SetMaximumHits(static_cast<int>(found));
     vtkNew<vtkCallbackCommand> progress;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands/IndexCommand.h"
 
+#include "Common/Json.h"
 #include "Index/IndexBuilder.h"
 #include "Index/IndexFile.h"
 #include "Index/IndexLock.h"
@@ -59,7 +60,10 @@ void IndexCommand::AddOptions(
     po::value(&this->Quirks)->default_value("body-relative"),
     "A10, A11, A27: body-relative or faithful")("append", po::bool_switch(&this->Append),
     "add new files to the existing index at -o, with its groups and quirks (--set, --groups or "
-    "--quirks naming others are refused) [Default: off]")("threads,j",
+    "--quirks naming others are refused) [Default: off]")("update", po::value(&this->UpdatePath),
+    "bring this index up to date, writing it in place: recordings under the paths that are new "
+    "or changed (size, time, then content) are read, those gone are dropped, the rest kept "
+    "unread; no path: the index's own recordings [Default: none]")("threads,j",
     po::value(&this->Threads)->default_value(0),
     "worker threads reading files; 0 uses every hardware thread")(
     "quiet,q", po::bool_switch(&this->Quiet), "no progress display [Default: off]")("strict",
@@ -79,9 +83,22 @@ void IndexCommand::Validate(const po::variables_map& variables)
       this->GroupOptions += std::string(this->GroupOptions.empty() ? "" : ", ") + "--" + option;
     }
   }
+  if (!this->UpdatePath.empty())
+  {
+    if (this->Append)
+    {
+      throw UsageError("--update, --append: expected one of them, found both");
+    }
+    if (!this->OutputPath.empty() && this->OutputPath != this->UpdatePath)
+    {
+      throw UsageError("--update, -o: expected one index, found " + this->UpdatePath + " and " +
+        this->OutputPath + " (--update writes the index it updates)");
+    }
+    this->OutputPath = this->UpdatePath;
+  }
   if (this->OutputPath.empty())
   {
-    throw UsageError("expected an output index: -o DB.mocapidx");
+    throw UsageError("expected an output index: -o DB.mocapidx (or --update DB.mocapidx)");
   }
 
   if (this->Set != "A" && this->Set != "B")
@@ -141,7 +158,14 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
   Diagnostics diagnostics;
   MotionDatabase database;
   FileStamp loadedStamp;
-  if (this->Append && std::filesystem::exists(this->OutputPath))
+  const bool update = !this->UpdatePath.empty();
+  if (update && !std::filesystem::exists(this->OutputPath))
+  {
+    throw CommandError(this->OutputPath +
+      ": cannot open: no such file (--update brings an "
+      "existing index up to date; build one with -o)");
+  }
+  if ((this->Append || update) && std::filesystem::exists(this->OutputPath))
   {
     loadedStamp = StampOf(this->OutputPath);
     if (!LoadDatabase(this->OutputPath, database, diagnostics, IndexLocking::Take,
@@ -169,7 +193,7 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
       // An index has one set of groups: appending under others would search the new files on
       // features the old ones were never segmented by.
       throw UsageError(this->GroupOptions + ": expected the groups of " + this->OutputPath +
-        " to append to (" + GroupNames(database) + ", quirks " +
+        (update ? " to update (" : " to append to (") + GroupNames(database) + ", quirks " +
         std::string(QuirkVariantName(database.Variant)) + "), found " + GroupNames(configured) +
         ", quirks " + std::string(QuirkVariantName(configured.Variant)) +
         "; nothing was written (leave the options out to append with the index's groups, or "
@@ -178,8 +202,8 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
   }
 
   IndexBuildOptions options;
-  options.Paths = this->Paths.empty() && !this->Append ? DefaultCorpus() : this->Paths;
-  if (options.Paths.empty() && !this->Append)
+  options.Paths = this->Paths.empty() && !this->Append && !update ? DefaultCorpus() : this->Paths;
+  if (options.Paths.empty() && !this->Append && !update)
   {
     throw CommandError("no path given and no default corpus found (install assimp-testmodels "
                        "or pass motion files or folders)");
@@ -190,6 +214,10 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
   if (!this->Quiet)
   {
     options.Progress = ProgressLine(err, "indexing", "files");
+  }
+  if (update)
+  {
+    return this->RunUpdate(database, options, loadedStamp, started, out, err);
   }
   IndexBuildReport report;
   const std::size_t firstNew = database.Documents.size();
@@ -223,18 +251,81 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
   {
     out << ", " << report.Skipped.size() << " skipped";
   }
-  out << "), " << Counted(database.FrameCount(), "frame") << ", "
+  out << "), ";
+  this->PrintSizes(database, seconds, out);
+  return 0;
+}
+
+void IndexCommand::PrintSizes(
+  const MotionDatabase& database, double seconds, std::ostream& out) const
+{
+  out << Counted(database.FrameCount(), "frame") << ", "
       << Counted(static_cast<long long>(std::filesystem::file_size(this->OutputPath)), "byte")
-      << ", ";
-  char time[32];
-  std::snprintf(time, sizeof(time), "%.2f s", seconds);
-  out << time << "\n";
+      << ", " << FormatNumber("%.2f s", seconds) << "\n";
   for (const FeatureGroupIndex& group : database.Groups)
   {
     out << "  " << group.Name << ": "
         << Counted(static_cast<long long>(group.Selection.Features.size()), "feature") << ", "
         << Counted(static_cast<long long>(group.Index.SegmentCount()), "segment") << "\n";
   }
+}
+
+int IndexCommand::RunUpdate(const MotionDatabase& indexed, const IndexBuildOptions& options,
+  const FileStamp& loadedStamp, std::chrono::steady_clock::time_point started, std::ostream& out,
+  std::ostream& err) const
+{
+  Diagnostics diagnostics;
+  MotionDatabase updated;
+  IndexUpdateReport report;
+  const bool done = UpdateMotionFiles(indexed, options, updated, report, diagnostics);
+  PrintWarnings(diagnostics, err);
+  ThrowIfErrors(diagnostics);
+  if (!done)
+  {
+    throw CommandError("updating failed");
+  }
+  for (const std::string& path : report.Changed)
+  {
+    err << "note: " << path << " changed since it was indexed: read again\n";
+  }
+  for (const std::string& path : report.Removed)
+  {
+    err << "note: " << path << " is gone: dropped from the index\n";
+  }
+  for (const SkippedFile& skipped : report.Skipped)
+  {
+    err << "warning: skipped " << skipped.Reason << '\n';
+  }
+  // Under the lock: an index another run replaced meanwhile is not written over.
+  IndexLock lock;
+  if (!lock.Acquire(this->OutputPath, IndexLockMode::Exclusive, diagnostics))
+  {
+    ThrowIfErrors(diagnostics);
+  }
+  if (!(StampOf(this->OutputPath) == loadedStamp))
+  {
+    throw CommandError(this->OutputPath +
+      ": expected the index this run read, found it replaced "
+      "by another run meanwhile; nothing was written (run "
+      "the update again)");
+  }
+  if (!SaveDatabase(updated, this->OutputPath, diagnostics, IndexLocking::Held))
+  {
+    ThrowIfErrors(diagnostics);
+  }
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  out << this->OutputPath << ": "
+      << Counted(static_cast<long long>(updated.Documents.size()), "document") << " ("
+      << report.Added - report.Skipped.size() << " added, " << report.Changed.size()
+      << " changed and read again, " << report.Removed.size() << " removed, " << report.Unchanged
+      << " unchanged";
+  if (!report.Skipped.empty())
+  {
+    out << ", " << report.Skipped.size() << " skipped";
+  }
+  out << "), ";
+  this->PrintSizes(updated, seconds, out);
   return 0;
 }
 

@@ -9,7 +9,10 @@
 #include "Common/Command.h"
 #include "Common/MotionInput.h"
 #include "Core/FileText.h"
+#include "Index/IndexBuilder.h"
 #include "Index/MotionDatabase.h"
+
+#include <chrono>
 
 #include <vector>
 
@@ -25,15 +28,25 @@ public:
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
   std::vector<std::string> InputPaths() const override { return this->Input.With(this->Paths); }
-  std::vector<NamedOutput> OutputPaths() const override { return { { "-o", this->OutputPath } }; }
+  std::vector<NamedOutput> OutputPaths() const override
+  {
+    return { { this->UpdatePath.empty() ? "-o" : "--update", this->OutputPath } };
+  }
 
 private:
   /// Saves under the exclusive lock, first merging in what another run appended meanwhile.
   void Commit(MotionDatabase& database, std::size_t firstNew, const FileStamp& loadedStamp,
     std::ostream& err) const;
+  /// --update: the index brought up to date and saved under the lock.
+  int RunUpdate(const MotionDatabase& indexed, const IndexBuildOptions& options,
+    const FileStamp& loadedStamp, std::chrono::steady_clock::time_point started, std::ostream& out,
+    std::ostream& err) const;
+  /// "F frames, B bytes, T s" and a line per group.
+  void PrintSizes(const MotionDatabase& database, double seconds, std::ostream& out) const;
 
   std::vector<std::string> Paths;
   std::string OutputPath;
+  std::string UpdatePath; ///< --update: the index to bring up to date, in place
   std::string Set;
   std::string Groups;
   std::string Quirks;

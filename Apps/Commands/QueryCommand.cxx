@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands/QueryCommand.h"
 
+#include "Common/ChangedRecordings.h"
 #include "Common/Csv.h"
 #include "Common/Json.h"
 #include "Core/Motion.h"
@@ -127,6 +128,12 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
     path = cut.Path;
     this->RunExample(database, cut, first, last, rate, options, result, err);
   }
+  std::vector<std::size_t> hitDocuments;
+  for (const FrameHit& hit : result.Hits)
+  {
+    hitDocuments.push_back(hit.Document);
+  }
+  WarnOfChangedRecordings(database, hitDocuments, this->IndexPath, err);
   this->Report(
     database, path, first, last, rate, byTemplate ? &motionTemplate : nullptr, result, out);
   return 0;

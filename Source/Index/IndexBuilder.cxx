@@ -7,6 +7,7 @@
 #include "Readers/MotionLoader.h"
 
 #include <algorithm>
+#include <unordered_map>
 #include <unordered_set>
 
 namespace mocap
@@ -39,6 +40,82 @@ std::vector<Role> RolesOfGroups(const MotionDatabase& database)
   }
   return roles;
 }
+
+// Reads, segments and stamps each job's recording, on options.Threads threads. Each job owns its
+// results; callers merge them in their own order, whatever order the threads finished in, so an
+// index equals a serial build's.
+void ReadJobs(
+  const MotionDatabase& database, std::vector<Job>& jobs, const IndexBuildOptions& options)
+{
+  const std::vector<Role> rolesUsed = RolesOfGroups(database);
+  const auto read = [&](std::size_t i)
+  {
+    Job& job = jobs[i];
+    Motion motion;
+    job.Ok = ResolveSkeletonPath(job.Load, job.Result) &&
+      LoadMotion(job.Load, motion, job.Result) &&
+      RequireRoles(motion.Skel, rolesUsed, job.Load.Path, job.Result) &&
+      database.Segment(motion, job.PerGroup, job.Result, &job.Trace);
+    const bool isAmc = LowerExtension(job.Load.Path) == ".amc";
+    job.Document = { CanonicalPath(job.Load.Path),
+      isAmc ? CanonicalPath(job.Load.SkeletonPath) : std::string(), motion.FrameCount,
+      motion.FrameRate, std::make_shared<const RoleAssignment>(DescribeRoles(motion.Skel)) };
+    job.Ok = job.Ok &&
+      StampRecording(job.Document.Path, job.Document.SkeletonPath, job.Document.Stamp, job.Result);
+  };
+  ParallelFor(jobs.size(), options.Threads, read, options.Progress);
+}
+
+// With options.Strict, the first error of a job that failed, as the call's error.
+bool PassStrict(
+  const std::vector<Job>& jobs, const IndexBuildOptions& options, Diagnostics& diagnostics)
+{
+  for (const Job& job : jobs)
+  {
+    for (const Diagnostic& entry : job.Result.Entries())
+    {
+      if (!job.Ok && options.Strict && entry.Level == Severity::Error)
+      {
+        diagnostics.Error(entry.Path, entry.Line, entry.Message);
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// Appends a job's document, or lists it as skipped; its warnings become the call's.
+bool AppendJob(
+  MotionDatabase& database, Job& job, std::vector<SkippedFile>& skipped, Diagnostics& diagnostics)
+{
+  if (!job.Ok)
+  {
+    skipped.push_back({ job.Load.Path, job.Result.FirstError() });
+    return false;
+  }
+  for (const Diagnostic& entry : job.Result.Entries())
+  {
+    diagnostics.Warning(entry.Path, entry.Line, entry.Message);
+  }
+  database.Append(std::move(job.Document), job.PerGroup, std::move(job.Trace));
+  return true;
+}
+
+void Compact(MotionDatabase& database)
+{
+  for (FeatureGroupIndex& group : database.Groups)
+  {
+    group.Index.Compact();
+  }
+}
+
+Job JobFor(const IndexBuildOptions& options, const std::string& path)
+{
+  Job job;
+  job.Load = options.Load;
+  job.Load.Path = path;
+  return job;
+}
 }
 
 bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
@@ -60,65 +137,137 @@ bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
   std::vector<Job> jobs;
   for (const MotionFileEntry& file : files)
   {
-    const std::string canonical = CanonicalPath(file.Path);
-    if (!indexed.insert(canonical).second)
+    if (!indexed.insert(CanonicalPath(file.Path)).second)
     {
       ++report.AlreadyIndexed;
       continue;
     }
-    Job job;
-    job.Load = options.Load;
-    job.Load.Path = file.Path;
-    jobs.push_back(std::move(job));
+    jobs.push_back(JobFor(options, file.Path));
   }
-
-  const std::vector<Role> rolesUsed = RolesOfGroups(database);
-  // Each job owns its results; they are merged below in file order, whatever order the
-  // threads finished in, so the index equals a serial build's.
-  const auto read = [&](std::size_t i)
+  ReadJobs(database, jobs, options);
+  if (!PassStrict(jobs, options, diagnostics))
   {
-    Job& job = jobs[i];
-    Motion motion;
-    job.Ok = ResolveSkeletonPath(job.Load, job.Result) &&
-      LoadMotion(job.Load, motion, job.Result) &&
-      RequireRoles(motion.Skel, rolesUsed, job.Load.Path, job.Result) &&
-      database.Segment(motion, job.PerGroup, job.Result, &job.Trace);
-    const bool isAmc = LowerExtension(job.Load.Path) == ".amc";
-    job.Document = { CanonicalPath(job.Load.Path),
-      isAmc ? CanonicalPath(job.Load.SkeletonPath) : std::string(), motion.FrameCount,
-      motion.FrameRate, std::make_shared<const RoleAssignment>(DescribeRoles(motion.Skel)) };
-  };
-  ParallelFor(jobs.size(), options.Threads, read, options.Progress);
-
-  for (const Job& job : jobs)
-  {
-    for (const Diagnostic& entry : job.Result.Entries())
-    {
-      if (!job.Ok && options.Strict && entry.Level == Severity::Error)
-      {
-        diagnostics.Error(entry.Path, entry.Line, entry.Message);
-        return false;
-      }
-    }
+    return false;
   }
   for (Job& job : jobs)
   {
-    if (!job.Ok)
-    {
-      report.Skipped.push_back({ job.Load.Path, job.Result.FirstError() });
-      continue;
-    }
-    for (const Diagnostic& entry : job.Result.Entries())
-    {
-      diagnostics.Warning(entry.Path, entry.Line, entry.Message);
-    }
-    database.Append(std::move(job.Document), job.PerGroup, std::move(job.Trace));
-    ++report.Added;
+    report.Added += AppendJob(database, job, report.Skipped, diagnostics);
   }
-  for (FeatureGroupIndex& group : database.Groups)
+  Compact(database);
+  return true;
+}
+
+bool UpdateMotionFiles(const MotionDatabase& indexed, const IndexBuildOptions& options,
+  MotionDatabase& updated, IndexUpdateReport& report, Diagnostics& diagnostics)
+{
+  std::vector<std::string> groups;
+  for (const FeatureGroupIndex& group : indexed.Groups)
   {
-    group.Index.Compact();
+    groups.push_back(group.Name);
   }
+  updated = MotionDatabase();
+  if (!updated.Configure(groups, 'A', indexed.Variant, diagnostics) ||
+    updated.Fingerprint() != indexed.Fingerprint())
+  {
+    diagnostics.Error("", 0, "expected the index's groups to be configured again, found others");
+    return false;
+  }
+  // The recordings, in the order a fresh build of the paths would take them, then the indexed
+  // ones outside the paths, in index order.
+  std::vector<std::pair<std::string, std::string>> recordings; // canonical path, path to read
+  std::unordered_set<std::string> seen;
+  for (const MotionFileEntry& file : CollectMotionFiles(options.Paths, diagnostics))
+  {
+    const std::string canonical = CanonicalPath(file.Path);
+    if (seen.insert(canonical).second)
+    {
+      recordings.emplace_back(canonical, file.Path);
+    }
+  }
+  if (diagnostics.HasErrors())
+  {
+    return false;
+  }
+  for (const IndexedDocument& document : indexed.Documents)
+  {
+    if (seen.insert(document.Path).second)
+    {
+      recordings.emplace_back(document.Path, document.Path);
+    }
+  }
+  std::unordered_map<std::string, std::size_t> documentOf;
+  for (std::size_t d = 0; d < indexed.Documents.size(); ++d)
+  {
+    documentOf.emplace(indexed.Documents[d].Path, d);
+  }
+
+  // Per recording: an indexed document to keep (with its stamp now), a job to read, or nothing
+  // (it is gone).
+  struct Step
+  {
+    long Kept = -1;
+    RecordingStamp Stamp;
+    long JobIndex = -1;
+  };
+  std::vector<Step> steps;
+  std::vector<Job> jobs;
+  for (const auto& [canonical, path] : recordings)
+  {
+    Step step;
+    const auto found = documentOf.find(canonical);
+    if (found != documentOf.end())
+    {
+      const IndexedDocument& document = indexed.Documents[found->second];
+      RecordingStamp now;
+      if (!StatRecording(document.Path, document.SkeletonPath, now))
+      {
+        report.Removed.push_back(document.Path);
+        continue;
+      }
+      now.Hash = document.Stamp.Hash;
+      Diagnostics local;
+      // Same size and time: unchanged, unread. Otherwise the hash decides (a file touched or
+      // copied back keeps its segments).
+      if (now == document.Stamp ||
+        (now.Bytes == document.Stamp.Bytes &&
+          StampRecording(document.Path, document.SkeletonPath, now, local) &&
+          now.Hash == document.Stamp.Hash))
+      {
+        step.Kept = static_cast<long>(found->second);
+        step.Stamp = now;
+        ++report.Unchanged;
+        steps.push_back(step);
+        continue;
+      }
+      report.Changed.push_back(document.Path);
+    }
+    else
+    {
+      ++report.Added;
+    }
+    step.JobIndex = static_cast<long>(jobs.size());
+    jobs.push_back(JobFor(options, path));
+    steps.push_back(step);
+  }
+  ReadJobs(updated, jobs, options);
+  if (!PassStrict(jobs, options, diagnostics))
+  {
+    return false;
+  }
+  for (const Step& step : steps)
+  {
+    if (step.Kept >= 0)
+    {
+      updated.AppendDocumentOf(indexed, static_cast<std::size_t>(step.Kept));
+      updated.Documents.back().Stamp = step.Stamp;
+    }
+    else
+    {
+      AppendJob(
+        updated, jobs[static_cast<std::size_t>(step.JobIndex)], report.Skipped, diagnostics);
+    }
+  }
+  Compact(updated);
   return true;
 }
 

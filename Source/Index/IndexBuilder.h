@@ -54,6 +54,25 @@ struct IndexBuildReport
 bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
   IndexBuildReport& report, Diagnostics& diagnostics);
 
+/// What an update found: per recording, kept as indexed, read again or new, or gone.
+struct IndexUpdateReport
+{
+  std::size_t Added = 0;            ///< new recordings read (skipped ones included)
+  std::size_t Unchanged = 0;        ///< kept as indexed: same size and time, or same bytes
+  std::vector<std::string> Changed; ///< read again: their bytes changed
+  std::vector<std::string> Removed; ///< dropped: their file is gone
+  std::vector<SkippedFile> Skipped; ///< new or changed ones that could not be indexed
+};
+
+/// `indexed` brought up to date as `updated`: the recordings under the paths in a fresh build's
+/// order, then the indexed ones outside them; each kept as indexed when its files have the size
+/// and modification time stored with it (or, with another time, the same bytes), read again
+/// when they changed, read when new, dropped when gone. The result equals a fresh build of the
+/// same recordings with the same options. Errors: a path that does not exist; with
+/// options.Strict, the first recording that cannot be indexed.
+bool UpdateMotionFiles(const MotionDatabase& indexed, const IndexBuildOptions& options,
+  MotionDatabase& updated, IndexUpdateReport& report, Diagnostics& diagnostics);
+
 } // namespace mocap
 
 #endif

@@ -17,10 +17,10 @@
 namespace mocap
 {
 
-std::uint64_t IndexChecksum(std::string_view bytes)
+std::uint64_t IndexChecksum(std::string_view bytes, std::uint64_t state)
 {
   // FNV-1a: each step is a bijection of the state, so any single changed byte changes the sum.
-  std::uint64_t hash = 14695981039346656037ull;
+  std::uint64_t hash = state;
   for (char c : bytes)
   {
     hash ^= static_cast<unsigned char>(c);
@@ -243,7 +243,10 @@ bool ParsePayload(Reader& in, MotionDatabase& database, const InputLimits& limit
       return false;
     }
     std::uint32_t assignment = 0;
-    if (!in.Get(assignment, "a role assignment number"))
+    if (!in.Get(assignment, "a role assignment number") ||
+      !in.Get(document.Stamp.Bytes, "the recording's size") ||
+      !in.Get(document.Stamp.Modified, "the recording's modification time") ||
+      !in.Get(document.Stamp.Hash, "the recording's hash"))
     {
       return false;
     }
@@ -417,6 +420,9 @@ std::string SerializeDatabase(const MotionDatabase& database)
     payload.Put(static_cast<std::uint32_t>(document.FrameCount));
     payload.Put(document.FrameRate);
     payload.Put(assignmentOf[d]);
+    payload.Put(document.Stamp.Bytes);
+    payload.Put(document.Stamp.Modified);
+    payload.Put(document.Stamp.Hash);
   }
   for (const FeatureGroupIndex& group : database.Groups)
   {

@@ -28,13 +28,17 @@ namespace mocap
 
 /// 2: the checksum covers the header too, and reserved bytes must be 0. 3: each group may carry
 /// its documents' feature traces (FeatureTrace.h), for ranking. 4: each document carries the
-/// roles it was indexed with (RoleAssignment).
-constexpr std::uint32_t IndexFileVersion = 4;
+/// roles it was indexed with (RoleAssignment). 5: and the stamp of its files (RecordingStamp:
+/// u64 bytes, i64 modification time, u64 hash), for `mocap index --update`.
+constexpr std::uint32_t IndexFileVersion = 5;
 /// Magic, version, reserved, payload size.
 constexpr std::size_t IndexHeaderBytes = 24;
 
-/// The checksum stored after `bytes`, every byte of the file before the checksum.
-std::uint64_t IndexChecksum(std::string_view bytes);
+/// FNV-1a's starting state.
+constexpr std::uint64_t IndexChecksumStart = 14695981039346656037ull;
+/// The checksum stored after `bytes`, every byte of the file before the checksum; from another
+/// state, the checksum of what came before `bytes` continued over them (a file read in chunks).
+std::uint64_t IndexChecksum(std::string_view bytes, std::uint64_t state = IndexChecksumStart);
 
 /// The file's bytes for a database.
 std::string SerializeDatabase(const MotionDatabase& database);

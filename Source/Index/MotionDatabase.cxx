@@ -234,32 +234,35 @@ std::size_t MotionDatabase::AppendDocumentsOf(const MotionDatabase& other, std::
     present.insert(document.Path);
   }
   std::size_t added = 0;
-  std::vector<std::vector<mocap::Segment>> perGroup(other.Groups.size());
   for (std::size_t d = first; d < other.Documents.size(); ++d)
   {
-    if (!present.insert(other.Documents[d].Path).second)
+    if (present.insert(other.Documents[d].Path).second)
     {
-      continue;
+      this->AppendDocumentOf(other, d);
+      ++added;
     }
-    for (std::size_t g = 0; g < other.Groups.size(); ++g)
-    {
-      const FeatureGroupIndex& group = other.Groups[g];
-      const std::vector<std::uint32_t>& starts = group.Index.SegmentStarts();
-      const std::vector<std::uint32_t>& codes = group.Index.SegmentCodes();
-      perGroup[g].clear();
-      for (std::uint32_t i = group.Starts[d]; i < group.Starts[d + 1]; ++i)
-      {
-        const int end = i + 1 < group.Starts[d + 1] ? static_cast<int>(starts[i + 1])
-                                                    : other.Documents[d].FrameCount;
-        perGroup[g].push_back(
-          { static_cast<int>(starts[i]), end - static_cast<int>(starts[i]), codes[i] });
-      }
-    }
-    this->Append(
-      other.Documents[d], perGroup, d < other.Traces.size() ? other.Traces[d] : FeatureTrace());
-    ++added;
   }
   return added;
+}
+
+void MotionDatabase::AppendDocumentOf(const MotionDatabase& other, std::size_t d)
+{
+  std::vector<std::vector<mocap::Segment>> perGroup(other.Groups.size());
+  for (std::size_t g = 0; g < other.Groups.size(); ++g)
+  {
+    const FeatureGroupIndex& group = other.Groups[g];
+    const std::vector<std::uint32_t>& starts = group.Index.SegmentStarts();
+    const std::vector<std::uint32_t>& codes = group.Index.SegmentCodes();
+    for (std::uint32_t i = group.Starts[d]; i < group.Starts[d + 1]; ++i)
+    {
+      const int end = i + 1 < group.Starts[d + 1] ? static_cast<int>(starts[i + 1])
+                                                  : other.Documents[d].FrameCount;
+      perGroup[g].push_back(
+        { static_cast<int>(starts[i]), end - static_cast<int>(starts[i]), codes[i] });
+    }
+  }
+  this->Append(
+    other.Documents[d], perGroup, d < other.Traces.size() ? other.Traces[d] : FeatureTrace());
 }
 
 bool MotionDatabase::Add(

@@ -11,6 +11,7 @@
 #include "Features/FeatureTable.h"
 #include "Features/RelationalFeatures.h"
 #include "Index/InvertedIndex.h"
+#include "Index/RecordingStamp.h"
 #include "Query/HitSearch.h"
 #include "Readers/MotionLoader.h"
 
@@ -32,6 +33,8 @@ struct IndexedDocument
   /// The roles the document was indexed with, shared by the documents of one rig (an index
   /// file stores each distinct assignment once). Null when unknown.
   std::shared_ptr<const RoleAssignment> Roles;
+  /// The files as they were read (format 5): tells a changed or vanished recording.
+  RecordingStamp Stamp;
 };
 
 /// How to read an indexed document again as it was indexed: its path, its ASF, its roles.
@@ -95,6 +98,8 @@ public:
   /// Appends the documents of `other` from index `first` on that this database lacks (by path),
   /// with their segments; `other` must have the same groups (Fingerprint). Returns how many.
   std::size_t AppendDocumentsOf(const MotionDatabase& other, std::size_t first);
+  /// Appends document `d` of `other` with its segments and trace (same groups).
+  void AppendDocumentOf(const MotionDatabase& other, std::size_t d);
   /// Segment + Append.
   bool Add(const Motion& motion, const std::string& skeletonPath, Diagnostics& diagnostics);
 

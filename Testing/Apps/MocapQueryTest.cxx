@@ -228,6 +228,69 @@ TEST_F(MocapQueryTest, AppendWithOtherGroupsIsRefused)
   EXPECT_NE(same.Out.find(" added"), std::string::npos) << same.Out;
 }
 
+// mocap index --update: only the new and changed recordings are read, the gone ones dropped,
+// and the index is a fresh build's; a query whose hits are in a recording changed since then
+// warns, naming it.
+TEST(MocapIndexUpdateTest, UpdatesInPlaceAndQueriesWarnOfChangedRecordings)
+{
+  namespace fs = std::filesystem;
+  const fs::path folder =
+    fs::temp_directory_path() / ("mocap-update-" + std::to_string(::getpid()));
+  fs::remove_all(folder);
+  fs::create_directories(folder / "rec");
+  const auto copy = [&](const std::string& from, const std::string& to)
+  {
+    fs::copy_file(DataPath(from), folder / "rec" / to, fs::copy_options::overwrite_existing);
+    fs::permissions(folder / "rec" / to, fs::perms::owner_write, fs::perm_options::add);
+  };
+  for (const char* take : { "07_01", "07_02", "07_03" })
+  {
+    copy(std::string("cmu-bvh/07/") + take + ".bvh", std::string(take) + ".bvh");
+  }
+  const std::string index = (folder / "walks.mocapidx").string();
+  const std::string rec = "'" + (folder / "rec").string() + "'";
+  ASSERT_EQ(RunMocap("index -q -o " + index + " " + rec).ExitCode, 0);
+  copy("cmu-bvh/07/07_04.bvh", "07_04.bvh");
+  fs::remove(folder / "rec" / "07_02.bvh");
+  copy("cmu-bvh/07/07_05.bvh", "07_03.bvh");
+
+  const auto update = RunMocap("index -q --update " + index + " " + rec);
+  ASSERT_EQ(update.ExitCode, 0) << update.Err;
+  EXPECT_NE(update.Out.find(": 3 documents (1 added, 1 changed and read again, 1 removed, 1 "
+                            "unchanged), "),
+    std::string::npos)
+    << update.Out;
+  EXPECT_NE(
+    update.Err.find("07_03.bvh changed since it was indexed: read again"), std::string::npos)
+    << update.Err;
+  EXPECT_NE(update.Err.find("07_02.bvh is gone: dropped from the index"), std::string::npos);
+  const std::string fresh = index + ".fresh";
+  ASSERT_EQ(RunMocap("index -q -o " + fresh + " " + rec).ExitCode, 0);
+  const auto bytes = [](const std::string& path)
+  {
+    std::ifstream file(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_EQ(bytes(index), bytes(fresh)) << "an updated index is a fresh build";
+
+  copy("cmu-bvh/07/07_06.bvh", "07_01.bvh");
+  const auto query = RunMocap("query " + index + " --example '" + DataPath("cmu-bvh/07/07_02.bvh") +
+    "' --min-relevance 0 --top 0");
+  ASSERT_EQ(query.ExitCode, 0) << query.Err;
+  EXPECT_NE(query.Err.find("07_01.bvh: changed since it was indexed (its size changed from "),
+    std::string::npos)
+    << query.Err;
+  EXPECT_NE(query.Err.find("(mocap index --update " + index + ")"), std::string::npos);
+  const auto missing = RunMocap("index --update " + index + ".none " + rec);
+  EXPECT_EQ(missing.ExitCode, 1);
+  EXPECT_NE(
+    missing.Err.find(".none: cannot open: no such file (--update brings"), std::string::npos)
+    << missing.Err;
+  const auto both = RunMocap("index --update " + index + " --append " + rec);
+  EXPECT_EQ(both.ExitCode, 2);
+  fs::remove_all(folder);
+}
+
 TEST_F(MocapQueryTest, CsvAndTable)
 {
   const auto csv =
@@ -299,7 +362,7 @@ TEST_F(MocapQueryTest, ErrorsAreOneLineAndExitTwo)
   std::fclose(file);
   const auto version = RunMocap("query " + bogus + " --example '" + DataPath(Squat) + "'");
   EXPECT_EQ(version.ExitCode, 2);
-  EXPECT_NE(version.Err.find("expected index format version 4"), std::string::npos) << version.Err;
+  EXPECT_NE(version.Err.find("expected index format version 5"), std::string::npos) << version.Err;
   std::remove(bogus.c_str());
   const auto mode = RunMocap("query " + Index + " --example x.bvh --mode fast");
   EXPECT_EQ(mode.ExitCode, 2);

@@ -15,6 +15,7 @@ add_executable(MocapCoreTests
   PoseDtwTest.cxx
   IndexFileTest.cxx
   IndexIntegrityTest.cxx
+  IndexUpdateTest.cxx
   RelationalFeaturesTest.cxx
   RetrievalTest.cxx
   RunDtwTest.cxx

@@ -468,7 +468,7 @@ std::vector<MalformedCase> Catalogue()
         " payload bytes and a checksum, found " + std::to_string(index.size() - 33) +
         " bytes (a truncated or padded file)" },
     { "IndexOtherVersion", Format::Index, Sealed(index, 8, std::string("\x01\0\0\0", 4)),
-      "bad.mocapidx: byte 8: expected index format version 4 (rebuild the index with this "
+      "bad.mocapidx: byte 8: expected index format version 5 (rebuild the index with this "
       "mocap), found version 1" },
     { "IndexDamagedPayload", Format::Index, Flipped(index, 40),
       "bad.mocapidx: byte " + std::to_string(checksumAt) +

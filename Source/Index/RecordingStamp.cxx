@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Index/RecordingStamp.h"
+
+#include "Core/Diagnostics.h"
+#include "Index/IndexFile.h"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <vector>
+
+namespace mocap
+{
+namespace
+{
+bool AddStat(const std::string& path, RecordingStamp& stamp)
+{
+  struct stat status;
+  if (::stat(path.c_str(), &status) != 0)
+  {
+    return false;
+  }
+  stamp.Bytes += static_cast<std::uint64_t>(status.st_size);
+  const std::int64_t modified =
+    static_cast<std::int64_t>(status.st_mtim.tv_sec) * 1000000000 + status.st_mtim.tv_nsec;
+  stamp.Modified = std::max(stamp.Modified, modified);
+  return true;
+}
+
+bool AddHash(const std::string& path, RecordingStamp& stamp, Diagnostics& diagnostics)
+{
+  std::ifstream file(path, std::ios::binary);
+  std::vector<char> chunk(1 << 20);
+  while (file)
+  {
+    file.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    stamp.Hash = IndexChecksum(
+      std::string_view(chunk.data(), static_cast<std::size_t>(file.gcount())), stamp.Hash);
+  }
+  if (!file.eof())
+  {
+    diagnostics.Error(path, 0, std::string("cannot read: ") + std::strerror(errno));
+    return false;
+  }
+  return true;
+}
+}
+
+bool StatRecording(const std::string& path, const std::string& skeletonPath, RecordingStamp& stamp)
+{
+  stamp = RecordingStamp();
+  return AddStat(path, stamp) && (skeletonPath.empty() || AddStat(skeletonPath, stamp));
+}
+
+bool StampRecording(const std::string& path, const std::string& skeletonPath, RecordingStamp& stamp,
+  Diagnostics& diagnostics)
+{
+  if (!StatRecording(path, skeletonPath, stamp))
+  {
+    diagnostics.Error(path, 0, "cannot open: no such file");
+    return false;
+  }
+  stamp.Hash = IndexChecksumStart;
+  return AddHash(path, stamp, diagnostics) &&
+    (skeletonPath.empty() || AddHash(skeletonPath, stamp, diagnostics));
+}
+
+std::string DescribeChange(
+  const std::string& path, const std::string& skeletonPath, const RecordingStamp& indexed)
+{
+  RecordingStamp now;
+  if (!StatRecording(path, skeletonPath, now))
+  {
+    return "it is gone";
+  }
+  if (now.Bytes != indexed.Bytes)
+  {
+    return "its size changed from " + std::to_string(indexed.Bytes) + " to " +
+      std::to_string(now.Bytes) + " bytes";
+  }
+  if (now.Modified != indexed.Modified)
+  {
+    return "it was modified after it was indexed";
+  }
+  return "";
+}
+
+} // namespace mocap
