@@ -247,7 +247,7 @@ void RunQueryBenchmark(const std::vector<LoadOptions>& loads, const QueryBenchma
   const std::size_t upper = 1; // A.upper, as the seed's Table 1
   const int copies = static_cast<int>((options.TargetFrames + frames - 1) / frames);
   const double dtwPerCell = DtwSecondsPerCell(motions);
-  std::size_t scenario = 0; // 2 scales x 2 modes x 3 lengths
+  std::size_t scenario = 0; // 2 scales x (2 modes x 3 lengths + 2 mismatch scenarios)
   for (int scale : { 1, 10 })
   {
     const Scaled scaled = Replicate(db, upper, copies * scale);
@@ -261,32 +261,39 @@ void RunQueryBenchmark(const std::vector<LoadOptions>& loads, const QueryBenchma
     std::mt19937 random(options.Seed + scale);
     double adaptiveMs = 0;
     long adaptiveCount = 0;
-    for (const bool adaptive : { false, true })
+    // Exact, adaptive fuzzy, and adaptive fuzzy with one mismatch (its candidates from the
+    // lists of V_0 and V_1, against the scan of every segment start it replaced).
+    // Modes 2 and 3: one mismatch, with 6 of the 12 features masked and with none.
+    for (const int mode : { 0, 1, 2, 3 })
     {
-      for (const int positions : { 5, 10, 20 })
+      const bool adaptive = mode > 0;
+      const int mismatches = mode >= 2 ? 1 : 0;
+      const int masked = mode == 1 || mode == 2 ? 6 : 0;
+      for (const int positions : mode >= 2 ? std::vector<int>{ 10 } : std::vector<int>{ 5, 10, 20 })
       {
         if (options.Progress)
         {
-          options.Progress(++scenario, 12);
+          options.Progress(++scenario, 16);
         }
         Bucket buckets[4]; // 1-9, 10-99, >=100 hits, and all
         SegmentQuery query;
         for (int q = 0; q < options.Queries;)
         {
-          if (!CutQuery(scaled, random, positions, adaptive ? 6 : 0, query))
+          if (!CutQuery(scaled, random, positions, masked, query))
           {
             continue;
           }
           ++q;
           auto t0 = Clock::now();
           const std::size_t hits = adaptive
-            ? FindAdaptiveHits(scaled.Index, scaled.Starts, query).size()
+            ? FindAdaptiveHits(scaled.Index, scaled.Starts, query, mismatches).size()
             : FindFuzzyHits(scaled.Index, scaled.Starts, query).size();
           const double ours = Seconds(t0);
           t0 = Clock::now();
-          const std::size_t expected = adaptive
-            ? FindAdaptiveHitsByRuns(scaled.Index, scaled.Starts, query).size()
-            : LinearScan(scaled, query);
+          const std::size_t expected = mode >= 2
+            ? FindAdaptiveHitsByScan(scaled.Index, scaled.Starts, query, mismatches).size()
+            : adaptive ? FindAdaptiveHitsByRuns(scaled.Index, scaled.Starts, query).size()
+                       : LinearScan(scaled, query);
           const double baseline = Seconds(t0);
           if (hits != expected)
           {
@@ -300,7 +307,7 @@ void RunQueryBenchmark(const std::vector<LoadOptions>& loads, const QueryBenchma
             bucket->Ours += ours;
             bucket->Baseline += baseline;
           }
-          if (adaptive)
+          if (mode == 1)
           {
             adaptiveMs += ours * 1000;
             ++adaptiveCount;
@@ -314,11 +321,18 @@ void RunQueryBenchmark(const std::vector<LoadOptions>& loads, const QueryBenchma
           {
             continue;
           }
-          out << "| " << (adaptive ? "adaptive fuzzy, 64 codes per set" : "exact") << ", "
-              << positions << " segments vs "
-              << (adaptive ? "(b) seed R/T lists" : "(a) linear scan") << " | " << names[b] << " | "
-              << bucket.Queries << " | " << FormatNumber("%.1f", bucket.Hits / bucket.Queries)
-              << " | " << FormatNumber("%.3f", 1000 * bucket.Ours / bucket.Queries) << " | "
+          out << "| "
+              << (mode == 2      ? "adaptive fuzzy, 1 mismatch, 64 codes per set"
+                     : mode == 3 ? "adaptive, 1 mismatch, one code per set"
+                     : adaptive  ? "adaptive fuzzy, 64 codes per set"
+                                 : "exact")
+              << ", " << positions << " segments vs "
+              << (mode >= 2     ? "(d) scan of every segment start"
+                     : adaptive ? "(b) seed R/T lists"
+                                : "(a) linear scan")
+              << " | " << names[b] << " | " << bucket.Queries << " | "
+              << FormatNumber("%.1f", bucket.Hits / bucket.Queries) << " | "
+              << FormatNumber("%.3f", 1000 * bucket.Ours / bucket.Queries) << " | "
               << FormatNumber("%.3f", 1000 * bucket.Baseline / bucket.Queries) << " | "
               << FormatNumber("%.1fx", bucket.Baseline / std::max(bucket.Ours, 1e-12)) << " |\n";
         }

@@ -100,6 +100,40 @@ Alignment AlignAdaptive(const InvertedIndex& index, const SegmentQuery& query, s
   }
   return { mismatches, segment };
 }
+
+// The adaptive hit starting at segment k of `document`, if there is one: k must start a maximal
+// run of V_0 (inside a run, the run's start is the hit) or be mismatched.
+void AddAdaptiveMismatchHit(const InvertedIndex& index, const DocumentStarts& documents,
+  const SegmentQuery& query, std::uint32_t document, std::uint32_t k, int budget,
+  std::vector<SegmentHit>& hits)
+{
+  const FuzzySet& first = query.Positions[0].Set;
+  if (k > documents[document] && first.Contains(index.Code(k)) && first.Contains(index.Code(k - 1)))
+  {
+    return;
+  }
+  const Alignment alignment = AlignAdaptive(index, query, 0, k, documents[document + 1], budget);
+  if (alignment.Mismatches >= 0)
+  {
+    hits.push_back({ document, k, alignment.End - 1, alignment.Mismatches });
+  }
+}
+}
+
+std::vector<SegmentHit> FindAdaptiveHitsByScan(const InvertedIndex& index,
+  const DocumentStarts& documents, const SegmentQuery& query, int mismatches)
+{
+  std::vector<SegmentHit> hits;
+  const int budget = MismatchBudget(mismatches, query.Positions.size());
+  for (std::uint32_t document = 0; !query.Positions.empty() && document + 1 < documents.size();
+       ++document)
+  {
+    for (std::uint32_t k = documents[document]; k < documents[document + 1]; ++k)
+    {
+      AddAdaptiveMismatchHit(index, documents, query, document, k, budget, hits);
+    }
+  }
+  return hits;
 }
 
 int MismatchBudget(int mismatches, std::size_t positions)
@@ -247,23 +281,39 @@ std::vector<SegmentHit> FindAdaptiveHits(const InvertedIndex& index,
   const int budget = MismatchBudget(mismatches, count);
   if (budget > 0)
   {
-    // With mismatches the start need not lie in V_0: scan every maximal-run start.
-    for (std::uint32_t document = 0; document + 1 < documents.size(); ++document)
+    // With mismatches the start need not lie in V_0. But every hit has a first matching
+    // position p <= budget (more mismatches than the budget before it cannot be), and each
+    // position before p mismatched, consuming one segment: the hit starts at s - p for a
+    // segment s of L(V_p), with positions 0..p-1 mismatchable. Those candidates, marked from
+    // the lists in a bit per segment (no sort), are checked in order as the scan checks every
+    // start, so the hits are the scan's.
+    const std::uint32_t segments = index.SegmentCount();
+    std::vector<std::uint64_t> marked((segments + 63) / 64, 0);
+    for (std::size_t p = 0; p < count && p <= static_cast<std::size_t>(budget); ++p)
     {
-      for (std::uint32_t k = documents[document]; k < documents[document + 1]; ++k)
+      if (p > 0 && !query.Positions[p - 1].Mismatchable)
       {
-        const FuzzySet& first = query.Positions[0].Set;
-        if (k > documents[document] && first.Contains(index.Code(k)) &&
-          first.Contains(index.Code(k - 1)))
+        break;
+      }
+      ForEachCode(index, query.Positions[p].Set,
+        [&](std::uint32_t code)
         {
-          continue; // inside a run of V_0: the run's start is the hit
-        }
-        const Alignment alignment =
-          AlignAdaptive(index, query, 0, k, documents[document + 1], budget);
-        if (alignment.Mismatches >= 0)
-        {
-          hits.push_back({ document, k, alignment.End - 1, alignment.Mismatches });
-        }
+          for (std::uint32_t s : index.List(code))
+          {
+            if (s >= documents[index.Document(s)] + p)
+            {
+              const std::uint32_t k = s - static_cast<std::uint32_t>(p);
+              marked[k / 64] |= std::uint64_t(1) << (k % 64);
+            }
+          }
+        });
+    }
+    for (std::size_t word = 0; word < marked.size(); ++word)
+    {
+      for (std::uint64_t bits = marked[word]; bits != 0; bits &= bits - 1)
+      {
+        const auto k = static_cast<std::uint32_t>(64 * word + __builtin_ctzll(bits));
+        AddAdaptiveMismatchHit(index, documents, query, index.Document(k), k, budget, hits);
       }
     }
     return hits;

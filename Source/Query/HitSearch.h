@@ -43,8 +43,14 @@ std::vector<SegmentHit> FindFuzzyHits(const InvertedIndex& index, const Document
 /// position absorbs a maximal run of consecutive segments in its set. Candidates are the run
 /// starts of L(V_0), each followed through the stored segment codes, which needs one list union
 /// instead of N + 1. With mismatches > 0, a mismatchable position may instead consume exactly
-/// one segment outside its set (a scan over candidate starts, features.md §6.5).
+/// one segment outside its set (features.md §6.5); the candidates then come from the lists of
+/// V_0 .. V_m (a hit whose first match is position p starts p segments before it).
 std::vector<SegmentHit> FindAdaptiveHits(const InvertedIndex& index,
+  const DocumentStarts& documents, const SegmentQuery& query, int mismatches = 0);
+
+/// The same hits, with or without mismatches, by trying every segment of every document as a
+/// start: the oracle of tests and the baseline of `mocap bench query`.
+std::vector<SegmentHit> FindAdaptiveHitsByScan(const InvertedIndex& index,
   const DocumentStarts& documents, const SegmentQuery& query, int mismatches = 0);
 
 /// Adaptive fuzzy hits by the seed's R/T algorithm over merged unions of every L(V_n), as the

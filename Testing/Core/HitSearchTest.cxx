@@ -338,8 +338,10 @@ TEST(HitSearchTest, AgreesWithTheOracleOnRandomSequences)
     ASSERT_EQ(FindFuzzyHits(db.Index, db.Starts, query, budget), expected) << "trial " << trial;
     if (budget > 0)
     {
-      ASSERT_EQ(FindAdaptiveHits(db.Index, db.Starts, query, budget),
-        OracleAdaptiveMismatch(db, query, budget))
+      const auto adaptive = OracleAdaptiveMismatch(db, query, budget);
+      ASSERT_EQ(FindAdaptiveHits(db.Index, db.Starts, query, budget), adaptive)
+        << "trial " << trial;
+      ASSERT_EQ(FindAdaptiveHitsByScan(db.Index, db.Starts, query, budget), adaptive)
         << "trial " << trial;
     }
     if (budget == 0)
@@ -380,8 +382,13 @@ TEST(HitSearchTest, AgreesWithTheOracleOnRealFeatureSequences)
   for (int trial = 0; trial < 10000; ++trial)
   {
     const SegmentQuery query = RandomQuery(random, 11, db, true);
-    ASSERT_EQ(
-      FindAdaptiveHits(db.Index, db.Starts, query, 1), OracleAdaptiveMismatch(db, query, 1));
+    // m-mismatch: candidates from the lists (FindAdaptiveHits) and from every start (the scan).
+    for (int budget : { 1, 2 })
+    {
+      const auto adaptive = OracleAdaptiveMismatch(db, query, budget);
+      ASSERT_EQ(FindAdaptiveHits(db.Index, db.Starts, query, budget), adaptive);
+      ASSERT_EQ(FindAdaptiveHitsByScan(db.Index, db.Starts, query, budget), adaptive);
+    }
     const auto expected = OracleFuzzy(db, query, 0);
     ASSERT_EQ(FindFuzzyHits(db.Index, db.Starts, query), expected);
     ASSERT_EQ(FindFuzzyHitsByListIntersection(db.Index, db.Starts, query), expected);
