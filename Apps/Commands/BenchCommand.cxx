@@ -22,6 +22,7 @@
 #include <functional>
 #include <limits>
 #include <ostream>
+#include <sstream>
 
 namespace mocap
 {
@@ -129,6 +130,9 @@ void BenchCommand::AddOptions(
     "document (retrieval)")("assimp", po::value(&this->Assimp)->default_value("assimp"),
     "the assimp command line tool (Debian: assimp-utils); 'none' skips that baseline (read)")(
     "quiet,q", po::bool_switch(&this->Quiet), "no progress display [Default: off]");
+  options.add_options()("scales", po::value(&this->ScalesText),
+    "query: database sizes to measure, as copies of the corpus, comma-separated, e.g. 1,7,70,500 "
+    "[Default: the copies reaching the seed's 1.3 M frames (D180), and ten times as many]");
   this->Input.AddOptions(options);
   positional.add("stage", 1).add("path", -1);
 }
@@ -143,6 +147,20 @@ void BenchCommand::Validate(const po::variables_map&)
       this->Stage + "'");
   }
   RequireRange("--queries", this->Queries, 1, 100000000);
+  this->Scales.clear();
+  std::stringstream scales(this->ScalesText);
+  for (std::string item; std::getline(scales, item, ',');)
+  {
+    int copies = 0;
+    const auto parsed = std::from_chars(item.data(), item.data() + item.size(), copies);
+    if (item.empty() || parsed.ec != std::errc() || parsed.ptr != item.data() + item.size())
+    {
+      throw UsageError(
+        "--scales: expected copies of the corpus such as 1,7,70, found '" + this->ScalesText + "'");
+    }
+    RequireRange("--scales", copies, 1, 100000);
+    this->Scales.push_back(copies);
+  }
   RequireRange("--repeat", this->Repeat, 1, 1000);
   this->Input.Validate();
 }
@@ -197,6 +215,7 @@ int BenchCommand::Execute(std::ostream& out, std::ostream& err)
   {
     QueryBenchmarkOptions options;
     options.Queries = this->Queries;
+    options.Scales = this->Scales;
     if (!this->Quiet)
     {
       options.Progress = ProgressLine(err, "bench query:", "scenarios");

@@ -52,6 +52,8 @@ private:
   std::vector<std::string> Paths;
   int Repeat = 3;
   bool Quiet = false;
+  std::string ScalesText;  ///< --scales as given
+  std::vector<int> Scales; ///< --scales: copies of the corpus (query)
   int Queries = 10000;
   std::string Assimp;
   MotionInput Input;

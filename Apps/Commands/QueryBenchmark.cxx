@@ -247,14 +247,18 @@ void RunQueryBenchmark(const std::vector<LoadOptions>& loads, const QueryBenchma
   const std::size_t upper = 1; // A.upper, as the seed's Table 1
   const int copies = static_cast<int>((options.TargetFrames + frames - 1) / frames);
   const double dtwPerCell = DtwSecondsPerCell(motions);
-  std::size_t scenario = 0; // 2 scales x (2 modes x 3 lengths + 2 mismatch scenarios)
-  for (int scale : { 1, 10 })
+  const std::vector<int> scales =
+    options.Scales.empty() ? std::vector<int>{ copies, 10 * copies } : options.Scales;
+  std::size_t scenario = 0; // per scale: 2 modes x 3 lengths + 2 mismatch scenarios
+  for (const int replicas : scales)
   {
-    const Scaled scaled = Replicate(db, upper, copies * scale);
-    err << "bench query: scale " << scale << ", " << scaled.Frames << " frames, "
+    const int scale = std::max(1, replicas / copies); // seeds the queries as before the option
+    const Scaled scaled = Replicate(db, upper, replicas);
+    err << "bench query: " << Counted(replicas, "copy") << ", " << scaled.Frames << " frames, "
         << scaled.Index.SegmentCount() << " A.upper segments\n";
-    out << "### " << scaled.Frames << " frames (" << copies * scale << " copies of the corpus), "
-        << scaled.Index.SegmentCount() << " segments in the A.upper index\n\n"
+    out << "### " << scaled.Frames << " frames (" << Counted(replicas, "copy")
+        << " of the corpus), " << scaled.Index.SegmentCount()
+        << " segments in the A.upper index\n\n"
         << "| query | hits | queries | mean hits | mean ms (index) | mean ms (baseline) | speed-up "
            "|\n"
         << "|---|---|---|---|---|---|---|\n";
@@ -273,7 +277,7 @@ void RunQueryBenchmark(const std::vector<LoadOptions>& loads, const QueryBenchma
       {
         if (options.Progress)
         {
-          options.Progress(++scenario, 16);
+          options.Progress(++scenario, 8 * scales.size());
         }
         Bucket buckets[4]; // 1-9, 10-99, >=100 hits, and all
         SegmentQuery query;

@@ -24,7 +24,10 @@ struct QueryBenchmarkOptions
   int Queries = 10000; ///< random queries per scenario
   /// Hears of each scenario done, when set.
   std::function<void(std::size_t, std::size_t)> Progress;
-  long TargetFrames = 1300000; ///< the seed's D180 scale; the large scale is 10 times this
+  long TargetFrames = 1300000; ///< the seed's D180 scale: the copies of the corpus that reach it
+  /// Database sizes measured, as copies of the corpus; empty: those reaching TargetFrames and
+  /// ten times as many.
+  std::vector<int> Scales;
   unsigned Seed = 2005;
 };
 

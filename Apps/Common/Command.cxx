@@ -135,6 +135,12 @@ std::string Counted(long long count, const std::string& noun)
   const auto endsIn = [&noun](const char* end)
   { return noun.size() >= 2 && noun.compare(noun.size() - 2, 2, end) == 0; };
   const bool sibilant = noun.back() == 's' || noun.back() == 'x' || endsIn("ch") || endsIn("sh");
+  const bool consonantY = noun.size() >= 2 && noun.back() == 'y' &&
+    std::string_view("aeiou").find(noun[noun.size() - 2]) == std::string_view::npos;
+  if (count != 1 && consonantY)
+  {
+    return std::to_string(count) + " " + noun.substr(0, noun.size() - 1) + "ies";
+  }
   return std::to_string(count) + " " + noun + (count == 1 ? "" : sibilant ? "es" : "s");
 }
 

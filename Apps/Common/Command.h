@@ -115,7 +115,7 @@ std::function<void(double)> ProgressPercent(std::ostream& err, const std::string
 
 /// Says on `err` what a command wrote to a file: "wrote <path>: <what>".
 void ReportWritten(std::ostream& err, const std::string& path, const std::string& what);
-/// "1 frame", "2 frames", "1 mismatch", "3 mismatches".
+/// "1 frame", "2 frames", "1 mismatch", "3 mismatches", "2 copies".
 std::string Counted(long long count, const std::string& noun);
 
 } // namespace apps

@@ -43,4 +43,21 @@ TEST(MocapBenchTest, RetrievalTimesTheIndexAndDtwOnTheSameExamples)
   EXPECT_NE(none.Err.find("--queries: expected 1 to 100000000, found 0"), std::string::npos)
     << none.Err;
 }
+
+// --scales chooses the database sizes of the query stage, as copies of the corpus; its
+// progress counts the scenarios of every scale.
+TEST(MocapBenchTest, QueryStageMeasuresTheScalesAsked)
+{
+  const auto run = test::RunMocap("bench query --scales 1,2 --queries 5");
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  EXPECT_NE(run.Out.find(" frames (1 copy of the corpus), "), std::string::npos) << run.Out;
+  EXPECT_NE(run.Out.find(" frames (2 copies of the corpus), "), std::string::npos) << run.Out;
+  EXPECT_EQ(run.Out.find("70 copies"), std::string::npos) << run.Out;
+  EXPECT_NE(run.Err.find("bench query: 16/16 scenarios\n"), std::string::npos) << run.Err;
+  EXPECT_NE(
+    run.Out.find("1 mismatch, one code per set, 10 segments vs (d) scan"), std::string::npos);
+  const auto bad = test::RunMocap("bench query --scales 0");
+  EXPECT_EQ(bad.ExitCode, 2);
+  EXPECT_NE(bad.Err.find("--scales: expected 1 to 100000, found 0"), std::string::npos) << bad.Err;
+}
 }
