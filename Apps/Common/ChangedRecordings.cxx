@@ -19,6 +19,10 @@ std::size_t WarnOfChangedRecordings(const MotionDatabase& database,
   for (std::size_t d : std::set<std::size_t>(documents.begin(), documents.end()))
   {
     const IndexedDocument& document = database.Documents.at(d);
+    if (document.Stamp == RecordingStamp())
+    {
+      continue; // added from memory (MotionDatabase::Add), never stamped: nothing to compare
+    }
     const std::string change = DescribeChange(document.Path, document.SkeletonPath, document.Stamp);
     if (!change.empty())
     {

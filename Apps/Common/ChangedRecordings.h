@@ -21,7 +21,7 @@ namespace apps
 
 /// For each distinct document of `documents` whose files differ from their stamp by size or
 /// time, a warning on `err` naming the file, how it changed and the command that re-indexes it.
-/// Returns how many changed.
+/// Unstamped documents (added from memory) are not compared. Returns how many changed.
 std::size_t WarnOfChangedRecordings(const MotionDatabase& database,
   const std::vector<std::size_t>& documents, const std::string& indexPath, std::ostream& err);
 

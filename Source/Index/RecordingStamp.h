@@ -14,6 +14,8 @@ namespace mocap
 {
 class Diagnostics;
 
+/// A stamp of zeros is unknown: a document added from a motion in memory (MotionDatabase::Add),
+/// which an update reads again and no warning compares.
 struct RecordingStamp
 {
   std::uint64_t Bytes = 0;   ///< the recording's size plus its skeleton's
