@@ -126,6 +126,14 @@ void IndexCommand::Commit(MotionDatabase& database, std::size_t firstNew,
     ThrowIfErrors(diagnostics);
   }
   const FileStamp now = StampOf(this->OutputPath);
+  if (!this->UpdatePath.empty() && !(now == loadedStamp))
+  {
+    // An update is the index it read brought up to date: nothing to merge another run into.
+    throw CommandError(this->OutputPath +
+      ": expected the index this run read, found it replaced "
+      "by another run meanwhile; nothing was written (run "
+      "the update again)");
+  }
   if (this->Append && now.Exists && !(now == loadedStamp))
   {
     MotionDatabase current;
@@ -296,23 +304,7 @@ int IndexCommand::RunUpdate(const MotionDatabase& indexed, const IndexBuildOptio
   {
     err << "warning: skipped " << skipped.Reason << '\n';
   }
-  // Under the lock: an index another run replaced meanwhile is not written over.
-  IndexLock lock;
-  if (!lock.Acquire(this->OutputPath, IndexLockMode::Exclusive, diagnostics))
-  {
-    ThrowIfErrors(diagnostics);
-  }
-  if (!(StampOf(this->OutputPath) == loadedStamp))
-  {
-    throw CommandError(this->OutputPath +
-      ": expected the index this run read, found it replaced "
-      "by another run meanwhile; nothing was written (run "
-      "the update again)");
-  }
-  if (!SaveDatabase(updated, this->OutputPath, diagnostics, IndexLocking::Held))
-  {
-    ThrowIfErrors(diagnostics);
-  }
+  this->Commit(updated, updated.Documents.size(), loadedStamp, err);
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   out << this->OutputPath << ": "

@@ -34,10 +34,11 @@ public:
   }
 
 private:
-  /// Saves under the exclusive lock, first merging in what another run appended meanwhile.
+  /// Saves under the exclusive lock, first merging in what another run appended meanwhile (an
+  /// --update instead refuses to write over an index another run replaced).
   void Commit(MotionDatabase& database, std::size_t firstNew, const FileStamp& loadedStamp,
     std::ostream& err) const;
-  /// --update: the index brought up to date and saved under the lock.
+  /// --update: the index brought up to date and committed.
   int RunUpdate(const MotionDatabase& indexed, const IndexBuildOptions& options,
     const FileStamp& loadedStamp, std::chrono::steady_clock::time_point started, std::ostream& out,
     std::ostream& err) const;

@@ -2,9 +2,8 @@
 #include "Index/RecordingStamp.h"
 
 #include "Core/Diagnostics.h"
+#include "Core/FileText.h"
 #include "Index/IndexFile.h"
-
-#include <sys/stat.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -18,15 +17,13 @@ namespace
 {
 bool AddStat(const std::string& path, RecordingStamp& stamp)
 {
-  struct stat status;
-  if (::stat(path.c_str(), &status) != 0)
+  const FileStamp file = StampOf(path);
+  if (!file.Exists)
   {
     return false;
   }
-  stamp.Bytes += static_cast<std::uint64_t>(status.st_size);
-  const std::int64_t modified =
-    static_cast<std::int64_t>(status.st_mtim.tv_sec) * 1000000000 + status.st_mtim.tv_nsec;
-  stamp.Modified = std::max(stamp.Modified, modified);
+  stamp.Bytes += static_cast<std::uint64_t>(file.Size);
+  stamp.Modified = std::max(stamp.Modified, file.ModifiedNanoseconds);
   return true;
 }
 

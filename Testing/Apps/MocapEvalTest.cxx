@@ -237,11 +237,6 @@ TEST_F(MocapEvalTest, TwoThreadsGiveTheSerialReport)
     }
     return kept;
   };
-  const auto bytes = [](const std::string& path)
-  {
-    std::ifstream file(path, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  };
   const std::string stem = "/tmp/mocap-eval-threads-" + std::to_string(::getpid());
   for (const std::string& method : { std::string("--method index"),
          "--method dtw --dtw-step 8 --queries '" + DataPath("hdm05/squat1Reps") + "' '" +
@@ -256,7 +251,7 @@ TEST_F(MocapEvalTest, TwoThreadsGiveTheSerialReport)
           DataPath("labels.tsv") + "' --format csv --judgements " + judgements + " " + method);
       ASSERT_EQ(run.ExitCode, 0) << method << "\n" << run.Err;
       reports[threads - 1] = withoutTimes(run.Out);
-      judged[threads - 1] = bytes(judgements);
+      judged[threads - 1] = test::FileBytes(judgements);
       std::remove(judgements.c_str());
     }
     EXPECT_GT(judged[0].size(), 1000u) << method;

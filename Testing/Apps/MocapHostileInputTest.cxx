@@ -26,13 +26,7 @@ using test::RunMocap;
 const char* const Walk = "cmu-bvh/07/07_01.bvh";
 const char* const Squat = "hdm05/squat1Reps/HDM_bd_squat1Reps_001_120.amc";
 
-std::string Bytes(const std::string& path)
-{
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << file.rdbuf();
-  return bytes.str();
-}
+using test::FileBytes;
 
 void Write(const std::string& path, const std::string& bytes)
 {
@@ -65,7 +59,8 @@ protected:
   // Runs a command that must be refused with exit 2 naming `option`, before writing anything.
   void ExpectRefused(const std::string& arguments, const std::string& option)
   {
-    const std::string bvh = Bytes(this->Bvh), amc = Bytes(this->Amc), asf = Bytes(this->Asf);
+    const std::string bvh = FileBytes(this->Bvh), amc = FileBytes(this->Amc),
+                      asf = FileBytes(this->Asf);
     const auto run = RunMocap(arguments);
     EXPECT_EQ(run.ExitCode, 2) << arguments << "\n" << run.Err;
     // "<option>: expected ...", "<option>: <path>: expected ..." or Boost's "the argument
@@ -73,9 +68,9 @@ protected:
     const bool named = run.Err.find(option + ": ") != std::string::npos ||
       run.Err.find("option '" + option + "' is invalid") != std::string::npos;
     EXPECT_TRUE(named) << arguments << "\n" << run.Err;
-    EXPECT_EQ(Bytes(this->Bvh), bvh) << arguments;
-    EXPECT_EQ(Bytes(this->Amc), amc) << arguments;
-    EXPECT_EQ(Bytes(this->Asf), asf) << arguments;
+    EXPECT_EQ(FileBytes(this->Bvh), bvh) << arguments;
+    EXPECT_EQ(FileBytes(this->Amc), amc) << arguments;
+    EXPECT_EQ(FileBytes(this->Asf), asf) << arguments;
   }
 
   std::string Folder, Library, Bvh, Amc, Asf;
@@ -132,12 +127,12 @@ protected:
 
 TEST_P(OutputSafetyTest, RefusesToWriteOverItsInputs)
 {
-  const std::string indexBytes = Bytes(this->Index);
+  const std::string indexBytes = FileBytes(this->Index);
   for (const auto& [arguments, option] : GetParam().Runs)
   {
     ExpectRefused(GetParam().Command + std::string(" ") + this->Expand(arguments), option);
   }
-  EXPECT_EQ(Bytes(this->Index), indexBytes);
+  EXPECT_EQ(FileBytes(this->Index), indexBytes);
 }
 
 INSTANTIATE_TEST_SUITE_P(Commands, OutputSafetyTest,
@@ -176,7 +171,7 @@ TEST_F(MocapHostileInputTest, WritingThroughALinkUpdatesItsTarget)
   const auto run = RunMocap("export " + Q(this->Bvh) + " --frames 0 -o " + Q(link));
   ASSERT_EQ(run.ExitCode, 0) << run.Err;
   EXPECT_TRUE(fs::is_symlink(link));
-  EXPECT_EQ(Bytes(target).rfind("file,frame,joint,x,y,z\n", 0), 0u) << Bytes(target);
+  EXPECT_EQ(FileBytes(target).rfind("file,frame,joint,x,y,z\n", 0), 0u) << FileBytes(target);
 }
 
 // Finding 2: two appends at once keep both runs' documents; spellings of one folder index it
@@ -244,7 +239,7 @@ TEST_F(MocapHostileInputTest, ConcurrentAppendsKeepEveryDocument)
 // error naming the file or option, never an abort, a crash or a hang.
 TEST_F(MocapHostileInputTest, HostileSizesEndInErrorsNotAbortsOrHangs)
 {
-  std::string text = Bytes(this->Bvh);
+  std::string text = FileBytes(this->Bvh);
   const std::size_t at = text.find("Frame Time:");
   const std::string fast = this->Folder + "/fast.bvh";
   Write(fast, text.substr(0, at) + "Frame Time: 1e-300\n" + text.substr(text.find('\n', at) + 1));
@@ -327,7 +322,7 @@ TEST_F(MocapHostileInputTest, HostileSizesEndInErrorsNotAbortsOrHangs)
 // their option; a missing example is reported as missing.
 TEST_F(MocapHostileInputTest, WrongOrSilentCasesAreRightOrRefused)
 {
-  std::string text = Bytes(this->Bvh);
+  std::string text = FileBytes(this->Bvh);
   for (char& c : text)
   {
     c = c == '\n' ? '\r' : c;

@@ -129,8 +129,7 @@ TEST_F(MocapQueryTest, JsonCarriesWhatReproducesTheQuery)
   EXPECT_EQ(field("end_frame"), "130");
   EXPECT_EQ(field("index"), Index);
 
-  std::ifstream file(Index, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  const std::string bytes = test::FileBytes(Index);
   ASSERT_GT(bytes.size(), 8u);
   char hex[17];
   std::uint64_t stored = 0;
@@ -202,9 +201,7 @@ TEST_F(MocapQueryTest, TableExplainsItsColumns)
 // and the index left as it was; the index's own groups are accepted.
 TEST_F(MocapQueryTest, AppendWithOtherGroupsIsRefused)
 {
-  std::ifstream before(Index, std::ios::binary);
-  const std::string bytes(
-    (std::istreambuf_iterator<char>(before)), std::istreambuf_iterator<char>());
+  const std::string bytes = test::FileBytes(Index);
   const std::string more = "'" + DataPath("hdm05/hopBothLegs1hops") + "'";
   for (const std::string options : { "--set B", "--groups A.lower", "--quirks faithful" })
   {
@@ -215,10 +212,7 @@ TEST_F(MocapQueryTest, AppendWithOtherGroupsIsRefused)
       std::string::npos)
       << run.Err;
     EXPECT_NE(run.Err.find("nothing was written"), std::string::npos) << run.Err;
-    std::ifstream after(Index, std::ios::binary);
-    EXPECT_EQ(
-      std::string((std::istreambuf_iterator<char>(after)), std::istreambuf_iterator<char>()), bytes)
-      << options;
+    EXPECT_EQ(test::FileBytes(Index), bytes) << options;
   }
   const std::string copy = Index + ".append";
   std::filesystem::copy_file(Index, copy);
@@ -266,12 +260,7 @@ TEST(MocapIndexUpdateTest, UpdatesInPlaceAndQueriesWarnOfChangedRecordings)
   EXPECT_NE(update.Err.find("07_02.bvh is gone: dropped from the index"), std::string::npos);
   const std::string fresh = index + ".fresh";
   ASSERT_EQ(RunMocap("index -q -o " + fresh + " " + rec).ExitCode, 0);
-  const auto bytes = [](const std::string& path)
-  {
-    std::ifstream file(path, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  };
-  EXPECT_EQ(bytes(index), bytes(fresh)) << "an updated index is a fresh build";
+  EXPECT_EQ(test::FileBytes(index), test::FileBytes(fresh)) << "an updated index is a fresh build";
 
   copy("cmu-bvh/07/07_06.bvh", "07_01.bvh");
   const auto query = RunMocap("query " + index + " --example '" + DataPath("cmu-bvh/07/07_02.bvh") +

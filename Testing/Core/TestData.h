@@ -45,6 +45,9 @@ MotionDatabase IndexOf(const std::vector<std::string>& relativePaths, int thread
 
 /// A fresh empty folder under the system temporary directory.
 std::string MakeTemporaryFolder(const std::string& name);
+
+/// Every byte of a file; empty when it cannot be read.
+std::string FileBytes(const std::string& path);
 }
 }
 
