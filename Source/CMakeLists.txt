@@ -7,6 +7,7 @@ add_library(MocapCore
   Core/Motion.cxx
   Core/Parallel.cxx
   Core/JointNames.cxx
+  Core/MappedFile.cxx
   Core/RoleInference.cxx
   Core/Roles.cxx
   Core/Skeleton.cxx
@@ -23,6 +24,7 @@ add_library(MocapCore
   Index/IndexBuilder.cxx
   Index/IndexFile.cxx
   Index/IndexLock.cxx
+  Index/IndexStorage.cxx
   Index/InvertedIndex.cxx
   Index/MotionDatabase.cxx
   Index/RecordingStamp.cxx

@@ -35,7 +35,9 @@ std::string IndexCommand::Summary() const
 
 std::string IndexCommand::Usage() const
 {
-  return "mocap index -o DB.mocapidx [--set A|B] [--groups G1;G2;...] [--append] PATH...\n\n"
+  return "mocap index -o DB.mocapidx [--set A|B] [--groups G1;G2;...] [--append] PATH...\n"
+         "mocap index --update DB.mocapidx [PATH...]\n"
+         "mocap index --verify DB.mocapidx\n\n"
          "Folders are walked recursively; AMC files find their ASF as `mocap info` does. A file\n"
          "that cannot be indexed (malformed, an AMC without its ASF, a skeleton whose roles\n"
          "cannot be found) is skipped with a warning naming it and why, and the rest indexed;\n"
@@ -63,8 +65,11 @@ void IndexCommand::AddOptions(
     "--quirks naming others are refused) [Default: off]")("update", po::value(&this->UpdatePath),
     "bring this index up to date, writing it in place: recordings under the paths that are new "
     "or changed (size, time, then content) are read, those gone are dropped, the rest kept "
-    "unread; no path: the index's own recordings [Default: none]")("threads,j",
-    po::value(&this->Threads)->default_value(0),
+    "unread; no path: the index's own recordings [Default: none]")("verify",
+    po::value(&this->VerifyPath),
+    "check every byte of this index against its block checksums and every value against what "
+    "a build writes, and say whether it is sound (a query checks only what it reads) [Default: "
+    "none]")("threads,j", po::value(&this->Threads)->default_value(0),
     "worker threads reading files; 0 uses every hardware thread")(
     "quiet,q", po::bool_switch(&this->Quiet), "no progress display [Default: off]")("strict",
     po::bool_switch(&this->Strict),
@@ -82,6 +87,16 @@ void IndexCommand::Validate(const po::variables_map& variables)
     {
       this->GroupOptions += std::string(this->GroupOptions.empty() ? "" : ", ") + "--" + option;
     }
+  }
+  if (!this->VerifyPath.empty())
+  {
+    if (this->Append || !this->UpdatePath.empty() || !this->OutputPath.empty() ||
+      !this->Paths.empty())
+    {
+      throw UsageError("--verify: expected only the index to check, found other options or paths "
+                       "(it writes nothing)");
+    }
+    return;
   }
   if (!this->UpdatePath.empty())
   {
@@ -160,8 +175,35 @@ void IndexCommand::Commit(MotionDatabase& database, std::size_t firstNew,
   }
 }
 
+int IndexCommand::Verify(std::ostream& out) const
+{
+  const auto started = std::chrono::steady_clock::now();
+  Diagnostics diagnostics;
+  MotionDatabase database;
+  if (!LoadDatabase(this->VerifyPath, database, diagnostics, IndexLocking::Take,
+        this->Input.BaseLoadOptions().Limits, IndexOpening::Whole))
+  {
+    ThrowIfErrors(diagnostics);
+  }
+  const std::size_t bytes = database.Storage ? database.Storage->Bytes().size() : 0;
+  out << this->VerifyPath << ": sound, "
+      << Counted(static_cast<long>((bytes + IndexBlockBytes - 1) / IndexBlockBytes), "block")
+      << " of " << bytes << " bytes matching their checksums, "
+      << Counted(static_cast<long>(database.Documents.size()), "document") << " and "
+      << Counted(static_cast<long>(database.SegmentCount()), "segment")
+      << " as a build writes them ("
+      << FormatNumber("%.2f s",
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count())
+      << ")\n";
+  return 0;
+}
+
 int IndexCommand::Execute(std::ostream& out, std::ostream& err)
 {
+  if (!this->VerifyPath.empty())
+  {
+    return this->Verify(out);
+  }
   const auto started = std::chrono::steady_clock::now();
   Diagnostics diagnostics;
   MotionDatabase database;

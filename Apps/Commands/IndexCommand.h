@@ -34,6 +34,8 @@ public:
   }
 
 private:
+  /// --verify: opens the index whole and says whether it is sound.
+  int Verify(std::ostream& out) const;
   /// Saves under the exclusive lock, first merging in what another run appended meanwhile (an
   /// --update instead refuses to write over an index another run replaced).
   void Commit(MotionDatabase& database, std::size_t firstNew, const FileStamp& loadedStamp,
@@ -48,6 +50,7 @@ private:
   std::vector<std::string> Paths;
   std::string OutputPath;
   std::string UpdatePath; ///< --update: the index to bring up to date, in place
+  std::string VerifyPath; ///< --verify: the index to check whole
   std::string Set;
   std::string Groups;
   std::string Quirks;

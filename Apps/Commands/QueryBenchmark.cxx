@@ -74,7 +74,7 @@ std::size_t LinearScan(const Scaled& db, const SegmentQuery& query)
 {
   std::size_t hits = 0;
   const std::size_t count = query.Positions.size();
-  const std::vector<std::uint32_t>& codes = db.Index.SegmentCodes();
+  const ArrayView<std::uint32_t> codes = db.Index.SegmentCodes();
   for (std::size_t d = 0; d + 1 < db.Starts.size(); ++d)
   {
     for (std::uint32_t k = db.Starts[d]; k + count <= db.Starts[d + 1]; ++k)

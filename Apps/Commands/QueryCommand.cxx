@@ -99,8 +99,10 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
 {
   Diagnostics diagnostics;
   MotionDatabase database;
+  // Lazily: a query checks the parts of the index it reads (IndexFile.h), so that it starts as
+  // fast on a large index as on a small one.
   if (!LoadDatabase(this->IndexPath, database, diagnostics, IndexLocking::Take,
-        this->Input.BaseLoadOptions().Limits))
+        this->Input.BaseLoadOptions().Limits, IndexOpening::Lazy))
   {
     Fail(diagnostics.FirstError());
   }

@@ -29,15 +29,11 @@ std::string NonRegularFileKind(unsigned mode)
                        : "not a regular file";
 }
 
-namespace
-{
-// "cannot open: no such file" or the system's reason, from errno.
 void ReportCannotOpen(const std::string& path, Diagnostics& diagnostics)
 {
   diagnostics.Error(path, 0,
     errno == ENOENT ? std::string("cannot open: no such file")
                     : std::string("cannot open: ") + std::strerror(errno));
-}
 }
 
 bool ReadFileText(const std::string& path, std::string& text, Diagnostics& diagnostics,

@@ -20,6 +20,9 @@ class Diagnostics;
 bool ReadFileText(const std::string& path, std::string& text, Diagnostics& diagnostics,
   std::uint64_t maximumBytes = UINT64_MAX, const char* limitOption = "");
 
+/// Reports "path: cannot open: no such file" or the system's reason, from errno.
+void ReportCannotOpen(const std::string& path, Diagnostics& diagnostics);
+
 /// True when `path` names an existing regular file (following links); otherwise reports "cannot
 /// open: no such file" or what it is instead, and returns false. For reporting a missing file as
 /// missing before looking for its companions (an AMC's ASF).

@@ -37,6 +37,17 @@ FeatureTrace FeatureTrace::Zero(int features, int columns)
   return trace;
 }
 
+FeatureTrace FeatureTrace::Owned() const
+{
+  FeatureTrace owned = *this;
+  if (this->Viewed)
+  {
+    owned.Values.assign(this->Viewed, this->Viewed + std::size_t(this->Columns) * this->Stride);
+    owned.Viewed = nullptr;
+  }
+  return owned;
+}
+
 FeatureTrace CoarserTrace(const FeatureTrace& trace, int factor)
 {
   if (factor <= 1)
@@ -46,8 +57,8 @@ FeatureTrace CoarserTrace(const FeatureTrace& trace, int factor)
   FeatureTrace coarse = FeatureTrace::Zero(trace.Features, (trace.Columns + factor - 1) / factor);
   for (int c = 0; c < coarse.Columns; ++c)
   {
-    MeanOfColumns(trace.Values.data(), c * factor, std::min(trace.Columns, (c + 1) * factor),
-      trace.Stride, coarse.Column(c));
+    MeanOfColumns(trace.Data(), c * factor, std::min(trace.Columns, (c + 1) * factor), trace.Stride,
+      coarse.Column(c));
   }
   return coarse;
 }

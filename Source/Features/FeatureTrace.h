@@ -35,13 +35,20 @@ struct FeatureTrace
   int Stride = 0;
   /// Columns x Stride bytes, column-major: 0 far below the threshold, 255 far beyond it.
   std::vector<std::uint8_t> Values;
+  /// Instead of Values, the same bytes where they lie in a memory-mapped index file
+  /// (IndexStorage.h), which outlives the trace; null for a trace in memory.
+  const std::uint8_t* Viewed = nullptr;
 
   /// An all-zero trace of this shape.
   static FeatureTrace Zero(int features, int columns);
   static int StrideOf(int features) { return (features + 15) / 16 * 16; }
+  /// The Columns x Stride bytes, wherever they are.
+  const std::uint8_t* Data() const { return this->Viewed ? this->Viewed : this->Values.data(); }
+  /// The trace with its bytes in memory (a copy of a viewed one).
+  FeatureTrace Owned() const;
   const std::uint8_t* Column(int column) const
   {
-    return this->Values.data() + static_cast<std::size_t>(column) * this->Stride;
+    return this->Data() + static_cast<std::size_t>(column) * this->Stride;
   }
   std::uint8_t* Column(int column)
   {

@@ -2,6 +2,7 @@
 #include "Index/IndexFile.h"
 
 #include "Core/FileText.h"
+#include "Index/IndexStorage.h"
 
 #include <algorithm>
 #include <atomic>
@@ -34,6 +35,14 @@ namespace
 constexpr char Magic[8] = { 'M', 'O', 'C', 'A', 'P', 'I', 'D', 'X' };
 // A document without known roles (built from a motion in memory without a mapping).
 constexpr std::uint32_t NoRoleAssignment = 0xffffffffu;
+// Sections (each group's arrays, the traces) start at multiples of this from the start of the
+// file: a mapped file's arrays are then aligned in memory.
+constexpr std::size_t SectionAlignment = 64;
+
+std::size_t PaddingAfter(std::size_t offset)
+{
+  return (SectionAlignment - offset % SectionAlignment) % SectionAlignment;
+}
 
 class Writer
 {
@@ -50,15 +59,16 @@ public:
     this->Put(static_cast<std::uint32_t>(text.size()));
     this->Bytes += text;
   }
-  void PutArray(const std::vector<std::uint32_t>& values)
+  void PutArray(ArrayView<std::uint32_t> values)
   {
-    this->Put(static_cast<std::uint32_t>(values.size()));
     this->Bytes.append(reinterpret_cast<const char*>(values.data()), values.size() * 4);
   }
   void PutBytes(const std::uint8_t* values, std::size_t count)
   {
     this->Bytes.append(reinterpret_cast<const char*>(values), count);
   }
+  /// Zeros up to the next multiple of SectionAlignment from the start of the file.
+  void Pad() { this->Bytes.append(PaddingAfter(this->Bytes.size()), '\0'); }
   std::string Bytes;
 };
 
@@ -95,41 +105,6 @@ public:
     this->At += size;
     return true;
   }
-  bool GetArray(std::vector<std::uint32_t>& values, std::size_t expected, std::string_view what)
-  {
-    std::uint32_t size = 0;
-    if (!this->Get(size, what))
-    {
-      return false;
-    }
-    if (size != expected)
-    {
-      return this->Fail(
-        std::string(what) + " of " + std::to_string(expected) + " entries", std::to_string(size));
-    }
-    if (!this->Need(std::size_t(size) * 4, what))
-    {
-      return false;
-    }
-    values.resize(size);
-    if (size > 0) // memcpy from or to an empty vector's null data() is undefined
-    {
-      std::memcpy(values.data(), this->Bytes.data() + this->At, std::size_t(size) * 4);
-    }
-    this->At += std::size_t(size) * 4;
-    return true;
-  }
-  bool GetBytes(std::vector<std::uint8_t>& values, std::size_t count, std::string_view what)
-  {
-    this->FieldStart = this->At;
-    if (!this->Need(count, what))
-    {
-      return false;
-    }
-    values.assign(this->Bytes.data() + this->At, this->Bytes.data() + this->At + count);
-    this->At += count;
-    return true;
-  }
   /// An error about the value of the field read last, located at its first byte.
   bool Fail(std::string_view expected, std::string_view found)
   {
@@ -145,6 +120,7 @@ public:
   }
   bool AtEnd() const { return this->At == this->Bytes.size(); }
   std::size_t Offset() const { return this->At; }
+  std::size_t Remaining() const { return this->Bytes.size() - this->At; }
 
 private:
   bool Need(std::size_t count, std::string_view what)
@@ -165,9 +141,11 @@ private:
   Diagnostics& Sink;
 };
 
-bool ParsePayload(Reader& in, MotionDatabase& database, const InputLimits& limits)
+// The metadata at the head of the payload: groups, roles, documents, then per group its segment
+// count and the traces flag, from which the sections' places follow (Layout).
+bool ParseMetadata(Reader& in, MotionDatabase& database, const InputLimits& limits,
+  std::vector<std::uint32_t>& segmentCounts, bool& hasTraces)
 {
-  std::unordered_set<std::string> paths;
   std::uint8_t variant = 0;
   std::string fingerprint;
   std::uint32_t groupCount = 0;
@@ -232,6 +210,14 @@ bool ParsePayload(Reader& in, MotionDatabase& database, const InputLimits& limit
   {
     return false;
   }
+  // A document takes at least 48 bytes: a count no payload could hold is refused before the
+  // documents are reserved.
+  if (documentCount > in.Remaining() / 48)
+  {
+    return in.Fail("a document count the payload can hold", std::to_string(documentCount));
+  }
+  database.Documents.reserve(documentCount);
+  std::unordered_set<std::string_view> paths(documentCount); // views of the reserved documents
   for (std::uint32_t d = 0; d < documentCount; ++d)
   {
     IndexedDocument document;
@@ -271,118 +257,316 @@ bool ParsePayload(Reader& in, MotionDatabase& database, const InputLimits& limit
         "document " + std::to_string(d) + " with " + std::to_string(frames) + " frames at " +
           QuoteNumber(document.FrameRate) + " Hz");
     }
-    if (document.Path.empty() || document.Path.find('\0') != std::string::npos ||
-      !paths.insert(document.Path).second)
-    {
-      return in.Fail("a document path, not empty and not indexed before",
-        "document " + std::to_string(d) + " " + Quote(document.Path, false));
-    }
     document.FrameCount = static_cast<int>(frames);
     database.Documents.push_back(std::move(document));
+    const std::string& path = database.Documents.back().Path;
+    if (path.empty() || path.find('\0') != std::string::npos || !paths.insert(path).second)
+    {
+      return in.Fail("a document path, not empty and not indexed before",
+        "document " + std::to_string(d) + " " + Quote(path, false));
+    }
   }
-  for (FeatureGroupIndex& group : database.Groups)
+  for (std::size_t g = 0; g < database.Groups.size(); ++g)
   {
     std::uint32_t segments = 0;
-    std::vector<std::uint32_t> starts, frames, codes;
-    const std::size_t startsAt = in.Offset() + 4 + 4; // after the segment count and array size
-    if (!in.Get(segments, "a segment count") ||
-      !in.GetArray(starts, documentCount + 1, "document starts") ||
-      !in.GetArray(frames, segments, "segment start frames") ||
-      !in.GetArray(codes, segments, "segment codes"))
+    if (!in.Get(segments, "a segment count"))
     {
       return false;
     }
-    // Every start is checked before any is used to index the segment arrays.
-    if (starts.front() != 0 || starts.back() != segments)
+    segmentCounts.push_back(segments);
+  }
+  std::uint8_t traces = 0;
+  if (!in.Get(traces, "the traces flag"))
+  {
+    return false;
+  }
+  if (traces > 1)
+  {
+    return in.Fail("a traces flag of 0 or 1", std::to_string(traces));
+  }
+  hasTraces = traces == 1;
+  return true;
+}
+
+// Where each array of a group lies in the file (byte offsets), after the metadata or the group
+// before it: document starts (documents + 1), then per segment its start frame, code and
+// document, then the lists' offsets (2^features + 1) and entries (one per segment).
+struct GroupLayout
+{
+  std::size_t Starts = 0;
+  std::size_t Frames = 0;
+  std::size_t Codes = 0;
+  std::size_t Documents = 0;
+  std::size_t ListOffsets = 0;
+  std::size_t ListEntries = 0;
+  std::size_t End = 0;
+};
+
+GroupLayout LayOutGroup(
+  std::size_t offset, std::uint32_t documents, std::uint32_t segments, int features)
+{
+  GroupLayout layout;
+  layout.Starts = offset + PaddingAfter(offset);
+  layout.Frames = layout.Starts + 4 * (std::size_t(documents) + 1);
+  layout.Codes = layout.Frames + 4 * std::size_t(segments);
+  layout.Documents = layout.Codes + 4 * std::size_t(segments);
+  layout.ListOffsets = layout.Documents + 4 * std::size_t(segments);
+  layout.ListEntries = layout.ListOffsets + 4 * ((std::size_t(1) << features) + 1);
+  layout.End = layout.ListEntries + 4 * std::size_t(segments);
+  return layout;
+}
+
+ArrayView<std::uint32_t> ArrayAt(const IndexStorage& storage, std::size_t offset, std::size_t count)
+{
+  return { reinterpret_cast<const std::uint32_t*>(storage.Bytes().data() + offset), count };
+}
+
+// The checks of one group's arrays that a file must pass before a query reads them: every
+// number within range and consistent with the documents, as the builder would have written.
+class GroupCheck
+{
+public:
+  GroupCheck(const IndexStorage& storage, std::string path, const InvertedIndex& index,
+    ArrayView<std::uint32_t> starts, ArrayView<std::uint32_t> listOffsets,
+    std::shared_ptr<const std::vector<int>> frameCounts)
+    : Storage(storage)
+    , Path(std::move(path))
+    , Index(index)
+    , Starts(starts)
+    , ListOffsets(listOffsets)
+    , FrameCounts(std::move(frameCounts))
+  {
+  }
+
+  bool operator()(Diagnostics& diagnostics) const
+  {
+    const std::uint32_t segments = this->Index.SegmentCount();
+    const std::vector<int>& frames = *this->FrameCounts;
+    const std::size_t documents = frames.size();
+    if (this->Starts.front() != 0 || this->Starts.back() != segments)
     {
-      return in.Fail("document starts from 0 to the segment count", "other values");
+      return this->Fail(diagnostics, &this->Starts.front(),
+        "document starts from 0 to the segment count " + std::to_string(segments), "other values");
     }
-    for (std::uint32_t d = 0; d < documentCount; ++d)
+    const ArrayView<std::uint32_t> codes = this->Index.SegmentCodes();
+    const ArrayView<std::uint32_t> starts = this->Index.SegmentStarts();
+    const ArrayView<std::uint32_t> owners = this->Index.SegmentDocuments();
+    const std::uint32_t limit = std::uint32_t(1) << this->Index.FeatureCount();
+    // Every start is checked before any is used to index the segment arrays.
+    for (std::size_t d = 0; d < documents; ++d)
     {
       // A document has segments exactly when it has frames, and starts never decrease.
-      if (starts[d + 1] < starts[d] ||
-        (starts[d + 1] > starts[d]) != (database.Documents[d].FrameCount > 0))
+      const std::uint32_t first = this->Starts[d], end = this->Starts[d + 1];
+      if (end < first || (end > first) != (frames[d] > 0))
       {
-        return in.FailAt(startsAt + 4 * (d + 1),
+        return this->Fail(diagnostics, &this->Starts[d + 1],
           "document starts that never decrease, giving segments to the documents with frames",
-          "start " + std::to_string(starts[d + 1]) + " after " + std::to_string(starts[d]) +
-            " for document " + std::to_string(d) + " of " +
-            std::to_string(database.Documents[d].FrameCount) + " frames");
+          "start " + std::to_string(end) + " after " + std::to_string(first) + " for document " +
+            std::to_string(d) + " of " + std::to_string(frames[d]) + " frames");
       }
     }
-    const std::size_t framesAt = startsAt + 4 * (std::size_t(documentCount) + 1) + 4;
-    const std::uint32_t limit = std::uint32_t(1) << group.Index.FeatureCount();
-    for (std::uint32_t d = 0; d < documentCount; ++d)
+    for (std::size_t d = 0; d < documents; ++d)
     {
-      std::vector<Segment> documentSegments;
-      for (std::uint32_t s = starts[d]; s < starts[d + 1]; ++s)
+      const std::uint32_t first = this->Starts[d], end = this->Starts[d + 1];
+      for (std::uint32_t s = first; s < end; ++s)
       {
         // Segments are maximal runs: the first starts at frame 0, starts increase, and
         // neighbours differ in code.
-        const bool first = s == starts[d];
-        if (codes[s] >= limit ||
-          frames[s] >= static_cast<std::uint32_t>(database.Documents[d].FrameCount) ||
-          (first && frames[s] != 0) ||
-          (!first && (frames[s] <= frames[s - 1] || codes[s] == codes[s - 1])))
+        const bool head = s == first;
+        if (codes[s] >= limit || starts[s] >= static_cast<std::uint32_t>(frames[d]) ||
+          (head && starts[s] != 0) ||
+          (!head && (starts[s] <= starts[s - 1] || codes[s] == codes[s - 1])) || owners[s] != d)
         {
-          return in.FailAt(framesAt + 4 * std::size_t(s),
+          return this->Fail(diagnostics, &starts[s],
             "segments of increasing start frames within the document and codes within range, "
             "neighbours differing",
             "segment " + std::to_string(s));
         }
-        documentSegments.push_back({ static_cast<int>(frames[s]), 0, codes[s] });
       }
-      group.Index.AppendDocument(documentSegments);
     }
-    group.Starts = starts;
-    group.Index.Compact();
+    // The lists hold, code by code, exactly the segments of that code in increasing order: one
+    // pass over the segments, each taking the next entry of its code's list (sequential reads,
+    // where checking each entry's code would read the codes at random).
+    if (this->ListOffsets.front() != 0 || this->ListOffsets.back() != segments)
+    {
+      return this->Fail(diagnostics, &this->ListOffsets.front(),
+        "list offsets from 0 to the segment count " + std::to_string(segments), "other values");
+    }
+    for (std::uint32_t code = 0; code < limit; ++code)
+    {
+      if (this->ListOffsets[code + 1] < this->ListOffsets[code])
+      {
+        return this->Fail(diagnostics, &this->ListOffsets[code + 1],
+          "list offsets that never decrease",
+          "offset " + std::to_string(this->ListOffsets[code + 1]) + " after " +
+            std::to_string(this->ListOffsets[code]));
+      }
+    }
+    std::vector<std::uint32_t> next(this->ListOffsets.begin(), this->ListOffsets.end() - 1);
+    const std::uint32_t* entries = this->Index.List(0).data();
+    for (std::uint32_t s = 0; s < segments; ++s)
+    {
+      const std::uint32_t code = codes[s];
+      if (next[code] == this->ListOffsets[code + 1] || entries[next[code]] != s)
+      {
+        const bool ended = next[code] == this->ListOffsets[code + 1];
+        return this->Fail(diagnostics, ended ? &this->ListOffsets[code + 1] : &entries[next[code]],
+          "the list of code " + std::to_string(code) + " to hold segment " + std::to_string(s) +
+            " next (each list the segments of its code, in order)",
+          ended ? "the end of the list" : "segment " + std::to_string(entries[next[code]]));
+      }
+      ++next[code];
+    }
+    return true;
   }
-  // Traces: a flag, then per document its columns' bytes, every feature of every group (their
-  // count follows from the document's frames and rate).
-  std::uint8_t hasTraces = 0;
-  if (!in.Get(hasTraces, "the traces flag"))
+
+private:
+  bool Fail(Diagnostics& diagnostics, const void* at, const std::string& expected,
+    const std::string& found) const
   {
+    diagnostics.Error(this->Path, 0,
+      "byte " + std::to_string(this->Storage.OffsetOf(at)) + ": expected " + expected + ", found " +
+        found);
     return false;
   }
-  if (hasTraces > 1)
+
+  const IndexStorage& Storage;
+  std::string Path;
+  InvertedIndex Index; // views, as the database's
+  ArrayView<std::uint32_t> Starts;
+  ArrayView<std::uint32_t> ListOffsets;
+  std::shared_ptr<const std::vector<int>> FrameCounts;
+};
+
+// Places the groups' arrays and the traces after the metadata ending at `offset`, as views of
+// `storage`, each group a section checked on first use; false when the file is too short for
+// them. Returns where the payload ends.
+bool PlaceSections(const std::shared_ptr<IndexStorage>& storage, std::size_t offset,
+  const std::vector<std::uint32_t>& segmentCounts, bool hasTraces, std::size_t payloadEnd,
+  MotionDatabase& database, Diagnostics& diagnostics)
+{
+  const auto documents = static_cast<std::uint32_t>(database.Documents.size());
+  auto frameCounts = std::make_shared<std::vector<int>>();
+  for (const IndexedDocument& document : database.Documents)
   {
-    return in.Fail("a traces flag of 0 or 1", std::to_string(hasTraces));
+    frameCounts->push_back(document.FrameCount);
   }
-  const int features = static_cast<int>(database.TraceFeatures.Features.size());
-  std::vector<std::uint8_t> bytes;
-  for (std::uint32_t d = 0; hasTraces && d < documentCount; ++d)
+  const auto tooShort = [&](std::size_t needed, const std::string& what)
   {
-    const IndexedDocument& document = database.Documents[d];
-    FeatureTrace trace =
-      FeatureTrace::Zero(features, TraceColumns(document.FrameCount, document.FrameRate));
-    if (!in.GetBytes(bytes, std::size_t(trace.Columns) * features, "a trace"))
+    diagnostics.Error(storage->Path(), 0,
+      "byte " + std::to_string(payloadEnd) + ": expected " + what + " up to byte " +
+        std::to_string(needed) + ", found the end of the payload");
+    return false;
+  };
+  for (std::size_t g = 0; g < database.Groups.size(); ++g)
+  {
+    FeatureGroupIndex& group = database.Groups[g];
+    const int features = group.Index.FeatureCount();
+    const std::uint32_t segments = segmentCounts[g];
+    const GroupLayout layout = LayOutGroup(offset, documents, segments, features);
+    if (layout.End > payloadEnd)
     {
-      return false;
+      return tooShort(layout.End, "the segments of group " + group.Name);
     }
-    for (int c = 0; c < trace.Columns; ++c)
-    {
-      std::copy(bytes.begin() + std::size_t(c) * features,
-        bytes.begin() + std::size_t(c + 1) * features, trace.Column(c));
-    }
-    database.Traces.push_back(std::move(trace));
+    const ArrayView<std::uint32_t> starts = ArrayAt(*storage, layout.Starts, documents + 1);
+    const ArrayView<std::uint32_t> listOffsets =
+      ArrayAt(*storage, layout.ListOffsets, (std::size_t(1) << features) + 1);
+    group.Index =
+      InvertedIndex::View(features, documents, ArrayAt(*storage, layout.Codes, segments),
+        ArrayAt(*storage, layout.Frames, segments), ArrayAt(*storage, layout.Documents, segments),
+        listOffsets, ArrayAt(*storage, layout.ListEntries, segments));
+    group.Starts = starts.Copy();
+    group.Section = storage->AddSection(layout.Starts, layout.End - layout.Starts,
+      GroupCheck(*storage, storage->Path(), group.Index, starts, listOffsets, frameCounts));
+    offset = layout.End;
   }
-  if (!in.AtEnd())
+  if (hasTraces)
   {
-    return in.Fail("the end of the payload", "more bytes");
+    offset += PaddingAfter(offset);
+    const int features = static_cast<int>(database.TraceFeatures.Features.size());
+    database.Traces.reserve(documents);
+    for (std::uint32_t d = 0; d < documents; ++d)
+    {
+      const IndexedDocument& document = database.Documents[d];
+      FeatureTrace trace;
+      trace.Features = features;
+      trace.Columns = TraceColumns(document.FrameCount, document.FrameRate);
+      trace.Stride = FeatureTrace::StrideOf(features);
+      const std::size_t size = std::size_t(trace.Columns) * trace.Stride;
+      if (offset + size > payloadEnd)
+      {
+        return tooShort(offset + size, "the trace of document " + std::to_string(d));
+      }
+      trace.Viewed = reinterpret_cast<const std::uint8_t*>(storage->Bytes().data() + offset);
+      database.Traces.push_back(trace);
+      offset += size;
+    }
+  }
+  if (offset != payloadEnd)
+  {
+    diagnostics.Error(storage->Path(), 0,
+      "byte " + std::to_string(offset) + ": expected the end of the payload, found " +
+        std::to_string(payloadEnd - offset) + " more bytes");
+    return false;
   }
   return true;
 }
+
+// Header, payload and the block checksums: the file's checksum, of the table, appended.
+std::string Sealed(std::string bytes)
+{
+  const std::size_t covered = bytes.size();
+  const std::size_t blocks = (covered + IndexBlockBytes - 1) / IndexBlockBytes;
+  std::string table(8 * blocks, '\0');
+  for (std::size_t k = 0; k < blocks; ++k)
+  {
+    const std::size_t begin = k * IndexBlockBytes;
+    const std::uint64_t sum =
+      BlockChecksum(bytes.data() + begin, std::min(IndexBlockBytes, covered - begin));
+    std::memcpy(&table[8 * k], &sum, 8);
+  }
+  const std::uint64_t root = BlockChecksum(table.data(), table.size());
+  bytes += table;
+  bytes.append(reinterpret_cast<const char*>(&root), 8);
+  return bytes;
+}
+}
+
+std::string SealIndex(std::string_view headerAndPayload)
+{
+  std::string bytes(headerAndPayload);
+  if (bytes.size() >= IndexHeaderBytes)
+  {
+    const std::uint64_t payload = bytes.size() - IndexHeaderBytes;
+    std::memcpy(&bytes[16], &payload, 8);
+  }
+  return Sealed(std::move(bytes));
+}
+
+std::string_view IndexHeaderAndPayload(std::string_view bytes)
+{
+  std::uint64_t payload = 0;
+  if (bytes.size() < IndexHeaderBytes)
+  {
+    return bytes;
+  }
+  std::memcpy(&payload, bytes.data() + 16, 8);
+  return bytes.substr(0, std::min<std::uint64_t>(bytes.size(), IndexHeaderBytes + payload));
 }
 
 std::string SerializeDatabase(const MotionDatabase& database)
 {
-  Writer payload;
-  payload.Put(static_cast<std::uint8_t>(database.Variant));
-  payload.PutString(database.Fingerprint());
-  payload.Put(static_cast<std::uint32_t>(database.Groups.size()));
+  Writer file;
+  file.Bytes.append(Magic, sizeof(Magic));
+  file.Put(IndexFileVersion);
+  file.Put(std::uint32_t(0));
+  file.Put(std::uint64_t(0)); // the payload size, set by SealIndex
+  file.Put(static_cast<std::uint8_t>(database.Variant));
+  file.PutString(database.Fingerprint());
+  file.Put(static_cast<std::uint32_t>(database.Groups.size()));
   for (const FeatureGroupIndex& group : database.Groups)
   {
-    payload.PutString(group.Name);
+    file.PutString(group.Name);
   }
   // Each distinct role assignment once (a rig's documents share one), then the documents.
   std::vector<const RoleAssignment*> assignments;
@@ -402,59 +586,69 @@ std::string SerializeDatabase(const MotionDatabase& database)
     }
     assignmentOf.push_back(index);
   }
-  payload.Put(static_cast<std::uint32_t>(assignments.size()));
+  file.Put(static_cast<std::uint32_t>(assignments.size()));
   for (const RoleAssignment* assignment : assignments)
   {
-    payload.PutString(assignment->Convention);
+    file.PutString(assignment->Convention);
     for (const std::string& joint : assignment->Joints)
     {
-      payload.PutString(joint);
+      file.PutString(joint);
     }
   }
-  payload.Put(static_cast<std::uint32_t>(database.Documents.size()));
+  file.Put(static_cast<std::uint32_t>(database.Documents.size()));
   for (std::size_t d = 0; d < database.Documents.size(); ++d)
   {
     const IndexedDocument& document = database.Documents[d];
-    payload.PutString(document.Path);
-    payload.PutString(document.SkeletonPath);
-    payload.Put(static_cast<std::uint32_t>(document.FrameCount));
-    payload.Put(document.FrameRate);
-    payload.Put(assignmentOf[d]);
-    payload.Put(document.Stamp.Bytes);
-    payload.Put(document.Stamp.Modified);
-    payload.Put(document.Stamp.Hash);
+    file.PutString(document.Path);
+    file.PutString(document.SkeletonPath);
+    file.Put(static_cast<std::uint32_t>(document.FrameCount));
+    file.Put(document.FrameRate);
+    file.Put(assignmentOf[d]);
+    file.Put(document.Stamp.Bytes);
+    file.Put(document.Stamp.Modified);
+    file.Put(document.Stamp.Hash);
   }
   for (const FeatureGroupIndex& group : database.Groups)
   {
-    payload.Put(group.Index.SegmentCount());
-    payload.PutArray(group.Starts);
-    payload.PutArray(group.Index.SegmentStarts());
-    payload.PutArray(group.Index.SegmentCodes());
+    file.Put(group.Index.SegmentCount());
   }
   const bool hasTraces = database.HasTraces();
-  payload.Put(static_cast<std::uint8_t>(hasTraces));
-  for (std::size_t d = 0; hasTraces && d < database.Documents.size(); ++d)
+  file.Put(static_cast<std::uint8_t>(hasTraces));
+  std::vector<std::uint32_t> listOffsets, listEntries;
+  for (const FeatureGroupIndex& group : database.Groups)
   {
-    const FeatureTrace& trace = database.Traces[d];
-    for (int c = 0; c < trace.Columns; ++c)
+    // As LayOutGroup places them.
+    file.Pad();
+    file.PutArray(group.Starts);
+    file.PutArray(group.Index.SegmentStarts());
+    file.PutArray(group.Index.SegmentCodes());
+    file.PutArray(group.Index.SegmentDocuments());
+    group.Index.Lists(listOffsets, listEntries);
+    file.PutArray(listOffsets);
+    file.PutArray(listEntries);
+  }
+  if (hasTraces)
+  {
+    file.Pad();
+    for (const FeatureTrace& trace : database.Traces)
     {
-      payload.PutBytes(trace.Column(c), trace.Features);
+      file.PutBytes(trace.Data(), std::size_t(trace.Columns) * trace.Stride);
     }
   }
-  Writer file;
-  file.Bytes.append(Magic, sizeof(Magic));
-  file.Put(IndexFileVersion);
-  file.Put(std::uint32_t(0));
-  file.Put(static_cast<std::uint64_t>(payload.Bytes.size()));
-  file.Bytes += payload.Bytes;
-  file.Put(IndexChecksum(file.Bytes));
-  return file.Bytes;
+  return SealIndex(file.Bytes);
 }
 
-bool ParseDatabase(std::string_view bytes, std::string_view path, MotionDatabase& database,
-  Diagnostics& diagnostics, const InputLimits& limits)
+namespace
+{
+// Opens the index in `storage`: header, block table and file checksum, then the metadata
+// (verified and parsed), then the sections placed; with IndexOpening::Whole every block and
+// section is checked too.
+bool OpenDatabase(const std::shared_ptr<IndexStorage>& storage, MotionDatabase& database,
+  Diagnostics& diagnostics, const InputLimits& limits, IndexOpening opening)
 {
   database = MotionDatabase();
+  const std::string_view bytes = storage->Bytes();
+  const std::string& path = storage->Path();
   Reader header(bytes, 0, path, diagnostics);
   if (bytes.size() < 8 || std::memcmp(bytes.data(), Magic, 8) != 0)
   {
@@ -479,21 +673,30 @@ bool ParseDatabase(std::string_view bytes, std::string_view path, MotionDatabase
   {
     return false;
   }
-  constexpr std::size_t headerSize = IndexHeaderBytes;
-  if (bytes.size() < headerSize + 8 || payloadSize != bytes.size() - headerSize - 8)
+  // The size must be exactly header, payload, one checksum per block and the table's checksum.
+  const std::uint64_t covered = IndexHeaderBytes + payloadSize;
+  const std::uint64_t blocks = (covered + IndexBlockBytes - 1) / IndexBlockBytes;
+  if (payloadSize > bytes.size() || bytes.size() != covered + 8 * blocks + 8)
   {
-    return header.Fail(std::to_string(payloadSize) + " payload bytes and a checksum",
-      std::to_string(bytes.size() - std::min<std::size_t>(bytes.size(), headerSize)) +
-        " bytes (a truncated or padded file)");
+    return header.Fail(std::to_string(payloadSize) + " payload bytes, " + std::to_string(blocks) +
+        (blocks == 1 ? " block checksum" : " block checksums") + " and a checksum",
+      std::to_string(bytes.size() - std::min<std::size_t>(bytes.size(), IndexHeaderBytes)) +
+        " bytes after the header (a truncated or padded file)");
   }
-  const std::size_t checksumAt = headerSize + payloadSize;
+  const std::size_t tableAt = static_cast<std::size_t>(covered);
   std::uint64_t checksum = 0;
-  std::memcpy(&checksum, bytes.data() + checksumAt, 8);
-  if (checksum != IndexChecksum(bytes.substr(0, checksumAt)))
+  std::memcpy(&checksum, bytes.data() + bytes.size() - 8, 8);
+  if (checksum != BlockChecksum(bytes.data() + tableAt, 8 * blocks))
   {
     diagnostics.Error(path, 0,
-      "byte " + std::to_string(checksumAt) +
-        ": expected the checksum of the bytes before it, found another (the file is damaged)");
+      "byte " + std::to_string(bytes.size() - 8) +
+        ": expected the checksum of the block checksums before it, found another (the file is "
+        "damaged)");
+    return false;
+  }
+  storage->SetBlockTable(tableAt, static_cast<std::size_t>(blocks), tableAt);
+  if (!storage->Verify(0, IndexHeaderBytes, diagnostics))
+  {
     return false;
   }
   if (reserved != 0)
@@ -502,14 +705,35 @@ bool ParseDatabase(std::string_view bytes, std::string_view path, MotionDatabase
       path, 0, "byte 12: expected reserved bytes 0, found " + std::to_string(reserved));
     return false;
   }
-  const std::string_view payload = bytes.substr(headerSize, payloadSize);
-  Reader in(payload, headerSize, path, diagnostics);
-  if (!ParsePayload(in, database, limits))
+  // The metadata's length follows from what it says: its blocks are verified after the parse,
+  // and a damaged block, not the nonsense it may have parsed to, is what a failure reports.
+  std::vector<std::uint32_t> segmentCounts;
+  bool hasTraces = false;
+  Diagnostics parse;
+  Reader in(bytes.substr(IndexHeaderBytes, payloadSize), IndexHeaderBytes, path, parse);
+  const bool parsed = ParseMetadata(in, database, limits, segmentCounts, hasTraces);
+  if (!storage->Verify(0, IndexHeaderBytes + in.Offset() + 1, diagnostics))
   {
     return false;
   }
+  diagnostics.Append(parse);
+  if (!parsed ||
+    !PlaceSections(storage, IndexHeaderBytes + in.Offset(), segmentCounts, hasTraces, tableAt,
+      database, diagnostics))
+  {
+    return false;
+  }
+  database.Storage = storage;
   database.FileChecksum = checksum;
-  return true;
+  return opening == IndexOpening::Lazy || database.CheckAll(diagnostics);
+}
+}
+
+bool ParseDatabase(std::string_view bytes, std::string_view path, MotionDatabase& database,
+  Diagnostics& diagnostics, const InputLimits& limits)
+{
+  return OpenDatabase(IndexStorage::Copy(bytes, std::string(path)), database, diagnostics, limits,
+    IndexOpening::Whole);
 }
 
 bool SaveDatabase(const MotionDatabase& database, const std::string& requestedPath,
@@ -531,16 +755,15 @@ bool SaveDatabase(const MotionDatabase& database, const std::string& requestedPa
 }
 
 bool LoadDatabase(const std::string& path, MotionDatabase& database, Diagnostics& diagnostics,
-  IndexLocking locking, const InputLimits& limits)
+  IndexLocking locking, const InputLimits& limits, IndexOpening opening)
 {
   IndexLock lock;
   if (locking == IndexLocking::Take && !lock.Acquire(path, IndexLockMode::Shared, diagnostics))
   {
     return false;
   }
-  std::string bytes;
-  return ReadFileText(path, bytes, diagnostics) &&
-    ParseDatabase(bytes, path, database, diagnostics, limits);
+  const std::shared_ptr<IndexStorage> storage = IndexStorage::Map(path, diagnostics);
+  return storage && OpenDatabase(storage, database, diagnostics, limits, opening);
 }
 
 } // namespace mocap

@@ -10,10 +10,15 @@
  * Appending a document appends to the lists, which stay sorted: an index grows without rebuild.
  * Memory: 16 bytes per segment (start, code, document, one list entry) plus one list head per
  * code.
+ *
+ * An index read from a file views the file's arrays in place (View): the lists as one array of
+ * entries with an offset per code, nothing copied. Appending to such an index first copies it
+ * into memory.
  */
 #ifndef mocap_InvertedIndex_h
 #define mocap_InvertedIndex_h
 
+#include "Core/ArrayView.h"
 #include "Segmentation/AdaptiveSegmenter.h"
 
 #include <cstdint>
@@ -32,6 +37,21 @@ public:
   InvertedIndex() = default;
   /// An empty index over `featureCount` features (1..MaximumIndexFeatures).
   explicit InvertedIndex(int featureCount);
+  // Copies view their own arrays; moves keep the arrays' buffers, so views stay.
+  InvertedIndex(const InvertedIndex& other);
+  InvertedIndex& operator=(const InvertedIndex& other);
+  InvertedIndex(InvertedIndex&&) = default;
+  InvertedIndex& operator=(InvertedIndex&&) = default;
+
+  /// The arrays of an index of `documentCount` documents stored elsewhere (an index file),
+  /// viewed in place: per segment its
+  /// code, start frame and document; the lists' entries, code after code, and where each
+  /// code's list begins (2^featureCount + 1 offsets, the last the entry count). The caller
+  /// keeps the arrays alive and has checked them (IndexFile.cxx).
+  static InvertedIndex View(int featureCount, std::uint32_t documentCount,
+    ArrayView<std::uint32_t> codes, ArrayView<std::uint32_t> starts,
+    ArrayView<std::uint32_t> documents, ArrayView<std::uint32_t> listOffsets,
+    ArrayView<std::uint32_t> listEntries);
 
   int FeatureCount() const { return this->Features; }
   std::uint32_t SegmentCount() const { return static_cast<std::uint32_t>(this->Codes.size()); }
@@ -43,7 +63,9 @@ public:
   void Compact();
 
   /// L(v): segments with code v, increasing. Empty for codes with no segment.
-  const std::vector<std::uint32_t>& List(std::uint32_t code) const;
+  ArrayView<std::uint32_t> List(std::uint32_t code) const;
+  /// Every list, code after code, and where each begins (as View takes them).
+  void Lists(std::vector<std::uint32_t>& offsets, std::vector<std::uint32_t>& entries) const;
   std::uint32_t Code(std::uint32_t segment) const { return this->Codes[segment]; }
   /// Hints the memory system that a segment's code and document are about to be read.
   void Prefetch(std::uint32_t segment) const
@@ -55,18 +77,31 @@ public:
   std::uint32_t Document(std::uint32_t segment) const { return this->Documents[segment]; }
   std::uint32_t StartFrame(std::uint32_t segment) const { return this->Starts[segment]; }
 
-  const std::vector<std::uint32_t>& SegmentCodes() const { return this->Codes; }
-  const std::vector<std::uint32_t>& SegmentStarts() const { return this->Starts; }
-  /// Bytes held for segments and lists (what grows with the database).
+  ArrayView<std::uint32_t> SegmentCodes() const { return this->Codes; }
+  ArrayView<std::uint32_t> SegmentStarts() const { return this->Starts; }
+  /// Per segment, its document.
+  ArrayView<std::uint32_t> SegmentDocuments() const { return this->Documents; }
+  /// Bytes held for segments and lists (what grows with the database); 0 for a view.
   std::size_t MemoryBytes() const;
 
 private:
+  // Copies a viewed index into memory, to append to it.
+  void Own();
+  // Points the views at the owned arrays.
+  void ViewOwned();
+
   int Features = 0;
-  std::vector<std::uint32_t> Codes;
-  std::vector<std::uint32_t> Starts;
-  std::vector<std::uint32_t> Documents; // per segment, so hit search needs no search for it
+  bool Viewed = false;
+  ArrayView<std::uint32_t> Codes;
+  ArrayView<std::uint32_t> Starts;
+  ArrayView<std::uint32_t> Documents;   // per segment, so hit search needs no search for it
+  ArrayView<std::uint32_t> ListOffsets; // of a view
+  ArrayView<std::uint32_t> ListEntries;
   std::uint32_t DocumentCount = 0;
-  std::vector<std::vector<std::uint32_t>> Lists; // indexed by code, 2^Features entries
+  std::vector<std::uint32_t> OwnedCodes;
+  std::vector<std::uint32_t> OwnedStarts;
+  std::vector<std::uint32_t> OwnedDocuments;
+  std::vector<std::vector<std::uint32_t>> OwnedLists; // indexed by code, 2^Features entries
 };
 
 } // namespace mocap

@@ -251,8 +251,8 @@ void MotionDatabase::AppendDocumentOf(const MotionDatabase& other, std::size_t d
   for (std::size_t g = 0; g < other.Groups.size(); ++g)
   {
     const FeatureGroupIndex& group = other.Groups[g];
-    const std::vector<std::uint32_t>& starts = group.Index.SegmentStarts();
-    const std::vector<std::uint32_t>& codes = group.Index.SegmentCodes();
+    const ArrayView<std::uint32_t> starts = group.Index.SegmentStarts();
+    const ArrayView<std::uint32_t> codes = group.Index.SegmentCodes();
     for (std::uint32_t i = group.Starts[d]; i < group.Starts[d + 1]; ++i)
     {
       const int end = i + 1 < group.Starts[d + 1] ? static_cast<int>(starts[i + 1])
@@ -261,8 +261,48 @@ void MotionDatabase::AppendDocumentOf(const MotionDatabase& other, std::size_t d
         { static_cast<int>(starts[i]), end - static_cast<int>(starts[i]), codes[i] });
     }
   }
-  this->Append(
-    other.Documents[d], perGroup, d < other.Traces.size() ? other.Traces[d] : FeatureTrace());
+  // The trace copied: `other`'s file may close before this database does.
+  this->Append(other.Documents[d], perGroup,
+    d < other.Traces.size() ? other.Traces[d].Owned() : FeatureTrace());
+}
+
+bool MotionDatabase::CheckGroup(std::size_t g, Diagnostics& diagnostics) const
+{
+  const std::size_t section = this->Groups[g].Section;
+  return !this->Storage || section == FeatureGroupIndex::NoSection ||
+    this->Storage->CheckSection(section, diagnostics);
+}
+
+bool MotionDatabase::CheckTraces(
+  const std::vector<std::uint32_t>& documents, Diagnostics& diagnostics) const
+{
+  for (const std::uint32_t d : documents)
+  {
+    const FeatureTrace* trace = d < this->Traces.size() ? &this->Traces[d] : nullptr;
+    if (this->Storage && trace && trace->Viewed &&
+      !this->Storage->Verify(this->Storage->OffsetOf(trace->Viewed),
+        std::size_t(trace->Columns) * trace->Stride, diagnostics))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool MotionDatabase::CheckAll(Diagnostics& diagnostics) const
+{
+  if (!this->Storage)
+  {
+    return true;
+  }
+  for (std::size_t g = 0; g < this->Groups.size(); ++g)
+  {
+    if (!this->CheckGroup(g, diagnostics))
+    {
+      return false;
+    }
+  }
+  return this->Storage->Verify(0, this->Storage->Bytes().size(), diagnostics);
 }
 
 bool MotionDatabase::Add(
@@ -367,7 +407,7 @@ void MotionDatabase::SpanRuns(std::size_t group, std::uint32_t document, int fir
 {
   const FeatureGroupIndex& g = this->Groups[group];
   const std::uint32_t begin = g.Starts[document], end = g.Starts[document + 1];
-  const std::vector<std::uint32_t>& starts = g.Index.SegmentStarts();
+  const ArrayView<std::uint32_t> starts = g.Index.SegmentStarts();
   // The segment holding `first`: the last one starting at or before it.
   std::uint32_t s =
     static_cast<std::uint32_t>(std::upper_bound(starts.begin() + begin, starts.begin() + end,

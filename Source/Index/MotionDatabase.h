@@ -10,6 +10,7 @@
 #include "Core/Diagnostics.h"
 #include "Features/FeatureTable.h"
 #include "Features/RelationalFeatures.h"
+#include "Index/IndexStorage.h"
 #include "Index/InvertedIndex.h"
 #include "Index/RecordingStamp.h"
 #include "Query/HitSearch.h"
@@ -46,6 +47,9 @@ struct FeatureGroupIndex
   FeatureSelection Selection;
   InvertedIndex Index;
   DocumentStarts Starts{ 0 }; ///< first segment of each document, then the segment count
+  /// Of an index file: the IndexStorage section of the group's arrays, checked on first use.
+  std::size_t Section = NoSection;
+  static constexpr std::size_t NoSection = ~std::size_t(0);
 };
 
 /// Feature groups one index may hold.
@@ -66,6 +70,16 @@ public:
   /// The checksum stored in the index file this was read from (IndexFile.h), which names the
   /// exact index a query ran on; 0 for a database built in memory.
   std::uint64_t FileChecksum = 0;
+  /// The bytes of the index file the groups and traces view; null for a database in memory.
+  std::shared_ptr<const IndexStorage> Storage;
+
+  /// True when group `g` may be read: built in memory, or its bytes and values in the file have
+  /// been checked (now, if not before); else reports the damage.
+  bool CheckGroup(std::size_t g, Diagnostics& diagnostics) const;
+  /// As CheckGroup, for the traces of these documents (their blocks of the file).
+  bool CheckTraces(const std::vector<std::uint32_t>& documents, Diagnostics& diagnostics) const;
+  /// Every group and every byte of the file.
+  bool CheckAll(Diagnostics& diagnostics) const;
 
   /// Sets up empty groups. Each spec is a group name (A.lower) or comma-separated features, at
   /// most MaximumIndexFeatures each. Reports bad specs and returns false.

@@ -71,7 +71,7 @@ double HitCost(const MotionDatabase& database, const HitRanking& ranking, const 
     {
       const FeatureTrace& trace = database.Traces[hit.Document];
       buffers.Columns->SetDocument(
-        { trace.Values.data(), nullptr, trace.Columns, trace.Stride, trace.Features }, factor);
+        { trace.Data(), nullptr, trace.Columns, trace.Stride, trace.Features }, factor);
       buffers.Document = hit.Document;
     }
     const double rate = database.Documents[hit.Document].FrameRate;

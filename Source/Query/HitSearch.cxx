@@ -154,7 +154,7 @@ std::vector<std::uint32_t> FuzzyList(const InvertedIndex& index, const FuzzySet&
   ForEachCode(index, set,
     [&](std::uint32_t code)
     {
-      const std::vector<std::uint32_t>& part = index.List(code);
+      const ArrayView<std::uint32_t> part = index.List(code);
       list.insert(list.end(), part.begin(), part.end());
       lists += part.empty() ? 0 : 1;
     });
@@ -240,7 +240,7 @@ std::vector<SegmentHit> FindFuzzyHits(const InvertedIndex& index, const Document
     ForEachCode(index, query.Positions[anchor].Set,
       [&](std::uint32_t code)
       {
-        const std::vector<std::uint32_t>& list = index.List(code);
+        const ArrayView<std::uint32_t> list = index.List(code);
         lists += list.empty() ? 0 : 1;
         // Candidates are scattered over the segment arrays: fetch a few ahead of their check.
         constexpr std::size_t ahead = 8;
@@ -327,7 +327,7 @@ std::vector<SegmentHit> FindAdaptiveHits(const InvertedIndex& index,
   ForEachCode(index, firstSet,
     [&](std::uint32_t code)
     {
-      const std::vector<std::uint32_t>& list = index.List(code);
+      const ArrayView<std::uint32_t> list = index.List(code);
       lists += list.empty() ? 0 : 1;
       for (std::uint32_t k : list)
       {

@@ -79,7 +79,7 @@ FeatureTrace ExampleColumns(const ExampleFeatures& example)
 
 TraceSpan SpanOf(const FeatureTrace& trace)
 {
-  return { trace.Values.data(), nullptr, trace.Columns, trace.Stride, trace.Features };
+  return { trace.Data(), nullptr, trace.Columns, trace.Stride, trace.Features };
 }
 }
 

@@ -399,10 +399,22 @@ namespace
 // Searches each prepared query and ranks the union of their candidates into `result`, by the
 // first one's ranking. With `widen`, each search takes one more mismatch at a time, up to two
 // more, while it finds too few distinct hits.
-void SearchAndRank(const MotionDatabase& database, const std::vector<PreparedQuery>& searches,
-  const QueryOptions& options, double exampleSeconds, bool widen, QueryResult& result)
+bool SearchAndRank(const MotionDatabase& database, const std::vector<PreparedQuery>& searches,
+  const QueryOptions& options, double exampleSeconds, bool widen, QueryResult& result,
+  Diagnostics& diagnostics)
 {
   const auto started = std::chrono::steady_clock::now();
+  // An index opened lazily is checked as far as this query reads it (IndexFile.h).
+  for (const PreparedQuery& search : searches)
+  {
+    for (const GroupQuery& query : search.Queries)
+    {
+      if (!database.CheckGroup(query.Group, diagnostics))
+      {
+        return false;
+      }
+    }
+  }
   std::vector<FrameHit> candidates;
   result.Mismatches = options.Mismatches; // the most any search widened to
   result.SearchMismatches.clear();
@@ -432,9 +444,29 @@ void SearchAndRank(const MotionDatabase& database, const std::vector<PreparedQue
     std::sort(candidates.begin(), candidates.end(), DatabaseOrder{});
   }
   result.Statistics.Candidates = candidates.size();
+  std::vector<std::uint32_t> documents;
+  for (const FrameHit& hit : candidates)
+  {
+    if (documents.empty() || documents.back() != hit.Document)
+    {
+      documents.push_back(hit.Document);
+    }
+  }
+  if (!database.CheckTraces(documents, diagnostics))
+  {
+    return false;
+  }
+  for (std::size_t g = 0; !searches.front().Ranking.OnTraces && g < database.Groups.size(); ++g)
+  {
+    if (!database.CheckGroup(g, diagnostics)) // ranked on the codes of every group
+    {
+      return false;
+    }
+  }
   RankHits(database, searches.front().Ranking, exampleSeconds, options.LengthPenalty,
     options.MinimumRelevance, candidates, options.Top, result.Hits);
   result.Statistics.Milliseconds = MillisecondsSince(started);
+  return true;
 }
 
 // Prepares one query per search of `features` (SplitSearches); the first also ranks.
@@ -531,8 +563,8 @@ bool RunTemplateQuery(const MotionDatabase& database, const MotionTemplate& moti
     searches.front().Ranking);
   Describe(searches, result);
   result.Features = searched.Features;
-  SearchAndRank(database, searches, searched, motionTemplate.Seconds(), true, result);
-  return true;
+  return SearchAndRank(
+    database, searches, searched, motionTemplate.Seconds(), true, result, diagnostics);
 }
 
 namespace
@@ -612,8 +644,7 @@ bool RunOneQuery(const MotionDatabase& database, const Motion& example, int firs
     WeighFeatures(searches.front().Ranking, described.TraceActivity, options.ActivityWeighting,
       options.VariationWeighting);
     Describe(searches, result);
-    SearchAndRank(database, searches, options, exampleSeconds, false, result);
-    return true;
+    return SearchAndRank(database, searches, options, exampleSeconds, false, result, diagnostics);
   }
 
   // Every example's features of every group, computed once for the choice; the main example's
@@ -659,8 +690,7 @@ bool RunOneQuery(const MotionDatabase& database, const Motion& example, int firs
     WeighFeatures(searches.front().Ranking, examples.front().TraceActivity,
       options.ActivityWeighting, options.VariationWeighting);
   }
-  SearchAndRank(database, searches, options, seconds, true, result);
-  return true;
+  return SearchAndRank(database, searches, options, seconds, true, result, diagnostics);
 }
 
 }

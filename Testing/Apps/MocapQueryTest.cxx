@@ -3,6 +3,8 @@
 #include "RunMocap.h"
 #include "TestData.h"
 
+#include "Index/IndexFile.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -334,6 +336,54 @@ TEST_F(MocapQueryTest, GalleryWritesTheExampleAndOneRowPerHit)
   EXPECT_NE(missing.Err.find("cannot open"), std::string::npos) << missing.Err;
 }
 
+// A query opens the index lazily and checks what it reads: a damaged block in the A.upper index
+// stops a query on A.upper features, naming the byte, and not one on A.lower's; --verify reads
+// everything and finds it.
+TEST_F(MocapQueryTest, QueriesCheckWhatTheyReadAndVerifyChecksEverything)
+{
+  const auto sound = RunMocap("index --verify " + Index);
+  EXPECT_EQ(sound.ExitCode, 0) << sound.Err;
+  EXPECT_NE(sound.Out.find(Index + ": sound, "), std::string::npos) << sound.Out;
+  EXPECT_NE(sound.Out.find("blocks of " + std::to_string(std::filesystem::file_size(Index)) +
+              " bytes matching their checksums, 54 documents and "),
+    std::string::npos)
+    << sound.Out;
+
+  MotionDatabase database;
+  Diagnostics diagnostics;
+  ASSERT_TRUE(LoadDatabase(
+    Index, database, diagnostics, IndexLocking::Take, InputLimits(), IndexOpening::Lazy))
+    << diagnostics.Report();
+  ASSERT_EQ(database.Groups[1].Name, "A.upper");
+  const ArrayView<std::uint32_t> codes = database.Groups[1].Index.SegmentCodes();
+  const std::size_t at = database.Storage->OffsetOf(codes.data() + codes.size() / 2);
+  std::string bytes(database.Storage->Bytes());
+  bytes[at] ^= 0x08;
+  const std::string damaged = Index + ".damaged";
+  std::ofstream(damaged, std::ios::binary) << bytes;
+  const std::string block = std::to_string(at / IndexBlockBytes);
+
+  const auto lower = RunMocap("query " + damaged + " --example '" + DataPath(Squat) +
+    "' --features A.kneeRightAngle,A.kneeLeftAngle");
+  EXPECT_EQ(lower.ExitCode, 0) << lower.Err;
+  EXPECT_NE(lower.Out.find("HDM_bd_squat1Reps_001_120.amc"), std::string::npos) << lower.Out;
+  const auto upper = RunMocap("query " + damaged + " --example '" + DataPath(Squat) +
+    "' --features A.elbowRightAngle,A.handRightLift");
+  EXPECT_EQ(upper.ExitCode, 2);
+  EXPECT_NE(upper.Err.find(damaged + ": byte " +
+              std::to_string(at / IndexBlockBytes * IndexBlockBytes) + ": expected bytes "),
+    std::string::npos)
+    << upper.Err;
+  EXPECT_NE(
+    upper.Err.find("to match block " + block + "'s checksum, found other bytes"), std::string::npos)
+    << upper.Err;
+  const auto verify = RunMocap("index --verify " + damaged);
+  EXPECT_NE(verify.ExitCode, 0);
+  EXPECT_NE(verify.Err.find("to match block " + block + "'s checksum"), std::string::npos)
+    << verify.Err;
+  std::remove(damaged.c_str());
+}
+
 TEST_F(MocapQueryTest, ErrorsAreOneLineAndExitTwo)
 {
   const auto unknown =
@@ -351,7 +401,7 @@ TEST_F(MocapQueryTest, ErrorsAreOneLineAndExitTwo)
   std::fclose(file);
   const auto version = RunMocap("query " + bogus + " --example '" + DataPath(Squat) + "'");
   EXPECT_EQ(version.ExitCode, 2);
-  EXPECT_NE(version.Err.find("expected index format version 5"), std::string::npos) << version.Err;
+  EXPECT_NE(version.Err.find("expected index format version 6"), std::string::npos) << version.Err;
   std::remove(bogus.c_str());
   const auto mode = RunMocap("query " + Index + " --example x.bvh --mode fast");
   EXPECT_EQ(mode.ExitCode, 2);

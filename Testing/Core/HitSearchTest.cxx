@@ -224,8 +224,9 @@ SegmentQuery RandomQuery(std::mt19937& random, int features, const Database& db,
 TEST(HitSearchTest, SeedRunningExampleInvertedLists)
 {
   const Database walk = Walk();
-  const auto plusOne = [](std::vector<std::uint32_t> list)
+  const auto plusOne = [](ArrayView<std::uint32_t> view)
   {
+    std::vector<std::uint32_t> list = view.Copy();
     for (auto& s : list)
     {
       ++s;
@@ -254,8 +255,9 @@ TEST(HitSearchTest, SeedRunningExampleFuzzyAndAdaptiveHits)
   // V0 = V2 = {(01)}, V1 = {(10), (11)}: F^r fixed to 1 in V1, F^l free.
   SegmentQuery query;
   query.Positions = { { { 3, V01 }, true }, { { 1, 1 }, true }, { { 3, V01 }, true } };
-  const auto plusOne = [](std::vector<std::uint32_t> list)
+  const auto plusOne = [](ArrayView<std::uint32_t> view)
   {
+    std::vector<std::uint32_t> list = view.Copy();
     for (auto& s : list)
     {
       ++s;

@@ -44,10 +44,12 @@ TEST(IndexFileTest, RoundTripIsExact)
   ASSERT_EQ(loaded.Groups.size(), 3u);
   for (std::size_t g = 0; g < 3; ++g)
   {
-    EXPECT_EQ(loaded.Groups[g].Index.SegmentCodes(), database.Groups[g].Index.SegmentCodes());
+    EXPECT_EQ(
+      loaded.Groups[g].Index.SegmentCodes().Copy(), database.Groups[g].Index.SegmentCodes().Copy());
     for (std::uint32_t code = 0; code < (1u << loaded.Groups[g].Index.FeatureCount()); ++code)
     {
-      ASSERT_EQ(loaded.Groups[g].Index.List(code), database.Groups[g].Index.List(code));
+      ASSERT_EQ(
+        loaded.Groups[g].Index.List(code).Copy(), database.Groups[g].Index.List(code).Copy());
     }
   }
   EXPECT_EQ(loaded.Documents[3].Path, database.Documents[3].Path);
@@ -60,15 +62,25 @@ TEST(IndexFileTest, RoundTripIsExact)
   ASSERT_TRUE(loaded.HasTraces());
   for (std::size_t d = 0; d < database.Documents.size(); ++d)
   {
-    EXPECT_EQ(loaded.Traces[d].Values, database.Traces[d].Values);
+    EXPECT_EQ(loaded.Traces[d].Owned().Values, database.Traces[d].Owned().Values);
     traceBytes += std::size_t(database.Traces[d].Columns) * database.Traces[d].Features;
   }
   EXPECT_GT(traceBytes, 0u);
-  EXPECT_LT(bytes.size(), 12 * segments + traceBytes + 200 * database.Documents.size() + 4096);
-  std::size_t memory = 0;
+  // On disk 20 bytes per segment (start, code, document, list entry, and a document start per
+  // document), the lists' offsets, and traces padded to 16 bytes a column.
+  std::size_t listHeads = 0;
   for (const FeatureGroupIndex& group : loaded.Groups)
   {
-    memory += group.Index.MemoryBytes() - (std::size_t(1) << group.Index.FeatureCount()) * 24;
+    listHeads += 4 * ((std::size_t(1) << group.Index.FeatureCount()) + 1) + 64;
+  }
+  EXPECT_LT(bytes.size(),
+    20 * segments + traceBytes * 80 / 70 + listHeads + 220 * database.Documents.size() + 4096);
+  std::size_t memory = 0;
+  for (std::size_t g = 0; g < loaded.Groups.size(); ++g)
+  {
+    const InvertedIndex& index = database.Groups[g].Index;
+    memory += index.MemoryBytes() - (std::size_t(1) << index.FeatureCount()) * 24;
+    EXPECT_EQ(loaded.Groups[g].Index.MemoryBytes(), 0u); // read in place
   }
   EXPECT_LE(memory, 16 * segments);
 }
@@ -80,14 +92,15 @@ TEST(IndexFileTest, DamagedFilesAreRefusedWithTheirByteOffset)
     "db.mocapidx: byte 0: expected a mocap index (magic MOCAPIDX), found 'not an i'");
   std::string flipped = bytes;
   flipped[bytes.size() / 2] ^= 0x10;
-  EXPECT_NE(ParseError(flipped).find("expected the checksum of the bytes before it, found another"),
-    std::string::npos);
+  EXPECT_NE(ParseError(flipped).find("'s checksum, found other bytes (the file is damaged"),
+    std::string::npos)
+    << ParseError(flipped);
   EXPECT_NE(ParseError(bytes.substr(0, bytes.size() - 100)).find("(a truncated or padded file)"),
     std::string::npos);
   std::string version = bytes;
   version[8] = 99;
   EXPECT_EQ(ParseError(version),
-    "db.mocapidx: byte 8: expected index format version 5 (rebuild "
+    "db.mocapidx: byte 8: expected index format version 6 (rebuild "
     "the index with this mocap), found version 99");
   EXPECT_NE(ParseError("").find("found end of file"), std::string::npos);
 }
@@ -100,11 +113,79 @@ TEST(IndexFileTest, IndexesOfOtherFeatureDefinitionsAreRefused)
   const std::size_t at = bytes.find("on <= 110");
   ASSERT_NE(at, std::string::npos);
   bytes[at + 8] = '5';
-  const std::uint64_t hash = IndexChecksum(std::string_view(bytes).substr(0, bytes.size() - 8));
-  std::memcpy(&bytes[bytes.size() - 8], &hash, 8);
+  bytes = SealIndex(IndexHeaderAndPayload(bytes));
   EXPECT_NE(
     ParseError(bytes).find("expected the feature definitions of this build"), std::string::npos)
     << ParseError(bytes);
+}
+
+// Opened lazily, an index is checked where it is read: a damaged trace block fails the documents
+// whose traces lie in it and nothing else, a group whose values lie fails when it is first used,
+// and opened whole, either refuses the file.
+TEST(IndexFileTest, LazyOpeningChecksWhatIsUsed)
+{
+  const MotionDatabase database = Build({ "hdm05" }, 2);
+  const std::string bytes = SerializeDatabase(database);
+  const std::string folder = test::MakeTemporaryFolder("lazy-index");
+  const std::string path = folder + "/db.mocapidx";
+  const auto open = [&](const std::string& content, IndexOpening opening, MotionDatabase& loaded,
+                      Diagnostics& diagnostics)
+  {
+    std::ofstream(path, std::ios::binary) << content;
+    return LoadDatabase(path, loaded, diagnostics, IndexLocking::Take, InputLimits(), opening);
+  };
+  MotionDatabase intact;
+  Diagnostics diagnostics;
+  ASSERT_TRUE(open(bytes, IndexOpening::Lazy, intact, diagnostics)) << diagnostics.Report();
+  ASSERT_GT(bytes.size(), IndexBlockBytes);
+  const std::uint32_t last = static_cast<std::uint32_t>(intact.Documents.size() - 1);
+  const std::size_t lastTrace = intact.Storage->OffsetOf(intact.Traces[last].Viewed);
+  const InvertedIndex& lastGroup = intact.Groups.back().Index;
+  const std::size_t groupsEnd =
+    intact.Storage->OffsetOf(lastGroup.List((1u << lastGroup.FeatureCount()) - 1).end());
+  ASSERT_GT(lastTrace / IndexBlockBytes, groupsEnd / IndexBlockBytes);
+
+  std::string damaged = bytes;
+  damaged[lastTrace + 5] ^= 0x40;
+  MotionDatabase lazy;
+  ASSERT_TRUE(open(damaged, IndexOpening::Lazy, lazy, diagnostics)) << diagnostics.Report();
+  for (std::size_t g = 0; g < lazy.Groups.size(); ++g)
+  {
+    EXPECT_TRUE(lazy.CheckGroup(g, diagnostics)) << diagnostics.Report();
+  }
+  EXPECT_TRUE(lazy.CheckTraces({ 0, 1 }, diagnostics)) << diagnostics.Report();
+  Diagnostics traceErrors;
+  EXPECT_FALSE(lazy.CheckTraces({ 0, last }, traceErrors));
+  const std::string block = std::to_string(lastTrace / IndexBlockBytes);
+  EXPECT_NE(traceErrors.FirstError().find(path + ": byte " +
+              std::to_string(lastTrace / IndexBlockBytes * IndexBlockBytes) + ": expected bytes"),
+    std::string::npos)
+    << traceErrors.FirstError();
+  EXPECT_NE(
+    traceErrors.FirstError().find("to match block " + block + "'s checksum"), std::string::npos);
+  MotionDatabase whole;
+  Diagnostics wholeErrors;
+  EXPECT_FALSE(open(damaged, IndexOpening::Whole, whole, wholeErrors));
+  EXPECT_EQ(wholeErrors.FirstError(), traceErrors.FirstError());
+
+  // A value a builder never writes, sealed: the lists of group 1 name a segment twice.
+  const std::size_t entriesAt =
+    intact.Storage->OffsetOf(intact.Groups[1].Index.SegmentDocuments().end()) +
+    4 * ((std::size_t(1) << intact.Groups[1].Index.FeatureCount()) + 1);
+  std::string lie = bytes;
+  std::memcpy(&lie[entriesAt + 4], &lie[entriesAt], 4);
+  lie = SealIndex(IndexHeaderAndPayload(lie));
+  MotionDatabase lied;
+  ASSERT_TRUE(open(lie, IndexOpening::Lazy, lied, diagnostics)) << diagnostics.Report();
+  EXPECT_TRUE(lied.CheckGroup(0, diagnostics));
+  Diagnostics groupErrors;
+  EXPECT_FALSE(lied.CheckGroup(1, groupErrors));
+  EXPECT_NE(groupErrors.FirstError().find(
+              "byte " + std::to_string(entriesAt + 4) + ": expected the list of code "),
+    std::string::npos)
+    << groupErrors.FirstError();
+  EXPECT_FALSE(lied.CheckGroup(1, groupErrors)); // and again
+  EXPECT_FALSE(open(lie, IndexOpening::Whole, whole, wholeErrors));
 }
 
 TEST(IndexFileTest, AppendingEqualsBuildingAtOnceAndSavingIsAtomic)

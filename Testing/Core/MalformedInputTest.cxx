@@ -170,9 +170,7 @@ std::string GoodIndex()
 std::string Sealed(std::string bytes, std::size_t at, const std::string& value)
 {
   bytes.replace(at, value.size(), value);
-  const std::uint64_t checksum = IndexChecksum(std::string_view(bytes).substr(0, bytes.size() - 8));
-  std::memcpy(&bytes[bytes.size() - 8], &checksum, 8);
-  return bytes;
+  return SealIndex(IndexHeaderAndPayload(bytes));
 }
 
 // Offset of a byte pattern (little-endian u32 values) in an index.
@@ -283,11 +281,15 @@ std::vector<MalformedCase> Catalogue()
   const std::string amc = GoodAmc;
   const std::string index = GoodIndex();
   const std::string junk("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16);
-  const std::size_t checksumAt = index.size() - 8;
+  const std::size_t payloadEnd = IndexHeaderAndPayload(index).size();
+  const std::size_t blocks = (payloadEnd + IndexBlockBytes - 1) / IndexBlockBytes;
+  const std::string damagedBlock = "bad.mocapidx: byte 0: expected bytes 0-" +
+    std::to_string(std::min(payloadEnd, IndexBlockBytes) - 1) +
+    " to match block 0's checksum, found other bytes (the file is damaged; rebuild the index)";
   const std::string seed = SerializeDatabase(fuzz::SeedDatabase());
-  // Group 0: 4 segments; document starts {0, 3, 4} as an array of 3; start frames {0, 30, 50, 0}.
-  const std::size_t starts = Find(seed, { 4, 3, 0, 3, 4 }) + 8;
-  const std::size_t frames = Find(seed, { 4, 0, 30, 50, 0 }) + 4;
+  // Group 0: document starts {0, 3, 4}, then the start frames of its 4 segments {0, 30, 50, 0}.
+  const std::size_t starts = Find(seed, { 0, 3, 4, 0, 30, 50, 0 });
+  const std::size_t frames = starts + 12;
   return {
     // BVH
     { "BvhEmpty", Format::Bvh, "", "bad.bvh:1: expected 'HIERARCHY', found end of file" },
@@ -464,18 +466,19 @@ std::vector<MalformedCase> Catalogue()
     { "IndexTruncatedInHeader", Format::Index, index.substr(0, 14),
       "bad.mocapidx: byte 12: expected reserved bytes (4 bytes), found end of data after 2 bytes" },
     { "IndexTruncatedPayload", Format::Index, index.substr(0, index.size() - 9),
-      "bad.mocapidx: byte 16: expected " + std::to_string(index.size() - 32) +
-        " payload bytes and a checksum, found " + std::to_string(index.size() - 33) +
-        " bytes (a truncated or padded file)" },
+      "bad.mocapidx: byte 16: expected " + std::to_string(payloadEnd - 24) + " payload bytes, " +
+        std::to_string(blocks) + " block checksum" + (blocks == 1 ? "" : "s") +
+        " and a checksum, found " + std::to_string(index.size() - 33) +
+        " bytes after the header (a truncated or padded file)" },
     { "IndexOtherVersion", Format::Index, Sealed(index, 8, std::string("\x01\0\0\0", 4)),
-      "bad.mocapidx: byte 8: expected index format version 5 (rebuild the index with this "
+      "bad.mocapidx: byte 8: expected index format version 6 (rebuild the index with this "
       "mocap), found version 1" },
-    { "IndexDamagedPayload", Format::Index, Flipped(index, 40),
-      "bad.mocapidx: byte " + std::to_string(checksumAt) +
-        ": expected the checksum of the bytes before it, found another (the file is damaged)" },
-    { "IndexDamagedReserved", Format::Index, Flipped(index, 13),
-      "bad.mocapidx: byte " + std::to_string(checksumAt) +
-        ": expected the checksum of the bytes before it, found another (the file is damaged)" },
+    { "IndexDamagedPayload", Format::Index, Flipped(index, 40), damagedBlock },
+    { "IndexDamagedReserved", Format::Index, Flipped(index, 13), damagedBlock },
+    { "IndexDamagedBlockTable", Format::Index, Flipped(index, payloadEnd + 3),
+      "bad.mocapidx: byte " + std::to_string(index.size() - 8) +
+        ": expected the checksum of the block checksums before it, found another (the file is "
+        "damaged)" },
     { "IndexReservedNotZero", Format::Index, Sealed(index, 12, "\x05"),
       "bad.mocapidx: byte 12: expected reserved bytes 0, found 5" },
     { "IndexUnknownVariant", Format::Index, Sealed(index, 24, "\x07"),
@@ -483,7 +486,7 @@ std::vector<MalformedCase> Catalogue()
     { "IndexHugeStringLength", Format::Index, Sealed(index, 25, "\xff\xff\xff\x7f"),
       "bad.mocapidx: byte 29: expected the feature definitions (2147483647 bytes), found end of "
       "data after " +
-        std::to_string(index.size() - 8 - 29) + " bytes" },
+        std::to_string(payloadEnd - 29) + " bytes" },
     { "IndexDocumentStartPastTheSegments", Format::Index, Sealed(seed, starts + 4, U32(100)),
       "bad.mocapidx: byte " + std::to_string(starts + 8) +
         ": expected document starts that never decrease, giving segments to the documents with "

@@ -145,13 +145,9 @@ std::string CheckIndex(std::string_view input)
     return std::string();
   }
   std::string bytes(input.substr(1));
-  if ((input[0] & 1) == 0 && bytes.size() >= IndexHeaderBytes + 8)
+  if ((input[0] & 1) == 0 && bytes.size() >= IndexHeaderBytes)
   {
-    const std::uint64_t payload = bytes.size() - IndexHeaderBytes - 8;
-    std::memcpy(&bytes[16], &payload, 8);
-    const std::uint64_t checksum =
-      IndexChecksum(std::string_view(bytes).substr(0, bytes.size() - 8));
-    std::memcpy(&bytes[bytes.size() - 8], &checksum, 8);
+    bytes = SealIndex(bytes); // all of it the payload, sealed: the values must hold their own
   }
   MotionDatabase database;
   Diagnostics diagnostics;
