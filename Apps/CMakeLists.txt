@@ -5,6 +5,7 @@ add_library(MocapApps STATIC
   Common/Csv.cxx
   Common/FeatureOptions.cxx
   Common/Json.cxx
+  Common/MotionBatch.cxx
   Common/MotionInput.cxx
   Common/OutputFile.cxx
   Common/OutputSafety.cxx
@@ -18,6 +19,7 @@ add_library(MocapApps STATIC
   Commands/GalleryCommand.cxx
   Commands/IndexCommand.cxx
   Commands/InfoCommand.cxx
+  Commands/GrowthBenchmark.cxx
   Commands/MemoryBenchmark.cxx
   Commands/PlotCommand.cxx
   Commands/QueryBenchmark.cxx

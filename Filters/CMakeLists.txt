@@ -1,5 +1,6 @@
 set(classes
   vtkMocapFeatureFilter
+  vtkMocapGrowthPlot
   vtkMocapHitGallery
   vtkMocapIndex
   vtkMocapPrecisionRecallPlot
@@ -7,6 +8,7 @@ set(classes
   vtkMocapReader
   vtkMocapSegmentPlot
   vtkMocapSegmentationFilter
+  vtkMocapTableChart
   vtkMocapTemplateFilter
   vtkMocapTemplateHeatMap
   vtkMocapTrajectoryView

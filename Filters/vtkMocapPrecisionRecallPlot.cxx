@@ -39,7 +39,6 @@ vtkMocapPrecisionRecallPlot::vtkMocapPrecisionRecallPlot()
 //------------------------------------------------------------------------------
 vtkMocapPrecisionRecallPlot::~vtkMocapPrecisionRecallPlot()
 {
-  this->SetTitle(nullptr);
   this->SetHighlightedCurve(nullptr);
 }
 
@@ -47,28 +46,9 @@ vtkMocapPrecisionRecallPlot::~vtkMocapPrecisionRecallPlot()
 void vtkMocapPrecisionRecallPlot::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Title: " << (this->Title ? this->Title : "(none)") << "\n";
   os << indent
      << "HighlightedCurve: " << (this->HighlightedCurve ? this->HighlightedCurve : "(none)")
      << "\n";
-  os << indent << "Width: " << this->Width << "\n";
-  os << indent << "Height: " << this->Height << "\n";
-}
-
-//------------------------------------------------------------------------------
-int vtkMocapPrecisionRecallPlot::FillInputPortInformation(int, vtkInformation* info)
-{
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkTable");
-  return 1;
-}
-
-//------------------------------------------------------------------------------
-int vtkMocapPrecisionRecallPlot::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
-{
-  vtkMocapOffscreenImage::SetOutputInformation(
-    outputVector->GetInformationObject(0), this->Width, this->Height);
-  return 1;
 }
 
 //------------------------------------------------------------------------------

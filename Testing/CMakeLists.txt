@@ -13,6 +13,7 @@ target_compile_definitions(MocapFiltersCxxTests PRIVATE MOCAP_DATA_DIR="${MOCAP_
 # Image tests: rendered offscreen (under xvfb-run) and compared with Data/Baseline/<Test>.png.
 vtk_add_test_cxx(MocapFiltersRenderingCxxTests renderingTests
   NO_DATA
+  TestMocapGrowthPlot.cxx
   TestMocapHitGallery.cxx
   TestMocapPrecisionRecallPlot.cxx
   TestMocapSegmentPlot.cxx
@@ -27,7 +28,8 @@ vtk_test_cxx_executable(MocapFiltersRenderingCxxTests renderingTests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
 # Tests that render share one Xvfb server under `ctest -j2`; Mesa has crashed creating a context
 # while another test rendered, so they take turns (RESOURCE_LOCK xserver).
-foreach (test IN ITEMS TestMocapHitGallery TestMocapMixedRigs TestMocapPrecisionRecallPlot
+foreach (test IN ITEMS TestMocapGrowthPlot TestMocapHitGallery TestMocapMixedRigs
+    TestMocapPrecisionRecallPlot
     TestMocapSegmentPlot TestMocapTrajectoryView)
   set_tests_properties(Mocap::FiltersCxx-${test} PROPERTIES RESOURCE_LOCK xserver)
 endforeach ()

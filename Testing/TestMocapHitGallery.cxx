@@ -2,13 +2,13 @@
 // vtkMocapHitGallery on real hits: HDM05 squats and kicks indexed, a squat as the example, the
 // example and the top four hits as rows of poses, compared with
 // Data/Baseline/TestMocapHitGallery.png.
+#include "MocapImageTest.h"
 #include "vtkImageData.h"
 #include "vtkMocapHitGallery.h"
 #include "vtkMocapIndex.h"
 #include "vtkMocapQueryFilter.h"
 #include "vtkMocapReader.h"
 #include "vtkNew.h"
-#include "vtkTesting.h"
 
 #include <iostream>
 #include <string>
@@ -43,10 +43,5 @@ int TestMocapHitGallery(int argc, char* argv[])
     std::cerr << "unexpected size " << dimensions[0] << " x " << dimensions[1] << "\n";
     return EXIT_FAILURE;
   }
-  vtkNew<vtkTesting> testing;
-  for (int i = 0; i < argc; ++i)
-  {
-    testing->AddArgument(argv[i]);
-  }
-  return testing->RegressionTest(gallery, 10.0) == vtkTesting::PASSED ? EXIT_SUCCESS : EXIT_FAILURE;
+  return MocapCompareWithBaseline(gallery, argc, argv);
 }

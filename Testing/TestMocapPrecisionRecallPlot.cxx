@@ -2,6 +2,7 @@
 // vtkMocapPrecisionRecallPlot on a table shaped as `mocap eval --plot` writes it (Recall, then
 // overall and per-class precision), compared with Data/Baseline/TestMocapPrecisionRecallPlot.png;
 // a table without a Recall column is an error.
+#include "MocapImageTest.h"
 #include "vtkCommand.h"
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
@@ -9,8 +10,6 @@
 #include "vtkMocapPrecisionRecallPlot.h"
 #include "vtkNew.h"
 #include "vtkTable.h"
-#include "vtkTestErrorObserver.h"
-#include "vtkTesting.h"
 
 #include <cmath>
 #include <iostream>
@@ -53,21 +52,13 @@ int TestMocapPrecisionRecallPlot(int argc, char* argv[])
   vtkNew<vtkTable> noRecall;
   noRecall->AddColumn(table->GetColumn(1));
   vtkNew<vtkMocapPrecisionRecallPlot> broken;
-  vtkNew<vtkTest::ErrorObserver> observer;
-  broken->AddObserver(vtkCommand::ErrorEvent, observer);
-  broken->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
   broken->SetInputData(noRecall);
-  broken->Update();
-  if (observer->CheckErrorMessage("expected a table of a Recall column and precision columns, "
-                                  "found no Recall column") != 0)
+  if (!MocapReportsError(broken,
+        "expected a table of a Recall column and precision columns, "
+        "found no Recall column"))
   {
     return EXIT_FAILURE;
   }
 
-  vtkNew<vtkTesting> testing;
-  for (int i = 0; i < argc; ++i)
-  {
-    testing->AddArgument(argv[i]);
-  }
-  return testing->RegressionTest(plot, 10.0) == vtkTesting::PASSED ? EXIT_SUCCESS : EXIT_FAILURE;
+  return MocapCompareWithBaseline(plot, argc, argv);
 }

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkMocapSegmentPlot on a real squat (HDM05 bd 001): knee and foot features as binary strips
 // with segment boundaries, compared with Data/Baseline/TestMocapSegmentPlot.png.
+#include "MocapImageTest.h"
 #include "vtkImageData.h"
 #include "vtkMocapFeatureFilter.h"
 #include "vtkMocapReader.h"
 #include "vtkMocapSegmentPlot.h"
 #include "vtkNew.h"
-#include "vtkTesting.h"
 
 #include <iostream>
 #include <string>
@@ -34,10 +34,5 @@ int TestMocapSegmentPlot(int argc, char* argv[])
     std::cerr << "unexpected image size " << dimensions[0] << " x " << dimensions[1] << "\n";
     return EXIT_FAILURE;
   }
-  vtkNew<vtkTesting> testing;
-  for (int i = 0; i < argc; ++i)
-  {
-    testing->AddArgument(argv[i]);
-  }
-  return testing->RegressionTest(plot, 10.0) == vtkTesting::PASSED ? EXIT_SUCCESS : EXIT_FAILURE;
+  return MocapCompareWithBaseline(plot, argc, argv);
 }

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkMocapTrajectoryView on a real walk (CMU 07_01): both ankles' trajectories coloured by the
 // segments of the feet-behind features, compared with Data/Baseline/TestMocapTrajectoryView.png.
+#include "MocapImageTest.h"
 #include "vtkImageData.h"
 #include "vtkMocapFeatureFilter.h"
 #include "vtkMocapReader.h"
 #include "vtkMocapSegmentationFilter.h"
 #include "vtkMocapTrajectoryView.h"
 #include "vtkNew.h"
-#include "vtkTesting.h"
 
 #include <iostream>
 #include <string>
@@ -30,10 +30,5 @@ int TestMocapTrajectoryView(int argc, char* argv[])
   view->SetElevation(25);
   view->Update();
   view->Print(std::cout);
-  vtkNew<vtkTesting> testing;
-  for (int i = 0; i < argc; ++i)
-  {
-    testing->AddArgument(argv[i]);
-  }
-  return testing->RegressionTest(view, 10.0) == vtkTesting::PASSED ? EXIT_SUCCESS : EXIT_FAILURE;
+  return MocapCompareWithBaseline(view, argc, argv);
 }

@@ -3,6 +3,7 @@
 
 #include "Common/Json.h"
 
+#include "Commands/GrowthBenchmark.h"
 #include "Commands/MemoryBenchmark.h"
 #include "Commands/QueryBenchmark.h"
 #include "Commands/RetrievalBenchmark.h"
@@ -97,7 +98,8 @@ std::string BenchCommand::Summary() const
 
 std::string BenchCommand::Usage() const
 {
-  return "mocap bench read|features|query|retrieval|memory [PATH...] [--repeat N] [--queries N]\n\n"
+  return "mocap bench read|features|query|retrieval|memory [PATH...] [--repeat N] [--queries N]\n"
+         "mocap bench growth [PATH...] --scales 1,10,100,500 [--work DIR] [--plot FILE.png]\n\n"
          "Reads every motion under PATH (default: the shared data's cmu-bvh and hdm05 folders)\n"
          "and reports read + forward kinematics in MB/s and frames/s, beside (a) a pass over the\n"
          "same files that only reads the bytes and converts numbers with std::from_chars, and\n"
@@ -112,7 +114,9 @@ std::string BenchCommand::Usage() const
          "(features, search, ranking) beside the DTW baseline, query after query (default: the\n"
          "shared data's hdm05 folder). memory: the peak memory of reading the three largest\n"
          "recordings and two hostile files, each in a child process, against the documented\n"
-         "bound (exits 1 beyond it). Documentation/Commands/bench.md has the details.\n\n"
+         "bound (exits 1 beyond it). growth: real indexes of copies of the corpus (hard links),\n"
+         "built, verified and queried by child processes, as a table and a log-log plot.\n"
+         "Documentation/Commands/bench.md has the details.\n\n"
          "Example: mocap bench read --repeat 5";
 }
 
@@ -131,8 +135,14 @@ void BenchCommand::AddOptions(
     "the assimp command line tool (Debian: assimp-utils); 'none' skips that baseline (read)")(
     "quiet,q", po::bool_switch(&this->Quiet), "no progress display [Default: off]");
   options.add_options()("scales", po::value(&this->ScalesText),
-    "query: database sizes to measure, as copies of the corpus, comma-separated, e.g. 1,7,70,500 "
-    "[Default: the copies reaching the seed's 1.3 M frames (D180), and ten times as many]");
+    "query, growth: database sizes to measure, as copies of the corpus, comma-separated, e.g. "
+    "1,7,70,500 [Default: query: the copies reaching the seed's 1.3 M frames (D180), and ten "
+    "times as many; growth: 1,10]")("work", po::value(&this->WorkDirectory),
+    "growth: the folder for the copies (hard links) and the indexes, kept [Default: a temporary "
+    "folder, removed]")("plot", po::value(&this->PlotPath),
+    "growth: the log-log PNG to write [Default: none]")("threads,j",
+    po::value(&this->Threads)->default_value(0),
+    "growth: the index builds' worker threads; 0 uses every hardware thread");
   this->Input.AddOptions(options);
   positional.add("stage", 1).add("path", -1);
 }
@@ -140,12 +150,13 @@ void BenchCommand::AddOptions(
 void BenchCommand::Validate(const po::variables_map&)
 {
   if (this->Stage != "read" && this->Stage != "features" && this->Stage != "query" &&
-    this->Stage != "retrieval" && this->Stage != "memory")
+    this->Stage != "retrieval" && this->Stage != "memory" && this->Stage != "growth")
   {
-    throw UsageError("expected the stage 'read', 'features', 'query', 'retrieval' or 'memory', "
-                     "found '" +
+    throw UsageError("expected the stage 'read', 'features', 'query', 'retrieval', 'memory' or "
+                     "'growth', found '" +
       this->Stage + "'");
   }
+  RequireRange("--threads", this->Threads, 0, 1024);
   RequireRange("--queries", this->Queries, 1, 100000000);
   this->Scales.clear();
   std::stringstream scales(this->ScalesText);
@@ -221,6 +232,28 @@ int BenchCommand::Execute(std::ostream& out, std::ostream& err)
       options.Progress = ProgressLine(err, "bench query:", "scenarios");
     }
     RunQueryBenchmark(this->CollectCorpus({ data }, err).Loads, options, out, err);
+    return 0;
+  }
+  if (this->Stage == "growth")
+  {
+    GrowthBenchmarkOptions options;
+    options.Corpus = this->Paths.empty() ? std::vector<std::string>{ data } : this->Paths;
+    options.Scales = this->Scales.empty() ? std::vector<int>{ 1, 10 } : this->Scales;
+    if (!std::is_sorted(options.Scales.begin(), options.Scales.end()))
+    {
+      throw UsageError(
+        "--scales: expected increasing copies for growth, found '" + this->ScalesText + "'");
+    }
+    options.WorkDirectory = this->WorkDirectory;
+    options.PlotPath = this->PlotPath;
+    options.DataDirectory = data;
+    options.Threads = this->Threads;
+    options.Repeat = this->Repeat;
+    if (!this->Quiet)
+    {
+      options.Progress = ProgressLine(err, "bench growth:", "steps");
+    }
+    RunGrowthBenchmark(options, out, err);
     return 0;
   }
   if (this->Stage == "memory")

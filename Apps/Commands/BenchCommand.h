@@ -55,6 +55,9 @@ private:
   std::string ScalesText;  ///< --scales as given
   std::vector<int> Scales; ///< --scales: copies of the corpus (query)
   int Queries = 10000;
+  std::string WorkDirectory; ///< --work (growth)
+  std::string PlotPath;      ///< --plot (growth)
+  int Threads = 0;           ///< -j (growth)
   std::string Assimp;
   MotionInput Input;
 };

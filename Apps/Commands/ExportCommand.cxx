@@ -2,10 +2,12 @@
 #include "Commands/ExportCommand.h"
 
 #include "Common/Csv.h"
+#include "Common/MotionBatch.h"
 #include "Common/OutputFile.h"
 #include "Core/Diagnostics.h"
 
 #include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <cstdio>
 #include <memory>
@@ -31,10 +33,9 @@ int ParseIndex(const std::string& text, const std::string& list)
   return value;
 }
 
-void WriteCsv(
+void WriteRows(
   const Motion& motion, const std::string& label, const std::vector<int>& frames, std::ostream& out)
 {
-  out << "file,frame,joint,x,y,z\n";
   const std::string file = CsvField(label);
   char line[512];
   for (int frame : frames)
@@ -56,24 +57,29 @@ std::string ExportCommand::Summary() const
 
 std::string ExportCommand::Usage() const
 {
-  return "mocap export FILE [--frames LIST] [-o OUT.csv]\n\n"
+  return "mocap export PATH... [--frames LIST] [-o OUT.csv]\n\n"
          "One row per frame and joint, in raw file units and axes. `frame` is the 0-based index\n"
          "of the frame as read (AMC frame number 1 is frame 0). ASF/AMC rows are `root` and each\n"
          "bone's far end, named as in the ASF; BVH rows are every joint, End Sites as\n"
-         "<Parent>_Nub. Writes to standard output unless -o is given.\n\n"
+         "<Parent>_Nub. Writes to standard output unless -o is given. Several files or a\n"
+         "folder: every recording's rows, in the order of the files, read on every core (-j);\n"
+         "--frames then keeps, of each recording, the listed frames it has.\n\n"
          "Example: mocap export ../shared/data/cmu-bvh/07/07_01.bvh --frames 0,100 -o walk.csv";
 }
 
 void ExportCommand::AddOptions(
   po::options_description& options, po::positional_options_description& positional)
 {
-  options.add_options()("file", po::value(&this->Path), "the motion file (.bvh or .amc)")(
-    "frames,f", po::value(&this->Frames),
+  options.add_options()("file", po::value(&this->Paths)->multitoken(),
+    "motion files or folders (walked as mocap index walks them)")("threads,j",
+    po::value(&this->Threads)->default_value(0),
+    "worker threads over many recordings; 0 uses every hardware thread")("frames,f",
+    po::value(&this->Frames),
     "frames to write, 0-based: indices and ranges such as 0,99,200-210 [Default: all]")("output,o",
     po::value(&this->OutputPath),
     "CSV file to write (written to a temporary name, then renamed) [Default: standard output]");
   this->Input.AddOptions(options);
-  positional.add("file", 1);
+  positional.add("file", -1);
 }
 
 void ExportCommand::Validate(const po::variables_map& variables)
@@ -82,6 +88,7 @@ void ExportCommand::Validate(const po::variables_map& variables)
   {
     throw UsageError("expected a motion FILE");
   }
+  RequireRange("--threads", this->Threads, 0, 1024);
   this->Input.Validate();
   if (!this->Frames.empty())
   {
@@ -141,50 +148,88 @@ std::vector<int> ExportCommand::Expand(const std::vector<std::pair<int, int>>& r
 
 int ExportCommand::Execute(std::ostream& out, std::ostream& err)
 {
-  Diagnostics diagnostics;
-  LoadOptions options;
-  Motion motion;
-  if (this->Input.MakeLoadOptions(this->Path, options, diagnostics))
+  std::unique_ptr<OutputFile> file;
+  if (!this->OutputPath.empty())
   {
-    LoadMotion(options, motion, diagnostics);
+    file = std::make_unique<OutputFile>(this->OutputPath);
   }
-  PrintWarnings(diagnostics, err);
-  ThrowIfErrors(diagnostics);
-
-  std::vector<int> frames;
-  if (this->Frames.empty())
+  std::ostream& stream = file ? file->Stream() : out;
+  const char* header = "file,frame,joint,x,y,z\n";
+  std::string what;
+  if (NamesManyMotions(this->Paths))
   {
-    for (int frame = 0; frame < motion.FrameCount; ++frame)
-    {
-      frames.push_back(frame);
-    }
+    stream << header;
+    const std::vector<int> listed =
+      this->Frames.empty() ? std::vector<int>() : ParseFrameList(this->Frames);
+    std::atomic<long long> rows{ 0 };
+    const MotionBatchReport report = RenderMotions(
+      this->Paths, this->Input, this->Threads,
+      [&](const Motion& motion, const std::string& path)
+      {
+        std::vector<int> frames;
+        for (int frame = 0; frame < motion.FrameCount; ++frame)
+        {
+          frames.push_back(frame);
+        }
+        if (!this->Frames.empty())
+        {
+          frames.assign(
+            listed.begin(), std::lower_bound(listed.begin(), listed.end(), motion.FrameCount));
+        }
+        rows += static_cast<long long>(frames.size()) * motion.JointCount();
+        std::ostringstream text;
+        WriteRows(motion, path, frames, text);
+        return text.str();
+      },
+      stream, err);
+    what = Counted(rows.load(), "row") + " of " +
+      Counted(static_cast<long long>(report.Written), "recording");
   }
   else
   {
-    // Checked before expanding, so "0-2000000000" costs nothing.
-    const std::vector<std::pair<int, int>> ranges = ParseFrameRanges(this->Frames);
-    for (const auto& range : ranges)
+    const std::string& path = this->Paths.front();
+    Diagnostics diagnostics;
+    LoadOptions options;
+    Motion motion;
+    if (this->Input.MakeLoadOptions(path, options, diagnostics))
     {
-      if (range.second >= motion.FrameCount)
+      LoadMotion(options, motion, diagnostics);
+    }
+    PrintWarnings(diagnostics, err);
+    ThrowIfErrors(diagnostics);
+    std::vector<int> frames;
+    if (this->Frames.empty())
+    {
+      for (int frame = 0; frame < motion.FrameCount; ++frame)
       {
-        throw UsageError("--frames: expected frames 0.." + std::to_string(motion.FrameCount - 1) +
-          " of " + this->Path + ", found " + std::to_string(range.second));
+        frames.push_back(frame);
       }
     }
-    frames = Expand(ranges);
-  }
-  if (this->OutputPath.empty())
-  {
-    WriteCsv(motion, this->Path, frames, out);
-    return 0;
-  }
-  OutputFile file(this->OutputPath);
-  WriteCsv(motion, this->Path, frames, file.Stream());
-  file.Commit();
-  ReportWritten(err, this->OutputPath,
-    Counted(static_cast<long long>(frames.size()) * motion.JointCount(), "row") + " (" +
+    else
+    {
+      // Checked before expanding, so "0-2000000000" costs nothing.
+      const std::vector<std::pair<int, int>> ranges = ParseFrameRanges(this->Frames);
+      for (const auto& range : ranges)
+      {
+        if (range.second >= motion.FrameCount)
+        {
+          throw UsageError("--frames: expected frames 0.." + std::to_string(motion.FrameCount - 1) +
+            " of " + path + ", found " + std::to_string(range.second));
+        }
+      }
+      frames = Expand(ranges);
+    }
+    stream << header;
+    WriteRows(motion, path, frames, stream);
+    what = Counted(static_cast<long long>(frames.size()) * motion.JointCount(), "row") + " (" +
       Counted(static_cast<long long>(frames.size()), "frame") + " x " +
-      Counted(motion.JointCount(), "joint") + ") of " + this->Path);
+      Counted(motion.JointCount(), "joint") + ") of " + path;
+  }
+  if (file)
+  {
+    file->Commit();
+    ReportWritten(err, this->OutputPath, what);
+  }
   return 0;
 }
 

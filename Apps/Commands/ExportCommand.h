@@ -23,7 +23,7 @@ public:
   std::string Name() const override { return "export"; }
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
-  std::vector<std::string> InputPaths() const override { return this->Input.With({ this->Path }); }
+  std::vector<std::string> InputPaths() const override { return this->Input.With(this->Paths); }
   std::vector<NamedOutput> OutputPaths() const override { return { { "-o", this->OutputPath } }; }
 
   /// Parses "0,99,200-210" into sorted unique frame indices; throws UsageError.
@@ -34,7 +34,8 @@ public:
   static std::vector<int> Expand(const std::vector<std::pair<int, int>>& ranges);
 
 private:
-  std::string Path;
+  std::vector<std::string> Paths;
+  int Threads = 0;
   std::string Frames;
   std::string OutputPath;
   MotionInput Input;

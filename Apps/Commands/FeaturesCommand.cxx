@@ -2,12 +2,15 @@
 #include "Commands/FeaturesCommand.h"
 
 #include "Common/Csv.h"
+#include "Common/MotionBatch.h"
 #include "Common/OutputFile.h"
 #include "Core/Motion.h"
 #include "Features/RelationalFeatures.h"
 
 #include <cstdio>
+#include <memory>
 #include <ostream>
+#include <sstream>
 
 namespace mocap
 {
@@ -15,22 +18,33 @@ namespace apps
 {
 namespace
 {
-// The real-valued scalars each feature thresholds, one column per feature.
-void WriteValuesCsv(const Motion& motion, const FeatureSelection& selection, std::ostream& out)
+// The header: a first column file when rows of many recordings go together, then frame,
+// time, a column per feature, and code for the 0/1 features.
+void WriteHeader(const FeatureSelection& selection, bool values, bool withFile, std::ostream& out)
+{
+  out << (withFile ? "file," : "") << "frame,time";
+  for (const std::string& id : selection.Ids())
+  {
+    out << ',' << CsvField(id);
+  }
+  out << (values ? "\n" : ",code\n");
+}
+
+// The real-valued scalars each feature thresholds, a column per feature; each row starts with
+// `prefix` (the file's field, or nothing).
+void WriteValuesRows(const Motion& motion, const FeatureSelection& selection,
+  const std::string& prefix, std::ostream& out)
 {
   std::vector<std::vector<double>> columns;
-  out << "frame,time";
   for (const FeatureDefinition* feature : selection.Features)
   {
-    out << ',' << CsvField(feature->Id);
     columns.push_back(FeatureScalar(motion, *feature, selection.Variant));
   }
-  out << '\n';
   char value[48];
   for (int t = 0; t < motion.FrameCount; ++t)
   {
     std::snprintf(value, sizeof(value), "%d,%.6f", t, t / motion.FrameRate);
-    out << value;
+    out << prefix << value;
     for (const std::vector<double>& column : columns)
     {
       // + 0.0 turns -0 into 0: a scalar of exactly zero reads "0", not "-0".
@@ -41,20 +55,15 @@ void WriteValuesCsv(const Motion& motion, const FeatureSelection& selection, std
   }
 }
 
-void WriteCsv(const Motion& motion, const FeatureMatrix& matrix, std::ostream& out)
+void WriteRows(
+  const Motion& motion, const FeatureMatrix& matrix, const std::string& prefix, std::ostream& out)
 {
-  out << "frame,time";
-  for (const std::string& id : matrix.Ids)
-  {
-    out << ',' << CsvField(id);
-  }
-  out << ",code\n";
   std::string line;
   char time[32];
   for (int t = 0; t < matrix.FrameCount; ++t)
   {
     std::snprintf(time, sizeof(time), "%.6f", t / motion.FrameRate);
-    line = std::to_string(t) + ',' + time;
+    line = prefix + std::to_string(t) + ',' + time;
     for (int i = 0; i < matrix.FeatureCount(); ++i)
     {
       line += matrix.Bit(t, i) ? ",1" : ",0";
@@ -85,11 +94,12 @@ std::string FeaturesCommand::Summary() const
 
 std::string FeaturesCommand::Usage() const
 {
-  return "mocap features FILE [--set A|B] [--group NAME | --features a,b,...] [--csv OUT]\n"
+  return "mocap features PATH... [--set A|B] [--group NAME | --features a,b,...] [--csv OUT]\n"
          "       mocap features --list\n\n"
          "Columns: frame (0-based), time (s), one 0/1 column per feature named by its identifier,\n"
          "and code (sum of 2^i over the features that are 1, i in column order). Writes to\n"
-         "standard output unless --csv is given.\n\n"
+         "standard output unless --csv is given. Several files or a folder: a first column file,\n"
+         "recordings in the order of the files, computed on every core (-j).\n\n"
          "Example: mocap features ../shared/data/cmu-bvh/07/07_01.bvh --group A.lower --csv "
          "walk-lower.csv";
 }
@@ -97,7 +107,10 @@ std::string FeaturesCommand::Usage() const
 void FeaturesCommand::AddOptions(
   po::options_description& options, po::positional_options_description& positional)
 {
-  options.add_options()("file", po::value(&this->Path), "the motion file (.bvh or .amc)")("csv",
+  options.add_options()("file", po::value(&this->Paths)->multitoken(),
+    "motion files or folders (walked as mocap index walks them)")("threads,j",
+    po::value(&this->Threads)->default_value(0),
+    "worker threads over many recordings; 0 uses every hardware thread")("csv",
     po::value(&this->CsvPath),
     "CSV file to write (temporary name, then renamed) [Default: standard output]")("list",
     po::bool_switch(&this->List),
@@ -106,7 +119,7 @@ void FeaturesCommand::AddOptions(
     "degrees, speeds per second) instead of 0/1 [Default: off]");
   this->Selection.AddOptions(options);
   this->Input.AddOptions(options);
-  positional.add("file", 1);
+  positional.add("file", -1);
 }
 
 void FeaturesCommand::Validate(const po::variables_map& variables)
@@ -115,6 +128,7 @@ void FeaturesCommand::Validate(const po::variables_map& variables)
   {
     throw UsageError("expected a motion FILE (or --list)");
   }
+  RequireRange("--threads", this->Threads, 0, 1024);
   this->Selection.Validate();
   this->Input.Validate();
 }
@@ -126,33 +140,63 @@ int FeaturesCommand::Execute(std::ostream& out, std::ostream& err)
     PrintFeatureCatalog(out);
     return 0;
   }
-  Motion motion;
-  FeatureMatrix matrix;
   const FeatureSelection selection = this->Selection.Resolve();
-  LoadAndComputeFeatures(this->Input, this->Path, selection, motion, matrix, err);
-  const auto write = [&](std::ostream& stream)
+  const auto writeRows = [&](const Motion& motion, const FeatureMatrix* computed,
+                           const std::string& prefix, std::ostream& stream)
   {
     if (this->Values)
     {
-      WriteValuesCsv(motion, selection, stream);
+      WriteValuesRows(motion, selection, prefix, stream);
+      return;
     }
-    else
+    FeatureMatrix matrix;
+    Diagnostics diagnostics;
+    if (!computed && !ComputeFeatures(motion, selection, matrix, diagnostics))
     {
-      WriteCsv(motion, matrix, stream);
+      ThrowIfErrors(diagnostics);
     }
+    WriteRows(motion, computed ? *computed : matrix, prefix, stream);
   };
-  if (this->CsvPath.empty())
+  std::unique_ptr<OutputFile> file;
+  if (!this->CsvPath.empty())
   {
-    write(out);
-    return 0;
+    file = std::make_unique<OutputFile>(this->CsvPath);
   }
-  OutputFile file(this->CsvPath);
-  write(file.Stream());
-  file.Commit();
-  ReportWritten(err, this->CsvPath,
-    Counted(motion.FrameCount, "row") + ", a row per frame, " +
-      Counted(static_cast<long long>(selection.Features.size()), "feature") +
-      (this->Values ? " (their scalars)" : "") + " of " + this->Path);
+  std::ostream& stream = file ? file->Stream() : out;
+  long long rows = 0;
+  std::string what = this->Paths.front();
+  if (NamesManyMotions(this->Paths))
+  {
+    WriteHeader(selection, this->Values, true, stream);
+    const MotionBatchReport report = RenderMotions(
+      this->Paths, this->Input, this->Threads,
+      [&](const Motion& motion, const std::string& path)
+      {
+        std::ostringstream text;
+        writeRows(motion, nullptr, CsvField(path) + ',', text);
+        return text.str();
+      },
+      stream, err);
+    rows = report.Frames;
+    what = Counted(static_cast<long long>(report.Written), "recording");
+  }
+  else
+  {
+    Motion motion;
+    FeatureMatrix matrix;
+    LoadAndComputeFeatures(this->Input, this->Paths.front(), selection, motion, matrix, err);
+    WriteHeader(selection, this->Values, false, stream);
+    writeRows(motion, &matrix, std::string(), stream);
+    rows = motion.FrameCount;
+  }
+  if (file)
+  {
+    file->Commit();
+    ReportWritten(err, this->CsvPath,
+      Counted(rows, "row") + ", a row per frame, " +
+        Counted(static_cast<long long>(selection.Features.size()), "feature") +
+        (this->Values ? " (their scalars)" : "") + " of " + what);
+  }
   return 0;
 }
 

@@ -24,12 +24,13 @@ public:
   std::string Name() const override { return "features"; }
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
-  std::vector<std::string> InputPaths() const override { return this->Input.With({ this->Path }); }
+  std::vector<std::string> InputPaths() const override { return this->Input.With(this->Paths); }
   std::vector<NamedOutput> OutputPaths() const override { return { { "--csv", this->CsvPath } }; }
 
 private:
-  std::string Path;
+  std::vector<std::string> Paths;
   std::string CsvPath;
+  int Threads = 0;
   bool List = false;
   bool Values = false;
   FeatureOptions Selection;

@@ -4,12 +4,16 @@
 #include "Commands/FeaturesCommand.h"
 #include "Common/Csv.h"
 #include "Common/Json.h"
+#include "Common/MotionBatch.h"
 #include "Common/OutputFile.h"
 #include "Core/Motion.h"
 #include "Features/RelationalFeatures.h"
 #include "Segmentation/AdaptiveSegmenter.h"
 
+#include <atomic>
+#include <memory>
 #include <ostream>
+#include <sstream>
 
 namespace mocap
 {
@@ -17,20 +21,26 @@ namespace apps
 {
 namespace
 {
-void WriteSegments(const FeatureMatrix& matrix, const std::vector<Segment>& segments,
-  double frameRate, std::ostream& out)
+// Frames and the times of those frames (frame f at f / rate s, as `mocap features` writes
+// `time`), then one 0/1 column per feature, named by its identifier; first a column file when
+// the rows of many recordings go together.
+void WriteHeader(const std::vector<std::string>& ids, bool withFile, std::ostream& out)
 {
-  // Frames and the times of those frames (frame f at f / rate s, as `mocap features` writes
-  // `time`), then one 0/1 column per feature, named by its identifier.
-  out << "start,end,start_time,end_time,frames,code";
-  for (const std::string& id : matrix.Ids)
+  out << (withFile ? "file," : "") << "start,end,start_time,end_time,frames,code";
+  for (const std::string& id : ids)
   {
     out << ',' << CsvField(id);
   }
   out << '\n';
+}
+
+// Each row starts with `prefix` (the file's field, or nothing).
+void WriteSegments(const FeatureMatrix& matrix, const std::vector<Segment>& segments,
+  double frameRate, const std::string& prefix, std::ostream& out)
+{
   for (const Segment& segment : segments)
   {
-    out << segment.StartFrame << ',' << segment.EndFrame() << ','
+    out << prefix << segment.StartFrame << ',' << segment.EndFrame() << ','
         << FormatNumber("%.4f", segment.StartFrame / frameRate) << ','
         << FormatNumber("%.4f", segment.EndFrame() / frameRate) << ',' << segment.Length << ','
         << segment.Code;
@@ -50,9 +60,11 @@ std::string SegmentCommand::Summary() const
 
 std::string SegmentCommand::Usage() const
 {
-  return "mocap segment FILE [--set A|B] [--group NAME | --features a,b,...] [--csv OUT]\n\n"
+  return "mocap segment PATH... [--set A|B] [--group NAME | --features a,b,...] [--csv OUT]\n\n"
          "One CSV row per segment: start and end frame (0-based, inclusive), their times in\n"
-         "seconds, frames, code, then a 0/1 column per feature, named by its identifier.\n\n"
+         "seconds, frames, code, then a 0/1 column per feature, named by its identifier.\n"
+         "Several files or a folder: a first column file, recordings in the order of the files,\n"
+         "computed on every core (-j).\n\n"
          "Example: mocap segment ../shared/data/cmu-amc/amc/07_01-walk.amc --features "
          "A.footRightBack,A.footLeftBack";
 }
@@ -60,12 +72,15 @@ std::string SegmentCommand::Usage() const
 void SegmentCommand::AddOptions(
   po::options_description& options, po::positional_options_description& positional)
 {
-  options.add_options()("file", po::value(&this->Path), "the motion file (.bvh or .amc)")("csv",
+  options.add_options()("file", po::value(&this->Paths)->multitoken(),
+    "motion files or folders (walked as mocap index walks them)")("threads,j",
+    po::value(&this->Threads)->default_value(0),
+    "worker threads over many recordings; 0 uses every hardware thread")("csv",
     po::value(&this->CsvPath),
     "file to write (temporary name, then renamed) [Default: standard output]");
   this->Selection.AddOptions(options);
   this->Input.AddOptions(options);
-  positional.add("file", 1);
+  positional.add("file", -1);
 }
 
 void SegmentCommand::Validate(const po::variables_map& variables)
@@ -74,28 +89,63 @@ void SegmentCommand::Validate(const po::variables_map& variables)
   {
     throw UsageError("expected a motion FILE");
   }
+  RequireRange("--threads", this->Threads, 0, 1024);
   this->Selection.Validate();
   this->Input.Validate();
 }
 
 int SegmentCommand::Execute(std::ostream& out, std::ostream& err)
 {
-  Motion motion;
-  FeatureMatrix matrix;
-  LoadAndComputeFeatures(this->Input, this->Path, this->Selection.Resolve(), motion, matrix, err);
-  const std::vector<Segment> segments = SegmentCodes(matrix.Codes);
-  if (this->CsvPath.empty())
+  const FeatureSelection selection = this->Selection.Resolve();
+  std::unique_ptr<OutputFile> file;
+  if (!this->CsvPath.empty())
   {
-    WriteSegments(matrix, segments, motion.FrameRate, out);
-    return 0;
+    file = std::make_unique<OutputFile>(this->CsvPath);
   }
-  OutputFile file(this->CsvPath);
-  WriteSegments(matrix, segments, motion.FrameRate, file.Stream());
-  file.Commit();
-  ReportWritten(err, this->CsvPath,
-    Counted(static_cast<long long>(segments.size()), "segment") + " of " +
+  std::ostream& stream = file ? file->Stream() : out;
+  std::string what;
+  if (NamesManyMotions(this->Paths))
+  {
+    WriteHeader(selection.Ids(), true, stream);
+    std::atomic<long long> segments{ 0 };
+    const MotionBatchReport report = RenderMotions(
+      this->Paths, this->Input, this->Threads,
+      [&](const Motion& motion, const std::string& path)
+      {
+        FeatureMatrix matrix;
+        Diagnostics diagnostics;
+        if (!ComputeFeatures(motion, selection, matrix, diagnostics))
+        {
+          ThrowIfErrors(diagnostics);
+        }
+        std::ostringstream text;
+        const std::vector<Segment> found = SegmentCodes(matrix.Codes);
+        segments += static_cast<long long>(found.size());
+        WriteSegments(matrix, found, motion.FrameRate, CsvField(path) + ',', text);
+        return text.str();
+      },
+      stream, err);
+    what = Counted(segments.load(), "segment") + " of " + Counted(report.Frames, "frame") + " on " +
+      Counted(static_cast<long long>(selection.Features.size()), "feature") + " of " +
+      Counted(static_cast<long long>(report.Written), "recording");
+  }
+  else
+  {
+    Motion motion;
+    FeatureMatrix matrix;
+    LoadAndComputeFeatures(this->Input, this->Paths.front(), selection, motion, matrix, err);
+    const std::vector<Segment> segments = SegmentCodes(matrix.Codes);
+    WriteHeader(matrix.Ids, false, stream);
+    WriteSegments(matrix, segments, motion.FrameRate, std::string(), stream);
+    what = Counted(static_cast<long long>(segments.size()), "segment") + " of " +
       Counted(motion.FrameCount, "frame") + " on " + Counted(matrix.FeatureCount(), "feature") +
-      " of " + this->Path);
+      " of " + this->Paths.front();
+  }
+  if (file)
+  {
+    file->Commit();
+    ReportWritten(err, this->CsvPath, what);
+  }
   return 0;
 }
 

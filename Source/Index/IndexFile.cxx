@@ -143,7 +143,7 @@ private:
 
 // The metadata at the head of the payload: groups, roles, documents, then per group its segment
 // count and the traces flag, from which the sections' places follow (Layout).
-bool ParseMetadata(Reader& in, MotionDatabase& database, const InputLimits& limits,
+bool ParseMetadata(Reader& in, MotionDatabase& database, const InputLimits& limits, bool whole,
   std::vector<std::uint32_t>& segmentCounts, bool& hasTraces)
 {
   std::uint8_t variant = 0;
@@ -217,7 +217,9 @@ bool ParseMetadata(Reader& in, MotionDatabase& database, const InputLimits& limi
     return in.Fail("a document count the payload can hold", std::to_string(documentCount));
   }
   database.Documents.reserve(documentCount);
-  std::unordered_set<std::string_view> paths(documentCount); // views of the reserved documents
+  // Views of the reserved documents' paths. A path indexed twice is refused when the index is
+  // opened whole; a lazy open, for one query, leaves it: nothing it reads depends on it.
+  std::unordered_set<std::string_view> paths(whole ? documentCount : 0);
   for (std::uint32_t d = 0; d < documentCount; ++d)
   {
     IndexedDocument document;
@@ -260,7 +262,8 @@ bool ParseMetadata(Reader& in, MotionDatabase& database, const InputLimits& limi
     document.FrameCount = static_cast<int>(frames);
     database.Documents.push_back(std::move(document));
     const std::string& path = database.Documents.back().Path;
-    if (path.empty() || path.find('\0') != std::string::npos || !paths.insert(path).second)
+    if (path.empty() || path.find('\0') != std::string::npos ||
+      (whole && !paths.insert(path).second))
     {
       return in.Fail("a document path, not empty and not indexed before",
         "document " + std::to_string(d) + " " + Quote(path, false));
@@ -711,7 +714,8 @@ bool OpenDatabase(const std::shared_ptr<IndexStorage>& storage, MotionDatabase& 
   bool hasTraces = false;
   Diagnostics parse;
   Reader in(bytes.substr(IndexHeaderBytes, payloadSize), IndexHeaderBytes, path, parse);
-  const bool parsed = ParseMetadata(in, database, limits, segmentCounts, hasTraces);
+  const bool parsed =
+    ParseMetadata(in, database, limits, opening == IndexOpening::Whole, segmentCounts, hasTraces);
   if (!storage->Verify(0, IndexHeaderBytes + in.Offset() + 1, diagnostics))
   {
     return false;

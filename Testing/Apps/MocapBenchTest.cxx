@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <unistd.h>
+
 namespace mocap
 {
 // Finding 6: reading stays within the documented multiple of the file size, on the largest
@@ -59,5 +62,33 @@ TEST(MocapBenchTest, QueryStageMeasuresTheScalesAsked)
   const auto bad = test::RunMocap("bench query --scales 0");
   EXPECT_EQ(bad.ExitCode, 2);
   EXPECT_NE(bad.Err.find("--scales: expected 1 to 100000, found 0"), std::string::npos) << bad.Err;
+}
+
+// Real indexes of copies of a corpus, built, verified and queried by child processes: the table
+// counts what each copy adds, and the plot is drawn.
+TEST(MocapBenchTest, GrowthBuildsAndQueriesRealIndexesOfCopies)
+{
+  const std::string work = "/tmp/mocap-growth-test-" + std::to_string(::getpid());
+  const std::string plot = work + ".png";
+  const auto run = test::RunMocap("bench growth '" + test::DataPath("cmu-bvh/07") +
+    "' --scales 1,2 --repeat 1 --work " + work + " --plot " + plot);
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  EXPECT_NE(run.Out.find("| 1 | 12 | "), std::string::npos) << run.Out;
+  EXPECT_NE(run.Out.find("| 2 | 24 | "), std::string::npos) << run.Out;
+  EXPECT_NE(run.Err.find("bench growth: 8/8 steps\n"), std::string::npos) << run.Err;
+  EXPECT_NE(run.Err.find("wrote " + plot + ": a log-log plot of 2 scales"), std::string::npos)
+    << run.Err;
+  // The copies are other files of the same bytes: hard links of the recordings.
+  EXPECT_TRUE(std::filesystem::equivalent(
+    work + "/corpus/copy-0002/07/07_01.bvh", test::DataPath("cmu-bvh/07/07_01.bvh")));
+  EXPECT_TRUE(std::filesystem::exists(work + "/index-2.mocapidx"));
+  EXPECT_GT(std::filesystem::file_size(plot), 10000u);
+  std::filesystem::remove_all(work);
+  std::filesystem::remove(plot);
+  const auto down = test::RunMocap("bench growth --scales 10,2");
+  EXPECT_EQ(down.ExitCode, 2);
+  EXPECT_NE(down.Err.find("--scales: expected increasing copies for growth, found '10,2'"),
+    std::string::npos)
+    << down.Err;
 }
 }

@@ -217,4 +217,56 @@ TEST(MocapFeaturesTest, CatalogTableInDocumentationIsCurrent)
     EXPECT_NE(doc.str().find(expected), std::string::npos) << "stale or missing: " << expected;
   }
 }
+
+// Over a folder (and several files), features and segments come with a file column, recordings
+// in the order of the files, the single file's rows under each, and the same bytes on one
+// thread as on two; an unreadable recording is skipped with a warning.
+TEST(MocapFeaturesTest, ManyRecordingsOnEveryCoreGiveTheSerialOutput)
+{
+  const std::string folder = DataPath("cmu-bvh/07");
+  for (const std::string command : { "features", "segment" })
+  {
+    const auto serial = RunMocap(command + " '" + folder + "' --group A.lower -j 1");
+    const auto parallel = RunMocap(command + " '" + folder + "' --group A.lower -j 2");
+    ASSERT_EQ(serial.ExitCode, 0) << serial.Err;
+    ASSERT_EQ(parallel.ExitCode, 0) << parallel.Err;
+    EXPECT_EQ(serial.Out, parallel.Out) << command;
+    EXPECT_EQ(serial.Out.rfind(command == "features" ? "file,frame,time,A.footRightBack,"
+                                                     : "file,start,end,start_time,end_time,",
+                0),
+      0u)
+      << serial.Out.substr(0, 200);
+    // The rows of 07_02.bvh are those of it alone, prefixed with its path, after 07_01.bvh's.
+    const auto one = RunMocap(command + " '" + folder + "/07_02.bvh' --group A.lower");
+    ASSERT_EQ(one.ExitCode, 0) << one.Err;
+    std::istringstream lines(one.Out);
+    std::string line, prefixed;
+    std::getline(lines, line); // the header
+    while (std::getline(lines, line))
+    {
+      prefixed += folder + "/07_02.bvh," + line + "\n";
+    }
+    const std::size_t at = serial.Out.find(prefixed);
+    EXPECT_NE(at, std::string::npos) << command;
+    EXPECT_LT(serial.Out.find(folder + "/07_01.bvh,"), at);
+  }
+  // export has its file column already: over a folder, the files' rows one after the other.
+  const auto exportSerial = RunMocap("export '" + folder + "' --frames 0,300 -j 1");
+  const auto exportParallel = RunMocap("export '" + folder + "' --frames 0,300 -j 2");
+  ASSERT_EQ(exportSerial.ExitCode, 0) << exportSerial.Err;
+  EXPECT_EQ(exportSerial.Out, exportParallel.Out);
+  const auto exportOne = RunMocap("export '" + folder + "/07_02.bvh' --frames 0,300");
+  ASSERT_EQ(exportOne.ExitCode, 0) << exportOne.Err;
+  EXPECT_NE(
+    exportSerial.Out.find(exportOne.Out.substr(exportOne.Out.find('\n') + 1)), std::string::npos);
+  EXPECT_EQ(exportSerial.Out.rfind("file,frame,joint,x,y,z\n", 0), 0u);
+  const std::string bad = "/tmp/mocap-features-batch-" + std::to_string(::getpid()) + ".bvh";
+  std::ofstream(bad) << "HIERARCHY\nROOT";
+  const auto skipped =
+    RunMocap("segment '" + DataPath("cmu-bvh/07/07_01.bvh") + "' " + bad + " --group A.lower");
+  EXPECT_EQ(skipped.ExitCode, 0) << skipped.Err;
+  EXPECT_NE(skipped.Err.find("warning: skipped " + bad + ":"), std::string::npos) << skipped.Err;
+  EXPECT_NE(skipped.Out.find("/07_01.bvh,0,"), std::string::npos);
+  std::remove(bad.c_str());
+}
 }
