@@ -1,4 +1,4 @@
-# The VTK-independent core: readers, kinematics (and later features, segmentation, index, query).
+# The VTK-independent core: readers, kinematics, features, segmentation, index and queries.
 add_library(MocapCore
   Core/Diagnostics.cxx
   Core/FileText.cxx

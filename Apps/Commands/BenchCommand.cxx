@@ -9,6 +9,7 @@
 #include "Commands/RetrievalBenchmark.h"
 #include "Core/Diagnostics.h"
 #include "Core/FileText.h"
+#include "Core/Parallel.h"
 #include "Core/RoleInference.h"
 #include "Features/RelationalFeatures.h"
 #include "Readers/SceneReader.h"
@@ -22,6 +23,7 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <numeric>
 #include <ostream>
 #include <sstream>
 
@@ -134,6 +136,9 @@ void BenchCommand::AddOptions(
     "document (retrieval)")("assimp", po::value(&this->Assimp)->default_value("assimp"),
     "the assimp command line tool (Debian: assimp-utils); 'none' skips that baseline (read)")(
     "quiet,q", po::bool_switch(&this->Quiet), "no progress display [Default: off]");
+  options.add_options()("baseline-queries", po::value(&this->BaselineQueries)->default_value(1000),
+    "query: of each scenario's queries, the first this many are answered by the baseline too, "
+    "which checks the hits and gives the speed-up");
   options.add_options()("scales", po::value(&this->ScalesText),
     "query, growth: database sizes to measure, as copies of the corpus, comma-separated, e.g. "
     "1,7,70,500 [Default: query: the copies reaching the seed's 1.3 M frames (D180), and ten "
@@ -142,7 +147,10 @@ void BenchCommand::AddOptions(
     "folder, removed]")("plot", po::value(&this->PlotPath),
     "growth: the log-log PNG to write [Default: none]")("threads,j",
     po::value(&this->Threads)->default_value(0),
-    "growth: the index builds' worker threads; 0 uses every hardware thread");
+    "worker threads: read, features: over the files and motions of each measured pass (the "
+    "tokenizer baseline too; (b) and (c) stay serial); query: each scenario's queries; "
+    "retrieval: the examples, each by the index then DTW; growth: the index builds; the counts "
+    "are the serial run's; 0 uses every hardware thread");
   this->Input.AddOptions(options);
   positional.add("stage", 1).add("path", -1);
 }
@@ -158,6 +166,7 @@ void BenchCommand::Validate(const po::variables_map&)
   }
   RequireRange("--threads", this->Threads, 0, 1024);
   RequireRange("--queries", this->Queries, 1, 100000000);
+  RequireRange("--baseline-queries", this->BaselineQueries, 1, 100000000);
   this->Scales.clear();
   std::stringstream scales(this->ScalesText);
   for (std::string item; std::getline(scales, item, ',');)
@@ -226,7 +235,9 @@ int BenchCommand::Execute(std::ostream& out, std::ostream& err)
   {
     QueryBenchmarkOptions options;
     options.Queries = this->Queries;
+    options.BaselineQueries = this->BaselineQueries;
     options.Scales = this->Scales;
+    options.Threads = this->Threads;
     if (!this->Quiet)
     {
       options.Progress = ProgressLine(err, "bench query:", "scenarios");
@@ -286,6 +297,7 @@ int BenchCommand::Execute(std::ostream& out, std::ostream& err)
   {
     RetrievalBenchmarkOptions options;
     options.Queries = this->Queries;
+    options.Threads = this->Threads;
     if (!this->Quiet)
     {
       options.Progress = ProgressLine(err, "bench retrieval:", "queries");
@@ -303,28 +315,38 @@ double BenchCommand::Measure(
     this->Quiet ? nullptr : ProgressLine(err, "bench " + this->Stage + ": " + what + ", run", ""));
 }
 
-long BenchCommand::ReadAll(const Corpus& corpus, bool bvhOnly, std::vector<Motion>* motions)
+long BenchCommand::ReadAll(const Corpus& corpus, bool bvhOnly, std::vector<Motion>* motions) const
 {
-  long count = 0;
+  std::vector<const LoadOptions*> chosen;
   for (const LoadOptions& options : corpus.Loads)
   {
-    if (bvhOnly && LowerExtension(options.Path) != ".bvh")
+    if (!bvhOnly || LowerExtension(options.Path) == ".bvh")
     {
-      continue;
-    }
-    Motion motion;
-    Diagnostics local;
-    if (!LoadMotion(options, motion, local))
-    {
-      throw CommandError(local.FirstError());
-    }
-    count += motion.FrameCount;
-    if (motions)
-    {
-      motions->push_back(std::move(motion));
+      chosen.push_back(&options);
     }
   }
-  return count;
+  std::vector<Motion> read(motions ? chosen.size() : 0);
+  std::vector<long> frames(chosen.size(), 0);
+  ParallelFor(chosen.size(), this->Threads,
+    [&](std::size_t i)
+    {
+      Motion motion;
+      Diagnostics local;
+      if (!LoadMotion(*chosen[i], motion, local))
+      {
+        throw CommandError(local.FirstError());
+      }
+      frames[i] = motion.FrameCount;
+      if (motions)
+      {
+        read[i] = std::move(motion);
+      }
+    });
+  for (Motion& motion : read)
+  {
+    motions->push_back(std::move(motion));
+  }
+  return std::accumulate(frames.begin(), frames.end(), 0L);
 }
 
 void BenchCommand::PrintRow(std::ostream& out, const std::string& name, double seconds,
@@ -348,22 +370,24 @@ int BenchCommand::RunFeatures(const Corpus& corpus, std::ostream& out, std::ostr
     FeatureSelection selection;
     Diagnostics diagnostics;
     ParseFeatureSelection(set, 'A', selection, diagnostics);
-    std::size_t segments = 0;
+    std::vector<std::size_t> segmentsOf(motions.size(), 0);
     const double seconds = this->Measure(std::string("features + segmentation, set ") + set, err,
       [&]
       {
-        segments = 0;
-        for (const Motion& motion : motions)
-        {
-          FeatureMatrix matrix;
-          Diagnostics local;
-          if (!ComputeFeatures(motion, selection, matrix, local))
+        ParallelFor(motions.size(), this->Threads,
+          [&](std::size_t i)
           {
-            throw CommandError(local.FirstError());
-          }
-          segments += SegmentCodes(matrix.Codes).size();
-        }
+            FeatureMatrix matrix;
+            Diagnostics local;
+            if (!ComputeFeatures(motions[i], selection, matrix, local))
+            {
+              throw CommandError(local.FirstError());
+            }
+            segmentsOf[i] = SegmentCodes(matrix.Codes).size();
+          });
       });
+    const std::size_t segments =
+      std::accumulate(segmentsOf.begin(), segmentsOf.end(), std::size_t(0));
     PrintRow(out,
       std::string("features + segmentation, set ") + set + " (" +
         std::to_string(selection.Features.size()) + " features, " + std::to_string(segments) +
@@ -379,15 +403,18 @@ int BenchCommand::RunRead(const Corpus& corpus, std::ostream& out, std::ostream&
   const std::vector<std::string>& bvhFiles = corpus.BvhFiles;
   long frames = 0, bvhFrames = 0;
   double checksum = 0;
+  std::vector<double> sums(corpus.Loads.size(), 0.0);
   const double tokenizeSeconds = this->Measure("(a) tokenize, all files", err,
     [&]
     {
-      for (const LoadOptions& options : corpus.Loads)
-      {
-        Diagnostics diagnostics;
-        checksum += TokenizeNumbers(options.Path, diagnostics);
-      }
+      ParallelFor(corpus.Loads.size(), this->Threads,
+        [&](std::size_t i)
+        {
+          Diagnostics diagnostics;
+          sums[i] = TokenizeNumbers(corpus.Loads[i].Path, diagnostics);
+        });
     });
+  checksum = std::accumulate(sums.begin(), sums.end(), 0.0);
   const double readSeconds =
     this->Measure("read + FK, all files", err, [&] { frames = ReadAll(corpus, false, nullptr); });
   const double bvhReadSeconds =
@@ -410,16 +437,15 @@ int BenchCommand::RunRead(const Corpus& corpus, std::ostream& out, std::ostream&
     rolesSeconds = this->Measure("role mapping", err,
       [&]
       {
-        for (Motion& motion : motions)
-        {
-          AssignRoles(motion.Skel, motion.Positions.data());
-        }
+        ParallelFor(motions.size(), this->Threads,
+          [&](std::size_t i) { AssignRoles(motions[i].Skel, motions[i].Positions.data()); });
       });
   }
   row("role mapping (built-in or inferred), all files", rolesSeconds, 0, frames,
     FormatNumber("%.3f", 100.0 * rolesSeconds / readSeconds) + " % of read + FK time");
   // assimp's BVH importer through the scene reader that FBX and glTF files take (in a child
-  // process, as every scene read).
+  // process, as every scene read), and (b), serial: a process forked while other threads run
+  // could inherit their locks held.
   const double sceneSeconds = this->Measure("(c) scene reader, BVH files", err,
     [&]
     {

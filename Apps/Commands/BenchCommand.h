@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file BenchCommand.h
- * @brief `mocap bench read`: read + forward-kinematics throughput beside two baselines measured
- * in the same run (a from_chars tokenizer pass over the same bytes, and Debian's `assimp info`).
+ * @brief `mocap bench`: each stage measures beside baselines run in the same process and minute
+ * (read: read + FK against a from_chars pass and Debian's assimp; features; query: the seed's
+ * Table 1 scenarios, QueryBenchmark.h; retrieval, RetrievalBenchmark.h; memory,
+ * MemoryBenchmark.h; growth, GrowthBenchmark.h), on every core unless -j says otherwise.
  */
 #ifndef mocap_apps_BenchCommand_h
 #define mocap_apps_BenchCommand_h
@@ -41,7 +43,9 @@ private:
   Corpus CollectCorpus(const std::vector<std::string>& defaults, std::ostream& err) const;
   int RunRead(const Corpus& corpus, std::ostream& out, std::ostream& err);
   int RunFeatures(const Corpus& corpus, std::ostream& out, std::ostream& err);
-  static long ReadAll(const Corpus& corpus, bool bvhOnly, std::vector<Motion>* motions);
+  /// Reads the corpus (or its BVH files) on the worker threads; returns the frames, and the
+  /// motions in corpus order when asked.
+  long ReadAll(const Corpus& corpus, bool bvhOnly, std::vector<Motion>* motions) const;
   /// The best of --repeat runs of `work`, in seconds, its runs shown as progress of `what`.
   double Measure(
     const std::string& what, std::ostream& err, const std::function<void()>& work) const;
@@ -55,9 +59,10 @@ private:
   std::string ScalesText;  ///< --scales as given
   std::vector<int> Scales; ///< --scales: copies of the corpus (query)
   int Queries = 10000;
-  std::string WorkDirectory; ///< --work (growth)
-  std::string PlotPath;      ///< --plot (growth)
-  int Threads = 0;           ///< -j (growth)
+  int BaselineQueries = 1000; ///< --baseline-queries (query)
+  std::string WorkDirectory;  ///< --work (growth)
+  std::string PlotPath;       ///< --plot (growth)
+  int Threads = 0;            ///< -j: worker threads of every stage
   std::string Assimp;
   MotionInput Input;
 };

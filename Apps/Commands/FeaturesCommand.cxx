@@ -74,19 +74,6 @@ void WriteRows(
 }
 }
 
-void LoadAndComputeFeatures(const MotionInput& input, const std::string& path,
-  const FeatureSelection& selection, Motion& motion, FeatureMatrix& matrix, std::ostream& err)
-{
-  Diagnostics diagnostics;
-  LoadOptions options;
-  if (input.MakeLoadOptions(path, options, diagnostics) && LoadMotion(options, motion, diagnostics))
-  {
-    ComputeFeatures(motion, selection, matrix, diagnostics);
-  }
-  PrintWarnings(diagnostics, err);
-  ThrowIfErrors(diagnostics);
-}
-
 std::string FeaturesCommand::Summary() const
 {
   return "boolean relational features of every frame as CSV";

@@ -37,10 +37,6 @@ private:
   MotionInput Input;
 };
 
-/// Loads one motion and evaluates the selected features; throws CommandError on failure.
-void LoadAndComputeFeatures(const MotionInput& input, const std::string& path,
-  const FeatureSelection& selection, Motion& motion, FeatureMatrix& matrix, std::ostream& err);
-
 } // namespace apps
 } // namespace mocap
 

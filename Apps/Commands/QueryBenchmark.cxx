@@ -5,6 +5,7 @@
 
 #include "Common/Command.h"
 #include "Core/Motion.h"
+#include "Core/Parallel.h"
 #include "Index/IndexBuilder.h"
 #include "Index/MotionDatabase.h"
 #include "Query/HitSearch.h"
@@ -139,6 +140,8 @@ struct Bucket
   long Queries = 0;
   double Hits = 0;
   double Ours = 0;
+  long Compared = 0;       ///< queries the baseline also answered
+  double OursCompared = 0; ///< our time on those
   double Baseline = 0;
 };
 
@@ -259,6 +262,10 @@ void RunQueryBenchmark(const std::vector<LoadOptions>& loads, const QueryBenchma
     out << "### " << scaled.Frames << " frames (" << Counted(replicas, "copy")
         << " of the corpus), " << scaled.Index.SegmentCount()
         << " segments in the A.upper index\n\n"
+        << "The index answers every query; the baseline the first "
+        << std::min(options.BaselineQueries, options.Queries)
+        << " of each scenario (--baseline-queries), which the speed-up compares, and must find "
+           "the same hits.\n\n"
         << "| query | hits | queries | mean hits | mean ms (index) | mean ms (baseline) | speed-up "
            "|\n"
         << "|---|---|---|---|---|---|---|\n";
@@ -280,40 +287,68 @@ void RunQueryBenchmark(const std::vector<LoadOptions>& loads, const QueryBenchma
           options.Progress(++scenario, 8 * scales.size());
         }
         Bucket buckets[4]; // 1-9, 10-99, >=100 hits, and all
-        SegmentQuery query;
-        for (int q = 0; q < options.Queries;)
+        // The queries are cut in order from the seeded generator, then answered on the worker
+        // threads, each with its baseline, and summed in query order: the serial run's counts.
+        std::vector<SegmentQuery> queries;
+        for (SegmentQuery query; static_cast<int>(queries.size()) < options.Queries;)
         {
-          if (!CutQuery(scaled, random, positions, masked, query))
+          if (CutQuery(scaled, random, positions, masked, query))
           {
-            continue;
+            queries.push_back(query);
           }
-          ++q;
-          auto t0 = Clock::now();
-          const std::size_t hits = adaptive
-            ? FindAdaptiveHits(scaled.Index, scaled.Starts, query, mismatches).size()
-            : FindFuzzyHits(scaled.Index, scaled.Starts, query).size();
-          const double ours = Seconds(t0);
-          t0 = Clock::now();
-          const std::size_t expected = mode >= 2
-            ? FindAdaptiveHitsByScan(scaled.Index, scaled.Starts, query, mismatches).size()
-            : adaptive ? FindAdaptiveHitsByRuns(scaled.Index, scaled.Starts, query).size()
-                       : LinearScan(scaled, query);
-          const double baseline = Seconds(t0);
-          if (hits != expected)
+        }
+        struct Answer
+        {
+          std::size_t Hits = 0;
+          double Ours = 0;
+          double Baseline = -1; // not compared
+        };
+        std::vector<Answer> answers(queries.size());
+        ParallelFor(queries.size(), options.Threads,
+          [&](std::size_t q)
           {
-            throw CommandError("benchmark: the index found " + std::to_string(hits) +
-              " hits, the baseline " + std::to_string(expected));
-          }
+            const SegmentQuery& query = queries[q];
+            auto t0 = Clock::now();
+            const std::size_t hits = adaptive
+              ? FindAdaptiveHits(scaled.Index, scaled.Starts, query, mismatches).size()
+              : FindFuzzyHits(scaled.Index, scaled.Starts, query).size();
+            const double ours = Seconds(t0);
+            if (static_cast<int>(q) >= options.BaselineQueries)
+            {
+              answers[q] = { hits, ours };
+              return;
+            }
+            t0 = Clock::now();
+            const std::size_t expected = mode >= 2
+              ? FindAdaptiveHitsByScan(scaled.Index, scaled.Starts, query, mismatches).size()
+              : adaptive ? FindAdaptiveHitsByRuns(scaled.Index, scaled.Starts, query).size()
+                         : LinearScan(scaled, query);
+            const double baseline = Seconds(t0);
+            if (hits != expected)
+            {
+              throw CommandError("benchmark: the index found " + std::to_string(hits) +
+                " hits, the baseline " + std::to_string(expected));
+            }
+            answers[q] = { hits, ours, baseline };
+          });
+        for (const Answer& answer : answers)
+        {
+          const std::size_t hits = answer.Hits;
           for (Bucket* bucket : { &buckets[hits < 10 ? 0 : hits < 100 ? 1 : 2], &buckets[3] })
           {
             ++bucket->Queries;
             bucket->Hits += static_cast<double>(hits);
-            bucket->Ours += ours;
-            bucket->Baseline += baseline;
+            bucket->Ours += answer.Ours;
+            if (answer.Baseline >= 0)
+            {
+              ++bucket->Compared;
+              bucket->OursCompared += answer.Ours;
+              bucket->Baseline += answer.Baseline;
+            }
           }
           if (mode == 1)
           {
-            adaptiveMs += ours * 1000;
+            adaptiveMs += answer.Ours * 1000;
             ++adaptiveCount;
           }
         }
@@ -337,8 +372,10 @@ void RunQueryBenchmark(const std::vector<LoadOptions>& loads, const QueryBenchma
               << " | " << names[b] << " | " << bucket.Queries << " | "
               << FormatNumber("%.1f", bucket.Hits / bucket.Queries) << " | "
               << FormatNumber("%.3f", 1000 * bucket.Ours / bucket.Queries) << " | "
-              << FormatNumber("%.3f", 1000 * bucket.Baseline / bucket.Queries) << " | "
-              << FormatNumber("%.1fx", bucket.Baseline / std::max(bucket.Ours, 1e-12)) << " |\n";
+              << FormatNumber("%.3f", 1000 * bucket.Baseline / std::max(bucket.Compared, 1L))
+              << " | "
+              << FormatNumber("%.1fx", bucket.Baseline / std::max(bucket.OursCompared, 1e-12))
+              << " |\n";
         }
       }
     }

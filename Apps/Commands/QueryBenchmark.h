@@ -22,6 +22,9 @@ namespace apps
 struct QueryBenchmarkOptions
 {
   int Queries = 10000; ///< random queries per scenario
+  /// Of those, the first this many are answered by the baseline too (the seed's list algorithms
+  /// take tens of milliseconds a query at 14.5 M frames); the speed-up compares those.
+  int BaselineQueries = 1000;
   /// Hears of each scenario done, when set.
   std::function<void(std::size_t, std::size_t)> Progress;
   long TargetFrames = 1300000; ///< the seed's D180 scale: the copies of the corpus that reach it
@@ -29,6 +32,10 @@ struct QueryBenchmarkOptions
   /// ten times as many.
   std::vector<int> Scales;
   unsigned Seed = 2005;
+  /// Worker threads answering a scenario's queries (each query and its baseline on one thread,
+  /// so their ratio compares like with like); 0: every hardware thread. The queries and every
+  /// count are the serial run's.
+  int Threads = 0;
 };
 
 /// Runs the benchmark over the given motions and prints markdown tables to `out`.

@@ -4,6 +4,7 @@
 #include "Common/Command.h"
 #include "Common/Json.h"
 #include "Core/Motion.h"
+#include "Core/Parallel.h"
 #include "Evaluation/Evaluation.h"
 #include "Index/MotionDatabase.h"
 
@@ -93,22 +94,23 @@ void RunRetrievalBenchmark(const std::vector<LoadOptions>& loads,
   const Retriever dtw = DtwRetriever(poses, 1, PoseDtwOptions());
   const std::size_t count =
     std::min<std::size_t>(poses.size(), static_cast<std::size_t>(std::max(1, options.Queries)));
-  std::vector<double> indexMs, dtwMs, ratios;
-  for (std::size_t q = 0; q < count; ++q)
-  {
-    // Evenly spread over the documents, so every class of a sorted corpus takes part.
-    const LoadOptions& load = loads[q * poses.size() / count];
-    indexMs.push_back(TimeQuery(index, load));
-    dtwMs.push_back(TimeQuery(dtw, load));
-    ratios.push_back(dtwMs.back() / std::max(indexMs.back(), 1e-6));
-    if (options.Progress)
+  std::vector<double> indexMs(count), dtwMs(count), ratios(count);
+  const std::size_t threads = ThreadCount(options.Threads, count);
+  ParallelFor(
+    count, options.Threads,
+    [&](std::size_t q)
     {
-      options.Progress(q + 1, count);
-    }
-  }
+      // Evenly spread over the documents, so every class of a sorted corpus takes part.
+      const LoadOptions& load = loads[q * poses.size() / count];
+      indexMs[q] = TimeQuery(index, load);
+      dtwMs[q] = TimeQuery(dtw, load);
+      ratios[q] = dtwMs[q] / std::max(indexMs[q], 1e-6);
+    },
+    options.Progress);
 
-  out << "Whole queries by example, one after the other in this process: " << count
-      << " recordings of " << poses.size() << " (" << frames
+  out << "Whole queries by example, each example by the index then by DTW on one of " << threads
+      << (threads == 1 ? " thread" : " threads") << ": " << count << " recordings of "
+      << poses.size() << " (" << frames
       << " frames) as examples, each searched in all of them.\n\n";
   out << "| method | mean ms | median ms | DTW / this, ratio of means | median of per-query "
          "ratios | smallest per-query ratio |\n";

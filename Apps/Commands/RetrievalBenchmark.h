@@ -25,6 +25,9 @@ struct RetrievalBenchmarkOptions
   int Queries = 10000;
   /// Hears of each query done, when set.
   std::function<void(std::size_t, std::size_t)> Progress;
+  /// Worker threads, each answering one example by the index and then by DTW (so each ratio
+  /// compares queries run alike); 0: every hardware thread.
+  int Threads = 0;
 };
 
 /// Indexes the motions (set A's default groups) and their normalised poses, then times, for each

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands/SegmentCommand.h"
 
-#include "Commands/FeaturesCommand.h"
 #include "Common/Csv.h"
 #include "Common/Json.h"
 #include "Common/MotionBatch.h"

@@ -19,7 +19,7 @@ struct Motion;
 
 namespace apps
 {
-class MotionInput;
+struct MotionInput;
 
 /// True when `paths` name more than one recording: several paths, or a folder.
 bool NamesManyMotions(const std::vector<std::string>& paths);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Common/MotionInput.h"
 
+#include "Core/Motion.h"
+#include "Features/RelationalFeatures.h"
 #include "Index/MotionDatabase.h"
 
 #include <cstdint>
@@ -132,6 +134,19 @@ bool MotionInput::MakeLoadOptions(const std::string& path, LoadOptions& options,
     options = DocumentLoadOptions(database->Documents[document], options);
   }
   return ResolveSkeletonPath(options, diagnostics);
+}
+
+void LoadAndComputeFeatures(const MotionInput& input, const std::string& path,
+  const FeatureSelection& selection, Motion& motion, FeatureMatrix& matrix, std::ostream& err)
+{
+  Diagnostics diagnostics;
+  LoadOptions options;
+  if (input.MakeLoadOptions(path, options, diagnostics) && LoadMotion(options, motion, diagnostics))
+  {
+    ComputeFeatures(motion, selection, matrix, diagnostics);
+  }
+  PrintWarnings(diagnostics, err);
+  ThrowIfErrors(diagnostics);
 }
 
 } // namespace apps

@@ -16,6 +16,9 @@
 namespace mocap
 {
 class MotionDatabase;
+struct FeatureMatrix;
+struct FeatureSelection;
+struct Motion;
 
 namespace apps
 {
@@ -61,6 +64,11 @@ struct MotionInput
   bool MakeLoadOptions(const std::string& path, LoadOptions& options, Diagnostics& diagnostics,
     const MotionDatabase* database = nullptr) const;
 };
+
+/// Loads one motion as `input` says and evaluates the selected features; prints the loader's
+/// warnings and throws CommandError on failure (features, segment).
+void LoadAndComputeFeatures(const MotionInput& input, const std::string& path,
+  const FeatureSelection& selection, Motion& motion, FeatureMatrix& matrix, std::ostream& err);
 
 } // namespace apps
 } // namespace mocap

@@ -28,6 +28,10 @@
 namespace mocap
 {
 
+/// Where each document's segments start in an index: DocumentStarts[d] is the first global
+/// segment of document d; the last entry is the index's segment count.
+using DocumentStarts = std::vector<std::uint32_t>;
+
 /// The widest feature group an index takes: 2^16 lists.
 constexpr int MaximumIndexFeatures = 16;
 

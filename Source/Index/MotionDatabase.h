@@ -13,7 +13,6 @@
 #include "Index/IndexStorage.h"
 #include "Index/InvertedIndex.h"
 #include "Index/RecordingStamp.h"
-#include "Query/HitSearch.h"
 #include "Readers/MotionLoader.h"
 
 #include <cstdint>

@@ -16,10 +16,6 @@
 namespace mocap
 {
 
-/// Where each document's segments start in an index: DocumentStarts[d] is the first global
-/// segment of document d; the last entry is the index's segment count.
-using DocumentStarts = std::vector<std::uint32_t>;
-
 /// L(V) = union of L(v) over v in V, increasing.
 std::vector<std::uint32_t> FuzzyList(const InvertedIndex& index, const FuzzySet& set);
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 #include <unistd.h>
 
 namespace mocap
@@ -62,6 +63,38 @@ TEST(MocapBenchTest, QueryStageMeasuresTheScalesAsked)
   const auto bad = test::RunMocap("bench query --scales 0");
   EXPECT_EQ(bad.ExitCode, 2);
   EXPECT_NE(bad.Err.find("--scales: expected 1 to 100000, found 0"), std::string::npos) << bad.Err;
+}
+
+// The queries of each scenario run on every core; what they find is the serial run's: every
+// row's query, bucket, count and mean hits (the first four cells) are the same on 1 and 2 threads.
+TEST(MocapBenchTest, QueryStageCountsAreTheSerialRunsOnEveryCore)
+{
+  const auto counts = [](const std::string& table)
+  {
+    std::istringstream lines(table);
+    std::string kept;
+    for (std::string line; std::getline(lines, line);)
+    {
+      if (line.rfind("| exact", 0) == 0 || line.rfind("| adaptive", 0) == 0)
+      {
+        std::size_t at = 0;
+        for (int cell = 0; cell < 4 && at != std::string::npos; ++cell)
+        {
+          at = line.find('|', at + 1);
+        }
+        kept += line.substr(0, at) + "\n";
+      }
+    }
+    return kept;
+  };
+  const auto serial = test::RunMocap("bench query --scales 1 --queries 40 -j 1 -q");
+  const auto parallel = test::RunMocap("bench query --scales 1 --queries 40 -j 2 -q");
+  ASSERT_EQ(serial.ExitCode, 0) << serial.Err;
+  ASSERT_EQ(parallel.ExitCode, 0) << parallel.Err;
+  EXPECT_EQ(counts(serial.Out), counts(parallel.Out));
+  EXPECT_NE(counts(serial.Out).find("| exact, 5 segments vs (a) linear scan | all | 40 |"),
+    std::string::npos)
+    << serial.Out;
 }
 
 // Real indexes of copies of a corpus, built, verified and queried by child processes: the table
