@@ -708,8 +708,13 @@ bool OpenDatabase(const std::shared_ptr<IndexStorage>& storage, MotionDatabase& 
       path, 0, "byte 12: expected reserved bytes 0, found " + std::to_string(reserved));
     return false;
   }
-  // The metadata's length follows from what it says: its blocks are verified after the parse,
-  // and a damaged block, not the nonsense it may have parsed to, is what a failure reports.
+  // Opened whole, every block is verified before anything is parsed. Opened lazily, the
+  // metadata's length follows from what it says: its blocks are verified after the parse, and a
+  // damaged block, not the nonsense it may have parsed to, is what a failure reports.
+  if (opening == IndexOpening::Whole && !storage->Verify(0, tableAt, diagnostics))
+  {
+    return false;
+  }
   std::vector<std::uint32_t> segmentCounts;
   bool hasTraces = false;
   Diagnostics parse;
