@@ -72,13 +72,13 @@ std::vector<std::string> PlottedFeatures(vtkTable* table, const char* featureNam
 vtkMocapSegmentPlot::vtkMocapSegmentPlot()
 {
   this->SetTitle("Feature segmentation");
+  this->Height = 300;
 }
 
 //------------------------------------------------------------------------------
 vtkMocapSegmentPlot::~vtkMocapSegmentPlot()
 {
   this->SetFeatureNames(nullptr);
-  this->SetTitle(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -86,25 +86,6 @@ void vtkMocapSegmentPlot::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FeatureNames: " << (this->FeatureNames ? this->FeatureNames : "(none)") << "\n";
-  os << indent << "Title: " << (this->Title ? this->Title : "(none)") << "\n";
-  os << indent << "Width: " << this->Width << "\n";
-  os << indent << "Height: " << this->Height << "\n";
-}
-
-//------------------------------------------------------------------------------
-int vtkMocapSegmentPlot::FillInputPortInformation(int, vtkInformation* info)
-{
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkTable");
-  return 1;
-}
-
-//------------------------------------------------------------------------------
-int vtkMocapSegmentPlot::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
-{
-  vtkMocapOffscreenImage::SetOutputInformation(
-    outputVector->GetInformationObject(0), this->Width, this->Height);
-  return 1;
 }
 
 //------------------------------------------------------------------------------

@@ -15,18 +15,22 @@
  * offscreen vtkChartXY: one strip per feature (filled where the feature is 1, the first feature
  * on top), thin vertical lines at the segment boundaries (frames where the code of the plotted
  * features changes), time in seconds along the bottom, a title. Write it with vtkPNGWriter.
+ * Title, Width and Height as for vtkMocapTableChart; the title defaults to "Feature
+ * segmentation" and the height to 300. The pipeline needs the image size before the table
+ * exists, so the height is not derived from the number of strips; RecommendedHeight gives one
+ * that fits.
  */
 #ifndef vtkMocapSegmentPlot_h
 #define vtkMocapSegmentPlot_h
 
 #include "MocapFiltersModule.h" // For export macro
-#include "vtkImageAlgorithm.h"
+#include "vtkMocapTableChart.h"
 
-class MOCAPFILTERS_EXPORT vtkMocapSegmentPlot : public vtkImageAlgorithm
+class MOCAPFILTERS_EXPORT vtkMocapSegmentPlot : public vtkMocapTableChart
 {
 public:
   static vtkMocapSegmentPlot* New();
-  vtkTypeMacro(vtkMocapSegmentPlot, vtkImageAlgorithm);
+  vtkTypeMacro(vtkMocapSegmentPlot, vtkMocapTableChart);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -38,31 +42,6 @@ public:
   vtkGetStringMacro(FeatureNames);
   ///@}
 
-  ///@{
-  /**
-   * The plot title. Default: "Feature segmentation".
-   */
-  vtkSetStringMacro(Title);
-  vtkGetStringMacro(Title);
-  ///@}
-
-  ///@{
-  /**
-   * Image width in pixels. Default: 800.
-   */
-  vtkSetClampMacro(Width, int, 64, 8192);
-  vtkGetMacro(Width, int);
-  ///@}
-
-  ///@{
-  /**
-   * Image height in pixels. The pipeline needs the image size before the table exists, so it is
-   * not derived from the number of strips; RecommendedHeight gives a size that fits. Default: 300.
-   */
-  vtkSetClampMacro(Height, int, 64, 8192);
-  vtkGetMacro(Height, int);
-  ///@}
-
   /**
    * A height that fits `features` strips: 90 + 34 per feature.
    */
@@ -72,16 +51,10 @@ protected:
   vtkMocapSegmentPlot();
   ~vtkMocapSegmentPlot() override;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
   char* FeatureNames = nullptr;
-  char* Title = nullptr;
-  int Width = 800;
-  int Height = 300;
 
 private:
   vtkMocapSegmentPlot(const vtkMocapSegmentPlot&) = delete;

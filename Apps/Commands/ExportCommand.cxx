@@ -166,16 +166,10 @@ int ExportCommand::Execute(std::ostream& out, std::ostream& err)
       this->Paths, this->Input, this->Threads,
       [&](const Motion& motion, const std::string& path)
       {
-        std::vector<int> frames;
-        for (int frame = 0; frame < motion.FrameCount; ++frame)
-        {
-          frames.push_back(frame);
-        }
-        if (!this->Frames.empty())
-        {
-          frames.assign(
-            listed.begin(), std::lower_bound(listed.begin(), listed.end(), motion.FrameCount));
-        }
+        const std::vector<int> frames = this->Frames.empty()
+          ? Expand({ { 0, motion.FrameCount - 1 } })
+          : std::vector<int>(
+              listed.begin(), std::lower_bound(listed.begin(), listed.end(), motion.FrameCount));
         rows += static_cast<long long>(frames.size()) * motion.JointCount();
         std::ostringstream text;
         WriteRows(motion, path, frames, text);
@@ -197,15 +191,8 @@ int ExportCommand::Execute(std::ostream& out, std::ostream& err)
     }
     PrintWarnings(diagnostics, err);
     ThrowIfErrors(diagnostics);
-    std::vector<int> frames;
-    if (this->Frames.empty())
-    {
-      for (int frame = 0; frame < motion.FrameCount; ++frame)
-      {
-        frames.push_back(frame);
-      }
-    }
-    else
+    std::vector<int> frames = Expand({ { 0, motion.FrameCount - 1 } }); // all of them
+    if (!this->Frames.empty())
     {
       // Checked before expanding, so "0-2000000000" costs nothing.
       const std::vector<std::pair<int, int>> ranges = ParseFrameRanges(this->Frames);
