@@ -219,7 +219,7 @@ void RunGrowthBenchmark(const GrowthBenchmarkOptions& options, std::ostream& out
     ? (fs::temp_directory_path() / ("mocap-growth-" + std::to_string(::getpid()))).string()
     : options.WorkDirectory;
   fs::create_directories(work);
-  const std::string log = work + "/child.log";
+  const std::string log = work + "/growth-child.log";
   std::vector<std::string> copies;
   std::vector<Row> rows;
   const std::size_t steps = options.Scales.size() * 4;
@@ -243,7 +243,6 @@ void RunGrowthBenchmark(const GrowthBenchmarkOptions& options, std::ostream& out
     std::vector<std::string> build{ "index", "-q", "-j", std::to_string(options.Threads), "-o",
       index };
     build.insert(build.end(), copies.begin(), copies.end());
-    fs::remove(index);
     row.Build = RunMocapChild(build, log);
     row.Documents = NumberBefore(row.Build.Out, "documents");
     row.Frames = NumberBefore(row.Build.Out, "frames");
