@@ -118,6 +118,135 @@ void AddAdaptiveMismatchHit(const InvertedIndex& index, const DocumentStarts& do
     hits.push_back({ document, k, alignment.End - 1, alignment.Mismatches });
   }
 }
+
+// Calls visit(segment, document) for every segment whose bit is set, in increasing order.
+template <typename Visit>
+void ForEachMarked(
+  const std::vector<std::uint64_t>& bits, const DocumentStarts& documents, const Visit& visit)
+{
+  std::uint32_t document = 0;
+  for (std::size_t word = 0; word < bits.size(); ++word)
+  {
+    for (std::uint64_t rest = bits[word]; rest != 0; rest &= rest - 1)
+    {
+      const auto segment = static_cast<std::uint32_t>(64 * word + __builtin_ctzll(rest));
+      while (segment >= documents[document + 1])
+      {
+        ++document;
+      }
+      visit(segment, document);
+    }
+  }
+}
+
+// The positions whose lists give the candidates of a search with mismatches: the budget + 1
+// with the shortest lists (a hit mismatches at most `budget` of them), or one that may not
+// mismatch if its list is shorter still. An entry past position 0 costs about twice one of
+// position 0: an alignment forwards from it before the few that pass are walked back.
+std::vector<std::size_t> AnchorPositions(
+  const InvertedIndex& index, const SegmentQuery& query, int budget)
+{
+  std::vector<std::pair<double, std::size_t>> costs;
+  for (std::size_t n = 0; n < query.Positions.size(); ++n)
+  {
+    const double weight = n == 0 ? 1.0 : 2.0;
+    costs.emplace_back(
+      weight * static_cast<double>(FuzzyListSize(index, query.Positions[n].Set)), n);
+  }
+  std::sort(costs.begin(), costs.end());
+  double anchoredCost = 0;
+  std::vector<std::size_t> anchors;
+  for (std::size_t i = 0; i <= static_cast<std::size_t>(budget); ++i)
+  {
+    anchoredCost += costs[i].first;
+    anchors.push_back(costs[i].second);
+  }
+  for (const auto& [cost, n] : costs)
+  {
+    if (!query.Positions[n].Mismatchable && cost < anchoredCost)
+    {
+      return { n };
+    }
+  }
+  return anchors;
+}
+
+// A step of AnchoredStarts: position `Position` ends one segment before `Next`, where the
+// position after it begins; with MustMismatch, it consumed only that segment, as a mismatch.
+struct BackStep
+{
+  int Position = 0;
+  std::uint32_t Next = 0;
+  int Mismatches = 0;
+  bool MustMismatch = false;
+};
+
+// Walks back from segment t, where position q of a hit begins (matched), through positions
+// q - 1 .. 0, calling mark(k) for every start k from which the adaptive alignment could reach t
+// so: a superset of the hits' starts, each then checked forwards. A matched position n ends where
+// n + 1 begins and began at the start of its run, or later when position n - 1 mismatched on a
+// segment of that run; a mismatched one consumed the one segment before, outside its set.
+template <typename Mark>
+void AnchoredStarts(const InvertedIndex& index, const SegmentQuery& query, std::size_t q,
+  std::uint32_t t, std::uint32_t documentStart, int budget, std::vector<BackStep>& stack,
+  const Mark& mark)
+{
+  // Whether the segment before `segment` lies in t's document.
+  const auto inDocument = [&](std::uint32_t segment) { return segment > documentStart; };
+  stack.clear();
+  stack.push_back({ static_cast<int>(q) - 1, t, 0, false });
+  while (!stack.empty())
+  {
+    const BackStep step = stack.back();
+    stack.pop_back();
+    if (!inDocument(step.Next))
+    {
+      continue;
+    }
+    const QueryPosition& position = query.Positions[step.Position];
+    const std::uint32_t before = step.Next - 1;
+    const auto reach = [&](std::uint32_t begin, int mismatches)
+    {
+      if (step.Position == 0)
+      {
+        mark(begin);
+      }
+      else
+      {
+        stack.push_back({ step.Position - 1, begin, mismatches, false });
+      }
+    };
+    const bool inSet = position.Set.Contains(index.Code(before));
+    if (!inSet || step.MustMismatch)
+    {
+      if (!inSet && position.Mismatchable && step.Mismatches < budget)
+      {
+        reach(before, step.Mismatches + 1);
+      }
+      continue;
+    }
+    // A run of this position's set ends at `before`; the run ends there only if the segment
+    // after it (where the next position begins) lies outside the set.
+    if (position.Set.Contains(index.Code(step.Next)))
+    {
+      continue;
+    }
+    std::uint32_t begin = before;
+    while (inDocument(begin) && position.Set.Contains(index.Code(begin - 1)))
+    {
+      --begin;
+    }
+    reach(begin, step.Mismatches);
+    if (step.Position > 0 && step.Mismatches < budget &&
+      query.Positions[step.Position - 1].Mismatchable)
+    {
+      for (std::uint32_t later = begin + 1; later <= before; ++later)
+      {
+        stack.push_back({ step.Position - 1, later, step.Mismatches, true });
+      }
+    }
+  }
+}
 }
 
 std::vector<SegmentHit> FindAdaptiveHitsByScan(const InvertedIndex& index,
@@ -281,41 +410,52 @@ std::vector<SegmentHit> FindAdaptiveHits(const InvertedIndex& index,
   const int budget = MismatchBudget(mismatches, count);
   if (budget > 0)
   {
-    // With mismatches the start need not lie in V_0. But every hit has a first matching
-    // position p <= budget (more mismatches than the budget before it cannot be), and each
-    // position before p mismatched, consuming one segment: the hit starts at s - p for a
-    // segment s of L(V_p), with positions 0..p-1 mismatchable. Those candidates, marked from
-    // the lists in a bit per segment (no sort), are checked in order as the scan checks every
-    // start, so the hits are the scan's.
+    // Every hit matches one of any budget + 1 positions (and every position that may not
+    // mismatch), beginning at a segment of that position's lists: the hits' starts are among
+    // those the positions before it reach backwards from there (AnchoredStarts). Marked in a bit
+    // per segment and checked in order as the scan checks every start, they give the scan's
+    // hits. Each pass goes through segments in increasing order, knowing their document: reads
+    // of the arrays at random would cost more than the scan's sequential ones.
     const std::uint32_t segments = index.SegmentCount();
-    std::vector<std::uint64_t> marked((segments + 63) / 64, 0);
-    for (std::size_t p = 0; p < count && p <= static_cast<std::size_t>(budget); ++p)
+    const std::size_t words = (segments + 63) / 64;
+    std::vector<std::uint64_t> starts(words, 0), anchored(words);
+    std::vector<BackStep> stack;
+    for (const std::size_t q : AnchorPositions(index, query, budget))
     {
-      if (p > 0 && !query.Positions[p - 1].Mismatchable)
-      {
-        break;
-      }
-      ForEachCode(index, query.Positions[p].Set,
+      std::fill(anchored.begin(), anchored.end(), 0);
+      ForEachCode(index, query.Positions[q].Set,
         [&](std::uint32_t code)
         {
-          for (std::uint32_t s : index.List(code))
+          for (const std::uint32_t t : index.List(code))
           {
-            if (s >= documents[index.Document(s)] + p)
-            {
-              const std::uint32_t k = s - static_cast<std::uint32_t>(p);
-              marked[k / 64] |= std::uint64_t(1) << (k % 64);
-            }
+            anchored[t / 64] |= std::uint64_t(1) << (t % 64);
+          }
+        });
+      if (q == 0)
+      {
+        for (std::size_t word = 0; word < words; ++word)
+        {
+          starts[word] |= anchored[word];
+        }
+        continue;
+      }
+      ForEachMarked(anchored, documents,
+        [&](std::uint32_t t, std::uint32_t document)
+        {
+          // The positions from q on align from t as in any hit through it (the way is forced):
+          // most anchors fail there, and the walk back gets what budget they leave.
+          const Alignment after =
+            AlignAdaptive(index, query, q, t, documents[document + 1], budget);
+          if (after.Mismatches >= 0)
+          {
+            AnchoredStarts(index, query, q, t, documents[document], budget - after.Mismatches,
+              stack, [&](std::uint32_t k) { starts[k / 64] |= std::uint64_t(1) << (k % 64); });
           }
         });
     }
-    for (std::size_t word = 0; word < marked.size(); ++word)
-    {
-      for (std::uint64_t bits = marked[word]; bits != 0; bits &= bits - 1)
-      {
-        const auto k = static_cast<std::uint32_t>(64 * word + __builtin_ctzll(bits));
-        AddAdaptiveMismatchHit(index, documents, query, index.Document(k), k, budget, hits);
-      }
-    }
+    ForEachMarked(starts, documents,
+      [&](std::uint32_t k, std::uint32_t document)
+      { AddAdaptiveMismatchHit(index, documents, query, document, k, budget, hits); });
     return hits;
   }
 

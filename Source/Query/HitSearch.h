@@ -40,7 +40,8 @@ std::vector<SegmentHit> FindFuzzyHits(const InvertedIndex& index, const Document
 /// starts of L(V_0), each followed through the stored segment codes, which needs one list union
 /// instead of N + 1. With mismatches > 0, a mismatchable position may instead consume exactly
 /// one segment outside its set (features.md §6.5); the candidates then come from the lists of
-/// V_0 .. V_m (a hit whose first match is position p starts p segments before it).
+/// the m + 1 positions with the shortest (every hit matches one of them), each entry aligned
+/// forwards and walked back to the starts that could reach it.
 std::vector<SegmentHit> FindAdaptiveHits(const InvertedIndex& index,
   const DocumentStarts& documents, const SegmentQuery& query, int mismatches = 0);
 
