@@ -135,10 +135,25 @@ std::vector<std::map<std::string, std::string>> ReadLabels()
 
 std::string MakeTemporaryFolder(const std::string& name)
 {
+  // Removed when the test process ends, so that runs leave nothing behind.
+  struct Folders
+  {
+    std::vector<std::filesystem::path> Made;
+    ~Folders()
+    {
+      for (const std::filesystem::path& folder : this->Made)
+      {
+        std::error_code ignored;
+        std::filesystem::remove_all(folder, ignored);
+      }
+    }
+  };
+  static Folders folders;
   const std::filesystem::path folder = std::filesystem::temp_directory_path() /
     ("mocap-test-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
+  folders.Made.push_back(folder);
   return folder.string();
 }
 

@@ -43,7 +43,7 @@ std::vector<std::map<std::string, std::string>> ReadLabels();
 MotionDatabase IndexOf(const std::vector<std::string>& relativePaths, int threads = 0,
   IndexBuildReport* report = nullptr);
 
-/// A fresh empty folder under the system temporary directory.
+/// A fresh empty folder under the system temporary directory, removed when the process ends.
 std::string MakeTemporaryFolder(const std::string& name);
 
 /// Every byte of a file; empty when it cannot be read.
