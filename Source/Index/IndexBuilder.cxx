@@ -259,7 +259,7 @@ bool UpdateMotionFiles(const MotionDatabase& indexed, const IndexBuildOptions& o
     if (step.Kept >= 0)
     {
       updated.AppendDocumentOf(indexed, static_cast<std::size_t>(step.Kept));
-      updated.Documents.back().Stamp = step.Stamp;
+      updated.Documents.Edit(updated.Documents.size() - 1).Stamp = step.Stamp;
     }
     else
     {

@@ -38,6 +38,8 @@ constexpr std::uint32_t NoRoleAssignment = 0xffffffffu;
 // Sections (each group's arrays, the traces) start at multiples of this from the start of the
 // file: a mapped file's arrays are then aligned in memory.
 constexpr std::size_t SectionAlignment = 64;
+// A document's stamp (RecordingStamp): size, modification time, hash.
+constexpr std::size_t DocumentStampBytes = 24;
 
 std::size_t PaddingAfter(std::size_t offset)
 {
@@ -105,6 +107,29 @@ public:
     this->At += size;
     return true;
   }
+  /// A string's bytes, viewed.
+  bool GetView(std::string_view& text, std::string_view what)
+  {
+    std::uint32_t size = 0;
+    if (!this->Get(size, what) || !this->Need(size, what))
+    {
+      return false;
+    }
+    text = this->Bytes.substr(this->At, size);
+    this->At += size;
+    return true;
+  }
+  bool Skip(std::size_t count, std::string_view what)
+  {
+    this->FieldStart = this->At;
+    if (!this->Need(count, what))
+    {
+      return false;
+    }
+    this->At += count;
+    return true;
+  }
+  std::string_view Viewed() const { return this->Bytes; }
   /// An error about the value of the field read last, located at its first byte.
   bool Fail(std::string_view expected, std::string_view found)
   {
@@ -125,10 +150,10 @@ public:
 private:
   bool Need(std::size_t count, std::string_view what)
   {
-    if (this->Bytes.size() - this->At >= count)
-    {
-      return true;
-    }
+    return this->Bytes.size() - this->At >= count || this->Short(count, what);
+  }
+  [[gnu::noinline, gnu::cold]] bool Short(std::size_t count, std::string_view what)
+  {
     return this->FailAt(this->At, std::string(what) + " (" + std::to_string(count) + " bytes)",
       "end of data after " + std::to_string(this->Bytes.size() - this->At) + " bytes");
   }
@@ -142,9 +167,12 @@ private:
 };
 
 // The metadata at the head of the payload: groups, roles, documents, then per group its segment
-// count and the traces flag, from which the sections' places follow (Layout).
-bool ParseMetadata(Reader& in, MotionDatabase& database, const InputLimits& limits, bool whole,
-  std::vector<std::uint32_t>& segmentCounts, bool& hasTraces)
+// count and the traces flag, from which the sections' places follow (Layout). The documents are
+// built from `storage`'s bytes, which `in` reads, when first read.
+bool ParseMetadata(Reader& in, const std::shared_ptr<const IndexStorage>& storage,
+  MotionDatabase& database, const InputLimits& limits, bool whole,
+  std::shared_ptr<const StoredDocuments>& documents, std::vector<std::uint32_t>& segmentCounts,
+  bool& hasTraces)
 {
   std::uint8_t variant = 0;
   std::string fingerprint;
@@ -216,59 +244,88 @@ bool ParseMetadata(Reader& in, MotionDatabase& database, const InputLimits& limi
   {
     return in.Fail("a document count the payload can hold", std::to_string(documentCount));
   }
-  database.Documents.reserve(documentCount);
-  // Views of the reserved documents' paths. A path indexed twice is refused when the index is
-  // opened whole; a lazy open, for one query, leaves it: nothing it reads depends on it.
+  // The documents are checked here, one pass without copies, and built when first read
+  // (DocumentTable.h): where each one's entry lies, its frame count and rate.
+  auto stored = std::make_shared<StoredDocuments>();
+  auto entries = std::make_shared<std::vector<std::size_t>>();
+  stored->FrameCounts.reserve(documentCount);
+  stored->FrameRates.reserve(documentCount);
+  entries->reserve(documentCount);
+  stored->Paths.reserve(documentCount);
+  // A path indexed twice is refused when the index is opened whole; a lazy open, for one query,
+  // leaves it: nothing it reads depends on it.
   std::unordered_set<std::string_view> paths(whole ? documentCount : 0);
   for (std::uint32_t d = 0; d < documentCount; ++d)
   {
-    IndexedDocument document;
-    std::uint32_t frames = 0;
-    if (!in.GetString(document.Path, "a document path") ||
-      !in.GetString(document.SkeletonPath, "a skeleton path") || !in.Get(frames, "a frame count") ||
-      !in.Get(document.FrameRate, "a frame rate"))
+    entries->push_back(in.Offset());
+    std::string_view path, skeletonPath;
+    std::uint32_t frames = 0, assignment = 0;
+    double rate = 0;
+    if (!in.GetView(path, "a document path") || !in.GetView(skeletonPath, "a skeleton path") ||
+      !in.Get(frames, "a frame count") || !in.Get(rate, "a frame rate") ||
+      !in.Get(assignment, "a role assignment number") ||
+      !in.Skip(DocumentStampBytes, "the recording's size, modification time and hash"))
     {
       return false;
     }
-    std::uint32_t assignment = 0;
-    if (!in.Get(assignment, "a role assignment number") ||
-      !in.Get(document.Stamp.Bytes, "the recording's size") ||
-      !in.Get(document.Stamp.Modified, "the recording's modification time") ||
-      !in.Get(document.Stamp.Hash, "the recording's hash"))
+    if (assignment != NoRoleAssignment && assignment >= assignmentCount)
     {
-      return false;
-    }
-    if (assignment != NoRoleAssignment && assignment >= assignments.size())
-    {
-      return in.Fail("a role assignment number below " + std::to_string(assignments.size()),
+      return in.Fail("a role assignment number below " + std::to_string(assignmentCount),
         "document " + std::to_string(d) + " with " + std::to_string(assignment));
-    }
-    if (assignment != NoRoleAssignment)
-    {
-      document.Roles = assignments[assignment];
     }
     // The checksum proves the bytes are those written, not that a writer told the truth: every
     // value is held to what the readers could have produced.
     if (static_cast<std::int64_t>(frames) > limits.MaximumFrames ||
-      !limits.CheckFrameRate(document.FrameRate, "").empty())
+      !limits.CheckFrameRate(rate, "").empty())
     {
       return in.Fail("a frame count of " +
           InputLimits::Describe(limits.MaximumFrames, "frames", "--max-frames") +
           " and a frame rate from " + QuoteNumber(InputLimits::MinimumFrameRate) + " to " +
           QuoteNumber(limits.MaximumFrameRate) + " Hz (--max-rate)",
         "document " + std::to_string(d) + " with " + std::to_string(frames) + " frames at " +
-          QuoteNumber(document.FrameRate) + " Hz");
+          QuoteNumber(rate) + " Hz");
     }
-    document.FrameCount = static_cast<int>(frames);
-    database.Documents.push_back(std::move(document));
-    const std::string& path = database.Documents.back().Path;
-    if (path.empty() || path.find('\0') != std::string::npos ||
+    if (path.empty() || path.find('\0') != std::string_view::npos ||
       (whole && !paths.insert(path).second))
     {
       return in.Fail("a document path, not empty and not indexed before",
         "document " + std::to_string(d) + " " + Quote(path, false));
     }
+    stored->FrameCounts.push_back(static_cast<int>(frames));
+    stored->FrameRates.push_back(rate);
+    stored->Paths.push_back(path);
   }
+  // The lambda keeps the file's bytes, which the paths and `table` view, as long as the table.
+  const std::string_view table = in.Viewed();
+  stored->Build = [storage, table, entries, assignments, paths = &stored->Paths](std::size_t d)
+  {
+    IndexedDocument document;
+    document.Path = (*paths)[d];
+    std::size_t at = (*entries)[d] + 4 + document.Path.size();
+    const auto take = [&](auto& value)
+    {
+      std::memcpy(&value, table.data() + at, sizeof(value));
+      at += sizeof(value);
+    };
+    std::uint32_t size = 0, frames = 0, assignment = 0;
+    take(size);
+    document.SkeletonPath = table.substr(at, size);
+    at += size;
+    take(frames);
+    document.FrameCount = static_cast<int>(frames);
+    take(document.FrameRate);
+    take(assignment);
+    if (assignment != NoRoleAssignment)
+    {
+      document.Roles = assignments[assignment];
+    }
+    take(document.Stamp.Bytes);
+    take(document.Stamp.Modified);
+    take(document.Stamp.Hash);
+    return document;
+  };
+  database.Documents = DocumentTable(stored);
+  documents = std::move(stored);
   for (std::size_t g = 0; g < database.Groups.size(); ++g)
   {
     std::uint32_t segments = 0;
@@ -324,6 +381,17 @@ ArrayView<std::uint32_t> ArrayAt(const IndexStorage& storage, std::size_t offset
   return { reinterpret_cast<const std::uint32_t*>(storage.Bytes().data() + offset), count };
 }
 
+// How much of the lists a group check proves. Exact: each list holds exactly the segments of
+// its code, as a build writes them. Bounds: each list holds increasing segments of the index, all
+// a query's reads rely on (a file that passes its checksums yet lies about which segments have a
+// code could as well lie about the codes: no check catches that); the lists of one code each
+// are read one after another, where Exact reads them at the pace of the segments, at random.
+enum class ListCheck
+{
+  Exact,
+  Bounds,
+};
+
 // The checks of one group's arrays that a file must pass before a query reads them: every
 // number within range and consistent with the documents, as the builder would have written.
 class GroupCheck
@@ -331,17 +399,100 @@ class GroupCheck
 public:
   GroupCheck(const IndexStorage& storage, std::string path, const InvertedIndex& index,
     ArrayView<std::uint32_t> starts, ArrayView<std::uint32_t> listOffsets,
-    std::shared_ptr<const std::vector<int>> frameCounts)
+    std::shared_ptr<const std::vector<int>> frameCounts, ListCheck lists)
     : Storage(storage)
     , Path(std::move(path))
     , Index(index)
     , Starts(starts)
     , ListOffsets(listOffsets)
     , FrameCounts(std::move(frameCounts))
+    , Lists(lists)
   {
   }
 
   bool operator()(Diagnostics& diagnostics) const
+  {
+    return this->Sound() || this->Locate(diagnostics);
+  }
+
+private:
+  // Every check of Locate, in passes without branches over whole arrays (a query may wait for
+  // it): true for the arrays a builder writes.
+  bool Sound() const
+  {
+    const std::uint32_t segments = this->Index.SegmentCount();
+    const std::vector<int>& frames = *this->FrameCounts;
+    const std::size_t documents = frames.size();
+    const std::uint32_t limit = std::uint32_t(1) << this->Index.FeatureCount();
+    if (this->Starts.front() != 0 || this->Starts.back() != segments ||
+      this->ListOffsets.front() != 0 || this->ListOffsets.back() != segments)
+    {
+      return false;
+    }
+    const std::uint32_t* codes = this->Index.SegmentCodes().data();
+    const std::uint32_t* starts = this->Index.SegmentStarts().data();
+    const std::uint32_t* owners = this->Index.SegmentDocuments().data();
+    // Documents never decrease over the segments, so the segments of each document, whose first
+    // and last name it, are exactly those its starts give; a document's first segment starts at
+    // frame 0 and its last before its end; within it, starts increase and codes change.
+    bool bad = false;
+    for (std::size_t d = 0; d < documents; ++d)
+    {
+      const std::uint32_t first = this->Starts[d], end = this->Starts[d + 1];
+      bad |= end < first || (end > first) != (frames[d] > 0);
+      if (end > first && end <= segments)
+      {
+        bad |= owners[first] != d || owners[end - 1] != d || starts[first] != 0 ||
+          starts[end - 1] >= static_cast<std::uint32_t>(frames[d]);
+      }
+    }
+    std::uint32_t wrong = segments > 0 && codes[0] >= limit;
+    for (std::uint32_t s = 1; s < segments; ++s)
+    {
+      const std::uint32_t same = owners[s] == owners[s - 1];
+      wrong |= (owners[s] < owners[s - 1]) | (codes[s] >= limit) |
+        (same & ((starts[s] <= starts[s - 1]) | (codes[s] == codes[s - 1])));
+    }
+    if (bad || wrong)
+    {
+      return false;
+    }
+    // Offsets that never decrease, and each segment the next entry of its code's list.
+    for (std::uint32_t code = 0; code < limit; ++code)
+    {
+      wrong |= this->ListOffsets[code + 1] < this->ListOffsets[code];
+    }
+    if (wrong)
+    {
+      return false;
+    }
+    const std::uint32_t* offsets = this->ListOffsets.data();
+    const std::uint32_t* entries = this->Index.List(0).data();
+    if (this->Lists == ListCheck::Bounds)
+    {
+      for (std::uint32_t code = 0; code < limit; ++code)
+      {
+        const std::uint32_t begin = offsets[code], end = offsets[code + 1];
+        wrong |= begin < end && entries[begin] >= segments;
+        for (std::uint32_t e = begin + 1; e < end; ++e)
+        {
+          wrong |= (entries[e] >= segments) | (entries[e] <= entries[e - 1]);
+        }
+      }
+      return !wrong;
+    }
+    std::vector<std::uint32_t> next(this->ListOffsets.begin(), this->ListOffsets.end() - 1);
+    for (std::uint32_t s = 0; s < segments; ++s)
+    {
+      const std::uint32_t code = codes[s];
+      const std::uint32_t at = next[code]++;
+      wrong |= (at >= offsets[code + 1]) | (entries[std::min(at, segments - 1)] != s);
+    }
+    return !wrong;
+  }
+
+  // The first value a builder would not have written, reported by its byte.
+  bool Locate(Diagnostics& diagnostics) const
   {
     const std::uint32_t segments = this->Index.SegmentCount();
     const std::vector<int>& frames = *this->FrameCounts;
@@ -405,8 +556,26 @@ public:
             std::to_string(this->ListOffsets[code]));
       }
     }
-    std::vector<std::uint32_t> next(this->ListOffsets.begin(), this->ListOffsets.end() - 1);
     const std::uint32_t* entries = this->Index.List(0).data();
+    if (this->Lists == ListCheck::Bounds)
+    {
+      for (std::uint32_t code = 0; code < limit; ++code)
+      {
+        for (std::uint32_t e = this->ListOffsets[code]; e < this->ListOffsets[code + 1]; ++e)
+        {
+          if (entries[e] >= segments ||
+            (e > this->ListOffsets[code] && entries[e] <= entries[e - 1]))
+          {
+            return this->Fail(diagnostics, &entries[e],
+              "the list of code " + std::to_string(code) + " to hold increasing segments below " +
+                std::to_string(segments),
+              "segment " + std::to_string(entries[e]));
+          }
+        }
+      }
+      return true;
+    }
+    std::vector<std::uint32_t> next(this->ListOffsets.begin(), this->ListOffsets.end() - 1);
     for (std::uint32_t s = 0; s < segments; ++s)
     {
       const std::uint32_t code = codes[s];
@@ -423,7 +592,6 @@ public:
     return true;
   }
 
-private:
   bool Fail(Diagnostics& diagnostics, const void* at, const std::string& expected,
     const std::string& found) const
   {
@@ -439,21 +607,19 @@ private:
   ArrayView<std::uint32_t> Starts;
   ArrayView<std::uint32_t> ListOffsets;
   std::shared_ptr<const std::vector<int>> FrameCounts;
+  ListCheck Lists;
 };
 
 // Places the groups' arrays and the traces after the metadata ending at `offset`, as views of
 // `storage`, each group a section checked on first use; false when the file is too short for
 // them. Returns where the payload ends.
 bool PlaceSections(const std::shared_ptr<IndexStorage>& storage, std::size_t offset,
+  const std::shared_ptr<const StoredDocuments>& stored,
   const std::vector<std::uint32_t>& segmentCounts, bool hasTraces, std::size_t payloadEnd,
-  MotionDatabase& database, Diagnostics& diagnostics)
+  IndexOpening opening, MotionDatabase& database, Diagnostics& diagnostics)
 {
-  const auto documents = static_cast<std::uint32_t>(database.Documents.size());
-  auto frameCounts = std::make_shared<std::vector<int>>();
-  for (const IndexedDocument& document : database.Documents)
-  {
-    frameCounts->push_back(document.FrameCount);
-  }
+  const auto documents = static_cast<std::uint32_t>(stored->FrameCounts.size());
+  const std::shared_ptr<const std::vector<int>> frameCounts(stored, &stored->FrameCounts);
   const auto tooShort = [&](std::size_t needed, const std::string& what)
   {
     diagnostics.Error(storage->Path(), 0,
@@ -480,7 +646,8 @@ bool PlaceSections(const std::shared_ptr<IndexStorage>& storage, std::size_t off
         listOffsets, ArrayAt(*storage, layout.ListEntries, segments));
     group.Starts = starts.Copy();
     group.Section = storage->AddSection(layout.Starts, layout.End - layout.Starts,
-      GroupCheck(*storage, storage->Path(), group.Index, starts, listOffsets, frameCounts));
+      GroupCheck(*storage, storage->Path(), group.Index, starts, listOffsets, frameCounts,
+        opening == IndexOpening::Whole ? ListCheck::Exact : ListCheck::Bounds));
     offset = layout.End;
   }
   if (hasTraces)
@@ -490,10 +657,9 @@ bool PlaceSections(const std::shared_ptr<IndexStorage>& storage, std::size_t off
     database.Traces.reserve(documents);
     for (std::uint32_t d = 0; d < documents; ++d)
     {
-      const IndexedDocument& document = database.Documents[d];
       FeatureTrace trace;
       trace.Features = features;
-      trace.Columns = TraceColumns(document.FrameCount, document.FrameRate);
+      trace.Columns = TraceColumns((*frameCounts)[d], stored->FrameRates[d]);
       trace.Stride = FeatureTrace::StrideOf(features);
       const std::size_t size = std::size_t(trace.Columns) * trace.Stride;
       if (offset + size > payloadEnd)
@@ -715,20 +881,21 @@ bool OpenDatabase(const std::shared_ptr<IndexStorage>& storage, MotionDatabase& 
   {
     return false;
   }
+  std::shared_ptr<const StoredDocuments> documents;
   std::vector<std::uint32_t> segmentCounts;
   bool hasTraces = false;
   Diagnostics parse;
   Reader in(bytes.substr(IndexHeaderBytes, payloadSize), IndexHeaderBytes, path, parse);
-  const bool parsed =
-    ParseMetadata(in, database, limits, opening == IndexOpening::Whole, segmentCounts, hasTraces);
+  const bool parsed = ParseMetadata(in, storage, database, limits, opening == IndexOpening::Whole,
+    documents, segmentCounts, hasTraces);
   if (!storage->Verify(0, IndexHeaderBytes + in.Offset() + 1, diagnostics))
   {
     return false;
   }
   diagnostics.Append(parse);
   if (!parsed ||
-    !PlaceSections(storage, IndexHeaderBytes + in.Offset(), segmentCounts, hasTraces, tableAt,
-      database, diagnostics))
+    !PlaceSections(storage, IndexHeaderBytes + in.Offset(), documents, segmentCounts, hasTraces,
+      tableAt, opening, database, diagnostics))
   {
     return false;
   }

@@ -15,7 +15,10 @@
  * Opening checks the size, the file's checksum and the metadata's blocks and values; then either
  * every block and every group's values (IndexOpening::Whole, the default), or each group's
  * blocks and values when a query first uses it and each trace's blocks when a hit needs it
- * (IndexOpening::Lazy: opening costs what a query touches). Either way nothing is used unchecked.
+ * (IndexOpening::Lazy: opening costs what a query touches). Either way nothing is used unchecked;
+ * a lazy open holds the lists to increasing segments of the index, where a whole one proves each
+ * holds exactly its code's segments, and leaves the test for a path indexed twice. Documents are
+ * built from the file's table when first read (DocumentTable.h).
  * Writing goes to a temporary file beside the target, flushed to disk and renamed onto it, so a
  * failed or interrupted write leaves the previous index, and readers that opened it keep reading
  * it whole. Writers hold the index's exclusive lock, readers a shared one (IndexLock.h).

@@ -218,7 +218,7 @@ bool MotionDatabase::HasTraces() const
   {
     const FeatureTrace& trace = this->Traces[d];
     if (trace.Features != features ||
-      trace.Columns != TraceColumns(this->Documents[d].FrameCount, this->Documents[d].FrameRate))
+      trace.Columns != TraceColumns(this->Documents.FrameCount(d), this->Documents.FrameRate(d)))
     {
       return false;
     }
@@ -228,15 +228,16 @@ bool MotionDatabase::HasTraces() const
 
 std::size_t MotionDatabase::AppendDocumentsOf(const MotionDatabase& other, std::size_t first)
 {
+  // Copies: appending moves this database's documents.
   std::unordered_set<std::string> present;
-  for (const IndexedDocument& document : this->Documents)
+  for (std::size_t d = 0; d < this->Documents.size(); ++d)
   {
-    present.insert(document.Path);
+    present.emplace(this->Documents.Path(d));
   }
   std::size_t added = 0;
   for (std::size_t d = first; d < other.Documents.size(); ++d)
   {
-    if (present.insert(other.Documents[d].Path).second)
+    if (present.emplace(other.Documents.Path(d)).second)
     {
       this->AppendDocumentOf(other, d);
       ++added;
@@ -256,7 +257,7 @@ void MotionDatabase::AppendDocumentOf(const MotionDatabase& other, std::size_t d
     for (std::uint32_t i = group.Starts[d]; i < group.Starts[d + 1]; ++i)
     {
       const int end = i + 1 < group.Starts[d + 1] ? static_cast<int>(starts[i + 1])
-                                                  : other.Documents[d].FrameCount;
+                                                  : other.Documents.FrameCount(d);
       perGroup[g].push_back(
         { static_cast<int>(starts[i]), end - static_cast<int>(starts[i]), codes[i] });
     }
@@ -337,7 +338,7 @@ int MotionDatabase::FindDocument(const std::string& path) const
   {
     for (std::size_t d = 0; d < this->Documents.size(); ++d)
     {
-      if (this->Documents[d].Path == *wanted)
+      if (this->Documents.Path(d) == *wanted)
       {
         return static_cast<int>(d);
       }
@@ -359,9 +360,9 @@ std::size_t MotionDatabase::SegmentCount() const
 long MotionDatabase::FrameCount() const
 {
   long frames = 0;
-  for (const IndexedDocument& document : this->Documents)
+  for (std::size_t d = 0; d < this->Documents.size(); ++d)
   {
-    frames += document.FrameCount;
+    frames += this->Documents.FrameCount(d);
   }
   return frames;
 }
@@ -398,7 +399,7 @@ std::pair<int, int> MotionDatabase::FrameSpan(
   const int start = static_cast<int>(g.Index.StartFrame(first));
   const int end = last + 1 < g.Starts[document + 1]
     ? static_cast<int>(g.Index.StartFrame(last + 1)) - 1
-    : this->Documents[document].FrameCount - 1;
+    : this->Documents.FrameCount(document) - 1;
   return { start, end };
 }
 
@@ -414,7 +415,7 @@ void MotionDatabase::SpanRuns(std::size_t group, std::uint32_t document, int fir
                                  static_cast<std::uint32_t>(first)) -
       starts.begin());
   s = s > begin ? s - 1 : begin;
-  const int documentEnd = this->Documents[document].FrameCount - 1;
+  const int documentEnd = this->Documents.FrameCount(document) - 1;
   for (; s < end && static_cast<int>(starts[s]) <= last; ++s)
   {
     const int from = std::max(first, static_cast<int>(starts[s]));

@@ -10,6 +10,7 @@
 #include "Core/Diagnostics.h"
 #include "Features/FeatureTable.h"
 #include "Features/RelationalFeatures.h"
+#include "Index/DocumentTable.h"
 #include "Index/IndexStorage.h"
 #include "Index/InvertedIndex.h"
 #include "Index/RecordingStamp.h"
@@ -23,19 +24,6 @@
 namespace mocap
 {
 struct Motion;
-
-struct IndexedDocument
-{
-  std::string Path;         ///< canonical absolute path (CanonicalPath) since format 2's builds
-  std::string SkeletonPath; ///< canonical path of the ASF used for an AMC, else empty
-  int FrameCount = 0;
-  double FrameRate = 0;
-  /// The roles the document was indexed with, shared by the documents of one rig (an index
-  /// file stores each distinct assignment once). Null when unknown.
-  std::shared_ptr<const RoleAssignment> Roles;
-  /// The files as they were read (format 5): tells a changed or vanished recording.
-  RecordingStamp Stamp;
-};
 
 /// How to read an indexed document again as it was indexed: its path, its ASF, its roles.
 LoadOptions DocumentLoadOptions(const IndexedDocument& document, LoadOptions base = LoadOptions());
@@ -58,7 +46,7 @@ class MotionDatabase
 {
 public:
   QuirkVariant Variant = QuirkVariant::BodyRelative;
-  std::vector<IndexedDocument> Documents;
+  DocumentTable Documents;
   std::vector<FeatureGroupIndex> Groups;
   /// The features whose traces rank hits, whatever the groups search on: every feature of sets A
   /// and B (70), so that ranking sees more of the motion than the search needs.

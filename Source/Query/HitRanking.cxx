@@ -74,7 +74,7 @@ double HitCost(const MotionDatabase& database, const HitRanking& ranking, const 
         { trace.Data(), nullptr, trace.Columns, trace.Stride, trace.Features }, factor);
       buffers.Document = hit.Document;
     }
-    const double rate = database.Documents[hit.Document].FrameRate;
+    const double rate = database.Documents.FrameRate(hit.Document);
     const int columns = buffers.Columns->DocumentColumns();
     const int from = std::min(TraceColumn(hit.StartFrame, rate) / factor, columns - 1);
     const int to = std::min(TraceColumn(hit.EndFrame, rate) / factor, columns - 1);
@@ -112,18 +112,18 @@ BackgroundCost Background(const MotionDatabase& database, const HitRanking& rank
   {
     const long at = (2 * k + 1) * frames / (2 * BackgroundStretches);
     while (document + 1 < database.Documents.size() &&
-      at >= before + database.Documents[document].FrameCount)
+      at >= before + database.Documents.FrameCount(document))
     {
-      before += database.Documents[document].FrameCount;
+      before += database.Documents.FrameCount(document);
       ++document;
     }
-    const IndexedDocument& doc = database.Documents[document];
-    const int length = std::max(1, static_cast<int>(exampleSeconds * doc.FrameRate));
+    const int frameCount = database.Documents.FrameCount(document);
+    const int length =
+      std::max(1, static_cast<int>(exampleSeconds * database.Documents.FrameRate(document)));
     FrameHit stretch;
     stretch.Document = document;
-    stretch.StartFrame =
-      std::max(0, std::min(static_cast<int>(at - before), doc.FrameCount - length));
-    stretch.EndFrame = std::min(doc.FrameCount - 1, stretch.StartFrame + length - 1);
+    stretch.StartFrame = std::max(0, std::min(static_cast<int>(at - before), frameCount - length));
+    stretch.EndFrame = std::min(frameCount - 1, stretch.StartFrame + length - 1);
     costs.push_back(HitCost(database, ranking, stretch, buffers));
   }
   std::sort(costs.begin(), costs.end());
@@ -182,7 +182,7 @@ void RankHits(const MotionDatabase& database, HitRanking ranking, double example
   const auto lengthRatio = [&](const FrameHit& hit)
   {
     const double seconds =
-      (hit.EndFrame - hit.StartFrame + 1) / database.Documents[hit.Document].FrameRate;
+      (hit.EndFrame - hit.StartFrame + 1) / database.Documents.FrameRate(hit.Document);
     return std::abs(std::log(seconds / exampleSeconds));
   };
   for (FrameHit& hit : candidates)

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 namespace mocap
 {
@@ -186,6 +187,125 @@ TEST(IndexFileTest, LazyOpeningChecksWhatIsUsed)
     << groupErrors.FirstError();
   EXPECT_FALSE(lied.CheckGroup(1, groupErrors)); // and again
   EXPECT_FALSE(open(lie, IndexOpening::Whole, whole, wholeErrors));
+}
+
+// An opened index builds a document the first time it is read, once for every thread and copy:
+// opening, finding a path, counting frames and placing the traces build none.
+TEST(IndexFileTest, DocumentsAreBuiltWhenFirstRead)
+{
+  const MotionDatabase database = Build({ "hdm05/squat1Reps", "hdm05/kickLFront1Reps" }, 2);
+  MotionDatabase loaded;
+  Diagnostics diagnostics;
+  ASSERT_TRUE(ParseDatabase(SerializeDatabase(database), "db.mocapidx", loaded, diagnostics))
+    << diagnostics.Report();
+  const std::size_t count = database.Documents.size();
+  ASSERT_EQ(loaded.Documents.size(), count);
+  EXPECT_EQ(loaded.Documents.BuiltCount(), 0u);
+  EXPECT_EQ(loaded.FindDocument(database.Documents[7].Path), 7);
+  EXPECT_EQ(loaded.FrameCount(), database.FrameCount());
+  EXPECT_EQ(loaded.Documents.FrameRate(5), database.Documents[5].FrameRate);
+  EXPECT_EQ(loaded.Documents.BuiltCount(), 0u);
+
+  const IndexedDocument* seen[2] = {};
+  std::thread other([&] { seen[0] = &loaded.Documents[3]; });
+  seen[1] = &loaded.Documents[3];
+  other.join();
+  EXPECT_EQ(seen[0], seen[1]);
+  EXPECT_EQ(loaded.Documents.BuiltCount(), 1u);
+  const MotionDatabase copy = loaded;
+  EXPECT_EQ(&copy.Documents[3], seen[0]); // copies share what is built
+
+  for (std::size_t d = 0; d < count; ++d)
+  {
+    const IndexedDocument& original = database.Documents[d];
+    const IndexedDocument& read = loaded.Documents[d];
+    EXPECT_EQ(read.Path, original.Path);
+    EXPECT_EQ(read.SkeletonPath, original.SkeletonPath);
+    EXPECT_EQ(read.FrameCount, original.FrameCount);
+    EXPECT_EQ(read.FrameRate, original.FrameRate);
+    ASSERT_TRUE(read.Roles && original.Roles);
+    EXPECT_TRUE(*read.Roles == *original.Roles);
+    EXPECT_EQ(read.Stamp.Bytes, original.Stamp.Bytes);
+    EXPECT_EQ(read.Stamp.Modified, original.Stamp.Modified);
+    EXPECT_EQ(read.Stamp.Hash, original.Stamp.Hash);
+  }
+  EXPECT_EQ(loaded.Documents.BuiltCount(), count);
+
+  // Editing a copy holds its documents in memory, leaving the opened table as it was.
+  MotionDatabase edited = loaded;
+  edited.Documents.Edit(0).Path += ".moved";
+  EXPECT_EQ(edited.Documents.Path(0), database.Documents[0].Path + ".moved");
+  EXPECT_EQ(loaded.Documents[0].Path, database.Documents[0].Path);
+  EXPECT_EQ(edited.FindDocument(database.Documents[0].Path), -1);
+}
+
+// A lazy open proves of each list what a query's reads rely on, increasing segments of the index;
+// a whole open (and `mocap index --verify`) proves too that each holds exactly its code's
+// segments.
+TEST(IndexFileTest, LazyOpensCheckListBoundsWholeOpensTheirContent)
+{
+  const std::string bytes = SerializeDatabase(Build({ "hdm05/squat1Reps" }, 1));
+  const std::string folder = test::MakeTemporaryFolder("list-checks");
+  const std::string path = folder + "/db.mocapidx";
+  const auto open = [&](const std::string& content, IndexOpening opening, MotionDatabase& loaded,
+                      Diagnostics& diagnostics)
+  {
+    std::ofstream(path, std::ios::binary) << content;
+    return LoadDatabase(path, loaded, diagnostics, IndexLocking::Take, InputLimits(), opening) &&
+      loaded.CheckGroup(0, diagnostics);
+  };
+  MotionDatabase intact;
+  Diagnostics diagnostics;
+  ASSERT_TRUE(open(bytes, IndexOpening::Lazy, intact, diagnostics)) << diagnostics.Report();
+  // A list with a gap between two of its entries: a segment of another code lies there.
+  const InvertedIndex& index = intact.Groups[0].Index;
+  std::uint32_t code = 0, at = 0;
+  for (; code < (1u << index.FeatureCount()); ++code)
+  {
+    const ArrayView<std::uint32_t> list = index.List(code);
+    for (at = 1; at + 1 < list.size() && list[at + 1] - list[at - 1] < 2; ++at)
+    {
+    }
+    if (at + 1 < list.size())
+    {
+      break;
+    }
+  }
+  ASSERT_LT(code, 1u << index.FeatureCount());
+  const ArrayView<std::uint32_t> list = index.List(code);
+  const std::size_t entry = intact.Storage->OffsetOf(&list[at]);
+  const auto lie = [&](std::uint32_t segment)
+  {
+    std::string changed = bytes;
+    std::memcpy(&changed[entry], &segment, 4);
+    return SealIndex(IndexHeaderAndPayload(changed));
+  };
+  const std::string expected = path + ": byte " + std::to_string(entry) +
+    ": expected the list of code " + std::to_string(code) + " to ";
+
+  // Another code's segment, in order: only a whole open tells.
+  const std::string otherCode = lie(list[at - 1] + 1);
+  MotionDatabase lazy, whole;
+  EXPECT_TRUE(open(otherCode, IndexOpening::Lazy, lazy, diagnostics)) << diagnostics.Report();
+  Diagnostics wholeErrors;
+  EXPECT_FALSE(open(otherCode, IndexOpening::Whole, whole, wholeErrors));
+  EXPECT_EQ(wholeErrors.FirstError().find(path + ": byte "), 0u) << wholeErrors.FirstError();
+  EXPECT_NE(wholeErrors.FirstError().find("(each list the segments of its code, in order)"),
+    std::string::npos)
+    << wholeErrors.FirstError();
+
+  // Out of order, or past the segments: both refuse it, by the entry's byte.
+  for (const std::uint32_t segment : { list[at - 1], index.SegmentCount() })
+  {
+    Diagnostics lazyErrors;
+    EXPECT_FALSE(open(lie(segment), IndexOpening::Lazy, lazy, lazyErrors));
+    EXPECT_EQ(
+      lazyErrors.FirstError().find(expected + "hold increasing segments below " +
+        std::to_string(index.SegmentCount()) + ", found segment " + std::to_string(segment)),
+      0u)
+      << lazyErrors.FirstError();
+    EXPECT_FALSE(open(lie(segment), IndexOpening::Whole, whole, wholeErrors));
+  }
 }
 
 TEST(IndexFileTest, AppendingEqualsBuildingAtOnceAndSavingIsAtomic)

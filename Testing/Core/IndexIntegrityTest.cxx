@@ -214,19 +214,19 @@ TEST(IndexIntegrityTest, DeclaredValuesAreValidatedEvenWithAValidChecksum)
     return diagnostics.FirstError();
   };
   MotionDatabase frames = SmallDatabase(KickFiles);
-  frames.Documents[0].FrameCount = INT32_MAX;
+  frames.Documents.Edit(0).FrameCount = INT32_MAX;
   EXPECT_NE(refused(frames).find("expected a frame count of at most 10000000 frames (raise with "
                                  "--max-frames) and a frame rate from '1' to '10000' Hz"),
     std::string::npos)
     << refused(frames);
   MotionDatabase rate = SmallDatabase(KickFiles);
-  rate.Documents[0].FrameRate = 1e300;
+  rate.Documents.Edit(0).FrameRate = 1e300;
   EXPECT_NE(refused(rate).find("found document 0 with "), std::string::npos) << refused(rate);
   MotionDatabase twice = SmallDatabase(KickFiles);
   MotionDatabase renamed = SmallDatabase(KickFiles);
-  renamed.Documents[0].Path += ".copy";
+  renamed.Documents.Edit(0).Path += ".copy";
   ASSERT_EQ(twice.AppendDocumentsOf(renamed, 0), 1u);
-  twice.Documents[1].Path = twice.Documents[0].Path;
+  twice.Documents.Edit(1).Path = twice.Documents[0].Path;
   EXPECT_NE(refused(twice).find("expected a document path, not empty and not indexed before"),
     std::string::npos)
     << refused(twice);
