@@ -619,7 +619,8 @@ bool PlaceSections(const std::shared_ptr<IndexStorage>& storage, std::size_t off
   IndexOpening opening, MotionDatabase& database, Diagnostics& diagnostics)
 {
   const auto documents = static_cast<std::uint32_t>(stored->FrameCounts.size());
-  const std::shared_ptr<const std::vector<int>> frameCounts(stored, &stored->FrameCounts);
+  // A copy: the checks live in the storage, which the documents' table keeps alive.
+  const auto frameCounts = std::make_shared<const std::vector<int>>(stored->FrameCounts);
   const auto tooShort = [&](std::size_t needed, const std::string& what)
   {
     diagnostics.Error(storage->Path(), 0,
