@@ -26,6 +26,7 @@ add_library(MocapCore
   Index/IndexFile.cxx
   Index/IndexLock.cxx
   Index/IndexStorage.cxx
+  Index/IndexWriter.cxx
   Index/InvertedIndex.cxx
   Index/MotionDatabase.cxx
   Index/RecordingStamp.cxx

@@ -5,10 +5,12 @@
 #include "Index/IndexBuilder.h"
 #include "Index/IndexFile.h"
 #include "Index/IndexLock.h"
+#include "Index/IndexWriter.h"
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <ostream>
 
 namespace mocap
@@ -269,9 +271,21 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
   {
     return this->RunUpdate(database, options, loadedStamp, started, out, err);
   }
+  // A fresh index is written as its recordings are read, holding only those in flight; an
+  // append adds to the database it read.
   IndexBuildReport report;
   const std::size_t firstNew = database.Documents.size();
-  const bool built = AddMotionFiles(database, options, report, diagnostics);
+  std::unique_ptr<IndexWriter> writer;
+  if (!this->Append)
+  {
+    writer = std::make_unique<IndexWriter>(database);
+    if (!writer->Open(this->OutputPath, diagnostics))
+    {
+      ThrowIfErrors(diagnostics);
+    }
+  }
+  const bool built = writer ? BuildIndexFile(*writer, database, options, report, diagnostics)
+                            : AddMotionFiles(database, options, report, diagnostics);
   PrintWarnings(diagnostics, err);
   ThrowIfErrors(diagnostics);
   if (!built)
@@ -287,11 +301,35 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
     throw CommandError("none of the " + std::to_string(report.Skipped.size()) +
       " new files could be indexed (see the warnings above); nothing was written");
   }
-  this->Commit(database, firstNew, loadedStamp, err);
+  std::vector<std::uint32_t> segments;
+  std::size_t documents = 0;
+  long frames = 0;
+  if (writer)
+  {
+    if (!writer->Finish(diagnostics))
+    {
+      ThrowIfErrors(diagnostics);
+    }
+    documents = writer->DocumentCount();
+    frames = writer->FrameCount();
+    for (std::size_t g = 0; g < database.Groups.size(); ++g)
+    {
+      segments.push_back(writer->SegmentCount(g));
+    }
+  }
+  else
+  {
+    this->Commit(database, firstNew, loadedStamp, err);
+    documents = database.Documents.size();
+    frames = database.FrameCount();
+    for (const FeatureGroupIndex& group : database.Groups)
+    {
+      segments.push_back(group.Index.SegmentCount());
+    }
+  }
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  out << this->OutputPath << ": "
-      << Counted(static_cast<long long>(database.Documents.size()), "document") << " ("
+  out << this->OutputPath << ": " << Counted(static_cast<long long>(documents), "document") << " ("
       << report.Added << " added";
   if (report.AlreadyIndexed)
   {
@@ -302,21 +340,22 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
     out << ", " << report.Skipped.size() << " skipped";
   }
   out << "), ";
-  this->PrintSizes(database, seconds, out);
+  this->PrintSizes(database, frames, segments, seconds, out);
   return 0;
 }
 
-void IndexCommand::PrintSizes(
-  const MotionDatabase& database, double seconds, std::ostream& out) const
+void IndexCommand::PrintSizes(const MotionDatabase& groups, long frames,
+  const std::vector<std::uint32_t>& segments, double seconds, std::ostream& out) const
 {
-  out << Counted(database.FrameCount(), "frame") << ", "
+  out << Counted(frames, "frame") << ", "
       << Counted(static_cast<long long>(std::filesystem::file_size(this->OutputPath)), "byte")
       << ", " << FormatNumber("%.2f s", seconds) << "\n";
-  for (const FeatureGroupIndex& group : database.Groups)
+  for (std::size_t g = 0; g < groups.Groups.size(); ++g)
   {
+    const FeatureGroupIndex& group = groups.Groups[g];
     out << "  " << group.Name << ": "
         << Counted(static_cast<long long>(group.Selection.Features.size()), "feature") << ", "
-        << Counted(static_cast<long long>(group.Index.SegmentCount()), "segment") << "\n";
+        << Counted(static_cast<long long>(segments[g]), "segment") << "\n";
   }
 }
 
@@ -359,7 +398,12 @@ int IndexCommand::RunUpdate(const MotionDatabase& indexed, const IndexBuildOptio
     out << ", " << report.Skipped.size() << " skipped";
   }
   out << "), ";
-  this->PrintSizes(updated, seconds, out);
+  std::vector<std::uint32_t> segments;
+  for (const FeatureGroupIndex& group : updated.Groups)
+  {
+    segments.push_back(group.Index.SegmentCount());
+  }
+  this->PrintSizes(updated, updated.FrameCount(), segments, seconds, out);
   return 0;
 }
 

@@ -45,7 +45,9 @@ private:
     const FileStamp& loadedStamp, std::chrono::steady_clock::time_point started, std::ostream& out,
     std::ostream& err) const;
   /// "F frames, B bytes, T s" and a line per group.
-  void PrintSizes(const MotionDatabase& database, double seconds, std::ostream& out) const;
+  /// Frames, bytes and seconds, then each group's features and segments.
+  void PrintSizes(const MotionDatabase& groups, long frames,
+    const std::vector<std::uint32_t>& segments, double seconds, std::ostream& out) const;
 
   std::vector<std::string> Paths;
   std::string OutputPath;

@@ -38,33 +38,8 @@ MotionBatchReport RenderMotions(const std::vector<std::string>& paths, const Mot
     long long Frames = 0;
   };
   std::vector<Item> items(files.size());
-  const std::unique_ptr<std::atomic<bool>[]> done(new std::atomic<bool>[files.size()]);
-  for (std::size_t i = 0; i < files.size(); ++i)
-  {
-    done[i].store(false);
-  }
   MotionBatchReport report;
-  std::size_t next = 0; // the first item not written yet
-  const auto writeReady = [&]
-  {
-    for (; next < items.size() && done[next].load(std::memory_order_acquire); ++next)
-    {
-      Item& item = items[next];
-      if (!item.Error.empty())
-      {
-        err << "warning: skipped " << item.Error << "\n";
-        ++report.Skipped;
-      }
-      else
-      {
-        out << item.Text;
-        ++report.Written;
-        report.Frames += item.Frames;
-      }
-      item = Item(); // written: its memory goes
-    }
-  };
-  ParallelFor(
+  ParallelForInOrder(
     files.size(), threads,
     [&](std::size_t i)
     {
@@ -81,17 +56,24 @@ MotionBatchReport RenderMotions(const std::vector<std::string>& paths, const Mot
       {
         items[i].Error = diagnostics.FirstError();
       }
-      done[i].store(true, std::memory_order_release);
     },
-    [&](std::size_t finished, std::size_t count)
+    [&](std::size_t i)
     {
-      writeReady();
-      if (progress)
+      Item& item = items[i];
+      if (!item.Error.empty())
       {
-        progress(finished, count);
+        err << "warning: skipped " << item.Error << "\n";
+        ++report.Skipped;
       }
-    });
-  writeReady();
+      else
+      {
+        out << item.Text;
+        ++report.Written;
+        report.Frames += item.Frames;
+      }
+      item = Item(); // written: its memory goes
+    },
+    progress);
   if (report.Written == 0)
   {
     throw CommandError(files.empty()

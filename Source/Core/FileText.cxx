@@ -158,6 +158,16 @@ std::string LowerExtension(const std::string& path)
 bool WriteFileAtomically(
   const std::string& path, std::string_view bytes, Diagnostics& diagnostics, std::string_view what)
 {
+  return WriteFileAtomically(
+    path,
+    [bytes](std::FILE* file)
+    { return std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size(); },
+    diagnostics, what);
+}
+
+bool WriteFileAtomically(const std::string& path, const std::function<bool(std::FILE*)>& write,
+  Diagnostics& diagnostics, std::string_view what)
+{
   // Beside the target (rename is atomic only within one file system), unique per process and
   // call so concurrent writers never share one.
   static std::atomic<unsigned> calls{ 0 };
@@ -178,8 +188,7 @@ bool WriteFileAtomically(
   {
     // On disk before the rename makes it visible: a crash then leaves the old file or the new
     // one, never an empty file under the target's name.
-    if (succeeded(std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size()) &&
-      succeeded(std::fflush(file) == 0))
+    if (succeeded(write(file)) && succeeded(std::fflush(file) == 0))
     {
       succeeded(::fsync(::fileno(file)) == 0);
     }

@@ -7,6 +7,8 @@
 #define mocap_FileText_h
 
 #include <cstdint>
+#include <cstdio>
+#include <functional>
 #include <string>
 
 namespace mocap
@@ -45,6 +47,10 @@ bool ResolveOutputPath(const std::string& path, std::string& target, Diagnostics
 /// never a part. The temporary is `<path>.tmp-<pid>-<n>`.
 bool WriteFileAtomically(const std::string& path, std::string_view bytes, Diagnostics& diagnostics,
   std::string_view what = "the file");
+/// As above, the bytes written by `write` to the open temporary file (false on a failed write,
+/// with errno set): files too large to hold in memory.
+bool WriteFileAtomically(const std::string& path, const std::function<bool(std::FILE*)>& write,
+  Diagnostics& diagnostics, std::string_view what = "the file");
 
 /// What identifies one version of a file (following links): its device and inode, which say
 /// whether two paths name the same file, and its size and modification time, which change when

@@ -5,7 +5,9 @@
 #include <atomic>
 #include <condition_variable>
 #include <exception>
+#include <memory>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -99,6 +101,75 @@ void ParallelFor(std::size_t count, int threads, const std::function<void(std::s
   {
     std::rethrow_exception(failure);
   }
+}
+
+void ParallelForInOrder(std::size_t count, int threads,
+  const std::function<void(std::size_t)>& work, const std::function<void(std::size_t)>& consume,
+  const std::function<void(std::size_t, std::size_t)>& progress)
+{
+  const std::unique_ptr<std::atomic<bool>[]> done(new std::atomic<bool>[count]);
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    done[i].store(false, std::memory_order_relaxed);
+  }
+  std::size_t next = 0; // the first item not consumed yet
+  const auto consumeReady = [&]
+  {
+    for (; next < count && done[next].load(std::memory_order_acquire); ++next)
+    {
+      consume(next);
+    }
+  };
+  // A failed consumer stops the work as a failed item would: through the work's exception.
+  std::atomic<bool> consumerFailed{ false };
+  std::exception_ptr consumerFailure;
+  try
+  {
+    ParallelFor(
+      count, threads,
+      [&](std::size_t i)
+      {
+        if (consumerFailed.load())
+        {
+          throw std::runtime_error("stopped by the consumer");
+        }
+        work(i);
+        done[i].store(true, std::memory_order_release);
+      },
+      [&](std::size_t finished, std::size_t total)
+      {
+        if (consumerFailed.load())
+        {
+          return;
+        }
+        try
+        {
+          consumeReady();
+        }
+        catch (...)
+        {
+          consumerFailure = std::current_exception();
+          consumerFailed = true;
+          return;
+        }
+        if (progress)
+        {
+          progress(finished, total);
+        }
+      });
+  }
+  catch (...)
+  {
+    if (!consumerFailure)
+    {
+      throw;
+    }
+  }
+  if (consumerFailure)
+  {
+    std::rethrow_exception(consumerFailure);
+  }
+  consumeReady();
 }
 
 } // namespace mocap

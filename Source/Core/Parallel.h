@@ -26,6 +26,14 @@ std::size_t ThreadCount(int requested, std::size_t items);
 void ParallelFor(std::size_t count, int threads, const std::function<void(std::size_t)>& work,
   const std::function<void(std::size_t, std::size_t)>& progress = {});
 
+/// As ParallelFor, and consume(i) on the calling thread for every item, in item order, as soon
+/// as it and every item before it are done: a result waits only for those before it, so the
+/// results held at once are about the items in flight, not all of them. An exception from
+/// `consume` stops the handing out of items and is rethrown once the threads are joined.
+void ParallelForInOrder(std::size_t count, int threads,
+  const std::function<void(std::size_t)>& work, const std::function<void(std::size_t)>& consume,
+  const std::function<void(std::size_t, std::size_t)>& progress = {});
+
 } // namespace mocap
 
 #endif

@@ -4,9 +4,11 @@
 #include "Core/FileText.h"
 #include "Core/Motion.h"
 #include "Core/Parallel.h"
+#include "Index/IndexWriter.h"
 #include "Readers/MotionLoader.h"
 
 #include <algorithm>
+#include <memory>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -41,29 +43,31 @@ std::vector<Role> RolesOfGroups(const MotionDatabase& database)
   return roles;
 }
 
-// Reads, segments and stamps each job's recording, on options.Threads threads. Each job owns its
-// results; callers merge them in their own order, whatever order the threads finished in, so an
-// index equals a serial build's.
+// Reads, segments and stamps a job's recording.
+void ReadJob(const MotionDatabase& database, const std::vector<Role>& rolesUsed, Job& job)
+{
+  Motion motion;
+  job.Ok = ResolveSkeletonPath(job.Load, job.Result) && LoadMotion(job.Load, motion, job.Result) &&
+    RequireRoles(motion.Skel, rolesUsed, job.Load.Path, job.Result) &&
+    database.Segment(motion, job.PerGroup, job.Result, &job.Trace);
+  const bool isAmc = LowerExtension(job.Load.Path) == ".amc";
+  job.Document = { CanonicalPath(job.Load.Path),
+    isAmc ? CanonicalPath(job.Load.SkeletonPath) : std::string(), motion.FrameCount,
+    motion.FrameRate, std::make_shared<const RoleAssignment>(DescribeRoles(motion.Skel)) };
+  job.Ok = job.Ok &&
+    StampRecording(job.Document.Path, job.Document.SkeletonPath, job.Document.Stamp, job.Result);
+}
+
+// Reads each job's recording on options.Threads threads. Each job owns its results; callers
+// merge them in their own order, whatever order the threads finished in, so an index equals a
+// serial build's.
 void ReadJobs(
   const MotionDatabase& database, std::vector<Job>& jobs, const IndexBuildOptions& options)
 {
   const std::vector<Role> rolesUsed = RolesOfGroups(database);
-  const auto read = [&](std::size_t i)
-  {
-    Job& job = jobs[i];
-    Motion motion;
-    job.Ok = ResolveSkeletonPath(job.Load, job.Result) &&
-      LoadMotion(job.Load, motion, job.Result) &&
-      RequireRoles(motion.Skel, rolesUsed, job.Load.Path, job.Result) &&
-      database.Segment(motion, job.PerGroup, job.Result, &job.Trace);
-    const bool isAmc = LowerExtension(job.Load.Path) == ".amc";
-    job.Document = { CanonicalPath(job.Load.Path),
-      isAmc ? CanonicalPath(job.Load.SkeletonPath) : std::string(), motion.FrameCount,
-      motion.FrameRate, std::make_shared<const RoleAssignment>(DescribeRoles(motion.Skel)) };
-    job.Ok = job.Ok &&
-      StampRecording(job.Document.Path, job.Document.SkeletonPath, job.Document.Stamp, job.Result);
-  };
-  ParallelFor(jobs.size(), options.Threads, read, options.Progress);
+  ParallelFor(
+    jobs.size(), options.Threads, [&](std::size_t i) { ReadJob(database, rolesUsed, jobs[i]); },
+    options.Progress);
 }
 
 // With options.Strict, the first error of a job that failed, as the call's error.
@@ -85,8 +89,11 @@ bool PassStrict(
 }
 
 // Appends a job's document, or lists it as skipped; its warnings become the call's.
-bool AppendJob(
-  MotionDatabase& database, Job& job, std::vector<SkippedFile>& skipped, Diagnostics& diagnostics)
+// Lists a failed job as skipped; passes a read one's warnings on and hands it to
+// append(job), whose answer it returns.
+template <typename Append>
+bool TakeJob(
+  Job& job, std::vector<SkippedFile>& skipped, Diagnostics& diagnostics, const Append& append)
 {
   if (!job.Ok)
   {
@@ -97,8 +104,19 @@ bool AppendJob(
   {
     diagnostics.Warning(entry.Path, entry.Line, entry.Message);
   }
-  database.Append(std::move(job.Document), job.PerGroup, std::move(job.Trace));
-  return true;
+  return append(job);
+}
+
+// Appends a job's document, or lists it as skipped.
+bool AppendJob(
+  MotionDatabase& database, Job& job, std::vector<SkippedFile>& skipped, Diagnostics& diagnostics)
+{
+  return TakeJob(job, skipped, diagnostics,
+    [&](Job& read)
+    {
+      database.Append(std::move(read.Document), read.PerGroup, std::move(read.Trace));
+      return true;
+    });
 }
 
 void Compact(MotionDatabase& database)
@@ -116,10 +134,10 @@ Job JobFor(const IndexBuildOptions& options, const std::string& path)
   job.Load.Path = path;
   return job;
 }
-}
 
-bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
-  IndexBuildReport& report, Diagnostics& diagnostics)
+// The motion files under the paths that `database` does not hold yet.
+bool NewFiles(const MotionDatabase& database, const IndexBuildOptions& options,
+  std::vector<std::string>& paths, IndexBuildReport& report, Diagnostics& diagnostics)
 {
   const std::vector<MotionFileEntry> files = CollectMotionFiles(options.Paths, diagnostics);
   if (diagnostics.HasErrors())
@@ -134,7 +152,6 @@ bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
     indexed.insert(document.Path);
     indexed.insert(CanonicalPath(document.Path));
   }
-  std::vector<Job> jobs;
   for (const MotionFileEntry& file : files)
   {
     if (!indexed.insert(CanonicalPath(file.Path)).second)
@@ -142,7 +159,29 @@ bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
       ++report.AlreadyIndexed;
       continue;
     }
-    jobs.push_back(JobFor(options, file.Path));
+    paths.push_back(file.Path);
+  }
+  return true;
+}
+
+// Stops a streamed build: a job failed under options.Strict, or the writer failed.
+struct BuildStopped
+{
+};
+}
+
+bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
+  IndexBuildReport& report, Diagnostics& diagnostics)
+{
+  std::vector<std::string> paths;
+  if (!NewFiles(database, options, paths, report, diagnostics))
+  {
+    return false;
+  }
+  std::vector<Job> jobs;
+  for (const std::string& path : paths)
+  {
+    jobs.push_back(JobFor(options, path));
   }
   ReadJobs(database, jobs, options);
   if (!PassStrict(jobs, options, diagnostics))
@@ -154,6 +193,53 @@ bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
     report.Added += AppendJob(database, job, report.Skipped, diagnostics);
   }
   Compact(database);
+  return true;
+}
+
+bool BuildIndexFile(IndexWriter& writer, const MotionDatabase& configuration,
+  const IndexBuildOptions& options, IndexBuildReport& report, Diagnostics& diagnostics)
+{
+  std::vector<std::string> paths;
+  if (!NewFiles(configuration, options, paths, report, diagnostics))
+  {
+    return false;
+  }
+  // Only the jobs in flight exist: made when read, dropped when written.
+  std::vector<std::unique_ptr<Job>> jobs(paths.size());
+  const std::vector<Role> rolesUsed = RolesOfGroups(configuration);
+  try
+  {
+    ParallelForInOrder(
+      jobs.size(), options.Threads,
+      [&](std::size_t i)
+      {
+        jobs[i] = std::make_unique<Job>(JobFor(options, paths[i]));
+        ReadJob(configuration, rolesUsed, *jobs[i]);
+      },
+      [&](std::size_t i)
+      {
+        const std::unique_ptr<Job> job = std::move(jobs[i]);
+        if (!job->Ok && options.Strict)
+        {
+          PassStrict({ *job }, options, diagnostics);
+          throw BuildStopped();
+        }
+        const auto write = [&](Job& read)
+        {
+          if (!writer.Append(read.Document, read.PerGroup, read.Trace, diagnostics))
+          {
+            throw BuildStopped();
+          }
+          return true;
+        };
+        report.Added += TakeJob(*job, report.Skipped, diagnostics, write);
+      },
+      options.Progress);
+  }
+  catch (const BuildStopped&)
+  {
+    return false;
+  }
   return true;
 }
 

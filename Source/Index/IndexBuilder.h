@@ -54,6 +54,15 @@ struct IndexBuildReport
 bool AddMotionFiles(MotionDatabase& database, const IndexBuildOptions& options,
   IndexBuildReport& report, Diagnostics& diagnostics);
 
+class IndexWriter;
+
+/// A fresh index of every motion under the paths, streamed to `writer` (opened; the caller
+/// finishes it) as the recordings are read, in file order: the build holds the recordings in
+/// flight, not the index. `configuration` gives the groups. Skips and options.Strict as
+/// AddMotionFiles; a strict failure appends nothing more and returns false.
+bool BuildIndexFile(IndexWriter& writer, const MotionDatabase& configuration,
+  const IndexBuildOptions& options, IndexBuildReport& report, Diagnostics& diagnostics);
+
 /// What an update found: per recording, kept as indexed, read again or new, or gone.
 struct IndexUpdateReport
 {

@@ -2,6 +2,7 @@
 #include "Index/IndexFile.h"
 
 #include "Core/FileText.h"
+#include "Index/IndexFormat.h"
 #include "Index/IndexStorage.h"
 
 #include <algorithm>
@@ -32,47 +33,12 @@ std::uint64_t IndexChecksum(std::string_view bytes, std::uint64_t state)
 
 namespace
 {
-constexpr char Magic[8] = { 'M', 'O', 'C', 'A', 'P', 'I', 'D', 'X' };
-// A document without known roles (built from a motion in memory without a mapping).
-constexpr std::uint32_t NoRoleAssignment = 0xffffffffu;
-// Sections (each group's arrays, the traces) start at multiples of this from the start of the
-// file: a mapped file's arrays are then aligned in memory.
-constexpr std::size_t SectionAlignment = 64;
+using format::Magic;
+using format::NoRoleAssignment;
+using format::PaddingAfter;
+using format::Writer;
 // A document's stamp (RecordingStamp): size, modification time, hash.
 constexpr std::size_t DocumentStampBytes = 24;
-
-std::size_t PaddingAfter(std::size_t offset)
-{
-  return (SectionAlignment - offset % SectionAlignment) % SectionAlignment;
-}
-
-class Writer
-{
-public:
-  template <typename T>
-  void Put(T value)
-  {
-    char bytes[sizeof(T)];
-    std::memcpy(bytes, &value, sizeof(T)); // little-endian hosts only (x86-64, ARM64)
-    this->Bytes.append(bytes, sizeof(T));
-  }
-  void PutString(const std::string& text)
-  {
-    this->Put(static_cast<std::uint32_t>(text.size()));
-    this->Bytes += text;
-  }
-  void PutArray(ArrayView<std::uint32_t> values)
-  {
-    this->Bytes.append(reinterpret_cast<const char*>(values.data()), values.size() * 4);
-  }
-  void PutBytes(const std::uint8_t* values, std::size_t count)
-  {
-    this->Bytes.append(reinterpret_cast<const char*>(values), count);
-  }
-  /// Zeros up to the next multiple of SectionAlignment from the start of the file.
-  void Pad() { this->Bytes.append(PaddingAfter(this->Bytes.size()), '\0'); }
-  std::string Bytes;
-};
 
 class Reader
 {
@@ -724,13 +690,14 @@ std::string_view IndexHeaderAndPayload(std::string_view bytes)
   return bytes.substr(0, std::min<std::uint64_t>(bytes.size(), IndexHeaderBytes + payload));
 }
 
-std::string SerializeDatabase(const MotionDatabase& database)
+namespace format
 {
-  Writer file;
+void PutHead(Writer& file, const MotionDatabase& database)
+{
   file.Bytes.append(Magic, sizeof(Magic));
   file.Put(IndexFileVersion);
   file.Put(std::uint32_t(0));
-  file.Put(std::uint64_t(0)); // the payload size, set by SealIndex
+  file.Put(std::uint64_t(0)); // the payload size, set when sealed
   file.Put(static_cast<std::uint8_t>(database.Variant));
   file.PutString(database.Fingerprint());
   file.Put(static_cast<std::uint32_t>(database.Groups.size()));
@@ -738,26 +705,28 @@ std::string SerializeDatabase(const MotionDatabase& database)
   {
     file.PutString(group.Name);
   }
-  // Each distinct role assignment once (a rig's documents share one), then the documents.
-  std::vector<const RoleAssignment*> assignments;
-  std::vector<std::uint32_t> assignmentOf;
-  for (const IndexedDocument& document : database.Documents)
+}
+
+std::uint32_t Assignments::Of(const IndexedDocument& document)
+{
+  if (!document.Roles)
   {
-    std::uint32_t index = NoRoleAssignment;
-    if (document.Roles)
-    {
-      const auto same = std::find_if(assignments.begin(), assignments.end(),
-        [&](const RoleAssignment* known) { return *known == *document.Roles; });
-      index = static_cast<std::uint32_t>(same - assignments.begin());
-      if (same == assignments.end())
-      {
-        assignments.push_back(document.Roles.get());
-      }
-    }
-    assignmentOf.push_back(index);
+    return NoRoleAssignment;
   }
-  file.Put(static_cast<std::uint32_t>(assignments.size()));
-  for (const RoleAssignment* assignment : assignments)
+  const auto same = std::find_if(this->Known.begin(), this->Known.end(),
+    [&](const std::shared_ptr<const RoleAssignment>& known) { return *known == *document.Roles; });
+  if (same == this->Known.end())
+  {
+    this->Known.push_back(document.Roles);
+    return static_cast<std::uint32_t>(this->Known.size() - 1);
+  }
+  return static_cast<std::uint32_t>(same - this->Known.begin());
+}
+
+void Assignments::Put(Writer& file) const
+{
+  file.Put(static_cast<std::uint32_t>(this->Known.size()));
+  for (const std::shared_ptr<const RoleAssignment>& assignment : this->Known)
   {
     file.PutString(assignment->Convention);
     for (const std::string& joint : assignment->Joints)
@@ -765,18 +734,43 @@ std::string SerializeDatabase(const MotionDatabase& database)
       file.PutString(joint);
     }
   }
+}
+
+void PutDocument(Writer& file, const IndexedDocument& document, std::uint32_t assignment)
+{
+  file.PutString(document.Path);
+  file.PutString(document.SkeletonPath);
+  file.Put(static_cast<std::uint32_t>(document.FrameCount));
+  file.Put(document.FrameRate);
+  file.Put(assignment);
+  file.Put(document.Stamp.Bytes);
+  file.Put(document.Stamp.Modified);
+  file.Put(document.Stamp.Hash);
+}
+
+std::size_t GroupBytes(
+  std::size_t offset, std::uint32_t documents, std::uint32_t segments, int features)
+{
+  return LayOutGroup(offset, documents, segments, features).End - offset;
+}
+} // namespace format
+
+std::string SerializeDatabase(const MotionDatabase& database)
+{
+  Writer file;
+  format::PutHead(file, database);
+  // Each distinct role assignment once (a rig's documents share one), then the documents.
+  format::Assignments assignments;
+  std::vector<std::uint32_t> assignmentOf;
+  for (const IndexedDocument& document : database.Documents)
+  {
+    assignmentOf.push_back(assignments.Of(document));
+  }
+  assignments.Put(file);
   file.Put(static_cast<std::uint32_t>(database.Documents.size()));
   for (std::size_t d = 0; d < database.Documents.size(); ++d)
   {
-    const IndexedDocument& document = database.Documents[d];
-    file.PutString(document.Path);
-    file.PutString(document.SkeletonPath);
-    file.Put(static_cast<std::uint32_t>(document.FrameCount));
-    file.Put(document.FrameRate);
-    file.Put(assignmentOf[d]);
-    file.Put(document.Stamp.Bytes);
-    file.Put(document.Stamp.Modified);
-    file.Put(document.Stamp.Hash);
+    format::PutDocument(file, database.Documents[d], assignmentOf[d]);
   }
   for (const FeatureGroupIndex& group : database.Groups)
   {

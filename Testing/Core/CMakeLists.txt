@@ -14,6 +14,7 @@ add_executable(MocapCoreTests
   ParallelTest.cxx
   PoseDtwTest.cxx
   IndexFileTest.cxx
+  IndexWriterTest.cxx
   IndexIntegrityTest.cxx
   IndexUpdateTest.cxx
   RelationalFeaturesTest.cxx

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -76,6 +77,56 @@ TEST(ParallelTest, AFailureIsRethrownAfterTheThreadsJoin)
       std::runtime_error);
     EXPECT_LT(ran, 100) << "items stop being handed out after a failure";
   }
+}
+
+// In order: every item consumed once, in item order, on the calling thread, each only after it
+// finished; a consumer's failure stops the work and is what the call throws.
+TEST(ParallelTest, InOrderConsumesEachItemOnceInItemOrder)
+{
+  for (int threads : { 1, 2, 4 })
+  {
+    std::vector<std::atomic<bool>> finished(500);
+    std::vector<std::size_t> consumed;
+    const std::thread::id caller = std::this_thread::get_id();
+    ParallelForInOrder(
+      finished.size(), threads,
+      [&](std::size_t i)
+      {
+        if (i % 7 == 0)
+        {
+          std::this_thread::sleep_for(std::chrono::microseconds(200)); // later than its followers
+        }
+        finished[i] = true;
+      },
+      [&](std::size_t i)
+      {
+        EXPECT_TRUE(finished[i].load());
+        EXPECT_EQ(std::this_thread::get_id(), caller);
+        consumed.push_back(i);
+      });
+    ASSERT_EQ(consumed.size(), finished.size()) << threads << " threads";
+    for (std::size_t i = 0; i < consumed.size(); ++i)
+    {
+      ASSERT_EQ(consumed[i], i) << threads << " threads";
+    }
+  }
+  std::atomic<std::size_t> worked{ 0 };
+  EXPECT_THROW(ParallelForInOrder(
+                 10000, 2,
+                 [&](std::size_t)
+                 {
+                   std::this_thread::sleep_for(std::chrono::microseconds(20));
+                   ++worked;
+                 },
+                 [&](std::size_t i)
+                 {
+                   if (i == 3)
+                   {
+                     throw std::logic_error("the consumer's");
+                   }
+                 }),
+    std::logic_error);
+  EXPECT_LT(worked.load(), 10000u);
 }
 
 TEST(ParallelTest, IndexBuildOnTwoThreadsEqualsTheSerialOne)

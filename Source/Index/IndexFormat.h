@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file IndexFormat.h
+ * @brief The pieces of an index file (IndexFile.h) that both writers of the format put down
+ * alike: SerializeDatabase, which holds a whole database, and IndexWriter, which streams one.
+ */
+#ifndef mocap_IndexFormat_h
+#define mocap_IndexFormat_h
+
+#include "Core/ArrayView.h"
+#include "Index/MotionDatabase.h"
+
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace mocap
+{
+namespace format
+{
+constexpr char Magic[8] = { 'M', 'O', 'C', 'A', 'P', 'I', 'D', 'X' };
+/// A document without known roles (built from a motion in memory without a mapping).
+constexpr std::uint32_t NoRoleAssignment = 0xffffffffu;
+/// Sections (each group's arrays, the traces) start at multiples of this from the start of the
+/// file: a mapped file's arrays are then aligned in memory.
+constexpr std::size_t SectionAlignment = 64;
+
+inline std::size_t PaddingAfter(std::size_t offset)
+{
+  return (SectionAlignment - offset % SectionAlignment) % SectionAlignment;
+}
+
+/// Bytes in the file's order, little-endian.
+class Writer
+{
+public:
+  template <typename T>
+  void Put(T value)
+  {
+    char bytes[sizeof(T)];
+    std::memcpy(bytes, &value, sizeof(T)); // little-endian hosts only (x86-64, ARM64)
+    this->Bytes.append(bytes, sizeof(T));
+  }
+  void PutString(const std::string& text)
+  {
+    this->Put(static_cast<std::uint32_t>(text.size()));
+    this->Bytes += text;
+  }
+  void PutArray(ArrayView<std::uint32_t> values)
+  {
+    this->Bytes.append(reinterpret_cast<const char*>(values.data()), values.size() * 4);
+  }
+  void PutBytes(const std::uint8_t* values, std::size_t count)
+  {
+    this->Bytes.append(reinterpret_cast<const char*>(values), count);
+  }
+  /// Zeros up to the next multiple of SectionAlignment from the start of the file.
+  void Pad() { this->Bytes.append(PaddingAfter(this->Bytes.size()), '\0'); }
+  std::string Bytes;
+};
+
+/// Magic, version, reserved and a zero payload size (set when sealed), then the metadata's head:
+/// quirk variant, feature definitions, group names.
+void PutHead(Writer& file, const MotionDatabase& database);
+
+/// The distinct role assignments of documents, numbered in order of first appearance.
+class Assignments
+{
+public:
+  /// The number of a document's roles (NoRoleAssignment without).
+  std::uint32_t Of(const IndexedDocument& document);
+  /// Their count, then each one's convention and joints.
+  void Put(Writer& file) const;
+
+private:
+  std::vector<std::shared_ptr<const RoleAssignment>> Known;
+};
+
+/// A document's entry in the documents' table.
+void PutDocument(Writer& file, const IndexedDocument& document, std::uint32_t assignment);
+
+/// The size in bytes of the arrays of a group of `documents` and `segments` over `features`,
+/// after its padding from `offset`, and the size of its padding.
+std::size_t GroupBytes(
+  std::size_t offset, std::uint32_t documents, std::uint32_t segments, int features);
+} // namespace format
+} // namespace mocap
+
+#endif
