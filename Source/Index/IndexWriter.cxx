@@ -26,6 +26,9 @@ constexpr std::size_t ChunkBytes = std::size_t(1) << 16;
 class Spill
 {
 public:
+  Spill() = default;
+  Spill(const Spill&) = delete;
+  Spill& operator=(const Spill&) = delete;
   ~Spill()
   {
     if (this->File)
