@@ -2,7 +2,7 @@
 /**
  * @file BenchCommand.h
  * @brief `mocap bench`: each stage measures beside baselines run in the same process and minute
- * (read: read + FK against a from_chars pass and Debian's assimp; features; query: the seed's
+ * (read: read + FK against a from_chars pass and Debian's assimp; features; query: the paper's
  * Table 1 scenarios, QueryBenchmark.h; retrieval, RetrievalBenchmark.h; memory,
  * MemoryBenchmark.h; growth, GrowthBenchmark.h), on every core unless -j says otherwise.
  */

@@ -532,11 +532,6 @@ const std::vector<FeatureDefinition>& FeatureCatalog()
   return catalog;
 }
 
-std::vector<std::string> FeatureGroupNames()
-{
-  return { "A.lower", "A.upper", "A.mix", "B.upper", "B.lower", "B.mix" };
-}
-
 std::vector<const FeatureDefinition*> FeaturesOfGroup(std::string_view group)
 {
   std::vector<const FeatureDefinition*> features;

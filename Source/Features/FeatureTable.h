@@ -167,9 +167,6 @@ std::string DescribeScalar(
 /// All 70 features, set A in the order A1..A31, then set B in paper order F1..F39.
 const std::vector<FeatureDefinition>& FeatureCatalog();
 
-/// The group names: A.lower, A.upper, A.mix, B.upper, B.lower, B.mix.
-std::vector<std::string> FeatureGroupNames();
-
 /// The features of a group, a whole set ("A", "B") or nothing when the name is neither.
 std::vector<const FeatureDefinition*> FeaturesOfGroup(std::string_view group);
 
