@@ -135,7 +135,7 @@ private:
   {
     explicit Built(std::size_t count);
     std::unique_ptr<std::atomic<const IndexedDocument*>[]> Documents;
-    mutable std::mutex Building;
+    std::mutex Building;
     std::deque<IndexedDocument> Held; // stable addresses
   };
   // Builds every stored document into Owned.

@@ -71,24 +71,27 @@ void ReadJobs(
 }
 
 // With options.Strict, the first error of a job that failed, as the call's error.
-bool PassStrict(
-  const std::vector<Job>& jobs, const IndexBuildOptions& options, Diagnostics& diagnostics)
+bool PassStrict(const Job& job, const IndexBuildOptions& options, Diagnostics& diagnostics)
 {
-  for (const Job& job : jobs)
+  for (const Diagnostic& entry : job.Result.Entries())
   {
-    for (const Diagnostic& entry : job.Result.Entries())
+    if (!job.Ok && options.Strict && entry.Level == Severity::Error)
     {
-      if (!job.Ok && options.Strict && entry.Level == Severity::Error)
-      {
-        diagnostics.Error(entry.Path, entry.Line, entry.Message);
-        return false;
-      }
+      diagnostics.Error(entry.Path, entry.Line, entry.Message);
+      return false;
     }
   }
   return true;
 }
 
-// Appends a job's document, or lists it as skipped; its warnings become the call's.
+// As above, for the first job in order that fails.
+bool PassStrict(
+  const std::vector<Job>& jobs, const IndexBuildOptions& options, Diagnostics& diagnostics)
+{
+  return std::all_of(jobs.begin(), jobs.end(),
+    [&](const Job& job) { return PassStrict(job, options, diagnostics); });
+}
+
 // Lists a failed job as skipped; passes a read one's warnings on and hands it to
 // append(job), whose answer it returns.
 template <typename Append>
@@ -219,9 +222,8 @@ bool BuildIndexFile(IndexWriter& writer, const MotionDatabase& configuration,
       [&](std::size_t i)
       {
         const std::unique_ptr<Job> job = std::move(jobs[i]);
-        if (!job->Ok && options.Strict)
+        if (!PassStrict(*job, options, diagnostics))
         {
-          PassStrict({ *job }, options, diagnostics);
           throw BuildStopped();
         }
         const auto write = [&](Job& read)

@@ -422,21 +422,22 @@ std::vector<SegmentHit> FindAdaptiveHits(const InvertedIndex& index,
     std::vector<BackStep> stack;
     for (const std::size_t q : AnchorPositions(index, query, budget))
     {
-      std::fill(anchored.begin(), anchored.end(), 0);
+      // Position 0's entries are candidate starts themselves; the others' are walked back from.
+      std::vector<std::uint64_t>& marked = q == 0 ? starts : anchored;
+      if (q != 0)
+      {
+        std::fill(anchored.begin(), anchored.end(), 0);
+      }
       ForEachCode(index, query.Positions[q].Set,
         [&](std::uint32_t code)
         {
           for (const std::uint32_t t : index.List(code))
           {
-            anchored[t / 64] |= std::uint64_t(1) << (t % 64);
+            marked[t / 64] |= std::uint64_t(1) << (t % 64);
           }
         });
       if (q == 0)
       {
-        for (std::size_t word = 0; word < words; ++word)
-        {
-          starts[word] |= anchored[word];
-        }
         continue;
       }
       ForEachMarked(anchored, documents,
