@@ -135,6 +135,10 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
   {
     hitDocuments.push_back(hit.Document);
   }
+  if (!database.CheckDocuments(hitDocuments, diagnostics))
+  {
+    Fail(diagnostics.FirstError());
+  }
   WarnOfChangedRecordings(database, hitDocuments, this->IndexPath, err);
   this->Report(
     database, path, first, last, rate, byTemplate ? &motionTemplate : nullptr, result, out);

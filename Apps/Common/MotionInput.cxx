@@ -131,6 +131,10 @@ bool MotionInput::MakeLoadOptions(const std::string& path, LoadOptions& options,
     database && this->ReadsIndexedFilesAsIndexed() ? database->FindDocument(path) : -1;
   if (document >= 0)
   {
+    if (!database->Documents.Check(document, diagnostics))
+    {
+      return false;
+    }
     options = DocumentLoadOptions(database->Documents[document], options);
   }
   return ResolveSkeletonPath(options, diagnostics);

@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Index/DocumentTable.h"
 
+#include "Index/IndexFile.h"
+
+#include <cstring>
 #include <stdexcept>
 
 namespace mocap
 {
 
-DocumentTable::Built::Built(std::size_t count)
+DocumentTable::Cached::Cached(std::size_t count)
   : Documents(new std::atomic<const IndexedDocument*>[count])
 {
   for (std::size_t d = 0; d < count; ++d)
@@ -17,7 +20,7 @@ DocumentTable::Built::Built(std::size_t count)
 
 DocumentTable::DocumentTable(std::shared_ptr<const StoredDocuments> stored)
   : Stored(std::move(stored))
-  , Cache(std::make_shared<Built>(this->Stored->FrameCounts.size()))
+  , Cache(std::make_shared<Cached>(this->Stored->FrameCounts.size()))
 {
 }
 
@@ -27,25 +30,77 @@ DocumentTable::DocumentTable(DocumentTable&&) noexcept = default;
 DocumentTable& DocumentTable::operator=(DocumentTable&&) noexcept = default;
 DocumentTable::~DocumentTable() = default;
 
+const IndexedDocument* DocumentTable::Built(std::size_t d, Diagnostics& diagnostics) const
+{
+  std::atomic<const IndexedDocument*>& slot = this->Cache->Documents[d];
+  if (const IndexedDocument* built = slot.load(std::memory_order_acquire))
+  {
+    return built;
+  }
+  const std::lock_guard<std::mutex> lock(this->Cache->Building);
+  if (const IndexedDocument* built = slot.load(std::memory_order_relaxed))
+  {
+    return built; // another thread built it meanwhile
+  }
+  IndexedDocument document;
+  if (!this->Stored->Build(d, document, diagnostics))
+  {
+    return nullptr;
+  }
+  this->Cache->Held.push_back(std::move(document));
+  slot.store(&this->Cache->Held.back(), std::memory_order_release);
+  return &this->Cache->Held.back();
+}
+
+bool DocumentTable::Check(std::size_t d, Diagnostics& diagnostics) const
+{
+  return !this->Stored || this->Built(d, diagnostics);
+}
+
+int DocumentTable::Find(std::string_view path) const
+{
+  if (!this->Stored)
+  {
+    for (std::size_t d = 0; d < this->Owned.size(); ++d)
+    {
+      if (this->Owned[d].Path == path)
+      {
+        return static_cast<int>(d);
+      }
+    }
+    return -1;
+  }
+  const std::uint64_t hash = IndexChecksum(path);
+  for (std::size_t d = 0; d < this->size(); ++d)
+  {
+    std::uint64_t stored;
+    std::memcpy(&stored, this->Stored->PathHashes + d, sizeof(stored));
+    if (stored == hash)
+    {
+      Diagnostics damage;
+      const IndexedDocument* document = this->Built(d, damage);
+      if (!document || document->Path == path)
+      {
+        return static_cast<int>(d);
+      }
+    }
+  }
+  return -1;
+}
+
 const IndexedDocument& DocumentTable::operator[](std::size_t d) const
 {
   if (!this->Stored)
   {
     return this->Owned[d];
   }
-  std::atomic<const IndexedDocument*>& slot = this->Cache->Documents[d];
-  if (const IndexedDocument* built = slot.load(std::memory_order_acquire))
+  Diagnostics diagnostics;
+  if (const IndexedDocument* built = this->Built(d, diagnostics))
   {
     return *built;
   }
-  const std::lock_guard<std::mutex> lock(this->Cache->Building);
-  if (const IndexedDocument* built = slot.load(std::memory_order_relaxed))
-  {
-    return *built; // another thread built it meanwhile
-  }
-  this->Cache->Held.push_back(this->Stored->Build(d));
-  slot.store(&this->Cache->Held.back(), std::memory_order_release);
-  return this->Cache->Held.back();
+  throw std::logic_error(
+    "document " + std::to_string(d) + " read unchecked: " + diagnostics.FirstError());
 }
 
 const IndexedDocument& DocumentTable::at(std::size_t d) const

@@ -6,13 +6,16 @@
  *
  * A query on a large index names a few documents (its example, its hits), yet the table holds
  * one entry per recording: tens of thousands of paths. A table over stored documents keeps per
- * document just its frame count and rate (which placing and checking the index's arrays need) and
- * builds a document the first time it is read, once, from any thread. Editing a stored table
- * first copies every document into memory. Its reading side mimics std::vector's.
+ * document just its frame count, rate and path hash (which placing the index's arrays and finding
+ * a path need) and checks and builds a document the first time it is read, once, from any thread.
+ * A stored document may be damaged: readers of a lazily opened index Check the documents they read
+ * (reading a damaged one unchecked throws std::logic_error, a programming error). Editing a stored
+ * table first copies every document into memory. Its reading side mimics std::vector's.
  */
 #ifndef mocap_DocumentTable_h
 #define mocap_DocumentTable_h
 
+#include "Core/Diagnostics.h"
 #include "Core/Roles.h"
 #include "Index/RecordingStamp.h"
 
@@ -43,14 +46,16 @@ struct IndexedDocument
   RecordingStamp Stamp;
 };
 
-/// Documents kept elsewhere (an index file's table, already checked): their count, frame
-/// counts and rates, and how to build one and read its path.
+/// Documents kept elsewhere (an index file's table): their count, frame counts, rates and path
+/// hashes, already checked, and how to check and build one.
 struct StoredDocuments
 {
   std::vector<int> FrameCounts;
   std::vector<double> FrameRates;
-  std::vector<std::string_view> Paths; ///< kept valid by Build's captures
-  std::function<IndexedDocument(std::size_t)> Build;
+  /// IndexChecksum of each path (IndexFile.h), kept valid by Build's captures.
+  const std::uint64_t* PathHashes = nullptr;
+  /// Checks document d's entry and builds it; false, the damage reported, when it is unsound.
+  std::function<bool(std::size_t, IndexedDocument&, Diagnostics&)> Build;
 };
 
 class DocumentTable
@@ -71,12 +76,17 @@ public:
     return this->Stored ? this->Stored->FrameCounts.size() : this->Owned.size();
   }
   bool empty() const { return this->size() == 0; }
+  /// True when document `d` is sound (built now, if not before); else reports the damage.
+  bool Check(std::size_t d, Diagnostics& diagnostics) const;
+  /// The document with this path, or -1; a stored document whose hash matches is returned even
+  /// if damaged (its reader's Check reports it).
+  int Find(std::string_view path) const;
   const IndexedDocument& operator[](std::size_t d) const;
   /// As operator[]; throws std::out_of_range past the end.
   const IndexedDocument& at(std::size_t d) const;
   const IndexedDocument& back() const { return (*this)[this->size() - 1]; }
 
-  /// A document's frame count, rate and path, without building it.
+  /// A document's frame count and rate, without building it, and its path.
   int FrameCount(std::size_t d) const
   {
     return this->Stored ? this->Stored->FrameCounts[d] : this->Owned[d].FrameCount;
@@ -85,10 +95,7 @@ public:
   {
     return this->Stored ? this->Stored->FrameRates[d] : this->Owned[d].FrameRate;
   }
-  std::string_view Path(std::size_t d) const
-  {
-    return this->Stored ? this->Stored->Paths[d] : std::string_view(this->Owned[d].Path);
-  }
+  std::string_view Path(std::size_t d) const { return (*this)[d].Path; }
 
   /// Documents built from the stored table so far (all, for a table held in memory).
   std::size_t BuiltCount() const;
@@ -131,19 +138,21 @@ public:
 
 private:
   // The stored documents built so far, shared by the copies of one table.
-  struct Built
+  struct Cached
   {
-    explicit Built(std::size_t count);
+    explicit Cached(std::size_t count);
     std::unique_ptr<std::atomic<const IndexedDocument*>[]> Documents;
     std::mutex Building;
     std::deque<IndexedDocument> Held; // stable addresses
   };
+  // The stored document d, built if it is sound; null, the damage reported, if not.
+  const IndexedDocument* Built(std::size_t d, Diagnostics& diagnostics) const;
   // Builds every stored document into Owned.
   void Own();
 
   std::vector<IndexedDocument> Owned;
   std::shared_ptr<const StoredDocuments> Stored;
-  std::shared_ptr<Built> Cache;
+  std::shared_ptr<Cached> Cache;
 };
 
 } // namespace mocap

@@ -33,12 +33,21 @@ std::uint64_t IndexChecksum(std::string_view bytes, std::uint64_t state)
 
 namespace
 {
+using format::DocumentEntryBytes;
 using format::Magic;
 using format::NoRoleAssignment;
 using format::PaddingAfter;
 using format::Writer;
-// A document's stamp (RecordingStamp): size, modification time, hash.
-constexpr std::size_t DocumentStampBytes = 24;
+
+// An error about the value at byte `at` of the index file at `path`.
+bool FailAt(Diagnostics& diagnostics, std::string_view path, std::size_t at,
+  std::string_view expected, std::string_view found)
+{
+  diagnostics.Error(path, 0,
+    "byte " + std::to_string(at) + ": expected " + std::string(expected) + ", found " +
+      std::string(found));
+  return false;
+}
 
 class Reader
 {
@@ -104,10 +113,7 @@ public:
   /// An error located at byte `at` of this reader's bytes.
   bool FailAt(std::size_t at, std::string_view expected, std::string_view found)
   {
-    this->Sink.Error(this->Path, 0,
-      "byte " + std::to_string(this->Base + at) + ": expected " + std::string(expected) +
-        ", found " + std::string(found));
-    return false;
+    return mocap::FailAt(this->Sink, this->Path, this->Base + at, expected, found);
   }
   bool AtEnd() const { return this->At == this->Bytes.size(); }
   std::size_t Offset() const { return this->At; }
@@ -132,13 +138,12 @@ private:
   Diagnostics& Sink;
 };
 
-// The metadata at the head of the payload: groups, roles, documents, then per group its segment
-// count and the traces flag, from which the sections' places follow (Layout). The documents are
-// built from `storage`'s bytes, which `in` reads, when first read.
-bool ParseMetadata(Reader& in, const std::shared_ptr<const IndexStorage>& storage,
-  MotionDatabase& database, const InputLimits& limits, bool whole,
-  std::shared_ptr<const StoredDocuments>& documents, std::vector<std::uint32_t>& segmentCounts,
-  bool& hasTraces)
+// The metadata at the head of the payload: groups, roles, the documents' count and pool size,
+// then per group its segment count and the traces flag, from which the sections' places follow
+// (DocumentsLayout, GroupLayout).
+bool ParseMetadata(Reader& in, MotionDatabase& database,
+  std::vector<std::shared_ptr<const RoleAssignment>>& assignments, std::uint32_t& documentCount,
+  std::uint64_t& poolBytes, std::vector<std::uint32_t>& segmentCounts, bool& hasTraces)
 {
   std::uint8_t variant = 0;
   std::string fingerprint;
@@ -182,7 +187,6 @@ bool ParseMetadata(Reader& in, const std::shared_ptr<const IndexStorage>& storag
   {
     return false;
   }
-  std::vector<std::shared_ptr<const RoleAssignment>> assignments;
   for (std::uint32_t a = 0; a < assignmentCount; ++a)
   {
     auto assignment = std::make_shared<RoleAssignment>();
@@ -199,99 +203,25 @@ bool ParseMetadata(Reader& in, const std::shared_ptr<const IndexStorage>& storag
     }
     assignments.push_back(std::move(assignment));
   }
-  std::uint32_t documentCount = 0;
   if (!in.Get(documentCount, "the document count"))
   {
     return false;
   }
-  // A document takes at least 48 bytes: a count no payload could hold is refused before the
-  // documents are reserved.
-  if (documentCount > in.Remaining() / 48)
+  // A document takes at least 68 bytes and a path byte: a count no payload could hold is refused
+  // before anything is laid out by it.
+  if (documentCount > in.Remaining() / (DocumentEntryBytes + 21))
   {
     return in.Fail("a document count the payload can hold", std::to_string(documentCount));
   }
-  // The documents are checked here, one pass without copies, and built when first read
-  // (DocumentTable.h): where each one's entry lies, its frame count and rate.
-  auto stored = std::make_shared<StoredDocuments>();
-  auto entries = std::make_shared<std::vector<std::size_t>>();
-  stored->FrameCounts.reserve(documentCount);
-  stored->FrameRates.reserve(documentCount);
-  entries->reserve(documentCount);
-  stored->Paths.reserve(documentCount);
-  // A path indexed twice is refused when the index is opened whole; a lazy open, for one query,
-  // leaves it: nothing it reads depends on it.
-  std::unordered_set<std::string_view> paths(whole ? documentCount : 0);
-  for (std::uint32_t d = 0; d < documentCount; ++d)
+  if (!in.Get(poolBytes, "the size of the documents' paths"))
   {
-    entries->push_back(in.Offset());
-    std::string_view path, skeletonPath;
-    std::uint32_t frames = 0, assignment = 0;
-    double rate = 0;
-    if (!in.GetView(path, "a document path") || !in.GetView(skeletonPath, "a skeleton path") ||
-      !in.Get(frames, "a frame count") || !in.Get(rate, "a frame rate") ||
-      !in.Get(assignment, "a role assignment number") ||
-      !in.Skip(DocumentStampBytes, "the recording's size, modification time and hash"))
-    {
-      return false;
-    }
-    if (assignment != NoRoleAssignment && assignment >= assignmentCount)
-    {
-      return in.Fail("a role assignment number below " + std::to_string(assignmentCount),
-        "document " + std::to_string(d) + " with " + std::to_string(assignment));
-    }
-    // The checksum proves the bytes are those written, not that a writer told the truth: every
-    // value is held to what the readers could have produced.
-    if (static_cast<std::int64_t>(frames) > limits.MaximumFrames ||
-      !limits.CheckFrameRate(rate, "").empty())
-    {
-      return in.Fail("a frame count of " +
-          InputLimits::Describe(limits.MaximumFrames, "frames", "--max-frames") +
-          " and a frame rate from " + QuoteNumber(InputLimits::MinimumFrameRate) + " to " +
-          QuoteNumber(limits.MaximumFrameRate) + " Hz (--max-rate)",
-        "document " + std::to_string(d) + " with " + std::to_string(frames) + " frames at " +
-          QuoteNumber(rate) + " Hz");
-    }
-    if (path.empty() || path.find('\0') != std::string_view::npos ||
-      (whole && !paths.insert(path).second))
-    {
-      return in.Fail("a document path, not empty and not indexed before",
-        "document " + std::to_string(d) + " " + Quote(path, false));
-    }
-    stored->FrameCounts.push_back(static_cast<int>(frames));
-    stored->FrameRates.push_back(rate);
-    stored->Paths.push_back(path);
+    return false;
   }
-  // The lambda keeps the file's bytes, which the paths and `table` view, as long as the table.
-  const std::string_view table = in.Viewed();
-  stored->Build = [storage, table, entries, assignments, paths = &stored->Paths](std::size_t d)
+  if (poolBytes > in.Remaining() || poolBytes < documentCount)
   {
-    IndexedDocument document;
-    document.Path = (*paths)[d];
-    std::size_t at = (*entries)[d] + 4 + document.Path.size();
-    const auto take = [&](auto& value)
-    {
-      std::memcpy(&value, table.data() + at, sizeof(value));
-      at += sizeof(value);
-    };
-    std::uint32_t size = 0, frames = 0, assignment = 0;
-    take(size);
-    document.SkeletonPath = table.substr(at, size);
-    at += size;
-    take(frames);
-    document.FrameCount = static_cast<int>(frames);
-    take(document.FrameRate);
-    take(assignment);
-    if (assignment != NoRoleAssignment)
-    {
-      document.Roles = assignments[assignment];
-    }
-    take(document.Stamp.Bytes);
-    take(document.Stamp.Modified);
-    take(document.Stamp.Hash);
-    return document;
-  };
-  database.Documents = DocumentTable(stored);
-  documents = std::move(stored);
+    return in.Fail("a size of the paths from the document count to what the payload can hold",
+      std::to_string(poolBytes));
+  }
   for (std::size_t g = 0; g < database.Groups.size(); ++g)
   {
     std::uint32_t segments = 0;
@@ -311,6 +241,232 @@ bool ParseMetadata(Reader& in, const std::shared_ptr<const IndexStorage>& storag
     return in.Fail("a traces flag of 0 or 1", std::to_string(traces));
   }
   hasTraces = traces == 1;
+  return true;
+}
+
+// Where each column of the documents' section lies in the file (byte offsets), after the metadata
+// ending at `offset` (IndexFormat.h, DocumentColumns).
+struct DocumentsLayout
+{
+  std::size_t FrameCounts = 0;
+  std::size_t FrameRates = 0;
+  std::size_t PathHashes = 0;
+  std::size_t Entries = 0;
+  std::size_t Pool = 0;
+  std::size_t End = 0;
+};
+
+DocumentsLayout LayOutDocuments(std::size_t offset, std::uint32_t documents, std::uint64_t pool)
+{
+  const auto column = [](std::size_t at) { return at + PaddingAfter(at); };
+  DocumentsLayout layout;
+  layout.FrameCounts = column(offset);
+  layout.FrameRates = column(layout.FrameCounts + 4 * std::size_t(documents));
+  layout.PathHashes = column(layout.FrameRates + 8 * std::size_t(documents));
+  layout.Entries = column(layout.PathHashes + 8 * std::size_t(documents));
+  layout.Pool = column(layout.Entries + DocumentEntryBytes * documents);
+  layout.End = layout.Pool + static_cast<std::size_t>(pool);
+  return layout;
+}
+
+// The entries and paths of an index file's documents, each checked, by its blocks and values,
+// when its document is built.
+class DocumentEntries
+{
+public:
+  DocumentEntries(std::shared_ptr<const IndexStorage> storage, const DocumentsLayout& layout,
+    std::vector<std::shared_ptr<const RoleAssignment>> assignments)
+    : Storage(std::move(storage))
+    , Layout(layout)
+    , Assignments(std::move(assignments))
+  {
+  }
+
+  // Document d's entry, checked, with views of its paths and where they lie in the pool.
+  bool View(std::size_t d, std::string_view& path, std::string_view& skeletonPath,
+    std::uint64_t& poolAt, std::uint32_t& assignment, RecordingStamp& stamp,
+    Diagnostics& diagnostics) const
+  {
+    const IndexStorage& storage = *this->Storage;
+    const std::size_t at = this->Layout.Entries + DocumentEntryBytes * d;
+    if (!storage.Verify(at, DocumentEntryBytes, diagnostics))
+    {
+      return false;
+    }
+    const char* entry = storage.Bytes().data() + at;
+    std::uint32_t pathBytes = 0, skeletonBytes = 0, reserved = 0;
+    std::memcpy(&poolAt, entry, 8);
+    std::memcpy(&pathBytes, entry + 8, 4);
+    std::memcpy(&skeletonBytes, entry + 12, 4);
+    std::memcpy(&assignment, entry + 16, 4);
+    std::memcpy(&reserved, entry + 20, 4);
+    std::memcpy(&stamp.Bytes, entry + 24, 8);
+    std::memcpy(&stamp.Modified, entry + 32, 8);
+    std::memcpy(&stamp.Hash, entry + 40, 8);
+    const std::string document = "document " + std::to_string(d);
+    const std::uint64_t pool = this->Layout.End - this->Layout.Pool;
+    if (poolAt > pool || pathBytes == 0 || std::uint64_t(pathBytes) + skeletonBytes > pool - poolAt)
+    {
+      return this->Fail(diagnostics, at,
+        "paths within the pool's " + std::to_string(pool) + " bytes, the document's not empty",
+        document + " with " + std::to_string(pathBytes) + " and " + std::to_string(skeletonBytes) +
+          " bytes at " + std::to_string(poolAt));
+    }
+    if (assignment != NoRoleAssignment && assignment >= this->Assignments.size())
+    {
+      return this->Fail(diagnostics, at + 16,
+        "a role assignment number below " + std::to_string(this->Assignments.size()),
+        document + " with " + std::to_string(assignment));
+    }
+    if (reserved != 0)
+    {
+      return this->Fail(diagnostics, at + 20, "reserved bytes 0", std::to_string(reserved));
+    }
+    const std::size_t pathAt = this->Layout.Pool + static_cast<std::size_t>(poolAt);
+    if (!storage.Verify(pathAt, std::size_t(pathBytes) + skeletonBytes, diagnostics))
+    {
+      return false;
+    }
+    path = storage.Bytes().substr(pathAt, pathBytes);
+    skeletonPath = storage.Bytes().substr(pathAt + pathBytes, skeletonBytes);
+    std::uint64_t hash = 0;
+    std::memcpy(&hash, storage.Bytes().data() + this->Layout.PathHashes + 8 * d, 8);
+    // The checksum proves the bytes are those written, not that a writer told the truth: every
+    // value is held to what a build could have produced.
+    if (path.find('\0') != std::string_view::npos ||
+      skeletonPath.find('\0') != std::string_view::npos || IndexChecksum(path) != hash)
+    {
+      return this->Fail(diagnostics, pathAt, "a document path without NUL bytes, of its hash",
+        document + " " + Quote(path, false));
+    }
+    return true;
+  }
+
+  bool Build(std::size_t d, IndexedDocument& document, Diagnostics& diagnostics) const
+  {
+    std::string_view path, skeletonPath;
+    std::uint64_t poolAt = 0;
+    std::uint32_t assignment = 0;
+    if (!this->View(d, path, skeletonPath, poolAt, assignment, document.Stamp, diagnostics))
+    {
+      return false;
+    }
+    document.Path = path;
+    document.SkeletonPath = skeletonPath;
+    std::memcpy(
+      &document.FrameCount, this->Storage->Bytes().data() + this->Layout.FrameCounts + 4 * d, 4);
+    std::memcpy(
+      &document.FrameRate, this->Storage->Bytes().data() + this->Layout.FrameRates + 8 * d, 8);
+    if (assignment != NoRoleAssignment)
+    {
+      document.Roles = this->Assignments[assignment];
+    }
+    return true;
+  }
+
+  // Every entry, as a whole open checks them: also the paths laid in the pool one after another,
+  // filling it, and no path indexed twice.
+  bool CheckAll(std::size_t documents, Diagnostics& diagnostics) const
+  {
+    std::unordered_set<std::string_view> paths(documents);
+    std::uint64_t next = 0;
+    for (std::size_t d = 0; d < documents; ++d)
+    {
+      std::string_view path, skeletonPath;
+      std::uint64_t poolAt = 0;
+      std::uint32_t assignment = 0;
+      RecordingStamp stamp;
+      if (!this->View(d, path, skeletonPath, poolAt, assignment, stamp, diagnostics))
+      {
+        return false;
+      }
+      if (poolAt != next)
+      {
+        return this->Fail(diagnostics, this->Layout.Entries + DocumentEntryBytes * d,
+          "the paths of document " + std::to_string(d) + " at byte " + std::to_string(next) +
+            " of the pool, after those before",
+          "byte " + std::to_string(poolAt));
+      }
+      next += path.size() + skeletonPath.size();
+      if (!paths.insert(path).second)
+      {
+        return this->Fail(diagnostics, this->Layout.Pool + static_cast<std::size_t>(poolAt),
+          "a document path, not empty and not indexed before",
+          "document " + std::to_string(d) + " " + Quote(path, false));
+      }
+    }
+    if (next != this->Layout.End - this->Layout.Pool)
+    {
+      return this->Fail(diagnostics, this->Layout.Pool + static_cast<std::size_t>(next),
+        "the end of the documents' paths",
+        std::to_string(this->Layout.End - this->Layout.Pool - next) + " more bytes");
+    }
+    return true;
+  }
+
+private:
+  bool Fail(Diagnostics& diagnostics, std::size_t at, const std::string& expected,
+    const std::string& found) const
+  {
+    return FailAt(diagnostics, this->Storage->Path(), at, expected, found);
+  }
+
+  std::shared_ptr<const IndexStorage> Storage;
+  DocumentsLayout Layout;
+  std::vector<std::shared_ptr<const RoleAssignment>> Assignments;
+};
+
+// The documents' section at `layout`: the columns an opening reads verified and held to `limits`,
+// each document checked when it is built (every one now, opened whole). The table keeps the
+// storage alive.
+bool PlaceDocuments(const std::shared_ptr<IndexStorage>& storage, const DocumentsLayout& layout,
+  std::uint32_t documents, std::vector<std::shared_ptr<const RoleAssignment>> assignments,
+  const InputLimits& limits, IndexOpening opening, std::size_t payloadEnd, MotionDatabase& database,
+  std::shared_ptr<const StoredDocuments>& placed, Diagnostics& diagnostics)
+{
+  if (layout.End > payloadEnd)
+  {
+    return FailAt(diagnostics, storage->Path(), payloadEnd,
+      "the documents up to byte " + std::to_string(layout.End), "the end of the payload");
+  }
+  if (!storage->Verify(layout.FrameCounts, layout.Entries - layout.FrameCounts, diagnostics))
+  {
+    return false;
+  }
+  auto stored = std::make_shared<StoredDocuments>();
+  stored->FrameCounts.resize(documents);
+  stored->FrameRates.resize(documents);
+  const char* bytes = storage->Bytes().data();
+  std::memcpy(stored->FrameCounts.data(), bytes + layout.FrameCounts, 4 * std::size_t(documents));
+  std::memcpy(stored->FrameRates.data(), bytes + layout.FrameRates, 8 * std::size_t(documents));
+  stored->PathHashes = reinterpret_cast<const std::uint64_t*>(bytes + layout.PathHashes);
+  // As the readers held them.
+  for (std::uint32_t d = 0; d < documents; ++d)
+  {
+    const std::int64_t frames = static_cast<std::uint32_t>(stored->FrameCounts[d]);
+    const double rate = stored->FrameRates[d];
+    if (frames > limits.MaximumFrames || !limits.CheckFrameRate(rate, "").empty())
+    {
+      return FailAt(diagnostics, storage->Path(),
+        frames > limits.MaximumFrames ? layout.FrameCounts + 4 * d : layout.FrameRates + 8 * d,
+        "a frame count of " +
+          InputLimits::Describe(limits.MaximumFrames, "frames", "--max-frames") +
+          " and a frame rate from " + QuoteNumber(InputLimits::MinimumFrameRate) + " to " +
+          QuoteNumber(limits.MaximumFrameRate) + " Hz (--max-rate)",
+        "document " + std::to_string(d) + " with " + std::to_string(frames) + " frames at " +
+          QuoteNumber(rate) + " Hz");
+    }
+  }
+  const auto entries =
+    std::make_shared<const DocumentEntries>(storage, layout, std::move(assignments));
+  if (opening == IndexOpening::Whole && !entries->CheckAll(documents, diagnostics))
+  {
+    return false;
+  }
+  stored->Build = [entries](std::size_t d, IndexedDocument& document, Diagnostics& diagnostics)
+  { return entries->Build(d, document, diagnostics); };
+  database.Documents = DocumentTable(stored);
+  placed = std::move(stored);
   return true;
 }
 
@@ -561,10 +717,7 @@ private:
   bool Fail(Diagnostics& diagnostics, const void* at, const std::string& expected,
     const std::string& found) const
   {
-    diagnostics.Error(this->Path, 0,
-      "byte " + std::to_string(this->Storage.OffsetOf(at)) + ": expected " + expected + ", found " +
-        found);
-    return false;
+    return FailAt(diagnostics, this->Path, this->Storage.OffsetOf(at), expected, found);
   }
 
   const IndexStorage& Storage;
@@ -736,16 +889,44 @@ void Assignments::Put(Writer& file) const
   }
 }
 
-void PutDocument(Writer& file, const IndexedDocument& document, std::uint32_t assignment)
+void DocumentColumns::Put(const IndexedDocument& document, std::uint32_t assignment)
 {
-  file.PutString(document.Path);
-  file.PutString(document.SkeletonPath);
-  file.Put(static_cast<std::uint32_t>(document.FrameCount));
-  file.Put(document.FrameRate);
-  file.Put(assignment);
-  file.Put(document.Stamp.Bytes);
-  file.Put(document.Stamp.Modified);
-  file.Put(document.Stamp.Hash);
+  this->FrameCounts.Put(static_cast<std::uint32_t>(document.FrameCount));
+  this->FrameRates.Put(document.FrameRate);
+  this->PathHashes.Put(IndexChecksum(document.Path));
+  this->Entries.Put(this->PoolBytes);
+  this->Entries.Put(static_cast<std::uint32_t>(document.Path.size()));
+  this->Entries.Put(static_cast<std::uint32_t>(document.SkeletonPath.size()));
+  this->Entries.Put(assignment);
+  this->Entries.Put(std::uint32_t(0));
+  this->Entries.Put(document.Stamp.Bytes);
+  this->Entries.Put(document.Stamp.Modified);
+  this->Entries.Put(document.Stamp.Hash);
+  this->Pool.Bytes += document.Path;
+  this->Pool.Bytes += document.SkeletonPath;
+  this->PoolBytes += document.Path.size() + document.SkeletonPath.size();
+}
+
+void DocumentColumns::PutAll(Writer& file)
+{
+  for (const Writer* column : this->InOrder())
+  {
+    file.Pad();
+    file.Bytes += column->Bytes;
+  }
+}
+
+void DocumentColumns::Clear()
+{
+  for (Writer* column : this->InOrder())
+  {
+    column->Bytes.clear();
+  }
+}
+
+std::size_t DocumentsBytes(std::size_t offset, std::uint32_t documents, std::uint64_t poolBytes)
+{
+  return LayOutDocuments(offset, documents, poolBytes).End - offset;
 }
 
 std::size_t GroupBytes(
@@ -767,17 +948,20 @@ std::string SerializeDatabase(const MotionDatabase& database)
     assignmentOf.push_back(assignments.Of(document));
   }
   assignments.Put(file);
-  file.Put(static_cast<std::uint32_t>(database.Documents.size()));
+  format::DocumentColumns documents;
   for (std::size_t d = 0; d < database.Documents.size(); ++d)
   {
-    format::PutDocument(file, database.Documents[d], assignmentOf[d]);
+    documents.Put(database.Documents[d], assignmentOf[d]);
   }
+  file.Put(static_cast<std::uint32_t>(database.Documents.size()));
+  file.Put(documents.PoolBytes);
   for (const FeatureGroupIndex& group : database.Groups)
   {
     file.Put(group.Index.SegmentCount());
   }
   const bool hasTraces = database.HasTraces();
   file.Put(static_cast<std::uint8_t>(hasTraces));
+  documents.PutAll(file);
   std::vector<std::uint32_t> listOffsets, listEntries;
   for (const FeatureGroupIndex& group : database.Groups)
   {
@@ -876,21 +1060,28 @@ bool OpenDatabase(const std::shared_ptr<IndexStorage>& storage, MotionDatabase& 
   {
     return false;
   }
-  std::shared_ptr<const StoredDocuments> documents;
+  std::vector<std::shared_ptr<const RoleAssignment>> assignments;
+  std::uint32_t documentCount = 0;
+  std::uint64_t poolBytes = 0;
   std::vector<std::uint32_t> segmentCounts;
   bool hasTraces = false;
   Diagnostics parse;
   Reader in(bytes.substr(IndexHeaderBytes, payloadSize), IndexHeaderBytes, path, parse);
-  const bool parsed = ParseMetadata(in, storage, database, limits, opening == IndexOpening::Whole,
-    documents, segmentCounts, hasTraces);
+  const bool parsed =
+    ParseMetadata(in, database, assignments, documentCount, poolBytes, segmentCounts, hasTraces);
   if (!storage->Verify(0, IndexHeaderBytes + in.Offset() + 1, diagnostics))
   {
     return false;
   }
   diagnostics.Append(parse);
+  const DocumentsLayout documents =
+    LayOutDocuments(IndexHeaderBytes + in.Offset(), documentCount, poolBytes);
+  std::shared_ptr<const StoredDocuments> stored;
   if (!parsed ||
-    !PlaceSections(storage, IndexHeaderBytes + in.Offset(), documents, segmentCounts, hasTraces,
-      tableAt, opening, database, diagnostics))
+    !PlaceDocuments(storage, documents, documentCount, std::move(assignments), limits, opening,
+      tableAt, database, stored, diagnostics) ||
+    !PlaceSections(storage, documents.End, stored, segmentCounts, hasTraces, tableAt, opening,
+      database, diagnostics))
   {
     return false;
   }

@@ -7,18 +7,22 @@
  * Layout, little-endian: "MOCAPIDX", u32 version, u32 reserved (0), u64 payload bytes, payload,
  * one BlockChecksum (IndexStorage.h) per IndexBlockBytes of the file before them, and last the
  * BlockChecksum of that table, the file's checksum. Strings are u32 length + bytes. The payload
- * begins with the metadata (feature definitions, roles, documents, each group's segment count);
- * then, each at a multiple of 64 bytes, every group's arrays (document starts, per segment its
+ * begins with the metadata (feature definitions, roles, the document count and the size of their
+ * paths, each group's segment count); then, each at a multiple of 64 bytes, the documents' columns
+ * (format::DocumentColumns: frame counts, rates, path hashes, entries, the paths), every group's
+ * arrays (document starts, per segment its
  * start frame, code and document, the inverted lists as offsets per code and entries) and the
  * documents' traces, laid out as they lie in memory: an index is memory-mapped and read in place.
  *
- * Opening checks the size, the file's checksum and the metadata's blocks and values; then either
+ * Opening checks the size, the file's checksum, the metadata's blocks and values and the
+ * documents' frame counts, rates and path hashes; then either
  * every block and every group's values (IndexOpening::Whole, the default), or each group's
  * blocks and values when a query first uses it and each trace's blocks when a hit needs it
  * (IndexOpening::Lazy: opening costs what a query touches). Either way nothing is used unchecked;
  * a lazy open holds the lists to increasing segments of the index, where a whole one proves each
  * holds exactly its code's segments, and leaves the test for a path indexed twice. Documents are
- * built from the file's table when first read (DocumentTable.h).
+ * built from the file's table when first read, their entry and paths checked then
+ * (DocumentTable.h; a lazy open's readers Check them).
  * Writing goes to a temporary file beside the target, flushed to disk and renamed onto it, so a
  * failed or interrupted write leaves the previous index, and readers that opened it keep reading
  * it whole. Writers hold the index's exclusive lock, readers a shared one (IndexLock.h).
@@ -41,8 +45,9 @@ namespace mocap
 /// its documents' feature traces (FeatureTrace.h), for ranking. 4: each document carries the
 /// roles it was indexed with (RoleAssignment). 5: and the stamp of its files (RecordingStamp:
 /// u64 bytes, i64 modification time, u64 hash), for `mocap index --update`. 6: block checksums,
-/// and arrays (lists too) stored as they are used, for memory-mapping.
-constexpr std::uint32_t IndexFileVersion = 6;
+/// and arrays (lists too) stored as they are used, for memory-mapping. 7: the documents' table
+/// in columns, their paths apart, so that an opening reads 20 bytes a document.
+constexpr std::uint32_t IndexFileVersion = 7;
 /// Magic, version, reserved, payload size.
 constexpr std::size_t IndexHeaderBytes = 24;
 

@@ -10,6 +10,7 @@
 #include "Core/ArrayView.h"
 #include "Index/MotionDatabase.h"
 
+#include <array>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -77,8 +78,38 @@ private:
   std::vector<std::shared_ptr<const RoleAssignment>> Known;
 };
 
-/// A document's entry in the documents' table.
-void PutDocument(Writer& file, const IndexedDocument& document, std::uint32_t assignment);
+/// Bytes of a document's entry: u64 offset of its paths in the pool, u32 path and skeleton path
+/// lengths, u32 role assignment, u32 reserved (0), then its stamp (u64 bytes, i64 modification
+/// time, u64 hash).
+constexpr std::size_t DocumentEntryBytes = 48;
+
+/// The documents' section, column by column, each at a multiple of SectionAlignment: per
+/// document its frame count (u32), frame rate (f64) and path hash (u64, IndexChecksum of the
+/// path), which an opening reads; then its entry; then the pool of paths, document after
+/// document, each path followed by its skeleton path. A document's entry and paths are read
+/// when the document is.
+class DocumentColumns
+{
+public:
+  void Put(const IndexedDocument& document, std::uint32_t assignment);
+  /// The columns as a section from `file`'s end on, padded.
+  void PutAll(Writer& file);
+  /// Forgets the columns' bytes (written elsewhere), keeping the pool's size.
+  void Clear();
+  static constexpr std::size_t Count = 5;
+  /// The columns in the file's order.
+  std::array<Writer*, Count> InOrder()
+  {
+    return { &this->FrameCounts, &this->FrameRates, &this->PathHashes, &this->Entries,
+      &this->Pool };
+  }
+  Writer FrameCounts, FrameRates, PathHashes, Entries, Pool;
+  std::uint64_t PoolBytes = 0;
+};
+
+/// The size in bytes of the documents' section of `documents` over a pool of `poolBytes`, after
+/// its padding from `offset`.
+std::size_t DocumentsBytes(std::size_t offset, std::uint32_t documents, std::uint64_t poolBytes);
 
 /// The size in bytes of the arrays of a group of `documents` and `segments` over `features`,
 /// after its padding from `offset`, and the size of its padding.

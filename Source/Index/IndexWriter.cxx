@@ -7,6 +7,7 @@
 #include "Index/IndexStorage.h"
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -175,7 +176,10 @@ struct IndexWriter::State
   std::size_t ListBufferEntries;
   std::string Path;
   std::string Folder;
-  Spill Documents, Traces;
+  // The documents' columns (format::DocumentColumns), each spilled as documents arrive.
+  format::DocumentColumns Columns;
+  std::array<Spill, format::DocumentColumns::Count> ColumnSpills;
+  Spill Traces;
   std::vector<GroupSpills> Groups;
   format::Assignments Assignments;
   std::size_t DocumentCount = 0;
@@ -283,13 +287,15 @@ bool IndexWriter::State::PutFile(std::FILE* file)
   format::PutHead(head, this->Configuration);
   this->Assignments.Put(head);
   head.Put(static_cast<std::uint32_t>(this->DocumentCount));
-  format::Writer tail;
+  head.Put(this->Columns.PoolBytes);
   for (const GroupSpills& group : this->Groups)
   {
-    tail.Put(group.Segments);
+    head.Put(group.Segments);
   }
-  tail.Put(static_cast<std::uint8_t>(this->Traced));
-  std::size_t end = head.Bytes.size() + this->Documents.Size + tail.Bytes.size();
+  head.Put(static_cast<std::uint8_t>(this->Traced));
+  std::size_t end = head.Bytes.size();
+  end += format::DocumentsBytes(
+    end, static_cast<std::uint32_t>(this->DocumentCount), this->Columns.PoolBytes);
   for (std::size_t g = 0; g < this->Groups.size(); ++g)
   {
     end += format::GroupBytes(end, static_cast<std::uint32_t>(this->DocumentCount),
@@ -303,10 +309,16 @@ bool IndexWriter::State::PutFile(std::FILE* file)
   std::memcpy(&head.Bytes[16], &payload, 8);
 
   Sink sink(file);
-  if (!sink.Write(head.Bytes.data(), head.Bytes.size()) || !this->Copy(this->Documents, sink) ||
-    !sink.Write(tail.Bytes.data(), tail.Bytes.size()))
+  if (!sink.Write(head.Bytes.data(), head.Bytes.size()))
   {
     return false;
+  }
+  for (Spill& column : this->ColumnSpills)
+  {
+    if (!sink.Zeros(format::PaddingAfter(sink.Offset())) || !this->Copy(column, sink))
+    {
+      return false;
+    }
   }
   for (GroupSpills& group : this->Groups)
   {
@@ -349,7 +361,11 @@ bool IndexWriter::Open(const std::string& path, Diagnostics& diagnostics)
   const std::filesystem::path parent = std::filesystem::path(state.Path).parent_path();
   state.Folder = parent.empty() ? "." : parent.string();
   errno = 0;
-  bool opened = state.Documents.Open(state.Folder) && state.Traces.Open(state.Folder);
+  bool opened = state.Traces.Open(state.Folder);
+  for (Spill& column : state.ColumnSpills)
+  {
+    opened = opened && column.Open(state.Folder);
+  }
   for (GroupSpills& group : state.Groups)
   {
     opened = opened && group.Starts.Open(state.Folder) && group.Frames.Open(state.Folder) &&
@@ -363,10 +379,16 @@ bool IndexWriter::Append(const IndexedDocument& document,
   Diagnostics& diagnostics)
 {
   State& state = *this->Impl;
-  format::Writer entry;
-  format::PutDocument(entry, document, state.Assignments.Of(document));
+  format::DocumentColumns& columns = state.Columns;
+  columns.Put(document, state.Assignments.Of(document));
   errno = 0;
-  bool written = state.Documents.Write(entry.Bytes.data(), entry.Bytes.size());
+  bool written = true;
+  for (std::size_t c = 0; c < columns.Count; ++c)
+  {
+    const std::string& bytes = columns.InOrder()[c]->Bytes;
+    written = written && state.ColumnSpills[c].Write(bytes.data(), bytes.size());
+  }
+  columns.Clear();
   const auto owner = static_cast<std::uint32_t>(state.DocumentCount);
   std::vector<std::uint32_t> frames, codes;
   for (std::size_t g = 0; g < state.Groups.size() && written; ++g)

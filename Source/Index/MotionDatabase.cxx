@@ -290,6 +290,19 @@ bool MotionDatabase::CheckTraces(
   return true;
 }
 
+bool MotionDatabase::CheckDocuments(
+  const std::vector<std::size_t>& documents, Diagnostics& diagnostics) const
+{
+  for (const std::size_t d : documents)
+  {
+    if (!this->Documents.Check(d, diagnostics))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 bool MotionDatabase::CheckAll(Diagnostics& diagnostics) const
 {
   if (!this->Storage)
@@ -336,12 +349,10 @@ int MotionDatabase::FindDocument(const std::string& path) const
   const std::string canonical = CanonicalPath(path);
   for (const std::string* wanted : { &path, &canonical })
   {
-    for (std::size_t d = 0; d < this->Documents.size(); ++d)
+    const int found = this->Documents.Find(*wanted);
+    if (found >= 0)
     {
-      if (this->Documents.Path(d) == *wanted)
-      {
-        return static_cast<int>(d);
-      }
+      return found;
     }
   }
   return -1;

@@ -65,6 +65,8 @@ public:
   bool CheckGroup(std::size_t g, Diagnostics& diagnostics) const;
   /// As CheckGroup, for the traces of these documents (their blocks of the file).
   bool CheckTraces(const std::vector<std::uint32_t>& documents, Diagnostics& diagnostics) const;
+  /// As CheckGroup, for these documents' entries (DocumentTable::Check).
+  bool CheckDocuments(const std::vector<std::size_t>& documents, Diagnostics& diagnostics) const;
   /// Every group and every byte of the file.
   bool CheckAll(Diagnostics& diagnostics) const;
 
@@ -104,7 +106,8 @@ public:
   /// Segment + Append.
   bool Add(const Motion& motion, const std::string& skeletonPath, Diagnostics& diagnostics);
 
-  /// Index of the document with this path, as stored or as its canonical spelling, or -1.
+  /// Index of the document with this path, as stored or as its canonical spelling, or -1
+  /// (DocumentTable::Find: Check it before reading it).
   int FindDocument(const std::string& path) const;
   std::size_t SegmentCount() const;
   long FrameCount() const;

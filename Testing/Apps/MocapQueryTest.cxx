@@ -381,6 +381,21 @@ TEST_F(MocapQueryTest, QueriesCheckWhatTheyReadAndVerifyChecksEverything)
   EXPECT_NE(verify.ExitCode, 0);
   EXPECT_NE(verify.Err.find("to match block " + block + "'s checksum"), std::string::npos)
     << verify.Err;
+
+  // The example's entry is read, and checked, when the query finds it in the index.
+  const std::string squat = std::filesystem::canonical(DataPath(Squat)).string();
+  std::string pathBytes(database.Storage->Bytes());
+  const std::size_t pathAt = pathBytes.find(squat) + squat.size() / 2;
+  ASSERT_LT(pathAt, pathBytes.size());
+  pathBytes[pathAt] ^= 0x02;
+  std::ofstream(damaged, std::ios::binary) << pathBytes;
+  const auto example = RunMocap("query " + damaged + " --example '" + DataPath(Squat) +
+    "' --features A.kneeRightAngle,A.kneeLeftAngle");
+  EXPECT_EQ(example.ExitCode, 2);
+  EXPECT_NE(example.Err.find(damaged + ": byte " +
+              std::to_string(pathAt / IndexBlockBytes * IndexBlockBytes) + ": expected bytes "),
+    std::string::npos)
+    << example.Err;
   std::remove(damaged.c_str());
 }
 
@@ -396,12 +411,12 @@ TEST_F(MocapQueryTest, ErrorsAreOneLineAndExitTwo)
     << range.Err;
   const std::string bogus = Index + ".bogus";
   std::FILE* file = std::fopen(bogus.c_str(), "wb");
-  const char header[12] = { 'M', 'O', 'C', 'A', 'P', 'I', 'D', 'X', 7, 0, 0, 0 };
+  const char header[12] = { 'M', 'O', 'C', 'A', 'P', 'I', 'D', 'X', 6, 0, 0, 0 };
   std::fwrite(header, 1, sizeof(header), file);
   std::fclose(file);
   const auto version = RunMocap("query " + bogus + " --example '" + DataPath(Squat) + "'");
   EXPECT_EQ(version.ExitCode, 2);
-  EXPECT_NE(version.Err.find("expected index format version 6"), std::string::npos) << version.Err;
+  EXPECT_NE(version.Err.find("expected index format version 7"), std::string::npos) << version.Err;
   std::remove(bogus.c_str());
   const auto mode = RunMocap("query " + Index + " --example x.bvh --mode fast");
   EXPECT_EQ(mode.ExitCode, 2);

@@ -101,7 +101,7 @@ TEST(IndexFileTest, DamagedFilesAreRefusedWithTheirByteOffset)
   std::string version = bytes;
   version[8] = 99;
   EXPECT_EQ(ParseError(version),
-    "db.mocapidx: byte 8: expected index format version 6 (rebuild "
+    "db.mocapidx: byte 8: expected index format version 7 (rebuild "
     "the index with this mocap), found version 99");
   EXPECT_NE(ParseError("").find("found end of file"), std::string::npos);
 }
@@ -187,10 +187,55 @@ TEST(IndexFileTest, LazyOpeningChecksWhatIsUsed)
     << groupErrors.FirstError();
   EXPECT_FALSE(lied.CheckGroup(1, groupErrors)); // and again
   EXPECT_FALSE(open(lie, IndexOpening::Whole, whole, wholeErrors));
+
+  // A damaged path fails its document, found by its hash, and not the first document's.
+  const std::string lastPath = database.Documents[last].Path;
+  const std::size_t pathAt = bytes.rfind(lastPath);
+  ASSERT_NE(pathAt, std::string::npos);
+  ASSERT_EQ(bytes.find(lastPath), pathAt) << "the path lies only in the pool";
+  const std::size_t firstPath = bytes.find(database.Documents[0].Path);
+  ASSERT_GT((pathAt + lastPath.size() / 2) / IndexBlockBytes, firstPath / IndexBlockBytes);
+  std::string badPath = bytes;
+  badPath[pathAt + lastPath.size() / 2] ^= 0x04;
+  MotionDatabase pathless;
+  ASSERT_TRUE(open(badPath, IndexOpening::Lazy, pathless, diagnostics)) << diagnostics.Report();
+  EXPECT_TRUE(pathless.CheckDocuments({ 0 }, diagnostics)) << diagnostics.Report();
+  EXPECT_EQ(pathless.Documents[0].Path, database.Documents[0].Path);
+  EXPECT_EQ(pathless.FindDocument(lastPath), static_cast<int>(last));
+  Diagnostics pathErrors;
+  EXPECT_FALSE(pathless.CheckDocuments({ 0, last }, pathErrors));
+  EXPECT_NE(pathErrors.FirstError().find("'s checksum, found other bytes"), std::string::npos)
+    << pathErrors.FirstError();
+  EXPECT_THROW(pathless.Documents[last], std::logic_error);
+  Diagnostics wholePathErrors;
+  EXPECT_FALSE(open(badPath, IndexOpening::Whole, whole, wholePathErrors));
+  EXPECT_EQ(wholePathErrors.FirstError(), pathErrors.FirstError());
+
+  // An entry whose values lie, sealed: document 1's roles are not among the index's.
+  const std::uint64_t stampHash = database.Documents[1].Stamp.Hash;
+  const std::size_t entryAt =
+    bytes.find(std::string(reinterpret_cast<const char*>(&stampHash), 8)) - 40;
+  std::string badRoles = bytes;
+  const std::uint32_t roles = 99;
+  std::memcpy(&badRoles[entryAt + 16], &roles, 4);
+  badRoles = SealIndex(IndexHeaderAndPayload(badRoles));
+  MotionDatabase roleless;
+  ASSERT_TRUE(open(badRoles, IndexOpening::Lazy, roleless, diagnostics)) << diagnostics.Report();
+  EXPECT_TRUE(roleless.CheckDocuments({ 0, 2 }, diagnostics)) << diagnostics.Report();
+  Diagnostics roleErrors;
+  EXPECT_FALSE(roleless.CheckDocuments({ 1 }, roleErrors));
+  EXPECT_NE(roleErrors.FirstError().find("byte " + std::to_string(entryAt + 16) +
+              ": expected a role assignment number below "),
+    std::string::npos)
+    << roleErrors.FirstError();
+  EXPECT_NE(roleErrors.FirstError().find("found document 1 with 99"), std::string::npos);
+  Diagnostics wholeRoleErrors;
+  EXPECT_FALSE(open(badRoles, IndexOpening::Whole, whole, wholeRoleErrors));
+  EXPECT_EQ(wholeRoleErrors.FirstError(), roleErrors.FirstError());
 }
 
 // An opened index builds a document the first time it is read, once for every thread and copy:
-// opening, finding a path, counting frames and placing the traces build none.
+// opening, counting frames and placing the traces build none, finding a path the one found.
 TEST(IndexFileTest, DocumentsAreBuiltWhenFirstRead)
 {
   const MotionDatabase database = Build({ "hdm05/squat1Reps", "hdm05/kickLFront1Reps" }, 2);
@@ -201,17 +246,19 @@ TEST(IndexFileTest, DocumentsAreBuiltWhenFirstRead)
   const std::size_t count = database.Documents.size();
   ASSERT_EQ(loaded.Documents.size(), count);
   EXPECT_EQ(loaded.Documents.BuiltCount(), 0u);
-  EXPECT_EQ(loaded.FindDocument(database.Documents[7].Path), 7);
   EXPECT_EQ(loaded.FrameCount(), database.FrameCount());
   EXPECT_EQ(loaded.Documents.FrameRate(5), database.Documents[5].FrameRate);
   EXPECT_EQ(loaded.Documents.BuiltCount(), 0u);
+  EXPECT_EQ(loaded.FindDocument(database.Documents[7].Path), 7);
+  EXPECT_EQ(loaded.FindDocument(database.Documents[7].Path + ".elsewhere"), -1);
+  EXPECT_EQ(loaded.Documents.BuiltCount(), 1u);
 
   const IndexedDocument* seen[2] = {};
   std::thread other([&] { seen[0] = &loaded.Documents[3]; });
   seen[1] = &loaded.Documents[3];
   other.join();
   EXPECT_EQ(seen[0], seen[1]);
-  EXPECT_EQ(loaded.Documents.BuiltCount(), 1u);
+  EXPECT_EQ(loaded.Documents.BuiltCount(), 2u);
   const MotionDatabase copy = loaded;
   EXPECT_EQ(&copy.Documents[3], seen[0]); // copies share what is built
 
