@@ -20,6 +20,7 @@
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
+#include "vtkTypeUInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 
 #include "Features/RelationalFeatures.h"
@@ -109,12 +110,13 @@ int vtkMocapFeatureFilter::RequestData(
   output->ShallowCopy(input);
   const vtkIdType jointCount = motion.JointCount();
   const vtkIdType pointCount = input->GetNumberOfPoints();
-  vtkNew<vtkDoubleArray> code;
+  // Integers, as a double holds codes of at most 53 features exactly.
+  vtkNew<vtkTypeUInt64Array> code;
   code->SetName("FeatureCode");
   code->SetNumberOfValues(pointCount);
   for (vtkIdType id = 0; id < pointCount; ++id)
   {
-    code->SetValue(id, static_cast<double>(matrix.Codes[id / jointCount]));
+    code->SetValue(id, matrix.Codes[id / jointCount]);
   }
   output->GetPointData()->AddArray(code);
 
@@ -152,11 +154,11 @@ int vtkMocapFeatureFilter::RequestData(
     }
     table->AddColumn(column);
   }
-  vtkNew<vtkDoubleArray> codeColumn;
+  vtkNew<vtkTypeUInt64Array> codeColumn;
   codeColumn->SetName("FeatureCode");
   for (std::uint64_t frameCode : matrix.Codes)
   {
-    codeColumn->InsertNextValue(static_cast<double>(frameCode));
+    codeColumn->InsertNextValue(frameCode);
   }
   table->AddColumn(codeColumn);
   output->GetFieldData()->AddArray(ids);

@@ -15,7 +15,8 @@
  * features) are evaluated per frame with body-relative thresholds and hysteresis.
  *
  * Output port 0: the input polydata with point arrays `FeatureCode` (the frame's code,
- * sum of 2^i b_i, as double so any mapper colours by it) and one unsigned char array per feature
+ * sum of 2^i b_i, a vtkTypeUInt64Array: exact for up to 64 features, and any mapper colours by
+ * it; read it with vtkMocapPolyData::FeatureCode) and one unsigned char array per feature
  * named by its identifier (e.g. `A.kneeRightAngle`); every point carries its frame's values.
  * Field data `FeatureIds` lists the features in code order.
  * Output port 1: a vtkTable with one row per frame: `Frame`, `Time`, one column per feature,

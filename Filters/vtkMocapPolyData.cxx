@@ -18,6 +18,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
+#include "vtkTypeUInt64Array.h"
 
 #include <sstream>
 
@@ -200,4 +201,14 @@ bool vtkMocapPolyData::ToMotion(
       : Eigen::Vector3d(motion.Position(0, j) - motion.Position(0, joint.Parent));
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+std::uint64_t vtkMocapPolyData::FeatureCode(vtkDataArray* codes, vtkIdType id)
+{
+  if (auto* exact = vtkTypeUInt64Array::FastDownCast(codes))
+  {
+    return exact->GetValue(id);
+  }
+  return static_cast<std::uint64_t>(codes->GetTuple1(id));
 }

@@ -25,6 +25,11 @@
 #include "Core/Diagnostics.h" // For mocap::Diagnostics
 #include "Core/Motion.h"      // For mocap::Motion
 
+#include "vtkType.h" // For vtkIdType
+
+#include <cstdint>
+
+class vtkDataArray;
 class vtkPolyData;
 
 class MOCAPFILTERS_EXPORT vtkMocapPolyData
@@ -36,6 +41,10 @@ public:
   /// Rebuilds a motion (skeleton names, parents, roles, rate, positions; no channel values) from a
   /// skeleton sequence. Reports what is missing or inconsistent and returns false.
   static bool ToMotion(vtkPolyData* input, mocap::Motion& motion, mocap::Diagnostics& diagnostics);
+
+  /// Value `id` of a `FeatureCode` array: exact in the 64-bit integer arrays the filters write
+  /// (vtkTypeUInt64Array, any 64 features), as rounded from any other array type.
+  static std::uint64_t FeatureCode(vtkDataArray* codes, vtkIdType id);
 };
 
 #endif

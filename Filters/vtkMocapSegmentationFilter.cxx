@@ -17,12 +17,14 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMocapPolyData.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
+#include "vtkTypeUInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 
 #include "Segmentation/AdaptiveSegmenter.h"
@@ -104,7 +106,7 @@ int vtkMocapSegmentationFilter::RequestData(
   std::vector<std::uint64_t> frameCodes(frameCount);
   for (vtkIdType t = 0; t < frameCount; ++t)
   {
-    frameCodes[t] = static_cast<std::uint64_t>(codes->GetTuple1(t * jointCount));
+    frameCodes[t] = vtkMocapPolyData::FeatureCode(codes, t * jointCount);
   }
   const std::vector<mocap::Segment> segments = mocap::SegmentCodes(frameCodes);
   this->UpdateProgress(0.3);
@@ -114,7 +116,7 @@ int vtkMocapSegmentationFilter::RequestData(
   output->GetFieldData()->PassData(input->GetFieldData());
   vtkNew<vtkCellArray> lines;
   auto segmentIndex = Named<vtkIntArray>("SegmentIndex");
-  auto code = Named<vtkDoubleArray>("FeatureCode");
+  auto code = Named<vtkTypeUInt64Array>("FeatureCode");
   auto startFrame = Named<vtkIntArray>("StartFrame");
   auto endFrame = Named<vtkIntArray>("EndFrame");
   auto jointIndex = Named<vtkIntArray>("JointIndex");
@@ -132,7 +134,7 @@ int vtkMocapSegmentationFilter::RequestData(
       }
       lines->InsertNextCell(line);
       segmentIndex->InsertNextValue(static_cast<int>(s));
-      code->InsertNextValue(static_cast<double>(segment.Code));
+      code->InsertNextValue(segment.Code);
       startFrame->InsertNextValue(segment.StartFrame);
       endFrame->InsertNextValue(segment.EndFrame());
       jointIndex->InsertNextValue(static_cast<int>(joint));
@@ -161,7 +163,7 @@ int vtkMocapSegmentationFilter::RequestData(
   auto tableFrames = Named<vtkIntArray>("Frames");
   auto startTime = Named<vtkDoubleArray>("StartTime");
   auto endTime = Named<vtkDoubleArray>("EndTime");
-  auto tableCode = Named<vtkDoubleArray>("FeatureCode");
+  auto tableCode = Named<vtkTypeUInt64Array>("FeatureCode");
   for (std::size_t s = 0; s < segments.size(); ++s)
   {
     tableIndex->InsertNextValue(static_cast<int>(s));
@@ -170,7 +172,7 @@ int vtkMocapSegmentationFilter::RequestData(
     tableFrames->InsertNextValue(segments[s].Length);
     startTime->InsertNextValue(segments[s].StartFrame / frameRate);
     endTime->InsertNextValue(segments[s].EndFrame() / frameRate);
-    tableCode->InsertNextValue(static_cast<double>(segments[s].Code));
+    tableCode->InsertNextValue(segments[s].Code);
   }
   for (vtkAbstractArray* column : { static_cast<vtkAbstractArray*>(tableIndex),
          static_cast<vtkAbstractArray*>(tableStart), static_cast<vtkAbstractArray*>(tableEnd),

@@ -8,6 +8,7 @@
 #include "vtkExecutive.h"
 #include "vtkIdList.h"
 #include "vtkMocapFeatureFilter.h"
+#include "vtkMocapPolyData.h"
 #include "vtkMocapReader.h"
 #include "vtkMocapSegmentationFilter.h"
 #include "vtkNew.h"
@@ -97,6 +98,52 @@ int TestMocapFeatureFilter(int, char*[])
   }
   Check(segmentTable->GetValueByName(1, "StartFrame").ToInt() == segments[1].StartFrame,
     "segment table start frames");
+
+  // 64 features (set A's and most of B's): codes past a double's 53 bits stay exact, so the
+  // filters segment as the core does.
+  mocap::FeatureSelection setA, setB;
+  Check(mocap::ParseFeatureSelection("A", 'A', setA, diagnostics) &&
+      mocap::ParseFeatureSelection("B", 'B', setB, diagnostics),
+    "sets A and B");
+  std::string wide;
+  std::vector<std::string> wideIds = setA.Ids();
+  for (const std::string& id : setB.Ids())
+  {
+    wideIds.push_back(id);
+  }
+  wideIds.resize(64);
+  for (const std::string& id : wideIds)
+  {
+    wide += (wide.empty() ? "" : ",") + id;
+  }
+  mocap::FeatureSelection wideSelection;
+  mocap::FeatureMatrix wideMatrix;
+  Check(mocap::ParseFeatureSelection(wide, 'A', wideSelection, diagnostics) &&
+      mocap::ComputeFeatures(motion, wideSelection, wideMatrix, diagnostics),
+    "core computes 64 features");
+  const std::vector<mocap::Segment> wideSegments = mocap::SegmentCodes(wideMatrix.Codes);
+  bool beyondDouble = false;
+  for (const std::uint64_t frameCode : wideMatrix.Codes)
+  {
+    beyondDouble |= static_cast<std::uint64_t>(static_cast<double>(frameCode)) != frameCode;
+  }
+  Check(beyondDouble, "some code of the squat is not a double");
+  features->SetFeatureGroup(nullptr);
+  features->SetFeatureNames(wide.c_str());
+  segmentation->Update();
+  vtkTable* wideTable = segmentation->GetSegmentTable();
+  Check(wideTable->GetNumberOfRows() == static_cast<vtkIdType>(wideSegments.size()),
+    "64 features: the core's segments");
+  for (vtkIdType s = 0;
+       s < wideTable->GetNumberOfRows() && s < static_cast<vtkIdType>(wideSegments.size()); ++s)
+  {
+    Check(wideTable->GetValueByName(s, "FeatureCode").ToTypeUInt64() == wideSegments[s].Code &&
+        wideTable->GetValueByName(s, "StartFrame").ToInt() == wideSegments[s].StartFrame,
+      "64 features: each segment's exact code and start");
+  }
+  vtkDataArray* wideCodes = features->GetOutput()->GetPointData()->GetArray("FeatureCode");
+  Check(wideCodes && vtkMocapPolyData::FeatureCode(wideCodes, 40 * joints) == wideMatrix.Codes[40],
+    "64 features: point codes exact");
 
   // Errors: an unknown feature name and an input that is not a skeleton sequence.
   vtkNew<vtkTest::ErrorObserver> observer;

@@ -69,6 +69,32 @@ check(3 not in codes, "never both feet behind the other leg")
 check(segmentation.GetOutput().GetNumberOfLines() == 31 * segments.GetNumberOfRows(),
       "one polyline per joint and segment")
 
+# 64 features: the codes are 64-bit integers, exact past a double's 53 bits; the segments are
+# the runs of the per-frame bits, summed here from the table's 0/1 columns.
+wide = mocap.vtkMocapFeatureFilter()
+wide.SetInputConnection(reader.GetOutputPort())
+wide.SetFeatureSet("A")
+wide.Update()
+ids = [wide.GetFrameTable().GetColumnName(c) for c in range(2, wide.GetFrameTable().GetNumberOfColumns() - 1)]
+wide.SetFeatureSet("B")
+wide.Update()
+ids += [wide.GetFrameTable().GetColumnName(c) for c in range(2, wide.GetFrameTable().GetNumberOfColumns() - 1)]
+wide.SetFeatureSet("A")  # for names without a set; these have theirs
+wide.SetFeatureNames(",".join(ids[:64]))
+wide_segments = mocap.vtkMocapSegmentationFilter()
+wide_segments.SetInputConnection(wide.GetOutputPort())
+wide_segments.Update()
+table = wide.GetFrameTable()
+frame_codes = [sum(int(table.GetValueByName(t, name).ToInt()) << i for i, name in enumerate(ids[:64]))
+               for t in range(table.GetNumberOfRows())]
+runs = [c for t, c in enumerate(frame_codes) if t == 0 or c != frame_codes[t - 1]]
+check(any(c > 2 ** 53 for c in frame_codes), "64 features: codes past 2^53")
+check(wide.GetOutput().GetPointData().GetArray("FeatureCode").GetClassName() == "vtkTypeUInt64Array",
+      "64 features: an integer code array")
+stored = wide_segments.GetSegmentTable()
+check([stored.GetValueByName(r, "FeatureCode").ToTypeUInt64() for r in range(stored.GetNumberOfRows())] == runs,
+      "64 features: the segments are the runs of the bits, codes exact")
+
 # Query by example from Python: index two walks, query with a stretch of 07_01.
 index = mocap.vtkMocapIndex()
 check(index.AddPath(os.path.join(data, "cmu-amc", "amc")) == 1, "index the CMU AMC folder")
