@@ -16,6 +16,7 @@ set(classes
 set(nowrap_classes
   vtkMocapOffscreenImage
   vtkMocapPolyData
+  vtkMocapTimeSteps
   )
 vtk_module_add_module(Mocap::Filters
   CLASSES ${classes}

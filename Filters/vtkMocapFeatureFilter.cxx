@@ -14,6 +14,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMocapPolyData.h"
+#include "vtkMocapTimeSteps.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -51,6 +52,7 @@ void vtkMocapFeatureFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeatureNames: " << (this->FeatureNames ? this->FeatureNames : "(none)") << "\n";
   os << indent
      << "QuirkVariant: " << (this->QuirkVariant == FAITHFUL ? "FAITHFUL" : "BODY_RELATIVE") << "\n";
+  os << indent << "WholeSequence: " << (this->WholeSequence ? "on" : "off") << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -78,9 +80,33 @@ int vtkMocapFeatureFilter::FillOutputPortInformation(int port, vtkInformation* i
 }
 
 //------------------------------------------------------------------------------
+int vtkMocapFeatureFilter::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  // Port 0 keeps the input's time steps (copied by the pipeline) unless it is whole; the table
+  // never changes with time.
+  if (this->WholeSequence)
+  {
+    vtkMocapTimeSteps::Unpublish(outputVector->GetInformationObject(0));
+  }
+  vtkMocapTimeSteps::Unpublish(outputVector->GetInformationObject(1));
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapFeatureFilter::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // Features hold over time (hysteresis, velocities): they are computed on every frame.
+  vtkMocapTimeSteps::RequestWholeSequences(inputVector, 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 int vtkMocapFeatureFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  vtkMocapTimeSteps::ReleaseWholeSequences(inputVector, 1);
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkTable* table = vtkTable::GetData(outputVector, 1);
@@ -107,7 +133,8 @@ int vtkMocapFeatureFilter::RequestData(
     return 1;
   }
 
-  output->ShallowCopy(input);
+  vtkNew<vtkPolyData> sequence;
+  sequence->ShallowCopy(input);
   const vtkIdType jointCount = motion.JointCount();
   const vtkIdType pointCount = input->GetNumberOfPoints();
   // Integers, as a double holds codes of at most 53 features exactly.
@@ -118,7 +145,7 @@ int vtkMocapFeatureFilter::RequestData(
   {
     code->SetValue(id, matrix.Codes[id / jointCount]);
   }
-  output->GetPointData()->AddArray(code);
+  sequence->GetPointData()->AddArray(code);
 
   vtkNew<vtkIntArray> frameColumn;
   frameColumn->SetName("Frame");
@@ -144,7 +171,7 @@ int vtkMocapFeatureFilter::RequestData(
     {
       perPoint->SetValue(id, matrix.Bit(static_cast<int>(id / jointCount), i));
     }
-    output->GetPointData()->AddArray(perPoint);
+    sequence->GetPointData()->AddArray(perPoint);
     vtkNew<vtkUnsignedCharArray> column;
     column->SetName(matrix.Ids[i].c_str());
     column->SetNumberOfValues(matrix.FrameCount);
@@ -161,8 +188,10 @@ int vtkMocapFeatureFilter::RequestData(
     codeColumn->InsertNextValue(frameCode);
   }
   table->AddColumn(codeColumn);
-  output->GetFieldData()->AddArray(ids);
+  sequence->GetFieldData()->AddArray(ids);
   table->GetFieldData()->AddArray(ids);
+  vtkMocapTimeSteps::OutputAtRequestedTime(
+    outputVector->GetInformationObject(0), sequence, output, this->WholeSequence);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -81,6 +81,18 @@ public:
   void SetQuirkVariantToFaithful() { this->SetQuirkVariant(FAITHFUL); }
   ///@}
 
+  ///@{
+  /**
+   * When on, port 0 outputs the whole featured sequence at any requested time, and no time
+   * steps are published. Default: off: asked for a time step, port 0 outputs that frame's pose
+   * (vtkMocapTimeSteps) with its feature arrays, computed over the whole sequence, which the
+   * filter always asks its input for; port 1 is always the whole table.
+   */
+  vtkSetMacro(WholeSequence, bool);
+  vtkGetMacro(WholeSequence, bool);
+  vtkBooleanMacro(WholeSequence, bool);
+  ///@}
+
   /**
    * The per-frame table (output port 1).
    */
@@ -92,6 +104,10 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
@@ -99,6 +115,7 @@ protected:
   char* FeatureGroup = nullptr;
   char* FeatureNames = nullptr;
   int QuirkVariant = BODY_RELATIVE;
+  bool WholeSequence = false;
 
 private:
   vtkMocapFeatureFilter(const vtkMocapFeatureFilter&) = delete;

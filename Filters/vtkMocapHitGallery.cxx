@@ -19,6 +19,7 @@
 #include "vtkMocapIndex.h"
 #include "vtkMocapOffscreenImage.h"
 #include "vtkMocapPolyData.h"
+#include "vtkMocapTimeSteps.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
@@ -202,6 +203,7 @@ int vtkMocapHitGallery::FillInputPortInformation(int port, vtkInformation* info)
 int vtkMocapHitGallery::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
+  vtkMocapTimeSteps::UnpublishAll(outputVector); // the same at every time
   // The size follows the properties, not the table, which does not exist yet.
   int size[2];
   this->GetImageSize(this->MaximumHits, this->GetNumberOfInputConnections(1) > 0, size);
@@ -211,9 +213,18 @@ int vtkMocapHitGallery::RequestInformation(
 }
 
 //------------------------------------------------------------------------------
+int vtkMocapHitGallery::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkMocapTimeSteps::RequestWholeSequences(inputVector, 2);
+  return this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
+}
+
+//------------------------------------------------------------------------------
 int vtkMocapHitGallery::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  vtkMocapTimeSteps::ReleaseWholeSequences(inputVector, 2);
   vtkTable* hits = vtkTable::GetData(inputVector[0], 0);
   vtkPolyData* exampleData =
     this->GetNumberOfInputConnections(1) > 0 ? vtkPolyData::GetData(inputVector[1], 0) : nullptr;

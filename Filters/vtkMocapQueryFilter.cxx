@@ -15,6 +15,7 @@
 #include "vtkIntArray.h"
 #include "vtkMocapIndex.h"
 #include "vtkMocapPolyData.h"
+#include "vtkMocapTimeSteps.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
@@ -141,9 +142,26 @@ int vtkMocapQueryFilter::FillInputPortInformation(int port, vtkInformation* info
 }
 
 //------------------------------------------------------------------------------
+int vtkMocapQueryFilter::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkMocapTimeSteps::UnpublishAll(outputVector); // the same at every time
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapQueryFilter::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  vtkMocapTimeSteps::RequestWholeSequences(inputVector, 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 int vtkMocapQueryFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  vtkMocapTimeSteps::ReleaseWholeSequences(inputVector, 1);
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkTable* output = vtkTable::GetData(outputVector, 0);
   const mocap::MotionDatabase* database = this->Index ? this->Index->GetDatabase() : nullptr;

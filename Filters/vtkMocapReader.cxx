@@ -16,6 +16,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMocapPolyData.h"
+#include "vtkMocapTimeSteps.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 
@@ -81,6 +82,7 @@ void vtkMocapReader::PrintSelf(ostream& os, vtkIndent indent)
      << "SkeletonFileName: " << (this->SkeletonFileName ? this->SkeletonFileName : "(none)")
      << "\n";
   os << indent << "FrameRate: " << this->FrameRate << "\n";
+  os << indent << "WholeSequence: " << (this->WholeSequence ? "on" : "off") << "\n";
   os << indent << "Index: " << static_cast<void*>(this->Index) << "\n";
   os << indent << "RoleConvention: " << this->RoleConvention << "\n";
   os << indent << "RoleMapFileName: " << (this->RoleMapFileName ? this->RoleMapFileName : "(none)")
@@ -95,16 +97,20 @@ void vtkMocapReader::PrintSelf(ostream& os, vtkIndent indent)
 }
 
 //------------------------------------------------------------------------------
-int vtkMocapReader::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+bool vtkMocapReader::ReadSequence()
 {
+  if (this->SequenceTime > this->GetMTime() &&
+    (!this->Index || this->SequenceTime > this->Index->GetMTime()))
+  {
+    return true;
+  }
+  this->Sequence->Initialize();
   this->SetErrorCode(vtkErrorCode::NoError);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   if (!this->FileName || !*this->FileName)
   {
     vtkErrorMacro(<< "A FileName must be specified.");
     this->SetErrorCode(vtkErrorCode::NoFileNameError);
-    return 0;
+    return false;
   }
 
   this->UpdateProgress(0.0);
@@ -136,16 +142,54 @@ int vtkMocapReader::RequestData(
   {
     vtkErrorMacro(<< diagnostics.FirstError());
     this->SetErrorCode(vtkErrorCode::FileFormatError);
-    return 0;
+    return false;
   }
   this->UpdateProgress(0.8);
+  this->RoleConvention = motion.Skel.RoleConventionName;
+  std::copy(motion.Skel.RoleRules.begin(), motion.Skel.RoleRules.end(), this->RoleRules);
+  vtkMocapPolyData::FromMotion(motion, this->Sequence);
+  this->SequenceTime.Modified();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapReader::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  // The frames must be known to publish their times: the file is read here, once.
+  if (!this->ReadSequence())
+  {
+    return 0;
+  }
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkIdType frames = 0;
+  double rate = 0;
+  if (this->WholeSequence || !vtkMocapTimeSteps::FramesOf(this->Sequence, frames, rate))
+  {
+    vtkMocapTimeSteps::Unpublish(outInfo);
+  }
+  else
+  {
+    vtkMocapTimeSteps::Publish(outInfo, frames, rate);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!this->ReadSequence())
+  {
+    return 0;
+  }
   if (this->GetAbortExecute())
   {
     return 1;
   }
-  this->RoleConvention = motion.Skel.RoleConventionName;
-  std::copy(motion.Skel.RoleRules.begin(), motion.Skel.RoleRules.end(), this->RoleRules);
-  vtkMocapPolyData::FromMotion(motion, output);
+  vtkMocapTimeSteps::OutputAtRequestedTime(
+    outputVector->GetInformationObject(0), this->Sequence, output, this->WholeSequence);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -11,7 +11,10 @@
  * @brief   reads a BVH, ASF/AMC, FBX, glTF/GLB or Collada recording into a skeleton sequence
  *
  * vtkMocapReader is a source producing the skeleton-sequence vtkPolyData described in
- * vtkMocapPolyData (all frames at once; `FrameRate` in field data). Joint positions come from
+ * vtkMocapPolyData (all frames at once; `FrameRate` in field data). It publishes a time step
+ * per frame (vtkMocapTimeSteps: `TIME_STEPS`, `TIME_RANGE`); asked for one (`UPDATE_TIME_STEP`,
+ * as an animation or vtkAlgorithm::UpdateTimeStep asks), it outputs that frame's pose, joints
+ * and bones, unless WholeSequence is on. Joint positions come from
  * forward kinematics (BVH, ASF/AMC) or the scene's animation (FBX, glTF, Collada, through
  * assimp), in file units and file axes. Canonical body roles are mapped automatically on any
  * humanoid rig (built-in conventions, joint names, then topology), then by the `mocap.roles`
@@ -24,6 +27,8 @@
 #define vtkMocapReader_h
 
 #include "MocapFiltersModule.h" // For export macro
+#include "vtkNew.h"             // For vtkNew
+#include "vtkPolyData.h"        // For the sequence read
 #include "vtkPolyDataAlgorithm.h"
 
 #include <string> // For std::string
@@ -68,6 +73,17 @@ public:
    */
   vtkSetClampMacro(FrameRate, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(FrameRate, double);
+  ///@}
+
+  ///@{
+  /**
+   * When on, the whole sequence is output at any requested time, and no time steps are
+   * published. Default: off (a request without a time gets the whole sequence; one with a time
+   * gets that frame's pose).
+   */
+  vtkSetMacro(WholeSequence, bool);
+  vtkGetMacro(WholeSequence, bool);
+  vtkBooleanMacro(WholeSequence, bool);
   ///@}
 
   ///@{
@@ -135,10 +151,15 @@ protected:
   vtkMocapReader();
   ~vtkMocapReader() override;
 
+  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
+  // Reads the file into Sequence unless it was read since the last change; false on errors.
+  bool ReadSequence();
 
   char* FileName = nullptr;
+  bool WholeSequence = false;
   char* SkeletonFileName = nullptr;
   double FrameRate = 0.0;
   char* RoleMapFileName = nullptr;
@@ -152,6 +173,9 @@ protected:
   vtkIdType MaximumJointFrames;
   int MaximumExpansion;
   double MaximumFrameRate;
+  // The sequence read last, kept between the information and data passes.
+  vtkNew<vtkPolyData> Sequence;
+  vtkTimeStamp SequenceTime;
 
 private:
   vtkMocapReader(const vtkMocapReader&) = delete;

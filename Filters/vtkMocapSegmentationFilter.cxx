@@ -18,6 +18,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMocapPolyData.h"
+#include "vtkMocapTimeSteps.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -82,9 +83,26 @@ int vtkMocapSegmentationFilter::FillOutputPortInformation(int port, vtkInformati
 }
 
 //------------------------------------------------------------------------------
+int vtkMocapSegmentationFilter::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkMocapTimeSteps::UnpublishAll(outputVector); // the same at every time
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapSegmentationFilter::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  vtkMocapTimeSteps::RequestWholeSequences(inputVector, 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 int vtkMocapSegmentationFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  vtkMocapTimeSteps::ReleaseWholeSequences(inputVector, 1);
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkTable* table = vtkTable::GetData(outputVector, 1);

@@ -16,6 +16,7 @@
 #include "vtkInformationVector.h"
 #include "vtkMocapIndex.h"
 #include "vtkMocapPolyData.h"
+#include "vtkMocapTimeSteps.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -132,6 +133,7 @@ bool vtkMocapTemplateFilter::MakeTemplate(vtkInformationVector* inputs)
 int vtkMocapTemplateFilter::RequestInformation(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  vtkMocapTimeSteps::UnpublishAll(outputVector); // the same at every time
   this->Template.reset();
   if (!this->MakeTemplate(inputVector[0]))
   {
@@ -148,9 +150,18 @@ int vtkMocapTemplateFilter::RequestInformation(
 }
 
 //------------------------------------------------------------------------------
-int vtkMocapTemplateFilter::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkMocapTemplateFilter::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  vtkMocapTimeSteps::RequestWholeSequences(inputVector, 1);
+  return this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapTemplateFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkMocapTimeSteps::ReleaseWholeSequences(inputVector, 1);
   if (!this->Template)
   {
     return 0;

@@ -23,6 +23,7 @@ vtk_add_test_cxx(MocapFiltersRenderingCxxTests renderingTests
 vtk_add_test_cxx(MocapFiltersRenderingCxxTests renderingTests
   NO_DATA NO_VALID
   TestMocapMixedRigs.cxx
+  TestMocapTimeSteps.cxx
   )
 vtk_test_cxx_executable(MocapFiltersRenderingCxxTests renderingTests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
@@ -30,7 +31,7 @@ vtk_test_cxx_executable(MocapFiltersRenderingCxxTests renderingTests
 # while another test rendered, so they take turns (RESOURCE_LOCK xserver).
 foreach (test IN ITEMS TestMocapGrowthPlot TestMocapHitGallery TestMocapMixedRigs
     TestMocapPrecisionRecallPlot
-    TestMocapSegmentPlot TestMocapTrajectoryView)
+    TestMocapSegmentPlot TestMocapTimeSteps TestMocapTrajectoryView)
   set_tests_properties(Mocap::FiltersCxx-${test} PROPERTIES RESOURCE_LOCK xserver)
 endforeach ()
 target_compile_definitions(MocapFiltersRenderingCxxTests PRIVATE

@@ -95,6 +95,31 @@ stored = wide_segments.GetSegmentTable()
 check([stored.GetValueByName(r, "FeatureCode").ToTypeUInt64() for r in range(stored.GetNumberOfRows())] == runs,
       "64 features: the segments are the runs of the bits, codes exact")
 
+# Time steps, as a ParaView animation asks for them: one per frame, a pose per time.
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as sddp
+timed = mocap.vtkMocapReader()
+timed.SetFileName(os.path.join(data, "cmu-amc", "amc", "07_01-walk.amc"))
+timed.UpdateInformation()
+out_info = timed.GetOutputInformation(0)
+steps = [out_info.Get(sddp.TIME_STEPS(), k) for k in range(out_info.Length(sddp.TIME_STEPS()))]
+check(len(steps) == 316 and steps[120] == 1.0, "a time step per frame at 120 Hz")
+out_info.Set(sddp.UPDATE_TIME_STEP(), steps[120])
+timed.Update()
+pose = timed.GetOutput()
+check(pose.GetNumberOfPoints() == 31 and pose.GetNumberOfLines() == 30, "the pose of frame 120: joints, bones")
+check(pose.GetPoint(0) == sequence.GetPoint(120 * 31), "the root where the sequence has it")
+timed_features = mocap.vtkMocapFeatureFilter()
+timed_features.SetInputConnection(timed.GetOutputPort())
+timed_features.SetFeatureNames("B.footRightBackRelLegLeft,B.footLeftBackRelLegRight")
+timed_features.UpdateTimeStep(steps[200])
+whole_codes = features.GetOutput().GetPointData().GetArray("FeatureCode")
+check(timed_features.GetOutput().GetNumberOfPoints() == 31 and
+      timed_features.GetOutput().GetPointData().GetArray("FeatureCode").GetValue(0) == whole_codes.GetValue(200 * 31),
+      "features at a time: the whole walk's at that frame")
+timed.WholeSequenceOn()
+timed.UpdateTimeStep(steps[200])
+check(timed.GetOutput().GetNumberOfPoints() == 31 * 316, "WholeSequence: every frame at any time")
+
 # Query by example from Python: index two walks, query with a stretch of 07_01.
 index = mocap.vtkMocapIndex()
 check(index.AddPath(os.path.join(data, "cmu-amc", "amc")) == 1, "index the CMU AMC folder")
