@@ -116,7 +116,14 @@ vtk_module_wrap_python(
   INSTALL_HEADERS     OFF)
 configure_file("${CMAKE_CURRENT_SOURCE_DIR}/Filters/__init__.py.in"
   "${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}/mocap/__init__.py" COPYONLY)
+# The package's pure-Python modules: conveniences that raise, and numpy arrays of the outputs.
+foreach (module IN ITEMS pipeline numpy)
+  configure_file("${CMAKE_CURRENT_SOURCE_DIR}/Filters/${module}.py"
+    "${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}/mocap/${module}.py" COPYONLY)
+endforeach ()
 install(FILES "${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}/mocap/__init__.py"
+              "${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}/mocap/pipeline.py"
+              "${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}/mocap/numpy.py"
   DESTINATION "${MOCAP_PYTHON_DESTINATION}/mocap")
 
 add_subdirectory(Apps)

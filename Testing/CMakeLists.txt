@@ -38,7 +38,7 @@ target_compile_definitions(MocapFiltersRenderingCxxTests PRIVATE
   MOCAP_DATA_DIR="${MOCAP_DATA_DIR}")
 
 # Python: the wrapped package imported from the build tree with Debian's python3-vtk9.
-foreach (script IN ITEMS TestMocapPython TestMocapRigs)
+foreach (script IN ITEMS TestMocapNumpy TestMocapPython TestMocapRigs)
   add_test(NAME Mocap::FiltersPython-${script}
     COMMAND "${MOCAP_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${script}.py"
             "${MOCAP_DATA_DIR}")

@@ -7,7 +7,7 @@ if (NOT installed EQUAL 0)
 endif ()
 execute_process(
   COMMAND "${CMAKE_COMMAND}" -E env "PYTHONPATH=${PREFIX}/${PACKAGE_DIR}"
-          "${PYTHON}" -c "import mocap, sys; r = mocap.vtkMocapReader(); r.SetFileName(sys.argv[1]); r.Update(); print(mocap.__file__, r.GetOutput().GetNumberOfPoints())"
+          "${PYTHON}" -c "import mocap, mocap.numpy, sys; r = mocap.vtkMocapReader(); r.SetFileName(sys.argv[1]); r.Update(); print(mocap.__file__, r.GetOutput().GetNumberOfPoints())"
           "${DATA}/cmu-bvh/07/07_01.bvh"
   RESULT_VARIABLE ran OUTPUT_VARIABLE printed ERROR_VARIABLE errors)
 message(STATUS "${printed}${errors}")
