@@ -97,9 +97,16 @@ vtk_module_scan(
   REQUEST_MODULES   Mocap::Filters
   PROVIDES_MODULES  mocap_modules
   ENABLE_TESTS      "${BUILD_TESTING}")
+# The CMake package: find_package(Mocap) gives Mocap::Core and Mocap::Filters, headers in
+# include/mocap (Testing/Consumer builds against an installed prefix).
+set(MOCAP_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/Mocap")
 vtk_module_build(
   MODULES               ${mocap_modules}
-  INSTALL_HEADERS       OFF
+  PACKAGE               Mocap
+  INSTALL_HEADERS       ON
+  HEADERS_DESTINATION   "${CMAKE_INSTALL_INCLUDEDIR}/mocap"
+  INSTALL_EXPORT        MocapTargets
+  CMAKE_DESTINATION     "${MOCAP_CMAKE_DESTINATION}"
   TEST_DIRECTORY_NAME   "../Testing"
   TEST_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")
 if (BUILD_TESTING)
@@ -125,5 +132,16 @@ install(FILES "${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}/mocap/__init__.py
               "${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}/mocap/pipeline.py"
               "${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}/mocap/numpy.py"
   DESTINATION "${MOCAP_PYTHON_DESTINATION}/mocap")
+
+include(CMakePackageConfigHelpers)
+configure_package_config_file("${CMAKE_CURRENT_SOURCE_DIR}/Filters/MocapConfig.cmake.in"
+  "${CMAKE_BINARY_DIR}/${MOCAP_CMAKE_DESTINATION}/MocapConfig.cmake"
+  INSTALL_DESTINATION "${MOCAP_CMAKE_DESTINATION}")
+write_basic_package_version_file(
+  "${CMAKE_BINARY_DIR}/${MOCAP_CMAKE_DESTINATION}/MocapConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/${MOCAP_CMAKE_DESTINATION}/MocapConfig.cmake"
+              "${CMAKE_BINARY_DIR}/${MOCAP_CMAKE_DESTINATION}/MocapConfigVersion.cmake"
+  DESTINATION "${MOCAP_CMAKE_DESTINATION}")
 
 add_subdirectory(Apps)

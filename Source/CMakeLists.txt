@@ -49,8 +49,13 @@ add_library(MocapCore
   Segmentation/AdaptiveSegmenter.cxx
   )
 add_library(Mocap::Core ALIAS MocapCore)
-target_include_directories(MocapCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(MocapCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mocap>")
+set_target_properties(MocapCore PROPERTIES EXPORT_NAME Core)
 find_package(Threads REQUIRED)
 target_link_libraries(MocapCore PUBLIC Eigen3::Eigen PRIVATE Threads::Threads assimp::assimp)
 target_compile_features(MocapCore PUBLIC cxx_std_17)
-install(TARGETS MocapCore LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+# Installed as Mocap::Core of the CMake package (MocapConfig.cmake), headers as they lie here.
+install(TARGETS MocapCore EXPORT MocapTargets LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+install(DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/mocap"
+  FILES_MATCHING PATTERN "*.h")

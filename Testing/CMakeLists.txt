@@ -56,6 +56,7 @@ add_test(NAME Mocap::FiltersPython-InstalledPackage
           "-DPYTHON=${MOCAP_PYTHON_EXECUTABLE}"
           "-DPACKAGE_DIR=${MOCAP_PYTHON_DESTINATION}"
           "-DDATA=${MOCAP_DATA_DIR}"
+          "-DSOURCE_DIR=${CMAKE_SOURCE_DIR}"
           -P "${CMAKE_CURRENT_SOURCE_DIR}/TestInstalledPackage.cmake")
 
 # The Python examples of Documentation/Examples, each checked against its baseline image.

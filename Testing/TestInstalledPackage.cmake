@@ -1,4 +1,5 @@
-# Installs the build into PREFIX and runs the package from there, outside the build tree.
+# Installs the build into PREFIX and runs the package from there, outside the build tree: the
+# Python package, the command line, and a C++ program built against the CMake package.
 file(REMOVE_RECURSE "${PREFIX}")
 execute_process(COMMAND "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${PREFIX}"
   RESULT_VARIABLE installed OUTPUT_QUIET)
@@ -18,3 +19,25 @@ execute_process(COMMAND "${PREFIX}/bin/mocap" --version RESULT_VARIABLE version 
 if (NOT version EQUAL 0)
   message(FATAL_ERROR "the installed mocap does not run")
 endif ()
+
+# A C++ consumer configured and built out of tree against the prefix, then run.
+set(consumer "${PREFIX}-consumer")
+file(REMOVE_RECURSE "${consumer}")
+execute_process(COMMAND "${CMAKE_COMMAND}" -S "${SOURCE_DIR}/Testing/Consumer" -B "${consumer}"
+  "-DCMAKE_PREFIX_PATH=${PREFIX}" -DCMAKE_BUILD_TYPE=Release
+  RESULT_VARIABLE configured OUTPUT_VARIABLE log ERROR_VARIABLE log)
+if (NOT configured EQUAL 0)
+  message(FATAL_ERROR "find_package(Mocap) from ${PREFIX} failed:\n${log}")
+endif ()
+execute_process(COMMAND "${CMAKE_COMMAND}" --build "${consumer}"
+  RESULT_VARIABLE built OUTPUT_VARIABLE log ERROR_VARIABLE log)
+if (NOT built EQUAL 0)
+  message(FATAL_ERROR "the consumer did not build against ${PREFIX}:\n${log}")
+endif ()
+execute_process(COMMAND "${consumer}/consumer" "${DATA}/cmu-bvh/07/07_01.bvh"
+  RESULT_VARIABLE ran OUTPUT_VARIABLE printed ERROR_VARIABLE errors)
+message(STATUS "consumer: ${printed}${errors}")
+if (NOT ran EQUAL 0 OR NOT printed STREQUAL "317 frames, 38 joints; 12046 points\n")
+  message(FATAL_ERROR "the consumer built against ${PREFIX} did not read the walk")
+endif ()
+file(REMOVE_RECURSE "${consumer}")

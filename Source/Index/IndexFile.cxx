@@ -437,8 +437,11 @@ bool PlaceDocuments(const std::shared_ptr<IndexStorage>& storage, const Document
   stored->FrameCounts.resize(documents);
   stored->FrameRates.resize(documents);
   const char* bytes = storage->Bytes().data();
-  std::memcpy(stored->FrameCounts.data(), bytes + layout.FrameCounts, 4 * std::size_t(documents));
-  std::memcpy(stored->FrameRates.data(), bytes + layout.FrameRates, 8 * std::size_t(documents));
+  if (documents > 0) // an empty vector's data() may be null, which memcpy must not see
+  {
+    std::memcpy(stored->FrameCounts.data(), bytes + layout.FrameCounts, 4 * std::size_t(documents));
+    std::memcpy(stored->FrameRates.data(), bytes + layout.FrameRates, 8 * std::size_t(documents));
+  }
   stored->PathHashes = reinterpret_cast<const std::uint64_t*>(bytes + layout.PathHashes);
   // As the readers held them.
   for (std::uint32_t d = 0; d < documents; ++d)

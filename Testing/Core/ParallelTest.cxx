@@ -73,6 +73,9 @@ TEST(ParallelTest, AFailureIsRethrownAfterTheThreadsJoin)
                      {
                        throw std::runtime_error("item 10");
                      }
+                     // Work that takes time: another thread cannot run out the items in the
+                     // moment the failure takes to be seen (it did, under load).
+                     std::this_thread::sleep_for(std::chrono::milliseconds(1));
                    }),
       std::runtime_error);
     EXPECT_LT(ran, 100) << "items stop being handed out after a failure";
