@@ -94,11 +94,12 @@ set(ExternalData_BINARY_ROOT "${CMAKE_BINARY_DIR}/ExternalData")
 
 vtk_module_scan(
   MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
-  REQUEST_MODULES   Mocap::Filters
+                    "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Rendering/vtk.module"
+  REQUEST_MODULES   Mocap::Filters Mocap::Rendering
   PROVIDES_MODULES  mocap_modules
   ENABLE_TESTS      "${BUILD_TESTING}")
-# The CMake package: find_package(Mocap) gives Mocap::Core and Mocap::Filters, headers in
-# include/mocap (Testing/Consumer builds against an installed prefix).
+# The CMake package: find_package(Mocap) gives Mocap::Core, Mocap::Filters (the data module) and
+# Mocap::Rendering, headers in include/mocap (Testing/Consumer builds against an installed prefix).
 set(MOCAP_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/Mocap")
 vtk_module_build(
   MODULES               ${mocap_modules}

@@ -30,7 +30,7 @@ add_library(MocapApps STATIC
   )
 set_target_properties(MocapApps PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(MocapApps PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(MocapApps PUBLIC Mocap::Core Mocap::Filters Boost::program_options
+target_link_libraries(MocapApps PUBLIC Mocap::Core Mocap::Filters Mocap::Rendering Boost::program_options
   PRIVATE VTK::FiltersCore VTK::IOImage)
 target_compile_definitions(MocapApps PRIVATE MOCAP_DEFAULT_DATA_DIR="${MOCAP_DATA_DIR}")
 

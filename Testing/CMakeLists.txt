@@ -1,4 +1,5 @@
-# The Mocap::Filters module's test folder (vtk_module_build's TEST_DIRECTORY_NAME "../Testing").
+# The Mocap::Filters module's test folder (vtk_module_build's TEST_DIRECTORY_NAME "../Testing"),
+# which tests Mocap::Rendering too (a test dependency; Filters/Rendering/../Testing does not exist).
 # VTK-driver tests (TestX.cxx) must sit in this folder; GoogleTest suites live in subfolders.
 vtk_add_test_cxx(MocapFiltersCxxTests tests
   NO_DATA NO_VALID

@@ -40,4 +40,10 @@ message(STATUS "consumer: ${printed}${errors}")
 if (NOT ran EQUAL 0 OR NOT printed STREQUAL "317 frames, 38 joints; 12046 points\n")
   message(FATAL_ERROR "the consumer built against ${PREFIX} did not read the walk")
 endif ()
+# Headless: nothing the program loads draws (no X11, OpenGL or VTK rendering library).
+execute_process(COMMAND ldd "${consumer}/consumer" OUTPUT_VARIABLE loaded RESULT_VARIABLE listed)
+if (NOT listed EQUAL 0 OR NOT loaded MATCHES "libMocapFilters" OR
+    loaded MATCHES "libX11|libGL|libvtkRendering|libMocapRendering")
+  message(FATAL_ERROR "the data module's consumer loads rendering libraries:\n${loaded}")
+endif ()
 file(REMOVE_RECURSE "${consumer}")

@@ -18,10 +18,10 @@
 #ifndef vtkMocapTemplateHeatMap_h
 #define vtkMocapTemplateHeatMap_h
 
-#include "MocapFiltersModule.h" // For export macro
+#include "MocapRenderingModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
-class MOCAPFILTERS_EXPORT vtkMocapTemplateHeatMap : public vtkImageAlgorithm
+class MOCAPRENDERING_EXPORT vtkMocapTemplateHeatMap : public vtkImageAlgorithm
 {
 public:
   static vtkMocapTemplateHeatMap* New();

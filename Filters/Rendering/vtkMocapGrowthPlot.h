@@ -21,10 +21,10 @@
 #ifndef vtkMocapGrowthPlot_h
 #define vtkMocapGrowthPlot_h
 
-#include "MocapFiltersModule.h" // For export macro
+#include "MocapRenderingModule.h" // For export macro
 #include "vtkMocapTableChart.h"
 
-class MOCAPFILTERS_EXPORT vtkMocapGrowthPlot : public vtkMocapTableChart
+class MOCAPRENDERING_EXPORT vtkMocapGrowthPlot : public vtkMocapTableChart
 {
 public:
   static vtkMocapGrowthPlot* New();

@@ -16,7 +16,7 @@
 #ifndef vtkMocapOffscreenImage_h
 #define vtkMocapOffscreenImage_h
 
-#include "MocapFiltersModule.h" // For export macro
+#include "MocapRenderingModule.h" // For export macro
 
 class vtkChartXY;
 class vtkContextView;
@@ -24,7 +24,7 @@ class vtkImageData;
 class vtkInformation;
 class vtkRenderWindow;
 
-class MOCAPFILTERS_EXPORT vtkMocapOffscreenImage
+class MOCAPRENDERING_EXPORT vtkMocapOffscreenImage
 {
 public:
   /// Publishes a width x height RGB image as the output's whole extent.

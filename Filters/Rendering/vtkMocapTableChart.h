@@ -17,10 +17,10 @@
 #ifndef vtkMocapTableChart_h
 #define vtkMocapTableChart_h
 
-#include "MocapFiltersModule.h" // For export macro
+#include "MocapRenderingModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
-class MOCAPFILTERS_EXPORT vtkMocapTableChart : public vtkImageAlgorithm
+class MOCAPRENDERING_EXPORT vtkMocapTableChart : public vtkImageAlgorithm
 {
 public:
   vtkTypeMacro(vtkMocapTableChart, vtkImageAlgorithm);

@@ -23,12 +23,12 @@
 #ifndef vtkMocapHitGallery_h
 #define vtkMocapHitGallery_h
 
-#include "MocapFiltersModule.h" // For export macro
+#include "MocapRenderingModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
 class vtkMocapIndex;
 
-class MOCAPFILTERS_EXPORT vtkMocapHitGallery : public vtkImageAlgorithm
+class MOCAPRENDERING_EXPORT vtkMocapHitGallery : public vtkImageAlgorithm
 {
 public:
   static vtkMocapHitGallery* New();

@@ -20,10 +20,10 @@
 #ifndef vtkMocapPrecisionRecallPlot_h
 #define vtkMocapPrecisionRecallPlot_h
 
-#include "MocapFiltersModule.h" // For export macro
+#include "MocapRenderingModule.h" // For export macro
 #include "vtkMocapTableChart.h"
 
-class MOCAPFILTERS_EXPORT vtkMocapPrecisionRecallPlot : public vtkMocapTableChart
+class MOCAPRENDERING_EXPORT vtkMocapPrecisionRecallPlot : public vtkMocapTableChart
 {
 public:
   static vtkMocapPrecisionRecallPlot* New();

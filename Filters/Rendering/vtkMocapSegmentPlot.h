@@ -23,10 +23,10 @@
 #ifndef vtkMocapSegmentPlot_h
 #define vtkMocapSegmentPlot_h
 
-#include "MocapFiltersModule.h" // For export macro
+#include "MocapRenderingModule.h" // For export macro
 #include "vtkMocapTableChart.h"
 
-class MOCAPFILTERS_EXPORT vtkMocapSegmentPlot : public vtkMocapTableChart
+class MOCAPRENDERING_EXPORT vtkMocapSegmentPlot : public vtkMocapTableChart
 {
 public:
   static vtkMocapSegmentPlot* New();

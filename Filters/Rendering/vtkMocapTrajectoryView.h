@@ -19,10 +19,10 @@
 #ifndef vtkMocapTrajectoryView_h
 #define vtkMocapTrajectoryView_h
 
-#include "MocapFiltersModule.h" // For export macro
+#include "MocapRenderingModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
-class MOCAPFILTERS_EXPORT vtkMocapTrajectoryView : public vtkImageAlgorithm
+class MOCAPRENDERING_EXPORT vtkMocapTrajectoryView : public vtkImageAlgorithm
 {
 public:
   static vtkMocapTrajectoryView* New();
