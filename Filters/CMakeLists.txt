@@ -3,6 +3,7 @@
 # computes links this (the drawing algorithms are Mocap::Rendering, Filters/Rendering).
 set(classes
   vtkMocapFeatureFilter
+  vtkMocapHitSequences
   vtkMocapIndex
   vtkMocapQueryFilter
   vtkMocapReader

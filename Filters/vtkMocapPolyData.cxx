@@ -20,6 +20,7 @@
 #include "vtkStringArray.h"
 #include "vtkTypeUInt64Array.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace
@@ -53,12 +54,19 @@ std::vector<std::string> SplitRoles(const std::string& text)
 }
 
 //------------------------------------------------------------------------------
-void vtkMocapPolyData::FromMotion(const mocap::Motion& motion, vtkPolyData* output)
+void vtkMocapPolyData::FromMotion(
+  const mocap::Motion& motion, vtkPolyData* output, int first, int last)
 {
   output->Initialize();
+  if (last < 0 || last >= motion.FrameCount)
+  {
+    last = motion.FrameCount - 1;
+  }
+  first = std::clamp(first, 0, std::max(0, last));
   const vtkIdType jointCount = motion.JointCount();
-  const vtkIdType frameCount = motion.FrameCount;
+  const vtkIdType frameCount = motion.FrameCount > 0 ? last - first + 1 : 0;
   const vtkIdType pointCount = jointCount * frameCount;
+  const double* positions = motion.Positions.data() + 3 * std::size_t(first) * jointCount;
 
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -71,8 +79,8 @@ void vtkMocapPolyData::FromMotion(const mocap::Motion& motion, vtkPolyData* outp
   jointIndex->SetNumberOfValues(pointCount);
   for (vtkIdType id = 0; id < pointCount; ++id)
   {
-    points->SetPoint(id, motion.Positions.data() + 3 * id);
-    frameIndex->SetValue(id, static_cast<int>(id / jointCount));
+    points->SetPoint(id, positions + 3 * id);
+    frameIndex->SetValue(id, first + static_cast<int>(id / jointCount));
     jointIndex->SetValue(id, static_cast<int>(id % jointCount));
   }
   output->SetPoints(points);

@@ -35,8 +35,10 @@ class vtkPolyData;
 class MOCAPFILTERS_EXPORT vtkMocapPolyData
 {
 public:
-  /// Fills `output` (cleared first) with the motion's skeleton sequence.
-  static void FromMotion(const mocap::Motion& motion, vtkPolyData* output);
+  /// Fills `output` (cleared first) with the motion's skeleton sequence, of frames [first, last]
+  /// (-1: the last frame); `FrameIndex` counts from the motion's frame 0.
+  static void FromMotion(
+    const mocap::Motion& motion, vtkPolyData* output, int first = 0, int last = -1);
 
   /// Rebuilds a motion (skeleton names, parents, roles, rate, positions; no channel values) from a
   /// skeleton sequence. Reports what is missing or inconsistent and returns false.

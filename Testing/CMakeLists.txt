@@ -4,6 +4,7 @@
 vtk_add_test_cxx(MocapFiltersCxxTests tests
   NO_DATA NO_VALID
   TestMocapFeatureFilter.cxx
+  TestMocapHitSequences.cxx
   TestMocapQueryFilter.cxx
   TestMocapReader.cxx
   TestMocapPolyData.cxx

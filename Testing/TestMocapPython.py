@@ -136,6 +136,16 @@ hits = query.GetOutput()
 check(hits.GetNumberOfRows() == 5, "five hits")
 documents = [hits.GetValueByName(row, "Document").ToString() for row in range(hits.GetNumberOfRows())]
 check(all("07_" in document for document in documents), "the hits are subject 07's walks")
+# ...and their frames as skeleton sequences, read as indexed (the data module's reading).
+hit_sequences = mocap.vtkMocapHitSequences()
+hit_sequences.SetInputConnection(query.GetOutputPort())
+hit_sequences.SetIndex(index)
+hit_sequences.Update()
+blocks = hit_sequences.GetOutput()
+first_hit = blocks.GetBlock(0)
+check(blocks.GetNumberOfBlocks() == 5 and first_hit.GetNumberOfPoints() ==
+      31 * (hits.GetValueByName(0, "EndFrame").ToInt() - hits.GetValueByName(0, "StartFrame").ToInt() + 1),
+      "a skeleton sequence per hit, of the hit's frames")
 
 # Further examples of the class on input 1 guide the automatic choice, cropped per example:
 # another walk of the actor agrees with the feet the first walk alone chooses.

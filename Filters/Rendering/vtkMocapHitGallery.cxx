@@ -16,6 +16,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMocapHitSequences.h"
 #include "vtkMocapIndex.h"
 #include "vtkMocapOffscreenImage.h"
 #include "vtkMocapPolyData.h"
@@ -229,24 +230,10 @@ int vtkMocapHitGallery::RequestData(
   vtkPolyData* exampleData =
     this->GetNumberOfInputConnections(1) > 0 ? vtkPolyData::GetData(inputVector[1], 0) : nullptr;
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
-  const mocap::MotionDatabase* database = this->Index ? this->Index->GetDatabase() : nullptr;
-  if (!database)
-  {
-    vtkErrorMacro(<< "expected an Index with documents (the one the hits come from)");
-    return 0;
-  }
-  if (!hits->GetColumnByName("Document") || !hits->GetColumnByName("StartFrame") ||
-    !hits->GetColumnByName("EndFrame"))
-  {
-    vtkErrorMacro(<< "expected a hit table (vtkMocapQueryFilter's output: Document, StartFrame, "
-                     "EndFrame, Rank, Score)");
-    return 0;
-  }
-
-  // The motions to draw: the example, then each hit's document (read once per document).
+  // The motions to draw: the example, then each hit's document (read once per document, by
+  // vtkMocapHitSequences).
   mocap::Diagnostics diagnostics;
   mocap::Motion example;
-  std::map<std::string, mocap::Motion> documents;
   std::vector<Tile> tiles;
   if (exampleData)
   {
@@ -260,44 +247,17 @@ int vtkMocapHitGallery::RequestData(
       std::clamp(last, 0, example.FrameCount - 1),
       "query  " + std::filesystem::path(example.SourcePath).filename().string(), true });
   }
-  const vtkIdType end =
-    std::min<vtkIdType>(hits->GetNumberOfRows(), this->FirstHit + this->MaximumHits);
-  for (vtkIdType row = this->FirstHit; row < end; ++row)
+  // Reading the hits' recordings takes most of the time; rendering them all the rest.
+  std::vector<vtkMocapHitSequences::Hit> read;
+  if (!vtkMocapHitSequences::ReadHits(this->Index, hits, this->FirstHit, this->MaximumHits, read,
+        diagnostics, [this](double done) { this->UpdateProgress(0.4 * done); }))
   {
-    const std::string path = hits->GetValueByName(row, "Document").ToString();
-    auto found = documents.find(path);
-    if (found == documents.end())
-    {
-      // Read as indexed: its ASF and the roles it was indexed with.
-      const int d = database->FindDocument(path);
-      mocap::LoadOptions options;
-      options.Path = path;
-      if (d >= 0)
-      {
-        options = mocap::DocumentLoadOptions(database->Documents[d]);
-      }
-      mocap::Motion motion;
-      if (!mocap::LoadMotion(options, motion, diagnostics))
-      {
-        vtkErrorMacro(<< diagnostics.FirstError());
-        return 0;
-      }
-      found = documents.emplace(path, std::move(motion)).first;
-    }
-    char label[512];
-    std::snprintf(label, sizeof(label), "%d  %s  frames %d-%d  score %.4f",
-      hits->GetColumnByName("Rank") ? hits->GetValueByName(row, "Rank").ToInt() : int(row + 1),
-      std::filesystem::path(path).filename().string().c_str(),
-      hits->GetValueByName(row, "StartFrame").ToInt(),
-      hits->GetValueByName(row, "EndFrame").ToInt(),
-      hits->GetColumnByName("Score") ? hits->GetValueByName(row, "Score").ToDouble() : 0.0);
-    const int last =
-      std::min(hits->GetValueByName(row, "EndFrame").ToInt(), found->second.FrameCount - 1);
-    tiles.push_back({ &found->second,
-      std::clamp(hits->GetValueByName(row, "StartFrame").ToInt(), 0, last), last, label, false });
-    // Reading the hits' recordings takes most of the time; rendering them all the rest.
-    this->UpdateProgress(0.4 * static_cast<double>(row - this->FirstHit + 1) /
-      static_cast<double>(end - this->FirstHit));
+    vtkErrorMacro(<< diagnostics.FirstError());
+    return 0;
+  }
+  for (const vtkMocapHitSequences::Hit& hit : read)
+  {
+    tiles.push_back({ hit.Motion.get(), hit.First, hit.Last, hit.Label, false });
   }
   for (const Tile& tile : tiles)
   {
