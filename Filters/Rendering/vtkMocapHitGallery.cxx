@@ -181,11 +181,19 @@ vtkMTimeType vtkMocapHitGallery::GetMTime()
 }
 
 //------------------------------------------------------------------------------
-void vtkMocapHitGallery::GetImageSize(int hits, bool withExample, int size[2])
+void vtkMocapHitGallery::GetGrid(int hits, bool withExample, int& rows, int& columns)
 {
   const int tiles = std::max(1, hits + (withExample ? 1 : 0));
-  const int rows = (tiles + this->Columns - 1) / this->Columns;
-  size[0] = this->TileSize[0] * std::min(this->Columns, tiles);
+  rows = (tiles + this->Columns - 1) / this->Columns;
+  columns = std::min(this->Columns, tiles);
+}
+
+//------------------------------------------------------------------------------
+void vtkMocapHitGallery::GetImageSize(int hits, bool withExample, int size[2])
+{
+  int rows = 0, columns = 0;
+  this->GetGrid(hits, withExample, rows, columns);
+  size[0] = this->TileSize[0] * columns;
   size[1] = this->TileSize[1] * rows;
 }
 
@@ -274,9 +282,8 @@ int vtkMocapHitGallery::RequestData(
 
   int size[2];
   this->GetImageSize(this->MaximumHits, exampleData != nullptr, size);
-  const int totalTiles = this->MaximumHits + (exampleData ? 1 : 0);
-  const int rows = (std::max(1, totalTiles) + this->Columns - 1) / this->Columns;
-  const int columns = std::min(this->Columns, std::max(1, totalTiles));
+  int rows = 0, columns = 0;
+  this->GetGrid(this->MaximumHits, exampleData != nullptr, rows, columns);
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetSize(size[0], size[1]);

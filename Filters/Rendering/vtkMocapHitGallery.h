@@ -114,6 +114,8 @@ protected:
   vtkMocapHitGallery();
   ~vtkMocapHitGallery() override;
 
+  // The tiles' rows and columns for `hits` hits (plus the example when given).
+  void GetGrid(int hits, bool withExample, int& rows, int& columns);
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;

@@ -10,8 +10,9 @@
  * @class   vtkMocapOffscreenImage
  * @brief   what the image sources that render offscreen share (not wrapped)
  *
- * vtkMocapSegmentPlot and vtkMocapTrajectoryView publish a fixed image size before any data
- * exists and fill it by rendering a window offscreen and reading its pixels back.
+ * The image sources of Mocap::Rendering (the hit gallery, the table charts, the trajectory view)
+ * publish a fixed image size before any data exists and fill it by rendering a window offscreen
+ * and reading its pixels back.
  */
 #ifndef vtkMocapOffscreenImage_h
 #define vtkMocapOffscreenImage_h
