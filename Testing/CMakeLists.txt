@@ -50,6 +50,13 @@ foreach (script IN ITEMS TestMocapNumpy TestMocapPython TestMocapRigs)
     RESOURCE_LOCK xserver)
 endforeach ()
 
+# Without an X display the rendering algorithms report an error instead of aborting.
+add_test(NAME Mocap::FiltersPython-TestMocapNoDisplay
+  COMMAND "${MOCAP_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestMocapNoDisplay.py"
+          "${MOCAP_DATA_DIR}")
+set_tests_properties(Mocap::FiltersPython-TestMocapNoDisplay PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION};DISPLAY=")
+
 # `cmake --install` into a scratch prefix, then the package imported and run from there.
 add_test(NAME Mocap::FiltersPython-InstalledPackage
   COMMAND "${CMAKE_COMMAND}"

@@ -264,6 +264,10 @@ void EvalCommand::Validate(const po::variables_map&)
 
 int EvalCommand::Execute(std::ostream& out, std::ostream& err)
 {
+  if (!this->PlotPath.empty())
+  {
+    RequireDisplay(); // before the queries
+  }
   Diagnostics diagnostics;
   ClipLabels labels;
   if ((!this->LabelsPath.empty() && !labels.ReadTable(this->LabelsPath, diagnostics)) ||

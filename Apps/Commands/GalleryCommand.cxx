@@ -117,6 +117,7 @@ void GalleryCommand::CheckImageSize(long long hits) const
 
 int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
 {
+  RequireDisplay(); // before the query
   Diagnostics diagnostics;
   vtkNew<vtkMocapIndex> index;
   if (!index->Load(this->IndexPath.c_str(), diagnostics))

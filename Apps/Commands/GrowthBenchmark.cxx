@@ -202,6 +202,10 @@ void DrawPlot(const std::vector<Row>& rows, const std::string& path, std::ostrea
 
 void RunGrowthBenchmark(const GrowthBenchmarkOptions& options, std::ostream& out, std::ostream& err)
 {
+  if (!options.PlotPath.empty())
+  {
+    RequireDisplay(); // before the builds
+  }
   const std::string selective = options.DataDirectory +
     "/hdm05/rotateArmsBothBackward1Reps/HDM_bd_rotateArmsBothBackward1Reps_001_120.amc";
   const std::string kick =

@@ -85,6 +85,7 @@ void PlotCommand::Validate(const po::variables_map& variables)
 
 int PlotCommand::Execute(std::ostream&, std::ostream& err)
 {
+  RequireDisplay();
   const FeatureSelection selection = this->Selection.Resolve();
   std::string names;
   for (const std::string& id : selection.Ids())

@@ -8,6 +8,7 @@
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
 #include "vtkExecutive.h"
+#include "vtkMocapOffscreenImage.h"
 #include "vtkMocapReader.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
@@ -81,6 +82,14 @@ void UpdatePipeline(
   if (!messages.Errors.empty())
   {
     throw CommandError(messages.Errors.front());
+  }
+}
+
+void RequireDisplay()
+{
+  if (!vtkMocapOffscreenImage::HasDisplay())
+  {
+    throw UsageError(vtkMocapOffscreenImage::NoDisplay);
   }
 }
 

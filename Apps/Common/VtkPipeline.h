@@ -25,6 +25,10 @@ namespace apps
 void UpdatePipeline(
   vtkAlgorithm* last, const std::vector<vtkAlgorithm*>& watched, std::ostream& err);
 
+/// Throws UsageError ("no X display: run under xvfb-run -a") unless an X display answers: what a
+/// command that renders checks before doing any work (Debian's VTK renders offscreen through X).
+void RequireDisplay();
+
 /// Writes a vtkImageData-producing algorithm's output as PNG (temporary name, then renamed).
 void WritePng(vtkAlgorithm* image, const std::string& path);
 

@@ -234,6 +234,11 @@ int vtkMocapHitGallery::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkMocapTimeSteps::ReleaseWholeSequences(inputVector, 2);
+  if (!vtkMocapOffscreenImage::HasDisplay()) // before reading any recording
+  {
+    vtkErrorMacro(<< vtkMocapOffscreenImage::NoDisplay);
+    return 0;
+  }
   vtkTable* hits = vtkTable::GetData(inputVector[0], 0);
   vtkPolyData* exampleData =
     this->GetNumberOfInputConnections(1) > 0 ? vtkPolyData::GetData(inputVector[1], 0) : nullptr;
@@ -346,7 +351,11 @@ int vtkMocapHitGallery::RequestData(
     camera->SetParallelScale(std::max(0.62 * height, 0.52 * width / aspect));
     camera->SetClippingRange(5 * height, 15 * height);
   }
-  vtkMocapOffscreenImage::Capture(window, output);
+  if (!vtkMocapOffscreenImage::Capture(window, output))
+  {
+    vtkErrorMacro(<< vtkMocapOffscreenImage::NoDisplay);
+    return 0;
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

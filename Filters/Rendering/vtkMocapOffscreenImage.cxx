@@ -24,6 +24,7 @@
 #include <X11/Xlib.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <thread>
 
 namespace
@@ -37,7 +38,8 @@ void* SharedDisplay()
   static Display* const display = []
   {
     Display* opened = nullptr;
-    for (int attempt = 0; attempt < 100 && !opened; ++attempt)
+    const char* name = std::getenv("DISPLAY");
+    for (int attempt = 0; name && *name && attempt < 100 && !opened; ++attempt)
     {
       opened = XOpenDisplay(nullptr);
       if (!opened)
@@ -60,15 +62,23 @@ void vtkMocapOffscreenImage::SetOutputInformation(vtkInformation* outInfo, int w
 }
 
 //------------------------------------------------------------------------------
-void vtkMocapOffscreenImage::Capture(vtkRenderWindow* window, vtkImageData* output)
+bool vtkMocapOffscreenImage::HasDisplay()
 {
+  return SharedDisplay() != nullptr;
+}
+
+//------------------------------------------------------------------------------
+bool vtkMocapOffscreenImage::Capture(vtkRenderWindow* window, vtkImageData* output)
+{
+  // VTK 9.1 aborts the process when it renders without an X server: refuse first.
+  if (!vtkMocapOffscreenImage::HasDisplay())
+  {
+    return false;
+  }
   // vtkContextView attaches an X interactor, which the first Render initialises on a connection
   // of its own and crashes in XSync when that connection failed. An offscreen image needs none.
   window->SetInteractor(nullptr);
-  if (void* display = SharedDisplay())
-  {
-    window->SetDisplayId(display); // without one, VTK opens its own and reports its failure
-  }
+  window->SetDisplayId(SharedDisplay()); // else VTK opens its own and aborts on its failure
   window->Render();
   vtkNew<vtkWindowToImageFilter> capture;
   capture->SetInput(window);
@@ -76,6 +86,7 @@ void vtkMocapOffscreenImage::Capture(vtkRenderWindow* window, vtkImageData* outp
   capture->ReadFrontBufferOff();
   capture->Update();
   output->ShallowCopy(capture->GetOutput());
+  return true;
 }
 
 //------------------------------------------------------------------------------

@@ -32,8 +32,14 @@ public:
   static void SetOutputInformation(vtkInformation* outInfo, int width, int height);
 
   /// Renders `window` (set to render offscreen before its first render) and copies its RGB
-  /// pixels into `output`.
-  static void Capture(vtkRenderWindow* window, vtkImageData* output);
+  /// pixels into `output`; false, rendering nothing, without an X display.
+  static bool Capture(vtkRenderWindow* window, vtkImageData* output);
+
+  /// True when an X display answers (the one connection every capture shares). Debian's VTK
+  /// renders offscreen through X and aborts without one: callers ask first.
+  static bool HasDisplay();
+  /// What a rendering algorithm or command reports without a display.
+  static constexpr const char* NoDisplay = "no X display: run under xvfb-run -a";
 
   /// Sets up `view` as a white offscreen window of width x height showing `chart`, titled
   /// `title` (16 pt), as the chart images share.

@@ -109,7 +109,14 @@ int vtkMocapPrecisionRecallPlot::RequestData(
   }
   this->UpdateProgress(0.5);
 
-  vtkMocapOffscreenImage::Capture(view->GetRenderWindow(), output);
+  if (!vtkMocapOffscreenImage::Capture(view->GetRenderWindow(), output))
+
+  {
+
+    vtkErrorMacro(<< vtkMocapOffscreenImage::NoDisplay);
+
+    return 0;
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

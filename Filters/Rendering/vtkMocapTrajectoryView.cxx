@@ -248,7 +248,11 @@ int vtkMocapTrajectoryView::RequestData(
   window->SetNumberOfLayers(2);
   window->AddRenderer(overlay);
   window->AddRenderer(renderer);
-  vtkMocapOffscreenImage::Capture(window, output);
+  if (!vtkMocapOffscreenImage::Capture(window, output))
+  {
+    vtkErrorMacro(<< vtkMocapOffscreenImage::NoDisplay);
+    return 0;
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -297,6 +298,30 @@ TEST_F(MocapQueryTest, CsvAndTable)
     RunMocap("query " + Index + " --example '" + DataPath(Squat) + "' --mode exact");
   ASSERT_EQ(table.ExitCode, 0) << table.Err;
   EXPECT_NE(table.Out.find("exact; A.lower "), std::string::npos) << table.Out;
+}
+
+// Without an X server every command that renders refuses at once, exit 2, with the way out;
+// never VTK's abort after the work (exit 134), and no output written.
+TEST_F(MocapQueryTest, RenderingCommandsWithoutADisplayExitTwoFirst)
+{
+  const char* display = std::getenv("DISPLAY");
+  const std::string saved = display ? display : "";
+  ::setenv("DISPLAY", "", 1);
+  const std::string out = Index + ".nodisplay.png";
+  const std::string example = " '" + DataPath(Squat) + "'";
+  for (const std::string& command : { "gallery " + Index + " --example" + example + " -o " + out,
+         "plot" + example + " -o " + out, "render" + example + " -o " + out,
+         "eval " + Index + " --label-pattern 'HDM_<subject>_<label>_<t>_<r>' --plot " + out })
+  {
+    const auto run = RunMocap(command);
+    EXPECT_EQ(run.ExitCode, 2) << command << "\n" << run.Err;
+    EXPECT_NE(run.Err.find("no X display: run under xvfb-run -a"), std::string::npos)
+      << command << "\n"
+      << run.Err;
+    EXPECT_EQ(run.Out, "") << command << ": no work done before the refusal";
+    EXPECT_FALSE(std::filesystem::exists(out)) << command;
+  }
+  ::setenv("DISPLAY", saved.c_str(), 1);
 }
 
 TEST_F(MocapQueryTest, GalleryWritesTheExampleAndOneRowPerHit)
