@@ -137,11 +137,8 @@ int vtkMocapGrowthPlot::RequestData(
   this->UpdateProgress(0.5);
 
   if (!vtkMocapOffscreenImage::Capture(view->GetRenderWindow(), output))
-
   {
-
     vtkErrorMacro(<< vtkMocapOffscreenImage::NoDisplay);
-
     return 0;
   }
   this->UpdateProgress(1.0);

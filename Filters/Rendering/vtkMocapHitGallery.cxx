@@ -9,9 +9,9 @@
 #include "vtkMocapHitGallery.h"
 
 #include "vtkActor.h"
-#include "vtkAppendPolyData.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkGlyph3D.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -23,6 +23,7 @@
 #include "vtkMocapTimeSteps.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -34,6 +35,7 @@
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
 #include "vtkTubeFilter.h"
+#include "vtkUnsignedCharArray.h"
 
 #include "Index/MotionDatabase.h"
 #include "Readers/MotionLoader.h"
@@ -59,13 +61,66 @@ struct Tile
   bool IsExample = false;
 };
 
+// The side of the body each joint is on: the joints from a left hip or shoulder down are left,
+// likewise right, the rest the trunk and head (a clavicle role may be a joint both sides share).
+enum class Side
+{
+  Centre,
+  Left,
+  Right,
+};
+std::vector<Side> JointSides(const mocap::Skeleton& skeleton)
+{
+  std::vector<Side> sides(skeleton.JointCount(), Side::Centre);
+  const auto mark = [&](Side side, mocap::Role role)
+  {
+    const int first = skeleton.RoleJoint(role);
+    for (int j = first; first >= 0 && j < skeleton.JointCount(); ++j)
+    {
+      // Parents come before their children: a joint is on the side when one above it is.
+      for (int k = j; k >= 0; k = skeleton.Joints[k].Parent)
+      {
+        if (k == first)
+        {
+          sides[j] = side;
+          break;
+        }
+      }
+    }
+  };
+  mark(Side::Left, mocap::Role::LHip);
+  mark(Side::Left, mocap::Role::LShoulder);
+  mark(Side::Right, mocap::Role::RHip);
+  mark(Side::Right, mocap::Role::RShoulder);
+  return sides;
+}
+
+void AddColor(vtkUnsignedCharArray* colors, const double rgb[3])
+{
+  colors->InsertNextTuple3(255 * rgb[0], 255 * rgb[1], 255 * rgb[2]);
+}
+
+// The colours a tile draws with: the trunk's, the left limbs', the right limbs'.
+struct Palette
+{
+  const double* Centre;
+  const double* Left;
+  const double* Right;
+  const double* Of(Side side) const
+  {
+    return side == Side::Left ? this->Left : side == Side::Right ? this->Right : this->Centre;
+  }
+};
+
 // The tile's poses, each root-centred in XZ, turned so the first pose faces +Z (the viewer)
 // and then by the azimuth,
-// standing on y = 0, placed left to right; returns the skeleton lines and the body height.
-vtkNew<vtkPolyData> PoseStrip(
-  const Tile& tile, int poses, double azimuthDegrees, double& height, double& width)
+// standing on y = 0, placed left to right; returns the skeleton lines (a bone coloured by its
+// child joint's side, a joint by its own) and the body height.
+vtkNew<vtkPolyData> PoseStrip(const Tile& tile, int poses, double azimuthDegrees,
+  const Palette& palette, double& height, double& width)
 {
   const mocap::Motion& motion = *tile.Motion;
+  const std::vector<Side> sides = JointSides(motion.Skel);
   std::vector<int> frames;
   for (int i = 0; i < poses; ++i)
   {
@@ -108,6 +163,9 @@ vtkNew<vtkPolyData> PoseStrip(
   const double spacing = 0.75 * height;
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> lines;
+  vtkNew<vtkUnsignedCharArray> jointColors, boneColors;
+  jointColors->SetNumberOfComponents(3);
+  boneColors->SetNumberOfComponents(3);
   for (std::size_t i = 0; i < frames.size(); ++i)
   {
     const Eigen::Vector3d root = p(frames[i], mocap::Role::Root);
@@ -119,11 +177,13 @@ vtkNew<vtkPolyData> PoseStrip(
         Eigen::Vector3d(root.x(), lowest, root.z());
       q = turn * q;
       points->InsertNextPoint(q.x() + spacing * static_cast<double>(i), q.y(), q.z());
+      AddColor(jointColors, palette.Of(sides[j]));
       const int parent = motion.Skel.Joints[j].Parent;
       if (parent >= 0 && inBody[parent])
       {
         const vtkIdType segment[2] = { base + parent, base + j };
         lines->InsertNextCell(2, segment);
+        AddColor(boneColors, palette.Of(sides[j]));
       }
     }
   }
@@ -132,10 +192,16 @@ vtkNew<vtkPolyData> PoseStrip(
   const vtkIdType b = points->InsertNextPoint(spacing * (poses - 1) + 0.4 * height, 0, 0);
   const vtkIdType ground[2] = { a, b };
   lines->InsertNextCell(2, ground);
+  const double groundColor[3] = { 0.55, 0.55, 0.55 };
+  AddColor(boneColors, groundColor);
+  AddColor(jointColors, groundColor);
+  AddColor(jointColors, groundColor);
   width = spacing * (poses - 1) + 0.8 * height;
   vtkNew<vtkPolyData> strip;
   strip->SetPoints(points);
   strip->SetLines(lines);
+  strip->GetPointData()->SetScalars(jointColors);
+  strip->GetCellData()->SetScalars(boneColors);
   return strip;
 }
 }
@@ -169,6 +235,10 @@ void vtkMocapHitGallery::PrintSelf(ostream& os, vtkIndent indent)
      << this->HitColor[2] << "\n";
   os << indent << "ExampleColor: " << this->ExampleColor[0] << " " << this->ExampleColor[1] << " "
      << this->ExampleColor[2] << "\n";
+  os << indent << "LeftColor: " << this->LeftColor[0] << " " << this->LeftColor[1] << " "
+     << this->LeftColor[2] << "\n";
+  os << indent << "RightColor: " << this->RightColor[0] << " " << this->RightColor[1] << " "
+     << this->RightColor[2] << "\n";
   os << indent << "ExampleBackground: " << this->ExampleBackground[0] << " "
      << this->ExampleBackground[1] << " " << this->ExampleBackground[2] << "\n";
 }
@@ -310,8 +380,11 @@ int vtkMocapHitGallery::RequestData(
       continue;
     }
     double height = 1, width = 1;
+    const Palette palette{ highlighted ? this->ExampleColor : this->HitColor, this->LeftColor,
+      this->RightColor };
     vtkNew<vtkPolyData> strip;
-    strip->ShallowCopy(PoseStrip(tiles[t], this->PosesPerHit, this->ViewAzimuth, height, width));
+    strip->ShallowCopy(
+      PoseStrip(tiles[t], this->PosesPerHit, this->ViewAzimuth, palette, height, width));
     vtkNew<vtkTubeFilter> tubes;
     tubes->SetInputData(strip);
     tubes->SetRadius(0.012 * height);
@@ -324,16 +397,26 @@ int vtkMocapHitGallery::RequestData(
     joints->SetInputData(strip);
     joints->SetSourceConnection(sphere->GetOutputPort());
     joints->ScalingOff();
-    vtkNew<vtkAppendPolyData> skeleton;
-    skeleton->AddInputConnection(tubes->GetOutputPort());
-    skeleton->AddInputConnection(joints->GetOutputPort());
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(skeleton->GetOutputPort());
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    const double* color = highlighted ? this->ExampleColor : this->HitColor;
-    actor->GetProperty()->SetColor(color[0], color[1], color[2]);
-    renderer->AddActor(actor);
+    joints->SetColorModeToColorByScalar();
+    // Bones take their cells' colours, joints their points'.
+    for (vtkAlgorithm* part :
+      { static_cast<vtkAlgorithm*>(tubes), static_cast<vtkAlgorithm*>(joints) })
+    {
+      vtkNew<vtkPolyDataMapper> mapper;
+      mapper->SetInputConnection(part->GetOutputPort());
+      mapper->SetColorModeToDirectScalars();
+      if (part == tubes.Get())
+      {
+        mapper->SetScalarModeToUseCellData();
+      }
+      else
+      {
+        mapper->SetScalarModeToUsePointData();
+      }
+      vtkNew<vtkActor> actor;
+      actor->SetMapper(mapper);
+      renderer->AddActor(actor);
+    }
     vtkNew<vtkTextActor> label;
     label->SetInput(tiles[t].Label.c_str());
     label->GetTextProperty()->SetFontSize(14);

@@ -92,8 +92,8 @@ public:
 
   ///@{
   /**
-   * Colours of the hits' and the example's skeletons, and of the example's tile background.
-   * Default: steel blue, orange, pale yellow.
+   * Colours of the hits' and the example's trunks and heads, and of the example's tile
+   * background. Default: steel blue, dark grey, pale yellow.
    */
   vtkSetVector3Macro(HitColor, double);
   vtkGetVector3Macro(HitColor, double);
@@ -101,6 +101,18 @@ public:
   vtkGetVector3Macro(ExampleColor, double);
   vtkSetVector3Macro(ExampleBackground, double);
   vtkGetVector3Macro(ExampleBackground, double);
+  ///@}
+
+  ///@{
+  /**
+   * The colours of the left and the right limbs (the joints from a hip or shoulder down), as in
+   * the paper's figures; HitColor and ExampleColor are the trunk's and head's. Defaults: Okabe
+   * and Ito's bluish green (0, 0.62, 0.45) and vermillion (0.84, 0.37, 0).
+   */
+  vtkSetVector3Macro(LeftColor, double);
+  vtkGetVector3Macro(LeftColor, double);
+  vtkSetVector3Macro(RightColor, double);
+  vtkGetVector3Macro(RightColor, double);
   ///@}
 
   /**
@@ -134,7 +146,9 @@ protected:
   int ExampleFirstFrame = 0;
   int ExampleLastFrame = -1;
   double HitColor[3] = { 0.27, 0.51, 0.71 };
-  double ExampleColor[3] = { 0.95, 0.55, 0.15 };
+  double ExampleColor[3] = { 0.3, 0.3, 0.3 };
+  double LeftColor[3] = { 0.0, 0.62, 0.45 };
+  double RightColor[3] = { 0.84, 0.37, 0.0 };
   double ExampleBackground[3] = { 1.0, 0.97, 0.86 };
 
 private:

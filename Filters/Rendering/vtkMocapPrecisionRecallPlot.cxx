@@ -11,7 +11,6 @@
 #include "vtkAxis.h"
 #include "vtkChartLegend.h"
 #include "vtkChartXY.h"
-#include "vtkColorSeries.h"
 #include "vtkContextView.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -70,12 +69,17 @@ int vtkMocapPrecisionRecallPlot::RequestData(
   vtkNew<vtkContextView> view;
   vtkNew<vtkChartXY> chart;
   vtkMocapOffscreenImage::SetUpChart(view, chart, this->Width, this->Height, this->Title);
+  // The legend beside the plot, not over the top right where the best curves run.
   chart->SetShowLegend(true);
+  chart->GetLegend()->SetInline(false);
   chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
   chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
 
-  vtkNew<vtkColorSeries> palette;
-  palette->SetColorScheme(vtkColorSeries::BREWER_QUALITATIVE_PAIRED);
+  // Okabe and Ito's colour-blind-safe colours, without the yellow, which vanishes on white; past
+  // seven curves the colours come again dashed, then dotted.
+  static const unsigned char colors[7][3] = { { 230, 159, 0 }, { 86, 180, 233 }, { 0, 158, 115 },
+    { 0, 114, 178 }, { 213, 94, 0 }, { 204, 121, 167 }, { 120, 120, 120 } };
+  static const int styles[3] = { vtkPen::SOLID_LINE, vtkPen::DASH_LINE, vtkPen::DOT_LINE };
   const std::string highlighted = this->HighlightedCurve ? this->HighlightedCurve : "";
   int curve = 0;
   for (vtkIdType c = 0; c < input->GetNumberOfColumns(); ++c)
@@ -95,9 +99,11 @@ int vtkMocapPrecisionRecallPlot::RequestData(
     }
     else
     {
-      const vtkColor3ub color = palette->GetColorRepeating(curve++);
-      line->SetColor(color.GetRed(), color.GetGreen(), color.GetBlue(), 255);
-      line->SetWidth(1.5);
+      const unsigned char* color = colors[curve % 7];
+      line->SetColor(color[0], color[1], color[2], 255);
+      line->GetPen()->SetLineType(styles[(curve / 7) % 3]);
+      line->SetWidth(2.0);
+      ++curve;
     }
   }
   for (int axis : { vtkAxis::LEFT, vtkAxis::BOTTOM })
@@ -110,11 +116,8 @@ int vtkMocapPrecisionRecallPlot::RequestData(
   this->UpdateProgress(0.5);
 
   if (!vtkMocapOffscreenImage::Capture(view->GetRenderWindow(), output))
-
   {
-
     vtkErrorMacro(<< vtkMocapOffscreenImage::NoDisplay);
-
     return 0;
   }
   this->UpdateProgress(1.0);
