@@ -117,11 +117,11 @@ struct Palette
 // standing on y = 0, placed left to right; returns the skeleton lines (a bone coloured by its
 // child joint's side, a joint by its own) and the body height.
 vtkNew<vtkPolyData> PoseStrip(const Tile& tile, int poses, double azimuthDegrees,
-  const Palette& palette, double& height, double& width)
+  const Palette& palette, double& height, double& width, std::vector<int>& frames, double& spacing)
 {
   const mocap::Motion& motion = *tile.Motion;
   const std::vector<Side> sides = JointSides(motion.Skel);
-  std::vector<int> frames;
+  frames.clear();
   for (int i = 0; i < poses; ++i)
   {
     frames.push_back(
@@ -160,7 +160,7 @@ vtkNew<vtkPolyData> PoseStrip(const Tile& tile, int poses, double azimuthDegrees
     }
   }
   height = std::max(highest - lowest, 1e-6);
-  const double spacing = 0.75 * height;
+  spacing = 0.75 * height;
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> lines;
   vtkNew<vtkUnsignedCharArray> jointColors, boneColors;
@@ -325,10 +325,14 @@ int vtkMocapHitGallery::RequestData(
       vtkErrorMacro(<< diagnostics.FirstError());
       return 0;
     }
-    const int last = this->ExampleLastFrame < 0 ? example.FrameCount - 1 : this->ExampleLastFrame;
-    tiles.push_back({ &example, std::clamp(this->ExampleFirstFrame, 0, example.FrameCount - 1),
-      std::clamp(last, 0, example.FrameCount - 1),
-      "query  " + std::filesystem::path(example.SourcePath).filename().string(), true });
+    const int last =
+      std::clamp(this->ExampleLastFrame < 0 ? example.FrameCount - 1 : this->ExampleLastFrame, 0,
+        example.FrameCount - 1);
+    const int first = std::clamp(this->ExampleFirstFrame, 0, last);
+    char range[64];
+    std::snprintf(range, sizeof(range), "  frames %d-%d", first, last);
+    tiles.push_back({ &example, first, last,
+      "query  " + std::filesystem::path(example.SourcePath).filename().string() + range, true });
   }
   // Reading the hits' recordings takes most of the time; rendering them all the rest.
   std::vector<vtkMocapHitSequences::Hit> read;
@@ -382,9 +386,11 @@ int vtkMocapHitGallery::RequestData(
     double height = 1, width = 1;
     const Palette palette{ highlighted ? this->ExampleColor : this->HitColor, this->LeftColor,
       this->RightColor };
+    std::vector<int> frames;
+    double spacing = 1;
     vtkNew<vtkPolyData> strip;
-    strip->ShallowCopy(
-      PoseStrip(tiles[t], this->PosesPerHit, this->ViewAzimuth, palette, height, width));
+    strip->ShallowCopy(PoseStrip(
+      tiles[t], this->PosesPerHit, this->ViewAzimuth, palette, height, width, frames, spacing));
     vtkNew<vtkTubeFilter> tubes;
     tubes->SetInputData(strip);
     tubes->SetRadius(0.012 * height);
@@ -423,15 +429,32 @@ int vtkMocapHitGallery::RequestData(
     label->GetTextProperty()->SetColor(0.15, 0.15, 0.15);
     label->SetPosition(6, this->TileSize[1] - 20);
     renderer->AddActor2D(label);
-    // Orthographic front view fitted to the strip, with room for the label at the top.
+    // Each pose's time in its recording, under its feet.
+    const double rate = tiles[t].Motion->FrameRate > 0 ? tiles[t].Motion->FrameRate : 1;
+    for (std::size_t i = 0; i < frames.size(); ++i)
+    {
+      char time[32];
+      std::snprintf(time, sizeof(time), "%.2f s", frames[i] / rate);
+      vtkNew<vtkTextActor> stamp;
+      stamp->SetInput(time);
+      stamp->GetTextProperty()->SetFontSize(11);
+      stamp->GetTextProperty()->SetColor(0.35, 0.35, 0.35);
+      stamp->GetTextProperty()->SetJustificationToCentered();
+      stamp->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+      stamp->GetPositionCoordinate()->SetValue(spacing * static_cast<double>(i), -0.15 * height, 0);
+      renderer->AddActor2D(stamp);
+    }
+    // Orthographic front view fitted to the strip, with room for the label at the top and the
+    // time stamps below.
     const double aspect = static_cast<double>(this->TileSize[0]) / this->TileSize[1];
     vtkCamera* camera = renderer->GetActiveCamera();
     camera->ParallelProjectionOn();
-    const double centerX = width / 2 - 0.4 * height, centerY = 0.56 * height;
+    // From below the poses' time stamps to above their heads, with room for the label.
+    const double centerX = width / 2 - 0.4 * height, centerY = 0.49 * height;
     camera->SetFocalPoint(centerX, centerY, 0);
     camera->SetPosition(centerX, centerY, 10 * height);
     camera->SetViewUp(0, 1, 0);
-    camera->SetParallelScale(std::max(0.62 * height, 0.52 * width / aspect));
+    camera->SetParallelScale(std::max(0.69 * height, 0.52 * width / aspect));
     camera->SetClippingRange(5 * height, 15 * height);
   }
   if (!vtkMocapOffscreenImage::Capture(window, output))
