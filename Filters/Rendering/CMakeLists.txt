@@ -9,6 +9,7 @@ set(classes
   vtkMocapTrajectoryView
   )
 set(nowrap_classes
+  vtkMocapCodeColors
   vtkMocapOffscreenImage
   )
 vtk_module_add_module(Mocap::Rendering

@@ -449,7 +449,6 @@ int vtkMocapHitGallery::RequestData(
     const double aspect = static_cast<double>(this->TileSize[0]) / this->TileSize[1];
     vtkCamera* camera = renderer->GetActiveCamera();
     camera->ParallelProjectionOn();
-    // From below the poses' time stamps to above their heads, with room for the label.
     const double centerX = width / 2 - 0.4 * height, centerY = 0.49 * height;
     camera->SetFocalPoint(centerX, centerY, 0);
     camera->SetPosition(centerX, centerY, 10 * height);

@@ -12,37 +12,118 @@
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
-#include "vtkColorSeries.h"
 #include "vtkDataArray.h"
-#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkLookupTable.h"
+#include "vtkLegendBoxActor.h"
+#include "vtkMocapCodeColors.h"
 #include "vtkMocapOffscreenImage.h"
+#include "vtkMocapPolyData.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkScalarBarActor.h"
+#include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
+#include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 vtkStandardNewMacro(vtkMocapTrajectoryView);
 
 namespace
 {
+// The feature identifiers of the input's codes, bit 0 first (field data FeatureIds).
+std::vector<std::string> FeatureIdsOf(vtkPolyData* input)
+{
+  std::vector<std::string> ids;
+  auto* stored =
+    vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("FeatureIds"));
+  for (vtkIdType i = 0; stored && i < stored->GetNumberOfValues(); ++i)
+  {
+    ids.push_back(stored->GetValue(i));
+  }
+  return ids;
+}
+
+// The legend: each code's colour and the features on in it, in code order; past twelve codes
+// the eleven covering the most frames and a line for the rest, whose colours stay unnamed.
+vtkSmartPointer<vtkLegendBoxActor> CodeLegend(
+  const std::map<std::uint64_t, vtkIdType>& framesOf, const std::vector<std::string>& ids)
+{
+  constexpr std::size_t shown = 12;
+  std::vector<std::uint64_t> codes;
+  for (const auto& [code, frames] : framesOf)
+  {
+    codes.push_back(code);
+  }
+  const std::size_t more = codes.size() > shown ? codes.size() - (shown - 1) : 0;
+  if (more > 0)
+  {
+    std::stable_sort(codes.begin(), codes.end(),
+      [&](std::uint64_t a, std::uint64_t b) { return framesOf.at(a) > framesOf.at(b); });
+    codes.resize(shown - 1);
+    std::sort(codes.begin(), codes.end());
+  }
+  vtkNew<vtkPolyData> swatch; // a filled square
+  vtkNew<vtkPoints> corners;
+  const double xy[4][2] = { { 0.0, 0.0 }, { 1.0, 0.0 }, { 1.0, 1.0 }, { 0.0, 1.0 } };
+  for (const double* corner : xy)
+  {
+    corners->InsertNextPoint(corner[0], corner[1], 0.0);
+  }
+
+  vtkNew<vtkCellArray> square;
+  const vtkIdType quad[4] = { 0, 1, 2, 3 };
+  square->InsertNextCell(4, quad);
+  swatch->SetPoints(corners);
+  swatch->SetPolys(square);
+  auto legend = vtkSmartPointer<vtkLegendBoxActor>::New();
+  legend->SetNumberOfEntries(static_cast<int>(codes.size() + (more > 0 ? 1 : 0)));
+  for (std::size_t e = 0; e < codes.size(); ++e)
+  {
+    double rgb[3];
+    vtkMocapCodeColors::Color(codes[e], rgb);
+    // The number while it is short; the features on tell the rest.
+    const std::string number = codes[e] < 1000 ? std::to_string(codes[e]) + "  " : "";
+    const std::string text = number + vtkMocapCodeColors::Name(codes[e], ids);
+    legend->SetEntry(static_cast<int>(e), swatch, text.c_str(), rgb);
+  }
+  if (more > 0)
+  {
+    double grey[3] = { 0.3, 0.3, 0.3 };
+    legend->SetEntry(static_cast<int>(codes.size()), static_cast<vtkPolyData*>(nullptr),
+      ("and " + std::to_string(more) + " more codes").c_str(), grey);
+  }
+  legend->BorderOff();
+  legend->GetEntryTextProperty()->SetColor(0.1, 0.1, 0.1);
+  legend->GetEntryTextProperty()->SetFontSize(12);
+  legend->GetEntryTextProperty()->BoldOff();
+  legend->GetEntryTextProperty()->ItalicOff();
+  legend->GetEntryTextProperty()->ShadowOff();
+  legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  legend->GetPositionCoordinate()->SetValue(0.63, 0.92 - 0.06 * (codes.size() + (more > 0)));
+  legend->GetPosition2Coordinate()->SetCoordinateSystemToNormalizedViewport();
+  legend->GetPosition2Coordinate()->SetValue(0.36, 0.06 * (codes.size() + (more > 0)));
+  return legend;
+}
+
 // Joint indices named by role or joint name; reports the first unknown name.
 bool ResolveJoints(const char* text, vtkStringArray* names, vtkStringArray* roles,
   std::set<int>& joints, std::string& unknown)
@@ -147,9 +228,11 @@ int vtkMocapTrajectoryView::RequestData(
   vtkNew<vtkPolyData> lines;
   lines->SetPoints(input->GetPoints());
   vtkNew<vtkCellArray> cells;
-  vtkNew<vtkDoubleArray> cellCodes;
-  cellCodes->SetName("FeatureCode");
-  std::set<double> distinct;
+  vtkNew<vtkUnsignedCharArray> cellColors;
+  cellColors->SetName("FeatureCodeColor");
+  cellColors->SetNumberOfComponents(3);
+  // Per code, the frames its segments cover on the chosen joints (the legend's order).
+  std::map<std::uint64_t, vtkIdType> framesOf;
   vtkNew<vtkIdList> ids;
   double bounds[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN,
     VTK_DOUBLE_MAX, VTK_DOUBLE_MIN };
@@ -161,8 +244,11 @@ int vtkMocapTrajectoryView::RequestData(
     }
     input->GetCellPoints(cell, ids);
     cells->InsertNextCell(ids);
-    cellCodes->InsertNextValue(codes->GetTuple1(cell));
-    distinct.insert(codes->GetTuple1(cell));
+    const std::uint64_t code = vtkMocapPolyData::FeatureCode(codes, cell);
+    double rgb[3];
+    vtkMocapCodeColors::Color(code, rgb);
+    cellColors->InsertNextTuple3(255 * rgb[0], 255 * rgb[1], 255 * rgb[2]);
+    framesOf[code] += ids->GetNumberOfIds();
     for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
     {
       double p[3];
@@ -175,28 +261,13 @@ int vtkMocapTrajectoryView::RequestData(
     }
   }
   lines->SetLines(cells);
-  lines->GetCellData()->SetScalars(cellCodes);
+  lines->GetCellData()->SetScalars(cellColors);
   this->UpdateProgress(0.3);
 
-  vtkNew<vtkColorSeries> palette;
-  palette->SetColorScheme(vtkColorSeries::BREWER_QUALITATIVE_SET1);
-  vtkNew<vtkLookupTable> lookup;
-  lookup->IndexedLookupOn();
-  lookup->SetNumberOfTableValues(static_cast<vtkIdType>(distinct.size()));
-  int index = 0;
-  for (double value : distinct)
-  {
-    const vtkColor3ub color = palette->GetColorRepeating(index);
-    lookup->SetTableValue(
-      index, color.GetRed() / 255.0, color.GetGreen() / 255.0, color.GetBlue() / 255.0, 1.0);
-    lookup->SetAnnotation(vtkVariant(value), std::to_string(static_cast<long long>(value)));
-    ++index;
-  }
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(lines);
-  mapper->SetLookupTable(lookup);
   mapper->SetScalarModeToUseCellData();
-  mapper->UseLookupTableScalarRangeOn();
+  mapper->SetColorModeToDirectScalars();
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   actor->GetProperty()->SetLineWidth(3.0);
@@ -204,19 +275,10 @@ int vtkMocapTrajectoryView::RequestData(
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 1.0, 1.0);
   renderer->AddActor(actor);
-  renderer->SetViewport(0.0, 0.0, 0.84, 0.92);
+  renderer->SetViewport(0.0, 0.0, 0.62, 0.92);
   vtkNew<vtkRenderer> overlay; // title and legend, outside the 3D viewport
   overlay->SetBackground(1.0, 1.0, 1.0);
-  vtkNew<vtkScalarBarActor> legend;
-  legend->SetLookupTable(lookup);
-  legend->SetTitle("code");
-  legend->SetMaximumNumberOfColors(static_cast<int>(distinct.size()));
-  legend->GetTitleTextProperty()->SetColor(0.1, 0.1, 0.1);
-  legend->GetAnnotationTextProperty()->SetColor(0.1, 0.1, 0.1);
-  legend->SetPosition(0.86, 0.1);
-  legend->SetWidth(0.12);
-  legend->SetHeight(0.8);
-  overlay->AddActor2D(legend);
+  overlay->AddActor2D(CodeLegend(framesOf, FeatureIdsOf(input)));
   vtkNew<vtkTextActor> title;
   title->SetInput(this->Title ? this->Title : "");
   title->GetTextProperty()->SetFontSize(16);
