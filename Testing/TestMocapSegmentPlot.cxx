@@ -29,7 +29,7 @@ int TestMocapSegmentPlot(int argc, char* argv[])
   plot->Print(std::cout);
   int dimensions[3];
   plot->GetOutput()->GetDimensions(dimensions);
-  if (dimensions[0] != 700 || dimensions[1] != 90 + 34 * 6)
+  if (dimensions[0] != 700 || dimensions[1] != 90 + 34 * (6 + 1)) // six strips and the band
   {
     std::cerr << "unexpected image size " << dimensions[0] << " x " << dimensions[1] << "\n";
     return EXIT_FAILURE;

@@ -18,7 +18,9 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMocapCodeColors.h"
 #include "vtkMocapOffscreenImage.h"
+#include "vtkMocapPolyData.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPen.h"
@@ -30,6 +32,8 @@
 
 #include "Core/Diagnostics.h"
 
+#include <cstdint>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -164,6 +168,45 @@ int vtkMocapSegmentPlot::RequestData(
     tickLabels->InsertNextValue(names[i]);
   }
 
+  // The segments band under the strips: each frame in its code's colour, the trajectory view's
+  // (vtkMocapCodeColors), so that one segment looks the same in both figures.
+  vtkDataArray* codes = vtkArrayDownCast<vtkDataArray>(input->GetColumnByName("FeatureCode"));
+  const double lowest = codes ? -1.0 : 0.0; // the bottom of the lowest strip
+  if (codes)
+  {
+    std::set<std::uint64_t> distinct;
+    for (vtkIdType t = 0; t < frames; ++t)
+    {
+      distinct.insert(vtkMocapPolyData::FeatureCode(codes, t));
+    }
+    for (const std::uint64_t code : distinct)
+    {
+      const std::string name = std::to_string(code);
+      vtkNew<vtkDoubleArray> low, high;
+      low->SetName(("band low " + name).c_str());
+      high->SetName(("band high " + name).c_str());
+      low->SetNumberOfValues(frames);
+      high->SetNumberOfValues(frames);
+      for (vtkIdType t = 0; t < frames; ++t)
+      {
+        low->SetValue(t, -1.0);
+        high->SetValue(t, vtkMocapPolyData::FeatureCode(codes, t) == code ? -0.2 : -1.0);
+      }
+      plotTable->AddColumn(low);
+      plotTable->AddColumn(high);
+      auto* area = vtkPlotArea::SafeDownCast(chart->AddPlot(vtkChart::AREA));
+      area->SetInputData(plotTable);
+      area->SetInputArray(0, "Time");
+      area->SetInputArray(1, low->GetName());
+      area->SetInputArray(2, high->GetName());
+      double rgb[3];
+      vtkMocapCodeColors::Color(code, rgb);
+      area->SetColor(255 * rgb[0], 255 * rgb[1], 255 * rgb[2], 255);
+    }
+    tickPositions->InsertNextValue(-0.6);
+    tickLabels->InsertNextValue("segments");
+  }
+
   // Segment boundaries: where the plotted features' combined value changes.
   vtkNew<vtkTable> boundaryTable;
   vtkNew<vtkDoubleArray> boundaryX, boundaryY;
@@ -180,7 +223,7 @@ int vtkMocapSegmentPlot::RequestData(
     {
       const double at = 0.5 * (time->GetTuple1(t - 1) + time->GetTuple1(t));
       boundaryX->InsertNextValue(at);
-      boundaryY->InsertNextValue(-0.1);
+      boundaryY->InsertNextValue(lowest - 0.1);
       boundaryX->InsertNextValue(at);
       boundaryY->InsertNextValue(strips - 0.1);
     }
@@ -199,7 +242,7 @@ int vtkMocapSegmentPlot::RequestData(
   vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
   left->SetCustomTickPositions(tickPositions, tickLabels);
   left->SetBehavior(vtkAxis::FIXED);
-  left->SetRange(-0.3, strips);
+  left->SetRange(lowest - 0.3, strips);
   left->SetTitle("");
   left->SetGridVisible(false);
   vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);

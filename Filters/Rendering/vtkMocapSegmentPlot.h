@@ -13,10 +13,11 @@
  * Input: a per-frame feature table (vtkMocapFeatureFilter's output port 1: `Time`, one 0/1
  * column per feature, `FeatureCode`, field data `FeatureIds`). Output: an RGB vtkImageData of an
  * offscreen vtkChartXY: one strip per feature (filled where the feature is 1, the first feature
- * on top), thin vertical lines at the segment boundaries (frames where the code of the plotted
- * features changes), time in seconds along the bottom, a title. Write it with vtkPNGWriter.
- * Title, Width and Height as for vtkMocapTableChart; the title defaults to "Feature
- * segmentation" and the height to 300. The pipeline needs the image size before the table
+ * on top), under them a `segments` band coloured by each frame's `FeatureCode` as the trajectory
+ * view colours it (vtkMocapCodeColors), thin vertical lines at the segment boundaries (frames
+ * where the code of the plotted features changes), time in seconds along the bottom, a title. Write
+ * it with vtkPNGWriter. Title, Width and Height as for vtkMocapTableChart; the title defaults to
+ * "Feature segmentation" and the height to 300. The pipeline needs the image size before the table
  * exists, so the height is not derived from the number of strips; RecommendedHeight gives one
  * that fits.
  */
@@ -45,7 +46,7 @@ public:
   /**
    * A height that fits `features` strips: 90 + 34 per feature.
    */
-  static int RecommendedHeight(int features) { return 90 + 34 * features; }
+  static int RecommendedHeight(int features) { return 90 + 34 * (features + 1); }
 
 protected:
   vtkMocapSegmentPlot();

@@ -164,7 +164,7 @@ TEST(MocapFeaturesTest, PlotWritesOnePngWithStripsAboveTrajectories)
   const unsigned width = (header[16] << 24) | (header[17] << 16) | (header[18] << 8) | header[19];
   const unsigned height = (header[20] << 24) | (header[21] << 16) | (header[22] << 8) | header[23];
   EXPECT_EQ(width, 400u);
-  EXPECT_EQ(height, (90u + 34u * 2u) + 400u * 3u / 5u);
+  EXPECT_EQ(height, (90u + 34u * (2u + 1u)) + 400u * 3u / 5u); // two strips and the band
   std::remove(out.c_str());
 
   // `mocap render` is the trajectory view alone: width x 3/5 width.
