@@ -42,6 +42,32 @@ vtkStandardNewMacro(vtkMocapSegmentPlot);
 
 namespace
 {
+// A filled strip of the chart: from `base` up to `base` + 0.8 in the frames where `on` holds,
+// in `rgb` (0-255), its bounds added to `table` as columns named after `name`.
+template <typename On>
+void AddStrip(vtkChartXY* chart, vtkTable* table, const std::string& name, double base,
+  vtkIdType frames, const On& on, const unsigned char rgb[3])
+{
+  vtkNew<vtkDoubleArray> low, high;
+  low->SetName(("low " + name).c_str());
+  high->SetName(("high " + name).c_str());
+  low->SetNumberOfValues(frames);
+  high->SetNumberOfValues(frames);
+  for (vtkIdType t = 0; t < frames; ++t)
+  {
+    low->SetValue(t, base);
+    high->SetValue(t, base + (on(t) ? 0.8 : 0.0));
+  }
+  table->AddColumn(low);
+  table->AddColumn(high);
+  auto* area = vtkPlotArea::SafeDownCast(chart->AddPlot(vtkChart::AREA));
+  area->SetInputData(table);
+  area->SetInputArray(0, "Time");
+  area->SetInputArray(1, low->GetName());
+  area->SetInputArray(2, high->GetName());
+  area->SetColor(rgb[0], rgb[1], rgb[2], 255);
+}
+
 std::vector<std::string> SplitNames(const char* text)
 {
   std::vector<std::string> names;
@@ -145,25 +171,12 @@ int vtkMocapSegmentPlot::RequestData(
   {
     // Strip i spans [base, base + 0.8], the first feature on top.
     const double base = strips - 1 - i;
-    vtkNew<vtkDoubleArray> low, high;
-    low->SetName(("low " + names[i]).c_str());
-    high->SetName(("high " + names[i]).c_str());
-    low->SetNumberOfValues(frames);
-    high->SetNumberOfValues(frames);
-    for (vtkIdType t = 0; t < frames; ++t)
-    {
-      low->SetValue(t, base);
-      high->SetValue(t, base + 0.8 * (columns[i]->GetTuple1(t) != 0 ? 1.0 : 0.0));
-    }
-    plotTable->AddColumn(low);
-    plotTable->AddColumn(high);
-    auto* area = vtkPlotArea::SafeDownCast(chart->AddPlot(vtkChart::AREA));
-    area->SetInputData(plotTable);
-    area->SetInputArray(0, "Time");
-    area->SetInputArray(1, low->GetName());
-    area->SetInputArray(2, high->GetName());
     const vtkColor3ub color = palette->GetColorRepeating(i);
-    area->SetColor(color.GetRed(), color.GetGreen(), color.GetBlue(), 255);
+    const unsigned char rgb[3] = { color.GetRed(), color.GetGreen(), color.GetBlue() };
+    vtkDataArray* column = columns[i];
+    AddStrip(
+      chart, plotTable, names[i], base, frames,
+      [&](vtkIdType t) { return column->GetTuple1(t) != 0; }, rgb);
     tickPositions->InsertNextValue(base + 0.4);
     tickLabels->InsertNextValue(names[i]);
   }
@@ -181,27 +194,13 @@ int vtkMocapSegmentPlot::RequestData(
     }
     for (const std::uint64_t code : distinct)
     {
-      const std::string name = std::to_string(code);
-      vtkNew<vtkDoubleArray> low, high;
-      low->SetName(("band low " + name).c_str());
-      high->SetName(("band high " + name).c_str());
-      low->SetNumberOfValues(frames);
-      high->SetNumberOfValues(frames);
-      for (vtkIdType t = 0; t < frames; ++t)
-      {
-        low->SetValue(t, -1.0);
-        high->SetValue(t, vtkMocapPolyData::FeatureCode(codes, t) == code ? -0.2 : -1.0);
-      }
-      plotTable->AddColumn(low);
-      plotTable->AddColumn(high);
-      auto* area = vtkPlotArea::SafeDownCast(chart->AddPlot(vtkChart::AREA));
-      area->SetInputData(plotTable);
-      area->SetInputArray(0, "Time");
-      area->SetInputArray(1, low->GetName());
-      area->SetInputArray(2, high->GetName());
       double rgb[3];
       vtkMocapCodeColors::Color(code, rgb);
-      area->SetColor(255 * rgb[0], 255 * rgb[1], 255 * rgb[2], 255);
+      const unsigned char bytes[3] = { static_cast<unsigned char>(255 * rgb[0]),
+        static_cast<unsigned char>(255 * rgb[1]), static_cast<unsigned char>(255 * rgb[2]) };
+      AddStrip(
+        chart, plotTable, "segments " + std::to_string(code), -1.0, frames,
+        [&](vtkIdType t) { return vtkMocapPolyData::FeatureCode(codes, t) == code; }, bytes);
     }
     tickPositions->InsertNextValue(-0.6);
     tickLabels->InsertNextValue("segments");
