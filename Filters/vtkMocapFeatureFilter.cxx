@@ -26,6 +26,8 @@
 
 #include "Features/RelationalFeatures.h"
 
+#include <algorithm>
+
 vtkStandardNewMacro(vtkMocapFeatureFilter);
 
 //------------------------------------------------------------------------------
@@ -103,14 +105,8 @@ int vtkMocapFeatureFilter::RequestUpdateExtent(
 }
 
 //------------------------------------------------------------------------------
-int vtkMocapFeatureFilter::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+bool vtkMocapFeatureFilter::ComputeFeatures(vtkPolyData* input)
 {
-  vtkMocapTimeSteps::ReleaseWholeSequences(inputVector, 1);
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  vtkTable* table = vtkTable::GetData(outputVector, 1);
-
   mocap::Diagnostics diagnostics;
   mocap::FeatureSelection selection;
   mocap::Motion motion;
@@ -125,16 +121,18 @@ int vtkMocapFeatureFilter::RequestData(
     !mocap::ComputeFeatures(motion, selection, matrix, diagnostics))
   {
     vtkErrorMacro(<< diagnostics.FirstError());
-    return 0;
+    return false;
   }
   this->UpdateProgress(0.7);
   if (this->GetAbortExecute())
   {
-    return 1;
+    return false;
   }
 
-  vtkNew<vtkPolyData> sequence;
+  vtkPolyData* sequence = this->Featured;
   sequence->ShallowCopy(input);
+  vtkTable* table = this->Frames;
+  table->Initialize();
   const vtkIdType jointCount = motion.JointCount();
   const vtkIdType pointCount = input->GetNumberOfPoints();
   // Integers, as a double holds codes of at most 53 features exactly.
@@ -190,8 +188,26 @@ int vtkMocapFeatureFilter::RequestData(
   table->AddColumn(codeColumn);
   sequence->GetFieldData()->AddArray(ids);
   table->GetFieldData()->AddArray(ids);
-  vtkMocapTimeSteps::OutputAtRequestedTime(
-    outputVector->GetInformationObject(0), sequence, output, this->WholeSequence);
+  this->FeaturedTime.Modified();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkMocapFeatureFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkMocapTimeSteps::ReleaseWholeSequences(inputVector, 1);
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  // An animation asks for one pose after another of the same input: the features are computed
+  // once for it, not once per time step.
+  if (this->FeaturedTime <= std::max(this->GetMTime(), input->GetMTime()) &&
+    !this->ComputeFeatures(input))
+  {
+    return this->GetAbortExecute() ? 1 : 0;
+  }
+  vtkTable::GetData(outputVector, 1)->ShallowCopy(this->Frames);
+  vtkMocapTimeSteps::OutputAtRequestedTime(outputVector->GetInformationObject(0), this->Featured,
+    vtkPolyData::GetData(outputVector, 0), this->WholeSequence);
   this->UpdateProgress(1.0);
   return 1;
 }

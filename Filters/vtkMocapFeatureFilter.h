@@ -26,7 +26,10 @@
 #define vtkMocapFeatureFilter_h
 
 #include "MocapFiltersModule.h" // For export macro
+#include "vtkNew.h"             // For vtkNew
+#include "vtkPolyData.h"        // For the featured sequence kept
 #include "vtkPolyDataAlgorithm.h"
+#include "vtkTable.h" // For the frame table kept
 
 class vtkTable;
 
@@ -116,6 +119,12 @@ protected:
   char* FeatureNames = nullptr;
   int QuirkVariant = BODY_RELATIVE;
   bool WholeSequence = false;
+  // The featured sequence and frame table computed last, kept while the input and the properties
+  // stay as they were (the time steps of an animation).
+  bool ComputeFeatures(vtkPolyData* input);
+  vtkNew<vtkPolyData> Featured;
+  vtkNew<vtkTable> Frames;
+  vtkTimeStamp FeaturedTime;
 
 private:
   vtkMocapFeatureFilter(const vtkMocapFeatureFilter&) = delete;

@@ -102,7 +102,6 @@ int TestMocapTimeSteps(int, char*[])
   wholeFeatures->SetFeatureNames("B.footRightBackRelLegLeft,B.footLeftBackRelLegRight");
   wholeFeatures->WholeSequenceOn();
   wholeFeatures->UpdateTimeStep(times[200]);
-  std::cout << wholeFeatures->GetOutput()->GetNumberOfPoints() << " featured points\n";
   Check(wholeFeatures->GetOutput()->GetNumberOfPoints() == joints * frames &&
       !wholeFeatures->GetOutputInformation(0)->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()),
     "WholeSequence: every frame at any time, no time steps");

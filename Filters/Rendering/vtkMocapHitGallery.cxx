@@ -37,15 +37,14 @@
 #include "vtkTubeFilter.h"
 #include "vtkUnsignedCharArray.h"
 
-#include "Index/MotionDatabase.h"
-#include "Readers/MotionLoader.h"
+#include "Core/Motion.h"
+#include "Core/Roles.h"
 
 #include <Eigen/Geometry>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <map>
 
 vtkStandardNewMacro(vtkMocapHitGallery);
 vtkCxxSetObjectMacro(vtkMocapHitGallery, Index, vtkMocapIndex);

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <sstream>
 #include <unistd.h>
 
@@ -305,7 +306,8 @@ TEST_F(MocapQueryTest, CsvAndTable)
 TEST_F(MocapQueryTest, RenderingCommandsWithoutADisplayExitTwoFirst)
 {
   const char* display = std::getenv("DISPLAY");
-  const std::string saved = display ? display : "";
+  const std::optional<std::string> saved =
+    display ? std::optional<std::string>(display) : std::nullopt;
   ::setenv("DISPLAY", "", 1);
   const std::string out = Index + ".nodisplay.png";
   const std::string example = " '" + DataPath(Squat) + "'";
@@ -321,7 +323,14 @@ TEST_F(MocapQueryTest, RenderingCommandsWithoutADisplayExitTwoFirst)
     EXPECT_EQ(run.Out, "") << command << ": no work done before the refusal";
     EXPECT_FALSE(std::filesystem::exists(out)) << command;
   }
-  ::setenv("DISPLAY", saved.c_str(), 1);
+  if (saved)
+  {
+    ::setenv("DISPLAY", saved->c_str(), 1);
+  }
+  else
+  {
+    ::unsetenv("DISPLAY");
+  }
 }
 
 TEST_F(MocapQueryTest, GalleryWritesTheExampleAndOneRowPerHit)
