@@ -22,6 +22,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace mocap
@@ -70,6 +71,11 @@ public:
   bool CheckSection(std::size_t k, Diagnostics& diagnostics) const;
   /// Sections added so far.
   std::size_t SectionCount() const { return this->Sections.size(); }
+  /// Section `k`'s bytes: its offset and size.
+  std::pair<std::size_t, std::size_t> SectionBytes(std::size_t k) const
+  {
+    return { this->Sections[k].Offset, this->Sections[k].Size };
+  }
 
 private:
   IndexStorage() = default;

@@ -389,8 +389,11 @@ TEST_F(MocapQueryTest, QueriesCheckWhatTheyReadAndVerifyChecksEverything)
     Index, database, diagnostics, IndexLocking::Take, InputLimits(), IndexOpening::Lazy))
     << diagnostics.Report();
   ASSERT_EQ(database.Groups[1].Name, "A.upper");
-  const ArrayView<std::uint32_t> codes = database.Groups[1].Index.SegmentCodes();
-  const std::size_t at = database.Storage->OffsetOf(codes.data() + codes.size() / 2);
+  // A byte of the upper group's in a block that holds nothing of another group's: a section's
+  // first and last blocks may be shared with its neighbours (sections are 64-byte aligned).
+  const auto [upperOffset, upperSize] = database.Storage->SectionBytes(database.Groups[1].Section);
+  const std::size_t at = (upperOffset / IndexBlockBytes + 1) * IndexBlockBytes + 100;
+  ASSERT_LE((at / IndexBlockBytes + 1) * IndexBlockBytes, upperOffset + upperSize);
   std::string bytes(database.Storage->Bytes());
   bytes[at] ^= 0x08;
   const std::string damaged = Index + ".damaged";
