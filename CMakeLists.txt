@@ -69,12 +69,14 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   FiltersCore
   FiltersSources
   InteractionStyle
+  IOExportGL2PS
   IOImage
   RenderingAnnotation
   RenderingContext2D
   RenderingContextOpenGL2
   RenderingCore
   RenderingFreeType
+  RenderingGL2PSOpenGL2
   RenderingOpenGL2
   TestingCore
   TestingRendering

@@ -7,6 +7,7 @@ add_library(MocapApps STATIC
   Common/Json.cxx
   Common/MotionBatch.cxx
   Common/MotionInput.cxx
+  Common/ImageOutput.cxx
   Common/OutputFile.cxx
   Common/OutputSafety.cxx
   Common/ExampleCut.cxx

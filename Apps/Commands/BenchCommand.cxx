@@ -145,8 +145,8 @@ void BenchCommand::AddOptions(
     "times as many; growth: 1,10]")("work", po::value(&this->WorkDirectory),
     "growth: the folder for the copies (hard links) and the indexes, kept [Default: a temporary "
     "folder, removed]")("plot", po::value(&this->PlotPath),
-    "growth: the log-log PNG to write [Default: none]")("threads,j",
-    po::value(&this->Threads)->default_value(0),
+    "growth: the log-log plot to write, PNG or .svg, .pdf, .eps or .ps: vector graphics [Default: "
+    "none]")("threads,j", po::value(&this->Threads)->default_value(0),
     "worker threads: read, features: over the files and motions of each measured pass (the "
     "tokenizer baseline too; (b) and (c) stay serial); query: each scenario's queries; "
     "retrieval: the examples, each by the index then DTW; growth: the index builds; the counts "

@@ -3,6 +3,7 @@
 
 #include "Common/ChangedRecordings.h"
 #include "Common/Csv.h"
+#include "Common/ImageOutput.h"
 #include "Common/Json.h"
 #include "Common/OutputFile.h"
 #include "Common/VtkPipeline.h"
@@ -143,8 +144,9 @@ void WritePrecisionRecallPlot(const EvaluationReport& report, const std::string&
   plot->SetTitle(("Precision and recall, " + method + " (mean AP of the classes " +
     FormatNumber("%.3f", report.MeanAveragePrecisionOfClasses) + ")")
                    .c_str());
+  ImageOutput image(plot, path);
   UpdatePipeline(plot, { plot }, err);
-  WritePng(plot, path);
+  image.Write();
 }
 }
 
@@ -208,7 +210,8 @@ void EvalCommand::AddOptions(
     "format", po::value(&this->Format)->default_value("table"), "table, csv or json")("output,o",
     po::value(&this->OutputPath),
     "write the report to a file [Default: standard output]")("plot", po::value(&this->PlotPath),
-    "write a PNG of the precision/recall curves (11-point interpolated precision), overall and "
+    "write a PNG (or .svg, .pdf) of the precision/recall curves (11-point interpolated precision), "
+    "overall and "
     "per class [Default: none]")("judgements", po::value(&this->JudgementsPath),
     "write every returned hit as CSV: query, label, rank, document, frames, score, relevance, "
     "whether it is relevant [Default: none]")(

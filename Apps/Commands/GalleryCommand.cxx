@@ -2,6 +2,7 @@
 #include "Commands/GalleryCommand.h"
 
 #include "Common/ChangedRecordings.h"
+#include "Common/ImageOutput.h"
 #include "Common/VtkPipeline.h"
 
 #include "vtkCallbackCommand.h"
@@ -49,7 +50,7 @@ double RecordingRate(vtkMocapReader* reader, std::ostream& err)
 
 std::string GalleryCommand::Summary() const
 {
-  return "query by example and render the hits as rows of poses to PNG";
+  return "query by example and render the hits as rows of poses to PNG, SVG or PDF";
 }
 
 std::string GalleryCommand::Usage() const
@@ -68,8 +69,9 @@ void GalleryCommand::AddOptions(
   po::options_description& options, po::positional_options_description& positional)
 {
   options.add_options()("index", po::value(&this->IndexPath), "the index file (mocap index -o)")(
-    "output,o", po::value(&this->OutputPath), "PNG file to write (temporary name, then renamed)")(
-    "poses", po::value(&this->Poses)->default_value(6), "poses per row")(
+    "output,o", po::value(&this->OutputPath),
+    "image to write: .png, or .svg, .pdf, .eps or .ps: vector graphics (temporary name, then "
+    "renamed)")("poses", po::value(&this->Poses)->default_value(6), "poses per row")(
     "columns", po::value(&this->Columns)->default_value(1), "tiles per row of the grid")(
     "tile-width", po::value(&this->TileWidth)->default_value(900), "tile width in pixels")(
     "tile-height", po::value(&this->TileHeight)->default_value(150), "tile height in pixels")(
@@ -179,6 +181,7 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
   gallery->SetTileSize(this->TileWidth, this->TileHeight);
   gallery->SetExampleFirstFrame(first);
   gallery->SetExampleLastFrame(last);
+  ImageOutput image(gallery, this->OutputPath); // refuses an output it cannot write, first
   try
   {
     std::vector<vtkAlgorithm*> watched = { reader, query, gallery };
@@ -213,7 +216,7 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
       gallery->AddObserver(vtkCommand::ProgressEvent, progress);
     }
     UpdatePipeline(gallery, watched, err);
-    WritePng(gallery, this->OutputPath);
+    image.Write();
   }
   catch (const CommandError& error)
   {

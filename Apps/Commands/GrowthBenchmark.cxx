@@ -2,6 +2,7 @@
 #include "Commands/GrowthBenchmark.h"
 
 #include "Common/Command.h"
+#include "Common/ImageOutput.h"
 #include "Common/Json.h"
 #include "Common/OutputFile.h"
 #include "Common/VtkPipeline.h"
@@ -195,8 +196,9 @@ void DrawPlot(const std::vector<Row>& rows, const std::string& path, std::ostrea
   plot->SetInputData(table);
   plot->SetTitle("mocap index and query against corpus size (each relative to 1 copy)");
   plot->SetSizeTitle("copies of the corpus");
+  ImageOutput image(plot, path);
   UpdatePipeline(plot, { plot }, err);
-  WritePng(plot, path);
+  image.Write();
 }
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands/PlotCommand.h"
 
+#include "Common/ImageOutput.h"
 #include "Common/VtkPipeline.h"
 
 #include "vtkImageAppend.h"
@@ -23,8 +24,8 @@ namespace apps
 std::string PlotCommand::Summary() const
 {
   return this->DefaultView == "trajectories"
-    ? "render chosen joints' trajectories coloured by feature segment to PNG"
-    : "render a segmentation plot and trajectories by segment to PNG";
+    ? "render chosen joints' trajectories coloured by feature segment to PNG, SVG or PDF"
+    : "render a segmentation plot and trajectories by segment to PNG, SVG or PDF";
 }
 
 std::string PlotCommand::Usage() const
@@ -53,8 +54,10 @@ void PlotCommand::AddOptions(
   po::options_description& options, po::positional_options_description& positional)
 {
   options.add_options()("file", po::value(&this->Path), "the motion file (.bvh or .amc)")(
-    "output,o", po::value(&this->OutputPath), "PNG file to write (temporary name, then renamed)")(
-    "joints,j", po::value(&this->Joints)->default_value("rankle,lankle"),
+    "output,o", po::value(&this->OutputPath),
+    "image to write: .png, or .svg, .pdf, .eps or .ps: vector graphics (temporary name, then "
+    "renamed; --view both: .png)")("joints,j",
+    po::value(&this->Joints)->default_value("rankle,lankle"),
     "joints of the 3D view, by canonical role or joint name")("view",
     po::value(&this->View)->default_value(this->DefaultView),
     "what to draw: strips, trajectories, or both (strips above the 3D view)")(
@@ -74,6 +77,11 @@ void PlotCommand::Validate(const po::variables_map& variables)
   if (this->View != "strips" && this->View != "trajectories" && this->View != "both")
   {
     throw UsageError("--view: expected strips, trajectories or both, found '" + this->View + "'");
+  }
+  if (this->View == "both" && ImageOutput::IsVector(this->OutputPath))
+  {
+    throw UsageError("--view both: expected -o OUT.png (vector graphics are written for "
+                     "--view strips and --view trajectories)");
   }
   if (this->Width < 64 || this->Width > 8192)
   {
@@ -125,14 +133,16 @@ int PlotCommand::Execute(std::ostream&, std::ostream& err)
   vtkAlgorithm* last = this->View == "strips" ? static_cast<vtkAlgorithm*>(strips)
     : this->View == "trajectories"            ? static_cast<vtkAlgorithm*>(trajectories)
                                               : static_cast<vtkAlgorithm*>(both);
+  ImageOutput image(last, this->OutputPath);
   UpdatePipeline(last, { reader, features, strips, segmentation, trajectories }, err);
-  WritePng(last, this->OutputPath);
+  image.Write();
   int extent[6];
   vtkImageData::SafeDownCast(last->GetOutputDataObject(0))->GetExtent(extent);
   ReportWritten(err, this->OutputPath,
     std::to_string(extent[1] - extent[0] + 1) + " x " + std::to_string(extent[3] - extent[2] + 1) +
-      " pixels, " + (this->View == "both" ? std::string("strips and trajectories") : this->View) +
-      " of " + Counted(static_cast<long long>(selection.Features.size()), "feature"));
+      (ImageOutput::IsVector(this->OutputPath) ? " points, " : " pixels, ") +
+      (this->View == "both" ? std::string("strips and trajectories") : this->View) + " of " +
+      Counted(static_cast<long long>(selection.Features.size()), "feature"));
   return 0;
 }
 

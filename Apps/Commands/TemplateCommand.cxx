@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands/TemplateCommand.h"
 
+#include "Common/ImageOutput.h"
 #include "Common/Json.h"
 #include "Common/QueryArguments.h"
 #include "Common/VtkPipeline.h"
@@ -218,8 +219,9 @@ int TemplateCommand::Show(std::ostream& out, std::ostream& err)
     vtkNew<vtkMocapTemplateHeatMap> heatMap;
     heatMap->SetInputConnection(filter->GetOutputPort());
     heatMap->SetCellSize(this->CellSize);
+    ImageOutput image(heatMap, this->OutputPath);
     UpdatePipeline(heatMap, { filter, heatMap }, err);
-    WritePng(heatMap, this->OutputPath);
+    image.Write();
     out << "heat map: " << this->OutputPath << " (" << shown.Columns * this->CellSize << " x "
         << shown.FeatureCount() * this->CellSize << " px, a row per feature, first on top)\n";
   }

@@ -3,7 +3,6 @@
 
 #include "Common/Command.h"
 #include "Common/MotionInput.h"
-#include "Common/OutputFile.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
@@ -11,8 +10,6 @@
 #include "vtkMocapOffscreenImage.h"
 #include "vtkMocapReader.h"
 #include "vtkNew.h"
-#include "vtkPNGWriter.h"
-#include "vtkUnsignedCharArray.h"
 
 #include <ostream>
 #include <vector>
@@ -91,23 +88,6 @@ void RequireDisplay()
   {
     throw UsageError(vtkMocapOffscreenImage::NoDisplay);
   }
-}
-
-void WritePng(vtkAlgorithm* image, const std::string& path)
-{
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputConnection(image->GetOutputPort());
-  writer->WriteToMemoryOn();
-  writer->Write();
-  vtkUnsignedCharArray* bytes = writer->GetResult();
-  if (!bytes || bytes->GetNumberOfValues() == 0)
-  {
-    throw CommandError(path + ": could not encode the image as PNG");
-  }
-  OutputFile file(path);
-  file.Stream().write(
-    reinterpret_cast<const char*>(bytes->GetPointer(0)), bytes->GetNumberOfValues());
-  file.Commit();
 }
 
 void ConfigureReader(

@@ -29,9 +29,6 @@ void UpdatePipeline(
 /// command that renders checks before doing any work (Debian's VTK renders offscreen through X).
 void RequireDisplay();
 
-/// Writes a vtkImageData-producing algorithm's output as PNG (temporary name, then renamed).
-void WritePng(vtkAlgorithm* image, const std::string& path);
-
 struct MotionInput;
 /// Reads `path` with the shared motion options: skeleton, frame rate, role map, input limits.
 void ConfigureReader(vtkMocapReader* reader, const std::string& path, const MotionInput& input,

@@ -3,6 +3,7 @@ set(classes
   vtkMocapGrowthPlot
   vtkMocapHitGallery
   vtkMocapPrecisionRecallPlot
+  vtkMocapRenderedImage
   vtkMocapSegmentPlot
   vtkMocapTableChart
   vtkMocapTemplateHeatMap
@@ -18,8 +19,5 @@ vtk_module_add_module(Mocap::Rendering
 # Offscreen images share one X connection opened with retries (vtkMocapOffscreenImage.cxx).
 find_package(X11 REQUIRED)
 vtk_module_link(Mocap::Rendering PRIVATE X11::X11)
-# The plots render offscreen: register the OpenGL, context and font implementations.
-vtk_module_autoinit(
-  TARGETS Rendering
-  MODULES VTK::InteractionStyle VTK::RenderingContextOpenGL2 VTK::RenderingFreeType
-          VTK::RenderingOpenGL2)
+# vtk_module_add_module registers the implementations the module depends on (OpenGL, context,
+# fonts, GL2PS) for the module's own objects: its vtk.module lists them.

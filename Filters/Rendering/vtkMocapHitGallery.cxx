@@ -455,9 +455,8 @@ int vtkMocapHitGallery::RequestData(
     camera->SetParallelScale(std::max(0.69 * height, 0.52 * width / aspect));
     camera->SetClippingRange(5 * height, 15 * height);
   }
-  if (!vtkMocapOffscreenImage::Capture(window, output))
+  if (!this->Capture(window, output))
   {
-    vtkErrorMacro(<< vtkMocapOffscreenImage::NoDisplay);
     return 0;
   }
   this->UpdateProgress(1.0);

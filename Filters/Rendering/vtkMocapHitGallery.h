@@ -24,16 +24,19 @@
 #define vtkMocapHitGallery_h
 
 #include "MocapRenderingModule.h" // For export macro
-#include "vtkImageAlgorithm.h"
+#include "vtkMocapRenderedImage.h"
 
 class vtkMocapIndex;
 
-class MOCAPRENDERING_EXPORT vtkMocapHitGallery : public vtkImageAlgorithm
+class MOCAPRENDERING_EXPORT vtkMocapHitGallery : public vtkMocapRenderedImage
 {
 public:
   static vtkMocapHitGallery* New();
-  vtkTypeMacro(vtkMocapHitGallery, vtkImageAlgorithm);
+  vtkTypeMacro(vtkMocapHitGallery, vtkMocapRenderedImage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// A 3D scene: vector output as PDF, EPS or PS (see vtkMocapRenderedImage).
+  bool IsScene3D() override { return true; }
 
   ///@{
   /**

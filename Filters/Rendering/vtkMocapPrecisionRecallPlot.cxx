@@ -115,9 +115,8 @@ int vtkMocapPrecisionRecallPlot::RequestData(
   }
   this->UpdateProgress(0.5);
 
-  if (!vtkMocapOffscreenImage::Capture(view->GetRenderWindow(), output))
+  if (!this->Capture(view->GetRenderWindow(), output))
   {
-    vtkErrorMacro(<< vtkMocapOffscreenImage::NoDisplay);
     return 0;
   }
   this->UpdateProgress(1.0);

@@ -251,9 +251,8 @@ int vtkMocapSegmentPlot::RequestData(
   bottom->SetGridVisible(false);
   this->UpdateProgress(0.5);
 
-  if (!vtkMocapOffscreenImage::Capture(view->GetRenderWindow(), output))
+  if (!this->Capture(view->GetRenderWindow(), output))
   {
-    vtkErrorMacro(<< vtkMocapOffscreenImage::NoDisplay);
     return 0;
   }
   this->UpdateProgress(1.0);

@@ -18,12 +18,12 @@
 #define vtkMocapTableChart_h
 
 #include "MocapRenderingModule.h" // For export macro
-#include "vtkImageAlgorithm.h"
+#include "vtkMocapRenderedImage.h"
 
-class MOCAPRENDERING_EXPORT vtkMocapTableChart : public vtkImageAlgorithm
+class MOCAPRENDERING_EXPORT vtkMocapTableChart : public vtkMocapRenderedImage
 {
 public:
-  vtkTypeMacro(vtkMocapTableChart, vtkImageAlgorithm);
+  vtkTypeMacro(vtkMocapTableChart, vtkMocapRenderedImage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{

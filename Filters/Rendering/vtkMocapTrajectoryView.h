@@ -20,14 +20,17 @@
 #define vtkMocapTrajectoryView_h
 
 #include "MocapRenderingModule.h" // For export macro
-#include "vtkImageAlgorithm.h"
+#include "vtkMocapRenderedImage.h"
 
-class MOCAPRENDERING_EXPORT vtkMocapTrajectoryView : public vtkImageAlgorithm
+class MOCAPRENDERING_EXPORT vtkMocapTrajectoryView : public vtkMocapRenderedImage
 {
 public:
   static vtkMocapTrajectoryView* New();
-  vtkTypeMacro(vtkMocapTrajectoryView, vtkImageAlgorithm);
+  vtkTypeMacro(vtkMocapTrajectoryView, vtkMocapRenderedImage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// A 3D scene: vector output as PDF, EPS or PS (see vtkMocapRenderedImage).
+  bool IsScene3D() override { return true; }
 
   ///@{
   /**

@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <unistd.h>
 
@@ -181,6 +183,54 @@ TEST(MocapFeaturesTest, PlotWritesOnePngWithStripsAboveTrajectories)
   EXPECT_EQ(badJoint.ExitCode, 1);
   EXPECT_NE(badJoint.Err.find("found 'elbow'"), std::string::npos) << badJoint.Err;
   EXPECT_FALSE(std::ifstream(out).good()) << "nothing written on failure";
+}
+
+// Vector graphics: a chart as SVG with its text as text and its strips as polygons; the 3D view
+// as PDF (its scene a raster under vector text), and refused as SVG before any work.
+TEST(MocapFeaturesTest, PlotsAndViewsWriteVectorGraphics)
+{
+  const std::string stem = "/tmp/mocap-vector-test-" + std::to_string(::getpid());
+  const auto fileText = [](const std::string& path)
+  {
+    std::ifstream file(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+  };
+  const auto strips = RunMocap("plot '" + DataPath(Squat) +
+    "' --view strips --features A.kneeRightAngle,A.kneeLeftAngle -o " + stem + ".svg");
+  ASSERT_EQ(strips.ExitCode, 0) << strips.Err;
+  EXPECT_NE(strips.Err.find("points, strips of 2 features"), std::string::npos) << strips.Err;
+  const std::string svg = fileText(stem + ".svg");
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
+  EXPECT_NE(svg.find(">A.kneeRightAngle</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">segments</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">time (s)</text>"), std::string::npos);
+  EXPECT_NE(svg.find("<polygon"), std::string::npos) << "the strips as shapes";
+  std::remove((stem + ".svg").c_str());
+
+  const auto view = RunMocap("render '" + DataPath(Squat) +
+    "' --features A.kneeRightAngle,A.kneeLeftAngle -o " + stem + ".pdf");
+  ASSERT_EQ(view.ExitCode, 0) << view.Err;
+  EXPECT_EQ(view.Err.find("ERR|"), std::string::npos) << view.Err;
+  const std::string pdf = fileText(stem + ".pdf");
+  EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u);
+  EXPECT_NE(
+    pdf.find("(HDM_bd_squat1Reps_001_120.amc: rankle,lankle by segment)"), std::string::npos)
+    << "the title as text";
+  EXPECT_NE(pdf.find("/Subtype /Image"), std::string::npos) << "the 3D scene as a raster";
+  std::remove((stem + ".pdf").c_str());
+
+  const auto svgView = RunMocap("render '" + DataPath(Squat) + "' -o " + stem + ".svg");
+  EXPECT_EQ(svgView.ExitCode, 2);
+  EXPECT_NE(
+    svgView.Err.find(stem + ".svg: expected .pdf, .eps or .ps for a 3D scene"), std::string::npos)
+    << svgView.Err;
+  const auto both = RunMocap("plot '" + DataPath(Squat) + "' -o " + stem + ".pdf");
+  EXPECT_EQ(both.ExitCode, 2);
+  EXPECT_NE(both.Err.find("--view both: expected -o OUT.png"), std::string::npos) << both.Err;
+  for (const auto& entry : std::filesystem::directory_iterator("/tmp"))
+  {
+    EXPECT_NE(entry.path().string().rfind(stem, 0), 0u) << "left behind: " << entry.path();
+  }
 }
 }
 

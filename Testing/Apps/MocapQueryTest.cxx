@@ -364,6 +364,22 @@ TEST_F(MocapQueryTest, GalleryWritesTheExampleAndOneRowPerHit)
   const unsigned allHeight = PngSize(out).second;
   EXPECT_EQ(allHeight, 64u * static_cast<unsigned>((hits + 1 + 7) / 8)) << hits << " hits";
   std::remove(out.c_str());
+  // As PDF: the poses a raster, the labels text (SVG holds no 3D scene: refused first).
+  const std::string pdf = Index + ".pdf";
+  const auto vector = RunMocap("gallery -q " + Index + " --example '" + DataPath(Squat) +
+    "' --features A.kneeRightAngle,A.kneeLeftAngle --top 2 -o " + pdf);
+  ASSERT_EQ(vector.ExitCode, 0) << vector.Err;
+  std::ifstream pdfFile(pdf, std::ios::binary);
+  const std::string pdfBytes(
+    (std::istreambuf_iterator<char>(pdfFile)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(pdfBytes.rfind("%PDF-", 0), 0u);
+  EXPECT_NE(pdfBytes.find("frames 0-139"), std::string::npos) << "the example's range as text";
+  std::remove(pdf.c_str());
+  const auto svg = RunMocap("gallery -q " + Index + " --example '" + DataPath(Squat) +
+    "' --features A.kneeRightAngle,A.kneeLeftAngle --top 2 -o " + Index + ".svg");
+  EXPECT_EQ(svg.ExitCode, 2);
+  EXPECT_NE(svg.Err.find("for a 3D scene"), std::string::npos) << svg.Err;
+  EXPECT_EQ(svg.Out, "") << "refused before the query";
   const auto missing =
     RunMocap("gallery " + Index + ".missing --example '" + DataPath(Squat) + "' -o " + out);
   EXPECT_EQ(missing.ExitCode, 2);

@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file ImageOutput.h
+ * @brief A command's image file: PNG, or vector graphics (.svg, .pdf, .eps, .ps) for the images
+ * that are rendered scenes (plots, trajectory views, galleries), written through GL2PS.
+ */
+#ifndef mocap_apps_ImageOutput_h
+#define mocap_apps_ImageOutput_h
+
+#include <string>
+
+class vtkAlgorithm;
+
+namespace mocap
+{
+namespace apps
+{
+
+class ImageOutput
+{
+public:
+  /// Prepares `image` to be written to `path`: a vector extension sets the image's
+  /// VectorFileName to a scratch file beside `path` (so construct this before the pipeline
+  /// runs); throws UsageError when `image` is not a rendered scene and `path` asks for vectors.
+  ImageOutput(vtkAlgorithm* image, const std::string& path);
+  /// Removes the scratch file, if any.
+  ~ImageOutput();
+  ImageOutput(const ImageOutput&) = delete;
+  ImageOutput& operator=(const ImageOutput&) = delete;
+
+  /// True when `path` names a vector graphics file (.svg, .pdf, .eps, .ps).
+  static bool IsVector(const std::string& path);
+
+  /// After the pipeline ran: writes the PNG, or the vector file the image wrote, to the path
+  /// (temporary name, then renamed); throws CommandError when it cannot.
+  void Write();
+
+private:
+  vtkAlgorithm* Image;
+  std::string Path;
+  std::string Scratch; ///< the vector file the image writes; empty for PNG
+};
+
+} // namespace apps
+} // namespace mocap
+
+#endif
