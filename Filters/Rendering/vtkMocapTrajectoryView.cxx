@@ -9,9 +9,11 @@
 #include "vtkMocapTrajectoryView.h"
 
 #include "vtkActor.h"
+#include "vtkBillboardTextActor3D.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkCubeAxesActor.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
@@ -37,6 +39,8 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -64,8 +68,8 @@ std::vector<std::string> FeatureIdsOf(vtkPolyData* input)
 
 // The legend: each code's colour and the features on in it, in code order; past twelve codes
 // the eleven covering the most frames and a line for the rest, whose colours stay unnamed.
-vtkSmartPointer<vtkLegendBoxActor> CodeLegend(
-  const std::map<std::uint64_t, vtkIdType>& framesOf, const std::vector<std::string>& ids)
+vtkSmartPointer<vtkLegendBoxActor> CodeLegend(const std::map<std::uint64_t, vtkIdType>& framesOf,
+  const std::vector<std::string>& ids, int imageHeight)
 {
   constexpr std::size_t shown = 12;
   std::vector<std::uint64_t> codes;
@@ -108,7 +112,12 @@ vtkSmartPointer<vtkLegendBoxActor> CodeLegend(
   if (more > 0)
   {
     double grey[3] = { 0.3, 0.3, 0.3 };
-    legend->SetEntry(static_cast<int>(codes.size()), static_cast<vtkPolyData*>(nullptr),
+    // No swatch: a point and no cell (a null symbol makes the vector export complain).
+    vtkNew<vtkPolyData> none;
+    vtkNew<vtkPoints> point;
+    point->InsertNextPoint(0.0, 0.0, 0.0);
+    none->SetPoints(point);
+    legend->SetEntry(static_cast<int>(codes.size()), none.GetPointer(),
       ("and " + std::to_string(more) + " more codes").c_str(), grey);
   }
   legend->BorderOff();
@@ -118,15 +127,124 @@ vtkSmartPointer<vtkLegendBoxActor> CodeLegend(
   legend->GetEntryTextProperty()->ItalicOff();
   legend->GetEntryTextProperty()->ShadowOff();
   legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  legend->GetPositionCoordinate()->SetValue(0.63, 0.92 - 0.06 * (codes.size() + (more > 0)));
+  // The legend fits its text to its box: 20 pixels a row keeps it at about 12 pt, however
+  // few the rows (a box of a fixed share of the image blew three entries up to 26 pt).
+  const double row = std::min(0.06, 20.0 / std::max(imageHeight, 1));
+  const double rows = static_cast<double>(codes.size() + (more > 0 ? 1 : 0));
+  legend->GetPositionCoordinate()->SetValue(0.63, 0.92 - row * rows);
   legend->GetPosition2Coordinate()->SetCoordinateSystemToNormalizedViewport();
-  legend->GetPosition2Coordinate()->SetValue(0.36, 0.06 * (codes.size() + (more > 0)));
+  legend->GetPosition2Coordinate()->SetValue(0.36, row * rows);
   return legend;
+}
+
+// The grid step: 1, 2 or 5 times a power of ten, about a sixth of `span`.
+double GridStep(double span)
+{
+  const double rough = std::max(span, 1e-9) / 6.0;
+  const double decade = std::pow(10.0, std::floor(std::log10(rough)));
+  for (const double multiple : { 1.0, 2.0, 5.0 })
+  {
+    if (multiple * decade >= rough)
+    {
+      return multiple * decade;
+    }
+  }
+  return 10.0 * decade;
+}
+
+// A grid step as written: 20, 0.5, 2e+03.
+std::string FormatStep(double step)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", step);
+  return text;
+}
+
+// Lines every `step` over the floor rectangle x0..x1, z0..z1 at height y, light grey.
+vtkSmartPointer<vtkActor> GroundGrid(const double rectangle[4], double y, double step)
+{
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  const auto line = [&](double xa, double za, double xb, double zb)
+  {
+    const vtkIdType ends[2] = { points->InsertNextPoint(xa, y, za),
+      points->InsertNextPoint(xb, y, zb) };
+    lines->InsertNextCell(2, ends);
+  };
+  for (double x = rectangle[0]; x <= rectangle[1] + 0.5 * step; x += step)
+  {
+    line(x, rectangle[2], x, rectangle[3]);
+  }
+  for (double z = rectangle[2]; z <= rectangle[3] + 0.5 * step; z += step)
+  {
+    line(rectangle[0], z, rectangle[1], z);
+  }
+  vtkNew<vtkPolyData> grid;
+  grid->SetPoints(points);
+  grid->SetLines(lines);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(grid);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(0.82, 0.82, 0.82);
+  actor->GetProperty()->SetLineWidth(1.0);
+  actor->GetProperty()->LightingOff();
+  return actor;
+}
+
+// Axes along the floor grid's edges and up its corner, ticks labelled in the file's units.
+vtkSmartPointer<vtkCubeAxesActor> UnitAxes(const double box[6], vtkCamera* camera)
+{
+  auto axes = vtkSmartPointer<vtkCubeAxesActor>::New();
+  axes->SetBounds(const_cast<double*>(box));
+  axes->SetCamera(camera);
+  axes->SetFlyModeToOuterEdges();
+  axes->SetXTitle("x");
+  axes->SetYTitle("y (up)");
+  axes->SetZTitle("z");
+  axes->SetXLabelFormat("%-#.3g");
+  axes->SetYLabelFormat("%-#.3g");
+  axes->SetZLabelFormat("%-#.3g");
+  axes->XAxisMinorTickVisibilityOff();
+  axes->YAxisMinorTickVisibilityOff();
+  axes->ZAxisMinorTickVisibilityOff();
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (vtkTextProperty* text : { axes->GetTitleTextProperty(axis), axes->GetLabelTextProperty(axis) })
+    {
+      text->SetColor(0.25, 0.25, 0.25);
+      text->SetFontSize(11);
+      text->BoldOff();
+      text->ItalicOff();
+      text->ShadowOff();
+    }
+  }
+  for (vtkProperty* line : { axes->GetXAxesLinesProperty(), axes->GetYAxesLinesProperty(),
+         axes->GetZAxesLinesProperty() })
+  {
+    line->SetColor(0.45, 0.45, 0.45);
+  }
+  axes->SetUse2DMode(1); // screen-space labels: readable at any distance, in any export
+  return axes;
+}
+
+// The name a joint was asked for, beside a point of its trajectory.
+vtkSmartPointer<vtkBillboardTextActor3D> JointLabel(const std::string& name, const double at[3])
+{
+  auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+  label->SetInput(name.c_str());
+  label->SetPosition(const_cast<double*>(at));
+  label->SetDisplayOffset(8, -6);
+  label->GetTextProperty()->SetFontSize(13);
+  label->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
+  label->GetTextProperty()->BoldOn();
+  label->GetTextProperty()->ShadowOff();
+  return label;
 }
 
 // Joint indices named by role or joint name; reports the first unknown name.
 bool ResolveJoints(const char* text, vtkStringArray* names, vtkStringArray* roles,
-  std::set<int>& joints, std::string& unknown)
+  std::map<int, std::string>& joints, std::string& unknown)
 {
   std::stringstream stream(text ? text : "");
   std::string item;
@@ -152,7 +270,7 @@ bool ResolveJoints(const char* text, vtkStringArray* names, vtkStringArray* role
       unknown = item;
       return false;
     }
-    joints.insert(found);
+    joints.emplace(found, item);
   }
   return !joints.empty();
 }
@@ -215,7 +333,7 @@ int vtkMocapTrajectoryView::RequestData(
                      "data FeatureCode and JointIndex, field data JointNames)");
     return 0;
   }
-  std::set<int> joints;
+  std::map<int, std::string> joints; // index, the name it was asked for by
   std::string unknown;
   if (!ResolveJoints(this->Joints, names, roles, joints, unknown))
   {
@@ -233,6 +351,8 @@ int vtkMocapTrajectoryView::RequestData(
   cellColors->SetNumberOfComponents(3);
   // Per code, the frames its segments cover on the chosen joints (the legend's order).
   std::map<std::uint64_t, vtkIdType> framesOf;
+  // Each chosen joint's first and last positions.
+  std::map<int, std::array<double, 3>> starts, ends;
   vtkNew<vtkIdList> ids;
   double bounds[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN,
     VTK_DOUBLE_MAX, VTK_DOUBLE_MIN };
@@ -244,6 +364,15 @@ int vtkMocapTrajectoryView::RequestData(
     }
     input->GetCellPoints(cell, ids);
     cells->InsertNextCell(ids);
+    const int joint = static_cast<int>(jointIndex->GetTuple1(cell));
+    if (ids->GetNumberOfIds() > 0)
+    {
+      if (!starts.count(joint))
+      {
+        input->GetPoint(ids->GetId(0), starts[joint].data());
+      }
+      input->GetPoint(ids->GetId(ids->GetNumberOfIds() - 1), ends[joint].data());
+    }
     const std::uint64_t code = vtkMocapPolyData::FeatureCode(codes, cell);
     double rgb[3];
     vtkMocapCodeColors::Color(code, rgb);
@@ -275,16 +404,49 @@ int vtkMocapTrajectoryView::RequestData(
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 1.0, 1.0);
   renderer->AddActor(actor);
+  int labels = 0;
+  for (const auto& [joint, name] : joints)
+  {
+    if (starts.count(joint))
+    {
+      // At the start and the end in turn, so joints side by side (the feet) keep theirs apart.
+      const bool atStart = labels++ % 2 == 0;
+      renderer->AddActor(JointLabel(name, (atStart ? starts : ends)[joint].data()));
+    }
+  }
+
+  // The floor the whole body stands on (the lowest any joint goes), gridded in round steps of
+  // the file's units under the trajectories; axes along it give the scale.
+  double body[6];
+  input->GetPoints()->GetBounds(body);
+  const double step = GridStep(std::max(bounds[1] - bounds[0], bounds[5] - bounds[4]));
+  const double floor[4] = { std::floor(bounds[0] / step) * step,
+    std::ceil(bounds[1] / step) * step, std::floor(bounds[4] / step) * step,
+    std::ceil(bounds[5] / step) * step };
+  renderer->AddActor(GroundGrid(floor, body[2], step));
+  bounds[0] = floor[0];
+  bounds[1] = floor[1];
+  bounds[2] = body[2];
+  bounds[4] = floor[2];
+  bounds[5] = floor[3];
+  vtkSmartPointer<vtkCubeAxesActor> axes = UnitAxes(bounds, renderer->GetActiveCamera());
+  renderer->AddActor(axes);
   renderer->SetViewport(0.0, 0.0, 0.62, 0.92);
   vtkNew<vtkRenderer> overlay; // title and legend, outside the 3D viewport
   overlay->SetBackground(1.0, 1.0, 1.0);
-  overlay->AddActor2D(CodeLegend(framesOf, FeatureIdsOf(input)));
+  overlay->AddActor2D(CodeLegend(framesOf, FeatureIdsOf(input), this->Size[1]));
   vtkNew<vtkTextActor> title;
   title->SetInput(this->Title ? this->Title : "");
   title->GetTextProperty()->SetFontSize(16);
   title->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
   title->SetDisplayPosition(10, this->Size[1] - 26);
   overlay->AddActor2D(title);
+  vtkNew<vtkTextActor> scale;
+  scale->SetInput(("grid " + FormatStep(step) + " units of the file").c_str());
+  scale->GetTextProperty()->SetFontSize(11);
+  scale->GetTextProperty()->SetColor(0.35, 0.35, 0.35);
+  scale->SetDisplayPosition(10, 8);
+  overlay->AddActor2D(scale);
 
   // Explicit camera direction: from +Z turned by the azimuth and elevation, +Y up; the distance
   // fits the chosen trajectories. The viewport leaves room for the title and the legend.
@@ -310,9 +472,8 @@ int vtkMocapTrajectoryView::RequestData(
   window->SetNumberOfLayers(2);
   window->AddRenderer(overlay);
   window->AddRenderer(renderer);
-  if (!vtkMocapOffscreenImage::Capture(window, output))
+  if (!this->Capture(window, output))
   {
-    vtkErrorMacro(<< vtkMocapOffscreenImage::NoDisplay);
     return 0;
   }
   this->UpdateProgress(1.0);
