@@ -70,8 +70,11 @@ void GalleryCommand::AddOptions(
 {
   options.add_options()("index", po::value(&this->IndexPath), "the index file (mocap index -o)")(
     "output,o", po::value(&this->OutputPath),
-    "image to write: .png, or .svg, .pdf, .eps or .ps: vector graphics (temporary name, then "
-    "renamed)")("poses", po::value(&this->Poses)->default_value(6), "poses per row")(
+    "image to write: .png, or .pdf, .eps or .ps: vector graphics (temporary name, then renamed)")(
+    "poses", po::value(&this->Poses)->default_value(6), "poses per row")("view",
+    po::value(&this->View)->default_value("three-quarter"),
+    "every row's camera, the first pose's facing normalised: front, three-quarter (turned 35 "
+    "degrees) or side (turned 90: sagittal motions, kicks, squats, walks)")(
     "columns", po::value(&this->Columns)->default_value(1), "tiles per row of the grid")(
     "tile-width", po::value(&this->TileWidth)->default_value(900), "tile width in pixels")(
     "tile-height", po::value(&this->TileHeight)->default_value(150), "tile height in pixels")(
@@ -90,6 +93,10 @@ void GalleryCommand::Validate(const po::variables_map&)
   this->Query.Validate();
   this->Input.Validate();
   RequireRange("--poses", this->Poses, 1, 64);
+  if (this->View != "front" && this->View != "three-quarter" && this->View != "side")
+  {
+    throw UsageError("--view: expected front, three-quarter or side, found '" + this->View + "'");
+  }
   RequireRange("--columns", this->Columns, 1, 64);
   RequireRange("--tile-width", this->TileWidth, 64, MaximumTileSide);
   RequireRange("--tile-height", this->TileHeight, 64, MaximumTileSide);
@@ -177,6 +184,7 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
   gallery->SetInputConnection(1, reader->GetOutputPort());
   gallery->SetIndex(index);
   gallery->SetPosesPerHit(this->Poses);
+  gallery->SetViewAzimuth(this->View == "front" ? 0.0 : this->View == "side" ? 90.0 : 35.0);
   gallery->SetColumns(this->Columns);
   gallery->SetTileSize(this->TileWidth, this->TileHeight);
   gallery->SetExampleFirstFrame(first);

@@ -43,6 +43,7 @@ private:
   void CheckImageSize(long long hits) const;
 
   int Poses = 6;
+  std::string View = "three-quarter";
   bool Quiet = false;
   int Columns = 1;
   int TileWidth = 900;

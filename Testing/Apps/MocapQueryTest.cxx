@@ -363,7 +363,30 @@ TEST_F(MocapQueryTest, GalleryWritesTheExampleAndOneRowPerHit)
   EXPECT_GT(hits, 20) << "more than the default --top: " << all.Out;
   const unsigned allHeight = PngSize(out).second;
   EXPECT_EQ(allHeight, 64u * static_cast<unsigned>((hits + 1 + 7) / 8)) << hits << " hits";
+  // --view side turns every row's poses by 90 degrees from facing the viewer: another image.
+  const auto bytesOf = [](const std::string& path)
+  {
+    std::ifstream file(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  };
+  const std::string side = Index + ".side.png";
+  const auto sideRun = RunMocap("gallery -q " + Index + " --example '" + DataPath(Squat) +
+    ":0.5s-1s' --features A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent --top 0 --tile-width 100 "
+    "--tile-height 64 --poses 2 --columns 8 --view side -o " +
+    side);
+  ASSERT_EQ(sideRun.ExitCode, 0) << sideRun.Err;
+  EXPECT_EQ(PngSize(side), PngSize(out));
+  EXPECT_NE(bytesOf(side), bytesOf(out));
+  std::remove(side.c_str());
+  const auto badView =
+    RunMocap("gallery -q " + Index + " --example '" + DataPath(Squat) + "' --view top -o " + side);
+  EXPECT_EQ(badView.ExitCode, 2);
+  EXPECT_NE(badView.Err.find("--view: expected front, three-quarter or side, found 'top'"),
+    std::string::npos)
+    << badView.Err;
+
   std::remove(out.c_str());
+
   // As PDF: the poses a raster, the labels text (SVG holds no 3D scene: refused first).
   const std::string pdf = Index + ".pdf";
   const auto vector = RunMocap("gallery -q " + Index + " --example '" + DataPath(Squat) +
