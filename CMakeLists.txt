@@ -69,6 +69,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   FiltersCore
   FiltersSources
   InteractionStyle
+  InteractionWidgets
   IOExportGL2PS
   IOImage
   RenderingAnnotation

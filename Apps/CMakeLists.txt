@@ -12,6 +12,7 @@ add_library(MocapApps STATIC
   Common/OutputSafety.cxx
   Common/ExampleCut.cxx
   Common/QueryArguments.cxx
+  Common/QueryPipeline.cxx
   Common/VtkPipeline.cxx
   Commands/BenchCommand.cxx
   Commands/EvalCommand.cxx
@@ -28,11 +29,12 @@ add_library(MocapApps STATIC
   Commands/QueryCommand.cxx
   Commands/SegmentCommand.cxx
   Commands/TemplateCommand.cxx
+  Commands/ViewCommand.cxx
   )
 set_target_properties(MocapApps PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(MocapApps PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(MocapApps PUBLIC Mocap::Core Mocap::Filters Mocap::Rendering Boost::program_options
-  PRIVATE VTK::FiltersCore VTK::IOImage)
+  PRIVATE VTK::FiltersCore VTK::IOImage VTK::RenderingCore)
 target_compile_definitions(MocapApps PRIVATE MOCAP_DEFAULT_DATA_DIR="${MOCAP_DATA_DIR}")
 
 add_executable(mocap mocap.cxx)

@@ -11,6 +11,7 @@
 #include "Commands/QueryCommand.h"
 #include "Commands/SegmentCommand.h"
 #include "Commands/TemplateCommand.h"
+#include "Commands/ViewCommand.h"
 #include "Common/OutputSafety.h"
 #include "Core/Suggestions.h"
 
@@ -39,6 +40,7 @@ std::vector<std::unique_ptr<Command>> MakeCommands()
   commands.push_back(std::make_unique<mocap::apps::IndexCommand>());
   commands.push_back(std::make_unique<mocap::apps::QueryCommand>());
   commands.push_back(std::make_unique<mocap::apps::GalleryCommand>());
+  commands.push_back(std::make_unique<mocap::apps::ViewCommand>());
   commands.push_back(std::make_unique<mocap::apps::TemplateCommand>());
   commands.push_back(std::make_unique<mocap::apps::EvalCommand>());
   commands.push_back(std::make_unique<mocap::apps::BenchCommand>());

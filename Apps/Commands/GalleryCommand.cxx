@@ -3,6 +3,7 @@
 
 #include "Common/ChangedRecordings.h"
 #include "Common/ImageOutput.h"
+#include "Common/QueryPipeline.h"
 #include "Common/VtkPipeline.h"
 
 #include "vtkCallbackCommand.h"
@@ -30,24 +31,6 @@ namespace mocap
 {
 namespace apps
 {
-namespace
-{
-// The frame rate of the recording a reader reads (read now; the pipeline reuses the output),
-// for example cuts in seconds.
-double RecordingRate(vtkMocapReader* reader, std::ostream& err)
-{
-  UpdatePipeline(reader, { reader }, err);
-  auto* rate =
-    vtkDoubleArray::SafeDownCast(reader->GetOutput()->GetFieldData()->GetArray("FrameRate"));
-  if (!rate || rate->GetNumberOfValues() < 1)
-  {
-    throw CommandError(
-      std::string(reader->GetFileName()) + ": expected a frame rate, found none", QueryErrorExit);
-  }
-  return rate->GetValue(0);
-}
-}
-
 std::string GalleryCommand::Summary() const
 {
   return "query by example and render the hits as rows of poses to PNG, SVG or PDF";
@@ -134,51 +117,10 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
     throw CommandError(diagnostics.FirstError(), QueryErrorExit);
   }
   const MotionDatabase& database = *index->GetDatabase();
-  const ExampleCut cut = this->Query.ExampleClip();
-  // An indexed example is read as it was indexed (its ASF, its roles).
-  vtkNew<vtkMocapReader> reader;
-  ConfigureReader(reader, cut.Path, this->Input, index);
-  int first = 0, last = -1;
-  cut.Frames(cut.InSeconds() ? RecordingRate(reader, err) : 0, first, last);
-  vtkNew<vtkMocapQueryFilter> query;
-  query->SetInputConnection(reader->GetOutputPort());
-  query->SetIndex(index);
-  query->SetFirstFrame(first);
-  query->SetLastFrame(last);
-  const QueryOptions options = this->Query.ToQueryOptions();
-  query->SetFeatures(options.Features.c_str());
-  query->SetAutomaticFeatures(options.AutomaticFeatures);
-  query->SetMaximumAutomaticFeatures(options.Choice.MaximumFeatures);
-  query->SetSearches(options.Searches);
-  query->SetMinimumRelevance(options.MinimumRelevance);
-  query->SetRankOnAllFeatures(options.Ranking != QueryRanking::ChosenFeatures);
-  query->SetRankOnTraces(options.Ranking == QueryRanking::Traces);
-  query->SetActivityWeighting(options.ActivityWeighting);
-  query->SetVariationWeighting(options.VariationWeighting);
-  query->SetLengthPenalty(options.LengthPenalty);
-  query->SetMirror(options.Mirror);
-  query->SetAutomaticFeatureOrder(options.Choice.Order == FeatureOrder::Steadiness
-      ? vtkMocapQueryFilter::STEADINESS
-      : vtkMocapQueryFilter::ACTIVITY);
-  query->SetMode(this->Query.Mode == "exact" ? vtkMocapQueryFilter::EXACT
-      : this->Query.Mode == "fuzzy"          ? vtkMocapQueryFilter::FUZZY
-                                             : vtkMocapQueryFilter::ADAPTIVE);
-  query->SetMismatches(this->Query.Mismatches);
-  query->RefuseExcessMismatchesOn();
-  query->SetFixedPositions(this->Query.FixedPositions.c_str());
-  query->SetTop(this->Query.Top);
-  std::vector<vtkSmartPointer<vtkMocapReader>> moreReaders;
-  for (const std::string& more : this->Query.MoreExamples)
-  {
-    const ExampleCut moreCut = QueryArguments::Clip(more, "--also");
-    moreReaders.push_back(vtkSmartPointer<vtkMocapReader>::New());
-    ConfigureReader(moreReaders.back(), moreCut.Path, this->Input, index);
-    int moreFirst = 0, moreLast = -1;
-    moreCut.Frames(
-      moreCut.InSeconds() ? RecordingRate(moreReaders.back(), err) : 0, moreFirst, moreLast);
-    query->AddMoreExampleConnection(moreReaders.back()->GetOutputPort());
-    query->SetMoreExampleFrames(static_cast<int>(moreReaders.size()) - 1, moreFirst, moreLast);
-  }
+  QueryPipeline pipeline(this->Query, this->Input, index, err);
+  vtkMocapReader* reader = pipeline.Reader;
+  vtkMocapQueryFilter* query = pipeline.Query;
+  const int first = pipeline.First, last = pipeline.Last;
   vtkNew<vtkMocapHitGallery> gallery;
   gallery->SetInputConnection(0, query->GetOutputPort());
   gallery->SetInputConnection(1, reader->GetOutputPort());
@@ -192,11 +134,8 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
   ImageOutput image(gallery, this->OutputPath); // refuses an output it cannot write, first
   try
   {
-    std::vector<vtkAlgorithm*> watched = { reader, query, gallery };
-    for (vtkMocapReader* more : moreReaders)
-    {
-      watched.push_back(more);
-    }
+    std::vector<vtkAlgorithm*> watched = pipeline.Watched();
+    watched.push_back(gallery);
     // The hits first: the image has a tile for each (--top 0: for every one) and the example's.
     UpdatePipeline(query, watched, err);
     const vtkIdType found = query->GetOutput()->GetNumberOfRows();

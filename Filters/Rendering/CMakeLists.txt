@@ -2,6 +2,7 @@
 set(classes
   vtkMocapGrowthPlot
   vtkMocapHitGallery
+  vtkMocapMotionViewer
   vtkMocapPrecisionRecallPlot
   vtkMocapRenderedImage
   vtkMocapSegmentPlot
@@ -11,6 +12,7 @@ set(classes
   )
 set(nowrap_classes
   vtkMocapCodeColors
+  vtkMocapGroundGrid
   vtkMocapOffscreenImage
   )
 vtk_module_add_module(Mocap::Rendering

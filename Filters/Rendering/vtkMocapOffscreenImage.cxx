@@ -68,6 +68,12 @@ bool vtkMocapOffscreenImage::HasDisplay()
 }
 
 //------------------------------------------------------------------------------
+void vtkMocapOffscreenImage::UseSharedDisplay(vtkRenderWindow* window)
+{
+  window->SetDisplayId(SharedDisplay());
+}
+
+//------------------------------------------------------------------------------
 bool vtkMocapOffscreenImage::Capture(vtkRenderWindow* window, vtkImageData* output)
 {
   // VTK 9.1 aborts the process when it renders without an X server: refuse first.
@@ -78,7 +84,7 @@ bool vtkMocapOffscreenImage::Capture(vtkRenderWindow* window, vtkImageData* outp
   // vtkContextView attaches an X interactor, which the first Render initialises on a connection
   // of its own and crashes in XSync when that connection failed. An offscreen image needs none.
   window->SetInteractor(nullptr);
-  window->SetDisplayId(SharedDisplay()); // else VTK opens its own and aborts on its failure
+  vtkMocapOffscreenImage::UseSharedDisplay(window);
   window->Render();
   vtkNew<vtkWindowToImageFilter> capture;
   capture->SetInput(window);

@@ -38,6 +38,9 @@ public:
   /// True when an X display answers (the one connection every capture shares). Debian's VTK
   /// renders offscreen through X and aborts without one: callers ask first.
   static bool HasDisplay();
+  /// Opens `window` on that shared connection (else VTK opens one of its own, and aborts the
+  /// process when that fails).
+  static void UseSharedDisplay(vtkRenderWindow* window);
   /// What a rendering algorithm or command reports without a display.
   static constexpr const char* NoDisplay = "no X display: run under xvfb-run -a";
 

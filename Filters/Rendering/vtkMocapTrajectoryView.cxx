@@ -22,6 +22,7 @@
 #include "vtkInformationVector.h"
 #include "vtkLegendBoxActor.h"
 #include "vtkMocapCodeColors.h"
+#include "vtkMocapGroundGrid.h"
 #include "vtkMocapOffscreenImage.h"
 #include "vtkMocapPolyData.h"
 #include "vtkNew.h"
@@ -40,9 +41,9 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdio>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <sstream>
@@ -137,61 +138,6 @@ vtkSmartPointer<vtkLegendBoxActor> CodeLegend(const std::map<std::uint64_t, vtkI
   return legend;
 }
 
-// The grid step: 1, 2 or 5 times a power of ten, about a sixth of `span`.
-double GridStep(double span)
-{
-  const double rough = std::max(span, 1e-9) / 6.0;
-  const double decade = std::pow(10.0, std::floor(std::log10(rough)));
-  for (const double multiple : { 1.0, 2.0, 5.0 })
-  {
-    if (multiple * decade >= rough)
-    {
-      return multiple * decade;
-    }
-  }
-  return 10.0 * decade;
-}
-
-// A grid step as written: 20, 0.5, 2e+03.
-std::string FormatStep(double step)
-{
-  char text[32];
-  std::snprintf(text, sizeof(text), "%g", step);
-  return text;
-}
-
-// Lines every `step` over the floor rectangle x0..x1, z0..z1 at height y, light grey.
-vtkSmartPointer<vtkActor> GroundGrid(const double rectangle[4], double y, double step)
-{
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> lines;
-  const auto line = [&](double xa, double za, double xb, double zb)
-  {
-    const vtkIdType ends[2] = { points->InsertNextPoint(xa, y, za),
-      points->InsertNextPoint(xb, y, zb) };
-    lines->InsertNextCell(2, ends);
-  };
-  for (double x = rectangle[0]; x <= rectangle[1] + 0.5 * step; x += step)
-  {
-    line(x, rectangle[2], x, rectangle[3]);
-  }
-  for (double z = rectangle[2]; z <= rectangle[3] + 0.5 * step; z += step)
-  {
-    line(rectangle[0], z, rectangle[1], z);
-  }
-  vtkNew<vtkPolyData> grid;
-  grid->SetPoints(points);
-  grid->SetLines(lines);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(grid);
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(0.82, 0.82, 0.82);
-  actor->GetProperty()->SetLineWidth(1.0);
-  actor->GetProperty()->LightingOff();
-  return actor;
-}
-
 // Axes along the floor grid's edges and up its corner, ticks labelled in the file's units.
 vtkSmartPointer<vtkCubeAxesActor> UnitAxes(const double box[6], vtkCamera* camera)
 {
@@ -210,7 +156,8 @@ vtkSmartPointer<vtkCubeAxesActor> UnitAxes(const double box[6], vtkCamera* camer
   axes->ZAxisMinorTickVisibilityOff();
   for (int axis = 0; axis < 3; ++axis)
   {
-    for (vtkTextProperty* text : { axes->GetTitleTextProperty(axis), axes->GetLabelTextProperty(axis) })
+    for (vtkTextProperty* text :
+      { axes->GetTitleTextProperty(axis), axes->GetLabelTextProperty(axis) })
     {
       text->SetColor(0.25, 0.25, 0.25);
       text->SetFontSize(11);
@@ -219,8 +166,8 @@ vtkSmartPointer<vtkCubeAxesActor> UnitAxes(const double box[6], vtkCamera* camer
       text->ShadowOff();
     }
   }
-  for (vtkProperty* line : { axes->GetXAxesLinesProperty(), axes->GetYAxesLinesProperty(),
-         axes->GetZAxesLinesProperty() })
+  for (vtkProperty* line :
+    { axes->GetXAxesLinesProperty(), axes->GetYAxesLinesProperty(), axes->GetZAxesLinesProperty() })
   {
     line->SetColor(0.45, 0.45, 0.45);
   }
@@ -419,16 +366,11 @@ int vtkMocapTrajectoryView::RequestData(
   // the file's units under the trajectories; axes along it give the scale.
   double body[6];
   input->GetPoints()->GetBounds(body);
-  const double step = GridStep(std::max(bounds[1] - bounds[0], bounds[5] - bounds[4]));
-  const double floor[4] = { std::floor(bounds[0] / step) * step,
-    std::ceil(bounds[1] / step) * step, std::floor(bounds[4] / step) * step,
-    std::ceil(bounds[5] / step) * step };
-  renderer->AddActor(GroundGrid(floor, body[2], step));
-  bounds[0] = floor[0];
-  bounds[1] = floor[1];
+  const double step =
+    vtkMocapGroundGrid::Step(std::max(bounds[1] - bounds[0], bounds[5] - bounds[4]));
+  vtkMocapGroundGrid::Snap(bounds, step);
   bounds[2] = body[2];
-  bounds[4] = floor[2];
-  bounds[5] = floor[3];
+  renderer->AddActor(vtkMocapGroundGrid::Actor(bounds, body[2], step));
   vtkSmartPointer<vtkCubeAxesActor> axes = UnitAxes(bounds, renderer->GetActiveCamera());
   renderer->AddActor(axes);
   renderer->SetViewport(0.0, 0.0, 0.62, 0.92);
@@ -442,7 +384,7 @@ int vtkMocapTrajectoryView::RequestData(
   title->SetDisplayPosition(10, this->Size[1] - 26);
   overlay->AddActor2D(title);
   vtkNew<vtkTextActor> scale;
-  scale->SetInput(("grid " + FormatStep(step) + " units of the file").c_str());
+  scale->SetInput(("grid " + vtkMocapGroundGrid::Format(step) + " units of the file").c_str());
   scale->GetTextProperty()->SetFontSize(11);
   scale->GetTextProperty()->SetColor(0.35, 0.35, 0.35);
   scale->SetDisplayPosition(10, 8);

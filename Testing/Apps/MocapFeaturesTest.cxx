@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 #include <unistd.h>
 
@@ -190,16 +189,11 @@ TEST(MocapFeaturesTest, PlotWritesOnePngWithStripsAboveTrajectories)
 TEST(MocapFeaturesTest, PlotsAndViewsWriteVectorGraphics)
 {
   const std::string stem = "/tmp/mocap-vector-test-" + std::to_string(::getpid());
-  const auto fileText = [](const std::string& path)
-  {
-    std::ifstream file(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
-  };
   const auto strips = RunMocap("plot '" + DataPath(Squat) +
     "' --view strips --features A.kneeRightAngle,A.kneeLeftAngle -o " + stem + ".svg");
   ASSERT_EQ(strips.ExitCode, 0) << strips.Err;
   EXPECT_NE(strips.Err.find("points, strips of 2 features"), std::string::npos) << strips.Err;
-  const std::string svg = fileText(stem + ".svg");
+  const std::string svg = test::FileBytes(stem + ".svg");
   EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
   EXPECT_NE(svg.find(">A.kneeRightAngle</text>"), std::string::npos);
   EXPECT_NE(svg.find(">segments</text>"), std::string::npos);
@@ -211,7 +205,7 @@ TEST(MocapFeaturesTest, PlotsAndViewsWriteVectorGraphics)
     "' --features A.kneeRightAngle,A.kneeLeftAngle -o " + stem + ".pdf");
   ASSERT_EQ(view.ExitCode, 0) << view.Err;
   EXPECT_EQ(view.Err.find("ERR|"), std::string::npos) << view.Err;
-  const std::string pdf = fileText(stem + ".pdf");
+  const std::string pdf = test::FileBytes(stem + ".pdf");
   EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u);
   EXPECT_NE(
     pdf.find("(HDM_bd_squat1Reps_001_120.amc: rankle,lankle by segment)"), std::string::npos)

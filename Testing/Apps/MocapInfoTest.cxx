@@ -26,7 +26,8 @@ TEST(MocapInfoTest, HelpListsCommandsAndOptionsWithDefaults)
   EXPECT_NE(info.Out.find("--json"), std::string::npos);
   EXPECT_NE(info.Out.find("--frame-rate ] arg (=0)"), std::string::npos) << info.Out;
   EXPECT_EQ(RunMocap("--list-commands").Out,
-    "info\nexport\nfeatures\nsegment\nplot\nrender\nindex\nquery\ngallery\ntemplate\neval\nbench"
+    "info\nexport\nfeatures\nsegment\nplot\nrender\nindex\nquery\ngallery\nview\ntemplate\neval\nbe"
+    "nch"
     "\n");
 }
 

@@ -313,7 +313,8 @@ TEST_F(MocapQueryTest, RenderingCommandsWithoutADisplayExitTwoFirst)
   const std::string example = " '" + DataPath(Squat) + "'";
   for (const std::string& command : { "gallery " + Index + " --example" + example + " -o " + out,
          "plot" + example + " -o " + out, "render" + example + " -o " + out,
-         "eval " + Index + " --label-pattern 'HDM_<subject>_<label>_<t>_<r>' --plot " + out })
+         "eval " + Index + " --label-pattern 'HDM_<subject>_<label>_<t>_<r>' --plot " + out,
+         "view" + example, "view" + example + " --screenshot " + out })
   {
     const auto run = RunMocap(command);
     EXPECT_EQ(run.ExitCode, 2) << command << "\n" << run.Err;
@@ -364,11 +365,6 @@ TEST_F(MocapQueryTest, GalleryWritesTheExampleAndOneRowPerHit)
   const unsigned allHeight = PngSize(out).second;
   EXPECT_EQ(allHeight, 64u * static_cast<unsigned>((hits + 1 + 7) / 8)) << hits << " hits";
   // --view side turns every row's poses by 90 degrees from facing the viewer: another image.
-  const auto bytesOf = [](const std::string& path)
-  {
-    std::ifstream file(path, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  };
   const std::string side = Index + ".side.png";
   const auto sideRun = RunMocap("gallery -q " + Index + " --example '" + DataPath(Squat) +
     ":0.5s-1s' --features A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent --top 0 --tile-width 100 "
@@ -376,7 +372,7 @@ TEST_F(MocapQueryTest, GalleryWritesTheExampleAndOneRowPerHit)
     side);
   ASSERT_EQ(sideRun.ExitCode, 0) << sideRun.Err;
   EXPECT_EQ(PngSize(side), PngSize(out));
-  EXPECT_NE(bytesOf(side), bytesOf(out));
+  EXPECT_NE(test::FileBytes(side), test::FileBytes(out));
   std::remove(side.c_str());
   const auto badView =
     RunMocap("gallery -q " + Index + " --example '" + DataPath(Squat) + "' --view top -o " + side);
@@ -392,9 +388,7 @@ TEST_F(MocapQueryTest, GalleryWritesTheExampleAndOneRowPerHit)
   const auto vector = RunMocap("gallery -q " + Index + " --example '" + DataPath(Squat) +
     "' --features A.kneeRightAngle,A.kneeLeftAngle --top 2 -o " + pdf);
   ASSERT_EQ(vector.ExitCode, 0) << vector.Err;
-  std::ifstream pdfFile(pdf, std::ios::binary);
-  const std::string pdfBytes(
-    (std::istreambuf_iterator<char>(pdfFile)), std::istreambuf_iterator<char>());
+  const std::string pdfBytes = test::FileBytes(pdf);
   EXPECT_EQ(pdfBytes.rfind("%PDF-", 0), 0u);
   EXPECT_NE(pdfBytes.find("frames 0-139"), std::string::npos) << "the example's range as text";
   std::remove(pdf.c_str());
@@ -407,6 +401,36 @@ TEST_F(MocapQueryTest, GalleryWritesTheExampleAndOneRowPerHit)
     RunMocap("gallery " + Index + ".missing --example '" + DataPath(Squat) + "' -o " + out);
   EXPECT_EQ(missing.ExitCode, 2);
   EXPECT_NE(missing.Err.find("cannot open"), std::string::npos) << missing.Err;
+}
+
+// `mocap view` scripted: keys pressed through the viewer's interactor, then a screenshot; the
+// example comes first, n steps to the hits, space and ticks play.
+TEST_F(MocapQueryTest, ViewStepsThroughTheHitsByScript)
+{
+  const std::string out = Index + ".view.png";
+  const auto run = RunMocap("view " + Index + " --example '" + DataPath(Squat) +
+    "' --features A.kneeRightAngle,A.kneeLeftAngle --top 3 --keys n,space,tick,tick,tick "
+    "--width 640 --height 400 --screenshot " +
+    out);
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  EXPECT_NE(run.Err.find("showing the example and 3 hits"), std::string::npos) << run.Err;
+  EXPECT_EQ(run.Out.rfind("1  HDM_bd_squat1Reps_001_120.amc  frames 0-139  score ", 0), 0u)
+    << run.Out;
+  EXPECT_NE(run.Out.find("frame 12 (13 of 140)  0.10 s"), std::string::npos) << run.Out;
+  EXPECT_NE(run.Out.find("playing   [2 of 4]"), std::string::npos) << run.Out;
+  EXPECT_NE(run.Out.find("features on: "), std::string::npos) << run.Out;
+  EXPECT_EQ(PngSize(out), std::make_pair(640u, 400u));
+  std::remove(out.c_str());
+
+  // A recording alone.
+  const auto alone = RunMocap("view '" + DataPath(Squat) +
+    "' --features A.kneeRightAngle --keys End,Left --screenshot " + out);
+  ASSERT_EQ(alone.ExitCode, 0) << alone.Err;
+  EXPECT_NE(alone.Out.find("frame 138 (139 of 140)"), std::string::npos) << alone.Out;
+  std::remove(out.c_str());
+  const auto vector = RunMocap("view '" + DataPath(Squat) + "' --screenshot " + Index + ".svg");
+  EXPECT_EQ(vector.ExitCode, 2);
+  EXPECT_NE(vector.Err.find("--screenshot: expected a .png file"), std::string::npos) << vector.Err;
 }
 
 // A query opens the index lazily and checks what it reads: a damaged block in the A.upper index

@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Common/QueryPipeline.h"
+
+#include "Common/Command.h"
+#include "Common/ExampleCut.h"
+#include "Common/MotionInput.h"
+#include "Common/QueryArguments.h"
+#include "Common/VtkPipeline.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkMocapIndex.h"
+#include "vtkMocapQueryFilter.h"
+#include "vtkMocapReader.h"
+#include "vtkPolyData.h"
+
+#include <ostream>
+#include <string>
+
+namespace mocap
+{
+namespace apps
+{
+namespace
+{
+// The frame rate of the recording a reader reads (read now; the pipeline reuses the output),
+// for example cuts in seconds.
+double RecordingRate(vtkMocapReader* reader, std::ostream& err)
+{
+  UpdatePipeline(reader, { reader }, err);
+  auto* rate =
+    vtkDoubleArray::SafeDownCast(reader->GetOutput()->GetFieldData()->GetArray("FrameRate"));
+  if (!rate || rate->GetNumberOfValues() < 1)
+  {
+    throw CommandError(
+      std::string(reader->GetFileName()) + ": expected a frame rate, found none", QueryErrorExit);
+  }
+  return rate->GetValue(0);
+}
+}
+
+QueryPipeline::QueryPipeline(const QueryArguments& arguments, const MotionInput& input,
+  vtkMocapIndex* index, std::ostream& err)
+{
+  // An indexed example is read as it was indexed (its ASF, its roles).
+  vtkMocapReader* reader = this->Reader;
+  vtkMocapQueryFilter* query = this->Query;
+  const ExampleCut cut = arguments.ExampleClip();
+  ConfigureReader(reader, cut.Path, input, index);
+  cut.Frames(cut.InSeconds() ? RecordingRate(reader, err) : 0, this->First, this->Last);
+  query->SetInputConnection(reader->GetOutputPort());
+  query->SetIndex(index);
+  query->SetFirstFrame(this->First);
+  query->SetLastFrame(this->Last);
+  const QueryOptions options = arguments.ToQueryOptions();
+  query->SetFeatures(options.Features.c_str());
+  query->SetAutomaticFeatures(options.AutomaticFeatures);
+  query->SetMaximumAutomaticFeatures(options.Choice.MaximumFeatures);
+  query->SetSearches(options.Searches);
+  query->SetMinimumRelevance(options.MinimumRelevance);
+  query->SetRankOnAllFeatures(options.Ranking != QueryRanking::ChosenFeatures);
+  query->SetRankOnTraces(options.Ranking == QueryRanking::Traces);
+  query->SetActivityWeighting(options.ActivityWeighting);
+  query->SetVariationWeighting(options.VariationWeighting);
+  query->SetLengthPenalty(options.LengthPenalty);
+  query->SetMirror(options.Mirror);
+  query->SetAutomaticFeatureOrder(options.Choice.Order == FeatureOrder::Steadiness
+      ? vtkMocapQueryFilter::STEADINESS
+      : vtkMocapQueryFilter::ACTIVITY);
+  query->SetMode(arguments.Mode == "exact" ? vtkMocapQueryFilter::EXACT
+      : arguments.Mode == "fuzzy"          ? vtkMocapQueryFilter::FUZZY
+                                           : vtkMocapQueryFilter::ADAPTIVE);
+  query->SetMismatches(arguments.Mismatches);
+  query->RefuseExcessMismatchesOn();
+  query->SetFixedPositions(arguments.FixedPositions.c_str());
+  query->SetTop(arguments.Top);
+  for (const std::string& more : arguments.MoreExamples)
+  {
+    const ExampleCut moreCut = QueryArguments::Clip(more, "--also");
+    this->MoreReaders.push_back(vtkSmartPointer<vtkMocapReader>::New());
+    ConfigureReader(this->MoreReaders.back(), moreCut.Path, input, index);
+    int moreFirst = 0, moreLast = -1;
+    moreCut.Frames(
+      moreCut.InSeconds() ? RecordingRate(this->MoreReaders.back(), err) : 0, moreFirst, moreLast);
+    query->AddMoreExampleConnection(this->MoreReaders.back()->GetOutputPort());
+    query->SetMoreExampleFrames(
+      static_cast<int>(this->MoreReaders.size()) - 1, moreFirst, moreLast);
+  }
+}
+
+QueryPipeline::~QueryPipeline() = default;
+
+std::vector<vtkAlgorithm*> QueryPipeline::Watched() const
+{
+  std::vector<vtkAlgorithm*> watched = { this->Reader.Get(), this->Query.Get() };
+  for (const auto& more : this->MoreReaders)
+  {
+    watched.push_back(more);
+  }
+  return watched;
+}
+
+} // namespace apps
+} // namespace mocap

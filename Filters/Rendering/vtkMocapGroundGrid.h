@@ -1,0 +1,39 @@
+/*=========================================================================
+
+  Program:   mocap
+  Module:    vtkMocapGroundGrid.h
+
+  Copyright (c) the mocap authors. BSD-3-Clause; see README.md.
+
+=========================================================================*/
+/**
+ * @class   vtkMocapGroundGrid
+ * @brief   a floor grid in round steps of the recording's units (not wrapped)
+ *
+ * What the 3D views (the trajectory view, the motion viewer) stand their motions on: light grey
+ * lines every Step over a rectangle of the floor, the step 1, 2 or 5 times a power of ten.
+ */
+#ifndef vtkMocapGroundGrid_h
+#define vtkMocapGroundGrid_h
+
+#include "MocapRenderingModule.h" // For export macro
+#include "vtkSmartPointer.h"      // For vtkSmartPointer
+
+#include <string> // For std::string
+
+class vtkActor;
+
+class MOCAPRENDERING_EXPORT vtkMocapGroundGrid
+{
+public:
+  /// The grid step for a floor `span` across: 1, 2 or 5 times a power of ten, about a sixth.
+  static double Step(double span);
+  /// A step as a caption writes it: 20, 0.5, 2e+03.
+  static std::string Format(double step);
+  /// Widens `bounds` (x0, x1, y0, y1, z0, z1) in x and z to whole steps.
+  static void Snap(double bounds[6], double step);
+  /// Lines every `step` over x in bounds[0..1] and z in bounds[4..5] at height `y`.
+  static vtkSmartPointer<vtkActor> Actor(const double bounds[6], double y, double step);
+};
+
+#endif
