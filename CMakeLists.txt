@@ -72,6 +72,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   InteractionWidgets
   IOExportGL2PS
   IOImage
+  IOMovie
+  IOOggTheora
   RenderingAnnotation
   RenderingContext2D
   RenderingContextOpenGL2

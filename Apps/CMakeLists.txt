@@ -7,12 +7,14 @@ add_library(MocapApps STATIC
   Common/Json.cxx
   Common/MotionBatch.cxx
   Common/MotionInput.cxx
+  Common/AnimationOutput.cxx
   Common/ImageOutput.cxx
   Common/OutputFile.cxx
   Common/OutputSafety.cxx
   Common/ExampleCut.cxx
   Common/QueryArguments.cxx
   Common/QueryPipeline.cxx
+  Common/ScratchOutput.cxx
   Common/VtkPipeline.cxx
   Commands/BenchCommand.cxx
   Commands/EvalCommand.cxx
@@ -34,7 +36,7 @@ add_library(MocapApps STATIC
 set_target_properties(MocapApps PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(MocapApps PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(MocapApps PUBLIC Mocap::Core Mocap::Filters Mocap::Rendering Boost::program_options
-  PRIVATE VTK::FiltersCore VTK::IOImage VTK::RenderingCore)
+  PRIVATE VTK::FiltersCore VTK::IOImage VTK::IOMovie VTK::IOOggTheora VTK::RenderingCore)
 target_compile_definitions(MocapApps PRIVATE MOCAP_DEFAULT_DATA_DIR="${MOCAP_DATA_DIR}")
 
 add_executable(mocap mocap.cxx)

@@ -17,6 +17,7 @@ vtk_add_test_cxx(MocapFiltersRenderingCxxTests renderingTests
   NO_DATA
   TestMocapGrowthPlot.cxx
   TestMocapHitGallery.cxx
+  TestMocapHitGalleryAnimation.cxx
   TestMocapMotionViewer.cxx
   TestMocapPrecisionRecallPlot.cxx
   TestMocapSegmentPlot.cxx
@@ -32,7 +33,8 @@ vtk_test_cxx_executable(MocapFiltersRenderingCxxTests renderingTests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
 # Tests that render share one Xvfb server under `ctest -j2`; Mesa has crashed creating a context
 # while another test rendered, so they take turns (RESOURCE_LOCK xserver).
-foreach (test IN ITEMS TestMocapGrowthPlot TestMocapHitGallery TestMocapMixedRigs TestMocapMotionViewer
+foreach (test IN ITEMS TestMocapGrowthPlot TestMocapHitGallery TestMocapHitGalleryAnimation
+    TestMocapMixedRigs TestMocapMotionViewer
     TestMocapPrecisionRecallPlot
     TestMocapSegmentPlot TestMocapTimeSteps TestMocapTrajectoryView)
   set_tests_properties(Mocap::FiltersCxx-${test} PROPERTIES RESOURCE_LOCK xserver)

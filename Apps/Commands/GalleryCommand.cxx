@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands/GalleryCommand.h"
 
+#include "Common/AnimationOutput.h"
 #include "Common/ChangedRecordings.h"
 #include "Common/ImageOutput.h"
 #include "Common/QueryPipeline.h"
@@ -23,7 +24,10 @@
 #include "Core/Diagnostics.h"
 #include "Index/MotionDatabase.h"
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
+#include <memory>
 #include <ostream>
 #include <vector>
 
@@ -57,22 +61,37 @@ void GalleryCommand::AddOptions(
     "poses", po::value(&this->Poses)->default_value(6), "poses per row")("view",
     po::value(&this->View)->default_value("three-quarter"),
     "every row's camera, the first pose's facing normalised: front, three-quarter (turned 35 "
-    "degrees) or side (turned 90: sagittal motions, kicks, squats, walks)")(
-    "columns", po::value(&this->Columns)->default_value(1), "tiles per row of the grid")(
-    "tile-width", po::value(&this->TileWidth)->default_value(900), "tile width in pixels")(
-    "tile-height", po::value(&this->TileHeight)->default_value(150), "tile height in pixels")(
+    "degrees) or side (turned 90: sagittal motions, kicks, squats, walks)")("columns",
+    po::value(&this->Columns)->default_value(1),
+    "tiles per row of the grid")("tile-width", po::value(&this->TileWidth)->default_value(900),
+    "tile width in pixels")("tile-height", po::value(&this->TileHeight)->default_value(150),
+    "tile height in pixels")("animate", po::bool_switch(&this->Animate),
+    "write the example and the hits playing side by side, one pose a tile: -o NAME.ogv (Ogg "
+    "Theora) or NAME.png (NAME-0000.png, ...), at the example's rate (every n-th frame, about "
+    "30 a second), as long as the longest tile; tiles 240 x 300, 4 a row unless --columns or "
+    "--tile-* say [Default: off]")(
     "quiet,q", po::bool_switch(&this->Quiet), "no progress display [Default: off]");
   this->Query.AddOptions(options);
   this->Input.AddOptions(options);
   positional.add("index", 1);
 }
 
-void GalleryCommand::Validate(const po::variables_map&)
+void GalleryCommand::Validate(const po::variables_map& variables)
 {
+  // An animation shows one pose a tile: tiles side by side, upright, unless told otherwise.
+  const auto defaulted = [&](const char* option)
+  { return !variables.count(option) || variables[option].defaulted(); };
+  if (this->Animate && defaulted("columns") && defaulted("tile-width") && defaulted("tile-height"))
+  {
+    this->Columns = 4;
+    this->TileWidth = 240;
+    this->TileHeight = 300;
+  }
   if (this->IndexPath.empty() || this->OutputPath.empty())
   {
     throw UsageError("expected an index, --example FILE[:START-END] and -o OUT.png");
   }
+  AnimationOutput::CheckOutput(this->Animate, this->OutputPath);
   this->Query.Validate();
   this->Input.Validate();
   RequireRange("--poses", this->Poses, 1, 64);
@@ -107,6 +126,37 @@ void GalleryCommand::CheckImageSize(long long hits) const
   }
 }
 
+void GalleryCommand::WriteAnimation(vtkMocapHitGallery* gallery, const QueryPipeline& pipeline,
+  const std::vector<vtkAlgorithm*>& watched, std::ostream& err) const
+{
+  // The pace of the example's recording (about 30 frames a second); every tile plays at its own
+  // recording's rate and holds its last pose once it ends.
+  auto* rates = vtkDoubleArray::SafeDownCast(
+    pipeline.Reader->GetOutput()->GetFieldData()->GetArray("FrameRate"));
+  int step = 1;
+  const double fps =
+    AnimationOutput::FrameRate(rates && rates->GetNumberOfValues() ? rates->GetValue(0) : 30, step);
+  gallery->SetAnimationTime(0);
+  UpdatePipeline(gallery, watched, err);
+  const long long frames =
+    std::max(1LL, static_cast<long long>(std::ceil(gallery->GetAnimationDuration() * fps - 1e-6)));
+  AnimationOutput animation(this->OutputPath, gallery, fps);
+  const std::function<void(double)> show = this->Quiet
+    ? std::function<void(double)>()
+    : ProgressPercent(err, "animating " + Counted(frames, "frame"));
+  for (long long k = 0; k < frames; ++k)
+  {
+    gallery->SetAnimationTime(k / fps);
+    UpdatePipeline(gallery, watched, err);
+    animation.WriteFrame();
+    if (show)
+    {
+      show(static_cast<double>(k + 1) / frames);
+    }
+  }
+  ReportWritten(err, this->OutputPath, animation.Finish());
+}
+
 int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
 {
   RequireDisplay(); // before the query
@@ -131,7 +181,9 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
   gallery->SetTileSize(this->TileWidth, this->TileHeight);
   gallery->SetExampleFirstFrame(first);
   gallery->SetExampleLastFrame(last);
-  ImageOutput image(gallery, this->OutputPath); // refuses an output it cannot write, first
+  // Refuses an output it cannot write, first.
+  std::unique_ptr<ImageOutput> image =
+    this->Animate ? nullptr : std::make_unique<ImageOutput>(gallery, this->OutputPath);
   try
   {
     std::vector<vtkAlgorithm*> watched = pipeline.Watched();
@@ -152,9 +204,13 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
     WarnOfChangedRecordings(database, hitDocuments, this->IndexPath, err);
     this->CheckImageSize(found);
     gallery->SetMaximumHits(static_cast<int>(found));
+    if (this->Animate)
+    {
+      this->WriteAnimation(gallery, pipeline, watched, err);
+    }
     vtkNew<vtkCallbackCommand> progress;
     std::function<void(double)> show;
-    if (!this->Quiet)
+    if (!this->Quiet && !this->Animate)
     {
       show = ProgressPercent(err, "drawing " + Counted(found, "hit"));
       progress->SetCallback([](vtkObject*, unsigned long, void* client, void* call)
@@ -162,8 +218,11 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
       progress->SetClientData(&show);
       gallery->AddObserver(vtkCommand::ProgressEvent, progress);
     }
-    UpdatePipeline(gallery, watched, err);
-    image.Write();
+    if (image)
+    {
+      UpdatePipeline(gallery, watched, err);
+      image->Write();
+    }
   }
   catch (const CommandError& error)
   {

@@ -10,10 +10,15 @@
 #include "Common/MotionInput.h"
 #include "Common/QueryArguments.h"
 
+class vtkAlgorithm;
+class vtkMocapHitGallery;
+
 namespace mocap
 {
 namespace apps
 {
+
+class QueryPipeline;
 
 class GalleryCommand : public Command
 {
@@ -41,10 +46,14 @@ private:
 
   /// Throws UsageError when the image of `hits` and the example would be too large.
   void CheckImageSize(long long hits) const;
+  /// --animate: the tiles playing, frame after frame, to the output.
+  void WriteAnimation(vtkMocapHitGallery* gallery, const QueryPipeline& pipeline,
+    const std::vector<vtkAlgorithm*>& watched, std::ostream& err) const;
 
   int Poses = 6;
   std::string View = "three-quarter";
   bool Quiet = false;
+  bool Animate = false;
   int Columns = 1;
   int TileWidth = 900;
   int TileHeight = 150;

@@ -1,17 +1,25 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands/PlotCommand.h"
 
+#include "Common/AnimationOutput.h"
 #include "Common/ImageOutput.h"
 #include "Common/VtkPipeline.h"
 
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkImageAppend.h"
 #include "vtkImageData.h"
 #include "vtkMocapFeatureFilter.h"
+#include "vtkMocapMotionViewer.h"
+#include "vtkMocapOffscreenImage.h"
 #include "vtkMocapReader.h"
 #include "vtkMocapSegmentPlot.h"
 #include "vtkMocapSegmentationFilter.h"
 #include "vtkMocapTrajectoryView.h"
 #include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkRenderWindow.h"
+#include "vtkWindowToImageFilter.h"
 
 #include <filesystem>
 #include <ostream>
@@ -62,7 +70,12 @@ void PlotCommand::AddOptions(
     po::value(&this->View)->default_value(this->DefaultView),
     "what to draw: strips, trajectories, or both (strips above the 3D view)")(
     "title", po::value(&this->Title), "plot title [Default: the file name]")(
-    "width", po::value(&this->Width)->default_value(800), "image width in pixels");
+    "width", po::value(&this->Width)->default_value(800), "image width in pixels")("animate",
+    po::bool_switch(&this->Animate),
+    "write the recording playing instead (the skeleton coloured by segment, the root's path, the "
+    "features on; as `mocap view` shows it): -o NAME.ogv (Ogg Theora) or NAME.png "
+    "(NAME-0000.png, ...), width x 3/5 width, at the recording's rate (every n-th frame, about "
+    "30 a second) and length [Default: off]");
   this->Selection.AddOptions(options);
   this->Input.AddOptions(options);
   positional.add("file", 1);
@@ -78,6 +91,7 @@ void PlotCommand::Validate(const po::variables_map& variables)
   {
     throw UsageError("--view: expected strips, trajectories or both, found '" + this->View + "'");
   }
+  AnimationOutput::CheckOutput(this->Animate, this->OutputPath);
   if (this->View == "both" && ImageOutput::IsVector(this->OutputPath))
   {
     throw UsageError("--view both: expected -o OUT.png (vector graphics are written for "
@@ -89,6 +103,38 @@ void PlotCommand::Validate(const po::variables_map& variables)
   }
   this->Selection.Validate();
   this->Input.Validate();
+}
+
+void PlotCommand::WriteAnimation(
+  vtkPolyData* featured, const std::string& title, std::ostream& err) const
+{
+  vtkNew<vtkPolyData> sequence;
+  sequence->ShallowCopy(featured);
+  vtkNew<vtkMocapMotionViewer> viewer;
+  viewer->SetSize(this->Width, this->Width * 3 / 5);
+  viewer->ControlsOff();
+  viewer->AddSequence(sequence, title.c_str());
+  if (!viewer->Initialize(true))
+  {
+    throw CommandError(vtkMocapOffscreenImage::NoDisplay, UsageExit);
+  }
+  auto* rates = vtkDoubleArray::SafeDownCast(sequence->GetFieldData()->GetArray("FrameRate"));
+  int step = 1;
+  const double fps =
+    AnimationOutput::FrameRate(rates && rates->GetNumberOfValues() ? rates->GetValue(0) : 30, step);
+  vtkNew<vtkWindowToImageFilter> capture;
+  capture->SetInput(viewer->GetRenderWindow());
+  capture->SetInputBufferTypeToRGB();
+  capture->ReadFrontBufferOff();
+  AnimationOutput animation(this->OutputPath, capture, fps);
+  for (long long frame = 0; frame < viewer->GetNumberOfFrames(); frame += step)
+  {
+    viewer->SetCurrentFrame(frame);
+    viewer->Render();
+    capture->Modified();
+    animation.WriteFrame();
+  }
+  ReportWritten(err, this->OutputPath, animation.Finish());
 }
 
 int PlotCommand::Execute(std::ostream&, std::ostream& err)
@@ -111,6 +157,13 @@ int PlotCommand::Execute(std::ostream&, std::ostream& err)
   features->SetQuirkVariant(selection.Variant == QuirkVariant::Faithful
       ? vtkMocapFeatureFilter::FAITHFUL
       : vtkMocapFeatureFilter::BODY_RELATIVE);
+  if (this->Animate)
+  {
+    features->SetWholeSequence(true);
+    UpdatePipeline(features, { reader, features }, err);
+    this->WriteAnimation(features->GetOutput(), title, err);
+    return 0;
+  }
   vtkNew<vtkMocapSegmentPlot> strips;
   strips->SetInputConnection(features->GetOutputPort(1));
   strips->SetTitle(title.c_str());

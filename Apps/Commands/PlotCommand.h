@@ -11,6 +11,8 @@
 #include "Common/FeatureOptions.h"
 #include "Common/MotionInput.h"
 
+class vtkPolyData;
+
 namespace mocap
 {
 namespace apps
@@ -41,6 +43,10 @@ private:
   std::string View;
   std::string Title;
   int Width = 800;
+  bool Animate = false;
+
+  /// --animate: the featured sequence playing, frame after frame, to the output.
+  void WriteAnimation(vtkPolyData* featured, const std::string& title, std::ostream& err) const;
   FeatureOptions Selection;
   MotionInput Input;
 };

@@ -10,11 +10,6 @@
 #include "vtkPNGWriter.h"
 #include "vtkUnsignedCharArray.h"
 
-#include <cstdio>
-#include <fstream>
-#include <iterator>
-#include <unistd.h>
-
 namespace mocap
 {
 namespace apps
@@ -39,18 +34,11 @@ ImageOutput::ImageOutput(vtkAlgorithm* image, const std::string& path)
   {
     throw UsageError("-o " + problem);
   }
-  this->Scratch =
-    path + ".tmp-" + std::to_string(::getpid()) + "-vector" + path.substr(path.rfind('.'));
-  rendered->SetVectorFileName(this->Scratch.c_str());
+  this->Vector = std::make_unique<ScratchOutput>(path);
+  rendered->SetVectorFileName(this->Vector->Scratch().c_str());
 }
 
-ImageOutput::~ImageOutput()
-{
-  if (!this->Scratch.empty())
-  {
-    std::remove(this->Scratch.c_str());
-  }
-}
+ImageOutput::~ImageOutput() = default;
 
 bool ImageOutput::IsVector(const std::string& path)
 {
@@ -59,18 +47,12 @@ bool ImageOutput::IsVector(const std::string& path)
 
 void ImageOutput::Write()
 {
-  OutputFile file(this->Path);
-  if (!this->Scratch.empty())
+  if (this->Vector)
   {
-    std::ifstream vector(this->Scratch, std::ios::binary);
-    if (!vector)
-    {
-      throw CommandError(this->Path + ": the vector graphics were not written");
-    }
-    file.Stream() << vector.rdbuf();
-    file.Commit();
+    this->Vector->Commit("vector graphics file");
     return;
   }
+  OutputFile file(this->Path);
   vtkNew<vtkPNGWriter> writer;
   writer->SetInputConnection(this->Image->GetOutputPort());
   writer->WriteToMemoryOn();

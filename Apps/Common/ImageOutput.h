@@ -7,6 +7,9 @@
 #ifndef mocap_apps_ImageOutput_h
 #define mocap_apps_ImageOutput_h
 
+#include "Common/ScratchOutput.h"
+
+#include <memory>
 #include <string>
 
 class vtkAlgorithm;
@@ -38,7 +41,7 @@ public:
 private:
   vtkAlgorithm* Image;
   std::string Path;
-  std::string Scratch; ///< the vector file the image writes; empty for PNG
+  std::unique_ptr<ScratchOutput> Vector; ///< what the image writes as vectors; none for PNG
 };
 
 } // namespace apps

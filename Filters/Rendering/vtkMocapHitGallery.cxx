@@ -29,6 +29,7 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
+#include "vtkRendererCollection.h"
 #include "vtkRenderer.h"
 #include "vtkSphereSource.h"
 #include "vtkTable.h"
@@ -47,6 +48,16 @@
 #include <filesystem>
 
 vtkStandardNewMacro(vtkMocapHitGallery);
+
+// The hits' recordings as read for a table and an index: an animation's frames draw from them.
+struct vtkMocapHitGallery::ReadHits
+{
+  std::vector<vtkMocapHitSequences::Hit> Hits;
+  vtkMTimeType TableTime = 0;
+  vtkMTimeType IndexTime = 0;
+  int FirstHit = 0;
+  int MaximumHits = 0;
+};
 vtkCxxSetObjectMacro(vtkMocapHitGallery, Index, vtkMocapIndex);
 
 namespace
@@ -58,6 +69,7 @@ struct Tile
   int Last = 0;
   std::string Label;
   bool IsExample = false;
+  int Shown = -1; // an animation's one frame, or -1 for poses across First..Last
 };
 
 // The side of the body each joint is on: the joints from a left hip or shoulder down are left,
@@ -123,13 +135,14 @@ vtkNew<vtkPolyData> PoseStrip(const Tile& tile, int poses, double azimuthDegrees
   frames.clear();
   for (int i = 0; i < poses; ++i)
   {
-    frames.push_back(
-      poses == 1 ? tile.First : tile.First + (tile.Last - tile.First) * i / (poses - 1));
+    frames.push_back(tile.Shown >= 0 ? tile.Shown
+        : poses == 1                 ? tile.First
+                                     : tile.First + (tile.Last - tile.First) * i / (poses - 1));
   }
   const auto p = [&](int frame, mocap::Role role)
   { return Eigen::Vector3d(motion.Position(frame, role)); };
-  // Heading from the first pose's hip axis: forward = left x up (features.md §1.2).
-  Eigen::Vector3d left = p(frames[0], mocap::Role::LHip) - p(frames[0], mocap::Role::RHip);
+  // Heading from the tile's first frame's hip axis: forward = left x up (features.md §1.2).
+  Eigen::Vector3d left = p(tile.First, mocap::Role::LHip) - p(tile.First, mocap::Role::RHip);
   left.y() = 0;
   const Eigen::Vector3d forward = left.cross(Eigen::Vector3d::UnitY());
   const double angle = std::atan2(forward.x(), forward.z());
@@ -145,8 +158,19 @@ vtkNew<vtkPolyData> PoseStrip(const Tile& tile, int poses, double azimuthDegrees
     const int parent = motion.Skel.Joints[j].Parent;
     inBody[j] = j == rootJoint || (parent >= 0 && inBody[parent]);
   }
+  // Over the poses drawn; in an animation over all the tile's frames, so that the floor and the
+  // scale hold still while the actor jumps or crouches.
+  std::vector<int> measured = frames;
+  if (tile.Shown >= 0)
+  {
+    measured.clear();
+    for (int frame = tile.First; frame <= tile.Last; ++frame)
+    {
+      measured.push_back(frame);
+    }
+  }
   double lowest = VTK_DOUBLE_MAX, highest = VTK_DOUBLE_MIN;
-  for (int frame : frames)
+  for (int frame : measured)
   {
     for (int j = 0; j < motion.JointCount(); ++j)
     {
@@ -240,6 +264,8 @@ void vtkMocapHitGallery::PrintSelf(ostream& os, vtkIndent indent)
      << this->RightColor[2] << "\n";
   os << indent << "ExampleBackground: " << this->ExampleBackground[0] << " "
      << this->ExampleBackground[1] << " " << this->ExampleBackground[2] << "\n";
+  os << indent << "AnimationTime: " << this->AnimationTime << "\n";
+  os << indent << "AnimationDuration: " << this->AnimationDuration << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -333,18 +359,45 @@ int vtkMocapHitGallery::RequestData(
     tiles.push_back({ &example, first, last,
       "query  " + std::filesystem::path(example.SourcePath).filename().string() + range, true });
   }
-  // Reading the hits' recordings takes most of the time; rendering them all the rest.
-  std::vector<vtkMocapHitSequences::Hit> read;
-  if (!vtkMocapHitSequences::ReadHits(this->Index, hits, this->FirstHit, this->MaximumHits, read,
-        diagnostics, [this](double done) { this->UpdateProgress(0.4 * done); }))
+  // Reading the hits' recordings takes most of the time; rendering them all the rest. What was
+  // read serves again while the table, the index and the rows stay (an animation's frames).
+  const vtkMTimeType indexTime = this->Index ? this->Index->GetMTime() : 0;
+  if (!this->Read || this->Read->TableTime != hits->GetMTime() ||
+    this->Read->IndexTime != indexTime || this->Read->FirstHit != this->FirstHit ||
+    this->Read->MaximumHits != this->MaximumHits)
   {
-    vtkErrorMacro(<< diagnostics.FirstError());
-    return 0;
+    auto read = std::make_shared<ReadHits>();
+    if (!vtkMocapHitSequences::ReadHits(this->Index, hits, this->FirstHit, this->MaximumHits,
+          read->Hits, diagnostics, [this](double done) { this->UpdateProgress(0.4 * done); }))
+    {
+      this->Read.reset();
+      vtkErrorMacro(<< diagnostics.FirstError());
+      return 0;
+    }
+    read->TableTime = hits->GetMTime();
+    read->IndexTime = indexTime;
+    read->FirstHit = this->FirstHit;
+    read->MaximumHits = this->MaximumHits;
+    this->Read = read;
   }
-  for (const vtkMocapHitSequences::Hit& hit : read)
+  for (const vtkMocapHitSequences::Hit& hit : this->Read->Hits)
   {
     tiles.push_back({ hit.Motion.get(), hit.First, hit.Last, hit.Label, false });
   }
+  // An animation's frame: each tile's frame at AnimationTime, at its recording's rate.
+  this->AnimationDuration = 0;
+  for (Tile& tile : tiles)
+  {
+    const double rate = tile.Motion->FrameRate > 0 ? tile.Motion->FrameRate : 1;
+    this->AnimationDuration =
+      std::max(this->AnimationDuration, (tile.Last - tile.First + 1) / rate);
+    if (this->AnimationTime >= 0)
+    {
+      tile.Shown = std::min(
+        tile.Last, tile.First + static_cast<int>(std::floor(this->AnimationTime * rate + 1e-9)));
+    }
+  }
+  const int posesPerTile = this->AnimationTime >= 0 ? 1 : this->PosesPerHit;
   for (const Tile& tile : tiles)
   {
     if (!mocap::MissingRoles(
@@ -362,8 +415,18 @@ int vtkMocapHitGallery::RequestData(
   this->GetImageSize(this->MaximumHits, exampleData != nullptr, size);
   int rows = 0, columns = 0;
   this->GetGrid(this->MaximumHits, exampleData != nullptr, rows, columns);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
+  // One window for the gallery's life: an animation renders into it frame after frame without
+  // a new OpenGL context each time.
+  if (!this->Window)
+  {
+    this->Window = vtkSmartPointer<vtkRenderWindow>::New();
+    this->Window->SetOffScreenRendering(1);
+  }
+  vtkRenderWindow* window = this->Window;
+  while (window->GetRenderers()->GetFirstRenderer())
+  {
+    window->RemoveRenderer(window->GetRenderers()->GetFirstRenderer());
+  }
   window->SetSize(size[0], size[1]);
   for (int t = 0; t < rows * columns; ++t)
   {
@@ -389,7 +452,7 @@ int vtkMocapHitGallery::RequestData(
     double spacing = 1;
     vtkNew<vtkPolyData> strip;
     strip->ShallowCopy(PoseStrip(
-      tiles[t], this->PosesPerHit, this->ViewAzimuth, palette, height, width, frames, spacing));
+      tiles[t], posesPerTile, this->ViewAzimuth, palette, height, width, frames, spacing));
     vtkNew<vtkTubeFilter> tubes;
     tubes->SetInputData(strip);
     tubes->SetRadius(0.012 * height);
@@ -423,10 +486,25 @@ int vtkMocapHitGallery::RequestData(
       renderer->AddActor(actor);
     }
     vtkNew<vtkTextActor> label;
-    label->SetInput(tiles[t].Label.c_str());
     label->GetTextProperty()->SetFontSize(14);
     label->GetTextProperty()->SetColor(0.15, 0.15, 0.15);
-    label->SetPosition(6, this->TileSize[1] - 20);
+    std::string text = tiles[t].Label;
+    const std::size_t frameRange = text.find("  frames");
+    const std::size_t name = text.find("  ");
+    if (this->TileSize[0] < 600 && frameRange != std::string::npos && name < frameRange)
+    {
+      // A narrow tile (an animation's): the file name, under it the rank, frames and score.
+      text = text.substr(name + 2, frameRange - name - 2) + "\n" + text.substr(0, name) +
+        text.substr(frameRange);
+      label->GetTextProperty()->SetFontSize(11);
+      label->GetTextProperty()->SetVerticalJustificationToTop();
+      label->SetPosition(6, this->TileSize[1] - 4);
+    }
+    else
+    {
+      label->SetPosition(6, this->TileSize[1] - 20);
+    }
+    label->SetInput(text.c_str());
     renderer->AddActor2D(label);
     // Each pose's time in its recording, under its feet.
     const double rate = tiles[t].Motion->FrameRate > 0 ? tiles[t].Motion->FrameRate : 1;

@@ -26,7 +26,12 @@
 #include "MocapRenderingModule.h" // For export macro
 #include "vtkMocapRenderedImage.h"
 
+#include "vtkSmartPointer.h" // For vtkSmartPointer
+
+#include <memory> // For std::shared_ptr
+
 class vtkMocapIndex;
+class vtkRenderWindow;
 
 class MOCAPRENDERING_EXPORT vtkMocapHitGallery : public vtkMocapRenderedImage
 {
@@ -118,6 +123,24 @@ public:
   vtkGetVector3Macro(RightColor, double);
   ///@}
 
+  ///@{
+  /**
+   * For an animation: with a time of 0 or more, each tile shows one pose, the frame that many
+   * seconds after its first (its last once the time is past its end; each tile at its
+   * recording's rate), its heading turned as its first pose's so that it turns as the actor
+   * does. The recordings are read once for a run of times: only the poses are drawn again.
+   * Default: -1 (PosesPerHit poses across each tile).
+   */
+  vtkSetMacro(AnimationTime, double);
+  vtkGetMacro(AnimationTime, double);
+  ///@}
+
+  /**
+   * Seconds the longest tile lasts (its frames over its rate), after an update: the length of
+   * an animation of the tiles.
+   */
+  vtkGetMacro(AnimationDuration, double);
+
   /**
    * The image size the current properties give for `hits` hits (plus the example when given).
    */
@@ -153,8 +176,14 @@ protected:
   double LeftColor[3] = { 0.0, 0.62, 0.45 };
   double RightColor[3] = { 0.84, 0.37, 0.0 };
   double ExampleBackground[3] = { 1.0, 0.97, 0.86 };
+  double AnimationTime = -1.0;
+  double AnimationDuration = 0.0;
 
 private:
+  struct ReadHits;
+  std::shared_ptr<ReadHits> Read; // the hits' recordings, kept while table and index stay
+  vtkSmartPointer<vtkRenderWindow> Window;
+
   vtkMocapHitGallery(const vtkMocapHitGallery&) = delete;
   void operator=(const vtkMocapHitGallery&) = delete;
 };

@@ -150,6 +150,7 @@ void vtkMocapMotionViewer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CurrentSequence: " << this->Sequence << "\n";
   os << indent << "CurrentFrame: " << this->Frame << "\n";
   os << indent << "Playing: " << (this->Playing ? "yes" : "no") << "\n";
+  os << indent << "Controls: " << (this->Controls ? "on" : "off") << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -252,7 +253,10 @@ bool vtkMocapMotionViewer::Initialize(bool offScreen)
   in.Keys->SetDisplayPosition(12, 8);
   in.Renderer->AddActor2D(in.Status);
   in.Renderer->AddActor2D(in.Features);
-  in.Renderer->AddActor2D(in.Keys);
+  if (this->Controls)
+  {
+    in.Renderer->AddActor2D(in.Keys);
+  }
 
   // The interactor exists offscreen too: scripts and tests drive the viewer through it.
   in.Interactor = vtkSmartPointer<vtkRenderWindowInteractor>::New();
@@ -314,7 +318,7 @@ bool vtkMocapMotionViewer::Initialize(bool offScreen)
   in.Slider->AddObserver(vtkCommand::InteractionEvent, in.OnSlide);
   in.Initialized = true;
   in.Interactor->Initialize();
-  in.Slider->EnabledOn();
+  in.Slider->SetEnabled(this->Controls ? 1 : 0);
   this->ShowSequence();
   return true;
 }
@@ -548,7 +552,7 @@ std::string vtkMocapMotionViewer::StatusText()
   std::snprintf(line, sizeof(line), "frame %lld (%lld of %lld)  %.2f s  segment %lld of %zu  %s",
     recorded, this->Frame + 1, shown.Frames, shown.Rate > 0 ? this->Frame / shown.Rate : 0.0,
     static_cast<long long>(segment), shown.SegmentStarts.size(),
-    this->Playing ? "playing" : "paused");
+    !this->Controls ? "" : this->Playing ? "playing" : "paused");
   std::string status = shown.Caption + "\n" + line;
   if (this->Internal->Sequences.size() > 1)
   {

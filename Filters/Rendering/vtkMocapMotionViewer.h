@@ -59,6 +59,16 @@ public:
   vtkGetVector2Macro(Size, int);
   ///@}
 
+  ///@{
+  /**
+   * Whether the window shows the slider and the keys' help (an animation written to a file
+   * leaves them out). Set before Initialize. Default: true.
+   */
+  vtkSetMacro(Controls, bool);
+  vtkGetMacro(Controls, bool);
+  vtkBooleanMacro(Controls, bool);
+  ///@}
+
   /// Creates the window, its renderers, the slider and the interactor (offscreen for a
   /// screenshot when `offScreen`), and shows the first sequence's first frame. False, with an
   /// error, without sequences or without an X display.
@@ -112,6 +122,7 @@ protected:
   int Sequence = 0;
   long long Frame = 0;
   bool Playing = false;
+  bool Controls = true;
 
 private:
   vtkMocapMotionViewer(const vtkMocapMotionViewer&) = delete;

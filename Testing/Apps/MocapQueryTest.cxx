@@ -433,6 +433,76 @@ TEST_F(MocapQueryTest, ViewStepsThroughTheHitsByScript)
   EXPECT_NE(vector.Err.find("--screenshot: expected a .png file"), std::string::npos) << vector.Err;
 }
 
+// --animate: the example and the hits playing side by side, as Ogg Theora or a PNG sequence, at
+// 30 frames a second for 120 Hz recordings, as long as the longest tile; the walk, alone.
+TEST_F(MocapQueryTest, AnimationsPlayTheHitsAtTheRecordingsPace)
+{
+  const std::string stem = Index + ".anim";
+  const auto frames = RunMocap("gallery -q " + Index + " --example '" + DataPath(Squat) +
+    "' --features A.kneeRightAngle,A.kneeLeftAngle --top 2 --animate -o " + stem + ".png");
+  ASSERT_EQ(frames.ExitCode, 0) << frames.Err;
+  // The longest of the example's 140 frames and the hits' at 120 Hz, every fourth frame.
+  const auto query = RunMocap("query " + Index + " --example '" + DataPath(Squat) +
+    "' --features A.kneeRightAngle,A.kneeLeftAngle --min-relevance 0 --top 2 --format csv");
+  ASSERT_EQ(query.ExitCode, 0) << query.Err;
+  long long longest = 140;
+  std::stringstream rows(query.Out);
+  std::string row;
+  std::getline(rows, row); // the header
+  while (std::getline(rows, row))
+  {
+    std::stringstream cells(row);
+    std::vector<std::string> cell;
+    for (std::string c; std::getline(cells, c, ',');)
+    {
+      cell.push_back(c);
+    }
+    ASSERT_GE(cell.size(), 4u) << row;
+    longest = std::max(longest, std::stoll(cell[3]) - std::stoll(cell[2]) + 1);
+  }
+  const long long expected = (longest + 3) / 4;
+  EXPECT_NE(frames.Err.find(std::to_string(expected) + " frames at 30 fps"), std::string::npos)
+    << frames.Err << query.Out;
+  char last[32];
+  std::snprintf(last, sizeof(last), "-%04lld.png", expected - 1);
+  EXPECT_EQ(PngSize(stem + "-0000.png"), std::make_pair(3u * 240u, 300u));
+  EXPECT_EQ(PngSize(stem + last), std::make_pair(3u * 240u, 300u));
+  EXPECT_NE(test::FileBytes(stem + "-0000.png"), test::FileBytes(stem + last));
+  std::snprintf(last, sizeof(last), "-%04lld.png", expected);
+  EXPECT_FALSE(std::filesystem::exists(stem + last)) << "no frame past the longest tile";
+  for (long long k = 0; k < expected; ++k)
+  {
+    std::snprintf(last, sizeof(last), "-%04lld.png", k);
+    std::remove((stem + last).c_str());
+  }
+
+  const auto video = RunMocap("gallery -q " + Index + " --example '" + DataPath(Squat) +
+    "' --features A.kneeRightAngle,A.kneeLeftAngle --top 2 --animate -o " + stem + ".ogv");
+  ASSERT_EQ(video.ExitCode, 0) << video.Err;
+  const std::string ogg = test::FileBytes(stem + ".ogv");
+  EXPECT_EQ(ogg.rfind("OggS", 0), 0u) << "an Ogg stream";
+  EXPECT_NE(ogg.find("\x80theora"), std::string::npos) << "of Theora video";
+  std::remove((stem + ".ogv").c_str());
+
+  const auto walk = RunMocap("render '" + DataPath("cmu-amc/amc/07_01-walk.amc") +
+    "' --features A.footRightBack,A.footLeftBack --width 320 --animate -o " + stem + ".ogv");
+  ASSERT_EQ(walk.ExitCode, 0) << walk.Err;
+  EXPECT_NE(walk.Err.find("79 frames at 30 fps, 2.63 s"), std::string::npos) << walk.Err;
+  EXPECT_EQ(test::FileBytes(stem + ".ogv").rfind("OggS", 0), 0u);
+  std::remove((stem + ".ogv").c_str());
+  const auto notAnimation = RunMocap(
+    "gallery " + Index + " --example '" + DataPath(Squat) + "' --animate -o " + stem + ".gif");
+  EXPECT_EQ(notAnimation.ExitCode, 2);
+  EXPECT_NE(notAnimation.Err.find("expected an animation ending .ogv"), std::string::npos)
+    << notAnimation.Err;
+  const auto videoWithout = RunMocap("render '" + DataPath(Squat) + "' -o " + stem + ".ogv");
+  EXPECT_EQ(videoWithout.ExitCode, 2);
+  for (const auto& entry : std::filesystem::directory_iterator("/tmp"))
+  {
+    EXPECT_NE(entry.path().string().rfind(stem, 0), 0u) << "left behind: " << entry.path();
+  }
+}
+
 // A query opens the index lazily and checks what it reads: a damaged block in the A.upper index
 // stops a query on A.upper features, naming the byte, and not one on A.lower's; --verify reads
 // everything and finds it.

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file ScratchOutput.h
+ * @brief An output a VTK writer writes itself (GL2PS, Ogg Theora): to a scratch file beside the
+ * output with the output's extension, then moved into place through OutputFile, so a failed run
+ * leaves nothing half-written and symbolic links are followed as for every output.
+ */
+#ifndef mocap_apps_ScratchOutput_h
+#define mocap_apps_ScratchOutput_h
+
+#include <string>
+
+namespace mocap
+{
+namespace apps
+{
+
+class ScratchOutput
+{
+public:
+  explicit ScratchOutput(std::string path);
+  /// Removes the scratch file.
+  ~ScratchOutput();
+  ScratchOutput(const ScratchOutput&) = delete;
+  ScratchOutput& operator=(const ScratchOutput&) = delete;
+
+  /// Where the writer writes.
+  const std::string& Scratch() const { return this->ScratchPath; }
+  /// Writes what the writer wrote to the output (temporary name, then renamed); throws
+  /// CommandError when the scratch file is missing or empty.
+  void Commit(const std::string& what);
+
+private:
+  std::string Path;
+  std::string ScratchPath;
+};
+
+} // namespace apps
+} // namespace mocap
+
+#endif
