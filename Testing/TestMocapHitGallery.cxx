@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkMocapHitGallery on real hits: HDM05 squats and kicks indexed, a squat as the example, the
 // example and the top four hits as rows of poses, compared with
-// Data/Baseline/TestMocapHitGallery.png.
+// Data/Baseline/TestMocapHitGallery.png; a tile for each hit, none blank.
 #include "MocapImageTest.h"
 #include "vtkImageData.h"
 #include "vtkMocapHitGallery.h"
@@ -41,6 +41,21 @@ int TestMocapHitGallery(int argc, char* argv[])
   if (dimensions[0] != 760 || dimensions[1] != 5 * 130)
   {
     std::cerr << "unexpected size " << dimensions[0] << " x " << dimensions[1] << "\n";
+    return EXIT_FAILURE;
+  }
+  // No blank tiles: a tile for each hit there is, however many MaximumHits allows.
+  vtkNew<vtkMocapHitGallery> roomy;
+  roomy->SetInputConnection(0, query->GetOutputPort());
+  roomy->SetIndex(index);
+  roomy->SetMaximumHits(50);
+  roomy->SetTileSize(200, 100);
+  roomy->SetColumns(2);
+  roomy->Update();
+  roomy->GetOutput()->GetDimensions(dimensions);
+  if (dimensions[0] != 2 * 200 || dimensions[1] != 2 * 100)
+  {
+    std::cerr << "four hits in 2 x 2 tiles expected, found " << dimensions[0] << " x "
+              << dimensions[1] << "\n";
     return EXIT_FAILURE;
   }
   return MocapCompareWithBaseline(gallery, argc, argv);

@@ -9,6 +9,7 @@
 #include "vtkMocapHitGallery.h"
 
 #include "vtkActor.h"
+#include "vtkAlgorithmOutput.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -29,8 +30,8 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
-#include "vtkRendererCollection.h"
 #include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
 #include "vtkSphereSource.h"
 #include "vtkTable.h"
 #include "vtkTextActor.h"
@@ -308,9 +309,22 @@ int vtkMocapHitGallery::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkMocapTimeSteps::UnpublishAll(outputVector); // the same at every time
-  // The size follows the properties, not the table, which does not exist yet.
+  // A tile for each hit there is, up to MaximumHits: no blank tiles. The image's size is asked
+  // for before the table exists, so the table's producer runs first (the gallery needs its rows
+  // in any case, and drawing costs more than querying).
+  int hits = this->MaximumHits;
+  if (vtkAlgorithm* producer = this->GetInputAlgorithm(0, 0))
+  {
+    const int port = this->GetInputConnection(0, 0)->GetIndex();
+    producer->Update(port);
+    if (auto* table = vtkTable::SafeDownCast(producer->GetOutputDataObject(port)))
+    {
+      hits = static_cast<int>(
+        std::clamp<vtkIdType>(table->GetNumberOfRows() - this->FirstHit, 0, this->MaximumHits));
+    }
+  }
   int size[2];
-  this->GetImageSize(this->MaximumHits, this->GetNumberOfInputConnections(1) > 0, size);
+  this->GetImageSize(hits, this->GetNumberOfInputConnections(1) > 0, size);
   vtkMocapOffscreenImage::SetOutputInformation(
     outputVector->GetInformationObject(0), size[0], size[1]);
   return 1;
@@ -411,10 +425,12 @@ int vtkMocapHitGallery::RequestData(
   }
   this->UpdateProgress(0.4);
 
+  // As RequestInformation sized it: a tile for each hit read.
+  const int tileHits = static_cast<int>(this->Read->Hits.size());
   int size[2];
-  this->GetImageSize(this->MaximumHits, exampleData != nullptr, size);
+  this->GetImageSize(tileHits, exampleData != nullptr, size);
   int rows = 0, columns = 0;
-  this->GetGrid(this->MaximumHits, exampleData != nullptr, rows, columns);
+  this->GetGrid(tileHits, exampleData != nullptr, rows, columns);
   // One window for the gallery's life: an animation renders into it frame after frame without
   // a new OpenGL context each time.
   if (!this->Window)

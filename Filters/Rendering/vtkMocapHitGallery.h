@@ -61,7 +61,9 @@ public:
 
   ///@{
   /**
-   * Hits drawn: rows FirstHit .. FirstHit + MaximumHits - 1 of the table. Default: 0 and 8.
+   * Hits drawn: rows FirstHit .. FirstHit + MaximumHits - 1 of the table, a tile each, as many
+   * as the table has (no blank tiles: the table's producer runs when the image's size is asked
+   * for). Default: 0 and 8.
    */
   vtkSetClampMacro(FirstHit, int, 0, VTK_INT_MAX);
   vtkGetMacro(FirstHit, int);
