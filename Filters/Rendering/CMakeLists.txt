@@ -12,6 +12,7 @@ set(classes
   )
 set(nowrap_classes
   vtkMocapCodeColors
+  vtkMocapFlatPoses
   vtkMocapGroundGrid
   vtkMocapOffscreenImage
   )

@@ -13,10 +13,14 @@
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkContextActor.h"
+#include "vtkContextScene.h"
 #include "vtkGlyph3D.h"
+#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMocapFlatPoses.h"
 #include "vtkMocapHitSequences.h"
 #include "vtkMocapIndex.h"
 #include "vtkMocapOffscreenImage.h"
@@ -227,6 +231,90 @@ vtkNew<vtkPolyData> PoseStrip(const Tile& tile, int poses, double azimuthDegrees
   strip->GetPointData()->SetScalars(jointColors);
   strip->GetCellData()->SetScalars(boneColors);
   return strip;
+}
+
+// The strip solid, for pixels: bones as tubes, joints as spheres, lit.
+void AddSolidStrip(vtkPolyData* strip, double height, vtkRenderer* renderer)
+{
+  vtkNew<vtkTubeFilter> tubes;
+  tubes->SetInputData(strip);
+  tubes->SetRadius(0.012 * height);
+  tubes->SetNumberOfSides(8);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(12);
+  sphere->SetPhiResolution(8);
+  sphere->SetRadius(0.018 * height);
+  vtkNew<vtkGlyph3D> joints;
+  joints->SetInputData(strip);
+  joints->SetSourceConnection(sphere->GetOutputPort());
+  joints->ScalingOff();
+  joints->SetColorModeToColorByScalar();
+  // Bones take their cells' colours, joints their points'.
+  for (vtkAlgorithm* part :
+    { static_cast<vtkAlgorithm*>(tubes), static_cast<vtkAlgorithm*>(joints) })
+  {
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(part->GetOutputPort());
+    mapper->SetColorModeToDirectScalars();
+    if (part == tubes.Get())
+    {
+      mapper->SetScalarModeToUseCellData();
+    }
+    else
+    {
+      mapper->SetScalarModeToUsePointData();
+    }
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    renderer->AddActor(actor);
+  }
+}
+
+// The strip flat, for vector graphics: its bones as 2D lines (stick figures), projected
+// through the tile's orthographic camera (looking down -z at `center`, `scale` world units from
+// the middle to the top) into the tile's `width` x `height` pixels, far bones first so that near
+// ones cover them, over `background` when given (the renderer's is part of the raster GL2PS
+// leaves out of SVG). VTK hands GL2PS 3D geometry only as a raster; 2D context items stay vector.
+void AddFlatStrip(vtkPolyData* strip, vtkRenderer* renderer, const double center[2], double scale,
+  int width, int height, const double* background)
+{
+  const double perUnit = 0.5 * height / scale;
+  const auto pixel = [&](vtkIdType id, double& x, double& y)
+  {
+    const double* p = strip->GetPoint(id);
+    x = 0.5 * width + (p[0] - center[0]) * perUnit;
+    y = 0.5 * height + (p[1] - center[1]) * perUnit;
+  };
+  vtkCellArray* lines = strip->GetLines();
+  auto* boneColors = vtkUnsignedCharArray::SafeDownCast(strip->GetCellData()->GetScalars());
+  std::vector<std::pair<double, vtkIdType>> order; // mean depth, cell
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < lines->GetNumberOfCells(); ++c)
+  {
+    lines->GetCellAtId(c, ids);
+    order.emplace_back(strip->GetPoint(ids->GetId(0))[2] + strip->GetPoint(ids->GetId(1))[2], c);
+  }
+  std::stable_sort(order.begin(), order.end());
+  vtkNew<vtkMocapFlatPoses> poses;
+  if (background)
+  {
+    poses->SetBackground(width, height, background);
+  }
+  for (const auto& [depth, c] : order)
+  {
+    lines->GetCellAtId(c, ids);
+    double rgb[3], x0, y0, x1, y1;
+    for (int k = 0; k < 3; ++k)
+    {
+      rgb[k] = boneColors->GetComponent(c, k) / 255.0;
+    }
+    pixel(ids->GetId(0), x0, y0);
+    pixel(ids->GetId(1), x1, y1);
+    poses->AddBone(x0, y0, x1, y1, rgb);
+  }
+  vtkNew<vtkContextActor> actor;
+  actor->GetScene()->AddItem(poses);
+  renderer->AddActor(actor);
 }
 }
 
@@ -469,37 +557,10 @@ int vtkMocapHitGallery::RequestData(
     vtkNew<vtkPolyData> strip;
     strip->ShallowCopy(PoseStrip(
       tiles[t], posesPerTile, this->ViewAzimuth, palette, height, width, frames, spacing));
-    vtkNew<vtkTubeFilter> tubes;
-    tubes->SetInputData(strip);
-    tubes->SetRadius(0.012 * height);
-    tubes->SetNumberOfSides(8);
-    vtkNew<vtkSphereSource> sphere;
-    sphere->SetThetaResolution(12);
-    sphere->SetPhiResolution(8);
-    sphere->SetRadius(0.018 * height);
-    vtkNew<vtkGlyph3D> joints;
-    joints->SetInputData(strip);
-    joints->SetSourceConnection(sphere->GetOutputPort());
-    joints->ScalingOff();
-    joints->SetColorModeToColorByScalar();
-    // Bones take their cells' colours, joints their points'.
-    for (vtkAlgorithm* part :
-      { static_cast<vtkAlgorithm*>(tubes), static_cast<vtkAlgorithm*>(joints) })
+    const bool flat = this->VectorFileName && *this->VectorFileName;
+    if (!flat)
     {
-      vtkNew<vtkPolyDataMapper> mapper;
-      mapper->SetInputConnection(part->GetOutputPort());
-      mapper->SetColorModeToDirectScalars();
-      if (part == tubes.Get())
-      {
-        mapper->SetScalarModeToUseCellData();
-      }
-      else
-      {
-        mapper->SetScalarModeToUsePointData();
-      }
-      vtkNew<vtkActor> actor;
-      actor->SetMapper(mapper);
-      renderer->AddActor(actor);
+      AddSolidStrip(strip, height, renderer);
     }
     vtkNew<vtkTextActor> label;
     label->GetTextProperty()->SetFontSize(14);
@@ -548,6 +609,12 @@ int vtkMocapHitGallery::RequestData(
     camera->SetViewUp(0, 1, 0);
     camera->SetParallelScale(std::max(0.69 * height, 0.52 * width / aspect));
     camera->SetClippingRange(5 * height, 15 * height);
+    if (flat)
+    {
+      const double center[2] = { centerX, centerY };
+      AddFlatStrip(strip, renderer, center, camera->GetParallelScale(), this->TileSize[0],
+        this->TileSize[1], highlighted ? this->ExampleBackground : nullptr);
+    }
   }
   if (!this->Capture(window, output))
   {

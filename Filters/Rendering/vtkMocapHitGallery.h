@@ -40,8 +40,9 @@ public:
   vtkTypeMacro(vtkMocapHitGallery, vtkMocapRenderedImage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// A 3D scene: vector output as PDF, EPS or PS (see vtkMocapRenderedImage).
-  bool IsScene3D() override { return true; }
+  /// Not a 3D scene for vector output: with VectorFileName set the poses are drawn flat (2D
+  /// lines and points through each tile's orthographic camera), so SVG and PDF keep them vector.
+  bool IsScene3D() override { return false; }
 
   ///@{
   /**

@@ -44,9 +44,10 @@ public:
   /// True when `fileName` ends in an extension VectorFileName takes (.svg, .pdf, .eps, .ps).
   static bool IsVectorFileName(const char* fileName);
 
-  /// True for a 3D scene (the gallery, the trajectory view); false for a chart. VTK's OpenGL2
-  /// backend exports 3D geometry as a raster image under the vector text, which Debian's GL2PS
-  /// (built without PNG) embeds in PDF, EPS and PS but not in SVG: a 3D scene refuses SVG.
+  /// True for a 3D scene (the trajectory view); false for a chart, and for the gallery, which
+  /// draws flat for vector output. VTK's OpenGL2 backend exports 3D geometry as a raster image
+  /// under the vector text, which Debian's GL2PS (built without PNG) embeds in PDF, EPS and PS
+  /// but not in SVG: a 3D scene refuses SVG.
   virtual bool IsScene3D() { return false; }
 
   /// Why `fileName` cannot hold this image's vector graphics, or empty when it can.

@@ -383,7 +383,23 @@ TEST_F(MocapQueryTest, GalleryWritesTheExampleAndOneRowPerHit)
 
   std::remove(out.c_str());
 
-  // As PDF: the poses a raster, the labels text (SVG holds no 3D scene: refused first).
+  // As vector graphics: the poses stick figures of 2D lines, the labels text, in SVG and PDF.
+  const std::string svgPath = Index + ".svg";
+  const auto svg = RunMocap("gallery -q " + Index + " --example '" + DataPath(Squat) +
+    "' --features A.kneeRightAngle,A.kneeLeftAngle --top 2 --poses 3 -o " + svgPath);
+  ASSERT_EQ(svg.ExitCode, 0) << svg.Err;
+  const std::string svgText = test::FileBytes(svgPath);
+  EXPECT_EQ(svgText.rfind("<?xml", 0), 0u);
+  EXPECT_NE(svgText.find("frames 0-139</text>"), std::string::npos) << "the example's range";
+  std::size_t lines = 0;
+  for (std::size_t at = svgText.find("<polyline"); at != std::string::npos;
+       at = svgText.find("<polyline", at + 1))
+  {
+    ++lines;
+  }
+  // Three tiles of three poses, each some twenty bones, and their ground lines.
+  EXPECT_GT(lines, 3u * 3u * 15u) << "the bones as lines";
+  std::remove(svgPath.c_str());
   const std::string pdf = Index + ".pdf";
   const auto vector = RunMocap("gallery -q " + Index + " --example '" + DataPath(Squat) +
     "' --features A.kneeRightAngle,A.kneeLeftAngle --top 2 -o " + pdf);
@@ -392,11 +408,6 @@ TEST_F(MocapQueryTest, GalleryWritesTheExampleAndOneRowPerHit)
   EXPECT_EQ(pdfBytes.rfind("%PDF-", 0), 0u);
   EXPECT_NE(pdfBytes.find("frames 0-139"), std::string::npos) << "the example's range as text";
   std::remove(pdf.c_str());
-  const auto svg = RunMocap("gallery -q " + Index + " --example '" + DataPath(Squat) +
-    "' --features A.kneeRightAngle,A.kneeLeftAngle --top 2 -o " + Index + ".svg");
-  EXPECT_EQ(svg.ExitCode, 2);
-  EXPECT_NE(svg.Err.find("for a 3D scene"), std::string::npos) << svg.Err;
-  EXPECT_EQ(svg.Out, "") << "refused before the query";
   const auto missing =
     RunMocap("gallery " + Index + ".missing --example '" + DataPath(Squat) + "' -o " + out);
   EXPECT_EQ(missing.ExitCode, 2);
