@@ -124,6 +124,14 @@ void vtkMocapPolyData::FromMotion(
   frameRate->InsertNextValue(motion.FrameRate);
   fieldData->AddArray(frameRate);
   fieldData->AddArray(MakeStrings("SourceFile", { motion.SourcePath }));
+  if (motion.Skel.IsAcclaim && motion.Skel.LengthUnit > 0)
+  {
+    // What a file unit measures, where the format says (ASF: inches times `:units length`).
+    vtkNew<vtkDoubleArray> unit;
+    unit->SetName("CentimetresPerUnit");
+    unit->InsertNextValue(2.54 / motion.Skel.LengthUnit);
+    fieldData->AddArray(unit);
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -10,6 +10,8 @@
 
 #include "vtkActor.h"
 #include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -40,6 +42,27 @@ std::string vtkMocapGroundGrid::Format(double step)
 {
   char text[32];
   std::snprintf(text, sizeof(text), "%g", step);
+  return text;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkMocapGroundGrid::InCentimetres(double step, vtkFieldData* fieldData)
+{
+  vtkDataArray* unit = fieldData ? fieldData->GetArray("CentimetresPerUnit") : nullptr;
+  if (!unit || unit->GetNumberOfTuples() < 1 || !(unit->GetTuple1(0) > 0))
+  {
+    return "";
+  }
+  const double centimetres = step * unit->GetTuple1(0);
+  char text[48];
+  if (centimetres >= 100)
+  {
+    std::snprintf(text, sizeof(text), " (%.3g m)", centimetres / 100);
+  }
+  else
+  {
+    std::snprintf(text, sizeof(text), " (%.3g cm)", centimetres);
+  }
   return text;
 }
 

@@ -22,6 +22,7 @@
 #include <string> // For std::string
 
 class vtkActor;
+class vtkFieldData;
 
 class MOCAPRENDERING_EXPORT vtkMocapGroundGrid
 {
@@ -30,6 +31,9 @@ public:
   static double Step(double span);
   /// A step as a caption writes it: 20, 0.5, 2e+03.
   static std::string Format(double step);
+  /// " (1.13 m)": `step` file units in centimetres or metres when the sequence's field data says
+  /// what a unit measures (`CentimetresPerUnit`, from an ASF); empty when it does not.
+  static std::string InCentimetres(double step, vtkFieldData* fieldData);
   /// Widens `bounds` (x0, x1, y0, y1, z0, z1) in x and z to whole steps.
   static void Snap(double bounds[6], double step);
   /// Lines every `step` over x in bounds[0..1] and z in bounds[4..5] at height `y`.
