@@ -2,7 +2,6 @@
 #include "Commands/GalleryCommand.h"
 
 #include "Common/AnimationOutput.h"
-#include "Common/ChangedRecordings.h"
 #include "Common/ImageOutput.h"
 #include "Common/QueryPipeline.h"
 #include "Common/VtkPipeline.h"
@@ -189,19 +188,7 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
     std::vector<vtkAlgorithm*> watched = pipeline.Watched();
     watched.push_back(gallery);
     // The hits first: the image has a tile for each (--top 0: for every one) and the example's.
-    UpdatePipeline(query, watched, err);
-    const vtkIdType found = query->GetOutput()->GetNumberOfRows();
-    std::vector<std::size_t> hitDocuments;
-    for (vtkIdType row = 0; row < found; ++row)
-    {
-      const int d =
-        database.FindDocument(query->GetOutput()->GetValueByName(row, "Document").ToString());
-      if (d >= 0)
-      {
-        hitDocuments.push_back(static_cast<std::size_t>(d));
-      }
-    }
-    WarnOfChangedRecordings(database, hitDocuments, this->IndexPath, err);
+    const long long found = pipeline.Run(database, this->IndexPath, err);
     this->CheckImageSize(found);
     gallery->SetMaximumHits(static_cast<int>(found));
     if (this->Animate)

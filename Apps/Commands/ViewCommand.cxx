@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands/ViewCommand.h"
 
-#include "Common/ChangedRecordings.h"
 #include "Common/ImageOutput.h"
 #include "Common/QueryPipeline.h"
 #include "Common/VtkPipeline.h"
@@ -17,6 +16,7 @@
 #include "vtkMocapOffscreenImage.h"
 #include "vtkMocapQueryFilter.h"
 #include "vtkMocapReader.h"
+#include "vtkMocapTimeSteps.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
@@ -170,28 +170,20 @@ int ViewCommand::Execute(std::ostream& out, std::ostream& err)
     watched.push_back(hits);
     try
     {
-      UpdatePipeline(pipeline.Query, watched, err);
+      hits->SetMaximumHits(static_cast<int>(pipeline.Run(*index->GetDatabase(), this->Path, err)));
       vtkTable* table = pipeline.Query->GetOutput();
-      std::vector<std::size_t> hitDocuments;
-      for (vtkIdType row = 0; row < table->GetNumberOfRows(); ++row)
-      {
-        const int d =
-          index->GetDatabase()->FindDocument(table->GetValueByName(row, "Document").ToString());
-        if (d >= 0)
-        {
-          hitDocuments.push_back(static_cast<std::size_t>(d));
-        }
-      }
-      WarnOfChangedRecordings(*index->GetDatabase(), hitDocuments, this->Path, err);
-      hits->SetMaximumHits(static_cast<int>(table->GetNumberOfRows()));
       UpdatePipeline(hits, watched, err);
       const std::string features = MatchedFeatures(table);
       const std::string example =
         std::filesystem::path(this->Query.ExampleClip().Path).filename().string();
-      const int last = pipeline.Last >= 0 ? pipeline.Last : -1;
-      viewer->AddSequence(Featured(pipeline.Reader->GetOutput(), features, err),
+      vtkSmartPointer<vtkPolyData> featured = Featured(pipeline.Reader->GetOutput(), features, err);
+      vtkIdType frames = 0;
+      double rate = 0;
+      vtkMocapTimeSteps::FramesOf(featured, frames, rate);
+      const long long last = pipeline.Last >= 0 ? pipeline.Last : frames - 1;
+      viewer->AddSequence(featured,
         ("example " + example + "  frames " + std::to_string(pipeline.First) + "-" +
-          (last >= 0 ? std::to_string(last) : std::string("end")) + "  matching " +
+          std::to_string(last) + "  matching " +
           (features.empty() ? std::string("every feature") : features))
           .c_str());
       startFrame = pipeline.First;

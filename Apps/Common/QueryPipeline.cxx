@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Common/QueryPipeline.h"
 
+#include "Common/ChangedRecordings.h"
 #include "Common/Command.h"
 #include "Common/ExampleCut.h"
 #include "Common/MotionInput.h"
@@ -13,6 +14,9 @@
 #include "vtkMocapQueryFilter.h"
 #include "vtkMocapReader.h"
 #include "vtkPolyData.h"
+#include "vtkTable.h"
+
+#include "Index/MotionDatabase.h"
 
 #include <ostream>
 #include <string>
@@ -89,6 +93,24 @@ QueryPipeline::QueryPipeline(const QueryArguments& arguments, const MotionInput&
 }
 
 QueryPipeline::~QueryPipeline() = default;
+
+long long QueryPipeline::Run(
+  const MotionDatabase& database, const std::string& indexPath, std::ostream& err)
+{
+  UpdatePipeline(this->Query, this->Watched(), err);
+  vtkTable* hits = this->Query->GetOutput();
+  std::vector<std::size_t> documents;
+  for (vtkIdType row = 0; row < hits->GetNumberOfRows(); ++row)
+  {
+    const int d = database.FindDocument(hits->GetValueByName(row, "Document").ToString());
+    if (d >= 0)
+    {
+      documents.push_back(static_cast<std::size_t>(d));
+    }
+  }
+  WarnOfChangedRecordings(database, documents, indexPath, err);
+  return hits->GetNumberOfRows();
+}
 
 std::vector<vtkAlgorithm*> QueryPipeline::Watched() const
 {

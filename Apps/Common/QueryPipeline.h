@@ -12,6 +12,7 @@
 #include "vtkSmartPointer.h"
 
 #include <iosfwd>
+#include <string>
 #include <vector>
 
 class vtkAlgorithm;
@@ -21,6 +22,8 @@ class vtkMocapReader;
 
 namespace mocap
 {
+class MotionDatabase;
+
 namespace apps
 {
 struct QueryArguments;
@@ -44,6 +47,10 @@ public:
 
   /// The algorithms whose errors the command reports: the readers and the query.
   std::vector<vtkAlgorithm*> Watched() const;
+
+  /// Runs the query (errors as UpdatePipeline throws them) and warns on `err` of hits in
+  /// recordings changed since `indexPath` was built; returns the hits found.
+  long long Run(const MotionDatabase& database, const std::string& indexPath, std::ostream& err);
 };
 
 } // namespace apps
