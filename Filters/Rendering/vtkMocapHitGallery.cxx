@@ -316,6 +316,105 @@ void AddFlatStrip(vtkPolyData* strip, vtkRenderer* renderer, const double center
   actor->GetScene()->AddItem(poses);
   renderer->AddActor(actor);
 }
+
+// The example's tile: its frames clamped to the recording, its label with the range.
+bool ExampleTile(vtkPolyData* exampleData, int firstFrame, int lastFrame, mocap::Motion& example,
+  Tile& tile, mocap::Diagnostics& diagnostics)
+{
+  if (!vtkMocapPolyData::ToMotion(exampleData, example, diagnostics))
+  {
+    return false;
+  }
+  const int last =
+    std::clamp(lastFrame < 0 ? example.FrameCount - 1 : lastFrame, 0, example.FrameCount - 1);
+  const int first = std::clamp(firstFrame, 0, last);
+  char range[64];
+  std::snprintf(range, sizeof(range), "  frames %d-%d", first, last);
+  tile = { &example, first, last,
+    "query  " + std::filesystem::path(example.SourcePath).filename().string() + range, true };
+  return true;
+}
+
+// The tile's label at its top; a narrow tile (an animation's) gives the file name a line of its
+// own, the rank, frames and score under it.
+void AddTileLabel(std::string text, const int tileSize[2], vtkRenderer* renderer)
+{
+  vtkNew<vtkTextActor> label;
+  label->GetTextProperty()->SetFontSize(14);
+  label->GetTextProperty()->SetColor(0.15, 0.15, 0.15);
+  const std::size_t frameRange = text.find("  frames");
+  const std::size_t name = text.find("  ");
+  if (tileSize[0] < 600 && frameRange != std::string::npos && name < frameRange)
+  {
+    text = text.substr(name + 2, frameRange - name - 2) + "\n" + text.substr(0, name) +
+      text.substr(frameRange);
+    label->GetTextProperty()->SetFontSize(11);
+    label->GetTextProperty()->SetVerticalJustificationToTop();
+    label->SetPosition(6, tileSize[1] - 4);
+  }
+  else
+  {
+    label->SetPosition(6, tileSize[1] - 20);
+  }
+  label->SetInput(text.c_str());
+  renderer->AddActor2D(label);
+}
+
+// How the tiles are drawn.
+struct TileLook
+{
+  int Poses = 6;
+  double Azimuth = 35.0;
+  Palette Colors{ nullptr, nullptr, nullptr };
+  int Size[2] = { 900, 150 };
+  bool Flat = false;                  // for vector graphics: stick figures of 2D lines
+  const double* Background = nullptr; // the tile's fill in flat drawing, if not white
+};
+
+// One tile: its poses (solid, or flat for vector graphics), its label, each pose's time in its
+// recording under its feet, and an orthographic front view fitted to the strip with room for
+// the label at the top and the times below.
+void DrawTile(const Tile& tile, const TileLook& look, vtkRenderer* renderer)
+{
+  double height = 1, width = 1, spacing = 1;
+  std::vector<int> frames;
+  vtkNew<vtkPolyData> strip;
+  strip->ShallowCopy(
+    PoseStrip(tile, look.Poses, look.Azimuth, look.Colors, height, width, frames, spacing));
+  if (!look.Flat)
+  {
+    AddSolidStrip(strip, height, renderer);
+  }
+  AddTileLabel(tile.Label, look.Size, renderer);
+  const double rate = tile.Motion->FrameRate > 0 ? tile.Motion->FrameRate : 1;
+  for (std::size_t i = 0; i < frames.size(); ++i)
+  {
+    char time[32];
+    std::snprintf(time, sizeof(time), "%.2f s", frames[i] / rate);
+    vtkNew<vtkTextActor> stamp;
+    stamp->SetInput(time);
+    stamp->GetTextProperty()->SetFontSize(11);
+    stamp->GetTextProperty()->SetColor(0.35, 0.35, 0.35);
+    stamp->GetTextProperty()->SetJustificationToCentered();
+    stamp->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+    stamp->GetPositionCoordinate()->SetValue(spacing * static_cast<double>(i), -0.15 * height, 0);
+    renderer->AddActor2D(stamp);
+  }
+  const double aspect = static_cast<double>(look.Size[0]) / look.Size[1];
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->ParallelProjectionOn();
+  const double center[2] = { width / 2 - 0.4 * height, 0.49 * height };
+  camera->SetFocalPoint(center[0], center[1], 0);
+  camera->SetPosition(center[0], center[1], 10 * height);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetParallelScale(std::max(0.69 * height, 0.52 * width / aspect));
+  camera->SetClippingRange(5 * height, 15 * height);
+  if (look.Flat)
+  {
+    AddFlatStrip(strip, renderer, center, camera->GetParallelScale(), look.Size[0], look.Size[1],
+      look.Background);
+  }
+}
 }
 
 //------------------------------------------------------------------------------
@@ -440,47 +539,24 @@ int vtkMocapHitGallery::RequestData(
   vtkPolyData* exampleData =
     this->GetNumberOfInputConnections(1) > 0 ? vtkPolyData::GetData(inputVector[1], 0) : nullptr;
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
-  // The motions to draw: the example, then each hit's document (read once per document, by
-  // vtkMocapHitSequences).
+  // The motions to draw: the example, then each hit's document.
   mocap::Diagnostics diagnostics;
   mocap::Motion example;
   std::vector<Tile> tiles;
   if (exampleData)
   {
-    if (!vtkMocapPolyData::ToMotion(exampleData, example, diagnostics))
+    tiles.emplace_back();
+    if (!ExampleTile(exampleData, this->ExampleFirstFrame, this->ExampleLastFrame, example,
+          tiles.back(), diagnostics))
     {
       vtkErrorMacro(<< diagnostics.FirstError());
       return 0;
     }
-    const int last =
-      std::clamp(this->ExampleLastFrame < 0 ? example.FrameCount - 1 : this->ExampleLastFrame, 0,
-        example.FrameCount - 1);
-    const int first = std::clamp(this->ExampleFirstFrame, 0, last);
-    char range[64];
-    std::snprintf(range, sizeof(range), "  frames %d-%d", first, last);
-    tiles.push_back({ &example, first, last,
-      "query  " + std::filesystem::path(example.SourcePath).filename().string() + range, true });
   }
-  // Reading the hits' recordings takes most of the time; rendering them all the rest. What was
-  // read serves again while the table, the index and the rows stay (an animation's frames).
-  const vtkMTimeType indexTime = this->Index ? this->Index->GetMTime() : 0;
-  if (!this->Read || this->Read->TableTime != hits->GetMTime() ||
-    this->Read->IndexTime != indexTime || this->Read->FirstHit != this->FirstHit ||
-    this->Read->MaximumHits != this->MaximumHits)
+  if (!this->UpdateReadHits(hits, diagnostics))
   {
-    auto read = std::make_shared<ReadHits>();
-    if (!vtkMocapHitSequences::ReadHits(this->Index, hits, this->FirstHit, this->MaximumHits,
-          read->Hits, diagnostics, [this](double done) { this->UpdateProgress(0.4 * done); }))
-    {
-      this->Read.reset();
-      vtkErrorMacro(<< diagnostics.FirstError());
-      return 0;
-    }
-    read->TableTime = hits->GetMTime();
-    read->IndexTime = indexTime;
-    read->FirstHit = this->FirstHit;
-    read->MaximumHits = this->MaximumHits;
-    this->Read = read;
+    vtkErrorMacro(<< diagnostics.FirstError());
+    return 0;
   }
   for (const vtkMocapHitSequences::Hit& hit : this->Read->Hits)
   {
@@ -490,18 +566,6 @@ int vtkMocapHitGallery::RequestData(
   this->AnimationDuration = 0;
   for (Tile& tile : tiles)
   {
-    const double rate = tile.Motion->FrameRate > 0 ? tile.Motion->FrameRate : 1;
-    this->AnimationDuration =
-      std::max(this->AnimationDuration, (tile.Last - tile.First + 1) / rate);
-    if (this->AnimationTime >= 0)
-    {
-      tile.Shown = std::min(
-        tile.Last, tile.First + static_cast<int>(std::floor(this->AnimationTime * rate + 1e-9)));
-    }
-  }
-  const int posesPerTile = this->AnimationTime >= 0 ? 1 : this->PosesPerHit;
-  for (const Tile& tile : tiles)
-  {
     if (!mocap::MissingRoles(
           tile.Motion->Skel, { mocap::Role::Root, mocap::Role::LHip, mocap::Role::RHip })
            .empty())
@@ -509,6 +573,14 @@ int vtkMocapHitGallery::RequestData(
       vtkErrorMacro(<< "expected the roles root, lhip and rhip in " << tile.Motion->SourcePath
                     << " to place its poses");
       return 0;
+    }
+    const double rate = tile.Motion->FrameRate > 0 ? tile.Motion->FrameRate : 1;
+    this->AnimationDuration =
+      std::max(this->AnimationDuration, (tile.Last - tile.First + 1) / rate);
+    if (this->AnimationTime >= 0)
+    {
+      tile.Shown = std::min(
+        tile.Last, tile.First + static_cast<int>(std::floor(this->AnimationTime * rate + 1e-9)));
     }
   }
   this->UpdateProgress(0.4);
@@ -532,6 +604,12 @@ int vtkMocapHitGallery::RequestData(
     window->RemoveRenderer(window->GetRenderers()->GetFirstRenderer());
   }
   window->SetSize(size[0], size[1]);
+  TileLook look;
+  look.Poses = this->AnimationTime >= 0 ? 1 : this->PosesPerHit;
+  look.Azimuth = this->ViewAzimuth;
+  look.Size[0] = this->TileSize[0];
+  look.Size[1] = this->TileSize[1];
+  look.Flat = this->VectorFileName && *this->VectorFileName;
   for (int t = 0; t < rows * columns; ++t)
   {
     const int row = t / columns, column = t % columns;
@@ -541,79 +619,15 @@ int vtkMocapHitGallery::RequestData(
       1.0 - static_cast<double>(row) / rows);
     const bool filled = t < static_cast<int>(tiles.size());
     const bool highlighted = filled && tiles[t].IsExample;
-    renderer->SetBackground(highlighted ? this->ExampleBackground[0] : 1.0,
-      highlighted ? this->ExampleBackground[1] : 1.0,
-      highlighted ? this->ExampleBackground[2] : 1.0);
+    const double white[3] = { 1.0, 1.0, 1.0 };
+    renderer->SetBackground(highlighted ? this->ExampleBackground : white);
     window->AddRenderer(renderer);
-    if (!filled)
+    if (filled)
     {
-      continue;
-    }
-    double height = 1, width = 1;
-    const Palette palette{ highlighted ? this->ExampleColor : this->HitColor, this->LeftColor,
-      this->RightColor };
-    std::vector<int> frames;
-    double spacing = 1;
-    vtkNew<vtkPolyData> strip;
-    strip->ShallowCopy(PoseStrip(
-      tiles[t], posesPerTile, this->ViewAzimuth, palette, height, width, frames, spacing));
-    const bool flat = this->VectorFileName && *this->VectorFileName;
-    if (!flat)
-    {
-      AddSolidStrip(strip, height, renderer);
-    }
-    vtkNew<vtkTextActor> label;
-    label->GetTextProperty()->SetFontSize(14);
-    label->GetTextProperty()->SetColor(0.15, 0.15, 0.15);
-    std::string text = tiles[t].Label;
-    const std::size_t frameRange = text.find("  frames");
-    const std::size_t name = text.find("  ");
-    if (this->TileSize[0] < 600 && frameRange != std::string::npos && name < frameRange)
-    {
-      // A narrow tile (an animation's): the file name, under it the rank, frames and score.
-      text = text.substr(name + 2, frameRange - name - 2) + "\n" + text.substr(0, name) +
-        text.substr(frameRange);
-      label->GetTextProperty()->SetFontSize(11);
-      label->GetTextProperty()->SetVerticalJustificationToTop();
-      label->SetPosition(6, this->TileSize[1] - 4);
-    }
-    else
-    {
-      label->SetPosition(6, this->TileSize[1] - 20);
-    }
-    label->SetInput(text.c_str());
-    renderer->AddActor2D(label);
-    // Each pose's time in its recording, under its feet.
-    const double rate = tiles[t].Motion->FrameRate > 0 ? tiles[t].Motion->FrameRate : 1;
-    for (std::size_t i = 0; i < frames.size(); ++i)
-    {
-      char time[32];
-      std::snprintf(time, sizeof(time), "%.2f s", frames[i] / rate);
-      vtkNew<vtkTextActor> stamp;
-      stamp->SetInput(time);
-      stamp->GetTextProperty()->SetFontSize(11);
-      stamp->GetTextProperty()->SetColor(0.35, 0.35, 0.35);
-      stamp->GetTextProperty()->SetJustificationToCentered();
-      stamp->GetPositionCoordinate()->SetCoordinateSystemToWorld();
-      stamp->GetPositionCoordinate()->SetValue(spacing * static_cast<double>(i), -0.15 * height, 0);
-      renderer->AddActor2D(stamp);
-    }
-    // Orthographic front view fitted to the strip, with room for the label at the top and the
-    // time stamps below.
-    const double aspect = static_cast<double>(this->TileSize[0]) / this->TileSize[1];
-    vtkCamera* camera = renderer->GetActiveCamera();
-    camera->ParallelProjectionOn();
-    const double centerX = width / 2 - 0.4 * height, centerY = 0.49 * height;
-    camera->SetFocalPoint(centerX, centerY, 0);
-    camera->SetPosition(centerX, centerY, 10 * height);
-    camera->SetViewUp(0, 1, 0);
-    camera->SetParallelScale(std::max(0.69 * height, 0.52 * width / aspect));
-    camera->SetClippingRange(5 * height, 15 * height);
-    if (flat)
-    {
-      const double center[2] = { centerX, centerY };
-      AddFlatStrip(strip, renderer, center, camera->GetParallelScale(), this->TileSize[0],
-        this->TileSize[1], highlighted ? this->ExampleBackground : nullptr);
+      look.Colors = { highlighted ? this->ExampleColor : this->HitColor, this->LeftColor,
+        this->RightColor };
+      look.Background = highlighted ? this->ExampleBackground : nullptr;
+      DrawTile(tiles[t], look, renderer);
     }
   }
   if (!this->Capture(window, output))
@@ -622,4 +636,31 @@ int vtkMocapHitGallery::RequestData(
   }
   this->UpdateProgress(1.0);
   return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkMocapHitGallery::UpdateReadHits(vtkTable* hits, mocap::Diagnostics& diagnostics)
+{
+  // Reading the hits' recordings takes most of the time; rendering them all the rest. What was
+  // read serves again while the table, the index and the rows stay (an animation's frames).
+  const vtkMTimeType indexTime = this->Index ? this->Index->GetMTime() : 0;
+  if (this->Read && this->Read->TableTime == hits->GetMTime() &&
+    this->Read->IndexTime == indexTime && this->Read->FirstHit == this->FirstHit &&
+    this->Read->MaximumHits == this->MaximumHits)
+  {
+    return true;
+  }
+  this->Read.reset();
+  auto read = std::make_shared<ReadHits>();
+  if (!vtkMocapHitSequences::ReadHits(this->Index, hits, this->FirstHit, this->MaximumHits,
+        read->Hits, diagnostics, [this](double done) { this->UpdateProgress(0.4 * done); }))
+  {
+    return false;
+  }
+  read->TableTime = hits->GetMTime();
+  read->IndexTime = indexTime;
+  read->FirstHit = this->FirstHit;
+  read->MaximumHits = this->MaximumHits;
+  this->Read = read;
+  return true;
 }

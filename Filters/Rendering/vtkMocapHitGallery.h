@@ -32,6 +32,11 @@
 
 class vtkMocapIndex;
 class vtkRenderWindow;
+class vtkTable;
+namespace mocap
+{
+class Diagnostics;
+}
 
 class MOCAPRENDERING_EXPORT vtkMocapHitGallery : public vtkMocapRenderedImage
 {
@@ -185,6 +190,8 @@ protected:
 private:
   struct ReadHits;
   std::shared_ptr<ReadHits> Read; // the hits' recordings, kept while table and index stay
+  /// Reads the hits' recordings unless Read holds them for this table, index and rows.
+  bool UpdateReadHits(vtkTable* hits, mocap::Diagnostics& diagnostics);
   vtkSmartPointer<vtkRenderWindow> Window;
 
   vtkMocapHitGallery(const vtkMocapHitGallery&) = delete;
