@@ -21,6 +21,7 @@ vtk_add_test_cxx(MocapFiltersRenderingCxxTests renderingTests
   TestMocapMotionViewer.cxx
   TestMocapPrecisionRecallPlot.cxx
   TestMocapSegmentPlot.cxx
+  TestMocapTemplateHeatMap.cxx
   TestMocapTrajectoryView.cxx
   )
 # Rendered, checked by its properties rather than an image.
