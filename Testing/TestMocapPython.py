@@ -200,7 +200,7 @@ check(read.GetOutput().GetDimensions() == learnt.GetDimensions(), "read back ali
 
 # The precision/recall plot renders a table of curves offscreen (run under xvfb-run).
 from vtkmodules.vtkCommonCore import vtkDoubleArray
-from vtkmodules.vtkCommonDataModel import vtkTable
+from vtkmodules.vtkCommonDataModel import vtkPolyData, vtkTable
 curves = vtkTable()
 for name, values in (("Recall", [level / 10 for level in range(11)]),
                      ("overall", [0.9 - 0.8 * level / 10 for level in range(11)])):
@@ -215,6 +215,33 @@ plot.SetWidth(320)
 plot.SetHeight(240)
 plot.Update()
 check(plot.GetOutput().GetDimensions() == (320, 240, 1), "a 320 x 240 precision/recall image")
+
+# Vector graphics beside the pixels: the same chart as SVG, its text as text.
+vector_path = os.path.join(tempfile.mkdtemp(), "curves.svg")
+plot.SetVectorFileName(vector_path)
+plot.Update()
+with open(vector_path) as svg:
+    svg_text = svg.read()
+check(svg_text.startswith("<?xml") and ">recall</text>" in svg_text, "the chart as SVG with its text")
+check(mocap.vtkMocapRenderedImage.IsVectorFileName("a.pdf") and
+      not mocap.vtkMocapRenderedImage.IsVectorFileName("a.png"), "vector file names by extension")
+
+# The viewer, driven through its interactor as a user would: space plays, ticks advance.
+viewer = mocap.vtkMocapMotionViewer()
+walk = vtkPolyData()
+walk.ShallowCopy(features.GetOutput())
+check(viewer.AddSequence(walk, "walk") == 0, "a sequence to view")
+viewer.SetSize(480, 320)
+check(viewer.Initialize(True), "the viewer's window, offscreen")
+interactor = viewer.GetInteractor()
+interactor.SetKeySym("space")
+interactor.InvokeEvent("KeyPressEvent")
+for _ in range(5):
+    interactor.InvokeEvent("TimerEvent")
+check(viewer.GetPlaying() and viewer.GetCurrentFrame() > 0, "playing: %d" % viewer.GetCurrentFrame())
+check(viewer.PressKey("End") and viewer.GetCurrentFrame() == viewer.GetNumberOfFrames() - 1,
+      "End: the last frame")
+check(not viewer.PressKey("w"), "other keys are the camera's")
 
 print(reader)
 print(features)
