@@ -209,6 +209,10 @@ long long vtkMocapMotionViewer::GetNumberOfFrames()
 bool vtkMocapMotionViewer::Initialize(bool offScreen)
 {
   Internals& in = *this->Internal;
+  if (in.Initialized)
+  {
+    return true; // one window for the viewer's life
+  }
   if (in.Sequences.empty())
   {
     vtkErrorMacro(<< "expected a sequence to show (AddSequence), found none");
@@ -552,7 +556,9 @@ std::string vtkMocapMotionViewer::StatusText()
   std::snprintf(line, sizeof(line), "frame %lld (%lld of %lld)  %.2f s  segment %lld of %zu  %s",
     recorded, this->Frame + 1, shown.Frames, shown.Rate > 0 ? this->Frame / shown.Rate : 0.0,
     static_cast<long long>(segment), shown.SegmentStarts.size(),
-    !this->Controls ? "" : this->Playing ? "playing" : "paused");
+    !this->Controls   ? ""
+      : this->Playing ? "playing"
+                      : "paused");
   std::string status = shown.Caption + "\n" + line;
   if (this->Internal->Sequences.size() > 1)
   {

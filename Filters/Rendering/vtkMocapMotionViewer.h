@@ -70,8 +70,8 @@ public:
   ///@}
 
   /// Creates the window, its renderers, the slider and the interactor (offscreen for a
-  /// screenshot when `offScreen`), and shows the first sequence's first frame. False, with an
-  /// error, without sequences or without an X display.
+  /// screenshot when `offScreen`), and shows the first sequence's first frame; once (a second
+  /// call keeps the window). False, with an error, without sequences or without an X display.
   bool Initialize(bool offScreen = false);
 
   ///@{
