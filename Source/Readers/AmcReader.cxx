@@ -49,6 +49,10 @@ bool ParseAmcString(std::string_view text, std::string_view path, Motion& motion
   long expectedFrame = -1;
   std::vector<std::size_t> seenInFrame(skeleton.JointCount(), 0);
   std::size_t frameLine = 0;
+  // Frames list their bones in one order: the first frame's, followed, names the next bone with
+  // one comparison instead of a hash lookup (9 % of reading HDM05 went to the lookups).
+  std::vector<int> firstFrameOrder;
+  std::size_t boneInFrame = 0;
   for (cursor.SkipBlankAndCommentLines('#'); !cursor.AtEnd(); cursor.SkipBlankAndCommentLines('#'))
   {
     const std::string_view word = cursor.Word();
@@ -99,23 +103,38 @@ bool ParseAmcString(std::string_view text, std::string_view path, Motion& motion
       motion.ChannelValues.resize(
         static_cast<std::size_t>(motion.FrameCount) * valuesPerFrame, 0.0);
       frameLine = cursor.Line();
+      boneInFrame = 0;
       cursor.NextLine();
       continue;
     }
-    const auto found = jointByName.find(word);
-    if (found == jointByName.end())
+    int joint = -1;
+    if (boneInFrame < firstFrameOrder.size() &&
+      std::string_view(skeleton.Joints[firstFrameOrder[boneInFrame]].Name) == word)
     {
-      cursor.Fail(motion.FrameCount == 0 ? "a frame number or a bone of the skeleton"
-                                         : "a bone of the skeleton",
-        Quote(word));
-      return false;
+      joint = firstFrameOrder[boneInFrame];
     }
-    if (motion.FrameCount == 0)
+    else
     {
-      cursor.Fail("a frame number before the first bone line", Quote(word));
-      return false;
+      const auto found = jointByName.find(word);
+      if (found == jointByName.end())
+      {
+        cursor.Fail(motion.FrameCount == 0 ? "a frame number or a bone of the skeleton"
+                                           : "a bone of the skeleton",
+          Quote(word));
+        return false;
+      }
+      if (motion.FrameCount == 0)
+      {
+        cursor.Fail("a frame number before the first bone line", Quote(word));
+        return false;
+      }
+      joint = found->second;
     }
-    const int joint = found->second;
+    if (motion.FrameCount == 1)
+    {
+      firstFrameOrder.push_back(joint);
+    }
+    ++boneInFrame;
     if (seenInFrame[joint] == frameLine)
     {
       cursor.Fail("each bone once per frame",

@@ -72,6 +72,30 @@ TEST(AsfAmcReaderTest, AbsentBonesTakeTheRestPoseAndBonesComeInAnyOrder)
   EXPECT_LT((motion.Position(1, 1) - Eigen::Vector3d(1, -8, 3)).norm(), 1e-12);
 }
 
+// The reader expects each frame's bones in the first frame's order (one name comparison); a
+// frame in another order, or naming a bone twice, reads as the lookup by name reads it.
+TEST(AsfAmcReaderTest, FramesInAnotherOrderThanTheFirstReadTheSame)
+{
+  const Motion ordered = ParseAmc("1\nroot 0 0 0 0 0 0\nfemur 0 90\n"
+                                  "2\nroot 1 0 0 0 0 0\nfemur 90 0\n"
+                                  "3\nroot 2 0 0 0 0 0\nfemur 0 45\n");
+  const Motion shuffled = ParseAmc("1\nroot 0 0 0 0 0 0\nfemur 0 90\n"
+                                   "2\nfemur 90 0\nroot 1 0 0 0 0 0\n"
+                                   "3\nroot 2 0 0 0 0 0\nfemur 0 45\n");
+  ASSERT_EQ(shuffled.FrameCount, 3);
+  EXPECT_EQ(shuffled.ChannelValues, ordered.ChannelValues);
+  EXPECT_EQ(shuffled.Positions, ordered.Positions);
+  Motion twice;
+  Diagnostics diagnostics;
+  ASSERT_TRUE(ParseAsfString(Asf, "test.asf", twice.Skel, diagnostics));
+  EXPECT_FALSE(ParseAmcString("1\nroot 0 0 0 0 0 0\nfemur 0 90\n2\nroot 0 0 0 0 0 0\n"
+                              "root 0 0 0 0 0 0\n",
+    "test.amc", twice, diagnostics));
+  EXPECT_NE(
+    diagnostics.Report().find("test.amc:6: expected each bone once per frame"), std::string::npos)
+    << diagnostics.Report();
+}
+
 TEST(AsfAmcReaderTest, RadiansAndLatin1Comments)
 {
   const Motion motion = ParseAmc("#!OML:ASF X:\\f\xfcr Bonn\n:RADIANS\n1\n"
