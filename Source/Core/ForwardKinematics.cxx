@@ -88,12 +88,28 @@ ForwardKinematics::ForwardKinematics(const Skeleton& skeleton)
         plan.HasTranslation = true;
       }
     }
-    plan.Axis = joint.Axis;
-    plan.AxisInverse = joint.Axis.transpose();
-    plan.HasAxis = !joint.Axis.isIdentity(1e-15);
+    const bool hasAxis = !joint.Axis.isIdentity(1e-15);
+    plan.Rootless = plan.Model == JointModel::AsfRoot || plan.Parent < 0;
+    const Eigen::Matrix3d parentConstant = plan.Rootless
+      ? Eigen::Matrix3d::Identity()
+      : this->Plans[static_cast<std::size_t>(plan.Parent)].Constant;
+    if (plan.HasRotation)
+    {
+      plan.Turn = hasAxis ? Eigen::Matrix3d(parentConstant * joint.Axis) : parentConstant;
+      plan.Constant =
+        hasAxis ? Eigen::Matrix3d(joint.Axis.transpose()) : Eigen::Matrix3d::Identity();
+    }
+    else
+    {
+      plan.Turn = Eigen::Matrix3d::Identity();
+      plan.Constant = parentConstant;
+    }
+    plan.Turns = !plan.Turn.isIdentity(0.0);
+    plan.ConstantIsIdentity = plan.Constant.isIdentity(0.0);
+    plan.ConstantOffset = plan.Constant * plan.Offset;
     this->Plans.push_back(plan);
   }
-  this->World.resize(this->Plans.size());
+  this->Evaluated.resize(this->Plans.size());
 }
 
 void ForwardKinematics::Compute(
@@ -107,18 +123,21 @@ void ForwardKinematics::Compute(
     for (std::size_t j = 0; j < jointCount; ++j)
     {
       const JointPlan& plan = this->Plans[j];
-      // World rotation: W(parent) [* C] * R(channels) [* C^-1], the Euler factors applied as
-      // column operations in place; zero angles (common in BVH) cost nothing.
-      Eigen::Matrix3d& world = this->World[j];
       const bool hasParent = plan.Parent >= 0;
-      const bool rootless = plan.Model == JointModel::AsfRoot || !hasParent;
-      if (plan.HasAxis && plan.HasRotation)
+      // S = S(parent) Turn R(channels), the Euler factors applied as column operations in place;
+      // zero angles (common in BVH) cost nothing.
+      Eigen::Matrix3d& evaluated = this->Evaluated[j];
+      if (plan.Rootless)
       {
-        world = rootless ? plan.Axis : Eigen::Matrix3d(this->World[plan.Parent] * plan.Axis);
+        evaluated = plan.Turn;
+      }
+      else if (plan.Turns)
+      {
+        evaluated = this->Evaluated[plan.Parent] * plan.Turn;
       }
       else
       {
-        world = rootless ? Eigen::Matrix3d::Identity() : this->World[plan.Parent];
+        evaluated = this->Evaluated[plan.Parent];
       }
       if (plan.HasRotation)
       {
@@ -127,12 +146,8 @@ void ForwardKinematics::Compute(
           const int channel = plan.RotationChannel[k];
           if (channel >= 0 && values[channel] != 0.0)
           {
-            RightMultiplyRotation(world, plan.RotationAxes[k], values[channel]);
+            RightMultiplyRotation(evaluated, plan.RotationAxes[k], values[channel]);
           }
-        }
-        if (plan.HasAxis)
-        {
-          world = world * plan.AxisInverse;
         }
       }
 
@@ -157,11 +172,25 @@ void ForwardKinematics::Compute(
           position = translation;
           break;
         case JointModel::AsfBone:
-          position = world * translation;
+          // W t = S (K t), K t constant unless channels move the bone.
+          position = evaluated *
+            (plan.HasTranslation
+                ? (plan.ConstantIsIdentity ? translation
+                                           : Eigen::Vector3d(plan.Constant * translation))
+                : plan.ConstantOffset);
           break;
         case JointModel::Bvh:
-          position =
-            hasParent ? Eigen::Vector3d(this->World[plan.Parent] * translation) : translation;
+          if (hasParent)
+          {
+            const JointPlan& parent = this->Plans[plan.Parent];
+            position = this->Evaluated[plan.Parent] *
+              (parent.ConstantIsIdentity ? translation
+                                         : Eigen::Vector3d(parent.Constant * translation));
+          }
+          else
+          {
+            position = translation;
+          }
           break;
       }
       if (hasParent)

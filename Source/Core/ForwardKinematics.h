@@ -42,13 +42,19 @@ private:
     std::array<int, 3> TranslationChannel; // value index per axis X, Y, Z, -1 when absent
     bool HasRotation;
     bool HasTranslation;
-    bool HasAxis;
-    Eigen::Matrix3d Axis;
-    Eigen::Matrix3d AxisInverse;
+    bool Rootless; // an ASF root or a joint without parent: its frame starts from the world's
+    // A joint's world rotation is W = S K: S evaluated per frame, K constant. A bone turning in
+    // its axis frame C has S = S(parent) (K(parent) C) R(angles) and K = C^-1, one 3x3 product a
+    // frame where W(parent) C R C^-1 takes two; a joint that does not turn shares its parent's.
+    Eigen::Matrix3d Turn;     // K(parent) C (or C for a rootless joint), applied before R
+    bool Turns;               // Turn is not the identity
+    Eigen::Matrix3d Constant; // K
+    bool ConstantIsIdentity;
+    Eigen::Vector3d ConstantOffset; // K * Offset, for bones without translation channels
   };
   std::vector<JointPlan> Plans;
   int ValuesPerFrame = 0;
-  std::vector<Eigen::Matrix3d> World;
+  std::vector<Eigen::Matrix3d> Evaluated; // S of each joint, this frame
 };
 
 /// Recomputes motion.Positions from motion.ChannelValues.

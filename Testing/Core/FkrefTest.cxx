@@ -3,7 +3,13 @@
 // implementations, which a correct reader matches to 1e-6 in raw file units.
 #include "TestData.h"
 
+#include "Core/ForwardKinematics.h"
+#include "Readers/MotionLoader.h"
+
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
 
 namespace mocap
 {
@@ -28,7 +34,9 @@ void ExpectMatchesFkref(const Motion& motion, const std::string& csv, int frameB
     ++compared;
   }
   EXPECT_EQ(compared, reference.size());
-  ::testing::Test::RecordProperty("worst_error", std::to_string(worst));
+  char worstText[32];
+  std::snprintf(worstText, sizeof(worstText), "%.3g", worst);
+  ::testing::Test::RecordProperty("worst_error", worstText);
 }
 }
 
@@ -52,5 +60,102 @@ TEST(FkrefTest, BandaiBvhPositionChannelsReplaceOffsets)
 {
   ExpectMatchesFkref(
     test::Load("bandai-ds1/data/dataset-1_kick_normal_001.bvh"), "bandai_kick_normal_001.csv", 0);
+}
+
+namespace
+{
+// The joint model written out as products, frame by frame: W = W(parent) C R(angles) C^-1 for a
+// turning bone with an axis frame, W(parent) R without one, W(parent) for a bone that does not
+// turn; positions W t (ASF bones), W(parent) t (BVH), plus the parent's. The oracle of the
+// composed evaluation ForwardKinematics runs.
+std::vector<double> DirectPositions(const Motion& motion)
+{
+  const Skeleton& skeleton = motion.Skel;
+  const std::vector<int> starts = skeleton.ChannelStarts();
+  const int joints = skeleton.JointCount();
+  std::vector<double> positions(static_cast<std::size_t>(motion.FrameCount) * joints * 3);
+  std::vector<Eigen::Matrix3d> world(joints);
+  for (int f = 0; f < motion.FrameCount; ++f)
+  {
+    const double* values =
+      motion.ChannelValues.data() + static_cast<std::size_t>(f) * skeleton.ChannelCount();
+    for (int j = 0; j < joints; ++j)
+    {
+      const Joint& joint = skeleton.Joints[j];
+      const bool rootless = joint.Model == JointModel::AsfRoot || joint.Parent < 0;
+      const Eigen::Matrix3d parent = rootless ? Eigen::Matrix3d::Identity() : world[joint.Parent];
+      std::array<double, 3> angles = { 0, 0, 0 };
+      bool turns = false;
+      Eigen::Vector3d translation = joint.Offset;
+      for (std::size_t c = 0; c < joint.Channels.size(); ++c)
+      {
+        const int axis = static_cast<int>(joint.Channels[c]) % 3;
+        const double value = values[starts[j] + static_cast<int>(c)];
+        if (IsRotation(joint.Channels[c]))
+        {
+          turns = true;
+          for (int k = 0; k < 3; ++k)
+          {
+            angles[k] = joint.RotationOrder[k] == axis ? value : angles[k];
+          }
+        }
+        else
+        {
+          translation[axis] = joint.Model == JointModel::Bvh ? value : translation[axis] + value;
+        }
+      }
+      const Eigen::Matrix3d rotation = EulerRotation(joint.RotationOrder, angles);
+      world[j] =
+        !turns ? parent : Eigen::Matrix3d(parent * joint.Axis * rotation * joint.Axis.transpose());
+      Eigen::Map<Eigen::Vector3d> position(
+        positions.data() + (static_cast<std::size_t>(f) * joints + j) * 3);
+      position = joint.Model == JointModel::AsfRoot ? translation
+        : joint.Model == JointModel::AsfBone        ? Eigen::Vector3d(world[j] * translation)
+                                                    : Eigen::Vector3d(parent * translation);
+      if (joint.Parent >= 0)
+      {
+        position += Eigen::Map<const Eigen::Vector3d>(
+          positions.data() + (static_cast<std::size_t>(f) * joints + joint.Parent) * 3);
+      }
+    }
+  }
+  return positions;
+}
+}
+
+// Every recording of the shared data (AMC with their axis frames, BVH with and without position
+// channels): the composed evaluation gives the direct products' positions to 1e-9 file units.
+TEST(FkrefTest, ComposedEvaluationGivesTheDirectProductsEverywhere)
+{
+  Diagnostics diagnostics;
+  const std::vector<MotionFileEntry> files =
+    CollectMotionFiles({ test::DataPath("hdm05"), test::DataPath("cmu-bvh"),
+                         test::DataPath("bandai-ds1"), test::DataPath("cmu-amc") },
+      diagnostics);
+  std::size_t checked = 0;
+  double worst = 0;
+  for (const MotionFileEntry& file : files)
+  {
+    Motion motion;
+    Diagnostics reading;
+    LoadOptions options;
+    options.Path = file.Path;
+    if (!LoadMotion(options, motion, reading))
+    {
+      continue; // files without a skeleton beside them; the readers' tests cover those
+    }
+    const std::vector<double> direct = DirectPositions(motion);
+    ASSERT_EQ(direct.size(), motion.Positions.size()) << file.Path;
+    for (std::size_t k = 0; k < direct.size(); ++k)
+    {
+      worst = std::max(worst, std::abs(direct[k] - motion.Positions[k]));
+    }
+    ASSERT_LE(worst, 1e-9) << file.Path;
+    ++checked;
+  }
+  EXPECT_GT(checked, 300u);
+  char worstText[32];
+  std::snprintf(worstText, sizeof(worstText), "%.3g", worst);
+  ::testing::Test::RecordProperty("worst_error", worstText);
 }
 }
