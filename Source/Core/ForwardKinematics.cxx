@@ -2,6 +2,7 @@
 #include "Core/ForwardKinematics.h"
 
 #include "Core/Motion.h"
+#include "Core/SineCosine.h"
 
 #include <cmath>
 
@@ -12,8 +13,8 @@ namespace
 // M := M * R_axis(angle), touching the two columns the elementary rotation mixes.
 inline void RightMultiplyRotation(Eigen::Matrix3d& m, int axis, double angle)
 {
-  const double c = std::cos(angle);
-  const double s = std::sin(angle);
+  double s = 0, c = 1;
+  SineCosine(angle, s, c);
   const int i = (axis + 1) % 3;
   const int j = (axis + 2) % 3;
   const Eigen::Vector3d columnI = m.col(i);

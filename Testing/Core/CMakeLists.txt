@@ -32,6 +32,7 @@ add_executable(MocapCoreTests
   RoleInferenceTest.cxx
   SceneReaderTest.cxx
   RolesTest.cxx
+  SineCosineTest.cxx
   SkeletonFinderTest.cxx
   SuggestionsTest.cxx
   TextCursorTest.cxx

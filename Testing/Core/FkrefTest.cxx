@@ -3,10 +3,11 @@
 // implementations, which a correct reader matches to 1e-6 in raw file units.
 #include "TestData.h"
 
-#include "Core/ForwardKinematics.h"
 #include "Readers/MotionLoader.h"
 
 #include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cstdio>
@@ -104,7 +105,14 @@ std::vector<double> DirectPositions(const Motion& motion)
           translation[axis] = joint.Model == JointModel::Bvh ? value : translation[axis] + value;
         }
       }
-      const Eigen::Matrix3d rotation = EulerRotation(joint.RotationOrder, angles);
+      // With the C library's sine and cosine (Eigen's AngleAxis), not the reader's own.
+      Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+      for (int k = 0; k < 3; ++k)
+      {
+        rotation = rotation *
+          Eigen::AngleAxisd(angles[k], Eigen::Vector3d::Unit(joint.RotationOrder[k]))
+            .toRotationMatrix();
+      }
       world[j] =
         !turns ? parent : Eigen::Matrix3d(parent * joint.Axis * rotation * joint.Axis.transpose());
       Eigen::Map<Eigen::Vector3d> position(
