@@ -384,9 +384,9 @@ int vtkMocapTrajectoryView::RequestData(
   title->SetDisplayPosition(10, this->Size[1] - 26);
   overlay->AddActor2D(title);
   vtkNew<vtkTextActor> scale;
-  scale->SetInput(("grid " + vtkMocapGroundGrid::Format(step) + " units of the file" +
-    vtkMocapGroundGrid::InCentimetres(step, input->GetFieldData()))
-                     .c_str());
+  const std::string caption = "grid " + vtkMocapGroundGrid::Format(step) + " units of the file" +
+    vtkMocapGroundGrid::InCentimetres(step, input->GetFieldData());
+  scale->SetInput(caption.c_str());
   scale->GetTextProperty()->SetFontSize(11);
   scale->GetTextProperty()->SetColor(0.35, 0.35, 0.35);
   scale->SetDisplayPosition(10, 8);
