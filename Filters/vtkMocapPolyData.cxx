@@ -228,3 +228,28 @@ std::uint64_t vtkMocapPolyData::FeatureCode(vtkDataArray* codes, vtkIdType id)
   }
   return static_cast<std::uint64_t>(codes->GetTuple1(id));
 }
+
+//------------------------------------------------------------------------------
+int vtkMocapPolyData::FindJoint(vtkFieldData* fields, const std::string& roleOrName)
+{
+  auto* names =
+    fields ? vtkStringArray::SafeDownCast(fields->GetAbstractArray("JointNames")) : nullptr;
+  auto* roles =
+    fields ? vtkStringArray::SafeDownCast(fields->GetAbstractArray("JointRoles")) : nullptr;
+  for (vtkIdType j = 0; names && j < names->GetNumberOfValues(); ++j)
+  {
+    if (names->GetValue(j) == roleOrName)
+    {
+      return static_cast<int>(j);
+    }
+    std::stringstream playing(roles && j < roles->GetNumberOfValues() ? roles->GetValue(j) : "");
+    for (std::string role; std::getline(playing, role, ',');)
+    {
+      if (role == roleOrName)
+      {
+        return static_cast<int>(j);
+      }
+    }
+  }
+  return -1;
+}

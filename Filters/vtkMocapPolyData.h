@@ -28,8 +28,10 @@
 #include "vtkType.h" // For vtkIdType
 
 #include <cstdint>
+#include <string> // For std::string
 
 class vtkDataArray;
+class vtkFieldData;
 class vtkPolyData;
 
 class MOCAPFILTERS_EXPORT vtkMocapPolyData
@@ -47,6 +49,10 @@ public:
   /// Value `id` of a `FeatureCode` array: exact in the 64-bit integer arrays the filters write
   /// (vtkTypeUInt64Array, any 64 features), as rounded from any other array type.
   static std::uint64_t FeatureCode(vtkDataArray* codes, vtkIdType id);
+
+  /// The first joint of a skeleton sequence's field data (`JointNames`, `JointRoles`) that plays
+  /// the canonical role `roleOrName` (rankle, root) or has that name (RightFoot); -1 for none.
+  static int FindJoint(vtkFieldData* fields, const std::string& roleOrName);
 };
 
 #endif

@@ -11,10 +11,8 @@
 #include "vtkMocapReader.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
-#include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkTable.h"
-#include "vtkWindowToImageFilter.h"
 
 #include <iostream>
 #include <string>
@@ -140,11 +138,8 @@ int TestMocapMotionViewer(int argc, char* argv[])
 
   viewer->SetCurrentFrame(41); // the right foot behind: a colour and a feature listed
   viewer->Render();
-  vtkNew<vtkWindowToImageFilter> capture;
-  capture->SetInput(viewer->GetRenderWindow());
-  capture->SetInputBufferTypeToRGB();
-  capture->ReadFrontBufferOff();
-  capture->Update();
-  return MocapTestResult() == EXIT_SUCCESS ? MocapCompareWithBaseline(capture, argc, argv)
-                                           : EXIT_FAILURE;
+  viewer->GetImage()->Update();
+  return MocapTestResult() == EXIT_SUCCESS
+    ? MocapCompareWithBaseline(viewer->GetImage(), argc, argv)
+    : EXIT_FAILURE;
 }

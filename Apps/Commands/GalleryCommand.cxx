@@ -7,7 +7,6 @@
 #include "Common/VtkPipeline.h"
 
 #include "vtkCallbackCommand.h"
-#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkMocapHitGallery.h"
@@ -130,11 +129,8 @@ void GalleryCommand::WriteAnimation(vtkMocapHitGallery* gallery, const QueryPipe
 {
   // The pace of the example's recording (about 30 frames a second); every tile plays at its own
   // recording's rate and holds its last pose once it ends.
-  auto* rates = vtkDoubleArray::SafeDownCast(
-    pipeline.Reader->GetOutput()->GetFieldData()->GetArray("FrameRate"));
   int step = 1;
-  const double fps =
-    AnimationOutput::FrameRate(rates && rates->GetNumberOfValues() ? rates->GetValue(0) : 30, step);
+  const double fps = AnimationOutput::FrameRate(pipeline.Reader->GetOutput(), step);
   gallery->SetAnimationTime(0);
   UpdatePipeline(gallery, watched, err);
   const long long frames =

@@ -5,8 +5,6 @@
 #include "Common/ImageOutput.h"
 #include "Common/VtkPipeline.h"
 
-#include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
 #include "vtkImageAppend.h"
 #include "vtkImageData.h"
 #include "vtkMocapFeatureFilter.h"
@@ -18,8 +16,6 @@
 #include "vtkMocapTrajectoryView.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
-#include "vtkRenderWindow.h"
-#include "vtkWindowToImageFilter.h"
 
 #include <filesystem>
 #include <ostream>
@@ -118,20 +114,13 @@ void PlotCommand::WriteAnimation(
   {
     throw CommandError(vtkMocapOffscreenImage::NoDisplay, UsageExit);
   }
-  auto* rates = vtkDoubleArray::SafeDownCast(sequence->GetFieldData()->GetArray("FrameRate"));
   int step = 1;
-  const double fps =
-    AnimationOutput::FrameRate(rates && rates->GetNumberOfValues() ? rates->GetValue(0) : 30, step);
-  vtkNew<vtkWindowToImageFilter> capture;
-  capture->SetInput(viewer->GetRenderWindow());
-  capture->SetInputBufferTypeToRGB();
-  capture->ReadFrontBufferOff();
-  AnimationOutput animation(this->OutputPath, capture, fps);
+  const double fps = AnimationOutput::FrameRate(sequence, step);
+  AnimationOutput animation(this->OutputPath, viewer->GetImage(), fps);
   for (long long frame = 0; frame < viewer->GetNumberOfFrames(); frame += step)
   {
     viewer->SetCurrentFrame(frame);
     viewer->Render();
-    capture->Modified();
     animation.WriteFrame();
   }
   ReportWritten(err, this->OutputPath, animation.Finish());

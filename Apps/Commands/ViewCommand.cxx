@@ -20,12 +20,10 @@
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
-#include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
-#include "vtkWindowToImageFilter.h"
 
 #include "Core/Diagnostics.h"
 #include "Index/MotionDatabase.h"
@@ -229,11 +227,7 @@ int ViewCommand::Execute(std::ostream& out, std::ostream& err)
     return 0;
   }
   viewer->Render();
-  vtkNew<vtkWindowToImageFilter> capture;
-  capture->SetInput(viewer->GetRenderWindow());
-  capture->SetInputBufferTypeToRGB();
-  capture->ReadFrontBufferOff();
-  ImageOutput image(capture, this->ScreenshotPath);
+  ImageOutput image(viewer->GetImage(), this->ScreenshotPath);
   image.Write();
   out << viewer->StatusText() << "\nfeatures on: ";
   const std::string on = viewer->FeaturesOnText();

@@ -6,6 +6,7 @@
 #include "Common/Json.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkMocapTimeSteps.h"
 #include "vtkOggTheoraWriter.h"
 
 #include <algorithm>
@@ -54,8 +55,11 @@ void AnimationOutput::CheckOutput(bool animate, const std::string& path)
   }
 }
 
-double AnimationOutput::FrameRate(double rate, int& step)
+double AnimationOutput::FrameRate(vtkPolyData* sequence, int& step)
 {
+  vtkIdType frames = 0;
+  double rate = 0;
+  vtkMocapTimeSteps::FramesOf(sequence, frames, rate);
   step = std::max(1, static_cast<int>(std::lround(rate / 30.0)));
   return rate > 0 ? rate / step : 30.0;
 }

@@ -16,6 +16,7 @@
 
 class vtkAlgorithm;
 class vtkOggTheoraWriter;
+class vtkPolyData;
 
 namespace mocap
 {
@@ -29,9 +30,9 @@ public:
   static void Check(const std::string& path, const std::string& option);
   /// What a command with --animate checks of -o: with it, Check; without it, no video.
   static void CheckOutput(bool animate, const std::string& path);
-  /// The frames per second of an animation of a recording at `rate` Hz: the rate over a whole
-  /// step (every step-th frame), at most about 30; `step` is set to it.
-  static double FrameRate(double rate, int& step);
+  /// The frames per second of an animation of a skeleton sequence: its rate over a whole step
+  /// (every step-th frame), at most about 30; `step` is set to it (30 and 1 without a rate).
+  static double FrameRate(vtkPolyData* sequence, int& step);
 
   /// Frames of `image`'s output, `fps` a second, to `path` (as Check takes it).
   AnimationOutput(const std::string& path, vtkAlgorithm* image, double fps);

@@ -8,11 +8,10 @@
 #include "Common/QueryArguments.h"
 #include "Common/VtkPipeline.h"
 
-#include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
 #include "vtkMocapIndex.h"
 #include "vtkMocapQueryFilter.h"
 #include "vtkMocapReader.h"
+#include "vtkMocapTimeSteps.h"
 #include "vtkPolyData.h"
 #include "vtkTable.h"
 
@@ -32,14 +31,14 @@ namespace
 double RecordingRate(vtkMocapReader* reader, std::ostream& err)
 {
   UpdatePipeline(reader, { reader }, err);
-  auto* rate =
-    vtkDoubleArray::SafeDownCast(reader->GetOutput()->GetFieldData()->GetArray("FrameRate"));
-  if (!rate || rate->GetNumberOfValues() < 1)
+  vtkIdType frames = 0;
+  double rate = 0;
+  if (!vtkMocapTimeSteps::FramesOf(reader->GetOutput(), frames, rate))
   {
     throw CommandError(
       std::string(reader->GetFileName()) + ": expected a frame rate, found none", QueryErrorExit);
   }
-  return rate->GetValue(0);
+  return rate;
 }
 }
 

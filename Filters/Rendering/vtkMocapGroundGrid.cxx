@@ -23,18 +23,22 @@
 #include <cstdio>
 
 //------------------------------------------------------------------------------
-double vtkMocapGroundGrid::Step(double span)
+double vtkMocapGroundGrid::Fit(double bounds[6])
 {
+  const double span = std::max(bounds[1] - bounds[0], bounds[5] - bounds[4]);
   const double rough = std::max(span, 1e-9) / 6.0;
   const double decade = std::pow(10.0, std::floor(std::log10(rough)));
-  for (const double multiple : { 1.0, 2.0, 5.0 })
+  double step = 10.0 * decade;
+  for (const double multiple : { 5.0, 2.0, 1.0 })
   {
-    if (multiple * decade >= rough)
-    {
-      return multiple * decade;
-    }
+    step = multiple * decade >= rough ? multiple * decade : step;
   }
-  return 10.0 * decade;
+  for (const int axis : { 0, 2 })
+  {
+    bounds[2 * axis] = std::floor(bounds[2 * axis] / step) * step;
+    bounds[2 * axis + 1] = std::ceil(bounds[2 * axis + 1] / step) * step;
+  }
+  return step;
 }
 
 //------------------------------------------------------------------------------
@@ -64,16 +68,6 @@ std::string vtkMocapGroundGrid::InCentimetres(double step, vtkFieldData* fieldDa
     std::snprintf(text, sizeof(text), " (%.3g cm)", centimetres);
   }
   return text;
-}
-
-//------------------------------------------------------------------------------
-void vtkMocapGroundGrid::Snap(double bounds[6], double step)
-{
-  for (const int axis : { 0, 2 })
-  {
-    bounds[2 * axis] = std::floor(bounds[2 * axis] / step) * step;
-    bounds[2 * axis + 1] = std::ceil(bounds[2 * axis + 1] / step) * step;
-  }
 }
 
 //------------------------------------------------------------------------------

@@ -58,6 +58,8 @@ vtkStandardNewMacro(vtkMocapHitGallery);
 struct vtkMocapHitGallery::ReadHits
 {
   std::vector<vtkMocapHitSequences::Hit> Hits;
+  std::shared_ptr<mocap::Motion> Example; // the example input as a motion, when there is one
+  vtkMTimeType ExampleTime = 0;
   vtkMTimeType TableTime = 0;
   vtkMTimeType IndexTime = 0;
   int FirstHit = 0;
@@ -318,21 +320,15 @@ void AddFlatStrip(vtkPolyData* strip, vtkRenderer* renderer, const double center
 }
 
 // The example's tile: its frames clamped to the recording, its label with the range.
-bool ExampleTile(vtkPolyData* exampleData, int firstFrame, int lastFrame, mocap::Motion& example,
-  Tile& tile, mocap::Diagnostics& diagnostics)
+Tile ExampleTile(const mocap::Motion& example, int firstFrame, int lastFrame)
 {
-  if (!vtkMocapPolyData::ToMotion(exampleData, example, diagnostics))
-  {
-    return false;
-  }
   const int last =
     std::clamp(lastFrame < 0 ? example.FrameCount - 1 : lastFrame, 0, example.FrameCount - 1);
   const int first = std::clamp(firstFrame, 0, last);
   char range[64];
   std::snprintf(range, sizeof(range), "  frames %d-%d", first, last);
-  tile = { &example, first, last,
+  return { &example, first, last,
     "query  " + std::filesystem::path(example.SourcePath).filename().string() + range, true };
-  return true;
 }
 
 // The tile's label at its top; a narrow tile (an animation's) gives the file name a line of its
@@ -541,22 +537,16 @@ int vtkMocapHitGallery::RequestData(
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   // The motions to draw: the example, then each hit's document.
   mocap::Diagnostics diagnostics;
-  mocap::Motion example;
-  std::vector<Tile> tiles;
-  if (exampleData)
-  {
-    tiles.emplace_back();
-    if (!ExampleTile(exampleData, this->ExampleFirstFrame, this->ExampleLastFrame, example,
-          tiles.back(), diagnostics))
-    {
-      vtkErrorMacro(<< diagnostics.FirstError());
-      return 0;
-    }
-  }
-  if (!this->UpdateReadHits(hits, diagnostics))
+  if (!this->UpdateReadHits(hits, exampleData, diagnostics))
   {
     vtkErrorMacro(<< diagnostics.FirstError());
     return 0;
+  }
+  std::vector<Tile> tiles;
+  if (this->Read->Example)
+  {
+    tiles.push_back(
+      ExampleTile(*this->Read->Example, this->ExampleFirstFrame, this->ExampleLastFrame));
   }
   for (const vtkMocapHitSequences::Hit& hit : this->Read->Hits)
   {
@@ -639,19 +629,31 @@ int vtkMocapHitGallery::RequestData(
 }
 
 //------------------------------------------------------------------------------
-bool vtkMocapHitGallery::UpdateReadHits(vtkTable* hits, mocap::Diagnostics& diagnostics)
+bool vtkMocapHitGallery::UpdateReadHits(
+  vtkTable* hits, vtkPolyData* exampleData, mocap::Diagnostics& diagnostics)
 {
   // Reading the hits' recordings takes most of the time; rendering them all the rest. What was
-  // read serves again while the table, the index and the rows stay (an animation's frames).
+  // read serves again while the example, the table, the index and the rows stay (an animation's
+  // frames).
   const vtkMTimeType indexTime = this->Index ? this->Index->GetMTime() : 0;
-  if (this->Read && this->Read->TableTime == hits->GetMTime() &&
-    this->Read->IndexTime == indexTime && this->Read->FirstHit == this->FirstHit &&
-    this->Read->MaximumHits == this->MaximumHits)
+  const vtkMTimeType exampleTime = exampleData ? exampleData->GetMTime() : 0;
+  if (this->Read && this->Read->ExampleTime == exampleTime &&
+    this->Read->TableTime == hits->GetMTime() && this->Read->IndexTime == indexTime &&
+    this->Read->FirstHit == this->FirstHit && this->Read->MaximumHits == this->MaximumHits)
   {
     return true;
   }
   this->Read.reset();
   auto read = std::make_shared<ReadHits>();
+  if (exampleData)
+  {
+    read->Example = std::make_shared<mocap::Motion>();
+    if (!vtkMocapPolyData::ToMotion(exampleData, *read->Example, diagnostics))
+    {
+      return false;
+    }
+  }
+  read->ExampleTime = exampleTime;
   if (!vtkMocapHitSequences::ReadHits(this->Index, hits, this->FirstHit, this->MaximumHits,
         read->Hits, diagnostics, [this](double done) { this->UpdateProgress(0.4 * done); }))
   {

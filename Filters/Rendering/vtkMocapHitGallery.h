@@ -32,6 +32,7 @@
 
 class vtkMocapIndex;
 class vtkRenderWindow;
+class vtkPolyData;
 class vtkTable;
 namespace mocap
 {
@@ -190,8 +191,9 @@ protected:
 private:
   struct ReadHits;
   std::shared_ptr<ReadHits> Read; // the hits' recordings, kept while table and index stay
-  /// Reads the hits' recordings unless Read holds them for this table, index and rows.
-  bool UpdateReadHits(vtkTable* hits, mocap::Diagnostics& diagnostics);
+  /// Reads the hits' recordings (and converts the example, when given) unless Read holds them
+  /// for this example, table, index and rows.
+  bool UpdateReadHits(vtkTable* hits, vtkPolyData* exampleData, mocap::Diagnostics& diagnostics);
   vtkSmartPointer<vtkRenderWindow> Window;
 
   vtkMocapHitGallery(const vtkMocapHitGallery&) = delete;

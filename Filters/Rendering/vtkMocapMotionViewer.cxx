@@ -40,12 +40,12 @@
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkWindowToImageFilter.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -70,26 +70,6 @@ struct Shown
   std::vector<std::string> FeatureIds;
   vtkDataArray* FrameIndex = nullptr; // the recording's frame numbers, when present
 };
-
-// The joint playing the root role, else joint 0.
-int RootJoint(vtkPolyData* sequence)
-{
-  auto* roles =
-    vtkStringArray::SafeDownCast(sequence->GetFieldData()->GetAbstractArray("JointRoles"));
-  for (vtkIdType j = 0; roles && j < roles->GetNumberOfValues(); ++j)
-  {
-    std::stringstream playing(roles->GetValue(j));
-    std::string role;
-    while (std::getline(playing, role, ','))
-    {
-      if (role == "root")
-      {
-        return static_cast<int>(j);
-      }
-    }
-  }
-  return 0;
-}
 
 vtkSmartPointer<vtkTextActor> Text(int size, double grey)
 {
@@ -120,6 +100,7 @@ struct vtkMocapMotionViewer::Internals
   vtkNew<vtkCallbackCommand> OnKey;
   vtkNew<vtkCallbackCommand> OnTimer;
   vtkNew<vtkCallbackCommand> OnSlide;
+  vtkNew<vtkWindowToImageFilter> Image;
   int Timer = -1;
   bool Initialized = false;
 };
@@ -169,7 +150,7 @@ int vtkMocapMotionViewer::AddSequence(vtkPolyData* sequence, const char* caption
   shown.Caption = caption ? caption : "";
   shown.Frames = frames;
   shown.Joints = sequence->GetNumberOfPoints() / frames;
-  shown.Root = RootJoint(sequence);
+  shown.Root = std::max(0, vtkMocapPolyData::FindJoint(sequence->GetFieldData(), "root"));
   vtkDataArray* codes = sequence->GetPointData()->GetArray("FeatureCode");
   shown.FrameIndex = sequence->GetPointData()->GetArray("FrameIndex");
   for (long long f = 0; f < frames; ++f)
@@ -227,6 +208,9 @@ bool vtkMocapMotionViewer::Initialize(bool offScreen)
   in.Window->SetOffScreenRendering(offScreen ? 1 : 0);
   in.Window->SetWindowName("mocap view");
   in.Window->AddRenderer(in.Renderer);
+  in.Image->SetInput(in.Window);
+  in.Image->SetInputBufferTypeToRGB();
+  in.Image->ReadFrontBufferOff();
   in.Renderer->SetBackground(1.0, 1.0, 1.0);
 
   vtkNew<vtkPolyDataMapper> boneMapper;
@@ -364,9 +348,7 @@ void vtkMocapMotionViewer::ShowSequence()
   double bounds[6];
   shown.Sequence->GetPoints()->GetBounds(bounds);
   const double floorY = bounds[2];
-  const double step =
-    vtkMocapGroundGrid::Step(std::max(bounds[1] - bounds[0], bounds[5] - bounds[4]));
-  vtkMocapGroundGrid::Snap(bounds, step);
+  const double step = vtkMocapGroundGrid::Fit(bounds);
   if (in.Grid)
   {
     in.Renderer->RemoveActor(in.Grid);
@@ -574,6 +556,7 @@ void vtkMocapMotionViewer::Render()
   if (this->Internal->Initialized)
   {
     this->Internal->Window->Render();
+    this->Internal->Image->Modified();
   }
 }
 
@@ -597,4 +580,10 @@ vtkRenderWindow* vtkMocapMotionViewer::GetRenderWindow()
 vtkRenderWindowInteractor* vtkMocapMotionViewer::GetInteractor()
 {
   return this->Internal->Interactor;
+}
+
+//------------------------------------------------------------------------------
+vtkAlgorithm* vtkMocapMotionViewer::GetImage()
+{
+  return this->Internal->Image;
 }

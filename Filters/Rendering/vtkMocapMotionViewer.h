@@ -33,6 +33,7 @@
 
 #include <memory> // For std::unique_ptr
 
+class vtkAlgorithm;
 class vtkPolyData;
 class vtkRenderWindow;
 class vtkRenderWindowInteractor;
@@ -113,6 +114,9 @@ public:
 
   vtkRenderWindow* GetRenderWindow();
   vtkRenderWindowInteractor* GetInteractor();
+  /// The window's pixels (RGB) as an image source, current after each Render: a screenshot, or
+  /// an animation's frames.
+  vtkAlgorithm* GetImage();
 
 protected:
   vtkMocapMotionViewer();

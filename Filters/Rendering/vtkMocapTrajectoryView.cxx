@@ -190,8 +190,8 @@ vtkSmartPointer<vtkBillboardTextActor3D> JointLabel(const std::string& name, con
 }
 
 // Joint indices named by role or joint name; reports the first unknown name.
-bool ResolveJoints(const char* text, vtkStringArray* names, vtkStringArray* roles,
-  std::map<int, std::string>& joints, std::string& unknown)
+bool ResolveJoints(
+  const char* text, vtkFieldData* fields, std::map<int, std::string>& joints, std::string& unknown)
 {
   std::stringstream stream(text ? text : "");
   std::string item;
@@ -201,17 +201,7 @@ bool ResolveJoints(const char* text, vtkStringArray* names, vtkStringArray* role
     {
       continue;
     }
-    int found = -1;
-    for (vtkIdType j = 0; j < names->GetNumberOfValues() && found < 0; ++j)
-    {
-      std::stringstream playing(roles ? roles->GetValue(j) : std::string());
-      std::string role;
-      while (std::getline(playing, role, ','))
-      {
-        found = role == item ? static_cast<int>(j) : found;
-      }
-      found = names->GetValue(j) == item ? static_cast<int>(j) : found;
-    }
+    const int found = vtkMocapPolyData::FindJoint(fields, item);
     if (found < 0)
     {
       unknown = item;
@@ -271,7 +261,6 @@ int vtkMocapTrajectoryView::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   auto* names = vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("JointNames"));
-  auto* roles = vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("JointRoles"));
   vtkDataArray* codes = input->GetCellData()->GetArray("FeatureCode");
   vtkDataArray* jointIndex = input->GetCellData()->GetArray("JointIndex");
   if (!names || !codes || !jointIndex)
@@ -282,7 +271,7 @@ int vtkMocapTrajectoryView::RequestData(
   }
   std::map<int, std::string> joints; // index, the name it was asked for by
   std::string unknown;
-  if (!ResolveJoints(this->Joints, names, roles, joints, unknown))
+  if (!ResolveJoints(this->Joints, input->GetFieldData(), joints, unknown))
   {
     vtkErrorMacro(<< "expected joints given by canonical role or joint name, found '" << unknown
                   << "'");
@@ -366,9 +355,7 @@ int vtkMocapTrajectoryView::RequestData(
   // the file's units under the trajectories; axes along it give the scale.
   double body[6];
   input->GetPoints()->GetBounds(body);
-  const double step =
-    vtkMocapGroundGrid::Step(std::max(bounds[1] - bounds[0], bounds[5] - bounds[4]));
-  vtkMocapGroundGrid::Snap(bounds, step);
+  const double step = vtkMocapGroundGrid::Fit(bounds);
   bounds[2] = body[2];
   renderer->AddActor(vtkMocapGroundGrid::Actor(bounds, body[2], step));
   vtkSmartPointer<vtkCubeAxesActor> axes = UnitAxes(bounds, renderer->GetActiveCamera());
