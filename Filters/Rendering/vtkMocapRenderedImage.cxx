@@ -14,9 +14,11 @@
 #include "vtkNew.h"
 #include "vtkRenderWindow.h"
 
+#include <atomic>
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <unistd.h>
 
 namespace
 {
@@ -101,7 +103,10 @@ bool vtkMocapRenderedImage::Capture(vtkRenderWindow* window, vtkImageData* outpu
   // temporary name renamed into place, so a failed export leaves any earlier file whole.
   const std::string name = this->VectorFileName;
   const std::size_t dot = name.rfind('.');
-  const std::string prefix = name.substr(0, dot) + ".tmp-export";
+  // Unique per process and export, as the command line's temporary names are.
+  static std::atomic<unsigned> exports{ 0 };
+  const std::string prefix = name.substr(0, dot) + ".tmp-" + std::to_string(::getpid()) + "-" +
+    std::to_string(exports++) + "-export";
   const std::string written = prefix + name.substr(dot);
   vtkNew<vtkGL2PSExporter> exporter;
   exporter->SetRenderWindow(window);
