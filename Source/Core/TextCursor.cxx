@@ -167,32 +167,8 @@ bool TextCursor::ParseNumber(std::string_view word, double& value)
   {
     return false;
   }
-  // Fast path for plain decimals of at most 15 digits ("-21.0000", "0.0083333"): the digits form
-  // an exact integer below 2^53 and 10^k is exact for k <= 22, so one IEEE division yields the
-  // correctly rounded value, bit for bit what from_chars gives. Everything else goes to from_chars.
-  static constexpr double PowersOfTen[] = { 1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10,
-    1e11, 1e12, 1e13, 1e14, 1e15 };
-  const char* p = first;
-  const bool negative = *p == '-';
-  p += negative ? 1 : 0;
-  std::uint64_t mantissa = 0;
-  int digits = 0;
-  int fractionDigits = 0;
-  for (; p != last && *p >= '0' && *p <= '9'; ++p, ++digits)
+  if (TextCursor::ScanExactDecimal(first, last, value) == last)
   {
-    mantissa = 10 * mantissa + static_cast<unsigned>(*p - '0');
-  }
-  if (p != last && *p == '.')
-  {
-    for (++p; p != last && *p >= '0' && *p <= '9'; ++p, ++digits, ++fractionDigits)
-    {
-      mantissa = 10 * mantissa + static_cast<unsigned>(*p - '0');
-    }
-  }
-  if (p == last && digits > 0 && digits <= 15)
-  {
-    const double magnitude = static_cast<double>(mantissa) / PowersOfTen[fractionDigits];
-    value = negative ? -magnitude : magnitude;
     return true;
   }
   const auto result = std::from_chars(first, last, value);

@@ -14,6 +14,7 @@
 #include "Core/Diagnostics.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -46,6 +47,24 @@ public:
 
   /// The next word on the current line; empty at the end of the line.
   std::string_view Word();
+  /// What ends a word: a blank or a line break.
+  static bool IsSeparator(char c)
+  {
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
+  }
+  /// Consumes `word` when the cursor is at it and a blank, line break or the end follows; the
+  /// readers' check for the name they expect next, without cutting out the word first.
+  bool SkipWord(std::string_view word)
+  {
+    const std::size_t end = this->Position + word.size();
+    if (end > this->Text.size() || this->Text.compare(this->Position, word.size(), word) != 0 ||
+      (end < this->Text.size() && !TextCursor::IsSeparator(this->Text[end])))
+    {
+      return false;
+    }
+    this->Position = end;
+    return true;
+  }
   /// The next word on the current line without consuming it.
   std::string_view PeekWord();
   /// The remainder of the current line with surrounding blanks trimmed; consumes the line break.
@@ -72,6 +91,79 @@ public:
   /// How a word ParseNumber refused is quoted in "found ...": a number out of range says so.
   static std::string QuoteNonNumber(std::string_view word, bool atEndOfFile);
 
+  /// Converts a plain decimal at `first` ("-21.0000", "1.25234e-014") when the conversion is
+  /// exact: at most 19 digits forming an integer m <= 2^53 and a power of ten p with |p| <= 22,
+  /// so one IEEE multiplication or division of exact operands gives the correctly rounded value,
+  /// bit for bit what from_chars gives (Clinger's fast path). Returns the end of the number, or
+  /// nullptr for text that needs from_chars or is no number. The caller checks what follows.
+  static const char* ScanExactDecimal(const char* first, const char* last, double& value)
+  {
+    static constexpr double PowersOfTen[] = { 1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9,
+      1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22 };
+    const char* p = first;
+    const bool negative = p != last && *p == '-';
+    p += negative ? 1 : 0;
+    std::uint64_t mantissa = 0;
+    const char* const integerStart = p;
+    for (; p != last && static_cast<unsigned>(*p - '0') <= 9; ++p)
+    {
+      mantissa = 10 * mantissa + static_cast<unsigned>(*p - '0');
+    }
+    long digits = p - integerStart;
+    int power = 0;
+    if (p != last && *p == '.')
+    {
+      const char* const fractionStart = ++p;
+      for (; p != last && static_cast<unsigned>(*p - '0') <= 9; ++p)
+      {
+        mantissa = 10 * mantissa + static_cast<unsigned>(*p - '0');
+      }
+      digits += p - fractionStart;
+      power = -static_cast<int>(p - fractionStart);
+    }
+    if (digits == 0 || digits > 19 || mantissa > (std::uint64_t(1) << 53))
+    {
+      return nullptr;
+    }
+    if (p != last && (*p == 'e' || *p == 'E'))
+    {
+      ++p;
+      const bool negativeExponent = p != last && *p == '-';
+      p += p != last && (*p == '-' || *p == '+') ? 1 : 0;
+      const char* const exponentStart = p;
+      int exponent = 0;
+      for (; p != last && static_cast<unsigned>(*p - '0') <= 9 && p - exponentStart < 4; ++p)
+      {
+        exponent = 10 * exponent + (*p - '0');
+      }
+      if (p == exponentStart || (p != last && static_cast<unsigned>(*p - '0') <= 9))
+      {
+        return nullptr;
+      }
+      power += negativeExponent ? -exponent : exponent;
+    }
+    if (power <= 0 && power >= -22 && mantissa < static_cast<std::uint64_t>(MaximumMagnitude))
+    {
+      // Below the limit already (dividing by 10^k does not grow it): nothing waits on the
+      // division, which would otherwise hold up the next number.
+      const double magnitude = static_cast<double>(mantissa) / PowersOfTen[-power];
+      value = negative ? -magnitude : magnitude;
+      return p;
+    }
+    if (power < -22 || power > 22)
+    {
+      return nullptr;
+    }
+    const double magnitude = power < 0 ? static_cast<double>(mantissa) / PowersOfTen[-power]
+                                       : static_cast<double>(mantissa) * PowersOfTen[power];
+    if (!(magnitude < MaximumMagnitude))
+    {
+      return nullptr;
+    }
+    value = negative ? -magnitude : magnitude;
+    return p;
+  }
+
   /// Fast path for frame rows: reads the next word of the line as a number. On failure (line end,
   /// or a word that is not a number) the cursor stays at that word and false is returned, so the
   /// caller can report it with Number() or FailAtWord().
@@ -84,12 +176,20 @@ public:
     {
       ++at;
     }
+    this->Position = at;
+    // One pass over the digits when the number converts exactly and a separator follows it.
+    const char* const scanned = TextCursor::ScanExactDecimal(text + at, text + size, value);
+    if (scanned != nullptr &&
+      (scanned == text + size || static_cast<unsigned char>(*scanned) <= ' '))
+    {
+      this->Position = static_cast<std::size_t>(scanned - text);
+      return true;
+    }
     std::size_t end = at;
     while (end<size&& static_cast<unsigned char>(text[end])> ' ')
     {
       ++end;
     }
-    this->Position = at;
     if (end == at || !TextCursor::ParseNumber(std::string_view(text + at, end - at), value))
     {
       return false;

@@ -9,6 +9,7 @@ add_executable(MocapCoreTests
   AutomaticFeaturesTest.cxx
   MotionTemplateTest.cxx
   FeaturePrimitivesTest.cxx
+  FeatureDigestTest.cxx
   FeatureTableTest.cxx
   HitSearchTest.cxx
   ParallelTest.cxx

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <random>
 
@@ -38,19 +39,40 @@ TEST(TextCursorTest, FastNumbersAreBitIdenticalToFromChars)
     {
       text += "e-0" + std::to_string(digit(random));
     }
+    else if (trial % 7 == 1)
+    {
+      // Exponents on both sides of the exact range (|power| <= 22) and past the magnitude limit.
+      const int exponent = static_cast<int>(random() % 61) - 30;
+      text += (trial % 3 ? "e" : "E") + std::string(exponent >= 0 && trial % 2 ? "+" : "") +
+        std::to_string(exponent);
+    }
     double expected = 0;
     const auto result = std::from_chars(text.data(), text.data() + text.size(), expected);
     ASSERT_EQ(result.ec, std::errc()) << text;
     double parsed = 0;
+    if (!(std::abs(expected) < TextCursor::MaximumMagnitude))
+    {
+      ASSERT_FALSE(TextCursor::ParseNumber(text, parsed)) << text;
+      continue;
+    }
     ASSERT_TRUE(TextCursor::ParseNumber(text, parsed)) << text;
     ASSERT_EQ(std::memcmp(&parsed, &expected, sizeof(double)), 0) << text;
+    // The frame-row path converts the same word in place, whatever separates it.
+    const std::string row = " " + text + (trial % 2 ? "\t7\n" : "\r\n");
+    Diagnostics diagnostics;
+    TextCursor cursor(row, "row", diagnostics);
+    double inRow = 0;
+    ASSERT_TRUE(cursor.NextNumber(inRow)) << text;
+    ASSERT_EQ(std::memcmp(&inRow, &expected, sizeof(double)), 0) << text;
+    ASSERT_EQ(cursor.Offset(), 1 + text.size()) << text;
   }
 }
 
 TEST(TextCursorTest, RejectsWhatIsNotANumber)
 {
   double value = 0;
-  for (const char* word : { "", "-", "+", ".", "1.2.3", "12a", "x", "+-1", "1e", "--1" })
+  for (const char* word : { "", "-", "+", ".", "1.2.3", "12a", "x", "+-1", "1e", "--1", "1e+",
+         "2e-", "1e5x", "-.e1", "1e15", "-1e15", "1e99999", "nan", "inf", "0x10" })
   {
     EXPECT_FALSE(TextCursor::ParseNumber(word, value)) << word;
   }
@@ -58,6 +80,13 @@ TEST(TextCursorTest, RejectsWhatIsNotANumber)
   EXPECT_EQ(value, 2.5);
   EXPECT_TRUE(TextCursor::ParseNumber("7.62852e-016", value));
   EXPECT_EQ(value, 7.62852e-16);
+  EXPECT_TRUE(TextCursor::ParseNumber("999999999999999.9e-1", value));
+  EXPECT_EQ(value, 99999999999999.99);
+  // Words the row path refuses stay for the caller to report.
+  Diagnostics diagnostics;
+  TextCursor cursor("  12a 3", "row", diagnostics);
+  EXPECT_FALSE(cursor.NextNumber(value));
+  EXPECT_EQ(cursor.Offset(), 2u);
 }
 
 TEST(TextCursorTest, LinesCountAcrossLineEndings)
