@@ -4,6 +4,7 @@
 #include "Core/Motion.h"
 #include "Core/SineCosine.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mocap
@@ -110,94 +111,202 @@ ForwardKinematics::ForwardKinematics(const Skeleton& skeleton)
     plan.ConstantOffset = plan.Constant * plan.Offset;
     this->Plans.push_back(plan);
   }
-  this->Evaluated.resize(this->Plans.size());
+  this->Rotations.resize(this->Plans.size() * 9 * FrameBlock);
+  this->Positions.resize(this->Plans.size() * 3 * FrameBlock);
+}
+
+namespace
+{
+constexpr std::size_t Block = ForwardKinematics::FrameBlock;
+
+// Frames of a block side by side: entry e of a 3x3 matrix (column-major) or a vector for the
+// block's frames is m[e * Block + b], so every step below is a loop over b the compiler
+// vectorizes (SSE2 on any x86-64; no FMA, so every machine computes the same bits).
+using BlockVector = double[3 * Block];
+
+// m := m * R_axis(angle) for every frame, from the frames' sines and cosines.
+inline void RightMultiplyRotations(
+  double* __restrict m, int axis, const double* __restrict sine, const double* __restrict cosine)
+{
+  double* __restrict columnI = m + 3 * Block * ((axis + 1) % 3);
+  double* __restrict columnJ = m + 3 * Block * ((axis + 2) % 3);
+  for (std::size_t row = 0; row < 3; ++row)
+  {
+    for (std::size_t b = 0; b < Block; ++b)
+    {
+      const double i = columnI[row * Block + b];
+      const double j = columnJ[row * Block + b];
+      columnI[row * Block + b] = cosine[b] * i + sine[b] * j;
+      columnJ[row * Block + b] = cosine[b] * j - sine[b] * i;
+    }
+  }
+}
+
+// out := m * constant, column-major.
+inline void MultiplyConstant(
+  const double* __restrict m, const Eigen::Matrix3d& constant, double* __restrict out)
+{
+  for (int column = 0; column < 3; ++column)
+  {
+    for (int row = 0; row < 3; ++row)
+    {
+      const double k0 = constant(0, column), k1 = constant(1, column), k2 = constant(2, column);
+      double* __restrict target = out + (3 * column + row) * Block;
+      const double* __restrict m0 = m + row * Block;
+      const double* __restrict m1 = m + (3 + row) * Block;
+      const double* __restrict m2 = m + (6 + row) * Block;
+      for (std::size_t b = 0; b < Block; ++b)
+      {
+        target[b] = m0[b] * k0 + m1[b] * k1 + m2[b] * k2;
+      }
+    }
+  }
+}
+
+// out := m * v, per frame.
+inline void MultiplyVector(
+  const double* __restrict m, const double* __restrict v, double* __restrict out)
+{
+  for (int row = 0; row < 3; ++row)
+  {
+    for (std::size_t b = 0; b < Block; ++b)
+    {
+      out[row * Block + b] = m[row * Block + b] * v[b] + m[(3 + row) * Block + b] * v[Block + b] +
+        m[(6 + row) * Block + b] * v[2 * Block + b];
+    }
+  }
+}
 }
 
 void ForwardKinematics::Compute(
   const double* channelValues, std::size_t frameCount, double* positions)
 {
   const std::size_t jointCount = this->Plans.size();
-  for (std::size_t frame = 0; frame < frameCount; ++frame)
+  const std::size_t valuesPerFrame = static_cast<std::size_t>(this->ValuesPerFrame);
+  for (std::size_t first = 0; first < frameCount; first += Block)
   {
-    const double* values = channelValues + frame * this->ValuesPerFrame;
-    double* framePositions = positions + frame * jointCount * 3;
-    for (std::size_t j = 0; j < jointCount; ++j)
+    const std::size_t frames = std::min(Block, frameCount - first);
+    const double* values = channelValues + first * valuesPerFrame;
+    if (frames < Block)
     {
-      const JointPlan& plan = this->Plans[j];
-      const bool hasParent = plan.Parent >= 0;
-      // S = S(parent) Turn R(channels), the Euler factors applied as column operations in place;
-      // zero angles (common in BVH) cost nothing.
-      Eigen::Matrix3d& evaluated = this->Evaluated[j];
-      if (plan.Rootless)
+      // The last, partial block from a padded copy: every loop keeps its fixed length.
+      this->Padded.assign(Block * valuesPerFrame, 0.0);
+      std::copy(values, values + frames * valuesPerFrame, this->Padded.begin());
+      values = this->Padded.data();
+    }
+    this->ComputeBlock(values, frames, positions + first * jointCount * 3);
+  }
+}
+
+void ForwardKinematics::ComputeBlock(const double* values, std::size_t frames, double* positions)
+{
+  const std::size_t jointCount = this->Plans.size();
+  const std::size_t valuesPerFrame = static_cast<std::size_t>(this->ValuesPerFrame);
+  double angles[Block], sines[Block], cosines[Block];
+  for (std::size_t j = 0; j < jointCount; ++j)
+  {
+    const JointPlan& plan = this->Plans[j];
+    // S = S(parent) Turn R(channels), the Euler factors applied as column operations in place.
+    double* evaluated = this->Rotations.data() + j * 9 * Block;
+    const double* parentEvaluated =
+      plan.Parent >= 0 ? this->Rotations.data() + plan.Parent * 9 * Block : nullptr;
+    if (plan.Rootless)
+    {
+      for (std::size_t e = 0; e < 9 * Block; ++e)
       {
-        evaluated = plan.Turn;
+        evaluated[e] = plan.Turn(static_cast<int>(e / Block % 3), static_cast<int>(e / Block / 3));
       }
-      else if (plan.Turns)
+    }
+    else if (plan.Turns)
+    {
+      MultiplyConstant(parentEvaluated, plan.Turn, evaluated);
+    }
+    else
+    {
+      std::copy(parentEvaluated, parentEvaluated + 9 * Block, evaluated);
+    }
+    for (int k = 0; k < 3 && plan.HasRotation; ++k)
+    {
+      const int channel = plan.RotationChannel[k];
+      if (channel < 0)
       {
-        evaluated = this->Evaluated[plan.Parent] * plan.Turn;
+        continue;
       }
-      else
+      bool anyTurn = false;
+      for (std::size_t b = 0; b < Block; ++b)
       {
-        evaluated = this->Evaluated[plan.Parent];
+        angles[b] = values[b * valuesPerFrame + static_cast<std::size_t>(channel)];
+        anyTurn |= angles[b] != 0.0;
       }
-      if (plan.HasRotation)
+      // Zero angles (common in BVH) cost nothing where a whole block has them.
+      if (anyTurn)
       {
-        for (int k = 0; k < 3; ++k)
+        SineCosine(angles, Block, sines, cosines);
+        RightMultiplyRotations(evaluated, plan.RotationAxes[k], sines, cosines);
+      }
+    }
+
+    // The bone vector each frame turns: K t for an ASF bone, K(parent) t for a BVH joint, t for
+    // roots; t is the offset, moved (ASF) or replaced (BVH) by translation channels.
+    BlockVector bone;
+    const JointPlan* turning = plan.Model == JointModel::Bvh && plan.Parent >= 0
+      ? &this->Plans[static_cast<std::size_t>(plan.Parent)]
+      : plan.Model == JointModel::AsfBone ? &plan
+                                          : nullptr;
+    const bool constantBone = plan.Model == JointModel::AsfBone && !plan.HasTranslation;
+    for (int axis = 0; axis < 3 && constantBone; ++axis)
+    {
+      std::fill(bone + axis * Block, bone + (axis + 1) * Block, plan.ConstantOffset[axis]);
+    }
+    for (int axis = 0; axis < 3 && !constantBone; ++axis)
+    {
+      const int channel = plan.TranslationChannel[axis];
+      for (std::size_t b = 0; b < Block; ++b)
+      {
+        const double moved =
+          channel < 0 ? 0.0 : values[b * valuesPerFrame + static_cast<std::size_t>(channel)];
+        bone[axis * Block + b] = channel < 0 ? plan.Offset[axis]
+          : plan.Model == JointModel::Bvh    ? moved
+                                             : plan.Offset[axis] + moved;
+      }
+    }
+    if (turning != nullptr && !turning->ConstantIsIdentity && !constantBone)
+    {
+      BlockVector constantTimesBone;
+      for (int row = 0; row < 3; ++row)
+      {
+        const Eigen::Matrix3d& constant = turning->Constant;
+        for (std::size_t b = 0; b < Block; ++b)
         {
-          const int channel = plan.RotationChannel[k];
-          if (channel >= 0 && values[channel] != 0.0)
-          {
-            RightMultiplyRotation(evaluated, plan.RotationAxes[k], values[channel]);
-          }
+          constantTimesBone[row * Block + b] = constant(row, 0) * bone[b] +
+            constant(row, 1) * bone[Block + b] + constant(row, 2) * bone[2 * Block + b];
         }
       }
-
-      Eigen::Vector3d translation = plan.Offset;
-      if (plan.HasTranslation)
+      std::copy(constantTimesBone, constantTimesBone + 3 * Block, bone);
+    }
+    double* position = this->Positions.data() + j * 3 * Block;
+    if (turning != nullptr)
+    {
+      MultiplyVector(plan.Model == JointModel::Bvh ? parentEvaluated : evaluated, bone, position);
+    }
+    else
+    {
+      std::copy(bone, bone + 3 * Block, position);
+    }
+    if (plan.Parent >= 0)
+    {
+      const double* parentPosition = this->Positions.data() + plan.Parent * 3 * Block;
+      for (std::size_t e = 0; e < 3 * Block; ++e)
       {
-        const bool replaces = plan.Model == JointModel::Bvh;
-        for (int axis = 0; axis < 3; ++axis)
-        {
-          const int channel = plan.TranslationChannel[axis];
-          if (channel >= 0)
-          {
-            translation[axis] = replaces ? values[channel] : translation[axis] + values[channel];
-          }
-        }
+        position[e] += parentPosition[e];
       }
-
-      Eigen::Map<Eigen::Vector3d> position(framePositions + 3 * j);
-      switch (plan.Model)
-      {
-        case JointModel::AsfRoot:
-          position = translation;
-          break;
-        case JointModel::AsfBone:
-          // W t = S (K t), K t constant unless channels move the bone.
-          position = evaluated *
-            (plan.HasTranslation
-                ? (plan.ConstantIsIdentity ? translation
-                                           : Eigen::Vector3d(plan.Constant * translation))
-                : plan.ConstantOffset);
-          break;
-        case JointModel::Bvh:
-          if (hasParent)
-          {
-            const JointPlan& parent = this->Plans[plan.Parent];
-            position = this->Evaluated[plan.Parent] *
-              (parent.ConstantIsIdentity ? translation
-                                         : Eigen::Vector3d(parent.Constant * translation));
-          }
-          else
-          {
-            position = translation;
-          }
-          break;
-      }
-      if (hasParent)
-      {
-        position += Eigen::Map<const Eigen::Vector3d>(framePositions + 3 * plan.Parent);
-      }
+    }
+    for (std::size_t b = 0; b < frames; ++b)
+    {
+      double* out = positions + (b * jointCount + j) * 3;
+      out[0] = position[b];
+      out[1] = position[Block + b];
+      out[2] = position[2 * Block + b];
     }
   }
 }

@@ -31,7 +31,13 @@ public:
   /// Writes frameCount x JointCount x 3 positions for frameCount rows of channel values.
   void Compute(const double* channelValues, std::size_t frameCount, double* positions);
 
+  /// Frames evaluated together, joint by joint: each step is then a short loop over frames that
+  /// the compiler turns into vector instructions, and each joint's branches are taken once.
+  static constexpr std::size_t FrameBlock = 8;
+
 private:
+  void ComputeBlock(const double* values, std::size_t frames, double* positions);
+
   struct JointPlan
   {
     int Parent;
@@ -54,7 +60,10 @@ private:
   };
   std::vector<JointPlan> Plans;
   int ValuesPerFrame = 0;
-  std::vector<Eigen::Matrix3d> Evaluated; // S of each joint, this frame
+  // S and the position of each joint for the block's frames (ForwardKinematics.cxx lays them out).
+  std::vector<double> Rotations;
+  std::vector<double> Positions;
+  std::vector<double> Padded; // the last, partial block of channel values
 };
 
 /// Recomputes motion.Positions from motion.ChannelValues.

@@ -92,7 +92,7 @@ void TextCursor::SkipWhitespace()
   }
 }
 
-void TextCursor::SkipBlankAndCommentLines(char commentChar)
+void TextCursor::SkipBlanksAndComments(char commentChar)
 {
   for (;;)
   {

@@ -43,7 +43,41 @@ public:
   /// Skips blanks and line breaks.
   void SkipWhitespace();
   /// Skips whitespace and lines whose first word starts with `commentChar`.
-  void SkipBlankAndCommentLines(char commentChar);
+  void SkipBlankAndCommentLines(char commentChar)
+  {
+    // Rows of frames start with their first word: nothing to skip, no call.
+    if (this->Position < this->Text.size())
+    {
+      const char c = this->Text[this->Position];
+      if (c != commentChar && !TextCursor::IsSeparator(c))
+      {
+        return;
+      }
+    }
+    this->SkipBlanksAndComments(commentChar);
+  }
+  /// Moves past a line break right at the cursor (LF, CRLF or a lone CR) and returns true; false,
+  /// not moving, when something else is there. The frame rows' way to the next line.
+  bool SkipLineBreak()
+  {
+    const std::size_t size = this->Text.size();
+    std::size_t at = this->Position;
+    if (at < size && this->Text[at] == '\n')
+    {
+      ++at;
+    }
+    else if (at < size && this->Text[at] == '\r')
+    {
+      at += at + 1 < size && this->Text[at + 1] == '\n' ? 2 : 1;
+    }
+    else
+    {
+      return false;
+    }
+    this->Position = at;
+    ++this->CurrentLine;
+    return true;
+  }
 
   /// The next word on the current line; empty at the end of the line.
   std::string_view Word();
@@ -57,10 +91,19 @@ public:
   bool SkipWord(std::string_view word)
   {
     const std::size_t end = this->Position + word.size();
-    if (end > this->Text.size() || this->Text.compare(this->Position, word.size(), word) != 0 ||
+    if (end > this->Text.size() ||
       (end < this->Text.size() && !TextCursor::IsSeparator(this->Text[end])))
     {
       return false;
+    }
+    // Names are short: a byte loop beats a call to memcmp.
+    const char* const at = this->Text.data() + this->Position;
+    for (std::size_t i = 0; i < word.size(); ++i)
+    {
+      if (at[i] != word[i])
+      {
+        return false;
+      }
     }
     this->Position = end;
     return true;
@@ -199,6 +242,8 @@ public:
   }
 
 private:
+  void SkipBlanksAndComments(char commentChar);
+
   std::string_view Text;
   std::string_view FilePath;
   Diagnostics& Sink;

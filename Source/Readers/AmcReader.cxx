@@ -206,6 +206,10 @@ bool ParseAmcString(std::string_view text, std::string_view path, Motion& motion
       }
       values[c] = value * scales[c];
     }
+    if (cursor.SkipLineBreak())
+    {
+      continue;
+    }
     if (!cursor.AtLineEnd())
     {
       cursor.FailAtWord(std::to_string(channels.size()) + " numbers for bone " + Quote(word) +
