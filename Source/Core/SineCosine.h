@@ -4,8 +4,9 @@
  * @brief Sine and cosine of one angle together, inline, for the frame loop of forward
  * kinematics: the angle reduced by pi/2 in two parts (Cody and Waite) and fdlibm's kernel
  * polynomials on [-pi/4, pi/4]; within 1 ulp of the C library for |x| < 8192 (SineCosineTest),
- * which it calls beyond (angles of motion capture files are within a few turns). A call to the
- * library's sincos was 12 % of reading the shared BVH files.
+ * which it calls beyond (angles of motion capture files are within a few turns), except right at
+ * multiples of pi/2, where the nearly vanishing one is within 1e-24 of the library's. A call to
+ * the library's sincos was 12 % of reading the shared BVH files.
  */
 #ifndef mocap_SineCosine_h
 #define mocap_SineCosine_h

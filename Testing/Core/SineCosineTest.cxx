@@ -54,4 +54,61 @@ TEST(SineCosineTest, WithinOneUlpOfTheLibrary)
   SineCosine(std::nan(""), s, c);
   EXPECT_TRUE(std::isnan(s) && std::isnan(c));
 }
+
+// Forward kinematics takes the branch-free sweep over a block of angles: the same values as one
+// call per angle in every quadrant, and the library's where an angle is out of range.
+TEST(SineCosineTest, BlocksOfAnglesGiveTheValuesOfSingleCalls)
+{
+  std::mt19937_64 random(20261218);
+  std::uniform_real_distribution<double> angles(-30.0, 30.0);
+  for (int trial = 0; trial < 20000; ++trial)
+  {
+    double x[8], s[8], c[8];
+    for (double& angle : x)
+    {
+      angle = angles(random);
+    }
+    if (trial % 100 == 0)
+    {
+      x[trial / 100 % 8] = trial % 200 ? 1e6 : std::nan("");
+    }
+    SineCosine(x, 8, s, c);
+    for (int i = 0; i < 8; ++i)
+    {
+      double expectedSine = 0, expectedCosine = 0;
+      SineCosine(x[i], expectedSine, expectedCosine);
+      if (std::isnan(x[i]))
+      {
+        EXPECT_TRUE(std::isnan(s[i]) && std::isnan(c[i]));
+        continue;
+      }
+      ASSERT_EQ(UlpsApart(s[i], expectedSine), 0) << x[i];
+      ASSERT_EQ(UlpsApart(c[i], expectedCosine), 0) << x[i];
+    }
+  }
+  // Quadrant boundaries: pi/2 multiples, where sine and cosine trade places and signs.
+  for (int k = -8; k <= 8; ++k)
+  {
+    double x[8], s[8], c[8];
+    for (int i = 0; i < 8; ++i)
+    {
+      x[i] = k * M_PI_2 + (i - 4) * 1e-3;
+    }
+    x[4] = k * M_PI_2;
+    SineCosine(x, 8, s, c);
+    for (int i = 0; i < 8; ++i)
+    {
+      if (i == 4)
+      {
+        // At the multiple itself one of the two is nearly zero: the two-part reduction keeps its
+        // absolute error tiny, not its relative one.
+        EXPECT_LE(std::abs(s[i] - std::sin(x[i])), 1e-24) << x[i];
+        EXPECT_LE(std::abs(c[i] - std::cos(x[i])), 1e-24) << x[i];
+        continue;
+      }
+      EXPECT_LE(UlpsApart(s[i], std::sin(x[i])), 1) << x[i];
+      EXPECT_LE(UlpsApart(c[i], std::cos(x[i])), 1) << x[i];
+    }
+  }
+}
 }
