@@ -55,6 +55,14 @@ set_target_properties(MocapCore PROPERTIES EXPORT_NAME Core)
 find_package(Threads REQUIRED)
 target_link_libraries(MocapCore PUBLIC Eigen3::Eigen PRIVATE Threads::Threads assimp::assimp)
 target_compile_features(MocapCore PUBLIC cxx_std_17)
+# Square roots need not set errno and floating-point operations raise no traps the core would
+# catch: without either assumption GCC keeps a branch in each loop over frames that takes a square
+# root or divides by a selected value, and does not vectorize it. Neither flag changes a result
+# (no reassociation, no contraction; FeatureDigestTest holds the bits); the core reads errno only
+# after system calls.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(MocapCore PRIVATE -fno-math-errno -fno-trapping-math)
+endif()
 # Installed as Mocap::Core of the CMake package (MocapConfig.cmake), headers as they lie here.
 install(TARGETS MocapCore EXPORT MocapTargets LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 install(DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/mocap"

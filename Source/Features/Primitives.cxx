@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Features/Primitives.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mocap
@@ -25,29 +26,40 @@ int VelocityWindowFrames(double windowMs, double frameRate)
   return frames < 1 ? 1 : static_cast<int>(frames);
 }
 
-std::vector<Eigen::Vector3d> SmoothedVelocity(
-  const std::vector<Eigen::Vector3d>& trajectory, double frameRate, double windowMs)
+void SmoothedVelocity(
+  const double* trajectory, long size, double frameRate, double windowMs, double* velocity)
 {
-  const long size = static_cast<long>(trajectory.size());
-  std::vector<Eigen::Vector3d> velocity(trajectory.size(), Eigen::Vector3d::Zero());
   if (size < 2)
   {
-    return velocity;
+    std::fill(velocity, velocity + std::max(size, 0L), 0.0);
+    return;
   }
   const long w = VelocityWindowFrames(windowMs, frameRate);
   const long h = (w + 1) / 2;
   // Differences padded by w reflected samples on each side, then prefix sums, so every output is
   // one subtraction.
   const long padded = size + 2 * w;
-  std::vector<Eigen::Vector3d> prefix(padded + 1);
-  prefix[0].setZero();
-  for (long k = 0; k < padded; ++k)
+  std::vector<double> prefix(padded + 1);
+  prefix[0] = 0;
+  const auto difference = [&](long k)
   {
     const long i = Reflect(k - w, size);
-    const Eigen::Vector3d delta = i + 1 < size
-      ? Eigen::Vector3d(trajectory[i + 1] - trajectory[i])
-      : Eigen::Vector3d(trajectory[size - 1] - trajectory[size - 2]);
-    prefix[k + 1] = prefix[k] + delta;
+    return i + 1 < size ? trajectory[i + 1] - trajectory[i]
+                        : trajectory[size - 1] - trajectory[size - 2];
+  };
+  // Inside the recording (padded indices w .. w + size - 2) no index needs reflecting.
+  const long inside = w + size - 1;
+  for (long k = 0; k < w; ++k)
+  {
+    prefix[k + 1] = prefix[k] + difference(k);
+  }
+  for (long k = w; k < inside; ++k)
+  {
+    prefix[k + 1] = prefix[k] + (trajectory[k - w + 1] - trajectory[k - w]);
+  }
+  for (long k = inside; k < padded; ++k)
+  {
+    prefix[k + 1] = prefix[k] + difference(k);
   }
   const double scale = frameRate / static_cast<double>(w);
   for (long t = 0; t < size; ++t)
@@ -55,7 +67,27 @@ std::vector<Eigen::Vector3d> SmoothedVelocity(
     const long first = t + 1 - h + w; // padded index of the window's first difference
     velocity[t] = (prefix[first + w] - prefix[first]) * scale;
   }
-  return velocity;
+}
+
+std::vector<Eigen::Vector3d> SmoothedVelocity(
+  const std::vector<Eigen::Vector3d>& trajectory, double frameRate, double windowMs)
+{
+  const long size = static_cast<long>(trajectory.size());
+  std::vector<double> coordinate(trajectory.size()), velocity(trajectory.size());
+  std::vector<Eigen::Vector3d> result(trajectory.size());
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (long t = 0; t < size; ++t)
+    {
+      coordinate[t] = trajectory[t][axis];
+    }
+    SmoothedVelocity(coordinate.data(), size, frameRate, windowMs, velocity.data());
+    for (long t = 0; t < size; ++t)
+    {
+      result[t][axis] = velocity[t];
+    }
+  }
+  return result;
 }
 
 void ApplyHysteresis(const std::vector<std::uint8_t>& strict,

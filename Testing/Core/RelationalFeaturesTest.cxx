@@ -3,6 +3,8 @@
 // standing pose, and what squats, kicks, hops, walks and arm motions switch on.
 #include "TestData.h"
 
+#include "Features/BodyMeasures.h"
+#include "Features/FeatureTable.h"
 #include "Features/Primitives.h"
 #include "Features/RelationalFeatures.h"
 #include "Readers/MotionLoader.h"
@@ -387,5 +389,74 @@ TEST(RelationalFeaturesSemanticsTest, ThrowsLiftTheHandAndExtendTheElbow)
     }
   }
   EXPECT_GE(extensions, static_cast<int>(files.size()) - 2);
+}
+}
+
+namespace mocap
+{
+// Angle features are thresholded on cosines, with the angle itself computed only near a limit.
+// The right knee is bent to angles a hair on either side of both limits (110 and 120 degrees,
+// down to 1e-13 degrees off), and the bits must be those of thresholding the angles themselves.
+TEST(RelationalFeaturesTest, AnglesAtAHairFromTheirLimitsSwitchAsTheirDegreesSay)
+{
+  const Motion walk = test::Load("hdm05/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc");
+  const int hip = walk.Skel.RoleJoint(Role::RHip);
+  const int knee = walk.Skel.RoleJoint(Role::RKnee);
+  const int ankle = walk.Skel.RoleJoint(Role::RAnkle);
+  const auto at = [&](const Motion& motion, int frame, int joint)
+  {
+    return Eigen::Map<const Eigen::Vector3d>(motion.Positions.data() +
+      (static_cast<std::size_t>(frame) * motion.JointCount() + joint) * 3);
+  };
+  // Down from 130 degrees through both limits, up again, and down once more.
+  std::vector<double> angles = { 130 };
+  for (const double limit : { 120.0, 110.0 })
+  {
+    for (const double off :
+      { 1e-6, 1e-8, 1e-10, 1e-11, 1e-12, 1e-13, 0.0, -1e-13, -1e-12, -1e-11, -1e-10, -1e-8, -1e-6 })
+    {
+      angles.push_back(limit + off);
+    }
+  }
+  for (std::size_t i = angles.size() - 1; i-- > 1;)
+  {
+    angles.push_back(angles[i]);
+  }
+  angles.insert(angles.end(), angles.begin(), angles.end());
+  Motion motion = walk;
+  motion.FrameCount = static_cast<int>(angles.size());
+  motion.Positions.resize(angles.size() * walk.JointCount() * 3);
+  const Eigen::Vector3d thigh = at(walk, 0, hip) - at(walk, 0, knee);
+  const Eigen::Vector3d shin = at(walk, 0, ankle) - at(walk, 0, knee);
+  const Eigen::Vector3d along = thigh.normalized();
+  const Eigen::Vector3d across = (shin - shin.dot(along) * along).normalized();
+  for (std::size_t frame = 0; frame < angles.size(); ++frame)
+  {
+    std::copy(walk.Positions.begin(), walk.Positions.begin() + walk.JointCount() * 3,
+      motion.Positions.begin() + frame * walk.JointCount() * 3);
+    const double radians = angles[frame] * M_PI / 180.0;
+    Eigen::Map<Eigen::Vector3d>(motion.Positions.data() + (frame * walk.JointCount() + ankle) * 3) =
+      at(walk, 0, knee) + shin.norm() * (std::cos(radians) * along + std::sin(radians) * across);
+  }
+
+  const FeatureDefinition& feature = *FeaturesOfGroup("A")[6];
+  ASSERT_EQ(feature.Id, "A.kneeRightAngle");
+  const Rule& rule = feature.RuleFor(QuirkVariant::BodyRelative);
+  const BodyMeasures measures = BodyMeasures::FromFirstFrame(motion);
+  const std::vector<double> degrees = FeatureScalar(motion, feature);
+  std::vector<std::uint8_t> strict, lenient, expected;
+  int atALimit = 0;
+  for (double angle : degrees)
+  {
+    strict.push_back(rule.On.HoldsAt(angle, rule.On.Limit(measures)));
+    lenient.push_back(!rule.Off.HoldsAt(angle, rule.Off.Limit(measures)));
+    atALimit += std::abs(angle - 110.0) < 1e-8 || std::abs(angle - 120.0) < 1e-8 ? 1 : 0;
+  }
+  EXPECT_GT(atALimit, 40) << "frames within the band where the cosines do not decide";
+  ApplyHysteresis(strict, lenient, expected);
+  const FeatureMatrix matrix = Features(motion, "A.kneeRightAngle");
+  EXPECT_EQ(matrix.Column(0), expected);
+  EXPECT_NE(std::count(expected.begin(), expected.end(), 1), 0);
+  EXPECT_NE(std::count(expected.begin(), expected.end(), 0), 0);
 }
 }
