@@ -147,22 +147,17 @@ void TermEvaluator::Transpose(const std::vector<Role>& roles) const
         this->Columns.get() + static_cast<std::size_t>(role) * 3 * frames);
     }
   }
-  // A block of frames at a time, role by role: the block's positions stay in cache while each
-  // role's columns are written in runs.
-  constexpr std::size_t Block = 64;
+  // Frame after frame, so the positions stream in order; the columns' current lines stay in the
+  // first-level cache.
   const double* positions = this->M.Positions.data();
-  for (std::size_t first = 0; first < frames; first += Block)
+  for (std::size_t t = 0; t < frames; ++t)
   {
-    const std::size_t last = std::min(frames, first + Block);
+    const double* frame = positions + t * stride;
     for (const auto& [offset, column] : copies)
     {
-      for (std::size_t t = first; t < last; ++t)
-      {
-        const double* p = positions + t * stride + offset;
-        column[t] = p[0];
-        column[frames + t] = p[1];
-        column[2 * frames + t] = p[2];
-      }
+      column[t] = frame[offset];
+      column[frames + t] = frame[offset + 1];
+      column[2 * frames + t] = frame[offset + 2];
     }
   }
 }
@@ -540,7 +535,7 @@ bool ComputeFeatures(const Motion& motion, const FeatureSelection& selection, Fe
   const std::vector<int> columnOfFrame =
     trace ? TraceColumnOfFrames(frames, motion.FrameRate, trace->Columns) : std::vector<int>();
   const TermEvaluator evaluator(motion, selection.RolesUsed());
-  std::vector<std::uint8_t> strict(frames), lenient(frames);
+  std::vector<std::uint8_t> strict(frames), stays(frames);
   for (int i = 0; i < count; ++i)
   {
     const FeatureDefinition& feature = *selection.Features[i];
@@ -557,19 +552,29 @@ bool ComputeFeatures(const Motion& motion, const FeatureSelection& selection, Fe
     const double onLimit = rule.On.Limit(measures);
     const double offLimit = rule.Off.Limit(measures);
     // Codes hold the first 64 features (a selection of all 70 is evaluated for traces).
-    const std::uint64_t bit = i < 64 ? std::uint64_t(1) << i : 0;
     holdsAt(rule.On, s, onLimit, strict);
+    // Where the off test fails the state stays; without hysteresis nothing but the on test holds
+    // it (HysteresisStep with both tests the same).
+    std::fill(stays.begin(), stays.end(), 0);
     if (rule.Hysteresis)
     {
-      holdsAt(rule.Off, s, offLimit, lenient);
+      holdsAt(rule.Off, s, offLimit, stays);
+      for (std::uint8_t& stay : stays)
+      {
+        stay ^= 1;
+      }
     }
+    // HysteresisStep of 0/1 values, without branches.
     std::uint8_t state = 0;
+    std::uint8_t* bits = matrix.Bits.data() + i;
+    std::uint64_t* codes = matrix.Codes.data();
+    const int shift = i < 64 ? i : 0;
+    const std::uint64_t inCode = i < 64 ? 1 : 0;
     for (int t = 0; t < frames; ++t)
     {
-      state =
-        HysteresisStep(state, strict[t] != 0, rule.Hysteresis ? lenient[t] == 0 : strict[t] != 0);
-      matrix.Bits[static_cast<std::size_t>(t) * count + i] = state;
-      matrix.Codes[t] |= state ? bit : 0;
+      state = static_cast<std::uint8_t>(strict[t] | (stays[t] & state));
+      bits[static_cast<std::size_t>(t) * count] = state;
+      codes[t] |= (std::uint64_t(state) & inCode) << shift;
     }
     if (trace)
     {
