@@ -61,8 +61,8 @@ inline void SineCosineInRange(double x, double& sine, double& cosine)
   const std::uint64_t sineBits = __builtin_bit_cast(std::uint64_t, s);
   const std::uint64_t cosineBits = __builtin_bit_cast(std::uint64_t, c);
   const std::uint64_t swap = std::uint64_t(0) - (quadrant & 1);
-  sine = __builtin_bit_cast(
-    double, ((sineBits & ~swap) | (cosineBits & swap)) ^ ((quadrant & 2) << 62));
+  sine =
+    __builtin_bit_cast(double, ((sineBits & ~swap) | (cosineBits & swap)) ^ ((quadrant & 2) << 62));
   cosine = __builtin_bit_cast(
     double, ((cosineBits & ~swap) | (sineBits & swap)) ^ (((quadrant + 1) & 2) << 62));
 }
@@ -79,8 +79,8 @@ inline void SineCosine(double x, double& sine, double& cosine)
 }
 
 /// SineCosine of `count` angles, the in-range ones in one vectorized sweep.
-inline void SineCosine(const double* __restrict x, std::size_t count, double* __restrict sine,
-  double* __restrict cosine)
+inline void SineCosine(
+  const double* __restrict x, std::size_t count, double* __restrict sine, double* __restrict cosine)
 {
   for (std::size_t i = 0; i < count; ++i)
   {
