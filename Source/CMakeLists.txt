@@ -21,6 +21,7 @@ add_library(MocapCore
   Features/FeatureTable.cxx
   Features/Primitives.cxx
   Features/RelationalFeatures.cxx
+  Features/TermEvaluator.cxx
   Index/DocumentTable.cxx
   Index/IndexBuilder.cxx
   Index/IndexFile.cxx

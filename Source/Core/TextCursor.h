@@ -5,8 +5,9 @@
  *
  * Works on a whole file held in memory. Words are separated by spaces, tabs, VT and FF; LF, CRLF
  * and a lone CR each end a line, so files of any of those line endings, or mixed ones, read alike.
- * Numbers are parsed with std::from_chars: locale-independent and without allocation, which keeps
- * frame rows fast.
+ * Numbers are converted in place when the conversion is exact (ScanExactDecimal, bit for bit what
+ * std::from_chars gives) and by std::from_chars otherwise: locale-independent and without
+ * allocation, which keeps frame rows fast.
  */
 #ifndef mocap_TextCursor_h
 #define mocap_TextCursor_h

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file Primitives.h
- * @brief Temporal primitives of the relational features: the toolbox's velocity estimator
- * (features.md §2.1) and the hysteresis state machine (§2.2).
+ * @brief Temporal primitives of the relational features: the velocity estimator of the authors'
+ * toolbox and the hysteresis that switches a feature on past one threshold and off past another.
  */
 #ifndef mocap_Primitives_h
 #define mocap_Primitives_h

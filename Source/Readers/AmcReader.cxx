@@ -16,7 +16,8 @@ namespace
 {
 bool IsFrameNumber(std::string_view word, long& number)
 {
-  // Bone names come far more often than frame numbers, and none starts with a digit.
+  // from_chars takes nothing but a digit or '-' first: bone names, far more frequent than frame
+  // numbers, skip the call.
   if (word.empty() || !((word[0] >= '0' && word[0] <= '9') || word[0] == '-'))
   {
     return false;

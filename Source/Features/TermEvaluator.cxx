@@ -1,0 +1,323 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Features/TermEvaluator.h"
+
+#include "Features/Primitives.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace mocap
+{
+namespace
+{
+constexpr double RadiansToDegrees = 180.0 / M_PI;
+constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+// Eigen's norm() and normalized() of (x, y, z): the sum left to right, a zero vector unchanged.
+// The square root is taken of a safe value rather than under a condition, so loops vectorize.
+inline double Norm(double x, double y, double z)
+{
+  return std::sqrt(x * x + y * y + z * z);
+}
+inline void Normalize(double& x, double& y, double& z)
+{
+  const double squared = x * x + y * y + z * z;
+  const double norm = std::sqrt(squared > 0 ? squared : 1.0);
+  x /= norm;
+  y /= norm;
+  z /= norm;
+}
+
+// s = n . (d - c), or n . v with a velocity v (three columns), n the unit normal `normal` gives
+// for the frame. Two loops rather than a test per frame: each compiles to vector instructions.
+template <typename Normal>
+void Project(const Normal& normal, PointColumns c, PointColumns d,
+  const std::vector<double>& velocity, std::size_t frames, double* __restrict s)
+{
+  if (!velocity.empty())
+  {
+    const double* v = velocity.data();
+    for (std::size_t t = 0; t < frames; ++t)
+    {
+      double nx, ny, nz;
+      normal(t, nx, ny, nz);
+      s[t] = nx * v[t] + ny * v[frames + t] + nz * v[2 * frames + t];
+    }
+    return;
+  }
+  for (std::size_t t = 0; t < frames; ++t)
+  {
+    double nx, ny, nz;
+    normal(t, nx, ny, nz);
+    s[t] = nx * (d.X[t] - c.X[t]) + ny * (d.Y[t] - c.Y[t]) + nz * (d.Z[t] - c.Z[t]);
+  }
+}
+
+}
+
+double AngleOfCosine(double cosine)
+{
+  return std::acos(cosine) * RadiansToDegrees;
+}
+
+void TermEvaluator::Transpose(const std::vector<Role>& roles) const
+{
+  const std::size_t frames = static_cast<std::size_t>(this->Frames);
+  const std::size_t stride = 3 * static_cast<std::size_t>(this->M.JointCount());
+  std::vector<std::pair<std::size_t, double*>> copies; // joint offset, role's first column
+  for (Role role : roles)
+  {
+    const int joint = this->M.Skel.Roles[static_cast<int>(role)];
+    double* column = this->Columns.get() + static_cast<std::size_t>(role) * 3 * frames;
+    if (this->Laid[static_cast<int>(role)])
+    {
+      continue;
+    }
+    this->Laid[static_cast<int>(role)] = true;
+    if (joint < 0)
+    {
+      // Callers check the roles first; should one be missing, its terms are NaN (never on).
+      std::fill(column, column + 3 * frames, std::numeric_limits<double>::quiet_NaN());
+      continue;
+    }
+    copies.emplace_back(3 * static_cast<std::size_t>(joint), column);
+  }
+  // Frame after frame, so the positions stream in order; the columns' current lines stay in the
+  // first-level cache.
+  const double* positions = this->M.Positions.data();
+  for (std::size_t t = 0; t < frames; ++t)
+  {
+    const double* frame = positions + t * stride;
+    for (const auto& [offset, column] : copies)
+    {
+      column[t] = frame[offset];
+      column[frames + t] = frame[offset + 1];
+      column[2 * frames + t] = frame[offset + 2];
+    }
+  }
+}
+
+std::vector<double> TermEvaluator::Velocity(Role q, const Role* c, double windowMs) const
+{
+  const std::size_t frames = static_cast<std::size_t>(this->Frames);
+  std::vector<double> trajectory(frames), velocity(3 * frames);
+  const PointColumns point = this->P(q);
+  const PointColumns centre = c ? this->P(*c) : point;
+  const double* coordinates[3][2] = { { point.X, centre.X }, { point.Y, centre.Y },
+    { point.Z, centre.Z } };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double* x = coordinates[axis][0];
+    const double* y = coordinates[axis][1];
+    for (std::size_t t = 0; t < frames; ++t)
+    {
+      trajectory[t] = c ? x[t] - y[t] : x[t];
+    }
+    SmoothedVelocity(trajectory.data(), this->Frames, this->M.FrameRate, windowMs,
+      velocity.data() + axis * frames);
+  }
+  return velocity;
+}
+
+// Plane through a, b, c (normal (a - c) x (b - c)) or normal plane of a -> b (normal b - a),
+// normalized; signed distance of d from the plane through c, or with a velocity term the velocity
+// of d - c along the normal.
+void TermEvaluator::Plane(const ScalarTerm& term, double windowMs, double* s) const
+{
+  const std::vector<Role>& r = term.Points;
+  const PointColumns a = this->P(r[0]), b = this->P(r[1]), c = this->P(r[2]), d = this->P(r[3]);
+  std::vector<double> velocity;
+  if (term.Kind == ScalarKind::PlaneVelocity || term.Kind == ScalarKind::NormalVelocity)
+  {
+    velocity = this->Velocity(r[3], &r[2], windowMs);
+  }
+  const std::size_t frames = static_cast<std::size_t>(this->Frames);
+  if (term.Kind == ScalarKind::NormalPlane || term.Kind == ScalarKind::NormalVelocity)
+  {
+    Project(
+      [a, b](std::size_t t, double& nx, double& ny, double& nz)
+      {
+        nx = b.X[t] - a.X[t];
+        ny = b.Y[t] - a.Y[t];
+        nz = b.Z[t] - a.Z[t];
+        Normalize(nx, ny, nz);
+      },
+      c, d, velocity, frames, s);
+    return;
+  }
+  Project(
+    [a, b, c](std::size_t t, double& nx, double& ny, double& nz)
+    {
+      const double ux = a.X[t] - c.X[t], uy = a.Y[t] - c.Y[t], uz = a.Z[t] - c.Z[t];
+      const double vx = b.X[t] - c.X[t], vy = b.Y[t] - c.Y[t], vz = b.Z[t] - c.Z[t];
+      nx = uy * vz - uz * vy;
+      ny = uz * vx - ux * vz;
+      nz = ux * vy - uy * vx;
+      Normalize(nx, ny, nz);
+    },
+    c, d, velocity, frames, s);
+}
+
+// Angle in degrees between a - b and c - d.
+void TermEvaluator::Angle(PointColumns a, PointColumns b, PointColumns c, PointColumns d,
+  bool cosines, double* __restrict s) const
+{
+  const std::size_t frames = static_cast<std::size_t>(this->Frames);
+  for (std::size_t t = 0; t < frames; ++t)
+  {
+    const double ux = a.X[t] - b.X[t], uy = a.Y[t] - b.Y[t], uz = a.Z[t] - b.Z[t];
+    const double vx = c.X[t] - d.X[t], vy = c.Y[t] - d.Y[t], vz = c.Z[t] - d.Z[t];
+    const double norms = Norm(ux, uy, uz) * Norm(vx, vy, vz);
+    const double ratio = (ux * vx + uy * vy + uz * vz) / (norms > 0 ? norms : 1.0);
+    s[t] = norms > 0 ? (ratio < -1.0 ? -1.0 : (1.0 < ratio ? 1.0 : ratio)) : 1.0;
+  }
+  for (std::size_t t = 0; t < frames && !cosines; ++t)
+  {
+    s[t] = AngleOfCosine(s[t]);
+  }
+}
+
+// min over capsules of (distance(q, axis a-b) / (k |b - a|))^2, infinite past an open end, then
+// its square root.
+void TermEvaluator::Capsules(const ScalarTerm& term, double* __restrict s) const
+{
+  const std::size_t frames = static_cast<std::size_t>(this->Frames);
+  std::fill(s, s + frames, Infinity);
+  for (const Capsule& capsule : term.Capsules)
+  {
+    const PointColumns a = this->P(capsule.A), b = this->P(capsule.B), q = this->P(capsule.Q);
+    const double kSquared = capsule.K * capsule.K;
+    // An open end as infinity added to the squared distance past it (exact: adding 0 changes
+    // nothing): a select on the flag would keep the loop from vectorizing.
+    const double openA = capsule.CapA ? 0.0 : Infinity, openB = capsule.CapB ? 0.0 : Infinity;
+    for (std::size_t t = 0; t < frames; ++t)
+    {
+      // Every candidate computed, then selected: a loop without branches.
+      const double ax = b.X[t] - a.X[t], ay = b.Y[t] - a.Y[t], az = b.Z[t] - a.Z[t];
+      const double lengthSquared = ax * ax + ay * ay + az * az;
+      const double safeLengthSquared = lengthSquared == 0 ? 1.0 : lengthSquared;
+      const double fx = q.X[t] - a.X[t], fy = q.Y[t] - a.Y[t], fz = q.Z[t] - a.Z[t];
+      const double along = (fx * ax + fy * ay + fz * az) / safeLengthSquared;
+      const double ex = fx - along * ax, ey = fy - along * ay, ez = fz - along * az;
+      const double bx = q.X[t] - b.X[t], by = q.Y[t] - b.Y[t], bz = q.Z[t] - b.Z[t];
+      const double toA = (fx * fx + fy * fy + fz * fz) + openA;
+      const double toB = (bx * bx + by * by + bz * bz) + openB;
+      const double toAxis = ex * ex + ey * ey + ez * ez;
+      const double distanceSquared = along < 0 ? toA : along > 1 ? toB : toAxis;
+      const double scaled = distanceSquared / (kSquared * safeLengthSquared);
+      const double ratio = lengthSquared == 0 ? Infinity : scaled;
+      s[t] = ratio < s[t] ? ratio : s[t];
+    }
+  }
+  for (std::size_t t = 0; t < frames; ++t)
+  {
+    s[t] = std::sqrt(s[t]);
+  }
+}
+
+std::vector<double> TermEvaluator::Evaluate(
+  const ScalarTerm& term, double windowOverrideMs, bool cosines) const
+{
+  const std::size_t frames = static_cast<std::size_t>(this->Frames);
+  std::vector<double> values(frames);
+  double* s = values.data();
+  const std::vector<Role>& r = term.Points;
+  switch (term.Kind)
+  {
+    case ScalarKind::Plane:
+    case ScalarKind::PlaneVelocity:
+    case ScalarKind::NormalPlane:
+    case ScalarKind::NormalVelocity:
+      this->Plane(term, this->Window(term, windowOverrideMs), s);
+      break;
+    case ScalarKind::HeightDifference:
+    {
+      const double* y0 = this->P(r[0]).Y;
+      const double* y1 = this->P(r[1]).Y;
+      for (std::size_t t = 0; t < frames; ++t)
+      {
+        s[t] = y0[t] - y1[t];
+      }
+      break;
+    }
+    case ScalarKind::HeightAboveLowest:
+    case ScalarKind::VerticalExtent:
+    {
+      std::vector<double> lowest(frames, Infinity), highest(frames, -Infinity);
+      for (Role role : AllRoles())
+      {
+        if (std::find(term.Excluded.begin(), term.Excluded.end(), role) != term.Excluded.end())
+        {
+          continue;
+        }
+        const double* y = this->P(role).Y;
+        for (std::size_t t = 0; t < frames; ++t)
+        {
+          lowest[t] = y[t] < lowest[t] ? y[t] : lowest[t];
+          highest[t] = highest[t] < y[t] ? y[t] : highest[t];
+        }
+      }
+      const double* y0 = term.Kind == ScalarKind::VerticalExtent ? nullptr : this->P(r[0]).Y;
+      for (std::size_t t = 0; t < frames; ++t)
+      {
+        s[t] = y0 ? y0[t] - lowest[t] : highest[t] - lowest[t];
+      }
+      break;
+    }
+    case ScalarKind::JointAngle:
+      this->Angle(this->P(r[0]), this->P(r[2]), this->P(r[1]), this->P(r[2]), cosines, s);
+      break;
+    case ScalarKind::SegmentAngle:
+      this->Angle(this->P(r[0]), this->P(r[1]), this->P(r[2]), this->P(r[3]), cosines, s);
+      break;
+    case ScalarKind::AngleToUp:
+    {
+      // The up vector as a point one unit above the origin, and the origin.
+      const std::vector<double> zero(frames, 0.0), one(frames, 1.0);
+      const PointColumns up{ zero.data(), one.data(), zero.data() };
+      const PointColumns origin{ zero.data(), zero.data(), zero.data() };
+      this->Angle(this->P(r[1]), this->P(r[0]), up, origin, cosines, s);
+      break;
+    }
+    case ScalarKind::Capsules:
+      this->Capsules(term, s);
+      break;
+    case ScalarKind::Speed:
+    {
+      const std::vector<double> v =
+        this->Velocity(r[0], nullptr, this->Window(term, windowOverrideMs));
+      for (std::size_t t = 0; t < frames; ++t)
+      {
+        s[t] = Norm(v[t], v[frames + t], v[2 * frames + t]);
+      }
+      break;
+    }
+    case ScalarKind::HorizontalDiameter:
+    {
+      std::fill(s, s + frames, 0.0);
+      for (std::size_t i = 0; i < r.size(); ++i)
+      {
+        for (std::size_t j = i + 1; j < r.size(); ++j)
+        {
+          const PointColumns p = this->P(r[i]), q = this->P(r[j]);
+          for (std::size_t t = 0; t < frames; ++t)
+          {
+            const double dx = p.X[t] - q.X[t], dz = p.Z[t] - q.Z[t];
+            const double squared = dx * dx + dz * dz;
+            s[t] = s[t] < squared ? squared : s[t];
+          }
+        }
+      }
+      for (std::size_t t = 0; t < frames; ++t)
+      {
+        s[t] = std::sqrt(s[t]);
+      }
+      break;
+    }
+  }
+  return values;
+}
+
+} // namespace mocap
