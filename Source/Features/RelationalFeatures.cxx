@@ -18,8 +18,9 @@ namespace
 // beyond the rounding of either side. Within that band the angle is computed as the scalar path
 // computes it, so the result is bit for bit the same.
 void AngleHoldsAt(const Threshold& threshold, const std::vector<double>& cosines, double limit,
-  std::vector<std::uint8_t>& holds)
+  bool fails, std::vector<std::uint8_t>& holds)
 {
+  const std::uint8_t flip = fails ? 1 : 0;
   constexpr double Band = 1e-9;
   const double limitCosine = std::cos(limit * (M_PI / 180.0));
   const bool above = threshold.Op == Compare::Greater || threshold.Op == Compare::GreaterEqual;
@@ -27,14 +28,16 @@ void AngleHoldsAt(const Threshold& threshold, const std::vector<double>& cosines
   int nearLimit = 0;
   for (std::size_t t = 0; t < frames; ++t)
   {
-    holds[t] = above ? cosines[t] < limitCosine : cosines[t] > limitCosine;
+    holds[t] = static_cast<std::uint8_t>(
+      (above ? cosines[t] < limitCosine : cosines[t] > limitCosine) ^ flip);
     nearLimit += std::abs(cosines[t] - limitCosine) <= Band ? 1 : 0;
   }
   for (std::size_t t = 0; t < frames && nearLimit > 0; ++t)
   {
     if (std::abs(cosines[t] - limitCosine) <= Band)
     {
-      holds[t] = threshold.HoldsAt(AngleOfCosine(cosines[t]), limit);
+      holds[t] =
+        static_cast<std::uint8_t>(threshold.HoldsAt(AngleOfCosine(cosines[t]), limit) ^ flip);
     }
   }
 }
@@ -45,47 +48,49 @@ bool IsAngle(ScalarKind kind)
     kind == ScalarKind::AngleToUp;
 }
 
-// Threshold::HoldsAt for every frame, the comparison chosen once.
-void HoldsAt(const Threshold& threshold, const std::vector<double>& s, double limit,
+// Threshold::HoldsAt for every frame, the comparison chosen once; with `fails`, where it fails.
+void HoldsAt(const Threshold& threshold, const std::vector<double>& s, double limit, bool fails,
   std::vector<std::uint8_t>& holds)
 {
   const std::size_t frames = s.size();
+  const std::uint8_t flip = fails ? 1 : 0;
   switch (threshold.Op)
   {
     case Compare::Greater:
       for (std::size_t t = 0; t < frames; ++t)
       {
-        holds[t] = s[t] > limit;
+        holds[t] = static_cast<std::uint8_t>((s[t] > limit) ^ flip);
       }
       break;
     case Compare::GreaterEqual:
       for (std::size_t t = 0; t < frames; ++t)
       {
-        holds[t] = s[t] >= limit;
+        holds[t] = static_cast<std::uint8_t>((s[t] >= limit) ^ flip);
       }
       break;
     case Compare::Less:
       for (std::size_t t = 0; t < frames; ++t)
       {
-        holds[t] = s[t] < limit;
+        holds[t] = static_cast<std::uint8_t>((s[t] < limit) ^ flip);
       }
       break;
     case Compare::LessEqual:
       for (std::size_t t = 0; t < frames; ++t)
       {
-        holds[t] = s[t] <= limit;
+        holds[t] = static_cast<std::uint8_t>((s[t] <= limit) ^ flip);
       }
       break;
   }
 }
 
-std::vector<double> ScalarOf(
-  const TermEvaluator& evaluator, const FeatureDefinition& feature, const Rule& rule)
+// The feature's scalar per frame into `s` (`other` holds further terms).
+void ScalarOf(const TermEvaluator& evaluator, const FeatureDefinition& feature, const Rule& rule,
+  std::vector<double>& s, std::vector<double>& other)
 {
-  std::vector<double> s = evaluator.Evaluate(feature.Terms[0], rule.WindowMs);
+  evaluator.Evaluate(feature.Terms[0], rule.WindowMs, false, s);
   for (std::size_t k = 1; k < feature.Terms.size(); ++k)
   {
-    const std::vector<double> other = evaluator.Evaluate(feature.Terms[k], rule.WindowMs);
+    evaluator.Evaluate(feature.Terms[k], rule.WindowMs, false, other);
     for (std::size_t t = 0; t < s.size(); ++t)
     {
       switch (feature.How)
@@ -111,7 +116,6 @@ std::vector<double> ScalarOf(
       value = std::abs(value - feature.Offset);
     }
   }
-  return s;
 }
 }
 
@@ -138,7 +142,9 @@ std::vector<double> FeatureScalar(
   {
     return {};
   }
-  return ScalarOf(TermEvaluator(motion, feature.RolesUsed()), feature, feature.RuleFor(variant));
+  std::vector<double> s, other;
+  ScalarOf(TermEvaluator(motion, feature.RolesUsed()), feature, feature.RuleFor(variant), s, other);
+  return s;
 }
 
 bool ComputeFeatures(const Motion& motion, const FeatureSelection& selection, FeatureMatrix& matrix,
@@ -167,6 +173,8 @@ bool ComputeFeatures(const Motion& motion, const FeatureSelection& selection, Fe
     trace ? TraceColumnOfFrames(frames, motion.FrameRate, trace->Columns) : std::vector<int>();
   const TermEvaluator evaluator(motion, selection.RolesUsed());
   std::vector<std::uint8_t> strict(frames), stays(frames);
+  // Reused from feature to feature: the terms write every frame.
+  std::vector<double> s, other;
   for (int i = 0; i < count; ++i)
   {
     const FeatureDefinition& feature = *selection.Features[i];
@@ -175,30 +183,31 @@ bool ComputeFeatures(const Motion& motion, const FeatureSelection& selection, Fe
     // angles themselves.
     const bool inCosines =
       !trace && feature.Terms.size() == 1 && !feature.Absolute && IsAngle(feature.Terms[0].Kind);
-    const std::vector<double> s = inCosines
-      ? evaluator.Evaluate(feature.Terms[0], rule.WindowMs, true)
-      : ScalarOf(evaluator, feature, rule);
+    if (inCosines)
+    {
+      evaluator.Evaluate(feature.Terms[0], rule.WindowMs, true, s);
+    }
+    else
+    {
+      ScalarOf(evaluator, feature, rule, s, other);
+    }
     const auto holdsAt = inCosines ? AngleHoldsAt : HoldsAt;
-    // Thresholds resolved once, then the hysteresis machine (Primitives.h) in one pass.
-    const double onLimit = rule.On.Limit(measures);
-    const double offLimit = rule.Off.Limit(measures);
-    // Codes hold the first 64 features (a selection of all 70 is evaluated for traces).
-    holdsAt(rule.On, s, onLimit, strict);
-    // Where the off test fails the state stays; without hysteresis nothing but the on test holds
-    // it (HysteresisStep with both tests the same).
-    std::fill(stays.begin(), stays.end(), 0);
+    // Thresholds resolved once, then the hysteresis machine (Primitives.h) in one pass: on where
+    // the on test holds, staying where the off test fails (without hysteresis, only the on test).
+    holdsAt(rule.On, s, rule.On.Limit(measures), false, strict);
     if (rule.Hysteresis)
     {
-      holdsAt(rule.Off, s, offLimit, stays);
-      for (std::uint8_t& stay : stays)
-      {
-        stay ^= 1;
-      }
+      holdsAt(rule.Off, s, rule.Off.Limit(measures), true, stays);
+    }
+    else
+    {
+      std::fill(stays.begin(), stays.end(), 0);
     }
     // HysteresisStep of 0/1 values, without branches.
     std::uint8_t state = 0;
     std::uint8_t* bits = matrix.Bits.data() + i;
     std::uint64_t* codes = matrix.Codes.data();
+    // Codes hold the first 64 features (a selection of all 70 is evaluated for traces).
     const int shift = i < 64 ? i : 0;
     const std::uint64_t inCode = i < 64 ? 1 : 0;
     for (int t = 0; t < frames; ++t)

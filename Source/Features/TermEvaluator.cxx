@@ -217,11 +217,11 @@ void TermEvaluator::Capsules(const ScalarTerm& term, double* __restrict s) const
   }
 }
 
-std::vector<double> TermEvaluator::Evaluate(
-  const ScalarTerm& term, double windowOverrideMs, bool cosines) const
+void TermEvaluator::Evaluate(
+  const ScalarTerm& term, double windowOverrideMs, bool cosines, std::vector<double>& values) const
 {
   const std::size_t frames = static_cast<std::size_t>(this->Frames);
-  std::vector<double> values(frames);
+  values.resize(frames);
   double* s = values.data();
   const std::vector<Role>& r = term.Points;
   switch (term.Kind)
@@ -317,7 +317,6 @@ std::vector<double> TermEvaluator::Evaluate(
       break;
     }
   }
-  return values;
 }
 
 } // namespace mocap

@@ -48,9 +48,10 @@ public:
     this->Transpose(roles);
   }
 
-  /// The term's scalar per frame; angles as their cosines when `cosines` is set.
-  std::vector<double> Evaluate(
-    const ScalarTerm& term, double windowOverrideMs, bool cosines = false) const;
+  /// The term's scalar per frame into `values` (resized to the frames, every one written);
+  /// angles as their cosines when `cosines` is set.
+  void Evaluate(const ScalarTerm& term, double windowOverrideMs, bool cosines,
+    std::vector<double>& values) const;
 
 private:
   PointColumns P(Role role) const
