@@ -186,14 +186,6 @@ public:
       }
       power += negativeExponent ? -exponent : exponent;
     }
-    if (power <= 0 && power >= -22 && mantissa < static_cast<std::uint64_t>(MaximumMagnitude))
-    {
-      // Below the limit already (dividing by 10^k does not grow it): nothing waits on the
-      // division, which would otherwise hold up the next number.
-      const double magnitude = static_cast<double>(mantissa) / PowersOfTen[-power];
-      value = negative ? -magnitude : magnitude;
-      return p;
-    }
     if (power < -22 || power > 22)
     {
       return nullptr;

@@ -138,19 +138,21 @@ int FeatureMatrix::Find(const std::string& id) const
 std::vector<double> FeatureScalar(
   const Motion& motion, const FeatureDefinition& feature, QuirkVariant variant)
 {
-  if (!MissingRoles(motion.Skel, feature.RolesUsed()).empty())
+  const std::vector<Role> roles = feature.RolesUsed();
+  if (!MissingRoles(motion.Skel, roles).empty())
   {
     return {};
   }
   std::vector<double> s, other;
-  ScalarOf(TermEvaluator(motion, feature.RolesUsed()), feature, feature.RuleFor(variant), s, other);
+  ScalarOf(TermEvaluator(motion, roles), feature, feature.RuleFor(variant), s, other);
   return s;
 }
 
 bool ComputeFeatures(const Motion& motion, const FeatureSelection& selection, FeatureMatrix& matrix,
   Diagnostics& diagnostics, FeatureTrace* trace)
 {
-  if (!RequireRoles(motion.Skel, selection.RolesUsed(), motion.SourcePath, diagnostics))
+  const std::vector<Role> roles = selection.RolesUsed();
+  if (!RequireRoles(motion.Skel, roles, motion.SourcePath, diagnostics))
   {
     return false;
   }
@@ -171,7 +173,7 @@ bool ComputeFeatures(const Motion& motion, const FeatureSelection& selection, Fe
   const BodyMeasures measures = BodyMeasures::FromFirstFrame(motion);
   const std::vector<int> columnOfFrame =
     trace ? TraceColumnOfFrames(frames, motion.FrameRate, trace->Columns) : std::vector<int>();
-  const TermEvaluator evaluator(motion, selection.RolesUsed());
+  const TermEvaluator evaluator(motion, roles);
   std::vector<std::uint8_t> strict(frames), stays(frames);
   // Reused from feature to feature: the terms write every frame.
   std::vector<double> s, other;

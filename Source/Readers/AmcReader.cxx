@@ -23,7 +23,7 @@ bool IsFrameNumber(std::string_view word, long& number)
     return false;
   }
   const auto result = std::from_chars(word.data(), word.data() + word.size(), number);
-  return !word.empty() && result.ec == std::errc() && result.ptr == word.data() + word.size();
+  return result.ec == std::errc() && result.ptr == word.data() + word.size();
 }
 
 }

@@ -384,9 +384,14 @@ TEST_F(MocapQueryTest, GalleryWritesTheExampleAndOneRowPerHit)
   std::remove(out.c_str());
 
   // As vector graphics: the poses stick figures of 2D lines, the labels text, in SVG and PDF.
+  // The squat's knees, two hits, to `path` (with `options`).
+  const auto kneeGallery = [&](const std::string& options, const std::string& path)
+  {
+    return RunMocap("gallery -q " + Index + " --example '" + DataPath(Squat) +
+      "' --features A.kneeRightAngle,A.kneeLeftAngle --top 2 " + options + "-o " + path);
+  };
   const std::string svgPath = Index + ".svg";
-  const auto svg = RunMocap("gallery -q " + Index + " --example '" + DataPath(Squat) +
-    "' --features A.kneeRightAngle,A.kneeLeftAngle --top 2 --poses 3 -o " + svgPath);
+  const auto svg = kneeGallery("--poses 3 ", svgPath);
   ASSERT_EQ(svg.ExitCode, 0) << svg.Err;
   const std::string svgText = test::FileBytes(svgPath);
   EXPECT_EQ(svgText.rfind("<?xml", 0), 0u);
@@ -401,8 +406,7 @@ TEST_F(MocapQueryTest, GalleryWritesTheExampleAndOneRowPerHit)
   EXPECT_GT(lines, 3u * 3u * 15u) << "the bones as lines";
   std::remove(svgPath.c_str());
   const std::string pdf = Index + ".pdf";
-  const auto vector = RunMocap("gallery -q " + Index + " --example '" + DataPath(Squat) +
-    "' --features A.kneeRightAngle,A.kneeLeftAngle --top 2 -o " + pdf);
+  const auto vector = kneeGallery("", pdf);
   ASSERT_EQ(vector.ExitCode, 0) << vector.Err;
   const std::string pdfBytes = test::FileBytes(pdf);
   EXPECT_EQ(pdfBytes.rfind("%PDF-", 0), 0u);

@@ -8,8 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace mocap
@@ -64,26 +66,40 @@ TEST(FeatureDigestTest, EverySharedRecordingGivesTheFeatureBitsOfBefore)
 {
   const std::vector<Digest> digests = ReadDigests();
   ASSERT_EQ(digests.size(), 950u);
+  // Each set's selection once, each recording read once for both sets.
+  std::map<std::string, FeatureSelection> selections;
+  for (const char* set : { "A", "B" })
+  {
+    Diagnostics diagnostics;
+    ASSERT_TRUE(ResolveFeatureSelection(
+      set, "", "", QuirkVariant::BodyRelative, selections[set], diagnostics))
+      << diagnostics.Report();
+  }
+  std::vector<const Digest*> byPath;
+  for (const Digest& digest : digests)
+  {
+    byPath.push_back(&digest);
+  }
+  std::stable_sort(byPath.begin(), byPath.end(),
+    [](const Digest* a, const Digest* b) { return a->Path < b->Path; });
   std::string loadedPath;
   Motion motion;
   int checkedFrames = 0;
-  for (const Digest& digest : digests)
+  for (const Digest* digest : byPath)
   {
-    SCOPED_TRACE(digest.Set + " " + digest.Path);
-    if (digest.Path != loadedPath)
+    SCOPED_TRACE(digest->Set + " " + digest->Path);
+    if (digest->Path != loadedPath)
     {
-      motion = test::Load(digest.Path);
-      loadedPath = digest.Path;
+      motion = test::Load(digest->Path);
+      loadedPath = digest->Path;
     }
-    FeatureSelection selection;
+    ASSERT_EQ(selections.count(digest->Set), 1u);
     Diagnostics diagnostics;
-    ASSERT_TRUE(ResolveFeatureSelection(
-      digest.Set, "", "", QuirkVariant::BodyRelative, selection, diagnostics))
-      << diagnostics.Report();
     FeatureMatrix matrix;
-    ASSERT_TRUE(ComputeFeatures(motion, selection, matrix, diagnostics)) << diagnostics.Report();
-    ASSERT_EQ(matrix.FrameCount, digest.Frames);
-    EXPECT_EQ(Fnv1a(matrix.Codes), digest.Hash);
+    ASSERT_TRUE(ComputeFeatures(motion, selections[digest->Set], matrix, diagnostics))
+      << diagnostics.Report();
+    ASSERT_EQ(matrix.FrameCount, digest->Frames);
+    EXPECT_EQ(Fnv1a(matrix.Codes), digest->Hash);
     checkedFrames += matrix.FrameCount;
   }
   EXPECT_EQ(checkedFrames, 2 * (45030 + 8510 + 121380 + 31914));
