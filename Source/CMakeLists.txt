@@ -59,10 +59,11 @@ target_compile_features(MocapCore PUBLIC cxx_std_17)
 # Square roots need not set errno and floating-point operations raise no traps the core would
 # catch: without either assumption GCC keeps a branch in each loop over frames that takes a square
 # root or divides by a selected value, and does not vectorize it. Neither flag changes a result
-# (no reassociation, no contraction; FeatureDigestTest holds the bits); the core reads errno only
-# after system calls.
+# (no reassociation; FeatureDigestTest holds the bits); the core reads errno only after system
+# calls. No contraction into fused multiply-adds, which GCC does by default in C++ wherever the
+# target has them: the AVX-512 clones of the loops (Core/VectorClones.h) would round otherwise.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(MocapCore PRIVATE -fno-math-errno -fno-trapping-math)
+  target_compile_options(MocapCore PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
 endif()
 # Installed as Mocap::Core of the CMake package (MocapConfig.cmake), headers as they lie here.
 install(TARGETS MocapCore EXPORT MocapTargets LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Features/Primitives.h"
 
+#include "Core/VectorClones.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -26,7 +28,7 @@ int VelocityWindowFrames(double windowMs, double frameRate)
   return frames < 1 ? 1 : static_cast<int>(frames);
 }
 
-void SmoothedVelocity(
+mocap_VectorClones void SmoothedVelocity(
   const double* trajectory, long size, double frameRate, double windowMs, double* velocity)
 {
   if (size < 2)

@@ -2,16 +2,32 @@
 #include "Features/RelationalFeatures.h"
 
 #include "Core/Motion.h"
+#include "Core/VectorClones.h"
 #include "Features/Primitives.h"
 #include "Features/TermEvaluator.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace mocap
 {
 namespace
 {
+constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+// holds[t] = test(s[t]) ^ flip for every frame. Restricted pointers let the loop vectorize: a
+// byte stored through a vector's operator[] may alias anything, the scalars included.
+template <typename Test>
+mocap_VectorClones void Decide(const double* __restrict s, std::size_t frames, std::uint8_t flip,
+  std::uint8_t* __restrict holds, const Test& test)
+{
+  for (std::size_t t = 0; t < frames; ++t)
+  {
+    holds[t] = static_cast<std::uint8_t>(test(s[t]) ^ flip);
+  }
+}
+
 // Threshold::HoldsAt of the angles whose cosines are given, without acos where the cosine is
 // clear of the limit's: the angle falls as the cosine rises, and a cosine more than 1e-9 from
 // the limit's puts the angle more than 5.7e-8 degrees from the limit (|d acos / dc| >= 1), far
@@ -25,20 +41,67 @@ void AngleHoldsAt(const Threshold& threshold, const std::vector<double>& cosines
   const double limitCosine = std::cos(limit * (M_PI / 180.0));
   const bool above = threshold.Op == Compare::Greater || threshold.Op == Compare::GreaterEqual;
   const std::size_t frames = cosines.size();
-  int nearLimit = 0;
+  const double* c = cosines.data();
+  if (above)
+  {
+    Decide(c, frames, flip, holds.data(), [limitCosine](double v) { return v < limitCosine; });
+  }
+  else
+  {
+    Decide(c, frames, flip, holds.data(), [limitCosine](double v) { return v > limitCosine; });
+  }
   for (std::size_t t = 0; t < frames; ++t)
   {
-    holds[t] = static_cast<std::uint8_t>(
-      (above ? cosines[t] < limitCosine : cosines[t] > limitCosine) ^ flip);
-    nearLimit += std::abs(cosines[t] - limitCosine) <= Band ? 1 : 0;
-  }
-  for (std::size_t t = 0; t < frames && nearLimit > 0; ++t)
-  {
-    if (std::abs(cosines[t] - limitCosine) <= Band)
+    if (std::abs(c[t] - limitCosine) <= Band)
     {
-      holds[t] =
-        static_cast<std::uint8_t>(threshold.HoldsAt(AngleOfCosine(cosines[t]), limit) ^ flip);
+      holds[t] = static_cast<std::uint8_t>(threshold.HoldsAt(AngleOfCosine(c[t]), limit) ^ flip);
     }
+  }
+}
+
+// The largest squared ratio whose square root passes `< limit` (strict) or `<= limit`; -1 when
+// none does. A correctly rounded square root is monotone, so the ratios that pass are exactly those
+// up to this one. `limit` is finite.
+double LargestPassingSquare(double limit, bool strict)
+{
+  const auto passes = [limit, strict](double squared)
+  {
+    const double root = std::sqrt(squared);
+    return strict ? root < limit : root <= limit;
+  };
+  if (limit < 0)
+  {
+    return -1.0;
+  }
+  double squared = limit * limit;
+  while (!passes(squared))
+  {
+    if (squared == 0)
+    {
+      return -1.0;
+    }
+    squared = std::nextafter(squared, 0.0);
+  }
+  while (passes(std::nextafter(squared, Infinity)))
+  {
+    squared = std::nextafter(squared, Infinity);
+  }
+  return squared;
+}
+
+// Threshold::HoldsAt of a lone touch feature's scalar (the square root of the least squared
+// capsule ratio), decided on the squared ratios without a division (TermEvaluator::
+// CapsulesWithin): `> limit` holds where `<= limit` fails, `>= limit` where `< limit` fails.
+void CapsuleHoldsAt(const TermEvaluator& evaluator, const ScalarTerm& term,
+  const Threshold& threshold, double limit, bool fails, std::vector<std::uint8_t>& holds)
+{
+  const bool below = threshold.Op == Compare::Less || threshold.Op == Compare::LessEqual;
+  const bool strict = threshold.Op == Compare::Less || threshold.Op == Compare::GreaterEqual;
+  evaluator.CapsulesWithin(term, LargestPassingSquare(limit, strict), holds.data());
+  const std::uint8_t flip = (below ? 0 : 1) ^ (fails ? 1 : 0);
+  for (std::uint8_t& value : holds)
+  {
+    value ^= flip;
   }
 }
 
@@ -52,34 +115,40 @@ bool IsAngle(ScalarKind kind)
 void HoldsAt(const Threshold& threshold, const std::vector<double>& s, double limit, bool fails,
   std::vector<std::uint8_t>& holds)
 {
-  const std::size_t frames = s.size();
   const std::uint8_t flip = fails ? 1 : 0;
+  const std::size_t frames = s.size();
+  std::uint8_t* out = holds.data();
   switch (threshold.Op)
   {
     case Compare::Greater:
-      for (std::size_t t = 0; t < frames; ++t)
-      {
-        holds[t] = static_cast<std::uint8_t>((s[t] > limit) ^ flip);
-      }
+      Decide(s.data(), frames, flip, out, [limit](double v) { return v > limit; });
       break;
     case Compare::GreaterEqual:
-      for (std::size_t t = 0; t < frames; ++t)
-      {
-        holds[t] = static_cast<std::uint8_t>((s[t] >= limit) ^ flip);
-      }
+      Decide(s.data(), frames, flip, out, [limit](double v) { return v >= limit; });
       break;
     case Compare::Less:
-      for (std::size_t t = 0; t < frames; ++t)
-      {
-        holds[t] = static_cast<std::uint8_t>((s[t] < limit) ^ flip);
-      }
+      Decide(s.data(), frames, flip, out, [limit](double v) { return v < limit; });
       break;
     case Compare::LessEqual:
-      for (std::size_t t = 0; t < frames; ++t)
-      {
-        holds[t] = static_cast<std::uint8_t>((s[t] <= limit) ^ flip);
-      }
+      Decide(s.data(), frames, flip, out, [limit](double v) { return v <= limit; });
       break;
+  }
+}
+
+// HysteresisStep of 0/1 values, without branches, into feature i's bits (a row of `count` per
+// frame) and codes, which hold the first 64 features (a selection of all 70 is evaluated for
+// traces). Restricted pointers: the byte stores would otherwise reload every other pointer.
+void Switch(const std::uint8_t* __restrict strict, const std::uint8_t* __restrict stays, int frames,
+  int count, int i, std::uint8_t* __restrict bits, std::uint64_t* __restrict codes)
+{
+  std::uint8_t state = 0;
+  const int shift = i < 64 ? i : 0;
+  const std::uint64_t inCode = i < 64 ? 1 : 0;
+  for (int t = 0; t < frames; ++t)
+  {
+    state = static_cast<std::uint8_t>(strict[t] | (stays[t] & state));
+    bits[static_cast<std::size_t>(t) * count + i] = state;
+    codes[t] |= (std::uint64_t(state) & inCode) << shift;
   }
 }
 
@@ -181,43 +250,46 @@ bool ComputeFeatures(const Motion& motion, const FeatureSelection& selection, Fe
   {
     const FeatureDefinition& feature = *selection.Features[i];
     const Rule& rule = feature.RuleFor(selection.Variant);
-    // A lone angle is thresholded on its cosine (no acos but near the limits); traces need the
-    // angles themselves.
-    const bool inCosines =
-      !trace && feature.Terms.size() == 1 && !feature.Absolute && IsAngle(feature.Terms[0].Kind);
+    const double onLimit = rule.On.Limit(measures), offLimit = rule.Off.Limit(measures);
+    // A lone angle is thresholded on its cosine (no acos but near the limits), a lone touch on
+    // squared distances (no division but near the limits); traces need the scalars themselves.
+    const bool lone = !trace && feature.Terms.size() == 1 && !feature.Absolute;
+    const ScalarKind kind = feature.Terms[0].Kind;
+    const bool inCosines = lone && IsAngle(kind);
+    const bool inSquares = lone && kind == ScalarKind::Capsules && std::isfinite(onLimit) &&
+      (!rule.Hysteresis || std::isfinite(offLimit));
     if (inCosines)
     {
       evaluator.Evaluate(feature.Terms[0], rule.WindowMs, true, s);
     }
-    else
+    else if (!inSquares)
     {
       ScalarOf(evaluator, feature, rule, s, other);
     }
-    const auto holdsAt = inCosines ? AngleHoldsAt : HoldsAt;
     // Thresholds resolved once, then the hysteresis machine (Primitives.h) in one pass: on where
     // the on test holds, staying where the off test fails (without hysteresis, only the on test).
-    holdsAt(rule.On, s, rule.On.Limit(measures), false, strict);
+    const auto decide =
+      [&](const Threshold& threshold, double limit, bool fails, std::vector<std::uint8_t>& holds)
+    {
+      if (inSquares)
+      {
+        CapsuleHoldsAt(evaluator, feature.Terms[0], threshold, limit, fails, holds);
+      }
+      else
+      {
+        (inCosines ? AngleHoldsAt : HoldsAt)(threshold, s, limit, fails, holds);
+      }
+    };
+    decide(rule.On, onLimit, false, strict);
     if (rule.Hysteresis)
     {
-      holdsAt(rule.Off, s, rule.Off.Limit(measures), true, stays);
+      decide(rule.Off, offLimit, true, stays);
     }
     else
     {
       std::fill(stays.begin(), stays.end(), 0);
     }
-    // HysteresisStep of 0/1 values, without branches.
-    std::uint8_t state = 0;
-    std::uint8_t* bits = matrix.Bits.data() + i;
-    std::uint64_t* codes = matrix.Codes.data();
-    // Codes hold the first 64 features (a selection of all 70 is evaluated for traces).
-    const int shift = i < 64 ? i : 0;
-    const std::uint64_t inCode = i < 64 ? 1 : 0;
-    for (int t = 0; t < frames; ++t)
-    {
-      state = static_cast<std::uint8_t>(strict[t] | (stays[t] & state));
-      bits[static_cast<std::size_t>(t) * count] = state;
-      codes[t] |= (std::uint64_t(state) & inCode) << shift;
-    }
+    Switch(strict.data(), stays.data(), frames, count, i, matrix.Bits.data(), matrix.Codes.data());
     if (trace)
     {
       AddToTrace(feature, rule, s, measures, columnOfFrame, i, *trace);

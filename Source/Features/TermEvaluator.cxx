@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Features/TermEvaluator.h"
 
+#include "Core/VectorClones.h"
 #include "Features/Primitives.h"
 
 #include <algorithm>
@@ -33,7 +34,7 @@ inline void Normalize(double& x, double& y, double& z)
 // s = n . (d - c), or n . v with a velocity v (three columns), n the unit normal `normal` gives
 // for the frame. Two loops rather than a test per frame: each compiles to vector instructions.
 template <typename Normal>
-void Project(const Normal& normal, PointColumns c, PointColumns d,
+mocap_VectorClones void Project(const Normal& normal, PointColumns c, PointColumns d,
   const std::vector<double>& velocity, std::size_t frames, double* __restrict s)
 {
   if (!velocity.empty())
@@ -52,6 +53,79 @@ void Project(const Normal& normal, PointColumns c, PointColumns d,
     double nx, ny, nz;
     normal(t, nx, ny, nz);
     s[t] = nx * (d.X[t] - c.X[t]) + ny * (d.Y[t] - c.Y[t]) + nz * (d.Z[t] - c.Z[t]);
+  }
+}
+
+// (distance(q, axis a-b) / (k |b - a|))^2 of one capsule at frame t, infinite past an open end
+// or for a bone of no length. Every candidate computed, then selected: loops over frames of it
+// have no branches.
+inline double CapsuleRatio(PointColumns a, PointColumns b, PointColumns q, double kSquared,
+  double openA, double openB, std::size_t t)
+{
+  const double ax = b.X[t] - a.X[t], ay = b.Y[t] - a.Y[t], az = b.Z[t] - a.Z[t];
+  const double lengthSquared = ax * ax + ay * ay + az * az;
+  const double safeLengthSquared = lengthSquared == 0 ? 1.0 : lengthSquared;
+  const double fx = q.X[t] - a.X[t], fy = q.Y[t] - a.Y[t], fz = q.Z[t] - a.Z[t];
+  const double along = (fx * ax + fy * ay + fz * az) / safeLengthSquared;
+  const double ex = fx - along * ax, ey = fy - along * ay, ez = fz - along * az;
+  const double bx = q.X[t] - b.X[t], by = q.Y[t] - b.Y[t], bz = q.Z[t] - b.Z[t];
+  const double toA = (fx * fx + fy * fy + fz * fz) + openA;
+  const double toB = (bx * bx + by * by + bz * bz) + openB;
+  const double toAxis = ex * ex + ey * ey + ez * ez;
+  const double distanceSquared = along < 0 ? toA : along > 1 ? toB : toAxis;
+  const double scaled = distanceSquared / (kSquared * safeLengthSquared);
+  return lengthSquared == 0 ? Infinity : scaled;
+}
+
+// An open end as infinity added to the squared distance past it (exact: adding 0 changes
+// nothing): a select on the flag would keep the loops from vectorizing.
+inline double OpenEnd(bool capped)
+{
+  return capped ? 0.0 : Infinity;
+}
+
+// Adds 1 to in[t] where the capsule is surely within `bound` (its squared ratio at most it), 1 to
+// near[t] where it is too near a decision to tell (CapsulesWithin). The pointers are restricted
+// parameters so that the loop vectorizes without tests for overlap.
+mocap_VectorClones void CompareCapsule(PointColumns a, PointColumns b, PointColumns q,
+  double kSquared, double openA, double openB, double bound, std::size_t frames,
+  double* __restrict in, double* __restrict near)
+{
+  // The comparisons below err by a few units in the last place (the distance to the axis as
+  // |f x a|^2 / |a|^2 instead of |f - (f.a / |a|^2) a|^2, products for quotients); a relative band
+  // of 1e-7 leaves them eight orders of magnitude to spare.
+  constexpr double Band = 1e-7;
+  // Lengths so short that bound times length^4 could underflow are left to the exact path.
+  constexpr double ShortestLengthSquared = 1e-60;
+  // Near the axis the distance to it cancels (|f|^2 against its part along the axis); its error
+  // relative to a distance at the bound stays below 1e-11 while bound k^2 is at least 1e-4.
+  constexpr double SmallestScaledBound = 1e-4;
+  const bool exactOnly = !(bound * kSquared >= SmallestScaledBound);
+  for (std::size_t t = 0; t < frames; ++t)
+  {
+    const double ax = b.X[t] - a.X[t], ay = b.Y[t] - a.Y[t], az = b.Z[t] - a.Z[t];
+    const double lengthSquared = ax * ax + ay * ay + az * az;
+    const double fx = q.X[t] - a.X[t], fy = q.Y[t] - a.Y[t], fz = q.Z[t] - a.Z[t];
+    const double dot = fx * ax + fy * ay + fz * az;
+    const double bx = q.X[t] - b.X[t], by = q.Y[t] - b.Y[t], bz = q.Z[t] - b.Z[t];
+    const double toA = (fx * fx + fy * fy + fz * fz) + openA;
+    const double toB = (bx * bx + by * by + bz * bz) + openB;
+    const double cx = fy * az - fz * ay, cy = fz * ax - fx * az, cz = fx * ay - fy * ax;
+    // Past an end the squared distance against bound k^2 |a|^2, along the axis the squared
+    // distance times |a|^2 against bound k^2 |a|^4.
+    const double allowed = bound * (kSquared * lengthSquared);
+    // Tests combined with | and & rather than || and &&, which would branch.
+    const bool beforeA = dot < 0;
+    const bool pastB = dot > lengthSquared;
+    const double distance = beforeA ? toA : pastB ? toB : cx * cx + cy * cy + cz * cz;
+    const double limit = (beforeA | pastB) ? allowed : allowed * lengthSquared;
+    const double endBand = Band * lengthSquared;
+    const bool doubtful = exactOnly | (lengthSquared < ShortestLengthSquared) |
+      (std::abs(dot) <= endBand) | (std::abs(dot - lengthSquared) <= endBand) |
+      (std::abs(distance - limit) <= Band * limit);
+    const bool inside = (lengthSquared != 0) & (distance <= limit) & !doubtful;
+    in[t] += inside ? 1.0 : 0.0;
+    near[t] += doubtful & (lengthSquared != 0) ? 1.0 : 0.0;
   }
 }
 
@@ -124,7 +198,8 @@ std::vector<double> TermEvaluator::Velocity(Role q, const Role* c, double window
 // Plane through a, b, c (normal (a - c) x (b - c)) or normal plane of a -> b (normal b - a),
 // normalized; signed distance of d from the plane through c, or with a velocity term the velocity
 // of d - c along the normal.
-void TermEvaluator::Plane(const ScalarTerm& term, double windowMs, double* s) const
+mocap_VectorClones void TermEvaluator::Plane(
+  const ScalarTerm& term, double windowMs, double* s) const
 {
   const std::vector<Role>& r = term.Points;
   const PointColumns a = this->P(r[0]), b = this->P(r[1]), c = this->P(r[2]), d = this->P(r[3]);
@@ -161,8 +236,8 @@ void TermEvaluator::Plane(const ScalarTerm& term, double windowMs, double* s) co
 }
 
 // Angle in degrees between a - b and c - d.
-void TermEvaluator::Angle(PointColumns a, PointColumns b, PointColumns c, PointColumns d,
-  bool cosines, double* __restrict s) const
+mocap_VectorClones void TermEvaluator::Angle(PointColumns a, PointColumns b, PointColumns c,
+  PointColumns d, bool cosines, double* __restrict s) const
 {
   const std::size_t frames = static_cast<std::size_t>(this->Frames);
   for (std::size_t t = 0; t < frames; ++t)
@@ -179,9 +254,8 @@ void TermEvaluator::Angle(PointColumns a, PointColumns b, PointColumns c, PointC
   }
 }
 
-// min over capsules of (distance(q, axis a-b) / (k |b - a|))^2, infinite past an open end, then
-// its square root.
-void TermEvaluator::Capsules(const ScalarTerm& term, double* __restrict s) const
+// min over capsules of (distance(q, axis a-b) / (k |b - a|))^2, then its square root.
+mocap_VectorClones void TermEvaluator::Capsules(const ScalarTerm& term, double* __restrict s) const
 {
   const std::size_t frames = static_cast<std::size_t>(this->Frames);
   std::fill(s, s + frames, Infinity);
@@ -189,25 +263,10 @@ void TermEvaluator::Capsules(const ScalarTerm& term, double* __restrict s) const
   {
     const PointColumns a = this->P(capsule.A), b = this->P(capsule.B), q = this->P(capsule.Q);
     const double kSquared = capsule.K * capsule.K;
-    // An open end as infinity added to the squared distance past it (exact: adding 0 changes
-    // nothing): a select on the flag would keep the loop from vectorizing.
-    const double openA = capsule.CapA ? 0.0 : Infinity, openB = capsule.CapB ? 0.0 : Infinity;
+    const double openA = OpenEnd(capsule.CapA), openB = OpenEnd(capsule.CapB);
     for (std::size_t t = 0; t < frames; ++t)
     {
-      // Every candidate computed, then selected: a loop without branches.
-      const double ax = b.X[t] - a.X[t], ay = b.Y[t] - a.Y[t], az = b.Z[t] - a.Z[t];
-      const double lengthSquared = ax * ax + ay * ay + az * az;
-      const double safeLengthSquared = lengthSquared == 0 ? 1.0 : lengthSquared;
-      const double fx = q.X[t] - a.X[t], fy = q.Y[t] - a.Y[t], fz = q.Z[t] - a.Z[t];
-      const double along = (fx * ax + fy * ay + fz * az) / safeLengthSquared;
-      const double ex = fx - along * ax, ey = fy - along * ay, ez = fz - along * az;
-      const double bx = q.X[t] - b.X[t], by = q.Y[t] - b.Y[t], bz = q.Z[t] - b.Z[t];
-      const double toA = (fx * fx + fy * fy + fz * fz) + openA;
-      const double toB = (bx * bx + by * by + bz * bz) + openB;
-      const double toAxis = ex * ex + ey * ey + ez * ez;
-      const double distanceSquared = along < 0 ? toA : along > 1 ? toB : toAxis;
-      const double scaled = distanceSquared / (kSquared * safeLengthSquared);
-      const double ratio = lengthSquared == 0 ? Infinity : scaled;
+      const double ratio = CapsuleRatio(a, b, q, kSquared, openA, openB, t);
       s[t] = ratio < s[t] ? ratio : s[t];
     }
   }
@@ -217,7 +276,40 @@ void TermEvaluator::Capsules(const ScalarTerm& term, double* __restrict s) const
   }
 }
 
-void TermEvaluator::Evaluate(
+void TermEvaluator::CapsulesWithin(
+  const ScalarTerm& term, double bound, std::uint8_t* __restrict within) const
+{
+  const std::size_t frames = static_cast<std::size_t>(this->Frames);
+  // Per frame: the capsules surely within, and those too near a decision to tell.
+  std::vector<double> sure(frames, 0.0), unsure(frames, 0.0);
+  for (const Capsule& capsule : term.Capsules)
+  {
+    CompareCapsule(this->P(capsule.A), this->P(capsule.B), this->P(capsule.Q),
+      capsule.K * capsule.K, OpenEnd(capsule.CapA), OpenEnd(capsule.CapB), bound, frames,
+      sure.data(), unsure.data());
+  }
+  for (std::size_t t = 0; t < frames; ++t)
+  {
+    within[t] = sure[t] != 0 ? 1 : 0;
+  }
+  for (std::size_t t = 0; t < frames; ++t)
+  {
+    if (unsure[t] != 0 && sure[t] == 0)
+    {
+      double least = Infinity;
+      for (const Capsule& capsule : term.Capsules)
+      {
+        const double ratio =
+          CapsuleRatio(this->P(capsule.A), this->P(capsule.B), this->P(capsule.Q),
+            capsule.K * capsule.K, OpenEnd(capsule.CapA), OpenEnd(capsule.CapB), t);
+        least = ratio < least ? ratio : least;
+      }
+      within[t] = least <= bound ? 1 : 0;
+    }
+  }
+}
+
+mocap_VectorClones void TermEvaluator::Evaluate(
   const ScalarTerm& term, double windowOverrideMs, bool cosines, std::vector<double>& values) const
 {
   const std::size_t frames = static_cast<std::size_t>(this->Frames);

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -52,6 +53,13 @@ public:
   /// angles as their cosines when `cosines` is set.
   void Evaluate(const ScalarTerm& term, double windowOverrideMs, bool cosines,
     std::vector<double>& values) const;
+
+  /// For a Capsules term: per frame 1 where the least squared capsule ratio (Evaluate's scalar
+  /// before its square root) is at most `bound`, else 0, bit for bit as thresholding Evaluate's
+  /// ratios would decide, but without a division: each capsule is compared as distance squared
+  /// against bound times length squared, and only a frame within 1e-7 of a decision (or of a
+  /// capsule's end) is computed as Evaluate computes it.
+  void CapsulesWithin(const ScalarTerm& term, double bound, std::uint8_t* within) const;
 
 private:
   PointColumns P(Role role) const

@@ -394,6 +394,36 @@ TEST(RelationalFeaturesSemanticsTest, ThrowsLiftTheHandAndExtendTheElbow)
 
 namespace mocap
 {
+namespace
+{
+// The feature's bits as thresholding its scalars (FeatureScalar, the path that computes every
+// value) decides them; `nearALimit` counts the frames whose scalar is within 1e-8 of a limit.
+std::vector<std::uint8_t> ThresholdedScalars(
+  const Motion& motion, const FeatureDefinition& feature, int& nearALimit)
+{
+  const Rule& rule = feature.RuleFor(QuirkVariant::BodyRelative);
+  const BodyMeasures measures = BodyMeasures::FromFirstFrame(motion);
+  const double on = rule.On.Limit(measures), off = rule.Off.Limit(measures);
+  std::vector<std::uint8_t> strict, lenient, bits;
+  nearALimit = 0;
+  for (double value : FeatureScalar(motion, feature))
+  {
+    strict.push_back(rule.On.HoldsAt(value, on));
+    lenient.push_back(rule.Hysteresis && !rule.Off.HoldsAt(value, off));
+    nearALimit +=
+      std::abs(value - on) < 1e-8 || (rule.Hysteresis && std::abs(value - off) < 1e-8) ? 1 : 0;
+  }
+  ApplyHysteresis(strict, lenient, bits);
+  return bits;
+}
+
+Eigen::Map<Eigen::Vector3d> PositionOf(Motion& motion, int frame, int joint)
+{
+  return Eigen::Map<Eigen::Vector3d>(
+    motion.Positions.data() + (static_cast<std::size_t>(frame) * motion.JointCount() + joint) * 3);
+}
+}
+
 // Angle features are thresholded on cosines, with the angle itself computed only near a limit.
 // The right knee is bent to angles a hair on either side of both limits (110 and 120 degrees,
 // down to 1e-13 degrees off), and the bits must be those of thresholding the angles themselves.
@@ -441,21 +471,73 @@ TEST(RelationalFeaturesTest, AnglesAtAHairFromTheirLimitsSwitchAsTheirDegreesSay
 
   const FeatureDefinition& feature = *FeaturesOfGroup("A")[6];
   ASSERT_EQ(feature.Id, "A.kneeRightAngle");
-  const Rule& rule = feature.RuleFor(QuirkVariant::BodyRelative);
-  const BodyMeasures measures = BodyMeasures::FromFirstFrame(motion);
-  const std::vector<double> degrees = FeatureScalar(motion, feature);
-  std::vector<std::uint8_t> strict, lenient, expected;
   int atALimit = 0;
-  for (double angle : degrees)
-  {
-    strict.push_back(rule.On.HoldsAt(angle, rule.On.Limit(measures)));
-    lenient.push_back(!rule.Off.HoldsAt(angle, rule.Off.Limit(measures)));
-    atALimit += std::abs(angle - 110.0) < 1e-8 || std::abs(angle - 120.0) < 1e-8 ? 1 : 0;
-  }
+  const std::vector<std::uint8_t> expected = ThresholdedScalars(motion, feature, atALimit);
   EXPECT_GT(atALimit, 40) << "frames within the band where the cosines do not decide";
-  ApplyHysteresis(strict, lenient, expected);
   const FeatureMatrix matrix = Features(motion, "A.kneeRightAngle");
   EXPECT_EQ(matrix.Column(0), expected);
+  EXPECT_NE(std::count(expected.begin(), expected.end(), 1), 0);
+  EXPECT_NE(std::count(expected.begin(), expected.end(), 0), 0);
+}
+
+// Touch features are decided on squared distances without a division, with the ratio itself
+// computed only near a limit or a capsule's end. The left hand is moved, rigidly, to distances
+// a hair on either side of both limits of A.handTouch (0.75 and 1 right-hand lengths) from the
+// right hand's axis, from its end at the wrist and from right where the axis meets the end's
+// sphere; the bits must be those of thresholding the ratios themselves.
+TEST(RelationalFeaturesTest, TouchesAtAHairFromTheirLimitsSwitchAsTheirRatiosSay)
+{
+  const Motion walk = test::Load("hdm05/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc");
+  const int rightWrist = walk.Skel.RoleJoint(Role::RWrist);
+  const int rightFingers = walk.Skel.RoleJoint(Role::RFingers);
+  const int leftWrist = walk.Skel.RoleJoint(Role::LWrist);
+  const int leftFingers = walk.Skel.RoleJoint(Role::LFingers);
+  Motion pose = walk;
+  pose.FrameCount = 1;
+  pose.Positions.resize(walk.JointCount() * 3);
+  const Eigen::Vector3d wrist = PositionOf(pose, 0, rightWrist);
+  const Eigen::Vector3d hand = PositionOf(pose, 0, rightFingers) - wrist;
+  const double length = hand.norm();
+  const Eigen::Vector3d along = hand / length;
+  const Eigen::Vector3d across = along.unitOrthogonal();
+  const double leftLength =
+    (PositionOf(pose, 0, leftFingers) - PositionOf(pose, 0, leftWrist)).norm();
+  // Where the left fingers go (the left wrist a hand's length further out, away from the right
+  // hand), as a point of the right hand's axis plus an offset of the given length.
+  struct Place
+  {
+    Eigen::Vector3d From;
+    Eigen::Vector3d Out;
+  };
+  const std::vector<Place> places = {
+    { wrist + 0.5 * hand, across }, // beside the middle of the hand
+    { wrist, -along },              // beyond the wrist, on the axis
+    { wrist, across },              // beside the wrist, where the axis ends
+  };
+  Motion motion = walk;
+  motion.Positions.clear();
+  for (const Place& place : places)
+  {
+    for (const double limit : { 0.75, 1.0 })
+    {
+      for (const double off : { 1e-6, 1e-9, 1e-12, 1e-14, 0.0, -1e-14, -1e-12, -1e-9, -1e-6 })
+      {
+        const Eigen::Vector3d fingers = place.From + limit * (1 + off) * length * place.Out;
+        PositionOf(pose, 0, leftFingers) = fingers;
+        PositionOf(pose, 0, leftWrist) = fingers + leftLength * place.Out;
+        motion.Positions.insert(
+          motion.Positions.end(), pose.Positions.begin(), pose.Positions.end());
+      }
+    }
+  }
+  motion.FrameCount = static_cast<int>(motion.Positions.size() / (walk.JointCount() * 3));
+
+  const FeatureDefinition& feature = *FeaturesOfGroup("A")[20];
+  ASSERT_EQ(feature.Id, "A.handTouch");
+  int atALimit = 0;
+  const std::vector<std::uint8_t> expected = ThresholdedScalars(motion, feature, atALimit);
+  EXPECT_GT(atALimit, 20) << "frames within the band where the squares do not decide";
+  EXPECT_EQ(Features(motion, "A.handTouch").Column(0), expected);
   EXPECT_NE(std::count(expected.begin(), expected.end(), 1), 0);
   EXPECT_NE(std::count(expected.begin(), expected.end(), 0), 0);
 }
