@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Features/FeatureTrace.h"
 
+#include "Core/VectorClones.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -66,15 +68,17 @@ FeatureTrace CoarserTrace(const FeatureTrace& trace, int factor)
 namespace
 {
 // The logistic 255 / (1 + exp(-2 m)) of a margin m, tabulated over [-MarginRange, MarginRange]
-// (beyond it the byte is 0 or 255): a trace costs a table lookup per frame and feature.
+// (beyond it the byte is 0 or 255), and 0 for no margin (NaN) in the entry after: a trace costs
+// a table lookup per frame and feature.
 constexpr double MarginRange = 4.0;
 constexpr int MarginSteps = 4096;
+constexpr int NoMargin = MarginSteps + 1;
 
-std::uint8_t Logistic(double margin)
+const std::uint8_t* LogisticTable()
 {
   static const std::vector<std::uint8_t> table = []
   {
-    std::vector<std::uint8_t> bytes(MarginSteps + 1);
+    std::vector<std::uint8_t> bytes(NoMargin + 1, 0);
     for (int k = 0; k <= MarginSteps; ++k)
     {
       const double m = -MarginRange + 2 * MarginRange * k / MarginSteps;
@@ -82,10 +86,23 @@ std::uint8_t Logistic(double margin)
     }
     return bytes;
   }();
-  const double position = (margin + MarginRange) * (MarginSteps / (2 * MarginRange));
-  // Rounded by truncation of the clamped, non-negative position plus 0.5 (std::lround, without
-  // its call: a trace costs one of these per frame and feature).
-  return table[static_cast<int>(std::clamp(position, 0.0, double(MarginSteps)) + 0.5)];
+  return table.data();
+}
+
+// The table entries of (s - limit) * toUnits for every frame, in a loop without branches (the
+// clamp as minimum and maximum, NaN by a select), so that it vectorizes; rounded by truncation of
+// the clamped, non-negative position plus 0.5 (std::lround, without its call).
+mocap_VectorClones void MarginEntries(const double* __restrict s, std::size_t frames, double limit,
+  double toUnits, std::int32_t* __restrict entries)
+{
+  for (std::size_t t = 0; t < frames; ++t)
+  {
+    const double position =
+      ((s[t] - limit) * toUnits + MarginRange) * (MarginSteps / (2 * MarginRange));
+    const double clamped = std::min(std::max(position, 0.0), double(MarginSteps));
+    const std::int32_t entry = static_cast<std::int32_t>(clamped + 0.5);
+    entries[t] = s[t] != s[t] ? NoMargin : entry;
+  }
 }
 
 // The unit of a feature's margin: the threshold's body measure, 30 degrees for angles, else 1.
@@ -150,12 +167,15 @@ void AddToTrace(const FeatureDefinition& feature, const Rule& rule,
   const double toUnits =
     (rule.On.Op == Compare::Greater || rule.On.Op == Compare::GreaterEqual ? 1.0 : -1.0) /
     MarginUnit(feature, rule, measures);
+  std::vector<std::int32_t> entries(scalar.size());
+  MarginEntries(scalar.data(), scalar.size(), limit, toUnits, entries.data());
+  const std::uint8_t* logistic = LogisticTable();
   std::vector<double> sum(trace.Columns, 0.0);
   std::vector<int> count(trace.Columns, 0);
   for (std::size_t t = 0; t < scalar.size(); ++t)
   {
     const int column = columnOfFrame[t];
-    sum[column] += std::isnan(scalar[t]) ? 0 : Logistic((scalar[t] - limit) * toUnits);
+    sum[column] += logistic[entries[t]];
     ++count[column];
   }
   for (int c = 0; c < trace.Columns; ++c)
