@@ -170,8 +170,9 @@ bool Comparable(const TraceSpan& a, const TraceSpan& b)
 constexpr int PathLengthBits = 20;
 constexpr std::int64_t Unreached = std::int64_t(1) << 62;
 
-// Accumulated DTW of the cost columns (each `n` long, one per column of the second sequence),
-// divided by the length of the cheapest path.
+// Accumulated DTW of the cost columns (each `n` long, one per column of the second sequence,
+// `column(j, low, high)` giving column j with at least its rows low to high), divided by the
+// length of the cheapest path.
 template <typename ColumnOf>
 double Accumulate(int n, int m, ColumnOf column, TraceDtwBuffers& buffers)
 {
@@ -187,9 +188,9 @@ double Accumulate(int n, int m, ColumnOf column, TraceDtwBuffers& buffers)
   { return (static_cast<std::int64_t>(cost) << PathLengthBits) + 1; };
   for (int j = 0; j < m; ++j)
   {
-    const std::uint32_t* cost = column(j);
     const int centre = m > 1 ? static_cast<int>(std::lround(j * slope)) : 0;
     const int low = std::max(0, centre - radius), high = std::min(n - 1, centre + radius);
+    const std::uint32_t* cost = column(j, low, high);
     // Bands only move down: the cells just outside this one are all the next column can read
     // besides it (older cells are behind its band).
     if (low > 0)
@@ -284,56 +285,75 @@ void TraceColumnCosts::SetDocument(const TraceSpan& document, int factor)
   this->Document = document;
   this->Factor = std::max(1, factor);
   const int columns = (document.Columns + this->Factor - 1) / this->Factor;
-  this->Done.assign(columns, 0);
+  this->Done.assign(columns, Computed());
   this->Costs.resize(static_cast<std::size_t>(columns) * this->Example.Columns);
+  this->Prepared.resize(static_cast<std::size_t>(columns) * this->Example.Stride);
 }
 
-const std::uint32_t* TraceColumnCosts::Column(int column)
+const std::uint32_t* TraceColumnCosts::Column(int column, int low, int high)
 {
   std::uint32_t* costs = &this->Costs[static_cast<std::size_t>(column) * this->Example.Columns];
-  if (this->Done[column])
+  Computed& done = this->Done[column];
+  if (low >= done.From && high < done.To)
   {
     return costs;
   }
   const int stride = this->Example.Stride;
-  const std::uint8_t* bytes = nullptr;
-  if (this->Factor > 1)
+  std::uint8_t* bytes = &this->Prepared[static_cast<std::size_t>(column) * stride];
+  if (done.From == done.To)
   {
-    const int from = column * this->Factor;
-    this->Coarse.resize(stride);
-    MeanOfColumns(this->Document.Bytes, from, std::min(this->Document.Columns, from + this->Factor),
-      stride, this->Coarse.data());
-    bytes = this->Coarse.data();
+    // The column as compared: the mean of `Factor` columns, weighed.
+    if (this->Factor > 1)
+    {
+      const int from = column * this->Factor;
+      MeanOfColumns(this->Document.Bytes, from,
+        std::min(this->Document.Columns, from + this->Factor), stride, bytes);
+    }
+    else
+    {
+      std::copy_n(this->Document.Bytes + static_cast<std::size_t>(column) * stride, stride, bytes);
+    }
+    if (!this->Weights.empty())
+    {
+      WeighColumns(bytes, 1, stride, this->Weights, bytes);
+    }
+    this->Compute(column, bytes, low, high + 1);
+    done = { low, high + 1 };
+    return costs;
   }
-  else
+  // The computed rows stay one stretch: a request reaches past either end by what it adds.
+  if (low < done.From)
   {
-    bytes = this->Document.Bytes + static_cast<std::size_t>(column) * stride;
+    this->Compute(column, bytes, low, done.From);
+    done.From = low;
   }
-  if (!this->Weights.empty())
+  if (high + 1 > done.To)
   {
-    this->Weighed.resize(stride);
-    WeighColumns(bytes, 1, stride, this->Weights, this->Weighed.data());
-    bytes = this->Weighed.data();
+    this->Compute(column, bytes, done.To, high + 1);
+    done.To = high + 1;
   }
-  const int columns = this->Example.Columns;
-  const std::uint64_t* scales = this->Scales.data();
+  return costs;
+}
+
+void TraceColumnCosts::Compute(int column, const std::uint8_t* bytes, int from, int to)
+{
+  std::uint32_t* costs =
+    &this->Costs[static_cast<std::size_t>(column) * this->Example.Columns] + from;
+  const int stride = this->Example.Stride;
+  const std::uint64_t* scales = this->Scales.data() + from;
+  const std::size_t first = static_cast<std::size_t>(from) * stride;
   if (this->Kernel)
   {
-    this->Kernel(this->Example.Bytes, columns, bytes, scales, costs);
+    this->Kernel(this->Example.Bytes + first, to - from, bytes, scales, costs);
+    return;
   }
-  else
+  for (int i = 0; i < to - from; ++i)
   {
-    for (int i = 0; i < columns; ++i)
-    {
-      const std::size_t at = static_cast<std::size_t>(i) * stride;
-      costs[i] =
-        ScaledCost(ColumnDistance(this->Example.Bytes + at,
-                     this->Example.Mask ? this->Example.Mask + at : nullptr, bytes, stride),
-          scales[i]);
-    }
+    const std::size_t at = first + static_cast<std::size_t>(i) * stride;
+    costs[i] = ScaledCost(ColumnDistance(this->Example.Bytes + at,
+                            this->Example.Mask ? this->Example.Mask + at : nullptr, bytes, stride),
+      scales[i]);
   }
-  this->Done[column] = 1;
-  return costs;
 }
 
 double TraceDtw(TraceColumnCosts& costs, int first, int last, TraceDtwBuffers& buffers)
@@ -344,7 +364,7 @@ double TraceDtw(TraceColumnCosts& costs, int first, int last, TraceDtwBuffers& b
     return 1.0;
   }
   return Accumulate(
-    n, m, [&](int j) { return costs.Column(first + j); }, buffers);
+    n, m, [&](int j, int low, int high) { return costs.Column(first + j, low, high); }, buffers);
 }
 
 double TraceDtw(const TraceSpan& a, const TraceSpan& b, const TraceWeights& weights)

@@ -59,7 +59,13 @@ public:
   /// Columns of the document at the compared rate.
   int DocumentColumns() const { return static_cast<int>(this->Done.size()); }
   /// The example's Columns costs against column `column` of the document, 0 to TraceCostOne.
-  const std::uint32_t* Column(int column);
+  const std::uint32_t* Column(int column)
+  {
+    return this->Column(column, 0, this->Example.Columns - 1);
+  }
+  /// The same, where only the costs of example columns `low` to `high` are read: a DTW band
+  /// needs a part of each column, and the rest is computed only when another hit asks for it.
+  const std::uint32_t* Column(int column, int low, int high);
   int ExampleColumns() const { return this->Example.Columns; }
 
   /// The costs of every column of an unmasked example (`columns` of them, each of the kernel's
@@ -77,8 +83,17 @@ private:
   int Factor = 1;
   DistanceKernel Kernel = nullptr;  // by stride and processor; null for the generic loop
   std::vector<std::uint32_t> Costs; // document columns x example columns
-  std::vector<std::uint8_t> Done;   // per document column
+  // Per document column: the example columns whose costs are computed, [From, To) (none when
+  // equal), and its bytes as compared (coarsened, weighed), made on the first request.
+  struct Computed
+  {
+    int From = 0;
+    int To = 0;
+  };
+  std::vector<Computed> Done;
+  std::vector<std::uint8_t> Prepared; // document columns x stride, where Done is not empty
   std::vector<std::uint8_t> Weighed, Coarse;
+  void Compute(int column, const std::uint8_t* bytes, int from, int to);
 };
 
 /// Paths stay within this fraction of the longer sequence of the diagonal (a Sakoe-Chiba band,

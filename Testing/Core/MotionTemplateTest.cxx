@@ -185,6 +185,67 @@ TEST(TraceDtwTest, FastKernelsAgreeWithAPlainDtw)
   }
 }
 
+// Ranking shares one TraceColumnCosts over a document's hits, each DTW band computing only the
+// rows it reads, the rest when a later hit asks for them: every stretch, in an order whose bands
+// reach past both ends of what is computed, costs what it costs with costs of its own; weighed
+// and at a coarser rate as ranking compares long examples.
+TEST(TraceDtwTest, SharedColumnCostsGiveEachStretchItsOwnCost)
+{
+  std::uint32_t state = 777;
+  const auto random = [&state]
+  {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<std::uint8_t>(state >> 24);
+  };
+  FeatureTrace example = FeatureTrace::Zero(70, 30), document = FeatureTrace::Zero(70, 240);
+  for (FeatureTrace* trace : { &example, &document })
+  {
+    for (int c = 0; c < trace->Columns; ++c)
+    {
+      for (int f = 0; f < trace->Features; ++f)
+      {
+        trace->Column(c)[f] = random();
+      }
+    }
+  }
+  TraceWeights weights(example.Stride, 0);
+  for (int f = 0; f < example.Features; ++f)
+  {
+    weights[f] = static_cast<std::uint16_t>(1 + random());
+  }
+  WeighColumns(
+    example.Values.data(), example.Columns, example.Stride, weights, example.Values.data());
+  const TraceSpan exampleSpan{ example.Values.data(), nullptr, example.Columns, example.Stride,
+    example.Features };
+  const TraceSpan documentSpan{ document.Values.data(), nullptr, document.Columns, document.Stride,
+    document.Features };
+  const std::vector<std::pair<int, int>> stretches = { { 40, 69 }, { 20, 59 }, { 55, 100 },
+    { 0, 29 }, { 41, 50 }, { 30, 119 }, { 90, 119 }, { 10, 14 } };
+  for (const int factor : { 1, 2 })
+  {
+    SCOPED_TRACE(factor);
+    TraceColumnCosts shared(exampleSpan, weights);
+    shared.SetDocument(documentSpan, factor);
+    TraceDtwBuffers buffers;
+    for (const auto& [first, last] : stretches)
+    {
+      TraceColumnCosts own(exampleSpan, weights);
+      own.SetDocument(documentSpan, factor);
+      TraceDtwBuffers ownBuffers;
+      EXPECT_EQ(TraceDtw(shared, first, last, buffers), TraceDtw(own, first, last, ownBuffers))
+        << "columns " << first << " to " << last;
+    }
+    for (int c = 0; c < shared.DocumentColumns(); ++c)
+    {
+      TraceColumnCosts own(exampleSpan, weights);
+      own.SetDocument(documentSpan, factor);
+      const std::uint32_t* expected = own.Column(c);
+      const std::uint32_t* costs = shared.Column(c);
+      ASSERT_TRUE(std::equal(expected, expected + example.Columns, costs)) << "column " << c;
+    }
+  }
+}
+
 TEST(MotionTemplateTest, OneExampleIsItsOwnTraceEveryCellReliable)
 {
   const Motion kick = test::Load(std::string(Kicks) + "HDM_bd_kickLFront1Reps_001_120.amc");
