@@ -28,33 +28,76 @@ mocap_VectorClones void Decide(const double* __restrict s, std::size_t frames, s
   }
 }
 
-// Threshold::HoldsAt of the angles whose cosines are given, without acos where the cosine is
-// clear of the limit's: the angle falls as the cosine rises, and a cosine more than 1e-9 from
-// the limit's puts the angle more than 5.7e-8 degrees from the limit (|d acos / dc| >= 1), far
-// beyond the rounding of either side. Within that band the angle is computed as the scalar path
-// computes it, so the result is bit for bit the same.
-void AngleHoldsAt(const Threshold& threshold, const std::vector<double>& cosines, double limit,
-  bool fails, std::vector<std::uint8_t>& holds)
+// Threshold::HoldsAt of a feature's angle (one, or the least or greatest of several) whose
+// cosines are given, without acos where each cosine is clear of the limit's: the angle falls as
+// the cosine rises, and a cosine more than 1e-9 from the limit's puts the angle more than 5.7e-8
+// degrees from the limit (|d acos / dc| >= 1), far beyond the rounding of either side. The
+// greatest angle is at most the limit where every angle is, above it where any is (the least
+// the other way round). Where a cosine is within that band (or not a number), the angles are
+// computed and combined as the scalar path does it, so the result is bit for bit the same.
+void AnglesHoldAt(const Threshold& threshold, const std::vector<std::vector<double>>& cosines,
+  std::size_t terms, Combine how, double limit, bool fails, std::vector<std::uint8_t>& holds)
 {
-  const std::uint8_t flip = fails ? 1 : 0;
   constexpr double Band = 1e-9;
   const double limitCosine = std::cos(limit * (M_PI / 180.0));
   const bool above = threshold.Op == Compare::Greater || threshold.Op == Compare::GreaterEqual;
-  const std::size_t frames = cosines.size();
-  const double* c = cosines.data();
-  if (above)
+  const std::size_t frames = cosines[0].size();
+  const auto decide = [&](const double* c, std::uint8_t flip, std::uint8_t* out)
   {
-    Decide(c, frames, flip, holds.data(), [limitCosine](double v) { return v < limitCosine; });
-  }
-  else
+    if (above)
+    {
+      Decide(c, frames, flip, out, [limitCosine](double v) { return v < limitCosine; });
+    }
+    else
+    {
+      Decide(c, frames, flip, out, [limitCosine](double v) { return v > limitCosine; });
+    }
+  };
+  const std::uint8_t flip = fails ? 1 : 0;
+  if (terms == 1)
   {
-    Decide(c, frames, flip, holds.data(), [limitCosine](double v) { return v > limitCosine; });
+    // A NaN cosine fails every comparison, as its angle would: no need to look closer.
+    const double* c = cosines[0].data();
+    decide(c, flip, holds.data());
+    for (std::size_t t = 0; t < frames; ++t)
+    {
+      if (std::abs(c[t] - limitCosine) <= Band)
+      {
+        holds[t] = static_cast<std::uint8_t>(threshold.HoldsAt(AngleOfCosine(c[t]), limit) ^ flip);
+      }
+    }
+    return;
   }
+  const bool every = (how == Combine::Max) != above;
+  std::vector<std::uint8_t> term(frames);
+  decide(cosines[0].data(), 0, holds.data());
+  for (std::size_t k = 1; k < terms; ++k)
+  {
+    decide(cosines[k].data(), 0, term.data());
+    for (std::size_t t = 0; t < frames; ++t)
+    {
+      holds[t] = static_cast<std::uint8_t>(
+        (every ? holds[t] & term[t] : holds[t] | term[t]) ^ (k + 1 == terms ? flip : 0));
+    }
+  }
+  // Here a NaN is looked at closer: the least or greatest of angles passes it over or not by
+  // its place among the terms.
   for (std::size_t t = 0; t < frames; ++t)
   {
-    if (std::abs(c[t] - limitCosine) <= Band)
+    bool near = false;
+    for (std::size_t k = 0; k < terms; ++k)
     {
-      holds[t] = static_cast<std::uint8_t>(threshold.HoldsAt(AngleOfCosine(c[t]), limit) ^ flip);
+      near |= !(std::abs(cosines[k][t] - limitCosine) > Band);
+    }
+    if (near)
+    {
+      double angle = AngleOfCosine(cosines[0][t]);
+      for (std::size_t k = 1; k < terms; ++k)
+      {
+        const double next = AngleOfCosine(cosines[k][t]);
+        angle = how == Combine::Min ? std::min(angle, next) : std::max(angle, next);
+      }
+      holds[t] = static_cast<std::uint8_t>(threshold.HoldsAt(angle, limit) ^ flip);
     }
   }
 }
@@ -246,21 +289,31 @@ bool ComputeFeatures(const Motion& motion, const FeatureSelection& selection, Fe
   std::vector<std::uint8_t> strict(frames), stays(frames);
   // Reused from feature to feature: the terms write every frame.
   std::vector<double> s, other;
+  std::vector<std::vector<double>> cosines;
   for (int i = 0; i < count; ++i)
   {
     const FeatureDefinition& feature = *selection.Features[i];
     const Rule& rule = feature.RuleFor(selection.Variant);
     const double onLimit = rule.On.Limit(measures), offLimit = rule.Off.Limit(measures);
-    // A lone angle is thresholded on its cosine (no acos but near the limits), a lone touch on
-    // squared distances (no division but near the limits); traces need the scalars themselves.
-    const bool lone = !trace && feature.Terms.size() == 1 && !feature.Absolute;
+    // Angles (one, the least or the greatest) are thresholded on their cosines (no acos but near
+    // the limits), a lone touch on squared distances (no division but near the limits); traces
+    // need the scalars themselves.
+    const std::size_t terms = feature.Terms.size();
+    const bool lone = !trace && terms == 1 && !feature.Absolute;
     const ScalarKind kind = feature.Terms[0].Kind;
-    const bool inCosines = lone && IsAngle(kind);
+    const bool inCosines = !trace && !feature.Absolute &&
+      (terms == 1 || feature.How == Combine::Min || feature.How == Combine::Max) &&
+      std::all_of(feature.Terms.begin(), feature.Terms.end(),
+        [](const ScalarTerm& term) { return IsAngle(term.Kind); });
     const bool inSquares = lone && kind == ScalarKind::Capsules && std::isfinite(onLimit) &&
       (!rule.Hysteresis || std::isfinite(offLimit));
     if (inCosines)
     {
-      evaluator.Evaluate(feature.Terms[0], rule.WindowMs, true, s);
+      cosines.resize(std::max(cosines.size(), terms));
+      for (std::size_t k = 0; k < terms; ++k)
+      {
+        evaluator.Evaluate(feature.Terms[k], rule.WindowMs, true, cosines[k]);
+      }
     }
     else if (!inSquares)
     {
@@ -275,9 +328,13 @@ bool ComputeFeatures(const Motion& motion, const FeatureSelection& selection, Fe
       {
         CapsuleHoldsAt(evaluator, feature.Terms[0], threshold, limit, fails, holds);
       }
+      else if (inCosines)
+      {
+        AnglesHoldAt(threshold, cosines, terms, feature.How, limit, fails, holds);
+      }
       else
       {
-        (inCosines ? AngleHoldsAt : HoldsAt)(threshold, s, limit, fails, holds);
+        HoldsAt(threshold, s, limit, fails, holds);
       }
     };
     decide(rule.On, onLimit, false, strict);

@@ -417,6 +417,22 @@ std::vector<std::uint8_t> ThresholdedScalars(
   return bits;
 }
 
+// ComputeFeatures' bits of the `index`-th feature of set A, `id`, on `motion` are those of
+// thresholding its scalars, with more than `nearALimit` frames within 1e-8 of a limit (where the
+// fast paths do not decide) and both values present.
+void ExpectTheBitsOfTheScalars(
+  const Motion& motion, std::size_t index, const std::string& id, int nearALimit)
+{
+  const FeatureDefinition& feature = *FeaturesOfGroup("A")[index];
+  ASSERT_EQ(feature.Id, id);
+  int atALimit = 0;
+  const std::vector<std::uint8_t> expected = ThresholdedScalars(motion, feature, atALimit);
+  EXPECT_GT(atALimit, nearALimit) << "frames within the band where the fast path does not decide";
+  EXPECT_EQ(Features(motion, id).Column(0), expected);
+  EXPECT_NE(std::count(expected.begin(), expected.end(), 1), 0);
+  EXPECT_NE(std::count(expected.begin(), expected.end(), 0), 0);
+}
+
 Eigen::Map<Eigen::Vector3d> PositionOf(Motion& motion, int frame, int joint)
 {
   return Eigen::Map<Eigen::Vector3d>(
@@ -469,15 +485,60 @@ TEST(RelationalFeaturesTest, AnglesAtAHairFromTheirLimitsSwitchAsTheirDegreesSay
       at(walk, 0, knee) + shin.norm() * (std::cos(radians) * along + std::sin(radians) * across);
   }
 
-  const FeatureDefinition& feature = *FeaturesOfGroup("A")[6];
-  ASSERT_EQ(feature.Id, "A.kneeRightAngle");
-  int atALimit = 0;
-  const std::vector<std::uint8_t> expected = ThresholdedScalars(motion, feature, atALimit);
-  EXPECT_GT(atALimit, 40) << "frames within the band where the cosines do not decide";
-  const FeatureMatrix matrix = Features(motion, "A.kneeRightAngle");
-  EXPECT_EQ(matrix.Column(0), expected);
-  EXPECT_NE(std::count(expected.begin(), expected.end(), 1), 0);
-  EXPECT_NE(std::count(expected.begin(), expected.end(), 0), 0);
+  ExpectTheBitsOfTheScalars(motion, 6, "A.kneeRightAngle", 40);
+}
+
+// The greatest of two angles is thresholded on cosines too: A.torsoBent (the spine against
+// either thigh, at most 110 degrees) with the left thigh a hair on either side of the limit while
+// the right one is bent further, or less, and the other way round.
+TEST(RelationalFeaturesTest, TheGreatestOfTwoAnglesSwitchesAsItsDegreesSay)
+{
+  const Motion walk = test::Load("hdm05/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc");
+  Motion pose = walk;
+  pose.FrameCount = 1;
+  pose.Positions.resize(walk.JointCount() * 3);
+  const int neck = walk.Skel.RoleJoint(Role::Neck), root = walk.Skel.RoleJoint(Role::Root);
+  const Eigen::Vector3d spine =
+    (PositionOf(pose, 0, neck) - PositionOf(pose, 0, root)).normalized();
+  const Eigen::Vector3d across = spine.unitOrthogonal();
+  // The thigh from the hip to the knee at `degrees` from the spine, turned by `turn` radians
+  // about it.
+  const auto bend = [&](Role hipRole, Role kneeRole, double degrees, double turn)
+  {
+    const int hip = walk.Skel.RoleJoint(hipRole), knee = walk.Skel.RoleJoint(kneeRole);
+    const double length = (PositionOf(pose, 0, knee) - PositionOf(pose, 0, hip)).norm();
+    const double radians = degrees * M_PI / 180.0;
+    const Eigen::Vector3d out = Eigen::AngleAxisd(turn, spine) * across;
+    const Eigen::Vector3d hipAt = PositionOf(pose, 0, hip);
+    PositionOf(pose, 0, knee) =
+      hipAt + length * (std::cos(radians) * spine + std::sin(radians) * out);
+  };
+  // At 110 degrees a single cosine rounds to the other side of its limit than its angle does
+  // (one unit in the last place below the limit's); a thigh at the limit turned about the spine
+  // in 500 steps comes upon it through the rounding of the positions. A hair off the limit and
+  // a few further out too.
+  Motion motion = walk;
+  motion.Positions.clear();
+  for (const bool leftNear : { true, false })
+  {
+    for (const double other : { 100.0, 120.0 })
+    {
+      for (const double off : { 1e-6, 1e-10, 1e-13, 0.0, -1e-13, -1e-10, -1e-6 })
+      {
+        for (int step = 0; step < (off == 0 ? 500 : 1); ++step)
+        {
+          const double turn = 0.4 + step * 1e-3;
+          bend(Role::LHip, Role::LKnee, leftNear ? 110.0 + off : other, turn);
+          bend(Role::RHip, Role::RKnee, leftNear ? other : 110.0 + off, -turn);
+          motion.Positions.insert(
+            motion.Positions.end(), pose.Positions.begin(), pose.Positions.end());
+        }
+      }
+    }
+  }
+  motion.FrameCount = static_cast<int>(motion.Positions.size() / (walk.JointCount() * 3));
+
+  ExpectTheBitsOfTheScalars(motion, 25, "A.torsoBent", 1000);
 }
 
 // Touch features are decided on squared distances without a division, with the ratio itself
@@ -532,13 +593,6 @@ TEST(RelationalFeaturesTest, TouchesAtAHairFromTheirLimitsSwitchAsTheirRatiosSay
   }
   motion.FrameCount = static_cast<int>(motion.Positions.size() / (walk.JointCount() * 3));
 
-  const FeatureDefinition& feature = *FeaturesOfGroup("A")[20];
-  ASSERT_EQ(feature.Id, "A.handTouch");
-  int atALimit = 0;
-  const std::vector<std::uint8_t> expected = ThresholdedScalars(motion, feature, atALimit);
-  EXPECT_GT(atALimit, 20) << "frames within the band where the squares do not decide";
-  EXPECT_EQ(Features(motion, "A.handTouch").Column(0), expected);
-  EXPECT_NE(std::count(expected.begin(), expected.end(), 1), 0);
-  EXPECT_NE(std::count(expected.begin(), expected.end(), 0), 0);
+  ExpectTheBitsOfTheScalars(motion, 20, "A.handTouch", 20);
 }
 }
