@@ -28,46 +28,82 @@ int VelocityWindowFrames(double windowMs, double frameRate)
   return frames < 1 ? 1 : static_cast<int>(frames);
 }
 
-mocap_VectorClones void SmoothedVelocity(
-  const double* trajectory, long size, double frameRate, double windowMs, double* velocity)
+namespace
 {
-  if (size < 2)
-  {
-    std::fill(velocity, velocity + std::max(size, 0L), 0.0);
-    return;
-  }
+// SmoothedVelocity of Count coordinates, their prefix sums interleaved: each addition waits
+// only for its own coordinate's last one, so the coordinates' sums run side by side.
+template <int Count>
+void SmoothedVelocities(const double* const* trajectories, long size, double frameRate,
+  double windowMs, double* const* velocities)
+{
   const long w = VelocityWindowFrames(windowMs, frameRate);
   const long h = (w + 1) / 2;
   // Differences padded by w reflected samples on each side, then prefix sums, so every output is
   // one subtraction.
   const long padded = size + 2 * w;
-  std::vector<double> prefix(padded + 1);
-  prefix[0] = 0;
-  const auto difference = [&](long k)
+  std::vector<double> prefix((padded + 1) * Count, 0.0);
+  double* sums = prefix.data();
+  const auto border = [&](long k)
   {
     const long i = Reflect(k - w, size);
-    return i + 1 < size ? trajectory[i + 1] - trajectory[i]
-                        : trajectory[size - 1] - trajectory[size - 2];
+    for (int c = 0; c < Count; ++c)
+    {
+      const double* x = trajectories[c];
+      sums[(k + 1) * Count + c] =
+        sums[k * Count + c] + (i + 1 < size ? x[i + 1] - x[i] : x[size - 1] - x[size - 2]);
+    }
   };
   // Inside the recording (padded indices w .. w + size - 2) no index needs reflecting.
   const long inside = w + size - 1;
   for (long k = 0; k < w; ++k)
   {
-    prefix[k + 1] = prefix[k] + difference(k);
+    border(k);
   }
   for (long k = w; k < inside; ++k)
   {
-    prefix[k + 1] = prefix[k] + (trajectory[k - w + 1] - trajectory[k - w]);
+    for (int c = 0; c < Count; ++c)
+    {
+      const double* x = trajectories[c];
+      sums[(k + 1) * Count + c] = sums[k * Count + c] + (x[k - w + 1] - x[k - w]);
+    }
   }
   for (long k = inside; k < padded; ++k)
   {
-    prefix[k + 1] = prefix[k] + difference(k);
+    border(k);
   }
   const double scale = frameRate / static_cast<double>(w);
-  for (long t = 0; t < size; ++t)
+  for (int c = 0; c < Count; ++c)
   {
-    const long first = t + 1 - h + w; // padded index of the window's first difference
-    velocity[t] = (prefix[first + w] - prefix[first]) * scale;
+    double* velocity = velocities[c];
+    for (long t = 0; t < size; ++t)
+    {
+      const long first = t + 1 - h + w; // padded index of the window's first difference
+      velocity[t] = (sums[(first + w) * Count + c] - sums[first * Count + c]) * scale;
+    }
+  }
+}
+}
+
+mocap_VectorClones void SmoothedVelocity(const double* const* trajectories, int count, long size,
+  double frameRate, double windowMs, double* const* velocities)
+{
+  if (size < 2)
+  {
+    for (int c = 0; c < count; ++c)
+    {
+      std::fill(velocities[c], velocities[c] + std::max(size, 0L), 0.0);
+    }
+    return;
+  }
+  // Three at once (a point's coordinates), the rest one by one.
+  int c = 0;
+  for (; c + 3 <= count; c += 3)
+  {
+    SmoothedVelocities<3>(trajectories + c, size, frameRate, windowMs, velocities + c);
+  }
+  for (; c < count; ++c)
+  {
+    SmoothedVelocities<1>(trajectories + c, size, frameRate, windowMs, velocities + c);
   }
 }
 
@@ -75,19 +111,22 @@ std::vector<Eigen::Vector3d> SmoothedVelocity(
   const std::vector<Eigen::Vector3d>& trajectory, double frameRate, double windowMs)
 {
   const long size = static_cast<long>(trajectory.size());
-  std::vector<double> coordinate(trajectory.size()), velocity(trajectory.size());
-  std::vector<Eigen::Vector3d> result(trajectory.size());
-  for (int axis = 0; axis < 3; ++axis)
+  std::vector<double> coordinates(3 * trajectory.size()), velocity(3 * trajectory.size());
+  for (long t = 0; t < size; ++t)
   {
-    for (long t = 0; t < size; ++t)
+    for (int axis = 0; axis < 3; ++axis)
     {
-      coordinate[t] = trajectory[t][axis];
+      coordinates[axis * size + t] = trajectory[t][axis];
     }
-    SmoothedVelocity(coordinate.data(), size, frameRate, windowMs, velocity.data());
-    for (long t = 0; t < size; ++t)
-    {
-      result[t][axis] = velocity[t];
-    }
+  }
+  const double* from[3] = { coordinates.data(), coordinates.data() + size,
+    coordinates.data() + 2 * size };
+  double* to[3] = { velocity.data(), velocity.data() + size, velocity.data() + 2 * size };
+  SmoothedVelocity(from, 3, size, frameRate, windowMs, to);
+  std::vector<Eigen::Vector3d> result(trajectory.size());
+  for (long t = 0; t < size; ++t)
+  {
+    result[t] = { to[0][t], to[1][t], to[2][t] };
   }
   return result;
 }

@@ -25,10 +25,10 @@ int VelocityWindowFrames(double windowMs, double frameRate);
 /// frame rate. Trajectories of fewer than two frames have zero velocity.
 std::vector<Eigen::Vector3d> SmoothedVelocity(
   const std::vector<Eigen::Vector3d>& trajectory, double frameRate, double windowMs);
-/// The same for one coordinate of a trajectory, `size` values, into `velocity` (the feature
-/// loops work on a column per coordinate).
-void SmoothedVelocity(
-  const double* trajectory, long size, double frameRate, double windowMs, double* velocity);
+/// The same for `count` coordinates of a trajectory at once (the feature loops work on a column
+/// per coordinate), `size` values each, into velocities[k].
+void SmoothedVelocity(const double* const* trajectories, int count, long size, double frameRate,
+  double windowMs, double* const* velocities);
 
 /// One step of the hysteresis machine: on where the strict test holds, off where the lenient
 /// one fails, otherwise unchanged.

@@ -176,22 +176,26 @@ void TermEvaluator::Transpose(const std::vector<Role>& roles) const
 std::vector<double> TermEvaluator::Velocity(Role q, const Role* c, double windowMs) const
 {
   const std::size_t frames = static_cast<std::size_t>(this->Frames);
-  std::vector<double> trajectory(frames), velocity(3 * frames);
+  std::vector<double> trajectory(c ? 3 * frames : 0), velocity(3 * frames);
   const PointColumns point = this->P(q);
-  const PointColumns centre = c ? this->P(*c) : point;
-  const double* coordinates[3][2] = { { point.X, centre.X }, { point.Y, centre.Y },
-    { point.Z, centre.Z } };
-  for (int axis = 0; axis < 3; ++axis)
+  const double* coordinates[3] = { point.X, point.Y, point.Z };
+  if (c)
   {
-    const double* x = coordinates[axis][0];
-    const double* y = coordinates[axis][1];
-    for (std::size_t t = 0; t < frames; ++t)
+    const PointColumns centre = this->P(*c);
+    const double* centres[3] = { centre.X, centre.Y, centre.Z };
+    for (int axis = 0; axis < 3; ++axis)
     {
-      trajectory[t] = c ? x[t] - y[t] : x[t];
+      double* relative = trajectory.data() + axis * frames;
+      for (std::size_t t = 0; t < frames; ++t)
+      {
+        relative[t] = coordinates[axis][t] - centres[axis][t];
+      }
+      coordinates[axis] = relative;
     }
-    SmoothedVelocity(trajectory.data(), this->Frames, this->M.FrameRate, windowMs,
-      velocity.data() + axis * frames);
   }
+  double* velocities[3] = { velocity.data(), velocity.data() + frames,
+    velocity.data() + 2 * frames };
+  SmoothedVelocity(coordinates, 3, this->Frames, this->M.FrameRate, windowMs, velocities);
   return velocity;
 }
 

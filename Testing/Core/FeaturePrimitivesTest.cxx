@@ -61,6 +61,39 @@ TEST(FeaturePrimitivesTest, BordersReflectIncludingTheEdgeSample)
   }
 }
 
+// The feature loops smooth a point's three coordinates in one call, their sums interleaved:
+// each coordinate's velocity is bit for bit what a call of its own gives, for recordings shorter
+// than the window (reflected again and again), as long and longer, and a leftover fourth column.
+TEST(FeaturePrimitivesTest, CoordinatesSmoothedTogetherAreSmoothedAsAlone)
+{
+  std::uint32_t state = 99;
+  for (const long size : { 2L, 3L, 7L, 12L, 13L, 250L })
+  {
+    std::vector<std::vector<double>> columns(4, std::vector<double>(size));
+    for (std::vector<double>& column : columns)
+    {
+      for (double& value : column)
+      {
+        state = state * 1664525u + 1013904223u;
+        value = (state >> 8) / double(1 << 24) * 100.0 - 50.0;
+      }
+    }
+    std::vector<std::vector<double>> together(4, std::vector<double>(size));
+    const double* from[4] = { columns[0].data(), columns[1].data(), columns[2].data(),
+      columns[3].data() };
+    double* to[4] = { together[0].data(), together[1].data(), together[2].data(),
+      together[3].data() };
+    SmoothedVelocity(from, 4, size, 120.0, 100.0, to);
+    for (int c = 0; c < 4; ++c)
+    {
+      std::vector<double> alone(size);
+      double* out = alone.data();
+      SmoothedVelocity(&from[c], 1, size, 120.0, 100.0, &out);
+      EXPECT_EQ(together[c], alone) << "size " << size << ", coordinate " << c;
+    }
+  }
+}
+
 TEST(FeaturePrimitivesTest, SameSwitchTimesAt30And120Fps)
 {
   // A sinusoid of speed: x(s) = sin(2 pi s) m, so |v| = 2 pi |cos(2 pi s)|. A "fast" feature on
