@@ -19,6 +19,10 @@
 #include <memory>
 #include <vector>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #ifndef MOCAP_VERSION
 #define MOCAP_VERSION "unknown"
 #endif
@@ -27,6 +31,20 @@ namespace
 {
 using mocap::apps::Command;
 namespace po = boost::program_options;
+
+// Commands read recording after recording into buffers of a few hundred kilobytes (text,
+// channel values, positions). glibc maps buffers that large from the kernel and unmaps them when
+// freed (its thresholds adapt, but trimming the heap's top undoes that), so every page of every
+// recording faulted in afresh: a third of reading on a virtual machine whose page faults are
+// dear (Benchmarks.md). Kept in the heap up to these sizes, a freed buffer serves the next
+// recording; buffers over 32 MiB are still mapped and returned at once.
+void KeepFreedBuffersForTheNextRecording()
+{
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
+}
 
 std::vector<std::unique_ptr<Command>> MakeCommands()
 {
@@ -129,6 +147,7 @@ int Run(Command& command, const std::vector<std::string>& arguments, bool& debug
 
 int main(int argc, char* argv[])
 {
+  KeepFreedBuffersForTheNextRecording();
   const std::vector<std::unique_ptr<Command>> commands = MakeCommands();
   const std::vector<std::string> arguments(argv + 1, argv + argc);
   if (arguments.empty() || arguments[0] == "--help" || arguments[0] == "-h")
