@@ -92,7 +92,7 @@ private:
   };
   std::vector<Computed> Done;
   std::vector<std::uint8_t> Prepared; // document columns x stride, where Done is not empty
-  std::vector<std::uint8_t> Weighed, Coarse;
+  // The costs of example columns [from, to) against a document column's prepared bytes.
   void Compute(int column, const std::uint8_t* bytes, int from, int to);
 };
 
