@@ -133,8 +133,49 @@ FeatureChoice ChooseFeatures(
   return choice;
 }
 
-std::vector<double> FeatureActivity(
-  const MotionDatabase& database, const Motion& motion, int first, int last)
+namespace
+{
+// The mean root-relative speed of each role over frames [first, last] of a motion, computed
+// when first asked for: the features of a query's groups and of its traces read the same roles.
+class RoleSpeeds
+{
+public:
+  RoleSpeeds(const Motion& motion, int first, int last)
+    : M(motion)
+    , First(first)
+    , Last(last)
+    , Root(motion.Skel.RoleJoint(Role::Root))
+    , Speeds(RoleCount, -1.0)
+  {
+  }
+
+  double operator()(Role role)
+  {
+    double& cached = this->Speeds[static_cast<int>(role)];
+    const int joint = this->M.Skel.RoleJoint(role);
+    if (cached < 0 && joint >= 0 && this->Root >= 0 && this->Last > this->First)
+    {
+      double sum = 0;
+      for (int frame = this->First; frame < this->Last; ++frame)
+      {
+        const Eigen::Vector3d now =
+          this->M.Position(frame, joint) - this->M.Position(frame, this->Root);
+        const Eigen::Vector3d next =
+          this->M.Position(frame + 1, joint) - this->M.Position(frame + 1, this->Root);
+        sum += (next - now).norm();
+      }
+      cached = sum * this->M.FrameRate / (this->Last - this->First);
+    }
+    return std::max(cached, 0.0);
+  }
+
+private:
+  const Motion& M;
+  int First, Last, Root;
+  std::vector<double> Speeds;
+};
+
+std::vector<const FeatureDefinition*> GroupFeatures(const MotionDatabase& database)
 {
   std::vector<const FeatureDefinition*> features;
   for (const FeatureGroupIndex& group : database.Groups)
@@ -142,44 +183,37 @@ std::vector<double> FeatureActivity(
     features.insert(
       features.end(), group.Selection.Features.begin(), group.Selection.Features.end());
   }
-  return FeatureActivity(features, motion, first, last);
+  return features;
 }
 
-std::vector<double> FeatureActivity(
-  const std::vector<const FeatureDefinition*>& features, const Motion& motion, int first, int last)
+std::vector<double> ActivityOf(
+  const std::vector<const FeatureDefinition*>& features, RoleSpeeds& speeds)
 {
-  const int root = motion.Skel.RoleJoint(Role::Root);
-  // Mean root-relative speed of each role over the clip, computed once per role.
-  std::vector<double> speed(RoleCount, -1.0);
-  const auto roleSpeed = [&](Role role)
-  {
-    double& cached = speed[static_cast<int>(role)];
-    const int joint = motion.Skel.RoleJoint(role);
-    if (cached < 0 && joint >= 0 && root >= 0 && last > first)
-    {
-      double sum = 0;
-      for (int frame = first; frame < last; ++frame)
-      {
-        const Eigen::Vector3d now = motion.Position(frame, joint) - motion.Position(frame, root);
-        const Eigen::Vector3d next =
-          motion.Position(frame + 1, joint) - motion.Position(frame + 1, root);
-        sum += (next - now).norm();
-      }
-      cached = sum * motion.FrameRate / (last - first);
-    }
-    return std::max(cached, 0.0);
-  };
   std::vector<double> activity;
   for (const FeatureDefinition* feature : features)
   {
     double fastest = 0;
     for (Role role : feature->RolesUsed())
     {
-      fastest = std::max(fastest, roleSpeed(role));
+      fastest = std::max(fastest, speeds(role));
     }
     activity.push_back(fastest);
   }
   return activity;
+}
+}
+
+std::vector<double> FeatureActivity(
+  const MotionDatabase& database, const Motion& motion, int first, int last)
+{
+  return FeatureActivity(GroupFeatures(database), motion, first, last);
+}
+
+std::vector<double> FeatureActivity(
+  const std::vector<const FeatureDefinition*>& features, const Motion& motion, int first, int last)
+{
+  RoleSpeeds speeds(motion, first, last);
+  return ActivityOf(features, speeds);
 }
 
 FeatureChoice ChooseSearches(
@@ -226,9 +260,9 @@ bool DescribeExample(const MotionDatabase& database, const Motion& clip, int fir
   {
     return false;
   }
-  features.Activity = FeatureActivity(database, clip, features.First, features.Last);
-  features.TraceActivity =
-    FeatureActivity(database.TraceFeatures.Features, clip, features.First, features.Last);
+  RoleSpeeds speeds(clip, features.First, features.Last);
+  features.Activity = ActivityOf(GroupFeatures(database), speeds);
+  features.TraceActivity = ActivityOf(database.TraceFeatures.Features, speeds);
   return true;
 }
 
