@@ -20,16 +20,7 @@ long Reflect(long index, long size)
   }
   return index;
 }
-}
 
-int VelocityWindowFrames(double windowMs, double frameRate)
-{
-  const double frames = std::ceil(windowMs * frameRate / 1000.0 - 1e-9);
-  return frames < 1 ? 1 : static_cast<int>(frames);
-}
-
-namespace
-{
 // SmoothedVelocity of Count coordinates, their prefix sums interleaved: each addition waits
 // only for its own coordinate's last one, so the coordinates' sums run side by side.
 template <int Count>
@@ -82,6 +73,12 @@ void SmoothedVelocities(const double* const* trajectories, long size, double fra
     }
   }
 }
+}
+
+int VelocityWindowFrames(double windowMs, double frameRate)
+{
+  const double frames = std::ceil(windowMs * frameRate / 1000.0 - 1e-9);
+  return frames < 1 ? 1 : static_cast<int>(frames);
 }
 
 mocap_VectorClones void SmoothedVelocity(const double* const* trajectories, int count, long size,

@@ -54,23 +54,9 @@ void AnglesHoldAt(const Threshold& threshold, const std::vector<std::vector<doub
     }
   };
   const std::uint8_t flip = fails ? 1 : 0;
-  if (terms == 1)
-  {
-    // A NaN cosine fails every comparison, as its angle would: no need to look closer.
-    const double* c = cosines[0].data();
-    decide(c, flip, holds.data());
-    for (std::size_t t = 0; t < frames; ++t)
-    {
-      if (std::abs(c[t] - limitCosine) <= Band)
-      {
-        holds[t] = static_cast<std::uint8_t>(threshold.HoldsAt(AngleOfCosine(c[t]), limit) ^ flip);
-      }
-    }
-    return;
-  }
   const bool every = (how == Combine::Max) != above;
-  std::vector<std::uint8_t> term(frames);
-  decide(cosines[0].data(), 0, holds.data());
+  decide(cosines[0].data(), terms == 1 ? flip : 0, holds.data());
+  std::vector<std::uint8_t> term(terms > 1 ? frames : 0);
   for (std::size_t k = 1; k < terms; ++k)
   {
     decide(cosines[k].data(), 0, term.data());
@@ -80,8 +66,8 @@ void AnglesHoldAt(const Threshold& threshold, const std::vector<std::vector<doub
         (every ? holds[t] & term[t] : holds[t] | term[t]) ^ (k + 1 == terms ? flip : 0));
     }
   }
-  // Here a NaN is looked at closer: the least or greatest of angles passes it over or not by
-  // its place among the terms.
+  // A NaN is looked at closer too: the least or greatest of angles passes it over or not by its
+  // place among the terms.
   for (std::size_t t = 0; t < frames; ++t)
   {
     bool near = false;

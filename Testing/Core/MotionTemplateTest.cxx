@@ -40,6 +40,35 @@ MotionTemplate LearnOf(const std::vector<const Motion*>& clips, Diagnostics& dia
     << diagnostics.Report();
   return learnt;
 }
+
+// Bytes of a fixed linear congruential sequence, for traces of random columns.
+class RandomBytes
+{
+public:
+  explicit RandomBytes(std::uint32_t seed)
+    : State(seed)
+  {
+  }
+  std::uint8_t operator()()
+  {
+    this->State = this->State * 1664525u + 1013904223u;
+    return static_cast<std::uint8_t>(this->State >> 24);
+  }
+  // Every feature value of every column of `trace`, column after column.
+  void Fill(FeatureTrace& trace)
+  {
+    for (int c = 0; c < trace.Columns; ++c)
+    {
+      for (int f = 0; f < trace.Features; ++f)
+      {
+        trace.Column(c)[f] = (*this)();
+      }
+    }
+  }
+
+private:
+  std::uint32_t State;
+};
 }
 
 TEST(TraceDtwTest, AlikeStretchesCostNothingAndMaskedCellsDoNotCount)
@@ -105,23 +134,10 @@ TEST(TraceDtwTest, AlikeStretchesCostNothingAndMaskedCellsDoNotCount)
 // three example columns, so that the band holds every cell.
 TEST(TraceDtwTest, FastKernelsAgreeWithAPlainDtw)
 {
-  std::uint32_t state = 12345;
-  const auto random = [&state]
-  {
-    state = state * 1664525u + 1013904223u;
-    return static_cast<std::uint8_t>(state >> 24);
-  };
+  RandomBytes random(12345);
   FeatureTrace a = FeatureTrace::Zero(70, 3), b = FeatureTrace::Zero(70, 11);
-  for (FeatureTrace* trace : { &a, &b })
-  {
-    for (int c = 0; c < trace->Columns; ++c)
-    {
-      for (int f = 0; f < trace->Features; ++f)
-      {
-        trace->Column(c)[f] = random();
-      }
-    }
-  }
+  random.Fill(a);
+  random.Fill(b);
   const auto cost = [&](int i, int j)
   {
     double sum = 0;
@@ -191,23 +207,10 @@ TEST(TraceDtwTest, FastKernelsAgreeWithAPlainDtw)
 // and at a coarser rate as ranking compares long examples.
 TEST(TraceDtwTest, SharedColumnCostsGiveEachStretchItsOwnCost)
 {
-  std::uint32_t state = 777;
-  const auto random = [&state]
-  {
-    state = state * 1664525u + 1013904223u;
-    return static_cast<std::uint8_t>(state >> 24);
-  };
+  RandomBytes random(777);
   FeatureTrace example = FeatureTrace::Zero(70, 30), document = FeatureTrace::Zero(70, 240);
-  for (FeatureTrace* trace : { &example, &document })
-  {
-    for (int c = 0; c < trace->Columns; ++c)
-    {
-      for (int f = 0; f < trace->Features; ++f)
-      {
-        trace->Column(c)[f] = random();
-      }
-    }
-  }
+  random.Fill(example);
+  random.Fill(document);
   TraceWeights weights(example.Stride, 0);
   for (int f = 0; f < example.Features; ++f)
   {
