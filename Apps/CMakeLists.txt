@@ -1,6 +1,7 @@
 # The command layer as a library, so tests can call commands' helpers directly.
 add_library(MocapApps STATIC
   Common/ChangedRecordings.cxx
+  Common/CheckedFileBuffer.cxx
   Common/Command.cxx
   Common/Csv.cxx
   Common/FeatureOptions.cxx

@@ -12,9 +12,13 @@
 #include "Commands/SegmentCommand.h"
 #include "Commands/TemplateCommand.h"
 #include "Commands/ViewCommand.h"
+#include "Common/CheckedFileBuffer.h"
 #include "Common/OutputSafety.h"
 #include "Core/Suggestions.h"
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <vector>
@@ -81,6 +85,33 @@ void PrintHelp(const std::vector<std::unique_ptr<Command>>& commands, std::ostre
          "  --debug               let errors escape uncaught (for a debugger)\n";
 }
 
+// What a command printed must have reached its reader: a full disk or `> /dev/full` fails a
+// write, a flush or the close, which is an error of the command (exit 1), not silence.
+mocap::apps::CheckedFileBuffer& StandardOutput()
+{
+  static mocap::apps::CheckedFileBuffer buffer(stdout);
+  return buffer;
+}
+
+void FinishStandardOutput()
+{
+  static bool finished = false;
+  if (finished)
+  {
+    return;
+  }
+  finished = true;
+  std::cout.flush();
+  const bool written = StandardOutput().Finish();
+  const int error = StandardOutput().Error();
+  errno = 0;
+  if (!written || std::fclose(stdout) != 0)
+  {
+    throw mocap::apps::CommandError(
+      std::string("cannot write standard output: ") + std::strerror(written ? errno : error));
+  }
+}
+
 // An option given an empty text ('--features ""') never means its default: refuse it.
 void RefuseEmptyValues(const po::variables_map& variables)
 {
@@ -141,13 +172,13 @@ int Run(Command& command, const std::vector<std::string>& arguments, bool& debug
   RefuseEmptyValues(variables);
   command.Validate(variables);
   mocap::apps::CheckOutputs(command.OutputPaths(), command.InputPaths());
-  return command.Execute(std::cout, std::cerr);
-}
+  const int exitCode = command.Execute(std::cout, std::cerr);
+  FinishStandardOutput();
+  return exitCode;
 }
 
-int main(int argc, char* argv[])
+int Dispatch(int argc, char* argv[])
 {
-  KeepFreedBuffersForTheNextRecording();
   const std::vector<std::unique_ptr<Command>> commands = MakeCommands();
   const std::vector<std::string> arguments(argv + 1, argv + argc);
   if (arguments.empty() || arguments[0] == "--help" || arguments[0] == "-h")
@@ -214,4 +245,23 @@ int main(int argc, char* argv[])
     std::cerr << "mocap " << chosen->Name() << ": " << error.what() << '\n';
   }
   return 1;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  KeepFreedBuffersForTheNextRecording();
+  std::cout.rdbuf(&StandardOutput());
+  const int exitCode = Dispatch(argc, argv);
+  // Help, lists and failed commands print too (a command that ran has finished its output).
+  try
+  {
+    FinishStandardOutput();
+  }
+  catch (const mocap::apps::CommandError& error)
+  {
+    std::cerr << "mocap: " << error.what() << '\n';
+    return exitCode == 0 ? 1 : exitCode;
+  }
+  return exitCode;
 }

@@ -1,5 +1,6 @@
 # The VTK-independent core: readers, kinematics, features, segmentation, index and queries.
 add_library(MocapCore
+  Core/AtomicOutput.cxx
   Core/Diagnostics.cxx
   Core/FileText.cxx
   Core/ForwardKinematics.cxx
@@ -46,6 +47,7 @@ add_library(MocapCore
   Readers/BvhReader.cxx
   Readers/IsolatedRead.cxx
   Readers/MotionLoader.cxx
+  Readers/SceneFileSystem.cxx
   Readers/SceneReader.cxx
   Segmentation/AdaptiveSegmenter.cxx
   )

@@ -195,6 +195,12 @@ BenchCommand::Corpus BenchCommand::CollectCorpus(
   {
     LoadOptions options;
     Diagnostics search;
+    // A benchmark times what the readers read: a FIFO or device named on the command line is
+    // refused as the readers refuse it, before any size is asked of it.
+    if (!CheckReadableFile(entry.Path, diagnostics))
+    {
+      continue;
+    }
     if (!this->Input.MakeLoadOptions(entry.Path, options, search))
     {
       ++corpus.Skipped; // an AMC without its ASF, as `mocap info` skips it

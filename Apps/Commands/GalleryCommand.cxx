@@ -65,7 +65,8 @@ void GalleryCommand::AddOptions(
     "tile width in pixels")("tile-height", po::value(&this->TileHeight)->default_value(150),
     "tile height in pixels")("animate", po::bool_switch(&this->Animate),
     "write the example and the hits playing side by side, one pose a tile: -o NAME.ogv (Ogg "
-    "Theora) or NAME.png (NAME-0000.png, ...), at the example's rate (every n-th frame, about "
+    "Theora) or NAME.png (NAME/0000.png, ...: a folder NAME of frames, replaced whole), at the "
+    "example's rate (every n-th frame, about "
     "30 a second), as long as the longest tile; tiles 240 x 300, 4 a row unless --columns or "
     "--tile-* say [Default: off]")(
     "quiet,q", po::bool_switch(&this->Quiet), "no progress display [Default: off]");

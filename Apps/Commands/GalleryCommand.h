@@ -6,6 +6,7 @@
 #ifndef mocap_apps_GalleryCommand_h
 #define mocap_apps_GalleryCommand_h
 
+#include "Common/AnimationOutput.h"
 #include "Common/Command.h"
 #include "Common/MotionInput.h"
 #include "Common/QueryArguments.h"
@@ -35,7 +36,10 @@ public:
   {
     return this->Input.With(this->Query.ExamplePaths({ this->IndexPath }));
   }
-  std::vector<NamedOutput> OutputPaths() const override { return { { "-o", this->OutputPath } }; }
+  std::vector<NamedOutput> OutputPaths() const override
+  {
+    return { AnimationOutput::Output(this->Animate, this->OutputPath) };
+  }
 
 private:
   std::string IndexPath;

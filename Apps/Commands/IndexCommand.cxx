@@ -76,7 +76,10 @@ void IndexCommand::AddOptions(
     "quiet,q", po::bool_switch(&this->Quiet), "no progress display [Default: off]")("strict",
     po::bool_switch(&this->Strict),
     "fail, writing nothing, at the first file that cannot be indexed [Default: off, skip it "
-    "with a warning]");
+    "with a warning]")("prune", po::bool_switch(&this->Prune),
+    "with --update: drop the recordings that are gone even when their folder is missing or "
+    "more than half of them are gone at once [Default: off, such an update is an error that "
+    "changes nothing]");
   this->Input.AddOptions(options);
   positional.add("path", -1);
 }
@@ -263,6 +266,7 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
   options.Load = this->Input.BaseLoadOptions();
   options.Threads = this->Threads;
   options.Strict = this->Strict;
+  options.Prune = this->Prune;
   if (!this->Quiet)
   {
     options.Progress = ProgressLine(err, "indexing", "files");
@@ -390,7 +394,7 @@ int IndexCommand::RunUpdate(const MotionDatabase& indexed, const IndexBuildOptio
     std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   out << this->OutputPath << ": "
       << Counted(static_cast<long long>(updated.Documents.size()), "document") << " ("
-      << report.Added - report.Skipped.size() << " added, " << report.Changed.size()
+      << report.Added - report.AddedSkipped << " added, " << report.Changed.size()
       << " changed and read again, " << report.Removed.size() << " removed, " << report.Unchanged
       << " unchanged";
   if (!report.Skipped.empty())

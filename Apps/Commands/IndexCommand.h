@@ -62,6 +62,7 @@ private:
   bool Append = false;
   bool Quiet = false;
   bool Strict = false;
+  bool Prune = false;
   int Threads = 0;
   MotionInput Input;
 };

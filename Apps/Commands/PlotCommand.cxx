@@ -70,7 +70,8 @@ void PlotCommand::AddOptions(
     po::bool_switch(&this->Animate),
     "write the recording playing instead (the skeleton coloured by segment, the root's path, the "
     "features on; as `mocap view` shows it): -o NAME.ogv (Ogg Theora) or NAME.png "
-    "(NAME-0000.png, ...), width x 3/5 width, at the recording's rate (every n-th frame, about "
+    "(NAME/0000.png, ...: a folder NAME of frames, replaced whole), width x 3/5 width, at the "
+    "recording's rate (every n-th frame, about "
     "30 a second) and length [Default: off]");
   this->Selection.AddOptions(options);
   this->Input.AddOptions(options);

@@ -7,6 +7,7 @@
 #ifndef mocap_apps_PlotCommand_h
 #define mocap_apps_PlotCommand_h
 
+#include "Common/AnimationOutput.h"
 #include "Common/Command.h"
 #include "Common/FeatureOptions.h"
 #include "Common/MotionInput.h"
@@ -32,7 +33,10 @@ public:
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
   std::vector<std::string> InputPaths() const override { return this->Input.With({ this->Path }); }
-  std::vector<NamedOutput> OutputPaths() const override { return { { "-o", this->OutputPath } }; }
+  std::vector<NamedOutput> OutputPaths() const override
+  {
+    return { AnimationOutput::Output(this->Animate, this->OutputPath) };
+  }
 
 private:
   std::string CommandName;

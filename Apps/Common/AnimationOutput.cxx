@@ -4,6 +4,8 @@
 #include "Common/Command.h"
 #include "Common/ImageOutput.h"
 #include "Common/Json.h"
+#include "Common/OutputSafety.h"
+#include "Core/Diagnostics.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkMocapTimeSteps.h"
@@ -25,13 +27,34 @@ bool EndsWith(const std::string& text, const std::string& suffix)
     text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// NAME.png's frame k: NAME-0000.png.
-std::string FramePath(const std::string& path, long long k)
+// Frame k's name in the frames folder: 0000.png.
+std::string FrameName(long long k)
 {
   char number[24];
-  std::snprintf(number, sizeof(number), "-%04lld.png", k);
-  return path.substr(0, path.size() - 4) + number;
+  std::snprintf(number, sizeof(number), "%04lld.png", k);
+  return number;
 }
+}
+
+std::string AnimationOutput::FramesFolder(const std::string& path)
+{
+  return path.substr(0, path.size() - 4);
+}
+
+bool AnimationOutput::IsFrameFile(const std::string& name)
+{
+  const std::size_t digits = name.size() - 4;
+  return name.size() >= 8 && EndsWith(name, ".png") &&
+    name.find_first_not_of("0123456789") == digits;
+}
+
+NamedOutput AnimationOutput::Output(bool animate, const std::string& path)
+{
+  if (animate && EndsWith(path, ".png"))
+  {
+    return { "--animate -o", FramesFolder(path), true };
+  }
+  return { "-o", path };
 }
 
 void AnimationOutput::Check(const std::string& path, const std::string& option)
@@ -39,7 +62,7 @@ void AnimationOutput::Check(const std::string& path, const std::string& option)
   if (!EndsWith(path, ".ogv") && !EndsWith(path, ".png"))
   {
     throw UsageError(option + ": expected an animation ending .ogv (Ogg Theora video) or .png " +
-      "(a frame sequence NAME-0000.png, ...), found '" + path + "'");
+      "(a frame sequence NAME/0000.png, ...), found '" + path + "'");
   }
 }
 
@@ -77,6 +100,13 @@ AnimationOutput::AnimationOutput(const std::string& path, vtkAlgorithm* image, d
     this->Writer->SetInputConnection(image->GetOutputPort());
     this->Writer->SetRate(std::max(1, static_cast<int>(std::lround(fps))));
     this->Writer->SetQuality(2); // the best Theora offers: thin bones stay sharp
+    return;
+  }
+  this->Frames = std::make_unique<AtomicFolder>();
+  Diagnostics diagnostics;
+  if (!this->Frames->Open(FramesFolder(path), IsFrameFile, diagnostics, CommandInputs()))
+  {
+    ThrowIfErrors(diagnostics);
   }
 }
 
@@ -86,34 +116,44 @@ void AnimationOutput::WriteFrame()
 {
   if (this->Video)
   {
-    if (this->Frames == 0)
+    if (this->FrameCount == 0)
     {
       this->Writer->Start();
     }
     this->Writer->Write();
     if (this->Writer->GetError())
     {
-      throw CommandError(
-        this->Path + ": could not encode frame " + std::to_string(this->Frames) + " as Ogg Theora");
+      throw CommandError(this->Path + ": could not encode frame " +
+        std::to_string(this->FrameCount) + " as Ogg Theora");
     }
   }
   else
   {
-    ImageOutput(this->Image, FramePath(this->Path, this->Frames)).Write();
+    Diagnostics diagnostics;
+    const std::string name = FrameName(this->FrameCount);
+    if (!this->Frames->Write(name, ImageOutput::EncodePng(this->Image, name), diagnostics))
+    {
+      ThrowIfErrors(diagnostics);
+    }
   }
-  ++this->Frames;
+  ++this->FrameCount;
 }
 
 std::string AnimationOutput::Finish()
 {
-  if (this->Video && this->Frames > 0)
+  if (this->Video && this->FrameCount > 0)
   {
     this->Writer->End();
     this->Video->Commit("video");
   }
-  return std::to_string(this->Frames) + " frames at " + FormatNumber("%.4g", this->Fps) + " fps, " +
-    FormatNumber("%.2f", this->Frames / this->Fps) + " s" +
-    (this->Video ? "" : " (" + FramePath(this->Path, 0) + " ...)");
+  Diagnostics diagnostics;
+  if (this->Frames && !this->Frames->Commit(diagnostics))
+  {
+    ThrowIfErrors(diagnostics);
+  }
+  return std::to_string(this->FrameCount) + " frames at " + FormatNumber("%.4g", this->Fps) +
+    " fps, " + FormatNumber("%.2f", this->FrameCount / this->Fps) + " s" +
+    (this->Video ? "" : " (" + FramesFolder(this->Path) + "/" + FrameName(0) + " ...)");
 }
 
 } // namespace apps

@@ -2,12 +2,17 @@
 /**
  * @file AnimationOutput.h
  * @brief A command's animation: an Ogg Theora video (`NAME.ogv`, vtkOggTheoraWriter) or a PNG
- * frame sequence (`NAME.png` gives NAME-0000.png, NAME-0001.png, ...), at the recording's pace.
+ * frame sequence (`NAME.png` gives the folder NAME holding 0000.png, 0001.png, ...), at the
+ * recording's pace. The frames are written into a temporary folder and renamed into place whole
+ * (AtomicFolder), so an earlier run's folder is replaced with all its frames and nothing outside
+ * the folder is touched.
  */
 #ifndef mocap_apps_AnimationOutput_h
 #define mocap_apps_AnimationOutput_h
 
+#include "Common/Command.h"
 #include "Common/ScratchOutput.h"
+#include "Core/AtomicOutput.h"
 
 #include "vtkNew.h"
 
@@ -30,6 +35,13 @@ public:
   static void Check(const std::string& path, const std::string& option);
   /// What a command with --animate checks of -o: with it, Check; without it, no video.
   static void CheckOutput(bool animate, const std::string& path);
+  /// What a command with --animate writes for -o `path`: the file (a video or a still image),
+  /// or for an animation's PNG frames their folder.
+  static NamedOutput Output(bool animate, const std::string& path);
+  /// The folder of NAME.png's frames: NAME.
+  static std::string FramesFolder(const std::string& path);
+  /// True for the names of frames (four or more digits, then .png): what a frames folder holds.
+  static bool IsFrameFile(const std::string& name);
   /// The frames per second of an animation of a skeleton sequence: its rate over a whole step
   /// (every step-th frame), at most about 30; `step` is set to it (30 and 1 without a rate).
   static double FrameRate(vtkPolyData* sequence, int& step);
@@ -42,16 +54,17 @@ public:
 
   /// Writes the image's current output as the next frame (after the pipeline ran).
   void WriteFrame();
-  /// Finishes the video and moves it into place; returns what was written ("120 frames at 30
-  /// fps, 4.00 s"). Without it nothing of the video is kept.
+  /// Finishes the video or the frames and moves them into place; returns what was written ("120
+  /// frames at 30 fps, 4.00 s"). Without it nothing of the animation is kept.
   std::string Finish();
 
 private:
   std::string Path;
   vtkAlgorithm* Image;
   double Fps;
-  long long Frames = 0;
+  long long FrameCount = 0;
   std::unique_ptr<ScratchOutput> Video;
+  std::unique_ptr<AtomicFolder> Frames;
   vtkNew<vtkOggTheoraWriter> Writer;
 };
 

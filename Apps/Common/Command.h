@@ -52,11 +52,13 @@ public:
   }
 };
 
-/// A file a command writes, and the option that names it (for messages).
+/// A file a command writes, and the option that names it (for messages); a folder of files
+/// (an animation's frames) when Folder is set.
 struct NamedOutput
 {
   std::string Option;
   std::string Path;
+  bool Folder = false;
 };
 
 /// Declares the overrides every subcommand implements (Name, Validate and any extra state are

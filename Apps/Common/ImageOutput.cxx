@@ -52,19 +52,25 @@ void ImageOutput::Write()
     this->Vector->Commit("vector graphics file");
     return;
   }
+  const std::string bytes = EncodePng(this->Image, this->Path);
   OutputFile file(this->Path);
+  file.Stream().write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  file.Commit();
+}
+
+std::string ImageOutput::EncodePng(vtkAlgorithm* image, const std::string& name)
+{
   vtkNew<vtkPNGWriter> writer;
-  writer->SetInputConnection(this->Image->GetOutputPort());
+  writer->SetInputConnection(image->GetOutputPort());
   writer->WriteToMemoryOn();
   writer->Write();
   vtkUnsignedCharArray* bytes = writer->GetResult();
   if (!bytes || bytes->GetNumberOfValues() == 0)
   {
-    throw CommandError(this->Path + ": could not encode the image as PNG");
+    throw CommandError(name + ": could not encode the image as PNG");
   }
-  file.Stream().write(
+  return std::string(
     reinterpret_cast<const char*>(bytes->GetPointer(0)), bytes->GetNumberOfValues());
-  file.Commit();
 }
 
 } // namespace apps

@@ -34,6 +34,10 @@ public:
   /// True when `path` names a vector graphics file (.svg, .pdf, .eps, .ps).
   static bool IsVector(const std::string& path);
 
+  /// The PNG bytes of `image`'s current output; throws CommandError naming `name` when it cannot
+  /// be encoded.
+  static std::string EncodePng(vtkAlgorithm* image, const std::string& name);
+
   /// After the pipeline ran: writes the PNG, or the vector file the image wrote, to the path
   /// (temporary name, then renamed); throws CommandError when it cannot.
   void Write();

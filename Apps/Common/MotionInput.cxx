@@ -75,6 +75,10 @@ void MotionInput::AddOptions(po::options_description& options)
   options.add_options()("max-rate",
     po::value(&this->MaximumFrameRate)->default_value(this->MaximumFrameRate),
     "highest frame rate in Hz a recording may have or -r may set (1 to 1000000)");
+  options.add_options()("max-scene-seconds",
+    po::value(&this->MaximumSceneSeconds)->default_value(this->MaximumSceneSeconds),
+    "longest a scene (FBX, glTF, Collada) may take to read before it is refused, in seconds "
+    "(0.01 to 86400)");
 }
 
 void MotionInput::Validate() const
@@ -86,6 +90,7 @@ void MotionInput::Validate() const
   RequireRange("--max-joint-frames", this->MaximumJointFrames, 1, 1000000000000ll);
   RequireRange("--max-expansion", this->MaximumExpansion, 1, 100000);
   RequireRange("--max-rate", this->MaximumFrameRate, InputLimits::MinimumFrameRate, 1e6);
+  RequireRange("--max-scene-seconds", this->MaximumSceneSeconds, 0.01, 86400);
   if (this->FrameRate != 0.0)
   {
     RequireRange(
@@ -119,6 +124,7 @@ LoadOptions MotionInput::BaseLoadOptions() const
   options.Limits.MaximumJointFrames = this->MaximumJointFrames;
   options.Limits.MaximumExpansion = static_cast<int>(this->MaximumExpansion);
   options.Limits.MaximumFrameRate = this->MaximumFrameRate;
+  options.Limits.MaximumSceneSeconds = this->MaximumSceneSeconds;
   return options;
 }
 

@@ -42,6 +42,7 @@ struct MotionInput
   long long MaximumJointFrames = InputLimits().MaximumJointFrames;
   long long MaximumExpansion = InputLimits().MaximumExpansion;
   double MaximumFrameRate = InputLimits().MaximumFrameRate;
+  double MaximumSceneSeconds = InputLimits().MaximumSceneSeconds;
 
   void AddOptions(po::options_description& options);
   /// Checks the values (rates, limits); throws UsageError naming the option.

@@ -2,71 +2,41 @@
 #include "Common/OutputFile.h"
 
 #include "Common/Command.h"
+#include "Common/OutputSafety.h"
 #include "Core/Diagnostics.h"
-#include "Core/FileText.h"
 
-#include <atomic>
 #include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <unistd.h>
 
 namespace mocap
 {
 namespace apps
 {
 
-namespace
-{
-// Through a symbolic link, the link's target; the link itself is never replaced.
-std::string WrittenPath(const std::string& path)
+OutputFile::OutputFile(const std::string& path)
+  : Out(&this->Bytes)
 {
   Diagnostics diagnostics;
-  std::string target;
-  if (!ResolveOutputPath(path, target, diagnostics))
+  if (!this->File.Open(path, diagnostics, "the file", CommandInputs()))
   {
     throw CommandError(diagnostics.FirstError());
   }
-  return target;
+  this->Bytes.SetFile(this->File.File());
 }
 
-// Unique per process and call, beside the target (rename is atomic within one file system).
-std::string TemporaryName(const std::string& path)
-{
-  static std::atomic<unsigned> calls{ 0 };
-  return path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(calls++);
-}
-}
-
-OutputFile::OutputFile(const std::string& path)
-  : FinalPath(WrittenPath(path))
-  , TemporaryPath(TemporaryName(this->FinalPath))
-  , File(this->TemporaryPath, std::ios::binary | std::ios::trunc)
-{
-  if (!this->File)
-  {
-    throw CommandError(path + ": cannot open for writing: " + std::strerror(errno));
-  }
-}
-
-OutputFile::~OutputFile()
-{
-  if (!this->Committed)
-  {
-    this->File.close();
-    std::remove(this->TemporaryPath.c_str());
-  }
-}
+OutputFile::~OutputFile() = default;
 
 void OutputFile::Commit()
 {
-  this->File.flush();
-  this->File.close();
-  if (!this->File || std::rename(this->TemporaryPath.c_str(), this->FinalPath.c_str()) != 0)
+  if (!this->Bytes.Finish())
   {
-    throw CommandError(this->FinalPath + ": cannot write: " + std::strerror(errno));
+    errno = this->Bytes.Error();
+    this->File.Fail();
   }
-  this->Committed = true;
+  Diagnostics diagnostics;
+  if (!this->File.Commit(diagnostics))
+  {
+    throw CommandError(diagnostics.FirstError());
+  }
 }
 
 } // namespace apps

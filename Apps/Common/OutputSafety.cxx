@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Common/OutputSafety.h"
 
+#include "Common/AnimationOutput.h"
 #include "Core/Diagnostics.h"
 #include "Core/FileText.h"
 
@@ -8,27 +9,29 @@ namespace mocap
 {
 namespace apps
 {
-bool IsRecordingOrSkeleton(const std::string& path)
+namespace
 {
-  const std::string extension = LowerExtension(path);
-  for (const char* kind : { ".bvh", ".amc", ".asf", ".c3d", ".fbx", ".glb", ".gltf", ".dae" })
-  {
-    if (extension == kind)
-    {
-      return true;
-    }
-  }
-  return false;
+ProtectedFiles& Inputs()
+{
+  static ProtectedFiles inputs;
+  return inputs;
+}
+}
+
+const ProtectedFiles& CommandInputs()
+{
+  return Inputs();
 }
 
 void CheckOutputs(const std::vector<NamedOutput>& outputs, const std::vector<std::string>& inputs)
 {
-  std::vector<std::pair<FileStamp, std::string>> read;
+  ProtectedFiles& read = Inputs();
+  read = ProtectedFiles();
   for (const std::string& input : inputs)
   {
     if (!input.empty())
     {
-      read.emplace_back(StampOf(input), input);
+      read.Add(input);
     }
   }
   // Each output written so far: its canonical target (new files have no inode yet), its stamp
@@ -48,10 +51,13 @@ void CheckOutputs(const std::vector<NamedOutput>& outputs, const std::vector<std
     }
     Diagnostics diagnostics;
     std::string target;
-    if (!ResolveOutputPath(output.Path, target, diagnostics))
+    if (output.Folder
+        ? !AtomicFolder::CheckTarget(output.Path, AnimationOutput::IsFrameFile, diagnostics, read)
+        : !ResolveOutputPath(output.Path, target, diagnostics))
     {
       throw UsageError(output.Option + ": " + diagnostics.FirstError());
     }
+    target = output.Folder ? output.Path : target;
     const Written current{ CanonicalPath(target), StampOf(target), output.Option };
     for (const Written& other : written)
     {
@@ -62,23 +68,20 @@ void CheckOutputs(const std::vector<NamedOutput>& outputs, const std::vector<std
       }
     }
     written.push_back(current);
-    if (!current.Stamp.Exists)
+    if (!current.Stamp.Exists || output.Folder)
     {
-      continue; // a new file
+      continue; // a new file, or a folder CheckTarget accepted
     }
     if (IsRecordingOrSkeleton(target))
     {
       throw UsageError(output.Option + ": expected a new file or one mocap wrote, found the " +
         "recording or skeleton " + output.Path + " (mocap never overwrites one)");
     }
-    for (const auto& [input, name] : read)
+    if (const std::string* name = read.Find(current.Stamp))
     {
-      if (input.SameFile(current.Stamp))
-      {
-        throw UsageError(output.Option + ": expected a file other than the inputs, found " +
-          output.Path + (name == output.Path ? "" : " (the same file as " + name + ")") +
-          ", which this command reads");
-      }
+      throw UsageError(output.Option + ": expected a file other than the inputs, found " +
+        output.Path + (*name == output.Path ? "" : " (the same file as " + *name + ")") +
+        ", which this command reads");
     }
   }
 }

@@ -8,6 +8,7 @@
 #define mocap_apps_OutputSafety_h
 
 #include "Common/Command.h"
+#include "Core/AtomicOutput.h"
 
 #include <string>
 #include <vector>
@@ -17,14 +18,15 @@ namespace mocap
 namespace apps
 {
 
-/// True for the extensions of recordings and skeletons (.bvh, .amc, .asf, .c3d, .fbx, .glb,
-/// .gltf, .dae): mocap never writes one, so an existing file of that kind is never an output.
-bool IsRecordingOrSkeleton(const std::string& path);
-
 /// Throws UsageError naming the option when an output (through any symbolic link) exists and
-/// is not a regular file, is a recording or skeleton, is the same file as one of `inputs`, or
-/// is the same file as another output.
+/// is not a regular file, is a recording or skeleton (IsRecordingOrSkeleton), is the same file as
+/// one of `inputs`, or is the same file as another output; a folder output must be new or hold
+/// only an earlier run's frames. Keeps `inputs` as CommandInputs.
 void CheckOutputs(const std::vector<NamedOutput>& outputs, const std::vector<std::string>& inputs);
+
+/// The inputs of this run, as the last CheckOutputs saw them: every file the command writes
+/// (OutputFile, AnimationOutput) is checked against them again when it is written.
+const ProtectedFiles& CommandInputs();
 
 } // namespace apps
 } // namespace mocap

@@ -3,6 +3,8 @@
 
 #include "Common/Command.h"
 #include "Common/OutputFile.h"
+#include "Core/AtomicOutput.h"
+#include "Core/Diagnostics.h"
 
 #include <cstdio>
 #include <fstream>
@@ -16,14 +18,20 @@ namespace apps
 ScratchOutput::ScratchOutput(std::string path)
   : Path(std::move(path))
 {
-  const std::size_t dot = this->Path.rfind('.');
-  const std::string extension = dot == std::string::npos ? "" : this->Path.substr(dot);
-  this->ScratchPath = this->Path + ".tmp-" + std::to_string(::getpid()) + "-scratch" + extension;
+  Diagnostics diagnostics;
+  std::string target;
+  if (!ResolveOutputPath(this->Path, target, diagnostics) ||
+    !MakeTemporaryFolder(target, this->Folder, diagnostics, true))
+  {
+    throw CommandError(diagnostics.FirstError());
+  }
+  this->ScratchPath = this->Folder + "/scratch" + LowerExtension(this->Path);
 }
 
 ScratchOutput::~ScratchOutput()
 {
-  std::remove(this->ScratchPath.c_str());
+  ::unlink(this->ScratchPath.c_str());
+  ::rmdir(this->Folder.c_str());
 }
 
 void ScratchOutput::Commit(const std::string& what)

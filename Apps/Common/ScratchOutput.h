@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file ScratchOutput.h
- * @brief An output a VTK writer writes itself (GL2PS, Ogg Theora): to a scratch file beside the
- * output with the output's extension, then moved into place through OutputFile, so a failed run
- * leaves nothing half-written and symbolic links are followed as for every output.
+ * @brief An output a VTK writer writes itself (GL2PS, Ogg Theora): to a scratch file with the
+ * output's extension inside a private temporary folder beside the output (nobody else can plant
+ * a link there), then moved into place through OutputFile, so a failed run leaves nothing
+ * half-written and symbolic links are followed as for every output.
  */
 #ifndef mocap_apps_ScratchOutput_h
 #define mocap_apps_ScratchOutput_h
@@ -18,8 +19,9 @@ namespace apps
 class ScratchOutput
 {
 public:
+  /// Makes the private folder; throws CommandError when it cannot.
   explicit ScratchOutput(std::string path);
-  /// Removes the scratch file.
+  /// Removes the scratch file and its folder.
   ~ScratchOutput();
   ScratchOutput(const ScratchOutput&) = delete;
   ScratchOutput& operator=(const ScratchOutput&) = delete;
@@ -32,6 +34,7 @@ public:
 
 private:
   std::string Path;
+  std::string Folder;
   std::string ScratchPath;
 };
 

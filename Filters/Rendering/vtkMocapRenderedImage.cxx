@@ -14,7 +14,9 @@
 #include "vtkNew.h"
 #include "vtkRenderWindow.h"
 
-#include <atomic>
+#include "Core/AtomicOutput.h"
+#include "Core/Diagnostics.h"
+
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -99,15 +101,19 @@ bool vtkMocapRenderedImage::Capture(vtkRenderWindow* window, vtkImageData* outpu
   {
     return true;
   }
-  // GL2PS appends the extension to the prefix it is given. It writes beside the file, under a
-  // temporary name renamed into place, so a failed export leaves any earlier file whole.
+  // GL2PS appends the extension to the prefix it is given and opens the file by name: it writes
+  // in a private folder made beside the file (nobody else can plant a link there), renamed into
+  // place, so a failed export leaves any earlier file whole.
   const std::string name = this->VectorFileName;
-  const std::size_t dot = name.rfind('.');
-  // Unique per process and export, as the command line's temporary names are.
-  static std::atomic<unsigned> exports{ 0 };
-  const std::string prefix = name.substr(0, dot) + ".tmp-" + std::to_string(::getpid()) + "-" +
-    std::to_string(exports++) + "-export";
-  const std::string written = prefix + name.substr(dot);
+  mocap::Diagnostics diagnostics;
+  std::string folder;
+  if (!mocap::MakeTemporaryFolder(name, folder, diagnostics, true))
+  {
+    vtkErrorMacro(<< diagnostics.FirstError());
+    return false;
+  }
+  const std::string prefix = folder + "/export";
+  const std::string written = prefix + name.substr(name.rfind('.'));
   vtkNew<vtkGL2PSExporter> exporter;
   exporter->SetRenderWindow(window);
   exporter->SetFileFormat(VectorFormatOf(this->VectorFileName));
@@ -121,8 +127,10 @@ bool vtkMocapRenderedImage::Capture(vtkRenderWindow* window, vtkImageData* outpu
     std::rename(written.c_str(), name.c_str()) != 0)
   {
     std::remove(written.c_str());
+    ::rmdir(folder.c_str());
     vtkErrorMacro(<< name << ": could not write the vector graphics file");
     return false;
   }
+  ::rmdir(folder.c_str());
   return true;
 }

@@ -5,7 +5,6 @@
 #include "Core/InputLimits.h"
 #include "Core/TextCursor.h"
 
-#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -135,11 +134,23 @@ std::string CanonicalPath(const std::string& path)
 
 bool ResolveOutputPath(const std::string& path, std::string& target, Diagnostics& diagnostics)
 {
+  namespace fs = std::filesystem;
   struct stat status = {};
   target = path;
-  if (::lstat(path.c_str(), &status) == 0 && S_ISLNK(status.st_mode))
+  // A dangling link's target does not exist yet, which CanonicalPath cannot resolve: the chain
+  // of links is followed by hand (as the kernel does, at most 40 of them).
+  for (int hops = 0; ::lstat(target.c_str(), &status) == 0 && S_ISLNK(status.st_mode); ++hops)
   {
-    target = CanonicalPath(path);
+    std::error_code code;
+    const fs::path next = fs::read_symlink(target, code);
+    if (code || hops == 40)
+    {
+      diagnostics.Expected(path, 0, "a file name or a link that leads to one",
+        code ? "a link that cannot be read" : "a loop of links");
+      return false;
+    }
+    target = CanonicalPath(
+      next.is_absolute() ? next.string() : (fs::path(target).parent_path() / next).string());
   }
   if (::stat(target.c_str(), &status) == 0 && !S_ISREG(status.st_mode))
   {
@@ -153,59 +164,6 @@ bool ResolveOutputPath(const std::string& path, std::string& target, Diagnostics
 std::string LowerExtension(const std::string& path)
 {
   return ToLower(std::filesystem::path(path).extension().string());
-}
-
-bool WriteFileAtomically(
-  const std::string& path, std::string_view bytes, Diagnostics& diagnostics, std::string_view what)
-{
-  return WriteFileAtomically(
-    path,
-    [bytes](std::FILE* file)
-    { return std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size(); },
-    diagnostics, what);
-}
-
-bool WriteFileAtomically(const std::string& path, const std::function<bool(std::FILE*)>& write,
-  Diagnostics& diagnostics, std::string_view what)
-{
-  // Beside the target (rename is atomic only within one file system), unique per process and
-  // call so concurrent writers never share one.
-  static std::atomic<unsigned> calls{ 0 };
-  const std::string temporary =
-    path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(calls++);
-  int error = 0; // the first failure's errno
-  const auto succeeded = [&error](bool done)
-  {
-    if (!done && error == 0)
-    {
-      error = errno != 0 ? errno : EIO;
-    }
-    return error == 0;
-  };
-  errno = 0;
-  std::FILE* file = std::fopen(temporary.c_str(), "wb");
-  if (succeeded(file != nullptr))
-  {
-    // On disk before the rename makes it visible: a crash then leaves the old file or the new
-    // one, never an empty file under the target's name.
-    if (succeeded(write(file)) && succeeded(std::fflush(file) == 0))
-    {
-      succeeded(::fsync(::fileno(file)) == 0);
-    }
-    succeeded(std::fclose(file) == 0);
-  }
-  if (error == 0)
-  {
-    succeeded(std::rename(temporary.c_str(), path.c_str()) == 0);
-  }
-  if (error != 0)
-  {
-    diagnostics.Error(
-      path, 0, "cannot write " + std::string(what) + ": " + std::string(std::strerror(error)));
-    std::remove(temporary.c_str());
-    return false;
-  }
-  return true;
 }
 
 } // namespace mocap

@@ -8,7 +8,6 @@
 
 #include <cstdint>
 #include <cstdio>
-#include <functional>
 #include <string>
 
 namespace mocap
@@ -38,19 +37,10 @@ std::string NonRegularFileKind(unsigned mode);
 std::string CanonicalPath(const std::string& path);
 
 /// The file a write to `path` replaces: `path` itself or, for a symbolic link, the file it leads
-/// to, so that writing through a link updates its target and keeps the link. False, with an error
-/// naming `path`, when that exists and is not a regular file (a directory, FIFO or device).
+/// to (also when that does not exist yet), so that writing through a link updates its target and
+/// keeps the link. False, with an error naming `path`, when that exists and is not a regular file
+/// (a directory, FIFO or device) or the links loop.
 bool ResolveOutputPath(const std::string& path, std::string& target, Diagnostics& diagnostics);
-
-/// Writes `bytes` to `path` (already resolved with ResolveOutputPath) through a temporary file
-/// beside it, flushed to disk and renamed into place: a crash leaves the old file or the new one,
-/// never a part. The temporary is `<path>.tmp-<pid>-<n>`.
-bool WriteFileAtomically(const std::string& path, std::string_view bytes, Diagnostics& diagnostics,
-  std::string_view what = "the file");
-/// As above, the bytes written by `write` to the open temporary file (false on a failed write,
-/// with errno set): files too large to hold in memory.
-bool WriteFileAtomically(const std::string& path, const std::function<bool(std::FILE*)>& write,
-  Diagnostics& diagnostics, std::string_view what = "the file");
 
 /// What identifies one version of a file (following links): its device and inode, which say
 /// whether two paths name the same file, and its size and modification time, which change when

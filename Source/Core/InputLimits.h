@@ -7,7 +7,8 @@
  * The defaults sit far above any real recording (HDM05 and CMU skeletons have 31 joints and at
  * most a few tens of thousands of frames) yet keep one motion under about 3 GiB, and its memory
  * within a small multiple of its file's size. The command line sets them with --max-file-mib,
- * --max-joints, --max-depth, --max-frames, --max-joint-frames, --max-expansion and --max-rate.
+ * --max-joints, --max-depth, --max-frames, --max-joint-frames, --max-expansion, --max-rate and
+ * --max-scene-seconds.
  */
 #ifndef mocap_InputLimits_h
 #define mocap_InputLimits_h
@@ -40,6 +41,9 @@ struct InputLimits
   /// Highest frame rate in Hz, of the file or of an override. Per-frame work (velocity windows,
   /// DTW steps) scales with the rate, so 1e300 Hz would never finish.
   double MaximumFrameRate = 10000.0;
+  /// Seconds a scene's reader process (IsolatedRead.h) may take before it is killed: assimp can
+  /// block or loop on a hostile file.
+  double MaximumSceneSeconds = 600.0;
 
   /// Lowest frame rate in Hz any recording may have; not adjustable.
   static constexpr double MinimumFrameRate = 1.0;

@@ -8,6 +8,7 @@
 #include "Readers/MotionLoader.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <memory>
 #include <unordered_map>
 #include <unordered_set>
@@ -16,6 +17,8 @@ namespace mocap
 {
 namespace
 {
+namespace fs = std::filesystem;
+
 struct Job
 {
   LoadOptions Load;
@@ -54,8 +57,45 @@ void ReadJob(const MotionDatabase& database, const std::vector<Role>& rolesUsed,
   job.Document = { CanonicalPath(job.Load.Path),
     isAmc ? CanonicalPath(job.Load.SkeletonPath) : std::string(), motion.FrameCount,
     motion.FrameRate, std::make_shared<const RoleAssignment>(DescribeRoles(motion.Skel)) };
-  job.Ok = job.Ok &&
-    StampRecording(job.Document.Path, job.Document.SkeletonPath, job.Document.Stamp, job.Result);
+}
+
+// Stamps a job's files, reads them, and checks the stamp still holds: a file rewritten while it
+// was read would otherwise keep its old segments under the new stamp for ever.
+void ReadStampedJob(const MotionDatabase& database, const std::vector<Role>& rolesUsed, Job& job)
+{
+  const bool isAmc = LowerExtension(job.Load.Path) == ".amc";
+  Diagnostics finding; // the ASF found beside an AMC, stamped with it (ReadJob reports failures)
+  ResolveSkeletonPath(job.Load, finding);
+  for (int attempt = 0;; ++attempt)
+  {
+    Job fresh = job;
+    Diagnostics stamping;
+    RecordingStamp before;
+    const std::string path = CanonicalPath(job.Load.Path);
+    const std::string skeleton = isAmc && !job.Load.SkeletonPath.empty()
+      ? CanonicalPath(job.Load.SkeletonPath)
+      : std::string();
+    const bool stamped = StampRecording(path, skeleton, before, stamping);
+    ReadJob(database, rolesUsed, fresh);
+    RecordingStamp after;
+    const bool same = stamped &&
+      StatRecording(fresh.Document.Path, fresh.Document.SkeletonPath, after) &&
+      after.Bytes == before.Bytes && after.Modified == before.Modified &&
+      fresh.Document.SkeletonPath == skeleton;
+    if (!fresh.Ok || same || attempt == 2)
+    {
+      job = std::move(fresh);
+      job.Document.Stamp = before;
+      if (job.Ok && !same)
+      {
+        job.Ok = false;
+        job.Result.Append(stamping);
+        job.Result.Error(job.Load.Path, 0,
+          "expected a file that stays as it is while it is read, found it changed three times");
+      }
+      return;
+    }
+  }
 }
 
 // Reads each job's recording on options.Threads threads. Each job owns its results; callers
@@ -66,8 +106,8 @@ void ReadJobs(
 {
   const std::vector<Role> rolesUsed = RolesOfGroups(database);
   ParallelFor(
-    jobs.size(), options.Threads, [&](std::size_t i) { ReadJob(database, rolesUsed, jobs[i]); },
-    options.Progress);
+    jobs.size(), options.Threads,
+    [&](std::size_t i) { ReadStampedJob(database, rolesUsed, jobs[i]); }, options.Progress);
 }
 
 // With options.Strict, the first error of a job that failed, as the call's error.
@@ -217,7 +257,7 @@ bool BuildIndexFile(IndexWriter& writer, const MotionDatabase& configuration,
       [&](std::size_t i)
       {
         jobs[i] = std::make_unique<Job>(JobFor(options, paths[i]));
-        ReadJob(configuration, rolesUsed, *jobs[i]);
+        ReadStampedJob(configuration, rolesUsed, *jobs[i]);
       },
       [&](std::size_t i)
       {
@@ -337,6 +377,32 @@ bool UpdateMotionFiles(const MotionDatabase& indexed, const IndexBuildOptions& o
     jobs.push_back(JobFor(options, path));
     steps.push_back(step);
   }
+  if (!options.Prune && !report.Removed.empty())
+  {
+    // A folder moved or a mount gone looks like every recording deleted: refused, unless
+    // --prune says the recordings are meant to go.
+    fs::path common = fs::path(report.Removed.front()).parent_path();
+    for (const IndexedDocument& document : indexed.Documents)
+    {
+      while (!common.empty() && common != common.root_path() &&
+        fs::path(document.Path).lexically_relative(common).native().rfind("..", 0) == 0)
+      {
+        common = common.parent_path();
+      }
+    }
+    std::error_code code;
+    const bool folderGone = !common.empty() && !fs::exists(common, code);
+    if (folderGone || 2 * report.Removed.size() > indexed.Documents.size())
+    {
+      diagnostics.Error(report.Removed.front(), 0,
+        "expected the indexed recordings to be there, found " +
+          (folderGone ? "their folder " + common.string() + " missing"
+                      : std::to_string(report.Removed.size()) + " of " +
+                std::to_string(indexed.Documents.size()) + " gone") +
+          " (moved, or a mount gone?); nothing was changed: --prune drops them");
+      return false;
+    }
+  }
   ReadJobs(updated, jobs, options);
   if (!PassStrict(jobs, options, diagnostics))
   {
@@ -351,8 +417,13 @@ bool UpdateMotionFiles(const MotionDatabase& indexed, const IndexBuildOptions& o
     }
     else
     {
+      const std::size_t skipped = report.Skipped.size();
+      const Job& job = jobs[static_cast<std::size_t>(step.JobIndex)];
       AppendJob(
         updated, jobs[static_cast<std::size_t>(step.JobIndex)], report.Skipped, diagnostics);
+      const bool changed = std::find(report.Changed.begin(), report.Changed.end(),
+                             CanonicalPath(job.Load.Path)) != report.Changed.end();
+      report.AddedSkipped += report.Skipped.size() > skipped && !changed ? 1 : 0;
     }
   }
   Compact(updated);

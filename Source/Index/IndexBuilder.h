@@ -28,6 +28,10 @@ struct IndexBuildOptions
   /// Fail the whole call, appending nothing, at the first file that cannot be indexed; by
   /// default such files are skipped and listed, and the rest indexed.
   bool Strict = false;
+  /// For an update: drop the recordings that are gone even when their folder is missing or more
+  /// than half of them are gone at once (a moved folder or a lost mount would otherwise empty
+  /// the index). Without it such an update is an error that changes nothing.
+  bool Prune = false;
   /// Called from the calling thread as files complete: (files done, files in all).
   std::function<void(std::size_t, std::size_t)> Progress;
 };
@@ -67,6 +71,7 @@ bool BuildIndexFile(IndexWriter& writer, const MotionDatabase& configuration,
 struct IndexUpdateReport
 {
   std::size_t Added = 0;            ///< new recordings read (skipped ones included)
+  std::size_t AddedSkipped = 0;     ///< of those, how many could not be indexed
   std::size_t Unchanged = 0;        ///< kept as indexed: same size and time, or same bytes
   std::vector<std::string> Changed; ///< read again: their bytes changed
   std::vector<std::string> Removed; ///< dropped: their file is gone
@@ -78,7 +83,9 @@ struct IndexUpdateReport
 /// and modification time stored with it (or, with another time, the same bytes), read again
 /// when they changed, read when new, dropped when gone. The result equals a fresh build of the
 /// same recordings with the same options. Errors: a path that does not exist; with
-/// options.Strict, the first recording that cannot be indexed.
+/// options.Strict, the first recording that cannot be indexed; without options.Prune, indexed
+/// recordings whose common folder is gone, or more than half of them gone. A recording is stamped
+/// before it is read and checked after: one that changed meanwhile is read again (three tries).
 bool UpdateMotionFiles(const MotionDatabase& indexed, const IndexBuildOptions& options,
   MotionDatabase& updated, IndexUpdateReport& report, Diagnostics& diagnostics);
 

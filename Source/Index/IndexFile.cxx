@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Index/IndexFile.h"
 
+#include "Core/AtomicOutput.h"
 #include "Core/FileText.h"
 #include "Index/IndexFormat.h"
 #include "Index/IndexStorage.h"
@@ -1104,8 +1105,19 @@ bool ParseDatabase(std::string_view bytes, std::string_view path, MotionDatabase
 bool SaveDatabase(const MotionDatabase& database, const std::string& requestedPath,
   Diagnostics& diagnostics, IndexLocking locking)
 {
+  // An index is never saved over what it indexes (Python's vtkMocapIndex.Save("x.bvh")),
+  // refused before its lock file is made beside the recording.
+  ProtectedFiles recordings;
+  for (const IndexedDocument& document : database.Documents)
+  {
+    recordings.Add(document.Path);
+    if (!document.SkeletonPath.empty())
+    {
+      recordings.Add(document.SkeletonPath);
+    }
+  }
   std::string path;
-  if (!ResolveOutputPath(requestedPath, path, diagnostics))
+  if (!ResolveCheckedOutput(requestedPath, recordings, path, diagnostics))
   {
     return false;
   }
@@ -1116,7 +1128,7 @@ bool SaveDatabase(const MotionDatabase& database, const std::string& requestedPa
   }
   RemoveStaleTemporaries(path);
   const std::string bytes = SerializeDatabase(database);
-  return WriteFileAtomically(path, bytes, diagnostics, "the index");
+  return WriteFileAtomically(path, bytes, diagnostics, "the index", recordings);
 }
 
 bool LoadDatabase(const std::string& path, MotionDatabase& database, Diagnostics& diagnostics,

@@ -5,10 +5,10 @@
 
 #include <cerrno>
 #include <cstring>
-#include <filesystem>
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace mocap
@@ -31,8 +31,8 @@ bool IndexLock::Acquire(const std::string& indexPath, IndexLockMode mode, Diagno
   // Readers never create the lock file (reading a missing index must not leave one behind);
   // every writer creates it before it writes.
   int descriptor = mode == IndexLockMode::Exclusive
-    ? ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644)
-    : ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
+    ? ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0644)
+    : ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
   if (descriptor < 0 && mode == IndexLockMode::Shared)
   {
     return true; // no writer yet, or a folder readers cannot write: see the header
@@ -41,6 +41,14 @@ bool IndexLock::Acquire(const std::string& indexPath, IndexLockMode mode, Diagno
   {
     diagnostics.Error(
       path, 0, std::string("cannot open the index's lock file: ") + std::strerror(errno));
+    return false;
+  }
+  struct stat status = {};
+  if (::fstat(descriptor, &status) != 0 || !S_ISREG(status.st_mode))
+  {
+    diagnostics.Expected(
+      path, 0, "a regular file as the index's lock file", NonRegularFileKind(status.st_mode));
+    ::close(descriptor);
     return false;
   }
   int result = 0;
@@ -65,43 +73,6 @@ void IndexLock::Release()
     ::close(this->Descriptor); // closing the last descriptor releases the flock
     this->Descriptor = -1;
   }
-}
-
-namespace
-{
-// Exactly what SaveDatabase writes, `<name>.tmp-<pid>-<call>`, so that no file of the user's
-// that merely starts alike is ever removed.
-bool IsTemporaryName(const std::string& name, const std::string& prefix)
-{
-  if (name.compare(0, prefix.size(), prefix) != 0)
-  {
-    return false;
-  }
-  const std::string rest = name.substr(prefix.size());
-  const std::size_t dash = rest.find('-');
-  const auto digits = [](const std::string& text)
-  { return !text.empty() && text.find_first_not_of("0123456789") == std::string::npos; };
-  return dash != std::string::npos && digits(rest.substr(0, dash)) && digits(rest.substr(dash + 1));
-}
-}
-
-int RemoveStaleTemporaries(const std::string& indexPath)
-{
-  namespace fs = std::filesystem;
-  const fs::path target = CanonicalPath(indexPath);
-  const std::string prefix = target.filename().string() + ".tmp-";
-  std::error_code code;
-  int removed = 0;
-  for (fs::directory_iterator it(target.parent_path(), code), end; !code && it != end;
-       it.increment(code))
-  {
-    const std::string name = it->path().filename().string();
-    if (IsTemporaryName(name, prefix) && it->is_regular_file(code) && fs::remove(it->path(), code))
-    {
-      ++removed;
-    }
-  }
-  return removed;
 }
 
 } // namespace mocap

@@ -14,6 +14,7 @@
 #ifndef mocap_IndexLock_h
 #define mocap_IndexLock_h
 
+#include "Core/AtomicOutput.h" // RemoveStaleTemporaries, under the exclusive lock
 #include "Core/Diagnostics.h"
 
 #include <string>
@@ -43,7 +44,8 @@ public:
   IndexLock& operator=(const IndexLock&) = delete;
 
   /// Blocks until the lock of `indexPath` is held in `mode`. False, with an error, when an
-  /// exclusive lock cannot be had (a shared one degrades to none, see above).
+  /// exclusive lock cannot be had (a shared one degrades to none, see above) or the lock file is
+  /// not a regular file (a FIFO there would block every open; it is refused at once).
   bool Acquire(const std::string& indexPath, IndexLockMode mode, Diagnostics& diagnostics);
   void Release();
   bool Held() const { return this->Descriptor >= 0; }
@@ -54,12 +56,6 @@ public:
 private:
   int Descriptor = -1;
 };
-
-/// Removes the temporaries `<index>.tmp-<pid>-<n>` that writers killed mid-save left beside the
-/// index (nothing else, whatever its name begins with);
-/// returns how many. Call only while holding the index's exclusive lock: every live writer holds
-/// it while its temporary exists, so then every such file is stale.
-int RemoveStaleTemporaries(const std::string& indexPath);
 
 } // namespace mocap
 

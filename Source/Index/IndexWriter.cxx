@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Index/IndexWriter.h"
 
+#include "Core/AtomicOutput.h"
 #include "Core/FileText.h"
 #include "Index/IndexFile.h"
 #include "Index/IndexFormat.h"

@@ -29,6 +29,11 @@ bool AddStat(const std::string& path, RecordingStamp& stamp)
 
 bool AddHash(const std::string& path, RecordingStamp& stamp, Diagnostics& diagnostics)
 {
+  // A FIFO or device is refused by name, never opened (an open would wait for a writer).
+  if (!CheckReadableFile(path, diagnostics))
+  {
+    return false;
+  }
   std::ifstream file(path, std::ios::binary);
   std::vector<char> chunk(1 << 20);
   while (file)

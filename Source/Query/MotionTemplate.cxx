@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Query/MotionTemplate.h"
 
+#include "Core/AtomicOutput.h"
 #include "Core/FileText.h"
 #include "Core/Motion.h"
 #include "Core/TextCursor.h"
@@ -484,9 +485,7 @@ bool ParseTemplate(std::string_view text, const std::string& path, MotionTemplat
 bool SaveTemplate(
   const MotionTemplate& motionTemplate, const std::string& path, Diagnostics& diagnostics)
 {
-  std::string target;
-  return ResolveOutputPath(path, target, diagnostics) &&
-    WriteFileAtomically(target, SerializeTemplate(motionTemplate), diagnostics, "the template");
+  return WriteFileAtomically(path, SerializeTemplate(motionTemplate), diagnostics, "the template");
 }
 
 bool LoadTemplate(const std::string& path, MotionTemplate& motionTemplate, Diagnostics& diagnostics)

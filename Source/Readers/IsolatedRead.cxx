@@ -2,9 +2,13 @@
 #include "Readers/IsolatedRead.h"
 
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
+#include <new>
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -171,7 +175,8 @@ bool WriteAll(int fd, const std::string& bytes)
 }
 
 bool ReadInChildProcess(const std::function<bool(Motion&, Diagnostics&)>& read,
-  const std::string& path, const std::string& expected, Motion& motion, Diagnostics& diagnostics)
+  const std::string& path, const std::string& expected, Motion& motion, Diagnostics& diagnostics,
+  double seconds)
 {
   int channel[2];
   if (::pipe(channel) != 0)
@@ -192,17 +197,49 @@ bool ReadInChildProcess(const std::function<bool(Motion&, Diagnostics&)>& read,
     ::signal(SIGSEGV, SIG_DFL);
     ::signal(SIGBUS, SIG_DFL);
     ::close(channel[0]);
-    Motion result;
-    Diagnostics report;
-    const bool ok = read(result, report);
-    // _exit: the parent's buffers and exit handlers are the parent's.
-    ::_exit(WriteAll(channel[1], Encode(ok, result, report).Bytes) ? 0 : 1);
+    // _exit on every path: the parent's buffers, exit handlers and catch blocks are the parent's
+    // (an exception unwinding into main would print its output twice and remove its files).
+    try
+    {
+      Motion result;
+      Diagnostics report;
+      const bool ok = read(result, report);
+      ::_exit(WriteAll(channel[1], Encode(ok, result, report).Bytes) ? 0 : 1);
+    }
+    catch (const std::bad_alloc&)
+    {
+      Diagnostics report;
+      report.Expected(path, 0, expected, "more memory than the reader could have");
+      ::_exit(WriteAll(channel[1], Encode(false, Motion(), report).Bytes) ? 0 : 1);
+    }
+    catch (...)
+    {
+      ::_exit(1);
+    }
   }
   ::close(channel[1]);
   Message message;
   char buffer[1 << 16];
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  bool timedOut = false;
   for (;;)
   {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+      deadline - std::chrono::steady_clock::now());
+    pollfd ready = { channel[0], POLLIN, 0 };
+    const int polled = left.count() > 0
+      ? ::poll(&ready, 1, static_cast<int>(std::min<long long>(left.count(), 1 << 30)))
+      : 0;
+    if (polled < 0 && errno == EINTR)
+    {
+      continue;
+    }
+    if (polled == 0)
+    {
+      timedOut = true;
+      ::kill(child, SIGKILL);
+      break;
+    }
     const ssize_t got = ::read(channel[0], buffer, sizeof(buffer));
     if (got < 0 && errno == EINTR)
     {
@@ -218,6 +255,15 @@ bool ReadInChildProcess(const std::function<bool(Motion&, Diagnostics&)>& read,
   int status = 0;
   while (::waitpid(child, &status, 0) < 0 && errno == EINTR)
   {
+  }
+  if (timedOut)
+  {
+    char limit[32];
+    std::snprintf(limit, sizeof(limit), "%g", seconds);
+    diagnostics.Expected(path, 0, expected,
+      "a reader that did not finish in " + std::string(limit) +
+        " s (raise the limit with --max-scene-seconds)");
+    return false;
   }
   if (WIFSIGNALED(status))
   {

@@ -8,9 +8,11 @@
  * The child (fork) runs the read and sends the motion's skeleton (names, parents, offsets, end
  * sites), rate, frames, positions and the diagnostics back through a pipe; the parent rebuilds
  * the motion, whose roles the caller maps. A child killed by a signal is reported as
- * `path: expected <expected>, found a file that crashed the reader (signal N, NAME)`. Channel
- * values do not cross (scene reads have none). When no process can be started, the read runs in
- * this process.
+ * `path: expected <expected>, found a file that crashed the reader (signal N, NAME)`; one that
+ * has not answered after `seconds` is killed and reported as `... found a reader that did not
+ * finish in S s`. Whatever happens in the child (an exception, bad_alloc), it leaves by _exit:
+ * it never unwinds into the parent's code it was forked from. Channel values do not cross (scene
+ * reads have none). When no process can be started, the read runs in this process.
  */
 #ifndef mocap_IsolatedRead_h
 #define mocap_IsolatedRead_h
@@ -24,9 +26,11 @@
 namespace mocap
 {
 
-/// Runs `read` in a child process; returns its result with its motion and diagnostics.
+/// Runs `read` in a child process, for at most `seconds`; returns its result with its motion and
+/// diagnostics.
 bool ReadInChildProcess(const std::function<bool(Motion&, Diagnostics&)>& read,
-  const std::string& path, const std::string& expected, Motion& motion, Diagnostics& diagnostics);
+  const std::string& path, const std::string& expected, Motion& motion, Diagnostics& diagnostics,
+  double seconds = 600.0);
 
 } // namespace mocap
 

@@ -5,6 +5,7 @@
 #include "Core/RoleInference.h"
 #include "Readers/BvhReader.h"
 #include "Readers/IsolatedRead.h"
+#include "Readers/SceneFileSystem.h"
 
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
@@ -196,15 +197,86 @@ std::pair<double, double> KeySpan(const aiAnimation& animation)
   return first <= last ? std::pair{ first, last } : std::pair{ 0.0, 0.0 };
 }
 
+// Every key of a channel finite, its times strictly increasing: NaN or repeated times would give
+// invented motion, and a NaN reaches integer casts downstream. Empty when the channel is sound.
+template <typename Key, typename Finite>
+std::string CheckKeys(const Key* keys, unsigned count, const char* kind, Finite finite)
+{
+  for (unsigned k = 0; k < count; ++k)
+  {
+    const auto where = [&] { return std::string(kind) + " key " + std::to_string(k); };
+    if (!std::isfinite(keys[k].mTime))
+    {
+      return "finite key times, found " + where() + " at " + QuoteNumber(keys[k].mTime);
+    }
+    if (k > 0 && !(keys[k].mTime > keys[k - 1].mTime))
+    {
+      return "key times that increase, found " + where() + " at " + QuoteNumber(keys[k].mTime) +
+        " after " + QuoteNumber(keys[k - 1].mTime);
+    }
+    if (!finite(keys[k].mValue))
+    {
+      return "finite key values, found " + where() + " (at " + QuoteNumber(keys[k].mTime) +
+        ") not finite";
+    }
+  }
+  return "";
+}
+
+bool Finite3(const aiVector3D& v)
+{
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+bool FiniteQuaternion(const aiQuaternion& q)
+{
+  return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) &&
+    (q.w != 0 || q.x != 0 || q.y != 0 || q.z != 0);
+}
+
+bool FiniteMatrix(const aiMatrix4x4& m)
+{
+  const float* values = &m.a1;
+  return std::all_of(values, values + 16, [](float v) { return std::isfinite(v); });
+}
+
+/// Empty when every channel of `animation` is sound (CheckKeys) and its tick rate finite;
+/// otherwise the "expected ..., found ..." naming the channel.
+std::string CheckAnimation(const aiAnimation& animation)
+{
+  if (!std::isfinite(animation.mTicksPerSecond) || animation.mTicksPerSecond < 0)
+  {
+    return "a finite tick rate, found " + QuoteNumber(animation.mTicksPerSecond);
+  }
+  for (unsigned c = 0; c < animation.mNumChannels; ++c)
+  {
+    const aiNodeAnim& channel = *animation.mChannels[c];
+    std::string problem =
+      CheckKeys(channel.mPositionKeys, channel.mNumPositionKeys, "position", Finite3);
+    problem = problem.empty()
+      ? CheckKeys(channel.mRotationKeys, channel.mNumRotationKeys, "rotation", FiniteQuaternion)
+      : problem;
+    problem = problem.empty()
+      ? CheckKeys(channel.mScalingKeys, channel.mNumScalingKeys, "scaling", Finite3)
+      : problem;
+    if (!problem.empty())
+    {
+      return problem + " in the channel of node '" + channel.mNodeName.C_Str() + "'";
+    }
+  }
+  return "";
+}
+
 class SceneConverter
 {
 public:
   SceneConverter(const aiScene& scene, const std::string& path, Diagnostics& diagnostics,
-    const InputLimits& limits)
+    const InputLimits& limits, std::uint64_t fileBytes)
     : Scene(scene)
     , Path(path)
     , Report(diagnostics)
     , Limits(limits)
+    , FileBytes(fileBytes)
   {
   }
 
@@ -215,6 +287,12 @@ public:
     {
       this->Report.Expected(this->Path, 0, "a skeletal animation (keyframes on nodes)",
         this->Scene.mNumAnimations ? "animations without node channels" : "no animation");
+      return false;
+    }
+    const std::string keysProblem = CheckAnimation(*animation);
+    if (!keysProblem.empty())
+    {
+      this->Report.Error(this->Path, 0, "expected " + keysProblem);
       return false;
     }
     if (!this->CollectJoints(*animation))
@@ -251,8 +329,9 @@ public:
     const auto frames =
       static_cast<std::int64_t>(std::isfinite(span) ? std::min(span, 1e15) : 1e15);
     const int joints = static_cast<int>(this->Joints.size());
+    // The scene's files together bound the motion's memory, as a text file's bytes do.
     const std::string framesError =
-      this->Limits.CheckFrames(frames, joints, InputLimits::FrameBytes(joints, 0));
+      this->Limits.CheckFrames(frames, joints, InputLimits::FrameBytes(joints, 0), this->FileBytes);
     if (!framesError.empty())
     {
       this->Report.Expected(this->Path, 0, framesError, std::to_string(frames) + " frames");
@@ -273,6 +352,20 @@ public:
           (joint.Parent >= 0 ? global[joint.Parent] : this->Base) * LocalTransform(joint, tick);
         const Eigen::Vector3d position = global[j].translation();
         std::copy(position.data(), position.data() + 3, out + 3 * j);
+      }
+    }
+    // Finite keys can still overflow as transforms compose (floats near 3e38): what the text
+    // readers refuse as numbers past 1e15 is refused here as positions.
+    for (std::size_t i = 0; i < motion.Positions.size(); ++i)
+    {
+      if (!(std::abs(motion.Positions[i]) < 1e15))
+      {
+        const std::size_t frame = i / (3 * static_cast<std::size_t>(joints));
+        const int joint = static_cast<int>(i / 3 % static_cast<std::size_t>(joints));
+        this->Report.Expected(this->Path, 0, "positions below 1e15 in magnitude",
+          QuoteNumber(motion.Positions[i]) + " for joint '" + motion.Skel.Joints[joint].Name +
+            "' in frame " + std::to_string(frame));
+        return false;
       }
     }
     return true;
@@ -371,6 +464,12 @@ private:
           "more nodes in the skeleton");
         return false;
       }
+      if (!FiniteMatrix(node->mTransformation))
+      {
+        this->Report.Expected(this->Path, 0, "finite node transforms",
+          "the transform of node '" + std::string(node->mName.C_Str()) + "' not finite");
+        return false;
+      }
       SceneJoint joint;
       joint.Node = node;
       joint.Parent = parent;
@@ -424,6 +523,7 @@ private:
   const std::string& Path;
   Diagnostics& Report;
   const InputLimits& Limits;
+  std::uint64_t FileBytes;
   std::vector<SceneJoint> Joints;
   /// The transforms of every node above the skeleton's root.
   Transform Base = Transform::Identity();
@@ -441,9 +541,15 @@ std::string ExpectedScene(const std::string& path)
   return "a scene assimp can read (" + FormatHint(path) + ")";
 }
 
-bool ConvertImported(Assimp::Importer& importer, const aiScene* scene, const std::string& path,
-  Motion& motion, Diagnostics& diagnostics, double frameRate, const InputLimits& limits)
+bool ConvertImported(Assimp::Importer& importer, const SceneFileSystem& files, const aiScene* scene,
+  const std::string& path, Motion& motion, Diagnostics& diagnostics, double frameRate,
+  const InputLimits& limits)
 {
+  if (files.Refusals().HasErrors())
+  {
+    diagnostics.Append(files.Refusals());
+    return false;
+  }
   if (!scene || !scene->mRootNode)
   {
     // A read from memory names its buffer "$$$___magic___$$$.<ext>"; the user's file it is.
@@ -456,7 +562,8 @@ bool ConvertImported(Assimp::Importer& importer, const aiScene* scene, const std
     diagnostics.Expected(path, 0, ExpectedScene(path), error.empty() ? "none" : error);
     return false;
   }
-  return SceneConverter(*scene, path, diagnostics, limits).Convert(motion, frameRate);
+  return SceneConverter(*scene, path, diagnostics, limits, files.TotalBytes())
+    .Convert(motion, frameRate);
 }
 
 // A GLB header states the file's length (bytes 8-11): a truncated or padded download is told
@@ -508,19 +615,21 @@ bool ReadSceneMemoryHere(const std::string& bytes, const std::string& path, Moti
   }
   Assimp::Importer importer;
   Configure(importer);
+  auto* files = new SceneFileSystem(path, limits.MaximumFileBytes, bytes.size());
+  importer.SetIOHandler(files); // the importer owns it
   const std::string hint = FormatHint(path);
   const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), 0, hint.c_str());
-  return ConvertImported(importer, scene, path, motion, diagnostics, frameRate, limits);
+  return ConvertImported(importer, *files, scene, path, motion, diagnostics, frameRate, limits);
 }
 
 // assimp runs in a child process (IsolatedRead.h): it crashes on some malformed files. The
 // roles are mapped here, from the skeleton and first frame the read gives back.
 bool ReadIsolated(const std::function<bool(Motion&, Diagnostics&)>& read, const std::string& path,
-  Motion& motion, Diagnostics& diagnostics)
+  Motion& motion, Diagnostics& diagnostics, const InputLimits& limits)
 {
-  const bool ok = SceneReadsInChildProcess()
-    ? ReadInChildProcess(read, path, ExpectedScene(path), motion, diagnostics)
-    : read(motion, diagnostics);
+  const bool ok = SceneReadsInChildProcess() ? ReadInChildProcess(read, path, ExpectedScene(path),
+                                                 motion, diagnostics, limits.MaximumSceneSeconds)
+                                             : read(motion, diagnostics);
   if (ok)
   {
     AssignRoles(motion.Skel, motion.FrameCount > 0 ? motion.Positions.data() : nullptr);
@@ -551,10 +660,12 @@ bool ReadSceneFile(const std::string& path, Motion& motion, Diagnostics& diagnos
   {
     Assimp::Importer importer;
     Configure(importer);
+    auto* files = new SceneFileSystem(path, limits.MaximumFileBytes, 0);
+    importer.SetIOHandler(files); // the importer owns it
     const aiScene* scene = importer.ReadFile(path, 0);
-    return ConvertImported(importer, scene, path, result, report, frameRate, limits);
+    return ConvertImported(importer, *files, scene, path, result, report, frameRate, limits);
   };
-  return ReadIsolated(read, path, motion, diagnostics);
+  return ReadIsolated(read, path, motion, diagnostics, limits);
 }
 
 bool ReadSceneMemory(const std::string& bytes, const std::string& path, Motion& motion,
@@ -562,7 +673,7 @@ bool ReadSceneMemory(const std::string& bytes, const std::string& path, Motion& 
 {
   const auto read = [&](Motion& result, Diagnostics& report)
   { return ReadSceneMemoryHere(bytes, path, result, report, frameRate, limits); };
-  return ReadIsolated(read, path, motion, diagnostics);
+  return ReadIsolated(read, path, motion, diagnostics, limits);
 }
 
 } // namespace mocap

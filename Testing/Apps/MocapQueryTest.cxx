@@ -478,18 +478,15 @@ TEST_F(MocapQueryTest, AnimationsPlayTheHitsAtTheRecordingsPace)
   const long long expected = (longest + 3) / 4;
   EXPECT_NE(frames.Err.find(std::to_string(expected) + " frames at 30 fps"), std::string::npos)
     << frames.Err << query.Out;
+  // The frames lie in the folder named after -o: stem/0000.png, ...
   char last[32];
-  std::snprintf(last, sizeof(last), "-%04lld.png", expected - 1);
-  EXPECT_EQ(PngSize(stem + "-0000.png"), std::make_pair(3u * 240u, 300u));
+  std::snprintf(last, sizeof(last), "/%04lld.png", expected - 1);
+  EXPECT_EQ(PngSize(stem + "/0000.png"), std::make_pair(3u * 240u, 300u));
   EXPECT_EQ(PngSize(stem + last), std::make_pair(3u * 240u, 300u));
-  EXPECT_NE(test::FileBytes(stem + "-0000.png"), test::FileBytes(stem + last));
-  std::snprintf(last, sizeof(last), "-%04lld.png", expected);
+  EXPECT_NE(test::FileBytes(stem + "/0000.png"), test::FileBytes(stem + last));
+  std::snprintf(last, sizeof(last), "/%04lld.png", expected);
   EXPECT_FALSE(std::filesystem::exists(stem + last)) << "no frame past the longest tile";
-  for (long long k = 0; k < expected; ++k)
-  {
-    std::snprintf(last, sizeof(last), "-%04lld.png", k);
-    std::remove((stem + last).c_str());
-  }
+  std::filesystem::remove_all(stem);
 
   const auto video = RunMocap("gallery -q " + Index + " --example '" + DataPath(Squat) +
     "' --features A.kneeRightAngle,A.kneeLeftAngle --top 2 --animate -o " + stem + ".ogv");

@@ -13,11 +13,12 @@ namespace mocap
 namespace test
 {
 
-RunResult RunMocap(const std::string& arguments)
+namespace
+{
+RunResult RunShell(const std::string& script)
 {
   const std::string errPath = "/tmp/mocap-apps-test-" + std::to_string(::getpid()) + ".err";
-  const std::string command =
-    std::string("'") + MOCAP_EXECUTABLE + "' " + arguments + " 2> '" + errPath + "'";
+  const std::string command = "{ " + script + "\n} 2> '" + errPath + "'";
   RunResult result;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe)
@@ -38,6 +39,17 @@ RunResult RunMocap(const std::string& arguments)
   result.Err = text.str();
   std::remove(errPath.c_str());
   return result;
+}
+}
+
+RunResult RunMocap(const std::string& arguments)
+{
+  return RunShell(std::string("'") + MOCAP_EXECUTABLE + "' " + arguments);
+}
+
+RunResult RunScript(const std::string& script)
+{
+  return RunShell(std::string("MOCAP='") + MOCAP_EXECUTABLE + "'; " + script);
 }
 
 }

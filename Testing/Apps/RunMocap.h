@@ -17,6 +17,9 @@ struct RunResult
 
 /// Runs the built `mocap` with a shell-quoted argument string; captures stdout and stderr.
 RunResult RunMocap(const std::string& arguments);
+/// Runs a shell script in which $MOCAP names the built `mocap` (to plant files under the pid
+/// a run will have, `...; exec "$MOCAP" ...`); captures stdout and stderr.
+RunResult RunScript(const std::string& script);
 }
 }
 

@@ -6,6 +6,7 @@ target_compile_definitions(MocapTestSupport PRIVATE MOCAP_DATA_DIR="${MOCAP_DATA
 
 add_executable(MocapCoreTests
   AdaptiveSegmenterTest.cxx
+  AtomicOutputTest.cxx
   AutomaticFeaturesTest.cxx
   MotionTemplateTest.cxx
   FeaturePrimitivesTest.cxx

@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Readers/SceneFileSystem.h"
+
+#include "Core/FileText.h"
+
+#include <assimp/MemoryIOWrapper.h>
+
+#include <cstring>
+
+#include <sys/stat.h>
+
+namespace mocap
+{
+
+SceneFileSystem::SceneFileSystem(
+  std::string scenePath, std::uint64_t maximumBytes, std::uint64_t alreadyRead)
+  : ScenePath(std::move(scenePath))
+  , MaximumBytes(maximumBytes)
+  , Total(alreadyRead)
+{
+}
+
+bool SceneFileSystem::Exists(const char* path) const
+{
+  // assimp's own test opens the file, which blocks on a FIFO: a stat says as much.
+  struct stat status = {};
+  return path && ::stat(path, &status) == 0;
+}
+
+Assimp::IOStream* SceneFileSystem::Open(const char* path, const char* mode)
+{
+  if (!path || !mode || std::strchr(mode, 'w') || std::strchr(mode, 'a') || std::strchr(mode, '+'))
+  {
+    return nullptr; // a reader writes nothing
+  }
+  const std::uint64_t left =
+    this->Total < this->MaximumBytes ? this->MaximumBytes - this->Total : 0;
+  std::string bytes;
+  Diagnostics diagnostics;
+  if (!ReadFileText(
+        path, bytes, diagnostics, left, "--max-file-mib, for the scene's files together"))
+  {
+    // A missing file is assimp's to report (it tries several names); anything else is ours.
+    struct stat status = {};
+    if (::stat(path, &status) == 0)
+    {
+      this->Refused.Error(this->ScenePath, 0, "the file it names, " + diagnostics.FirstError());
+    }
+    return nullptr;
+  }
+  this->Total += bytes.size();
+  this->Opened.push_back(path);
+  auto* owned = new std::uint8_t[bytes.size() + 1];
+  std::memcpy(owned, bytes.data(), bytes.size());
+  return new Assimp::MemoryIOStream(owned, bytes.size(), true);
+}
+
+} // namespace mocap
