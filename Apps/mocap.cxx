@@ -93,23 +93,18 @@ mocap::apps::CheckedFileBuffer& StandardOutput()
   return buffer;
 }
 
-void FinishStandardOutput()
+// Empty when everything printed reached standard output; otherwise why not.
+std::string FinishStandardOutput()
 {
-  static bool finished = false;
-  if (finished)
-  {
-    return;
-  }
-  finished = true;
   std::cout.flush();
   const bool written = StandardOutput().Finish();
   const int error = StandardOutput().Error();
   errno = 0;
   if (!written || std::fclose(stdout) != 0)
   {
-    throw mocap::apps::CommandError(
-      std::string("cannot write standard output: ") + std::strerror(written ? errno : error));
+    return std::string("cannot write standard output: ") + std::strerror(written ? errno : error);
   }
+  return "";
 }
 
 // An option given an empty text ('--features ""') never means its default: refuse it.
@@ -172,12 +167,11 @@ int Run(Command& command, const std::vector<std::string>& arguments, bool& debug
   RefuseEmptyValues(variables);
   command.Validate(variables);
   mocap::apps::CheckOutputs(command.OutputPaths(), command.InputPaths());
-  const int exitCode = command.Execute(std::cout, std::cerr);
-  FinishStandardOutput();
-  return exitCode;
+  return command.Execute(std::cout, std::cerr);
 }
 
-int Dispatch(int argc, char* argv[])
+// Runs the command line; `name` is set to the command's, for messages after it.
+int Dispatch(int argc, char* argv[], std::string& name)
 {
   const std::vector<std::unique_ptr<Command>> commands = MakeCommands();
   const std::vector<std::string> arguments(argv + 1, argv + argc);
@@ -215,6 +209,7 @@ int Dispatch(int argc, char* argv[])
               << mocap::DidYouMean(arguments[0], names) << "; try 'mocap --help'\n";
     return mocap::apps::UsageExit;
   }
+  name = " " + chosen->Name();
   const std::vector<std::string> rest(arguments.begin() + 1, arguments.end());
   bool debug = false;
   for (const std::string& argument : rest)
@@ -252,15 +247,13 @@ int main(int argc, char* argv[])
 {
   KeepFreedBuffersForTheNextRecording();
   std::cout.rdbuf(&StandardOutput());
-  const int exitCode = Dispatch(argc, argv);
-  // Help, lists and failed commands print too (a command that ran has finished its output).
-  try
+  std::string name;
+  const int exitCode = Dispatch(argc, argv, name);
+  // Whatever ran (a command, help, a list) printed through one buffer, finished here once.
+  const std::string problem = FinishStandardOutput();
+  if (!problem.empty())
   {
-    FinishStandardOutput();
-  }
-  catch (const mocap::apps::CommandError& error)
-  {
-    std::cerr << "mocap: " << error.what() << '\n';
+    std::cerr << "mocap" << name << ": " << problem << '\n';
     return exitCode == 0 ? 1 : exitCode;
   }
   return exitCode;

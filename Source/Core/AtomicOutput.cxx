@@ -38,28 +38,29 @@ std::string TemporaryName(const std::string& target)
   return target + ".tmp-" + std::to_string(::getpid()) + "-" + hex;
 }
 
+// Calls create(name) with fresh temporary names of `target` until one is created (true) or it
+// fails for another reason than the name's being taken (false, errno set).
+template <typename Create>
+bool CreateTemporary(const std::string& target, std::string& name, Create create)
+{
+  for (int attempt = 0; attempt < 16; ++attempt)
+  {
+    name = TemporaryName(target);
+    if (create(name))
+    {
+      return true;
+    }
+    if (errno != EEXIST)
+    {
+      break;
+    }
+  }
+  return false;
+}
+
 std::string Reason(int error)
 {
   return std::strerror(error != 0 ? error : EIO);
-}
-
-bool WriteAll(int descriptor, std::string_view bytes)
-{
-  for (std::size_t done = 0; done < bytes.size();)
-  {
-    const ssize_t wrote = ::write(descriptor, bytes.data() + done, bytes.size() - done);
-    if (wrote < 0 && errno == EINTR)
-    {
-      continue;
-    }
-    if (wrote <= 0)
-    {
-      errno = wrote == 0 ? EIO : errno;
-      return false;
-    }
-    done += static_cast<std::size_t>(wrote);
-  }
-  return true;
 }
 
 // The pid of a temporary's name (`<prefix><pid>-...`), or 0.
@@ -165,17 +166,11 @@ int RemoveStaleTemporaries(const std::string& target)
 bool MakeTemporaryFolder(
   const std::string& target, std::string& folder, Diagnostics& diagnostics, bool privateFolder)
 {
-  for (int attempt = 0; attempt < 16; ++attempt)
+  const auto make = [&](const std::string& name)
+  { return ::mkdir(name.c_str(), privateFolder ? 0700 : 0777) == 0; };
+  if (CreateTemporary(target, folder, make))
   {
-    folder = TemporaryName(target);
-    if (::mkdir(folder.c_str(), privateFolder ? 0700 : 0777) == 0)
-    {
-      return true;
-    }
-    if (errno != EEXIST)
-    {
-      break;
-    }
+    return true;
   }
   const int error = errno;
   folder.clear();
@@ -265,16 +260,12 @@ bool AtomicFile::Open(const std::string& path, Diagnostics& diagnostics, std::st
     return false;
   }
   int descriptor = -1;
-  for (int attempt = 0; descriptor < 0 && attempt < 16; ++attempt)
+  const auto create = [&descriptor](const std::string& name)
   {
-    this->TemporaryPath = TemporaryName(this->TargetPath);
-    descriptor = ::open(
-      this->TemporaryPath.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
-    if (descriptor < 0 && errno != EEXIST)
-    {
-      break;
-    }
-  }
+    descriptor = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    return descriptor >= 0;
+  };
+  CreateTemporary(this->TargetPath, this->TemporaryPath, create);
   if (descriptor < 0 || !(this->Stream = ::fdopen(descriptor, "wb")))
   {
     const int error = errno;
@@ -385,8 +376,11 @@ AtomicFolder::~AtomicFolder()
   }
 }
 
-bool AtomicFolder::CheckTarget(const std::string& path, FileFilter isOwnFile,
-  Diagnostics& diagnostics, const ProtectedFiles& inputs)
+namespace
+{
+// AtomicFolder::CheckTarget, giving the files an existing folder holds.
+bool CheckFolderTarget(const std::string& path, AtomicFolder::FileFilter isOwnFile,
+  Diagnostics& diagnostics, const ProtectedFiles& inputs, std::vector<std::string>& names)
 {
   struct stat status = {};
   if (::stat(path.c_str(), &status) != 0)
@@ -400,7 +394,6 @@ bool AtomicFolder::CheckTarget(const std::string& path, FileFilter isOwnFile,
       S_ISREG(status.st_mode) ? std::string("a file") : NonRegularFileKind(status.st_mode));
     return false;
   }
-  std::vector<std::string> names;
   std::string stranger;
   if (!OwnFilesOf(path, isOwnFile, names, stranger))
   {
@@ -416,6 +409,37 @@ bool AtomicFolder::CheckTarget(const std::string& path, FileFilter isOwnFile,
     }
   }
   return true;
+}
+
+// Removes the temporary folders of `target` whose run died (its process is gone), if they hold
+// only own files: a live run's folder, or one holding anything else, is left alone.
+void RemoveDeadRunsFolders(const std::string& target, AtomicFolder::FileFilter isOwnFile)
+{
+  const fs::path path(target);
+  const std::string prefix = path.filename().string() + ".tmp-";
+  const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  std::error_code code;
+  for (fs::directory_iterator it(parent, code), end; !code && it != end; it.increment(code))
+  {
+    const std::string name = it->path().filename().string();
+    std::error_code kind;
+    const long pid = IsTemporaryName(name, prefix) ? PidOf(name, prefix) : 0;
+    std::vector<std::string> names;
+    std::string stranger;
+    if (pid > 0 && fs::is_directory(it->symlink_status(kind)) && ::kill(pid, 0) != 0 &&
+      errno == ESRCH && OwnFilesOf(it->path().string(), isOwnFile, names, stranger))
+    {
+      RemoveFolder(it->path().string(), names);
+    }
+  }
+}
+}
+
+bool AtomicFolder::CheckTarget(const std::string& path, FileFilter isOwnFile,
+  Diagnostics& diagnostics, const ProtectedFiles& inputs)
+{
+  std::vector<std::string> names;
+  return CheckFolderTarget(path, isOwnFile, diagnostics, inputs, names);
 }
 
 bool AtomicFolder::Open(const std::string& path, FileFilter isOwnFile, Diagnostics& diagnostics,
@@ -435,27 +459,7 @@ bool AtomicFolder::Open(const std::string& path, FileFilter isOwnFile, Diagnosti
   {
     return false;
   }
-  // Temporaries of runs that died (their process is gone) are removed, if they hold only frames.
-  const fs::path target(this->TargetPath);
-  const std::string prefix = target.filename().string() + ".tmp-";
-  std::error_code code;
-  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  for (fs::directory_iterator it(parent, code), end; !code && it != end; it.increment(code))
-  {
-    const std::string name = it->path().filename().string();
-    std::error_code kind;
-    const long pid = IsTemporaryName(name, prefix) ? PidOf(name, prefix) : 0;
-    if (pid > 0 && fs::is_directory(it->symlink_status(kind)) && ::kill(pid, 0) != 0 &&
-      errno == ESRCH)
-    {
-      std::vector<std::string> names;
-      std::string stranger;
-      if (OwnFilesOf(it->path().string(), isOwnFile, names, stranger))
-      {
-        RemoveFolder(it->path().string(), names);
-      }
-    }
-  }
+  RemoveDeadRunsFolders(this->TargetPath, isOwnFile);
   return MakeTemporaryFolder(this->TargetPath, this->TemporaryPath, diagnostics);
 }
 
@@ -464,7 +468,7 @@ bool AtomicFolder::Write(const std::string& name, std::string_view bytes, Diagno
   const std::string path = this->TemporaryPath + "/" + name;
   const int descriptor =
     ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
-  bool written = descriptor >= 0 && WriteAll(descriptor, bytes);
+  bool written = descriptor >= 0 && WriteAllBytes(descriptor, bytes);
   const int error = errno;
   written = descriptor >= 0 && ::close(descriptor) == 0 && written;
   if (!written)
@@ -482,9 +486,7 @@ bool AtomicFolder::Commit(Diagnostics& diagnostics)
   std::string aside;
   if (::lstat(this->TargetPath.c_str(), &status) == 0)
   {
-    std::string stranger;
-    if (!CheckTarget(this->TargetPath, this->IsOwnFile, diagnostics, this->Inputs) ||
-      !OwnFilesOf(this->TargetPath, this->IsOwnFile, earlier, stranger))
+    if (!CheckFolderTarget(this->TargetPath, this->IsOwnFile, diagnostics, this->Inputs, earlier))
     {
       return false;
     }

@@ -85,8 +85,7 @@ public:
   bool Open(const std::string& path, Diagnostics& diagnostics, std::string_view what = "the file",
     const ProtectedFiles& inputs = {});
   std::FILE* File() const { return this->Stream; }
-  /// The final path (a link's target) and the temporary's.
-  const std::string& Target() const { return this->TargetPath; }
+  /// The temporary's path.
   const std::string& Temporary() const { return this->TemporaryPath; }
   /// Records a failed write (errno) so that Commit reports it.
   void Fail();
@@ -132,7 +131,6 @@ public:
   bool Write(const std::string& name, std::string_view bytes, Diagnostics& diagnostics);
   /// Renames the folder into place (an earlier one moved aside, then removed).
   bool Commit(Diagnostics& diagnostics);
-  const std::string& Target() const { return this->TargetPath; }
 
 private:
   std::string TargetPath;

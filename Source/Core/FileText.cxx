@@ -161,6 +161,25 @@ bool ResolveOutputPath(const std::string& path, std::string& target, Diagnostics
   return true;
 }
 
+bool WriteAllBytes(int descriptor, std::string_view bytes)
+{
+  for (std::size_t done = 0; done < bytes.size();)
+  {
+    const ssize_t wrote = ::write(descriptor, bytes.data() + done, bytes.size() - done);
+    if (wrote < 0 && errno == EINTR)
+    {
+      continue;
+    }
+    if (wrote <= 0)
+    {
+      errno = wrote == 0 ? EIO : errno;
+      return false;
+    }
+    done += static_cast<std::size_t>(wrote);
+  }
+  return true;
+}
+
 std::string LowerExtension(const std::string& path)
 {
   return ToLower(std::filesystem::path(path).extension().string());

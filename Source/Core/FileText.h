@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <string_view>
 
 namespace mocap
 {
@@ -41,6 +42,10 @@ std::string CanonicalPath(const std::string& path);
 /// keeps the link. False, with an error naming `path`, when that exists and is not a regular file
 /// (a directory, FIFO or device) or the links loop.
 bool ResolveOutputPath(const std::string& path, std::string& target, Diagnostics& diagnostics);
+
+/// Writes every byte to the descriptor, resuming after interruptions and short writes; false,
+/// with errno set, on a failure.
+bool WriteAllBytes(int descriptor, std::string_view bytes);
 
 /// What identifies one version of a file (following links): its device and inode, which say
 /// whether two paths name the same file, and its size and modification time, which change when

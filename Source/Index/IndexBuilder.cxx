@@ -63,25 +63,23 @@ void ReadJob(const MotionDatabase& database, const std::vector<Role>& rolesUsed,
 // was read would otherwise keep its old segments under the new stamp for ever.
 void ReadStampedJob(const MotionDatabase& database, const std::vector<Role>& rolesUsed, Job& job)
 {
-  const bool isAmc = LowerExtension(job.Load.Path) == ".amc";
   Diagnostics finding; // the ASF found beside an AMC, stamped with it (ReadJob reports failures)
   ResolveSkeletonPath(job.Load, finding);
+  // The names ReadJob gives the document.
+  const std::string path = CanonicalPath(job.Load.Path);
+  const std::string skeleton =
+    LowerExtension(job.Load.Path) == ".amc" && !job.Load.SkeletonPath.empty()
+    ? CanonicalPath(job.Load.SkeletonPath)
+    : std::string();
   for (int attempt = 0;; ++attempt)
   {
     Job fresh = job;
     Diagnostics stamping;
-    RecordingStamp before;
-    const std::string path = CanonicalPath(job.Load.Path);
-    const std::string skeleton = isAmc && !job.Load.SkeletonPath.empty()
-      ? CanonicalPath(job.Load.SkeletonPath)
-      : std::string();
+    RecordingStamp before, after;
     const bool stamped = StampRecording(path, skeleton, before, stamping);
     ReadJob(database, rolesUsed, fresh);
-    RecordingStamp after;
-    const bool same = stamped &&
-      StatRecording(fresh.Document.Path, fresh.Document.SkeletonPath, after) &&
-      after.Bytes == before.Bytes && after.Modified == before.Modified &&
-      fresh.Document.SkeletonPath == skeleton;
+    const bool same = stamped && StatRecording(path, skeleton, after) &&
+      after.Bytes == before.Bytes && after.Modified == before.Modified;
     if (!fresh.Ok || same || attempt == 2)
     {
       job = std::move(fresh);
@@ -336,6 +334,7 @@ bool UpdateMotionFiles(const MotionDatabase& indexed, const IndexBuildOptions& o
     long Kept = -1;
     RecordingStamp Stamp;
     long JobIndex = -1;
+    bool Changed = false; ///< an indexed document read again, not a new one
   };
   std::vector<Step> steps;
   std::vector<Job> jobs;
@@ -368,6 +367,7 @@ bool UpdateMotionFiles(const MotionDatabase& indexed, const IndexBuildOptions& o
         continue;
       }
       report.Changed.push_back(document.Path);
+      step.Changed = true;
     }
     else
     {
@@ -418,12 +418,9 @@ bool UpdateMotionFiles(const MotionDatabase& indexed, const IndexBuildOptions& o
     else
     {
       const std::size_t skipped = report.Skipped.size();
-      const Job& job = jobs[static_cast<std::size_t>(step.JobIndex)];
       AppendJob(
         updated, jobs[static_cast<std::size_t>(step.JobIndex)], report.Skipped, diagnostics);
-      const bool changed = std::find(report.Changed.begin(), report.Changed.end(),
-                             CanonicalPath(job.Load.Path)) != report.Changed.end();
-      report.AddedSkipped += report.Skipped.size() > skipped && !changed ? 1 : 0;
+      report.AddedSkipped += report.Skipped.size() > skipped && !step.Changed ? 1 : 0;
     }
   }
   Compact(updated);

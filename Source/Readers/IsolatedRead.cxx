@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Readers/IsolatedRead.h"
 
+#include "Core/FileText.h"
+
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -155,23 +157,6 @@ bool Decode(Message& message, Motion& motion, Diagnostics& diagnostics, bool& ok
     message.GetDoubles(motion.Positions) && ((motion.FrameCount = frames), true);
 }
 
-bool WriteAll(int fd, const std::string& bytes)
-{
-  for (std::size_t done = 0; done < bytes.size();)
-  {
-    const ssize_t wrote = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (wrote < 0 && errno == EINTR)
-    {
-      continue;
-    }
-    if (wrote <= 0)
-    {
-      return false;
-    }
-    done += static_cast<std::size_t>(wrote);
-  }
-  return true;
-}
 }
 
 bool ReadInChildProcess(const std::function<bool(Motion&, Diagnostics&)>& read,
@@ -204,13 +189,13 @@ bool ReadInChildProcess(const std::function<bool(Motion&, Diagnostics&)>& read,
       Motion result;
       Diagnostics report;
       const bool ok = read(result, report);
-      ::_exit(WriteAll(channel[1], Encode(ok, result, report).Bytes) ? 0 : 1);
+      ::_exit(WriteAllBytes(channel[1], Encode(ok, result, report).Bytes) ? 0 : 1);
     }
     catch (const std::bad_alloc&)
     {
       Diagnostics report;
       report.Expected(path, 0, expected, "more memory than the reader could have");
-      ::_exit(WriteAll(channel[1], Encode(false, Motion(), report).Bytes) ? 0 : 1);
+      ::_exit(WriteAllBytes(channel[1], Encode(false, Motion(), report).Bytes) ? 0 : 1);
     }
     catch (...)
     {

@@ -35,7 +35,7 @@ Assimp::IOStream* SceneFileSystem::Open(const char* path, const char* mode)
   }
   const std::uint64_t left =
     this->Total < this->MaximumBytes ? this->MaximumBytes - this->Total : 0;
-  std::string bytes;
+  std::string& bytes = this->Contents.emplace_back();
   Diagnostics diagnostics;
   if (!ReadFileText(
         path, bytes, diagnostics, left, "--max-file-mib, for the scene's files together"))
@@ -46,13 +46,12 @@ Assimp::IOStream* SceneFileSystem::Open(const char* path, const char* mode)
     {
       this->Refused.Error(this->ScenePath, 0, "the file it names, " + diagnostics.FirstError());
     }
+    this->Contents.pop_back();
     return nullptr;
   }
   this->Total += bytes.size();
-  this->Opened.push_back(path);
-  auto* owned = new std::uint8_t[bytes.size() + 1];
-  std::memcpy(owned, bytes.data(), bytes.size());
-  return new Assimp::MemoryIOStream(owned, bytes.size(), true);
+  return new Assimp::MemoryIOStream(
+    reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
 }
 
 } // namespace mocap

@@ -3,9 +3,9 @@
  * @file SceneFileSystem.h
  * @brief The files assimp opens for a scene (a .gltf's buffers and images, a Collada file's
  * images), read through our own checks instead of assimp's fopen: only regular files (a FIFO or
- * device is refused before anything opens it for reading, so nothing blocks), all of a scene's
- * files together within the file-size limit, and each one named, so that a scene's stamp and its
- * memory bound count every byte it depends on.
+ * device is refused before anything opens it for reading, so nothing blocks), and all of a
+ * scene's files together within the file-size limit, so that its memory bound counts every byte
+ * it depends on.
  */
 #ifndef mocap_SceneFileSystem_h
 #define mocap_SceneFileSystem_h
@@ -15,8 +15,8 @@
 #include <assimp/DefaultIOSystem.h>
 
 #include <cstdint>
+#include <deque>
 #include <string>
-#include <vector>
 
 namespace mocap
 {
@@ -31,8 +31,6 @@ public:
   bool Exists(const char* path) const override;
   Assimp::IOStream* Open(const char* path, const char* mode = "rb") override;
 
-  /// The files opened, in order, as assimp named them.
-  const std::vector<std::string>& Files() const { return this->Opened; }
   /// The scene's file and every file opened, in bytes.
   std::uint64_t TotalBytes() const { return this->Total; }
   /// Why a file was refused (not a regular file, over the limit); empty when none was.
@@ -42,7 +40,9 @@ private:
   std::string ScenePath;
   std::uint64_t MaximumBytes;
   std::uint64_t Total;
-  std::vector<std::string> Opened;
+  /// The files' bytes, which assimp's streams read where they lie (the importer owns this file
+  /// system, so they live as long as its streams).
+  std::deque<std::string> Contents;
   Diagnostics Refused;
 };
 
