@@ -48,6 +48,7 @@ void vtkMocapReader::SetInputLimits(const mocap::InputLimits& limits)
   this->SetMaximumJointFrames(limits.MaximumJointFrames);
   this->SetMaximumExpansion(limits.MaximumExpansion);
   this->SetMaximumFrameRate(limits.MaximumFrameRate);
+  this->SetMaximumSceneSeconds(limits.MaximumSceneSeconds);
 }
 
 //------------------------------------------------------------------------------
@@ -61,6 +62,7 @@ mocap::InputLimits vtkMocapReader::GetInputLimits() const
   limits.MaximumJointFrames = this->MaximumJointFrames;
   limits.MaximumExpansion = this->MaximumExpansion;
   limits.MaximumFrameRate = this->MaximumFrameRate;
+  limits.MaximumSceneSeconds = this->MaximumSceneSeconds;
   return limits;
 }
 
@@ -94,6 +96,7 @@ void vtkMocapReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumJointFrames: " << this->MaximumJointFrames << "\n";
   os << indent << "MaximumExpansion: " << this->MaximumExpansion << "\n";
   os << indent << "MaximumFrameRate: " << this->MaximumFrameRate << "\n";
+  os << indent << "MaximumSceneSeconds: " << this->MaximumSceneSeconds << "\n";
 }
 
 //------------------------------------------------------------------------------

@@ -119,7 +119,9 @@ public:
    * Input limits (Documentation/Readers.md, "Input limits"): a file asking for more is refused
    * with an error naming the limit, before anything is allocated for it. Defaults: 2048 MiB,
    * 10000 joints, nesting 1000 deep, 10^7 frames, 10^8 joints times frames, 32 bytes of motion
-   * per byte of file (past 64 MiB), frame rates up to 10000 Hz (1 Hz is the fixed minimum).
+   * per byte of file (past 64 MiB), frame rates up to 10000 Hz (1 Hz is the fixed minimum), and
+   * 600 s for a scene's (FBX, glTF, Collada) reader process to answer (0.01 to 86400 s, as
+   * --max-scene-seconds).
    */
   vtkSetClampMacro(MaximumFileMiB, vtkIdType, 0, VTK_ID_MAX >> 20);
   vtkGetMacro(MaximumFileMiB, vtkIdType);
@@ -135,6 +137,8 @@ public:
   vtkGetMacro(MaximumExpansion, int);
   vtkSetClampMacro(MaximumFrameRate, double, 1.0, 1e6);
   vtkGetMacro(MaximumFrameRate, double);
+  vtkSetClampMacro(MaximumSceneSeconds, double, 0.01, 86400.0);
+  vtkGetMacro(MaximumSceneSeconds, double);
   ///@}
 
 #ifndef __VTK_WRAP__
@@ -173,6 +177,7 @@ protected:
   vtkIdType MaximumJointFrames;
   int MaximumExpansion;
   double MaximumFrameRate;
+  double MaximumSceneSeconds;
   // The sequence read last, kept between the information and data passes.
   vtkNew<vtkPolyData> Sequence;
   vtkTimeStamp SequenceTime;

@@ -52,6 +52,11 @@ broken.SetMaximumFrameRate(10000)
 broken.Update()
 check(broken.GetOutput().GetNumberOfPoints() > 0 and broken.GetMaximumExpansion() == 32,
       "the file loads within the rate limit")
+# The scene reader's time limit has the command line's default and range (--max-scene-seconds).
+check(broken.GetMaximumSceneSeconds() == 600, "scenes get 600 s by default")
+broken.SetMaximumSceneSeconds(-5)
+check(broken.GetMaximumSceneSeconds() == 0.01, "the time limit is held to 0.01 s at least")
+broken.SetMaximumSceneSeconds(600)
 
 # A pipeline as in ParaView: reader -> features -> segmentation.
 features = mocap.vtkMocapFeatureFilter()
