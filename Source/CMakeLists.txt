@@ -16,6 +16,7 @@ add_library(MocapCore
   Core/TextCursor.cxx
   Evaluation/ClipLabels.cxx
   Evaluation/Evaluation.cxx
+  Evaluation/NamePattern.cxx
   Evaluation/RetrievalScores.cxx
   Features/BodyMeasures.cxx
   Features/FeatureTrace.cxx
@@ -47,6 +48,7 @@ add_library(MocapCore
   Readers/BvhReader.cxx
   Readers/IsolatedRead.cxx
   Readers/MotionLoader.cxx
+  Readers/SceneFiles.cxx
   Readers/SceneFileSystem.cxx
   Readers/SceneReader.cxx
   Segmentation/AdaptiveSegmenter.cxx

@@ -111,46 +111,18 @@ bool ClipLabels::ReadTable(const std::string& tsvPath, Diagnostics& diagnostics)
 
 bool ClipLabels::SetPattern(const std::string& pattern, Diagnostics& diagnostics)
 {
-  std::string expression;
-  int group = 0;
-  this->LabelGroup = this->SubjectGroup = 0;
-  for (std::size_t i = 0; i < pattern.size();)
+  this->HasPattern = false;
+  if (!this->Pattern.Parse(pattern, "--label-pattern", diagnostics))
   {
-    if (pattern[i] == '<')
-    {
-      const std::size_t close = pattern.find('>', i);
-      if (close == std::string::npos || close == i + 1)
-      {
-        diagnostics.Expected(
-          "--label-pattern", 0, "'<name>' placeholders closed by '>'", Quote(pattern.substr(i)));
-        return false;
-      }
-      const std::string name = pattern.substr(i + 1, close - i - 1);
-      ++group;
-      if (name == "label")
-      {
-        this->LabelGroup = group;
-      }
-      else if (name == "subject")
-      {
-        this->SubjectGroup = group;
-      }
-      expression += "(.+?)";
-      i = close + 1;
-      continue;
-    }
-    if (std::string("\\^$.|?*+()[]{}").find(pattern[i]) != std::string::npos)
-    {
-      expression += '\\';
-    }
-    expression += pattern[i++];
+    return false;
   }
-  if (this->LabelGroup == 0)
+  this->LabelPlaceholder = this->Pattern.PlaceholderIndex("label");
+  this->SubjectPlaceholder = this->Pattern.PlaceholderIndex("subject");
+  if (this->LabelPlaceholder < 0)
   {
     diagnostics.Expected("--label-pattern", 0, "a '<label>' placeholder", Quote(pattern));
     return false;
   }
-  this->Pattern = std::regex(expression);
   this->HasPattern = true;
   return true;
 }
@@ -168,13 +140,14 @@ bool ClipLabels::Find(const std::string& path, ClipLabel& label) const
     return false;
   }
   const std::string stem = std::filesystem::path(path).stem().string();
-  std::smatch match;
-  if (!std::regex_match(stem, match, this->Pattern))
+  std::vector<std::string> captures;
+  if (!this->Pattern.Match(stem, captures))
   {
     return false;
   }
-  label.Label = match[this->LabelGroup];
-  label.Subject = this->SubjectGroup ? std::string(match[this->SubjectGroup]) : std::string();
+  label.Label = captures[this->LabelPlaceholder];
+  label.Subject =
+    this->SubjectPlaceholder >= 0 ? captures[this->SubjectPlaceholder] : std::string();
   return true;
 }
 

@@ -9,9 +9,9 @@
 #define mocap_ClipLabels_h
 
 #include "Core/Diagnostics.h"
+#include "Evaluation/NamePattern.h"
 
 #include <map>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -33,7 +33,8 @@ public:
   bool ReadTable(const std::string& tsvPath, Diagnostics& diagnostics);
   /// Sets the file-name pattern used for paths the table does not hold: literal text with
   /// `<label>`, `<subject>` and any other `<name>` placeholders, matched against the file name
-  /// without its extension, e.g. `HDM_<subject>_<label>_<take>_<rate>`.
+  /// without its extension, e.g. `HDM_<subject>_<label>_<take>_<rate>` (NamePattern.h: two
+  /// placeholders are separated by literal text).
   bool SetPattern(const std::string& pattern, Diagnostics& diagnostics);
 
   /// The label of a recording: from the table, else from the pattern; false when neither has one.
@@ -42,10 +43,10 @@ public:
 
 private:
   std::map<std::string, ClipLabel> Table;
-  std::regex Pattern;
+  NamePattern Pattern;
   bool HasPattern = false;
-  int LabelGroup = 0;
-  int SubjectGroup = 0;
+  int LabelPlaceholder = -1;
+  int SubjectPlaceholder = -1;
 };
 
 } // namespace mocap

@@ -125,7 +125,7 @@ mocap_VectorClones void CompareCapsule(PointColumns a, PointColumns b, PointColu
       (std::abs(distance - limit) <= Band * limit);
     const bool inside = (lengthSquared != 0) & (distance <= limit) & !doubtful;
     in[t] += inside ? 1.0 : 0.0;
-    near[t] += doubtful & (lengthSquared != 0) ? 1.0 : 0.0;
+    near[t] += (doubtful & (lengthSquared != 0)) ? 1.0 : 0.0;
   }
 }
 

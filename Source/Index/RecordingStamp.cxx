@@ -4,6 +4,7 @@
 #include "Core/Diagnostics.h"
 #include "Core/FileText.h"
 #include "Index/IndexFile.h"
+#include "Readers/SceneFiles.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -54,20 +55,42 @@ bool AddHash(const std::string& path, RecordingStamp& stamp, Diagnostics& diagno
 bool StatRecording(const std::string& path, const std::string& skeletonPath, RecordingStamp& stamp)
 {
   stamp = RecordingStamp();
-  return AddStat(path, stamp) && (skeletonPath.empty() || AddStat(skeletonPath, stamp));
+  if (!AddStat(path, stamp) || (!skeletonPath.empty() && !AddStat(skeletonPath, stamp)))
+  {
+    return false;
+  }
+  for (const std::string& file : SceneDependencies(path))
+  {
+    AddStat(file, stamp); // one gone since it was listed counts as a change, not as gone
+  }
+  return true;
 }
 
 bool StampRecording(const std::string& path, const std::string& skeletonPath, RecordingStamp& stamp,
   Diagnostics& diagnostics)
 {
-  if (!StatRecording(path, skeletonPath, stamp))
+  std::vector<std::string> files = { path };
+  if (!skeletonPath.empty())
   {
-    diagnostics.Error(path, 0, "cannot open: no such file");
-    return false;
+    files.push_back(skeletonPath);
   }
+  const std::vector<std::string> dependencies = SceneDependencies(path);
+  files.insert(files.end(), dependencies.begin(), dependencies.end());
+  stamp = RecordingStamp();
   stamp.Hash = IndexChecksumStart;
-  return AddHash(path, stamp, diagnostics) &&
-    (skeletonPath.empty() || AddHash(skeletonPath, stamp, diagnostics));
+  for (const std::string& file : files)
+  {
+    if (!AddStat(file, stamp))
+    {
+      diagnostics.Error(file, 0, "cannot open: no such file");
+      return false;
+    }
+    if (!AddHash(file, stamp, diagnostics))
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
 std::string DescribeChange(

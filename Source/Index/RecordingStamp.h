@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file RecordingStamp.h
- * @brief What an index remembers of the files a document was read from (the recording and, for
- *   an AMC, its ASF), to tell when they changed: sizes, modification time, content hash.
+ * @brief What an index remembers of the files a document was read from (the recording, for an
+ *   AMC its ASF, for a .gltf the buffers and images it names: SceneFiles.h), to tell when they
+ *   changed: sizes, modification time, content hash. The sums cover every file, so the index
+ *   format holds the same three numbers however many files there are.
  */
 #ifndef mocap_RecordingStamp_h
 #define mocap_RecordingStamp_h
@@ -18,9 +20,9 @@ class Diagnostics;
 /// which an update reads again and no warning compares.
 struct RecordingStamp
 {
-  std::uint64_t Bytes = 0;   ///< the recording's size plus its skeleton's
-  std::int64_t Modified = 0; ///< the later modification time of the two, ns since the epoch
-  std::uint64_t Hash = 0;    ///< FNV-1a of the recording's bytes, then the skeleton's
+  std::uint64_t Bytes = 0;   ///< the recording's size plus its skeleton's and dependencies'
+  std::int64_t Modified = 0; ///< the latest modification time of them, ns since the epoch
+  std::uint64_t Hash = 0;    ///< the index checksum of the recording's bytes, then the others'
 
   bool operator==(const RecordingStamp& other) const
   {
@@ -29,8 +31,9 @@ struct RecordingStamp
   }
 };
 
-/// Sizes and modification time of `path` and `skeletonPath` (empty: none), Hash left 0: two
-/// stats, for telling cheaply that nothing changed. False when a file is missing.
+/// Sizes and modification time of `path`, `skeletonPath` (empty: none) and the files the
+/// recording names (SceneDependencies), Hash left 0: stats, for telling cheaply that nothing
+/// changed. False when the recording or skeleton is missing.
 bool StatRecording(const std::string& path, const std::string& skeletonPath, RecordingStamp& stamp);
 
 /// The whole stamp, the hash over every byte. False, with an error naming the file, when one

@@ -625,11 +625,12 @@ bool ReadSceneMemoryHere(const std::string& bytes, const std::string& path, Moti
 // assimp runs in a child process (IsolatedRead.h): it crashes on some malformed files. The
 // roles are mapped here, from the skeleton and first frame the read gives back.
 bool ReadIsolated(const std::function<bool(Motion&, Diagnostics&)>& read, const std::string& path,
-  Motion& motion, Diagnostics& diagnostics, const InputLimits& limits)
+  Motion& motion, Diagnostics& diagnostics, const InputLimits& limits,
+  bool inChildProcess = SceneReadsInChildProcess())
 {
-  const bool ok = SceneReadsInChildProcess() ? ReadInChildProcess(read, path, ExpectedScene(path),
-                                                 motion, diagnostics, limits.MaximumSceneSeconds)
-                                             : read(motion, diagnostics);
+  const bool ok = inChildProcess ? ReadInChildProcess(read, path, ExpectedScene(path), motion,
+                                     diagnostics, limits.MaximumSceneSeconds)
+                                 : read(motion, diagnostics);
   if (ok)
   {
     AssignRoles(motion.Skel, motion.FrameCount > 0 ? motion.Positions.data() : nullptr);
@@ -674,6 +675,14 @@ bool ReadSceneMemory(const std::string& bytes, const std::string& path, Motion& 
   const auto read = [&](Motion& result, Diagnostics& report)
   { return ReadSceneMemoryHere(bytes, path, result, report, frameRate, limits); };
   return ReadIsolated(read, path, motion, diagnostics, limits);
+}
+
+bool ReadSceneMemoryInThisProcess(const std::string& bytes, const std::string& path, Motion& motion,
+  Diagnostics& diagnostics, double frameRate, const InputLimits& limits)
+{
+  const auto read = [&](Motion& result, Diagnostics& report)
+  { return ReadSceneMemoryHere(bytes, path, result, report, frameRate, limits); };
+  return ReadIsolated(read, path, motion, diagnostics, limits, false);
 }
 
 } // namespace mocap

@@ -42,6 +42,12 @@ bool ReadSceneFile(const std::string& path, Motion& motion, Diagnostics& diagnos
 bool ReadSceneMemory(const std::string& bytes, const std::string& path, Motion& motion,
   Diagnostics& diagnostics, double frameRate = 0.0, const InputLimits& limits = InputLimits());
 
+/// ReadSceneMemory without the child process, whatever the environment says: for the fuzz target
+/// that must see the coverage of our checks after assimp. A file that crashes assimp ends this
+/// process.
+bool ReadSceneMemoryInThisProcess(const std::string& bytes, const std::string& path, Motion& motion,
+  Diagnostics& diagnostics, double frameRate = 0.0, const InputLimits& limits = InputLimits());
+
 } // namespace mocap
 
 #endif

@@ -387,5 +387,39 @@ TEST_F(MocapWritersAndScenesTest, UpdatesNeverLoseWhatTheyCannotSee)
     << pruned.Out;
 }
 
+// Issue 31, finding 5: a .gltf's animation lives in the .bin it names, so the stamp covers it. A
+// changed .bin of the same size (a key edited) used to leave the index's old segments in place.
+TEST_F(MocapWritersAndScenesTest, UpdatesSeeTheBuffersAGltfNames)
+{
+  const std::string library = this->Folder + "/scenes";
+  fs::create_directories(library);
+  const std::string walk = library + "/walk.gltf";
+  ASSERT_EQ(
+    std::system(("assimp export " + Q(DataPath(Walk)) + " " + Q(walk) + " > /dev/null").c_str()),
+    0);
+  ASSERT_TRUE(fs::exists(library + "/walk.bin"));
+  const std::string index = this->Folder + "/scenes.mocapidx";
+  ASSERT_EQ(RunMocap("index -q -o " + Q(index) + " " + Q(library)).ExitCode, 0);
+  const auto unchanged = RunMocap("index --update " + Q(index));
+  EXPECT_NE(unchanged.Out.find("(0 added, 0 changed and read again, 0 removed, 1 unchanged"),
+    std::string::npos)
+    << unchanged.Out << unchanged.Err;
+
+  // The first key's bytes halved, the size and the .gltf kept.
+  std::string bytes = FileBytes(library + "/walk.bin");
+  for (std::size_t at = 0; at < 400; ++at)
+  {
+    bytes[at] = static_cast<char>(bytes[at] ^ 0x01);
+  }
+  const auto time = fs::last_write_time(walk);
+  std::ofstream(library + "/walk.bin", std::ios::binary | std::ios::trunc) << bytes;
+  fs::last_write_time(walk, time);
+  const auto changed = RunMocap("index --update " + Q(index));
+  EXPECT_EQ(changed.ExitCode, 0) << changed.Err;
+  EXPECT_NE(changed.Out.find("(0 added, 1 changed and read again, 0 removed, 0 unchanged"),
+    std::string::npos)
+    << changed.Out << changed.Err;
+}
+
 } // namespace
 } // namespace mocap

@@ -27,6 +27,7 @@ add_executable(MocapCoreTests
   CorpusTest.cxx
   CrossFormatTest.cxx
   EvaluationTest.cxx
+  NamePatternTest.cxx
   FkrefTest.cxx
   FuzzRegressionTest.cxx
   ../Fuzz/FuzzChecks.cxx

@@ -58,6 +58,8 @@ INSTANTIATE_TEST_SUITE_P(Targets, FuzzRegressionTest,
     FuzzTarget{ "Amc", "amc", fuzz::CheckAmc }, FuzzTarget{ "Bvh", "bvh", fuzz::CheckBvh },
     FuzzTarget{ "Index", "index", fuzz::CheckIndex },
     FuzzTarget{ "Scene", "scene", fuzz::CheckScene },
+    FuzzTarget{ "SceneInProcess", "scene", fuzz::CheckSceneInProcess },
+    FuzzTarget{ "NamePattern", "namepattern", fuzz::CheckNamePattern },
     FuzzTarget{ "Template", "template", fuzz::CheckTemplate }),
   [](const testing::TestParamInfo<FuzzTarget>& info) { return std::string(info.param.Name); });
 }

@@ -8,8 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <thread>
 
 namespace mocap
 {
@@ -97,6 +99,58 @@ TEST(IndexUpdateTest, StampsTellChangesBySizeAndTime)
   EXPECT_EQ(DescribeChange(file.string(), "", stamp).rfind("its size changed from ", 0), 0u);
   fs::remove(file);
   EXPECT_EQ(DescribeChange(file.string(), "", stamp), "it is gone");
+  fs::remove_all(folder);
+}
+
+// Issue 31, finding 5: the stamp is taken before the read and checked after it, so a recording
+// rewritten while it is read is read again; one that keeps changing is skipped saying so, never
+// kept with segments older than its stamp (6 of 6 trials kept them when the stamp came after).
+TEST(IndexUpdateTest, ARecordingThatChangesWhileItIsReadIsNotKept)
+{
+  const fs::path folder = test::MakeTemporaryFolder("index-changing");
+  const fs::path file = folder / "01_06.bvh"; // 3.9 MB, the longest shared BVH
+  Copy("cmu-bvh/01/01_06.bvh", file);
+  // Its modification time moves on for as long as the build runs: every read sees a change.
+  std::atomic<bool> stop{ false };
+  std::atomic<int> touches{ 0 };
+  std::thread toucher(
+    [&]
+    {
+      const auto start = fs::last_write_time(file);
+      for (int step = 1; !stop; ++step)
+      {
+        fs::last_write_time(file, start + std::chrono::microseconds(step));
+        ++touches;
+      }
+    });
+  while (touches == 0)
+  {
+    std::this_thread::yield();
+  }
+  MotionDatabase database;
+  Diagnostics diagnostics;
+  ASSERT_TRUE(database.Configure(
+    MotionDatabase::DefaultGroups('A'), 'A', QuirkVariant::BodyRelative, diagnostics));
+  IndexBuildOptions options;
+  options.Paths = { folder.string() };
+  IndexBuildReport report;
+  const bool built = AddMotionFiles(database, options, report, diagnostics);
+  stop = true;
+  toucher.join();
+  ASSERT_TRUE(built) << diagnostics.Report();
+  EXPECT_TRUE(database.Documents.empty());
+  ASSERT_EQ(report.Skipped.size(), 1u);
+  EXPECT_EQ(report.Skipped[0].Reason,
+    file.string() +
+      ": expected a file that stays as it is while it is read, found it changed three times");
+
+  // Left alone, it is read once and stamped as it is.
+  IndexBuildReport calm;
+  ASSERT_TRUE(AddMotionFiles(database, options, calm, diagnostics)) << diagnostics.Report();
+  ASSERT_EQ(database.Documents.size(), 1u);
+  RecordingStamp now;
+  ASSERT_TRUE(StampRecording(file.string(), "", now, diagnostics));
+  EXPECT_EQ(database.Documents[0].Stamp, now);
   fs::remove_all(folder);
 }
 

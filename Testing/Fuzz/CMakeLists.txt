@@ -3,7 +3,7 @@
 # -DMOCAP_SANITIZE=address,undefined; the core is then compiled with -fsanitize=fuzzer-no-link.
 add_library(MocapFuzzChecks STATIC FuzzChecks.cxx)
 target_link_libraries(MocapFuzzChecks PUBLIC Mocap::Core)
-foreach (format IN ITEMS Asf Amc Bvh Index Scene Template)
+foreach (format IN ITEMS Asf Amc Bvh Index Scene SceneInProcess Template NamePattern)
   add_executable(Fuzz${format} FuzzMain.cxx)
   target_compile_definitions(Fuzz${format} PRIVATE MOCAP_FUZZ_CHECK=Check${format})
   target_link_libraries(Fuzz${format} PRIVATE MocapFuzzChecks)

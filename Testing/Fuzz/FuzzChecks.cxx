@@ -3,6 +3,7 @@
 
 #include "Core/ForwardKinematics.h"
 #include "Core/Motion.h"
+#include "Evaluation/NamePattern.h"
 #include "Index/IndexFile.h"
 #include "Query/MotionTemplate.h"
 #include "Readers/AmcReader.h"
@@ -10,7 +11,9 @@
 #include "Readers/BvhReader.h"
 #include "Readers/SceneReader.h"
 
+#include <cmath>
 #include <cstring>
+#include <regex>
 
 namespace mocap
 {
@@ -51,6 +54,17 @@ std::string CheckMotion(bool parsed, const Motion& motion, const Diagnostics& di
       3 * static_cast<std::size_t>(motion.FrameCount) * motion.Skel.JointCount())
   {
     return "positions missing for some frames";
+  }
+  if (parsed && !(std::isfinite(motion.FrameRate) && motion.FrameRate > 0))
+  {
+    return "a frame rate that is not a positive number";
+  }
+  for (const double value : parsed ? motion.Positions : std::vector<double>())
+  {
+    if (!std::isfinite(value))
+    {
+      return "a position that is not finite";
+    }
   }
   return std::string();
 }
@@ -136,6 +150,83 @@ std::string CheckScene(std::string_view input)
   const bool parsed = ReadSceneMemory(
     std::string(input.substr(1)), Names[input[0] & 3], motion, diagnostics, 0.0, Limits());
   return CheckMotion(parsed, motion, diagnostics);
+}
+
+std::string CheckSceneInProcess(std::string_view input)
+{
+  if (input.empty())
+  {
+    return std::string();
+  }
+  constexpr const char* Names[4] = { "fuzz.glb", "fuzz.gltf", "fuzz.dae", "fuzz.fbx" };
+  Motion motion;
+  Diagnostics diagnostics;
+  const bool parsed = ReadSceneMemoryInThisProcess(
+    std::string(input.substr(1)), Names[input[0] & 3], motion, diagnostics, 0.0, Limits());
+  return CheckMotion(parsed, motion, diagnostics);
+}
+
+std::string CheckNamePattern(std::string_view input)
+{
+  const std::size_t split = input.find('\n');
+  const std::string pattern(input.substr(0, split));
+  const std::string name(split == std::string_view::npos ? "" : input.substr(split + 1));
+  NamePattern parsed;
+  Diagnostics diagnostics;
+  if (!parsed.Parse(pattern, "fuzz", diagnostics))
+  {
+    return diagnostics.FirstError().empty() ? "a refused pattern without a message" : "";
+  }
+  std::vector<std::string> captures;
+  const bool matched = parsed.Match(name, captures);
+  if (matched ? captures.size() != parsed.PlaceholderCount() : !captures.empty())
+  {
+    return "captures that do not fit the placeholders";
+  }
+  // The pattern with its captures in place of the placeholders spells the name; the regular
+  // expression is the reference on small cases (its backtracking is exponential in placeholders).
+  std::string spelled, expression;
+  for (std::size_t i = 0, p = 0; i < pattern.size(); ++i)
+  {
+    if (pattern[i] == '<')
+    {
+      i = pattern.find('>', i);
+      spelled += matched ? captures[p++] : std::string();
+      expression += "(.+?)";
+      continue;
+    }
+    spelled += pattern[i];
+    if (std::string("\\^$.|?*+()[]{}").find(pattern[i]) != std::string::npos)
+    {
+      expression += '\\';
+    }
+    expression += pattern[i];
+  }
+  if (matched && spelled != name)
+  {
+    return "captures that do not spell the name";
+  }
+  // The expression's '.' stops at line ends; file names hold none.
+  if (pattern.size() > 32 || name.size() > 32 || parsed.PlaceholderCount() > 5 ||
+    name.find_first_of("\r\n") != std::string::npos)
+  {
+    return std::string();
+  }
+  std::smatch match;
+  const bool expected =
+    std::regex_match(name, match, std::regex(expression, std::regex::ECMAScript));
+  if (matched != expected)
+  {
+    return matched ? "a match the regular expression refuses" : "a match missed";
+  }
+  for (std::size_t p = 0; matched && p < captures.size(); ++p)
+  {
+    if (captures[p] != match[p + 1].str())
+    {
+      return "a capture unlike the regular expression's";
+    }
+  }
+  return std::string();
 }
 
 std::string CheckIndex(std::string_view input)

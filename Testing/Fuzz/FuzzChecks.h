@@ -36,6 +36,13 @@ std::string CheckBvh(std::string_view input);
 /// A scene through assimp after a mode byte telling the format (0 glb, 1 glTF, 2 Collada, 3
 /// FBX, by its two low bits): import, joints, sampling, roles.
 std::string CheckScene(std::string_view input);
+/// The same without the child process (ReadSceneMemoryInThisProcess), so libFuzzer sees the
+/// coverage of our checks after assimp; its findings inside assimp are the child's to contain.
+std::string CheckSceneInProcess(std::string_view input);
+/// A file-name pattern, a newline, a name: a refused pattern must say why, and on patterns and
+/// names of up to 40 characters the match and its captures must be the regular expression's
+/// (`(.+?)` per placeholder) that NamePattern replaces.
+std::string CheckNamePattern(std::string_view input);
 /// An index file after a mode byte: odd passes the rest as it is (header and checksum checks);
 /// even first fixes the payload size and seals the checksum, so mutations reach the payload.
 std::string CheckIndex(std::string_view input);
