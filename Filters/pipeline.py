@@ -21,16 +21,32 @@ def _message(text):
     return text[marker + 3:] if marker >= 0 else text
 
 
+def _pipeline(algorithm):
+    """`algorithm` and every algorithm upstream of it, each once."""
+    found, pending = [], [algorithm]
+    while pending:
+        current = pending.pop()
+        if any(current is seen for seen in found):
+            continue
+        found.append(current)
+        for port in range(current.GetNumberOfInputPorts()):
+            for connection in range(current.GetNumberOfInputConnections(port)):
+                pending.append(current.GetInputConnection(port, connection).GetProducer())
+    return found
+
+
 def update(algorithm, time=None):
     """Updates `algorithm` (at `time`, if given) and returns it; raises MocapError with the
-    first error it or its pipeline reported."""
+    first error it or any algorithm upstream reported (a reader that failed, not only the
+    algorithm asked for: a filter given nothing would otherwise return an empty table)."""
     errors = []
 
     @calldata_type(VTK_STRING)
     def observe(caller, event, text):
         errors.append(_message(text))
 
-    watched = [algorithm, algorithm.GetExecutive()]
+    pipeline = _pipeline(algorithm)
+    watched = pipeline + [each.GetExecutive() for each in pipeline]
     tags = [obj.AddObserver(vtkCommand.ErrorEvent, observe) for obj in watched]
     try:
         if time is None:
@@ -40,9 +56,11 @@ def update(algorithm, time=None):
     finally:
         for obj, tag in zip(watched, tags):
             obj.RemoveObserver(tag)
-    failed = errors or (hasattr(algorithm, "GetErrorCode") and algorithm.GetErrorCode() != 0)
-    if failed:
-        raise MocapError(errors[0] if errors else type(algorithm).__name__ + " failed")
+    if errors:
+        raise MocapError(errors[0])
+    for each in pipeline:
+        if hasattr(each, "GetErrorCode") and each.GetErrorCode() != 0:
+            raise MocapError(type(each).__name__ + " failed")
     return algorithm
 
 

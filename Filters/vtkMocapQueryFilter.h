@@ -19,6 +19,10 @@
  * field data `MatchedFeatures` (what was matched on; empty for every feature) and
  * `MatchedMismatches`.
  * See `mocap query` and Documentation/Commands/query.md for the method.
+ *
+ * The numbers have the command line's ranges (the core's QueryRanges: Top 0 to 1000000,
+ * Mismatches 0 to 1000, ...); a value outside is not clamped but refused when the filter runs,
+ * with an error naming the property, as `mocap query` refuses it naming the option.
  */
 #ifndef vtkMocapQueryFilter_h
 #define vtkMocapQueryFilter_h
@@ -81,7 +85,7 @@ public:
    * With AutomaticFeatures: the most features the choice keeps for one search. They only find
    * the candidates, which RankOnAllFeatures orders. Default: 1.
    */
-  vtkSetClampMacro(MaximumAutomaticFeatures, int, 1, 64);
+  vtkSetMacro(MaximumAutomaticFeatures, int);
   vtkGetMacro(MaximumAutomaticFeatures, int);
   ///@}
 
@@ -91,7 +95,7 @@ public:
    * features of the choice; the union of their candidates is ranked. `MatchedFeatures` lists
    * them with ';' between searches. Default: 4.
    */
-  vtkSetClampMacro(Searches, int, 1, 64);
+  vtkSetMacro(Searches, int);
   vtkGetMacro(Searches, int);
   ///@}
 
@@ -123,9 +127,9 @@ public:
    * highest)^VariationWeighting, its variation the standard deviation of its trace over the
    * example; both 0 count all alike. Defaults: 2.5 and 0.5.
    */
-  vtkSetClampMacro(ActivityWeighting, double, 0.0, 10.0);
+  vtkSetMacro(ActivityWeighting, double);
   vtkGetMacro(ActivityWeighting, double);
-  vtkSetClampMacro(VariationWeighting, double, 0.0, 10.0);
+  vtkSetMacro(VariationWeighting, double);
   vtkGetMacro(VariationWeighting, double);
   ///@}
 
@@ -158,7 +162,7 @@ public:
    * Added to a hit's ranking cost per unit of |log(hit length / example length)|: snippets far
    * shorter or longer than the example rank lower; 0 turns it off. Default: 0.04.
    */
-  vtkSetClampMacro(LengthPenalty, double, 0.0, 1.0);
+  vtkSetMacro(LengthPenalty, double);
   vtkGetMacro(LengthPenalty, double);
   ///@}
 
@@ -200,7 +204,7 @@ public:
   /**
    * Query segments that may disagree completely (m-mismatch search). Default: 0.
    */
-  vtkSetClampMacro(Mismatches, int, 0, VTK_INT_MAX);
+  vtkSetMacro(Mismatches, int);
   vtkGetMacro(Mismatches, int);
   ///@}
 
@@ -228,7 +232,7 @@ public:
   /**
    * Hits kept; 0 keeps all. Default: 20.
    */
-  vtkSetClampMacro(Top, int, 0, VTK_INT_MAX);
+  vtkSetMacro(Top, int);
   vtkGetMacro(Top, int);
   ///@}
 
@@ -238,7 +242,7 @@ public:
    * probability that a hit is relevant calibrated on the shared data (Retrieval.md, "Calibrated
    * scores"). 0.5 keeps what is likely relevant. Default: 0 (every candidate, up to Top).
    */
-  vtkSetClampMacro(MinimumRelevance, double, 0.0, 1.0);
+  vtkSetMacro(MinimumRelevance, double);
   vtkGetMacro(MinimumRelevance, double);
   ///@}
 

@@ -159,9 +159,11 @@ bool vtkMocapReader::ReadSequence()
 int vtkMocapReader::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  // The frames must be known to publish their times: the file is read here, once.
+  // The frames must be known to publish their times: the file is read here, once. A failed
+  // read leaves no earlier file's points in the output (RequestData will not run).
   if (!this->ReadSequence())
   {
+    vtkPolyData::GetData(outputVector, 0)->Initialize();
     return 0;
   }
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
@@ -185,6 +187,7 @@ int vtkMocapReader::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   if (!this->ReadSequence())
   {
+    output->Initialize();
     return 0;
   }
   if (this->GetAbortExecute())

@@ -69,9 +69,10 @@ public:
   ///@{
   /**
    * Frame rate override in Hz. 0 (the default) uses the BVH `Frame Time`, or 120 Hz for AMC,
-   * which carries no rate.
+   * which carries no rate. Any other value must lie from 1 to MaximumFrameRate, as
+   * `--frame-rate` must: a negative or NaN rate is refused when the file is read.
    */
-  vtkSetClampMacro(FrameRate, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetMacro(FrameRate, double);
   vtkGetMacro(FrameRate, double);
   ///@}
 

@@ -9,6 +9,7 @@ add_library(MocapCore
   Core/Parallel.cxx
   Core/JointNames.cxx
   Core/MappedFile.cxx
+  Core/ParameterRange.cxx
   Core/RoleInference.cxx
   Core/Roles.cxx
   Core/Skeleton.cxx

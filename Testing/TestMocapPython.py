@@ -248,6 +248,41 @@ check(viewer.PressKey("End") and viewer.GetCurrentFrame() == viewer.GetNumberOfF
       "End: the last frame")
 check(not viewer.PressKey("w"), "other keys are the camera's")
 
+# Issue 31, finding 9: the conveniences raise when anything upstream failed (they returned empty
+# tables), a failed read keeps no earlier file's points, and the filters refuse the values the
+# command line refuses, in the same words but for the property's name.
+def raises(call, words):
+    try:
+        call()
+    except mocap.MocapError as error:
+        return words in str(error)
+    return False
+
+
+failing = mocap.vtkMocapReader()
+failing.SetFileName(os.path.join(data, "cmu-amc", "amc", "07_01-walk.amc"))
+failing.Update()
+check(failing.GetOutput().GetNumberOfPoints() == 31 * 316, "a first file read")
+failing.SetFileName(os.path.join(data, "missing.bvh"))
+upstream = mocap.vtkMocapFeatureFilter()
+upstream.SetInputConnection(failing.GetOutputPort())
+upstream.SetFeatureNames("A.footRightBack")
+check(raises(lambda: mocap.segment(upstream), "missing.bvh: cannot open: no such file"),
+      "mocap.segment raises the reader's error")
+check(failing.GetOutput().GetNumberOfPoints() == 0, "the failed read keeps no earlier points")
+check(raises(lambda: mocap.query(index, failing, Features="A.footRightBack"),
+             "missing.bvh: cannot open"), "mocap.query raises the reader's error")
+walk_path = os.path.join(data, "cmu-bvh", "07", "07_01.bvh")
+for rate in (-5, float("nan")):
+    check(raises(lambda: mocap.read(walk_path, FrameRate=rate),
+                 "expected a frame rate override giving 1 to 10000 frames per second"),
+          "FrameRate %g refused, as --frame-rate is" % rate)
+for name, value, words in (("Top", -1, "Top: expected 0 to 1000000, found -1"),
+                           ("Mismatches", 10 ** 6, "Mismatches: expected 0 to 1000, found 1000000"),
+                           ("LengthPenalty", float("nan"), "LengthPenalty: expected 0 to 1, found nan")):
+    check(raises(lambda: mocap.query(index, reader, Features="A.footRightBack", **{name: value}),
+                 words), name + " refused as the command line refuses it")
+
 print(reader)
 print(features)
 print(query)

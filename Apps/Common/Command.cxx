@@ -2,6 +2,7 @@
 #include "Common/Command.h"
 
 #include "Core/Diagnostics.h"
+#include "Core/ParameterRange.h"
 
 #include <algorithm>
 #include <chrono>
@@ -18,16 +19,10 @@ namespace apps
 
 void RequireRange(const char* option, double value, double low, double high)
 {
-  if (!(value >= low && value <= high))
+  Diagnostics problem;
+  if (!ParameterRange{ option, option, low, high }.Check(value, ParameterSpelling::Option, problem))
   {
-    const auto text = [](double number)
-    {
-      char buffer[32];
-      std::snprintf(buffer, sizeof(buffer), "%g", number);
-      return std::string(buffer);
-    };
-    throw UsageError(std::string(option) + ": expected " + text(low) + " to " + text(high) +
-      ", found " + text(value));
+    throw UsageError(problem.FirstError());
   }
 }
 

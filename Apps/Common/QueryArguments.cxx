@@ -97,14 +97,11 @@ void QueryArguments::Validate() const
   {
     Fail("--mode: expected exact, fuzzy or adaptive, found '" + this->Mode + "'");
   }
-  RequireRange("--mismatches", this->Mismatches, 0, 1000);
-  RequireRange("--top", this->Top, 0, 1000000);
-  RequireRange("--min-relevance", this->MinimumRelevance, 0.0, 1.0);
-  RequireRange("--auto-features", this->AutoFeatures, 1, 64);
-  RequireRange("--searches", this->Searches, 1, 64);
-  RequireRange("--activity-weighting", this->ActivityWeighting, 0.0, 10.0);
-  RequireRange("--variation-weighting", this->VariationWeighting, 0.0, 10.0);
-  RequireRange("--length-penalty", this->LengthPenalty, 0.0, 1.0);
+  Diagnostics outOfRange; // the core's ranges, which the filters meet too
+  if (!CheckQueryOptions(this->ToQueryOptions(), ParameterSpelling::Option, outOfRange))
+  {
+    Fail(outOfRange.FirstError());
+  }
   if (this->AutoOrder != "activity" && this->AutoOrder != "steadiness")
   {
     Fail("--auto-order: expected activity or steadiness, found '" + this->AutoOrder + "'");
@@ -113,7 +110,6 @@ void QueryArguments::Validate() const
   {
     Fail("--rank: expected traces, all or chosen, found '" + this->Rank + "'");
   }
-  this->ToQueryOptions();
   if (this->TakesExample)
   {
     this->ExampleClip();

@@ -534,6 +534,10 @@ bool RunTemplateQuery(const MotionDatabase& database, const MotionTemplate& moti
   const QueryOptions& options, QueryResult& result, Diagnostics& diagnostics)
 {
   result = QueryResult();
+  if (!CheckQueryOptions(options, ParameterSpelling::Property, diagnostics))
+  {
+    return false;
+  }
   const std::string name =
     "template" + (motionTemplate.Label.empty() ? std::string() : " " + motionTemplate.Label);
   if (!CheckTemplateMatches(motionTemplate, database, name, diagnostics))
@@ -573,9 +577,26 @@ bool RunOneQuery(const MotionDatabase& database, const Motion& example, int firs
   const QueryOptions& options, QueryResult& result, Diagnostics& diagnostics);
 }
 
+bool CheckQueryOptions(
+  const QueryOptions& options, ParameterSpelling spelling, Diagnostics& diagnostics)
+{
+  return QueryRanges::Mismatches.Check(options.Mismatches, spelling, diagnostics) &&
+    QueryRanges::Top.Check(options.Top, spelling, diagnostics) &&
+    QueryRanges::MinimumRelevance.Check(options.MinimumRelevance, spelling, diagnostics) &&
+    QueryRanges::AutomaticFeatures.Check(options.Choice.MaximumFeatures, spelling, diagnostics) &&
+    QueryRanges::Searches.Check(options.Searches, spelling, diagnostics) &&
+    QueryRanges::ActivityWeighting.Check(options.ActivityWeighting, spelling, diagnostics) &&
+    QueryRanges::VariationWeighting.Check(options.VariationWeighting, spelling, diagnostics) &&
+    QueryRanges::LengthPenalty.Check(options.LengthPenalty, spelling, diagnostics);
+}
+
 bool RunQuery(const MotionDatabase& database, const Motion& example, int first, int last,
   const QueryOptions& options, QueryResult& result, Diagnostics& diagnostics)
 {
+  if (!CheckQueryOptions(options, ParameterSpelling::Property, diagnostics))
+  {
+    return false;
+  }
   if (!options.Mirror)
   {
     return RunOneQuery(database, example, first, last, options, result, diagnostics);

@@ -12,6 +12,7 @@
 #define mocap_QueryEngine_h
 
 #include "Core/Diagnostics.h"
+#include "Core/ParameterRange.h"
 #include "Index/MotionDatabase.h"
 #include "Query/AutomaticFeatures.h"
 
@@ -140,6 +141,27 @@ struct QueryResult
   /// With Mirror: what the mirrored example matched on ("" for every feature).
   std::string MirroredFeatures;
 };
+
+/// The ranges of QueryOptions' numbers, for the command line and the filters alike.
+namespace QueryRanges
+{
+inline constexpr ParameterRange Mismatches{ "--mismatches", "Mismatches", 0, 1000 };
+inline constexpr ParameterRange Top{ "--top", "Top", 0, 1000000 };
+inline constexpr ParameterRange MinimumRelevance{ "--min-relevance", "MinimumRelevance", 0, 1 };
+inline constexpr ParameterRange AutomaticFeatures{ "--auto-features", "MaximumAutomaticFeatures", 1,
+  64 };
+inline constexpr ParameterRange Searches{ "--searches", "Searches", 1, 64 };
+inline constexpr ParameterRange ActivityWeighting{ "--activity-weighting", "ActivityWeighting", 0,
+  10 };
+inline constexpr ParameterRange VariationWeighting{ "--variation-weighting", "VariationWeighting",
+  0, 10 };
+inline constexpr ParameterRange LengthPenalty{ "--length-penalty", "LengthPenalty", 0, 1 };
+}
+
+/// True when every number of `options` lies in its range (QueryRanges); otherwise false with the
+/// first that does not, named as `spelling` says. RunQuery and RunTemplateQuery check it too.
+bool CheckQueryOptions(
+  const QueryOptions& options, ParameterSpelling spelling, Diagnostics& diagnostics);
 
 /// The searches of a feature list: ';' separates searches, ',' the features of one; empty
 /// searches are dropped.

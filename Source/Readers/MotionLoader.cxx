@@ -38,6 +38,15 @@ bool ResolveSkeletonPath(LoadOptions& options, Diagnostics& diagnostics)
 
 bool LoadMotion(const LoadOptions& options, Motion& motion, Diagnostics& diagnostics)
 {
+  // The readers take a rate <= 0 for none; a negative or NaN one is a caller's mistake.
+  const std::string badRate = options.FrameRate == 0.0
+    ? std::string()
+    : options.Limits.CheckFrameRate(options.FrameRate, "a frame rate override");
+  if (!badRate.empty())
+  {
+    diagnostics.Expected(options.Path, 0, badRate, QuoteNumber(options.FrameRate) + " Hz");
+    return false;
+  }
   const std::string extension = LowerExtension(options.Path);
   bool ok = false;
   if (extension == ".bvh")
