@@ -4,6 +4,7 @@ add_library(MocapApps STATIC
   Common/CheckedFileBuffer.cxx
   Common/Command.cxx
   Common/Csv.cxx
+  Common/PrintableText.cxx
   Common/FeatureOptions.cxx
   Common/Json.cxx
   Common/MotionBatch.cxx

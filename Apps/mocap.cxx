@@ -87,10 +87,19 @@ void PrintHelp(const std::vector<std::unique_ptr<Command>>& commands, std::ostre
 
 // What a command printed must have reached its reader: a full disk or `> /dev/full` fails a
 // write, a flush or the close, which is an error of the command (exit 1), not silence.
+// Never destroyed: std::cout and std::cerr are flushed after every static destructor has run.
 mocap::apps::CheckedFileBuffer& StandardOutput()
 {
-  static mocap::apps::CheckedFileBuffer buffer(stdout);
-  return buffer;
+  static auto* buffer = new mocap::apps::CheckedFileBuffer(stdout);
+  return *buffer;
+}
+
+// Standard error gets the same escapes (file names fill its messages; the progress line writes
+// its carriage returns past them). std::cerr stays unit-buffered: each message is written at once.
+mocap::apps::CheckedFileBuffer& StandardError()
+{
+  static auto* buffer = new mocap::apps::CheckedFileBuffer(stderr);
+  return *buffer;
 }
 
 // Empty when everything printed reached standard output; otherwise why not.
@@ -246,7 +255,12 @@ int Dispatch(int argc, char* argv[], std::string& name)
 int main(int argc, char* argv[])
 {
   KeepFreedBuffersForTheNextRecording();
+  // Tables, CSV and messages print file names as they are given; a name's control characters
+  // (an escape sequence, a carriage return faking a row) are printed as \xNN instead.
+  StandardOutput().EscapeControlsBut("\t\n");
+  StandardError().EscapeControlsBut("\t\n");
   std::cout.rdbuf(&StandardOutput());
+  std::cerr.rdbuf(&StandardError());
   std::string name;
   const int exitCode = Dispatch(argc, argv, name);
   // Whatever ran (a command, help, a list) printed through one buffer, finished here once.

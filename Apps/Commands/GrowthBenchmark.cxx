@@ -220,6 +220,22 @@ void RunGrowthBenchmark(const GrowthBenchmarkOptions& options, std::ostream& out
         ", found no such file (the examples are HDM05 recordings of the shared data)");
     }
   }
+  // Copies of the corpus made inside it would be copied again by the next scale, for ever.
+  const auto resolved = [](const std::string& path)
+  {
+    const fs::path full = fs::weakly_canonical(path);
+    return full.filename().empty() ? full.parent_path() : full; // "a/b/" as "a/b"
+  };
+  for (const std::string& root :
+    options.WorkDirectory.empty() ? std::vector<std::string>() : options.Corpus)
+  {
+    const fs::path corpus = resolved(root), work = resolved(options.WorkDirectory);
+    if (std::mismatch(corpus.begin(), corpus.end(), work.begin(), work.end()).first == corpus.end())
+    {
+      throw UsageError("--work: expected a folder outside the corpus, found " +
+        options.WorkDirectory + " inside " + root);
+    }
+  }
   const bool temporary = options.WorkDirectory.empty();
   const std::string work = temporary
     ? (fs::temp_directory_path() / ("mocap-growth-" + std::to_string(::getpid()))).string()

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Common/CheckedFileBuffer.h"
 
+#include "Common/PrintableText.h"
+
 #include <cerrno>
+#include <string_view>
 
 namespace mocap
 {
@@ -19,9 +22,14 @@ bool CheckedFileBuffer::Drain()
 {
   const std::size_t size = static_cast<std::size_t>(this->pptr() - this->pbase());
   this->setp(this->Bytes.data(), this->Bytes.data() + this->Bytes.size());
+  const std::string_view bytes(this->Bytes.data(), size);
+  const std::string escaped = this->Escaping && HasControls(bytes, this->KeptControls)
+    ? EscapeControls(bytes, this->KeptControls)
+    : std::string();
+  const std::string_view written = escaped.empty() ? bytes : std::string_view(escaped);
   errno = 0;
-  if (this->FirstError == 0 && size > 0 &&
-    std::fwrite(this->Bytes.data(), 1, size, this->File) != size)
+  if (this->FirstError == 0 && !written.empty() &&
+    std::fwrite(written.data(), 1, written.size(), this->File) != written.size())
   {
     this->FirstError = errno != 0 ? errno : EIO;
   }

@@ -2,13 +2,15 @@
 /**
  * @file CheckedFileBuffer.h
  * @brief A stream buffer over a C file that remembers why its first write failed, so that a
- * full disk (or `> /dev/full`) is reported with the system's reason when the output is finished.
+ * full disk (or `> /dev/full`) is reported with the system's reason when the output is finished;
+ * for a terminal's streams it also escapes control characters (PrintableText.h).
  */
 #ifndef mocap_apps_CheckedFileBuffer_h
 #define mocap_apps_CheckedFileBuffer_h
 
 #include <cstdio>
 #include <streambuf>
+#include <string>
 #include <vector>
 
 namespace mocap
@@ -21,6 +23,13 @@ class CheckedFileBuffer : public std::streambuf
 public:
   explicit CheckedFileBuffer(std::FILE* file = nullptr);
   void SetFile(std::FILE* file) { this->File = file; }
+  /// Writes control characters other than `kept` as `\xNN` (standard output and error, where
+  /// file names from the command line or a folder are printed); files get their bytes as they are.
+  void EscapeControlsBut(std::string kept)
+  {
+    this->KeptControls = std::move(kept);
+    this->Escaping = true;
+  }
   /// Hands the buffered bytes to the file and flushes it; false when that or any earlier write
   /// failed.
   bool Finish();
@@ -36,6 +45,8 @@ private:
 
   std::FILE* File;
   std::vector<char> Bytes;
+  bool Escaping = false;
+  std::string KeptControls;
   int FirstError = 0;
 };
 

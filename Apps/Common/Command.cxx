@@ -78,7 +78,11 @@ std::function<void(const std::string&, std::size_t, std::size_t)> ProgressWriter
   {
     if (terminal)
     {
-      err << "\r" << text << (done == total ? "\n" : "") << std::flush;
+      // The carriage return goes past the escapes standard error gets (mocap.cxx), which a
+      // file name's would meet.
+      err << std::flush;
+      std::fputs("\r", stderr);
+      err << text << (done == total ? "\n" : "") << std::flush;
       return;
     }
     const std::size_t tenth = total > 0 ? 10 * done / total : 10;

@@ -1,16 +1,20 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Common/Csv.h"
 
+#include "Common/PrintableText.h"
+
 namespace mocap
 {
 namespace apps
 {
 
-std::string CsvField(std::string_view text)
+std::string CsvField(std::string_view raw)
 {
-  if (text.find_first_of(",\"\r\n") == std::string_view::npos)
+  // Line breaks and tabs are data a quoted field carries; other control characters are not.
+  const std::string text = EscapeControls(raw, "\t\r\n");
+  if (text.find_first_of(",\"\r\n") == std::string::npos)
   {
-    return std::string(text);
+    return text;
   }
   std::string quoted = "\"";
   for (char c : text)

@@ -2,7 +2,8 @@
 /**
  * @file Csv.h
  * @brief CSV output after RFC 4180: a field holding a comma, a double quote or a line break is
- * enclosed in double quotes, its quotes doubled, so any file name survives a round trip. Lines
+ * enclosed in double quotes, its quotes doubled, so a file name survives a round trip. Control
+ * characters other than line breaks and tabs are written as `\xNN` (PrintableText.h). Lines
  * end in LF (RFC 4180 writes CRLF; every reader we know takes both).
  */
 #ifndef mocap_apps_Csv_h

@@ -62,6 +62,10 @@ bool ClipLabels::ReadTable(const std::string& tsvPath, Diagnostics& diagnostics)
     }
   }
   text.swap(unified);
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) // a UTF-8 byte order mark, as spreadsheets write
+  {
+    text.erase(0, 3);
+  }
   const std::filesystem::path folder = std::filesystem::path(tsvPath).parent_path();
   std::istringstream lines(text);
   std::string line;
@@ -77,6 +81,8 @@ bool ClipLabels::ReadTable(const std::string& tsvPath, Diagnostics& diagnostics)
     return false;
   }
   std::size_t number = 1;
+  std::size_t missing = 0;
+  std::map<std::string, std::size_t> rows; // the line of each recording's first row
   while (std::getline(lines, line))
   {
     ++number;
@@ -104,7 +110,32 @@ bool ClipLabels::ReadTable(const std::string& tsvPath, Diagnostics& diagnostics)
     {
       path = folder / path;
     }
-    this->Table[CanonicalPath(path.string())] = label; // as documents are stored
+    if (!StampOf(path.string()).Exists)
+    {
+      diagnostics.Warning(
+        tsvPath, number, "the row names " + path.string() + ", which does not exist: ignored");
+      ++missing;
+      continue;
+    }
+    const std::string key = CanonicalPath(path.string()); // as documents are stored
+    const auto [earlier, added] = rows.emplace(key, number);
+    const ClipLabel& kept = this->Table[key];
+    if (!added && (kept.Label != label.Label || kept.Subject != label.Subject))
+    {
+      diagnostics.Expected(tsvPath, number, "one label per recording",
+        Quote(label.Label) + " for " + fields[pathColumn] + ", which line " +
+          std::to_string(earlier->second) + " labels " + Quote(kept.Label) +
+          (kept.Subject != label.Subject ? " (subject " + Quote(kept.Subject) + ")" : ""));
+      return false;
+    }
+    this->Table[key] = label;
+  }
+  if (missing > 0)
+  {
+    diagnostics.Warning(tsvPath, 0,
+      std::to_string(missing) +
+        (missing == 1 ? " row names a file that does not exist; it was ignored"
+                      : " rows name files that do not exist; they were ignored"));
   }
   return true;
 }

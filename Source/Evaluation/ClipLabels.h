@@ -29,7 +29,10 @@ class ClipLabels
 {
 public:
   /// Reads a TSV whose header names at least `path` and `label` columns (`subject` optional).
-  /// Relative paths are taken from the table's folder. Errors name the file and line.
+  /// Relative paths are taken from the table's folder. Errors name the file and line. A UTF-8
+  /// byte order mark is skipped; a row naming a file that does not exist is ignored with a
+  /// warning (and one more counting them); a recording given two different labels (or subjects)
+  /// is an error naming both lines.
   bool ReadTable(const std::string& tsvPath, Diagnostics& diagnostics);
   /// Sets the file-name pattern used for paths the table does not hold: literal text with
   /// `<label>`, `<subject>` and any other `<name>` placeholders, matched against the file name

@@ -118,6 +118,18 @@ TEST(MocapBenchTest, GrowthBuildsAndQueriesRealIndexesOfCopies)
   EXPECT_GT(std::filesystem::file_size(plot), 10000u);
   std::filesystem::remove_all(work);
   std::filesystem::remove(plot);
+  // Issue 31, finding 9: a work folder inside the corpus copied the corpus into itself.
+  const std::string corpus = test::MakeTemporaryFolder("growth-corpus");
+  std::filesystem::copy_file(test::DataPath("cmu-bvh/07/07_01.bvh"), corpus + "/07_01.bvh");
+  const auto inside = test::RunMocap(
+    "bench growth '" + corpus + "' --scales 1,2 --repeat 1 --work '" + corpus + "/work/'");
+  EXPECT_EQ(inside.ExitCode, 2) << inside.Err;
+  EXPECT_NE(inside.Err.find("--work: expected a folder outside the corpus, found " + corpus +
+              "/work/ inside " + corpus),
+    std::string::npos)
+    << inside.Err;
+  EXPECT_FALSE(std::filesystem::exists(corpus + "/work"));
+  std::filesystem::remove_all(corpus);
   const auto down = test::RunMocap("bench growth --scales 10,2");
   EXPECT_EQ(down.ExitCode, 2);
   EXPECT_NE(down.Err.find("--scales: expected increasing copies for growth, found '10,2'"),

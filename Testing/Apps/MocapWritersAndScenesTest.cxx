@@ -421,5 +421,33 @@ TEST_F(MocapWritersAndScenesTest, UpdatesSeeTheBuffersAGltfNames)
     << changed.Out << changed.Err;
 }
 
+// Issue 31, finding 9: a file name's control characters (an escape sequence, a carriage return
+// that rewrites the line) are printed as \xNN in tables, CSV, JSON and messages, never raw.
+TEST_F(MocapWritersAndScenesTest, ControlCharactersInNamesAreEscaped)
+{
+  const std::string named = this->Folder + "/a\x1b[2Jb\rc.bvh";
+  fs::copy_file(this->Bvh, named);
+  const std::string index = this->Folder + "/named.mocapidx";
+  const std::string plain = "a\\x1b[2Jb\\x0dc.bvh", json = "a\\u001b[2Jb\\u000dc.bvh";
+  const std::pair<std::string, std::string> runs[] = {
+    { "info " + Q(named), plain },
+    { "export " + Q(named) + " --frames 0", plain },
+    { "index -o " + Q(index) + " " + Q(named), "" },
+    { "query " + Q(index) + " --example " + Q(named) + ":0-100 --features A.footRightBack", plain },
+    { "query " + Q(index) + " --example " + Q(named) +
+        ":0-100 --features A.footRightBack --format json",
+      json },
+    { "info " + Q(named + "x"), plain + "x" },
+  };
+  for (const auto& [run, printed] : runs)
+  {
+    const auto result = RunMocap(run);
+    const std::string both = result.Out + result.Err;
+    EXPECT_EQ(both.find('\x1b'), std::string::npos) << run << "\n" << both;
+    EXPECT_EQ(both.find('\r'), std::string::npos) << run << "\n" << both;
+    EXPECT_NE(both.find(printed), std::string::npos) << run << "\n" << both;
+  }
+}
+
 } // namespace
 } // namespace mocap

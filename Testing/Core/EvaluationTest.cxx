@@ -8,10 +8,12 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 namespace mocap
 {
+namespace fs = std::filesystem;
 TEST(RetrievalScoresTest, EachRelevantClipCountsOnce)
 {
   // Ranks 1 and 3 find clips 3 and 5; rank 2 is irrelevant; rank 4 finds clip 3 again.
@@ -102,12 +104,46 @@ TEST(ClipLabelsTest, TableAndFileNamePattern)
       "'file?class'");
 
   // Lone CR line ends (classic Mac OS) read like LF; a row's path is relative to the table.
+  std::ofstream(folder + "/x.bvh");
+  std::ofstream(folder + "/y.bvh");
   std::ofstream(folder + "/cr.tsv", std::ios::binary) << "path\tlabel\rx.bvh\twalk\r\ry.bvh\trun";
   ClipLabels cr;
   ASSERT_TRUE(cr.ReadTable(folder + "/cr.tsv", diagnostics)) << diagnostics.Report();
   EXPECT_EQ(cr.TableSize(), 2u);
   ASSERT_TRUE(cr.Find(folder + "/./y.bvh", label));
   EXPECT_EQ(label.Label, "run");
+}
+
+// Issue 31, finding 9: a table a spreadsheet saved (a byte order mark) reads; a recording
+// labelled twice differently is an error naming both rows (the last row won); rows naming files
+// that do not exist are each a warning, and counted (they were dropped silently).
+TEST(ClipLabelsTest, BomsConflictingRowsAndMissingFilesAreSaid)
+{
+  const std::string folder = test::MakeTemporaryFolder("labels-rows");
+  std::ofstream(folder + "/walk.bvh");
+  std::ofstream(folder + "/run.bvh");
+  std::ofstream(folder + "/bom.tsv") << "\xEF\xBB\xBFpath\tlabel\tsubject\nwalk.bvh\twalk\t07\n"
+                                     << "gone.bvh\twalk\t07\nrun.bvh\trun\t07\nwalk.bvh\twalk\t07\n"
+                                     << "also-gone.bvh\trun\t08\n";
+  ClipLabels labels;
+  Diagnostics diagnostics;
+  ASSERT_TRUE(labels.ReadTable(folder + "/bom.tsv", diagnostics)) << diagnostics.Report();
+  EXPECT_EQ(labels.TableSize(), 2u);
+  EXPECT_EQ(diagnostics.Report(),
+    "warning: " + folder + "/bom.tsv:3: the row names " + folder +
+      "/gone.bvh, which does not exist: ignored\n" + "warning: " + folder +
+      "/bom.tsv:6: the row names " + folder + "/also-gone.bvh, which does not exist: ignored\n" +
+      "warning: " + folder + "/bom.tsv: 2 rows name files that do not exist; they were ignored\n");
+
+  std::ofstream(folder + "/twice.tsv") << "path\tlabel\nwalk.bvh\twalk\nrun.bvh\trun\n"
+                                       << "./walk.bvh\trun\n";
+  Diagnostics twice;
+  EXPECT_FALSE(ClipLabels().ReadTable(folder + "/twice.tsv", twice));
+  EXPECT_EQ(twice.FirstError(),
+    folder +
+      "/twice.tsv:4: expected one label per recording, found 'run' for ./walk.bvh, which line 2 "
+      "labels 'walk'");
+  fs::remove_all(folder);
 }
 
 namespace
