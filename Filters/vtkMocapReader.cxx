@@ -97,6 +97,7 @@ void vtkMocapReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumExpansion: " << this->MaximumExpansion << "\n";
   os << indent << "MaximumFrameRate: " << this->MaximumFrameRate << "\n";
   os << indent << "MaximumSceneSeconds: " << this->MaximumSceneSeconds << "\n";
+  os << indent << "SkeletonIndex: " << this->SkeletonIndex << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -122,6 +123,7 @@ bool vtkMocapReader::ReadSequence()
   options.SkeletonPath = this->SkeletonFileName ? this->SkeletonFileName : "";
   options.FrameRate = this->FrameRate;
   options.RoleMapPath = this->RoleMapFileName ? this->RoleMapFileName : "";
+  options.SkeletonIndex = this->SkeletonIndex;
   options.SkeletonOption = "SkeletonFileName";
   options.Limits = this->GetInputLimits();
   const mocap::MotionDatabase* database = this->Index ? this->Index->GetDatabase() : nullptr;

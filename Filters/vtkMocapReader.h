@@ -98,6 +98,16 @@ public:
 
   ///@{
   /**
+   * Which character to read of a scene (FBX, glTF, Collada) that holds several, numbered from 0
+   * in scene order; reading one warns naming the others (`--skeleton-index`). An index past the
+   * last is an error. Default: 0.
+   */
+  vtkSetMacro(SkeletonIndex, int);
+  vtkGetMacro(SkeletonIndex, int);
+  ///@}
+
+  ///@{
+  /**
    * An index: when FileName is one of its documents, the file is read with the skeleton (ASF)
    * and the roles it was indexed with, and RoleMapFileName is ignored. Default: none.
    */
@@ -168,6 +178,7 @@ protected:
   char* SkeletonFileName = nullptr;
   double FrameRate = 0.0;
   char* RoleMapFileName = nullptr;
+  int SkeletonIndex = 0;
   vtkMocapIndex* Index = nullptr;
   std::string RoleConvention;
   std::string RoleRules[24];

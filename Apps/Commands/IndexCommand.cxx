@@ -131,6 +131,13 @@ void IndexCommand::Validate(const po::variables_map& variables)
   }
   RequireRange("--threads", this->Threads, 0, 1024);
   this->Input.Validate();
+  if (this->Input.SkeletonIndex != 0)
+  {
+    // Documents are read again (updates, hits' frames) by path, rate and roles alone.
+    throw UsageError("--skeleton-index: expected 0 for an index, whose documents do not record "
+                     "which character they are; found " +
+      std::to_string(this->Input.SkeletonIndex) + " (export the character to a file of its own)");
+  }
 }
 
 void IndexCommand::Commit(MotionDatabase& database, std::size_t firstNew,

@@ -45,6 +45,10 @@ void MotionInput::AddOptions(po::options_description& options)
   options.add_options()("frame-rate,r", po::value(&this->FrameRate)->default_value(0.0),
     "frame rate override in Hz, from 1 to --max-rate; 0 keeps the BVH Frame Time, or 120 Hz for "
     "AMC");
+  options.add_options()("skeleton-index",
+    po::value(&this->SkeletonIndex)->default_value(this->SkeletonIndex),
+    "which character to read of a scene (FBX, glTF, Collada) that holds several, numbered from 0 "
+    "in the order the warning lists them (0 to 10000)");
   options.add_options()("role-map", po::value(&this->RoleMapPath),
     "role map applied over the automatic roles: 'role joint name' per line, '#' comments, "
     "[pattern] sections for some files (DataModel.md, \"Role maps\") [Default: none; roles are "
@@ -91,6 +95,7 @@ void MotionInput::Validate() const
   RequireRange("--max-expansion", this->MaximumExpansion, 1, 100000);
   RequireRange("--max-rate", this->MaximumFrameRate, InputLimits::MinimumFrameRate, 1e6);
   RequireRange("--max-scene-seconds", this->MaximumSceneSeconds, 0.01, 86400);
+  RequireRange("--skeleton-index", this->SkeletonIndex, 0, 10000);
   if (this->FrameRate != 0.0)
   {
     RequireRange(
@@ -116,6 +121,7 @@ LoadOptions MotionInput::BaseLoadOptions() const
   options.FrameRate = this->FrameRate;
   options.RoleMapPath = this->RoleMapPath;
   options.SkeletonPath = this->SkeletonPath;
+  options.SkeletonIndex = static_cast<int>(this->SkeletonIndex);
   options.SkeletonOption = "--skeleton (-s)";
   options.Limits.MaximumFileBytes = static_cast<std::uint64_t>(this->MaximumFileMiB) << 20;
   options.Limits.MaximumJoints = static_cast<int>(this->MaximumJoints);

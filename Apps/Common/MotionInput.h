@@ -34,6 +34,7 @@ struct MotionInput
   std::string SkeletonPath;
   double FrameRate = 0.0;
   std::string RoleMapPath;
+  long long SkeletonIndex = 0; ///< --skeleton-index: a scene's character (SceneReader.h)
   // The input limits as given (InputLimits.h), signed and wide so any typed value is checked.
   long long MaximumFileMiB = static_cast<long long>(InputLimits().MaximumFileBytes >> 20);
   long long MaximumJoints = InputLimits().MaximumJoints;

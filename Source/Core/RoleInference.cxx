@@ -2,6 +2,7 @@
 #include "Core/RoleInference.h"
 
 #include "Core/JointNames.h"
+#include "Core/Motion.h"
 #include "Core/Skeleton.h"
 
 #include <Eigen/Geometry>
@@ -710,6 +711,70 @@ void AssignRoles(Skeleton& skeleton, const double* pose)
   skeleton.RoleRules = std::move(inferred.Rules);
   skeleton.RoleConventionName =
     inferred.Method == "none" ? "none" : "inferred (" + inferred.Method + ")";
+}
+
+std::string SideContradiction(const Motion& motion)
+{
+  const Skeleton& skeleton = motion.Skel;
+  for (const Role role : { Role::Root, Role::Neck, Role::LHip, Role::RHip, Role::LKnee, Role::RKnee,
+         Role::LAnkle, Role::RAnkle })
+  {
+    if (skeleton.RoleJoint(role) < 0)
+    {
+      return std::string();
+    }
+  }
+  // The joints of a side are distinct or no side can be told (stand-ins, one-legged rigs).
+  if (skeleton.RoleJoint(Role::LHip) == skeleton.RoleJoint(Role::RHip) ||
+    skeleton.RoleJoint(Role::LKnee) == skeleton.RoleJoint(Role::RKnee))
+  {
+    return std::string();
+  }
+  const int step = std::max(1, motion.FrameCount / 2000); // enough frames to vote, cheaply
+  int clear = 0, mirrored = 0;
+  for (int f = 0; f < motion.FrameCount; f += step)
+  {
+    const auto at = [&](Role role) { return Eigen::Vector3d(motion.Position(f, role)); };
+    const Eigen::Vector3d up = at(Role::Neck) - at(Role::Root);
+    Eigen::Vector3d forward = Eigen::Vector3d::Zero();
+    double legs = 0;
+    for (const auto& [hip, knee, ankle] :
+      { std::array<Role, 3>{ Role::LHip, Role::LKnee, Role::LAnkle },
+        std::array<Role, 3>{ Role::RHip, Role::RKnee, Role::RAnkle } })
+    {
+      const Eigen::Vector3d thigh = at(knee) - at(hip), leg = at(ankle) - at(hip);
+      legs += leg.norm();
+      const Eigen::Vector3d axis = leg.normalized();
+      forward += thigh - thigh.dot(axis) * axis;
+    }
+    if (up.norm() < 1e-9 || legs < 1e-9)
+    {
+      continue;
+    }
+    const Eigen::Vector3d upward = up.normalized();
+    forward -= forward.dot(upward) * upward;
+    const Eigen::Vector3d apart = at(Role::LHip) - at(Role::RHip);
+    if (forward.norm() < 0.05 * legs || apart.norm() < 1e-9)
+    {
+      continue; // straight legs: no forward to tell
+    }
+    const double side = apart.dot(upward.cross(forward.normalized()));
+    if (std::abs(side) > 0.5 * apart.norm())
+    {
+      ++clear;
+      mirrored += side < 0;
+    }
+  }
+  if (clear < 20 || mirrored < 0.9 * clear)
+  {
+    return std::string();
+  }
+  return "the joint named as the left hip, '" +
+    skeleton.Joints[skeleton.RoleJoint(Role::LHip)].Name + "', stands on the right and '" +
+    skeleton.Joints[skeleton.RoleJoint(Role::RHip)].Name + "' on the left in " +
+    std::to_string(mirrored) + " of " + std::to_string(clear) +
+    " frames whose knees bend (forward): are the names mirrored? A role map (--role-map) sets "
+    "the sides";
 }
 
 } // namespace mocap

@@ -28,6 +28,7 @@
 namespace mocap
 {
 
+struct Motion;
 struct Skeleton;
 
 struct RoleInference
@@ -49,6 +50,12 @@ RoleInference InferRoles(const Skeleton& skeleton, const double* pose = nullptr)
 /// CMU, HDM05 and Bandai keep their exact tables), else the inferred roles when they map more.
 /// Sets skeleton.Roles, RoleConventionName ("inferred (names)", ...) and RoleRules.
 void AssignRoles(Skeleton& skeleton, const double* pose = nullptr);
+
+/// Empty when the motion's sides look right; otherwise a warning naming the hips: over the
+/// frames where the knees bend clearly (knees bend forward, so forward and, with up from the root
+/// to the neck, left are known), the joint playing LHip stands on the right in at least 90 % of
+/// them (and 20 or more). Names swapped Left for Right give that.
+std::string SideContradiction(const Motion& motion);
 
 } // namespace mocap
 

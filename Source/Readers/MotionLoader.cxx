@@ -2,6 +2,7 @@
 #include "Readers/MotionLoader.h"
 
 #include "Core/FileText.h"
+#include "Core/RoleInference.h"
 #include "Readers/AmcReader.h"
 #include "Readers/AsfReader.h"
 #include "Readers/BvhReader.h"
@@ -63,7 +64,8 @@ bool LoadMotion(const LoadOptions& options, Motion& motion, Diagnostics& diagnos
   }
   else if (IsSceneFile(options.Path))
   {
-    ok = ReadSceneFile(options.Path, motion, diagnostics, options.FrameRate, options.Limits);
+    ok = ReadSceneFile(
+      options.Path, motion, diagnostics, options.FrameRate, options.Limits, options.SkeletonIndex);
   }
   else
   {
@@ -81,15 +83,25 @@ bool LoadMotion(const LoadOptions& options, Motion& motion, Diagnostics& diagnos
   }
   const fs::path file(options.Path);
   const std::string fileName = file.filename().string();
+  bool mapped = !options.RoleMapPath.empty();
   if (options.FolderRoleMap)
   {
     std::error_code code;
     const fs::path folderMap = file.parent_path() / FolderRoleMapName;
-    if (fs::is_regular_file(folderMap, code) &&
-      !ApplyRoleMapFile(folderMap.string(), motion.Skel, diagnostics, fileName))
+    if (fs::is_regular_file(folderMap, code))
     {
-      return false;
+      if (!ApplyRoleMapFile(folderMap.string(), motion.Skel, diagnostics, fileName))
+      {
+        return false;
+      }
+      mapped = true;
     }
+  }
+  // Sides told by names can be wrong; a role map settles them.
+  const std::string sides = mapped ? std::string() : SideContradiction(motion);
+  if (!sides.empty())
+  {
+    diagnostics.Warning(options.Path, 0, sides);
   }
   return options.RoleMapPath.empty() ||
     ApplyRoleMapFile(options.RoleMapPath, motion.Skel, diagnostics, fileName);

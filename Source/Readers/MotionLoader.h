@@ -31,6 +31,8 @@ struct LoadOptions
   bool FolderRoleMap = true;
   /// Roles an index stored for this document; when set they replace every other mapping.
   RoleAssignment StoredRoles;
+  /// Which character of a scene that holds several (SceneReader.h); other formats hold one.
+  int SkeletonIndex = 0;
   /// Bounds on file size, joints and frames (InputLimits.h).
   InputLimits Limits;
   /// How the caller lets a user name the skeleton ("--skeleton" for the command line,

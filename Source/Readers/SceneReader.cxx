@@ -271,12 +271,13 @@ class SceneConverter
 {
 public:
   SceneConverter(const aiScene& scene, const std::string& path, Diagnostics& diagnostics,
-    const InputLimits& limits, std::uint64_t fileBytes)
+    const InputLimits& limits, std::uint64_t fileBytes, int skeletonIndex)
     : Scene(scene)
     , Path(path)
     , Report(diagnostics)
     , Limits(limits)
     , FileBytes(fileBytes)
+    , SkeletonIndex(skeletonIndex)
   {
   }
 
@@ -428,20 +429,39 @@ private:
         "none of " + std::to_string(animation.mNumChannels) + " channels does");
       return false;
     }
-    const aiNode* root = this->Scene.mRootNode;
-    for (bool deeper = true; deeper && !animated[root];)
+    const auto deepest = [&](const aiNode* node)
     {
-      deeper = false;
-      for (unsigned c = 0; c < root->mNumChildren; ++c)
+      for (bool deeper = true; deeper && !animated[node];)
       {
-        if (heldAnimated[root->mChildren[c]] == total)
+        deeper = false;
+        for (unsigned c = 0; c < node->mNumChildren; ++c)
         {
-          root = root->mChildren[c];
-          deeper = true;
-          break;
+          if (heldAnimated[node->mChildren[c]] == heldAnimated[node])
+          {
+            node = node->mChildren[c];
+            deeper = true;
+            break;
+          }
         }
       }
+      return node;
+    };
+    const aiNode* root = deepest(this->Scene.mRootNode);
+    // Several characters: their common ancestor is no joint, and two or more of its children
+    // hold animated nodes. One is read (SkeletonIndex), never all merged into one skeleton.
+    std::vector<const aiNode*> characters;
+    for (unsigned c = 0; !joint[root] && c < root->mNumChildren; ++c)
+    {
+      if (heldAnimated[root->mChildren[c]] > 0)
+      {
+        characters.push_back(root->mChildren[c]);
+      }
     }
+    if (!this->ChooseCharacter(characters, heldAnimated, root))
+    {
+      return false;
+    }
+    root = deepest(root);
     this->Base = Transform::Identity();
     for (const aiNode* above = root->mParent; above; above = above->mParent)
     {
@@ -491,6 +511,37 @@ private:
     return true;
   }
 
+  // With several characters, `root` becomes the chosen one's and a warning names the others;
+  // false when SkeletonIndex names none.
+  bool ChooseCharacter(const std::vector<const aiNode*>& characters,
+    std::unordered_map<const aiNode*, int>& animatedBelow, const aiNode*& root)
+  {
+    const int count = characters.size() >= 2 ? static_cast<int>(characters.size()) : 1;
+    std::string names;
+    for (std::size_t c = 0; count > 1 && c < characters.size(); ++c)
+    {
+      names += (c ? ", " : "") + std::to_string(c) + " '" + characters[c]->mName.C_Str() + "' (" +
+        std::to_string(animatedBelow[characters[c]]) + " animated nodes)";
+    }
+    if (this->SkeletonIndex < 0 || this->SkeletonIndex >= count)
+    {
+      this->Report.Expected(this->Path, 0,
+        "a skeleton index from 0 to " + std::to_string(count - 1) + " (--skeleton-index)",
+        std::to_string(this->SkeletonIndex) + " for a scene of " +
+          (count > 1 ? std::to_string(count) + " skeletons: " + names : "one skeleton"));
+      return false;
+    }
+    if (count > 1)
+    {
+      root = characters[this->SkeletonIndex];
+      this->Report.Warning(this->Path, 0,
+        "the scene holds " + std::to_string(count) + " skeletons (" + names + "); read " +
+          std::to_string(this->SkeletonIndex) + " '" + root->mName.C_Str() +
+          "' alone (--skeleton-index picks another)");
+    }
+    return true;
+  }
+
   // Names as our BVH reader gives them, offsets from the rest pose in world axes.
   Skeleton MakeSkeleton() const
   {
@@ -524,6 +575,7 @@ private:
   Diagnostics& Report;
   const InputLimits& Limits;
   std::uint64_t FileBytes;
+  int SkeletonIndex;
   std::vector<SceneJoint> Joints;
   /// The transforms of every node above the skeleton's root.
   Transform Base = Transform::Identity();
@@ -543,7 +595,7 @@ std::string ExpectedScene(const std::string& path)
 
 bool ConvertImported(Assimp::Importer& importer, const SceneFileSystem& files, const aiScene* scene,
   const std::string& path, Motion& motion, Diagnostics& diagnostics, double frameRate,
-  const InputLimits& limits)
+  const InputLimits& limits, int skeletonIndex)
 {
   if (files.Refusals().HasErrors())
   {
@@ -562,7 +614,7 @@ bool ConvertImported(Assimp::Importer& importer, const SceneFileSystem& files, c
     diagnostics.Expected(path, 0, ExpectedScene(path), error.empty() ? "none" : error);
     return false;
   }
-  return SceneConverter(*scene, path, diagnostics, limits, files.TotalBytes())
+  return SceneConverter(*scene, path, diagnostics, limits, files.TotalBytes(), skeletonIndex)
     .Convert(motion, frameRate);
 }
 
@@ -607,7 +659,7 @@ bool IsSceneFile(const std::string& path)
 namespace
 {
 bool ReadSceneMemoryHere(const std::string& bytes, const std::string& path, Motion& motion,
-  Diagnostics& diagnostics, double frameRate, const InputLimits& limits)
+  Diagnostics& diagnostics, double frameRate, const InputLimits& limits, int skeletonIndex)
 {
   if (!CheckGlbLength(bytes, path, diagnostics))
   {
@@ -619,7 +671,8 @@ bool ReadSceneMemoryHere(const std::string& bytes, const std::string& path, Moti
   importer.SetIOHandler(files); // the importer owns it
   const std::string hint = FormatHint(path);
   const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), 0, hint.c_str());
-  return ConvertImported(importer, *files, scene, path, motion, diagnostics, frameRate, limits);
+  return ConvertImported(
+    importer, *files, scene, path, motion, diagnostics, frameRate, limits, skeletonIndex);
 }
 
 // assimp runs in a child process (IsolatedRead.h): it crashes on some malformed files. The
@@ -645,7 +698,7 @@ bool SceneReadsInChildProcess()
 }
 
 bool ReadSceneFile(const std::string& path, Motion& motion, Diagnostics& diagnostics,
-  double frameRate, const InputLimits& limits)
+  double frameRate, const InputLimits& limits, int skeletonIndex)
 {
   std::string bytes;
   if (!ReadFileText(path, bytes, diagnostics, limits.MaximumFileBytes, "--max-file-mib"))
@@ -654,7 +707,7 @@ bool ReadSceneFile(const std::string& path, Motion& motion, Diagnostics& diagnos
   }
   if (LowerExtension(path) != ".gltf")
   {
-    return ReadSceneMemory(bytes, path, motion, diagnostics, frameRate, limits);
+    return ReadSceneMemory(bytes, path, motion, diagnostics, frameRate, limits, skeletonIndex);
   }
   // A .gltf names its buffers as files beside it, which only a read from the file system finds.
   const auto read = [&](Motion& result, Diagnostics& report)
@@ -664,16 +717,17 @@ bool ReadSceneFile(const std::string& path, Motion& motion, Diagnostics& diagnos
     auto* files = new SceneFileSystem(path, limits.MaximumFileBytes, 0);
     importer.SetIOHandler(files); // the importer owns it
     const aiScene* scene = importer.ReadFile(path, 0);
-    return ConvertImported(importer, *files, scene, path, result, report, frameRate, limits);
+    return ConvertImported(
+      importer, *files, scene, path, result, report, frameRate, limits, skeletonIndex);
   };
   return ReadIsolated(read, path, motion, diagnostics, limits);
 }
 
 bool ReadSceneMemory(const std::string& bytes, const std::string& path, Motion& motion,
-  Diagnostics& diagnostics, double frameRate, const InputLimits& limits)
+  Diagnostics& diagnostics, double frameRate, const InputLimits& limits, int skeletonIndex)
 {
   const auto read = [&](Motion& result, Diagnostics& report)
-  { return ReadSceneMemoryHere(bytes, path, result, report, frameRate, limits); };
+  { return ReadSceneMemoryHere(bytes, path, result, report, frameRate, limits, skeletonIndex); };
   return ReadIsolated(read, path, motion, diagnostics, limits);
 }
 
@@ -681,7 +735,7 @@ bool ReadSceneMemoryInThisProcess(const std::string& bytes, const std::string& p
   Diagnostics& diagnostics, double frameRate, const InputLimits& limits)
 {
   const auto read = [&](Motion& result, Diagnostics& report)
-  { return ReadSceneMemoryHere(bytes, path, result, report, frameRate, limits); };
+  { return ReadSceneMemoryHere(bytes, path, result, report, frameRate, limits, 0); };
   return ReadIsolated(read, path, motion, diagnostics, limits, false);
 }
 

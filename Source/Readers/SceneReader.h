@@ -33,14 +33,18 @@ bool IsSceneFile(const std::string& path);
 /// program). Otherwise each read runs in a child process (IsolatedRead.h).
 bool SceneReadsInChildProcess();
 
-/// Reads the scene's first animation with channels. `frameRate` > 0 resamples at that rate.
+/// Reads the scene's first animation with channels. `frameRate` > 0 resamples at that rate. A
+/// scene of several characters (two or more subtrees of animated nodes under a node that is no
+/// joint) gives the one numbered `skeletonIndex` (in scene order) and a warning naming the
+/// others; an index past the last is an error.
 bool ReadSceneFile(const std::string& path, Motion& motion, Diagnostics& diagnostics,
-  double frameRate = 0.0, const InputLimits& limits = InputLimits());
+  double frameRate = 0.0, const InputLimits& limits = InputLimits(), int skeletonIndex = 0);
 
 /// The same for a scene held in memory; `path` names it in messages and its extension tells the
 /// format.
 bool ReadSceneMemory(const std::string& bytes, const std::string& path, Motion& motion,
-  Diagnostics& diagnostics, double frameRate = 0.0, const InputLimits& limits = InputLimits());
+  Diagnostics& diagnostics, double frameRate = 0.0, const InputLimits& limits = InputLimits(),
+  int skeletonIndex = 0);
 
 /// ReadSceneMemory without the child process, whatever the environment says: for the fuzz target
 /// that must see the coverage of our checks after assimp. A file that crashes assimp ends this

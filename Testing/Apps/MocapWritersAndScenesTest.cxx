@@ -449,5 +449,44 @@ TEST_F(MocapWritersAndScenesTest, ControlCharactersInNamesAreEscaped)
   }
 }
 
+// Issue 31, finding 9: two characters in one scene were merged into one skeleton of both. The
+// first is read and a warning names the others; --skeleton-index picks another; an index,
+// whose documents do not record the character, refuses it.
+TEST_F(MocapWritersAndScenesTest, ScenesOfSeveralCharactersReadOne)
+{
+  const std::string walk = this->Folder + "/walk.gltf", two = this->Folder + "/two.gltf";
+  ASSERT_EQ(
+    std::system(("assimp export " + Q(DataPath(Walk)) + " " + Q(walk) + " > /dev/null").c_str()),
+    0);
+  const std::string make = std::string("python3 ") + Q(MOCAP_SOURCE_DIR) +
+    "/Testing/Apps/damage_gltf.py " + Q(walk) + " " + Q(two) + " two-characters";
+  ASSERT_EQ(std::system(make.c_str()), 0) << make;
+  const std::string holds = "the scene holds 2 skeletons (0 'Hips' (31 animated nodes), 1 'Hips2' "
+                            "(31 animated nodes)); read ";
+  const auto first = RunMocap("export " + Q(two) + " --frames 0");
+  ASSERT_EQ(first.ExitCode, 0) << first.Err;
+  EXPECT_NE(first.Err.find(two + ": " + holds + "0 'Hips' alone (--skeleton-index picks another)"),
+    std::string::npos)
+    << first.Err;
+  EXPECT_EQ(first.Out.find("Hips2"), std::string::npos) << "one character's joints only";
+  EXPECT_NE(first.Out.find(",0,LeftUpLeg,"), std::string::npos);
+  const auto second = RunMocap("export " + Q(two) + " --frames 0 --skeleton-index 1");
+  ASSERT_EQ(second.ExitCode, 0) << second.Err;
+  EXPECT_NE(second.Err.find(holds + "1 'Hips2' alone"), std::string::npos) << second.Err;
+  EXPECT_NE(second.Out.find(",0,LeftUpLeg2,"), std::string::npos) << second.Out.substr(0, 300);
+  EXPECT_EQ(second.Out.find(",0,LeftUpLeg,"), std::string::npos);
+  const auto past = RunMocap("info " + Q(two) + " --skeleton-index 2");
+  EXPECT_EQ(past.ExitCode, 1);
+  EXPECT_NE(past.Err.find("expected a skeleton index from 0 to 1 (--skeleton-index), found 2 for "
+                          "a scene of 2 skeletons"),
+    std::string::npos)
+    << past.Err;
+  const auto index = RunMocap(
+    "index -o " + Q(this->Folder + "/two.mocapidx") + " " + Q(two) + " --skeleton-index 1");
+  EXPECT_EQ(index.ExitCode, 2);
+  EXPECT_NE(index.Err.find("--skeleton-index: expected 0 for an index"), std::string::npos)
+    << index.Err;
+}
+
 } // namespace
 } // namespace mocap

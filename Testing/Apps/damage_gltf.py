@@ -8,6 +8,8 @@ tests need it: damage_gltf.py IN.gltf OUT.gltf MODE, MODE one of
   equal-time  a key time equal to the one before
   late-key    its last key at t = 20000 s (2.4 million frames at 120 Hz)
   fifo-buffer the buffer's uri names OUT.bin, which the caller makes a FIFO (no .bin written)
+  two-characters  a second copy of the skeleton (nodes named with a "2" suffix, no mesh) beside
+              the first, animated by the same samplers
 """
 import json
 import struct
@@ -39,6 +41,19 @@ def main(source, target, mode):
     elif mode == "late-key":
         struct.pack_into("<f", data, times_at + 4 * (times["count"] - 1), 20000.0)
         times["max"] = [20000.0]
+    elif mode == "two-characters":
+        count = len(scene["nodes"])
+        for node in list(scene["nodes"]):
+            copy = {key: value for key, value in node.items() if key not in ("mesh", "skin")}
+            copy["name"] = node.get("name", "node") + "2"
+            if "children" in node:
+                copy["children"] = [child + count for child in node["children"]]
+            scene["nodes"].append(copy)
+        roots = scene["scenes"][scene.get("scene", 0)]["nodes"]
+        roots.extend([root + count for root in roots])
+        animation["channels"].extend(
+            [dict(channel, target=dict(channel["target"], node=channel["target"]["node"] + count))
+             for channel in animation["channels"]])
     elif mode != "fifo-buffer":
         sys.exit("unknown mode " + mode)
     binary = Path(target).with_suffix(".bin")

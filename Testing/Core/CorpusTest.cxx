@@ -5,6 +5,7 @@
 #include "TestData.h"
 
 #include "Core/FileText.h"
+#include "Core/RoleInference.h"
 #include "Readers/MotionLoader.h"
 
 #include <gtest/gtest.h>
@@ -52,8 +53,10 @@ TEST(CorpusTest, EveryLabelledMotionLoadsWithItsFrameCount)
     {
       ASSERT_TRUE(std::isfinite(value));
     }
-    // Every skeleton of the corpus follows a built-in convention with all 24 roles.
+    // Every skeleton of the corpus follows a built-in convention with all 24 roles, whose sides
+    // the pose confirms (no SideContradiction warning on any real recording).
     EXPECT_TRUE(MissingRoles(motion.Skel, AllRoles()).empty()) << motion.Skel.RoleConventionName;
+    EXPECT_EQ(SideContradiction(motion), "");
   }
   EXPECT_EQ(withoutSkeleton, 7);
 }

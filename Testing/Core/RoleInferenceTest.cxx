@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <map>
 
 namespace mocap
@@ -393,6 +395,48 @@ TEST(RoleInferenceTest, ASkeletonWithoutLegsNamesEachMissingRoleAndWhy)
   EXPECT_NE(message.find("root, lknee (no knees: no joint named as a knee"), std::string::npos)
     << message;
   EXPECT_NE(message.find("Hips, Spine"), std::string::npos) << message;
+}
+
+// Issue 31, finding 9: names swapped Left for Right map the sides the wrong way round, which
+// only the pose can tell; the loader warns naming the hips, unless a role map settles the sides.
+TEST(RoleInferenceTest, MirroredNamesAreToldByThePose)
+{
+  const std::string folder = test::MakeTemporaryFolder("mirrored");
+  std::string text = test::FileBytes(test::DataPath("cmu-bvh/07/07_01.bvh"));
+  for (const auto& [from, to] :
+    { std::pair<std::string, std::string>{ "Left", "@" }, { "Right", "Left" }, { "@", "Right" } })
+  {
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at))
+    {
+      text.replace(at, from.size(), to);
+      at += to.size();
+    }
+  }
+  const std::string mirrored = folder + "/mirrored.bvh";
+  std::ofstream(mirrored) << text;
+  LoadOptions options;
+  options.Path = mirrored;
+  Motion motion;
+  Diagnostics diagnostics;
+  ASSERT_TRUE(LoadMotion(options, motion, diagnostics)) << diagnostics.Report();
+  EXPECT_EQ(diagnostics.Report(),
+    "warning: " + mirrored +
+      ": the joint named as the left hip, 'LeftUpLeg', stands on the right and 'RightUpLeg' on the "
+      "left in 284 of 284 frames whose knees bend (forward): are the names mirrored? A role map "
+      "(--role-map) sets the sides\n");
+
+  options.Path = test::DataPath("cmu-bvh/07/07_01.bvh");
+  Diagnostics original;
+  ASSERT_TRUE(LoadMotion(options, motion, original));
+  EXPECT_EQ(original.Report(), "");
+
+  std::ofstream(folder + "/sides.roles") << "lhip RightUpLeg\nrhip LeftUpLeg\n";
+  options.Path = mirrored;
+  options.RoleMapPath = folder + "/sides.roles";
+  Diagnostics mapped;
+  ASSERT_TRUE(LoadMotion(options, motion, mapped)) << mapped.Report();
+  EXPECT_EQ(mapped.Report(), "");
+  std::filesystem::remove_all(folder);
 }
 
 } // namespace mocap
