@@ -773,8 +773,8 @@ std::string SideContradiction(const Motion& motion)
     skeleton.Joints[skeleton.RoleJoint(Role::LHip)].Name + "', stands on the right and '" +
     skeleton.Joints[skeleton.RoleJoint(Role::RHip)].Name + "' on the left in " +
     std::to_string(mirrored) + " of " + std::to_string(clear) +
-    " frames whose knees bend (forward): are the names mirrored? A role map (--role-map) sets "
-    "the sides";
+    " frames whose knees bend (forward): are the names mirrored? A role map sets the "
+    "sides";
 }
 
 } // namespace mocap

@@ -526,7 +526,7 @@ private:
     if (this->SkeletonIndex < 0 || this->SkeletonIndex >= count)
     {
       this->Report.Expected(this->Path, 0,
-        "a skeleton index from 0 to " + std::to_string(count - 1) + " (--skeleton-index)",
+        "a skeleton index from 0 to " + std::to_string(count - 1),
         std::to_string(this->SkeletonIndex) + " for a scene of " +
           (count > 1 ? std::to_string(count) + " skeletons: " + names : "one skeleton"));
       return false;
@@ -537,7 +537,7 @@ private:
       this->Report.Warning(this->Path, 0,
         "the scene holds " + std::to_string(count) + " skeletons (" + names + "); read " +
           std::to_string(this->SkeletonIndex) + " '" + root->mName.C_Str() +
-          "' alone (--skeleton-index picks another)");
+          "' alone (a skeleton index picks another)");
     }
     return true;
   }

@@ -465,7 +465,7 @@ TEST_F(MocapWritersAndScenesTest, ScenesOfSeveralCharactersReadOne)
                             "(31 animated nodes)); read ";
   const auto first = RunMocap("export " + Q(two) + " --frames 0");
   ASSERT_EQ(first.ExitCode, 0) << first.Err;
-  EXPECT_NE(first.Err.find(two + ": " + holds + "0 'Hips' alone (--skeleton-index picks another)"),
+  EXPECT_NE(first.Err.find(two + ": " + holds + "0 'Hips' alone (a skeleton index picks another)"),
     std::string::npos)
     << first.Err;
   EXPECT_EQ(first.Out.find("Hips2"), std::string::npos) << "one character's joints only";
@@ -477,7 +477,7 @@ TEST_F(MocapWritersAndScenesTest, ScenesOfSeveralCharactersReadOne)
   EXPECT_EQ(second.Out.find(",0,LeftUpLeg,"), std::string::npos);
   const auto past = RunMocap("info " + Q(two) + " --skeleton-index 2");
   EXPECT_EQ(past.ExitCode, 1);
-  EXPECT_NE(past.Err.find("expected a skeleton index from 0 to 1 (--skeleton-index), found 2 for "
+  EXPECT_NE(past.Err.find("expected a skeleton index from 0 to 1, found 2 for "
                           "a scene of 2 skeletons"),
     std::string::npos)
     << past.Err;

@@ -423,7 +423,7 @@ TEST(RoleInferenceTest, MirroredNamesAreToldByThePose)
     "warning: " + mirrored +
       ": the joint named as the left hip, 'LeftUpLeg', stands on the right and 'RightUpLeg' on the "
       "left in 284 of 284 frames whose knees bend (forward): are the names mirrored? A role map "
-      "(--role-map) sets the sides\n");
+      "sets the sides\n");
 
   options.Path = test::DataPath("cmu-bvh/07/07_01.bvh");
   Diagnostics original;

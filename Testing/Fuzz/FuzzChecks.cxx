@@ -138,32 +138,35 @@ std::string CheckBvh(std::string_view input)
   return CheckMotion(parsed, motion, diagnostics);
 }
 
-std::string CheckScene(std::string_view input)
+namespace
+{
+// A scene behind its mode byte, read in a child process (the production path) or in this one.
+std::string CheckSceneRead(std::string_view input, bool isolated)
 {
   if (input.empty())
   {
     return std::string();
   }
   constexpr const char* Names[4] = { "fuzz.glb", "fuzz.gltf", "fuzz.dae", "fuzz.fbx" };
+  const std::string bytes(input.substr(1));
+  const char* name = Names[input[0] & 3];
   Motion motion;
   Diagnostics diagnostics;
-  const bool parsed = ReadSceneMemory(
-    std::string(input.substr(1)), Names[input[0] & 3], motion, diagnostics, 0.0, Limits());
+  const bool parsed = isolated
+    ? ReadSceneMemory(bytes, name, motion, diagnostics, 0.0, Limits())
+    : ReadSceneMemoryInThisProcess(bytes, name, motion, diagnostics, 0.0, Limits());
   return CheckMotion(parsed, motion, diagnostics);
+}
+}
+
+std::string CheckScene(std::string_view input)
+{
+  return CheckSceneRead(input, true);
 }
 
 std::string CheckSceneInProcess(std::string_view input)
 {
-  if (input.empty())
-  {
-    return std::string();
-  }
-  constexpr const char* Names[4] = { "fuzz.glb", "fuzz.gltf", "fuzz.dae", "fuzz.fbx" };
-  Motion motion;
-  Diagnostics diagnostics;
-  const bool parsed = ReadSceneMemoryInThisProcess(
-    std::string(input.substr(1)), Names[input[0] & 3], motion, diagnostics, 0.0, Limits());
-  return CheckMotion(parsed, motion, diagnostics);
+  return CheckSceneRead(input, false);
 }
 
 std::string CheckNamePattern(std::string_view input)
