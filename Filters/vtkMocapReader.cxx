@@ -118,6 +118,18 @@ bool vtkMocapReader::ReadSequence()
   }
 
   this->UpdateProgress(0.0);
+  // The size first as set: in bytes a negative or huge MiB count would wrap.
+  mocap::Diagnostics outOfRange;
+  const auto spelling = mocap::ParameterSpelling::Property;
+  if (!mocap::InputRanges::FileMiB.Check(
+        static_cast<double>(this->MaximumFileMiB), spelling, outOfRange) ||
+    !mocap::CheckInputLimits(this->GetInputLimits(), spelling, outOfRange) ||
+    !mocap::InputRanges::SkeletonIndex.Check(this->SkeletonIndex, spelling, outOfRange))
+  {
+    vtkErrorMacro(<< outOfRange.FirstError());
+    this->SetErrorCode(vtkErrorCode::UserError);
+    return false;
+  }
   mocap::LoadOptions options;
   options.Path = this->FileName;
   options.SkeletonPath = this->SkeletonFileName ? this->SkeletonFileName : "";

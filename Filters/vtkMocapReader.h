@@ -131,24 +131,25 @@ public:
    * with an error naming the limit, before anything is allocated for it. Defaults: 2048 MiB,
    * 10000 joints, nesting 1000 deep, 10^7 frames, 10^8 joints times frames, 32 bytes of motion
    * per byte of file (past 64 MiB), frame rates up to 10000 Hz (1 Hz is the fixed minimum), and
-   * 600 s for a scene's (FBX, glTF, Collada) reader process to answer (0.01 to 86400 s, as
-   * --max-scene-seconds).
+   * 600 s for a scene's (FBX, glTF, Collada) reader process to answer. Each has the range of
+   * its command-line option (`--max-joints` 1 to 1000000, ...: the core's InputRanges); a value
+   * outside is not clamped but refused when the file is read, naming the property.
    */
-  vtkSetClampMacro(MaximumFileMiB, vtkIdType, 0, VTK_ID_MAX >> 20);
+  vtkSetMacro(MaximumFileMiB, vtkIdType);
   vtkGetMacro(MaximumFileMiB, vtkIdType);
-  vtkSetClampMacro(MaximumJoints, int, 1, VTK_INT_MAX);
+  vtkSetMacro(MaximumJoints, int);
   vtkGetMacro(MaximumJoints, int);
-  vtkSetClampMacro(MaximumNestingDepth, int, 1, VTK_INT_MAX);
+  vtkSetMacro(MaximumNestingDepth, int);
   vtkGetMacro(MaximumNestingDepth, int);
-  vtkSetClampMacro(MaximumFrames, vtkIdType, 1, VTK_ID_MAX);
+  vtkSetMacro(MaximumFrames, vtkIdType);
   vtkGetMacro(MaximumFrames, vtkIdType);
-  vtkSetClampMacro(MaximumJointFrames, vtkIdType, 1, VTK_ID_MAX);
+  vtkSetMacro(MaximumJointFrames, vtkIdType);
   vtkGetMacro(MaximumJointFrames, vtkIdType);
-  vtkSetClampMacro(MaximumExpansion, int, 1, VTK_INT_MAX);
+  vtkSetMacro(MaximumExpansion, int);
   vtkGetMacro(MaximumExpansion, int);
-  vtkSetClampMacro(MaximumFrameRate, double, 1.0, 1e6);
+  vtkSetMacro(MaximumFrameRate, double);
   vtkGetMacro(MaximumFrameRate, double);
-  vtkSetClampMacro(MaximumSceneSeconds, double, 0.01, 86400.0);
+  vtkSetMacro(MaximumSceneSeconds, double);
   vtkGetMacro(MaximumSceneSeconds, double);
   ///@}
 

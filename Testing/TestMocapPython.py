@@ -54,9 +54,19 @@ check(broken.GetOutput().GetNumberOfPoints() > 0 and broken.GetMaximumExpansion(
       "the file loads within the rate limit")
 # The scene reader's time limit has the command line's default and range (--max-scene-seconds).
 check(broken.GetMaximumSceneSeconds() == 600, "scenes get 600 s by default")
-broken.SetMaximumSceneSeconds(-5)
-check(broken.GetMaximumSceneSeconds() == 0.01, "the time limit is held to 0.01 s at least")
-broken.SetMaximumSceneSeconds(600)
+# Out of range, a limit is refused when the file is read, as the command line refuses it (it was
+# clamped to another value in silence).
+for name, value, words in (("MaximumSceneSeconds", -5, "MaximumSceneSeconds: expected 0.01 to 86400, found -5"),
+                           ("MaximumJoints", 0, "MaximumJoints: expected 1 to 1000000, found 0"),
+                           ("MaximumFileMiB", -1, "MaximumFileMiB: expected 1 to 1048576, found -1")):
+    limited = mocap.vtkMocapReader()
+    limited.SetFileName(os.path.join(data, "cmu-bvh", "07", "07_01.bvh"))
+    getattr(limited, "Set" + name)(value)
+    try:
+        mocap.update(limited)
+        check(False, name + " %g refused" % value)
+    except mocap.MocapError as error:
+        check(words in str(error), name + ": " + str(error))
 
 # A pipeline as in ParaView: reader -> features -> segmentation.
 features = mocap.vtkMocapFeatureFilter()

@@ -87,15 +87,24 @@ void MotionInput::AddOptions(po::options_description& options)
 
 void MotionInput::Validate() const
 {
-  RequireRange("--max-file-mib", this->MaximumFileMiB, 1, 1ll << 20);
-  RequireRange("--max-joints", this->MaximumJoints, 1, 1000000);
-  RequireRange("--max-depth", this->MaximumNestingDepth, 1, 1000000);
-  RequireRange("--max-frames", this->MaximumFrames, 1, INT32_MAX);
-  RequireRange("--max-joint-frames", this->MaximumJointFrames, 1, 1000000000000ll);
-  RequireRange("--max-expansion", this->MaximumExpansion, 1, 100000);
-  RequireRange("--max-rate", this->MaximumFrameRate, InputLimits::MinimumFrameRate, 1e6);
-  RequireRange("--max-scene-seconds", this->MaximumSceneSeconds, 0.01, 86400);
-  RequireRange("--skeleton-index", this->SkeletonIndex, 0, 10000);
+  // The values as typed (wide, signed), against the core's ranges, which vtkMocapReader meets.
+  Diagnostics outOfRange;
+  const auto check = [&outOfRange](const ParameterRange& range, double value)
+  {
+    if (!range.Check(value, ParameterSpelling::Option, outOfRange))
+    {
+      throw UsageError(outOfRange.FirstError());
+    }
+  };
+  check(InputRanges::FileMiB, static_cast<double>(this->MaximumFileMiB));
+  check(InputRanges::Joints, static_cast<double>(this->MaximumJoints));
+  check(InputRanges::Depth, static_cast<double>(this->MaximumNestingDepth));
+  check(InputRanges::Frames, static_cast<double>(this->MaximumFrames));
+  check(InputRanges::JointFrames, static_cast<double>(this->MaximumJointFrames));
+  check(InputRanges::Expansion, static_cast<double>(this->MaximumExpansion));
+  check(InputRanges::FrameRate, this->MaximumFrameRate);
+  check(InputRanges::SceneSeconds, this->MaximumSceneSeconds);
+  check(InputRanges::SkeletonIndex, static_cast<double>(this->SkeletonIndex));
   if (this->FrameRate != 0.0)
   {
     RequireRange(
