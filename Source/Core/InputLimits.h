@@ -62,6 +62,15 @@ struct InputLimits
   /// also fit MaximumExpansion.
   std::string CheckFrames(std::int64_t frames, int joints, std::int64_t frameBytes = 0,
     std::uint64_t fileBytes = 0) const;
+  /// Memory a library may take to read `fileBytes` of scene (assimp's structures and the motion
+  /// made of them): four times what the motion itself may take, 4 x (ExpansionAllowance +
+  /// MaximumExpansion x fileBytes), so --max-expansion raises both.
+  std::uint64_t ReaderMemoryBytes(std::uint64_t fileBytes) const
+  {
+    return 4 *
+      (static_cast<std::uint64_t>(this->ExpansionAllowance) +
+        static_cast<std::uint64_t>(this->MaximumExpansion) * fileBytes);
+  }
   /// Empty when `rate` lies from MinimumFrameRate to MaximumFrameRate; otherwise the "expected"
   /// part of the error, about `what` ("a frame time", "a frame rate").
   std::string CheckFrameRate(double rate, const std::string& what) const;

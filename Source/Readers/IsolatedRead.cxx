@@ -11,6 +11,7 @@
 #include <cstring>
 #include <new>
 #include <poll.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -159,9 +160,33 @@ bool Decode(Message& message, Motion& motion, Diagnostics& diagnostics, bool& ok
 
 }
 
+namespace
+{
+// Bounds this process's address space to what it maps now plus `bytes` (its inherited mappings,
+// an index mapped by the parent or a sanitizer's shadow, count towards RLIMIT_AS too).
+void LimitAddressSpace(std::uint64_t bytes)
+{
+  unsigned long long pages = 0;
+  std::FILE* statm = std::fopen("/proc/self/statm", "r");
+  if (!statm)
+  {
+    return;
+  }
+  const bool known = std::fscanf(statm, "%llu", &pages) == 1;
+  std::fclose(statm);
+  if (!known)
+  {
+    return;
+  }
+  const std::uint64_t mapped = pages * static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
+  const rlimit limit{ static_cast<rlim_t>(mapped + bytes), static_cast<rlim_t>(mapped + bytes) };
+  ::setrlimit(RLIMIT_AS, &limit);
+}
+}
+
 bool ReadInChildProcess(const std::function<bool(Motion&, Diagnostics&)>& read,
   const std::string& path, const std::string& expected, Motion& motion, Diagnostics& diagnostics,
-  double seconds)
+  double seconds, std::uint64_t memoryBytes)
 {
   int channel[2];
   if (::pipe(channel) != 0)
@@ -182,6 +207,10 @@ bool ReadInChildProcess(const std::function<bool(Motion&, Diagnostics&)>& read,
     ::signal(SIGSEGV, SIG_DFL);
     ::signal(SIGBUS, SIG_DFL);
     ::close(channel[0]);
+    if (memoryBytes > 0)
+    {
+      LimitAddressSpace(memoryBytes);
+    }
     // _exit on every path: the parent's buffers, exit handlers and catch blocks are the parent's
     // (an exception unwinding into main would print its output twice and remove its files).
     try

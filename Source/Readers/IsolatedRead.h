@@ -20,17 +20,21 @@
 #include "Core/Diagnostics.h"
 #include "Core/Motion.h"
 
+#include <cstdint>
 #include <functional>
 #include <string>
 
 namespace mocap
 {
 
-/// Runs `read` in a child process, for at most `seconds`; returns its result with its motion and
-/// diagnostics.
+/// Runs `read` in a child process, for at most `seconds` and, with `memoryBytes` > 0, in at most
+/// that much address space beyond what the process held when it started (RLIMIT_AS): a library
+/// that asks a small hostile file for gigabytes then fails its allocation (`found more memory
+/// than the reader could have`) instead of taking the machine's memory. Returns its result with
+/// its motion and diagnostics.
 bool ReadInChildProcess(const std::function<bool(Motion&, Diagnostics&)>& read,
   const std::string& path, const std::string& expected, Motion& motion, Diagnostics& diagnostics,
-  double seconds = 600.0);
+  double seconds = 600.0, std::uint64_t memoryBytes = 0);
 
 } // namespace mocap
 

@@ -6,6 +6,7 @@
 #include "Readers/BvhReader.h"
 #include "Readers/IsolatedRead.h"
 #include "Readers/SceneFileSystem.h"
+#include "Readers/SceneFiles.h"
 
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
@@ -611,6 +612,14 @@ bool ConvertImported(Assimp::Importer& importer, const SceneFileSystem& files, c
     {
       error.replace(at, buffer.size(), path);
     }
+    // Out of memory inside assimp: the reader's bound (IsolatedRead.h) said no.
+    if (error.find("bad_alloc") != std::string::npos)
+    {
+      error = "more memory than the reader could have (" +
+        std::to_string(limits.ReaderMemoryBytes(files.TotalBytes()) >> 20) +
+        " MiB for a scene of " + std::to_string(files.TotalBytes()) +
+        " bytes; raise with --max-expansion)";
+    }
     diagnostics.Expected(path, 0, ExpectedScene(path), error.empty() ? "none" : error);
     return false;
   }
@@ -677,13 +686,16 @@ bool ReadSceneMemoryHere(const std::string& bytes, const std::string& path, Moti
 
 // assimp runs in a child process (IsolatedRead.h): it crashes on some malformed files. The
 // roles are mapped here, from the skeleton and first frame the read gives back.
+// Its memory is bounded by the scene's bytes (`sceneBytes`: the file and, for a .gltf, the files
+// it names), as a text file's motion is by its bytes.
 bool ReadIsolated(const std::function<bool(Motion&, Diagnostics&)>& read, const std::string& path,
-  Motion& motion, Diagnostics& diagnostics, const InputLimits& limits,
+  Motion& motion, Diagnostics& diagnostics, const InputLimits& limits, std::uint64_t sceneBytes,
   bool inChildProcess = SceneReadsInChildProcess())
 {
-  const bool ok = inChildProcess ? ReadInChildProcess(read, path, ExpectedScene(path), motion,
-                                     diagnostics, limits.MaximumSceneSeconds)
-                                 : read(motion, diagnostics);
+  const bool ok = inChildProcess
+    ? ReadInChildProcess(read, path, ExpectedScene(path), motion, diagnostics,
+        limits.MaximumSceneSeconds, limits.ReaderMemoryBytes(sceneBytes))
+    : read(motion, diagnostics);
   if (ok)
   {
     AssignRoles(motion.Skel, motion.FrameCount > 0 ? motion.Positions.data() : nullptr);
@@ -720,7 +732,12 @@ bool ReadSceneFile(const std::string& path, Motion& motion, Diagnostics& diagnos
     return ConvertImported(
       importer, *files, scene, path, result, report, frameRate, limits, skeletonIndex);
   };
-  return ReadIsolated(read, path, motion, diagnostics, limits);
+  std::uint64_t sceneBytes = bytes.size();
+  for (const std::string& file : SceneDependencies(path))
+  {
+    sceneBytes += static_cast<std::uint64_t>(std::max<std::int64_t>(0, StampOf(file).Size));
+  }
+  return ReadIsolated(read, path, motion, diagnostics, limits, sceneBytes);
 }
 
 bool ReadSceneMemory(const std::string& bytes, const std::string& path, Motion& motion,
@@ -728,7 +745,7 @@ bool ReadSceneMemory(const std::string& bytes, const std::string& path, Motion& 
 {
   const auto read = [&](Motion& result, Diagnostics& report)
   { return ReadSceneMemoryHere(bytes, path, result, report, frameRate, limits, skeletonIndex); };
-  return ReadIsolated(read, path, motion, diagnostics, limits);
+  return ReadIsolated(read, path, motion, diagnostics, limits, bytes.size());
 }
 
 bool ReadSceneMemoryInThisProcess(const std::string& bytes, const std::string& path, Motion& motion,
@@ -736,7 +753,7 @@ bool ReadSceneMemoryInThisProcess(const std::string& bytes, const std::string& p
 {
   const auto read = [&](Motion& result, Diagnostics& report)
   { return ReadSceneMemoryHere(bytes, path, result, report, frameRate, limits, 0); };
-  return ReadIsolated(read, path, motion, diagnostics, limits, false);
+  return ReadIsolated(read, path, motion, diagnostics, limits, bytes.size(), false);
 }
 
 } // namespace mocap

@@ -162,6 +162,22 @@ TEST(IsolatedReadTest, TheChildAnswersFailsOrIsKilledButNeverReturnsIntoTheCalle
     EXPECT_EQ(::getpid(), parent) << "the child returned into the caller";
     return ok;
   };
+  // An address-space bound: 4 GiB asked of a reader given 256 MiB fails in the child (under
+  // AddressSanitizer, whose allocator aborts instead of throwing, the child ends by SIGABRT).
+  {
+    Diagnostics bounded;
+    Motion motion;
+    const auto greedy = [](Motion& result, Diagnostics&)
+    {
+      result.Positions.assign(std::size_t(1) << 29, 1.0);
+      return true;
+    };
+    EXPECT_FALSE(ReadInChildProcess(greedy, "x.glb", "a scene", motion, bounded, 60, 256 << 20));
+    const std::string error = bounded.FirstError();
+    EXPECT_TRUE(error == "x.glb: expected a scene, found more memory than the reader could have" ||
+      error.find("(signal 6, SIGABRT)") != std::string::npos)
+      << error;
+  }
   Diagnostics diagnostics;
   EXPECT_FALSE(
     read([](Motion&, Diagnostics&) -> bool { throw std::bad_alloc(); }, 60, diagnostics));
