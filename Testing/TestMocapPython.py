@@ -293,6 +293,17 @@ for name, value, words in (("Top", -1, "Top: expected 0 to 1000000, found -1"),
     check(raises(lambda: mocap.query(index, reader, Features="A.footRightBack", **{name: value}),
                  words), name + " refused as the command line refuses it")
 
+# The gallery's columns had a range of 1 to 16 in the filter and 1 to 64 in `mocap gallery`
+# (which then laid out another grid than it had sized): one range now, refused outside.
+gallery = mocap.vtkMocapHitGallery()
+gallery.SetInputConnection(query.GetOutputPort())
+gallery.SetIndex(index)
+for name, value in (("Columns", 0), ("Columns", 65), ("PosesPerHit", 0)):
+    getattr(gallery, "Set" + name)(value)
+    check(raises(lambda: mocap.update(gallery), "%s: expected 1 to 64, found %d" % (name, value)),
+          "gallery %s %d refused" % (name, value))
+    getattr(gallery, "Set" + name)(1)
+
 print(reader)
 print(features)
 print(query)

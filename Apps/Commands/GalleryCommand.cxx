@@ -5,6 +5,7 @@
 #include "Common/ImageOutput.h"
 #include "Common/QueryPipeline.h"
 #include "Common/VtkPipeline.h"
+#include "Core/ParameterRange.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkFieldData.h"
@@ -93,12 +94,12 @@ void GalleryCommand::Validate(const po::variables_map& variables)
   AnimationOutput::CheckOutput(this->Animate, this->OutputPath);
   this->Query.Validate();
   this->Input.Validate();
-  RequireRange("--poses", this->Poses, 1, 64);
+  RequireRange(vtkMocapHitGallery::PosesRange, this->Poses); // the gallery's, for Python too
   if (this->View != "front" && this->View != "three-quarter" && this->View != "side")
   {
     throw UsageError("--view: expected front, three-quarter or side, found '" + this->View + "'");
   }
-  RequireRange("--columns", this->Columns, 1, 64);
+  RequireRange(vtkMocapHitGallery::ColumnsRange, this->Columns);
   RequireRange("--tile-width", this->TileWidth, 64, MaximumTileSide);
   RequireRange("--tile-height", this->TileHeight, 64, MaximumTileSide);
   if (this->Query.Top > 0)

@@ -19,8 +19,13 @@ namespace apps
 
 void RequireRange(const char* option, double value, double low, double high)
 {
+  RequireRange(ParameterRange{ option, option, low, high }, value);
+}
+
+void RequireRange(const ParameterRange& range, double value)
+{
   Diagnostics problem;
-  if (!ParameterRange{ option, option, low, high }.Check(value, ParameterSpelling::Option, problem))
+  if (!range.Check(value, ParameterSpelling::Option, problem))
   {
     throw UsageError(problem.FirstError());
   }

@@ -20,6 +20,7 @@
 namespace mocap
 {
 class Diagnostics;
+struct ParameterRange;
 
 namespace apps
 {
@@ -95,6 +96,8 @@ public:
 /// Throws UsageError "<option>: expected <low> to <high>, found <value>" unless low <= value <=
 /// high (NaN is outside every range).
 void RequireRange(const char* option, double value, double low, double high);
+/// The same for a range the core or a filter declares, named by its option.
+void RequireRange(const ParameterRange& range, double value);
 /// The same for integers.
 void RequireRange(const char* option, long long value, long long low, long long high);
 inline void RequireRange(const char* option, int value, long long low, long long high)

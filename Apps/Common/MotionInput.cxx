@@ -88,23 +88,15 @@ void MotionInput::AddOptions(po::options_description& options)
 void MotionInput::Validate() const
 {
   // The values as typed (wide, signed), against the core's ranges, which vtkMocapReader meets.
-  Diagnostics outOfRange;
-  const auto check = [&outOfRange](const ParameterRange& range, double value)
-  {
-    if (!range.Check(value, ParameterSpelling::Option, outOfRange))
-    {
-      throw UsageError(outOfRange.FirstError());
-    }
-  };
-  check(InputRanges::FileMiB, static_cast<double>(this->MaximumFileMiB));
-  check(InputRanges::Joints, static_cast<double>(this->MaximumJoints));
-  check(InputRanges::Depth, static_cast<double>(this->MaximumNestingDepth));
-  check(InputRanges::Frames, static_cast<double>(this->MaximumFrames));
-  check(InputRanges::JointFrames, static_cast<double>(this->MaximumJointFrames));
-  check(InputRanges::Expansion, static_cast<double>(this->MaximumExpansion));
-  check(InputRanges::FrameRate, this->MaximumFrameRate);
-  check(InputRanges::SceneSeconds, this->MaximumSceneSeconds);
-  check(InputRanges::SkeletonIndex, static_cast<double>(this->SkeletonIndex));
+  RequireRange(InputRanges::FileMiB, static_cast<double>(this->MaximumFileMiB));
+  RequireRange(InputRanges::Joints, static_cast<double>(this->MaximumJoints));
+  RequireRange(InputRanges::Depth, static_cast<double>(this->MaximumNestingDepth));
+  RequireRange(InputRanges::Frames, static_cast<double>(this->MaximumFrames));
+  RequireRange(InputRanges::JointFrames, static_cast<double>(this->MaximumJointFrames));
+  RequireRange(InputRanges::Expansion, static_cast<double>(this->MaximumExpansion));
+  RequireRange(InputRanges::FrameRate, this->MaximumFrameRate);
+  RequireRange(InputRanges::SceneSeconds, this->MaximumSceneSeconds);
+  RequireRange(InputRanges::SkeletonIndex, static_cast<double>(this->SkeletonIndex));
   if (this->FrameRate != 0.0)
   {
     RequireRange(

@@ -44,6 +44,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include "Core/Motion.h"
+#include "Core/ParameterRange.h"
 #include "Core/Roles.h"
 
 #include <Eigen/Geometry>
@@ -460,11 +461,16 @@ vtkMTimeType vtkMocapHitGallery::GetMTime()
 }
 
 //------------------------------------------------------------------------------
+const mocap::ParameterRange vtkMocapHitGallery::PosesRange{ "--poses", "PosesPerHit", 1, 64 };
+const mocap::ParameterRange vtkMocapHitGallery::ColumnsRange{ "--columns", "Columns", 1, 64 };
+
+//------------------------------------------------------------------------------
 void vtkMocapHitGallery::GetGrid(int hits, bool withExample, int& rows, int& columns)
 {
   const int tiles = std::max(1, hits + (withExample ? 1 : 0));
-  rows = (tiles + this->Columns - 1) / this->Columns;
-  columns = std::min(this->Columns, tiles);
+  const int perRow = std::max(1, this->Columns); // out of range it is refused, never divided by
+  rows = (tiles + perRow - 1) / perRow;
+  columns = std::min(perRow, tiles);
 }
 
 //------------------------------------------------------------------------------
@@ -492,6 +498,13 @@ int vtkMocapHitGallery::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkMocapTimeSteps::UnpublishAll(outputVector); // the same at every time
+  mocap::Diagnostics outOfRange;
+  if (!PosesRange.Check(this->PosesPerHit, mocap::ParameterSpelling::Property, outOfRange) ||
+    !ColumnsRange.Check(this->Columns, mocap::ParameterSpelling::Property, outOfRange))
+  {
+    vtkErrorMacro(<< outOfRange.FirstError());
+    return 0;
+  }
   // A tile for each hit there is, up to MaximumHits: no blank tiles. The image's size is asked
   // for before the table exists, so the table's producer runs first (the gallery needs its rows
   // in any case, and drawing costs more than querying).

@@ -37,6 +37,7 @@ class vtkTable;
 namespace mocap
 {
 class Diagnostics;
+struct ParameterRange;
 }
 
 class MOCAPRENDERING_EXPORT vtkMocapHitGallery : public vtkMocapRenderedImage
@@ -60,9 +61,10 @@ public:
 
   ///@{
   /**
-   * Poses drawn per tile, sampled evenly from the first to the last frame. Default: 6.
+   * Poses drawn per tile, sampled evenly from the first to the last frame, 1 to 64 (refused
+   * outside when the gallery runs, as `mocap gallery --poses` is). Default: 6.
    */
-  vtkSetClampMacro(PosesPerHit, int, 1, 64);
+  vtkSetMacro(PosesPerHit, int);
   vtkGetMacro(PosesPerHit, int);
   ///@}
 
@@ -80,9 +82,10 @@ public:
 
   ///@{
   /**
-   * Tiles per row of the grid, and the pixel size of a tile. Default: 1 column, 900 x 150.
+   * Tiles per row of the grid, 1 to 64 (refused outside when the gallery runs, as
+   * `--columns` is), and the pixel size of a tile. Default: 1 column, 900 x 150.
    */
-  vtkSetClampMacro(Columns, int, 1, 16);
+  vtkSetMacro(Columns, int);
   vtkGetMacro(Columns, int);
   vtkSetVector2Macro(TileSize, int);
   vtkGetVector2Macro(TileSize, int);
@@ -156,6 +159,17 @@ public:
   void GetImageSize(int hits, bool withExample, int size[2]);
 
   vtkMTimeType GetMTime() override;
+
+#ifndef __VTK_WRAP__
+  ///@{
+  /**
+   * The ranges of PosesPerHit and Columns, which `mocap gallery` checks as --poses and
+   * --columns (C++ only).
+   */
+  static const mocap::ParameterRange PosesRange;
+  static const mocap::ParameterRange ColumnsRange;
+  ///@}
+#endif
 
 protected:
   vtkMocapHitGallery();
