@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <ostream>
 #include <unordered_set>
 
@@ -31,25 +32,67 @@ namespace
 struct Row
 {
   std::string Name;
-  std::size_t Queries;
+  std::size_t Queries; ///< defined ones; 0: the scores are n/a
   const RetrievalScores* Scores;
 };
 
-void WriteTable(const std::vector<Row>& rows, double classMap, std::ostream& out)
+// "12 bye, 8 byebye, 3 (unlabelled)": most first, then by name.
+std::string ConfusionText(const Confusion& falseHits)
+{
+  std::vector<std::pair<int, std::string>> sorted;
+  for (const auto& [label, count] : falseHits)
+  {
+    sorted.emplace_back(-count, label);
+  }
+  std::sort(sorted.begin(), sorted.end());
+  std::string text;
+  for (const auto& [negated, label] : sorted)
+  {
+    text += (text.empty() ? "" : ", ") + std::to_string(-negated) + " " + label;
+  }
+  return text.empty() ? "none" : text;
+}
+
+void WriteTable(const std::vector<Row>& rows, const EvaluationReport& report, std::ostream& out)
 {
   out << "class                           queries  precision  recall     F1     AP    P@1    P@5   "
          "P@10  R-prec  ms/query\n";
   for (const Row& row : rows)
   {
     char line[320];
-    std::snprintf(line, sizeof(line),
-      "%-30s %8zu  %9.3f  %6.3f  %5.3f  %5.3f  %5.3f  %5.3f  %5.3f  %6.3f  %8.2f\n",
-      row.Name.c_str(), row.Queries, row.Scores->Precision, row.Scores->Recall, row.Scores->F1,
-      row.Scores->AveragePrecision, row.Scores->PrecisionAt1, row.Scores->PrecisionAt5,
-      row.Scores->PrecisionAt10, row.Scores->RPrecision, row.Scores->Milliseconds);
+    if (row.Queries == 0)
+    {
+      std::snprintf(line, sizeof(line), "%-30s %8zu  %9s  %6s  %5s  %5s  %5s  %5s  %5s  %6s  %8s\n",
+        row.Name.c_str(), row.Queries, "n/a", "n/a", "n/a", "n/a", "n/a", "n/a", "n/a", "n/a",
+        "n/a");
+    }
+    else
+    {
+      std::snprintf(line, sizeof(line),
+        "%-30s %8zu  %9.3f  %6.3f  %5.3f  %5.3f  %5.3f  %5.3f  %5.3f  %6.3f  %8.2f\n",
+        row.Name.c_str(), row.Queries, row.Scores->Precision, row.Scores->Recall, row.Scores->F1,
+        row.Scores->AveragePrecision, row.Scores->PrecisionAt1, row.Scores->PrecisionAt5,
+        row.Scores->PrecisionAt10, row.Scores->RPrecision, row.Scores->Milliseconds);
+    }
     out << line;
   }
-  out << "mean AP of the classes: " << FormatNumber("%.3f", classMap) << "\n";
+  out << "mean AP of the classes: " << FormatNumber("%.3f", report.MeanAveragePrecisionOfClasses)
+      << "\n";
+  if (report.QueriesLeftOut > 0)
+  {
+    out << report.QueriesLeftOut << " of " << report.Queries.size()
+        << " queries left out of the means: no relevant clip outside what the protocol leaves "
+           "out (n/a: a class of one clip, or one style across styles)\n";
+  }
+  out << "\nfalse hits among the first " << ConfusionRanks << " of each query, by the class they "
+      << "lie on:\n";
+  for (const ClassOutcome& outcome : report.Classes)
+  {
+    char label[64];
+    std::snprintf(label, sizeof(label), "%-30s ", outcome.Label.c_str());
+    out << label << ConfusionText(outcome.FalseHits) << "\n";
+  }
+  out << "\n";
   out
     << "precision, recall, F1: of the returned hits; AP: average precision over the ranked "
        "list; P@k: distinct relevant clips among the first k hits, over k; R-prec: precision "
@@ -67,14 +110,32 @@ void WriteCsv(const std::vector<Row>& rows, std::ostream& out)
            row.Scores->AveragePrecision, row.Scores->PrecisionAt1, row.Scores->PrecisionAt5,
            row.Scores->PrecisionAt10, row.Scores->RPrecision })
     {
-      out << ',' << FormatNumber("%.4f", value);
+      out << ',' << (row.Queries ? FormatNumber("%.4f", value) : std::string("n/a"));
     }
-    out << ',' << FormatNumber("%.3f", row.Scores->Milliseconds) << '\n';
+    out << ',' << (row.Queries ? FormatNumber("%.3f", row.Scores->Milliseconds) : "n/a") << '\n';
   }
 }
 
-std::string JsonScores(const RetrievalScores& s)
+std::string JsonConfusion(const Confusion& falseHits)
 {
+  std::string text;
+  for (const auto& [label, count] : falseHits)
+  {
+    text += (text.empty() ? "" : ", ") + JsonString(label) + ": " + std::to_string(count);
+  }
+  return "{" + text + "}";
+}
+
+// Scores, or nulls for a class or query without a relevant clip.
+std::string JsonScores(const RetrievalScores& scores, bool defined = true)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN(); // JsonNumber prints null
+  RetrievalScores s = scores;
+  if (!defined)
+  {
+    s.Precision = s.Recall = s.F1 = s.AveragePrecision = s.PrecisionAt1 = s.PrecisionAt5 =
+      s.PrecisionAt10 = s.RPrecision = nan;
+  }
   return "\"precision\": " + JsonNumber(s.Precision) + ", \"recall\": " + JsonNumber(s.Recall) +
     ", \"f1\": " + JsonNumber(s.F1) + ", \"average_precision\": " + JsonNumber(s.AveragePrecision) +
     ", \"precision_at_1\": " + JsonNumber(s.PrecisionAt1) +
@@ -94,10 +155,12 @@ void WriteJson(const EvaluationReport& report, const std::vector<EvaluationClip>
   {
     const ClassOutcome& outcome = report.Classes[c];
     out << (c ? ",\n  " : "\n  ") << "{\"label\": " << JsonString(outcome.Label)
-        << ", \"queries\": " << outcome.Queries << ", " << JsonScores(outcome.Mean) << "}";
+        << ", \"queries\": " << outcome.Queries << ", \"queries_left_out\": " << outcome.LeftOut
+        << ", " << JsonScores(outcome.Mean, outcome.Queries > 0)
+        << ", \"false_hits_in_first_10\": " << JsonConfusion(outcome.FalseHits) << "}";
   }
-  out << "],\n \"overall\": {\"queries\": " << report.Queries.size() << ", "
-      << JsonScores(report.Overall)
+  out << "],\n \"overall\": {\"queries\": " << report.Queries.size() - report.QueriesLeftOut
+      << ", \"queries_left_out\": " << report.QueriesLeftOut << ", " << JsonScores(report.Overall)
       << ", \"class_mean_average_precision\": " << JsonNumber(report.MeanAveragePrecisionOfClasses)
       << "},\n \"queries\": [";
   for (std::size_t q = 0; q < report.Queries.size(); ++q)
@@ -109,8 +172,9 @@ void WriteJson(const EvaluationReport& report, const std::vector<EvaluationClip>
         << ", \"subject\": " << JsonString(query.Label.Subject)
         << ", \"returned\": " << outcome.Scores.Returned
         << ", \"relevant_returned\": " << outcome.Scores.RelevantReturned
-        << ", \"relevant\": " << outcome.Scores.Relevant << ", " << JsonScores(outcome.Scores)
-        << "}";
+        << ", \"relevant\": " << outcome.Scores.Relevant << ", "
+        << JsonScores(outcome.Scores, outcome.Defined())
+        << ", \"false_hits_in_first_10\": " << JsonConfusion(outcome.FalseHits) << "}";
   }
   out << "]}\n";
 }
@@ -137,7 +201,10 @@ void WritePrecisionRecallPlot(const EvaluationReport& report, const std::string&
   addColumn("overall", &report.Overall);
   for (const ClassOutcome& outcome : report.Classes)
   {
-    addColumn(outcome.Label, &outcome.Mean);
+    if (outcome.Queries > 0) // a class without a defined query has no curve
+    {
+      addColumn(outcome.Label, &outcome.Mean);
+    }
   }
   vtkNew<vtkMocapPrecisionRecallPlot> plot;
   plot->SetInputData(table);
@@ -409,7 +476,7 @@ int EvalCommand::Execute(std::ostream& out, std::ostream& err)
   {
     rows.push_back({ outcome.Label, outcome.Queries, &outcome.Mean });
   }
-  rows.push_back({ "overall", report.Queries.size(), &report.Overall });
+  rows.push_back({ "overall", report.Queries.size() - report.QueriesLeftOut, &report.Overall });
   std::unique_ptr<OutputFile> file;
   if (!this->OutputPath.empty())
   {
@@ -426,7 +493,7 @@ int EvalCommand::Execute(std::ostream& out, std::ostream& err)
   }
   else
   {
-    WriteTable(rows, report.MeanAveragePrecisionOfClasses, stream);
+    WriteTable(rows, report, stream);
   }
   if (file)
   {

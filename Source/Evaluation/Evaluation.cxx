@@ -247,6 +247,7 @@ bool EvaluateRetrieval(const MotionDatabase& database, const std::vector<Evaluat
     std::vector<int> clipOfHit;
     std::vector<JudgedHit> judged;
     std::vector<bool> found(clips.size(), false);
+    Confusion falseHits;
     for (const FrameHit& hit : hits)
     {
       if (excluded(hit.Document))
@@ -254,10 +255,15 @@ bool EvaluateRetrieval(const MotionDatabase& database, const std::vector<Evaluat
         continue;
       }
       int clip = -1;
+      const std::string* hitClass = nullptr; // the class of the clip the hit lies on
       for (std::size_t c : clipsOfDocument[hit.Document])
       {
-        if (clips[c].Label.Label == query.Label.Label &&
-          OverlapsByHalf(hit.StartFrame, hit.EndFrame, clips[c].First, clips[c].Last))
+        if (!OverlapsByHalf(hit.StartFrame, hit.EndFrame, clips[c].First, clips[c].Last))
+        {
+          continue;
+        }
+        hitClass = hitClass ? hitClass : &clips[c].Label.Label;
+        if (clips[c].Label.Label == query.Label.Label)
         {
           clip = static_cast<int>(c);
           break;
@@ -265,6 +271,10 @@ bool EvaluateRetrieval(const MotionDatabase& database, const std::vector<Evaluat
       }
       clipOfHit.push_back(clip);
       judged.push_back({ hit, clip >= 0 && !found[clip] });
+      if (!judged.back().Relevant && judged.size() <= ConfusionRanks)
+      {
+        ++falseHits[hitClass ? *hitClass : std::string("(unlabelled)")];
+      }
       if (clip >= 0)
       {
         found[clip] = true;
@@ -278,12 +288,14 @@ bool EvaluateRetrieval(const MotionDatabase& database, const std::vector<Evaluat
     }
     RetrievalScores scores = RetrievalScores::FromRanking(clipOfHit, relevant);
     scores.Milliseconds = milliseconds;
-    runs[q].Outcome = { q, scores, std::move(judged) };
+    runs[q].Outcome = { q, scores, std::move(judged), std::move(falseHits) };
     runs[q].Ok = true;
   };
   ParallelFor(queries.size(), options.Threads, evaluate, options.Progress);
 
+  // Means of the defined queries only: one with no relevant clip has no AP (not an AP of 0).
   std::map<std::string, std::vector<RetrievalScores>> byClass;
+  std::map<std::string, ClassOutcome> classes;
   std::vector<RetrievalScores> all;
   for (QueryRun& run : runs)
   {
@@ -292,18 +304,41 @@ bool EvaluateRetrieval(const MotionDatabase& database, const std::vector<Evaluat
     {
       return false;
     }
-    byClass[queries[run.Outcome.Query].Label.Label].push_back(run.Outcome.Scores);
-    all.push_back(run.Outcome.Scores);
+    const std::string& label = queries[run.Outcome.Query].Label.Label;
+    ClassOutcome& outcome = classes[label];
+    outcome.Label = label;
+    for (const auto& [hitClass, count] : run.Outcome.FalseHits)
+    {
+      outcome.FalseHits[hitClass] += count;
+    }
+    if (run.Outcome.Defined())
+    {
+      byClass[label].push_back(run.Outcome.Scores);
+      all.push_back(run.Outcome.Scores);
+    }
+    else
+    {
+      ++outcome.LeftOut;
+      ++report.QueriesLeftOut;
+    }
     report.Queries.push_back(std::move(run.Outcome));
   }
-  for (const auto& [label, scores] : byClass)
+  std::size_t definedClasses = 0;
+  for (auto& [label, outcome] : classes)
   {
-    report.Classes.push_back({ label, scores.size(), RetrievalScores::Mean(scores) });
-    report.MeanAveragePrecisionOfClasses += report.Classes.back().Mean.AveragePrecision;
+    const std::vector<RetrievalScores>& scores = byClass[label];
+    outcome.Queries = scores.size();
+    outcome.Mean = RetrievalScores::Mean(scores);
+    if (!scores.empty())
+    {
+      report.MeanAveragePrecisionOfClasses += outcome.Mean.AveragePrecision;
+      ++definedClasses;
+    }
+    report.Classes.push_back(std::move(outcome));
   }
-  if (!report.Classes.empty())
+  if (definedClasses > 0)
   {
-    report.MeanAveragePrecisionOfClasses /= static_cast<double>(report.Classes.size());
+    report.MeanAveragePrecisionOfClasses /= static_cast<double>(definedClasses);
   }
   report.Overall = RetrievalScores::Mean(all);
   return true;

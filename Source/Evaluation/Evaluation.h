@@ -16,6 +16,7 @@
 #include "Readers/MotionLoader.h"
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -88,26 +89,41 @@ struct JudgedHit
   bool Relevant = false; ///< the first hit on a clip of the query's class
 };
 
+/// Per class label, how many of the first ConfusionRanks hits that were not relevant lie on a
+/// clip of it ("(unlabelled)" for documents without a label): why a class fails.
+using Confusion = std::map<std::string, int>;
+
+/// The hits of each query the confusion counts.
+constexpr int ConfusionRanks = 10;
+
 struct QueryOutcome
 {
   std::size_t Query = 0; ///< index into the queries
   RetrievalScores Scores;
   std::vector<JudgedHit> Hits; ///< in rank order, those the protocol counts
+  Confusion FalseHits;         ///< of its first ConfusionRanks hits
+  /// False when no relevant clip is left once the protocol has left out what it leaves out (a
+  /// class of one clip, one style across styles): its scores are undefined and in no mean.
+  bool Defined() const { return this->Scores.Relevant > 0; }
 };
 
 struct ClassOutcome
 {
   std::string Label;
-  std::size_t Queries = 0;
-  RetrievalScores Mean;
+  std::size_t Queries = 0; ///< defined ones, which the mean is of
+  std::size_t LeftOut = 0; ///< queries without a relevant clip (QueryOutcome::Defined)
+  RetrievalScores Mean;    ///< of the defined queries; meaningless when Queries is 0
+  Confusion FalseHits;     ///< summed over all its queries
 };
 
 struct EvaluationReport
 {
   std::vector<QueryOutcome> Queries;
   std::vector<ClassOutcome> Classes;        ///< sorted by label
-  RetrievalScores Overall;                  ///< mean over all queries
-  double MeanAveragePrecisionOfClasses = 0; ///< mean of the classes' mean AP
+  RetrievalScores Overall;                  ///< mean over the defined queries
+  std::size_t QueriesLeftOut = 0;           ///< queries without a relevant clip
+  double MeanAveragePrecisionOfClasses = 0; ///< mean of the classes' mean AP, classes with a
+                                            ///< defined query only
 };
 
 /// Runs every query and scores it. A query's own document (Document >= 0), and those of its

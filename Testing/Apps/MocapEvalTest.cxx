@@ -345,4 +345,38 @@ TEST_F(MocapEvalTest, DistractorsAreSearchedButNeverRelevant)
   EXPECT_GT(likelyAlone.Precision, 0.95);
   EXPECT_GT(likelyAlone.Recall, 0.7);
 }
+
+// Issue 32: a class of one clip has no relevant clip once its query is left out: its scores are
+// n/a, it is in no mean, and the report says how many queries were left out; the first 10 hits'
+// false ones are told by class, in the table and in JSON.
+TEST_F(MocapEvalTest, ClassesWithoutARelevantClipAreNotApplicableAndConfusionIsShown)
+{
+  const std::string paths = "'" + DataPath("hdm05/squat1Reps") + "' '" +
+    DataPath("hdm05/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc") + "'";
+  const std::string protocol =
+    " --label-pattern 'HDM_<subject>_<label>_<take>_<rate>' --features A.kneeRightAngle";
+  const auto table = RunMocap("eval -q " + paths + protocol);
+  ASSERT_EQ(table.ExitCode, 0) << table.Err;
+  EXPECT_NE(
+    table.Out.find("kickLFront1Reps                       0        n/a     n/a"), std::string::npos)
+    << table.Out;
+  EXPECT_NE(table.Out.find("overall                              36 "), std::string::npos)
+    << table.Out;
+  EXPECT_NE(
+    table.Out.find("1 of 37 queries left out of the means: no relevant clip"), std::string::npos)
+    << table.Out;
+  EXPECT_NE(table.Out.find("false hits among the first 10 of each query, by the class they lie "
+                           "on:\nkickLFront1Reps                10 squat1Reps\n"),
+    std::string::npos)
+    << table.Out;
+  const auto json = RunMocap("eval -q " + paths + protocol + " --format json");
+  ASSERT_EQ(json.ExitCode, 0) << json.Err;
+  EXPECT_NE(json.Out.find("{\"label\": \"kickLFront1Reps\", \"queries\": 0, "
+                          "\"queries_left_out\": 1, \"precision\": null"),
+    std::string::npos)
+    << json.Out.substr(0, 600);
+  EXPECT_NE(
+    json.Out.find("\"overall\": {\"queries\": 36, \"queries_left_out\": 1"), std::string::npos);
+  EXPECT_NE(json.Out.find("\"false_hits_in_first_10\": {\"squat1Reps\": 10}"), std::string::npos);
+}
 }

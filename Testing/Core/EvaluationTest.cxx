@@ -357,4 +357,76 @@ TEST(EvaluationTest, DtwMergesTheHitsOfEveryExampleByCost)
   EXPECT_TRUE(finds(0));
   EXPECT_TRUE(finds(20));
 }
+
+// Issue 32: a query whose class has no other clip has no average precision; it is left out of
+// every mean (it counted as AP 0) and counted. Each query's false hits among its first 10 are
+// counted by the class they lie on: what tells a user why a class fails.
+TEST_F(SquatsAndKicks, QueriesWithoutARelevantClipAreLeftOutAndFalseHitsAreCounted)
+{
+  const MotionDatabase& database = *Database;
+  std::vector<EvaluationClip> clips = *Clips;
+  const std::string lonelyPath = clips.front().Path;
+  clips.front().Label.Label = "lonely"; // the only clip of its class
+  QueryOptions query;
+  query.Features = "A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent";
+  query.Mismatches = 1;
+  query.Top = 0;
+  EvaluationReport report;
+  Diagnostics diagnostics;
+  ASSERT_TRUE(EvaluateRetrieval(database, clips, clips, IndexRetriever(database, query),
+    EvaluationOptions(), report, diagnostics))
+    << diagnostics.Report();
+  ASSERT_EQ(report.Classes.size(), 3u);
+  const ClassOutcome& lonely = report.Classes[1];
+  EXPECT_EQ(lonely.Label, "lonely");
+  EXPECT_EQ(lonely.Queries, 0u);
+  EXPECT_EQ(lonely.LeftOut, 1u);
+  EXPECT_EQ(report.QueriesLeftOut, 1u);
+  EXPECT_DOUBLE_EQ(report.MeanAveragePrecisionOfClasses,
+    (report.Classes[0].Mean.AveragePrecision + report.Classes[2].Mean.AveragePrecision) / 2);
+  std::vector<RetrievalScores> defined;
+  for (const QueryOutcome& outcome : report.Queries)
+  {
+    EXPECT_EQ(outcome.Defined(), clips[outcome.Query].Path != lonelyPath);
+    if (outcome.Defined())
+    {
+      defined.push_back(outcome.Scores);
+    }
+    // The false hits counted are the first 10 hits that are not relevant, each on a class.
+    int notRelevant = 0;
+    for (std::size_t r = 0; r < outcome.Hits.size() && r < ConfusionRanks; ++r)
+    {
+      notRelevant += !outcome.Hits[r].Relevant;
+    }
+    int counted = 0;
+    for (const auto& [label, count] : outcome.FalseHits)
+    {
+      EXPECT_TRUE(label == "lonely" || label == "squat1Reps" || label == "kickLFront1Reps")
+        << label;
+      counted += count;
+    }
+    EXPECT_EQ(counted, notRelevant);
+  }
+  EXPECT_DOUBLE_EQ(
+    report.Overall.AveragePrecision, RetrievalScores::Mean(defined).AveragePrecision);
+  // The classes' confusion sums their queries'; knees and torso alone do mistake some.
+  int falseHits = 0;
+  for (const ClassOutcome& outcome : report.Classes)
+  {
+    for (const auto& [label, count] : outcome.FalseHits)
+    {
+      falseHits += count;
+    }
+  }
+  int fromQueries = 0;
+  for (const QueryOutcome& outcome : report.Queries)
+  {
+    for (const auto& [label, count] : outcome.FalseHits)
+    {
+      fromQueries += count;
+    }
+  }
+  EXPECT_EQ(falseHits, fromQueries);
+  EXPECT_GT(falseHits, 0);
+}
 }
