@@ -84,6 +84,15 @@ check(3 not in codes, "never both feet behind the other leg")
 check(segmentation.GetOutput().GetNumberOfLines() == 31 * segments.GetNumberOfRows(),
       "one polyline per joint and segment")
 
+# Set C (travel in the body's frame) through the same filter: a walk back travels backwards.
+back = mocap.compute_features(
+    mocap.read(os.path.join(data, "bandai-ds1", "data", "dataset-1_walk-back_normal_001.bvh")),
+    FeatureNames="C.travelForward,C.travelBackward")
+back_table = back.GetFrameTable()
+backwards = sum(back_table.GetValueByName(row, "C.travelBackward").ToInt()
+                for row in range(back_table.GetNumberOfRows()))
+check(backwards == back_table.GetNumberOfRows(), "C.travelBackward in every frame of a walk back")
+
 # 64 features: the codes are 64-bit integers, exact past a double's 53 bits; the segments are
 # the runs of the per-frame bits, summed here from the table's 0/1 columns.
 wide = mocap.vtkMocapFeatureFilter()

@@ -88,7 +88,8 @@ void PrintFeatureCatalog(std::ostream& out)
          "nplane(a->b; c; q) distance of q from the plane through c normal to a->b; "
          "angleJoint(a, b; c) the angle at c; angleSeg, |angleVec| angles between segments; "
          "touch(...) the smallest distance over capsules; speed(j, W) j's speed smoothed over W; "
-         "y(j) height; Documentation/Features.md has them all\n";
+         "y(j) height; vforward, vleft, speedXZ, turn the root's travel in the hips' frame; "
+         "Documentation/Features.md has them all\n";
 }
 
 } // namespace apps

@@ -78,6 +78,22 @@ ScalarTerm Diameter(std::vector<Role> points)
 {
   return Term(ScalarKind::HorizontalDiameter, std::move(points));
 }
+ScalarTerm Forward(R q, double windowMs)
+{
+  return Term(ScalarKind::ForwardVelocity, { q, R::LHip, R::RHip }, windowMs);
+}
+ScalarTerm Leftward(R q, double windowMs)
+{
+  return Term(ScalarKind::LeftwardVelocity, { q, R::LHip, R::RHip }, windowMs);
+}
+ScalarTerm HorizontalSpeed(R q, double windowMs)
+{
+  return Term(ScalarKind::HorizontalSpeed, { q }, windowMs);
+}
+ScalarTerm Turn(double windowMs)
+{
+  return Term(ScalarKind::TurnRate, { R::LHip, R::RHip }, windowMs);
+}
 
 Threshold Gt(double factor, M of = M::None)
 {
@@ -350,6 +366,24 @@ std::vector<FeatureDefinition> MakeCatalog()
     Hysteresis(Ge(3.25, M::HumerusRight), Lt(3.0, M::HumerusRight))),
   Feature("B.rootHighVel", "B.mix", "F39", "velocity", "root fast",
     { Speed(R::Root, 0) }, Hysteresis(Ge(2.3, M::HumerusRight), Lt(2.0, M::HumerusRight))),
+  // ---- Set C, travel in the hips' frame (C1-C7) --------------------------------------------------
+  // Body lengths (about the body's height) per second over a second, so that a stride's sway
+  // averages out; Bandai's walks travel 0.27-1.33 BL/s forward, walking back -0.30 to -0.75,
+  // sideways 0.06-0.43 (Retrieval.md, "Bandai Namco dataset 1 across styles").
+  Feature("C.travelForward", "C.travel", "C1", "travel", "the root travels forwards",
+    { Forward(R::Root, 1000) }, Hysteresis(Gt(0.15, M::BodyLength), Le(0.1, M::BodyLength))),
+  Feature("C.travelBackward", "C.travel", "C2", "travel", "the root travels backwards",
+    { Forward(R::Root, 1000) }, Hysteresis(Lt(-0.15, M::BodyLength), Ge(-0.1, M::BodyLength))),
+  Feature("C.travelLeft", "C.travel", "C3", "travel", "the root travels to the body's left",
+    { Leftward(R::Root, 1000) }, Hysteresis(Gt(0.1, M::BodyLength), Le(0.06, M::BodyLength))),
+  Feature("C.travelRight", "C.travel", "C4", "travel", "the root travels to the body's right",
+    { Leftward(R::Root, 1000) }, Hysteresis(Lt(-0.1, M::BodyLength), Ge(-0.06, M::BodyLength))),
+  Feature("C.travelFast", "C.travel", "C5", "travel", "the root travels fast (running)",
+    { HorizontalSpeed(R::Root, 1000) }, Hysteresis(Gt(1.5, M::BodyLength), Le(1.2, M::BodyLength))),
+  Feature("C.turnLeft", "C.travel", "C6", "turn", "the hips turn to the left",
+    { Turn(500) }, Hysteresis(Gt(45), Le(30))),
+  Feature("C.turnRight", "C.travel", "C7", "turn", "the hips turn to the right",
+    { Turn(500) }, Hysteresis(Lt(-45), Ge(-30))),
   };
 }
 // clang-format on
@@ -463,6 +497,16 @@ std::string DescribeTerm(const ScalarTerm& term, double windowOverrideMs)
       return "YBodyMax - YBodyMin";
     case ScalarKind::HorizontalDiameter:
       return "XZ diameter(" + Roles(r, 0, r.size()) + ")";
+    case ScalarKind::ForwardVelocity:
+      return "vforward(" + Roles(r, 0, 1) + "; " + Roles(r, 1, 2) + "; " +
+        Window(term.WindowMs, windowOverrideMs) + ")";
+    case ScalarKind::LeftwardVelocity:
+      return "vleft(" + Roles(r, 0, 1) + "; " + Roles(r, 1, 2) + "; " +
+        Window(term.WindowMs, windowOverrideMs) + ")";
+    case ScalarKind::HorizontalSpeed:
+      return "speedXZ(" + Roles(r, 0, 1) + ", " + Window(term.WindowMs, windowOverrideMs) + ")";
+    case ScalarKind::TurnRate:
+      return "turn(" + Roles(r, 0, 2) + "; " + Window(term.WindowMs, windowOverrideMs) + ")";
   }
   return "?";
 }

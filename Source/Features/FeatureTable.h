@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file FeatureTable.h
- * @brief The catalog of boolean relational features: set A (31 features of the 2005 papers) and
- * set B (39 motion-template features), one row per feature (features.md §3, §4).
+ * @brief The catalog of boolean relational features: set A (31 features of the 2005 papers),
+ * set B (39 motion-template features), one row per feature (features.md §3, §4), and set C (7
+ * features of travel in the body's own frame: direction, speed, turning; Features.md, "Set C").
  *
  * Every feature is a scalar of the pose (a plane distance, an angle, a speed, ...) compared with
  * body-relative thresholds: it switches on when the On test holds and, with hysteresis, stays on
  * until the Off test holds (features.md §2.2). Identifiers are `<set>.<name>`, groups
- * `A.lower`, `A.upper`, `A.mix`, `B.upper`, `B.lower`, `B.mix`.
+ * `A.lower`, `A.upper`, `A.mix`, `B.upper`, `B.lower`, `B.mix`, `C.travel`.
  */
 #ifndef mocap_FeatureTable_h
 #define mocap_FeatureTable_h
@@ -40,6 +41,11 @@ enum class ScalarKind : std::uint8_t
   NormalVelocity,     ///< smoothed velocity of q - c along the current normalize(b - a)
   VerticalExtent,     ///< max y - min y over the 24 roles
   HorizontalDiameter, ///< largest XZ distance between any two of `Points`
+  // Travel in the hips' frame (set C): left is the horizontal lhip - rhip, forward left x up.
+  ForwardVelocity,  ///< smoothed horizontal velocity of q along forward (q, lhip, rhip)
+  LeftwardVelocity, ///< smoothed horizontal velocity of q along left (q, lhip, rhip)
+  HorizontalSpeed,  ///< |smoothed horizontal velocity of q| (q)
+  TurnRate,         ///< degrees per second forward turns towards left, smoothed (lhip, rhip)
 };
 
 struct Capsule
@@ -164,7 +170,7 @@ struct FeatureDefinition
 std::string DescribeScalar(
   const FeatureDefinition& feature, QuirkVariant variant = QuirkVariant::BodyRelative);
 
-/// All 70 features, set A in the order A1..A31, then set B in paper order F1..F39.
+/// All 77 features, set A in the order A1..A31, set B in paper order F1..F39, then set C (C1..C7).
 const std::vector<FeatureDefinition>& FeatureCatalog();
 
 /// The features of a group, a whole set ("A", "B") or nothing when the name is neither.

@@ -313,6 +313,60 @@ void TermEvaluator::CapsulesWithin(
   }
 }
 
+void TermEvaluator::Travel(const ScalarTerm& term, double windowMs, double* s) const
+{
+  const std::size_t frames = static_cast<std::size_t>(this->Frames);
+  const std::vector<Role>& r = term.Points;
+  if (term.Kind == ScalarKind::HorizontalSpeed)
+  {
+    const std::vector<double> v = this->Velocity(r[0], nullptr, windowMs);
+    for (std::size_t t = 0; t < frames; ++t)
+    {
+      s[t] = std::sqrt(v[t] * v[t] + v[2 * frames + t] * v[2 * frames + t]);
+    }
+    return;
+  }
+  // Left: the horizontal hip line, unit; forward = left x up = (-left z, 0, left x).
+  const std::size_t hips = term.Kind == ScalarKind::TurnRate ? 0 : 1;
+  const PointColumns l = this->P(r[hips]), rr = this->P(r[hips + 1]);
+  std::vector<double> left(2 * frames);
+  for (std::size_t t = 0; t < frames; ++t)
+  {
+    double x = l.X[t] - rr.X[t], z = l.Z[t] - rr.Z[t];
+    const double norm = std::sqrt(x * x + z * z);
+    x = norm > 0 ? x / norm : 0.0;
+    z = norm > 0 ? z / norm : 0.0;
+    left[t] = x;
+    left[frames + t] = z;
+  }
+  if (term.Kind == ScalarKind::TurnRate)
+  {
+    // d forward / dt along left, in radians per second, is how fast forward turns to the left.
+    std::vector<double> forward(2 * frames), turn(2 * frames);
+    for (std::size_t t = 0; t < frames; ++t)
+    {
+      forward[t] = -left[frames + t];
+      forward[frames + t] = left[t];
+    }
+    const double* in[2] = { forward.data(), forward.data() + frames };
+    double* out[2] = { turn.data(), turn.data() + frames };
+    SmoothedVelocity(in, 2, this->Frames, this->M.FrameRate, windowMs, out);
+    for (std::size_t t = 0; t < frames; ++t)
+    {
+      s[t] =
+        (turn[t] * left[t] + turn[frames + t] * left[frames + t]) * 180.0 / 3.14159265358979323846;
+    }
+    return;
+  }
+  const std::vector<double> v = this->Velocity(r[0], nullptr, windowMs);
+  const bool forward = term.Kind == ScalarKind::ForwardVelocity;
+  for (std::size_t t = 0; t < frames; ++t)
+  {
+    const double vx = v[t], vz = v[2 * frames + t], lx = left[t], lz = left[frames + t];
+    s[t] = forward ? -vx * lz + vz * lx : vx * lx + vz * lz;
+  }
+}
+
 mocap_VectorClones void TermEvaluator::Evaluate(
   const ScalarTerm& term, double windowOverrideMs, bool cosines, std::vector<double>& values) const
 {
@@ -412,6 +466,12 @@ mocap_VectorClones void TermEvaluator::Evaluate(
       }
       break;
     }
+    case ScalarKind::ForwardVelocity:
+    case ScalarKind::LeftwardVelocity:
+    case ScalarKind::HorizontalSpeed:
+    case ScalarKind::TurnRate:
+      this->Travel(term, this->Window(term, windowOverrideMs), s);
+      break;
   }
 }
 

@@ -87,6 +87,8 @@ private:
   void Angle(
     PointColumns a, PointColumns b, PointColumns c, PointColumns d, bool cosines, double* s) const;
   void Capsules(const ScalarTerm& term, double* s) const;
+  // The travel kinds (set C): horizontal velocity in the hips' frame, and the turn rate.
+  void Travel(const ScalarTerm& term, double windowMs, double* s) const;
 
   const Motion& M;
   int Frames;

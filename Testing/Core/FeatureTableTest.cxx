@@ -13,10 +13,10 @@ namespace mocap
 
 TEST(FeatureTableTest, SetsAndGroupsHaveTheSpecsSizes)
 {
-  EXPECT_EQ(FeatureCatalog().size(), 70u);
+  EXPECT_EQ(FeatureCatalog().size(), 77u);
   const std::pair<const char*, std::size_t> sizes[] = { { "A", 31 }, { "A.lower", 11 },
     { "A.upper", 12 }, { "A.mix", 8 }, { "B", 39 }, { "B.upper", 14 }, { "B.lower", 12 },
-    { "B.mix", 13 } };
+    { "B.mix", 13 }, { "C", 7 }, { "C.travel", 7 } };
   for (const auto& [group, size] : sizes)
   {
     EXPECT_EQ(FeaturesOfGroup(group).size(), size) << group;
@@ -36,6 +36,8 @@ TEST(FeatureTableTest, SetsAndGroupsHaveTheSpecsSizes)
   EXPECT_EQ(FeatureCatalog()[31].Number, "F1");
   EXPECT_EQ(FeatureCatalog()[31 + 19].Id, "B.kneeRightBent");
   EXPECT_EQ(FeatureCatalog()[69].Number, "F39");
+  EXPECT_EQ(FeatureCatalog()[70].Id, "C.travelForward");
+  EXPECT_EQ(FeatureCatalog()[76].Number, "C7");
 }
 
 TEST(FeatureTableTest, OnlyTheQuirkFeaturesHaveAFaithfulVariant)

@@ -443,6 +443,81 @@ Eigen::Map<Eigen::Vector3d> PositionOf(Motion& motion, int frame, int joint)
 // Angle features are thresholded on cosines, with the angle itself computed only near a limit.
 // The right knee is bent to angles a hair on either side of both limits (110 and 120 degrees,
 // down to 1e-13 degrees off), and the bits must be those of thresholding the angles themselves.
+// Set C, travel in the body's frame (issue 32): what sets A and B cannot see. On every Bandai
+// recording of a class (15 styles, 30 walks), the fraction of frames each feature holds.
+TEST(RelationalFeaturesSemanticsTest, TravelInTheBodysFrame)
+{
+  const std::string selection = "C.travelForward,C.travelBackward,C.travelLeft,C.travelRight,"
+                                "C.travelFast,C.turnLeft,C.turnRight";
+  const auto fractions = [&](const std::string& pattern)
+  {
+    std::vector<std::vector<double>> all;
+    for (const auto& entry : std::filesystem::directory_iterator(test::DataPath("bandai-ds1/data")))
+    {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind("dataset-1_" + pattern + "_", 0) != 0 || entry.path().extension() != ".bvh")
+      {
+        continue;
+      }
+      const FeatureMatrix m = Features(test::Load("bandai-ds1/data/" + name), selection);
+      std::vector<double> on(7);
+      for (int f = 0; f < 7; ++f)
+      {
+        on[f] = CountOn(m.Column(f)) / static_cast<double>(m.FrameCount);
+      }
+      all.push_back(on);
+    }
+    return all;
+  };
+  enum
+  {
+    Forward,
+    Backward,
+    Left,
+    Right,
+    Fast,
+    TurnLeft,
+    TurnRight
+  };
+  const auto walks = fractions("walk"), back = fractions("walk-back"),
+             left = fractions("walk-left"), right = fractions("walk-right"),
+             dashes = fractions("dash");
+  ASSERT_EQ(walks.size(), 30u);
+  ASSERT_EQ(back.size(), 15u);
+  double fastWalking = 0;
+  for (const auto& on : walks)
+  {
+    EXPECT_GT(on[Forward], 0.95);
+    EXPECT_EQ(on[Backward], 0.0);
+    fastWalking += on[Fast] / walks.size();
+  }
+  EXPECT_LT(fastWalking, 0.05) << "one energetic style walks fast";
+  for (const auto& on : back)
+  {
+    EXPECT_GT(on[Backward], 0.95);
+    EXPECT_EQ(on[Forward], 0.0);
+  }
+  for (std::size_t k = 0; k < left.size(); ++k)
+  {
+    EXPECT_GT(left[k][Left], 0.5);
+    EXPECT_LT(left[k][Right], 0.05);
+    EXPECT_GT(right[k][Right], 0.5);
+    EXPECT_LT(right[k][Left], 0.05);
+  }
+  for (const auto& on : dashes)
+  {
+    EXPECT_GT(on[Fast], 0.95);
+  }
+  // HDM05's jogs in a left circle turn left, right only while they start and stop.
+  for (const std::string& path : ClassFiles("jogLeftCircle4StepsRstart"))
+  {
+    SCOPED_TRACE(path);
+    const FeatureMatrix m = Features(test::Load(path), selection);
+    EXPECT_GT(CountOn(m.Column(TurnLeft)), m.FrameCount / 5);
+    EXPECT_GT(CountOn(m.Column(TurnLeft)), 3 * CountOn(m.Column(TurnRight)));
+  }
+}
+
 TEST(RelationalFeaturesTest, AnglesAtAHairFromTheirLimitsSwitchAsTheirDegreesSay)
 {
   const Motion walk = test::Load("hdm05/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc");
