@@ -46,8 +46,9 @@ namespace mocap
 /// roles it was indexed with (RoleAssignment). 5: and the stamp of its files (RecordingStamp:
 /// u64 bytes, i64 modification time, u64 hash), for `mocap index --update`. 6: block checksums,
 /// and arrays (lists too) stored as they are used, for memory-mapping. 7: the documents' table
-/// in columns, their paths apart, so that an opening reads 20 bytes a document.
-constexpr std::uint32_t IndexFileVersion = 7;
+/// in columns, their paths apart, so that an opening reads 20 bytes a document. 8: traces of
+/// sets A, B and C (77 features; set C's travel ranks too).
+constexpr std::uint32_t IndexFileVersion = 8;
 /// Magic, version, reserved, payload size.
 constexpr std::size_t IndexHeaderBytes = 24;
 

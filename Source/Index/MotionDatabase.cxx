@@ -76,15 +76,10 @@ bool MotionDatabase::Configure(const std::vector<std::string>& groupSpecs, char 
     diagnostics.Error("index", 0, "expected at least one feature group, found none");
     return false;
   }
-  // Traces of sets A and B: set C's travel is searched on, not (yet) ranked on, so the index
-  // format and the templates keep their 70 rows.
   this->TraceFeatures.Features.clear();
   for (const FeatureDefinition& feature : FeatureCatalog())
   {
-    if (feature.Id[0] == 'A' || feature.Id[0] == 'B')
-    {
-      this->TraceFeatures.Features.push_back(&feature);
-    }
+    this->TraceFeatures.Features.push_back(&feature);
   }
   this->TraceFeatures.Variant = variant;
   return true;

@@ -48,8 +48,8 @@ public:
   QuirkVariant Variant = QuirkVariant::BodyRelative;
   DocumentTable Documents;
   std::vector<FeatureGroupIndex> Groups;
-  /// The features whose traces rank hits, whatever the groups search on: every feature of sets A
-  /// and B (70), so that ranking sees more of the motion than the search needs.
+  /// The features whose traces rank hits, whatever the groups search on: every feature of sets A,
+  /// B and C (77), so that ranking sees more of the motion than the search needs.
   FeatureSelection TraceFeatures;
   /// Per document, how decisively each trace feature holds at TraceRate (FeatureTrace.h), for
   /// ranking; empty when the index was built without them.

@@ -256,14 +256,14 @@ void RankHits(const MotionDatabase& database, HitRanking ranking, double example
 
 // Ranks on the template's values and mask instead of the example's trace, its features weighed
 // by their activity in its examples and the variation of its values.
-void RankOnTemplate(const MotionTemplate& motionTemplate, double activityExponent,
-  double variationExponent, HitRanking& ranking)
+void RankOnTemplate(const MotionTemplate& motionTemplate, const FeatureSelection& features,
+  double activityExponent, double variationExponent, HitRanking& ranking)
 {
   if (ranking.OnTraces)
   {
     ranking.Trace = motionTemplate.AsTrace();
     ranking.Mask = motionTemplate.Mask();
-    WeighFeatures(ranking, motionTemplate.Activity, activityExponent, variationExponent);
+    WeighFeatures(ranking, features, motionTemplate.Activity, activityExponent, variationExponent);
   }
 }
 
@@ -310,12 +310,12 @@ std::vector<double> RelativePowers(const std::vector<double>& values, double exp
 // their values vary over the ranking's trace. The variation tells motion from posture: a kick's
 // arms move, but an elbow that stays bent throughout is how this performer holds it, not the
 // kick, and other actors' kicks differ there most (Retrieval.md, "Distractors").
-void WeighFeatures(HitRanking& ranking, const std::vector<double>& activity,
-  double activityExponent, double variationExponent)
+void WeighFeatures(HitRanking& ranking, const FeatureSelection& features,
+  const std::vector<double>& activity, double activityExponent, double variationExponent)
 {
-  const int features = ranking.Trace.Features;
+  const int count = ranking.Trace.Features;
   if ((activityExponent <= 0 && variationExponent <= 0) || ranking.Trace.Columns == 0 ||
-    static_cast<int>(activity.size()) != features)
+    static_cast<int>(activity.size()) != count)
   {
     return;
   }
@@ -323,10 +323,12 @@ void WeighFeatures(HitRanking& ranking, const std::vector<double>& activity,
   const std::vector<double> byVariation =
     RelativePowers(FeatureVariation(ranking.Trace), variationExponent);
   ranking.Weights.assign(ranking.Trace.Stride, 0);
-  for (int f = 0; f < features; ++f)
+  for (int f = 0; f < count; ++f)
   {
-    ranking.Weights[f] =
-      static_cast<std::uint16_t>(std::lround(256.0 * byActivity[f] * byVariation[f]));
+    const bool travel = f < static_cast<int>(features.Features.size()) &&
+      features.Features[f]->Id.substr(0, 2) == "C.";
+    ranking.Weights[f] = static_cast<std::uint16_t>(
+      std::lround(256.0 * (travel ? TravelWeight : byActivity[f] * byVariation[f])));
   }
   WeighColumns(ranking.Trace.Values.data(), ranking.Trace.Columns, ranking.Trace.Stride,
     ranking.Weights, ranking.Trace.Values.data());

@@ -61,14 +61,22 @@ struct DatabaseOrder
 /// one per trace feature, FeatureActivity) and by how much their values vary over the ranking's
 /// trace (the standard deviation of each feature's row): (activity / the highest)^activityExponent
 /// x (variation / the highest)^variationExponent, so that the features a motion is about count
-/// most; 0 and 0 weigh all alike.
-void WeighFeatures(HitRanking& ranking, const std::vector<double>& activity,
-  double activityExponent, double variationExponent);
+/// most; 0 and 0 weigh all alike. Set C's travel (`features`, the trace features) weighs
+/// TravelWeight whatever its activity and variation: it holds steady through a walk, which is
+/// what tells a walk to the left from a walk.
+void WeighFeatures(HitRanking& ranking, const FeatureSelection& features,
+  const std::vector<double>& activity, double activityExponent, double variationExponent);
+
+/// The weight of set C's travel features in the ranking on traces, as a fraction of the
+/// strongest A or B feature's: 0.5 raised the class-mean AP on both the HDM05 distractor protocol
+/// (0.838 to 0.854) and Bandai across styles (0.302 to 0.324); 0.25 to 0.75 both, 2 and more lost
+/// on both (Retrieval.md, "Bandai Namco dataset 1 across styles").
+constexpr double TravelWeight = 0.5;
 
 /// Ranks on the template's values and mask instead of the example's trace, its features weighed
 /// by their activity in its examples and the variation of its values (WeighFeatures).
-void RankOnTemplate(const MotionTemplate& motionTemplate, double activityExponent,
-  double variationExponent, HitRanking& ranking);
+void RankOnTemplate(const MotionTemplate& motionTemplate, const FeatureSelection& features,
+  double activityExponent, double variationExponent, HitRanking& ranking);
 
 /// Ranks candidates best first, drops overlapping duplicates, calibrates the rest and keeps
 /// those at least `minimumRelevance` likely relevant, at most `top` (0: all). Ranked on every

@@ -563,8 +563,8 @@ bool RunTemplateQuery(const MotionDatabase& database, const MotionTemplate& moti
   {
     return false;
   }
-  RankOnTemplate(motionTemplate, options.ActivityWeighting, options.VariationWeighting,
-    searches.front().Ranking);
+  RankOnTemplate(motionTemplate, database.TraceFeatures, options.ActivityWeighting,
+    options.VariationWeighting, searches.front().Ranking);
   Describe(searches, result);
   result.Features = searched.Features;
   return SearchAndRank(
@@ -662,8 +662,8 @@ bool RunOneQuery(const MotionDatabase& database, const Motion& example, int firs
     {
       return false;
     }
-    WeighFeatures(searches.front().Ranking, described.TraceActivity, options.ActivityWeighting,
-      options.VariationWeighting);
+    WeighFeatures(searches.front().Ranking, database.TraceFeatures, described.TraceActivity,
+      options.ActivityWeighting, options.VariationWeighting);
     Describe(searches, result);
     return SearchAndRank(database, searches, options, exampleSeconds, false, result, diagnostics);
   }
@@ -702,13 +702,13 @@ bool RunOneQuery(const MotionDatabase& database, const Motion& example, int firs
   {
     MotionTemplate learnt;
     LearnTemplateOf(database, examples, TemplateOptions(), learnt);
-    RankOnTemplate(
-      learnt, options.ActivityWeighting, options.VariationWeighting, searches.front().Ranking);
+    RankOnTemplate(learnt, database.TraceFeatures, options.ActivityWeighting,
+      options.VariationWeighting, searches.front().Ranking);
     seconds = learnt.Seconds();
   }
   else
   {
-    WeighFeatures(searches.front().Ranking, examples.front().TraceActivity,
+    WeighFeatures(searches.front().Ranking, database.TraceFeatures, examples.front().TraceActivity,
       options.ActivityWeighting, options.VariationWeighting);
   }
   return SearchAndRank(database, searches, options, seconds, true, result, diagnostics);

@@ -598,7 +598,7 @@ TEST_F(MocapQueryTest, ErrorsAreOneLineAndExitTwo)
   std::fclose(file);
   const auto version = RunMocap("query " + bogus + " --example '" + DataPath(Squat) + "'");
   EXPECT_EQ(version.ExitCode, 2);
-  EXPECT_NE(version.Err.find("expected index format version 7"), std::string::npos) << version.Err;
+  EXPECT_NE(version.Err.find("expected index format version 8"), std::string::npos) << version.Err;
   std::remove(bogus.c_str());
   const auto mode = RunMocap("query " + Index + " --example x.bvh --mode fast");
   EXPECT_EQ(mode.ExitCode, 2);
@@ -808,13 +808,13 @@ TEST_F(MocapQueryTest, TemplatesAreLearntShownAndQueriedWith)
     Index);
   ASSERT_EQ(learn.ExitCode, 0) << learn.Err;
   EXPECT_NE(learn.Out.find(": 3 examples, "), std::string::npos) << learn.Out;
-  EXPECT_NE(learn.Out.find(" x 70 features, "), std::string::npos) << learn.Out;
+  EXPECT_NE(learn.Out.find(" x 77 features, "), std::string::npos) << learn.Out;
   EXPECT_NE(learn.Out.find("searches on A.footLeftLift;"), std::string::npos) << learn.Out;
 
   const auto show = RunMocap("template show " + tpl + " -o " + png + " --cell-size 4");
   ASSERT_EQ(show.ExitCode, 0) << show.Err;
   EXPECT_NE(show.Out.find("label: kickLFront1Reps\nexamples: 3\n"), std::string::npos) << show.Out;
-  EXPECT_NE(show.Out.find(" x 280 px, a row per feature"), std::string::npos) << show.Out;
+  EXPECT_NE(show.Out.find(" x 308 px, a row per feature"), std::string::npos) << show.Out;
   std::FILE* image = std::fopen(png.c_str(), "rb");
   ASSERT_NE(image, nullptr);
   char magic[4] = {};

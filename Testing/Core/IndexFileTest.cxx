@@ -101,7 +101,7 @@ TEST(IndexFileTest, DamagedFilesAreRefusedWithTheirByteOffset)
   std::string version = bytes;
   version[8] = 99;
   EXPECT_EQ(ParseError(version),
-    "db.mocapidx: byte 8: expected index format version 7 (rebuild "
+    "db.mocapidx: byte 8: expected index format version 8 (rebuild "
     "the index with this mocap), found version 99");
   EXPECT_NE(ParseError("").find("found end of file"), std::string::npos);
 }

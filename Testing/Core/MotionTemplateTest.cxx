@@ -130,7 +130,7 @@ TEST(TraceDtwTest, AlikeStretchesCostNothingAndMaskedCellsDoNotCount)
 }
 
 // The SIMD column kernels (SSE2 or AVX2, by processor), the fixed-point costs and the integer
-// DTW against a plain DTW in doubles, on 70 features (the stride of sets A and B) of random bytes;
+// DTW against a plain DTW in doubles, on 70 features (sets A and B's count) of random bytes;
 // three example columns, so that the band holds every cell.
 TEST(TraceDtwTest, FastKernelsAgreeWithAPlainDtw)
 {
@@ -256,10 +256,10 @@ TEST(MotionTemplateTest, OneExampleIsItsOwnTraceEveryCellReliable)
   const MotionTemplate learnt = LearnOf({ &kick }, diagnostics);
   EXPECT_EQ(learnt.Examples, 1);
   EXPECT_EQ(learnt.Columns, TraceColumns(kick.FrameCount, kick.FrameRate));
-  EXPECT_EQ(learnt.FeatureCount(), 70) << "every feature of sets A and B";
+  EXPECT_EQ(learnt.FeatureCount(), 77) << "every feature of sets A, B and C";
   EXPECT_EQ(learnt.MaskedFraction(), 0.0);
   EXPECT_EQ(learnt.SearchFeatures.rfind("A.footLeftLift;", 0), 0u) << learnt.SearchFeatures;
-  ASSERT_EQ(learnt.Activity.size(), 70u);
+  ASSERT_EQ(learnt.Activity.size(), 77u);
   // Its values are the example's trace.
   ExampleFeatures described;
   ASSERT_TRUE(DescribeExample(KicksAndSquats(), kick, 0, -1, described, diagnostics));
@@ -267,8 +267,8 @@ TEST(MotionTemplateTest, OneExampleIsItsOwnTraceEveryCellReliable)
   {
     for (int f = 0; f < learnt.FeatureCount(); ++f)
     {
-      ASSERT_NEAR(
-        learnt.Values[std::size_t(c) * 70 + f], described.Trace.Column(c)[f] / 255.0, 1e-6);
+      ASSERT_NEAR(learnt.Values[std::size_t(c) * learnt.FeatureCount() + f],
+        described.Trace.Column(c)[f] / 255.0, 1e-6);
     }
   }
 }
