@@ -380,4 +380,53 @@ TEST_F(MocapEvalTest, ClassesWithoutARelevantClipAreNotApplicableAndConfusionIsS
     json.Out.find("\"overall\": {\"queries\": 36, \"queries_left_out\": 1"), std::string::npos);
   EXPECT_NE(json.Out.find("\"false_hits_in_first_10\": {\"squat1Reps\": 10}"), std::string::npos);
 }
+
+// Issue 32: Bandai Namco dataset 1 across styles, the protocol the default was not tuned on, with
+// every other shared recording unlabelled in the index. Floors just under Retrieval.md's figures
+// ("Set C in the ranking": 0.325; walk back 0.47, walk 0.44); the index beats DTW (0.217).
+TEST_F(MocapEvalTest, BandaiAcrossStylesWithEverythingElseInTheIndex)
+{
+  const std::string index = "/tmp/mocap-eval-bandai-" + std::to_string(::getpid()) + ".mocapidx";
+  ASSERT_EQ(
+    RunMocap("index -q -o " + index + " '" + DataPath("hdm05") + "' '" + DataPath("cmu-bvh") +
+      "' '" + DataPath("cmu-amc") + "' '" + DataPath("bandai-ds1") + "'")
+      .ExitCode,
+    0);
+  const auto run = RunMocap("eval -q " + index +
+    " --label-pattern 'dataset-1_<label>_<subject>_<take>' --cross-subject --format csv");
+  std::remove(index.c_str());
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  std::map<std::string, std::string> ap;
+  std::istringstream lines(run.Out);
+  for (std::string line; std::getline(lines, line);)
+  {
+    const std::size_t comma = line.find(',');
+    std::size_t field = comma;
+    for (int k = 0; k < 4 && field != std::string::npos; ++k)
+    {
+      field = line.find(',', field + 1);
+    }
+    if (comma != std::string::npos && field != std::string::npos)
+    {
+      ap[line.substr(0, comma)] = line.substr(field + 1, line.find(',', field + 1) - field - 1);
+    }
+  }
+  double mean = 0;
+  int classes = 0;
+  for (const char* label : { "bow", "bye", "byebye", "dash", "guide", "run", "walk", "walk-back",
+         "walk-left", "walk-right" })
+  {
+    ASSERT_NE(ap.count(label), 0u) << label << "\n" << run.Out;
+    mean += std::stod(ap[label]);
+    ++classes;
+  }
+  mean /= classes;
+  EXPECT_GT(mean, 0.31) << run.Out;
+  EXPECT_GT(std::stod(ap["walk-back"]), 0.44);
+  EXPECT_GT(std::stod(ap["walk"]), 0.41);
+  for (const char* single : { "call", "dance-short", "kick", "punch", "respond", "slash" })
+  {
+    EXPECT_EQ(ap[single], "n/a") << single << ": one or two clips, none across styles";
+  }
+}
 }
