@@ -315,6 +315,7 @@ void TermEvaluator::CapsulesWithin(
 
 void TermEvaluator::Travel(const ScalarTerm& term, double windowMs, double* s) const
 {
+  constexpr double DegreesPerRadian = 57.29577951308232;
   const std::size_t frames = static_cast<std::size_t>(this->Frames);
   const std::vector<Role>& r = term.Points;
   if (term.Kind == ScalarKind::HorizontalSpeed)
@@ -353,8 +354,7 @@ void TermEvaluator::Travel(const ScalarTerm& term, double windowMs, double* s) c
     SmoothedVelocity(in, 2, this->Frames, this->M.FrameRate, windowMs, out);
     for (std::size_t t = 0; t < frames; ++t)
     {
-      s[t] =
-        (turn[t] * left[t] + turn[frames + t] * left[frames + t]) * 180.0 / 3.14159265358979323846;
+      s[t] = (turn[t] * left[t] + turn[frames + t] * left[frames + t]) * DegreesPerRadian;
     }
     return;
   }
