@@ -45,7 +45,8 @@ std::string IndexCommand::Usage() const
          "cannot be found) is skipped with a warning naming it and why, and the rest indexed;\n"
          "--strict fails instead. Roles are found on any humanoid rig (`mocap info --roles`\n"
          "shows how). One index per feature group: by default set A's\n"
-         "A.lower, A.upper and A.mix (set B: B.upper, B.lower, B.mix); a group is a group name or\n"
+         "A.lower, A.upper and A.mix (set B: B.upper, B.lower, B.mix) and set C's C.travel; a\n"
+         "group is a group name or\n"
          "comma-separated features, at most 16. --append adds new files to an existing index.\n"
          "The index is written to a temporary name and renamed.\n\n"
          "Example: mocap index -o hdm05.mocapidx ../shared/data/hdm05";
@@ -60,7 +61,7 @@ void IndexCommand::AddOptions(
     po::value(&this->Set)->default_value("A"),
     "feature set of the default groups: A or B")("groups", po::value(&this->Groups),
     "';'-separated feature groups, each a group name or comma-separated features (at most 16) "
-    "[Default: the set's lower, upper and mix groups]")("quirks",
+    "[Default: the set's lower, upper and mix groups, and C.travel]")("quirks",
     po::value(&this->Quirks)->default_value("body-relative"),
     "A10, A11, A27: body-relative or faithful")("append", po::bool_switch(&this->Append),
     "add new files to the existing index at -o, with its groups and quirks (--set, --groups or "

@@ -14,11 +14,12 @@ namespace mocap
 
 std::vector<std::string> MotionDatabase::DefaultGroups(char set)
 {
+  // Set C's travel beside either set: what neither sees, searched when the example travels.
   if (set == 'B')
   {
-    return { "B.upper", "B.lower", "B.mix" };
+    return { "B.upper", "B.lower", "B.mix", "C.travel" };
   }
-  return { "A.lower", "A.upper", "A.mix" };
+  return { "A.lower", "A.upper", "A.mix", "C.travel" };
 }
 
 std::vector<std::string> MotionDatabase::ParseGroups(const std::string& text, char set)

@@ -75,7 +75,7 @@ public:
   bool Configure(const std::vector<std::string>& groupSpecs, char defaultSet, QuirkVariant variant,
     Diagnostics& diagnostics);
 
-  /// Default groups: set A's lower/upper/mix, or set B's upper/lower/mix.
+  /// Default groups: set A's lower/upper/mix, or set B's upper/lower/mix, and set C's travel.
   static std::vector<std::string> DefaultGroups(char set);
   /// Group specs from ';'-separated text ("A.lower;A.kneeRightAngle,A.kneeLeftAngle"); the
   /// set's default groups when the text names none.

@@ -577,6 +577,37 @@ bool RunOneQuery(const MotionDatabase& database, const Motion& example, int firs
   const QueryOptions& options, QueryResult& result, Diagnostics& diagnostics);
 }
 
+namespace
+{
+// The automatic choice's searches plus one on the travel the example holds throughout (set C,
+// where the index has a group of it): the limbs' features find what moves like the example, the
+// travel search what travels like it, and the ranking orders the union (TravelSearchShare).
+void AddTravelSearch(const ExampleFeatures& example, FeatureChoice& choice)
+{
+  std::string travel;
+  for (const FeatureMatrix& matrix : example.Matrices)
+  {
+    for (std::size_t f = 0; f < matrix.Ids.size() && matrix.FrameCount > 0; ++f)
+    {
+      if (matrix.Ids[f].rfind("C.", 0) != 0)
+      {
+        continue;
+      }
+      const std::vector<std::uint8_t> column = matrix.Column(static_cast<int>(f));
+      const auto on = std::count(column.begin(), column.end(), std::uint8_t(1));
+      if (on >= TravelSearchShare * matrix.FrameCount)
+      {
+        travel += (travel.empty() ? "" : ",") + matrix.Ids[f];
+      }
+    }
+  }
+  if (!travel.empty() && !choice.Features.empty())
+  {
+    choice.Features += ";" + travel;
+  }
+}
+}
+
 bool CheckQueryOptions(
   const QueryOptions& options, ParameterSpelling spelling, Diagnostics& diagnostics)
 {
@@ -684,6 +715,7 @@ bool RunOneQuery(const MotionDatabase& database, const Motion& example, int firs
     }
   }
   FeatureChoice choice = ChooseSearches(examples, options.Choice, options.Searches);
+  AddTravelSearch(examples.front(), choice);
   if (!PrepareSearches(database, example, first, last, options, choice.Features,
         &examples.front().Matrices, &examples.front().Trace, searches, diagnostics) ||
     (options.RefuseExcessMismatches &&

@@ -158,6 +158,13 @@ inline constexpr ParameterRange VariationWeighting{ "--variation-weighting", "Va
 inline constexpr ParameterRange LengthPenalty{ "--length-penalty", "LengthPenalty", 0, 1 };
 }
 
+/// With automatic features, an index holding set C's travel (a `C.travel` group, by default) adds
+/// a search on the travel features the example holds in at least this share of its frames: a
+/// walk to the left finds what travels left, beside what moves its feet alike. 0.9 and 0.7 gave
+/// Bandai across styles 0.436 and 0.433 (from 0.325) and the HDM05 distractor protocol 0.855
+/// (from 0.854; Retrieval.md, "Set C in the search").
+constexpr double TravelSearchShare = 0.9;
+
 /// True when every number of `options` lies in its range (QueryRanges); otherwise false with the
 /// first that does not, named as `spelling` says. RunQuery and RunTemplateQuery check it too.
 bool CheckQueryOptions(

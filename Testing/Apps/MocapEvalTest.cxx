@@ -383,7 +383,7 @@ TEST_F(MocapEvalTest, ClassesWithoutARelevantClipAreNotApplicableAndConfusionIsS
 
 // Issue 32: Bandai Namco dataset 1 across styles, the protocol the default was not tuned on, with
 // every other shared recording unlabelled in the index. Floors just under Retrieval.md's figures
-// ("Set C in the ranking": 0.325; walk back 0.47, walk 0.44); the index beats DTW (0.217).
+// ("Set C in the search": 0.436; walk back 0.81, walk 0.67, dash 0.61); DTW reaches 0.217.
 TEST_F(MocapEvalTest, BandaiAcrossStylesWithEverythingElseInTheIndex)
 {
   const std::string index = "/tmp/mocap-eval-bandai-" + std::to_string(::getpid()) + ".mocapidx";
@@ -421,9 +421,10 @@ TEST_F(MocapEvalTest, BandaiAcrossStylesWithEverythingElseInTheIndex)
     ++classes;
   }
   mean /= classes;
-  EXPECT_GT(mean, 0.31) << run.Out;
-  EXPECT_GT(std::stod(ap["walk-back"]), 0.44);
-  EXPECT_GT(std::stod(ap["walk"]), 0.41);
+  EXPECT_GT(mean, 0.42) << run.Out;
+  EXPECT_GT(std::stod(ap["walk-back"]), 0.78);
+  EXPECT_GT(std::stod(ap["dash"]), 0.58);
+  EXPECT_GT(std::stod(ap["walk"]), 0.64);
   for (const char* single : { "call", "dance-short", "kick", "punch", "respond", "slash" })
   {
     EXPECT_EQ(ap[single], "n/a") << single << ": one or two clips, none across styles";

@@ -211,8 +211,9 @@ TEST_F(MocapQueryTest, AppendWithOtherGroupsIsRefused)
   {
     const auto run = RunMocap("index -q --append -o " + Index + " " + options + " " + more);
     EXPECT_EQ(run.ExitCode, 2) << options;
-    EXPECT_NE(run.Err.find(options.substr(0, options.find(' ')) + ": expected the groups of " +
-                Index + " to append to (A.lower;A.upper;A.mix, quirks body-relative), found "),
+    EXPECT_NE(
+      run.Err.find(options.substr(0, options.find(' ')) + ": expected the groups of " + Index +
+        " to append to (A.lower;A.upper;A.mix;C.travel, quirks body-relative), found "),
       std::string::npos)
       << run.Err;
     EXPECT_NE(run.Err.find("nothing was written"), std::string::npos) << run.Err;

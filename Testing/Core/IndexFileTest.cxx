@@ -42,8 +42,8 @@ TEST(IndexFileTest, RoundTripIsExact)
   Diagnostics diagnostics;
   ASSERT_TRUE(ParseDatabase(bytes, "db.mocapidx", loaded, diagnostics)) << diagnostics.Report();
   EXPECT_EQ(SerializeDatabase(loaded), bytes);
-  ASSERT_EQ(loaded.Groups.size(), 3u);
-  for (std::size_t g = 0; g < 3; ++g)
+  ASSERT_EQ(loaded.Groups.size(), 4u); // set A's three and set C's travel
+  for (std::size_t g = 0; g < 4; ++g)
   {
     EXPECT_EQ(
       loaded.Groups[g].Index.SegmentCodes().Copy(), database.Groups[g].Index.SegmentCodes().Copy());
