@@ -255,7 +255,8 @@ void QueryCommand::Report(const MotionDatabase& database, const std::string& pat
           << ", \"shortest_run_s\": " << JsonNumber(reason.ShortestRunSeconds)
           << ", \"activity\": " << JsonNumber(reason.Activity)
           << ", \"rank_of_activity\": " << reason.RankOfActivity
-          << ", \"decisive_features\": " << reason.Qualifying << "}";
+          << ", \"decisive_features\": " << reason.Qualifying
+          << ", \"travel_share\": " << JsonNumber(reason.TravelShare) << "}";
     }
     out << "], \"groups\": [";
     for (std::size_t g = 0; g < result.Groups.size(); ++g)
@@ -344,6 +345,13 @@ void QueryCommand::Report(const MotionDatabase& database, const std::string& pat
       << ", " << Counted(result.Mismatches, "mismatch") << "\n";
   for (const ChosenFeature& reason : result.Choice)
   {
+    if (reason.TravelShare > 0)
+    {
+      out << "  why " << reason.Id << ": the example holds it in "
+          << FormatNumber("%.0f", 100 * reason.TravelShare)
+          << " % of its frames; a search of its own finds what travels alike\n";
+      continue;
+    }
     out << "  why " << reason.Id << ": "
         << (reason.Switches > 0 ? "switches " + std::to_string(reason.Switches) +
                  (reason.Switches == 1 ? " time" : " times") + ", its shortest run " +

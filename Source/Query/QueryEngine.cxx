@@ -585,6 +585,7 @@ namespace
 void AddTravelSearch(const ExampleFeatures& example, FeatureChoice& choice)
 {
   std::string travel;
+  std::vector<ChosenFeature> held;
   for (const FeatureMatrix& matrix : example.Matrices)
   {
     for (std::size_t f = 0; f < matrix.Ids.size() && matrix.FrameCount > 0; ++f)
@@ -598,12 +599,17 @@ void AddTravelSearch(const ExampleFeatures& example, FeatureChoice& choice)
       if (on >= TravelSearchShare * matrix.FrameCount)
       {
         travel += (travel.empty() ? "" : ",") + matrix.Ids[f];
+        ChosenFeature reason;
+        reason.Id = matrix.Ids[f];
+        reason.TravelShare = static_cast<double>(on) / matrix.FrameCount;
+        held.push_back(reason);
       }
     }
   }
   if (!travel.empty() && !choice.Features.empty())
   {
     choice.Features += ";" + travel;
+    choice.Reasons.insert(choice.Reasons.end(), held.begin(), held.end());
   }
 }
 }

@@ -861,4 +861,34 @@ TEST_F(MocapQueryTest, TemplatesAreLearntShownAndQueriedWith)
   std::remove(tpl.c_str());
   std::remove(png.c_str());
 }
+
+// Issue 32: an example that travels gets a search of its own on set C's travel, and says why; a
+// walk back finds walks back first.
+TEST(MocapTravelQueryTest, AnExampleThatTravelsSearchesForWhatTravelsAlike)
+{
+  const std::string index = "/tmp/mocap-travel-" + std::to_string(::getpid()) + ".mocapidx";
+  ASSERT_EQ(RunMocap("index -q -o " + index + " '" + DataPath("bandai-ds1") + "'").ExitCode, 0);
+  const std::string example = DataPath("bandai-ds1/data/dataset-1_walk-back_normal_001.bvh");
+  const auto run = RunMocap("query " + index + " --example '" + example + "' --top 5");
+  const auto json =
+    RunMocap("query " + index + " --example '" + example + "' --top 5 --format json");
+  std::remove(index.c_str());
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  EXPECT_NE(run.Out.find("; C.travelBackward (chosen from the example)"), std::string::npos)
+    << run.Out;
+  EXPECT_NE(run.Out.find("  why C.travelBackward: the example holds it in 100 % of its frames; a "
+                         "search of its own finds what travels alike\n"),
+    std::string::npos)
+    << run.Out;
+  std::istringstream lines(run.Out.substr(run.Out.find("rank  score")));
+  std::string line;
+  std::getline(lines, line); // the header
+  for (int rank = 1; rank <= 5 && std::getline(lines, line); ++rank)
+  {
+    EXPECT_NE(line.find("dataset-1_walk-back_"), std::string::npos) << rank << ": " << line;
+  }
+  EXPECT_NE(
+    json.Out.find("{\"feature\": \"C.travelBackward\", \"switches\": 0"), std::string::npos);
+  EXPECT_NE(json.Out.find("\"travel_share\": 1}"), std::string::npos);
+}
 }
