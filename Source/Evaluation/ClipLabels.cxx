@@ -119,8 +119,8 @@ bool ClipLabels::ReadTable(const std::string& tsvPath, Diagnostics& diagnostics)
     }
     const std::string key = CanonicalPath(path.string()); // as documents are stored
     const auto [earlier, added] = rows.emplace(key, number);
-    const ClipLabel& kept = this->Table[key];
-    if (!added && (kept.Label != label.Label || kept.Subject != label.Subject))
+    const ClipLabel kept = added ? label : this->Table.at(key);
+    if (kept.Label != label.Label || kept.Subject != label.Subject)
     {
       diagnostics.Expected(tsvPath, number, "one label per recording",
         Quote(label.Label) + " for " + fields[pathColumn] + ", which line " +

@@ -63,11 +63,20 @@ std::string PercentDecoded(const std::string& uri)
 
 std::vector<std::string> SceneDependencies(const std::string& path)
 {
-  std::vector<std::string> files;
   std::string text;
   Diagnostics ignored; // a .gltf that cannot be read is the reader's to report
   if (LowerExtension(path) != ".gltf" || !CheckReadableFile(path, ignored) ||
     !ReadFileText(path, text, ignored, InputLimits().MaximumFileBytes))
+  {
+    return {};
+  }
+  return SceneDependencies(path, text);
+}
+
+std::vector<std::string> SceneDependencies(const std::string& path, const std::string& text)
+{
+  std::vector<std::string> files;
+  if (LowerExtension(path) != ".gltf")
   {
     return files;
   }

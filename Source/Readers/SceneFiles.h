@@ -19,6 +19,8 @@ namespace mocap
 /// Found by scanning the JSON text for `"uri"` members, which names more than assimp opens at
 /// worst (a uri inside an extension): a change to any of them then reads the scene again.
 std::vector<std::string> SceneDependencies(const std::string& path);
+/// The same for a .gltf whose text the caller has read already.
+std::vector<std::string> SceneDependencies(const std::string& path, const std::string& text);
 
 } // namespace mocap
 

@@ -733,7 +733,7 @@ bool ReadSceneFile(const std::string& path, Motion& motion, Diagnostics& diagnos
       importer, *files, scene, path, result, report, frameRate, limits, skeletonIndex);
   };
   std::uint64_t sceneBytes = bytes.size();
-  for (const std::string& file : SceneDependencies(path))
+  for (const std::string& file : SceneDependencies(path, bytes)) // the text read above
   {
     sceneBytes += static_cast<std::uint64_t>(std::max<std::int64_t>(0, StampOf(file).Size));
   }
