@@ -93,7 +93,7 @@ public:
   /**
    * With AutomaticFeatures: this many searches, each on the next MaximumAutomaticFeatures
    * features of the choice; the union of their candidates is ranked. `MatchedFeatures` lists
-   * them with ';' between searches. Default: 4.
+   * them with ';' between searches. Default: 5.
    */
   vtkSetMacro(Searches, int);
   vtkGetMacro(Searches, int);
@@ -266,7 +266,7 @@ protected:
   char* Features = nullptr;
   bool AutomaticFeatures = false;
   int MaximumAutomaticFeatures = 1;
-  int Searches = 4;
+  int Searches = 5;
   bool RankOnAllFeatures = true;
   bool RankOnTraces = true;
   double ActivityWeighting = 2.5;

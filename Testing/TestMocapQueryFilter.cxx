@@ -30,7 +30,7 @@ int TestMocapQueryFilter(int argc, char* argv[])
   Check(built->AddPath((data + "/hdm05/squat1Reps").c_str()) == 1, "index squats");
   Check(built->AddPath((data + "/hdm05/kickLFront1Reps").c_str()) == 1, "index kicks");
   Check(built->GetNumberOfDocuments() == 54, "54 documents");
-  Check(built->GetNumberOfGroups() == 4 && std::string(built->GetGroupName(0)) == "A.lower",
+  Check(built->GetNumberOfGroups() == 5 && std::string(built->GetGroupName(0)) == "A.lower",
     "default groups");
   const std::string file = temporary + "/TestMocapQueryFilter.mocapidx";
   Check(built->Save(file.c_str()) == 1, "save");
@@ -81,9 +81,9 @@ int TestMocapQueryFilter(int argc, char* argv[])
   query->SetFeatures(nullptr);
   query->AutomaticFeaturesOn();
   query->Update();
-  Check(
-    matched(query->GetOutput()) == "A.kneeLeftAngle;A.kneeRightAngle;A.footLeftLift;A.torsoBent",
-    "four searches of one feature by default");
+  Check(matched(query->GetOutput()) ==
+      "A.kneeLeftAngle;A.kneeRightAngle;A.footLeftLift;A.torsoBent;A.footRightLift",
+    "five searches of one feature by default");
   query->SetSearches(1);
   query->SetMaximumAutomaticFeatures(3);
   query->Update();

@@ -31,7 +31,7 @@ int TestMocapTemplateHeatMap(int argc, char* argv[])
   heat->GetOutput()->GetDimensions(dimensions);
   int columns[3];
   walks->GetOutput()->GetDimensions(columns);
-  if (dimensions[0] != 4 * columns[0] || dimensions[1] != 4 * 77)
+  if (dimensions[0] != 4 * columns[0] || dimensions[1] != 4 * 79)
   {
     std::cerr << "expected 4 px a cell, found " << dimensions[0] << " x " << dimensions[1] << "\n";
     return EXIT_FAILURE;

@@ -61,7 +61,7 @@ void IndexCommand::AddOptions(
     po::value(&this->Set)->default_value("A"),
     "feature set of the default groups: A or B")("groups", po::value(&this->Groups),
     "';'-separated feature groups, each a group name or comma-separated features (at most 16) "
-    "[Default: the set's lower, upper and mix groups, and C.travel]")("quirks",
+    "[Default: the set's lower, upper and mix groups, C.travel and C.posture]")("quirks",
     po::value(&this->Quirks)->default_value("body-relative"),
     "A10, A11, A27: body-relative or faithful")("append", po::bool_switch(&this->Append),
     "add new files to the existing index at -o, with its groups and quirks (--set, --groups or "

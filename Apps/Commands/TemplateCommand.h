@@ -39,7 +39,7 @@ private:
   char Set = 'A';
   std::string SetName = "A";
   double MaskDeviation = 0.25;
-  int Searches = 4;
+  int Searches = 5;
   int AutoFeatures = 1;
   int CellSize = 8;
   MotionInput Input;

@@ -89,6 +89,7 @@ void PrintFeatureCatalog(std::ostream& out)
          "angleJoint(a, b; c) the angle at c; angleSeg, |angleVec| angles between segments; "
          "touch(...) the smallest distance over capsules; speed(j, W) j's speed smoothed over W; "
          "y(j) height; vforward, vleft, speedXZ, turn the root's travel in the hips' frame; "
+         "lean(a->b; lhip, rhip) how far b - a leans forwards from the vertical; "
          "Documentation/Features.md has them all\n";
 }
 

@@ -94,6 +94,10 @@ ScalarTerm Turn(double windowMs)
 {
   return Term(ScalarKind::TurnRate, { R::LHip, R::RHip }, windowMs);
 }
+ScalarTerm ForwardLean(R from, R to)
+{
+  return Term(ScalarKind::ForwardLean, { from, to, R::LHip, R::RHip });
+}
 
 Threshold Gt(double factor, M of = M::None)
 {
@@ -139,6 +143,11 @@ FeatureDefinition Absolute(FeatureDefinition feature, double offset = 0.0)
 {
   feature.Absolute = true;
   feature.Offset = offset;
+  return feature;
+}
+FeatureDefinition Sharp(FeatureDefinition feature)
+{
+  feature.SharpTrace = true;
   return feature;
 }
 FeatureDefinition WithFaithful(FeatureDefinition feature, Rule faithful)
@@ -372,18 +381,30 @@ std::vector<FeatureDefinition> MakeCatalog()
   // sideways 0.06-0.43 (Retrieval.md, "Bandai Namco dataset 1 across styles").
   Feature("C.travelForward", "C.travel", "C1", "travel", "the root travels forwards",
     { Forward(R::Root, 1000) }, Hysteresis(Gt(0.15, M::BodyLength), Le(0.1, M::BodyLength))),
-  Feature("C.travelBackward", "C.travel", "C2", "travel", "the root travels backwards",
-    { Forward(R::Root, 1000) }, Hysteresis(Lt(-0.15, M::BodyLength), Ge(-0.1, M::BodyLength))),
-  Feature("C.travelLeft", "C.travel", "C3", "travel", "the root travels to the body's left",
-    { Leftward(R::Root, 1000) }, Hysteresis(Gt(0.1, M::BodyLength), Le(0.06, M::BodyLength))),
-  Feature("C.travelRight", "C.travel", "C4", "travel", "the root travels to the body's right",
-    { Leftward(R::Root, 1000) }, Hysteresis(Lt(-0.1, M::BodyLength), Ge(-0.06, M::BodyLength))),
+  // Which way the body travels or turns is traced sharply (in units of the on-threshold: walks
+  // to the left trace 0.87 on average, walks 0.22), how fast it walks forward gently (in body lengths a
+  // second: a slow walk and a fast one alike); sharp forward travel and speed cost HDM05's kicks
+  // (Retrieval.md, "Set C, sharper").
+  Sharp(Feature("C.travelBackward", "C.travel", "C2", "travel", "the root travels backwards",
+    { Forward(R::Root, 1000) }, Hysteresis(Lt(-0.15, M::BodyLength), Ge(-0.1, M::BodyLength)))),
+  Sharp(Feature("C.travelLeft", "C.travel", "C3", "travel", "the root travels to the body's left",
+    { Leftward(R::Root, 1000) }, Hysteresis(Gt(0.1, M::BodyLength), Le(0.06, M::BodyLength)))),
+  Sharp(Feature("C.travelRight", "C.travel", "C4", "travel", "the root travels to the body's right",
+    { Leftward(R::Root, 1000) }, Hysteresis(Lt(-0.1, M::BodyLength), Ge(-0.06, M::BodyLength)))),
   Feature("C.travelFast", "C.travel", "C5", "travel", "the root travels fast (running)",
     { HorizontalSpeed(R::Root, 1000) }, Hysteresis(Gt(1.5, M::BodyLength), Le(1.2, M::BodyLength))),
-  Feature("C.turnLeft", "C.travel", "C6", "turn", "the hips turn to the left",
-    { Turn(500) }, Hysteresis(Gt(45), Le(30))),
-  Feature("C.turnRight", "C.travel", "C7", "turn", "the hips turn to the right",
-    { Turn(500) }, Hysteresis(Lt(-45), Ge(-30))),
+  Sharp(Feature("C.turnLeft", "C.travel", "C6", "turn", "the hips turn to the left",
+    { Turn(500) }, Hysteresis(Gt(45), Le(30)))),
+  Sharp(Feature("C.turnRight", "C.travel", "C7", "turn", "the hips turn to the right",
+    { Turn(500) }, Hysteresis(Lt(-45), Ge(-30)))),
+  // ---- Set C, the torso's lean in the hips' frame (C8-C9) -----------------------------------------
+  // Degrees the spine (root to neck) leans from the vertical towards the hips' forward. The most
+  // over each Bandai clip: bows 23-64, waves and walks 4-27, a few guides 31-36 (Retrieval.md,
+  // "Set C, sharper"). Ranked by activity and variation like A and B: a bow's lean switches.
+  Feature("C.leanForward", "C.posture", "C8", "angle", "the torso leans forwards",
+    { ForwardLean(R::Root, R::Neck) }, Hysteresis(Gt(25), Le(18))),
+  Feature("C.leanBackward", "C.posture", "C9", "angle", "the torso leans backwards",
+    { ForwardLean(R::Root, R::Neck) }, Hysteresis(Lt(-15), Ge(-10))),
   };
 }
 // clang-format on
@@ -507,6 +528,8 @@ std::string DescribeTerm(const ScalarTerm& term, double windowOverrideMs)
       return "speedXZ(" + Roles(r, 0, 1) + ", " + Window(term.WindowMs, windowOverrideMs) + ")";
     case ScalarKind::TurnRate:
       return "turn(" + Roles(r, 0, 2) + "; " + Window(term.WindowMs, windowOverrideMs) + ")";
+    case ScalarKind::ForwardLean:
+      return "lean(" + Roles(r, 0, 1) + "->" + Roles(r, 1, 1) + "; " + Roles(r, 2, 2) + ")";
   }
   return "?";
 }
@@ -574,6 +597,14 @@ const std::vector<FeatureDefinition>& FeatureCatalog()
 {
   static const std::vector<FeatureDefinition> catalog = MakeCatalog();
   return catalog;
+}
+
+bool IsTravelFeature(std::string_view id)
+{
+  const std::vector<FeatureDefinition>& catalog = FeatureCatalog();
+  return std::any_of(catalog.begin(), catalog.end(),
+    [id](const FeatureDefinition& feature)
+    { return feature.Id == id && IsTravelFeature(feature); });
 }
 
 std::vector<const FeatureDefinition*> FeaturesOfGroup(std::string_view group)

@@ -46,6 +46,7 @@ enum class ScalarKind : std::uint8_t
   LeftwardVelocity, ///< smoothed horizontal velocity of q along left (q, lhip, rhip)
   HorizontalSpeed,  ///< |smoothed horizontal velocity of q| (q)
   TurnRate,         ///< degrees per second forward turns towards left, smoothed (lhip, rhip)
+  ForwardLean,      ///< degrees b - a leans from +Y towards forward (a, b, lhip, rhip)
 };
 
 struct Capsule
@@ -153,6 +154,11 @@ struct FeatureDefinition
   double Offset = 0.0;   ///< compare |scalar - Offset| when Absolute (B32's interval)
   Rule Default;
   bool HasFaithful = false; ///< the quirk features A10, A11, A27
+  /// The trace's margin in units of the on-threshold itself rather than of its body measure:
+  /// which way the body travels or turns decides, not how far beyond (set C's directions: on
+  /// `C.travelLeft`, Bandai's walks to the left trace 0.87 on average and its walks 0.22, where a
+  /// body length a second gave 0.59 and 0.46).
+  bool SharpTrace = false;
   Rule Faithful;
 
   const Rule& RuleFor(QuirkVariant variant) const
@@ -170,8 +176,18 @@ struct FeatureDefinition
 std::string DescribeScalar(
   const FeatureDefinition& feature, QuirkVariant variant = QuirkVariant::BodyRelative);
 
-/// All 77 features, set A in the order A1..A31, set B in paper order F1..F39, then set C (C1..C7).
+/// All 79 features, set A in the order A1..A31, set B in paper order F1..F39, then set C (C1..C9).
 const std::vector<FeatureDefinition>& FeatureCatalog();
+
+/// Set C's travel and turn: they hold steady through a walk, so the ranking weighs them by how
+/// the example travels and an automatic query searches on them apart (QueryEngine.h).
+inline constexpr std::string_view TravelGroup = "C.travel";
+inline bool IsTravelFeature(const FeatureDefinition& feature)
+{
+  return feature.Group == TravelGroup;
+}
+/// The same for a feature identifier ("C.travelLeft"); false for one not in the catalog.
+bool IsTravelFeature(std::string_view id);
 
 /// The features of a group, a whole set ("A", "B") or nothing when the name is neither.
 std::vector<const FeatureDefinition*> FeaturesOfGroup(std::string_view group);

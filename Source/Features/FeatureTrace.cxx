@@ -105,9 +105,15 @@ mocap_VectorClones void MarginEntries(const double* __restrict s, std::size_t fr
   }
 }
 
-// The unit of a feature's margin: the threshold's body measure, 30 degrees for angles, else 1.
+// The unit of a feature's margin: the threshold's body measure, 30 degrees for angles, else 1;
+// a sharp feature's (FeatureDefinition::SharpTrace) its on-threshold itself.
 double MarginUnit(const FeatureDefinition& feature, const Rule& rule, const BodyMeasures& measures)
 {
+  if (feature.SharpTrace)
+  {
+    const double limit = std::abs(rule.On.Limit(measures));
+    return limit > 0 ? limit : 1.0;
+  }
   const double unit = rule.On.Of != Measure::None ? measures[rule.On.Of]
     : feature.Type == "angle"                     ? 30.0
                                                   : 1.0;

@@ -313,6 +313,34 @@ void TermEvaluator::CapsulesWithin(
   }
 }
 
+namespace
+{
+// The unit horizontal directions (x in [0, n), z in [n, 2n)) averaged over the frames a smoothed
+// velocity of `w` frames reads (t+1-h .. t+w-h, h = ceil(w/2), cut at the ends), then normalised:
+// the hips sway with every stride, and travel read in their frame of the moment would swing from
+// side to side in a straight walk (Bandai's walks: a deviation of 0.078 body lengths a second
+// over their frames, the median over the walks; 0.05 averaged).
+std::vector<double> MeanDirections(const std::vector<double>& directions, long n, long w)
+{
+  const long h = (w + 1) / 2;
+  std::vector<double> sums(2 * (n + 1), 0.0), mean(2 * n);
+  for (long t = 0; t < n; ++t)
+  {
+    sums[t + 1] = sums[t] + directions[t];
+    sums[n + 1 + t + 1] = sums[n + 1 + t] + directions[n + t];
+  }
+  for (long t = 0; t < n; ++t)
+  {
+    const long from = std::max(0L, t + 1 - h), to = std::min(n, t + 1 - h + w);
+    const double x = sums[to] - sums[from], z = sums[n + 1 + to] - sums[n + 1 + from];
+    const double norm = std::sqrt(x * x + z * z);
+    mean[t] = norm > 0 ? x / norm : directions[t];
+    mean[n + t] = norm > 0 ? z / norm : directions[n + t];
+  }
+  return mean;
+}
+}
+
 void TermEvaluator::Travel(const ScalarTerm& term, double windowMs, double* s) const
 {
   constexpr double DegreesPerRadian = 57.29577951308232;
@@ -328,7 +356,9 @@ void TermEvaluator::Travel(const ScalarTerm& term, double windowMs, double* s) c
     return;
   }
   // Left: the horizontal hip line, unit; forward = left x up = (-left z, 0, left x).
-  const std::size_t hips = term.Kind == ScalarKind::TurnRate ? 0 : 1;
+  const std::size_t hips = term.Kind == ScalarKind::TurnRate ? 0
+    : term.Kind == ScalarKind::ForwardLean                   ? 2
+                                                             : 1;
   const PointColumns l = this->P(r[hips]), rr = this->P(r[hips + 1]);
   std::vector<double> left(2 * frames);
   for (std::size_t t = 0; t < frames; ++t)
@@ -358,6 +388,19 @@ void TermEvaluator::Travel(const ScalarTerm& term, double windowMs, double* s) c
     }
     return;
   }
+  if (term.Kind == ScalarKind::ForwardLean)
+  {
+    const PointColumns from = this->P(r[0]), to = this->P(r[1]);
+    for (std::size_t t = 0; t < frames; ++t)
+    {
+      const double x = to.X[t] - from.X[t], z = to.Z[t] - from.Z[t];
+      const double ahead = -x * left[frames + t] + z * left[t];
+      s[t] = std::atan2(ahead, to.Y[t] - from.Y[t]) * DegreesPerRadian;
+    }
+    return;
+  }
+  left = MeanDirections(
+    left, static_cast<long>(frames), VelocityWindowFrames(windowMs, this->M.FrameRate));
   const std::vector<double> v = this->Velocity(r[0], nullptr, windowMs);
   const bool forward = term.Kind == ScalarKind::ForwardVelocity;
   for (std::size_t t = 0; t < frames; ++t)
@@ -470,6 +513,7 @@ mocap_VectorClones void TermEvaluator::Evaluate(
     case ScalarKind::LeftwardVelocity:
     case ScalarKind::HorizontalSpeed:
     case ScalarKind::TurnRate:
+    case ScalarKind::ForwardLean:
       this->Travel(term, this->Window(term, windowOverrideMs), s);
       break;
   }

@@ -47,8 +47,9 @@ namespace mocap
 /// u64 bytes, i64 modification time, u64 hash), for `mocap index --update`. 6: block checksums,
 /// and arrays (lists too) stored as they are used, for memory-mapping. 7: the documents' table
 /// in columns, their paths apart, so that an opening reads 20 bytes a document. 8: traces of
-/// sets A, B and C (77 features; set C's travel ranks too).
-constexpr std::uint32_t IndexFileVersion = 8;
+/// sets A, B and C (77 features; set C's travel ranks too). 9: 79 features (set C's lean), the
+/// travel read in the hips' mean frame and traced in units of its thresholds.
+constexpr std::uint32_t IndexFileVersion = 9;
 /// Magic, version, reserved, payload size.
 constexpr std::size_t IndexHeaderBytes = 24;
 

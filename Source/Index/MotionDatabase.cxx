@@ -14,12 +14,13 @@ namespace mocap
 
 std::vector<std::string> MotionDatabase::DefaultGroups(char set)
 {
-  // Set C's travel beside either set: what neither sees, searched when the example travels.
+  // Set C beside either set: what neither sees. Travel is searched when the example travels,
+  // the torso's lean when the choice takes it (a bow).
   if (set == 'B')
   {
-    return { "B.upper", "B.lower", "B.mix", "C.travel" };
+    return { "B.upper", "B.lower", "B.mix", "C.travel", "C.posture" };
   }
-  return { "A.lower", "A.upper", "A.mix", "C.travel" };
+  return { "A.lower", "A.upper", "A.mix", "C.travel", "C.posture" };
 }
 
 std::vector<std::string> MotionDatabase::ParseGroups(const std::string& text, char set)

@@ -49,7 +49,7 @@ public:
   DocumentTable Documents;
   std::vector<FeatureGroupIndex> Groups;
   /// The features whose traces rank hits, whatever the groups search on: every feature of sets A,
-  /// B and C (77), so that ranking sees more of the motion than the search needs.
+  /// B and C (79), so that ranking sees more of the motion than the search needs.
   FeatureSelection TraceFeatures;
   /// Per document, how decisively each trace feature holds at TraceRate (FeatureTrace.h), for
   /// ranking; empty when the index was built without them.

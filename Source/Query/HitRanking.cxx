@@ -289,6 +289,17 @@ std::vector<double> FeatureVariation(const FeatureTrace& trace)
   return variation;
 }
 
+// The mean value (0 to 1) of feature `f` over the columns of a trace (at least one).
+double MeanValue(const FeatureTrace& trace, int f)
+{
+  double sum = 0;
+  for (int c = 0; c < trace.Columns; ++c)
+  {
+    sum += trace.Column(c)[f];
+  }
+  return sum / (255.0 * trace.Columns);
+}
+
 // (value / the highest)^exponent for every value; all 1 for exponent 0 or no positive value.
 std::vector<double> RelativePowers(const std::vector<double>& values, double exponent)
 {
@@ -325,10 +336,11 @@ void WeighFeatures(HitRanking& ranking, const FeatureSelection& features,
   ranking.Weights.assign(ranking.Trace.Stride, 0);
   for (int f = 0; f < count; ++f)
   {
-    const bool travel = f < static_cast<int>(features.Features.size()) &&
-      features.Features[f]->Id.substr(0, 2) == "C.";
-    ranking.Weights[f] = static_cast<std::uint16_t>(
-      std::lround(256.0 * (travel ? TravelWeight : byActivity[f] * byVariation[f])));
+    const bool travel =
+      f < static_cast<int>(features.Features.size()) && IsTravelFeature(*features.Features[f]);
+    const double weight = travel ? TravelWeight * MeanValue(ranking.Trace, f)
+                                 : std::max(MinimumFeatureWeight, byActivity[f] * byVariation[f]);
+    ranking.Weights[f] = static_cast<std::uint16_t>(std::lround(256.0 * weight));
   }
   WeighColumns(ranking.Trace.Values.data(), ranking.Trace.Columns, ranking.Trace.Stride,
     ranking.Weights, ranking.Trace.Values.data());

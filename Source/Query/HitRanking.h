@@ -60,18 +60,26 @@ struct DatabaseOrder
 /// Weighs the ranking's features by how much their body parts move in the examples (`activity`,
 /// one per trace feature, FeatureActivity) and by how much their values vary over the ranking's
 /// trace (the standard deviation of each feature's row): (activity / the highest)^activityExponent
-/// x (variation / the highest)^variationExponent, so that the features a motion is about count
-/// most; 0 and 0 weigh all alike. Set C's travel (`features`, the trace features) weighs
-/// TravelWeight whatever its activity and variation: it holds steady through a walk, which is
-/// what tells a walk to the left from a walk.
+/// x (variation / the highest)^variationExponent, at least MinimumFeatureWeight, so that the
+/// features a motion is about count most; 0 and 0 weigh all alike. Set C's travel (`features`,
+/// the trace features; IsTravelFeature) weighs TravelWeight x its mean value over the ranking's
+/// trace, whatever its activity and variation: it holds steady through a walk, and what the
+/// example travels tells a walk to the left from a walk, where what it does not travel would
+/// only punish an actor who steps where others stand.
 void WeighFeatures(HitRanking& ranking, const FeatureSelection& features,
   const std::vector<double>& activity, double activityExponent, double variationExponent);
 
-/// The weight of set C's travel features in the ranking on traces, as a fraction of the
-/// strongest A or B feature's: 0.5 raised the class-mean AP on both the HDM05 distractor protocol
-/// (0.838 to 0.854) and Bandai across styles (0.302 to 0.324); 0.25 to 0.75 both, 2 and more lost
-/// on both (Retrieval.md, "Bandai Namco dataset 1 across styles").
-constexpr double TravelWeight = 0.5;
+/// The weight of a travel feature the example holds throughout, as a fraction of the strongest
+/// A or B feature's (weights cannot exceed it). Scaled by the example's travel, on sharp travel
+/// traces, 1 gave Bandai across styles 0.488 and the HDM05 distractor protocol 0.856, 0.5 gave
+/// 0.463 and 0.856 (Retrieval.md, "Set C, sharper").
+constexpr double TravelWeight = 1.0;
+
+/// The least weight of any A, B or lean feature: a wave's idle hand still tells a wave from a
+/// wave of both hands, where (activity x variation) gives it nothing. 0.1 raised Bandai across
+/// styles 0.436 to 0.451 and the HDM05 distractor protocol 0.855 to 0.860; 0.2, 0.452 and 0.854
+/// (Retrieval.md, "Set C, sharper").
+constexpr double MinimumFeatureWeight = 0.1;
 
 /// Ranks on the template's values and mask instead of the example's trace, its features weighed
 /// by their activity in its examples and the variation of its values (WeighFeatures).

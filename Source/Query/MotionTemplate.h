@@ -72,7 +72,7 @@ struct TemplateOptions
   /// Rounds of aligning every example to the current template and averaging again.
   int Iterations = 2;
   FeatureChoiceOptions Choice; ///< how the search features are chosen from the examples
-  int Searches = 4;            ///< as QueryOptions::Searches
+  int Searches = 5;            ///< as QueryOptions::Searches
 };
 
 /// Learns a template of the examples on the database's groups. Errors: no example, frames out of

@@ -590,7 +590,7 @@ void AddTravelSearch(const ExampleFeatures& example, FeatureChoice& choice)
   {
     for (std::size_t f = 0; f < matrix.Ids.size() && matrix.FrameCount > 0; ++f)
     {
-      if (matrix.Ids[f].rfind("C.", 0) != 0)
+      if (!IsTravelFeature(matrix.Ids[f]))
       {
         continue;
       }

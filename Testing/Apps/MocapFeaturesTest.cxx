@@ -92,7 +92,7 @@ TEST(MocapFeaturesTest, ListAndErrors)
 {
   const auto list = RunMocap("features --list");
   EXPECT_EQ(list.ExitCode, 0);
-  EXPECT_EQ(TableLines(list.Out).size(), 78u); // the header and 77 features
+  EXPECT_EQ(TableLines(list.Out).size(), 80u); // the header and 79 features
   // The abbreviations of the on and off columns are spelt out after the table.
   for (const char* legend : { "\n# on, off: ", " fl_R right femur length |rhip - rknee|",
          " hw hip width |lhip - rhip|", " cl chest length |chest - neck|", "\n# scalar: " })
@@ -239,7 +239,7 @@ TEST(MocapFeaturesTest, CatalogTableInDocumentationIsCurrent)
   std::stringstream doc;
   doc << file.rdbuf();
   const auto list = TableLines(RunMocap("features --list").Out);
-  ASSERT_EQ(list.size(), 78u); // the header and sets A, B and C
+  ASSERT_EQ(list.size(), 80u); // the header and sets A, B and C
   for (std::size_t i = 1; i < list.size(); ++i)
   {
     std::vector<std::string> fields;

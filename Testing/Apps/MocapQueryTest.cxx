@@ -213,7 +213,7 @@ TEST_F(MocapQueryTest, AppendWithOtherGroupsIsRefused)
     EXPECT_EQ(run.ExitCode, 2) << options;
     EXPECT_NE(
       run.Err.find(options.substr(0, options.find(' ')) + ": expected the groups of " + Index +
-        " to append to (A.lower;A.upper;A.mix;C.travel, quirks body-relative), found "),
+        " to append to (A.lower;A.upper;A.mix;C.travel;C.posture, quirks body-relative), found "),
       std::string::npos)
       << run.Err;
     EXPECT_NE(run.Err.find("nothing was written"), std::string::npos) << run.Err;
@@ -599,7 +599,7 @@ TEST_F(MocapQueryTest, ErrorsAreOneLineAndExitTwo)
   std::fclose(file);
   const auto version = RunMocap("query " + bogus + " --example '" + DataPath(Squat) + "'");
   EXPECT_EQ(version.ExitCode, 2);
-  EXPECT_NE(version.Err.find("expected index format version 8"), std::string::npos) << version.Err;
+  EXPECT_NE(version.Err.find("expected index format version 9"), std::string::npos) << version.Err;
   std::remove(bogus.c_str());
   const auto mode = RunMocap("query " + Index + " --example x.bvh --mode fast");
   EXPECT_EQ(mode.ExitCode, 2);
@@ -726,9 +726,9 @@ TEST_F(MocapQueryTest, FeaturesAreChosenFromOneOrSeveralExamples)
   const std::string kick = "hdm05/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc";
   const auto one = RunMocap("query " + Index + " --example '" + DataPath(kick) + "' --top 3");
   ASSERT_EQ(one.ExitCode, 0) << one.Err;
-  // Four searches by default, the kicking foot's first.
+  // Five searches by default, the kicking foot's first.
   EXPECT_NE(one.Out.find("matching on A.footLeftLift; A.footRightBack; A.footLeftSideways; "
-                         "A.kneeLeftAngle (chosen from the example)"),
+                         "A.kneeLeftAngle; A.handTouch (chosen from the example)"),
     std::string::npos)
     << one.Out;
   // It says why: how the feature switches, and that its body parts move fastest.
@@ -809,13 +809,13 @@ TEST_F(MocapQueryTest, TemplatesAreLearntShownAndQueriedWith)
     Index);
   ASSERT_EQ(learn.ExitCode, 0) << learn.Err;
   EXPECT_NE(learn.Out.find(": 3 examples, "), std::string::npos) << learn.Out;
-  EXPECT_NE(learn.Out.find(" x 77 features, "), std::string::npos) << learn.Out;
+  EXPECT_NE(learn.Out.find(" x 79 features, "), std::string::npos) << learn.Out;
   EXPECT_NE(learn.Out.find("searches on A.footLeftLift;"), std::string::npos) << learn.Out;
 
   const auto show = RunMocap("template show " + tpl + " -o " + png + " --cell-size 4");
   ASSERT_EQ(show.ExitCode, 0) << show.Err;
   EXPECT_NE(show.Out.find("label: kickLFront1Reps\nexamples: 3\n"), std::string::npos) << show.Out;
-  EXPECT_NE(show.Out.find(" x 308 px, a row per feature"), std::string::npos) << show.Out;
+  EXPECT_NE(show.Out.find(" x 316 px, a row per feature"), std::string::npos) << show.Out;
   std::FILE* image = std::fopen(png.c_str(), "rb");
   ASSERT_NE(image, nullptr);
   char magic[4] = {};

@@ -157,13 +157,14 @@ TEST(AutomaticFeaturesTest, ASquatChoosesKneesAndTorsoAndWidensUntilItFindsEnoug
   ASSERT_TRUE(RunQuery(database, squat, 0, -1, automatic, result, diagnostics));
   EXPECT_EQ(result.Hits.size(), 5u);
 
-  // The default: four searches of one feature each, a knee first, find candidates among squats
+  // The default: five searches of one feature each, a knee first, find candidates among squats
   // and kicks alike; ranked on every feature's trace, the best ten are squats.
   automatic = QueryOptions();
   automatic.AutomaticFeatures = true;
   automatic.Top = 10;
   ASSERT_TRUE(RunQuery(database, squat, 0, -1, automatic, result, diagnostics));
-  EXPECT_EQ(result.Features, "A.kneeLeftAngle;A.kneeRightAngle;A.footLeftLift;A.torsoBent");
+  EXPECT_EQ(
+    result.Features, "A.kneeLeftAngle;A.kneeRightAngle;A.footLeftLift;A.torsoBent;A.footRightLift");
   ASSERT_EQ(result.Hits.size(), 10u);
   for (const FrameHit& hit : result.Hits)
   {

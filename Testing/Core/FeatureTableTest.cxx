@@ -13,10 +13,10 @@ namespace mocap
 
 TEST(FeatureTableTest, SetsAndGroupsHaveTheSpecsSizes)
 {
-  EXPECT_EQ(FeatureCatalog().size(), 77u);
+  EXPECT_EQ(FeatureCatalog().size(), 79u);
   const std::pair<const char*, std::size_t> sizes[] = { { "A", 31 }, { "A.lower", 11 },
     { "A.upper", 12 }, { "A.mix", 8 }, { "B", 39 }, { "B.upper", 14 }, { "B.lower", 12 },
-    { "B.mix", 13 }, { "C", 7 }, { "C.travel", 7 } };
+    { "B.mix", 13 }, { "C", 9 }, { "C.travel", 7 }, { "C.posture", 2 } };
   for (const auto& [group, size] : sizes)
   {
     EXPECT_EQ(FeaturesOfGroup(group).size(), size) << group;

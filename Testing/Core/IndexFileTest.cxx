@@ -42,8 +42,8 @@ TEST(IndexFileTest, RoundTripIsExact)
   Diagnostics diagnostics;
   ASSERT_TRUE(ParseDatabase(bytes, "db.mocapidx", loaded, diagnostics)) << diagnostics.Report();
   EXPECT_EQ(SerializeDatabase(loaded), bytes);
-  ASSERT_EQ(loaded.Groups.size(), 4u); // set A's three and set C's travel
-  for (std::size_t g = 0; g < 4; ++g)
+  ASSERT_EQ(loaded.Groups.size(), 5u); // set A's three, set C's travel and posture
+  for (std::size_t g = 0; g < 5; ++g)
   {
     EXPECT_EQ(
       loaded.Groups[g].Index.SegmentCodes().Copy(), database.Groups[g].Index.SegmentCodes().Copy());
@@ -101,7 +101,7 @@ TEST(IndexFileTest, DamagedFilesAreRefusedWithTheirByteOffset)
   std::string version = bytes;
   version[8] = 99;
   EXPECT_EQ(ParseError(version),
-    "db.mocapidx: byte 8: expected index format version 8 (rebuild "
+    "db.mocapidx: byte 8: expected index format version 9 (rebuild "
     "the index with this mocap), found version 99");
   EXPECT_NE(ParseError("").find("found end of file"), std::string::npos);
 }

@@ -256,10 +256,10 @@ TEST(MotionTemplateTest, OneExampleIsItsOwnTraceEveryCellReliable)
   const MotionTemplate learnt = LearnOf({ &kick }, diagnostics);
   EXPECT_EQ(learnt.Examples, 1);
   EXPECT_EQ(learnt.Columns, TraceColumns(kick.FrameCount, kick.FrameRate));
-  EXPECT_EQ(learnt.FeatureCount(), 77) << "every feature of sets A, B and C";
+  EXPECT_EQ(learnt.FeatureCount(), 79) << "every feature of sets A, B and C";
   EXPECT_EQ(learnt.MaskedFraction(), 0.0);
   EXPECT_EQ(learnt.SearchFeatures.rfind("A.footLeftLift;", 0), 0u) << learnt.SearchFeatures;
-  ASSERT_EQ(learnt.Activity.size(), 77u);
+  ASSERT_EQ(learnt.Activity.size(), 79u);
   // Its values are the example's trace.
   ExampleFeatures described;
   ASSERT_TRUE(DescribeExample(KicksAndSquats(), kick, 0, -1, described, diagnostics));

@@ -5,6 +5,7 @@
 
 #include "Features/BodyMeasures.h"
 #include "Features/FeatureTable.h"
+#include "Features/FeatureTrace.h"
 #include "Features/Primitives.h"
 #include "Features/RelationalFeatures.h"
 #include "Readers/MotionLoader.h"
@@ -516,6 +517,131 @@ TEST(RelationalFeaturesSemanticsTest, TravelInTheBodysFrame)
     EXPECT_GT(CountOn(m.Column(TurnLeft)), m.FrameCount / 5);
     EXPECT_GT(CountOn(m.Column(TurnLeft)), 3 * CountOn(m.Column(TurnRight)));
   }
+}
+
+namespace
+{
+// The Bandai recordings of a class (15 styles; 30 walks), in name order.
+std::vector<std::string> BandaiFiles(const std::string& content)
+{
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(test::DataPath("bandai-ds1/data")))
+  {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("dataset-1_" + content + "_", 0) == 0 && entry.path().extension() == ".bvh")
+    {
+      files.push_back("bandai-ds1/data/" + name);
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+const FeatureDefinition& CatalogFeature(std::string_view id)
+{
+  const std::vector<FeatureDefinition>& catalog = FeatureCatalog();
+  return *std::find_if(catalog.begin(), catalog.end(),
+    [id](const FeatureDefinition& feature) { return feature.Id == id; });
+}
+
+// The mean of one feature's trace over a recording, 0 to 1.
+double MeanTrace(const Motion& motion, const std::string& id)
+{
+  FeatureSelection selection;
+  Diagnostics diagnostics;
+  EXPECT_TRUE(ParseFeatureSelection(id, 'A', selection, diagnostics)) << diagnostics.Report();
+  FeatureMatrix matrix;
+  FeatureTrace trace;
+  EXPECT_TRUE(ComputeFeatures(motion, selection, matrix, diagnostics, &trace))
+    << diagnostics.Report();
+  double sum = 0;
+  for (int c = 0; c < trace.Columns; ++c)
+  {
+    sum += trace.Column(c)[0];
+  }
+  return trace.Columns > 0 ? sum / (255.0 * trace.Columns) : 0.0;
+}
+}
+
+// Travel is read in the hips' frame averaged over the velocity's window (Features.md, "Set C"):
+// in the frame of the moment a straight walk swings from side to side with every stride (about 0.1
+// body lengths a second on Bandai's walks), as much as a slow walk to the left travels sideways.
+// Averaged, the sideways speed of a Bandai walk varies less over its frames (the median over the
+// walks 0.05 against 0.078, the most 0.10 against 0.27), and the sideways walks' traces tell them
+// from walks sharply.
+TEST(RelationalFeaturesSemanticsTest, AStraightWalkTravelsStraightAndASidewaysOneTracesSharply)
+{
+  const FeatureDefinition& leftward = CatalogFeature("C.travelLeft");
+  double walksTrace = 0;
+  std::vector<double> deviations; // of each walk's sideways speed over its frames, BL/s
+  for (const std::string& path : BandaiFiles("walk"))
+  {
+    SCOPED_TRACE(path);
+    const Motion walk = test::Load(path);
+    const double bodyLength = BodyMeasures::FromFirstFrame(walk)[Measure::BodyLength];
+    const std::vector<double> sideways = FeatureScalar(walk, leftward);
+    double sum = 0, squares = 0;
+    for (double v : sideways)
+    {
+      sum += v / bodyLength;
+      squares += v * v / (bodyLength * bodyLength);
+    }
+    const double mean = sum / sideways.size();
+    const double deviation = std::sqrt(std::max(0.0, squares / sideways.size() - mean * mean));
+    deviations.push_back(deviation);
+    walksTrace += MeanTrace(walk, "C.travelLeft") / 30;
+  }
+  // In the frame of the moment: median 0.078 over the walks, the most 0.273; averaged, 0.05 and
+  // 0.10.
+  std::sort(deviations.begin(), deviations.end());
+  ASSERT_EQ(deviations.size(), 30u);
+  EXPECT_LT(deviations[15], 0.06);
+  EXPECT_LT(deviations.back(), 0.12);
+  double leftTrace = 0, rightTrace = 0;
+  for (const std::string& path : BandaiFiles("walk-left"))
+  {
+    leftTrace += MeanTrace(test::Load(path), "C.travelLeft") / 15;
+  }
+  for (const std::string& path : BandaiFiles("walk-right"))
+  {
+    rightTrace += MeanTrace(test::Load(path), "C.travelRight") / 15;
+  }
+  // Traced in units of the on-threshold (SharpTrace): 0.87, 0.89 and 0.22; in body lengths a
+  // second 0.59, 0.59 and 0.46.
+  EXPECT_GT(leftTrace, 0.75);
+  EXPECT_GT(rightTrace, 0.75);
+  EXPECT_LT(walksTrace, 0.25);
+}
+
+// Set C's lean (Features.md, "Set C: the torso's lean"): a bow leans forwards, a one-hand wave
+// never; walks lean only when the style stoops (an old walk).
+TEST(RelationalFeaturesSemanticsTest, ABowLeansForwardAWaveDoesNot)
+{
+  const std::string selection = "C.leanForward,C.leanBackward";
+  int leaningBows = 0;
+  for (const std::string& path : BandaiFiles("bow"))
+  {
+    SCOPED_TRACE(path);
+    const FeatureMatrix m = Features(test::Load(path), selection);
+    leaningBows += CountOn(m.Column(0)) > m.FrameCount / 10;
+    EXPECT_EQ(CountOn(m.Column(1)), 0) << "no bow leans backwards";
+  }
+  EXPECT_GE(leaningBows, 13) << "of 15 bows";
+  for (const std::string& path : BandaiFiles("bye"))
+  {
+    SCOPED_TRACE(path);
+    EXPECT_EQ(CountOn(Features(test::Load(path), selection).Column(0)), 0);
+  }
+  int leaningWalks = 0;
+  for (const std::string& path : BandaiFiles("walk"))
+  {
+    leaningWalks += CountOn(Features(test::Load(path), selection).Column(0)) > 0;
+  }
+  EXPECT_LE(leaningWalks, 2) << "of 30 walks";
+  // The scalar is the lean in degrees: a bow reaches past 25 where a wave stays under 25.
+  const Motion bow = test::Load("bandai-ds1/data/dataset-1_bow_normal_001.bvh");
+  const std::vector<double> lean = FeatureScalar(bow, CatalogFeature("C.leanForward"));
+  EXPECT_GT(*std::max_element(lean.begin(), lean.end()), 25.0);
 }
 
 TEST(RelationalFeaturesTest, AnglesAtAHairFromTheirLimitsSwitchAsTheirDegreesSay)

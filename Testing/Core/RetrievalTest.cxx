@@ -235,6 +235,6 @@ TEST(QueryEngineTest, ClearErrors)
   EXPECT_FALSE(RunQuery(db, example, 0, -1, options, result, diagnostics));
   EXPECT_EQ(diagnostics.FirstError(),
     "query: expected features of the index's groups (A.lower, "
-    "A.upper, A.mix, C.travel), found 'B.kneeRightBent'");
+    "A.upper, A.mix, C.travel, C.posture), found 'B.kneeRightBent'");
 }
 }
