@@ -227,14 +227,17 @@ void RankHits(const MotionDatabase& database, HitRanking ranking, double example
     ranked.swap(sorted);
   };
   sortHits(candidates);
-  // De-duplicate: drop a hit overlapping a better one by more than half of the shorter.
+  // Ranked: each occurrence once (TrivialMatchZone).
   if (!ranking.OnAll)
   {
-    DropOverlappingHits(candidates, 0, hits);
+    DropTrivialMatches(candidates, 0, hits);
     KeepLikelyAndTop(
       hits, Background(database, ranking, exampleSeconds, buffers), minimumRelevance, top);
     return;
   }
+  // Before the costlier DTW, of candidates overlapping by more than half of the shorter the one
+  // with fewer mismatches and a closer length; once ranked, trivial matches by the DTW's cost (a
+  // trivial match dropped by mismatches could have been the better of the two).
   DropOverlappingHits(candidates, 0, hits);
   // Costed document by document, so each document's columns are compared once.
   std::vector<std::size_t> order(hits.size());
@@ -250,6 +253,9 @@ void RankHits(const MotionDatabase& database, HitRanking ranking, double example
       HitCost(database, ranking, hits[k], buffers) + lengthPenalty * lengthRatio(hits[k]);
   }
   sortHits(hits);
+  std::vector<FrameHit> ranked;
+  ranked.swap(hits);
+  DropTrivialMatches(ranked, 0, hits);
   KeepLikelyAndTop(
     hits, Background(database, ranking, exampleSeconds, buffers), minimumRelevance, top);
 }

@@ -313,7 +313,8 @@ void Describe(const std::vector<PreparedQuery>& searches, QueryResult& result)
 }
 }
 
-void DropOverlappingHits(const std::vector<FrameHit>& hits, int top, std::vector<FrameHit>& kept)
+void DropOverlappingHits(
+  const std::vector<FrameHit>& hits, int top, std::vector<FrameHit>& kept, double fraction)
 {
   kept.clear();
   // Only hits of one document can overlap: each is compared with the kept ones of its document.
@@ -332,7 +333,9 @@ void DropOverlappingHits(const std::vector<FrameHit>& hits, int top, std::vector
         const FrameHit& other = kept[k];
         const int shorter =
           std::min(other.EndFrame - other.StartFrame, hit.EndFrame - hit.StartFrame) + 1;
-        return Overlap(other, hit) > 0.5 * shorter;
+        const int common = std::min(other.EndFrame, hit.EndFrame) -
+          std::max(other.StartFrame, hit.StartFrame) + 1; // negative: a gap
+        return common > fraction * shorter;
       });
     if (!duplicate)
     {
@@ -344,6 +347,11 @@ void DropOverlappingHits(const std::vector<FrameHit>& hits, int top, std::vector
       }
     }
   }
+}
+
+void DropTrivialMatches(const std::vector<FrameHit>& ranked, int top, std::vector<FrameHit>& kept)
+{
+  DropOverlappingHits(ranked, top, kept, -TrivialMatchZone);
 }
 
 // Mismatches beyond what the example's query can spend (two segments must match) would be
@@ -666,7 +674,7 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
   }
   std::stable_sort(hits.begin(), hits.end(),
     [](const FrameHit& a, const FrameHit& b) { return a.Score < b.Score; });
-  DropOverlappingHits(hits, options.Top, result.Hits);
+  DropTrivialMatches(hits, options.Top, result.Hits);
   result.MirroredFeatures = mirrored.Features;
   result.Statistics.Candidates += mirrored.Statistics.Candidates;
   result.Statistics.Milliseconds += mirrored.Statistics.Milliseconds;

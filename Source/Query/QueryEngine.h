@@ -187,9 +187,23 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
 bool RunTemplateQuery(const MotionDatabase& database, const MotionTemplate& motionTemplate,
   const QueryOptions& options, QueryResult& result, Diagnostics& diagnostics);
 
-/// Keeps `hits` (best first) but those overlapping a kept one by more than half of the shorter,
-/// at most `top` (0: all).
-void DropOverlappingHits(const std::vector<FrameHit>& hits, int top, std::vector<FrameHit>& kept);
+/// Keeps `hits` (best first) but those overlapping a kept one of their document by more than
+/// `fraction` of the shorter, at most `top` (0: all). A negative fraction also drops those apart
+/// from a kept one by a gap of less than -fraction of the shorter.
+void DropOverlappingHits(
+  const std::vector<FrameHit>& hits, int top, std::vector<FrameHit>& kept, double fraction = 0.5);
+
+/// A ranked hit that lies within this fraction of the shorter's length of a better hit of its
+/// document (overlapping it, or apart by a smaller gap) is a trivial match of it: the same
+/// occurrence seen a little earlier or later, as the exclusion zone of subsequence search has it
+/// (half the query's length in the matrix profile, Yeh et al., ICDM 2016). Dropped once ranked,
+/// they raised Bandai across styles 0.512 to 0.535 and the HDM05 distractor protocol 0.862 to
+/// 0.872, where dropping only hits that overlap a better one by half left 0.512 and 0.862
+/// (Retrieval.md, "Trivial matches").
+constexpr double TrivialMatchZone = 0.5;
+
+/// DropOverlappingHits of ranked hits with the TrivialMatchZone: each occurrence once.
+void DropTrivialMatches(const std::vector<FrameHit>& ranked, int top, std::vector<FrameHit>& kept);
 
 std::string_view QueryModeName(QueryMode mode);
 std::string_view QueryRankingName(QueryRanking ranking);

@@ -153,9 +153,11 @@ TEST(QueryEngineTest, LengthPenaltyAddsTheLogLengthRatio)
   ASSERT_TRUE(RunQuery(db, example, 10, 80, options, plain, diagnostics)) << diagnostics.Report();
   options.LengthPenalty = 0.5;
   ASSERT_TRUE(RunQuery(db, example, 10, 80, options, penalised, diagnostics));
-  ASSERT_EQ(plain.Hits.size(), penalised.Hits.size());
   ASSERT_GT(plain.Hits.size(), 3u);
-  int differing = 0;
+  // The penalty may change which of two trivial matches (TrivialMatchZone) stays, no more.
+  EXPECT_NEAR(
+    static_cast<double>(penalised.Hits.size()), plain.Hits.size(), 0.05 * plain.Hits.size());
+  int differing = 0, shared = 0;
   for (const FrameHit& hit : penalised.Hits)
   {
     const auto same = std::find_if(plain.Hits.begin(), plain.Hits.end(),
@@ -164,16 +166,52 @@ TEST(QueryEngineTest, LengthPenaltyAddsTheLogLengthRatio)
         return other.Document == hit.Document && other.StartFrame == hit.StartFrame &&
           other.EndFrame == hit.EndFrame;
       });
-    ASSERT_NE(same, plain.Hits.end());
+    if (same == plain.Hits.end())
+    {
+      continue;
+    }
+    ++shared;
     const double ratio = std::abs(std::log((hit.EndFrame - hit.StartFrame + 1) / 71.0));
     EXPECT_NEAR(hit.Score, same->Score + 0.5 * ratio, 1e-12);
     differing += (same - plain.Hits.begin()) != (&hit - penalised.Hits.data());
   }
+  EXPECT_GT(shared, 0.9 * penalised.Hits.size());
   EXPECT_GT(differing, 0) << "the penalty reorders some hits";
   for (std::size_t i = 1; i < penalised.Hits.size(); ++i)
   {
     EXPECT_LE(penalised.Hits[i - 1].Score, penalised.Hits[i].Score);
   }
+}
+
+// Of ranked hits, one lying within half of the shorter's length of a better hit of its document
+// (overlapping it, or after a smaller gap) is a trivial match of it and dropped; hits further
+// apart, or of other documents, stay (TrivialMatchZone).
+TEST(QueryEngineTest, TrivialMatchesOfABetterHitAreDropped)
+{
+  const auto hit = [](std::uint32_t document, int start, int end)
+  {
+    FrameHit h;
+    h.Document = document;
+    h.StartFrame = start;
+    h.EndFrame = end;
+    return h;
+  };
+  const std::vector<FrameHit> ranked = { hit(0, 100, 199), hit(0, 240, 339), hit(0, 260, 359),
+    hit(1, 100, 199), hit(0, 150, 249), hit(0, 0, 59) };
+  std::vector<FrameHit> kept;
+  DropTrivialMatches(ranked, 0, kept);
+  // 240-339 starts 40 frames after 100-199, under half of 100: dropped; 260-359, 60 after: kept;
+  // 150-249 overlaps it: dropped; 0-59 ends 40 frames before it, over half of its own 60: kept.
+  ASSERT_EQ(kept.size(), 4u);
+  EXPECT_EQ(kept[0].StartFrame, 100);
+  EXPECT_EQ(kept[1].StartFrame, 260);
+  EXPECT_EQ(kept[2].Document, 1u);
+  EXPECT_EQ(kept[3].StartFrame, 0);
+  // Overlapping by half is the rule before ranking: 240-339 stays there.
+  DropOverlappingHits(ranked, 0, kept);
+  EXPECT_EQ(kept[1].StartFrame, 240);
+  DropTrivialMatches(ranked, 2, kept);
+  EXPECT_EQ(kept.size(), 2u) << "at most top";
 }
 
 TEST(QueryEngineTest, TheExampleItselfIsAHitWithTheBestScore)
