@@ -86,9 +86,9 @@ constexpr double MinimumFeatureWeight = 0.1;
 void RankOnTemplate(const MotionTemplate& motionTemplate, const FeatureSelection& features,
   double activityExponent, double variationExponent, HitRanking& ranking);
 
-/// Ranks candidates best first, drops overlapping duplicates, calibrates the rest and keeps
-/// those at least `minimumRelevance` likely relevant, at most `top` (0: all). Ranked on every
-/// feature, only the distinct candidates cost a DTW.
+/// Ranks candidates best first, drops trivial matches (DropTrivialMatches), calibrates the rest
+/// and keeps those at least `minimumRelevance` likely relevant, at most `top` (0: all). Ranked on
+/// every feature, only the distinct candidates cost a DTW.
 void RankHits(const MotionDatabase& database, HitRanking ranking, double exampleSeconds,
   double lengthPenalty, double minimumRelevance, std::vector<FrameHit>& candidates, int top,
   std::vector<FrameHit>& hits);
