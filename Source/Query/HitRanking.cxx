@@ -235,10 +235,10 @@ void RankHits(const MotionDatabase& database, HitRanking ranking, double example
       hits, Background(database, ranking, exampleSeconds, buffers), minimumRelevance, top);
     return;
   }
-  // Before the costlier DTW, of candidates overlapping by more than half of the shorter the one
-  // with fewer mismatches and a closer length; once ranked, trivial matches by the DTW's cost (a
-  // trivial match dropped by mismatches could have been the better of the two).
-  DropOverlappingHits(candidates, 0, hits);
+  // Before the costlier DTW, of trivial matches the one with fewer mismatches and a closer length
+  // (a better guide than the DTW alone: costing every candidate lost on both protocols), then
+  // again by the DTW's cost.
+  DropTrivialMatches(candidates, 0, hits);
   // Costed document by document, so each document's columns are compared once.
   std::vector<std::size_t> order(hits.size());
   for (std::size_t k = 0; k < order.size(); ++k)

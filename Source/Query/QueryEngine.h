@@ -196,10 +196,10 @@ void DropOverlappingHits(
 /// A ranked hit that lies within this fraction of the shorter's length of a better hit of its
 /// document (overlapping it, or apart by a smaller gap) is a trivial match of it: the same
 /// occurrence seen a little earlier or later, as the exclusion zone of subsequence search has it
-/// (half the query's length in the matrix profile, Yeh et al., ICDM 2016). Dropped once ranked,
-/// they raised Bandai across styles 0.512 to 0.535 and the HDM05 distractor protocol 0.862 to
-/// 0.872, where dropping only hits that overlap a better one by half left 0.512 and 0.862
-/// (Retrieval.md, "Trivial matches").
+/// (half the query's length in the matrix profile, Yeh et al., ICDM 2016). Dropped among the
+/// candidates (by mismatches and length) and again once ranked, they raised Bandai across styles
+/// 0.512 to 0.540 and the HDM05 distractor protocol 0.862 to 0.880; once ranked only, 0.535 and
+/// 0.872 (Retrieval.md, "Trivial matches").
 constexpr double TrivialMatchZone = 0.5;
 
 /// DropOverlappingHits of ranked hits with the TrivialMatchZone: each occurrence once.

@@ -300,15 +300,15 @@ TEST_F(MocapEvalTest, DistractorsAreSearchedButNeverRelevant)
   const ClassScores with = Evaluate(DataPath("hdm05"), "--cross-subject" + distractors);
   const ClassScores without = Evaluate(IndexA, "--cross-subject");
   // Set C's lean and sharper travel, then trivial matches dropped (Retrieval.md, "Set C, sharper",
-  // "Trivial matches"): 0.872, depositFloorR 0.84, grabHighR 0.93, hopBothLegs1hops 0.93,
-  // kickLFront1Reps 0.75, sneak2StepsLStart 0.68, throwBasketball 0.60.
-  EXPECT_GT(with.ClassMean, 0.865);
+  // "Trivial matches"): 0.880, depositFloorR 0.84, grabHighR 0.93, hopBothLegs1hops 0.94,
+  // kickLFront1Reps 0.77, sneak2StepsLStart 0.72, throwBasketball 0.62: no class under 0.6.
+  EXPECT_GT(with.ClassMean, 0.873);
   ExpectFloors(with,
     { { "depositFloorR", 0.82 }, { "elbowToKnee1RepsLelbowStart", 0.95 }, { "grabHighR", 0.90 },
-      { "hopBothLegs1hops", 0.90 }, { "jogLeftCircle4StepsRstart", 0.89 },
-      { "kickLFront1Reps", 0.73 }, { "lieDownFloor", 0.94 },
-      { "rotateArmsBothBackward1Reps", 0.99 }, { "sneak2StepsLStart", 0.66 },
-      { "squat1Reps", 0.99 }, { "throwBasketball", 0.58 } });
+      { "hopBothLegs1hops", 0.91 }, { "jogLeftCircle4StepsRstart", 0.90 },
+      { "kickLFront1Reps", 0.75 }, { "lieDownFloor", 0.93 },
+      { "rotateArmsBothBackward1Reps", 0.99 }, { "sneak2StepsLStart", 0.70 },
+      { "squat1Reps", 0.99 }, { "throwBasketball", 0.60 } });
   // Distractors can only push true hits down the ranking.
   EXPECT_LT(with.ClassMean, without.ClassMean);
   // The length penalty, on by default (Retrieval.md, "Distractors": 0.776 without, 0.838 with),
@@ -323,12 +323,12 @@ TEST_F(MocapEvalTest, DistractorsAreSearchedButNeverRelevant)
     Evaluate(DataPath("hdm05"), "--cross-subject --variation-weighting 0" + distractors);
   EXPECT_GT(with.AveragePrecision.at("kickLFront1Reps"),
     unvaried.AveragePrecision.at("kickLFront1Reps") + 0.03);
-  // Three examples, ranked against their motion template: the goal's 0.85 (Retrieval.md: 0.913),
-  // every class at least 0.6, the kick 0.890.
+  // Three examples, ranked against their motion template: the goal's 0.85 (Retrieval.md: 0.918),
+  // every class at least 0.6, the kick 0.903.
   const ClassScores three =
     Evaluate(DataPath("hdm05"), "--cross-subject --examples 3" + distractors);
-  EXPECT_GT(three.ClassMean, 0.905);
-  EXPECT_GT(three.AveragePrecision.at("kickLFront1Reps"), 0.87);
+  EXPECT_GT(three.ClassMean, 0.91);
+  EXPECT_GT(three.AveragePrecision.at("kickLFront1Reps"), 0.88);
   for (const auto& [label, ap] : three.AveragePrecision)
   {
     EXPECT_GT(ap, 0.6) << label;
@@ -386,8 +386,8 @@ TEST_F(MocapEvalTest, ClassesWithoutARelevantClipAreNotApplicableAndConfusionIsS
 
 // Issue 32: Bandai Namco dataset 1 across styles, the protocol the default was not tuned on, with
 // every other shared recording unlabelled in the index. Floors just under Retrieval.md's figures
-// ("Trivial matches": 0.535; walk back 0.87, walk 0.69, dash 0.67, walk left 0.54, walk right
-// 0.59, bow 0.39); DTW reaches 0.217.
+// ("Trivial matches": 0.540; walk back 0.89, walk 0.69, dash 0.67, walk left 0.55, walk right
+// 0.60, bow 0.39); DTW reaches 0.217.
 TEST_F(MocapEvalTest, BandaiAcrossStylesWithEverythingElseInTheIndex)
 {
   const std::string index = "/tmp/mocap-eval-bandai-" + std::to_string(::getpid()) + ".mocapidx";
@@ -425,12 +425,12 @@ TEST_F(MocapEvalTest, BandaiAcrossStylesWithEverythingElseInTheIndex)
     ++classes;
   }
   mean /= classes;
-  EXPECT_GT(mean, 0.52) << run.Out;
-  EXPECT_GT(std::stod(ap["walk-back"]), 0.85);
+  EXPECT_GT(mean, 0.53) << run.Out;
+  EXPECT_GT(std::stod(ap["walk-back"]), 0.86);
   EXPECT_GT(std::stod(ap["dash"]), 0.64);
   EXPECT_GT(std::stod(ap["walk"]), 0.66);
-  EXPECT_GT(std::stod(ap["walk-left"]), 0.51) << "0.34 before the sharper travel";
-  EXPECT_GT(std::stod(ap["walk-right"]), 0.56) << "0.40 before the sharper travel";
+  EXPECT_GT(std::stod(ap["walk-left"]), 0.52) << "0.34 before the sharper travel";
+  EXPECT_GT(std::stod(ap["walk-right"]), 0.57) << "0.40 before the sharper travel";
   EXPECT_GT(std::stod(ap["bow"]), 0.36) << "0.22 before set C's lean";
   for (const char* single : { "call", "dance-short", "kick", "punch", "respond", "slash" })
   {

@@ -150,13 +150,14 @@ TEST(MocapRigsTest, MixedRigIndexAnswersAndRendersHitsFromSeveralRigs)
               Q(DataPath("cmu-bvh")))
               .ExitCode,
     0);
-  // The Mixamo walk finds walks of Bandai's and CMU's rigs besides itself.
+  // The Mixamo walk finds walks of Bandai's and CMU's rigs besides itself (ranked: the CMU walk
+  // is third, at a relevance just under the default cut-off).
   const auto query = RunMocap("query --index " + Q(index) + " --example " +
-    Q(DataPath("rigs/mixamo_freebvh.bvh")) + " --top 6");
+    Q(DataPath("rigs/mixamo_freebvh.bvh")) + " --top 6 --min-relevance 0");
   ASSERT_EQ(query.ExitCode, 0) << query.Err;
   EXPECT_NE(query.Out.find("rigs/mixamo_freebvh.bvh"), std::string::npos) << query.Out;
   EXPECT_NE(query.Out.find("bandai-ds1/"), std::string::npos) << query.Out;
-  EXPECT_NE(query.Out.find("cmu-bvh/"), std::string::npos) << query.Out;
+  EXPECT_NE(query.Out.find("cmu-bvh/07/07_01.bvh"), std::string::npos) << query.Out;
   const std::string png = folder + "/walks.png";
   const auto gallery = RunMocap("gallery --index " + Q(index) + " --example " +
     Q(DataPath("rigs/mixamo_freebvh.bvh")) + " --top 6 -o " + Q(png));

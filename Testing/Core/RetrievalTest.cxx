@@ -207,7 +207,7 @@ TEST(QueryEngineTest, TrivialMatchesOfABetterHitAreDropped)
   EXPECT_EQ(kept[1].StartFrame, 260);
   EXPECT_EQ(kept[2].Document, 1u);
   EXPECT_EQ(kept[3].StartFrame, 0);
-  // Overlapping by half is the rule before ranking: 240-339 stays there.
+  // Overlapping by half (how distinct candidates are counted while a search widens) keeps 240-339.
   DropOverlappingHits(ranked, 0, kept);
   EXPECT_EQ(kept[1].StartFrame, 240);
   DropTrivialMatches(ranked, 2, kept);
