@@ -30,6 +30,7 @@ vtkCxxSetObjectMacro(vtkMocapQueryFilter, Index, vtkMocapIndex);
 
 //------------------------------------------------------------------------------
 vtkMocapQueryFilter::vtkMocapQueryFilter()
+  : Searches(mocap::DefaultSearches)
 {
   this->SetNumberOfInputPorts(2);
 }

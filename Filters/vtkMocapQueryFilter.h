@@ -266,7 +266,7 @@ protected:
   char* Features = nullptr;
   bool AutomaticFeatures = false;
   int MaximumAutomaticFeatures = 1;
-  int Searches = 5;
+  int Searches; // mocap::DefaultSearches, set in the constructor
   bool RankOnAllFeatures = true;
   bool RankOnTraces = true;
   double ActivityWeighting = 2.5;

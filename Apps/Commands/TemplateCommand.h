@@ -9,6 +9,7 @@
 
 #include "Common/Command.h"
 #include "Common/MotionInput.h"
+#include "Query/AutomaticFeatures.h"
 
 #include <string>
 #include <vector>
@@ -39,7 +40,7 @@ private:
   char Set = 'A';
   std::string SetName = "A";
   double MaskDeviation = 0.25;
-  int Searches = 5;
+  int Searches = DefaultSearches;
   int AutoFeatures = 1;
   int CellSize = 8;
   MotionInput Input;

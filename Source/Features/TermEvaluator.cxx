@@ -341,6 +341,37 @@ std::vector<double> MeanDirections(const std::vector<double>& directions, long n
 }
 }
 
+std::vector<double> TermEvaluator::HipsLeft(Role lhip, Role rhip) const
+{
+  const std::size_t frames = static_cast<std::size_t>(this->Frames);
+  const PointColumns l = this->P(lhip), r = this->P(rhip);
+  std::vector<double> left(2 * frames);
+  for (std::size_t t = 0; t < frames; ++t)
+  {
+    const double x = l.X[t] - r.X[t], z = l.Z[t] - r.Z[t];
+    const double norm = std::sqrt(x * x + z * z);
+    left[t] = norm > 0 ? x / norm : 0.0;
+    left[frames + t] = norm > 0 ? z / norm : 0.0;
+  }
+  return left;
+}
+
+void TermEvaluator::Lean(const ScalarTerm& term, double* s) const
+{
+  constexpr double DegreesPerRadian = 57.29577951308232;
+  const std::size_t frames = static_cast<std::size_t>(this->Frames);
+  const std::vector<Role>& r = term.Points;
+  const std::vector<double> left = this->HipsLeft(r[2], r[3]);
+  const PointColumns from = this->P(r[0]), to = this->P(r[1]);
+  for (std::size_t t = 0; t < frames; ++t)
+  {
+    // Along forward = (-left z, 0, left x).
+    const double ahead =
+      -(to.X[t] - from.X[t]) * left[frames + t] + (to.Z[t] - from.Z[t]) * left[t];
+    s[t] = std::atan2(ahead, to.Y[t] - from.Y[t]) * DegreesPerRadian;
+  }
+}
+
 void TermEvaluator::Travel(const ScalarTerm& term, double windowMs, double* s) const
 {
   constexpr double DegreesPerRadian = 57.29577951308232;
@@ -355,21 +386,9 @@ void TermEvaluator::Travel(const ScalarTerm& term, double windowMs, double* s) c
     }
     return;
   }
-  // Left: the horizontal hip line, unit; forward = left x up = (-left z, 0, left x).
-  const std::size_t hips = term.Kind == ScalarKind::TurnRate ? 0
-    : term.Kind == ScalarKind::ForwardLean                   ? 2
-                                                             : 1;
-  const PointColumns l = this->P(r[hips]), rr = this->P(r[hips + 1]);
-  std::vector<double> left(2 * frames);
-  for (std::size_t t = 0; t < frames; ++t)
-  {
-    double x = l.X[t] - rr.X[t], z = l.Z[t] - rr.Z[t];
-    const double norm = std::sqrt(x * x + z * z);
-    x = norm > 0 ? x / norm : 0.0;
-    z = norm > 0 ? z / norm : 0.0;
-    left[t] = x;
-    left[frames + t] = z;
-  }
+  // Forward = left x up = (-left z, 0, left x).
+  const std::size_t hips = term.Kind == ScalarKind::TurnRate ? 0 : 1;
+  std::vector<double> left = this->HipsLeft(r[hips], r[hips + 1]);
   if (term.Kind == ScalarKind::TurnRate)
   {
     // d forward / dt along left, in radians per second, is how fast forward turns to the left.
@@ -385,17 +404,6 @@ void TermEvaluator::Travel(const ScalarTerm& term, double windowMs, double* s) c
     for (std::size_t t = 0; t < frames; ++t)
     {
       s[t] = (turn[t] * left[t] + turn[frames + t] * left[frames + t]) * DegreesPerRadian;
-    }
-    return;
-  }
-  if (term.Kind == ScalarKind::ForwardLean)
-  {
-    const PointColumns from = this->P(r[0]), to = this->P(r[1]);
-    for (std::size_t t = 0; t < frames; ++t)
-    {
-      const double x = to.X[t] - from.X[t], z = to.Z[t] - from.Z[t];
-      const double ahead = -x * left[frames + t] + z * left[t];
-      s[t] = std::atan2(ahead, to.Y[t] - from.Y[t]) * DegreesPerRadian;
     }
     return;
   }
@@ -513,8 +521,10 @@ mocap_VectorClones void TermEvaluator::Evaluate(
     case ScalarKind::LeftwardVelocity:
     case ScalarKind::HorizontalSpeed:
     case ScalarKind::TurnRate:
-    case ScalarKind::ForwardLean:
       this->Travel(term, this->Window(term, windowOverrideMs), s);
+      break;
+    case ScalarKind::ForwardLean:
+      this->Lean(term, s);
       break;
   }
 }

@@ -89,6 +89,11 @@ private:
   void Capsules(const ScalarTerm& term, double* s) const;
   // The travel kinds (set C): horizontal velocity in the hips' frame, and the turn rate.
   void Travel(const ScalarTerm& term, double windowMs, double* s) const;
+  // ForwardLean (set C): how far b - a leans towards the hips' forward, in degrees.
+  void Lean(const ScalarTerm& term, double* s) const;
+  // The unit horizontal line from rhip to lhip per frame: x in [0, frames), z in [frames, 2
+  // frames).
+  std::vector<double> HipsLeft(Role lhip, Role rhip) const;
 
   const Motion& M;
   int Frames;

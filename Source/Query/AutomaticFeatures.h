@@ -68,6 +68,12 @@ struct FeatureChoiceOptions
   int MaximumFeatures = 1;
 };
 
+/// How many searches an automatic query makes by default (QueryOptions::Searches, and a
+/// template's, TemplateOptions::Searches): 4 measured best on HDM05 with distractors
+/// (Retrieval.md, "Distractors"); with set C's lean and sharper travel 5 gained on both shared
+/// protocols ("Set C, sharper").
+constexpr int DefaultSearches = 5;
+
 /// One example clip's features: a matrix per index group, the clip's frames (inclusive), its rate.
 struct ExampleFeatures
 {

@@ -71,8 +71,8 @@ struct TemplateOptions
   double MaskDeviation = 0.25;
   /// Rounds of aligning every example to the current template and averaging again.
   int Iterations = 2;
-  FeatureChoiceOptions Choice; ///< how the search features are chosen from the examples
-  int Searches = 5;            ///< as QueryOptions::Searches
+  FeatureChoiceOptions Choice;    ///< how the search features are chosen from the examples
+  int Searches = DefaultSearches; ///< as QueryOptions::Searches
 };
 
 /// Learns a template of the examples on the database's groups. Errors: no example, frames out of

@@ -27,14 +27,15 @@ struct GroupQuery
   std::vector<std::uint64_t> FrameCodes; // the example's cropped per-frame codes
 };
 
+// Frames two hits of one document share; negative: minus the gap between them.
+int CommonFrames(const FrameHit& a, const FrameHit& b)
+{
+  return std::min(a.EndFrame, b.EndFrame) - std::max(a.StartFrame, b.StartFrame) + 1;
+}
+
 double Overlap(const FrameHit& a, const FrameHit& b)
 {
-  if (a.Document != b.Document)
-  {
-    return 0;
-  }
-  const int common = std::min(a.EndFrame, b.EndFrame) - std::max(a.StartFrame, b.StartFrame) + 1;
-  return std::max(0, common);
+  return a.Document != b.Document ? 0 : std::max(0, CommonFrames(a, b));
 }
 }
 
@@ -333,9 +334,7 @@ void DropOverlappingHits(
         const FrameHit& other = kept[k];
         const int shorter =
           std::min(other.EndFrame - other.StartFrame, hit.EndFrame - hit.StartFrame) + 1;
-        const int common = std::min(other.EndFrame, hit.EndFrame) -
-          std::max(other.StartFrame, hit.StartFrame) + 1; // negative: a gap
-        return common > fraction * shorter;
+        return CommonFrames(other, hit) > fraction * shorter;
       });
     if (!duplicate)
     {

@@ -80,9 +80,8 @@ struct QueryOptions
   FeatureChoiceOptions Choice; ///< the automatic choice's rule
   /// The automatic choice's best Choice.MaximumFeatures features search, then the next ones, up
   /// to this many searches; the union of their candidates is ranked. Several searches find what
-  /// one feature's candidates miss (Retrieval.md, "Distractors": 4 measured best; with set C's
-  /// lean and sharper travel 5 gained on both protocols, "Set C, sharper").
-  int Searches = 5;
+  /// one feature's candidates miss (DefaultSearches).
+  int Searches = DefaultSearches;
   int MinimumHits = 20;
   /// Features weigh (activity / the highest activity)^ActivityWeighting x (variation / the
   /// highest variation)^VariationWeighting in the ranking on traces (WeighFeatures): the

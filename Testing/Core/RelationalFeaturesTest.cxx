@@ -47,6 +47,47 @@ std::vector<std::string> ClassFiles(const std::string& motionClass)
   return files;
 }
 
+// The Bandai recordings of a class (15 styles; 30 walks), in name order.
+std::vector<std::string> BandaiFiles(const std::string& content)
+{
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(test::DataPath("bandai-ds1/data")))
+  {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("dataset-1_" + content + "_", 0) == 0 && entry.path().extension() == ".bvh")
+    {
+      files.push_back("bandai-ds1/data/" + name);
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+const FeatureDefinition& CatalogFeature(std::string_view id)
+{
+  const std::vector<FeatureDefinition>& catalog = FeatureCatalog();
+  return *std::find_if(catalog.begin(), catalog.end(),
+    [id](const FeatureDefinition& feature) { return feature.Id == id; });
+}
+
+// The mean of one feature's trace over a recording, 0 to 1.
+double MeanTrace(const Motion& motion, const std::string& id)
+{
+  FeatureSelection selection;
+  Diagnostics diagnostics;
+  EXPECT_TRUE(ParseFeatureSelection(id, 'A', selection, diagnostics)) << diagnostics.Report();
+  FeatureMatrix matrix;
+  FeatureTrace trace;
+  EXPECT_TRUE(ComputeFeatures(motion, selection, matrix, diagnostics, &trace))
+    << diagnostics.Report();
+  double sum = 0;
+  for (int c = 0; c < trace.Columns; ++c)
+  {
+    sum += trace.Column(c)[0];
+  }
+  return trace.Columns > 0 ? sum / (255.0 * trace.Columns) : 0.0;
+}
+
 int CountOn(const std::vector<std::uint8_t>& column)
 {
   int count = 0;
@@ -453,14 +494,9 @@ TEST(RelationalFeaturesSemanticsTest, TravelInTheBodysFrame)
   const auto fractions = [&](const std::string& pattern)
   {
     std::vector<std::vector<double>> all;
-    for (const auto& entry : std::filesystem::directory_iterator(test::DataPath("bandai-ds1/data")))
+    for (const std::string& path : BandaiFiles(pattern))
     {
-      const std::string name = entry.path().filename().string();
-      if (name.rfind("dataset-1_" + pattern + "_", 0) != 0 || entry.path().extension() != ".bvh")
-      {
-        continue;
-      }
-      const FeatureMatrix m = Features(test::Load("bandai-ds1/data/" + name), selection);
+      const FeatureMatrix m = Features(test::Load(path), selection);
       std::vector<double> on(7);
       for (int f = 0; f < 7; ++f)
       {
@@ -517,50 +553,6 @@ TEST(RelationalFeaturesSemanticsTest, TravelInTheBodysFrame)
     EXPECT_GT(CountOn(m.Column(TurnLeft)), m.FrameCount / 5);
     EXPECT_GT(CountOn(m.Column(TurnLeft)), 3 * CountOn(m.Column(TurnRight)));
   }
-}
-
-namespace
-{
-// The Bandai recordings of a class (15 styles; 30 walks), in name order.
-std::vector<std::string> BandaiFiles(const std::string& content)
-{
-  std::vector<std::string> files;
-  for (const auto& entry : std::filesystem::directory_iterator(test::DataPath("bandai-ds1/data")))
-  {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind("dataset-1_" + content + "_", 0) == 0 && entry.path().extension() == ".bvh")
-    {
-      files.push_back("bandai-ds1/data/" + name);
-    }
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
-const FeatureDefinition& CatalogFeature(std::string_view id)
-{
-  const std::vector<FeatureDefinition>& catalog = FeatureCatalog();
-  return *std::find_if(catalog.begin(), catalog.end(),
-    [id](const FeatureDefinition& feature) { return feature.Id == id; });
-}
-
-// The mean of one feature's trace over a recording, 0 to 1.
-double MeanTrace(const Motion& motion, const std::string& id)
-{
-  FeatureSelection selection;
-  Diagnostics diagnostics;
-  EXPECT_TRUE(ParseFeatureSelection(id, 'A', selection, diagnostics)) << diagnostics.Report();
-  FeatureMatrix matrix;
-  FeatureTrace trace;
-  EXPECT_TRUE(ComputeFeatures(motion, selection, matrix, diagnostics, &trace))
-    << diagnostics.Report();
-  double sum = 0;
-  for (int c = 0; c < trace.Columns; ++c)
-  {
-    sum += trace.Column(c)[0];
-  }
-  return trace.Columns > 0 ? sum / (255.0 * trace.Columns) : 0.0;
-}
 }
 
 // Travel is read in the hips' frame averaged over the velocity's window (Features.md, "Set C"):
