@@ -24,13 +24,149 @@
 
 #include "Core/Motion.h"
 #include "Query/QueryEngine.h"
+#include "Query/QueryParameters.h"
+
+class vtkMocapQueryFilter::vtkInternals
+{
+public:
+  // The query as the core runs it; its defaults are `mocap query`'s (QueryParameters.h).
+  mocap::QueryOptions Options;
+  // FixedPositions as set, parsed by the table when the filter runs.
+  std::string FixedPositions;
+};
 
 vtkStandardNewMacro(vtkMocapQueryFilter);
 vtkCxxSetObjectMacro(vtkMocapQueryFilter, Index, vtkMocapIndex);
 
+// A property over a member of the core's QueryOptions (`Cast` from the property's type).
+#define vtkMocapQueryProperty(Name, Type, Member, Cast)                                            \
+  void vtkMocapQueryFilter::Set##Name(Type value)                                                  \
+  {                                                                                                \
+    const auto stored = Cast(value);                                                               \
+    if (this->Internals->Options.Member != stored)                                                 \
+    {                                                                                              \
+      this->Internals->Options.Member = stored;                                                    \
+      this->Modified();                                                                            \
+    }                                                                                              \
+  }                                                                                                \
+  Type vtkMocapQueryFilter::Get##Name()                                                            \
+  {                                                                                                \
+    return static_cast<Type>(this->Internals->Options.Member);                                     \
+  }
+
+namespace
+{
+template <typename T>
+T Same(T value)
+{
+  return value;
+}
+mocap::QueryMode AsMode(int mode)
+{
+  return static_cast<mocap::QueryMode>(mode);
+}
+mocap::QueryRanking AsRanking(int ranking)
+{
+  return static_cast<mocap::QueryRanking>(ranking);
+}
+mocap::FeatureOrder AsOrder(int order)
+{
+  return static_cast<mocap::FeatureOrder>(order);
+}
+}
+
+vtkMocapQueryProperty(MaximumAutomaticFeatures, int, Choice.MaximumFeatures, Same);
+vtkMocapQueryProperty(Searches, int, Searches, Same);
+vtkMocapQueryProperty(Ranking, int, Ranking, AsRanking);
+vtkMocapQueryProperty(ActivityWeighting, double, ActivityWeighting, Same);
+vtkMocapQueryProperty(VariationWeighting, double, VariationWeighting, Same);
+vtkMocapQueryProperty(AutomaticFeatureOrder, int, Choice.Order, AsOrder);
+vtkMocapQueryProperty(Mirror, bool, Mirror, Same);
+vtkMocapQueryProperty(LengthPenalty, double, LengthPenalty, Same);
+vtkMocapQueryProperty(Mode, int, Mode, AsMode);
+vtkMocapQueryProperty(Mismatches, int, Mismatches, Same);
+vtkMocapQueryProperty(RefuseExcessMismatches, bool, RefuseExcessMismatches, Same);
+vtkMocapQueryProperty(Top, int, Top, Same);
+vtkMocapQueryProperty(MinimumRelevance, double, MinimumRelevance, Same);
+
+//------------------------------------------------------------------------------
+void vtkMocapQueryFilter::SetFeatures(const char* features)
+{
+  const std::string text = features ? features : "";
+  if (this->Internals->Options.Features != text)
+  {
+    this->Internals->Options.Features = text;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+const char* vtkMocapQueryFilter::GetFeatures()
+{
+  return this->Internals->Options.Features.c_str();
+}
+
+//------------------------------------------------------------------------------
+void vtkMocapQueryFilter::SetFixedPositions(const char* positions)
+{
+  const std::string text = positions ? positions : "";
+  if (this->Internals->FixedPositions != text)
+  {
+    this->Internals->FixedPositions = text;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+const char* vtkMocapQueryFilter::GetFixedPositions()
+{
+  return this->Internals->FixedPositions.c_str();
+}
+
+//------------------------------------------------------------------------------
+bool vtkMocapQueryFilter::SetParameter(const char* key, const char* value)
+{
+  mocap::Diagnostics diagnostics;
+  mocap::QueryOptions options = this->Internals->Options;
+  const std::string name = key ? key : "";
+  const std::string text = value ? value : "";
+  if (!mocap::SetParameter(
+        mocap::QueryParameters(), options, name, text, mocap::ParameterSpelling::Key, diagnostics))
+  {
+    vtkErrorMacro(<< diagnostics.FirstError());
+    return false;
+  }
+  if (name == "fixed-positions")
+  {
+    this->SetFixedPositions(text.c_str()); // kept as text, parsed again when the filter runs
+    return true;
+  }
+  const auto* entry =
+    mocap::FindParameter(mocap::QueryParameters(), name, mocap::ParameterSpelling::Key);
+  if (entry->Get(options) != entry->Get(this->Internals->Options))
+  {
+    this->Internals->Options = options;
+    this->Modified();
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkMocapQueryFilter::GetParameter(const char* key)
+{
+  const std::string name = key ? key : "";
+  if (name == "fixed-positions")
+  {
+    return this->Internals->FixedPositions;
+  }
+  const auto* entry =
+    mocap::FindParameter(mocap::QueryParameters(), name, mocap::ParameterSpelling::Key);
+  return entry ? entry->Get(this->Internals->Options) : std::string();
+}
+
 //------------------------------------------------------------------------------
 vtkMocapQueryFilter::vtkMocapQueryFilter()
-  : Searches(mocap::DefaultSearches)
+  : Internals(new vtkInternals)
 {
   this->SetNumberOfInputPorts(2);
 }
@@ -39,8 +175,7 @@ vtkMocapQueryFilter::vtkMocapQueryFilter()
 vtkMocapQueryFilter::~vtkMocapQueryFilter()
 {
   this->SetIndex(nullptr);
-  this->SetFeatures(nullptr);
-  this->SetFixedPositions(nullptr);
+  delete this->Internals;
 }
 
 //------------------------------------------------------------------------------
@@ -50,36 +185,21 @@ void vtkMocapQueryFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Index: " << this->Index << "\n";
   os << indent << "FirstFrame: " << this->FirstFrame << "\n";
   os << indent << "LastFrame: " << this->LastFrame << "\n";
-  os << indent << "Features: " << (this->Features ? this->Features : "(all)") << "\n";
-  os << indent << "AutomaticFeatures: " << (this->AutomaticFeatures ? "On" : "Off") << "\n";
-  os << indent << "MaximumAutomaticFeatures: " << this->MaximumAutomaticFeatures << "\n";
-  os << indent << "Searches: " << this->Searches << "\n";
-  os << indent << "MinimumRelevance: " << this->MinimumRelevance << "\n";
-  os << indent << "RankOnAllFeatures: " << (this->RankOnAllFeatures ? "On" : "Off") << "\n";
-  os << indent << "RankOnTraces: " << (this->RankOnTraces ? "On" : "Off") << "\n";
-  os << indent << "ActivityWeighting: " << this->ActivityWeighting << "\n";
-  os << indent << "VariationWeighting: " << this->VariationWeighting << "\n";
-  os << indent << "LengthPenalty: " << this->LengthPenalty << "\n";
-  os << indent << "Mirror: " << (this->Mirror ? "On" : "Off") << "\n";
-  os << indent << "AutomaticFeatureOrder: "
-     << (this->AutomaticFeatureOrder == STEADINESS ? "STEADINESS" : "ACTIVITY") << "\n";
+  // Every query parameter, by its property name, as the command line spells its value.
+  for (const auto& entry : mocap::QueryParameters())
+  {
+    const std::string value = this->GetParameter(entry.Key.c_str());
+    os << indent << entry.Property << ": "
+       << (value.empty() ? "(" + entry.EmptyDefault + ")" : value) << "\n";
+  }
+  os << indent << "RefuseExcessMismatches: " << (this->GetRefuseExcessMismatches() ? "On" : "Off")
+     << "\n";
   os << indent << "MoreExamples: " << this->GetNumberOfInputConnections(1) << "\n";
   for (int e = 0; e < this->GetNumberOfInputConnections(1); ++e)
   {
     os << indent.GetNextIndent() << "Frames of " << e << ": " << this->GetMoreExampleFirstFrame(e)
        << ", " << this->GetMoreExampleLastFrame(e) << "\n";
   }
-  os << indent << "Mode: "
-     << (this->Mode == EXACT      ? "EXACT"
-            : this->Mode == FUZZY ? "FUZZY"
-                                  : "ADAPTIVE")
-     << "\n";
-  os << indent << "Mismatches: " << this->Mismatches << "\n";
-  os << indent << "RefuseExcessMismatches: " << (this->RefuseExcessMismatches ? "On" : "Off")
-     << "\n";
-  os << indent << "FixedPositions: " << (this->FixedPositions ? this->FixedPositions : "(none)")
-     << "\n";
-  os << indent << "Top: " << this->Top << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -173,40 +293,14 @@ int vtkMocapQueryFilter::RequestData(
   }
   mocap::Diagnostics diagnostics;
   mocap::Motion example;
-  mocap::QueryOptions options;
-  options.Mode = this->Mode == EXACT ? mocap::QueryMode::Exact
-    : this->Mode == FUZZY            ? mocap::QueryMode::Fuzzy
-                                     : mocap::QueryMode::Adaptive;
-  options.Features = this->Features ? this->Features : "";
-  options.AutomaticFeatures = this->AutomaticFeatures;
-  options.Choice.MaximumFeatures = this->MaximumAutomaticFeatures;
-  options.Searches = this->Searches;
-  options.MinimumRelevance = this->MinimumRelevance;
-  options.ActivityWeighting = this->ActivityWeighting;
-  options.VariationWeighting = this->VariationWeighting;
-  options.Ranking = !this->RankOnAllFeatures ? mocap::QueryRanking::ChosenFeatures
-    : this->RankOnTraces                     ? mocap::QueryRanking::Traces
-                                             : mocap::QueryRanking::AllFeatures;
-  options.LengthPenalty = this->LengthPenalty;
-  options.Mirror = this->Mirror;
-  options.Choice.Order = this->AutomaticFeatureOrder == STEADINESS ? mocap::FeatureOrder::Steadiness
-                                                                   : mocap::FeatureOrder::Activity;
-  options.Mismatches = this->Mismatches;
-  options.RefuseExcessMismatches = this->RefuseExcessMismatches;
-  options.Top = this->Top;
-  if (!mocap::ParseFixedPositions(
-        this->FixedPositions ? this->FixedPositions : "", options.FixedPositions, diagnostics))
+  mocap::QueryOptions options = this->Internals->Options;
+  if (!mocap::SetParameter(mocap::QueryParameters(), options, "FixedPositions",
+        this->Internals->FixedPositions, mocap::ParameterSpelling::Property, diagnostics))
   {
     vtkErrorMacro(<< diagnostics.FirstError());
     return 0;
   }
   const int moreCount = inputVector[1]->GetNumberOfInformationObjects();
-  if (moreCount > 0 && !this->AutomaticFeatures)
-  {
-    vtkErrorMacro(<< "expected AutomaticFeatures on with further examples on input 1 (they only "
-                     "guide the automatic feature choice), found it off");
-    return 0;
-  }
   std::vector<mocap::Motion> more(moreCount);
   for (int e = 0; e < moreCount; ++e)
   {

@@ -20,9 +20,10 @@
  * `MatchedMismatches`.
  * See `mocap query` and Documentation/Commands/query.md for the method.
  *
- * The numbers have the command line's ranges (the core's QueryRanges: Top 0 to 1000000,
- * Mismatches 0 to 1000, ...); a value outside is not clamped but refused when the filter runs,
- * with an error naming the property, as `mocap query` refuses it naming the option.
+ * The query's properties are the core's query parameters (QueryParameters.h), the filter's state
+ * a QueryOptions: their defaults are `mocap query`'s and their ranges the command line's (Top 0 to
+ * 1000000, Mismatches 0 to 1000, ...); a value outside is not clamped but refused when the
+ * filter runs, with an error naming the property, as `mocap query` refuses it naming the option.
  */
 #ifndef vtkMocapQueryFilter_h
 #define vtkMocapQueryFilter_h
@@ -30,6 +31,7 @@
 #include "MocapFiltersModule.h" // For export macro
 #include "vtkTableAlgorithm.h"
 
+#include <string>  // For std::string
 #include <utility> // For std::pair
 #include <vector>  // For std::vector
 
@@ -62,62 +64,60 @@ public:
 
   ///@{
   /**
-   * Groups or feature identifiers to match on, comma-separated. Default: none (every feature).
+   * Every query parameter, as `mocap query` has it: the properties below are the core's query
+   * parameters (Source/Query/QueryParameters.h: their meanings, defaults and ranges are
+   * declared there once, for the command line and this filter alike), so a default filter runs
+   * `mocap query`'s default query. SetParameter sets one by the command line's key and text
+   * ("rank", "all"; "mirror", "on"), GetParameter reads it as text; an unknown key or a value
+   * out of range is refused (false) with an error.
    */
-  vtkSetStringMacro(Features);
-  vtkGetStringMacro(Features);
+  bool SetParameter(const char* key, const char* value);
+  std::string GetParameter(const char* key);
   ///@}
 
   ///@{
   /**
-   * Choose the features from the example instead of Features, widening to more mismatches while
-   * fewer than 20 hits are found (Documentation/Retrieval.md, "Automatic feature selection").
-   * The output's field data `MatchedFeatures` and `MatchedMismatches` say what was used.
-   * Default: off.
+   * Groups or feature identifiers to match on, comma-separated (';' between searches ranked
+   * together), or "all" for every feature of every index group. Default: empty, the features
+   * chosen from the example (Documentation/Retrieval.md, "Automatic feature selection"),
+   * widening to more mismatches while fewer than 20 hits are found; the output's field data
+   * `MatchedFeatures` and `MatchedMismatches` say what was used.
    */
-  vtkSetMacro(AutomaticFeatures, bool);
-  vtkGetMacro(AutomaticFeatures, bool);
-  vtkBooleanMacro(AutomaticFeatures, bool);
+  void SetFeatures(const char* features);
+  const char* GetFeatures();
   ///@}
 
   ///@{
   /**
-   * With AutomaticFeatures: the most features the choice keeps for one search. They only find
-   * the candidates, which RankOnAllFeatures orders. Default: 1.
+   * With automatic features: the most features the choice keeps for one search. They only find
+   * the candidates, which the ranking orders. Default: 1.
    */
-  vtkSetMacro(MaximumAutomaticFeatures, int);
-  vtkGetMacro(MaximumAutomaticFeatures, int);
+  void SetMaximumAutomaticFeatures(int features);
+  int GetMaximumAutomaticFeatures();
   ///@}
 
   ///@{
   /**
-   * With AutomaticFeatures: this many searches, each on the next MaximumAutomaticFeatures
+   * With automatic features: this many searches, each on the next MaximumAutomaticFeatures
    * features of the choice; the union of their candidates is ranked. `MatchedFeatures` lists
    * them with ';' between searches. Default: 5.
    */
-  vtkSetMacro(Searches, int);
-  vtkGetMacro(Searches, int);
+  void SetSearches(int searches);
+  int GetSearches();
   ///@}
 
+  enum Rankings
+  {
+    TRACES = 0, ///< a DTW on every feature's traces where the index has them, else on codes
+    ALL = 1,    ///< a DTW on every feature's codes
+    CHOSEN = 2  ///< a DTW on the matched features' codes only
+  };
   ///@{
   /**
-   * Rank the hits by their DTW cost against the example on every feature of every index group
-   * (on), or on the matched features only (off). Default: on.
+   * What orders the hits: TRACES, ALL or CHOSEN (`mocap query --rank`). Default: TRACES.
    */
-  vtkSetMacro(RankOnAllFeatures, bool);
-  vtkGetMacro(RankOnAllFeatures, bool);
-  vtkBooleanMacro(RankOnAllFeatures, bool);
-  ///@}
-
-  ///@{
-  /**
-   * With RankOnAllFeatures: rank on the index's feature traces (how decisively each feature
-   * holds, every feature of sets A and B) where it has them (on), or on the groups' codes (off).
-   * Default: on.
-   */
-  vtkSetMacro(RankOnTraces, bool);
-  vtkGetMacro(RankOnTraces, bool);
-  vtkBooleanMacro(RankOnTraces, bool);
+  void SetRanking(int ranking);
+  int GetRanking();
   ///@}
 
   ///@{
@@ -127,24 +127,25 @@ public:
    * highest)^VariationWeighting, its variation the standard deviation of its trace over the
    * example; both 0 count all alike. Defaults: 2.5 and 0.5.
    */
-  vtkSetMacro(ActivityWeighting, double);
-  vtkGetMacro(ActivityWeighting, double);
-  vtkSetMacro(VariationWeighting, double);
-  vtkGetMacro(VariationWeighting, double);
+  void SetActivityWeighting(double weighting);
+  double GetActivityWeighting();
+  void SetVariationWeighting(double weighting);
+  double GetVariationWeighting();
   ///@}
 
-  ///@{
-  /**
-   * With AutomaticFeatures: which decisive features are kept first, ACTIVITY (those whose body
-   * parts move most in the example) or STEADINESS (the longest shortest run). Default: ACTIVITY.
-   */
   enum FeatureOrders
   {
     ACTIVITY = 0,
     STEADINESS = 1
   };
-  vtkSetClampMacro(AutomaticFeatureOrder, int, ACTIVITY, STEADINESS);
-  vtkGetMacro(AutomaticFeatureOrder, int);
+  ///@{
+  /**
+   * With automatic features: which decisive features are kept first, ACTIVITY (those whose
+   * body parts move most in the example) or STEADINESS (the longest shortest run). Default:
+   * ACTIVITY.
+   */
+  void SetAutomaticFeatureOrder(int order);
+  int GetAutomaticFeatureOrder();
   ///@}
 
   ///@{
@@ -152,8 +153,8 @@ public:
    * Also query with the example mirrored left to right, so a left kick finds right kicks too;
    * the hits of both are ranked together. Default: off.
    */
-  vtkSetMacro(Mirror, bool);
-  vtkGetMacro(Mirror, bool);
+  void SetMirror(bool mirror);
+  bool GetMirror();
   vtkBooleanMacro(Mirror, bool);
   ///@}
 
@@ -162,15 +163,14 @@ public:
    * Added to a hit's ranking cost per unit of |log(hit length / example length)|: snippets far
    * shorter or longer than the example rank lower; 0 turns it off. Default: 0.04.
    */
-  vtkSetMacro(LengthPenalty, double);
-  vtkGetMacro(LengthPenalty, double);
+  void SetLengthPenalty(double penalty);
+  double GetLengthPenalty();
   ///@}
 
   /**
-   * Adds a further example of the example's class on input 1: with AutomaticFeatures, only
+   * Adds a further example of the example's class on input 1: with automatic features, only
    * features decisive in every example are kept (the search itself uses input 0). Further
-   * examples without AutomaticFeatures are an error. `SetInputConnection(1, nullptr)` removes
-   * them all.
+   * examples with Features set are an error. `SetInputConnection(1, nullptr)` removes them all.
    */
   void AddMoreExampleConnection(vtkAlgorithmOutput* output);
 
@@ -196,26 +196,26 @@ public:
    * EXACT, FUZZY or ADAPTIVE (fuzzy hits with the database segmentation merged to the query).
    * Default: ADAPTIVE.
    */
-  vtkSetClampMacro(Mode, int, EXACT, ADAPTIVE);
-  vtkGetMacro(Mode, int);
+  void SetMode(int mode);
+  int GetMode();
   ///@}
 
   ///@{
   /**
    * Query segments that may disagree completely (m-mismatch search). Default: 0.
    */
-  vtkSetMacro(Mismatches, int);
-  vtkGetMacro(Mismatches, int);
+  void SetMismatches(int mismatches);
+  int GetMismatches();
   ///@}
 
   ///@{
   /**
    * On: more Mismatches than the example's longest query can spend (its segments - 2) is an
-   * error; off: each group's search clamps them (for evaluations over many examples).
-   * Default: off.
+   * error, as in `mocap query`; off: each group's search clamps them (for evaluations over many
+   * examples). Default: off.
    */
-  vtkSetMacro(RefuseExcessMismatches, bool);
-  vtkGetMacro(RefuseExcessMismatches, bool);
+  void SetRefuseExcessMismatches(bool refuse);
+  bool GetRefuseExcessMismatches();
   vtkBooleanMacro(RefuseExcessMismatches, bool);
   ///@}
 
@@ -224,26 +224,27 @@ public:
    * Query segments that may not mismatch, comma-separated; negative counts from the end
    * ("0,-1": first and last). Default: none.
    */
-  vtkSetStringMacro(FixedPositions);
-  vtkGetStringMacro(FixedPositions);
+  void SetFixedPositions(const char* positions);
+  const char* GetFixedPositions();
   ///@}
 
   ///@{
   /**
    * Hits kept; 0 keeps all. Default: 20.
    */
-  vtkSetMacro(Top, int);
-  vtkGetMacro(Top, int);
+  void SetTop(int top);
+  int GetTop();
   ///@}
 
   ///@{
   /**
    * Hits less likely relevant than this are dropped: the output's `Relevance` column, the
    * probability that a hit is relevant calibrated on the shared data (Retrieval.md, "Calibrated
-   * scores"). 0.5 keeps what is likely relevant. Default: 0 (every candidate, up to Top).
+   * scores"); 0 keeps every candidate, up to Top. Default: 0.5, as every command that shows
+   * hits.
    */
-  vtkSetMacro(MinimumRelevance, double);
-  vtkGetMacro(MinimumRelevance, double);
+  void SetMinimumRelevance(double relevance);
+  double GetMinimumRelevance();
   ///@}
 
   vtkMTimeType GetMTime() override;
@@ -263,26 +264,13 @@ protected:
   vtkMocapIndex* Index = nullptr;
   int FirstFrame = 0;
   int LastFrame = -1;
-  char* Features = nullptr;
-  bool AutomaticFeatures = false;
-  int MaximumAutomaticFeatures = 1;
-  int Searches; // mocap::DefaultSearches, set in the constructor
-  bool RankOnAllFeatures = true;
-  bool RankOnTraces = true;
-  double ActivityWeighting = 2.5;
-  double VariationWeighting = 0.5;
-  double LengthPenalty = 0.04;
-  int AutomaticFeatureOrder = ACTIVITY;
-  bool Mirror = false;
-  int Mode = ADAPTIVE;
-  int Mismatches = 0;
-  bool RefuseExcessMismatches = false;
-  char* FixedPositions = nullptr;
-  int Top = 20;
-  double MinimumRelevance = 0;
   std::vector<std::pair<int, int>> MoreExampleFrames; // per further example; missing: 0, -1
 
 private:
+  // The core's QueryOptions, the filter's state (vtkMocapQueryFilter.cxx).
+  class vtkInternals;
+  vtkInternals* Internals;
+
   vtkMocapQueryFilter(const vtkMocapQueryFilter&) = delete;
   void operator=(const vtkMocapQueryFilter&) = delete;
 };

@@ -10,6 +10,7 @@ add_library(MocapCore
   Core/JointNames.cxx
   Core/MappedFile.cxx
   Core/ParameterRange.cxx
+  Core/ParameterTable.cxx
   Core/RoleInference.cxx
   Core/Roles.cxx
   Core/Skeleton.cxx
@@ -38,6 +39,7 @@ add_library(MocapCore
   Query/HitRanking.cxx
   Query/HitSearch.cxx
   Query/MotionTemplate.cxx
+  Query/QueryParameters.cxx
   Query/PoseDtw.cxx
   Query/QueryEngine.cxx
   Query/RunDtw.cxx

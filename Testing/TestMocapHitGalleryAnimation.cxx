@@ -42,6 +42,7 @@ int TestMocapHitGalleryAnimation(int argc, char* argv[])
   query->SetIndex(index);
   query->SetFeatures("A.footLeftLift,A.kneeLeftAngle");
   query->SetTop(3);
+  query->SetMinimumRelevance(0); // three tiles, however likely relevant
   query->Update();
   vtkNew<vtkMocapHitGallery> gallery;
   gallery->SetInputConnection(0, query->GetOutputPort());

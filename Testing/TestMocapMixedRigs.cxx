@@ -64,7 +64,7 @@ int TestMocapMixedRigs(int argc, char* argv[])
   vtkNew<vtkMocapQueryFilter> query;
   query->SetInputConnection(example->GetOutputPort());
   query->SetIndex(index);
-  query->AutomaticFeaturesOn();
+  query->SetMinimumRelevance(0); // the best six, likely relevant or not
   query->SetTop(6);
   query->Update();
   vtkTable* hits = query->GetOutput();

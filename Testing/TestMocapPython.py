@@ -178,7 +178,6 @@ def matched_features(table):
 
 
 query.SetFeatures(None)
-query.AutomaticFeaturesOn()
 query.SetSearches(1)
 query.Update()
 alone = matched_features(query.GetOutput())

@@ -43,11 +43,38 @@ int TestMocapQueryFilter(int argc, char* argv[])
   vtkNew<vtkMocapReader> reader;
   reader->SetFileName((data + "/hdm05/squat1Reps/HDM_bd_squat1Reps_001_120.amc").c_str());
   vtkNew<vtkMocapQueryFilter> query;
+  // A default filter is `mocap query`'s default query: the features chosen from the example,
+  // the hits likely relevant, the core's parameter table's defaults and ranges.
+  Check(std::string(query->GetFeatures()).empty() && query->GetMinimumRelevance() == 0.5 &&
+      query->GetSearches() == 5 && query->GetTop() == 20 &&
+      query->GetRanking() == vtkMocapQueryFilter::TRACES &&
+      query->GetParameter("rank") == "traces" && query->GetParameter("min-relevance") == "0.5",
+    "the command line's defaults");
+  vtkNew<vtkTest::ErrorObserver> parameterObserver;
+  query->AddObserver(vtkCommand::ErrorEvent, parameterObserver);
+  Check(!query->SetParameter("top", "-1") &&
+      parameterObserver->CheckErrorMessage("top: expected 0 to 1000000, found -1") == 0,
+    "a value out of range refused by key");
+  parameterObserver->Clear();
+  Check(!query->SetParameter("rank", "best") &&
+      parameterObserver->CheckErrorMessage("rank: expected traces, all or chosen, found 'best'") ==
+        0,
+    "a spelling refused");
+  parameterObserver->Clear();
+  Check(!query->SetParameter("topp", "3") &&
+      parameterObserver->CheckErrorMessage("expected features, mode, mismatches") == 0,
+    "an unknown key refused with the keys");
+  Check(query->SetParameter("rank", "all") && query->GetRanking() == vtkMocapQueryFilter::ALL &&
+      query->SetParameter("mirror", "on") && query->GetMirror(),
+    "parameters set by key");
+  query->SetRanking(vtkMocapQueryFilter::TRACES);
+  query->MirrorOff();
   query->SetInputConnection(reader->GetOutputPort());
   query->SetIndex(index);
   query->SetFeatures("A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent");
   query->SetMismatches(1);
   query->SetTop(10);
+  query->SetMinimumRelevance(0); // the ten best, likely relevant or not
   query->Update();
   query->Print(std::cout);
   vtkTable* hits = query->GetOutput();
@@ -79,7 +106,6 @@ int TestMocapQueryFilter(int argc, char* argv[])
   // one by default), then by activity what moves next, the feet relative to the sinking root,
   // or by steadiness the torso.
   query->SetFeatures(nullptr);
-  query->AutomaticFeaturesOn();
   query->Update();
   Check(matched(query->GetOutput()) ==
       "A.kneeLeftAngle;A.kneeRightAngle;A.footLeftLift;A.torsoBent;A.footRightLift",
@@ -105,7 +131,6 @@ int TestMocapQueryFilter(int argc, char* argv[])
   vtkNew<vtkMocapQueryFilter> kicks;
   kicks->SetInputConnection(kick->GetOutputPort());
   kicks->SetIndex(index);
-  kicks->AutomaticFeaturesOn();
   kicks->SetSearches(1);
   kicks->SetMaximumAutomaticFeatures(3);
   kicks->Update();
@@ -127,9 +152,9 @@ int TestMocapQueryFilter(int argc, char* argv[])
   vtkNew<vtkMocapQueryFilter> eitherLeg;
   eitherLeg->SetInputConnection(kick->GetOutputPort());
   eitherLeg->SetIndex(index);
-  eitherLeg->AutomaticFeaturesOn();
   eitherLeg->MirrorOn();
   eitherLeg->SetTop(0);
+  eitherLeg->SetMinimumRelevance(0); // every candidate of both legs
   eitherLeg->Update();
   int mirroredHits = 0;
   for (vtkIdType row = 0; row < eitherLeg->GetOutput()->GetNumberOfRows(); ++row)
@@ -152,11 +177,12 @@ int TestMocapQueryFilter(int argc, char* argv[])
     "a further example's frames out of range reported");
   kickObserver->Clear();
   kicks->SetMoreExampleFrames(1, 0, -1);
-  kicks->AutomaticFeaturesOff();
+  kicks->SetFeatures("A.lower");
   kicks->Update();
-  Check(kickObserver->CheckErrorMessage("expected AutomaticFeatures on with further examples") == 0,
+  Check(kickObserver->CheckErrorMessage("Features: expected none with further examples") == 0,
     "further examples without the automatic choice reported");
   kickObserver->Clear();
+  kicks->SetFeatures(nullptr);
   kicks->SetInputConnection(1, nullptr);
   kicks->Update();
   Check(kicks->GetNumberOfInputConnections(1) == 0 && kicks->GetOutput()->GetNumberOfRows() > 0,

@@ -64,7 +64,7 @@ example.SetIndex(index)
 query = mocap.vtkMocapQueryFilter()
 query.SetInputConnection(example.GetOutputPort())
 query.SetIndex(index)
-query.AutomaticFeaturesOn()
+query.SetMinimumRelevance(0)  # the best six, likely relevant or not
 query.SetTop(6)
 query.Update()
 hits = query.GetOutput()

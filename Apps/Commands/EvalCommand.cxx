@@ -220,8 +220,8 @@ void WritePrecisionRecallPlot(const EvaluationReport& report, const std::string&
 EvalCommand::EvalCommand()
 {
   this->Query.TakesExample = false;
-  this->Query.Top = 0;
-  this->Query.MinimumRelevance = 0; // average precision ranks every candidate
+  this->Query.Options.Top = 0;
+  this->Query.Options.MinimumRelevance = 0; // average precision ranks every candidate
   this->DtwThreshold = PoseDtwOptions().Threshold;
 }
 
@@ -324,7 +324,7 @@ void EvalCommand::Validate(const po::variables_map&)
   RequireRange("--examples", this->Examples, 1, 1000);
   RequireRange("--threads", this->Threads, 0, 1024);
   this->Input.Validate();
-  if (this->Examples > 1 && this->Method == "index" && !this->Query.Features.empty())
+  if (this->Examples > 1 && this->Method == "index" && !this->Query.Options.Features.empty())
   {
     throw UsageError(
       "--examples: expected no --features (further examples only guide the automatic choice)");
@@ -451,7 +451,7 @@ int EvalCommand::Execute(std::ostream& out, std::ostream& err)
     }
     PoseDtwOptions dtw;
     dtw.Threshold = this->DtwThreshold;
-    dtw.Top = this->Query.Top;
+    dtw.Top = this->Query.Options.Top;
     retrieve = DtwRetriever(poses, this->DtwStep, dtw);
   }
   if (isIndex)
@@ -485,7 +485,8 @@ int EvalCommand::Execute(std::ostream& out, std::ostream& err)
   std::ostream& stream = file ? file->Stream() : out;
   if (this->Format == "json")
   {
-    WriteJson(report, queries, this->Method, this->CrossSubject, this->Query.Features, stream);
+    WriteJson(
+      report, queries, this->Method, this->CrossSubject, this->Query.Options.Features, stream);
   }
   else if (this->Format == "csv")
   {

@@ -102,9 +102,9 @@ void GalleryCommand::Validate(const po::variables_map& variables)
   RequireRange(vtkMocapHitGallery::ColumnsRange, this->Columns);
   RequireRange("--tile-width", this->TileWidth, 64, MaximumTileSide);
   RequireRange("--tile-height", this->TileHeight, 64, MaximumTileSide);
-  if (this->Query.Top > 0)
+  if (this->Query.Options.Top > 0)
   {
-    this->CheckImageSize(this->Query.Top);
+    this->CheckImageSize(this->Query.Options.Top);
   }
 }
 

@@ -24,11 +24,7 @@ class QueryPipeline;
 class GalleryCommand : public Command
 {
 public:
-  GalleryCommand()
-  {
-    this->Query.TakesMoreExamples = true;
-    this->Query.MinimumRelevance = 0; // a gallery shows the best --top, likely relevant or not
-  }
+  GalleryCommand() { this->Query.TakesMoreExamples = true; }
   std::string Name() const override { return "gallery"; }
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;

@@ -81,7 +81,8 @@ void QueryCommand::Validate(const po::variables_map&)
   }
   if (!this->TemplatePath.empty())
   {
-    if (!this->Query.Example.empty() || !this->Query.MoreExamples.empty() || this->Query.Mirror)
+    if (!this->Query.Example.empty() || !this->Query.MoreExamples.empty() ||
+      this->Query.Options.Mirror)
     {
       Fail("--template: expected no --example, --also or --mirror (the template is the example)");
     }
@@ -225,12 +226,12 @@ void QueryCommand::Report(const MotionDatabase& database, const std::string& pat
     out << ", \"index\": " << JsonString(this->IndexPath)
         << ", \"index_checksum\": " << JsonString(checksum)
         << ", \"documents\": " << database.Documents.size()
-        << ", \"mode\": " << JsonString(this->Query.Mode)
+        << ", \"mode\": " << JsonString(this->Query.Text("mode"))
         << ", \"features\": " << JsonString(result.Features)
-        << ", \"features_given\": " << JsonString(this->Query.Features)
-        << ", \"automatic_features\": " << (this->Query.Features.empty() ? "true" : "false")
+        << ", \"features_given\": " << JsonString(this->Query.Options.Features)
+        << ", \"automatic_features\": " << (this->Query.Options.Features.empty() ? "true" : "false")
         << ", \"mismatches\": " << result.Mismatches
-        << ", \"mismatches_given\": " << this->Query.Mismatches << ", \"searches\": [";
+        << ", \"mismatches_given\": " << this->Query.Options.Mismatches << ", \"searches\": [";
     const std::vector<std::string> searched = SplitSearches(result.Features);
     for (std::size_t k = 0; k < searched.size(); ++k)
     {
@@ -238,13 +239,13 @@ void QueryCommand::Report(const MotionDatabase& database, const std::string& pat
           << (k < result.SearchMismatches.size() ? result.SearchMismatches[k] : result.Mismatches)
           << "}";
     }
-    out << "], \"rank\": " << JsonString(this->Query.Rank)
-        << ", \"activity_weighting\": " << JsonNumber(this->Query.ActivityWeighting)
-        << ", \"variation_weighting\": " << JsonNumber(this->Query.VariationWeighting)
-        << ", \"length_penalty\": " << JsonNumber(this->Query.LengthPenalty)
-        << ", \"min_relevance\": " << JsonNumber(this->Query.MinimumRelevance)
-        << ", \"top\": " << this->Query.Top
-        << ", \"mirror\": " << (this->Query.Mirror ? "true" : "false")
+    out << "], \"rank\": " << JsonString(this->Query.Text("rank"))
+        << ", \"activity_weighting\": " << JsonNumber(this->Query.Options.ActivityWeighting)
+        << ", \"variation_weighting\": " << JsonNumber(this->Query.Options.VariationWeighting)
+        << ", \"length_penalty\": " << JsonNumber(this->Query.Options.LengthPenalty)
+        << ", \"min_relevance\": " << JsonNumber(this->Query.Options.MinimumRelevance)
+        << ", \"top\": " << this->Query.Options.Top
+        << ", \"mirror\": " << (this->Query.Options.Mirror ? "true" : "false")
         << ", \"mirrored_features\": " << JsonString(result.MirroredFeatures)
         << ", \"command\": " << JsonString(rerun) << ", \"chosen\": [";
     for (std::size_t c = 0; c < result.Choice.size(); ++c)
@@ -308,7 +309,7 @@ void QueryCommand::Report(const MotionDatabase& database, const std::string& pat
         << (motionTemplate->Examples == 1 ? " example, " : " examples, ")
         << FormatNumber("%.1f s", motionTemplate->Seconds()) << ", "
         << FormatNumber("%.0f%%", 100 * motionTemplate->MaskedFraction()) << " of cells masked), "
-        << this->Query.Mode;
+        << this->Query.Text("mode");
   }
   else
   {
@@ -318,7 +319,7 @@ void QueryCommand::Report(const MotionDatabase& database, const std::string& pat
       out << " (" << FormatNumber("%.3f", first / rate) << "-"
           << FormatNumber("%.3f s", last / rate) << ")";
     }
-    out << ", " << this->Query.Mode;
+    out << ", " << this->Query.Text("mode");
   }
   for (std::size_t g = 0; g < result.Groups.size(); ++g)
   {
@@ -341,7 +342,8 @@ void QueryCommand::Report(const MotionDatabase& database, const std::string& pat
   };
   out << "\nmatching on " << searches(result.Features)
       << (motionTemplate ? std::string(" (the template's searches)") : this->Query.ChoiceNote())
-      << (this->Query.Mirror ? ", mirrored on " + searches(result.MirroredFeatures) : std::string())
+      << (this->Query.Options.Mirror ? ", mirrored on " + searches(result.MirroredFeatures)
+                                     : std::string())
       << ", " << Counted(result.Mismatches, "mismatch") << "\n";
   for (const ChosenFeature& reason : result.Choice)
   {

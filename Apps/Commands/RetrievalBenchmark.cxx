@@ -88,7 +88,7 @@ void RunRetrievalBenchmark(const std::vector<LoadOptions>& loads,
   }
 
   QueryOptions automatic;
-  automatic.AutomaticFeatures = true;
+  automatic.MinimumRelevance = 0; // every candidate, as eval ranks them
   automatic.Top = 0;
   const Retriever index = IndexRetriever(database, automatic);
   const Retriever dtw = DtwRetriever(poses, 1, PoseDtwOptions());

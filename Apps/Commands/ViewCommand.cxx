@@ -149,7 +149,7 @@ int ViewCommand::Execute(std::ostream& out, std::ostream& err)
     vtkNew<vtkMocapReader> reader;
     ConfigureReader(reader, this->Path, this->Input);
     UpdatePipeline(reader, { reader }, err);
-    viewer->AddSequence(Featured(reader->GetOutput(), this->Query.Features, err),
+    viewer->AddSequence(Featured(reader->GetOutput(), this->Query.Options.Features, err),
       std::filesystem::path(this->Path).filename().string().c_str());
   }
   else

@@ -18,11 +18,7 @@ namespace apps
 class ViewCommand : public Command
 {
 public:
-  ViewCommand()
-  {
-    this->Query.TakesMoreExamples = true;
-    this->Query.MinimumRelevance = 0; // as the gallery: the best --top, relevant or not
-  }
+  ViewCommand() { this->Query.TakesMoreExamples = true; }
   std::string Name() const override { return "view"; }
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;

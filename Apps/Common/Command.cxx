@@ -19,16 +19,16 @@ namespace apps
 
 void RequireRange(const char* option, double value, double low, double high)
 {
-  RequireRange(ParameterRange{ option, option, low, high }, value);
+  Diagnostics problem;
+  if (!ParameterRange{ option, option, low, high }.Check(value, ParameterSpelling::Key, problem))
+  {
+    throw UsageError(problem.FirstError());
+  }
 }
 
 void RequireRange(const ParameterRange& range, double value)
 {
-  Diagnostics problem;
-  if (!range.Check(value, ParameterSpelling::Option, problem))
-  {
-    throw UsageError(problem.FirstError());
-  }
+  RequireRange(("--" + std::string(range.Key)).c_str(), value, range.Low, range.High);
 }
 
 void RequireRange(const char* option, long long value, long long low, long long high)

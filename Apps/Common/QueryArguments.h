@@ -30,28 +30,21 @@ struct QueryArguments
   bool TakesMoreExamples = false;
   std::string Example;
   std::vector<std::string> MoreExamples;
-  std::string Features;
-  std::string Mode = "adaptive";
-  int Mismatches = 0;
-  std::string FixedPositions;
-  int Top = 20;
-  double MinimumRelevance = 0.5;
-  int AutoFeatures = 1;
-  int Searches = QueryOptions().Searches;
-  double ActivityWeighting = QueryOptions().ActivityWeighting;
-  double VariationWeighting = QueryOptions().VariationWeighting;
-  std::string Rank = "traces";
-  double LengthPenalty = QueryOptions().LengthPenalty;
-  std::string AutoOrder = "activity";
-  bool Mirror = false;
+  /// Every parameter of QueryParameters(): the command's defaults (QueryOptions' own, unless
+  /// the command's constructor overrides one, as eval does), then the values given.
+  QueryOptions Options;
 
+  /// --example, --also and an option per entry of QueryParameters().
   void AddOptions(po::options_description& options);
-  /// Checks the values; throws CommandError with QueryErrorExit.
+  /// Checks what the table cannot (an example given, its cut); throws CommandError with
+  /// QueryErrorExit.
   void Validate() const;
   /// `paths` and the files of --example and --also (without their frame ranges).
   std::vector<std::string> ExamplePaths(std::vector<std::string> paths) const;
   /// The engine's options from the arguments.
-  QueryOptions ToQueryOptions() const;
+  QueryOptions ToQueryOptions() const { return this->Options; }
+  /// A parameter's value as text, by its key ("rank": "traces").
+  std::string Text(const std::string& key) const;
   /// What a report adds after the matched features: where they were chosen from, or nothing
   /// when --features gave them.
   std::string ChoiceNote() const;

@@ -16,6 +16,7 @@
 #include "vtkTable.h"
 
 #include "Index/MotionDatabase.h"
+#include "Query/QueryParameters.h"
 
 #include <ostream>
 #include <string>
@@ -55,28 +56,12 @@ QueryPipeline::QueryPipeline(const QueryArguments& arguments, const MotionInput&
   query->SetIndex(index);
   query->SetFirstFrame(this->First);
   query->SetLastFrame(this->Last);
-  const QueryOptions options = arguments.ToQueryOptions();
-  query->SetFeatures(options.Features.c_str());
-  query->SetAutomaticFeatures(options.AutomaticFeatures);
-  query->SetMaximumAutomaticFeatures(options.Choice.MaximumFeatures);
-  query->SetSearches(options.Searches);
-  query->SetMinimumRelevance(options.MinimumRelevance);
-  query->SetRankOnAllFeatures(options.Ranking != QueryRanking::ChosenFeatures);
-  query->SetRankOnTraces(options.Ranking == QueryRanking::Traces);
-  query->SetActivityWeighting(options.ActivityWeighting);
-  query->SetVariationWeighting(options.VariationWeighting);
-  query->SetLengthPenalty(options.LengthPenalty);
-  query->SetMirror(options.Mirror);
-  query->SetAutomaticFeatureOrder(options.Choice.Order == FeatureOrder::Steadiness
-      ? vtkMocapQueryFilter::STEADINESS
-      : vtkMocapQueryFilter::ACTIVITY);
-  query->SetMode(arguments.Mode == "exact" ? vtkMocapQueryFilter::EXACT
-      : arguments.Mode == "fuzzy"          ? vtkMocapQueryFilter::FUZZY
-                                           : vtkMocapQueryFilter::ADAPTIVE);
-  query->SetMismatches(arguments.Mismatches);
+  // Every parameter by its key, as the command line gave it: the filter reads the same table.
+  for (const Parameter<QueryOptions>& entry : QueryParameters())
+  {
+    query->SetParameter(entry.Key.c_str(), arguments.Text(entry.Key).c_str());
+  }
   query->RefuseExcessMismatchesOn();
-  query->SetFixedPositions(arguments.FixedPositions.c_str());
-  query->SetTop(arguments.Top);
   for (const std::string& more : arguments.MoreExamples)
   {
     const ExampleCut moreCut = QueryArguments::Clip(more, "--also");

@@ -26,6 +26,7 @@ query.SetFirstFrame(40)
 query.SetLastFrame(130)
 query.SetFeatures("A.footLeftLift,A.kneeLeftAngle,A.kneeRightAngle,A.torsoBent")
 query.SetTop(4)
+query.SetMinimumRelevance(0)  # the best four, however likely relevant (by default only those at least 0.5 likely relevant)
 
 gallery = mocap.vtkMocapHitGallery()
 gallery.SetInputConnection(0, query.GetOutputPort())

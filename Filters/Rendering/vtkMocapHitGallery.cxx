@@ -461,8 +461,8 @@ vtkMTimeType vtkMocapHitGallery::GetMTime()
 }
 
 //------------------------------------------------------------------------------
-const mocap::ParameterRange vtkMocapHitGallery::PosesRange{ "--poses", "PosesPerHit", 1, 64 };
-const mocap::ParameterRange vtkMocapHitGallery::ColumnsRange{ "--columns", "Columns", 1, 64 };
+const mocap::ParameterRange vtkMocapHitGallery::PosesRange{ "poses", "PosesPerHit", 1, 64 };
+const mocap::ParameterRange vtkMocapHitGallery::ColumnsRange{ "columns", "Columns", 1, 64 };
 
 //------------------------------------------------------------------------------
 void vtkMocapHitGallery::GetGrid(int hits, bool withExample, int& rows, int& columns)

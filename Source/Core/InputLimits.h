@@ -80,17 +80,17 @@ struct InputLimits
 /// file size in MiB), and of the scene's character (`--skeleton-index`, `SkeletonIndex`).
 namespace InputRanges
 {
-inline constexpr ParameterRange FileMiB{ "--max-file-mib", "MaximumFileMiB", 1, 1 << 20 };
-inline constexpr ParameterRange Joints{ "--max-joints", "MaximumJoints", 1, 1000000 };
-inline constexpr ParameterRange Depth{ "--max-depth", "MaximumNestingDepth", 1, 1000000 };
-inline constexpr ParameterRange Frames{ "--max-frames", "MaximumFrames", 1, 2147483647 };
-inline constexpr ParameterRange JointFrames{ "--max-joint-frames", "MaximumJointFrames", 1, 1e12 };
-inline constexpr ParameterRange Expansion{ "--max-expansion", "MaximumExpansion", 1, 100000 };
-inline constexpr ParameterRange FrameRate{ "--max-rate", "MaximumFrameRate",
+inline constexpr ParameterRange FileMiB{ "max-file-mib", "MaximumFileMiB", 1, 1 << 20 };
+inline constexpr ParameterRange Joints{ "max-joints", "MaximumJoints", 1, 1000000 };
+inline constexpr ParameterRange Depth{ "max-depth", "MaximumNestingDepth", 1, 1000000 };
+inline constexpr ParameterRange Frames{ "max-frames", "MaximumFrames", 1, 2147483647 };
+inline constexpr ParameterRange JointFrames{ "max-joint-frames", "MaximumJointFrames", 1, 1e12 };
+inline constexpr ParameterRange Expansion{ "max-expansion", "MaximumExpansion", 1, 100000 };
+inline constexpr ParameterRange FrameRate{ "max-rate", "MaximumFrameRate",
   InputLimits::MinimumFrameRate, 1e6 };
-inline constexpr ParameterRange SceneSeconds{ "--max-scene-seconds", "MaximumSceneSeconds", 0.01,
+inline constexpr ParameterRange SceneSeconds{ "max-scene-seconds", "MaximumSceneSeconds", 0.01,
   86400 };
-inline constexpr ParameterRange SkeletonIndex{ "--skeleton-index", "SkeletonIndex", 0, 10000 };
+inline constexpr ParameterRange SkeletonIndex{ "skeleton-index", "SkeletonIndex", 0, 10000 };
 }
 
 /// True when every limit lies in its range (InputRanges; the file size counted in MiB);

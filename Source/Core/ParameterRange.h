@@ -2,8 +2,9 @@
 /**
  * @file ParameterRange.h
  * @brief The allowed range of a numeric parameter, declared once in the core and spelled as each
- * caller names it: the command line's option (`--top`) or the VTK filters' property (`Top`), so
- * the CLI, the filters and Python refuse the same values with the same words.
+ * caller names it: its neutral key (`top`, the command line's option without its dashes) or the
+ * VTK filters' property (`Top`), so the CLI, the filters and Python refuse the same values with
+ * the same words.
  */
 #ifndef mocap_ParameterRange_h
 #define mocap_ParameterRange_h
@@ -18,20 +19,20 @@ namespace mocap
 /// How a message names a parameter.
 enum class ParameterSpelling
 {
-  Option,  ///< `--top`
+  Key,     ///< `top` (the command line says `--top`)
   Property ///< `Top`
 };
 
 struct ParameterRange
 {
-  const char* Option;
+  const char* Key;
   const char* Property;
   double Low;
   double High;
 
   const char* Name(ParameterSpelling spelling) const
   {
-    return spelling == ParameterSpelling::Option ? this->Option : this->Property;
+    return spelling == ParameterSpelling::Key ? this->Key : this->Property;
   }
   /// True when `value` lies from Low to High (NaN never does); otherwise false with the error
   /// "<name>: expected <Low> to <High>, found <value>".

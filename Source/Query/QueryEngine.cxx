@@ -7,6 +7,7 @@
 #include "Query/HitRanking.h"
 #include "Query/HitSearch.h"
 #include "Query/MotionTemplate.h"
+#include "Query/QueryParameters.h"
 #include "Query/RunDtw.h"
 
 #include <algorithm>
@@ -559,11 +560,9 @@ bool RunTemplateQuery(const MotionDatabase& database, const MotionTemplate& moti
   TemplateAsExample(motionTemplate, matrices);
   const FeatureTrace trace = motionTemplate.AsTrace();
   QueryOptions searched = options;
-  searched.AutomaticFeatures = false;
-  if (options.AutomaticFeatures || searched.Features.empty())
-  {
-    searched.Features = motionTemplate.SearchFeatures;
-  }
+  searched.Features = options.Features.empty() ? motionTemplate.SearchFeatures
+    : options.Features == EveryFeature         ? std::string()
+                                               : options.Features;
   std::vector<PreparedQuery> searches;
   if (!PrepareSearches(database, columns, 0, motionTemplate.Columns - 1, searched,
         searched.Features, &matrices, &trace, searches, diagnostics))
@@ -624,14 +623,7 @@ void AddTravelSearch(const ExampleFeatures& example, FeatureChoice& choice)
 bool CheckQueryOptions(
   const QueryOptions& options, ParameterSpelling spelling, Diagnostics& diagnostics)
 {
-  return QueryRanges::Mismatches.Check(options.Mismatches, spelling, diagnostics) &&
-    QueryRanges::Top.Check(options.Top, spelling, diagnostics) &&
-    QueryRanges::MinimumRelevance.Check(options.MinimumRelevance, spelling, diagnostics) &&
-    QueryRanges::AutomaticFeatures.Check(options.Choice.MaximumFeatures, spelling, diagnostics) &&
-    QueryRanges::Searches.Check(options.Searches, spelling, diagnostics) &&
-    QueryRanges::ActivityWeighting.Check(options.ActivityWeighting, spelling, diagnostics) &&
-    QueryRanges::VariationWeighting.Check(options.VariationWeighting, spelling, diagnostics) &&
-    QueryRanges::LengthPenalty.Check(options.LengthPenalty, spelling, diagnostics);
+  return CheckParameters(QueryParameters(), options, spelling, diagnostics);
 }
 
 bool RunQuery(const MotionDatabase& database, const Motion& example, int first, int last,
@@ -686,7 +678,9 @@ bool RunOneQuery(const MotionDatabase& database, const Motion& example, int firs
   const QueryOptions& options, QueryResult& result, Diagnostics& diagnostics)
 {
   result = QueryResult();
-  result.Features = options.Features;
+  const bool automatic = options.Features.empty();
+  const std::string named = options.Features == EveryFeature ? std::string() : options.Features;
+  result.Features = named;
   result.Mismatches = options.Mismatches;
   if (!ResolveExampleFrames(example, first, last, diagnostics))
   {
@@ -694,12 +688,19 @@ bool RunOneQuery(const MotionDatabase& database, const Motion& example, int firs
   }
   const double exampleSeconds = (last - first + 1) / example.FrameRate;
   std::vector<PreparedQuery> searches;
-  if (!options.AutomaticFeatures)
+  if (!automatic)
   {
+    if (!options.MoreExamples.empty())
+    {
+      diagnostics.Expected("Features", 0,
+        "none with further examples (they only guide the automatic feature choice)",
+        "'" + options.Features + "'");
+      return false;
+    }
     ExampleFeatures described;
     if (!DescribeExample(database, example, first, last, described, diagnostics) ||
-      !PrepareSearches(database, example, first, last, options, options.Features,
-        &described.Matrices, &described.Trace, searches, diagnostics) ||
+      !PrepareSearches(database, example, first, last, options, named, &described.Matrices,
+        &described.Trace, searches, diagnostics) ||
       (options.RefuseExcessMismatches &&
         !CheckMismatches(
           searches.front(), options.Mismatches, options.FixedPositions, example, diagnostics)))

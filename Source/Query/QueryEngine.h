@@ -44,9 +44,11 @@ enum class QueryRanking
 struct QueryOptions
 {
   QueryMode Mode = QueryMode::Adaptive;
-  /// Feature groups or identifiers to match on (comma-separated); empty: every group's features.
-  /// ';' separates searches, whose candidates are ranked together
-  /// ("A.footLeftLift;A.kneeLeftAngle").
+  /// Feature groups or identifiers to match on (comma-separated); ';' separates searches, whose
+  /// candidates are ranked together ("A.footLeftLift;A.kneeLeftAngle"). EveryFeature matches on
+  /// every feature of every index group. Empty: the features are chosen from the example
+  /// (AutomaticFeatures.h), the search widened one more mismatch at a time, up to two more, while
+  /// it finds fewer than `MinimumHits` hits.
   std::string Features;
   /// m of the m-mismatch search: query segments that may disagree completely; each group's
   /// search spends at most its query segments - 2.
@@ -59,8 +61,9 @@ struct QueryOptions
   std::vector<int> FixedPositions;
   /// Hits kept after ranking; 0 keeps all.
   int Top = 20;
-  /// Hits less likely relevant than this (FrameHit::Relevance) are dropped; 0 keeps all.
-  double MinimumRelevance = 0;
+  /// Hits less likely relevant than this (FrameHit::Relevance) are dropped; 0 keeps all. Every
+  /// command that shows hits shows those likely relevant by default.
+  double MinimumRelevance = 0.5;
   /// The chosen features decide which hits are found; this decides their order.
   QueryRanking Ranking = QueryRanking::Traces;
   /// Added to a hit's ranking cost per unit of |log(hit length / example length)|, so that a
@@ -73,11 +76,7 @@ struct QueryOptions
   bool Mirror = false;
   /// Hits of several groups combine when they overlap by this fraction of the shorter one.
   double CombineOverlap = 0.5;
-  /// Choose the features from the example instead of `Features` (AutomaticFeatures.h), and
-  /// widen the search, one more mismatch at a time up to two more, while it finds fewer than
-  /// `MinimumHits` hits.
-  bool AutomaticFeatures = false;
-  FeatureChoiceOptions Choice; ///< the automatic choice's rule
+  FeatureChoiceOptions Choice; ///< the automatic choice's rule (empty Features)
   /// The automatic choice's best Choice.MaximumFeatures features search, then the next ones, up
   /// to this many searches; the union of their candidates is ranked. Several searches find what
   /// one feature's candidates miss (DefaultSearches).
@@ -136,27 +135,14 @@ struct QueryResult
   std::vector<std::string> Groups; ///< the groups involved, in order
   std::vector<FrameHit> Hits;      ///< best first
   QueryStatistics Statistics;
-  /// With AutomaticFeatures: why each matched feature was chosen; empty otherwise.
+  /// With automatic features: why each matched feature was chosen; empty otherwise.
   std::vector<ChosenFeature> Choice;
   /// With Mirror: what the mirrored example matched on ("" for every feature).
   std::string MirroredFeatures;
 };
 
-/// The ranges of QueryOptions' numbers, for the command line and the filters alike.
-namespace QueryRanges
-{
-inline constexpr ParameterRange Mismatches{ "--mismatches", "Mismatches", 0, 1000 };
-inline constexpr ParameterRange Top{ "--top", "Top", 0, 1000000 };
-inline constexpr ParameterRange MinimumRelevance{ "--min-relevance", "MinimumRelevance", 0, 1 };
-inline constexpr ParameterRange AutomaticFeatures{ "--auto-features", "MaximumAutomaticFeatures", 1,
-  64 };
-inline constexpr ParameterRange Searches{ "--searches", "Searches", 1, 64 };
-inline constexpr ParameterRange ActivityWeighting{ "--activity-weighting", "ActivityWeighting", 0,
-  10 };
-inline constexpr ParameterRange VariationWeighting{ "--variation-weighting", "VariationWeighting",
-  0, 10 };
-inline constexpr ParameterRange LengthPenalty{ "--length-penalty", "LengthPenalty", 0, 1 };
-}
+/// QueryOptions::Features that matches on every feature of every index group.
+inline constexpr const char* EveryFeature = "all";
 
 /// With automatic features, an index holding set C's travel (a `C.travel` group, by default) adds
 /// a search on the travel features the example holds in at least this share of its frames: a
@@ -165,8 +151,9 @@ inline constexpr ParameterRange LengthPenalty{ "--length-penalty", "LengthPenalt
 /// (from 0.854; Retrieval.md, "Set C in the search").
 constexpr double TravelSearchShare = 0.9;
 
-/// True when every number of `options` lies in its range (QueryRanges); otherwise false with the
-/// first that does not, named as `spelling` says. RunQuery and RunTemplateQuery check it too.
+/// True when every parameter of `options` is one its entry of QueryParameters() accepts;
+/// otherwise false with the first that is not, named as `spelling` says. RunQuery and
+/// RunTemplateQuery check it too.
 bool CheckQueryOptions(
   const QueryOptions& options, ParameterSpelling spelling, Diagnostics& diagnostics);
 

@@ -339,8 +339,8 @@ TEST_F(MocapQueryTest, GalleryWritesTheExampleAndOneRowPerHit)
 {
   const std::string out = Index + ".png";
   const auto run = RunMocap("gallery " + Index + " --example '" + DataPath(Squat) +
-    "' --features A.kneeRightAngle,A.kneeLeftAngle --top 3 --tile-width 400 --tile-height 100 "
-    "-o " +
+    "' --features A.kneeRightAngle,A.kneeLeftAngle --top 3 --min-relevance 0 --tile-width 400 "
+    "--tile-height 100 -o " +
     out);
   ASSERT_EQ(run.ExitCode, 0) << run.Err;
   EXPECT_NE(run.Out.find("the example and 3 hits"), std::string::npos) << run.Out;
@@ -352,10 +352,10 @@ TEST_F(MocapQueryTest, GalleryWritesTheExampleAndOneRowPerHit)
   EXPECT_NE(run.Err.find("drawing 3 hits 100%\n"), std::string::npos) << run.Err;
   EXPECT_EQ(run.Err.find('\r'), std::string::npos);
 
-  // --top 0: a tile for every hit, however many, and the example's.
+  // --top 0 --min-relevance 0: a tile for every candidate, however many, and the example's.
   const auto all = RunMocap("gallery -q " + Index + " --example '" + DataPath(Squat) +
-    ":0.5s-1s' --features A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent --top 0 --tile-width 100 "
-    "--tile-height 64 --poses 2 --columns 8 -o " +
+    ":0.5s-1s' --features A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent --top 0 --min-relevance 0 "
+    "--tile-width 100 --tile-height 64 --poses 2 --columns 8 -o " +
     out);
   ASSERT_EQ(all.ExitCode, 0) << all.Err;
   EXPECT_EQ(all.Err.find("drawing"), std::string::npos) << all.Err;
@@ -368,8 +368,8 @@ TEST_F(MocapQueryTest, GalleryWritesTheExampleAndOneRowPerHit)
   // --view side turns every row's poses by 90 degrees from facing the viewer: another image.
   const std::string side = Index + ".side.png";
   const auto sideRun = RunMocap("gallery -q " + Index + " --example '" + DataPath(Squat) +
-    ":0.5s-1s' --features A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent --top 0 --tile-width 100 "
-    "--tile-height 64 --poses 2 --columns 8 --view side -o " +
+    ":0.5s-1s' --features A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent --top 0 --min-relevance 0 "
+    "--tile-width 100 --tile-height 64 --poses 2 --columns 8 --view side -o " +
     side);
   ASSERT_EQ(sideRun.ExitCode, 0) << sideRun.Err;
   EXPECT_EQ(PngSize(side), PngSize(out));
@@ -601,9 +601,16 @@ TEST_F(MocapQueryTest, ErrorsAreOneLineAndExitTwo)
   EXPECT_EQ(version.ExitCode, 2);
   EXPECT_NE(version.Err.find("expected index format version 9"), std::string::npos) << version.Err;
   std::remove(bogus.c_str());
+  // A value the parameter table refuses is a usage error: the message and the pointer to --help.
   const auto mode = RunMocap("query " + Index + " --example x.bvh --mode fast");
   EXPECT_EQ(mode.ExitCode, 2);
-  EXPECT_EQ(std::count(mode.Err.begin(), mode.Err.end(), '\n'), 1) << mode.Err;
+  EXPECT_EQ(mode.Err,
+    "mocap query: --mode: expected exact, fuzzy or adaptive, found 'fast'\n"
+    "(see 'mocap query --help')\n");
+  const auto fraction = RunMocap("query " + Index + " --example x.bvh --top 1.5");
+  EXPECT_EQ(fraction.ExitCode, 2);
+  EXPECT_NE(fraction.Err.find("--top: expected an integer, found '1.5'"), std::string::npos)
+    << fraction.Err;
   const auto rank = RunMocap("query " + Index + " --example x.bvh --rank best");
   EXPECT_EQ(rank.ExitCode, 2);
   EXPECT_NE(

@@ -80,7 +80,7 @@ TEST(AutomaticFeaturesTest, KicksOfThreeActorsChooseTheKickingLeg)
   const Motion bk = test::Load("hdm05/kickLFront1Reps/HDM_bk_kickLFront1Reps_007_120.amc");
   const Motion dg = test::Load("hdm05/kickLFront1Reps/HDM_dg_kickLFront1Reps_013_120.amc");
   QueryOptions options;
-  options.AutomaticFeatures = true;
+  options.MinimumRelevance = 0; // every candidate, as eval ranks them
   options.Choice.MaximumFeatures = 3;
   options.Searches = 1; // the choice of one search
   options.Top = 0;
@@ -137,7 +137,7 @@ TEST(AutomaticFeaturesTest, ASquatChoosesKneesAndTorsoAndWidensUntilItFindsEnoug
   EXPECT_EQ(choice.Features, "A.kneeLeftAngle,A.kneeRightAngle,A.torsoBent");
 
   QueryOptions automatic;
-  automatic.AutomaticFeatures = true;
+  automatic.MinimumRelevance = 0; // every candidate, as eval ranks them
   automatic.Choice = three;
   automatic.Searches = 1;
   automatic.Top = 0;
@@ -160,7 +160,7 @@ TEST(AutomaticFeaturesTest, ASquatChoosesKneesAndTorsoAndWidensUntilItFindsEnoug
   // The default: five searches of one feature each, a knee first, find candidates among squats
   // and kicks alike; ranked on every feature's trace, the best ten are squats.
   automatic = QueryOptions();
-  automatic.AutomaticFeatures = true;
+  automatic.MinimumRelevance = 0; // every candidate, as eval ranks them
   automatic.Top = 10;
   ASSERT_TRUE(RunQuery(database, squat, 0, -1, automatic, result, diagnostics));
   EXPECT_EQ(
@@ -195,7 +195,7 @@ TEST(MirrorTest, AMirroredQueryFindsTheOtherSide)
   EXPECT_EQ(rightKick.Skel.RoleJoint(Role::LAnkle), kick.Skel.RoleJoint(Role::RAnkle));
 
   QueryOptions options;
-  options.AutomaticFeatures = true;
+  options.MinimumRelevance = 0; // every candidate, as eval ranks them
   options.Searches = 1;
   options.Top = 0;
   QueryResult plain, mirrored;

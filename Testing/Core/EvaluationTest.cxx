@@ -189,6 +189,7 @@ TEST_F(SquatsAndKicks, LeaveOneOutScoresSquatsAndLeavesTheQueryOut)
   query.Features = "A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent";
   query.Mismatches = 1;
   query.Top = 0;
+  query.MinimumRelevance = 0; // every candidate, as eval ranks them
   std::size_t ownDocumentHits = 0;
   const Retriever index = IndexRetriever(database, query);
   const Retriever spy = [&](const Motion& example, int first, int last,
@@ -248,7 +249,7 @@ TEST_F(SquatsAndKicks, FurtherExamplesComeFromTheQuerysClassAndAreLeftOut)
   const std::vector<EvaluationClip>& clips = *Clips;
   Diagnostics diagnostics;
   QueryOptions query;
-  query.AutomaticFeatures = true;
+  query.MinimumRelevance = 0; // every candidate, as eval ranks them
   query.Top = 0;
   const Retriever index = IndexRetriever(database, query);
   std::size_t calls = 0, furtherOfOtherClass = 0, furtherOfOwnDocument = 0;
@@ -371,6 +372,7 @@ TEST_F(SquatsAndKicks, QueriesWithoutARelevantClipAreLeftOutAndFalseHitsAreCount
   query.Features = "A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent";
   query.Mismatches = 1;
   query.Top = 0;
+  query.MinimumRelevance = 0; // every candidate, as eval ranks them
   EvaluationReport report;
   Diagnostics diagnostics;
   ASSERT_TRUE(EvaluateRetrieval(database, clips, clips, IndexRetriever(database, query),

@@ -292,6 +292,7 @@ TEST(MotionTemplateTest, ThreeKicksMaskWhatTheyDisagreeOnAndFindKicksOfOtherActo
 
   QueryOptions options;
   options.Top = 0;
+  options.MinimumRelevance = 0; // every candidate
   QueryResult result;
   ASSERT_TRUE(RunTemplateQuery(KicksAndSquats(), learnt, options, result, diagnostics))
     << diagnostics.Report();
@@ -394,7 +395,7 @@ TEST(ScoreCalibrationTest, RelevanceFallsWithCostAndTheCutOffKeepsTheLikelyHits)
 
   const Motion kick = test::Load(std::string(Kicks) + "HDM_bd_kickLFront1Reps_001_120.amc");
   QueryOptions every;
-  every.AutomaticFeatures = true;
+  every.MinimumRelevance = 0; // every candidate, as eval ranks them
   every.Top = 0;
   QueryResult all, likely;
   Diagnostics diagnostics;

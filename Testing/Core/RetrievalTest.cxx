@@ -68,6 +68,7 @@ Scores Evaluate(const std::string& motionClass, const std::string& features, int
   options.Features = features;
   options.Mismatches = mismatches;
   options.Top = 0;
+  options.MinimumRelevance = 0; // every candidate
   QueryResult result;
   EXPECT_TRUE(RunQuery(db, example, 0, -1, options, result, diagnostics)) << diagnostics.Report();
   std::set<std::string> retrieved;
@@ -148,6 +149,7 @@ TEST(QueryEngineTest, LengthPenaltyAddsTheLogLengthRatio)
   QueryOptions options;
   options.Features = "A.kneeLeftAngle,A.kneeRightAngle";
   options.Top = 0;
+  options.MinimumRelevance = 0; // every candidate
   options.LengthPenalty = 0;
   QueryResult plain, penalised;
   ASSERT_TRUE(RunQuery(db, example, 10, 80, options, plain, diagnostics)) << diagnostics.Report();
@@ -227,8 +229,9 @@ TEST(QueryEngineTest, TheExampleItselfIsAHitWithTheBestScore)
       QueryOptions options;
       options.Mode = mode;
       options.Ranking = ranking;
-      options.LengthPenalty = 0; // the features' cost alone (LengthPenaltyAddsTheLogLengthRatio)
-      options.Features = mode == QueryMode::Exact ? "" : "A.lower";
+      options.LengthPenalty = 0;    // the features' cost alone (LengthPenaltyAddsTheLogLengthRatio)
+      options.MinimumRelevance = 0; // every candidate
+      options.Features = mode == QueryMode::Exact ? EveryFeature : "A.lower";
       QueryResult result;
       ASSERT_TRUE(RunQuery(db, example, 10, 80, options, result, diagnostics))
         << diagnostics.Report();
