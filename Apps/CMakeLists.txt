@@ -14,6 +14,7 @@ add_library(MocapApps STATIC
   Common/OutputFile.cxx
   Common/OutputSafety.cxx
   Common/ExampleCut.cxx
+  Common/ExampleQuery.cxx
   Common/QueryArguments.cxx
   Common/QueryPipeline.cxx
   Common/ScratchOutput.cxx

@@ -127,11 +127,11 @@ const char* vtkMocapQueryFilter::GetFixedPositions()
 bool vtkMocapQueryFilter::SetParameter(const char* key, const char* value)
 {
   mocap::Diagnostics diagnostics;
-  mocap::QueryOptions options = this->Internals->Options;
   const std::string name = key ? key : "";
   const std::string text = value ? value : "";
-  if (!mocap::SetParameter(
-        mocap::QueryParameters(), options, name, text, mocap::ParameterSpelling::Key, diagnostics))
+  bool changed = false;
+  if (!mocap::SetParameterChanged(mocap::QueryParameters(), this->Internals->Options, name, text,
+        mocap::ParameterSpelling::Key, changed, diagnostics))
   {
     vtkErrorMacro(<< diagnostics.FirstError());
     return false;
@@ -139,13 +139,9 @@ bool vtkMocapQueryFilter::SetParameter(const char* key, const char* value)
   if (name == "fixed-positions")
   {
     this->SetFixedPositions(text.c_str()); // kept as text, parsed again when the filter runs
-    return true;
   }
-  const auto* entry =
-    mocap::FindParameter(mocap::QueryParameters(), name, mocap::ParameterSpelling::Key);
-  if (entry->Get(options) != entry->Get(this->Internals->Options))
+  else if (changed)
   {
-    this->Internals->Options = options;
     this->Modified();
   }
   return true;
@@ -322,6 +318,16 @@ int vtkMocapQueryFilter::RequestData(
     return 0;
   }
   this->UpdateProgress(0.9);
+  FillHitTable(*database, result, output);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkMocapQueryFilter::FillHitTable(
+  const mocap::MotionDatabase& database, const mocap::QueryResult& result, vtkTable* output)
+{
+  output->Initialize();
 
   vtkNew<vtkIntArray> rank, start, end, segments, mismatches, mirrored;
   vtkNew<vtkStringArray> document;
@@ -340,7 +346,7 @@ int vtkMocapQueryFilter::RequestData(
   for (std::size_t r = 0; r < result.Hits.size(); ++r)
   {
     const mocap::FrameHit& hit = result.Hits[r];
-    const mocap::IndexedDocument& doc = database->Documents[hit.Document];
+    const mocap::IndexedDocument& doc = database.Documents[hit.Document];
     rank->InsertNextValue(static_cast<int>(r + 1));
     document->InsertNextValue(doc.Path);
     start->InsertNextValue(hit.StartFrame);
@@ -370,6 +376,4 @@ int vtkMocapQueryFilter::RequestData(
   matchedMismatches->InsertNextValue(result.Mismatches);
   output->GetFieldData()->AddArray(matched);
   output->GetFieldData()->AddArray(matchedMismatches);
-  this->UpdateProgress(1.0);
-  return 1;
 }

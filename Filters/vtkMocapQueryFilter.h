@@ -36,6 +36,12 @@
 #include <vector>  // For std::vector
 
 class vtkMocapIndex;
+class vtkTable;
+namespace mocap
+{
+class MotionDatabase;
+struct QueryResult;
+}
 
 class MOCAPFILTERS_EXPORT vtkMocapQueryFilter : public vtkTableAlgorithm
 {
@@ -246,6 +252,14 @@ public:
   void SetMinimumRelevance(double relevance);
   double GetMinimumRelevance();
   ///@}
+
+  /**
+   * The hits of a core query (RunQuery) as this filter's output: the columns and field data
+   * above, into `table` (emptied first). C++ only: the drawing commands hand the core's hits to
+   * the drawing filters this way.
+   */
+  static void FillHitTable(
+    const mocap::MotionDatabase& database, const mocap::QueryResult& result, vtkTable* table);
 
   vtkMTimeType GetMTime() override;
 

@@ -27,6 +27,7 @@
 
 #include "Core/Motion.h"
 #include "Query/MotionTemplate.h"
+#include "Query/QueryParameters.h"
 
 #include <algorithm>
 #include <cmath>
@@ -36,7 +37,55 @@ vtkStandardNewMacro(vtkMocapTemplateFilter);
 vtkCxxSetObjectMacro(vtkMocapTemplateFilter, Index, vtkMocapIndex);
 
 //------------------------------------------------------------------------------
-vtkMocapTemplateFilter::vtkMocapTemplateFilter() = default;
+vtkMocapTemplateFilter::vtkMocapTemplateFilter()
+  : Options(new mocap::TemplateOptions)
+{
+}
+
+//------------------------------------------------------------------------------
+bool vtkMocapTemplateFilter::SetParameter(const char* key, const char* value)
+{
+  mocap::Diagnostics diagnostics;
+  bool changed = false;
+  if (!mocap::SetParameterChanged(mocap::TemplateParameters(), *this->Options, key ? key : "",
+        value ? value : "", mocap::ParameterSpelling::Key, changed, diagnostics))
+  {
+    vtkErrorMacro(<< diagnostics.FirstError());
+    return false;
+  }
+  if (changed)
+  {
+    this->Modified();
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkMocapTemplateFilter::GetParameter(const char* key)
+{
+  const auto* entry = mocap::FindParameter(
+    mocap::TemplateParameters(), key ? key : "", mocap::ParameterSpelling::Key);
+  return entry ? entry->Get(*this->Options) : std::string();
+}
+
+// A property over a member of the core's TemplateOptions.
+#define vtkMocapTemplateProperty(Name, Type, Member)                                               \
+  void vtkMocapTemplateFilter::Set##Name(Type value)                                               \
+  {                                                                                                \
+    if (this->Options->Member != value)                                                            \
+    {                                                                                              \
+      this->Options->Member = value;                                                               \
+      this->Modified();                                                                            \
+    }                                                                                              \
+  }                                                                                                \
+  Type vtkMocapTemplateFilter::Get##Name()                                                         \
+  {                                                                                                \
+    return this->Options->Member;                                                                  \
+  }
+
+vtkMocapTemplateProperty(MaskDeviation, double, MaskDeviation);
+vtkMocapTemplateProperty(Searches, int, Searches);
+vtkMocapTemplateProperty(MaximumAutomaticFeatures, int, Choice.MaximumFeatures);
 
 //------------------------------------------------------------------------------
 vtkMocapTemplateFilter::~vtkMocapTemplateFilter()
@@ -53,7 +102,10 @@ void vtkMocapTemplateFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Index: " << this->Index << "\n";
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "Label: " << (this->Label ? this->Label : "(none)") << "\n";
-  os << indent << "MaskDeviation: " << this->MaskDeviation << "\n";
+  for (const auto& entry : mocap::TemplateParameters())
+  {
+    os << indent << entry.Property << ": " << entry.Get(*this->Options) << "\n";
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -117,9 +169,9 @@ bool vtkMocapTemplateFilter::MakeTemplate(vtkInformationVector* inputs)
     }
     clips.push_back({ &motions[e], 0, -1 });
   }
-  mocap::TemplateOptions options;
-  options.MaskDeviation = this->MaskDeviation;
-  if (!mocap::LearnTemplate(*database, clips, options, *made, diagnostics))
+  if (!mocap::CheckParameters(mocap::TemplateParameters(), *this->Options,
+        mocap::ParameterSpelling::Property, diagnostics) ||
+    !mocap::LearnTemplate(*database, clips, *this->Options, *made, diagnostics))
   {
     vtkErrorMacro(<< diagnostics.FirstError());
     return false;

@@ -29,11 +29,13 @@
 #include "vtkImageAlgorithm.h"
 
 #include <memory> // For std::unique_ptr
+#include <string> // For std::string
 
 class vtkMocapIndex;
 namespace mocap
 {
 struct MotionTemplate;
+struct TemplateOptions;
 }
 
 class MOCAPFILTERS_EXPORT vtkMocapTemplateFilter : public vtkImageAlgorithm
@@ -71,11 +73,33 @@ public:
 
   ///@{
   /**
-   * A cell whose examples spread (standard deviation) by this much or more is masked.
+   * The template's parameters are the core's (TemplateParameters in Source/Query/
+   * QueryParameters.h), as `mocap template learn` has them: SetParameter sets one by the command
+   * line's key ("mask-deviation", "0.3"), GetParameter reads one as text; a value out of range
+   * is refused when set by key, and when the filter runs.
+   */
+  bool SetParameter(const char* key, const char* value);
+  std::string GetParameter(const char* key);
+  ///@}
+
+  ///@{
+  /**
+   * A cell whose examples spread (standard deviation) by this much or more is masked, 0 to 1.
    * Default: 0.25.
    */
-  vtkSetClampMacro(MaskDeviation, double, 0.0, 1.0);
-  vtkGetMacro(MaskDeviation, double);
+  void SetMaskDeviation(double deviation);
+  double GetMaskDeviation();
+  ///@}
+
+  ///@{
+  /**
+   * The searches the template's candidates come from, 1 to 64, each on the next
+   * MaximumAutomaticFeatures features (1 to 64) chosen from the examples. Defaults: 5 and 1.
+   */
+  void SetSearches(int searches);
+  int GetSearches();
+  void SetMaximumAutomaticFeatures(int features);
+  int GetMaximumAutomaticFeatures();
   ///@}
 
   /**
@@ -113,7 +137,7 @@ private:
   vtkMocapIndex* Index = nullptr;
   char* FileName = nullptr;
   char* Label = nullptr;
-  double MaskDeviation = 0.25;
+  std::unique_ptr<mocap::TemplateOptions> Options; // the core's, its defaults the table's
   std::unique_ptr<mocap::MotionTemplate> Template;
 };
 

@@ -54,6 +54,14 @@ foreach (script IN ITEMS TestMocapNumpy TestMocapPython TestMocapRigs)
     RESOURCE_LOCK xserver)
 endforeach ()
 
+# mocap.query and `mocap query` give the same hits (TestMocapOneQuery.py).
+add_test(NAME Mocap::FiltersPython-TestMocapOneQuery
+  COMMAND "${MOCAP_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestMocapOneQuery.py"
+          "${MOCAP_DATA_DIR}" "$<TARGET_FILE:mocap>" "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(Mocap::FiltersPython-TestMocapOneQuery PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}"
+  FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ")
+
 # Without an X display the rendering algorithms report an error instead of aborting.
 add_test(NAME Mocap::FiltersPython-TestMocapNoDisplay
   COMMAND "${MOCAP_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestMocapNoDisplay.py"

@@ -8,16 +8,12 @@
 #include "Core/ParameterRange.h"
 
 #include "vtkCallbackCommand.h"
-#include "vtkFieldData.h"
-#include "vtkIntArray.h"
 #include "vtkMocapHitGallery.h"
 #include "vtkMocapIndex.h"
-#include "vtkMocapQueryFilter.h"
 #include "vtkMocapReader.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
-#include "vtkStringArray.h"
 #include "vtkTable.h"
 
 #include "Core/Diagnostics.h"
@@ -164,31 +160,30 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
     throw CommandError(diagnostics.FirstError(), QueryErrorExit);
   }
   const MotionDatabase& database = *index->GetDatabase();
-  QueryPipeline pipeline(this->Query, this->Input, index, err);
+  QueryPipeline pipeline(this->Query, this->Input, index);
   vtkMocapReader* reader = pipeline.Reader;
-  vtkMocapQueryFilter* query = pipeline.Query;
-  const int first = pipeline.First, last = pipeline.Last;
   vtkNew<vtkMocapHitGallery> gallery;
-  gallery->SetInputConnection(0, query->GetOutputPort());
+  gallery->SetInputData(0, pipeline.Hits);
   gallery->SetInputConnection(1, reader->GetOutputPort());
   gallery->SetIndex(index);
   gallery->SetPosesPerHit(this->Poses);
   gallery->SetViewAzimuth(this->View == "front" ? 0.0 : this->View == "side" ? 90.0 : 35.0);
   gallery->SetColumns(this->Columns);
   gallery->SetTileSize(this->TileWidth, this->TileHeight);
-  gallery->SetExampleFirstFrame(first);
-  gallery->SetExampleLastFrame(last);
   // Refuses an output it cannot write, first.
   std::unique_ptr<ImageOutput> image =
     this->Animate ? nullptr : std::make_unique<ImageOutput>(gallery, this->OutputPath);
+  long long found = 0;
   try
   {
     std::vector<vtkAlgorithm*> watched = pipeline.Watched();
     watched.push_back(gallery);
     // The hits first: the image has a tile for each (--top 0: for every one) and the example's.
-    const long long found = pipeline.Run(database, this->IndexPath, err);
+    found = pipeline.Run(database, this->IndexPath, err);
     this->CheckImageSize(found);
     gallery->SetMaximumHits(static_cast<int>(found));
+    gallery->SetExampleFirstFrame(pipeline.Found.First);
+    gallery->SetExampleLastFrame(pipeline.Found.Last);
     if (this->Animate)
     {
       this->WriteAnimation(gallery, pipeline, watched, err);
@@ -213,18 +208,8 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
   {
     throw CommandError(error.what(), QueryErrorExit);
   }
-  vtkTable* hits = query->GetOutput();
-  auto* matched =
-    vtkStringArray::SafeDownCast(hits->GetFieldData()->GetAbstractArray("MatchedFeatures"));
-  auto* mismatches =
-    vtkIntArray::SafeDownCast(hits->GetFieldData()->GetAbstractArray("MatchedMismatches"));
-  out << this->OutputPath << ": the example and " << Counted(hits->GetNumberOfRows(), "hit");
-  if (matched && mismatches && matched->GetNumberOfValues() == 1)
-  {
-    const std::string features = matched->GetValue(0);
-    out << ", matching on " << (features.empty() ? std::string("every feature") : features)
-        << this->Query.ChoiceNote() << ", " << Counted(mismatches->GetValue(0), "mismatch");
-  }
+  out << this->OutputPath << ": the example and " << Counted(found, "hit") << ", matching on "
+      << pipeline.MatchedText() << ", " << Counted(pipeline.Found.Result.Mismatches, "mismatch");
   out << "\n";
   return 0;
 }

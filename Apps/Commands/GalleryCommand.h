@@ -24,7 +24,11 @@ class QueryPipeline;
 class GalleryCommand : public Command
 {
 public:
-  GalleryCommand() { this->Query.TakesMoreExamples = true; }
+  GalleryCommand()
+  {
+    this->Query.TakesMoreExamples = true;
+    this->Query.WritesHits = true;
+  }
   std::string Name() const override { return "gallery"; }
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
@@ -34,7 +38,8 @@ public:
   }
   std::vector<NamedOutput> OutputPaths() const override
   {
-    return { AnimationOutput::Output(this->Animate, this->OutputPath) };
+    return { AnimationOutput::Output(this->Animate, this->OutputPath),
+      { "--hits", this->Query.HitsPath } };
   }
 
 private:

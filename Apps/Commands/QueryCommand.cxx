@@ -3,6 +3,7 @@
 
 #include "Common/ChangedRecordings.h"
 #include "Common/Csv.h"
+#include "Common/ExampleQuery.h"
 #include "Common/Json.h"
 #include "Core/Motion.h"
 #include "Index/IndexFile.h"
@@ -127,9 +128,12 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
   }
   else
   {
-    const ExampleCut cut = this->Query.ExampleClip();
-    path = cut.Path;
-    this->RunExample(database, cut, first, last, rate, options, result, err);
+    ExampleQuery run = RunExampleQuery(database, this->Query, this->Input, err);
+    path = run.Path;
+    first = run.First;
+    last = run.Last;
+    rate = run.Rate;
+    result = std::move(run.Result);
   }
   std::vector<std::size_t> hitDocuments;
   for (const FrameHit& hit : result.Hits)
@@ -144,47 +148,6 @@ int QueryCommand::Execute(std::ostream& out, std::ostream& err)
   this->Report(
     database, path, first, last, rate, byTemplate ? &motionTemplate : nullptr, result, out);
   return 0;
-}
-
-void QueryCommand::RunExample(const MotionDatabase& database, const ExampleCut& cut, int& first,
-  int& last, double& rate, QueryOptions options, QueryResult& result, std::ostream& err) const
-{
-  const std::string& path = cut.Path;
-  Diagnostics diagnostics;
-  LoadOptions load;
-  const MotionInput& input = this->Input;
-  Motion example;
-  if (!input.MakeLoadOptions(path, load, diagnostics, &database) ||
-    !LoadMotion(load, example, diagnostics))
-  {
-    Fail(diagnostics.FirstError());
-  }
-  PrintWarnings(diagnostics, err);
-  cut.Frames(example.FrameRate, first, last);
-  rate = example.FrameRate;
-
-  std::vector<Motion> more(this->Query.MoreExamples.size());
-  for (std::size_t e = 0; e < more.size(); ++e)
-  {
-    const ExampleCut moreCut = QueryArguments::Clip(this->Query.MoreExamples[e], "--also");
-    LoadOptions moreLoad;
-    if (!input.MakeLoadOptions(moreCut.Path, moreLoad, diagnostics, &database) ||
-      !LoadMotion(moreLoad, more[e], diagnostics))
-    {
-      Fail(diagnostics.FirstError());
-    }
-    int moreFirst = 0, moreLast = -1;
-    moreCut.Frames(more[e].FrameRate, moreFirst, moreLast);
-    options.MoreExamples.push_back({ &more[e], moreFirst, moreLast });
-  }
-  if (!RunQuery(database, example, first, last, options, result, diagnostics))
-  {
-    Fail(diagnostics.FirstError());
-  }
-  if (last < 0)
-  {
-    last = example.FrameCount - 1;
-  }
 }
 
 void QueryCommand::Report(const MotionDatabase& database, const std::string& path, int first,
@@ -287,18 +250,7 @@ void QueryCommand::Report(const MotionDatabase& database, const std::string& pat
   }
   if (this->Format == "csv")
   {
-    out << "rank,document,start_frame,end_frame,start_time,end_time,segments,mismatches,score,"
-           "relevance\n";
-    for (std::size_t r = 0; r < result.Hits.size(); ++r)
-    {
-      const FrameHit& hit = result.Hits[r];
-      out << r + 1 << ',' << CsvField(database.Documents[hit.Document].Path) << ','
-          << hit.StartFrame << ',' << hit.EndFrame << ','
-          << FormatNumber("%.4f", time(hit, hit.StartFrame)) << ','
-          << FormatNumber("%.4f", time(hit, hit.EndFrame)) << ',' << hit.Segments << ','
-          << hit.Mismatches << ',' << FormatNumber("%.4f", hit.Score) << ','
-          << FormatNumber("%.3f", hit.Relevance) << '\n';
-    }
+    WriteHitsCsv(database, result.Hits, out);
     return;
   }
   if (motionTemplate)

@@ -27,10 +27,6 @@ public:
   void Validate(const po::variables_map& variables) override;
 
 private:
-  /// Reads --example (`cut`) and --also and runs the query; `first` and `last` become the
-  /// example's frames, `rate` its frame rate.
-  void RunExample(const MotionDatabase& database, const ExampleCut& cut, int& first, int& last,
-    double& rate, QueryOptions options, QueryResult& result, std::ostream& err) const;
   /// Writes the hits in the --format; `motionTemplate` when the query was by one.
   /// `rate` is the example's frame rate (0 for a template).
   void Report(const MotionDatabase& database, const std::string& path, int first, int last,

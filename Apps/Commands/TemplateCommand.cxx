@@ -3,12 +3,14 @@
 
 #include "Common/ImageOutput.h"
 #include "Common/Json.h"
+#include "Common/ParameterOptions.h"
 #include "Common/QueryArguments.h"
 #include "Common/VtkPipeline.h"
 #include "Core/Diagnostics.h"
 #include "Core/Motion.h"
 #include "Index/IndexFile.h"
 #include "Query/MotionTemplate.h"
+#include "Query/QueryParameters.h"
 #include "Readers/MotionLoader.h"
 
 #include "vtkMocapTemplateFilter.h"
@@ -58,13 +60,9 @@ void TemplateCommand::AddOptions(
     "index", po::value(&this->IndexPath),
     "learn: an index whose feature groups the template is for [Default: the --set's groups]")("set",
     po::value(&this->SetName)->default_value(this->SetName),
-    "learn without --index: the feature set of the default groups, A or B")("mask-deviation",
-    po::value(&this->MaskDeviation)->default_value(this->MaskDeviation),
-    "learn: a cell whose examples spread (standard deviation) by this much or more is masked, "
-    "0 to 1")("searches", po::value(&this->Searches)->default_value(this->Searches),
-    "learn: searches the template's candidates come from")("auto-features",
-    po::value(&this->AutoFeatures)->default_value(this->AutoFeatures), "learn: features a search")(
-    "cell-size", po::value(&this->CellSize)->default_value(this->CellSize),
+    "learn without --index: the feature set of the default groups, A or B");
+  AddParameterOptions(options, TemplateParameters(), this->Learning);
+  options.add_options()("cell-size", po::value(&this->CellSize)->default_value(this->CellSize),
     "show: pixels per cell side of the heat map, 1 to 64");
   this->Input.AddOptions(options);
   positional.add("action", 1).add("path", -1);
@@ -96,9 +94,6 @@ void TemplateCommand::Validate(const po::variables_map&)
     throw UsageError("--set: expected A or B, found '" + this->SetName + "'");
   }
   this->Set = this->SetName[0];
-  RequireRange("--mask-deviation", this->MaskDeviation, 0.0, 1.0);
-  RequireRange("--searches", this->Searches, 1, 64);
-  RequireRange("--auto-features", this->AutoFeatures, 1, 64);
   RequireRange("--cell-size", this->CellSize, 1, 64);
   this->Input.Validate();
 }
@@ -160,12 +155,8 @@ int TemplateCommand::Learn(std::ostream& out, std::ostream& err)
     examples.push_back({ &motions[e], first, last });
   }
   PrintWarnings(diagnostics, err);
-  TemplateOptions options;
-  options.MaskDeviation = this->MaskDeviation;
-  options.Searches = this->Searches;
-  options.Choice.MaximumFeatures = this->AutoFeatures;
   MotionTemplate learnt;
-  if (!LearnTemplate(database, examples, options, learnt, diagnostics))
+  if (!LearnTemplate(database, examples, this->Learning, learnt, diagnostics))
   {
     ThrowIfErrors(diagnostics);
   }

@@ -9,7 +9,7 @@
 
 #include "Common/Command.h"
 #include "Common/MotionInput.h"
-#include "Query/AutomaticFeatures.h"
+#include "Query/MotionTemplate.h"
 
 #include <string>
 #include <vector>
@@ -39,9 +39,7 @@ private:
   std::string Label;
   char Set = 'A';
   std::string SetName = "A";
-  double MaskDeviation = 0.25;
-  int Searches = DefaultSearches;
-  int AutoFeatures = 1;
+  TemplateOptions Learning; ///< every parameter of TemplateParameters(), as given
   int CellSize = 8;
   MotionInput Input;
 };

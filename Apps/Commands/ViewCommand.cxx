@@ -14,7 +14,6 @@
 #include "vtkMocapIndex.h"
 #include "vtkMocapMotionViewer.h"
 #include "vtkMocapOffscreenImage.h"
-#include "vtkMocapQueryFilter.h"
 #include "vtkMocapReader.h"
 #include "vtkMocapTimeSteps.h"
 #include "vtkMultiBlockDataSet.h"
@@ -160,31 +159,26 @@ int ViewCommand::Execute(std::ostream& out, std::ostream& err)
     {
       throw CommandError(diagnostics.FirstError(), QueryErrorExit);
     }
-    QueryPipeline pipeline(this->Query, this->Input, index, err);
+    QueryPipeline pipeline(this->Query, this->Input, index);
     vtkNew<vtkMocapHitSequences> hits;
-    hits->SetInputConnection(pipeline.Query->GetOutputPort());
+    hits->SetInputData(pipeline.Hits);
     hits->SetIndex(index);
     std::vector<vtkAlgorithm*> watched = pipeline.Watched();
     watched.push_back(hits);
     try
     {
       hits->SetMaximumHits(static_cast<int>(pipeline.Run(*index->GetDatabase(), this->Path, err)));
-      vtkTable* table = pipeline.Query->GetOutput();
       UpdatePipeline(hits, watched, err);
-      const std::string features = MatchedFeatures(table);
-      const std::string example =
-        std::filesystem::path(this->Query.ExampleClip().Path).filename().string();
+      UpdatePipeline(pipeline.Reader, watched, err);
+      const std::string features = MatchedFeatures(pipeline.Hits);
+      const std::string example = std::filesystem::path(pipeline.Found.Path).filename().string();
       vtkSmartPointer<vtkPolyData> featured = Featured(pipeline.Reader->GetOutput(), features, err);
-      vtkIdType frames = 0;
-      double rate = 0;
-      vtkMocapTimeSteps::FramesOf(featured, frames, rate);
-      const long long last = pipeline.Last >= 0 ? pipeline.Last : frames - 1;
       viewer->AddSequence(featured,
-        ("example " + example + "  frames " + std::to_string(pipeline.First) + "-" +
-          std::to_string(last) + "  matching " +
+        ("example " + example + "  frames " + std::to_string(pipeline.Found.First) + "-" +
+          std::to_string(pipeline.Found.Last) + "  matching " +
           (features.empty() ? std::string("every feature") : features))
           .c_str());
-      startFrame = pipeline.First;
+      startFrame = pipeline.Found.First;
       vtkMultiBlockDataSet* blocks = hits->GetOutput();
       for (unsigned b = 0; b < blocks->GetNumberOfBlocks(); ++b)
       {

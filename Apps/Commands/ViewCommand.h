@@ -18,7 +18,11 @@ namespace apps
 class ViewCommand : public Command
 {
 public:
-  ViewCommand() { this->Query.TakesMoreExamples = true; }
+  ViewCommand()
+  {
+    this->Query.TakesMoreExamples = true;
+    this->Query.WritesHits = true;
+  }
   std::string Name() const override { return "view"; }
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
@@ -28,7 +32,7 @@ public:
   }
   std::vector<NamedOutput> OutputPaths() const override
   {
-    return { { "--screenshot", this->ScreenshotPath } };
+    return { { "--screenshot", this->ScreenshotPath }, { "--hits", this->Query.HitsPath } };
   }
 
 private:

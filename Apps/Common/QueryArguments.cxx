@@ -32,6 +32,12 @@ void QueryArguments::AddOptions(po::options_description& options)
       "choice must agree with (only features decisive in every example are kept; the search "
       "uses --example) [Default: none]");
   }
+  if (this->WritesHits)
+  {
+    options.add_options()("hits", po::value(&this->HitsPath),
+      "also write the hits drawn as CSV, the columns of mocap query --format csv (temporary "
+      "name, then renamed) [Default: none]");
+  }
   AddParameterOptions(options, QueryParameters(), this->Options);
 }
 

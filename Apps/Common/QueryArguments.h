@@ -28,8 +28,11 @@ struct QueryArguments
   bool TakesExample = true;
   /// True for mocap query and gallery: --also, further examples for the automatic choice.
   bool TakesMoreExamples = false;
+  /// True for mocap gallery and view: --hits, the hits drawn as CSV.
+  bool WritesHits = false;
   std::string Example;
   std::vector<std::string> MoreExamples;
+  std::string HitsPath;
   /// Every parameter of QueryParameters(): the command's defaults (QueryOptions' own, unless
   /// the command's constructor overrides one, as eval does), then the values given.
   QueryOptions Options;

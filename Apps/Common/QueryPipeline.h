@@ -1,15 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file QueryPipeline.h
- * @brief The VTK query pipeline of a command's query arguments: the example's reader (read as
- * indexed), the --also examples' and vtkMocapQueryFilter, as `mocap gallery` and `mocap view`
- * run it.
+ * @brief What `mocap gallery` and `mocap view` draw a query with: the example's reader (read as
+ * indexed) and the core's hits (ExampleQuery.h, the route `mocap query` takes) as
+ * vtkMocapQueryFilter's table, for the drawing filters.
  */
 #ifndef mocap_apps_QueryPipeline_h
 #define mocap_apps_QueryPipeline_h
 
+#include "Common/ExampleQuery.h"
+
 #include "vtkNew.h"
-#include "vtkSmartPointer.h"
 
 #include <iosfwd>
 #include <string>
@@ -17,13 +18,11 @@
 
 class vtkAlgorithm;
 class vtkMocapIndex;
-class vtkMocapQueryFilter;
 class vtkMocapReader;
+class vtkTable;
 
 namespace mocap
 {
-class MotionDatabase;
-
 namespace apps
 {
 struct QueryArguments;
@@ -32,25 +31,29 @@ struct MotionInput;
 class QueryPipeline
 {
 public:
-  /// Sets up the readers and the query filter (nothing runs but what a cut in seconds needs:
-  /// the recording's rate); throws CommandError on a bad cut.
-  QueryPipeline(
-    const QueryArguments& query, const MotionInput& input, vtkMocapIndex* index, std::ostream& err);
+  /// Sets up the example's reader; nothing runs yet.
+  QueryPipeline(const QueryArguments& query, const MotionInput& input, vtkMocapIndex* index);
   ~QueryPipeline();
 
   vtkNew<vtkMocapReader> Reader;
-  vtkNew<vtkMocapQueryFilter> Query;
-  std::vector<vtkSmartPointer<vtkMocapReader>> MoreReaders;
-  /// The example's frames, inclusive (-1: the last).
-  int First = 0;
-  int Last = -1;
+  /// The hits, once Run: vtkMocapQueryFilter's output table (FillHitTable).
+  vtkNew<vtkTable> Hits;
+  /// The example and the core's result, once Run.
+  ExampleQuery Found;
 
-  /// The algorithms whose errors the command reports: the readers and the query.
+  /// The algorithms whose errors the command reports: the reader.
   std::vector<vtkAlgorithm*> Watched() const;
 
-  /// Runs the query (errors as UpdatePipeline throws them) and warns on `err` of hits in
-  /// recordings changed since `indexPath` was built; returns the hits found.
+  /// Runs the query through the core, fills Hits, writes them to --hits when given and warns on
+  /// `err` of hits in recordings changed since `indexPath` was built; returns the hits found.
+  /// Throws CommandError.
   long long Run(const MotionDatabase& database, const std::string& indexPath, std::ostream& err);
+  /// What was matched on ("every feature" for all), and why (the choice's note).
+  std::string MatchedText() const;
+
+private:
+  const QueryArguments& Arguments;
+  const MotionInput& Input;
 };
 
 } // namespace apps

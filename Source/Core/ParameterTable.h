@@ -130,6 +130,23 @@ bool SetParameter(const ParameterTable<Options>& table, Options& options, const 
   return entry->Set(options, text, entry->Name(spelling), diagnostics);
 }
 
+/// SetParameter, and whether the value changed (as its text reads), for a VTK filter's Modified.
+template <typename Options>
+bool SetParameterChanged(const ParameterTable<Options>& table, Options& options,
+  const std::string& name, const std::string& text, ParameterSpelling spelling, bool& changed,
+  Diagnostics& diagnostics)
+{
+  Options updated = options;
+  if (!SetParameter(table, updated, name, text, spelling, diagnostics))
+  {
+    return false;
+  }
+  const Parameter<Options>* entry = FindParameter(table, name, spelling);
+  changed = entry->Get(updated) != entry->Get(options);
+  options = std::move(updated);
+  return true;
+}
+
 /// True when every value of `options` is one its entry accepts (its range, its spellings),
 /// otherwise false with the first that is not, named as `spelling` says.
 template <typename Options>

@@ -8,6 +8,10 @@ namespace
 namespace p = parameters;
 using O = QueryOptions;
 
+// The automatic choice's numbers, for queries and templates alike.
+constexpr double MostSearches = 64;
+constexpr double MostAutomaticFeatures = 64;
+
 Parameter<O> FeaturesParameter()
 {
   Parameter<O> entry{ "features", "Features", 'f',
@@ -76,11 +80,11 @@ ParameterTable<O> MakeTable()
     p::Integer<O>("auto-features", "MaximumAutomaticFeatures", 0,
       "without features: the automatic choice keeps at most this many features a search (they "
       "find the candidates; ranking on every feature orders them)",
-      1, 64, [](O& o) -> int& { return o.Choice.MaximumFeatures; }),
+      1, MostAutomaticFeatures, [](O& o) -> int& { return o.Choice.MaximumFeatures; }),
     p::Integer<O>("searches", "Searches", 0,
       "without features: this many searches, each on the next auto-features features of the "
       "automatic choice; the union of their candidates is ranked (more find more, and cost more)",
-      1, 64, [](O& o) -> int& { return o.Searches; }),
+      1, MostSearches, [](O& o) -> int& { return o.Searches; }),
     p::Real<O>("activity-weighting", "ActivityWeighting", 0,
       "ranking on traces: each feature counts (activity / the highest)^this, its activity how "
       "fast its body parts move in the example, times the variation-weighting factor",
@@ -114,6 +118,26 @@ ParameterTable<O> MakeTable()
       0, 1, [](O& o) -> double& { return o.LengthPenalty; }),
   };
 }
+
+ParameterTable<TemplateOptions> MakeTemplateTable()
+{
+  using T = TemplateOptions;
+  return {
+    p::Real<T>("mask-deviation", "MaskDeviation", 0,
+      "learn: a cell whose examples spread (standard deviation) by this much or more is masked", 0,
+      1, [](T& o) -> double& { return o.MaskDeviation; }),
+    p::Integer<T>("searches", "Searches", 0, "learn: searches the template's candidates come from",
+      1, MostSearches, [](T& o) -> int& { return o.Searches; }),
+    p::Integer<T>("auto-features", "MaximumAutomaticFeatures", 0, "learn: features a search", 1,
+      MostAutomaticFeatures, [](T& o) -> int& { return o.Choice.MaximumFeatures; }),
+  };
+}
+}
+
+const ParameterTable<TemplateOptions>& TemplateParameters()
+{
+  static const ParameterTable<TemplateOptions> table = MakeTemplateTable();
+  return table;
 }
 
 const ParameterTable<QueryOptions>& QueryParameters()
