@@ -20,6 +20,7 @@ add_library(MocapApps STATIC
   Common/ScratchOutput.cxx
   Common/VtkPipeline.cxx
   Commands/BenchCommand.cxx
+  Commands/CommandList.cxx
   Commands/EvalCommand.cxx
   Commands/ExportCommand.cxx
   Commands/FeaturesCommand.cxx

@@ -1,17 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The `mocap` command line: dispatches to one Command per subcommand and holds the one catch.
-#include "Commands/BenchCommand.h"
-#include "Commands/EvalCommand.h"
-#include "Commands/ExportCommand.h"
-#include "Commands/FeaturesCommand.h"
-#include "Commands/GalleryCommand.h"
-#include "Commands/IndexCommand.h"
-#include "Commands/InfoCommand.h"
-#include "Commands/PlotCommand.h"
-#include "Commands/QueryCommand.h"
-#include "Commands/SegmentCommand.h"
-#include "Commands/TemplateCommand.h"
-#include "Commands/ViewCommand.h"
+#include "Commands/CommandList.h"
 #include "Common/CheckedFileBuffer.h"
 #include "Common/OutputSafety.h"
 #include "Core/Suggestions.h"
@@ -34,6 +23,7 @@
 namespace
 {
 using mocap::apps::Command;
+using mocap::apps::MakeCommands;
 namespace po = boost::program_options;
 
 // Commands read recording after recording into buffers of a few hundred kilobytes (text,
@@ -50,29 +40,11 @@ void KeepFreedBuffersForTheNextRecording()
 #endif
 }
 
-std::vector<std::unique_ptr<Command>> MakeCommands()
-{
-  std::vector<std::unique_ptr<Command>> commands;
-  commands.push_back(std::make_unique<mocap::apps::InfoCommand>());
-  commands.push_back(std::make_unique<mocap::apps::ExportCommand>());
-  commands.push_back(std::make_unique<mocap::apps::FeaturesCommand>());
-  commands.push_back(std::make_unique<mocap::apps::SegmentCommand>());
-  commands.push_back(std::make_unique<mocap::apps::PlotCommand>());
-  commands.push_back(std::make_unique<mocap::apps::PlotCommand>("render", "trajectories"));
-  commands.push_back(std::make_unique<mocap::apps::IndexCommand>());
-  commands.push_back(std::make_unique<mocap::apps::QueryCommand>());
-  commands.push_back(std::make_unique<mocap::apps::GalleryCommand>());
-  commands.push_back(std::make_unique<mocap::apps::ViewCommand>());
-  commands.push_back(std::make_unique<mocap::apps::TemplateCommand>());
-  commands.push_back(std::make_unique<mocap::apps::EvalCommand>());
-  commands.push_back(std::make_unique<mocap::apps::BenchCommand>());
-  return commands;
-}
-
 void PrintHelp(const std::vector<std::unique_ptr<Command>>& commands, std::ostream& out)
 {
   out << "Usage: mocap <command> [options]\n\n"
-         "Content-based retrieval of motion capture data (BVH, ASF/AMC).\n\nCommands:\n";
+         "Content-based retrieval of motion capture data (BVH, ASF/AMC, FBX, glTF/GLB and "
+         "Collada).\n\nCommands:\n";
   for (const auto& command : commands)
   {
     out << "  " << command->Name() << std::string(10 - command->Name().size(), ' ')
@@ -82,7 +54,11 @@ void PrintHelp(const std::vector<std::unique_ptr<Command>>& commands, std::ostre
          "  -h [ --help ]         this help; `mocap <command> --help` lists a command's options\n"
          "  --version             print the version\n"
          "  --list-commands       print the command names, one per line\n"
-         "  --debug               let errors escape uncaught (for a debugger)\n";
+         "  --debug               let errors escape uncaught (for a debugger)\n"
+         "\nExit codes: 0 done; 2 the command line is wrong (an unknown command, option or "
+         "feature,\na value out of range, conflicting options, an output over an input); 1 "
+         "what the data,\nfiles or environment cause (an unreadable file, a damaged index, "
+         "frames beyond a\nrecording, no X display).\n";
 }
 
 // What a command printed must have reached its reader: a full disk or `> /dev/full` fails a

@@ -73,7 +73,7 @@ void ExportCommand::AddOptions(
   options.add_options()("file", po::value(&this->Paths)->multitoken(),
     "motion files or folders (walked as mocap index walks them)")("threads,j",
     po::value(&this->Threads)->default_value(0),
-    "worker threads over many recordings; 0 uses every hardware thread")("frames,f",
+    "worker threads over many recordings; 0 uses every hardware thread")("frames",
     po::value(&this->Frames),
     "frames to write, 0-based: indices and ranges such as 0,99,200-210 [Default: all]")("output,o",
     po::value(&this->OutputPath),

@@ -41,7 +41,8 @@ std::string GalleryCommand::Usage() const
          "              [query options] [--top N] -o OUT.png\n\n"
          "The example comes first (highlighted), then one row per hit: poses sampled evenly over\n"
          "the hit's frames, each placed at the origin, the first facing the viewer. Renders\n"
-         "offscreen (under xvfb-run on a machine without a display). Errors exit 2.\n\n"
+         "offscreen (under xvfb-run on a machine without a display). Exit codes as for every "
+         "command (mocap --help).\n\n"
          "Example: xvfb-run -a mocap gallery hdm05.mocapidx --example "
          "../shared/data/hdm05/squat1Reps/HDM_bd_squat1Reps_001_120.amc "
          "--features A.kneeRightAngle,A.kneeLeftAngle --top 8 -o squats.png";
@@ -157,7 +158,7 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
   vtkNew<vtkMocapIndex> index;
   if (!index->Load(this->IndexPath.c_str(), diagnostics))
   {
-    throw CommandError(diagnostics.FirstError(), QueryErrorExit);
+    throw CommandError(diagnostics.FirstError());
   }
   const MotionDatabase& database = *index->GetDatabase();
   QueryPipeline pipeline(this->Query, this->Input, index);
@@ -173,44 +174,36 @@ int GalleryCommand::Execute(std::ostream& out, std::ostream& err)
   // Refuses an output it cannot write, first.
   std::unique_ptr<ImageOutput> image =
     this->Animate ? nullptr : std::make_unique<ImageOutput>(gallery, this->OutputPath);
-  long long found = 0;
-  try
+  std::vector<vtkAlgorithm*> watched = pipeline.Watched();
+  watched.push_back(gallery);
+  // The hits first: the image has a tile for each (--top 0: for every one) and the example's.
+  const long long found = pipeline.Run(database, this->IndexPath, err);
+  this->CheckImageSize(found);
+  gallery->SetMaximumHits(static_cast<int>(found));
+  gallery->SetExampleFirstFrame(pipeline.Found.First);
+  gallery->SetExampleLastFrame(pipeline.Found.Last);
+  if (this->Animate)
   {
-    std::vector<vtkAlgorithm*> watched = pipeline.Watched();
-    watched.push_back(gallery);
-    // The hits first: the image has a tile for each (--top 0: for every one) and the example's.
-    found = pipeline.Run(database, this->IndexPath, err);
-    this->CheckImageSize(found);
-    gallery->SetMaximumHits(static_cast<int>(found));
-    gallery->SetExampleFirstFrame(pipeline.Found.First);
-    gallery->SetExampleLastFrame(pipeline.Found.Last);
-    if (this->Animate)
-    {
-      this->WriteAnimation(gallery, pipeline, watched, err);
-    }
-    vtkNew<vtkCallbackCommand> progress;
-    std::function<void(double)> show;
-    if (!this->Quiet && !this->Animate)
-    {
-      show = ProgressPercent(err, "drawing " + Counted(found, "hit"));
-      progress->SetCallback([](vtkObject*, unsigned long, void* client, void* call)
-        { (*static_cast<std::function<void(double)>*>(client))(*static_cast<double*>(call)); });
-      progress->SetClientData(&show);
-      gallery->AddObserver(vtkCommand::ProgressEvent, progress);
-    }
-    if (image)
-    {
-      UpdatePipeline(gallery, watched, err);
-      image->Write();
-    }
+    this->WriteAnimation(gallery, pipeline, watched, err);
   }
-  catch (const CommandError& error)
+  vtkNew<vtkCallbackCommand> progress;
+  std::function<void(double)> show;
+  if (!this->Quiet && !this->Animate)
   {
-    throw CommandError(error.what(), QueryErrorExit);
+    show = ProgressPercent(err, "drawing " + Counted(found, "hit"));
+    progress->SetCallback([](vtkObject*, unsigned long, void* client, void* call)
+      { (*static_cast<std::function<void(double)>*>(client))(*static_cast<double*>(call)); });
+    progress->SetClientData(&show);
+    gallery->AddObserver(vtkCommand::ProgressEvent, progress);
+  }
+  if (image)
+  {
+    UpdatePipeline(gallery, watched, err);
+    image->Write();
   }
   out << this->OutputPath << ": the example and " << Counted(found, "hit") << ", matching on "
-      << pipeline.MatchedText() << ", " << Counted(pipeline.Found.Result.Mismatches, "mismatch");
-  out << "\n";
+      << pipeline.MatchedText() << ", " << Counted(pipeline.Found.Result.Mismatches, "mismatch")
+      << "\n";
   return 0;
 }
 

@@ -60,7 +60,7 @@ void PlotCommand::AddOptions(
   options.add_options()("file", po::value(&this->Path), "the motion file (.bvh or .amc)")(
     "output,o", po::value(&this->OutputPath),
     "image to write: .png, or .svg, .pdf, .eps or .ps: vector graphics (temporary name, then "
-    "renamed; --view both: .png)")("joints,j",
+    "renamed; --view both: .png)")("joints",
     po::value(&this->Joints)->default_value("rankle,lankle"),
     "joints of the 3D view, by canonical role or joint name")("view",
     po::value(&this->View)->default_value(this->DefaultView),
@@ -113,7 +113,7 @@ void PlotCommand::WriteAnimation(
   viewer->AddSequence(sequence, title.c_str());
   if (!viewer->Initialize(true))
   {
-    throw CommandError(vtkMocapOffscreenImage::NoDisplay, UsageExit);
+    throw CommandError(vtkMocapOffscreenImage::NoDisplay);
   }
   int step = 1;
   const double fps = AnimationOutput::FrameRate(sequence, step);

@@ -20,7 +20,7 @@ namespace
 {
 [[noreturn]] void Fail(const std::string& message)
 {
-  throw CommandError(message, QueryErrorExit);
+  throw CommandError(message);
 }
 
 // "", "2nd ", "3rd ", "4th ", ...: the fastest, the 2nd fastest, ...
@@ -55,7 +55,7 @@ std::string QueryCommand::Usage() const
          "(0-based frames, inclusive, or seconds: 1.5s-3.2s). --features chooses what must match\n"
          "(groups or feature identifiers of the index); the other features are masked. Hits\n"
          "are ranked by a DTW against the example on every feature (--rank); overlapping\n"
-         "duplicates are dropped. Errors exit 2.\n\n"
+         "duplicates are dropped.\n\n"
          "Example: mocap query hdm05.mocapidx --example "
          "../shared/data/hdm05/squat1Reps/HDM_bd_squat1Reps_001_120.amc:20-120 --features A.lower";
 }
@@ -78,14 +78,15 @@ void QueryCommand::Validate(const po::variables_map&)
 {
   if (this->IndexPath.empty())
   {
-    Fail("expected an index and --example FILE[:START-END] (see 'mocap query --help')");
+    throw UsageError("expected an index and --example FILE[:START-END]");
   }
   if (!this->TemplatePath.empty())
   {
     if (!this->Query.Example.empty() || !this->Query.MoreExamples.empty() ||
       this->Query.Options.Mirror)
     {
-      Fail("--template: expected no --example, --also or --mirror (the template is the example)");
+      throw UsageError(
+        "--template: expected no --example, --also or --mirror (the template is the example)");
     }
     this->Query.TakesExample = false;
   }
@@ -93,7 +94,7 @@ void QueryCommand::Validate(const po::variables_map&)
   this->Input.Validate();
   if (this->Format != "table" && this->Format != "json" && this->Format != "csv")
   {
-    Fail("--format: expected table, json or csv, found '" + this->Format + "'");
+    throw UsageError("--format: expected table, json or csv, found '" + this->Format + "'");
   }
 }
 

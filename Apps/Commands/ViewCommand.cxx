@@ -157,7 +157,7 @@ int ViewCommand::Execute(std::ostream& out, std::ostream& err)
     vtkNew<vtkMocapIndex> index;
     if (!index->Load(this->Path.c_str(), diagnostics))
     {
-      throw CommandError(diagnostics.FirstError(), QueryErrorExit);
+      throw CommandError(diagnostics.FirstError());
     }
     QueryPipeline pipeline(this->Query, this->Input, index);
     vtkNew<vtkMocapHitSequences> hits;
@@ -165,34 +165,27 @@ int ViewCommand::Execute(std::ostream& out, std::ostream& err)
     hits->SetIndex(index);
     std::vector<vtkAlgorithm*> watched = pipeline.Watched();
     watched.push_back(hits);
-    try
+    hits->SetMaximumHits(static_cast<int>(pipeline.Run(*index->GetDatabase(), this->Path, err)));
+    UpdatePipeline(hits, watched, err);
+    UpdatePipeline(pipeline.Reader, watched, err);
+    const std::string features = MatchedFeatures(pipeline.Hits);
+    const std::string example = std::filesystem::path(pipeline.Found.Path).filename().string();
+    vtkSmartPointer<vtkPolyData> featured = Featured(pipeline.Reader->GetOutput(), features, err);
+    viewer->AddSequence(featured,
+      ("example " + example + "  frames " + std::to_string(pipeline.Found.First) + "-" +
+        std::to_string(pipeline.Found.Last) + "  matching " +
+        (features.empty() ? std::string("every feature") : features))
+        .c_str());
+    startFrame = pipeline.Found.First;
+    vtkMultiBlockDataSet* blocks = hits->GetOutput();
+    for (unsigned b = 0; b < blocks->GetNumberOfBlocks(); ++b)
     {
-      hits->SetMaximumHits(static_cast<int>(pipeline.Run(*index->GetDatabase(), this->Path, err)));
-      UpdatePipeline(hits, watched, err);
-      UpdatePipeline(pipeline.Reader, watched, err);
-      const std::string features = MatchedFeatures(pipeline.Hits);
-      const std::string example = std::filesystem::path(pipeline.Found.Path).filename().string();
-      vtkSmartPointer<vtkPolyData> featured = Featured(pipeline.Reader->GetOutput(), features, err);
-      viewer->AddSequence(featured,
-        ("example " + example + "  frames " + std::to_string(pipeline.Found.First) + "-" +
-          std::to_string(pipeline.Found.Last) + "  matching " +
-          (features.empty() ? std::string("every feature") : features))
-          .c_str());
-      startFrame = pipeline.Found.First;
-      vtkMultiBlockDataSet* blocks = hits->GetOutput();
-      for (unsigned b = 0; b < blocks->GetNumberOfBlocks(); ++b)
+      auto* block = vtkPolyData::SafeDownCast(blocks->GetBlock(b));
+      const char* name = blocks->GetMetaData(b)->Get(vtkCompositeDataSet::NAME());
+      if (block)
       {
-        auto* block = vtkPolyData::SafeDownCast(blocks->GetBlock(b));
-        const char* name = blocks->GetMetaData(b)->Get(vtkCompositeDataSet::NAME());
-        if (block)
-        {
-          viewer->AddSequence(Featured(block, features, err), name ? name : "");
-        }
+        viewer->AddSequence(Featured(block, features, err), name ? name : "");
       }
-    }
-    catch (const CommandError& error)
-    {
-      throw CommandError(error.what(), QueryErrorExit);
     }
     err << "showing the example and " << Counted(viewer->GetNumberOfSequences() - 1, "hit") << '\n';
   }
@@ -200,7 +193,7 @@ int ViewCommand::Execute(std::ostream& out, std::ostream& err)
   const bool screenshot = !this->ScreenshotPath.empty();
   if (!viewer->Initialize(screenshot))
   {
-    throw CommandError(vtkMocapOffscreenImage::NoDisplay, UsageExit);
+    throw CommandError(vtkMocapOffscreenImage::NoDisplay);
   }
   viewer->SetCurrentFrame(startFrame);
   vtkRenderWindowInteractor* interactor = viewer->GetInteractor();

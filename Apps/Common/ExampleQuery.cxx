@@ -26,7 +26,7 @@ void ReadExample(const MotionDatabase& database, const MotionInput& input, const
   if (!input.MakeLoadOptions(cut.Path, load, diagnostics, &database) ||
     !LoadMotion(load, motion, diagnostics))
   {
-    throw CommandError(diagnostics.FirstError(), QueryErrorExit);
+    throw CommandError(diagnostics.FirstError());
   }
   PrintWarnings(diagnostics, err);
   cut.Frames(motion.FrameRate, first, last);
@@ -55,7 +55,7 @@ ExampleQuery RunExampleQuery(const MotionDatabase& database, const QueryArgument
   Diagnostics diagnostics;
   if (!RunQuery(database, example, run.First, run.Last, options, run.Result, diagnostics))
   {
-    throw CommandError(diagnostics.FirstError(), QueryErrorExit);
+    throw CommandError(diagnostics.FirstError());
   }
   if (run.Last < 0)
   {

@@ -3,6 +3,7 @@
 
 #include "Common/Json.h"
 #include "Common/ParameterOptions.h"
+#include "Features/FeatureTable.h"
 #include "Query/QueryParameters.h"
 
 namespace mocap
@@ -13,7 +14,7 @@ namespace
 {
 [[noreturn]] void Fail(const std::string& message)
 {
-  throw CommandError(message, QueryErrorExit);
+  throw UsageError(message);
 }
 }
 
@@ -46,6 +47,21 @@ void QueryArguments::Validate() const
   if (!this->MoreExamples.empty() && !this->Options.Features.empty())
   {
     Fail("--also: expected no --features (further examples only guide the automatic choice)");
+  }
+  // An unknown feature name is the command line's fault; features the index lacks are found
+  // once it is read. Names without a set prefix may be of either set's index.
+  if (this->Options.Features != EveryFeature)
+  {
+    for (const std::string& search : SplitSearches(this->Options.Features))
+    {
+      FeatureSelection selection;
+      Diagnostics asA, asB;
+      if (!ParseFeatureSelection(search, 'A', selection, asA) &&
+        !ParseFeatureSelection(search, 'B', selection, asB))
+      {
+        Fail("--" + asA.FirstError());
+      }
+    }
   }
   if (this->TakesExample && this->Example.empty())
   {
@@ -136,7 +152,7 @@ ExampleCut QueryArguments::ExampleClip() const
 
 ExampleCut QueryArguments::Clip(const std::string& text, const char* option)
 {
-  return ExampleCut::Parse(text, option, QueryErrorExit);
+  return ExampleCut::Parse(text, option, UsageExit);
 }
 
 } // namespace apps

@@ -19,9 +19,6 @@ namespace mocap
 namespace apps
 {
 
-/// Query errors exit with this code (one line on standard error).
-constexpr int QueryErrorExit = 2;
-
 struct QueryArguments
 {
   /// False for commands whose examples come from elsewhere (mocap eval): no --example option.
@@ -39,8 +36,7 @@ struct QueryArguments
 
   /// --example, --also and an option per entry of QueryParameters().
   void AddOptions(po::options_description& options);
-  /// Checks what the table cannot (an example given, its cut); throws CommandError with
-  /// QueryErrorExit.
+  /// Checks what the table cannot (an example given, its cut, feature names); throws UsageError.
   void Validate() const;
   /// `paths` and the files of --example and --also (without their frame ranges).
   std::vector<std::string> ExamplePaths(std::vector<std::string> paths) const;
@@ -56,7 +52,7 @@ struct QueryArguments
   std::string CommandLine(const std::string& example) const;
   /// --example as a cut (ExampleCut.h: frames 0-based and inclusive, or seconds).
   ExampleCut ExampleClip() const;
-  /// Any "FILE[:START-END]" of `option`, refused with QueryErrorExit.
+  /// Any "FILE[:START-END]" of `option`, refused with UsageExit.
   static ExampleCut Clip(const std::string& text, const char* option);
 };
 

@@ -86,7 +86,7 @@ void RequireDisplay()
 {
   if (!vtkMocapOffscreenImage::HasDisplay())
   {
-    throw UsageError(vtkMocapOffscreenImage::NoDisplay);
+    throw CommandError(vtkMocapOffscreenImage::NoDisplay); // the environment, not the command line
   }
 }
 

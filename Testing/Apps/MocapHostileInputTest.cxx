@@ -348,13 +348,13 @@ TEST_F(MocapHostileInputTest, WrongOrSilentCasesAreRightOrRefused)
   ExpectRefused(query + Q(this->Bvh) + " --top many", "--top");
   const auto mismatches =
     RunMocap(query + Q(this->Bvh + ":0-20") + " --features A.footRightLift --mismatches 100");
-  EXPECT_EQ(mismatches.ExitCode, 2);
+  EXPECT_EQ(mismatches.ExitCode, 1);
   EXPECT_NE(
     mismatches.Err.find("expected 0 to 0 mismatches for this example of"), std::string::npos)
     << mismatches.Err;
   const auto fixed =
     RunMocap(query + Q(this->Bvh + ":0-20") + " --features A.footRightLift --fixed-positions 5");
-  EXPECT_EQ(fixed.ExitCode, 2);
+  EXPECT_EQ(fixed.ExitCode, 1);
   EXPECT_NE(fixed.Err.find("expected fixed positions from -1 to 0 for this example of 1 segment, "
                            "found 5"),
     std::string::npos)
@@ -362,13 +362,13 @@ TEST_F(MocapHostileInputTest, WrongOrSilentCasesAreRightOrRefused)
   const auto galleryMismatches =
     RunMocap("gallery " + Q(index) + " --example " + Q(this->Bvh + ":0-20") +
       " --features A.footRightLift --mismatches 100 -o " + Q(this->Folder + "/g.png"));
-  EXPECT_EQ(galleryMismatches.ExitCode, 2);
+  EXPECT_EQ(galleryMismatches.ExitCode, 1);
   EXPECT_NE(
     galleryMismatches.Err.find("expected 0 to 0 mismatches for this example of"), std::string::npos)
     << galleryMismatches.Err;
   EXPECT_FALSE(fs::exists(this->Folder + "/g.png"));
   const auto missing = RunMocap(query + Q(this->Library + "/HDM_bd_nothing_001_120.amc"));
-  EXPECT_EQ(missing.ExitCode, 2);
+  EXPECT_EQ(missing.ExitCode, 1);
   EXPECT_NE(
     missing.Err.find("HDM_bd_nothing_001_120.amc: cannot open: no such file"), std::string::npos)
     << missing.Err;

@@ -3,6 +3,7 @@
 // that queries declares them from the table, with the table's defaults unless it overrides one,
 // and the pages (Documentation/Commands/*.md, Documentation/Filters/*.md) say what the tables
 // say: every parameter, its default and its range or spellings.
+#include "Commands/CommandList.h"
 #include "Commands/EvalCommand.h"
 #include "Commands/GalleryCommand.h"
 #include "Commands/QueryCommand.h"
@@ -22,6 +23,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -274,6 +276,41 @@ TEST(MocapParametersTest, FilterPagesAndDefaultFiltersStateTheTables)
   vtkNew<vtkMocapTemplateFilter> templates;
   ExpectFilterPage(TemplateParameters(), "vtkMocapTemplateFilter.md",
     [&](const std::string& key) { return templates->GetParameter(key.c_str()); });
+}
+
+} // namespace apps
+} // namespace mocap
+
+namespace mocap
+{
+namespace apps
+{
+
+// One meaning per short option across commands: -j threads, -f features, ... (a joint list or
+// a frame list takes its long option only).
+TEST(MocapParametersTest, AShortOptionMeansOneThingInEveryCommand)
+{
+  std::map<std::string, std::set<std::string>> meanings; // "-j" -> {"threads"}
+  for (const auto& command : MakeCommands())
+  {
+    const po::options_description options = Declared(*command);
+    for (const auto& option : options.options())
+    {
+      const std::string letter =
+        option->canonical_display_name(po::command_line_style::allow_dash_for_short);
+      if (letter.size() == 2 && letter[0] == '-')
+      {
+        meanings[letter].insert(option->long_name());
+      }
+    }
+  }
+  for (const auto& [letter, names] : meanings)
+  {
+    EXPECT_EQ(names.size(), 1u) << letter << " means " << names.size() << " things";
+  }
+  EXPECT_EQ(meanings["-j"], std::set<std::string>{ "threads" });
+  EXPECT_EQ(meanings["-f"], std::set<std::string>{ "features" });
+  EXPECT_EQ(meanings["-k"], std::set<std::string>{ "top" });
 }
 
 } // namespace apps

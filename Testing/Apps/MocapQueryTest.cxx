@@ -183,7 +183,7 @@ TEST_F(MocapQueryTest, ExampleCutsInSeconds)
     << backwards.Err;
   const auto late =
     RunMocap("query " + Index + " --example '" + DataPath(Squat) + ":0.5s-9s'" + options);
-  EXPECT_EQ(late.ExitCode, 2);
+  EXPECT_EQ(late.ExitCode, 1);
   EXPECT_NE(late.Err.find("1080"), std::string::npos) << "9 s is frame 1080: " << late.Err;
 }
 
@@ -302,9 +302,10 @@ TEST_F(MocapQueryTest, CsvAndTable)
   EXPECT_NE(table.Out.find("exact; A.lower "), std::string::npos) << table.Out;
 }
 
-// Without an X server every command that renders refuses at once, exit 2, with the way out;
+// Without an X server every command that renders refuses at once, exit 1 (the environment's
+// fault, not the command line's), with the way out;
 // never VTK's abort after the work (exit 134), and no output written.
-TEST_F(MocapQueryTest, RenderingCommandsWithoutADisplayExitTwoFirst)
+TEST_F(MocapQueryTest, RenderingCommandsWithoutADisplayExitOneFirst)
 {
   const char* display = std::getenv("DISPLAY");
   const std::optional<std::string> saved =
@@ -318,7 +319,7 @@ TEST_F(MocapQueryTest, RenderingCommandsWithoutADisplayExitTwoFirst)
          "view" + example, "view" + example + " --screenshot " + out })
   {
     const auto run = RunMocap(command);
-    EXPECT_EQ(run.ExitCode, 2) << command << "\n" << run.Err;
+    EXPECT_EQ(run.ExitCode, 1) << command << "\n" << run.Err;
     EXPECT_NE(run.Err.find("no X display: run under xvfb-run -a"), std::string::npos)
       << command << "\n"
       << run.Err;
@@ -415,7 +416,7 @@ TEST_F(MocapQueryTest, GalleryWritesTheExampleAndOneRowPerHit)
   std::remove(pdf.c_str());
   const auto missing =
     RunMocap("gallery " + Index + ".missing --example '" + DataPath(Squat) + "' -o " + out);
-  EXPECT_EQ(missing.ExitCode, 2);
+  EXPECT_EQ(missing.ExitCode, 1);
   EXPECT_NE(missing.Err.find("cannot open"), std::string::npos) << missing.Err;
 }
 
@@ -552,7 +553,7 @@ TEST_F(MocapQueryTest, QueriesCheckWhatTheyReadAndVerifyChecksEverything)
   EXPECT_NE(lower.Out.find("HDM_bd_squat1Reps_001_120.amc"), std::string::npos) << lower.Out;
   const auto upper = RunMocap("query " + damaged + " --example '" + DataPath(Squat) +
     "' --features A.elbowRightAngle,A.handRightLift");
-  EXPECT_EQ(upper.ExitCode, 2);
+  EXPECT_EQ(upper.ExitCode, 1);
   EXPECT_NE(upper.Err.find(damaged + ": byte " +
               std::to_string(at / IndexBlockBytes * IndexBlockBytes) + ": expected bytes "),
     std::string::npos)
@@ -574,7 +575,7 @@ TEST_F(MocapQueryTest, QueriesCheckWhatTheyReadAndVerifyChecksEverything)
   std::ofstream(damaged, std::ios::binary) << pathBytes;
   const auto example = RunMocap("query " + damaged + " --example '" + DataPath(Squat) +
     "' --features A.kneeRightAngle,A.kneeLeftAngle");
-  EXPECT_EQ(example.ExitCode, 2);
+  EXPECT_EQ(example.ExitCode, 1);
   EXPECT_NE(example.Err.find(damaged + ": byte " +
               std::to_string(pathAt / IndexBlockBytes * IndexBlockBytes) + ": expected bytes "),
     std::string::npos)
@@ -582,14 +583,16 @@ TEST_F(MocapQueryTest, QueriesCheckWhatTheyReadAndVerifyChecksEverything)
   std::remove(damaged.c_str());
 }
 
-TEST_F(MocapQueryTest, ErrorsAreOneLineAndExitTwo)
+// What the command line gets wrong exits 2 on any machine with any data (an unknown feature, a
+// value out of range); what the data causes exits 1 (frames beyond the example, a damaged index).
+TEST_F(MocapQueryTest, ErrorsAreOneLineAndExitByTheirCause)
 {
   const auto unknown =
     RunMocap("query " + Index + " --example '" + DataPath(Squat) + "' --features A.kneeRightBent");
   EXPECT_EQ(unknown.ExitCode, 2);
   EXPECT_NE(unknown.Err.find("found 'A.kneeRightBent'"), std::string::npos) << unknown.Err;
   const auto range = RunMocap("query " + Index + " --example '" + DataPath(Squat) + ":100-900'");
-  EXPECT_EQ(range.ExitCode, 2);
+  EXPECT_EQ(range.ExitCode, 1);
   EXPECT_NE(range.Err.find("expected example frames within 0..139"), std::string::npos)
     << range.Err;
   const std::string bogus = Index + ".bogus";
@@ -598,7 +601,7 @@ TEST_F(MocapQueryTest, ErrorsAreOneLineAndExitTwo)
   std::fwrite(header, 1, sizeof(header), file);
   std::fclose(file);
   const auto version = RunMocap("query " + bogus + " --example '" + DataPath(Squat) + "'");
-  EXPECT_EQ(version.ExitCode, 2);
+  EXPECT_EQ(version.ExitCode, 1);
   EXPECT_NE(version.Err.find("expected index format version 9"), std::string::npos) << version.Err;
   std::remove(bogus.c_str());
   // A value the parameter table refuses is a usage error: the message and the pointer to --help.
@@ -792,7 +795,7 @@ TEST_F(MocapQueryTest, FeaturesAreChosenFromOneOrSeveralExamples)
   std::remove(out.c_str());
   const auto badFrames = RunMocap("gallery " + Index + " --example '" + DataPath(kick) +
     "' --also '" + DataPath(kick) + ":0-9999' -o " + out);
-  EXPECT_EQ(badFrames.ExitCode, 2);
+  EXPECT_EQ(badFrames.ExitCode, 1);
   EXPECT_NE(badFrames.Err.find("expected example frames within 0.."), std::string::npos)
     << badFrames.Err;
   EXPECT_FALSE(std::filesystem::exists(out));
