@@ -27,11 +27,11 @@ add_library(MocapApps STATIC
   Commands/GalleryCommand.cxx
   Commands/IndexCommand.cxx
   Commands/InfoCommand.cxx
-  Commands/GrowthBenchmark.cxx
-  Commands/MemoryBenchmark.cxx
+  Benchmarks/GrowthBenchmark.cxx
+  Benchmarks/MemoryBenchmark.cxx
   Commands/PlotCommand.cxx
-  Commands/QueryBenchmark.cxx
-  Commands/RetrievalBenchmark.cxx
+  Benchmarks/QueryBenchmark.cxx
+  Benchmarks/RetrievalBenchmark.cxx
   Commands/QueryCommand.cxx
   Commands/SegmentCommand.cxx
   Commands/TemplateCommand.cxx

@@ -22,6 +22,7 @@ add_library(MocapCore
   Evaluation/RetrievalScores.cxx
   Features/BodyMeasures.cxx
   Features/FeatureTrace.cxx
+  Features/FeatureSelection.cxx
   Features/FeatureTable.cxx
   Features/Primitives.cxx
   Features/RelationalFeatures.cxx

@@ -54,6 +54,17 @@ foreach (script IN ITEMS TestMocapNumpy TestMocapPython TestMocapRigs)
     RESOURCE_LOCK xserver)
 endforeach ()
 
+# The tree's layers (README.md, "Layers") and its formatting (.clang-format).
+add_test(NAME Mocap::Style-Layers
+  COMMAND "${MOCAP_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py"
+          "${CMAKE_SOURCE_DIR}")
+find_program(MOCAP_CLANG_FORMAT NAMES clang-format clang-format-14)
+if (MOCAP_CLANG_FORMAT)
+  add_test(NAME Mocap::Style-ClangFormat
+    COMMAND "${MOCAP_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_format.py"
+            "${CMAKE_SOURCE_DIR}" "${MOCAP_CLANG_FORMAT}")
+endif ()
+
 # mocap.query and `mocap query` give the same hits (TestMocapOneQuery.py).
 add_test(NAME Mocap::FiltersPython-TestMocapOneQuery
   COMMAND "${MOCAP_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestMocapOneQuery.py"

@@ -3,10 +3,10 @@
 
 #include "Common/Json.h"
 
-#include "Commands/GrowthBenchmark.h"
-#include "Commands/MemoryBenchmark.h"
-#include "Commands/QueryBenchmark.h"
-#include "Commands/RetrievalBenchmark.h"
+#include "Benchmarks/GrowthBenchmark.h"
+#include "Benchmarks/MemoryBenchmark.h"
+#include "Benchmarks/QueryBenchmark.h"
+#include "Benchmarks/RetrievalBenchmark.h"
 #include "Core/Diagnostics.h"
 #include "Core/FileText.h"
 #include "Core/Parallel.h"

@@ -7,7 +7,7 @@
 #define mocap_apps_FeatureOptions_h
 
 #include "Common/Command.h"
-#include "Features/FeatureTable.h"
+#include "Features/FeatureSelection.h"
 
 #include <string>
 

@@ -56,33 +56,38 @@ void MotionInput::AddOptions(po::options_description& options)
     "keeps the roles it was indexed with]");
   // Input limits: corrupt headers and hostile files get an error naming the limit, never an
   // allocation the machine cannot make (Documentation/Readers.md, "Input limits"). Signed
-  // values, so that "-5" is refused rather than wrapped to a huge unsigned number.
-  options.add_options()("max-file-mib",
+  // values, so that "-5" is refused rather than wrapped to a huge unsigned number. Listed apart
+  // under their own heading, the same in every command that reads recordings.
+  po::options_description limits(
+    "Input limits (the same in every command that reads recordings; Readers.md, \"Input "
+    "limits\")");
+  limits.add_options()("max-file-mib",
     po::value(&this->MaximumFileMiB)->default_value(this->MaximumFileMiB),
     "largest motion or skeleton file read, in MiB (1 to 1048576)");
-  options.add_options()("max-joints",
+  limits.add_options()("max-joints",
     po::value(&this->MaximumJoints)->default_value(this->MaximumJoints),
     "most joints a skeleton may have (1 to 1000000)");
-  options.add_options()("max-depth",
+  limits.add_options()("max-depth",
     po::value(&this->MaximumNestingDepth)->default_value(this->MaximumNestingDepth),
     "deepest BVH joint nesting (1 to 1000000)");
-  options.add_options()("max-frames",
+  limits.add_options()("max-frames",
     po::value(&this->MaximumFrames)->default_value(this->MaximumFrames),
     "most frames a motion may have or a BVH header may declare (1 to 2147483647)");
-  options.add_options()("max-joint-frames",
+  limits.add_options()("max-joint-frames",
     po::value(&this->MaximumJointFrames)->default_value(this->MaximumJointFrames),
     "most joints times frames of one motion, each costs 24 bytes of positions (1 to 10^12)");
-  options.add_options()("max-expansion",
+  limits.add_options()("max-expansion",
     po::value(&this->MaximumExpansion)->default_value(this->MaximumExpansion),
     "most bytes of motion (positions, channel values) per byte of file, past the first 64 MiB "
     "(1 to 100000)");
-  options.add_options()("max-rate",
+  limits.add_options()("max-rate",
     po::value(&this->MaximumFrameRate)->default_value(this->MaximumFrameRate),
     "highest frame rate in Hz a recording may have or -r may set (1 to 1000000)");
-  options.add_options()("max-scene-seconds",
+  limits.add_options()("max-scene-seconds",
     po::value(&this->MaximumSceneSeconds)->default_value(this->MaximumSceneSeconds),
     "longest a scene (FBX, glTF, Collada) may take to read before it is refused, in seconds "
     "(0.01 to 86400)");
+  options.add(limits);
 }
 
 void MotionInput::Validate() const

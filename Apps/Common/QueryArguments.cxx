@@ -3,7 +3,7 @@
 
 #include "Common/Json.h"
 #include "Common/ParameterOptions.h"
-#include "Features/FeatureTable.h"
+#include "Features/FeatureSelection.h"
 #include "Query/QueryParameters.h"
 
 namespace mocap

@@ -167,21 +167,33 @@ bool CheckParameters(const ParameterTable<Options>& table, const Options& option
 namespace parameters
 {
 /// Builders of entries over a member (`access` returns a reference to it in an Options).
+/// A whole number (`kind` Integer) or any (Real) within [low, high].
 template <typename Options, typename Access>
-Parameter<Options> Integer(std::string key, std::string property, char letter, std::string meaning,
-  double low, double high, Access access)
+Parameter<Options> Number(ParameterKind kind, std::string key, std::string property, char letter,
+  std::string meaning, double low, double high, Access access)
 {
-  Parameter<Options> entry{ std::move(key), std::move(property), letter, std::move(meaning),
-    ParameterKind::Integer, low, high, {}, {}, {}, {} };
-  entry.Get = [access](const Options& options)
-  { return ParameterInteger(access(const_cast<Options&>(options))); };
-  entry.Set = [access, low, high](Options& options, const std::string& text,
+  Parameter<Options> entry{ std::move(key), std::move(property), letter, std::move(meaning), kind,
+    low, high, {}, {}, {}, {} };
+  const bool whole = kind == ParameterKind::Integer;
+  entry.Get = [access, whole](const Options& options)
+  {
+    const auto value = access(const_cast<Options&>(options));
+    return whole ? ParameterInteger(static_cast<long long>(value))
+                 : ParameterReal(static_cast<double>(value));
+  };
+  entry.Set = [access, whole, low, high](Options& options, const std::string& text,
                 const std::string& name, Diagnostics& diagnostics)
   {
-    long long value = 0;
-    if (!ParseParameterInteger(text, name, value, diagnostics) ||
-      !ParameterRange{ name.c_str(), name.c_str(), low, high }.Check(
-        static_cast<double>(value), ParameterSpelling::Key, diagnostics))
+    long long integer = 0;
+    double value = 0;
+    if (whole ? !ParseParameterInteger(text, name, integer, diagnostics)
+              : !ParseParameterReal(text, name, value, diagnostics))
+    {
+      return false;
+    }
+    value = whole ? static_cast<double>(integer) : value;
+    if (!ParameterRange{ name.c_str(), name.c_str(), low, high }.Check(
+          value, ParameterSpelling::Key, diagnostics))
     {
       return false;
     }
@@ -192,27 +204,19 @@ Parameter<Options> Integer(std::string key, std::string property, char letter, s
 }
 
 template <typename Options, typename Access>
+Parameter<Options> Integer(std::string key, std::string property, char letter, std::string meaning,
+  double low, double high, Access access)
+{
+  return Number<Options>(ParameterKind::Integer, std::move(key), std::move(property), letter,
+    std::move(meaning), low, high, access);
+}
+
+template <typename Options, typename Access>
 Parameter<Options> Real(std::string key, std::string property, char letter, std::string meaning,
   double low, double high, Access access)
 {
-  Parameter<Options> entry{ std::move(key), std::move(property), letter, std::move(meaning),
-    ParameterKind::Real, low, high, {}, {}, {}, {} };
-  entry.Get = [access](const Options& options)
-  { return ParameterReal(access(const_cast<Options&>(options))); };
-  entry.Set = [access, low, high](Options& options, const std::string& text,
-                const std::string& name, Diagnostics& diagnostics)
-  {
-    double value = 0;
-    if (!ParseParameterReal(text, name, value, diagnostics) ||
-      !ParameterRange{ name.c_str(), name.c_str(), low, high }.Check(
-        value, ParameterSpelling::Key, diagnostics))
-    {
-      return false;
-    }
-    access(options) = value;
-    return true;
-  };
-  return entry;
+  return Number<Options>(ParameterKind::Real, std::move(key), std::move(property), letter,
+    std::move(meaning), low, high, access);
 }
 
 template <typename Options, typename Access>

@@ -8,7 +8,7 @@
 #define mocap_RelationalFeatures_h
 
 #include "Core/Diagnostics.h"
-#include "Features/FeatureTable.h"
+#include "Features/FeatureSelection.h"
 #include "Features/FeatureTrace.h"
 
 #include <cstdint>

@@ -8,7 +8,7 @@
 #define mocap_MotionDatabase_h
 
 #include "Core/Diagnostics.h"
-#include "Features/FeatureTable.h"
+#include "Features/FeatureSelection.h"
 #include "Features/RelationalFeatures.h"
 #include "Index/DocumentTable.h"
 #include "Index/IndexStorage.h"

@@ -2,7 +2,7 @@
 // Fast paths in reading, kinematics and features must not move a single feature bit: every shared
 // recording's codes of sets A and B are compared with those of the code before them
 // (Data/FeatureDigests.tsv says how that table was made).
-#include "Features/FeatureTable.h"
+#include "Features/FeatureSelection.h"
 #include "Features/RelationalFeatures.h"
 #include "TestData.h"
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The feature catalog: both sets complete with the spec's groups, identifiers and numbers, and
 // selections parsed from groups, sets and names.
-#include "Features/FeatureTable.h"
 #include "Core/Diagnostics.h"
+#include "Features/FeatureSelection.h"
 
 #include <gtest/gtest.h>
 

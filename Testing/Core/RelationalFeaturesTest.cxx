@@ -4,7 +4,7 @@
 #include "TestData.h"
 
 #include "Features/BodyMeasures.h"
-#include "Features/FeatureTable.h"
+#include "Features/FeatureSelection.h"
 #include "Features/FeatureTrace.h"
 #include "Features/Primitives.h"
 #include "Features/RelationalFeatures.h"

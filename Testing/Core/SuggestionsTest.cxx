@@ -3,7 +3,7 @@
 // is near enough to be a typo; a mistyped feature gets its suggestion in the parse error.
 #include "Core/Suggestions.h"
 #include "Core/Diagnostics.h"
-#include "Features/FeatureTable.h"
+#include "Features/FeatureSelection.h"
 
 #include <gtest/gtest.h>
 

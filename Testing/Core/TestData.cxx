@@ -49,6 +49,12 @@ MotionDatabase IndexOf(
   return database;
 }
 
+const MotionDatabase& Hdm05Database()
+{
+  static const MotionDatabase database = IndexOf({ "hdm05" });
+  return database;
+}
+
 Motion Load(const std::string& relative, const std::string& skeletonRelative)
 {
   return LoadFile(DataPath(relative), skeletonRelative.empty() ? "" : DataPath(skeletonRelative));

@@ -43,6 +43,9 @@ std::vector<std::map<std::string, std::string>> ReadLabels();
 MotionDatabase IndexOf(const std::vector<std::string>& relativePaths, int threads = 0,
   IndexBuildReport* report = nullptr);
 
+/// IndexOf({"hdm05"}), built once per process and shared by the tests that query it.
+const MotionDatabase& Hdm05Database();
+
 /// A fresh empty folder under the system temporary directory, removed when the process ends.
 std::string MakeTemporaryFolder(const std::string& name);
 

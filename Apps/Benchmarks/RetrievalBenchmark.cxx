@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "Commands/RetrievalBenchmark.h"
+#include "Benchmarks/RetrievalBenchmark.h"
 
 #include "Common/Command.h"
 #include "Common/Json.h"

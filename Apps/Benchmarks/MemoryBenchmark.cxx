@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "Commands/MemoryBenchmark.h"
+#include "Benchmarks/MemoryBenchmark.h"
 
 #include "Common/Json.h"
 #include "Core/Diagnostics.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "Commands/GrowthBenchmark.h"
+#include "Benchmarks/GrowthBenchmark.h"
 
 #include "Common/Command.h"
 #include "Common/ImageOutput.h"

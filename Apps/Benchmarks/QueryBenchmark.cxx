@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "Commands/QueryBenchmark.h"
+#include "Benchmarks/QueryBenchmark.h"
 
 #include "Common/Json.h"
 
