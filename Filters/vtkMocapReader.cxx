@@ -98,6 +98,8 @@ void vtkMocapReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumFrameRate: " << this->MaximumFrameRate << "\n";
   os << indent << "MaximumSceneSeconds: " << this->MaximumSceneSeconds << "\n";
   os << indent << "SkeletonIndex: " << this->SkeletonIndex << "\n";
+  os << indent << "FirstFrame: " << this->FirstFrame << "\n";
+  os << indent << "LastFrame: " << this->LastFrame << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -164,7 +166,15 @@ bool vtkMocapReader::ReadSequence()
   this->UpdateProgress(0.8);
   this->RoleConvention = motion.Skel.RoleConventionName;
   std::copy(motion.Skel.RoleRules.begin(), motion.Skel.RoleRules.end(), this->RoleRules);
-  vtkMocapPolyData::FromMotion(motion, this->Sequence);
+  const int last = this->LastFrame < 0 ? motion.FrameCount - 1 : this->LastFrame;
+  if (this->FirstFrame < 0 || this->FirstFrame > last || last >= motion.FrameCount)
+  {
+    vtkErrorMacro(<< this->FileName << ": expected frames within 0.." << motion.FrameCount - 1
+                  << ", found " << this->FirstFrame << "-" << last);
+    this->SetErrorCode(vtkErrorCode::UserError);
+    return false;
+  }
+  vtkMocapPolyData::FromMotion(motion, this->Sequence, this->FirstFrame, last);
   this->SequenceTime.Modified();
   return true;
 }

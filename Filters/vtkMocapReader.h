@@ -78,6 +78,18 @@ public:
 
   ///@{
   /**
+   * The frames to output, 0-based and inclusive (`mocap view FILE:START-END`); LastFrame -1 is
+   * the last frame. The output's `FrameIndex` keeps the recording's numbers. Frames beyond the
+   * recording are an error naming them and its length. Defaults: 0 and -1 (all of it).
+   */
+  vtkSetMacro(FirstFrame, int);
+  vtkGetMacro(FirstFrame, int);
+  vtkSetMacro(LastFrame, int);
+  vtkGetMacro(LastFrame, int);
+  ///@}
+
+  ///@{
+  /**
    * When on, the whole sequence is output at any requested time, and no time steps are
    * published. Default: off (a request without a time gets the whole sequence; one with a time
    * gets that frame's pose).
@@ -176,6 +188,8 @@ protected:
 
   char* FileName = nullptr;
   bool WholeSequence = false;
+  int FirstFrame = 0;
+  int LastFrame = -1;
   char* SkeletonFileName = nullptr;
   double FrameRate = 0.0;
   char* RoleMapFileName = nullptr;

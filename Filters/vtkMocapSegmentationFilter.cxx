@@ -145,8 +145,11 @@ int vtkMocapSegmentationFilter::RequestData(
     {
       const mocap::Segment& segment = segments[s];
       const vtkIdType last = std::min<vtkIdType>(segment.EndFrame() + 1, frameCount - 1);
+      // A line needs two points: a one-frame segment at the very end starts a frame early.
+      const vtkIdType first =
+        std::max<vtkIdType>(0, std::min<vtkIdType>(segment.StartFrame, last - 1));
       line->Reset();
-      for (vtkIdType t = segment.StartFrame; t <= last; ++t)
+      for (vtkIdType t = first; t <= last; ++t)
       {
         line->InsertNextId(t * jointCount + joint);
       }

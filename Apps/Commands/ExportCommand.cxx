@@ -164,12 +164,13 @@ int ExportCommand::Execute(std::ostream& out, std::ostream& err)
     std::atomic<long long> rows{ 0 };
     const MotionBatchReport report = RenderMotions(
       this->Paths, this->Input, this->Threads,
-      [&](const Motion& motion, const std::string& path)
+      [&](const Motion& motion, const std::string& path, const FrameSpan& span)
       {
+        // The listed frames the recording (or its clip) has.
         const std::vector<int> frames = this->Frames.empty()
-          ? Expand({ { 0, motion.FrameCount - 1 } })
-          : std::vector<int>(
-              listed.begin(), std::lower_bound(listed.begin(), listed.end(), motion.FrameCount));
+          ? Expand({ { span.First, span.Last } })
+          : std::vector<int>(std::lower_bound(listed.begin(), listed.end(), span.First),
+              std::upper_bound(listed.begin(), listed.end(), span.Last));
         rows += static_cast<long long>(frames.size()) * motion.JointCount();
         std::ostringstream text;
         WriteRows(motion, path, frames, text);
@@ -181,7 +182,7 @@ int ExportCommand::Execute(std::ostream& out, std::ostream& err)
   }
   else
   {
-    const std::string& path = this->Paths.front();
+    const std::string path = ClipFiles(this->Paths).front();
     Diagnostics diagnostics;
     LoadOptions options;
     Motion motion;
@@ -191,7 +192,8 @@ int ExportCommand::Execute(std::ostream& out, std::ostream& err)
     }
     PrintWarnings(diagnostics, err);
     ThrowIfErrors(diagnostics);
-    std::vector<int> frames = Expand({ { 0, motion.FrameCount - 1 } }); // all of them
+    const FrameSpan span = FramesNamed(this->Paths.front(), motion);
+    std::vector<int> frames = Expand({ { span.First, span.Last } }); // all of them, or the clip's
     if (!this->Frames.empty())
     {
       // Checked before expanding, so "0-2000000000" costs nothing.
@@ -205,6 +207,10 @@ int ExportCommand::Execute(std::ostream& out, std::ostream& err)
         }
       }
       frames = Expand(ranges);
+      // Of a clip, the listed frames within it.
+      frames.erase(std::remove_if(frames.begin(), frames.end(),
+                     [&](int frame) { return frame < span.First || frame > span.Last; }),
+        frames.end());
     }
     stream << header;
     WriteRows(motion, path, frames, stream);

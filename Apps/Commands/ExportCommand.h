@@ -7,6 +7,7 @@
 #define mocap_apps_ExportCommand_h
 
 #include "Common/Command.h"
+#include "Common/MotionBatch.h"
 #include "Common/MotionInput.h"
 
 #include <utility>
@@ -23,7 +24,10 @@ public:
   std::string Name() const override { return "export"; }
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
-  std::vector<std::string> InputPaths() const override { return this->Input.With(this->Paths); }
+  std::vector<std::string> InputPaths() const override
+  {
+    return this->Input.With(ClipFiles(this->Paths)); // a clip FILE:START-END reads FILE
+  }
   std::vector<NamedOutput> OutputPaths() const override { return { { "-o", this->OutputPath } }; }
 
   /// Parses "0,99,200-210" into sorted unique frame indices; throws UsageError.

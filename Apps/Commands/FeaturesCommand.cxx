@@ -32,7 +32,7 @@ void WriteHeader(const FeatureSelection& selection, bool values, bool withFile, 
 
 // The real-valued scalars each feature thresholds, a column per feature; each row starts with
 // `prefix` (the file's field, or nothing).
-void WriteValuesRows(const Motion& motion, const FeatureSelection& selection,
+void WriteValuesRows(const Motion& motion, const FeatureSelection& selection, const FrameSpan& span,
   const std::string& prefix, std::ostream& out)
 {
   std::vector<std::vector<double>> columns;
@@ -41,7 +41,7 @@ void WriteValuesRows(const Motion& motion, const FeatureSelection& selection,
     columns.push_back(FeatureScalar(motion, *feature, selection.Variant));
   }
   char value[48];
-  for (int t = 0; t < motion.FrameCount; ++t)
+  for (int t = span.First; t <= span.Last; ++t)
   {
     std::snprintf(value, sizeof(value), "%d,%.6f", t, t / motion.FrameRate);
     out << prefix << value;
@@ -55,12 +55,12 @@ void WriteValuesRows(const Motion& motion, const FeatureSelection& selection,
   }
 }
 
-void WriteRows(
-  const Motion& motion, const FeatureMatrix& matrix, const std::string& prefix, std::ostream& out)
+void WriteRows(const Motion& motion, const FeatureMatrix& matrix, const FrameSpan& span,
+  const std::string& prefix, std::ostream& out)
 {
   std::string line;
   char time[32];
-  for (int t = 0; t < matrix.FrameCount; ++t)
+  for (int t = span.First; t <= span.Last; ++t)
   {
     std::snprintf(time, sizeof(time), "%.6f", t / motion.FrameRate);
     line = prefix + std::to_string(t) + ',' + time;
@@ -129,11 +129,11 @@ int FeaturesCommand::Execute(std::ostream& out, std::ostream& err)
   }
   const FeatureSelection selection = this->Selection.Resolve();
   const auto writeRows = [&](const Motion& motion, const FeatureMatrix* computed,
-                           const std::string& prefix, std::ostream& stream)
+                           const FrameSpan& span, const std::string& prefix, std::ostream& stream)
   {
     if (this->Values)
     {
-      WriteValuesRows(motion, selection, prefix, stream);
+      WriteValuesRows(motion, selection, span, prefix, stream);
       return;
     }
     FeatureMatrix matrix;
@@ -142,7 +142,7 @@ int FeaturesCommand::Execute(std::ostream& out, std::ostream& err)
     {
       ThrowIfErrors(diagnostics);
     }
-    WriteRows(motion, computed ? *computed : matrix, prefix, stream);
+    WriteRows(motion, computed ? *computed : matrix, span, prefix, stream);
   };
   std::unique_ptr<OutputFile> file;
   if (!this->CsvPath.empty())
@@ -157,10 +157,10 @@ int FeaturesCommand::Execute(std::ostream& out, std::ostream& err)
     WriteHeader(selection, this->Values, true, stream);
     const MotionBatchReport report = RenderMotions(
       this->Paths, this->Input, this->Threads,
-      [&](const Motion& motion, const std::string& path)
+      [&](const Motion& motion, const std::string& path, const FrameSpan& span)
       {
         std::ostringstream text;
-        writeRows(motion, nullptr, CsvField(path) + ',', text);
+        writeRows(motion, nullptr, span, CsvField(path) + ',', text);
         return text.str();
       },
       stream, err);
@@ -171,10 +171,11 @@ int FeaturesCommand::Execute(std::ostream& out, std::ostream& err)
   {
     Motion motion;
     FeatureMatrix matrix;
-    LoadAndComputeFeatures(this->Input, this->Paths.front(), selection, motion, matrix, err);
+    const FrameSpan span =
+      LoadAndComputeFeatures(this->Input, this->Paths.front(), selection, motion, matrix, err);
     WriteHeader(selection, this->Values, false, stream);
-    writeRows(motion, &matrix, std::string(), stream);
-    rows = motion.FrameCount;
+    writeRows(motion, &matrix, span, std::string(), stream);
+    rows = span.Last - span.First + 1;
   }
   if (file)
   {

@@ -2,6 +2,7 @@
 #include "Commands/InfoCommand.h"
 
 #include "Common/Json.h"
+#include "Common/MotionBatch.h"
 #include "Core/Diagnostics.h"
 #include "Core/FileText.h"
 
@@ -35,6 +36,9 @@ struct MotionSummary
   /// How long a file unit is, where the format says (ASF: inches times its length unit); 0
   /// where it does not (BVH, scenes).
   double CentimetresPerUnit = 0;
+  /// The frames of a clip the path named (FILE:START-END), inclusive; none: -1.
+  int ClipFirst = -1;
+  int ClipLast = -1;
 };
 
 std::string FormatName(const std::string& path)
@@ -113,6 +117,13 @@ void PrintText(const MotionSummary& s, bool roleTable, std::ostream& out)
   }
   out << "  frames    " << s.Frames << " at " << FormatNumber("%.2f", s.FrameRate) << " Hz, "
       << FormatNumber("%.3f", s.Duration) << " s\n";
+  if (s.ClipFirst >= 0)
+  {
+    out << "  clip      frames " << s.ClipFirst << "-" << s.ClipLast << " ("
+        << FormatNumber("%.3f", s.ClipFirst / s.FrameRate) << "-"
+        << FormatNumber("%.3f", s.ClipLast / s.FrameRate) << " s), " << s.ClipLast - s.ClipFirst + 1
+        << " frames\n";
+  }
   out << "  bounds    x [" << FormatNumber("%.3f", s.Bounds[0]) << ", "
       << FormatNumber("%.3f", s.Bounds[1]) << "]  y [" << FormatNumber("%.3f", s.Bounds[2]) << ", "
       << FormatNumber("%.3f", s.Bounds[3]) << "]  z [" << FormatNumber("%.3f", s.Bounds[4]) << ", "
@@ -147,7 +158,11 @@ void PrintJson(const MotionSummary& s, std::ostream& out)
         << (s.RoleJoints[role].empty() ? std::string("null") : JsonString(s.RoleJoints[role]))
         << ", \"rule\": " << JsonString(s.RoleRules[role]) << "}";
   }
-  out << "}, \"frames\": " << s.Frames << ", \"frameRate\": " << JsonNumber(s.FrameRate)
+  out << "}, \"frames\": " << s.Frames << ", \"clip\": "
+      << (s.ClipFirst >= 0 ? "{\"first\": " + std::to_string(s.ClipFirst) +
+               ", \"last\": " + std::to_string(s.ClipLast) + "}"
+                           : std::string("null"))
+      << ", \"frameRate\": " << JsonNumber(s.FrameRate)
       << ", \"duration\": " << JsonNumber(s.Duration) << ", \"bounds\": [";
   for (int i = 0; i < 6; ++i)
   {
@@ -196,7 +211,10 @@ int InfoCommand::Execute(std::ostream& out, std::ostream& err)
                        "or pass a motion file or folder)");
   }
   Diagnostics collectDiagnostics;
-  const std::vector<MotionFileEntry> files = CollectMotionFiles(paths, collectDiagnostics);
+  // A clip, FILE:START-END, describes its recording and its frames.
+  const std::map<std::string, std::string> clips = ClipsByFile(paths);
+  const std::vector<MotionFileEntry> files =
+    CollectMotionFiles(ClipFiles(paths), collectDiagnostics);
   PrintWarnings(collectDiagnostics, err);
   ThrowIfErrors(collectDiagnostics);
 
@@ -229,7 +247,23 @@ int InfoCommand::Execute(std::ostream& out, std::ostream& err)
       ++failed;
       continue;
     }
-    const MotionSummary summary = Summarize(motion);
+    MotionSummary summary = Summarize(motion);
+    const auto clip = clips.find(file.Path);
+    if (clip != clips.end() && !file.FoundInFolder)
+    {
+      try
+      {
+        const FrameSpan span = FramesNamed(clip->second, motion);
+        summary.ClipFirst = span.First;
+        summary.ClipLast = span.Last;
+      }
+      catch (const CommandError& beyond)
+      {
+        err << "error: " << beyond.what() << '\n';
+        ++failed;
+        continue;
+      }
+    }
     if (this->Json)
     {
       out << (read ? ",\n " : "\n ");

@@ -84,6 +84,7 @@ void PlotCommand::Validate(const po::variables_map& variables)
   {
     throw UsageError("expected a motion FILE and -o OUT.png");
   }
+  ExampleCut::Parse(this->Path, "FILE", UsageExit); // a clip FILE:START-END must be well formed
   if (this->View != "strips" && this->View != "trajectories" && this->View != "both")
   {
     throw UsageError("--view: expected strips, trajectories or both, found '" + this->View + "'");
@@ -140,7 +141,7 @@ int PlotCommand::Execute(std::ostream&, std::ostream& err)
     this->Title.empty() ? std::filesystem::path(this->Path).filename().string() : this->Title;
 
   vtkNew<vtkMocapReader> reader;
-  ConfigureReader(reader, this->Path, this->Input);
+  ConfigureClipReader(reader, this->Path, "FILE", this->Input, err);
   vtkNew<vtkMocapFeatureFilter> features;
   features->SetInputConnection(reader->GetOutputPort());
   features->SetFeatureNames(names.c_str());

@@ -9,6 +9,7 @@
 
 #include "Common/AnimationOutput.h"
 #include "Common/Command.h"
+#include "Common/ExampleCut.h"
 #include "Common/FeatureOptions.h"
 #include "Common/MotionInput.h"
 
@@ -32,7 +33,10 @@ public:
   std::string Name() const override { return this->CommandName; }
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
-  std::vector<std::string> InputPaths() const override { return this->Input.With({ this->Path }); }
+  std::vector<std::string> InputPaths() const override
+  {
+    return this->Input.With({ ExampleCut::Parse(this->Path, "FILE", UsageExit).Path });
+  }
   std::vector<NamedOutput> OutputPaths() const override
   {
     return { AnimationOutput::Output(this->Animate, this->OutputPath) };

@@ -34,6 +34,19 @@ void WriteHeader(const std::vector<std::string>& ids, bool withFile, std::ostrea
 }
 
 // Each row starts with `prefix` (the file's field, or nothing).
+// The segmentation of the frames of `span` (features evaluated on the whole recording), frames
+// numbered as in the recording.
+std::vector<Segment> SegmentsOf(const FeatureMatrix& matrix, const FrameSpan& span)
+{
+  std::vector<Segment> segments = SegmentCodes(std::vector<std::uint64_t>(
+    matrix.Codes.begin() + span.First, matrix.Codes.begin() + span.Last + 1));
+  for (Segment& segment : segments)
+  {
+    segment.StartFrame += span.First;
+  }
+  return segments;
+}
+
 void WriteSegments(const FeatureMatrix& matrix, const std::vector<Segment>& segments,
   double frameRate, const std::string& prefix, std::ostream& out)
 {
@@ -109,7 +122,7 @@ int SegmentCommand::Execute(std::ostream& out, std::ostream& err)
     std::atomic<long long> segments{ 0 };
     const MotionBatchReport report = RenderMotions(
       this->Paths, this->Input, this->Threads,
-      [&](const Motion& motion, const std::string& path)
+      [&](const Motion& motion, const std::string& path, const FrameSpan& span)
       {
         FeatureMatrix matrix;
         Diagnostics diagnostics;
@@ -118,7 +131,7 @@ int SegmentCommand::Execute(std::ostream& out, std::ostream& err)
           ThrowIfErrors(diagnostics);
         }
         std::ostringstream text;
-        const std::vector<Segment> found = SegmentCodes(matrix.Codes);
+        const std::vector<Segment> found = SegmentsOf(matrix, span);
         segments += static_cast<long long>(found.size());
         WriteSegments(matrix, found, motion.FrameRate, CsvField(path) + ',', text);
         return text.str();
@@ -132,13 +145,14 @@ int SegmentCommand::Execute(std::ostream& out, std::ostream& err)
   {
     Motion motion;
     FeatureMatrix matrix;
-    LoadAndComputeFeatures(this->Input, this->Paths.front(), selection, motion, matrix, err);
-    const std::vector<Segment> segments = SegmentCodes(matrix.Codes);
+    const FrameSpan span =
+      LoadAndComputeFeatures(this->Input, this->Paths.front(), selection, motion, matrix, err);
+    const std::vector<Segment> segments = SegmentsOf(matrix, span);
     WriteHeader(matrix.Ids, false, stream);
     WriteSegments(matrix, segments, motion.FrameRate, std::string(), stream);
     what = Counted(static_cast<long long>(segments.size()), "segment") + " of " +
-      Counted(motion.FrameCount, "frame") + " on " + Counted(matrix.FeatureCount(), "feature") +
-      " of " + this->Paths.front();
+      Counted(span.Last - span.First + 1, "frame") + " on " +
+      Counted(matrix.FeatureCount(), "feature") + " of " + this->Paths.front();
   }
   if (file)
   {

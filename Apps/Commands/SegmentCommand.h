@@ -8,6 +8,7 @@
 
 #include "Common/Command.h"
 #include "Common/FeatureOptions.h"
+#include "Common/MotionBatch.h"
 #include "Common/MotionInput.h"
 
 namespace mocap
@@ -21,7 +22,10 @@ public:
   std::string Name() const override { return "segment"; }
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
-  std::vector<std::string> InputPaths() const override { return this->Input.With(this->Paths); }
+  std::vector<std::string> InputPaths() const override
+  {
+    return this->Input.With(ClipFiles(this->Paths)); // a clip FILE:START-END reads FILE
+  }
   std::vector<NamedOutput> OutputPaths() const override { return { { "--csv", this->CsvPath } }; }
 
 private:

@@ -130,7 +130,11 @@ void ViewCommand::Validate(const po::variables_map& variables)
   {
     throw UsageError("--screenshot: expected a .png file, found '" + this->ScreenshotPath + "'");
   }
-  if (!this->Query.Example.empty())
+  if (this->Query.Example.empty())
+  {
+    ExampleCut::Parse(this->Path, "FILE", UsageExit); // a clip FILE:START-END must be well formed
+  }
+  else
   {
     this->Query.Validate();
   }
@@ -146,7 +150,7 @@ int ViewCommand::Execute(std::ostream& out, std::ostream& err)
   if (this->Query.Example.empty())
   {
     vtkNew<vtkMocapReader> reader;
-    ConfigureReader(reader, this->Path, this->Input);
+    ConfigureClipReader(reader, this->Path, "FILE", this->Input, err);
     UpdatePipeline(reader, { reader }, err);
     viewer->AddSequence(Featured(reader->GetOutput(), this->Query.Options.Features, err),
       std::filesystem::path(this->Path).filename().string().c_str());

@@ -28,7 +28,11 @@ public:
   void Validate(const po::variables_map& variables) override;
   std::vector<std::string> InputPaths() const override
   {
-    return this->Input.With(this->Query.ExamplePaths({ this->Path }));
+    // Without --example, FILE may be a clip, FILE:START-END.
+    const std::string path = this->Query.Example.empty()
+      ? ExampleCut::Parse(this->Path, "FILE", UsageExit).Path
+      : this->Path;
+    return this->Input.With(this->Query.ExamplePaths({ path }));
   }
   std::vector<NamedOutput> OutputPaths() const override
   {

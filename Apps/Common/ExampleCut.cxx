@@ -54,6 +54,18 @@ ExampleCut ExampleCut::Parse(const std::string& text, const std::string& option,
   End start;
   if (dash == std::string::npos || !ParseEnd(range.substr(0, dash), start))
   {
+    // A range of numbers that are neither frames nor seconds ("0.5-1.5") is a cut mistyped, not
+    // part of the path.
+    const bool numeric = dash != std::string::npos && dash > 0 &&
+      range.find_first_not_of("0123456789.s-") == std::string::npos;
+    if (numeric)
+    {
+      throw CommandError(option +
+          ": expected FILE:START-END, each end a frame (an integer: 120) or seconds with an s "
+          "(1.5s), found '" +
+          text + "'",
+        exitCode);
+    }
     return cut; // a ':' that belongs to the path
   }
   // "START-" runs to the last frame; an END before START (or "0--1") is refused, not read as
@@ -65,8 +77,8 @@ ExampleCut ExampleCut::Parse(const std::string& text, const std::string& option,
     (!toTheEnd && start.Seconds == last.Seconds && last.Value < start.Value))
   {
     throw CommandError(option +
-        ": expected FILE:START-END with 0 <= START <= END, each a frame (120) or seconds "
-        "(1.5s), found '" +
+        ": expected FILE:START-END with 0 <= START <= END, each end a frame (an integer: 120) "
+        "or seconds with an s (1.5s), found '" +
         text + "'",
       exitCode);
   }

@@ -2,6 +2,7 @@
 #include "Common/MotionBatch.h"
 
 #include "Common/Command.h"
+#include "Common/ExampleCut.h"
 #include "Common/MotionInput.h"
 #include "Core/Diagnostics.h"
 #include "Core/Motion.h"
@@ -20,16 +21,59 @@ namespace apps
 
 bool NamesManyMotions(const std::vector<std::string>& paths)
 {
-  return paths.size() > 1 || (paths.size() == 1 && std::filesystem::is_directory(paths.front()));
+  const std::vector<std::string> files = ClipFiles(paths);
+  return files.size() > 1 || (files.size() == 1 && std::filesystem::is_directory(files.front()));
+}
+
+std::vector<std::string> ClipFiles(const std::vector<std::string>& paths)
+{
+  std::vector<std::string> files;
+  for (const std::string& path : paths)
+  {
+    files.push_back(ExampleCut::Parse(path, "FILE", UsageExit).Path);
+  }
+  return files;
+}
+
+std::map<std::string, std::string> ClipsByFile(const std::vector<std::string>& paths)
+{
+  std::map<std::string, std::string> clips;
+  const std::vector<std::string> files = ClipFiles(paths);
+  for (std::size_t p = 0; p < paths.size(); ++p)
+  {
+    if (files[p] != paths[p])
+    {
+      clips[files[p]] = paths[p];
+    }
+  }
+  return clips;
+}
+
+FrameSpan FramesNamed(const std::string& path, const Motion& motion)
+{
+  const ExampleCut cut = ExampleCut::Parse(path, "FILE", UsageExit);
+  int first = 0, last = -1;
+  cut.Frames(motion.FrameRate, first, last);
+  last = last < 0 ? motion.FrameCount - 1 : last;
+  if (first > last || last >= motion.FrameCount)
+  {
+    throw CommandError(cut.Path + ": expected frames within 0.." +
+      std::to_string(motion.FrameCount - 1) + ", found " + std::to_string(first) + "-" +
+      std::to_string(last));
+  }
+  return { first, last };
 }
 
 MotionBatchReport RenderMotions(const std::vector<std::string>& paths, const MotionInput& input,
-  int threads, const std::function<std::string(const Motion&, const std::string&)>& render,
+  int threads,
+  const std::function<std::string(const Motion&, const std::string&, const FrameSpan&)>& render,
   std::ostream& out, std::ostream& err,
   const std::function<void(std::size_t, std::size_t)>& progress)
 {
+  // A clip's file, and the clip as given, for its frames once the file is read.
+  const std::map<std::string, std::string> clips = ClipsByFile(paths);
   Diagnostics collect;
-  const std::vector<MotionFileEntry> files = CollectMotionFiles(paths, collect);
+  const std::vector<MotionFileEntry> files = CollectMotionFiles(ClipFiles(paths), collect);
   ThrowIfErrors(collect);
   struct Item
   {
@@ -49,8 +93,11 @@ MotionBatchReport RenderMotions(const std::vector<std::string>& paths, const Mot
       if (input.MakeLoadOptions(files[i].Path, options, diagnostics) &&
         LoadMotion(options, motion, diagnostics))
       {
-        items[i].Text = render(motion, files[i].Path);
-        items[i].Frames = motion.FrameCount;
+        const auto clip = clips.find(files[i].Path);
+        const FrameSpan span = FramesNamed(
+          clip == clips.end() || files[i].FoundInFolder ? files[i].Path : clip->second, motion);
+        items[i].Text = render(motion, files[i].Path, span);
+        items[i].Frames = span.Last - span.First + 1;
       }
       else
       {

@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <iosfwd>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,23 @@ struct MotionInput;
 /// True when `paths` name more than one recording: several paths, or a folder.
 bool NamesManyMotions(const std::vector<std::string>& paths);
 
+/// The frames of a recording a command reports, inclusive.
+struct FrameSpan
+{
+  int First = 0;
+  int Last = 0;
+};
+
+/// `paths` as files and folders to walk: a clip of a recording, "FILE:START-END" (frames, or
+/// seconds with an s, as --example takes them; ExampleCut.h), stands for FILE. A malformed clip
+/// is a UsageError.
+std::vector<std::string> ClipFiles(const std::vector<std::string>& paths);
+/// The paths of `paths` that are clips, as given, by their file.
+std::map<std::string, std::string> ClipsByFile(const std::vector<std::string>& paths);
+/// The frames of `motion` that `path`, as given, names: all of them, or its clip's; frames
+/// beyond the recording are an error (exit 1) naming them and its length.
+FrameSpan FramesNamed(const std::string& path, const Motion& motion);
+
 /// What RenderMotions did.
 struct MotionBatchReport
 {
@@ -37,9 +55,12 @@ struct MotionBatchReport
 /// `render`, and writes the texts to `out` in the order of the files, each as soon as those
 /// before it are written, so that at most the recordings in flight are held. A recording that
 /// cannot be read is skipped with a warning naming it and why; none readable is an error.
-/// `progress(done, count)` hears of each recording done.
+/// `progress(done, count)` hears of each recording done. A path that is a clip
+/// ("FILE:START-END") renders its frames only: `render` gets the recording, its file and the
+/// frames to report.
 MotionBatchReport RenderMotions(const std::vector<std::string>& paths, const MotionInput& input,
-  int threads, const std::function<std::string(const Motion&, const std::string&)>& render,
+  int threads,
+  const std::function<std::string(const Motion&, const std::string&, const FrameSpan&)>& render,
   std::ostream& out, std::ostream& err,
   const std::function<void(std::size_t, std::size_t)>& progress = {});
 

@@ -158,17 +158,19 @@ bool MotionInput::MakeLoadOptions(const std::string& path, LoadOptions& options,
   return ResolveSkeletonPath(options, diagnostics);
 }
 
-void LoadAndComputeFeatures(const MotionInput& input, const std::string& path,
+FrameSpan LoadAndComputeFeatures(const MotionInput& input, const std::string& path,
   const FeatureSelection& selection, Motion& motion, FeatureMatrix& matrix, std::ostream& err)
 {
   Diagnostics diagnostics;
   LoadOptions options;
-  if (input.MakeLoadOptions(path, options, diagnostics) && LoadMotion(options, motion, diagnostics))
+  if (input.MakeLoadOptions(ClipFiles({ path }).front(), options, diagnostics) &&
+    LoadMotion(options, motion, diagnostics))
   {
     ComputeFeatures(motion, selection, matrix, diagnostics);
   }
   PrintWarnings(diagnostics, err);
   ThrowIfErrors(diagnostics);
+  return FramesNamed(path, motion);
 }
 
 } // namespace apps

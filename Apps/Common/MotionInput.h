@@ -8,6 +8,7 @@
 #define mocap_apps_MotionInput_h
 
 #include "Common/Command.h"
+#include "Common/MotionBatch.h"
 #include "Readers/MotionLoader.h"
 
 #include <string>
@@ -67,9 +68,10 @@ struct MotionInput
     const MotionDatabase* database = nullptr) const;
 };
 
-/// Loads one motion as `input` says and evaluates the selected features; prints the loader's
-/// warnings and throws CommandError on failure (features, segment).
-void LoadAndComputeFeatures(const MotionInput& input, const std::string& path,
+/// Loads one motion as `input` says and evaluates the selected features on all of it; prints the
+/// loader's warnings and throws CommandError on failure (features, segment). `path` may be a clip,
+/// FILE:START-END (MotionBatch.h): returns the frames it names.
+FrameSpan LoadAndComputeFeatures(const MotionInput& input, const std::string& path,
   const FeatureSelection& selection, Motion& motion, FeatureMatrix& matrix, std::ostream& err);
 
 } // namespace apps

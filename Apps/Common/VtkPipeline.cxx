@@ -2,6 +2,7 @@
 #include "Common/VtkPipeline.h"
 
 #include "Common/Command.h"
+#include "Common/ExampleCut.h"
 #include "Common/MotionInput.h"
 
 #include "vtkAlgorithm.h"
@@ -9,6 +10,7 @@
 #include "vtkExecutive.h"
 #include "vtkMocapOffscreenImage.h"
 #include "vtkMocapReader.h"
+#include "vtkMocapTimeSteps.h"
 #include "vtkNew.h"
 
 #include <ostream>
@@ -103,6 +105,26 @@ void ConfigureReader(
   reader->SetFrameRate(load.FrameRate);
   reader->SetRoleMapFileName(load.RoleMapPath.c_str());
   reader->SetInputLimits(load.Limits);
+}
+
+std::string ConfigureClipReader(vtkMocapReader* reader, const std::string& clip, const char* option,
+  const MotionInput& input, std::ostream& err)
+{
+  const ExampleCut cut = ExampleCut::Parse(clip, option, UsageExit);
+  ConfigureReader(reader, cut.Path, input);
+  double rate = 0;
+  if (cut.InSeconds())
+  {
+    // The recording's rate first, for the seconds (the reader keeps what it read).
+    UpdatePipeline(reader, { reader }, err);
+    vtkIdType frames = 0;
+    vtkMocapTimeSteps::FramesOf(reader->GetOutput(), frames, rate);
+  }
+  int first = 0, last = -1;
+  cut.Frames(rate, first, last);
+  reader->SetFirstFrame(first);
+  reader->SetLastFrame(last);
+  return cut.Path;
 }
 
 } // namespace apps

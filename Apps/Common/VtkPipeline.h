@@ -34,6 +34,12 @@ struct MotionInput;
 void ConfigureReader(vtkMocapReader* reader, const std::string& path, const MotionInput& input,
   vtkMocapIndex* index = nullptr);
 
+/// ConfigureReader of a clip, "FILE" or "FILE:START-END" (frames, or seconds with an s, as
+/// --example takes them; ExampleCut.h), the reader set to those frames; returns FILE. A malformed
+/// clip is a UsageError naming `option`.
+std::string ConfigureClipReader(vtkMocapReader* reader, const std::string& clip, const char* option,
+  const MotionInput& input, std::ostream& err);
+
 } // namespace apps
 } // namespace mocap
 

@@ -179,7 +179,8 @@ TEST_F(MocapQueryTest, ExampleCutsInSeconds)
   const auto backwards =
     RunMocap("query " + Index + " --example '" + DataPath(Squat) + ":1.0s-0.5s'" + options);
   EXPECT_EQ(backwards.ExitCode, 2);
-  EXPECT_NE(backwards.Err.find("each a frame (120) or seconds (1.5s)"), std::string::npos)
+  EXPECT_NE(backwards.Err.find("each end a frame (an integer: 120) or seconds with an s (1.5s)"),
+    std::string::npos)
     << backwards.Err;
   const auto late =
     RunMocap("query " + Index + " --example '" + DataPath(Squat) + ":0.5s-9s'" + options);
