@@ -21,6 +21,7 @@ add_library(MocapApps STATIC
   Common/VtkPipeline.cxx
   Commands/BenchCommand.cxx
   Commands/CommandList.cxx
+  Commands/FeatureCsvCommand.cxx
   Commands/EvalCommand.cxx
   Commands/ExportCommand.cxx
   Commands/FeaturesCommand.cxx

@@ -94,19 +94,15 @@ std::string FeaturesCommand::Usage() const
 void FeaturesCommand::AddOptions(
   po::options_description& options, po::positional_options_description& positional)
 {
-  options.add_options()("file", po::value(&this->Paths)->multitoken(),
-    "motion files or folders (walked as mocap index walks them)")("threads,j",
-    po::value(&this->Threads)->default_value(0),
-    "worker threads over many recordings; 0 uses every hardware thread")("csv",
-    po::value(&this->CsvPath),
-    "CSV file to write (temporary name, then renamed) [Default: standard output]")("list",
-    po::bool_switch(&this->List),
-    "print the feature catalog and exit [Default: off]")("values", po::bool_switch(&this->Values),
-    "write the real-valued scalar each feature thresholds (distances in file units, angles in "
-    "degrees, speeds per second) instead of 0/1 [Default: off]");
-  this->Selection.AddOptions(options);
-  this->Input.AddOptions(options);
-  positional.add("file", -1);
+  this->AddSharedOptions(options, positional,
+    [this](po::options_description& own)
+    {
+      own.add_options()("list", po::bool_switch(&this->List),
+        "print the feature catalog and exit [Default: off]")("values",
+        po::bool_switch(&this->Values),
+        "write the real-valued scalar each feature thresholds (distances in file units, angles "
+        "in degrees, speeds per second) instead of 0/1 [Default: off]");
+    });
 }
 
 void FeaturesCommand::Validate(const po::variables_map& variables)
@@ -115,9 +111,7 @@ void FeaturesCommand::Validate(const po::variables_map& variables)
   {
     throw UsageError("expected a motion FILE (or --list)");
   }
-  RequireRange("--threads", this->Threads, 0, 1024);
-  this->Selection.Validate();
-  this->Input.Validate();
+  this->ValidateShared(variables, true);
 }
 
 int FeaturesCommand::Execute(std::ostream& out, std::ostream& err)

@@ -84,26 +84,12 @@ std::string SegmentCommand::Usage() const
 void SegmentCommand::AddOptions(
   po::options_description& options, po::positional_options_description& positional)
 {
-  options.add_options()("file", po::value(&this->Paths)->multitoken(),
-    "motion files or folders (walked as mocap index walks them)")("threads,j",
-    po::value(&this->Threads)->default_value(0),
-    "worker threads over many recordings; 0 uses every hardware thread")("csv",
-    po::value(&this->CsvPath),
-    "file to write (temporary name, then renamed) [Default: standard output]");
-  this->Selection.AddOptions(options);
-  this->Input.AddOptions(options);
-  positional.add("file", -1);
+  this->AddSharedOptions(options, positional);
 }
 
 void SegmentCommand::Validate(const po::variables_map& variables)
 {
-  if (!variables.count("file"))
-  {
-    throw UsageError("expected a motion FILE");
-  }
-  RequireRange("--threads", this->Threads, 0, 1024);
-  this->Selection.Validate();
-  this->Input.Validate();
+  this->ValidateShared(variables);
 }
 
 int SegmentCommand::Execute(std::ostream& out, std::ostream& err)

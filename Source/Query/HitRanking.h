@@ -10,7 +10,7 @@
 
 #include "Features/FeatureTrace.h"
 #include "Index/MotionDatabase.h"
-#include "Query/QueryEngine.h"
+#include "Query/FrameHit.h"
 #include "Query/TraceDtw.h"
 #include "Segmentation/AdaptiveSegmenter.h"
 

@@ -14,7 +14,7 @@
 #define mocap_PoseDtw_h
 
 #include "Core/Diagnostics.h"
-#include "Query/QueryEngine.h"
+#include "Query/FrameHit.h"
 
 #include <cstdint>
 #include <vector>

@@ -15,6 +15,7 @@
 #include "Core/ParameterRange.h"
 #include "Index/MotionDatabase.h"
 #include "Query/AutomaticFeatures.h"
+#include "Query/FrameHit.h"
 
 #include <string>
 #include <vector>
@@ -97,25 +98,6 @@ struct QueryOptions
     int Last = -1;
   };
   std::vector<Example> MoreExamples;
-};
-
-struct FrameHit
-{
-  std::uint32_t Document = 0;
-  int StartFrame = 0;
-  int EndFrame = 0; ///< inclusive
-  int Segments = 0; ///< database segments spanned, summed over groups
-  int Mismatches = 0;
-  /// Ranking cost on what QueryOptions::Ranking names, 0 for alike: on traces (TraceDtw.h) the
-  /// weighted mean absolute difference of the features' values along the warping path, on codes
-  /// (RunDtw.h) the mean fraction of features that disagree; plus the length penalty.
-  double Score = 0;
-  /// Found by the mirrored example (QueryOptions::Mirror): the motion with left and right
-  /// swapped.
-  bool Mirrored = false;
-  /// How likely the hit is relevant, 0 to 1: Score calibrated against the query's other
-  /// candidates (ScoreCalibration.h). QueryOptions::MinimumRelevance cuts on it.
-  double Relevance = 0;
 };
 
 struct QueryStatistics
