@@ -49,6 +49,10 @@ void vtkMocapReader::SetInputLimits(const mocap::InputLimits& limits)
   this->SetMaximumExpansion(limits.MaximumExpansion);
   this->SetMaximumFrameRate(limits.MaximumFrameRate);
   this->SetMaximumSceneSeconds(limits.MaximumSceneSeconds);
+  // A caller that spells keys (the command line's "--") has its messages name its options;
+  // otherwise they name this reader's properties.
+  this->LimitKeyPrefix =
+    limits.Naming == mocap::ParameterSpelling::Key ? limits.KeyPrefix : std::string();
 }
 
 //------------------------------------------------------------------------------
@@ -63,6 +67,9 @@ mocap::InputLimits vtkMocapReader::GetInputLimits() const
   limits.MaximumExpansion = this->MaximumExpansion;
   limits.MaximumFrameRate = this->MaximumFrameRate;
   limits.MaximumSceneSeconds = this->MaximumSceneSeconds;
+  limits.Naming = this->LimitKeyPrefix.empty() ? mocap::ParameterSpelling::Property
+                                               : mocap::ParameterSpelling::Key;
+  limits.KeyPrefix = this->LimitKeyPrefix;
   return limits;
 }
 

@@ -168,7 +168,9 @@ public:
 #ifndef __VTK_WRAP__
   ///@{
   /**
-   * All the input limits at once, as the core holds them (C++ only).
+   * All the input limits at once, as the core holds them (C++ only). Limits whose Naming is
+   * by key with a KeyPrefix (the command line's "--") are named so in messages; otherwise
+   * messages name this reader's properties (MaximumFrames).
    */
   void SetInputLimits(const mocap::InputLimits& limits);
   mocap::InputLimits GetInputLimits() const;
@@ -205,6 +207,7 @@ protected:
   int MaximumExpansion;
   double MaximumFrameRate;
   double MaximumSceneSeconds;
+  std::string LimitKeyPrefix; // SetInputLimits: how its caller spells keys; empty: properties
   // The sequence read last, kept between the information and data passes.
   vtkNew<vtkPolyData> Sequence;
   vtkTimeStamp SequenceTime;

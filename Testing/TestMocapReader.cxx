@@ -121,7 +121,7 @@ void TestLimits()
   reader->Update();
   CHECK(observer->GetError());
   CHECK(observer->CheckErrorMessage(walk +
-          ":186: expected a frame count of at most 100 frames (raise with --max-frames), found "
+          ":186: expected a frame count of at most 100 frames (raise with MaximumFrames), found "
           "'317'") == 0);
   observer->Clear();
   reader->SetMaximumFrames(317);
@@ -134,7 +134,7 @@ void TestLimits()
   reader->Update();
   CHECK(observer->CheckErrorMessage(walk +
           ":187: expected a frame time giving 1 to 100 frames per second (raise the upper bound "
-          "with --max-rate), found '0.0083333' s ('120' Hz)") == 0);
+          "with MaximumFrameRate), found '0.0083333' s ('120' Hz)") == 0);
   observer->Clear();
   reader->SetMaximumFrameRate(10000);
   reader->SetFrameRate(20000);

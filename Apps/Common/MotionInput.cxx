@@ -137,6 +137,9 @@ LoadOptions MotionInput::BaseLoadOptions() const
   options.Limits.MaximumExpansion = static_cast<int>(this->MaximumExpansion);
   options.Limits.MaximumFrameRate = this->MaximumFrameRate;
   options.Limits.MaximumSceneSeconds = this->MaximumSceneSeconds;
+  // The core names a limit by its key; here a key is an option.
+  options.Limits.Naming = ParameterSpelling::Key;
+  options.Limits.KeyPrefix = "--";
   return options;
 }
 

@@ -36,7 +36,7 @@ void ReportCannotOpen(const std::string& path, Diagnostics& diagnostics)
 }
 
 bool ReadFileText(const std::string& path, std::string& text, Diagnostics& diagnostics,
-  std::uint64_t maximumBytes, const char* limitOption)
+  std::uint64_t maximumBytes, const std::string& limitName)
 {
   // O_NONBLOCK: opening a FIFO must not wait for a writer; fstat then refuses it by name.
   const int descriptor = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
@@ -64,7 +64,7 @@ bool ReadFileText(const std::string& path, std::string& text, Diagnostics& diagn
   const auto tooLarge = [&](std::uint64_t bytes)
   {
     diagnostics.Expected(path, 0,
-      InputLimits::Describe(static_cast<std::int64_t>(maximumBytes), "bytes", limitOption),
+      InputLimits::Describe(static_cast<std::int64_t>(maximumBytes), "bytes", limitName),
       "a file of " + std::to_string(bytes) + " bytes");
     return false;
   };

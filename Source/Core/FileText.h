@@ -18,9 +18,9 @@ class Diagnostics;
 /// Reads the file's bytes into `text`; on failure reports "path: cannot open ..." and returns
 /// false. Only regular files are read: a FIFO, device, socket or directory is refused by name
 /// without blocking. A file larger than `maximumBytes` is refused before anything is allocated;
-/// `limitOption` names the option that raises the limit in that message.
+/// `limitName` names what raises the limit in that message (InputLimits::NameOf).
 bool ReadFileText(const std::string& path, std::string& text, Diagnostics& diagnostics,
-  std::uint64_t maximumBytes = UINT64_MAX, const char* limitOption = "");
+  std::uint64_t maximumBytes = UINT64_MAX, const std::string& limitName = "");
 
 /// Reports "path: cannot open: no such file" or the system's reason, from errno.
 void ReportCannotOpen(const std::string& path, Diagnostics& diagnostics);

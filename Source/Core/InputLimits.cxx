@@ -7,9 +7,16 @@
 namespace mocap
 {
 
-std::string InputLimits::Describe(std::int64_t limit, const std::string& what, const char* option)
+std::string InputLimits::NameOf(const ParameterRange& range) const
 {
-  return "at most " + std::to_string(limit) + " " + what + " (raise with " + option + ")";
+  return this->Naming == ParameterSpelling::Property ? std::string(range.Property)
+                                                     : this->KeyPrefix + range.Key;
+}
+
+std::string InputLimits::Describe(
+  std::int64_t limit, const std::string& what, const std::string& name)
+{
+  return "at most " + std::to_string(limit) + " " + what + " (raise with " + name + ")";
 }
 
 std::string InputLimits::CheckFrames(
@@ -17,24 +24,24 @@ std::string InputLimits::CheckFrames(
 {
   if (frames > this->MaximumFrames)
   {
-    return Describe(this->MaximumFrames, "frames", "--max-frames");
+    return this->Describe(this->MaximumFrames, "frames", InputRanges::Frames);
   }
   if (frames * joints > this->MaximumJointFrames)
   {
-    return Describe(this->MaximumJointFrames,
+    return this->Describe(this->MaximumJointFrames,
       "joint-frames (" + std::to_string(joints) + " joints times the frames)",
-      "--max-joint-frames");
+      InputRanges::JointFrames);
   }
   // Compared in long double: frames * frameBytes stays far below its range.
   if (fileBytes > 0 &&
     static_cast<long double>(frames) * frameBytes >
       static_cast<long double>(this->MaximumExpansion) * fileBytes + this->ExpansionAllowance)
   {
-    return Describe(this->MaximumExpansion,
+    return this->Describe(this->MaximumExpansion,
       "bytes of motion per byte of a " + std::to_string(fileBytes) + "-byte file, past the first " +
         std::to_string(this->ExpansionAllowance >> 20) + " MiB (" + std::to_string(frameBytes) +
         " bytes a frame)",
-      "--max-expansion");
+      InputRanges::Expansion);
   }
   return std::string();
 }
@@ -48,7 +55,8 @@ std::string InputLimits::CheckFrameRate(double rate, const std::string& what) co
   char range[96];
   std::snprintf(
     range, sizeof(range), "%g to %g frames per second", MinimumFrameRate, this->MaximumFrameRate);
-  return what + " giving " + range + " (raise the upper bound with --max-rate)";
+  return what + " giving " + range + " (raise the upper bound with " +
+    this->NameOf(InputRanges::FrameRate) + ")";
 }
 
 bool CheckInputLimits(

@@ -47,6 +47,11 @@ struct InputLimits
   /// block or loop on a hostile file.
   double MaximumSceneSeconds = 600.0;
 
+  /// How messages name a limit: by its key ("max-frames", the default) after `KeyPrefix` (the
+  /// command line gives "--"), or by its property ("MaximumFrames", vtkMocapReader's).
+  ParameterSpelling Naming = ParameterSpelling::Key;
+  std::string KeyPrefix;
+
   /// Lowest frame rate in Hz any recording may have; not adjustable.
   static constexpr double MinimumFrameRate = 1.0;
   /// Memory of one frame: its positions and channel values.
@@ -55,8 +60,16 @@ struct InputLimits
     return 24ll * joints + 8ll * channels;
   }
 
-  /// "at most N <what> (<option>)", the start of a limit error, naming the option that raises it.
-  static std::string Describe(std::int64_t limit, const std::string& what, const char* option);
+  /// The limit of `range` as messages name it (Naming).
+  std::string NameOf(const ParameterRange& range) const;
+  /// "at most N <what> (raise with <name>)", the start of a limit error, naming what raises it.
+  static std::string Describe(std::int64_t limit, const std::string& what, const std::string& name);
+  /// The same, the limit of `range` named as Naming says.
+  std::string Describe(
+    std::int64_t limit, const std::string& what, const ParameterRange& range) const
+  {
+    return Describe(limit, what, this->NameOf(range));
+  }
   /// Empty when `frames` frames of a `joints`-joint skeleton fit the frame limits; otherwise the
   /// "expected" part of the error. With `fileBytes`, the frames' memory (`frameBytes` each) must
   /// also fit MaximumExpansion.
@@ -76,7 +89,8 @@ struct InputLimits
   std::string CheckFrameRate(double rate, const std::string& what) const;
 };
 
-/// The limits' ranges, as `--max-file-mib`, ... and vtkMocapReader's properties take them (the
+/// The limits' ranges, by key (`max-file-mib`, ...: the command line's options) and as
+/// vtkMocapReader's properties take them (the
 /// file size in MiB), and of the scene's character (`--skeleton-index`, `SkeletonIndex`).
 namespace InputRanges
 {

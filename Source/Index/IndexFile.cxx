@@ -453,10 +453,10 @@ bool PlaceDocuments(const std::shared_ptr<IndexStorage>& storage, const Document
     {
       return FailAt(diagnostics, storage->Path(),
         frames > limits.MaximumFrames ? layout.FrameCounts + 4 * d : layout.FrameRates + 8 * d,
-        "a frame count of " +
-          InputLimits::Describe(limits.MaximumFrames, "frames", "--max-frames") +
+        "a frame count of " + limits.Describe(limits.MaximumFrames, "frames", InputRanges::Frames) +
           " and a frame rate from " + QuoteNumber(InputLimits::MinimumFrameRate) + " to " +
-          QuoteNumber(limits.MaximumFrameRate) + " Hz (--max-rate)",
+          QuoteNumber(limits.MaximumFrameRate) + " Hz (" + limits.NameOf(InputRanges::FrameRate) +
+          ")",
         "document " + std::to_string(d) + " with " + std::to_string(frames) + " frames at " +
           QuoteNumber(rate) + " Hz");
     }

@@ -232,7 +232,8 @@ bool ReadAmcFile(const std::string& path, Motion& motion, Diagnostics& diagnosti
   double frameRate, const InputLimits& limits)
 {
   std::string text;
-  return ReadFileText(path, text, diagnostics, limits.MaximumFileBytes, "--max-file-mib") &&
+  return ReadFileText(
+           path, text, diagnostics, limits.MaximumFileBytes, limits.NameOf(InputRanges::FileMiB)) &&
     ParseAmcString(text, path, motion, diagnostics, frameRate, limits);
 }
 

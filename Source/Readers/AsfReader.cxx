@@ -348,7 +348,7 @@ bool AsfParser::ParseBoneData()
     if (static_cast<std::int64_t>(this->Bones.size()) + 1 >= this->Limits.MaximumJoints)
     {
       this->Cursor.FailAtWord(
-        InputLimits::Describe(this->Limits.MaximumJoints - 1, "bones", "--max-joints"));
+        this->Limits.Describe(this->Limits.MaximumJoints - 1, "bones", InputRanges::Joints));
       return false;
     }
     if (!this->Cursor.Keyword("begin") || !this->ParseBone())
@@ -631,7 +631,8 @@ bool ReadAsfFile(
   const std::string& path, Skeleton& skeleton, Diagnostics& diagnostics, const InputLimits& limits)
 {
   std::string text;
-  return ReadFileText(path, text, diagnostics, limits.MaximumFileBytes, "--max-file-mib") &&
+  return ReadFileText(
+           path, text, diagnostics, limits.MaximumFileBytes, limits.NameOf(InputRanges::FileMiB)) &&
     ParseAsfString(text, path, skeleton, diagnostics, limits);
 }
 

@@ -125,13 +125,14 @@ int BvhParser::ParseJointHeader(
   if (depth >= this->Limits.MaximumNestingDepth)
   {
     this->Cursor.Fail("joints nested " +
-        InputLimits::Describe(this->Limits.MaximumNestingDepth, "deep", "--max-depth"),
+        this->Limits.Describe(this->Limits.MaximumNestingDepth, "deep", InputRanges::Depth),
       "deeper nesting at joint " + Quote(name));
     return -1;
   }
   if (skeleton.JointCount() >= this->Limits.MaximumJoints)
   {
-    this->Cursor.Fail(InputLimits::Describe(this->Limits.MaximumJoints, "joints", "--max-joints"),
+    this->Cursor.Fail(
+      this->Limits.Describe(this->Limits.MaximumJoints, "joints", InputRanges::Joints),
       "a further joint " + Quote(name));
     return -1;
   }
@@ -295,7 +296,7 @@ bool BvhParser::ParseMotion(Motion& motion, double frameRate)
   if (declaredFrames > this->Limits.MaximumFrames)
   {
     cursor.Fail("a frame count of " +
-        InputLimits::Describe(this->Limits.MaximumFrames, "frames", "--max-frames"),
+        this->Limits.Describe(this->Limits.MaximumFrames, "frames", InputRanges::Frames),
       Quote(std::to_string(declaredFrames)));
     return false;
   }
@@ -414,7 +415,8 @@ bool ReadBvhFile(const std::string& path, Motion& motion, Diagnostics& diagnosti
   double frameRate, const InputLimits& limits)
 {
   std::string text;
-  return ReadFileText(path, text, diagnostics, limits.MaximumFileBytes, "--max-file-mib") &&
+  return ReadFileText(
+           path, text, diagnostics, limits.MaximumFileBytes, limits.NameOf(InputRanges::FileMiB)) &&
     ParseBvhString(text, path, motion, diagnostics, frameRate, limits);
 }
 

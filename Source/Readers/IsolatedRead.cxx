@@ -186,7 +186,7 @@ void LimitAddressSpace(std::uint64_t bytes)
 
 bool ReadInChildProcess(const std::function<bool(Motion&, Diagnostics&)>& read,
   const std::string& path, const std::string& expected, Motion& motion, Diagnostics& diagnostics,
-  double seconds, std::uint64_t memoryBytes)
+  double seconds, std::uint64_t memoryBytes, const std::string& secondsLimit)
 {
   int channel[2];
   if (::pipe(channel) != 0)
@@ -275,8 +275,8 @@ bool ReadInChildProcess(const std::function<bool(Motion&, Diagnostics&)>& read,
     char limit[32];
     std::snprintf(limit, sizeof(limit), "%g", seconds);
     diagnostics.Expected(path, 0, expected,
-      "a reader that did not finish in " + std::string(limit) +
-        " s (raise the limit with --max-scene-seconds)");
+      "a reader that did not finish in " + std::string(limit) + " s (raise the limit with " +
+        secondsLimit + ")");
     return false;
   }
   if (WIFSIGNALED(status))

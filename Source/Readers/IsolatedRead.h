@@ -34,7 +34,8 @@ namespace mocap
 /// its motion and diagnostics.
 bool ReadInChildProcess(const std::function<bool(Motion&, Diagnostics&)>& read,
   const std::string& path, const std::string& expected, Motion& motion, Diagnostics& diagnostics,
-  double seconds = 600.0, std::uint64_t memoryBytes = 0);
+  double seconds = 600.0, std::uint64_t memoryBytes = 0,
+  const std::string& secondsLimit = "max-scene-seconds");
 
 } // namespace mocap
 

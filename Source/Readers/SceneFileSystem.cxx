@@ -12,11 +12,12 @@
 namespace mocap
 {
 
-SceneFileSystem::SceneFileSystem(
-  std::string scenePath, std::uint64_t maximumBytes, std::uint64_t alreadyRead)
+SceneFileSystem::SceneFileSystem(std::string scenePath, std::uint64_t maximumBytes,
+  std::uint64_t alreadyRead, std::string limitName)
   : ScenePath(std::move(scenePath))
   , MaximumBytes(maximumBytes)
   , Total(alreadyRead)
+  , LimitName(std::move(limitName))
 {
 }
 
@@ -38,7 +39,7 @@ Assimp::IOStream* SceneFileSystem::Open(const char* path, const char* mode)
   std::string& bytes = this->Contents.emplace_back();
   Diagnostics diagnostics;
   if (!ReadFileText(
-        path, bytes, diagnostics, left, "--max-file-mib, for the scene's files together"))
+        path, bytes, diagnostics, left, this->LimitName + ", for the scene's files together"))
   {
     // A missing file is assimp's to report (it tries several names); anything else is ours.
     struct stat status = {};

@@ -26,7 +26,9 @@ class SceneFileSystem : public Assimp::DefaultIOSystem
 public:
   /// Files beyond `alreadyRead` bytes (the scene's own file, read before) may add up to at most
   /// `maximumBytes`; refusals name the scene `scenePath` and then the file.
-  SceneFileSystem(std::string scenePath, std::uint64_t maximumBytes, std::uint64_t alreadyRead);
+  /// `limitName` names the limit that raises `maximumBytes` (InputLimits::NameOf).
+  SceneFileSystem(std::string scenePath, std::uint64_t maximumBytes, std::uint64_t alreadyRead,
+    std::string limitName);
 
   bool Exists(const char* path) const override;
   Assimp::IOStream* Open(const char* path, const char* mode = "rb") override;
@@ -40,6 +42,7 @@ private:
   std::string ScenePath;
   std::uint64_t MaximumBytes;
   std::uint64_t Total;
+  std::string LimitName;
   /// The files' bytes, which assimp's streams read where they lie (the importer owns this file
   /// system, so they live as long as its streams).
   std::deque<std::string> Contents;

@@ -481,7 +481,7 @@ private:
       if (static_cast<int>(this->Joints.size()) >= this->Limits.MaximumJoints)
       {
         this->Report.Expected(this->Path, 0,
-          InputLimits::Describe(this->Limits.MaximumJoints, "joints", "--max-joints"),
+          this->Limits.Describe(this->Limits.MaximumJoints, "joints", InputRanges::Joints),
           "more nodes in the skeleton");
         return false;
       }
@@ -617,8 +617,8 @@ bool ConvertImported(Assimp::Importer& importer, const SceneFileSystem& files, c
     {
       error = "more memory than the reader could have (" +
         std::to_string(limits.ReaderMemoryBytes(files.TotalBytes()) >> 20) +
-        " MiB for a scene of " + std::to_string(files.TotalBytes()) +
-        " bytes; raise with --max-expansion)";
+        " MiB for a scene of " + std::to_string(files.TotalBytes()) + " bytes; raise with " +
+        limits.NameOf(InputRanges::Expansion) + ")";
     }
     diagnostics.Expected(path, 0, ExpectedScene(path), error.empty() ? "none" : error);
     return false;
@@ -676,7 +676,8 @@ bool ReadSceneMemoryHere(const std::string& bytes, const std::string& path, Moti
   }
   Assimp::Importer importer;
   Configure(importer);
-  auto* files = new SceneFileSystem(path, limits.MaximumFileBytes, bytes.size());
+  auto* files = new SceneFileSystem(
+    path, limits.MaximumFileBytes, bytes.size(), limits.NameOf(InputRanges::FileMiB));
   importer.SetIOHandler(files); // the importer owns it
   const std::string hint = FormatHint(path);
   const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), 0, hint.c_str());
@@ -694,7 +695,8 @@ bool ReadIsolated(const std::function<bool(Motion&, Diagnostics&)>& read, const 
 {
   const bool ok = inChildProcess
     ? ReadInChildProcess(read, path, ExpectedScene(path), motion, diagnostics,
-        limits.MaximumSceneSeconds, limits.ReaderMemoryBytes(sceneBytes))
+        limits.MaximumSceneSeconds, limits.ReaderMemoryBytes(sceneBytes),
+        limits.NameOf(InputRanges::SceneSeconds))
     : read(motion, diagnostics);
   if (ok)
   {
@@ -713,7 +715,8 @@ bool ReadSceneFile(const std::string& path, Motion& motion, Diagnostics& diagnos
   double frameRate, const InputLimits& limits, int skeletonIndex)
 {
   std::string bytes;
-  if (!ReadFileText(path, bytes, diagnostics, limits.MaximumFileBytes, "--max-file-mib"))
+  if (!ReadFileText(
+        path, bytes, diagnostics, limits.MaximumFileBytes, limits.NameOf(InputRanges::FileMiB)))
   {
     return false;
   }
@@ -726,7 +729,8 @@ bool ReadSceneFile(const std::string& path, Motion& motion, Diagnostics& diagnos
   {
     Assimp::Importer importer;
     Configure(importer);
-    auto* files = new SceneFileSystem(path, limits.MaximumFileBytes, 0);
+    auto* files =
+      new SceneFileSystem(path, limits.MaximumFileBytes, 0, limits.NameOf(InputRanges::FileMiB));
     importer.SetIOHandler(files); // the importer owns it
     const aiScene* scene = importer.ReadFile(path, 0);
     return ConvertImported(

@@ -201,7 +201,7 @@ TEST(IsolatedReadTest, TheChildAnswersFailsOrIsKilledButNeverReturnsIntoTheCalle
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
   EXPECT_EQ(diagnostics.FirstError(),
     "x.glb: expected a scene, found a reader that did not "
-    "finish in 0.5 s (raise the limit with --max-scene-seconds)");
+    "finish in 0.5 s (raise the limit with max-scene-seconds)");
 }
 
 } // namespace

@@ -216,7 +216,7 @@ TEST(IndexIntegrityTest, DeclaredValuesAreValidatedEvenWithAValidChecksum)
   MotionDatabase frames = SmallDatabase(KickFiles);
   frames.Documents.Edit(0).FrameCount = INT32_MAX;
   EXPECT_NE(refused(frames).find("expected a frame count of at most 10000000 frames (raise with "
-                                 "--max-frames) and a frame rate from '1' to '10000' Hz"),
+                                 "max-frames) and a frame rate from '1' to '10000' Hz"),
     std::string::npos)
     << refused(frames);
   MotionDatabase rate = SmallDatabase(KickFiles);

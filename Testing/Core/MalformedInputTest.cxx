@@ -317,27 +317,27 @@ std::vector<MalformedCase> Catalogue()
     { "BvhFrameTimeGivingAbsurdRate", Format::Bvh,
       Replace(bvh, "Frame Time: 0.1", "Frame Time: 1e-300"),
       "bad.bvh:18: expected a frame time giving 1 to 10000 frames per second (raise the upper "
-      "bound with --max-rate), found '1e-300' s ('9.999999999999999e+299' Hz)" },
+      "bound with max-rate), found '1e-300' s ('9.999999999999999e+299' Hz)" },
     { "BvhFrameTimeBelowOneHertz", Format::Bvh, Replace(bvh, "Frame Time: 0.1", "Frame Time: 2"),
       "bad.bvh:18: expected a frame time giving 1 to 10000 frames per second (raise the upper "
-      "bound with --max-rate), found '2' s ('0.5' Hz)" },
+      "bound with max-rate), found '2' s ('0.5' Hz)" },
     { "BvhFrameRateAboveARaisedLimit", Format::Bvh,
       Replace(bvh, "Frame Time: 0.1", "Frame Time: 0.0001"),
       "bad.bvh:18: expected a frame time giving 1 to 1000 frames per second (raise the upper "
-      "bound with --max-rate), found '1e-04' s ('10000' Hz)",
+      "bound with max-rate), found '1e-04' s ('10000' Hz)",
       RateLimited(1000) },
     { "BvhRowsBeyondTheMemoryOfTheirBytes", Format::Bvh,
       Replace(bvh, "1 20 0 0 0 0 90\n", "1 20 0 0 0 0 90\n0 0 0 0 0 0 0\n"),
       "bad.bvh:21: expected at most 1 bytes of motion per byte of a 301-byte file, past the first "
-      "0 MiB (128 bytes a frame) (raise with --max-expansion), found frame 3",
+      "0 MiB (128 bytes a frame) (raise with max-expansion), found frame 3",
       Expansion(1, 0) },
     { "AmcBareFramesBeyondTheMemoryOfTheirBytes", Format::Amc,
       std::string(":FULLY-SPECIFIED\n:DEGREES\n1\n2\n3\n4\n5\n6\n7\n8\n9\n"),
       "bad.amc:3: expected at most 1 bytes of motion per byte of a 44-byte file, past the first 0 "
-      "MiB (144 bytes a frame) (raise with --max-expansion), found frame 1",
+      "MiB (144 bytes a frame) (raise with max-expansion), found frame 1",
       Expansion(1, 0) },
     { "BvhHeaderDeclares2To31Frames", Format::Bvh, Replace(bvh, "Frames: 2", "Frames: 2147483648"),
-      "bad.bvh:17: expected a frame count of at most 10000000 frames (raise with --max-frames), "
+      "bad.bvh:17: expected a frame count of at most 10000000 frames (raise with max-frames), "
       "found '2147483648'" },
     { "BvhFrameCountOverflowsLong", Format::Bvh,
       Replace(bvh, "Frames: 2", "Frames: 99999999999999999999"),
@@ -366,14 +366,14 @@ std::vector<MalformedCase> Catalogue()
         "1 20 0 y"),
       "bad.bvh:20: expected 7 values in frame 1, found 'y'" },
     { "Bvh100000NestedJoints", Format::Bvh, NestedBvh(100000),
-      "bad.bvh:3002: expected joints nested at most 1000 deep (raise with --max-depth), found "
+      "bad.bvh:3002: expected joints nested at most 1000 deep (raise with max-depth), found "
       "deeper nesting at joint 'j1000'" },
     { "Bvh100000SiblingJoints", Format::Bvh, WideBvh(100000),
-      "bad.bvh:40002: expected at most 10000 joints (raise with --max-joints), found a further "
+      "bad.bvh:40002: expected at most 10000 joints (raise with max-joints), found a further "
       "joint 'j9999'" },
     { "BvhJointFramesOverLimit", Format::Bvh, bvh,
       "bad.bvh:20: expected at most 5 joint-frames (3 joints times the frames) (raise with "
-      "--max-joint-frames), found frame 2",
+      "max-joint-frames), found frame 2",
       Limited(10, 10, 5) },
     // ASF
     { "AsfEmpty", Format::Asf, "", "bad.asf:1: expected a ':root' section, found end of file" },
@@ -425,7 +425,7 @@ std::vector<MalformedCase> Catalogue()
       Replace(Replace(asf, ":units\n", ":units\r\n"), "length 10", "length x\r"),
       "bad.asf:17: expected a bone length, found 'x'" },
     { "Asf100000NestedBones", Format::Asf, ChainAsf(100000),
-      "bad.asf:50000: expected at most 9999 bones (raise with --max-joints), found 'begin'" },
+      "bad.asf:50000: expected at most 9999 bones (raise with max-joints), found 'begin'" },
     // AMC (over GoodAsf)
     { "AmcEmpty", Format::Amc, "", "bad.amc:1: expected at least one frame, found none" },
     { "AmcBinaryJunk", Format::Amc, junk,
@@ -451,7 +451,7 @@ std::vector<MalformedCase> Catalogue()
     { "AmcBoneTwiceInAFrame", Format::Amc, Replace(amc, "tibia 3\n2", "tibia 3\ntibia 3\n2"),
       "bad.amc:7: expected each bone once per frame, found 'tibia' again in the frame of line 3" },
     { "AmcFramesOverLimit", Format::Amc, amc,
-      "bad.amc:7: expected at most 1 frames (raise with --max-frames), found frame 2",
+      "bad.amc:7: expected at most 1 frames (raise with max-frames), found frame 2",
       Limited(10, 1, 100) },
     { "AmcNonUtf8BoneName", Format::Amc, Replace(amc, "tibia 3\n2", "t\xffibia 3\n2"),
       "bad.amc:6: expected a bone of the skeleton, found 't?ibia'" },
