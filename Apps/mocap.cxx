@@ -116,6 +116,21 @@ void RefuseEmptyValues(const po::variables_map& variables)
   }
 }
 
+// A message that starts with an option's key ("groups: ...") names the option ("--groups: ...").
+std::string OptionsSpelled(const std::string& message, const po::options_description& options)
+{
+  for (const auto& option : options.options())
+  {
+    const std::string& key = option->long_name();
+    if (key.size() > 1 && message.size() > key.size() && message.compare(0, key.size(), key) == 0 &&
+      message[key.size()] == ':')
+    {
+      return "--" + message;
+    }
+  }
+  return message;
+}
+
 int Run(Command& command, const std::vector<std::string>& arguments, bool& debug)
 {
   po::options_description options("Options of 'mocap " + command.Name() + "'");
@@ -150,9 +165,21 @@ int Run(Command& command, const std::vector<std::string>& arguments, bool& debug
     throw mocap::apps::UsageError(error.what());
   }
   RefuseEmptyValues(variables);
-  command.Validate(variables);
-  mocap::apps::CheckOutputs(command.OutputPaths(), command.InputPaths());
-  return command.Execute(std::cout, std::cerr);
+  // The core names a parameter by its key ("groups: expected ..."); here a key is an option.
+  try
+  {
+    command.Validate(variables);
+    mocap::apps::CheckOutputs(command.OutputPaths(), command.InputPaths());
+    return command.Execute(std::cout, std::cerr);
+  }
+  catch (const mocap::apps::UsageError& error)
+  {
+    throw mocap::apps::UsageError(OptionsSpelled(error.what(), options));
+  }
+  catch (const mocap::apps::CommandError& error)
+  {
+    throw mocap::apps::CommandError(OptionsSpelled(error.what(), options), error.ExitCode);
+  }
 }
 
 // Runs the command line; `name` is set to the command's, for messages after it.

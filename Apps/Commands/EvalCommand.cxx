@@ -310,6 +310,16 @@ void EvalCommand::Validate(const po::variables_map&)
   {
     throw UsageError("expected --labels TSV or --label-pattern PATTERN");
   }
+  if (!this->LabelPattern.empty())
+  {
+    // A malformed pattern is the command line's fault, found before any recording is read.
+    ClipLabels check;
+    Diagnostics refused;
+    if (!check.SetPattern(this->LabelPattern, refused))
+    {
+      throw UsageError(refused.FirstError());
+    }
+  }
   if (this->Format != "table" && this->Format != "csv" && this->Format != "json")
   {
     throw UsageError("--format: expected table, csv or json, found '" + this->Format + "'");

@@ -143,7 +143,7 @@ bool ClipLabels::ReadTable(const std::string& tsvPath, Diagnostics& diagnostics)
 bool ClipLabels::SetPattern(const std::string& pattern, Diagnostics& diagnostics)
 {
   this->HasPattern = false;
-  if (!this->Pattern.Parse(pattern, "--label-pattern", diagnostics))
+  if (!this->Pattern.Parse(pattern, "label-pattern", diagnostics))
   {
     return false;
   }
@@ -151,7 +151,7 @@ bool ClipLabels::SetPattern(const std::string& pattern, Diagnostics& diagnostics
   this->SubjectPlaceholder = this->Pattern.PlaceholderIndex("subject");
   if (this->LabelPlaceholder < 0)
   {
-    diagnostics.Expected("--label-pattern", 0, "a '<label>' placeholder", Quote(pattern));
+    diagnostics.Expected("label-pattern", 0, "a '<label>' placeholder", Quote(pattern));
     return false;
   }
   this->HasPattern = true;

@@ -19,7 +19,8 @@ namespace mocap
 class NamePattern
 {
 public:
-  /// Parses `pattern`; `source` names it in messages (e.g. "--label-pattern"). Placeholders are
+  /// Parses `pattern`; `source` names it in messages (e.g. "label-pattern", the key). Placeholders
+  /// are
   /// `<name>` (a name holds no '<' or '>'); two placeholders must be separated by literal text,
   /// which is what makes the match unambiguous and linear.
   bool Parse(const std::string& pattern, const std::string& source, Diagnostics& diagnostics);

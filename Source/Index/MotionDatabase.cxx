@@ -48,7 +48,7 @@ bool MotionDatabase::Configure(const std::vector<std::string>& groupSpecs, char 
   // Each group costs a segmentation of every document: a bound keeps a typo from multiplying it.
   if (groupSpecs.size() > MaximumIndexGroups)
   {
-    diagnostics.Error("--groups", 0,
+    diagnostics.Error("groups", 0,
       "expected at most " + std::to_string(MaximumIndexGroups) + " feature groups, found " +
         std::to_string(groupSpecs.size()));
     return false;

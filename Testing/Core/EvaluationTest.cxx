@@ -92,7 +92,7 @@ TEST(ClipLabelsTest, TableAndFileNamePattern)
   EXPECT_FALSE(pattern.Find("/elsewhere/07_01.bvh", label));
   EXPECT_FALSE(pattern.SetPattern("HDM_<subject>_<take", diagnostics));
   EXPECT_EQ(diagnostics.FirstError(),
-    "--label-pattern: expected '<name>' placeholders closed by '>', found '<take'");
+    "label-pattern: expected '<name>' placeholders closed by '>', found '<take'");
 
   const std::string folder = test::MakeTemporaryFolder("labels");
   std::ofstream(folder + "/bad.tsv") << "file\tclass\nx.bvh\twalk\n";
