@@ -605,6 +605,12 @@ TEST_F(MocapQueryTest, ErrorsAreOneLineAndExitByTheirCause)
   EXPECT_EQ(version.ExitCode, 1);
   EXPECT_NE(version.Err.find("expected index format version 9"), std::string::npos) << version.Err;
   std::remove(bogus.c_str());
+  // The core names a parameter by its key; the command line spells it as its option.
+  const auto pattern = RunMocap("eval " + Index + " --label-pattern 'HDM_<subject'");
+  EXPECT_EQ(pattern.ExitCode, 2);
+  EXPECT_NE(pattern.Err.find("mocap eval: --label-pattern: expected '<name>' placeholders closed"),
+    std::string::npos)
+    << pattern.Err;
   // A value the parameter table refuses is a usage error: the message and the pointer to --help.
   const auto mode = RunMocap("query " + Index + " --example x.bvh --mode fast");
   EXPECT_EQ(mode.ExitCode, 2);
