@@ -247,7 +247,7 @@ void RunQueryBenchmark(const std::vector<LoadOptions>& loads, const QueryBenchma
       << "| memory per segment (codes, start frames, lists) | "
       << FormatNumber("%.1f bytes", static_cast<double>(bytes) / segments) << " |\n\n";
 
-  const std::size_t upper = 1; // A.upper, as the seed's Table 1
+  const std::size_t upper = 1; // A.upper, as the paper's Table 1
   const int copies = static_cast<int>((options.TargetFrames + frames - 1) / frames);
   const double dtwPerCell = DtwSecondsPerCell(motions);
   const std::vector<int> scales =
@@ -367,7 +367,7 @@ void RunQueryBenchmark(const std::vector<LoadOptions>& loads, const QueryBenchma
                                  : "exact")
               << ", " << positions << " segments vs "
               << (mode >= 2     ? "(d) scan of every segment start"
-                     : adaptive ? "(b) seed R/T lists"
+                     : adaptive ? "(b) paper R/T lists"
                                 : "(a) linear scan")
               << " | " << names[b] << " | " << bucket.Queries << " | "
               << FormatNumber("%.1f", bucket.Hits / bucket.Queries) << " | "

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file QueryBenchmark.h
- * @brief `mocap bench query`: the seed's Table 1 on this project's data, with baselines run in
- * the same process (a linear scan, the seed's list algorithms, subsequence DTW on positions).
+ * @brief `mocap bench query`: the paper's Table 1 on this project's data, with baselines run in
+ * the same process (a linear scan, the paper's list algorithms, subsequence DTW on positions).
  */
 #ifndef mocap_apps_QueryBenchmark_h
 #define mocap_apps_QueryBenchmark_h
@@ -22,12 +22,12 @@ namespace apps
 struct QueryBenchmarkOptions
 {
   int Queries = 10000; ///< random queries per scenario
-  /// Of those, the first this many are answered by the baseline too (the seed's list algorithms
+  /// Of those, the first this many are answered by the baseline too (the paper's list algorithms
   /// take tens of milliseconds a query at 14.5 M frames); the speed-up compares those.
   int BaselineQueries = 1000;
   /// Hears of each scenario done, when set.
   std::function<void(std::size_t, std::size_t)> Progress;
-  long TargetFrames = 1300000; ///< the seed's D180 scale: the copies of the corpus that reach it
+  long TargetFrames = 1300000; ///< the paper's D180 scale: the copies of the corpus that reach it
   /// Database sizes measured, as copies of the corpus; empty: those reaching TargetFrames and
   /// ten times as many.
   std::vector<int> Scales;

@@ -111,8 +111,8 @@ std::string BenchCommand::Usage() const
          "Each figure "
          "is the best of N runs; ratios compare figures of the\n"
          "same run, since absolute times on a shared machine are noisy. features: features and\n"
-         "segmentation beside read + FK. query: the seed's Table 1 search scenarios beside a\n"
-         "linear scan, the seed's list algorithms and DTW. retrieval: whole automatic queries\n"
+         "segmentation beside read + FK. query: the paper's Table 1 search scenarios beside a\n"
+         "linear scan, the paper's list algorithms and DTW. retrieval: whole automatic queries\n"
          "(features, search, ranking) beside the DTW baseline, query after query (default: the\n"
          "shared data's hdm05 folder). memory: the peak memory of reading the three largest\n"
          "recordings and two hostile files, each in a child process, against the documented\n"
@@ -141,7 +141,7 @@ void BenchCommand::AddOptions(
     "which checks the hits and gives the speed-up");
   options.add_options()("scales", po::value(&this->ScalesText),
     "query, growth: database sizes to measure, as copies of the corpus, comma-separated, e.g. "
-    "1,7,70,500 [Default: query: the copies reaching the seed's 1.3 M frames (D180), and ten "
+    "1,7,70,500 [Default: query: the copies reaching the paper's 1.3 M frames (D180), and ten "
     "times as many; growth: 1,10]")("work", po::value(&this->WorkDirectory),
     "growth: the folder for the copies (hard links) and the indexes, kept [Default: a temporary "
     "folder, removed]")("plot", po::value(&this->PlotPath),

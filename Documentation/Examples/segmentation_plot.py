@@ -1,4 +1,4 @@
-"""Segmentation plot of chosen features over time -> PNG (the seed's Fig. 4/5 style).
+"""Segmentation plot of chosen features over time -> PNG (the paper's Fig. 4/5 style).
 
     PYTHONPATH=build/lib/python3/dist-packages xvfb-run -a /usr/bin/python3 \
         Documentation/Examples/segmentation_plot.py ../shared/data hop.png

@@ -14,7 +14,7 @@ data, output = sys.argv[1], sys.argv[2]
 reader = mocap.vtkMocapReader()
 reader.SetFileName(os.path.join(data, "cmu-amc", "amc", "07_01-walk.amc"))
 
-# The seed's F2: right/left foot behind the other leg's plane.
+# The paper's F2: right/left foot behind the other leg's plane.
 features = mocap.vtkMocapFeatureFilter()
 features.SetInputConnection(reader.GetOutputPort())
 features.SetFeatureNames("A.footRightBack,A.footLeftBack")

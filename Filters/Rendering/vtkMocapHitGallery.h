@@ -8,7 +8,7 @@
 =========================================================================*/
 /**
  * @class   vtkMocapHitGallery
- * @brief   renders query hits as rows of poses (the seed's Fig. 7/8), offscreen
+ * @brief   renders query hits as rows of poses (the paper's Fig. 7/8), offscreen
  *
  * Input port 0: the hit table of vtkMocapQueryFilter (`Rank`, `Document`, `StartFrame`,
  * `EndFrame`, `Score`); the Index property opens each hit's document. Input port 1 (optional): the

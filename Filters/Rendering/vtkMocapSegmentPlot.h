@@ -8,7 +8,7 @@
 =========================================================================*/
 /**
  * @class   vtkMocapSegmentPlot
- * @brief   renders a feature segmentation as binary strips over time (seed Fig. 4/5)
+ * @brief   renders a feature segmentation as binary strips over time (the paper, Fig. 4/5)
  *
  * Input: a per-frame feature table (vtkMocapFeatureFilter's output port 1: `Time`, one 0/1
  * column per feature, `FeatureCode`, field data `FeatureIds`). Output: an RGB vtkImageData of an

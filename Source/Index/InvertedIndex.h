@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file InvertedIndex.h
- * @brief The inverted-list index of one feature group (seed §3.1): for every feature vector v
+ * @brief The inverted-list index of one feature group (the paper, §3.1): for every feature vector v
  * the sorted list L(v) of the segments that exhibit it.
  *
  * Segments are numbered globally, document after document, so the segments of one document are

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file MotionDatabase.h
- * @brief Indexed motions: a document table and one inverted index per feature group (seed §4.1:
- * groups of at most 16 features, each queried separately).
+ * @brief Indexed motions: a document table and one inverted index per feature group (the paper,
+ * §4.1: groups of at most 16 features, each queried separately).
  */
 #ifndef mocap_MotionDatabase_h
 #define mocap_MotionDatabase_h

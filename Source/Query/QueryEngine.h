@@ -27,9 +27,9 @@ struct MotionTemplate;
 
 enum class QueryMode
 {
-  Exact,    ///< every feature of the involved groups fixed, segment for segment (seed eq. 4)
-  Fuzzy,    ///< unchosen features masked, segment for segment (seed eq. 7)
-  Adaptive, ///< unchosen features masked, database segments merged to the query (seed §3.4)
+  Exact,    ///< every feature of the involved groups fixed, segment for segment (the paper, eq. 4)
+  Fuzzy,    ///< unchosen features masked, segment for segment (the paper, eq. 7)
+  Adaptive, ///< unchosen features masked, database segments merged to the query (the paper, §3.4)
 };
 
 /// What orders the hits found.

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file SegmentQuery.h
- * @brief A query as a sequence of fuzzy sets over one index's feature vectors (seed §3.3), and
- * the segment hits it finds.
+ * @brief A query as a sequence of fuzzy sets over one index's feature vectors (the paper, §3.3),
+ * and the segment hits it finds.
  */
 #ifndef mocap_SegmentQuery_h
 #define mocap_SegmentQuery_h
@@ -65,7 +65,7 @@ struct SegmentHit
 };
 
 /// A query from per-frame codes: the run-length encoding of the codes restricted to `mask`
-/// (masking before the RLE is the seed's coarsening of adjacent intersecting fuzzy sets).
+/// (masking before the RLE is the paper's coarsening of adjacent intersecting fuzzy sets).
 SegmentQuery MakeSegmentQuery(const std::vector<std::uint64_t>& frameCodes, std::uint32_t mask);
 
 } // namespace mocap

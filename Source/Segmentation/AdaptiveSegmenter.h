@@ -2,7 +2,7 @@
 /**
  * @file AdaptiveSegmenter.h
  * @brief Adaptive temporal segmentation: F-segments are the maximal runs of equal feature-vector
- * codes within one motion; their codes form the F-feature sequence F[D] (seed eq. 1).
+ * codes within one motion; their codes form the F-feature sequence F[D] (the paper, eq. 1).
  */
 #ifndef mocap_AdaptiveSegmenter_h
 #define mocap_AdaptiveSegmenter_h

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Hit search on the seed's running example and against a brute-force oracle written straight
-// from the definitions (seed eq. 2, 5, the adaptive definition, mismatches by counting), on
+// Hit search on the paper's running example and against a brute-force oracle written straight
+// from the definitions (the paper, eq. 2, 5, the adaptive definition, mismatches by counting), on
 // random sequences and on real feature sequences of ../shared/data.
 #include "TestData.h"
 
@@ -50,7 +50,7 @@ SegmentQuery Query(std::uint32_t mask, const std::vector<std::uint32_t>& codes)
   return query;
 }
 
-// The seed's D_walk, segments 1..11 there, 0..10 here.
+// The paper's D_walk, segments 1..11 there, 0..10 here.
 Database Walk()
 {
   return Build(2, { { V11, V01, V11, V10, V11, V01, V11, V10, V11, V01, V11 } });
@@ -61,7 +61,7 @@ std::vector<std::uint32_t> Starts(const std::vector<SegmentHit>& hits)
   std::vector<std::uint32_t> starts;
   for (const SegmentHit& hit : hits)
   {
-    starts.push_back(hit.FirstSegment + 1); // in the seed's 1-based numbering
+    starts.push_back(hit.FirstSegment + 1); // in the paper's 1-based numbering
   }
   return starts;
 }
@@ -71,7 +71,7 @@ std::vector<SegmentHit> OracleFuzzy(const Database& db, const SegmentQuery& quer
 {
   std::vector<SegmentHit> hits;
   const std::size_t count = query.Positions.size();
-  budget = std::max(0, std::min(budget, static_cast<int>(count) - 2)); // the seed's m < N
+  budget = std::max(0, std::min(budget, static_cast<int>(count) - 2)); // the paper's m < N
   for (std::uint32_t d = 0; d + 1 < db.Starts.size(); ++d)
   {
     for (std::uint32_t k = db.Starts[d]; k + count <= db.Starts[d + 1]; ++k)
@@ -274,8 +274,8 @@ TEST(HitSearchTest, SeedRunningExampleFuzzyAndAdaptiveHits)
   EXPECT_TRUE(FindFuzzyHits(walk.Index, walk.Starts, query).empty());
   const std::vector<SegmentHit> adaptive = FindAdaptiveHits(walk.Index, walk.Starts, query);
   EXPECT_EQ(Starts(adaptive), (std::vector<std::uint32_t>{ 2, 6 }));
-  // The seed's intermediate lists (1-based there): R0 = (3, 7, 11), T0 = (1, 1, 1);
-  // R1 = (6, 10, 12), T1 = (1, 1, 1) + (3, 3, 1), which the seed prints as (4, 4, 1) but sums to
+  // The paper's intermediate lists (1-based there): R0 = (3, 7, 11), T0 = (1, 1, 1);
+  // R1 = (6, 10, 12), T1 = (1, 1, 1) + (3, 3, 1), which the paper prints as (4, 4, 1) but sums to
   // (4, 4, 2); R2 = (7, 11), T2 = (5, 5); hits R2 - T2 = (2, 6).
   std::vector<Runs> steps;
   EXPECT_EQ(FindAdaptiveHitsByRuns(walk.Index, walk.Starts, query, &steps), adaptive);

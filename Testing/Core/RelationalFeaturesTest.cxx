@@ -347,10 +347,10 @@ TEST(RelationalFeaturesSemanticsTest, HopsMoveBothFeetTogether)
   EXPECT_GT(allBoth, 0.85 * allEither);
 }
 
-// Walking with the seed's F2 = (F^r, F^l), right/left foot in front of the other leg's plane
+// Walking with the paper's F2 = (F^r, F^l), right/left foot in front of the other leg's plane
 // (the negations of B15/B16): the feature sequence alternates (10), (11), (01), (11), ... with
 // no (00), and F^r and F^l are both on (double support) twice per gait cycle, i.e. between every
-// two single-support phases (seed Fig. 4/5).
+// two single-support phases (the paper, Fig. 4/5).
 TEST(RelationalFeaturesSemanticsTest, WalkingAlternatesTheFeetWithDoubleSupportBetween)
 {
   Diagnostics diagnostics;
