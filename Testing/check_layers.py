@@ -2,7 +2,8 @@
 
     python3 Testing/check_layers.py SOURCE_DIR
 
-Source/ is VTK-free and its folders include only the floors below them; Filters/ includes the
+Source/ is VTK-free, names no command-line flag, and its folders include only the floors below
+them; Filters/ includes the
 core but never the command line; Filters/Rendering/ builds on Filters/; only Apps/ sees
 everything. Prints every include that breaks a rule and exits 1 if there is one."""
 import os
@@ -59,6 +60,17 @@ for directory, path in sources("Source"):
         return None
     check(path, core_rule)
 
+# The core names a parameter by its key or property, never by a command-line flag: a string
+# literal of code (not a comment) that starts with "--" is a flag.
+flag = re.compile(r'"--[a-z]')
+for directory, path in sources("Source"):
+    with open(path, encoding="utf-8", errors="replace") as text:
+        for number, line in enumerate(text, 1):
+            code = line.split("//")[0]
+            if flag.search(code):
+                broken.append("%s:%d: expected the core to name keys, not flags, found %s" % (
+                    os.path.relpath(path, root), number, code.strip()))
+
 for directory, path in sources("Filters"):
     rendering = os.path.relpath(directory, root).startswith(os.path.join("Filters", "Rendering"))
 
@@ -73,5 +85,5 @@ for directory, path in sources("Filters"):
 
 for line in broken:
     print(line)
-print("%d include%s break the layers" % (len(broken), "" if len(broken) == 1 else "s"))
+print("%d line%s break the layers" % (len(broken), "" if len(broken) == 1 else "s"))
 sys.exit(1 if broken else 0)

@@ -275,6 +275,7 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
   options.Threads = this->Threads;
   options.Strict = this->Strict;
   options.Prune = this->Prune;
+  options.PruneName = "--prune";
   if (!this->Quiet)
   {
     options.Progress = ProgressLine(err, "indexing", "files");

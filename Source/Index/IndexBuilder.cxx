@@ -399,7 +399,7 @@ bool UpdateMotionFiles(const MotionDatabase& indexed, const IndexBuildOptions& o
           (folderGone ? "their folder " + common.string() + " missing"
                       : std::to_string(report.Removed.size()) + " of " +
                 std::to_string(indexed.Documents.size()) + " gone") +
-          " (moved, or a mount gone?); nothing was changed: --prune drops them");
+          " (moved, or a mount gone?); nothing was changed: " + options.PruneName + " drops them");
       return false;
     }
   }

@@ -32,6 +32,8 @@ struct IndexBuildOptions
   /// than half of them are gone at once (a moved folder or a lost mount would otherwise empty
   /// the index). Without it such an update is an error that changes nothing.
   bool Prune = false;
+  /// How messages name Prune: its key ("prune"), or as the caller spells it ("--prune").
+  std::string PruneName = "prune";
   /// Called from the calling thread as files complete: (files done, files in all).
   std::function<void(std::size_t, std::size_t)> Progress;
 };
