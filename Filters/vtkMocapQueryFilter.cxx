@@ -23,7 +23,7 @@
 #include "vtkTable.h"
 
 #include "Core/Motion.h"
-#include "Query/QueryEngine.h"
+#include "Query/QueryByExample.h"
 #include "Query/QueryParameters.h"
 
 class vtkMocapQueryFilter::vtkInternals

@@ -42,7 +42,7 @@ add_library(MocapCore
   Query/MotionTemplate.cxx
   Query/QueryParameters.cxx
   Query/PoseDtw.cxx
-  Query/QueryEngine.cxx
+  Query/QueryByExample.cxx
   Query/RunDtw.cxx
   Query/ScoreCalibration.cxx
   Query/SegmentQuery.cxx

@@ -7,7 +7,7 @@
 #include "Common/Json.h"
 #include "Core/Motion.h"
 #include "Index/IndexFile.h"
-#include "Query/QueryEngine.h"
+#include "Query/QueryByExample.h"
 
 #include <cstdio>
 #include <ostream>

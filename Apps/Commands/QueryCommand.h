@@ -11,7 +11,7 @@
 #include "Common/QueryArguments.h"
 #include "Index/MotionDatabase.h"
 #include "Query/MotionTemplate.h"
-#include "Query/QueryEngine.h"
+#include "Query/QueryByExample.h"
 
 namespace mocap
 {

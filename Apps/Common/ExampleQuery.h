@@ -8,7 +8,7 @@
 #ifndef mocap_apps_ExampleQuery_h
 #define mocap_apps_ExampleQuery_h
 
-#include "Query/QueryEngine.h"
+#include "Query/QueryByExample.h"
 
 #include <iosfwd>
 #include <string>

@@ -9,7 +9,7 @@
 
 #include "Common/Command.h"
 #include "Common/ExampleCut.h"
-#include "Query/QueryEngine.h"
+#include "Query/QueryByExample.h"
 
 #include <string>
 #include <vector>

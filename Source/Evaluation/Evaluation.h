@@ -12,7 +12,7 @@
 #include "Evaluation/RetrievalScores.h"
 #include "Query/MotionTemplate.h"
 #include "Query/PoseDtw.h"
-#include "Query/QueryEngine.h"
+#include "Query/QueryByExample.h"
 #include "Readers/MotionLoader.h"
 
 #include <functional>

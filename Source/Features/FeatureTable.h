@@ -179,7 +179,7 @@ std::string DescribeScalar(
 const std::vector<FeatureDefinition>& FeatureCatalog();
 
 /// Set C's travel and turn: they hold steady through a walk, so the ranking weighs them by how
-/// the example travels and an automatic query searches on them apart (QueryEngine.h).
+/// the example travels and an automatic query searches on them apart (QueryByExample.h).
 inline constexpr std::string_view TravelGroup = "C.travel";
 inline bool IsTravelFeature(const FeatureDefinition& feature)
 {

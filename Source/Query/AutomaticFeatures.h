@@ -35,7 +35,7 @@ struct ChosenFeature
   double Activity = 0;            ///< FeatureActivity: how fast its body parts move
   std::size_t RankOfActivity = 0; ///< 1 for the fastest of the qualifying features
   std::size_t Qualifying = 0;     ///< features that qualified (did not flicker, not off)
-  /// Set C's travel, searched apart for what travels like the example (QueryEngine.h,
+  /// Set C's travel, searched apart for what travels like the example (QueryByExample.h,
   /// TravelSearchShare): the share of the example's frames it holds in; 0 for the others.
   double TravelShare = 0;
 };

@@ -19,7 +19,7 @@ struct FrameHit
   int EndFrame = 0; ///< inclusive
   int Segments = 0; ///< database segments spanned, summed over groups
   int Mismatches = 0;
-  /// Ranking cost on what QueryOptions::Ranking (QueryEngine.h) names, 0 for alike: on traces
+  /// Ranking cost on what QueryOptions::Ranking (QueryByExample.h) names, 0 for alike: on traces
   /// (TraceDtw.h) the weighted mean absolute difference of the features' values along the warping
   /// path, on codes (RunDtw.h) the mean fraction of features that disagree; plus the length
   /// penalty.

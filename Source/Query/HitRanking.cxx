@@ -3,7 +3,7 @@
 
 #include "Core/Motion.h"
 #include "Query/MotionTemplate.h"
-#include "Query/QueryEngine.h"
+#include "Query/QueryByExample.h"
 #include "Query/RunDtw.h"
 #include "Query/ScoreCalibration.h"
 

@@ -10,7 +10,7 @@
  * values spread (standard deviation) by MaskDeviation or more. Matching is a DTW of the template
  * against a stretch of a database trace whose cost of a column pair is the mean absolute
  * difference over the reliable cells (TraceDtw.h); the index finds the candidate stretches from
- * the template's search features (QueryEngine.h).
+ * the template's search features (QueryByExample.h).
  */
 #ifndef mocap_MotionTemplate_h
 #define mocap_MotionTemplate_h

@@ -12,7 +12,7 @@
 
 #include "Core/ParameterTable.h"
 #include "Query/MotionTemplate.h"
-#include "Query/QueryEngine.h"
+#include "Query/QueryByExample.h"
 
 namespace mocap
 {

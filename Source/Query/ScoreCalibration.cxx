@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Query/ScoreCalibration.h"
 
-#include "Query/QueryEngine.h"
+#include "Query/QueryByExample.h"
 
 #include <algorithm>
 #include <cmath>

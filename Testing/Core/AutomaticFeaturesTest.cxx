@@ -6,7 +6,7 @@
 #include "Core/Motion.h"
 #include "Index/IndexBuilder.h"
 #include "Query/AutomaticFeatures.h"
-#include "Query/QueryEngine.h"
+#include "Query/QueryByExample.h"
 
 #include <gtest/gtest.h>
 

@@ -20,7 +20,7 @@ add_executable(MocapCoreTests
   IndexIntegrityTest.cxx
   IndexUpdateTest.cxx
   RelationalFeaturesTest.cxx
-  QueryEngineTest.cxx
+  QueryByExampleTest.cxx
   RetrievalTest.cxx
   RunDtwTest.cxx
   AsfAmcReaderTest.cxx

@@ -5,7 +5,7 @@
 
 #include "Core/Motion.h"
 #include "Query/MotionTemplate.h"
-#include "Query/QueryEngine.h"
+#include "Query/QueryByExample.h"
 #include "Query/ScoreCalibration.h"
 #include "Query/TraceDtw.h"
 

@@ -4,7 +4,7 @@
 // what Documentation/Retrieval.md records, so a regression fails.
 #include "TestData.h"
 
-#include "Query/QueryEngine.h"
+#include "Query/QueryByExample.h"
 #include "Readers/MotionLoader.h"
 
 #include <gtest/gtest.h>

@@ -3,7 +3,7 @@
 // hit, and clear errors.
 #include "TestData.h"
 
-#include "Query/QueryEngine.h"
+#include "Query/QueryByExample.h"
 #include "Readers/MotionLoader.h"
 
 #include <gtest/gtest.h>
@@ -26,7 +26,7 @@ const MotionDatabase& Hdm05()
 // features not chosen, so it scores a little above 0).
 // The length penalty adds to each hit's cost in proportion to how far its length is from the
 // example's, on a log scale: the same hits, each dearer by exactly that much.
-TEST(QueryEngineTest, LengthPenaltyAddsTheLogLengthRatio)
+TEST(QueryByExampleTest, LengthPenaltyAddsTheLogLengthRatio)
 {
   const MotionDatabase& db = Hdm05();
   const Motion example = test::LoadFile(db.Documents[40].Path);
@@ -73,7 +73,7 @@ TEST(QueryEngineTest, LengthPenaltyAddsTheLogLengthRatio)
 // Of ranked hits, one lying within half of the shorter's length of a better hit of its document
 // (overlapping it, or after a smaller gap) is a trivial match of it and dropped; hits further
 // apart, or of other documents, stay (TrivialMatchZone).
-TEST(QueryEngineTest, TrivialMatchesOfABetterHitAreDropped)
+TEST(QueryByExampleTest, TrivialMatchesOfABetterHitAreDropped)
 {
   const auto hit = [](std::uint32_t document, int start, int end)
   {
@@ -101,7 +101,7 @@ TEST(QueryEngineTest, TrivialMatchesOfABetterHitAreDropped)
   EXPECT_EQ(kept.size(), 2u) << "at most top";
 }
 
-TEST(QueryEngineTest, TheExampleItselfIsAHitWithTheBestScore)
+TEST(QueryByExampleTest, TheExampleItselfIsAHitWithTheBestScore)
 {
   const MotionDatabase& db = Hdm05();
   const Motion example = test::LoadFile(db.Documents[40].Path);
@@ -146,7 +146,7 @@ TEST(QueryEngineTest, TheExampleItselfIsAHitWithTheBestScore)
   }
 }
 
-TEST(QueryEngineTest, ClearErrors)
+TEST(QueryByExampleTest, ClearErrors)
 {
   const MotionDatabase& db = Hdm05();
   const Motion example = test::LoadFile(db.Documents[0].Path);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "Query/QueryEngine.h"
+#include "Query/QueryByExample.h"
 
 #include "Core/Motion.h"
 #include "Features/RelationalFeatures.h"

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file QueryEngine.h
+ * @file QueryByExample.h
  * @brief Query by example over a MotionDatabase: the example's features on its whole motion,
  * cropped to the chosen frames (features.md §6.1), one segment query per involved feature group
  * (unchosen features masked, §6.3), hits per group combined in the frame domain (§6.7), the
@@ -8,8 +8,8 @@
  * (TraceDtw.h; or the codes of every feature or the chosen ones, RunDtw.h), de-duplicated,
  * calibrated (ScoreCalibration.h) and cut to the likely relevant and the top K (§6.8).
  */
-#ifndef mocap_QueryEngine_h
-#define mocap_QueryEngine_h
+#ifndef mocap_QueryByExample_h
+#define mocap_QueryByExample_h
 
 #include "Core/Diagnostics.h"
 #include "Core/ParameterRange.h"
