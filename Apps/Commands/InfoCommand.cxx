@@ -212,9 +212,7 @@ int InfoCommand::Execute(std::ostream& out, std::ostream& err)
   }
   Diagnostics collectDiagnostics;
   // A clip, FILE:START-END, describes its recording and its frames.
-  const std::map<std::string, std::string> clips = ClipsByFile(paths);
-  const std::vector<MotionFileEntry> files =
-    CollectMotionFiles(ClipFiles(paths), collectDiagnostics);
+  const std::vector<NamedRecording> recordings = CollectRecordings(paths, collectDiagnostics);
   PrintWarnings(collectDiagnostics, err);
   ThrowIfErrors(collectDiagnostics);
 
@@ -225,8 +223,9 @@ int InfoCommand::Execute(std::ostream& out, std::ostream& err)
   {
     out << "[";
   }
-  for (const MotionFileEntry& file : files)
+  for (const NamedRecording& recording : recordings)
   {
+    const MotionFileEntry& file = recording.File;
     Diagnostics diagnostics;
     LoadOptions options;
     Motion motion;
@@ -248,12 +247,11 @@ int InfoCommand::Execute(std::ostream& out, std::ostream& err)
       continue;
     }
     MotionSummary summary = Summarize(motion);
-    const auto clip = clips.find(file.Path);
-    if (clip != clips.end() && !file.FoundInFolder)
+    if (recording.IsClip())
     {
       try
       {
-        const FrameSpan span = FramesNamed(clip->second, motion);
+        const FrameSpan span = FramesNamed(recording.NamedAs, motion);
         summary.ClipFirst = span.First;
         summary.ClipLast = span.Last;
       }
@@ -294,7 +292,7 @@ int InfoCommand::Execute(std::ostream& out, std::ostream& err)
   err << '\n';
   if (failed)
   {
-    throw CommandError(std::to_string(failed) + " of " + std::to_string(files.size()) +
+    throw CommandError(std::to_string(failed) + " of " + std::to_string(recordings.size()) +
       " files could not be read (see above)");
   }
   return 0;

@@ -11,6 +11,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <ostream>
 
@@ -35,8 +36,10 @@ std::vector<std::string> ClipFiles(const std::vector<std::string>& paths)
   return files;
 }
 
-std::map<std::string, std::string> ClipsByFile(const std::vector<std::string>& paths)
+std::vector<NamedRecording> CollectRecordings(
+  const std::vector<std::string>& paths, Diagnostics& diagnostics)
 {
+  // A clip's file, and the clip as given, for its frames once the file is read.
   std::map<std::string, std::string> clips;
   const std::vector<std::string> files = ClipFiles(paths);
   for (std::size_t p = 0; p < paths.size(); ++p)
@@ -46,7 +49,14 @@ std::map<std::string, std::string> ClipsByFile(const std::vector<std::string>& p
       clips[files[p]] = paths[p];
     }
   }
-  return clips;
+  std::vector<NamedRecording> recordings;
+  for (MotionFileEntry& file : CollectMotionFiles(files, diagnostics))
+  {
+    const auto clip = file.FoundInFolder ? clips.end() : clips.find(file.Path);
+    std::string named = clip == clips.end() ? file.Path : clip->second;
+    recordings.push_back({ std::move(file), std::move(named) });
+  }
+  return recordings;
 }
 
 FrameSpan FramesNamed(const std::string& path, const Motion& motion)
@@ -70,10 +80,8 @@ MotionBatchReport RenderMotions(const std::vector<std::string>& paths, const Mot
   std::ostream& out, std::ostream& err,
   const std::function<void(std::size_t, std::size_t)>& progress)
 {
-  // A clip's file, and the clip as given, for its frames once the file is read.
-  const std::map<std::string, std::string> clips = ClipsByFile(paths);
   Diagnostics collect;
-  const std::vector<MotionFileEntry> files = CollectMotionFiles(ClipFiles(paths), collect);
+  const std::vector<NamedRecording> files = CollectRecordings(paths, collect);
   ThrowIfErrors(collect);
   struct Item
   {
@@ -90,13 +98,11 @@ MotionBatchReport RenderMotions(const std::vector<std::string>& paths, const Mot
       Diagnostics diagnostics;
       LoadOptions options;
       Motion motion;
-      if (input.MakeLoadOptions(files[i].Path, options, diagnostics) &&
+      if (input.MakeLoadOptions(files[i].File.Path, options, diagnostics) &&
         LoadMotion(options, motion, diagnostics))
       {
-        const auto clip = clips.find(files[i].Path);
-        const FrameSpan span = FramesNamed(
-          clip == clips.end() || files[i].FoundInFolder ? files[i].Path : clip->second, motion);
-        items[i].Text = render(motion, files[i].Path, span);
+        const FrameSpan span = FramesNamed(files[i].NamedAs, motion);
+        items[i].Text = render(motion, files[i].File.Path, span);
         items[i].Frames = span.Last - span.First + 1;
       }
       else

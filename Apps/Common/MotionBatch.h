@@ -8,14 +8,16 @@
 #ifndef mocap_apps_MotionBatch_h
 #define mocap_apps_MotionBatch_h
 
+#include "Readers/MotionLoader.h"
+
 #include <functional>
 #include <iosfwd>
-#include <map>
 #include <string>
 #include <vector>
 
 namespace mocap
 {
+class Diagnostics;
 struct Motion;
 
 namespace apps
@@ -36,8 +38,17 @@ struct FrameSpan
 /// seconds with an s, as --example takes them; ExampleCut.h), stands for FILE. A malformed clip
 /// is a UsageError.
 std::vector<std::string> ClipFiles(const std::vector<std::string>& paths);
-/// The paths of `paths` that are clips, as given, by their file.
-std::map<std::string, std::string> ClipsByFile(const std::vector<std::string>& paths);
+/// A recording `paths` name, as CollectMotionFiles walks them, and the path that named it: a
+/// clip ("FILE:START-END") for a file named so, else the file's own path.
+struct NamedRecording
+{
+  MotionFileEntry File;
+  std::string NamedAs;
+  bool IsClip() const { return this->NamedAs != this->File.Path; }
+};
+/// The recordings under `paths` (ClipFiles walked); errors as CollectMotionFiles reports them.
+std::vector<NamedRecording> CollectRecordings(
+  const std::vector<std::string>& paths, Diagnostics& diagnostics);
 /// The frames of `motion` that `path`, as given, names: all of them, or its clip's; frames
 /// beyond the recording are an error (exit 1) naming them and its length.
 FrameSpan FramesNamed(const std::string& path, const Motion& motion);

@@ -68,8 +68,7 @@ std::string_view QueryModeName(QueryMode mode)
   return "?";
 }
 
-bool ParseFixedPositions(
-  std::string_view text, std::vector<int>& positions, Diagnostics& diagnostics)
+bool ParseFixedPositions(std::string_view text, std::vector<int>& positions)
 {
   positions.clear();
   while (!text.empty())
@@ -80,8 +79,6 @@ bool ParseFixedPositions(
     const auto parsed = std::from_chars(item.data(), item.data() + item.size(), position);
     if (item.empty() || parsed.ec != std::errc() || parsed.ptr != item.data() + item.size())
     {
-      diagnostics.Error("query", 0,
-        "expected fixed positions as integers such as 0,-1, found '" + std::string(item) + "'");
       return false;
     }
     positions.push_back(position);

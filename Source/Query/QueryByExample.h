@@ -173,12 +173,13 @@ constexpr double TrivialMatchZone = 0.5;
 /// DropOverlappingHits of ranked hits with the TrivialMatchZone: each occurrence once.
 void DropTrivialMatches(const std::vector<FrameHit>& ranked, int top, std::vector<FrameHit>& kept);
 
+/// How the command line and the query's parameter table spell a mode or a ranking.
 std::string_view QueryModeName(QueryMode mode);
 std::string_view QueryRankingName(QueryRanking ranking);
 
-/// Parses "0,-1"-style positions for QueryOptions::FixedPositions; reports the bad item.
-bool ParseFixedPositions(
-  std::string_view text, std::vector<int>& positions, Diagnostics& diagnostics);
+/// Parses "0,-1"-style positions for QueryOptions::FixedPositions; false for anything else (the
+/// parameter table reports it, naming the parameter).
+bool ParseFixedPositions(std::string_view text, std::vector<int>& positions);
 
 } // namespace mocap
 

@@ -12,6 +12,19 @@ using O = QueryOptions;
 constexpr double MostSearches = 64;
 constexpr double MostAutomaticFeatures = 64;
 
+// The spellings of `values`, as `name` spells each (QueryModeName, QueryRankingName).
+template <typename Value>
+std::vector<std::string> Spellings(
+  const std::vector<Value>& values, std::string_view (*name)(Value))
+{
+  std::vector<std::string> spellings;
+  for (const Value value : values)
+  {
+    spellings.emplace_back(name(value));
+  }
+  return spellings;
+}
+
 Parameter<O> FeaturesParameter()
 {
   Parameter<O> entry{ "features", "Features", 'f',
@@ -47,8 +60,7 @@ Parameter<O> FixedPositionsParameter()
   entry.Set =
     [](O& options, const std::string& text, const std::string& name, Diagnostics& diagnostics)
   {
-    Diagnostics parsed;
-    if (!ParseFixedPositions(text, options.FixedPositions, parsed))
+    if (!ParseFixedPositions(text, options.FixedPositions))
     {
       diagnostics.Expected(name, 0, "positions as integers such as 0,-1", "'" + text + "'");
       return false;
@@ -65,7 +77,8 @@ ParameterTable<O> MakeTable()
     p::Choice<O, QueryMode>("mode", "Mode", 'm',
       "exact (every feature of the involved groups fixed), fuzzy (others masked) or adaptive "
       "(fuzzy, database segments merged to the query)",
-      { "exact", "fuzzy", "adaptive" }, { QueryMode::Exact, QueryMode::Fuzzy, QueryMode::Adaptive },
+      Spellings({ QueryMode::Exact, QueryMode::Fuzzy, QueryMode::Adaptive }, QueryModeName),
+      { QueryMode::Exact, QueryMode::Fuzzy, QueryMode::Adaptive },
       [](O& o) -> QueryMode& { return o.Mode; }),
     p::Integer<O>("mismatches", "Mismatches", 0,
       "query segments that may disagree completely (at most segments - 2)", 0, 1000,
@@ -98,7 +111,8 @@ ParameterTable<O> MakeTable()
       "traces (a DTW against the example on how decisively every feature of every index group "
       "holds, the index's traces; on their codes for an index without traces), all (the DTW on "
       "every feature's codes) or chosen (on the matched features' codes only)",
-      { "traces", "all", "chosen" },
+      Spellings({ QueryRanking::Traces, QueryRanking::AllFeatures, QueryRanking::ChosenFeatures },
+        QueryRankingName),
       { QueryRanking::Traces, QueryRanking::AllFeatures, QueryRanking::ChosenFeatures },
       [](O& o) -> QueryRanking& { return o.Ranking; }),
     p::Choice<O, FeatureOrder>("auto-order", "AutomaticFeatureOrder", 0,
