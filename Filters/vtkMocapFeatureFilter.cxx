@@ -24,6 +24,7 @@
 #include "vtkTypeUInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 
+#include "Features/FeatureSelectionParameters.h"
 #include "Features/RelationalFeatures.h"
 
 #include <algorithm>
@@ -46,14 +47,28 @@ vtkMocapFeatureFilter::~vtkMocapFeatureFilter()
 }
 
 //------------------------------------------------------------------------------
+mocap::FeatureSelectionOptions vtkMocapFeatureFilter::GetSelectionOptions() const
+{
+  mocap::FeatureSelectionOptions options;
+  options.Set = this->FeatureSet ? this->FeatureSet : "";
+  options.Group = this->FeatureGroup ? this->FeatureGroup : "";
+  options.Names = this->FeatureNames ? this->FeatureNames : "";
+  options.Variant = this->QuirkVariant == FAITHFUL ? mocap::QuirkVariant::Faithful
+                                                   : mocap::QuirkVariant::BodyRelative;
+  return options;
+}
+
+//------------------------------------------------------------------------------
 void vtkMocapFeatureFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "FeatureSet: " << (this->FeatureSet ? this->FeatureSet : "(none)") << "\n";
-  os << indent << "FeatureGroup: " << (this->FeatureGroup ? this->FeatureGroup : "(none)") << "\n";
-  os << indent << "FeatureNames: " << (this->FeatureNames ? this->FeatureNames : "(none)") << "\n";
-  os << indent
-     << "QuirkVariant: " << (this->QuirkVariant == FAITHFUL ? "FAITHFUL" : "BODY_RELATIVE") << "\n";
+  // The parameters of the core's table, by property, as its entries print them.
+  const mocap::FeatureSelectionOptions options = this->GetSelectionOptions();
+  for (const auto& entry : mocap::FeatureSelectionParameters())
+  {
+    const std::string value = entry.Get(options);
+    os << indent << entry.Property << ": " << (value.empty() ? "(none)" : value) << "\n";
+  }
   os << indent << "WholeSequence: " << (this->WholeSequence ? "on" : "off") << "\n";
 }
 
@@ -111,12 +126,8 @@ bool vtkMocapFeatureFilter::ComputeFeatures(vtkPolyData* input)
   mocap::FeatureSelection selection;
   mocap::Motion motion;
   mocap::FeatureMatrix matrix;
-  const auto variant = this->QuirkVariant == FAITHFUL ? mocap::QuirkVariant::Faithful
-                                                      : mocap::QuirkVariant::BodyRelative;
   this->UpdateProgress(0.0);
-  if (!mocap::ResolveFeatureSelection(this->FeatureSet ? this->FeatureSet : "",
-        this->FeatureGroup ? this->FeatureGroup : "", this->FeatureNames ? this->FeatureNames : "",
-        variant, selection, diagnostics) ||
+  if (!mocap::ResolveFeatureSelection(this->GetSelectionOptions(), selection, diagnostics) ||
     !vtkMocapPolyData::ToMotion(input, motion, diagnostics) ||
     !mocap::ComputeFeatures(motion, selection, matrix, diagnostics))
   {

@@ -32,6 +32,10 @@
 #include "vtkTable.h" // For the frame table kept
 
 class vtkTable;
+namespace mocap
+{
+struct FeatureSelectionOptions;
+}
 
 class MOCAPFILTERS_EXPORT vtkMocapFeatureFilter : public vtkPolyDataAlgorithm
 {
@@ -83,6 +87,14 @@ public:
   void SetQuirkVariantToBodyRelative() { this->SetQuirkVariant(BODY_RELATIVE); }
   void SetQuirkVariantToFaithful() { this->SetQuirkVariant(FAITHFUL); }
   ///@}
+
+#ifndef __VTK_WRAP__
+  /**
+   * The selection these properties name, as the core takes it (C++ only; their names and
+   * defaults are FeatureSelectionParameters.h's).
+   */
+  mocap::FeatureSelectionOptions GetSelectionOptions() const;
+#endif
 
   ///@{
   /**

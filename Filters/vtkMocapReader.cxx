@@ -10,7 +10,7 @@
 
 #include "vtkMocapIndex.h"
 
-#include "Core/InputLimits.h"
+#include "Core/InputLimitParameters.h"
 
 #include "vtkErrorCode.h"
 #include "vtkInformation.h"
@@ -23,6 +23,7 @@
 #include "Core/Diagnostics.h"
 #include "Index/MotionDatabase.h"
 #include "Readers/MotionLoader.h"
+#include "Readers/ReadParameters.h"
 
 #include <algorithm>
 #include <optional>
@@ -74,6 +75,19 @@ mocap::InputLimits vtkMocapReader::GetInputLimits() const
 }
 
 //------------------------------------------------------------------------------
+mocap::LoadOptions vtkMocapReader::GetLoadOptions() const
+{
+  mocap::LoadOptions options;
+  options.SkeletonPath = this->SkeletonFileName ? this->SkeletonFileName : "";
+  options.FrameRate = this->FrameRate;
+  options.RoleMapPath = this->RoleMapFileName ? this->RoleMapFileName : "";
+  options.SkeletonIndex = this->SkeletonIndex;
+  options.SkeletonOption = "SkeletonFileName";
+  options.Limits = this->GetInputLimits();
+  return options;
+}
+
+//------------------------------------------------------------------------------
 vtkMocapReader::~vtkMocapReader()
 {
   this->SetFileName(nullptr);
@@ -87,24 +101,20 @@ void vtkMocapReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
-  os << indent
-     << "SkeletonFileName: " << (this->SkeletonFileName ? this->SkeletonFileName : "(none)")
-     << "\n";
-  os << indent << "FrameRate: " << this->FrameRate << "\n";
+  // The parameters of the core's tables, by property, as their entries print them.
+  const mocap::LoadOptions options = this->GetLoadOptions();
+  for (const auto& entry : mocap::ReadParameters())
+  {
+    const std::string value = entry.Get(options);
+    os << indent << entry.Property << ": " << (value.empty() ? "(none)" : value) << "\n";
+  }
+  for (const auto& entry : mocap::InputLimitParameters())
+  {
+    os << indent << entry.Property << ": " << entry.Get(options.Limits) << "\n";
+  }
   os << indent << "WholeSequence: " << (this->WholeSequence ? "on" : "off") << "\n";
   os << indent << "Index: " << static_cast<void*>(this->Index) << "\n";
   os << indent << "RoleConvention: " << this->RoleConvention << "\n";
-  os << indent << "RoleMapFileName: " << (this->RoleMapFileName ? this->RoleMapFileName : "(none)")
-     << "\n";
-  os << indent << "MaximumFileMiB: " << this->MaximumFileMiB << "\n";
-  os << indent << "MaximumJoints: " << this->MaximumJoints << "\n";
-  os << indent << "MaximumNestingDepth: " << this->MaximumNestingDepth << "\n";
-  os << indent << "MaximumFrames: " << this->MaximumFrames << "\n";
-  os << indent << "MaximumJointFrames: " << this->MaximumJointFrames << "\n";
-  os << indent << "MaximumExpansion: " << this->MaximumExpansion << "\n";
-  os << indent << "MaximumFrameRate: " << this->MaximumFrameRate << "\n";
-  os << indent << "MaximumSceneSeconds: " << this->MaximumSceneSeconds << "\n";
-  os << indent << "SkeletonIndex: " << this->SkeletonIndex << "\n";
   os << indent << "FirstFrame: " << this->FirstFrame << "\n";
   os << indent << "LastFrame: " << this->LastFrame << "\n";
 }
@@ -130,23 +140,18 @@ bool vtkMocapReader::ReadSequence()
   // The size first as set: in bytes a negative or huge MiB count would wrap.
   mocap::Diagnostics outOfRange;
   const auto spelling = mocap::ParameterSpelling::Property;
+  const mocap::LoadOptions read = this->GetLoadOptions();
   if (!mocap::InputRanges::FileMiB.Check(
         static_cast<double>(this->MaximumFileMiB), spelling, outOfRange) ||
-    !mocap::CheckInputLimits(this->GetInputLimits(), spelling, outOfRange) ||
-    !mocap::InputRanges::SkeletonIndex.Check(this->SkeletonIndex, spelling, outOfRange))
+    !mocap::CheckInputLimits(read.Limits, spelling, outOfRange) ||
+    !mocap::CheckParameters(mocap::ReadParameters(), read, spelling, outOfRange))
   {
     vtkErrorMacro(<< outOfRange.FirstError());
     this->SetErrorCode(vtkErrorCode::UserError);
     return false;
   }
-  mocap::LoadOptions options;
+  mocap::LoadOptions options = read;
   options.Path = this->FileName;
-  options.SkeletonPath = this->SkeletonFileName ? this->SkeletonFileName : "";
-  options.FrameRate = this->FrameRate;
-  options.RoleMapPath = this->RoleMapFileName ? this->RoleMapFileName : "";
-  options.SkeletonIndex = this->SkeletonIndex;
-  options.SkeletonOption = "SkeletonFileName";
-  options.Limits = this->GetInputLimits();
   const mocap::MotionDatabase* database = this->Index ? this->Index->GetDatabase() : nullptr;
   const int document = database ? database->FindDocument(this->FileName) : -1;
   if (document >= 0)

@@ -38,6 +38,7 @@ class vtkMocapIndex;
 namespace mocap
 {
 struct InputLimits;
+struct LoadOptions;
 }
 
 class MOCAPFILTERS_EXPORT vtkMocapReader : public vtkPolyDataAlgorithm
@@ -175,6 +176,13 @@ public:
   void SetInputLimits(const mocap::InputLimits& limits);
   mocap::InputLimits GetInputLimits() const;
   ///@}
+
+  /**
+   * How the next read will read (C++ only): the skeleton, rate, character, role map and limits
+   * as the core's LoadOptions (ReadParameters.h, InputLimitParameters.h name their properties),
+   * without the file.
+   */
+  mocap::LoadOptions GetLoadOptions() const;
 #endif
 
 protected:

@@ -4,6 +4,7 @@ add_library(MocapCore
   Core/Diagnostics.cxx
   Core/FileText.cxx
   Core/ForwardKinematics.cxx
+  Core/InputLimitParameters.cxx
   Core/InputLimits.cxx
   Core/Motion.cxx
   Core/Parallel.cxx
@@ -23,6 +24,7 @@ add_library(MocapCore
   Features/BodyMeasures.cxx
   Features/FeatureTrace.cxx
   Features/FeatureSelection.cxx
+  Features/FeatureSelectionParameters.cxx
   Features/FeatureTable.cxx
   Features/Primitives.cxx
   Features/RelationalFeatures.cxx
@@ -52,6 +54,7 @@ add_library(MocapCore
   Readers/BvhReader.cxx
   Readers/IsolatedRead.cxx
   Readers/MotionLoader.cxx
+  Readers/ReadParameters.cxx
   Readers/SceneFiles.cxx
   Readers/SceneFileSystem.cxx
   Readers/SceneReader.cxx

@@ -293,7 +293,7 @@ check(raises(lambda: mocap.query(index, failing, Features="A.footRightBack"),
 walk_path = os.path.join(data, "cmu-bvh", "07", "07_01.bvh")
 for rate in (-5, float("nan")):
     check(raises(lambda: mocap.read(walk_path, FrameRate=rate),
-                 "expected a frame rate override giving 1 to 10000 frames per second"),
+                 "FrameRate: expected 0 to 1000000, found"),
           "FrameRate %g refused, as --frame-rate is" % rate)
 for name, value, words in (("Top", -1, "Top: expected 0 to 1000000, found -1"),
                            ("Mismatches", 10 ** 6, "Mismatches: expected 0 to 1000, found 1000000"),

@@ -270,7 +270,7 @@ void EvalCommand::AddOptions(
     "index (query by example through the index), template (a motion template learnt from the "
     "query's --examples, its own search and masked ranking) or dtw (the numerical baseline: "
     "subsequence DTW over normalised joint positions)")("dtw-threshold",
-    po::value(&this->DtwThreshold)->default_value(this->DtwThreshold),
+    po::value(&this->DtwThreshold)->default_value(this->DtwThreshold, "0.08"),
     "dtw: highest hit cost, the mean joint distance along the path in body lengths")("dtw-step",
     po::value(&this->DtwStep)->default_value(1),
     "dtw: compare every N-th frame (N = 4 samples 120 Hz recordings at 30 Hz)")(

@@ -2,6 +2,8 @@
 #include "Commands/IndexCommand.h"
 
 #include "Common/Json.h"
+#include "Common/ParameterOptions.h"
+#include "Features/FeatureSelectionParameters.h"
 #include "Index/IndexBuilder.h"
 #include "Index/IndexFile.h"
 #include "Index/IndexLock.h"
@@ -56,14 +58,11 @@ void IndexCommand::AddOptions(
   po::options_description& options, po::positional_options_description& positional)
 {
   options.add_options()("path", po::value(&this->Paths)->multitoken(),
-    "motion files or folders [Default: the default corpus of mocap info]")(
-    "output,o", po::value(&this->OutputPath), "the index file to write")("set",
-    po::value(&this->Set)->default_value("A"),
-    "feature set of the default groups: A or B")("groups", po::value(&this->Groups),
+    "motion files or folders [Default: the default corpus of mocap info]")("output,o",
+    po::value(&this->OutputPath), "the index file to write")("groups", po::value(&this->Groups),
     "';'-separated feature groups, each a group name or comma-separated features (at most 16) "
-    "[Default: the set's lower, upper and mix groups, C.travel and C.posture]")("quirks",
-    po::value(&this->Quirks)->default_value("body-relative"),
-    "A10, A11, A27: body-relative or faithful")("append", po::bool_switch(&this->Append),
+    "[Default: the set's lower, upper and mix groups, C.travel and C.posture]")("append",
+    po::bool_switch(&this->Append),
     "add new files to the existing index at -o, with its groups and quirks (--set, --groups or "
     "--quirks naming others are refused) [Default: off]")("update", po::value(&this->UpdatePath),
     "bring this index up to date, writing it in place: recordings under the paths that are new "
@@ -81,6 +80,7 @@ void IndexCommand::AddOptions(
     "with --update: drop the recordings that are gone even when their folder is missing or "
     "more than half of them are gone at once [Default: off, such an update is an error that "
     "changes nothing]");
+  AddParameterOptions(options, FeatureSelectionParameters(), this->Named, { "set", "quirks" });
   this->Input.AddOptions(options);
   positional.add("path", -1);
 }
@@ -122,22 +122,15 @@ void IndexCommand::Validate(const po::variables_map& variables)
     throw UsageError("expected an output index: -o DB.mocapidx (or --update DB.mocapidx)");
   }
 
-  if (this->Set != "A" && this->Set != "B")
-  {
-    throw UsageError("--set: expected A or B, found '" + this->Set + "'");
-  }
-  if (this->Quirks != "body-relative" && this->Quirks != "faithful")
-  {
-    throw UsageError("--quirks: expected body-relative or faithful, found '" + this->Quirks + "'");
-  }
   RequireRange("--threads", this->Threads, 0, 1024);
   this->Input.Validate();
-  if (this->Input.SkeletonIndex != 0)
+  if (this->Input.Load.SkeletonIndex != 0)
   {
     // Documents are read again (updates, hits' frames) by path, rate and roles alone.
     throw UsageError("--skeleton-index: expected 0 for an index, whose documents do not record "
                      "which character they are; found " +
-      std::to_string(this->Input.SkeletonIndex) + " (export the character to a file of its own)");
+      std::to_string(this->Input.Load.SkeletonIndex) +
+      " (export the character to a file of its own)");
   }
 }
 
@@ -240,10 +233,9 @@ int IndexCommand::Execute(std::ostream& out, std::ostream& err)
   if (database.Groups.empty() || !this->GroupOptions.empty())
   {
     MotionDatabase configured;
-    const std::vector<std::string> groups = MotionDatabase::ParseGroups(this->Groups, this->Set[0]);
-    const QuirkVariant variant =
-      this->Quirks == "faithful" ? QuirkVariant::Faithful : QuirkVariant::BodyRelative;
-    if (!configured.Configure(groups, this->Set[0], variant, diagnostics))
+    const std::vector<std::string> groups =
+      MotionDatabase::ParseGroups(this->Groups, this->Named.Set[0]);
+    if (!configured.Configure(groups, this->Named.Set[0], this->Named.Variant, diagnostics))
     {
       throw UsageError(diagnostics.FirstError());
     }

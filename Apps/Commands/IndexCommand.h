@@ -9,6 +9,7 @@
 #include "Common/Command.h"
 #include "Common/MotionInput.h"
 #include "Core/FileText.h"
+#include "Features/FeatureSelection.h"
 #include "Index/IndexBuilder.h"
 #include "Index/MotionDatabase.h"
 
@@ -53,9 +54,9 @@ private:
   std::string OutputPath;
   std::string UpdatePath; ///< --update: the index to bring up to date, in place
   std::string VerifyPath; ///< --verify: the index to check whole
-  std::string Set;
+  /// --set and --quirks of FeatureSelectionParameters() (the groups' default set and quirks).
+  FeatureSelectionOptions Named;
   std::string Groups;
-  std::string Quirks;
   /// Which of --set, --groups and --quirks the command line gave ("--set, --groups"): with
   /// --append they must describe the index's groups.
   std::string GroupOptions;

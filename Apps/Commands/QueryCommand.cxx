@@ -163,17 +163,17 @@ void QueryCommand::Report(const MotionDatabase& database, const std::string& pat
     rerun += motionTemplate
       ? " --template " + ShellWord(path)
       : this->Query.CommandLine(path + ":" + std::to_string(first) + "-" + std::to_string(last));
-    if (!this->Input.SkeletonPath.empty())
+    if (!this->Input.Load.SkeletonPath.empty())
     {
-      rerun += " --skeleton " + ShellWord(this->Input.SkeletonPath);
+      rerun += " --skeleton " + ShellWord(this->Input.Load.SkeletonPath);
     }
-    if (this->Input.FrameRate > 0)
+    if (this->Input.Load.FrameRate > 0)
     {
-      rerun += " --frame-rate " + FormatNumber("%.10g", this->Input.FrameRate);
+      rerun += " --frame-rate " + FormatNumber("%.10g", this->Input.Load.FrameRate);
     }
-    if (!this->Input.RoleMapPath.empty())
+    if (!this->Input.Load.RoleMapPath.empty())
     {
-      rerun += " --role-map " + ShellWord(this->Input.RoleMapPath);
+      rerun += " --role-map " + ShellWord(this->Input.Load.RoleMapPath);
     }
     rerun += " --format json";
     char checksum[24];

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Common/FeatureOptions.h"
 
+#include "Common/ParameterOptions.h"
+#include "Features/FeatureSelectionParameters.h"
+
 #include "Core/Diagnostics.h"
 #include "Features/BodyMeasures.h"
 
@@ -13,27 +16,14 @@ namespace apps
 
 void FeatureOptions::AddOptions(po::options_description& options)
 {
-  options.add_options()("set", po::value(&this->Set)->default_value("A"),
-    "feature set: A (31 features of the 2005 papers) or B (39 motion-template features)")("group,g",
-    po::value(&this->Group),
-    "feature group: A.lower, A.upper, A.mix, B.upper, B.lower, B.mix [Default: the whole set]")(
-    "features,f", po::value(&this->Features),
-    "comma-separated feature identifiers, e.g. A.kneeRightAngle,A.kneeLeftAngle (names without "
-    "a set prefix are taken from --set) [Default: the group or set]")("quirks",
-    po::value(&this->Quirks)->default_value("body-relative"),
-    "A10, A11, A27: body-relative (intended hysteresis, relative threshold) or faithful (as the "
-    "authors' toolbox computes them)");
+  AddParameterOptions(options, FeatureSelectionParameters(), this->Named);
 }
 
 void FeatureOptions::Validate() const
 {
-  if (!this->Group.empty() && !this->Features.empty())
+  if (!this->Named.Group.empty() && !this->Named.Names.empty())
   {
     throw UsageError("--group and --features both name features; give one of them");
-  }
-  if (this->Quirks != "body-relative" && this->Quirks != "faithful")
-  {
-    throw UsageError("--quirks: expected body-relative or faithful, found '" + this->Quirks + "'");
   }
   this->Resolve();
 }
@@ -42,15 +32,10 @@ FeatureSelection FeatureOptions::Resolve() const
 {
   FeatureSelection selection;
   Diagnostics diagnostics;
-  const std::string text = !this->Features.empty() ? this->Features
-    : !this->Group.empty()                         ? this->Group
-                                                   : this->Set;
-  if (!ParseFeatureSelection(text, this->Set[0], selection, diagnostics))
+  if (!ResolveFeatureSelection(this->Named, selection, diagnostics))
   {
     throw UsageError(diagnostics.FirstError());
   }
-  selection.Variant =
-    this->Quirks == "faithful" ? QuirkVariant::Faithful : QuirkVariant::BodyRelative;
   return selection;
 }
 

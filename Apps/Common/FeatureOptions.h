@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file FeatureOptions.h
- * @brief The feature-selection options shared by commands: --set, --group, --features, --quirks.
+ * @brief The feature-selection options shared by commands: --set, --group, --features, --quirks,
+ * declared from the core's table (FeatureSelectionParameters.h).
  */
 #ifndef mocap_apps_FeatureOptions_h
 #define mocap_apps_FeatureOptions_h
@@ -16,15 +17,14 @@ namespace mocap
 namespace apps
 {
 
+/// The options of FeatureSelectionParameters(): the whole table, as given.
 struct FeatureOptions
 {
-  std::string Set = "A";
-  std::string Group;
-  std::string Features;
-  std::string Quirks = "body-relative";
+  FeatureSelectionOptions Named;
 
   void AddOptions(po::options_description& options);
-  /// Checks the combination; throws UsageError.
+  /// Refuses --group with --features (the filter lets names win) and names that are no
+  /// features; throws UsageError.
   void Validate() const;
   /// The selection the options name: --features, else --group, else the whole --set.
   FeatureSelection Resolve() const;

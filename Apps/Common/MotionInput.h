@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file MotionInput.h
- * @brief The options every command that reads motions shares: --skeleton, --frame-rate,
- * --role-map and the input limits (--max-*), declared once.
+ * @brief The options every command that reads motions shares, declared from the core's tables:
+ * --skeleton, --frame-rate, --skeleton-index, --role-map (ReadParameters.h) and the input limits
+ * (--max-*, InputLimitParameters.h) under their own heading.
  */
 #ifndef mocap_apps_MotionInput_h
 #define mocap_apps_MotionInput_h
@@ -32,22 +33,12 @@ std::vector<std::string> DefaultCorpus();
 
 struct MotionInput
 {
-  std::string SkeletonPath;
-  double FrameRate = 0.0;
-  std::string RoleMapPath;
-  long long SkeletonIndex = 0; ///< --skeleton-index: a scene's character (SceneReader.h)
-  // The input limits as given (InputLimits.h), signed and wide so any typed value is checked.
-  long long MaximumFileMiB = static_cast<long long>(InputLimits().MaximumFileBytes >> 20);
-  long long MaximumJoints = InputLimits().MaximumJoints;
-  long long MaximumNestingDepth = InputLimits().MaximumNestingDepth;
-  long long MaximumFrames = InputLimits().MaximumFrames;
-  long long MaximumJointFrames = InputLimits().MaximumJointFrames;
-  long long MaximumExpansion = InputLimits().MaximumExpansion;
-  double MaximumFrameRate = InputLimits().MaximumFrameRate;
-  double MaximumSceneSeconds = InputLimits().MaximumSceneSeconds;
+  /// Every parameter of ReadParameters() and InputLimitParameters() (its Limits), as given.
+  LoadOptions Load;
 
   void AddOptions(po::options_description& options);
-  /// Checks the values (rates, limits); throws UsageError naming the option.
+  /// Checks what the table's entries cannot alone (the rate against --max-rate); throws
+  /// UsageError naming the option.
   void Validate() const;
   /// `paths` and the files these options read (--skeleton, --role-map): a command's inputs.
   std::vector<std::string> With(std::vector<std::string> paths) const;
@@ -60,7 +51,7 @@ struct MotionInput
   /// was indexed, with its ASF and its stored roles.
   bool ReadsIndexedFilesAsIndexed() const
   {
-    return this->SkeletonPath.empty() && this->RoleMapPath.empty();
+    return this->Load.SkeletonPath.empty() && this->Load.RoleMapPath.empty();
   }
   /// With a `database` holding the file and ReadsIndexedFilesAsIndexed(), the file is read as it
   /// was indexed.

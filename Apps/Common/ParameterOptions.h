@@ -13,7 +13,9 @@
 #include "Common/Command.h"
 #include "Core/ParameterTable.h"
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 namespace mocap
 {
@@ -46,14 +48,19 @@ std::string ParameterHelp(const Parameter<Options>& entry, const Options& defaul
   return help;
 }
 
-/// Declares every entry of `table` as an option of `options`, whose values go into `values`
-/// (which must outlive the parse; its contents are the defaults shown).
+/// Declares every entry of `table` (or those whose keys `only` lists) as an option of `options`,
+/// whose values go into `values` (which must outlive the parse; its contents are the defaults
+/// shown).
 template <typename Options>
-void AddParameterOptions(
-  po::options_description& options, const ParameterTable<Options>& table, Options& values)
+void AddParameterOptions(po::options_description& options, const ParameterTable<Options>& table,
+  Options& values, const std::vector<std::string>& only = {})
 {
   for (const Parameter<Options>& entry : table)
   {
+    if (!only.empty() && std::find(only.begin(), only.end(), entry.Key) == only.end())
+    {
+      continue;
+    }
     const std::string name = entry.Key + (entry.Letter ? std::string(",") + entry.Letter : "");
     const std::string help = ParameterHelp(entry, values);
     const Parameter<Options>* known = &entry;

@@ -59,19 +59,4 @@ std::string InputLimits::CheckFrameRate(double rate, const std::string& what) co
     this->NameOf(InputRanges::FrameRate) + ")";
 }
 
-bool CheckInputLimits(
-  const InputLimits& limits, ParameterSpelling spelling, Diagnostics& diagnostics)
-{
-  return InputRanges::FileMiB.Check(
-           static_cast<double>(limits.MaximumFileBytes) / (1 << 20), spelling, diagnostics) &&
-    InputRanges::Joints.Check(limits.MaximumJoints, spelling, diagnostics) &&
-    InputRanges::Depth.Check(limits.MaximumNestingDepth, spelling, diagnostics) &&
-    InputRanges::Frames.Check(static_cast<double>(limits.MaximumFrames), spelling, diagnostics) &&
-    InputRanges::JointFrames.Check(
-      static_cast<double>(limits.MaximumJointFrames), spelling, diagnostics) &&
-    InputRanges::Expansion.Check(limits.MaximumExpansion, spelling, diagnostics) &&
-    InputRanges::FrameRate.Check(limits.MaximumFrameRate, spelling, diagnostics) &&
-    InputRanges::SceneSeconds.Check(limits.MaximumSceneSeconds, spelling, diagnostics);
-}
-
 } // namespace mocap

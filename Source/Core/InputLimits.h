@@ -107,11 +107,6 @@ inline constexpr ParameterRange SceneSeconds{ "max-scene-seconds", "MaximumScene
 inline constexpr ParameterRange SkeletonIndex{ "skeleton-index", "SkeletonIndex", 0, 10000 };
 }
 
-/// True when every limit lies in its range (InputRanges; the file size counted in MiB);
-/// otherwise false with the first that does not, named as `spelling` says.
-bool CheckInputLimits(
-  const InputLimits& limits, ParameterSpelling spelling, Diagnostics& diagnostics);
-
 } // namespace mocap
 
 #endif

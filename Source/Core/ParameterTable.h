@@ -219,6 +219,15 @@ Parameter<Options> Real(std::string key, std::string property, char letter, std:
     std::move(meaning), low, high, access);
 }
 
+/// A number within a range the core declares (ParameterRange): its key, property and bounds.
+template <typename Options, typename Access>
+Parameter<Options> Number(
+  ParameterKind kind, const ParameterRange& range, char letter, std::string meaning, Access access)
+{
+  return Number<Options>(
+    kind, range.Key, range.Property, letter, std::move(meaning), range.Low, range.High, access);
+}
+
 template <typename Options, typename Access>
 Parameter<Options> Switch(
   std::string key, std::string property, char letter, std::string meaning, Access access)
@@ -241,6 +250,22 @@ Parameter<Options> Switch(
   return entry;
 }
 
+/// Free text (a path, a list the stage parses later); `emptyDefault` says what empty means.
+template <typename Options, typename Access>
+Parameter<Options> Text(std::string key, std::string property, char letter, std::string meaning,
+  std::string emptyDefault, Access access)
+{
+  Parameter<Options> entry{ std::move(key), std::move(property), letter, std::move(meaning),
+    ParameterKind::Text, 0, 0, {}, std::move(emptyDefault), {}, {} };
+  entry.Get = [access](const Options& options) { return access(const_cast<Options&>(options)); };
+  entry.Set = [access](Options& options, const std::string& text, const std::string&, Diagnostics&)
+  {
+    access(options) = text;
+    return true;
+  };
+  return entry;
+}
+
 /// A choice among `spellings`, standing for `values` in the same order.
 template <typename Options, typename Value, typename Access>
 Parameter<Options> Choice(std::string key, std::string property, char letter, std::string meaning,
@@ -258,7 +283,14 @@ Parameter<Options> Choice(std::string key, std::string property, char letter, st
         return spellings[k];
       }
     }
-    return std::to_string(static_cast<int>(value));
+    if constexpr (std::is_convertible_v<Value, std::string>)
+    {
+      return std::string(value); // no spelling: CheckParameters refuses it by its own text
+    }
+    else
+    {
+      return std::to_string(static_cast<int>(value));
+    }
   };
   entry.Set = [access, spellings, values](Options& options, const std::string& text,
                 const std::string& name, Diagnostics& diagnostics)

@@ -97,21 +97,23 @@ bool ParseFeatureSelection(
   return true;
 }
 
-bool ResolveFeatureSelection(std::string_view set, std::string_view group, std::string_view names,
-  QuirkVariant variant, FeatureSelection& selection, Diagnostics& diagnostics)
+bool ResolveFeatureSelection(
+  const FeatureSelectionOptions& options, FeatureSelection& selection, Diagnostics& diagnostics)
 {
+  const std::string& set = options.Set;
   if (set != "A" && set != "B")
   {
-    diagnostics.Error(
-      "features", 0, "expected the feature set A or B, found '" + std::string(set) + "'");
+    diagnostics.Error("features", 0, "expected the feature set A or B, found '" + set + "'");
     return false;
   }
-  const std::string_view text = !names.empty() ? names : !group.empty() ? group : set;
+  const std::string& text = !options.Names.empty() ? options.Names
+    : !options.Group.empty()                       ? options.Group
+                                                   : set;
   if (!ParseFeatureSelection(text, set[0], selection, diagnostics))
   {
     return false;
   }
-  selection.Variant = variant;
+  selection.Variant = options.Variant;
   return true;
 }
 

@@ -33,10 +33,19 @@ struct FeatureSelection
 bool ParseFeatureSelection(
   std::string_view text, char defaultSet, FeatureSelection& selection, Diagnostics& diagnostics);
 
-/// The selection named by a set ("A"/"B"), an optional group and optional feature names, as the
-/// command line and the VTK filters take them: names win over the group, the group over the set.
-bool ResolveFeatureSelection(std::string_view set, std::string_view group, std::string_view names,
-  QuirkVariant variant, FeatureSelection& selection, Diagnostics& diagnostics);
+/// How a user names a selection, as the command line and vtkMocapFeatureFilter take it (their
+/// parameters: FeatureSelectionParameters.h).
+struct FeatureSelectionOptions
+{
+  std::string Set = "A"; ///< "A" or "B"; names without a set prefix are looked up in it
+  std::string Group;     ///< a group ("A.lower"); empty: the whole set
+  std::string Names;     ///< comma-separated feature identifiers; empty: the group or the set
+  QuirkVariant Variant = QuirkVariant::BodyRelative;
+};
+
+/// The selection `options` name: names win over the group, the group over the set.
+bool ResolveFeatureSelection(
+  const FeatureSelectionOptions& options, FeatureSelection& selection, Diagnostics& diagnostics);
 
 } // namespace mocap
 

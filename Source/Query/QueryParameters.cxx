@@ -25,23 +25,6 @@ std::vector<std::string> Spellings(
   return spellings;
 }
 
-Parameter<O> FeaturesParameter()
-{
-  Parameter<O> entry{ "features", "Features", 'f',
-    "groups or feature identifiers to match on, comma-separated (';' between searches ranked "
-    "together), or 'all' for every feature of every index group; empty: chosen from the example, "
-    "widening to more mismatches while fewer than 20 hits are found (Retrieval.md, \"Automatic "
-    "feature selection\")",
-    ParameterKind::Text, 0, 0, {}, "chosen from the example", {}, {} };
-  entry.Get = [](const O& options) { return options.Features; };
-  entry.Set = [](O& options, const std::string& text, const std::string&, Diagnostics&)
-  {
-    options.Features = text;
-    return true;
-  };
-  return entry;
-}
-
 Parameter<O> FixedPositionsParameter()
 {
   Parameter<O> entry{ "fixed-positions", "FixedPositions", 0,
@@ -73,7 +56,12 @@ Parameter<O> FixedPositionsParameter()
 ParameterTable<O> MakeTable()
 {
   return {
-    FeaturesParameter(),
+    p::Text<O>("features", "Features", 'f',
+      "groups or feature identifiers to match on, comma-separated (';' between searches ranked "
+      "together), or 'all' for every feature of every index group; empty: chosen from the "
+      "example, widening to more mismatches while fewer than 20 hits are found (Retrieval.md, "
+      "\"Automatic feature selection\")",
+      "chosen from the example", [](O& o) -> std::string& { return o.Features; }),
     p::Choice<O, QueryMode>("mode", "Mode", 'm',
       "exact (every feature of the involved groups fixed), fuzzy (others masked) or adaptive "
       "(fuzzy, database segments merged to the query)",

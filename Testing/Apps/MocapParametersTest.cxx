@@ -9,9 +9,14 @@
 #include "Commands/QueryCommand.h"
 #include "Commands/TemplateCommand.h"
 #include "Commands/ViewCommand.h"
+#include "Core/InputLimitParameters.h"
+#include "Features/FeatureSelectionParameters.h"
 #include "Query/QueryParameters.h"
+#include "Readers/ReadParameters.h"
 
+#include "vtkMocapFeatureFilter.h"
 #include "vtkMocapQueryFilter.h"
+#include "vtkMocapReader.h"
 #include "vtkMocapTemplateFilter.h"
 #include "vtkNew.h"
 
@@ -98,10 +103,11 @@ bool States(const std::string& stated, const std::string& value)
   return !(std::isdigit(static_cast<unsigned char>(next)) || next == '.');
 }
 
+// A choice's spelling as a filter's constant: "body-relative" is BODY_RELATIVE.
 std::string Upper(std::string text)
 {
   std::transform(text.begin(), text.end(), text.begin(),
-    [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+    [](unsigned char c) { return c == '-' ? '_' : static_cast<char>(std::toupper(c)); });
   return text;
 }
 
@@ -122,7 +128,10 @@ std::string DeclaredDefault(const po::options_description& options, const std::s
   {
     return ParameterSwitch(*on);
   }
-  return "?";
+  // Numbers: the text --help shows, "arg (=3)".
+  const std::string shown = option->format_parameter();
+  const std::size_t at = shown.find("(=");
+  return at == std::string::npos ? "?" : shown.substr(at + 2, shown.rfind(')') - at - 2);
 }
 
 po::options_description Declared(Command& command)
@@ -276,6 +285,226 @@ TEST(MocapParametersTest, FilterPagesAndDefaultFiltersStateTheTables)
   vtkNew<vtkMocapTemplateFilter> templates;
   ExpectFilterPage(TemplateParameters(), "vtkMocapTemplateFilter.md",
     [&](const std::string& key) { return templates->GetParameter(key.c_str()); });
+}
+
+TEST(MocapParametersTest, ReaderAndFeatureFilterPagesStateTheirTables)
+{
+  vtkNew<vtkMocapReader> reader;
+  const LoadOptions read = reader->GetLoadOptions();
+  ExpectFilterPage(ReadParameters(), "vtkMocapReader.md",
+    [&](const std::string& key)
+    { return FindParameter(ReadParameters(), key, ParameterSpelling::Key)->Get(read); });
+  ExpectFilterPage(InputLimitParameters(), "vtkMocapReader.md",
+    [&](const std::string& key) {
+      return FindParameter(InputLimitParameters(), key, ParameterSpelling::Key)->Get(read.Limits);
+    });
+  vtkNew<vtkMocapFeatureFilter> features;
+  const FeatureSelectionOptions named = features->GetSelectionOptions();
+  ExpectFilterPage(FeatureSelectionParameters(), "vtkMocapFeatureFilter.md",
+    [&](const std::string& key) {
+      return FindParameter(FeatureSelectionParameters(), key, ParameterSpelling::Key)->Get(named);
+    });
+}
+
+namespace
+{
+// The spellings of every choice the tables declare, by key.
+std::map<std::string, std::vector<std::string>> ChoicesByKey()
+{
+  std::map<std::string, std::vector<std::string>> choices;
+  const auto add = [&](const auto& table)
+  {
+    for (const auto& entry : table)
+    {
+      if (entry.Kind == ParameterKind::Choice)
+      {
+        choices[entry.Key] = entry.Choices;
+      }
+    }
+  };
+  add(QueryParameters());
+  add(TemplateParameters());
+  add(ReadParameters());
+  add(InputLimitParameters());
+  add(FeatureSelectionParameters());
+  return choices;
+}
+
+// The range a declared option's help ends its meaning with, "(1 to 64)", or "".
+std::string DeclaredRange(const std::string& help)
+{
+  const std::size_t open = help.rfind(" (");
+  const std::size_t to = open == std::string::npos ? open : help.find(" to ", open);
+  const std::size_t close = to == std::string::npos ? to : help.find(')', to);
+  if (close == std::string::npos)
+  {
+    return "";
+  }
+  const std::string range = help.substr(open + 2, close - open - 2);
+  const bool numbers = range.find_first_not_of("0123456789.- to") == std::string::npos;
+  return numbers ? range : "";
+}
+
+std::string ReplaceAll(std::string text, const std::string& from, const std::string& to)
+{
+  for (std::size_t at = text.find(from); at != std::string::npos;
+       at = text.find(from, at + to.size()))
+  {
+    text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+// "info" of a row whose meaning begins (after a few words) "as for `mocap info`", or "".
+std::string DelegatedTo(const std::string& row)
+{
+  const std::string phrase = "as for `mocap ";
+  const std::size_t meaning = row.find(" | ", 2);
+  const std::size_t at = row.find(phrase, meaning);
+  if (meaning == std::string::npos || at == std::string::npos || at > meaning + 40)
+  {
+    return "";
+  }
+  const std::size_t end = row.find('`', at + phrase.size());
+  return row.substr(at + phrase.size(), end - at - phrase.size());
+}
+
+// "query" of a page that takes "every option of `mocap query`", or "".
+std::string EveryOptionOf(const std::string& page)
+{
+  const std::string phrase = "every option of `mocap ";
+  const std::size_t at = page.find(phrase);
+  if (at == std::string::npos)
+  {
+    return "";
+  }
+  const std::size_t end = page.find('`', at + phrase.size());
+  return page.substr(at + phrase.size(), end - at - phrase.size());
+}
+
+// The row of a page documenting --key: its own, or the `--max-*` row of the input limits.
+const std::string* OptionRow(
+  const std::vector<std::pair<std::string, std::string>>& rows, const std::string& key)
+{
+  const std::string* row = RowOf(rows, "--" + key);
+  return row || key.rfind("max-", 0) != 0 ? row : RowOf(rows, "--max-*");
+}
+
+// The command whose page states --key for `command`'s page: the page itself when a row of its
+// own does, else where its "as for" rows and "every option of" lead; "" when none does.
+std::string StatingPage(const std::string& command, const std::string& key, int depth = 0)
+{
+  const std::string text = Page("Commands/" + command + ".md");
+  const auto rows = TableRows(text);
+  const std::string* row = OptionRow(rows, key);
+  const std::string other = row ? DelegatedTo(*row) : EveryOptionOf(text);
+  if (row && other.empty())
+  {
+    return command;
+  }
+  return other.empty() || depth > 4 ? "" : StatingPage(other, key, depth + 1);
+}
+
+// Every `--option` a page's table rows name in their first cell.
+std::set<std::string> DocumentedOptions(const std::string& page)
+{
+  std::set<std::string> named;
+  for (const auto& [cell, row] : TableRows(page))
+  {
+    for (std::size_t at = cell.find("`--"); at != std::string::npos; at = cell.find("`--", at + 1))
+    {
+      const std::size_t end = cell.find_first_of(" `", at + 3);
+      named.insert(cell.substr(at + 3, end - at - 3));
+    }
+  }
+  return named;
+}
+}
+
+// Every command's page documents each option the command declares, and no other: its short
+// option, its default as declared, the range a number's help states, a choice's spellings. A
+// row that says "as for `mocap X`" states nothing itself, nor does a page that takes "every
+// option of `mocap X`" for the options it has no row of: X's page documents the option, and X
+// declares the same default.
+TEST(MocapParametersTest, EveryCommandPageDocumentsEveryOptionAsDeclared)
+{
+  const auto choices = ChoicesByKey();
+  std::map<std::string, po::options_description> declared;
+  std::map<std::string, std::set<std::string>> positional;
+  for (const auto& command : MakeCommands())
+  {
+    po::options_description options;
+    po::positional_options_description places;
+    command->AddOptions(options, places);
+    for (unsigned k = 0; k < 2 && k < places.max_total_count(); ++k)
+    {
+      positional[command->Name()].insert(places.name_for_position(k));
+    }
+    declared.emplace(command->Name(), std::move(options));
+  }
+  for (const auto& [name, options] : declared)
+  {
+    const std::string page = "Commands/" + name + ".md";
+    const std::string text = Page(page);
+    ASSERT_FALSE(text.empty()) << page;
+    const auto rows = TableRows(text);
+    std::set<std::string> names;
+    for (const auto& option : options.options())
+    {
+      const std::string key = option->long_name();
+      names.insert(key);
+      if (key == "help" || key == "debug" || positional[name].count(key))
+      {
+        continue; // mocap --help and the Usage line document them
+      }
+      const std::string stating = StatingPage(name, key);
+      ASSERT_FALSE(stating.empty()) << page << " documents --" << key;
+      const std::string declaredDefault = DeclaredDefault(options, key);
+      if (stating != name)
+      {
+        // The page that states it must state this command's default.
+        ASSERT_TRUE(declared.count(stating)) << page << " --" << key << ": mocap " << stating;
+        EXPECT_EQ(declaredDefault, DeclaredDefault(declared.at(stating), key))
+          << page << " --" << key << " as for mocap " << stating;
+        continue;
+      }
+      const std::string* row = OptionRow(rows, key);
+      const std::string letter =
+        option->canonical_display_name(po::command_line_style::allow_dash_for_short);
+      if (letter.size() == 2)
+      {
+        EXPECT_NE(row->find("`" + letter + "`"), std::string::npos)
+          << page << ": " << letter << " beside --" << key;
+      }
+      if (!declaredDefault.empty())
+      {
+        EXPECT_TRUE(States(CommandPageDefault(*row), declaredDefault))
+          << page << " --" << key << " says [Default: " << CommandPageDefault(*row)
+          << ", the command " << declaredDefault;
+      }
+      const std::string range = DeclaredRange(option->description());
+      if (!range.empty())
+      {
+        EXPECT_NE(row->find(range), std::string::npos)
+          << page << " --" << key << ": the range " << range;
+      }
+      const auto spellings = choices.find(key);
+      for (std::size_t k = 0; spellings != choices.end() && k < spellings->second.size(); ++k)
+      {
+        EXPECT_NE(row->find(spellings->second[k]), std::string::npos)
+          << page << " --" << key << ": " << spellings->second[k];
+      }
+    }
+    for (const std::string& documented : DocumentedOptions(text))
+    {
+      if (documented == "max-*" || documented == "help" || documented == "debug")
+      {
+        continue;
+      }
+      EXPECT_TRUE(names.count(documented))
+        << page << " documents --" << documented << ", which mocap " << name << " does not declare";
+    }
+  }
 }
 
 } // namespace apps

@@ -71,8 +71,9 @@ TEST(FeatureDigestTest, EverySharedRecordingGivesTheFeatureBitsOfBefore)
   for (const char* set : { "A", "B" })
   {
     Diagnostics diagnostics;
-    ASSERT_TRUE(ResolveFeatureSelection(
-      set, "", "", QuirkVariant::BodyRelative, selections[set], diagnostics))
+    FeatureSelectionOptions named;
+    named.Set = set;
+    ASSERT_TRUE(ResolveFeatureSelection(named, selections[set], diagnostics))
       << diagnostics.Report();
   }
   std::vector<const Digest*> byPath;
