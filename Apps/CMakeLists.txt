@@ -42,7 +42,10 @@ set_target_properties(MocapApps PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(MocapApps PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(MocapApps PUBLIC Mocap::Core Mocap::Filters Mocap::Rendering Boost::program_options
   PRIVATE VTK::FiltersCore VTK::IOImage VTK::IOMovie VTK::IOOggTheora VTK::RenderingCore)
-target_compile_definitions(MocapApps PRIVATE MOCAP_DEFAULT_DATA_DIR="${MOCAP_DATA_DIR}")
+# The shared data is the default corpus of a mocap run from this build's bin folder only; an installed
+# mocap reads the folder MOCAP_DATA_DIR names in its environment (DefaultDataDirectory).
+target_compile_definitions(MocapApps PRIVATE MOCAP_DEFAULT_DATA_DIR="${MOCAP_DATA_DIR}"
+  MOCAP_BUILD_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 
 add_executable(mocap mocap.cxx)
 target_link_libraries(mocap PRIVATE MocapApps)

@@ -20,6 +20,21 @@ if (NOT version EQUAL 0)
   message(FATAL_ERROR "the installed mocap does not run")
 endif ()
 
+# The build machine's data folder is no default of an installed mocap; MOCAP_DATA_DIR names one.
+execute_process(COMMAND "${CMAKE_COMMAND}" -E env --unset=MOCAP_DATA_DIR "${PREFIX}/bin/mocap" info
+  RESULT_VARIABLE unset_ran OUTPUT_VARIABLE unset_out ERROR_VARIABLE unset_err)
+string(FIND "${unset_out}${unset_err}" "${DATA}" unset_at)
+if (NOT unset_at EQUAL -1)
+  message(FATAL_ERROR "the installed mocap read the build's data folder ${DATA}:\n${unset_err}")
+endif ()
+execute_process(
+  COMMAND "${CMAKE_COMMAND}" -E env "MOCAP_DATA_DIR=${DATA}/cmu-bvh/07" "${PREFIX}/bin/mocap" info
+  RESULT_VARIABLE named_ran OUTPUT_VARIABLE named_out ERROR_VARIABLE named_err)
+string(FIND "${named_out}" "${DATA}/cmu-bvh/07/07_01.bvh" named_at)
+if (NOT named_ran EQUAL 0 OR named_at EQUAL -1)
+  message(FATAL_ERROR "MOCAP_DATA_DIR=${DATA}/cmu-bvh/07 mocap info did not read it:\n${named_err}")
+endif ()
+
 # A C++ consumer configured and built out of tree against the prefix, then run.
 set(consumer "${PREFIX}-consumer")
 file(REMOVE_RECURSE "${consumer}")

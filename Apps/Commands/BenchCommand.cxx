@@ -189,6 +189,11 @@ BenchCommand::Corpus BenchCommand::CollectCorpus(
   const std::vector<std::string>& defaults, std::ostream& err) const
 {
   const std::vector<std::string> paths = this->Paths.empty() ? defaults : this->Paths;
+  if (paths.empty() || (paths.size() == 1 && paths.front().empty()))
+  {
+    throw CommandError("bench: expected recordings to time: name them, or set MOCAP_DATA_DIR to "
+                       "the shared data folder (an installed mocap has no default)");
+  }
   Diagnostics diagnostics;
   Corpus corpus;
   for (const MotionFileEntry& entry : CollectMotionFiles(paths, diagnostics))

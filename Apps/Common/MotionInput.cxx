@@ -10,10 +10,14 @@
 #include "Readers/ReadParameters.h"
 
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 
 #ifndef MOCAP_DEFAULT_DATA_DIR
 #define MOCAP_DEFAULT_DATA_DIR ""
+#endif
+#ifndef MOCAP_BUILD_BIN_DIR
+#define MOCAP_BUILD_BIN_DIR ""
 #endif
 
 namespace mocap
@@ -21,9 +25,28 @@ namespace mocap
 namespace apps
 {
 
+namespace
+{
+// True when this process's executable is one of the build's own (in its bin folder), not an
+// installed copy.
+bool RunsFromBuildTree()
+{
+  std::error_code code;
+  const std::filesystem::path self = std::filesystem::canonical("/proc/self/exe", code);
+  const std::string built = MOCAP_BUILD_BIN_DIR;
+  return !code && !built.empty() &&
+    self.parent_path() == std::filesystem::weakly_canonical(built, code) && !code;
+}
+}
+
 std::string DefaultDataDirectory()
 {
-  return MOCAP_DEFAULT_DATA_DIR;
+  if (const char* named = std::getenv("MOCAP_DATA_DIR"))
+  {
+    return named;
+  }
+  // The build machine's folder means nothing to an installed copy.
+  return RunsFromBuildTree() ? MOCAP_DEFAULT_DATA_DIR : "";
 }
 
 std::vector<std::string> DefaultCorpus()

@@ -25,7 +25,9 @@ struct Motion;
 namespace apps
 {
 
-/// The shared real-data folder configured at build time (MOCAP_DATA_DIR); may not exist.
+/// The shared real-data folder: the environment's MOCAP_DATA_DIR when set, else the folder
+/// configured at build time (MOCAP_DATA_DIR, ../shared/data) when this mocap runs from its build
+/// tree, else none (""). It may not exist.
 std::string DefaultDataDirectory();
 /// The folders `mocap info` and `mocap index` read when given no path: Debian's
 /// assimp-testmodels BVH files and DefaultDataDirectory(), those that exist.

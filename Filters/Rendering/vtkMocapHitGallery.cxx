@@ -149,7 +149,7 @@ vtkNew<vtkPolyData> PoseStrip(const Tile& tile, int poses, double azimuthDegrees
   }
   const auto p = [&](int frame, mocap::Role role)
   { return Eigen::Vector3d(motion.Position(frame, role)); };
-  // Heading from the tile's first frame's hip axis: forward = left x up (features.md §1.2).
+  // Heading from the tile's first frame's hip axis: forward = left x up (Y up, facing +Z).
   Eigen::Vector3d left = p(tile.First, mocap::Role::LHip) - p(tile.First, mocap::Role::RHip);
   left.y() = 0;
   const Eigen::Vector3d forward = left.cross(Eigen::Vector3d::UnitY());

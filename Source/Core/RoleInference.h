@@ -15,7 +15,7 @@
  * topmost joint named as a neck, else the girdle's branch toward the head; belly and chest are
  * the spine joints at a third and two thirds of the way from root to neck. Sides come from names,
  * else from the rest pose: up runs from the pelvis to the girdle, forward from ankles to toes, and
- * left is up x forward (features.md §1.2: Y up, facing +Z, left +X).
+ * left is up x forward (Y up, facing +Z, left +X, as the toolbox assumes).
  */
 #ifndef mocap_RoleInference_h
 #define mocap_RoleInference_h

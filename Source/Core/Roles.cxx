@@ -18,7 +18,7 @@ constexpr std::array<std::string_view, RoleCount> RoleNames = { "root", "lhip", 
   "rwrist", "rfingers" };
 
 // clang-format off
-// Columns follow the Role order. ASF points are bone far ends (features.md §1.1); BVH points are
+// Columns follow the Role order. ASF points are bone far ends (DataModel.md, "Canonical roles"); BVH points are
 // joint origins, so each BVH name is the joint that sits at the end of the matching ASF bone.
 const std::vector<RoleConvention> Conventions = {
   { "asf",

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file Roles.h
- * @brief The 24 canonical body roles of features.md §1.1 and how skeleton joints map onto them.
+ * @brief The 24 canonical body roles of DataModel.md, "Canonical roles" and how skeleton joints map
+ * onto them.
  *
  * Features never name file joints; they name roles. A skeleton carries, per role, the index of the
  * joint whose position plays it (or -1). Built-in conventions cover CMU/HDM05 ASF, CMU cgspeed BVH
@@ -55,7 +56,7 @@ constexpr int RoleCount = 24;
 /// Per role, the joint index that plays it, or -1.
 using RoleTable = std::array<int, RoleCount>;
 
-/// The role's standard name as in features.md ("root", "lhip", ..., "rfingers").
+/// The role's standard name, as the toolbox spells it ("root", "lhip", ..., "rfingers").
 std::string_view RoleName(Role role);
 std::optional<Role> RoleFromName(std::string_view name);
 std::vector<Role> AllRoles();

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file BodyMeasures.h
- * @brief The body-relative lengths that scale feature thresholds (features.md §1.3).
+ * @brief The body-relative lengths that scale feature thresholds (Features.md, "How a feature is
+ * computed").
  */
 #ifndef mocap_BodyMeasures_h
 #define mocap_BodyMeasures_h

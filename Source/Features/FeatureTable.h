@@ -2,13 +2,13 @@
 /**
  * @file FeatureTable.h
  * @brief The catalog of boolean relational features: set A (31 features of the 2005 papers),
- * set B (39 motion-template features), one row per feature (features.md §3, §4), and set C (7
+ * set B (39 motion-template features), one row per feature (Features.md, "Catalog"), and set C (7
  * features of travel in the body's own frame: direction, speed, turning; Features.md, "Set C").
  *
  * Every feature is a scalar of the pose (a plane distance, an angle, a speed, ...) compared with
  * body-relative thresholds: it switches on when the On test holds and, with hysteresis, stays on
- * until the Off test holds (features.md §2.2). Identifiers are `<set>.<name>`, groups
- * `A.lower`, `A.upper`, `A.mix`, `B.upper`, `B.lower`, `B.mix`, `C.travel`.
+ * until the Off test holds (Features.md, "How a feature is computed"). Identifiers are
+ * `<set>.<name>`, groups `A.lower`, `A.upper`, `A.mix`, `B.upper`, `B.lower`, `B.mix`, `C.travel`.
  */
 #ifndef mocap_FeatureTable_h
 #define mocap_FeatureTable_h
@@ -24,7 +24,8 @@
 namespace mocap
 {
 
-/// How a feature's scalar is computed from joint positions (features.md §2).
+/// How a feature's scalar is computed from joint positions (Features.md, "How a feature is
+/// computed").
 enum class ScalarKind : std::uint8_t
 {
   Plane,              ///< plane3(a, b, c; q): signed distance of q to the plane through a, b, c

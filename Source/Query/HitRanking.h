@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file HitRanking.h
- * @brief What orders the candidates of a query (features.md §6.8): a DTW against the example,
- * or its motion template, on every feature's trace (TraceDtw.h) or on codes (RunDtw.h), the
- * length penalty, de-duplication, calibration (ScoreCalibration.h) and the cut.
+ * @brief What orders the candidates of a query (Retrieval.md, "Ranking"): a DTW against the
+ * example, or its motion template, on every feature's trace (TraceDtw.h) or on codes (RunDtw.h),
+ * the length penalty, de-duplication, calibration (ScoreCalibration.h) and the cut.
  */
 #ifndef mocap_HitRanking_h
 #define mocap_HitRanking_h

@@ -94,7 +94,8 @@ void Accumulate(const PoseSequence& document, const PoseSequence& query, std::ve
 }
 
 // Repeatedly the global minimum while within the threshold, suppressing the neighbourhood of each
-// hit's end and refusing paths that start where a recorded hit starts (features.md §6.8).
+// hit's end and refusing paths that start where a recorded hit starts (Retrieval.md, "Methods
+// compared").
 std::vector<Candidate> ExtractHits(
   std::vector<float>& delta, const std::vector<int>& starts, double threshold, int limit)
 {

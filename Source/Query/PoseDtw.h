@@ -2,7 +2,7 @@
 /**
  * @file PoseDtw.h
  * @brief The numerical retrieval baseline: subsequence DTW over normalised joint positions, with
- * the hit extraction of the motion-template retrieval (features.md §6.8).
+ * the hit extraction of the motion-template retrieval (Retrieval.md, "Methods compared").
  *
  * A pose is the 23 canonical role joints other than the root, relative to the root, turned about
  * the vertical (Y) axis so the hips face +Z, divided by the body length (BodyMeasures): skeletons
@@ -52,7 +52,8 @@ struct PoseDtwOptions
   double Threshold = 0.08;
   /// Hits kept, best first; 0 keeps all.
   int Top = 0;
-  /// Hits at most this many per document (features.md §6.8 allows 500 over the database).
+  /// Hits at most this many per document (the motion-template retrieval allows 500 over the
+  /// database).
   int HitsPerDocument = 20;
 };
 

@@ -259,7 +259,7 @@ std::vector<FrameHit> SearchCandidates(const MotionDatabase& database,
       combined = std::move(hits);
       continue;
     }
-    // Frame-domain intersection with the hits of the groups before (features.md §6.7), each
+    // Frame-domain intersection with the hits of the groups before (the paper, section 4.1), each
     // hit against those of its own document.
     std::sort(hits.begin(), hits.end(), DatabaseOrder{});
     std::vector<FrameHit> both;

@@ -2,7 +2,7 @@
 /**
  * @file QueryByExample.h
  * @brief Query by example over a MotionDatabase: the example's features on its whole motion,
- * cropped to the chosen frames (features.md §6.1), one segment query per involved feature group
+ * cropped to the chosen frames (the paper, section 3), one segment query per involved feature group
  * (unchosen features masked, §6.3), hits per group combined in the frame domain (§6.7), the
  * candidates of several searches united, then ranked by a DTW over every feature's trace
  * (TraceDtw.h; or the codes of every feature or the chosen ones, RunDtw.h), de-duplicated,

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file RunDtw.h
- * @brief The ranking cost of a hit (features.md §6.8): DTW between the example's and the hit's
- * code sequences on the chosen features, computed on their runs of equal codes (Coarse-DTW,
+ * @brief The ranking cost of a hit (Retrieval.md, "Ranking"): DTW between the example's and the
+ * hit's code sequences on the chosen features, computed on their runs of equal codes (Coarse-DTW,
  * Dupont and Marteau 2016) instead of frame by frame.
  *
  * Feature codes stay constant for many frames, so a hit of a few hundred frames is a dozen runs:

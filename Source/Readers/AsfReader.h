@@ -4,7 +4,8 @@
  * @brief Acclaim skeleton (ASF) parser: `:units`, `:root`, `:bonedata`, `:hierarchy`.
  *
  * Produces one joint for the root and one per bone, placed at the bone's far end
- * (features.md §1.1). Lengths stay in file units: `:units length` is recorded, not applied.
+ * (DataModel.md, "Canonical roles"). Lengths stay in file units: `:units length` is recorded, not
+ * applied.
  */
 #ifndef mocap_AsfReader_h
 #define mocap_AsfReader_h

@@ -118,7 +118,7 @@ TEST(AsfAmcReaderTest, Hdm05SkeletonHasThirtyBonesInAsfOrder)
     EXPECT_EQ(skeleton.Joints[j].Name, order[j]);
   }
   EXPECT_EQ(skeleton.RoleConventionName, "asf");
-  // features.md §1.3 sanity values, from ASF lengths / 0.45 * 2.54 cm: femur about 37.8 cm.
+  // Body-measure sanity values, from ASF lengths / 0.45 * 2.54 cm: femur about 37.8 cm.
   const double femur = skeleton.Joints[skeleton.FindJoint("lfemur")].Offset.norm();
   EXPECT_NEAR(femur / 0.45 * 2.54, 37.8, 0.1);
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The temporal primitives on synthetic signals with known answers: the velocity estimator's
-// window and alignment (features.md §2.1) and the hysteresis machine (§2.2), at 30 and 120 fps.
+// window and alignment (Features.md, "How a feature is computed") and the hysteresis machine (the
+// same page), at 30 and 120 fps.
 #include "Features/Primitives.h"
 
 #include <gtest/gtest.h>

@@ -215,7 +215,7 @@ std::vector<int> NeutralFrames(const Motion& motion, double armOutward)
   return frames;
 }
 
-// features.md §1.2: in a neutral upright standing pose every set B feature, and every set A
+// Y up, facing +Z: in a neutral upright standing pose every set B feature, and every set A
 // feature but A27, A30 and A31, must be 0. The HDM05 cut clips never stand still; CMU subject 02's
 // takes end in a neutral stance, and so do Bandai clips (bow, bye, guide, ...). Bandai's rig has
 // narrow shoulders (sw = 20.5 cm between UpperArm joints) and its actors' arms hang in an A-pose
