@@ -32,6 +32,9 @@ add_library(MocapCore
   Index/DocumentTable.cxx
   Index/IndexBuilder.cxx
   Index/IndexFile.cxx
+  Index/IndexFormat.cxx
+  Index/IndexGroupCheck.cxx
+  Index/IndexSerialize.cxx
   Index/IndexLock.cxx
   Index/IndexStorage.cxx
   Index/IndexWriter.cxx

@@ -79,7 +79,7 @@ bool ParseFeatureSelection(
         "expected a feature group (A.lower, A.upper, A.mix, B.upper, B.lower, B.mix), a set (A, "
         "B) or feature identifiers such as A.kneeRightAngle, found '" +
           std::string(item) + "'" + DidYouMean(item, names) +
-          " (mocap features --list shows them all)");
+          " (Features.md, \"Catalog\", lists them all)");
       return false;
     }
     if (std::find(selection.Features.begin(), selection.Features.end(), &*found) ==

@@ -1,54 +1,30 @@
 // SPDX-License-Identifier: BSD-3-Clause
+// Reading an index file (IndexFile.h): mapped, its metadata parsed, its sections placed as views
+// and checked on first use (or all at once).
 #include "Index/IndexFile.h"
 
-#include "Core/AtomicOutput.h"
-#include "Core/FileText.h"
 #include "Index/IndexFormat.h"
+#include "Index/IndexGroupCheck.h"
 #include "Index/IndexStorage.h"
 
 #include <algorithm>
-#include <atomic>
-#include <cerrno>
-#include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
 #include <memory>
-#include <unistd.h>
 #include <unordered_set>
-
 namespace mocap
 {
-
-std::uint64_t IndexChecksum(std::string_view bytes, std::uint64_t state)
-{
-  // FNV-1a: each step is a bijection of the state, so any single changed byte changes the sum.
-  std::uint64_t hash = state;
-  for (char c : bytes)
-  {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 1099511628211ull;
-  }
-  return hash;
-}
-
 namespace
 {
 using format::DocumentEntryBytes;
+using format::DocumentsLayout;
+using format::FailAt;
+using format::GroupLayout;
+using format::LayOutDocuments;
+using format::LayOutGroup;
 using format::Magic;
 using format::NoRoleAssignment;
 using format::PaddingAfter;
-using format::Writer;
-
-// An error about the value at byte `at` of the index file at `path`.
-bool FailAt(Diagnostics& diagnostics, std::string_view path, std::size_t at,
-  std::string_view expected, std::string_view found)
-{
-  diagnostics.Error(path, 0,
-    "byte " + std::to_string(at) + ": expected " + std::string(expected) + ", found " +
-      std::string(found));
-  return false;
-}
 
 class Reader
 {
@@ -243,31 +219,6 @@ bool ParseMetadata(Reader& in, MotionDatabase& database,
   }
   hasTraces = traces == 1;
   return true;
-}
-
-// Where each column of the documents' section lies in the file (byte offsets), after the metadata
-// ending at `offset` (IndexFormat.h, DocumentColumns).
-struct DocumentsLayout
-{
-  std::size_t FrameCounts = 0;
-  std::size_t FrameRates = 0;
-  std::size_t PathHashes = 0;
-  std::size_t Entries = 0;
-  std::size_t Pool = 0;
-  std::size_t End = 0;
-};
-
-DocumentsLayout LayOutDocuments(std::size_t offset, std::uint32_t documents, std::uint64_t pool)
-{
-  const auto column = [](std::size_t at) { return at + PaddingAfter(at); };
-  DocumentsLayout layout;
-  layout.FrameCounts = column(offset);
-  layout.FrameRates = column(layout.FrameCounts + 4 * std::size_t(documents));
-  layout.PathHashes = column(layout.FrameRates + 8 * std::size_t(documents));
-  layout.Entries = column(layout.PathHashes + 8 * std::size_t(documents));
-  layout.Pool = column(layout.Entries + DocumentEntryBytes * documents);
-  layout.End = layout.Pool + static_cast<std::size_t>(pool);
-  return layout;
 }
 
 // The entries and paths of an index file's documents, each checked, by its blocks and values,
@@ -474,264 +425,10 @@ bool PlaceDocuments(const std::shared_ptr<IndexStorage>& storage, const Document
   return true;
 }
 
-// Where each array of a group lies in the file (byte offsets), after the metadata or the group
-// before it: document starts (documents + 1), then per segment its start frame, code and
-// document, then the lists' offsets (2^features + 1) and entries (one per segment).
-struct GroupLayout
-{
-  std::size_t Starts = 0;
-  std::size_t Frames = 0;
-  std::size_t Codes = 0;
-  std::size_t Documents = 0;
-  std::size_t ListOffsets = 0;
-  std::size_t ListEntries = 0;
-  std::size_t End = 0;
-};
-
-GroupLayout LayOutGroup(
-  std::size_t offset, std::uint32_t documents, std::uint32_t segments, int features)
-{
-  GroupLayout layout;
-  layout.Starts = offset + PaddingAfter(offset);
-  layout.Frames = layout.Starts + 4 * (std::size_t(documents) + 1);
-  layout.Codes = layout.Frames + 4 * std::size_t(segments);
-  layout.Documents = layout.Codes + 4 * std::size_t(segments);
-  layout.ListOffsets = layout.Documents + 4 * std::size_t(segments);
-  layout.ListEntries = layout.ListOffsets + 4 * ((std::size_t(1) << features) + 1);
-  layout.End = layout.ListEntries + 4 * std::size_t(segments);
-  return layout;
-}
-
 ArrayView<std::uint32_t> ArrayAt(const IndexStorage& storage, std::size_t offset, std::size_t count)
 {
   return { reinterpret_cast<const std::uint32_t*>(storage.Bytes().data() + offset), count };
 }
-
-// How much of the lists a group check proves. Exact: each list holds exactly the segments of
-// its code, as a build writes them. Bounds: each list holds increasing segments of the index, all
-// a query's reads rely on (a file that passes its checksums yet lies about which segments have a
-// code could as well lie about the codes: no check catches that); the lists of one code each
-// are read one after another, where Exact reads them at the pace of the segments, at random.
-enum class ListCheck
-{
-  Exact,
-  Bounds,
-};
-
-// The checks of one group's arrays that a file must pass before a query reads them: every
-// number within range and consistent with the documents, as the builder would have written.
-class GroupCheck
-{
-public:
-  GroupCheck(const IndexStorage& storage, std::string path, const InvertedIndex& index,
-    ArrayView<std::uint32_t> starts, ArrayView<std::uint32_t> listOffsets,
-    std::shared_ptr<const std::vector<int>> frameCounts, ListCheck lists)
-    : Storage(storage)
-    , Path(std::move(path))
-    , Index(index)
-    , Starts(starts)
-    , ListOffsets(listOffsets)
-    , FrameCounts(std::move(frameCounts))
-    , Lists(lists)
-  {
-  }
-
-  bool operator()(Diagnostics& diagnostics) const
-  {
-    return this->Sound() || this->Locate(diagnostics);
-  }
-
-private:
-  // Every check of Locate, in passes without branches over whole arrays (a query may wait for
-  // it): true for the arrays a builder writes.
-  bool Sound() const
-  {
-    const std::uint32_t segments = this->Index.SegmentCount();
-    const std::vector<int>& frames = *this->FrameCounts;
-    const std::size_t documents = frames.size();
-    const std::uint32_t limit = std::uint32_t(1) << this->Index.FeatureCount();
-    if (this->Starts.front() != 0 || this->Starts.back() != segments ||
-      this->ListOffsets.front() != 0 || this->ListOffsets.back() != segments)
-    {
-      return false;
-    }
-    const std::uint32_t* codes = this->Index.SegmentCodes().data();
-    const std::uint32_t* starts = this->Index.SegmentStarts().data();
-    const std::uint32_t* owners = this->Index.SegmentDocuments().data();
-    // Documents never decrease over the segments, so the segments of each document, whose first
-    // and last name it, are exactly those its starts give; a document's first segment starts at
-    // frame 0 and its last before its end; within it, starts increase and codes change.
-    bool bad = false;
-    for (std::size_t d = 0; d < documents; ++d)
-    {
-      const std::uint32_t first = this->Starts[d], end = this->Starts[d + 1];
-      bad |= end < first || (end > first) != (frames[d] > 0);
-      if (end > first && end <= segments)
-      {
-        bad |= owners[first] != d || owners[end - 1] != d || starts[first] != 0 ||
-          starts[end - 1] >= static_cast<std::uint32_t>(frames[d]);
-      }
-    }
-    std::uint32_t wrong = segments > 0 && codes[0] >= limit;
-    for (std::uint32_t s = 1; s < segments; ++s)
-    {
-      const std::uint32_t same = owners[s] == owners[s - 1];
-      wrong |= (owners[s] < owners[s - 1]) | (codes[s] >= limit) |
-        (same & ((starts[s] <= starts[s - 1]) | (codes[s] == codes[s - 1])));
-    }
-    if (bad || wrong)
-    {
-      return false;
-    }
-    // Offsets that never decrease, and each segment the next entry of its code's list.
-    for (std::uint32_t code = 0; code < limit; ++code)
-    {
-      wrong |= this->ListOffsets[code + 1] < this->ListOffsets[code];
-    }
-    if (wrong)
-    {
-      return false;
-    }
-    const std::uint32_t* offsets = this->ListOffsets.data();
-    const std::uint32_t* entries = this->Index.List(0).data();
-    if (this->Lists == ListCheck::Bounds)
-    {
-      for (std::uint32_t code = 0; code < limit; ++code)
-      {
-        const std::uint32_t begin = offsets[code], end = offsets[code + 1];
-        wrong |= begin < end && entries[begin] >= segments;
-        for (std::uint32_t e = begin + 1; e < end; ++e)
-        {
-          wrong |= (entries[e] >= segments) | (entries[e] <= entries[e - 1]);
-        }
-      }
-      return !wrong;
-    }
-    std::vector<std::uint32_t> next(this->ListOffsets.begin(), this->ListOffsets.end() - 1);
-    for (std::uint32_t s = 0; s < segments; ++s)
-    {
-      const std::uint32_t code = codes[s];
-      const std::uint32_t at = next[code]++;
-      wrong |= (at >= offsets[code + 1]) | (entries[std::min(at, segments - 1)] != s);
-    }
-    return !wrong;
-  }
-
-  // The first value a builder would not have written, reported by its byte.
-  bool Locate(Diagnostics& diagnostics) const
-  {
-    const std::uint32_t segments = this->Index.SegmentCount();
-    const std::vector<int>& frames = *this->FrameCounts;
-    const std::size_t documents = frames.size();
-    if (this->Starts.front() != 0 || this->Starts.back() != segments)
-    {
-      return this->Fail(diagnostics, &this->Starts.front(),
-        "document starts from 0 to the segment count " + std::to_string(segments), "other values");
-    }
-    const ArrayView<std::uint32_t> codes = this->Index.SegmentCodes();
-    const ArrayView<std::uint32_t> starts = this->Index.SegmentStarts();
-    const ArrayView<std::uint32_t> owners = this->Index.SegmentDocuments();
-    const std::uint32_t limit = std::uint32_t(1) << this->Index.FeatureCount();
-    // Every start is checked before any is used to index the segment arrays.
-    for (std::size_t d = 0; d < documents; ++d)
-    {
-      // A document has segments exactly when it has frames, and starts never decrease.
-      const std::uint32_t first = this->Starts[d], end = this->Starts[d + 1];
-      if (end < first || (end > first) != (frames[d] > 0))
-      {
-        return this->Fail(diagnostics, &this->Starts[d + 1],
-          "document starts that never decrease, giving segments to the documents with frames",
-          "start " + std::to_string(end) + " after " + std::to_string(first) + " for document " +
-            std::to_string(d) + " of " + std::to_string(frames[d]) + " frames");
-      }
-    }
-    for (std::size_t d = 0; d < documents; ++d)
-    {
-      const std::uint32_t first = this->Starts[d], end = this->Starts[d + 1];
-      for (std::uint32_t s = first; s < end; ++s)
-      {
-        // Segments are maximal runs: the first starts at frame 0, starts increase, and
-        // neighbours differ in code.
-        const bool head = s == first;
-        if (codes[s] >= limit || starts[s] >= static_cast<std::uint32_t>(frames[d]) ||
-          (head && starts[s] != 0) ||
-          (!head && (starts[s] <= starts[s - 1] || codes[s] == codes[s - 1])) || owners[s] != d)
-        {
-          return this->Fail(diagnostics, &starts[s],
-            "segments of increasing start frames within the document and codes within range, "
-            "neighbours differing",
-            "segment " + std::to_string(s));
-        }
-      }
-    }
-    // The lists hold, code by code, exactly the segments of that code in increasing order: one
-    // pass over the segments, each taking the next entry of its code's list (sequential reads,
-    // where checking each entry's code would read the codes at random).
-    if (this->ListOffsets.front() != 0 || this->ListOffsets.back() != segments)
-    {
-      return this->Fail(diagnostics, &this->ListOffsets.front(),
-        "list offsets from 0 to the segment count " + std::to_string(segments), "other values");
-    }
-    for (std::uint32_t code = 0; code < limit; ++code)
-    {
-      if (this->ListOffsets[code + 1] < this->ListOffsets[code])
-      {
-        return this->Fail(diagnostics, &this->ListOffsets[code + 1],
-          "list offsets that never decrease",
-          "offset " + std::to_string(this->ListOffsets[code + 1]) + " after " +
-            std::to_string(this->ListOffsets[code]));
-      }
-    }
-    const std::uint32_t* entries = this->Index.List(0).data();
-    if (this->Lists == ListCheck::Bounds)
-    {
-      for (std::uint32_t code = 0; code < limit; ++code)
-      {
-        for (std::uint32_t e = this->ListOffsets[code]; e < this->ListOffsets[code + 1]; ++e)
-        {
-          if (entries[e] >= segments ||
-            (e > this->ListOffsets[code] && entries[e] <= entries[e - 1]))
-          {
-            return this->Fail(diagnostics, &entries[e],
-              "the list of code " + std::to_string(code) + " to hold increasing segments below " +
-                std::to_string(segments),
-              "segment " + std::to_string(entries[e]));
-          }
-        }
-      }
-      return true;
-    }
-    std::vector<std::uint32_t> next(this->ListOffsets.begin(), this->ListOffsets.end() - 1);
-    for (std::uint32_t s = 0; s < segments; ++s)
-    {
-      const std::uint32_t code = codes[s];
-      if (next[code] == this->ListOffsets[code + 1] || entries[next[code]] != s)
-      {
-        const bool ended = next[code] == this->ListOffsets[code + 1];
-        return this->Fail(diagnostics, ended ? &this->ListOffsets[code + 1] : &entries[next[code]],
-          "the list of code " + std::to_string(code) + " to hold segment " + std::to_string(s) +
-            " next (each list the segments of its code, in order)",
-          ended ? "the end of the list" : "segment " + std::to_string(entries[next[code]]));
-      }
-      ++next[code];
-    }
-    return true;
-  }
-
-  bool Fail(Diagnostics& diagnostics, const void* at, const std::string& expected,
-    const std::string& found) const
-  {
-    return FailAt(diagnostics, this->Path, this->Storage.OffsetOf(at), expected, found);
-  }
-
-  const IndexStorage& Storage;
-  std::string Path;
-  InvertedIndex Index; // views, as the database's
-  ArrayView<std::uint32_t> Starts;
-  ArrayView<std::uint32_t> ListOffsets;
-  std::shared_ptr<const std::vector<int>> FrameCounts;
-  ListCheck Lists;
-};
 
 // Places the groups' arrays and the traces after the metadata ending at `offset`, as views of
 // `storage`, each group a section checked on first use; false when the file is too short for
@@ -770,7 +467,7 @@ bool PlaceSections(const std::shared_ptr<IndexStorage>& storage, std::size_t off
         listOffsets, ArrayAt(*storage, layout.ListEntries, segments));
     group.Starts = starts.Copy();
     group.Section = storage->AddSection(layout.Starts, layout.End - layout.Starts,
-      GroupCheck(*storage, storage->Path(), group.Index, starts, listOffsets, frameCounts,
+      GroupArraysCheck(*storage, storage->Path(), group.Index, starts, listOffsets, frameCounts,
         opening == IndexOpening::Whole ? ListCheck::Exact : ListCheck::Bounds));
     offset = layout.End;
   }
@@ -804,194 +501,6 @@ bool PlaceSections(const std::shared_ptr<IndexStorage>& storage, std::size_t off
   }
   return true;
 }
-
-// Header, payload and the block checksums: the file's checksum, of the table, appended.
-std::string Sealed(std::string bytes)
-{
-  const std::size_t covered = bytes.size();
-  const std::size_t blocks = (covered + IndexBlockBytes - 1) / IndexBlockBytes;
-  std::string table(8 * blocks, '\0');
-  for (std::size_t k = 0; k < blocks; ++k)
-  {
-    const std::size_t begin = k * IndexBlockBytes;
-    const std::uint64_t sum =
-      BlockChecksum(bytes.data() + begin, std::min(IndexBlockBytes, covered - begin));
-    std::memcpy(&table[8 * k], &sum, 8);
-  }
-  const std::uint64_t root = BlockChecksum(table.data(), table.size());
-  bytes += table;
-  bytes.append(reinterpret_cast<const char*>(&root), 8);
-  return bytes;
-}
-}
-
-std::string SealIndex(std::string_view headerAndPayload)
-{
-  std::string bytes(headerAndPayload);
-  if (bytes.size() >= IndexHeaderBytes)
-  {
-    const std::uint64_t payload = bytes.size() - IndexHeaderBytes;
-    std::memcpy(&bytes[16], &payload, 8);
-  }
-  return Sealed(std::move(bytes));
-}
-
-std::string_view IndexHeaderAndPayload(std::string_view bytes)
-{
-  std::uint64_t payload = 0;
-  if (bytes.size() < IndexHeaderBytes)
-  {
-    return bytes;
-  }
-  std::memcpy(&payload, bytes.data() + 16, 8);
-  return bytes.substr(0, std::min<std::uint64_t>(bytes.size(), IndexHeaderBytes + payload));
-}
-
-namespace format
-{
-void PutHead(Writer& file, const MotionDatabase& database)
-{
-  file.Bytes.append(Magic, sizeof(Magic));
-  file.Put(IndexFileVersion);
-  file.Put(std::uint32_t(0));
-  file.Put(std::uint64_t(0)); // the payload size, set when sealed
-  file.Put(static_cast<std::uint8_t>(database.Variant));
-  file.PutString(database.Fingerprint());
-  file.Put(static_cast<std::uint32_t>(database.Groups.size()));
-  for (const FeatureGroupIndex& group : database.Groups)
-  {
-    file.PutString(group.Name);
-  }
-}
-
-std::uint32_t Assignments::Of(const IndexedDocument& document)
-{
-  if (!document.Roles)
-  {
-    return NoRoleAssignment;
-  }
-  const auto same = std::find_if(this->Known.begin(), this->Known.end(),
-    [&](const std::shared_ptr<const RoleAssignment>& known) { return *known == *document.Roles; });
-  if (same == this->Known.end())
-  {
-    this->Known.push_back(document.Roles);
-    return static_cast<std::uint32_t>(this->Known.size() - 1);
-  }
-  return static_cast<std::uint32_t>(same - this->Known.begin());
-}
-
-void Assignments::Put(Writer& file) const
-{
-  file.Put(static_cast<std::uint32_t>(this->Known.size()));
-  for (const std::shared_ptr<const RoleAssignment>& assignment : this->Known)
-  {
-    file.PutString(assignment->Convention);
-    for (const std::string& joint : assignment->Joints)
-    {
-      file.PutString(joint);
-    }
-  }
-}
-
-void DocumentColumns::Put(const IndexedDocument& document, std::uint32_t assignment)
-{
-  this->FrameCounts.Put(static_cast<std::uint32_t>(document.FrameCount));
-  this->FrameRates.Put(document.FrameRate);
-  this->PathHashes.Put(IndexChecksum(document.Path));
-  this->Entries.Put(this->PoolBytes);
-  this->Entries.Put(static_cast<std::uint32_t>(document.Path.size()));
-  this->Entries.Put(static_cast<std::uint32_t>(document.SkeletonPath.size()));
-  this->Entries.Put(assignment);
-  this->Entries.Put(std::uint32_t(0));
-  this->Entries.Put(document.Stamp.Bytes);
-  this->Entries.Put(document.Stamp.Modified);
-  this->Entries.Put(document.Stamp.Hash);
-  this->Pool.Bytes += document.Path;
-  this->Pool.Bytes += document.SkeletonPath;
-  this->PoolBytes += document.Path.size() + document.SkeletonPath.size();
-}
-
-void DocumentColumns::PutAll(Writer& file)
-{
-  for (const Writer* column : this->InOrder())
-  {
-    file.Pad();
-    file.Bytes += column->Bytes;
-  }
-}
-
-void DocumentColumns::Clear()
-{
-  for (Writer* column : this->InOrder())
-  {
-    column->Bytes.clear();
-  }
-}
-
-std::size_t DocumentsBytes(std::size_t offset, std::uint32_t documents, std::uint64_t poolBytes)
-{
-  return LayOutDocuments(offset, documents, poolBytes).End - offset;
-}
-
-std::size_t GroupBytes(
-  std::size_t offset, std::uint32_t documents, std::uint32_t segments, int features)
-{
-  return LayOutGroup(offset, documents, segments, features).End - offset;
-}
-} // namespace format
-
-std::string SerializeDatabase(const MotionDatabase& database)
-{
-  Writer file;
-  format::PutHead(file, database);
-  // Each distinct role assignment once (a rig's documents share one), then the documents.
-  format::Assignments assignments;
-  std::vector<std::uint32_t> assignmentOf;
-  for (const IndexedDocument& document : database.Documents)
-  {
-    assignmentOf.push_back(assignments.Of(document));
-  }
-  assignments.Put(file);
-  format::DocumentColumns documents;
-  for (std::size_t d = 0; d < database.Documents.size(); ++d)
-  {
-    documents.Put(database.Documents[d], assignmentOf[d]);
-  }
-  file.Put(static_cast<std::uint32_t>(database.Documents.size()));
-  file.Put(documents.PoolBytes);
-  for (const FeatureGroupIndex& group : database.Groups)
-  {
-    file.Put(group.Index.SegmentCount());
-  }
-  const bool hasTraces = database.HasTraces();
-  file.Put(static_cast<std::uint8_t>(hasTraces));
-  documents.PutAll(file);
-  std::vector<std::uint32_t> listOffsets, listEntries;
-  for (const FeatureGroupIndex& group : database.Groups)
-  {
-    // As LayOutGroup places them.
-    file.Pad();
-    file.PutArray(group.Starts);
-    file.PutArray(group.Index.SegmentStarts());
-    file.PutArray(group.Index.SegmentCodes());
-    file.PutArray(group.Index.SegmentDocuments());
-    group.Index.Lists(listOffsets, listEntries);
-    file.PutArray(listOffsets);
-    file.PutArray(listEntries);
-  }
-  if (hasTraces)
-  {
-    file.Pad();
-    for (const FeatureTrace& trace : database.Traces)
-    {
-      file.PutBytes(trace.Data(), std::size_t(trace.Columns) * trace.Stride);
-    }
-  }
-  return SealIndex(file.Bytes);
-}
-
-namespace
-{
 // Opens the index in `storage`: header, block table and file checksum, then the metadata
 // (verified and parsed), then the sections placed; with IndexOpening::Whole every block and
 // section is checked too.
@@ -1094,41 +603,11 @@ bool OpenDatabase(const std::shared_ptr<IndexStorage>& storage, MotionDatabase& 
   return opening == IndexOpening::Lazy || database.CheckAll(diagnostics);
 }
 }
-
 bool ParseDatabase(std::string_view bytes, std::string_view path, MotionDatabase& database,
   Diagnostics& diagnostics, const InputLimits& limits)
 {
   return OpenDatabase(IndexStorage::Copy(bytes, std::string(path)), database, diagnostics, limits,
     IndexOpening::Whole);
-}
-
-bool SaveDatabase(const MotionDatabase& database, const std::string& requestedPath,
-  Diagnostics& diagnostics, IndexLocking locking)
-{
-  // An index is never saved over what it indexes (Python's vtkMocapIndex.Save("x.bvh")),
-  // refused before its lock file is made beside the recording.
-  ProtectedFiles recordings;
-  for (const IndexedDocument& document : database.Documents)
-  {
-    recordings.Add(document.Path);
-    if (!document.SkeletonPath.empty())
-    {
-      recordings.Add(document.SkeletonPath);
-    }
-  }
-  std::string path;
-  if (!ResolveCheckedOutput(requestedPath, recordings, path, diagnostics))
-  {
-    return false;
-  }
-  IndexLock lock;
-  if (locking == IndexLocking::Take && !lock.Acquire(path, IndexLockMode::Exclusive, diagnostics))
-  {
-    return false;
-  }
-  RemoveStaleTemporaries(path);
-  const std::string bytes = SerializeDatabase(database);
-  return WriteFileAtomically(path, bytes, diagnostics, "the index", recordings);
 }
 
 bool LoadDatabase(const std::string& path, MotionDatabase& database, Diagnostics& diagnostics,

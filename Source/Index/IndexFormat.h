@@ -2,18 +2,21 @@
 /**
  * @file IndexFormat.h
  * @brief The pieces of an index file (IndexFile.h) that both writers of the format put down
- * alike: SerializeDatabase, which holds a whole database, and IndexWriter, which streams one.
+ * alike (SerializeDatabase, which holds a whole database, and IndexWriter, which streams one),
+ * and where each section lies, as the readers find them.
  */
 #ifndef mocap_IndexFormat_h
 #define mocap_IndexFormat_h
 
 #include "Core/ArrayView.h"
+#include "Core/Diagnostics.h"
 #include "Index/MotionDatabase.h"
 
 #include <array>
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace mocap
@@ -115,6 +118,44 @@ std::size_t DocumentsBytes(std::size_t offset, std::uint32_t documents, std::uin
 /// after its padding from `offset`, and the size of its padding.
 std::size_t GroupBytes(
   std::size_t offset, std::uint32_t documents, std::uint32_t segments, int features);
+// Where each column of the documents' section lies in the file (byte offsets), after the metadata
+// ending at `offset` (IndexFormat.h, DocumentColumns).
+struct DocumentsLayout
+{
+  std::size_t FrameCounts = 0;
+  std::size_t FrameRates = 0;
+  std::size_t PathHashes = 0;
+  std::size_t Entries = 0;
+  std::size_t Pool = 0;
+  std::size_t End = 0;
+};
+
+/// The documents' section of `documents` over a pool of `pool` bytes, after the metadata ending at
+/// `offset`.
+DocumentsLayout LayOutDocuments(std::size_t offset, std::uint32_t documents, std::uint64_t pool);
+
+// Where each array of a group lies in the file (byte offsets), after the metadata or the group
+// before it: document starts (documents + 1), then per segment its start frame, code and
+// document, then the lists' offsets (2^features + 1) and entries (one per segment).
+struct GroupLayout
+{
+  std::size_t Starts = 0;
+  std::size_t Frames = 0;
+  std::size_t Codes = 0;
+  std::size_t Documents = 0;
+  std::size_t ListOffsets = 0;
+  std::size_t ListEntries = 0;
+  std::size_t End = 0;
+};
+
+/// A group's arrays of `documents` and `segments` over `features`, after `offset`.
+GroupLayout LayOutGroup(
+  std::size_t offset, std::uint32_t documents, std::uint32_t segments, int features);
+
+/// Reports "byte <at>: expected <expected>, found <found>" about the index file at `path`;
+/// returns false.
+bool FailAt(Diagnostics& diagnostics, std::string_view path, std::size_t at,
+  std::string_view expected, std::string_view found);
 } // namespace format
 } // namespace mocap
 
