@@ -183,16 +183,8 @@ int ExportCommand::Execute(std::ostream& out, std::ostream& err)
   else
   {
     const std::string path = ClipFiles(this->Paths).front();
-    Diagnostics diagnostics;
-    LoadOptions options;
     Motion motion;
-    if (this->Input.MakeLoadOptions(path, options, diagnostics))
-    {
-      LoadMotion(options, motion, diagnostics);
-    }
-    PrintWarnings(diagnostics, err);
-    ThrowIfErrors(diagnostics);
-    const FrameSpan span = FramesNamed(this->Paths.front(), motion);
+    const FrameSpan span = LoadNamedMotion(this->Input, this->Paths.front(), motion, err);
     std::vector<int> frames = Expand({ { span.First, span.Last } }); // all of them, or the clip's
     if (!this->Frames.empty())
     {

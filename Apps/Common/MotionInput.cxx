@@ -126,19 +126,29 @@ bool MotionInput::MakeLoadOptions(const std::string& path, LoadOptions& options,
   return ResolveSkeletonPath(options, diagnostics);
 }
 
-FrameSpan LoadAndComputeFeatures(const MotionInput& input, const std::string& path,
-  const FeatureSelection& selection, Motion& motion, FeatureMatrix& matrix, std::ostream& err)
+FrameSpan LoadNamedMotion(
+  const MotionInput& input, const std::string& path, Motion& motion, std::ostream& err)
 {
   Diagnostics diagnostics;
   LoadOptions options;
-  if (input.MakeLoadOptions(ClipFiles({ path }).front(), options, diagnostics) &&
-    LoadMotion(options, motion, diagnostics))
+  if (input.MakeLoadOptions(ClipFiles({ path }).front(), options, diagnostics))
   {
-    ComputeFeatures(motion, selection, matrix, diagnostics);
+    LoadMotion(options, motion, diagnostics);
   }
   PrintWarnings(diagnostics, err);
   ThrowIfErrors(diagnostics);
   return FramesNamed(path, motion);
+}
+
+FrameSpan LoadAndComputeFeatures(const MotionInput& input, const std::string& path,
+  const FeatureSelection& selection, Motion& motion, FeatureMatrix& matrix, std::ostream& err)
+{
+  const FrameSpan span = LoadNamedMotion(input, path, motion, err);
+  Diagnostics diagnostics;
+  ComputeFeatures(motion, selection, matrix, diagnostics);
+  PrintWarnings(diagnostics, err);
+  ThrowIfErrors(diagnostics);
+  return span;
 }
 
 } // namespace apps

@@ -61,9 +61,14 @@ struct MotionInput
     const MotionDatabase* database = nullptr) const;
 };
 
-/// Loads one motion as `input` says and evaluates the selected features on all of it; prints the
-/// loader's warnings and throws CommandError on failure (features, segment). `path` may be a clip,
-/// FILE:START-END (MotionBatch.h): returns the frames it names.
+/// Loads one motion as `input` says; prints the loader's warnings and throws CommandError on
+/// failure. `path` may be a clip, FILE:START-END (MotionBatch.h): returns the frames it names.
+FrameSpan LoadNamedMotion(
+  const MotionInput& input, const std::string& path, Motion& motion, std::ostream& err);
+
+/// Loads one motion as `input` says (LoadNamedMotion) and evaluates the selected features on all of
+/// it; prints the loader's warnings and throws CommandError on failure (features, segment). `path`
+/// may be a clip, FILE:START-END (MotionBatch.h): returns the frames it names.
 FrameSpan LoadAndComputeFeatures(const MotionInput& input, const std::string& path,
   const FeatureSelection& selection, Motion& motion, FeatureMatrix& matrix, std::ostream& err);
 
