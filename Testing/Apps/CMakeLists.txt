@@ -1,5 +1,5 @@
 # The `mocap` executable run as a user runs it, its output compared with reference data.
-add_executable(MocapAppsTests MocapBenchTest.cxx MocapClipsTest.cxx MocapEvalTest.cxx MocapInfoTest.cxx MocapExportTest.cxx MocapOneQueryTest.cxx MocapParametersTest.cxx MocapFeaturesTest.cxx MocapHostileInputTest.cxx MocapQueryTest.cxx MocapWritersAndScenesTest.cxx MocapRigsTest.cxx RunMocap.cxx)
+add_executable(MocapAppsTests MocapBenchTest.cxx MocapClipsTest.cxx MocapEvalTest.cxx MocapInfoTest.cxx MocapExportTest.cxx MocapOneQueryTest.cxx MocapParametersTest.cxx MocapFeaturesTest.cxx MocapHostileInputTest.cxx MocapQueryTest.cxx MocapGalleryTest.cxx MocapIndexTest.cxx MocapTemplateTest.cxx MocapWritersAndScenesTest.cxx MocapRigsTest.cxx RunMocap.cxx)
 target_link_libraries(MocapAppsTests PRIVATE MocapApps MocapTestSupport GTest::gtest_main)
 target_compile_definitions(MocapAppsTests PRIVATE
   MOCAP_DATA_DIR="${MOCAP_DATA_DIR}"

@@ -5,6 +5,7 @@
 // under what Documentation/Retrieval.md records; automatic selection beats every fixed group.
 #include "RunMocap.h"
 #include "TestData.h"
+#include "TwoClassIndex.h"
 
 #include <gtest/gtest.h>
 
@@ -437,4 +438,80 @@ TEST_F(MocapEvalTest, BandaiAcrossStylesWithEverythingElseInTheIndex)
     EXPECT_EQ(ap[single], "n/a") << single << ": one or two clips, none across styles";
   }
 }
+
+namespace
+{
+using test::Kick;
+using test::Squat;
 }
+
+namespace
+{
+class MocapEvalOnTwoClassesTest : public test::TwoClassIndexTest
+{
+};
+}
+
+// `mocap eval` on the two-class index: leave-one-out scores per class in every format, and the
+// same figures from labels.tsv as from the file-name pattern.
+TEST_F(MocapEvalOnTwoClassesTest, EvalScoresEveryClassInEveryFormat)
+{
+  const std::string features = " --features A.kneeRightAngle,A.kneeLeftAngle,A.torsoBent";
+  const auto table = RunMocap("eval -q " + Index + " --labels '" + DataPath("labels.tsv") + "'" +
+    features + " --mismatches 1");
+  ASSERT_EQ(table.ExitCode, 0) << table.Err;
+  EXPECT_NE(
+    table.Out.find("class                           queries  precision  recall"), std::string::npos)
+    << table.Out;
+  EXPECT_NE(table.Out.find("\nkickLFront1Reps                      18  "), std::string::npos);
+  EXPECT_NE(table.Out.find("\nsquat1Reps                           36  "), std::string::npos);
+  EXPECT_NE(table.Out.find("\noverall                              54  "), std::string::npos);
+
+  const auto csv = RunMocap("eval -q " + Index +
+    " --label-pattern 'HDM_<subject>_<label>_<t>_<r>'" + features + " --mismatches 1 --format csv");
+  ASSERT_EQ(csv.ExitCode, 0) << csv.Err;
+  EXPECT_EQ(csv.Out.substr(0, csv.Out.find('\n')),
+    "class,queries,precision,recall,f1,average_precision,precision_at_1,precision_at_5,"
+    "precision_at_10,r_precision,milliseconds_per_query");
+  // The table's figures again (the time column differs run to run).
+  const std::size_t squat = csv.Out.find("squat1Reps,36,");
+  ASSERT_NE(squat, std::string::npos) << csv.Out;
+  const std::string squatRow = csv.Out.substr(squat, csv.Out.find('\n', squat) - squat);
+  const std::string precision = squatRow.substr(14, 6);
+  EXPECT_NE(table.Out.find(precision.substr(0, 5)), std::string::npos) << squatRow;
+
+  const auto json =
+    RunMocap("eval -q " + Index + " --label-pattern 'HDM_<subject>_<label>_<t>_<r>'" + features +
+      " --cross-subject --format json");
+  ASSERT_EQ(json.ExitCode, 0) << json.Err;
+  EXPECT_NE(json.Out.find("\"cross_subject\": true"), std::string::npos);
+  EXPECT_NE(json.Out.find("\"label\": \"squat1Reps\", \"queries\": 36"), std::string::npos);
+  EXPECT_NE(json.Out.find("\"subject\": \"bd\""), std::string::npos);
+  // The figures at the top of the list: a squat example finds a squat first (P@1 of the class
+  // mean over its queries is well above chance, 36 of 54 clips) and the CSV agrees with the
+  // table's columns.
+  const std::size_t squatJson = json.Out.find("\"label\": \"squat1Reps\"");
+  ASSERT_NE(squatJson, std::string::npos) << json.Out;
+  const std::size_t at1 = json.Out.find("\"precision_at_1\": ", squatJson);
+  ASSERT_NE(at1, std::string::npos) << json.Out;
+  EXPECT_GT(std::stod(json.Out.substr(at1 + 19, 8)), 0.8) << json.Out.substr(squatJson, 400);
+  EXPECT_NE(json.Out.find("\"r_precision\": ", squatJson), std::string::npos);
+  EXPECT_NE(table.Out.find("P@1    P@5   P@10  R-prec"), std::string::npos) << table.Out;
+
+  const std::string plot = Index + ".png";
+  const auto plotted = RunMocap("eval -q " + Index +
+    " --label-pattern 'HDM_<subject>_<label>_<t>_<r>' --method dtw --dtw-step 8 --plot " + plot);
+  ASSERT_EQ(plotted.ExitCode, 0) << plotted.Err;
+  std::ifstream png(plot, std::ios::binary);
+  char signature[8] = {};
+  png.read(signature, 8);
+  EXPECT_EQ(std::string(signature + 1, 3), "PNG") << "a PNG of the curves";
+  std::remove(plot.c_str());
+
+  const auto unlabelled = RunMocap("eval -q " + Index + " --label-pattern 'walk_<label>'");
+  EXPECT_EQ(unlabelled.ExitCode, 1);
+  EXPECT_NE(unlabelled.Err.find("no labelled recording in the database"), std::string::npos)
+    << unlabelled.Err;
+}
+
+} // namespace mocap
