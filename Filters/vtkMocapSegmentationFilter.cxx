@@ -28,7 +28,7 @@
 #include "vtkTypeUInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 
-#include "Segmentation/AdaptiveSegmenter.h"
+#include "Segmentation/Segment.h"
 
 #include <string>
 #include <vector>

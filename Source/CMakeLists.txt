@@ -61,7 +61,7 @@ add_library(MocapCore
   Readers/SceneFiles.cxx
   Readers/SceneFileSystem.cxx
   Readers/SceneReader.cxx
-  Segmentation/AdaptiveSegmenter.cxx
+  Segmentation/Segment.cxx
   )
 add_library(Mocap::Core ALIAS MocapCore)
 target_include_directories(MocapCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"

@@ -21,7 +21,7 @@
 
 #include "Features/RelationalFeatures.h"
 #include "Readers/MotionLoader.h"
-#include "Segmentation/AdaptiveSegmenter.h"
+#include "Segmentation/Segment.h"
 
 #include <iostream>
 #include <string>

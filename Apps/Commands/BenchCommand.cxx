@@ -13,7 +13,7 @@
 #include "Core/RoleInference.h"
 #include "Features/RelationalFeatures.h"
 #include "Readers/SceneReader.h"
-#include "Segmentation/AdaptiveSegmenter.h"
+#include "Segmentation/Segment.h"
 
 #include <algorithm>
 #include <charconv>

@@ -7,7 +7,7 @@
 #include "Common/OutputFile.h"
 #include "Core/Motion.h"
 #include "Features/RelationalFeatures.h"
-#include "Segmentation/AdaptiveSegmenter.h"
+#include "Segmentation/Segment.h"
 
 #include <atomic>
 #include <memory>

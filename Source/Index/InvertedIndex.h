@@ -19,7 +19,7 @@
 #define mocap_InvertedIndex_h
 
 #include "Core/ArrayView.h"
-#include "Segmentation/AdaptiveSegmenter.h"
+#include "Segmentation/Segment.h"
 
 #include <cstdint>
 #include <string>

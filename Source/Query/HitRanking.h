@@ -12,7 +12,7 @@
 #include "Index/MotionDatabase.h"
 #include "Query/FrameHit.h"
 #include "Query/TraceDtw.h"
-#include "Segmentation/AdaptiveSegmenter.h"
+#include "Segmentation/Segment.h"
 
 #include <cstdint>
 #include <vector>

@@ -15,7 +15,7 @@
 #ifndef mocap_RunDtw_h
 #define mocap_RunDtw_h
 
-#include "Segmentation/AdaptiveSegmenter.h"
+#include "Segmentation/Segment.h"
 
 #include <cstdint>
 #include <vector>

@@ -5,7 +5,7 @@ target_include_directories(MocapTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
 target_compile_definitions(MocapTestSupport PRIVATE MOCAP_DATA_DIR="${MOCAP_DATA_DIR}")
 
 add_executable(MocapCoreTests
-  AdaptiveSegmenterTest.cxx
+  SegmentTest.cxx
   AtomicOutputTest.cxx
   AutomaticFeaturesTest.cxx
   MotionTemplateTest.cxx

@@ -9,7 +9,7 @@
 #include "Features/Primitives.h"
 #include "Features/RelationalFeatures.h"
 #include "Readers/MotionLoader.h"
-#include "Segmentation/AdaptiveSegmenter.h"
+#include "Segmentation/Segment.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>

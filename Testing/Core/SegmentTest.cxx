@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "Segmentation/AdaptiveSegmenter.h"
+#include "Segmentation/Segment.h"
 
 #include <gtest/gtest.h>
 
 namespace mocap
 {
 
-TEST(AdaptiveSegmenterTest, MaximalRunsOfEqualCodes)
+TEST(SegmentTest, MaximalRunsOfEqualCodes)
 {
   const std::vector<std::uint64_t> codes = { 3, 3, 1, 1, 1, 3, 2, 2 };
   const std::vector<Segment> segments = SegmentCodes(codes);

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file AdaptiveSegmenter.h
+ * @file Segment.h
  * @brief Adaptive temporal segmentation: F-segments are the maximal runs of equal feature-vector
  * codes within one motion; their codes form the F-feature sequence F[D] (the paper, eq. 1).
  */
-#ifndef mocap_AdaptiveSegmenter_h
-#define mocap_AdaptiveSegmenter_h
+#ifndef mocap_Segment_h
+#define mocap_Segment_h
 
 #include <cstdint>
 #include <vector>
