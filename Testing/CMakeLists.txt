@@ -73,6 +73,14 @@ set_tests_properties(Mocap::FiltersPython-TestMocapOneQuery PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}"
   FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ")
 
+# Every filter page states what a new instance holds, and every property is on a page.
+add_test(NAME Mocap::FiltersPython-TestMocapFilterPages
+  COMMAND "${MOCAP_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestMocapFilterPages.py"
+          "${CMAKE_SOURCE_DIR}")
+set_tests_properties(Mocap::FiltersPython-TestMocapFilterPages PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}"
+  FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ")
+
 # Without an X display the rendering algorithms report an error instead of aborting.
 add_test(NAME Mocap::FiltersPython-TestMocapNoDisplay
   COMMAND "${MOCAP_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestMocapNoDisplay.py"
