@@ -5,11 +5,14 @@
 #include "Common/OutputSafety.h"
 #include "Core/Suggestions.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <memory>
+#include <unistd.h>
 #include <vector>
 
 #if defined(__GLIBC__)
@@ -23,7 +26,6 @@
 namespace
 {
 using mocap::apps::Command;
-using mocap::apps::MakeCommands;
 namespace po = boost::program_options;
 
 // Commands read recording after recording into buffers of a few hundred kilobytes (text,
@@ -182,11 +184,73 @@ int Run(Command& command, const std::vector<std::string>& arguments, bool& debug
   }
 }
 
+#ifndef MOCAP_DRAWS
+// `mocap` links no VTK library, so that what only computes starts in milliseconds: a command line
+// that draws (a drawing command, a computing one's drawing mode, the help listing them all) runs
+// as `mocap-draw`, beside this program in the build tree or in libexec/mocap once installed.
+bool HandsOver(
+  const std::vector<std::string>& arguments, const std::vector<std::unique_ptr<Command>>& commands)
+{
+  if (arguments.empty() || arguments[0] == "--help" || arguments[0] == "-h" ||
+    arguments[0] == "--list-commands")
+  {
+    return true;
+  }
+  const auto& drawing = mocap::apps::DrawingCommandNames();
+  if (std::find(drawing.begin(), drawing.end(), arguments[0]) != drawing.end())
+  {
+    return true;
+  }
+  const std::vector<std::string> rest(arguments.begin() + 1, arguments.end());
+  for (const auto& command : commands)
+  {
+    if (command->Name() == arguments[0])
+    {
+      return command->Draws(rest) && !mocap::apps::GivesOption(rest, "help", 'h');
+    }
+  }
+  return false;
+}
+
+// Replaces this process with mocap-draw, the same arguments given; returns only on failure.
+int RunDrawing(char* argv[])
+{
+  std::error_code code;
+  const std::filesystem::path self = std::filesystem::canonical("/proc/self/exe", code);
+  const std::filesystem::path folder = self.parent_path();
+  std::vector<std::filesystem::path> tried;
+  for (const std::filesystem::path& candidate :
+    { folder / "mocap-draw", folder.parent_path() / "libexec" / "mocap" / "mocap-draw" })
+  {
+    tried.push_back(candidate);
+    if (::access(candidate.c_str(), X_OK) == 0)
+    {
+      std::cout.flush();
+      ::execv(candidate.c_str(), argv);
+      std::cerr << "mocap: cannot run " << candidate.string()
+                << ", which draws: " << std::strerror(errno) << '\n';
+      return 1;
+    }
+  }
+  std::cerr << "mocap: expected the drawing program mocap-draw at " << tried[0].string() << " or "
+            << tried[1].string() << ", found neither\n";
+  return 1;
+}
+#endif
+
 // Runs the command line; `name` is set to the command's, for messages after it.
 int Dispatch(int argc, char* argv[], std::string& name)
 {
-  const std::vector<std::unique_ptr<Command>> commands = MakeCommands();
   const std::vector<std::string> arguments(argv + 1, argv + argc);
+#ifdef MOCAP_DRAWS
+  const std::vector<std::unique_ptr<Command>> commands = mocap::apps::MakeCommands();
+#else
+  const std::vector<std::unique_ptr<Command>> commands = mocap::apps::MakeComputingCommands();
+  if (HandsOver(arguments, commands))
+  {
+    return RunDrawing(argv);
+  }
+#endif
   if (arguments.empty() || arguments[0] == "--help" || arguments[0] == "-h")
   {
     PrintHelp(commands, arguments.empty() ? std::cerr : std::cout);
@@ -217,6 +281,8 @@ int Dispatch(int argc, char* argv[], std::string& name)
     {
       names.push_back(command->Name());
     }
+    names.insert(names.end(), mocap::apps::DrawingCommandNames().begin(),
+      mocap::apps::DrawingCommandNames().end());
     std::cerr << "mocap: unknown command '" << arguments[0] << "'"
               << mocap::DidYouMean(arguments[0], names) << "; try 'mocap --help'\n";
     return mocap::apps::UsageExit;

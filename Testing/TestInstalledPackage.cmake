@@ -20,6 +20,13 @@ if (NOT version EQUAL 0)
   message(FATAL_ERROR "the installed mocap does not run")
 endif ()
 
+# The installed mocap hands what draws to the mocap-draw it installed (libexec/mocap).
+execute_process(COMMAND "${PREFIX}/bin/mocap" gallery --help
+  RESULT_VARIABLE drawing_ran OUTPUT_VARIABLE drawing_out ERROR_VARIABLE drawing_err)
+if (NOT drawing_ran EQUAL 0 OR NOT drawing_out MATCHES "Usage: mocap gallery")
+  message(FATAL_ERROR "the installed mocap did not hand gallery to mocap-draw:\n${drawing_err}")
+endif ()
+
 # The build machine's data folder is no default of an installed mocap; MOCAP_DATA_DIR names one.
 execute_process(COMMAND "${CMAKE_COMMAND}" -E env --unset=MOCAP_DATA_DIR "${PREFIX}/bin/mocap" info
   RESULT_VARIABLE unset_ran OUTPUT_VARIABLE unset_out ERROR_VARIABLE unset_err)

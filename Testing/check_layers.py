@@ -83,6 +83,30 @@ for directory, path in sources("Filters"):
         return None
     check(path, filter_rule)
 
+# What `mocap` links (MocapAppsCore, Apps/CMakeLists.txt) includes no VTK header, directly or
+# through the Apps/ headers it includes: `mocap` starts without loading VTK.
+apps = os.path.join(root, "Apps")
+with open(os.path.join(apps, "CMakeLists.txt"), encoding="utf-8") as text:
+    listed = re.search(r"add_library\(MocapAppsCore STATIC(.*?)\)", text.read(), re.S)
+computing = listed.group(1).split() if listed else []
+if not computing:
+    broken.append("Apps/CMakeLists.txt: expected the sources of MocapAppsCore, found none")
+seen = set()
+
+
+def computing_rule(header):
+    if header.startswith("vtk"):
+        return "expected no VTK in what mocap links (MocapAppsCore)"
+    local = os.path.join(apps, header)
+    if os.path.exists(local) and local not in seen:
+        seen.add(local)
+        check(local, computing_rule)
+    return None
+
+
+for source in computing:
+    check(os.path.join(apps, source), computing_rule)
+
 for line in broken:
     print(line)
 print("%d line%s break the layers" % (len(broken), "" if len(broken) == 1 else "s"))

@@ -2,15 +2,9 @@
 #include "Benchmarks/GrowthBenchmark.h"
 
 #include "Common/Command.h"
-#include "Common/ImageOutput.h"
+#include "Common/Drawings.h"
 #include "Common/Json.h"
 #include "Common/OutputFile.h"
-#include "Common/VtkPipeline.h"
-
-#include "vtkDoubleArray.h"
-#include "vtkMocapGrowthPlot.h"
-#include "vtkNew.h"
-#include "vtkTable.h"
 
 #include <algorithm>
 #include <chrono>
@@ -173,16 +167,15 @@ ChildRun MedianRun(const std::vector<std::string>& arguments, const std::string&
 
 void DrawPlot(const std::vector<Row>& rows, const std::string& path, std::ostream& err)
 {
-  vtkNew<vtkTable> table;
+  std::vector<NamedColumn> columns;
   const auto column = [&](const char* name, const std::function<double(const Row&)>& value)
   {
-    vtkNew<vtkDoubleArray> values;
-    values->SetName(name);
+    NamedColumn values{ name, {} };
     for (const Row& row : rows)
     {
-      values->InsertNextValue(value(row));
+      values.Values.push_back(value(row));
     }
-    table->AddColumn(values);
+    columns.push_back(std::move(values));
   };
   column("copies", [](const Row& row) { return row.Copies; });
   column("index size", [](const Row& row) { return row.IndexBytes; });
@@ -192,13 +185,8 @@ void DrawPlot(const std::vector<Row>& rows, const std::string& path, std::ostrea
   column("selective query time", [](const Row& row) { return row.Selective.Seconds; });
   column("automatic query time", [](const Row& row) { return row.Automatic.Seconds; });
   column("query peak memory", [](const Row& row) { return row.Automatic.PeakMiB; });
-  vtkNew<vtkMocapGrowthPlot> plot;
-  plot->SetInputData(table);
-  plot->SetTitle("mocap index and query against corpus size (each relative to 1 copy)");
-  plot->SetSizeTitle("copies of the corpus");
-  ImageOutput image(plot, path);
-  UpdatePipeline(plot, { plot }, err);
-  image.Write();
+  WriteGrowthPlot(columns, "mocap index and query against corpus size (each relative to 1 copy)",
+    "copies of the corpus", path, err);
 }
 }
 

@@ -28,6 +28,11 @@ class BenchCommand : public Command
 {
 public:
   std::string Name() const override { return "bench"; }
+  /// --plot draws the growth table.
+  bool Draws(const std::vector<std::string>& arguments) const override
+  {
+    return GivesOption(arguments, "plot");
+  }
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
 

@@ -3,19 +3,13 @@
 
 #include "Common/ChangedRecordings.h"
 #include "Common/Csv.h"
-#include "Common/ImageOutput.h"
+#include "Common/Drawings.h"
 #include "Common/Json.h"
 #include "Common/OutputFile.h"
-#include "Common/VtkPipeline.h"
 #include "Core/FileText.h"
 #include "Evaluation/Evaluation.h"
 #include "Index/IndexBuilder.h"
 #include "Index/IndexFile.h"
-
-#include "vtkDoubleArray.h"
-#include "vtkMocapPrecisionRecallPlot.h"
-#include "vtkNew.h"
-#include "vtkTable.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -183,19 +177,17 @@ void WriteJson(const EvaluationReport& report, const std::vector<EvaluationClip>
 void WritePrecisionRecallPlot(const EvaluationReport& report, const std::string& method,
   const std::string& path, std::ostream& err)
 {
-  vtkNew<vtkTable> table;
-  const auto addColumn = [&table](const std::string& name, const RetrievalScores* scores)
+  std::vector<NamedColumn> columns;
+  const auto addColumn = [&columns](const std::string& name, const RetrievalScores* scores)
   {
-    vtkNew<vtkDoubleArray> column;
-    column->SetName(name.c_str());
     const std::size_t levels = RetrievalScores().InterpolatedPrecision.size();
-    column->SetNumberOfValues(static_cast<vtkIdType>(levels));
+    NamedColumn column{ name, std::vector<double>(levels) };
     for (std::size_t level = 0; level < levels; ++level)
     {
-      column->SetValue(static_cast<vtkIdType>(level),
-        scores ? scores->InterpolatedPrecision[level] : level / double(levels - 1));
+      column.Values[level] =
+        scores ? scores->InterpolatedPrecision[level] : level / double(levels - 1);
     }
-    table->AddColumn(column);
+    columns.push_back(std::move(column));
   };
   addColumn("Recall", nullptr);
   addColumn("overall", &report.Overall);
@@ -206,14 +198,10 @@ void WritePrecisionRecallPlot(const EvaluationReport& report, const std::string&
       addColumn(outcome.Label, &outcome.Mean);
     }
   }
-  vtkNew<vtkMocapPrecisionRecallPlot> plot;
-  plot->SetInputData(table);
-  plot->SetTitle(("Precision and recall, " + method + " (mean AP of the classes " +
-    FormatNumber("%.3f", report.MeanAveragePrecisionOfClasses) + ")")
-                   .c_str());
-  ImageOutput image(plot, path);
-  UpdatePipeline(plot, { plot }, err);
-  image.Write();
+  WritePrecisionRecallPlot(columns,
+    "Precision and recall, " + method + " (mean AP of the classes " +
+      FormatNumber("%.3f", report.MeanAveragePrecisionOfClasses) + ")",
+    path, err);
 }
 }
 

@@ -24,6 +24,11 @@ class EvalCommand : public Command
 public:
   EvalCommand();
   std::string Name() const override { return "eval"; }
+  /// --plot draws the precision/recall curves.
+  bool Draws(const std::vector<std::string>& arguments) const override
+  {
+    return GivesOption(arguments, "plot");
+  }
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
   std::vector<std::string> InputPaths() const override

@@ -1,21 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands/TemplateCommand.h"
 
-#include "Common/ImageOutput.h"
+#include "Common/Drawings.h"
 #include "Common/Json.h"
 #include "Common/ParameterOptions.h"
 #include "Common/QueryArguments.h"
-#include "Common/VtkPipeline.h"
 #include "Core/Diagnostics.h"
 #include "Core/Motion.h"
 #include "Index/IndexFile.h"
 #include "Query/MotionTemplate.h"
 #include "Query/QueryParameters.h"
 #include "Readers/MotionLoader.h"
-
-#include "vtkMocapTemplateFilter.h"
-#include "vtkMocapTemplateHeatMap.h"
-#include "vtkNew.h"
 
 #include <algorithm>
 #include <ostream>
@@ -177,10 +172,10 @@ int TemplateCommand::Learn(std::ostream& out, std::ostream& err)
 
 int TemplateCommand::Show(std::ostream& out, std::ostream& err)
 {
-  vtkNew<vtkMocapTemplateFilter> filter;
-  filter->SetFileName(this->Paths.front().c_str());
-  UpdatePipeline(filter, { filter }, err);
-  const MotionTemplate& shown = *filter->GetTemplate();
+  MotionTemplate shown;
+  Diagnostics diagnostics;
+  LoadTemplate(this->Paths.front(), shown, diagnostics);
+  ThrowIfErrors(diagnostics);
   out << "template " << this->Paths.front() << "\n"
       << "label: " << (shown.Label.empty() ? std::string("(none)") : shown.Label) << "\n"
       << "examples: " << shown.Examples << "\n"
@@ -207,12 +202,7 @@ int TemplateCommand::Show(std::ostream& out, std::ostream& err)
   out << "\n";
   if (!this->OutputPath.empty())
   {
-    vtkNew<vtkMocapTemplateHeatMap> heatMap;
-    heatMap->SetInputConnection(filter->GetOutputPort());
-    heatMap->SetCellSize(this->CellSize);
-    ImageOutput image(heatMap, this->OutputPath);
-    UpdatePipeline(heatMap, { filter, heatMap }, err);
-    image.Write();
+    WriteTemplateHeatMap(this->Paths.front(), this->CellSize, this->OutputPath, err);
     out << "heat map: " << this->OutputPath << " (" << shown.Columns * this->CellSize << " x "
         << shown.FeatureCount() * this->CellSize << " px, a row per feature, first on top)\n";
   }

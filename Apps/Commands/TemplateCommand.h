@@ -23,6 +23,12 @@ class TemplateCommand : public Command
 {
 public:
   std::string Name() const override { return "template"; }
+  /// show -o draws the heat map.
+  bool Draws(const std::vector<std::string>& arguments) const override
+  {
+    return !arguments.empty() && arguments.front() == "show" &&
+      GivesOption(arguments, "output", 'o');
+  }
   mocapCommandOverrides();
   void Validate(const po::variables_map& variables) override;
   std::vector<std::string> InputPaths() const override;

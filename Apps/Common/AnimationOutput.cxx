@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Common/AnimationOutput.h"
 
+#include "Common/FrameFiles.h"
+
 #include "Common/Command.h"
 #include "Common/ImageOutput.h"
 #include "Common/Json.h"
@@ -43,9 +45,7 @@ std::string AnimationOutput::FramesFolder(const std::string& path)
 
 bool AnimationOutput::IsFrameFile(const std::string& name)
 {
-  const std::size_t digits = name.size() - 4;
-  return name.size() >= 8 && EndsWith(name, ".png") &&
-    name.find_first_not_of("0123456789") == digits;
+  return IsAnimationFrameFile(name);
 }
 
 NamedOutput AnimationOutput::Output(bool animate, const std::string& path)

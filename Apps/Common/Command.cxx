@@ -148,5 +148,23 @@ std::string Counted(long long count, const std::string& noun)
   return std::to_string(count) + " " + noun + (count == 1 ? "" : sibilant ? "es" : "s");
 }
 
+bool GivesOption(const std::vector<std::string>& arguments, const std::string& name, char letter)
+{
+  const std::string option = "--" + name;
+  for (const std::string& argument : arguments)
+  {
+    if (argument == "--")
+    {
+      break; // what follows are values
+    }
+    if (argument == option || argument.rfind(option + "=", 0) == 0 ||
+      (letter && argument.size() >= 2 && argument[0] == '-' && argument[1] == letter))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 } // namespace apps
 } // namespace mocap

@@ -91,7 +91,18 @@ public:
   virtual std::vector<NamedOutput> OutputPaths() const { return {}; }
   /// Runs the command; returns the exit code. Throws CommandError on failure.
   virtual int Execute(std::ostream& out, std::ostream& err) = 0;
+  /// True when `arguments` (those after the command's name) make a command that mostly computes
+  /// draw (`eval --plot`): `mocap` hands such a command line to `mocap-draw` (Drawings.h).
+  virtual bool Draws(const std::vector<std::string>& arguments) const
+  {
+    (void)arguments;
+    return false;
+  }
 };
+
+/// True when `arguments` give the option `--<name>` (or `-<letter>`), with its value or not.
+bool GivesOption(
+  const std::vector<std::string>& arguments, const std::string& name, char letter = 0);
 
 /// Throws UsageError "<option>: expected <low> to <high>, found <value>" unless low <= value <=
 /// high (NaN is outside every range).

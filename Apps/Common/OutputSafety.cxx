@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Common/OutputSafety.h"
 
-#include "Common/AnimationOutput.h"
+#include "Common/FrameFiles.h"
 #include "Core/Diagnostics.h"
 #include "Core/FileText.h"
 
@@ -52,7 +52,7 @@ void CheckOutputs(const std::vector<NamedOutput>& outputs, const std::vector<std
     Diagnostics diagnostics;
     std::string target;
     if (output.Folder
-        ? !AtomicFolder::CheckTarget(output.Path, AnimationOutput::IsFrameFile, diagnostics, read)
+        ? !AtomicFolder::CheckTarget(output.Path, IsAnimationFrameFile, diagnostics, read)
         : !ResolveOutputPath(output.Path, target, diagnostics))
     {
       throw UsageError(output.Option + ": " + diagnostics.FirstError());

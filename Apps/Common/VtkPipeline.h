@@ -7,6 +7,8 @@
 #ifndef mocap_apps_VtkPipeline_h
 #define mocap_apps_VtkPipeline_h
 
+#include "Common/Drawings.h" // RequireDisplay
+
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -24,10 +26,6 @@ namespace apps
 /// CommandError with the first error message.
 void UpdatePipeline(
   vtkAlgorithm* last, const std::vector<vtkAlgorithm*>& watched, std::ostream& err);
-
-/// Throws UsageError ("no X display: run under xvfb-run -a") unless an X display answers: what a
-/// command that renders checks before doing any work (Debian's VTK renders offscreen through X).
-void RequireDisplay();
 
 struct MotionInput;
 /// Reads `path` with the shared motion options: skeleton, frame rate, role map, input limits.
