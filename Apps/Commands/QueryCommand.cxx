@@ -245,6 +245,8 @@ void QueryCommand::Report(const MotionDatabase& database, const std::string& pat
     }
     out << "],\n \"stats\": {\"time_ms\": " << JsonNumber(result.Statistics.Milliseconds)
         << ", \"candidates\": " << result.Statistics.Candidates
+        << ", \"ranked\": " << result.Statistics.Ranked
+        << ", \"costed\": " << result.Statistics.Costed
         << ", \"documents\": " << database.Documents.size()
         << ", \"frames\": " << database.FrameCount() << "}}\n";
     return;

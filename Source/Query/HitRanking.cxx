@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <tuple>
 
@@ -25,6 +26,7 @@ struct RankingBuffers
   TraceDtwBuffers Traces;
   std::unique_ptr<TraceColumnCosts> Columns; // with a trace to rank on
   std::uint32_t Document = ~0u;              // whose columns Columns holds
+  std::vector<std::uint8_t> Low, High;       // a hit's envelope (HitBound)
 };
 
 // A long example (or template) is compared at a coarser rate, at most this many columns, so that
@@ -94,11 +96,35 @@ double HitCost(const MotionDatabase& database, const HitRanking& ranking, const 
   return bits > 0 ? cost / bits : 0;
 }
 
+// A lower bound of HitCost without its DTW: from the envelope of the hit's trace columns
+// (TraceColumnCosts::LowerBound); 0 where the hit is ranked on codes.
+double HitBound(const MotionDatabase& database, const HitRanking& ranking, const FrameHit& hit,
+  RankingBuffers& buffers)
+{
+  if (!buffers.Columns || hit.Document >= database.Traces.size() ||
+    database.Traces[hit.Document].Columns <= 0)
+  {
+    return 0.0;
+  }
+  const FeatureTrace& trace = database.Traces[hit.Document];
+  const int factor = ranking.TraceFactor;
+  const double rate = database.Documents.FrameRate(hit.Document);
+  const int columns = (trace.Columns + factor - 1) / factor; // as SetDocument compares them
+  const int from = std::min(TraceColumn(hit.StartFrame, rate) / factor, columns - 1);
+  const int to = std::min(TraceColumn(hit.EndFrame, rate) / factor, columns - 1);
+  buffers.Low.resize(trace.Stride);
+  buffers.High.resize(trace.Stride);
+  TraceEnvelope({ trace.Data(), nullptr, trace.Columns, trace.Stride, trace.Features },
+    from * factor, std::min(trace.Columns - 1, to * factor + factor - 1), ranking.Weights,
+    buffers.Low.data(), buffers.High.data());
+  return buffers.Columns->LowerBound(buffers.Low.data(), buffers.High.data(), to - from + 1);
+}
+
 // What stretches of the database of the example's duration cost, whatever the search found: of
 // BackgroundStretches stretches spread evenly over all frames, the median and the mean of the
 // cheapest eighth.
 constexpr int BackgroundStretches = 64;
-BackgroundCost Background(const MotionDatabase& database, const HitRanking& ranking,
+BackgroundCost BackgroundOf(const MotionDatabase& database, const HitRanking& ranking,
   double exampleSeconds, RankingBuffers& buffers)
 {
   const long frames = database.FrameCount();
@@ -160,40 +186,164 @@ void KeepLikelyAndTop(
 
 }
 
-void RankHits(const MotionDatabase& database, HitRanking ranking, double exampleSeconds,
-  double lengthPenalty, double minimumRelevance, std::vector<FrameHit>& candidates, int top,
-  std::vector<FrameHit>& hits)
+namespace
 {
-  // Ranked on the chosen features, their cost orders the candidates; ranked on every feature,
-  // overlapping candidates are told apart by mismatches and length alone (every chosen cost is
-  // close to 0 when few features are chosen), and only the survivors cost a DTW.
-  RankingBuffers buffers;
-  CoarsenRanking(ranking);
-  if (ranking.Trace.Columns > 0 && database.HasTraces())
+// What ranks one query's candidates: their costs, their order and what is kept of them.
+class Ranker
+{
+public:
+  Ranker(const MotionDatabase& database, HitRanking& ranking, double exampleSeconds,
+    double lengthPenalty)
+    : Database(database)
+    , Ranking(ranking)
+    , ExampleSeconds(exampleSeconds)
+    , LengthPenalty(lengthPenalty)
   {
-    buffers.Columns = std::make_unique<TraceColumnCosts>(
-      TraceSpan{ ranking.Trace.Values.data(), ranking.Mask.empty() ? nullptr : ranking.Mask.data(),
-        ranking.Trace.Columns, ranking.Trace.Stride, ranking.Trace.Features },
-      ranking.Weights);
+    if (ranking.Trace.Columns > 0 && database.HasTraces())
+    {
+      this->Buffers.Columns = std::make_unique<TraceColumnCosts>(
+        TraceSpan{ ranking.Trace.Values.data(),
+          ranking.Mask.empty() ? nullptr : ranking.Mask.data(), ranking.Trace.Columns,
+          ranking.Trace.Stride, ranking.Trace.Features },
+        ranking.Weights);
+    }
   }
-  // How far a hit's length is from the query's: part of the cost (lengthPenalty per unit of
+
+  // How far a hit's length is from the query's: part of the cost (LengthPenalty per unit of
   // log ratio: a snippet a third of the example's length pays 0.044 at 0.04), and the
-  // tie-breaker of equal costs.
-  // Durations, not frames: documents may be recorded at other rates than the example.
-  const auto lengthRatio = [&](const FrameHit& hit)
+  // tie-breaker of equal costs. Durations, not frames: documents may be recorded at other rates
+  // than the example.
+  double LengthRatio(const FrameHit& hit) const
   {
     const double seconds =
-      (hit.EndFrame - hit.StartFrame + 1) / database.Documents.FrameRate(hit.Document);
-    return std::abs(std::log(seconds / exampleSeconds));
-  };
-  for (FrameHit& hit : candidates)
-  {
-    hit.Score = ranking.OnAll
-      ? 0
-      : HitCost(database, ranking, hit, buffers) + lengthPenalty * lengthRatio(hit);
+      (hit.EndFrame - hit.StartFrame + 1) / this->Database.Documents.FrameRate(hit.Document);
+    return std::abs(std::log(seconds / this->ExampleSeconds));
   }
+
+  double Cost(const FrameHit& hit)
+  {
+    return HitCost(this->Database, this->Ranking, hit, this->Buffers) +
+      this->LengthPenalty * this->LengthRatio(hit);
+  }
+
+  // Never above Cost(hit), the same sum with a lower bound of the DTW.
+  double Bound(const FrameHit& hit)
+  {
+    return HitBound(this->Database, this->Ranking, hit, this->Buffers) +
+      this->LengthPenalty * this->LengthRatio(hit);
+  }
+
+  BackgroundCost Background()
+  {
+    return BackgroundOf(this->Database, this->Ranking, this->ExampleSeconds, this->Buffers);
+  }
+
   // Sorted by cost, then mismatches, length ratio and database order: the keys apart from the
   // hits, so that the sort moves small records (thousands of candidates a query).
+  void Sort(std::vector<FrameHit>& ranked)
+  {
+    this->Keys.clear();
+    for (std::size_t k = 0; k < ranked.size(); ++k)
+    {
+      const FrameHit& hit = ranked[k];
+      this->Keys.push_back({ hit.Score, hit.Mismatches, this->LengthRatio(hit), hit.Document,
+        hit.StartFrame, static_cast<std::uint32_t>(k) });
+    }
+    std::sort(this->Keys.begin(), this->Keys.end(),
+      [](const Key& a, const Key& b)
+      {
+        return std::tie(a.Score, a.Mismatches, a.Ratio, a.Document, a.StartFrame) <
+          std::tie(b.Score, b.Mismatches, b.Ratio, b.Document, b.StartFrame);
+      });
+    this->Sorted.clear();
+    for (const Key& key : this->Keys)
+    {
+      this->Sorted.push_back(ranked[key.Hit]);
+    }
+    ranked.swap(this->Sorted);
+  }
+
+  // Costs `pool` (document by document, so each document's columns are compared once), ranks
+  // it, drops trivial matches and keeps the likely and the top (KeepLikelyAndTop), as `hits`.
+  void RankEvery(std::vector<FrameHit>& pool, double minimumRelevance, int top,
+    std::vector<FrameHit>& hits, RankingCounters& counters)
+  {
+    std::vector<std::size_t> order(pool.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+    {
+      order[k] = k;
+    }
+    std::sort(order.begin(), order.end(),
+      [&](std::size_t a, std::size_t b) { return InDatabaseOrder(pool[a], pool[b]); });
+    for (std::size_t k : order)
+    {
+      pool[k].Score = this->Cost(pool[k]);
+    }
+    counters.Costed += pool.size();
+    this->Sort(pool);
+    DropTrivialMatches(pool, 0, hits);
+    KeepLikelyAndTop(hits, this->Background(), minimumRelevance, top);
+  }
+
+  // RankEvery's hits, costing only what can reach them: the candidates in the order of their
+  // bounds (Bound), a batch at a time, until the ones costed below every bound left, ranked,
+  // hold `top` likely hits, or no bound left is likely enough (Retrieval.md, "Ranking").
+  void RankBest(std::vector<FrameHit>& pool, double minimumRelevance, int top,
+    std::vector<FrameHit>& hits, RankingCounters& counters)
+  {
+    const BackgroundCost background = this->Background();
+    std::vector<double> bounds(pool.size());
+    std::vector<std::size_t> order(pool.size());
+    for (std::size_t k = 0; k < pool.size(); ++k)
+    {
+      bounds[k] = this->Bound(pool[k]);
+      order[k] = k;
+    }
+    std::sort(order.begin(), order.end(),
+      [&](std::size_t a, std::size_t b) { return bounds[a] < bounds[b]; });
+    std::vector<FrameHit> costed, prefix;
+    std::size_t next = 0;
+    for (std::size_t batch = std::max<std::size_t>(64, 4 * static_cast<std::size_t>(top));;
+         batch *= 2)
+    {
+      const std::size_t end = std::min(pool.size(), next + batch);
+      std::sort(order.begin() + static_cast<std::ptrdiff_t>(next),
+        order.begin() + static_cast<std::ptrdiff_t>(end),
+        [&](std::size_t a, std::size_t b) { return InDatabaseOrder(pool[a], pool[b]); });
+      for (std::size_t k = next; k < end; ++k)
+      {
+        FrameHit hit = pool[order[k]];
+        hit.Score = this->Cost(hit);
+        costed.push_back(hit);
+      }
+      counters.Costed += end - next;
+      // The costs below every bound left begin the exhaustive order: no other can come first.
+      const double reach =
+        end < pool.size() ? bounds[order[end]] : std::numeric_limits<double>::infinity();
+      // The same sort of the bounds left, by bound again, for the next batch.
+      std::sort(order.begin() + static_cast<std::ptrdiff_t>(end), order.end(),
+        [&](std::size_t a, std::size_t b) { return bounds[a] < bounds[b]; });
+      prefix.clear();
+      for (const FrameHit& hit : costed)
+      {
+        if (hit.Score < reach)
+        {
+          prefix.push_back(hit);
+        }
+      }
+      this->Sort(prefix);
+      DropTrivialMatches(prefix, 0, hits);
+      KeepLikelyAndTop(hits, background, minimumRelevance, top);
+      next = end;
+      if (next == pool.size() || static_cast<int>(hits.size()) >= top ||
+        HitRelevance(reach, background) < minimumRelevance - 1e-12)
+      {
+        return;
+      }
+    }
+  }
+
+private:
   struct Key
   {
     double Score;
@@ -203,62 +353,57 @@ void RankHits(const MotionDatabase& database, HitRanking ranking, double example
     int StartFrame;
     std::uint32_t Hit;
   };
-  std::vector<Key> keys;
-  std::vector<FrameHit> sorted;
-  const auto sortHits = [&](std::vector<FrameHit>& ranked)
+  const MotionDatabase& Database;
+  const HitRanking& Ranking;
+  double ExampleSeconds;
+  double LengthPenalty;
+  RankingBuffers Buffers;
+  std::vector<Key> Keys;
+  std::vector<FrameHit> Sorted;
+};
+}
+
+void RankHits(const MotionDatabase& database, HitRanking ranking, double exampleSeconds,
+  double lengthPenalty, double minimumRelevance, std::vector<FrameHit>& candidates, int top,
+  std::vector<FrameHit>& hits, RankingCounters* counters)
+{
+  RankingCounters counted;
+  counted.Candidates = candidates.size();
+  CoarsenRanking(ranking);
+  Ranker ranker(database, ranking, exampleSeconds, lengthPenalty);
+  std::vector<FrameHit> pool;
+  if (ranking.OnAll)
   {
-    keys.clear();
-    for (std::size_t k = 0; k < ranked.size(); ++k)
+    // Ranked on the chosen features, their cost orders the candidates; ranked on every feature,
+    // overlapping candidates are told apart by mismatches and length alone (every chosen cost
+    // is close to 0 when few features are chosen), and only the survivors cost a DTW. Of trivial
+    // matches, the one with fewer mismatches and a closer length (a better guide than the DTW
+    // alone: costing every candidate lost on both protocols), then again by the DTW's cost.
+    for (FrameHit& hit : candidates)
     {
-      const FrameHit& hit = ranked[k];
-      keys.push_back({ hit.Score, hit.Mismatches, lengthRatio(hit), hit.Document, hit.StartFrame,
-        static_cast<std::uint32_t>(k) });
+      hit.Score = 0;
     }
-    std::sort(keys.begin(), keys.end(),
-      [](const Key& a, const Key& b)
-      {
-        return std::tie(a.Score, a.Mismatches, a.Ratio, a.Document, a.StartFrame) <
-          std::tie(b.Score, b.Mismatches, b.Ratio, b.Document, b.StartFrame);
-      });
-    sorted.clear();
-    for (const Key& key : keys)
-    {
-      sorted.push_back(ranked[key.Hit]);
-    }
-    ranked.swap(sorted);
-  };
-  sortHits(candidates);
-  // Ranked: each occurrence once (TrivialMatchZone).
-  if (!ranking.OnAll)
-  {
-    DropTrivialMatches(candidates, 0, hits);
-    KeepLikelyAndTop(
-      hits, Background(database, ranking, exampleSeconds, buffers), minimumRelevance, top);
-    return;
+    ranker.Sort(candidates);
+    DropTrivialMatches(candidates, 0, pool);
   }
-  // Before the costlier DTW, of trivial matches the one with fewer mismatches and a closer length
-  // (a better guide than the DTW alone: costing every candidate lost on both protocols), then
-  // again by the DTW's cost.
-  DropTrivialMatches(candidates, 0, hits);
-  // Costed document by document, so each document's columns are compared once.
-  std::vector<std::size_t> order(hits.size());
-  for (std::size_t k = 0; k < order.size(); ++k)
+  else
   {
-    order[k] = k;
+    pool = candidates;
   }
-  std::sort(order.begin(), order.end(),
-    [&](std::size_t a, std::size_t b) { return InDatabaseOrder(hits[a], hits[b]); });
-  for (std::size_t k : order)
+  counted.Ranked = pool.size();
+  // With a cut, bounded (RankBest); every figure of `mocap eval` ranks every candidate.
+  if (top > 0)
   {
-    hits[k].Score =
-      HitCost(database, ranking, hits[k], buffers) + lengthPenalty * lengthRatio(hits[k]);
+    ranker.RankBest(pool, minimumRelevance, top, hits, counted);
   }
-  sortHits(hits);
-  std::vector<FrameHit> ranked;
-  ranked.swap(hits);
-  DropTrivialMatches(ranked, 0, hits);
-  KeepLikelyAndTop(
-    hits, Background(database, ranking, exampleSeconds, buffers), minimumRelevance, top);
+  else
+  {
+    ranker.RankEvery(pool, minimumRelevance, top, hits, counted);
+  }
+  if (counters)
+  {
+    *counters = counted;
+  }
 }
 
 // Ranks on the template's values and mask instead of the example's trace, its features weighed

@@ -86,12 +86,24 @@ constexpr double MinimumFeatureWeight = 0.1;
 void RankOnTemplate(const MotionTemplate& motionTemplate, const FeatureSelection& features,
   double activityExponent, double variationExponent, HitRanking& ranking);
 
+/// What a ranking did: the candidates it was given, those left to rank once trivial matches
+/// of equal cost were dropped, and of them those whose DTW it computed (the rest were bounded
+/// out: they could not reach the hits kept).
+struct RankingCounters
+{
+  std::size_t Candidates = 0;
+  std::size_t Ranked = 0;
+  std::size_t Costed = 0;
+};
+
 /// Ranks candidates best first, drops trivial matches (DropTrivialMatches), calibrates the rest
 /// and keeps those at least `minimumRelevance` likely relevant, at most `top` (0: all). Ranked on
-/// every feature, only the distinct candidates cost a DTW.
+/// every feature, only the distinct candidates cost a DTW. With `top` above 0 only what can reach
+/// the hits kept is costed, in the order of a lower bound of the cost; the hits, their scores and
+/// their order are those of costing every candidate (HitRankingTest).
 void RankHits(const MotionDatabase& database, HitRanking ranking, double exampleSeconds,
   double lengthPenalty, double minimumRelevance, std::vector<FrameHit>& candidates, int top,
-  std::vector<FrameHit>& hits);
+  std::vector<FrameHit>& hits, RankingCounters* counters = nullptr);
 
 } // namespace mocap
 

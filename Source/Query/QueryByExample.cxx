@@ -468,8 +468,11 @@ bool SearchAndRank(const MotionDatabase& database, const std::vector<PreparedQue
       return false;
     }
   }
+  RankingCounters counters;
   RankHits(database, searches.front().Ranking, exampleSeconds, options.LengthPenalty,
-    options.MinimumRelevance, candidates, options.Top, result.Hits);
+    options.MinimumRelevance, candidates, options.Top, result.Hits, &counters);
+  result.Statistics.Ranked = counters.Ranked;
+  result.Statistics.Costed = counters.Costed;
   result.Statistics.Milliseconds = MillisecondsSince(started);
   return true;
 }
@@ -665,6 +668,8 @@ bool RunQuery(const MotionDatabase& database, const Motion& example, int first, 
   DropTrivialMatches(hits, options.Top, result.Hits);
   result.MirroredFeatures = mirrored.Features;
   result.Statistics.Candidates += mirrored.Statistics.Candidates;
+  result.Statistics.Ranked += mirrored.Statistics.Ranked;
+  result.Statistics.Costed += mirrored.Statistics.Costed;
   result.Statistics.Milliseconds += mirrored.Statistics.Milliseconds;
   return true;
 }

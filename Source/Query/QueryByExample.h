@@ -104,7 +104,11 @@ struct QueryStatistics
 {
   std::vector<int> QuerySegments; ///< per involved group
   std::size_t Candidates = 0;     ///< hits before ranking and de-duplication
-  double Milliseconds = 0;        ///< search, combination and ranking (not the example's features)
+  /// Of them, those ranked (distinct), and of those the ones whose DTW was computed: the rest
+  /// were bounded out (RankingCounters).
+  std::size_t Ranked = 0;
+  std::size_t Costed = 0;
+  double Milliseconds = 0; ///< search, combination and ranking (not the example's features)
 };
 
 struct QueryResult

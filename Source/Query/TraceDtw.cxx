@@ -356,6 +356,57 @@ void TraceColumnCosts::Compute(int column, const std::uint8_t* bytes, int from, 
   }
 }
 
+double TraceColumnCosts::LowerBound(
+  const std::uint8_t* low, const std::uint8_t* high, int columns) const
+{
+  const int n = this->Example.Columns, stride = this->Example.Stride;
+  if (n == 0 || columns <= 0)
+  {
+    return 0.0;
+  }
+  std::vector<std::uint8_t> nearest(stride);
+  std::uint64_t sum = 0, least = ~std::uint64_t(0);
+  for (int i = 0; i < n; ++i)
+  {
+    const std::size_t at = static_cast<std::size_t>(i) * stride;
+    const std::uint8_t* example = this->Example.Bytes + at;
+    for (int f = 0; f < stride; ++f)
+    {
+      nearest[f] = std::min(std::max(example[f], low[f]), high[f]);
+    }
+    // As Compute costs a cell, with the envelope's nearest values for the column's.
+    const std::uint64_t cell =
+      ScaledCost(ColumnDistance(example, this->Example.Mask ? this->Example.Mask + at : nullptr,
+                   nearest.data(), stride),
+        this->Scales[i]);
+    sum += cell;
+    least = std::min(least, cell);
+  }
+  const std::uint64_t path = sum + static_cast<std::uint64_t>(columns - 1) * least;
+  return static_cast<double>(path) / (double(TraceCostOne) * double(n + columns - 1));
+}
+
+void TraceEnvelope(const TraceSpan& trace, int first, int last, const TraceWeights& weights,
+  std::uint8_t* low, std::uint8_t* high)
+{
+  std::fill_n(low, trace.Stride, std::uint8_t(255));
+  std::fill_n(high, trace.Stride, std::uint8_t(0));
+  for (int c = std::max(0, first); c <= last && c < trace.Columns; ++c)
+  {
+    const std::uint8_t* column = trace.Bytes + static_cast<std::size_t>(c) * trace.Stride;
+    for (int f = 0; f < trace.Stride; ++f)
+    {
+      low[f] = std::min(low[f], column[f]);
+      high[f] = std::max(high[f], column[f]);
+    }
+  }
+  if (!weights.empty())
+  {
+    WeighColumns(low, 1, trace.Stride, weights, low);
+    WeighColumns(high, 1, trace.Stride, weights, high);
+  }
+}
+
 double TraceDtw(TraceColumnCosts& costs, int first, int last, TraceDtwBuffers& buffers)
 {
   const int n = costs.ExampleColumns(), m = last - first + 1;

@@ -67,6 +67,12 @@ public:
   /// needs a part of each column, and the rest is computed only when another hit asks for it.
   const std::uint32_t* Column(int column, int low, int high);
   int ExampleColumns() const { return this->Example.Columns; }
+  /// A lower bound of TraceDtw over `columns` document columns whose values (as compared:
+  /// coarsened, weighed) lie between `low` and `high` (Stride bytes each; TraceEnvelope): every
+  /// example column meets one of them at least its distance from that envelope, every further
+  /// step costs at least the least of those, and a path is at most Columns + columns - 1 steps.
+  /// Never above TraceDtw's cost, in the same fixed point (TraceDtwTest).
+  double LowerBound(const std::uint8_t* low, const std::uint8_t* high, int columns) const;
 
   /// The costs of every column of an unmasked example (`columns` of them, each of the kernel's
   /// stride) against one document column: distances times their fixed-point scales. SSE2 or AVX2
@@ -109,6 +115,12 @@ struct TraceDtwBuffers
 
 /// DTW cost, 0 (alike) to 1, of the example against columns [first, last] of the document.
 double TraceDtw(TraceColumnCosts& costs, int first, int last, TraceDtwBuffers& buffers);
+
+/// The least and the greatest value of each byte over columns [first, last] of `trace`, then
+/// weighed as TraceColumnCosts compares columns (`weights` empty: as they are): an envelope for
+/// TraceColumnCosts::LowerBound of the coarse columns that cover them too (a mean lies between).
+void TraceEnvelope(const TraceSpan& trace, int first, int last, const TraceWeights& weights,
+  std::uint8_t* low, std::uint8_t* high);
 
 /// DTW cost of a against b, 0 (alike) to 1. Strides must agree; empty spans cost 1. With
 /// `weights` (not empty), `a` must be weighed already (WeighColumns); `b` is weighed here.

@@ -21,6 +21,7 @@ add_executable(MocapCoreTests
   IndexUpdateTest.cxx
   RelationalFeaturesTest.cxx
   QueryByExampleTest.cxx
+  HitRankingTest.cxx
   RetrievalTest.cxx
   RunDtwTest.cxx
   AsfAmcReaderTest.cxx
