@@ -50,6 +50,32 @@ FeatureTrace FeatureTrace::Owned() const
   return owned;
 }
 
+FeatureTrace TraceEnvelopes(const FeatureTrace& trace)
+{
+  FeatureTrace envelopes;
+  envelopes.Features = trace.Features;
+  envelopes.Stride = trace.Stride;
+  envelopes.Columns = 2 * EnvelopeBlocks(trace.Columns);
+  envelopes.Values.assign(static_cast<std::size_t>(envelopes.Columns) * trace.Stride, 0);
+  for (int b = 0; 2 * b < envelopes.Columns; ++b)
+  {
+    std::uint8_t* low = envelopes.Column(2 * b);
+    std::uint8_t* high = envelopes.Column(2 * b + 1);
+    std::fill_n(low, trace.Stride, std::uint8_t(255));
+    const int end = std::min(trace.Columns, (b + 1) * EnvelopeColumns);
+    for (int c = b * EnvelopeColumns; c < end; ++c)
+    {
+      const std::uint8_t* column = trace.Column(c);
+      for (int f = 0; f < trace.Stride; ++f)
+      {
+        low[f] = std::min(low[f], column[f]);
+        high[f] = std::max(high[f], column[f]);
+      }
+    }
+  }
+  return envelopes;
+}
+
 FeatureTrace CoarserTrace(const FeatureTrace& trace, int factor)
 {
   if (factor <= 1)

@@ -61,6 +61,19 @@ FeatureTrace CoarserTrace(const FeatureTrace& trace, int factor);
 /// The rounded mean of columns [first, end) of column-major bytes into `mean` (stride bytes).
 void MeanOfColumns(const std::uint8_t* bytes, int first, int end, int stride, std::uint8_t* mean);
 
+/// Trace columns one block of a trace's envelopes covers (TraceEnvelopes).
+constexpr int EnvelopeColumns = 16;
+/// Blocks of EnvelopeColumns columns of a trace of `columns` columns, the last maybe partial.
+inline int EnvelopeBlocks(int columns)
+{
+  return (columns + EnvelopeColumns - 1) / EnvelopeColumns;
+}
+/// Per block of EnvelopeColumns columns of `trace`, the least and the greatest value of each
+/// byte: a trace of 2 x EnvelopeBlocks columns, each block's least then its greatest. What a
+/// query bounds a hit's ranking cost with before it reads the trace (HitRanking.h); an index
+/// stores them beside the traces.
+FeatureTrace TraceEnvelopes(const FeatureTrace& trace);
+
 /// The trace column holding a frame of a recording at `frameRate`.
 int TraceColumn(int frame, double frameRate);
 /// TraceColumn of each frame, at most `columns` - 1: computed once for all the features of a

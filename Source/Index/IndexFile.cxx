@@ -491,6 +491,35 @@ bool PlaceSections(const std::shared_ptr<IndexStorage>& storage, std::size_t off
       database.Traces.push_back(trace);
       offset += size;
     }
+    // Their envelopes (TraceEnvelopes), each checked when a query reads it.
+    offset += PaddingAfter(offset);
+    database.Envelopes.reserve(documents);
+    for (std::uint32_t d = 0; d < documents; ++d)
+    {
+      FeatureTrace envelopes;
+      envelopes.Features = features;
+      envelopes.Columns = 2 * EnvelopeBlocks(database.Traces[d].Columns);
+      envelopes.Stride = database.Traces[d].Stride;
+      const std::size_t size = std::size_t(envelopes.Columns) * envelopes.Stride;
+      if (offset + size > payloadEnd)
+      {
+        return tooShort(offset + size, "the trace envelopes of document " + std::to_string(d));
+      }
+      envelopes.Viewed = reinterpret_cast<const std::uint8_t*>(storage->Bytes().data() + offset);
+      // Opened whole (verified), they must be what a build writes: a bound from a wrong
+      // envelope would drop a hit unseen.
+      if (opening == IndexOpening::Whole &&
+        TraceEnvelopes(database.Traces[d]).Values !=
+          std::vector<std::uint8_t>(envelopes.Viewed, envelopes.Viewed + size))
+      {
+        diagnostics.Error(storage->Path(), 0,
+          "byte " + std::to_string(offset) + ": expected the envelopes of document " +
+            std::to_string(d) + "'s trace, found other values");
+        return false;
+      }
+      database.Envelopes.push_back(envelopes);
+      offset += size;
+    }
   }
   if (offset != payloadEnd)
   {

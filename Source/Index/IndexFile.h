@@ -48,8 +48,9 @@ namespace mocap
 /// and arrays (lists too) stored as they are used, for memory-mapping. 7: the documents' table
 /// in columns, their paths apart, so that an opening reads 20 bytes a document. 8: traces of
 /// sets A, B and C (77 features; set C's travel ranks too). 9: 79 features (set C's lean), the
-/// travel read in the hips' mean frame and traced in units of its thresholds.
-constexpr std::uint32_t IndexFileVersion = 9;
+/// travel read in the hips' mean frame and traced in units of its thresholds. 10: each trace's
+/// envelopes after the traces (TraceEnvelopes), which bound a hit's ranking cost unread.
+constexpr std::uint32_t IndexFileVersion = 10;
 /// Magic, version, reserved, payload size.
 constexpr std::size_t IndexHeaderBytes = 24;
 

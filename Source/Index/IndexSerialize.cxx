@@ -116,6 +116,13 @@ std::string SerializeDatabase(const MotionDatabase& database)
     {
       file.PutBytes(trace.Data(), std::size_t(trace.Columns) * trace.Stride);
     }
+    // Each trace's envelopes after the traces, as PlaceSections finds them.
+    file.Pad();
+    for (const FeatureTrace& trace : database.Traces)
+    {
+      const FeatureTrace envelopes = TraceEnvelopes(trace);
+      file.PutBytes(envelopes.Data(), std::size_t(envelopes.Columns) * envelopes.Stride);
+    }
   }
   return SealIndex(file.Bytes);
 }

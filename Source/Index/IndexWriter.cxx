@@ -181,6 +181,7 @@ struct IndexWriter::State
   format::DocumentColumns Columns;
   std::array<Spill, format::DocumentColumns::Count> ColumnSpills;
   Spill Traces;
+  Spill Envelopes; // TraceEnvelopes of each trace, after the traces
   std::vector<GroupSpills> Groups;
   format::Assignments Assignments;
   std::size_t DocumentCount = 0;
@@ -305,6 +306,7 @@ bool IndexWriter::State::PutFile(std::FILE* file)
   if (this->Traced)
   {
     end += format::PaddingAfter(end) + this->Traces.Size;
+    end += format::PaddingAfter(end) + this->Envelopes.Size;
   }
   const std::uint64_t payload = end - IndexHeaderBytes;
   std::memcpy(&head.Bytes[16], &payload, 8);
@@ -333,7 +335,8 @@ bool IndexWriter::State::PutFile(std::FILE* file)
     }
   }
   if (this->Traced &&
-    (!sink.Zeros(format::PaddingAfter(sink.Offset())) || !this->Copy(this->Traces, sink)))
+    (!sink.Zeros(format::PaddingAfter(sink.Offset())) || !this->Copy(this->Traces, sink) ||
+      !sink.Zeros(format::PaddingAfter(sink.Offset())) || !this->Copy(this->Envelopes, sink)))
   {
     return false;
   }
@@ -362,7 +365,7 @@ bool IndexWriter::Open(const std::string& path, Diagnostics& diagnostics)
   const std::filesystem::path parent = std::filesystem::path(state.Path).parent_path();
   state.Folder = parent.empty() ? "." : parent.string();
   errno = 0;
-  bool opened = state.Traces.Open(state.Folder);
+  bool opened = state.Traces.Open(state.Folder) && state.Envelopes.Open(state.Folder);
   for (Spill& column : state.ColumnSpills)
   {
     opened = opened && column.Open(state.Folder);
@@ -414,7 +417,9 @@ bool IndexWriter::Append(const IndexedDocument& document,
     trace.Columns == TraceColumns(document.FrameCount, document.FrameRate);
   if (state.Traced && written)
   {
-    written = state.Traces.Write(trace.Data(), std::size_t(trace.Columns) * trace.Stride);
+    const FeatureTrace envelopes = TraceEnvelopes(trace);
+    written = state.Traces.Write(trace.Data(), std::size_t(trace.Columns) * trace.Stride) &&
+      state.Envelopes.Write(envelopes.Data(), std::size_t(envelopes.Columns) * envelopes.Stride);
   }
   ++state.DocumentCount;
   state.Frames += document.FrameCount;

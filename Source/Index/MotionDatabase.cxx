@@ -206,6 +206,7 @@ void MotionDatabase::Append(IndexedDocument document,
     group.Starts.push_back(group.Index.SegmentCount());
   }
   this->Documents.push_back(std::move(document));
+  this->Envelopes.push_back(trace.Columns > 0 ? TraceEnvelopes(trace) : FeatureTrace());
   this->Traces.push_back(std::move(trace));
 }
 
@@ -276,20 +277,36 @@ bool MotionDatabase::CheckGroup(std::size_t g, Diagnostics& diagnostics) const
     this->Storage->CheckSection(section, diagnostics);
 }
 
-bool MotionDatabase::CheckTraces(
-  const std::vector<std::uint32_t>& documents, Diagnostics& diagnostics) const
+namespace
+{
+// Checks the blocks of the mapped traces (or envelopes) of `documents` (IndexStorage.h).
+bool CheckViewed(const IndexStorage* storage, const std::vector<FeatureTrace>& traces,
+  const std::vector<std::uint32_t>& documents, Diagnostics& diagnostics)
 {
   for (const std::uint32_t d : documents)
   {
-    const FeatureTrace* trace = d < this->Traces.size() ? &this->Traces[d] : nullptr;
-    if (this->Storage && trace && trace->Viewed &&
-      !this->Storage->Verify(this->Storage->OffsetOf(trace->Viewed),
-        std::size_t(trace->Columns) * trace->Stride, diagnostics))
+    const FeatureTrace* trace = d < traces.size() ? &traces[d] : nullptr;
+    if (storage && trace && trace->Viewed &&
+      !storage->Verify(
+        storage->OffsetOf(trace->Viewed), std::size_t(trace->Columns) * trace->Stride, diagnostics))
     {
       return false;
     }
   }
   return true;
+}
+}
+
+bool MotionDatabase::CheckTraces(
+  const std::vector<std::uint32_t>& documents, Diagnostics& diagnostics) const
+{
+  return CheckViewed(this->Storage.get(), this->Traces, documents, diagnostics);
+}
+
+bool MotionDatabase::CheckEnvelopes(
+  const std::vector<std::uint32_t>& documents, Diagnostics& diagnostics) const
+{
+  return CheckViewed(this->Storage.get(), this->Envelopes, documents, diagnostics);
 }
 
 bool MotionDatabase::CheckDocuments(

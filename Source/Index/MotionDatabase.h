@@ -54,6 +54,9 @@ public:
   /// Per document, how decisively each trace feature holds at TraceRate (FeatureTrace.h), for
   /// ranking; empty when the index was built without them.
   std::vector<FeatureTrace> Traces;
+  /// Per document, TraceEnvelopes of its trace (empty beside an empty trace): what bounds a
+  /// hit's ranking cost before its trace is read.
+  std::vector<FeatureTrace> Envelopes;
   /// The checksum stored in the index file this was read from (IndexFile.h), which names the
   /// exact index a query ran on; 0 for a database built in memory.
   std::uint64_t FileChecksum = 0;
@@ -65,6 +68,8 @@ public:
   bool CheckGroup(std::size_t g, Diagnostics& diagnostics) const;
   /// As CheckGroup, for the traces of these documents (their blocks of the file).
   bool CheckTraces(const std::vector<std::uint32_t>& documents, Diagnostics& diagnostics) const;
+  /// The same of the documents' envelopes.
+  bool CheckEnvelopes(const std::vector<std::uint32_t>& documents, Diagnostics& diagnostics) const;
   /// As CheckGroup, for these documents' entries (DocumentTable::Check).
   bool CheckDocuments(const std::vector<std::size_t>& documents, Diagnostics& diagnostics) const;
   /// Every group and every byte of the file.

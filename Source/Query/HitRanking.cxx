@@ -27,7 +27,29 @@ struct RankingBuffers
   std::unique_ptr<TraceColumnCosts> Columns; // with a trace to rank on
   std::uint32_t Document = ~0u;              // whose columns Columns holds
   std::vector<std::uint8_t> Low, High;       // a hit's envelope (HitBound)
+  // A query checks what it reads (Reliability.md, "Index integrity"): each document's trace
+  // when its first hit is costed; the first failure stops the ranking.
+  std::vector<std::uint8_t> Checked;
+  Diagnostics* Problems = nullptr;
+  bool Failed = false;
 };
+
+// True when the trace of `document` passed its checks (now or before).
+bool TraceChecked(const MotionDatabase& database, std::uint32_t document, RankingBuffers& buffers)
+{
+  if (buffers.Checked.size() < database.Traces.size())
+  {
+    buffers.Checked.resize(database.Traces.size(), 0);
+  }
+  if (!buffers.Checked[document])
+  {
+    Diagnostics ignored;
+    buffers.Failed = buffers.Failed ||
+      !database.CheckTraces({ document }, buffers.Problems ? *buffers.Problems : ignored);
+    buffers.Checked[document] = 1;
+  }
+  return !buffers.Failed;
+}
 
 // A long example (or template) is compared at a coarser rate, at most this many columns, so that
 // a hit costs at most this squared, whatever the example's length.
@@ -72,6 +94,10 @@ double HitCost(const MotionDatabase& database, const HitRanking& ranking, const 
     const int factor = ranking.TraceFactor;
     if (buffers.Document != hit.Document)
     {
+      if (!TraceChecked(database, hit.Document, buffers))
+      {
+        return 1.0; // not read: the ranking fails
+      }
       const FeatureTrace& trace = database.Traces[hit.Document];
       buffers.Columns->SetDocument(
         { trace.Data(), nullptr, trace.Columns, trace.Stride, trace.Features }, factor);
@@ -112,11 +138,23 @@ double HitBound(const MotionDatabase& database, const HitRanking& ranking, const
   const int columns = (trace.Columns + factor - 1) / factor; // as SetDocument compares them
   const int from = std::min(TraceColumn(hit.StartFrame, rate) / factor, columns - 1);
   const int to = std::min(TraceColumn(hit.EndFrame, rate) / factor, columns - 1);
+  const int first = from * factor, last = std::min(trace.Columns - 1, to * factor + factor - 1);
   buffers.Low.resize(trace.Stride);
   buffers.High.resize(trace.Stride);
-  TraceEnvelope({ trace.Data(), nullptr, trace.Columns, trace.Stride, trace.Features },
-    from * factor, std::min(trace.Columns - 1, to * factor + factor - 1), ranking.Weights,
-    buffers.Low.data(), buffers.High.data());
+  const FeatureTrace* stored =
+    hit.Document < database.Envelopes.size() ? &database.Envelopes[hit.Document] : nullptr;
+  if (stored && stored->Columns == 2 * EnvelopeBlocks(trace.Columns))
+  {
+    // The stored envelopes of the blocks the hit's columns lie in: the trace stays unread.
+    TraceSpan blocks{ stored->Data(), nullptr, stored->Columns, stored->Stride, stored->Features };
+    EnvelopeOfBlocks(blocks, first / EnvelopeColumns, last / EnvelopeColumns, ranking.Weights,
+      buffers.Low.data(), buffers.High.data());
+  }
+  else
+  {
+    TraceEnvelope({ trace.Data(), nullptr, trace.Columns, trace.Stride, trace.Features }, first,
+      last, ranking.Weights, buffers.Low.data(), buffers.High.data());
+  }
   return buffers.Columns->LowerBound(buffers.Low.data(), buffers.High.data(), to - from + 1);
 }
 
@@ -193,12 +231,13 @@ class Ranker
 {
 public:
   Ranker(const MotionDatabase& database, HitRanking& ranking, double exampleSeconds,
-    double lengthPenalty)
+    double lengthPenalty, Diagnostics& diagnostics)
     : Database(database)
     , Ranking(ranking)
     , ExampleSeconds(exampleSeconds)
     , LengthPenalty(lengthPenalty)
   {
+    this->Buffers.Problems = &diagnostics;
     if (ranking.Trace.Columns > 0 && database.HasTraces())
     {
       this->Buffers.Columns = std::make_unique<TraceColumnCosts>(
@@ -232,6 +271,9 @@ public:
     return HitBound(this->Database, this->Ranking, hit, this->Buffers) +
       this->LengthPenalty * this->LengthRatio(hit);
   }
+
+  // True when a trace failed its checks: the hits are not to be trusted.
+  bool Failed() const { return this->Buffers.Failed; }
 
   BackgroundCost Background()
   {
@@ -335,7 +377,7 @@ public:
       DropTrivialMatches(prefix, 0, hits);
       KeepLikelyAndTop(hits, background, minimumRelevance, top);
       next = end;
-      if (next == pool.size() || static_cast<int>(hits.size()) >= top ||
+      if (this->Failed() || next == pool.size() || static_cast<int>(hits.size()) >= top ||
         HitRelevance(reach, background) < minimumRelevance - 1e-12)
       {
         return;
@@ -363,14 +405,14 @@ private:
 };
 }
 
-void RankHits(const MotionDatabase& database, HitRanking ranking, double exampleSeconds,
+bool RankHits(const MotionDatabase& database, HitRanking ranking, double exampleSeconds,
   double lengthPenalty, double minimumRelevance, std::vector<FrameHit>& candidates, int top,
-  std::vector<FrameHit>& hits, RankingCounters* counters)
+  std::vector<FrameHit>& hits, Diagnostics& diagnostics, RankingCounters* counters)
 {
   RankingCounters counted;
   counted.Candidates = candidates.size();
   CoarsenRanking(ranking);
-  Ranker ranker(database, ranking, exampleSeconds, lengthPenalty);
+  Ranker ranker(database, ranking, exampleSeconds, lengthPenalty, diagnostics);
   std::vector<FrameHit> pool;
   if (ranking.OnAll)
   {
@@ -404,6 +446,7 @@ void RankHits(const MotionDatabase& database, HitRanking ranking, double example
   {
     *counters = counted;
   }
+  return !ranker.Failed();
 }
 
 // Ranks on the template's values and mask instead of the example's trace, its features weighed

@@ -100,10 +100,12 @@ struct RankingCounters
 /// and keeps those at least `minimumRelevance` likely relevant, at most `top` (0: all). Ranked on
 /// every feature, only the distinct candidates cost a DTW. With `top` above 0 only what can reach
 /// the hits kept is costed, in the order of a lower bound of the cost; the hits, their scores and
-/// their order are those of costing every candidate (HitRankingTest).
-void RankHits(const MotionDatabase& database, HitRanking ranking, double exampleSeconds,
+/// their order are those of costing every candidate (HitRankingTest). Each document's trace is
+/// checked when the ranking first reads it (its envelopes, which bound the others, must have been
+/// checked: MotionDatabase::CheckEnvelopes); false with the error when one fails.
+bool RankHits(const MotionDatabase& database, HitRanking ranking, double exampleSeconds,
   double lengthPenalty, double minimumRelevance, std::vector<FrameHit>& candidates, int top,
-  std::vector<FrameHit>& hits, RankingCounters* counters = nullptr);
+  std::vector<FrameHit>& hits, Diagnostics& diagnostics, RankingCounters* counters = nullptr);
 
 } // namespace mocap
 

@@ -457,7 +457,8 @@ bool SearchAndRank(const MotionDatabase& database, const std::vector<PreparedQue
       documents.push_back(hit.Document);
     }
   }
-  if (!database.CheckTraces(documents, diagnostics))
+  // The candidates' envelopes bound them; a trace is checked when the ranking reads it.
+  if (!database.CheckEnvelopes(documents, diagnostics))
   {
     return false;
   }
@@ -469,8 +470,11 @@ bool SearchAndRank(const MotionDatabase& database, const std::vector<PreparedQue
     }
   }
   RankingCounters counters;
-  RankHits(database, searches.front().Ranking, exampleSeconds, options.LengthPenalty,
-    options.MinimumRelevance, candidates, options.Top, result.Hits, &counters);
+  if (!RankHits(database, searches.front().Ranking, exampleSeconds, options.LengthPenalty,
+        options.MinimumRelevance, candidates, options.Top, result.Hits, diagnostics, &counters))
+  {
+    return false;
+  }
   result.Statistics.Ranked = counters.Ranked;
   result.Statistics.Costed = counters.Costed;
   result.Statistics.Milliseconds = MillisecondsSince(started);

@@ -122,6 +122,11 @@ double TraceDtw(TraceColumnCosts& costs, int first, int last, TraceDtwBuffers& b
 void TraceEnvelope(const TraceSpan& trace, int first, int last, const TraceWeights& weights,
   std::uint8_t* low, std::uint8_t* high);
 
+/// TraceEnvelope from stored envelopes (TraceEnvelopes: each block's least, then its greatest
+/// column) of blocks [firstBlock, lastBlock], weighed.
+void EnvelopeOfBlocks(const TraceSpan& envelopes, int firstBlock, int lastBlock,
+  const TraceWeights& weights, std::uint8_t* low, std::uint8_t* high);
+
 /// DTW cost of a against b, 0 (alike) to 1. Strides must agree; empty spans cost 1. With
 /// `weights` (not empty), `a` must be weighed already (WeighColumns); `b` is weighed here.
 double TraceDtw(const TraceSpan& a, const TraceSpan& b, const TraceWeights& weights = {});

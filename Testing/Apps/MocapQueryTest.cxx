@@ -173,7 +173,7 @@ TEST_F(MocapQueryTest, ErrorsAreOneLineAndExitByTheirCause)
   std::fclose(file);
   const auto version = RunMocap("query " + bogus + " --example '" + DataPath(Squat) + "'");
   EXPECT_EQ(version.ExitCode, 1);
-  EXPECT_NE(version.Err.find("expected index format version 9"), std::string::npos) << version.Err;
+  EXPECT_NE(version.Err.find("expected index format version 10"), std::string::npos) << version.Err;
   std::remove(bogus.c_str());
   // The core names a parameter by its key; the command line spells it as its option.
   const auto pattern = RunMocap("eval " + Index + " --label-pattern 'HDM_<subject'");

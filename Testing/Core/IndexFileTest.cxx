@@ -24,6 +24,25 @@ MotionDatabase Build(const std::vector<std::string>& folders, int threads)
   return test::IndexOf(folders, threads);
 }
 
+// HDM05's index serialized, and a file to open variants of its bytes as.
+struct IndexFileVariants
+{
+  explicit IndexFileVariants(const std::string& name)
+    : Path(test::MakeTemporaryFolder(name) + "/db.mocapidx")
+  {
+  }
+  bool Open(const std::string& content, IndexOpening opening, MotionDatabase& loaded,
+    Diagnostics& diagnostics) const
+  {
+    std::ofstream(this->Path, std::ios::binary) << content;
+    return LoadDatabase(
+      this->Path, loaded, diagnostics, IndexLocking::Take, InputLimits(), opening);
+  }
+  MotionDatabase Database = Build({ "hdm05" }, 2);
+  std::string Bytes = SerializeDatabase(this->Database);
+  std::string Path;
+};
+
 std::string ParseError(const std::string& bytes)
 {
   MotionDatabase database;
@@ -58,24 +77,29 @@ TEST(IndexFileTest, RoundTripIsExact)
   // Linear in the segments and frames: a few bytes per segment on disk, a byte per feature and
   // trace column (0.1 s), at most 16 bytes per segment in memory.
   const std::size_t segments = database.SegmentCount();
-  std::size_t traceBytes = 0;
+  std::size_t traceBytes = 0, envelopeBytes = 0;
   ASSERT_TRUE(database.HasTraces());
   ASSERT_TRUE(loaded.HasTraces());
   for (std::size_t d = 0; d < database.Documents.size(); ++d)
   {
     EXPECT_EQ(loaded.Traces[d].Owned().Values, database.Traces[d].Owned().Values);
+    // The envelopes read back are the trace's (TraceEnvelopes), every 16 columns a block.
+    EXPECT_EQ(loaded.Envelopes[d].Owned().Values, TraceEnvelopes(database.Traces[d]).Values);
     traceBytes += std::size_t(database.Traces[d].Columns) * database.Traces[d].Features;
+    envelopeBytes +=
+      std::size_t(2 * EnvelopeBlocks(database.Traces[d].Columns)) * database.Traces[d].Stride;
   }
   EXPECT_GT(traceBytes, 0u);
   // On disk 20 bytes per segment (start, code, document, list entry, and a document start per
-  // document), the lists' offsets, and traces padded to 16 bytes a column.
+  // document), the lists' offsets, traces padded to 16 bytes a column and their envelopes.
   std::size_t listHeads = 0;
   for (const FeatureGroupIndex& group : loaded.Groups)
   {
     listHeads += 4 * ((std::size_t(1) << group.Index.FeatureCount()) + 1) + 64;
   }
   EXPECT_LT(bytes.size(),
-    20 * segments + traceBytes * 80 / 70 + listHeads + 220 * database.Documents.size() + 4096);
+    20 * segments + traceBytes * 80 / 70 + envelopeBytes + listHeads +
+      220 * database.Documents.size() + 4096);
   std::size_t memory = 0;
   for (std::size_t g = 0; g < loaded.Groups.size(); ++g)
   {
@@ -101,7 +125,7 @@ TEST(IndexFileTest, DamagedFilesAreRefusedWithTheirByteOffset)
   std::string version = bytes;
   version[8] = 99;
   EXPECT_EQ(ParseError(version),
-    "db.mocapidx: byte 8: expected index format version 9 (rebuild "
+    "db.mocapidx: byte 8: expected index format version 10 (rebuild "
     "the index with this mocap), found version 99");
   EXPECT_NE(ParseError("").find("found end of file"), std::string::npos);
 }
@@ -120,24 +144,58 @@ TEST(IndexFileTest, IndexesOfOtherFeatureDefinitionsAreRefused)
     << ParseError(bytes);
 }
 
+// The envelopes that bound a hit unread are checked like the traces: a damaged block fails the
+// documents whose envelopes lie in it, and envelopes that are not the trace's, sealed with
+// matching checksums, are refused by a whole opening (`mocap index --verify`).
+TEST(IndexFileTest, EnvelopesAreCheckedAndMustBeTheTracesOwn)
+{
+  const IndexFileVariants variants("envelope-index");
+  const std::string& bytes = variants.Bytes;
+  MotionDatabase intact;
+  Diagnostics diagnostics;
+  ASSERT_TRUE(variants.Open(bytes, IndexOpening::Lazy, intact, diagnostics))
+    << diagnostics.Report();
+  const std::uint32_t last = static_cast<std::uint32_t>(intact.Documents.size() - 1);
+  ASSERT_EQ(intact.Envelopes.size(), intact.Documents.size());
+  const std::size_t lastEnvelope = intact.Storage->OffsetOf(intact.Envelopes[last].Viewed);
+  EXPECT_GT(lastEnvelope, intact.Storage->OffsetOf(intact.Traces[last].Viewed));
+  EXPECT_TRUE(intact.CheckEnvelopes({ 0, last }, diagnostics)) << diagnostics.Report();
+
+  std::string damaged = bytes;
+  damaged[lastEnvelope + 3] ^= 0x20;
+  MotionDatabase lazy;
+  ASSERT_TRUE(variants.Open(damaged, IndexOpening::Lazy, lazy, diagnostics))
+    << diagnostics.Report();
+  EXPECT_TRUE(lazy.CheckEnvelopes({ 0 }, diagnostics)) << diagnostics.Report();
+  Diagnostics envelopeErrors;
+  EXPECT_FALSE(lazy.CheckEnvelopes({ last }, envelopeErrors));
+  EXPECT_NE(envelopeErrors.FirstError().find("checksum"), std::string::npos)
+    << envelopeErrors.FirstError();
+
+  // Sealed again, the damage passes the checksums; a whole opening compares the values.
+  const std::string lie = SealIndex(IndexHeaderAndPayload(damaged));
+  MotionDatabase whole;
+  Diagnostics wholeErrors;
+  EXPECT_FALSE(variants.Open(lie, IndexOpening::Whole, whole, wholeErrors));
+  EXPECT_NE(wholeErrors.FirstError().find(
+              "expected the envelopes of document " + std::to_string(last) + "'s trace"),
+    std::string::npos)
+    << wholeErrors.FirstError();
+}
+
 // Opened lazily, an index is checked where it is read: a damaged trace block fails the documents
 // whose traces lie in it and nothing else, a group whose values lie fails when it is first used,
 // and opened whole, either refuses the file.
 TEST(IndexFileTest, LazyOpeningChecksWhatIsUsed)
 {
-  const MotionDatabase database = Build({ "hdm05" }, 2);
-  const std::string bytes = SerializeDatabase(database);
-  const std::string folder = test::MakeTemporaryFolder("lazy-index");
-  const std::string path = folder + "/db.mocapidx";
-  const auto open = [&](const std::string& content, IndexOpening opening, MotionDatabase& loaded,
-                      Diagnostics& diagnostics)
-  {
-    std::ofstream(path, std::ios::binary) << content;
-    return LoadDatabase(path, loaded, diagnostics, IndexLocking::Take, InputLimits(), opening);
-  };
+  const IndexFileVariants variants("lazy-index");
+  const MotionDatabase& database = variants.Database;
+  const std::string& bytes = variants.Bytes;
+  const std::string& path = variants.Path;
   MotionDatabase intact;
   Diagnostics diagnostics;
-  ASSERT_TRUE(open(bytes, IndexOpening::Lazy, intact, diagnostics)) << diagnostics.Report();
+  ASSERT_TRUE(variants.Open(bytes, IndexOpening::Lazy, intact, diagnostics))
+    << diagnostics.Report();
   ASSERT_GT(bytes.size(), IndexBlockBytes);
   const std::uint32_t last = static_cast<std::uint32_t>(intact.Documents.size() - 1);
   const std::size_t lastTrace = intact.Storage->OffsetOf(intact.Traces[last].Viewed);
@@ -149,7 +207,8 @@ TEST(IndexFileTest, LazyOpeningChecksWhatIsUsed)
   std::string damaged = bytes;
   damaged[lastTrace + 5] ^= 0x40;
   MotionDatabase lazy;
-  ASSERT_TRUE(open(damaged, IndexOpening::Lazy, lazy, diagnostics)) << diagnostics.Report();
+  ASSERT_TRUE(variants.Open(damaged, IndexOpening::Lazy, lazy, diagnostics))
+    << diagnostics.Report();
   for (std::size_t g = 0; g < lazy.Groups.size(); ++g)
   {
     EXPECT_TRUE(lazy.CheckGroup(g, diagnostics)) << diagnostics.Report();
@@ -166,7 +225,7 @@ TEST(IndexFileTest, LazyOpeningChecksWhatIsUsed)
     traceErrors.FirstError().find("to match block " + block + "'s checksum"), std::string::npos);
   MotionDatabase whole;
   Diagnostics wholeErrors;
-  EXPECT_FALSE(open(damaged, IndexOpening::Whole, whole, wholeErrors));
+  EXPECT_FALSE(variants.Open(damaged, IndexOpening::Whole, whole, wholeErrors));
   EXPECT_EQ(wholeErrors.FirstError(), traceErrors.FirstError());
 
   // A value a builder never writes, sealed: the lists of group 1 name a segment twice.
@@ -177,7 +236,7 @@ TEST(IndexFileTest, LazyOpeningChecksWhatIsUsed)
   std::memcpy(&lie[entriesAt + 4], &lie[entriesAt], 4);
   lie = SealIndex(IndexHeaderAndPayload(lie));
   MotionDatabase lied;
-  ASSERT_TRUE(open(lie, IndexOpening::Lazy, lied, diagnostics)) << diagnostics.Report();
+  ASSERT_TRUE(variants.Open(lie, IndexOpening::Lazy, lied, diagnostics)) << diagnostics.Report();
   EXPECT_TRUE(lied.CheckGroup(0, diagnostics));
   Diagnostics groupErrors;
   EXPECT_FALSE(lied.CheckGroup(1, groupErrors));
@@ -186,7 +245,7 @@ TEST(IndexFileTest, LazyOpeningChecksWhatIsUsed)
     std::string::npos)
     << groupErrors.FirstError();
   EXPECT_FALSE(lied.CheckGroup(1, groupErrors)); // and again
-  EXPECT_FALSE(open(lie, IndexOpening::Whole, whole, wholeErrors));
+  EXPECT_FALSE(variants.Open(lie, IndexOpening::Whole, whole, wholeErrors));
 
   // A damaged path fails its document, found by its hash, and not the first document's.
   const std::string lastPath = database.Documents[last].Path;
@@ -198,7 +257,8 @@ TEST(IndexFileTest, LazyOpeningChecksWhatIsUsed)
   std::string badPath = bytes;
   badPath[pathAt + lastPath.size() / 2] ^= 0x04;
   MotionDatabase pathless;
-  ASSERT_TRUE(open(badPath, IndexOpening::Lazy, pathless, diagnostics)) << diagnostics.Report();
+  ASSERT_TRUE(variants.Open(badPath, IndexOpening::Lazy, pathless, diagnostics))
+    << diagnostics.Report();
   EXPECT_TRUE(pathless.CheckDocuments({ 0 }, diagnostics)) << diagnostics.Report();
   EXPECT_EQ(pathless.Documents[0].Path, database.Documents[0].Path);
   EXPECT_EQ(pathless.FindDocument(lastPath), static_cast<int>(last));
@@ -208,7 +268,7 @@ TEST(IndexFileTest, LazyOpeningChecksWhatIsUsed)
     << pathErrors.FirstError();
   EXPECT_THROW(pathless.Documents[last], std::logic_error);
   Diagnostics wholePathErrors;
-  EXPECT_FALSE(open(badPath, IndexOpening::Whole, whole, wholePathErrors));
+  EXPECT_FALSE(variants.Open(badPath, IndexOpening::Whole, whole, wholePathErrors));
   EXPECT_EQ(wholePathErrors.FirstError(), pathErrors.FirstError());
 
   // An entry whose values lie, sealed: document 1's roles are not among the index's.
@@ -220,7 +280,8 @@ TEST(IndexFileTest, LazyOpeningChecksWhatIsUsed)
   std::memcpy(&badRoles[entryAt + 16], &roles, 4);
   badRoles = SealIndex(IndexHeaderAndPayload(badRoles));
   MotionDatabase roleless;
-  ASSERT_TRUE(open(badRoles, IndexOpening::Lazy, roleless, diagnostics)) << diagnostics.Report();
+  ASSERT_TRUE(variants.Open(badRoles, IndexOpening::Lazy, roleless, diagnostics))
+    << diagnostics.Report();
   EXPECT_TRUE(roleless.CheckDocuments({ 0, 2 }, diagnostics)) << diagnostics.Report();
   Diagnostics roleErrors;
   EXPECT_FALSE(roleless.CheckDocuments({ 1 }, roleErrors));
@@ -230,7 +291,7 @@ TEST(IndexFileTest, LazyOpeningChecksWhatIsUsed)
     << roleErrors.FirstError();
   EXPECT_NE(roleErrors.FirstError().find("found document 1 with 99"), std::string::npos);
   Diagnostics wholeRoleErrors;
-  EXPECT_FALSE(open(badRoles, IndexOpening::Whole, whole, wholeRoleErrors));
+  EXPECT_FALSE(variants.Open(badRoles, IndexOpening::Whole, whole, wholeRoleErrors));
   EXPECT_EQ(wholeRoleErrors.FirstError(), roleErrors.FirstError());
 }
 

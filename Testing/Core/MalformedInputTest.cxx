@@ -471,7 +471,7 @@ std::vector<MalformedCase> Catalogue()
         " and a checksum, found " + std::to_string(index.size() - 33) +
         " bytes after the header (a truncated or padded file)" },
     { "IndexOtherVersion", Format::Index, Sealed(index, 8, std::string("\x01\0\0\0", 4)),
-      "bad.mocapidx: byte 8: expected index format version 9 (rebuild the index with this "
+      "bad.mocapidx: byte 8: expected index format version 10 (rebuild the index with this "
       "mocap), found version 1" },
     { "IndexDamagedPayload", Format::Index, Flipped(index, 40), damagedBlock },
     { "IndexDamagedReserved", Format::Index, Flipped(index, 13), damagedBlock },
