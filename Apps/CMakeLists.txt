@@ -8,6 +8,7 @@ add_library(MocapAppsCore STATIC
   Common/Command.cxx
   Common/Csv.cxx
   Common/PrintableText.cxx
+  Common/Programs.cxx
   Common/FeatureOptions.cxx
   Common/Json.cxx
   Common/MotionBatch.cxx

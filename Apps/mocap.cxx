@@ -3,13 +3,13 @@
 #include "Commands/CommandList.h"
 #include "Common/CheckedFileBuffer.h"
 #include "Common/OutputSafety.h"
+#include "Common/Programs.h"
 #include "Core/Suggestions.h"
 
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <unistd.h>
@@ -215,25 +215,20 @@ bool HandsOver(
 // Replaces this process with mocap-draw, the same arguments given; returns only on failure.
 int RunDrawing(char* argv[])
 {
-  std::error_code code;
-  const std::filesystem::path self = std::filesystem::canonical("/proc/self/exe", code);
-  const std::filesystem::path folder = self.parent_path();
-  std::vector<std::filesystem::path> tried;
-  for (const std::filesystem::path& candidate :
-    { folder / "mocap-draw", folder.parent_path() / "libexec" / "mocap" / "mocap-draw" })
+  const std::vector<std::string> places = mocap::apps::DrawingProgramPlaces();
+  for (const std::string& candidate : places)
   {
-    tried.push_back(candidate);
     if (::access(candidate.c_str(), X_OK) == 0)
     {
       std::cout.flush();
       ::execv(candidate.c_str(), argv);
-      std::cerr << "mocap: cannot run " << candidate.string()
-                << ", which draws: " << std::strerror(errno) << '\n';
+      std::cerr << "mocap: cannot run " << candidate << ", which draws: " << std::strerror(errno)
+                << '\n';
       return 1;
     }
   }
-  std::cerr << "mocap: expected the drawing program mocap-draw at " << tried[0].string() << " or "
-            << tried[1].string() << ", found neither\n";
+  std::cerr << "mocap: expected the drawing program mocap-draw at " << places[0] << " or "
+            << places[1] << ", found neither\n";
   return 1;
 }
 #endif

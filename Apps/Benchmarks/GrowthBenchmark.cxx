@@ -5,6 +5,7 @@
 #include "Common/Drawings.h"
 #include "Common/Json.h"
 #include "Common/OutputFile.h"
+#include "Common/Programs.h"
 
 #include <algorithm>
 #include <chrono>
@@ -41,6 +42,7 @@ ChildRun RunMocapChild(const std::vector<std::string>& arguments, const std::str
 {
   const std::string outPath = log + ".out";
   std::fflush(nullptr);
+  const std::string program = ComputingProgram(); // `mocap`, even when --plot runs mocap-draw
   const auto started = std::chrono::steady_clock::now();
   const pid_t child = ::fork();
   if (child == 0)
@@ -55,7 +57,7 @@ ChildRun RunMocapChild(const std::vector<std::string>& arguments, const std::str
       argv.push_back(const_cast<char*>(argument.c_str()));
     }
     argv.push_back(nullptr);
-    ::execv("/proc/self/exe", argv.data());
+    ::execv(program.c_str(), argv.data());
     ::_exit(127);
   }
   int status = 0;
