@@ -360,11 +360,9 @@ public:
       }
       counters.Costed += end - next;
       // The costs below every bound left begin the exhaustive order: no other can come first.
+      // (Sorting the batch by document left the bounds after it in their order.)
       const double reach =
         end < pool.size() ? bounds[order[end]] : std::numeric_limits<double>::infinity();
-      // The same sort of the bounds left, by bound again, for the next batch.
-      std::sort(order.begin() + static_cast<std::ptrdiff_t>(end), order.end(),
-        [&](std::size_t a, std::size_t b) { return bounds[a] < bounds[b]; });
       prefix.clear();
       for (const FrameHit& hit : costed)
       {
