@@ -157,7 +157,13 @@ bool GivesOption(const std::vector<std::string>& arguments, const std::string& n
     {
       break; // what follows are values
     }
-    if (argument == option || argument.rfind(option + "=", 0) == 0 ||
+    // The option's name, or a beginning of it, as the parser takes an unambiguous one.
+    const std::string typed = argument.rfind("--", 0) == 0
+      ? argument.substr(
+          2, argument.find('=') == std::string::npos ? std::string::npos : argument.find('=') - 2)
+      : std::string();
+    if ((!typed.empty() && option.compare(2, typed.size(), typed) == 0 &&
+          typed.size() <= name.size()) ||
       (letter && argument.size() >= 2 && argument[0] == '-' && argument[1] == letter))
     {
       return true;

@@ -100,7 +100,8 @@ public:
   }
 };
 
-/// True when `arguments` give the option `--<name>` (or `-<letter>`), with its value or not.
+/// True when `arguments` give the option `--<name>` (or `-<letter>`), with its value or not, or a
+/// beginning of its name (`--plo`), which the parser takes when no other option begins so.
 bool GivesOption(
   const std::vector<std::string>& arguments, const std::string& name, char letter = 0);
 
