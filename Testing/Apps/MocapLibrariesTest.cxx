@@ -82,10 +82,8 @@ TEST_F(MocapLibrariesTest, WhatDrawsStillDrawsThroughMocapDraw)
   for (const std::string& mode :
     { "gallery " + Index + " --example " + squat + " --top 2 -q -o " + scratch + "/g.png",
       "plot " + squat + " --features A.kneeLeftAngle -o " + scratch + "/p.png",
-      "eval -q " + Index +
-        " --label-pattern 'HDM_<subject>_<label>_<take>_<rate>' --plo " + // as the parser takes
-                                                                          // --plot
-        scratch + "/e.png" })
+      "eval -q " + Index + " --label-pattern 'HDM_<subject>_<label>_<take>_<rate>' --plo " +
+        scratch + "/e.png" }) // --plo: as the parser takes --plot
   {
     RunResult run;
     const std::string loaded = LoadedLibraries(mode, run);
