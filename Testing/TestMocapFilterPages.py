@@ -41,8 +41,7 @@ def rows(text, page_class):
 
 def stated(default, count):
     """The page's default(s) as values: the words before an explanation, split per property."""
-    text = default
-    text = re.split(r"[:;(]| \(| = ", text)[0].strip()
+    text = re.split(r"[:;(]| \(| = ", default)[0].strip()
     values = [v.strip() for v in re.split(r",\s+| x ", text)] if count > 1 else [text]
     return values if len(values) == count else None
 

@@ -150,20 +150,16 @@ std::string Counted(long long count, const std::string& noun)
 
 bool GivesOption(const std::vector<std::string>& arguments, const std::string& name, char letter)
 {
-  const std::string option = "--" + name;
   for (const std::string& argument : arguments)
   {
     if (argument == "--")
     {
       break; // what follows are values
     }
-    // The option's name, or a beginning of it, as the parser takes an unambiguous one.
-    const std::string typed = argument.rfind("--", 0) == 0
-      ? argument.substr(
-          2, argument.find('=') == std::string::npos ? std::string::npos : argument.find('=') - 2)
-      : std::string();
-    if ((!typed.empty() && option.compare(2, typed.size(), typed) == 0 &&
-          typed.size() <= name.size()) ||
+    // `--name`, `--name=value`, or a beginning of the name (the parser takes an unambiguous one).
+    const std::string typed =
+      argument.rfind("--", 0) == 0 ? argument.substr(2, argument.find('=') - 2) : std::string();
+    if ((!typed.empty() && name.rfind(typed, 0) == 0) ||
       (letter && argument.size() >= 2 && argument[0] == '-' && argument[1] == letter))
     {
       return true;

@@ -3,6 +3,10 @@
 
 #include "Core/VectorClones.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 
@@ -50,6 +54,28 @@ FeatureTrace FeatureTrace::Owned() const
   return owned;
 }
 
+void WidenEnvelope(const std::uint8_t* lows, const std::uint8_t* highs, int stride,
+  std::uint8_t* low, std::uint8_t* high)
+{
+#if defined(__SSE2__)
+  for (int f = 0; f < stride; f += 16)
+  {
+    const __m128i* least = reinterpret_cast<const __m128i*>(lows + f);
+    const __m128i* greatest = reinterpret_cast<const __m128i*>(highs + f);
+    __m128i* into = reinterpret_cast<__m128i*>(low + f);
+    __m128i* over = reinterpret_cast<__m128i*>(high + f);
+    _mm_storeu_si128(into, _mm_min_epu8(_mm_loadu_si128(into), _mm_loadu_si128(least)));
+    _mm_storeu_si128(over, _mm_max_epu8(_mm_loadu_si128(over), _mm_loadu_si128(greatest)));
+  }
+#else
+  for (int f = 0; f < stride; ++f)
+  {
+    low[f] = std::min(low[f], lows[f]);
+    high[f] = std::max(high[f], highs[f]);
+  }
+#endif
+}
+
 FeatureTrace TraceEnvelopes(const FeatureTrace& trace)
 {
   FeatureTrace envelopes;
@@ -60,17 +86,12 @@ FeatureTrace TraceEnvelopes(const FeatureTrace& trace)
   for (int b = 0; 2 * b < envelopes.Columns; ++b)
   {
     std::uint8_t* low = envelopes.Column(2 * b);
-    std::uint8_t* high = envelopes.Column(2 * b + 1);
     std::fill_n(low, trace.Stride, std::uint8_t(255));
     const int end = std::min(trace.Columns, (b + 1) * EnvelopeColumns);
     for (int c = b * EnvelopeColumns; c < end; ++c)
     {
-      const std::uint8_t* column = trace.Column(c);
-      for (int f = 0; f < trace.Stride; ++f)
-      {
-        low[f] = std::min(low[f], column[f]);
-        high[f] = std::max(high[f], column[f]);
-      }
+      WidenEnvelope(
+        trace.Column(c), trace.Column(c), trace.Stride, low, envelopes.Column(2 * b + 1));
     }
   }
   return envelopes;

@@ -73,6 +73,10 @@ inline int EnvelopeBlocks(int columns)
 /// query bounds a hit's ranking cost with before it reads the trace (HitRanking.h); an index
 /// stores them beside the traces.
 FeatureTrace TraceEnvelopes(const FeatureTrace& trace);
+/// Widens [low, high] byte by byte (`stride` bytes, a multiple of 16) to hold [lows, highs]: a
+/// column (lows = highs) or an envelope.
+void WidenEnvelope(const std::uint8_t* lows, const std::uint8_t* highs, int stride,
+  std::uint8_t* low, std::uint8_t* high);
 
 /// The trace column holding a frame of a recording at `frameRate`.
 int TraceColumn(int frame, double frameRate);

@@ -509,8 +509,8 @@ bool PlaceSections(const std::shared_ptr<IndexStorage>& storage, std::size_t off
       // Opened whole (verified), they must be what a build writes: a bound from a wrong
       // envelope would drop a hit unseen.
       if (opening == IndexOpening::Whole &&
-        TraceEnvelopes(database.Traces[d]).Values !=
-          std::vector<std::uint8_t>(envelopes.Viewed, envelopes.Viewed + size))
+        !std::equal(envelopes.Viewed, envelopes.Viewed + size,
+          TraceEnvelopes(database.Traces[d]).Values.begin()))
       {
         diagnostics.Error(storage->Path(), 0,
           "byte " + std::to_string(offset) + ": expected the envelopes of document " +

@@ -118,9 +118,8 @@ std::string SerializeDatabase(const MotionDatabase& database)
     }
     // Each trace's envelopes after the traces, as PlaceSections finds them.
     file.Pad();
-    for (const FeatureTrace& trace : database.Traces)
+    for (const FeatureTrace& envelopes : database.Envelopes)
     {
-      const FeatureTrace envelopes = TraceEnvelopes(trace);
       file.PutBytes(envelopes.Data(), std::size_t(envelopes.Columns) * envelopes.Stride);
     }
   }

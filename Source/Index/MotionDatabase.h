@@ -54,7 +54,7 @@ public:
   /// Per document, how decisively each trace feature holds at TraceRate (FeatureTrace.h), for
   /// ranking; empty when the index was built without them.
   std::vector<FeatureTrace> Traces;
-  /// Per document, TraceEnvelopes of its trace (empty beside an empty trace): what bounds a
+  /// In step with Traces, TraceEnvelopes of each trace (empty beside an empty one): what bounds a
   /// hit's ranking cost before its trace is read.
   std::vector<FeatureTrace> Envelopes;
   /// The checksum stored in the index file this was read from (IndexFile.h), which names the

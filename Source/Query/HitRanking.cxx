@@ -12,6 +12,7 @@
 #include <limits>
 #include <memory>
 #include <tuple>
+#include <utility>
 
 namespace mocap
 {
@@ -82,16 +83,31 @@ void CoarsenRanking(HitRanking& ranking)
   }
 }
 
+// True when `hit` is ranked on its document's trace, not on codes.
+bool RankedOnTrace(
+  const MotionDatabase& database, const FrameHit& hit, const RankingBuffers& buffers)
+{
+  return buffers.Columns && hit.Document < database.Traces.size() &&
+    database.Traces[hit.Document].Columns > 0;
+}
+
+// The hit's first and last trace column at the compared rate (`factor` times coarser).
+std::pair<int, int> HitColumns(const MotionDatabase& database, const FrameHit& hit, int factor)
+{
+  const int columns = (database.Traces[hit.Document].Columns + factor - 1) / factor;
+  const double rate = database.Documents.FrameRate(hit.Document);
+  return { std::min(TraceColumn(hit.StartFrame, rate) / factor, columns - 1),
+    std::min(TraceColumn(hit.EndFrame, rate) / factor, columns - 1) };
+}
+
 // The cost of a hit: a DTW over the traces of every feature where both sides have them
 // (TraceDtw.h), else over the runs of the terms' codes (RunDtw.h), group by group weighted by
 // their numbers of features. Hits of one document in a row share the costs of its columns.
 double HitCost(const MotionDatabase& database, const HitRanking& ranking, const FrameHit& hit,
   RankingBuffers& buffers)
 {
-  if (buffers.Columns && hit.Document < database.Traces.size() &&
-    database.Traces[hit.Document].Columns > 0)
+  if (RankedOnTrace(database, hit, buffers))
   {
-    const int factor = ranking.TraceFactor;
     if (buffers.Document != hit.Document)
     {
       if (!TraceChecked(database, hit.Document, buffers))
@@ -100,13 +116,11 @@ double HitCost(const MotionDatabase& database, const HitRanking& ranking, const 
       }
       const FeatureTrace& trace = database.Traces[hit.Document];
       buffers.Columns->SetDocument(
-        { trace.Data(), nullptr, trace.Columns, trace.Stride, trace.Features }, factor);
+        { trace.Data(), nullptr, trace.Columns, trace.Stride, trace.Features },
+        ranking.TraceFactor);
       buffers.Document = hit.Document;
     }
-    const double rate = database.Documents.FrameRate(hit.Document);
-    const int columns = buffers.Columns->DocumentColumns();
-    const int from = std::min(TraceColumn(hit.StartFrame, rate) / factor, columns - 1);
-    const int to = std::min(TraceColumn(hit.EndFrame, rate) / factor, columns - 1);
+    const auto [from, to] = HitColumns(database, hit, ranking.TraceFactor);
     return TraceDtw(*buffers.Columns, from, to, buffers.Traces);
   }
   double cost = 0;
@@ -122,39 +136,26 @@ double HitCost(const MotionDatabase& database, const HitRanking& ranking, const 
   return bits > 0 ? cost / bits : 0;
 }
 
-// A lower bound of HitCost without its DTW: from the envelope of the hit's trace columns
-// (TraceColumnCosts::LowerBound); 0 where the hit is ranked on codes.
+// A lower bound of HitCost without its DTW, from the stored envelopes of the blocks the hit's
+// trace columns lie in (TraceColumnCosts::LowerBound): the trace stays unread. 0 where the hit is
+// ranked on codes.
 double HitBound(const MotionDatabase& database, const HitRanking& ranking, const FrameHit& hit,
   RankingBuffers& buffers)
 {
-  if (!buffers.Columns || hit.Document >= database.Traces.size() ||
-    database.Traces[hit.Document].Columns <= 0)
+  if (!RankedOnTrace(database, hit, buffers))
   {
     return 0.0;
   }
-  const FeatureTrace& trace = database.Traces[hit.Document];
   const int factor = ranking.TraceFactor;
-  const double rate = database.Documents.FrameRate(hit.Document);
-  const int columns = (trace.Columns + factor - 1) / factor; // as SetDocument compares them
-  const int from = std::min(TraceColumn(hit.StartFrame, rate) / factor, columns - 1);
-  const int to = std::min(TraceColumn(hit.EndFrame, rate) / factor, columns - 1);
-  const int first = from * factor, last = std::min(trace.Columns - 1, to * factor + factor - 1);
-  buffers.Low.resize(trace.Stride);
-  buffers.High.resize(trace.Stride);
-  const FeatureTrace* stored =
-    hit.Document < database.Envelopes.size() ? &database.Envelopes[hit.Document] : nullptr;
-  if (stored && stored->Columns == 2 * EnvelopeBlocks(trace.Columns))
-  {
-    // The stored envelopes of the blocks the hit's columns lie in: the trace stays unread.
-    TraceSpan blocks{ stored->Data(), nullptr, stored->Columns, stored->Stride, stored->Features };
-    EnvelopeOfBlocks(blocks, first / EnvelopeColumns, last / EnvelopeColumns, ranking.Weights,
-      buffers.Low.data(), buffers.High.data());
-  }
-  else
-  {
-    TraceEnvelope({ trace.Data(), nullptr, trace.Columns, trace.Stride, trace.Features }, first,
-      last, ranking.Weights, buffers.Low.data(), buffers.High.data());
-  }
+  const auto [from, to] = HitColumns(database, hit, factor);
+  const FeatureTrace& trace = database.Traces[hit.Document];
+  const int last = std::min(trace.Columns - 1, to * factor + factor - 1);
+  const FeatureTrace& stored = database.Envelopes[hit.Document];
+  buffers.Low.resize(stored.Stride);
+  buffers.High.resize(stored.Stride);
+  EnvelopeOfBlocks({ stored.Data(), nullptr, stored.Columns, stored.Stride, stored.Features },
+    from * factor / EnvelopeColumns, last / EnvelopeColumns, ranking.Weights, buffers.Low.data(),
+    buffers.High.data());
   return buffers.Columns->LowerBound(buffers.Low.data(), buffers.High.data(), to - from + 1);
 }
 
@@ -408,7 +409,6 @@ bool RankHits(const MotionDatabase& database, HitRanking ranking, double example
   std::vector<FrameHit>& hits, Diagnostics& diagnostics, RankingCounters* counters)
 {
   RankingCounters counted;
-  counted.Candidates = candidates.size();
   CoarsenRanking(ranking);
   Ranker ranker(database, ranking, exampleSeconds, lengthPenalty, diagnostics);
   std::vector<FrameHit> pool;

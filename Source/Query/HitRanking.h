@@ -86,12 +86,11 @@ constexpr double MinimumFeatureWeight = 0.1;
 void RankOnTemplate(const MotionTemplate& motionTemplate, const FeatureSelection& features,
   double activityExponent, double variationExponent, HitRanking& ranking);
 
-/// What a ranking did: the candidates it was given, those left to rank once trivial matches
+/// What a ranking did: of the candidates it was given, those left to rank once trivial matches
 /// of equal cost were dropped, and of them those whose DTW it computed (the rest were bounded
 /// out: they could not reach the hits kept).
 struct RankingCounters
 {
-  std::size_t Candidates = 0;
   std::size_t Ranked = 0;
   std::size_t Costed = 0;
 };

@@ -386,54 +386,6 @@ double TraceColumnCosts::LowerBound(
   return static_cast<double>(path) / (double(TraceCostOne) * double(n + columns - 1));
 }
 
-namespace
-{
-// Widens [low, high] byte by byte to hold [lows, highs]: a column (lows = highs) or a block.
-void Widen(const std::uint8_t* lows, const std::uint8_t* highs, int stride, std::uint8_t* low,
-  std::uint8_t* high)
-{
-#if defined(__SSE2__)
-  for (int f = 0; f < stride; f += 16)
-  {
-    const __m128i* at = reinterpret_cast<const __m128i*>(lows + f);
-    const __m128i* top = reinterpret_cast<const __m128i*>(highs + f);
-    __m128i* into = reinterpret_cast<__m128i*>(low + f);
-    __m128i* over = reinterpret_cast<__m128i*>(high + f);
-    _mm_storeu_si128(into, _mm_min_epu8(_mm_loadu_si128(into), _mm_loadu_si128(at)));
-    _mm_storeu_si128(over, _mm_max_epu8(_mm_loadu_si128(over), _mm_loadu_si128(top)));
-  }
-#else
-  for (int f = 0; f < stride; ++f)
-  {
-    low[f] = std::min(low[f], lows[f]);
-    high[f] = std::max(high[f], highs[f]);
-  }
-#endif
-}
-
-void Weigh(int stride, const TraceWeights& weights, std::uint8_t* low, std::uint8_t* high)
-{
-  if (!weights.empty())
-  {
-    WeighColumns(low, 1, stride, weights, low);
-    WeighColumns(high, 1, stride, weights, high);
-  }
-}
-}
-
-void TraceEnvelope(const TraceSpan& trace, int first, int last, const TraceWeights& weights,
-  std::uint8_t* low, std::uint8_t* high)
-{
-  std::fill_n(low, trace.Stride, std::uint8_t(255));
-  std::fill_n(high, trace.Stride, std::uint8_t(0));
-  for (int c = std::max(0, first); c <= last && c < trace.Columns; ++c)
-  {
-    const std::uint8_t* column = trace.Bytes + static_cast<std::size_t>(c) * trace.Stride;
-    Widen(column, column, trace.Stride, low, high);
-  }
-  Weigh(trace.Stride, weights, low, high);
-}
-
 void EnvelopeOfBlocks(const TraceSpan& envelopes, int firstBlock, int lastBlock,
   const TraceWeights& weights, std::uint8_t* low, std::uint8_t* high)
 {
@@ -442,9 +394,13 @@ void EnvelopeOfBlocks(const TraceSpan& envelopes, int firstBlock, int lastBlock,
   for (int b = std::max(0, firstBlock); b <= lastBlock && 2 * b + 1 < envelopes.Columns; ++b)
   {
     const std::uint8_t* lows = envelopes.Bytes + static_cast<std::size_t>(2 * b) * envelopes.Stride;
-    Widen(lows, lows + envelopes.Stride, envelopes.Stride, low, high);
+    WidenEnvelope(lows, lows + envelopes.Stride, envelopes.Stride, low, high);
   }
-  Weigh(envelopes.Stride, weights, low, high);
+  if (!weights.empty())
+  {
+    WeighColumns(low, 1, envelopes.Stride, weights, low);
+    WeighColumns(high, 1, envelopes.Stride, weights, high);
+  }
 }
 
 double TraceDtw(TraceColumnCosts& costs, int first, int last, TraceDtwBuffers& buffers)

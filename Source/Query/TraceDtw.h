@@ -68,7 +68,7 @@ public:
   const std::uint32_t* Column(int column, int low, int high);
   int ExampleColumns() const { return this->Example.Columns; }
   /// A lower bound of TraceDtw over `columns` document columns whose values (as compared:
-  /// coarsened, weighed) lie between `low` and `high` (Stride bytes each; TraceEnvelope): every
+  /// coarsened, weighed) lie between `low` and `high` (Stride bytes each; EnvelopeOfBlocks): every
   /// example column meets one of them at least its distance from that envelope, every further
   /// step costs at least the least of those, and a path is at most Columns + columns - 1 steps.
   /// Never above TraceDtw's cost, in the same fixed point (TraceDtwTest).
@@ -116,14 +116,11 @@ struct TraceDtwBuffers
 /// DTW cost, 0 (alike) to 1, of the example against columns [first, last] of the document.
 double TraceDtw(TraceColumnCosts& costs, int first, int last, TraceDtwBuffers& buffers);
 
-/// The least and the greatest value of each byte over columns [first, last] of `trace`, then
-/// weighed as TraceColumnCosts compares columns (`weights` empty: as they are): an envelope for
-/// TraceColumnCosts::LowerBound of the coarse columns that cover them too (a mean lies between).
-void TraceEnvelope(const TraceSpan& trace, int first, int last, const TraceWeights& weights,
-  std::uint8_t* low, std::uint8_t* high);
-
-/// TraceEnvelope from stored envelopes (TraceEnvelopes: each block's least, then its greatest
-/// column) of blocks [firstBlock, lastBlock], weighed.
+/// The least and the greatest value of each byte over the columns of blocks [firstBlock,
+/// lastBlock], from their stored envelopes (TraceEnvelopes: each block's least, then its greatest
+/// column), then weighed as TraceColumnCosts compares columns (`weights` empty: as they are): an
+/// envelope for TraceColumnCosts::LowerBound of the coarse columns that cover them too (a mean
+/// lies between).
 void EnvelopeOfBlocks(const TraceSpan& envelopes, int firstBlock, int lastBlock,
   const TraceWeights& weights, std::uint8_t* low, std::uint8_t* high);
 

@@ -345,14 +345,11 @@ std::string DeclaredRange(const std::string& help)
   return numbers ? range : "";
 }
 
-std::string ReplaceAll(std::string text, const std::string& from, const std::string& to)
+// The command named after `phrase` ("as for `mocap ") at `at` of `text`: "info".
+std::string CommandAt(const std::string& text, std::size_t at, const std::string& phrase)
 {
-  for (std::size_t at = text.find(from); at != std::string::npos;
-       at = text.find(from, at + to.size()))
-  {
-    text.replace(at, from.size(), to);
-  }
-  return text;
+  const std::size_t name = at + phrase.size();
+  return text.substr(name, text.find('`', name) - name);
 }
 
 // "info" of a row whose meaning begins (after a few words) "as for `mocap info`", or "".
@@ -361,12 +358,9 @@ std::string DelegatedTo(const std::string& row)
   const std::string phrase = "as for `mocap ";
   const std::size_t meaning = row.find(" | ", 2);
   const std::size_t at = row.find(phrase, meaning);
-  if (meaning == std::string::npos || at == std::string::npos || at > meaning + 40)
-  {
-    return "";
-  }
-  const std::size_t end = row.find('`', at + phrase.size());
-  return row.substr(at + phrase.size(), end - at - phrase.size());
+  return meaning == std::string::npos || at == std::string::npos || at > meaning + 40
+    ? ""
+    : CommandAt(row, at, phrase);
 }
 
 // "query" of a page that takes "every option of `mocap query`", or "".
@@ -374,12 +368,7 @@ std::string EveryOptionOf(const std::string& page)
 {
   const std::string phrase = "every option of `mocap ";
   const std::size_t at = page.find(phrase);
-  if (at == std::string::npos)
-  {
-    return "";
-  }
-  const std::size_t end = page.find('`', at + phrase.size());
-  return page.substr(at + phrase.size(), end - at - phrase.size());
+  return at == std::string::npos ? "" : CommandAt(page, at, phrase);
 }
 
 // The row of a page documenting --key: its own, or the `--max-*` row of the input limits.

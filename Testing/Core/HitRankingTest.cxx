@@ -76,9 +76,18 @@ TEST(HitRankingTest, TheTraceBoundNeverExceedsTheCost)
     const int compared = costs.DocumentColumns();
     const int first = std::uniform_int_distribution<int>(0, compared - 1)(random);
     const int last = std::uniform_int_distribution<int>(first, compared - 1)(random);
+    // The stored envelopes of the blocks the compared columns lie in, as a query reads them.
+    FeatureTrace owned;
+    owned.Features = features;
+    owned.Columns = columns;
+    owned.Stride = stride;
+    owned.Values = document;
+    const FeatureTrace envelopes = TraceEnvelopes(owned);
     std::vector<std::uint8_t> low(stride), high(stride);
-    TraceEnvelope(trace, first * factor, std::min(columns - 1, last * factor + factor - 1), weights,
-      low.data(), high.data());
+    EnvelopeOfBlocks({ envelopes.Data(), nullptr, envelopes.Columns, stride, features },
+      first * factor / EnvelopeColumns,
+      std::min(columns - 1, last * factor + factor - 1) / EnvelopeColumns, weights, low.data(),
+      high.data());
     const int m = last - first + 1;
     const double bound = costs.LowerBound(low.data(), high.data(), m);
     TraceDtwBuffers buffers;
@@ -162,10 +171,12 @@ TEST(HitRankingTest, BoundedRankingIsTheExhaustiveOneOnRandomTraces)
 {
   MotionDatabase database = test::Hdm05Database();
   std::mt19937 random(12251);
-  for (FeatureTrace& trace : database.Traces)
+  for (std::size_t d = 0; d < database.Traces.size(); ++d)
   {
+    FeatureTrace& trace = database.Traces[d];
     trace = trace.Owned();
     trace.Values = RandomColumns(random, trace.Columns, trace.Features, trace.Stride);
+    database.Envelopes[d] = TraceEnvelopes(trace); // in step, as an index keeps them
   }
   ExpectBoundedIsExhaustiveOn(database);
 }
